@@ -75,9 +75,9 @@ static int32_t start_index(double v, int32_t s, int32_t n)
 {
     int32_t k = (int32_t)v;
 
-    if (s < 0 && (double)k == v) {
-        k -= 1; /* on an edge, moving down: the cell below */
-    }
+    /* On an edge, moving down: the cell below. Arithmetic, not a branch:
+     * the direction is a coin toss per segment. */
+    k -= (s < 0) & ((double)k == v);
     return k < 0 ? 0 : (k > n - 1 ? n - 1 : k);
 }
 
@@ -86,9 +86,7 @@ static int32_t end_index(double v, int32_t s, int32_t n)
 {
     int32_t k = (int32_t)v;
 
-    if (s > 0 && (double)k == v) {
-        k -= 1; /* arriving at an edge from below: still the cell below */
-    }
+    k -= (s > 0) & ((double)k == v); /* arriving at an edge from below: the cell below */
     return k < 0 ? 0 : (k > n - 1 ? n - 1 : k);
 }
 
@@ -178,13 +176,13 @@ static imoabc_status_t trace(const imoabc_grid_t *grid, imoabc_point_t a, imoabc
                              int32_t want_cost, imoabc_trace_t *out)
 {
     seg_t s;
-    double bx, by, tmx, tmy, tdx, tdy, t, inv;
-    int32_t sx, sy, cx, cy, ex, ey, steps, i, edge_d = 0, cell, row;
+    double bx, by, tmx, tmy, tdx, tdy, t, inv, sum = 0.0;
+    int32_t sx, sy, cx, cy, ex, ey, nx, ny, edge_d = 0, cell, row;
+    int32_t cells = 0, first_cell = -1, last_cell = -1;
     const uint16_t *near;
     const float *cost;
 
-    if (grid == NULL || out == NULL || !grid->finalized || !isfinite(a.x) || !isfinite(a.y) ||
-        !isfinite(b.x) || !isfinite(b.y)) {
+    if (grid == NULL || out == NULL || !grid->finalized) {
         return IMOABC_ERR_INVAL;
     }
     out->collides = 0;
@@ -201,6 +199,11 @@ static imoabc_status_t trace(const imoabc_grid_t *grid, imoabc_point_t a, imoabc
     bx = (b.x - grid->origin_x) * inv;
     by = (b.y - grid->origin_y) * inv;
     if (!inside(grid, s.ax, s.ay) || !inside(grid, bx, by)) {
+        /* NaN and infinities fail the inside test too; only then is it
+         * worth telling bad input from a segment that leaves the map. */
+        if (!isfinite(a.x) || !isfinite(a.y) || !isfinite(b.x) || !isfinite(b.y)) {
+            return IMOABC_ERR_INVAL;
+        }
         out->collides = 1;
         return IMOABC_OK;
     }
@@ -211,25 +214,31 @@ static imoabc_status_t trace(const imoabc_grid_t *grid, imoabc_point_t a, imoabc
         out->collides = !imoabc_touch_free(grid, s.ax, s.ay);
         return IMOABC_OK;
     }
-    sx = s.dx > 0.0 ? 1 : (s.dx < 0.0 ? -1 : 0);
-    sy = s.dy > 0.0 ? 1 : (s.dy < 0.0 ? -1 : 0);
+    /* Signs without branches: their outcome is a coin toss per segment. */
+    sx = (s.dx > 0.0) - (s.dx < 0.0);
+    sy = (s.dy > 0.0) - (s.dy < 0.0);
     cx = start_index(s.ax, sx, grid->width);
     cy = start_index(s.ay, sy, grid->height);
     ex = end_index(bx, sx, grid->width);
     ey = end_index(by, sy, grid->height);
-    if ((sx > 0 && ex < cx) || (sx < 0 && ex > cx)) {
-        ex = cx; /* a segment shorter than the edge it starts on */
-    }
-    if ((sy > 0 && ey < cy) || (sy < 0 && ey > cy)) {
-        ey = cy;
-    }
+    /* Steps left on each axis; a segment shorter than the edge it starts on
+     * has none on that axis. */
+    nx = (ex - cx) * sx;
+    ny = (ey - cy) * sy;
+    nx = nx > 0 ? nx : 0;
+    ny = ny > 0 ? ny : 0;
     tdx = sx != 0 ? 1.0 / fabs(s.dx) : HUGE_VAL;
     tdy = sy != 0 ? 1.0 / fabs(s.dy) : HUGE_VAL;
-    tmx = sx > 0 ? ((double)cx + 1.0 - s.ax) * tdx
-                 : (sx < 0 ? (s.ax - (double)cx) * tdx : HUGE_VAL);
-    tmy = sy > 0 ? ((double)cy + 1.0 - s.ay) * tdy
-                 : (sy < 0 ? (s.ay - (double)cy) * tdy : HUGE_VAL);
-    steps = (ex > cx ? ex - cx : cx - ex) + (ey > cy ? ey - cy : cy - ey);
+    /* tmx / tmy: where the segment crosses into the next column / row, or
+     * HUGE_VAL once that axis has no steps left. The step counts, not the
+     * crossing times, decide when an axis is done, so rounding can never
+     * walk past the end cell, and the last cell's t1 comes out as 1.
+     * (cx + [sx > 0] - ax) * sx is the distance to the next column's edge
+     * in the direction of travel, exactly (negation and * +-1 are exact). */
+    tmx = nx == 0 ? HUGE_VAL
+                  : ((double)cx + (double)(sx > 0) - s.ax) * (double)sx * tdx;
+    tmy = ny == 0 ? HUGE_VAL
+                  : ((double)cy + (double)(sy > 0) - s.ay) * (double)sy * tdy;
     if (sy == 0) {
         edge_d = edge_offset(s.ay, cy, grid->height, grid->width);
     } else if (sx == 0) {
@@ -238,43 +247,45 @@ static imoabc_status_t trace(const imoabc_grid_t *grid, imoabc_point_t a, imoabc
     t = 0.0;
     cell = cy * grid->width + cx;
     row = sy * grid->width;
-    /* The hot loop of the library: one iteration a cell. A cell's
-     * sub-segment is t in [t, t1]; t1 is where it leaves (1 in the last). */
-    for (i = 0; i <= steps; ++i) {
-        double t1 = 1.0;
-        int32_t step_x = 0;
-        if (i < steps) {
-            step_x = cy == ey ? 1 : (cx == ex ? 0 : tmx < tmy);
-            t1 = MIN2(MIN2(tmx, tmy), 1.0);
-        }
+    /* The hot loop of the library: one iteration a cell, whose sub-segment
+     * is t in [t, t1]. The sums live in locals, not in *out, so they stay
+     * in registers; the first charged cell's cost is looked up after the
+     * loop, which keeps a data-dependent branch out of it. */
+    for (;;) {
+        double t1 = MIN2(MIN2(tmx, tmy), 1.0);
         if (near[cell] != 0u && touches_blocked(&s, cx, cy, t, t1, near[cell], grid->margin)) {
             out->collides = 1;
-            out->cost = 0.0;
             return IMOABC_OK;
         }
         /* Charge crossed interiors only: a cell merely touched at a corner
          * (sub-length within eps) costs nothing. */
         if (want_cost && (t1 - t) * s.len > IMOABC_TOUCH_EPS) {
-            double c = edge_d == 0 ? (double)cost[cell] : charge(grid, cell, edge_d);
-            if (out->cells == 0) {
-                out->first_cell = cell;
-                out->first_cost = c;
-            }
-            out->last_cell = cell;
-            out->cost += c;
-            out->cells += 1;
+            first_cell = cells == 0 ? cell : first_cell;
+            last_cell = cell;
+            sum += edge_d == 0 ? (double)cost[cell] : charge(grid, cell, edge_d);
+            cells += 1;
+        }
+        if (nx + ny == 0) {
+            break;
         }
         t = t1;
-        if (step_x) {
+        if (tmx < tmy) {
             cx += sx;
             cell += sx;
-            tmx += tdx;
+            nx -= 1;
+            tmx = nx > 0 ? tmx + tdx : HUGE_VAL;
         } else {
             cy += sy;
             cell += row;
-            tmy += tdy;
+            ny -= 1;
+            tmy = ny > 0 ? tmy + tdy : HUGE_VAL;
         }
     }
+    out->cost = sum;
+    out->cells = cells;
+    out->first_cell = first_cell;
+    out->last_cell = last_cell;
+    out->first_cost = cells > 0 ? charge(grid, first_cell, edge_d) : 0.0;
     return IMOABC_OK;
 }
 
