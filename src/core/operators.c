@@ -7,6 +7,7 @@
 #include <math.h>
 
 #include "core/internal.h"
+#include "core/rrt_index.h"
 
 void imoabc_path_copy(imoabc_path_t *dst, const imoabc_path_t *src)
 {
@@ -96,90 +97,6 @@ static int32_t reduce_raw(const imoabc_ops_t *ops, const imoabc_point_t *raw, in
     return 1;
 }
 
-/* Nearest-neighbour index of the tree: nodes are binned into a fixed
- * IMOABC_RRT_BUCKETS x IMOABC_RRT_BUCKETS grid over the map (singly linked
- * through node.next), and a query searches rings of bins outwards until no
- * nearer node can exist. Exact, like a linear scan, but near O(1). */
-typedef struct {
-    int32_t *head;   /* IMOABC_RRT_BUCKETS^2 bins, -1 = empty */
-    double bw, bh;   /* bin size, map units */
-    double x0, y0;
-} rrt_index_t;
-
-static void bin_of(const rrt_index_t *ix, double x, double y, int32_t *bx, int32_t *by)
-{
-    int32_t i = (int32_t)((x - ix->x0) / ix->bw);
-    int32_t j = (int32_t)((y - ix->y0) / ix->bh);
-    *bx = i < 0 ? 0 : (i >= IMOABC_RRT_BUCKETS ? IMOABC_RRT_BUCKETS - 1 : i);
-    *by = j < 0 ? 0 : (j >= IMOABC_RRT_BUCKETS ? IMOABC_RRT_BUCKETS - 1 : j);
-}
-
-static void index_add(rrt_index_t *ix, imoabc_rrt_node_t *nodes, int32_t k)
-{
-    int32_t bx, by;
-    bin_of(ix, nodes[k].x, nodes[k].y, &bx, &by);
-    nodes[k].next = ix->head[by * IMOABC_RRT_BUCKETS + bx];
-    ix->head[by * IMOABC_RRT_BUCKETS + bx] = k;
-}
-
-/* Below this many nodes a linear scan beats searching empty bins. */
-#define RRT_LINEAR_NODES 128
-
-static int32_t nearest_node(const rrt_index_t *ix, const imoabc_rrt_node_t *nodes,
-                            int32_t count, imoabc_point_t q, double *d2)
-{
-    double best = HUGE_VAL, bmin = ix->bw < ix->bh ? ix->bw : ix->bh;
-    int32_t qx, qy, r, bi = 0;
-
-    if (count <= RRT_LINEAR_NODES) {
-        int32_t i;
-        for (i = 0; i < count; ++i) {
-            double dx = nodes[i].x - q.x, dy = nodes[i].y - q.y;
-            double dd = dx * dx + dy * dy;
-            if (dd < best) {
-                best = dd;
-                bi = i;
-            }
-        }
-        *d2 = best;
-        return bi;
-    }
-    bin_of(ix, q.x, q.y, &qx, &qy);
-    for (r = 0; r < IMOABC_RRT_BUCKETS; ++r) {
-        int32_t x, y;
-        /* Every node in ring r + 1 or beyond is at least r * bmin away. */
-        if (best < HUGE_VAL && sqrt(best) <= (double)r * bmin) {
-            break;
-        }
-        for (y = qy - r; y <= qy + r; ++y) {
-            int32_t step;
-            if (y < 0 || y >= IMOABC_RRT_BUCKETS) {
-                continue;
-            }
-            /* Only the ring's border: full rows at the top and bottom. */
-            step = (y == qy - r || y == qy + r) ? 1 : 2 * r;
-            for (x = qx - r; x <= qx + r; x += step > 0 ? step : 1) {
-                int32_t k, guard;
-                if (x < 0 || x >= IMOABC_RRT_BUCKETS) {
-                    continue;
-                }
-                k = ix->head[y * IMOABC_RRT_BUCKETS + x];
-                for (guard = 0; k >= 0 && guard < IMOABC_MAX_RRT_NODES + 1; ++guard) {
-                    double dx = nodes[k].x - q.x, dy = nodes[k].y - q.y;
-                    double dd = dx * dx + dy * dy;
-                    if (dd < best) {
-                        best = dd;
-                        bi = k;
-                    }
-                    k = nodes[k].next;
-                }
-            }
-        }
-    }
-    *d2 = best;
-    return bi;
-}
-
 /* Chain from the root to node leaf, then the goal, into chain[]; returns
  * its length (the tree depth bounds the walk). */
 static int32_t tree_chain(const imoabc_ops_t *ops, const imoabc_rrt_node_t *nodes,
@@ -205,30 +122,23 @@ imoabc_status_t imoabc_op_rrt(const imoabc_ops_t *ops, imoabc_rrt_node_t *nodes,
                               imoabc_point_t *chain, int32_t *bins, int32_t max_nodes,
                               double step, double goal_bias, imoabc_path_t *out)
 {
-    rrt_index_t ix;
+    imoabc_rrt_index_t ix;
     int32_t count = 1;
-    int32_t draws, b;
+    int32_t draws;
     /* A draw whose extension collides adds no node; bound the draws too. */
     int32_t max_draws = max_nodes * 8;
 
-    ix.head = bins;
-    ix.bw = ops->world_w / (double)IMOABC_RRT_BUCKETS;
-    ix.bh = ops->world_h / (double)IMOABC_RRT_BUCKETS;
-    ix.x0 = ops->x0;
-    ix.y0 = ops->y0;
-    for (b = 0; b < IMOABC_RRT_BUCKETS * IMOABC_RRT_BUCKETS; ++b) {
-        bins[b] = -1;
-    }
+    imoabc_rrt_index_init(&ix, bins, ops->x0, ops->y0, ops->world_w, ops->world_h);
     nodes[0].x = ops->start.x;
     nodes[0].y = ops->start.y;
     nodes[0].parent = -1;
-    index_add(&ix, nodes, 0);
+    imoabc_rrt_index_add(&ix, nodes, 0);
     for (draws = 0; draws < max_draws && count < max_nodes; ++draws) {
         imoabc_point_t q = imoabc_rng_uniform(ops->rng) < goal_bias ? ops->goal
                                                                     : random_point(ops);
         imoabc_point_t near, nw;
         double d2, d;
-        int32_t bi = nearest_node(&ix, nodes, count, q, &d2), n, i;
+        int32_t bi = imoabc_rrt_index_nearest(&ix, nodes, count, q, &d2), n, i;
 
         d = sqrt(d2);
         if (d <= 1e-12) {
@@ -247,7 +157,7 @@ imoabc_status_t imoabc_op_rrt(const imoabc_ops_t *ops, imoabc_rrt_node_t *nodes,
         nodes[count].x = nw.x;
         nodes[count].y = nw.y;
         nodes[count].parent = bi;
-        index_add(&ix, nodes, count);
+        imoabc_rrt_index_add(&ix, nodes, count);
         ++count;
         if (!(dist2(nw, ops->goal) < step * step && seg_free(ops, nw, ops->goal))) {
             continue;

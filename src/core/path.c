@@ -177,7 +177,7 @@ static imoabc_status_t trace(const imoabc_grid_t *grid, imoabc_point_t a, imoabc
 {
     seg_t s;
     double bx, by, tmx, tmy, tdx, tdy, t, inv, sum = 0.0;
-    int32_t sx, sy, cx, cy, ex, ey, nx, ny, edge_d = 0, cell, row;
+    int32_t sx, sy, cx, cy, ex, ey, nx, ny, left, edge_d = 0, cell, row;
     int32_t cells = 0, first_cell = -1, last_cell = -1;
     const uint16_t *near;
     const float *cost;
@@ -251,7 +251,7 @@ static imoabc_status_t trace(const imoabc_grid_t *grid, imoabc_point_t a, imoabc
      * is t in [t, t1]. The sums live in locals, not in *out, so they stay
      * in registers; the first charged cell's cost is looked up after the
      * loop, which keeps a data-dependent branch out of it. */
-    for (;;) {
+    for (left = nx + ny; left >= 0; --left) {
         double t1 = MIN2(MIN2(tmx, tmy), 1.0);
         if (near[cell] != 0u && touches_blocked(&s, cx, cy, t, t1, near[cell], grid->margin)) {
             out->collides = 1;
@@ -265,8 +265,8 @@ static imoabc_status_t trace(const imoabc_grid_t *grid, imoabc_point_t a, imoabc
             sum += edge_d == 0 ? (double)cost[cell] : charge(grid, cell, edge_d);
             cells += 1;
         }
-        if (nx + ny == 0) {
-            break;
+        if (left == 0) {
+            break; /* the last cell: nothing to step to */
         }
         t = t1;
         if (tmx < tmy) {
