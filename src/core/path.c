@@ -395,49 +395,13 @@ static uint64_t bits_of(double v)
     return u;
 }
 
+/* The slot of segment a-b. The four products are independent, so they
+ * overlap in the pipeline; their high halves mix every bit of each key. */
 static imoabc_seg_entry_t *cache_slot(imoabc_segcache_t *c, imoabc_point_t a, imoabc_point_t b)
 {
-    uint64_t h = bits_of(a.x) * 0x9E3779B97F4A7C15ull;
-    h = (h ^ (h >> 29) ^ bits_of(a.y)) * 0xBF58476D1CE4E5B9ull;
-    h = (h ^ (h >> 31) ^ bits_of(b.x)) * 0x94D049BB133111EBull;
-    h = (h ^ (h >> 29) ^ bits_of(b.y)) * 0x9E3779B97F4A7C15ull;
-    return &c->entries[(uint32_t)(h >> 32) & c->mask];
-}
-
-static int32_t cache_lookup(imoabc_segcache_t *cache, imoabc_point_t a, imoabc_point_t b,
-                            imoabc_trace_t *tr)
-{
-    const imoabc_seg_entry_t *e = cache_slot(cache, a, b);
-
-    if (!(e->used && e->ax == a.x && e->ay == a.y && e->bx == b.x && e->by == b.y)) {
-        cache->misses += 1;
-        return 0;
-    }
-    tr->collides = 0;
-    tr->cost = e->cost;
-    tr->first_cost = e->first_cost;
-    tr->first_cell = e->first_cell;
-    tr->last_cell = e->last_cell;
-    tr->cells = e->cells;
-    cache->hits += 1;
-    return 1;
-}
-
-static void cache_store(imoabc_segcache_t *cache, imoabc_point_t a, imoabc_point_t b,
-                        const imoabc_trace_t *tr)
-{
-    imoabc_seg_entry_t *e = cache_slot(cache, a, b);
-
-    e->ax = a.x;
-    e->ay = a.y;
-    e->bx = b.x;
-    e->by = b.y;
-    e->cost = tr->cost;
-    e->first_cost = tr->first_cost;
-    e->first_cell = tr->first_cell;
-    e->last_cell = tr->last_cell;
-    e->cells = tr->cells;
-    e->used = 1;
+    uint64_t h = (bits_of(a.x) * 0x9E3779B97F4A7C15ull) ^ (bits_of(a.y) * 0xBF58476D1CE4E5B9ull) ^
+                 (bits_of(b.x) * 0x94D049BB133111EBull) ^ (bits_of(b.y) * 0xD6E8FEB86659FD93ull);
+    return &c->entries[(uint32_t)(h >> 40) & c->mask];
 }
 
 /* Trace one segment, through the cache when there is one. Only free
@@ -446,14 +410,36 @@ static imoabc_status_t trace_cached(const imoabc_grid_t *grid, imoabc_point_t a,
                                     imoabc_point_t b, imoabc_segcache_t *cache,
                                     imoabc_trace_t *tr)
 {
+    imoabc_seg_entry_t *e;
     imoabc_status_t st;
 
-    if (cache != NULL && cache_lookup(cache, a, b, tr)) {
+    if (cache == NULL) {
+        return trace(grid, a, b, 1, tr);
+    }
+    e = cache_slot(cache, a, b);
+    if (e->used && e->ax == a.x && e->ay == a.y && e->bx == b.x && e->by == b.y) {
+        tr->collides = 0;
+        tr->cost = e->cost;
+        tr->first_cost = e->first_cost;
+        tr->first_cell = e->first_cell;
+        tr->last_cell = e->last_cell;
+        tr->cells = e->cells;
+        cache->hits += 1;
         return IMOABC_OK;
     }
+    cache->misses += 1;
     st = trace(grid, a, b, 1, tr);
-    if (cache != NULL && st == IMOABC_OK && !tr->collides) {
-        cache_store(cache, a, b, tr);
+    if (st == IMOABC_OK && !tr->collides) {
+        e->ax = a.x;
+        e->ay = a.y;
+        e->bx = b.x;
+        e->by = b.y;
+        e->cost = tr->cost;
+        e->first_cost = tr->first_cost;
+        e->first_cell = tr->first_cell;
+        e->last_cell = tr->last_cell;
+        e->cells = tr->cells;
+        e->used = 1;
     }
     return st;
 }
