@@ -252,7 +252,9 @@ static imoabc_status_t trace(const imoabc_grid_t *grid, imoabc_point_t a, imoabc
      * in registers; the first charged cell's cost is looked up after the
      * loop, which keeps a data-dependent branch out of it. */
     for (left = nx + ny; left >= 0; --left) {
-        double t1 = MIN2(MIN2(tmx, tmy), 1.0);
+        /* Two named minima compile to minsd; a nested macro became branches. */
+        double tn = tmx < tmy ? tmx : tmy;
+        double t1 = tn < 1.0 ? tn : 1.0;
         if (near[cell] != 0u && touches_blocked(&s, cx, cy, t, t1, near[cell], grid->margin)) {
             out->collides = 1;
             return IMOABC_OK;
