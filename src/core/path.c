@@ -36,12 +36,21 @@ int32_t imoabc_touch_free(const imoabc_grid_t *g, double gx, double gy)
 {
     /* The square of half-side margin around the point: conservative for
      * the disc the margin means. */
-    int32_t x0 = (int32_t)floor(gx - g->margin);
-    int32_t x1 = (int32_t)floor(gx + g->margin);
-    int32_t y0 = (int32_t)floor(gy - g->margin);
-    int32_t y1 = (int32_t)floor(gy + g->margin);
-    int32_t x, y;
+    int32_t x0, x1, y0, y1, x, y;
+    /* gx, gy >= 0 (the caller's check): truncation is floor. */
+    int32_t cx = (int32_t)gx, cy = (int32_t)gy;
 
+    cx = cx >= g->width ? g->width - 1 : cx;
+    cy = cy >= g->height ? g->height - 1 : cy;
+    if (g->near[(size_t)cy * (size_t)g->width + (size_t)cx] == 0u) {
+        /* Neither the cell nor a neighbour is blocked, and the margin (under
+         * a cell) reaches no farther: free, without four floor calls. */
+        return 1;
+    }
+    x0 = (int32_t)floor(gx - g->margin);
+    x1 = (int32_t)floor(gx + g->margin);
+    y0 = (int32_t)floor(gy - g->margin);
+    y1 = (int32_t)floor(gy + g->margin);
     for (y = y0; y <= y1; ++y) {
         for (x = x0; x <= x1; ++x) {
             if (cell_blocked(g, x, y)) {
@@ -262,9 +271,12 @@ static imoabc_status_t trace(const imoabc_grid_t *grid, imoabc_point_t a, imoabc
         /* Charge crossed interiors only: a cell merely touched at a corner
          * (sub-length within eps) costs nothing. */
         if (want_cost && (t1 - t) * s.len > IMOABC_TOUCH_EPS) {
+            /* The worse of the cell and the one across the edge the segment
+             * runs along; with edge_d 0 both are the cell itself. */
+            float c = cost[cell], o = cost[cell + edge_d];
             first_cell = cells == 0 ? cell : first_cell;
             last_cell = cell;
-            sum += edge_d == 0 ? (double)cost[cell] : charge(grid, cell, edge_d);
+            sum += (double)(o > c ? o : c);
             cells += 1;
         }
         if (left == 0) {
