@@ -237,11 +237,7 @@ static int32_t mutate_insert(imoabc_nsga2_t *ga, const imoabc_ops_t *o, imoabc_p
     /* Move exactly the new node: fixed_move picks a random interior one, so
      * the move is done here with the same rule (disc, both segments free). */
     for (i = 0; i < ga->cfg.mutation_tries; ++i) {
-        double ang = 2.0 * IMOABC_PI * imoabc_rng_uniform(&ga->rng);
-        double rad = r * sqrt(imoabc_rng_uniform(&ga->rng));
-        imoabc_point_t q;
-        q.x = p->pt[k + 1].x + rad * cos(ang);
-        q.y = p->pt[k + 1].y + rad * sin(ang);
+        imoabc_point_t q = imoabc_draw_in_disc(&ga->rng, p->pt[k + 1], r);
         if (imoabc_grid_point_free(o->grid, q) && imoabc_segment_free(o->grid, a, q) &&
             imoabc_segment_free(o->grid, q, b)) {
             p->pt[k + 1] = q;
@@ -288,12 +284,8 @@ static int32_t refine_clearance(imoabc_nsga2_t *ga, imoabc_path_t *p)
     best = p->pt[k];
     best_c = imoabc_grid_clearance_at(ga->grid, best);
     for (t = 0; t < ga->cfg.mutation_tries; ++t) {
-        double ang = 2.0 * IMOABC_PI * imoabc_rng_uniform(&ga->rng);
-        double rad = r * sqrt(imoabc_rng_uniform(&ga->rng));
-        imoabc_point_t q;
+        imoabc_point_t q = imoabc_draw_in_disc(&ga->rng, p->pt[k], r);
         double c;
-        q.x = p->pt[k].x + rad * cos(ang);
-        q.y = p->pt[k].y + rad * sin(ang);
         if (!imoabc_grid_point_free(ga->grid, q)) {
             continue;
         }

@@ -384,6 +384,26 @@ int32_t imoabc_op_cross(const imoabc_ops_t *ops, const imoabc_path_t *a,
 
 /* ---- variable-neighbourhood local search -------------------------------- */
 
+imoabc_point_t imoabc_draw_in_disc(imoabc_rng_t *rng, imoabc_point_t c, double r)
+{
+    int32_t k;
+
+    /* Rejection from the enclosing square: 4 / pi pairs a point on average
+     * and no trigonometry. 64 rejections in a row have odds below 2^-140;
+     * the bound only keeps the loop visibly finite (then the centre). */
+    for (k = 0; k < 64; ++k) {
+        double u = 2.0 * imoabc_rng_uniform(rng) - 1.0;
+        double v = 2.0 * imoabc_rng_uniform(rng) - 1.0;
+        if (u * u + v * v <= 1.0) {
+            c.x += r * u;
+            c.y += r * v;
+            return c;
+        }
+    }
+    return c;
+}
+
+
 static int32_t inside_map(const imoabc_ops_t *ops, imoabc_point_t q)
 {
     return q.x >= ops->x0 && q.y >= ops->y0 && q.x <= ops->x0 + ops->world_w &&
@@ -399,11 +419,7 @@ static int32_t move_point(const imoabc_ops_t *ops, imoabc_path_t *path, int32_t 
     int32_t t;
 
     for (t = 0; t < tries; ++t) {
-        double ang = 2.0 * IMOABC_PI * imoabc_rng_uniform(ops->rng);
-        double rad = r * sqrt(imoabc_rng_uniform(ops->rng));
-        imoabc_point_t q;
-        q.x = p.x + rad * cos(ang);
-        q.y = p.y + rad * sin(ang);
+        imoabc_point_t q = imoabc_draw_in_disc(ops->rng, p, r);
         if (!inside_map(ops, q) || !point_ok(ops, q)) {
             continue;
         }

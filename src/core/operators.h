@@ -48,6 +48,9 @@ imoabc_status_t imoabc_op_segmentation(const imoabc_ops_t *ops, int32_t lines, i
  * drawn visible points until the goal is visible. Errors: NO_PATH. */
 imoabc_status_t imoabc_op_random(const imoabc_ops_t *ops, imoabc_path_t *out);
 
+/* A uniform random point of the disc of radius r (map units) round c. */
+imoabc_point_t imoabc_draw_in_disc(imoabc_rng_t *rng, imoabc_point_t c, double r);
+
 /* Path-shortening (paper 3.3): two random non-adjacent points joined when
  * the segment between them is free. Returns 1 when the path changed. */
 int32_t imoabc_op_shorten(const imoabc_ops_t *ops, imoabc_path_t *path);
