@@ -286,7 +286,7 @@ imoabc_status_t imoabc_planner_init(imoabc_t *pl, const imoabc_config_t *cfg,
     diag = sqrt(imoabc_grid_world_width(grid) * imoabc_grid_world_width(grid) +
                 imoabc_grid_world_height(grid) * imoabc_grid_world_height(grid));
     pl->rrt_step = cfg->rrt_step > 0.0 ? cfg->rrt_step
-                                       : fmax(4.0 * grid->resolution, diag / 40.0);
+                                       : fmax(12.0 * grid->resolution, diag / 40.0);
     if (cfg->seg_lines > 0) {
         pl->seg_lines = cfg->seg_lines;
     } else {
