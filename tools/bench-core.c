@@ -3,10 +3,12 @@
  *
  * 30 seeds on each bundled map with the paper's parameters (Ps 100,
  * 100 iterations), timed around planner init + run only (map loading is
- * not planning), all in one process, one map after another, so that the
- * numbers in one table were measured side by side. Then Map1 rasterized at
- * 10, 5, 2 and 1 units a cell to show how time grows with resolution.
- * Writes a Markdown section to the file named by --out.
+ * not planning), all in one process. The maps take turns run by run (seed
+ * 1 on every map, then seed 2, ...), and the whole sweep is repeated
+ * --passes times, so a slow spell of a shared machine falls on every map
+ * alike rather than on whichever map was running; the median is over all
+ * passes. Then Map1 rasterized at 10, 5, 2 and 1 units a cell to show how
+ * time grows with resolution. Writes a Markdown section to --out.
  */
 #include <math.h>
 #include <stdio.h>
@@ -18,16 +20,31 @@
 #include "imoabc/mapio.h"
 
 #define MAX_RUNS 200
+#define MAX_PASSES 5
+#define MAX_MAPS 8
 /* The speed target: median wall time per run, each map. */
 #define TARGET_MS 20.0
 
+/* Per-run results; times from every pass, the rest from the first (a
+ * seed's front is the same in every pass). */
 typedef struct {
-    double ms[MAX_RUNS], hv[MAX_RUNS], kl[MAX_RUNS], ks[MAX_RUNS], size[MAX_RUNS];
-    double evals[MAX_RUNS];
-    int n;
+    double ms[MAX_RUNS * MAX_PASSES];
+    double hv[MAX_RUNS], kl[MAX_RUNS], ks[MAX_RUNS], size[MAX_RUNS], evals[MAX_RUNS];
+    int n, n_ms;
     size_t workspace;
     int width, height;
 } series_t;
+
+/* A loaded map with its planner memory, ready for runs. */
+typedef struct {
+    const char *path;
+    imoabc_map_info_t info;
+    imoabc_grid_t grid;
+    imoabc_config_t cfg;
+    void *gmem, *pmem;
+    size_t pbytes;
+    series_t *s;
+} bench_map_t;
 
 static double now_ms(void)
 {
@@ -44,7 +61,7 @@ static int cmp_double(const void *a, const void *b)
 
 static double quantile(const double *v, int n, double q)
 {
-    double s[MAX_RUNS];
+    double s[MAX_RUNS * MAX_PASSES];
     double pos;
     int lo;
     memcpy(s, v, (size_t)n * sizeof *s);
@@ -94,61 +111,88 @@ static int load(const char *path, imoabc_map_info_t *info, imoabc_grid_t *grid, 
     return 1;
 }
 
-static int run_series(const char *path, int runs, series_t *out)
+static void close_map(bench_map_t *m)
 {
-    imoabc_map_info_t info;
-    imoabc_grid_t grid;
-    imoabc_config_t cfg;
-    void *gmem = NULL, *pmem;
-    size_t pbytes;
-    int s;
+    free(m->gmem);
+    free(m->pmem);
+    m->gmem = NULL;
+    m->pmem = NULL;
+}
 
-    if (!load(path, &info, &grid, &gmem)) {
-        free(gmem);
+static int open_map(const char *path, bench_map_t *m, series_t *s)
+{
+    memset(m, 0, sizeof *m);
+    m->path = path;
+    m->s = s;
+    if (!load(path, &m->info, &m->grid, &m->gmem)) {
+        close_map(m);
         return 0;
     }
-    imoabc_config_default(&cfg);
-    if (info.has_nadir) {
-        cfg.has_nadir = 1;
-        cfg.nadir = info.nadir;
+    imoabc_config_default(&m->cfg);
+    if (m->info.has_nadir) {
+        m->cfg.has_nadir = 1;
+        m->cfg.nadir = m->info.nadir;
     }
-    pbytes = imoabc_planner_size(&cfg);
-    pmem = malloc(pbytes);
-    if (imoabc_workspace_size(&cfg, info.width, info.height, &out->workspace) != IMOABC_OK ||
-        pmem == NULL) {
-        free(gmem);
-        free(pmem);
+    m->pbytes = imoabc_planner_size(&m->cfg);
+    m->pmem = malloc(m->pbytes);
+    if (imoabc_workspace_size(&m->cfg, m->info.width, m->info.height, &s->workspace) !=
+            IMOABC_OK ||
+        m->pmem == NULL) {
+        close_map(m);
         return 0;
     }
-    out->width = info.width;
-    out->height = info.height;
-    out->n = 0;
-    for (s = 1; s <= runs && s <= MAX_RUNS; ++s) {
-        imoabc_t pl;
-        imoabc_result_t r;
-        double t0, t1;
-        cfg.seed = (uint64_t)s;
-        t0 = now_ms();
-        if (imoabc_planner_init(&pl, &cfg, &grid, info.start, info.goal, pmem, pbytes) !=
-                IMOABC_OK ||
-            imoabc_planner_run(&pl) != IMOABC_OK) {
-            fprintf(stderr, "bench-core: %s seed %d failed\n", path, s);
-            free(gmem);
-            free(pmem);
-            return 0;
-        }
-        t1 = now_ms();
+    s->width = m->info.width;
+    s->height = m->info.height;
+    s->n = 0;
+    s->n_ms = 0;
+    return 1;
+}
+
+/* One timed run of seed on map m; pass 0 also keeps the front's numbers. */
+static int run_once(bench_map_t *m, int seed, int pass)
+{
+    imoabc_t pl;
+    imoabc_result_t r;
+    double t0, t1;
+    series_t *s = m->s;
+
+    m->cfg.seed = (uint64_t)seed;
+    t0 = now_ms();
+    if (imoabc_planner_init(&pl, &m->cfg, &m->grid, m->info.start, m->info.goal, m->pmem,
+                            m->pbytes) != IMOABC_OK ||
+        imoabc_planner_run(&pl) != IMOABC_OK) {
+        fprintf(stderr, "bench-core: %s seed %d failed\n", m->path, seed);
+        return 0;
+    }
+    t1 = now_ms();
+    s->ms[s->n_ms++] = t1 - t0;
+    if (pass == 0) {
         imoabc_planner_result(&pl, &r);
-        out->ms[out->n] = t1 - t0;
-        out->hv[out->n] = r.hypervolume;
-        out->kl[out->n] = r.paths[r.knee].obj.length;
-        out->ks[out->n] = r.paths[r.knee].obj.safety;
-        out->size[out->n] = r.count;
-        out->evals[out->n] = (double)r.evaluations;
-        out->n++;
+        s->hv[s->n] = r.hypervolume;
+        s->kl[s->n] = r.paths[r.knee].obj.length;
+        s->ks[s->n] = r.paths[r.knee].obj.safety;
+        s->size[s->n] = r.count;
+        s->evals[s->n] = (double)r.evaluations;
+        s->n++;
     }
-    free(gmem);
-    free(pmem);
+    return 1;
+}
+
+/* Seeds 1..runs on every map, the maps taking turns run by run, passes
+ * times over. */
+static int run_interleaved(bench_map_t *maps, int nmaps, int runs, int passes)
+{
+    int p, seed, i;
+
+    for (p = 0; p < passes; ++p) {
+        for (seed = 1; seed <= runs; ++seed) {
+            for (i = 0; i < nmaps; ++i) {
+                if (!run_once(&maps[i], seed, p)) {
+                    return 0;
+                }
+            }
+        }
+    }
     return 1;
 }
 
@@ -175,111 +219,142 @@ static int rescaled_copy(const char *src, double res, const char *dst)
     return ok;
 }
 
+/* One row of the main table. */
+static void map_row(FILE *out, const char *path, const series_t *s)
+{
+    double hm, hs, lm, ls, sm, ss, am, as, em, es;
+    double med = quantile(s->ms, s->n_ms, 0.5);
+    char verdict[32];
+
+    mean_sd(s->hv, s->n, &hm, &hs);
+    mean_sd(s->kl, s->n, &lm, &ls);
+    mean_sd(s->ks, s->n, &sm, &ss);
+    mean_sd(s->size, s->n, &am, &as);
+    mean_sd(s->evals, s->n, &em, &es);
+    if (med <= TARGET_MS) {
+        snprintf(verdict, sizeof verdict, "met");
+    } else {
+        snprintf(verdict, sizeof verdict, "missed (x%.2f)", med / TARGET_MS);
+    }
+    fprintf(out,
+            "| %s | %dx%d | %.1f | %s | %.1f-%.1f | %.1f | %.4f +- %.4f | %.2f +- %.2f | %.2f +- "
+            "%.2f | %.1f | %.0f | %zu |\n",
+            path, s->width, s->height, med, verdict, quantile(s->ms, s->n_ms, 0.1),
+            quantile(s->ms, s->n_ms, 0.9), quantile(s->ms, s->n_ms, 1.0), hm, hs, lm, ls, sm,
+            ss, am, em, s->workspace);
+    printf("%s: median %.1f ms, Hv %.4f\n", path, med, hm);
+}
+
+static int parse_count(const char *arg, int max)
+{
+    char *e = NULL;
+    long v = strtol(arg, &e, 10);
+    return e == arg || *e != '\0' || v < 1 || v > max ? -1 : (int)v;
+}
+
 int main(int argc, char **argv)
 {
-    const char *maps[8];
-    int nmaps = 0, runs = 30, i;
+    const char *paths[MAX_MAPS];
+    bench_map_t maps[MAX_MAPS];
+    series_t *series = calloc(MAX_MAPS, sizeof *series);
+    int nmaps = 0, runs = 30, passes = 3, i, ok = 1;
     const char *out_path = NULL, *work = "build";
     FILE *out;
-    series_t *s = calloc(1, sizeof *s);
     static const double res[4] = {10.0, 5.0, 2.0, 1.0};
 
     for (i = 1; i < argc; ++i) {
         if (strcmp(argv[i], "--out") == 0 && i + 1 < argc) {
             out_path = argv[++i];
         } else if (strcmp(argv[i], "--runs") == 0 && i + 1 < argc) {
-            char *e = NULL;
-            long v = strtol(argv[++i], &e, 10);
-            runs = e == argv[i] || *e != '\0' || v < 1 || v > MAX_RUNS ? -1 : (int)v;
+            runs = parse_count(argv[++i], MAX_RUNS);
+        } else if (strcmp(argv[i], "--passes") == 0 && i + 1 < argc) {
+            passes = parse_count(argv[++i], MAX_PASSES);
         } else if (strcmp(argv[i], "--work") == 0 && i + 1 < argc) {
             work = argv[++i];
-        } else if (nmaps < 8) {
-            maps[nmaps++] = argv[i];
+        } else if (nmaps < MAX_MAPS) {
+            paths[nmaps++] = argv[i];
         }
     }
-    if (out_path == NULL || nmaps == 0 || runs < 1 || runs > MAX_RUNS || s == NULL) {
-        fprintf(stderr, "usage: bench-core --out FILE [--runs N] [--work DIR] MAP...\n");
-        free(s);
+    if (out_path == NULL || nmaps == 0 || runs < 1 || passes < 1 || series == NULL) {
+        fprintf(stderr, "usage: bench-core --out FILE [--runs N] [--passes P] [--work DIR] MAP...\n");
+        free(series);
         return 2;
     }
     out = fopen(out_path, "w");
     if (out == NULL) {
         fprintf(stderr, "bench-core: cannot write %s\n", out_path);
-        free(s);
+        free(series);
         return 9;
     }
     fprintf(out, "## Core planner (IMO-ABC)\n\n");
-    fprintf(out, "`make bench-core`: %d seeds per map, Ps 100, Lm 15, [Kmin, Kmax] = [0.1, 0.5], "
-                 "100 iterations, one core, timed around planner init + run (map loading "
-                 "excluded), all maps in one process one after another. Hv is normalised with "
-                 "each map's frozen nadir (Table 3 of the paper) and the ideal (|ST|, 0).\n\n",
-            runs);
+    fprintf(out,
+            "`make bench-core`: %d seeds per map, Ps 100, Lm 15, [Kmin, Kmax] = [0.1, 0.5], "
+            "100 iterations, one core, timed around planner init + run (map loading "
+            "excluded), all maps in one process. The maps take turns run by run and the sweep "
+            "is repeated %d times, so a slow spell of the shared machine falls on every map "
+            "alike; times are over all %d runs of a map, the front statistics over its %d "
+            "seeds (a seed gives the same front in every pass). Hv is normalised with each "
+            "map's frozen nadir (Table 3 of the paper) and the ideal (|ST|, 0).\n\n",
+            runs, passes, runs * passes, runs);
     fprintf(out, "The target is a median of at most %.0f ms per run on each map on one core.\n\n",
             TARGET_MS);
     fprintf(out, "| map | cells | median ms | target | p10-p90 ms | max ms | Hv mean +- sd | knee length "
                  "mean +- sd | knee safety mean +- sd | archive mean | evaluations | workspace bytes |\n");
     fprintf(out, "|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-    for (i = 0; i < nmaps; ++i) {
-        double hm, hs, lm, ls, sm, ss, am, as, em, es;
-        if (!run_series(maps[i], runs, s)) {
-            fclose(out);
-            free(s);
-            return 1;
+    for (i = 0; i < nmaps && ok; ++i) {
+        ok = open_map(paths[i], &maps[i], &series[i]);
+        if (!ok) {
+            nmaps = i;
         }
-        mean_sd(s->hv, s->n, &hm, &hs);
-        mean_sd(s->kl, s->n, &lm, &ls);
-        mean_sd(s->ks, s->n, &sm, &ss);
-        mean_sd(s->size, s->n, &am, &as);
-        mean_sd(s->evals, s->n, &em, &es);
-        {
-            double med = quantile(s->ms, s->n, 0.5);
-            char verdict[32];
-            if (med <= TARGET_MS) {
-                snprintf(verdict, sizeof verdict, "met");
-            } else {
-                snprintf(verdict, sizeof verdict, "missed (x%.2f)", med / TARGET_MS);
-            }
-        fprintf(out, "| %s | %dx%d | %.1f | %s | %.1f-%.1f | %.1f | %.4f +- %.4f | %.2f +- %.2f | %.2f +- "
-                     "%.2f | %.1f | %.0f | %zu |\n",
-                maps[i], s->width, s->height, med, verdict,
-                quantile(s->ms, s->n, 0.1), quantile(s->ms, s->n, 0.9),
-                quantile(s->ms, s->n, 1.0), hm, hs, lm, ls, sm, ss, am, em, s->workspace);
-        }
-        printf("%s: median %.1f ms, Hv %.4f\n", maps[i], quantile(s->ms, s->n, 0.5), hm);
-        fflush(out);
     }
+    ok = ok && run_interleaved(maps, nmaps, runs, passes);
+    for (i = 0; i < nmaps; ++i) {
+        if (ok) {
+            map_row(out, paths[i], &series[i]);
+        }
+        close_map(&maps[i]);
+    }
+    if (!ok) {
+        fclose(out);
+        free(series);
+        return 1;
+    }
+    fflush(out);
     fprintf(out, "\n### Resolution\n\nThe first map rasterized at 10, 5, 2 and 1 units a cell "
                  "(same obstacles, same start and goal, inflation layers in cells as the file "
-                 "gives them), %d seeds each, measured in one run; ratio is the median against "
-                 "the 10-unit median.\n\n",
+                 "gives them), %d seeds each, the four resolutions taking turns run by run; "
+                 "ratio is the median against the 10-unit median.\n\n",
             runs < 10 ? runs : 10);
     fprintf(out, "| units a cell | cells | median ms | ratio | Hv mean | workspace bytes |\n");
     fprintf(out, "|---|---|---|---|---|---|\n");
     {
-        double base = 0.0;
-        int k;
-        for (k = 0; k < 4; ++k) {
-            char path[1024];
-            double hm, hs;
-            snprintf(path, sizeof path, "%s/bench-res-%g.map", work, res[k]);
-            if (!rescaled_copy(maps[0], res[k], path) ||
-                !run_series(path, runs < 10 ? runs : 10, s)) {
-                fclose(out);
-                free(s);
-                return 1;
+        char rpath[4][1024];
+        int k, opened = 0;
+        for (k = 0; k < 4 && ok; ++k) {
+            snprintf(rpath[k], sizeof rpath[k], "%s/bench-res-%g.map", work, res[k]);
+            ok = rescaled_copy(paths[0], res[k], rpath[k]) &&
+                 open_map(rpath[k], &maps[k], &series[k]);
+            opened += ok;
+        }
+        ok = ok && run_interleaved(maps, 4, runs < 10 ? runs : 10, 1);
+        for (k = 0; k < opened; ++k) {
+            if (ok) {
+                double hm, hs, med = quantile(series[k].ms, series[k].n_ms, 0.5);
+                double base = quantile(series[0].ms, series[0].n_ms, 0.5);
+                mean_sd(series[k].hv, series[k].n, &hm, &hs);
+                fprintf(out, "| %g | %dx%d | %.1f | %.2f | %.4f | %zu |\n", res[k],
+                        series[k].width, series[k].height, med, med / base, hm,
+                        series[k].workspace);
+                printf("resolution %g: median %.1f ms\n", res[k], med);
             }
-            mean_sd(s->hv, s->n, &hm, &hs);
-            if (k == 0) {
-                base = quantile(s->ms, s->n, 0.5);
-            }
-            fprintf(out, "| %g | %dx%d | %.1f | %.2f | %.4f | %zu |\n", res[k], s->width,
-                    s->height, quantile(s->ms, s->n, 0.5), quantile(s->ms, s->n, 0.5) / base, hm,
-                    s->workspace);
-            printf("resolution %g: median %.1f ms\n", res[k], quantile(s->ms, s->n, 0.5));
-            fflush(out);
+            close_map(&maps[k]);
         }
     }
     fprintf(out, "\n");
-    free(s);
+    free(series);
+    if (!ok) {
+        fclose(out);
+        return 1;
+    }
     return fclose(out) == 0 ? 0 : 9;
 }
