@@ -31,9 +31,9 @@ add_compile_options(-Wall -Wextra -Wpedantic -Werror -Wshadow -Wstrict-prototype
                     -Wmissing-prototypes -Wconversion -Wno-sign-conversion)
 add_compile_definitions(_POSIX_C_SOURCE=200809L)
 include_directories(include src tests)
-# OPT ?= -O2 -g when no build type is asked for; a build type brings its own.
+# OPT ?= -O3 -g when no build type is asked for; a build type brings its own.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  add_compile_options(-O2 -g)
+  add_compile_options(-O3 -g)
 endif()
 if(IMOABC_SANITIZE)
   set(IMOABC_SAN_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer

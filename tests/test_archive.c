@@ -241,6 +241,9 @@ static void crowding_reference(const imoabc_objectives_t *set, int n, double *cd
     for (i = 0; i < n; ++i) {
         cd[i] = 0.0;
     }
+    if (n < 1) {
+        return; /* nothing to rank (and -O3 then sees idx[] is always set) */
+    }
     for (m = 0; m < 2; ++m) {
         double lo;
         double hi;
