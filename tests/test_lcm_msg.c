@@ -272,6 +272,8 @@ static void test_map_check(void **state)
     m.nadir_length = 100.0;
     m.nadir_safety = 0.0;
     expect_map_code(&m, 6, IMOABC_PLANNER_STATUS_T_CODE_RANGE);
+    m.nadir_safety = 2.2e-310; /* positive, but no span to normalise by */
+    expect_map_code(&m, 6, IMOABC_PLANNER_STATUS_T_CODE_RANGE);
     m.nadir_safety = 4.0;
     expect_map_code(&m, 6, IMOABC_PLANNER_STATUS_T_CODE_OK);
     assert_int_equal(imoabc_lcm_map_check(&m, 6, NULL), IMOABC_ERR_INVAL);

@@ -393,6 +393,11 @@ static void test_native_errors(void **state)
                        IMOABC_ERR_PARSE, 6, "not above the ideal length");
     expect_probe_error(native_with("e_nadir2.map", "nadir 10 0\n"), IMOABC_ERR_PARSE, 4,
                        "must be positive");
+    /* Below one cost quantum, or a hair above |ST|: no span to normalise by. */
+    expect_probe_error(native_with("e_nadir3.map", "nadir 10 1e-7\n"), IMOABC_ERR_PARSE, 4,
+                       "safety at least 2^-20");
+    expect_probe_error(native_with("e_nadir4.map", "start 0 0\ngoal 6 8\nnadir 10.000000001 5\n"),
+                       IMOABC_ERR_PARSE, 6, "not above the ideal length");
     expect_probe_error(native_with("e_infval.map", "inflation 0.7 1.5\n"), IMOABC_ERR_PARSE, 4,
                        "layer 2 value 1.5 is outside [0, 1]");
     n = snprintf(poly, sizeof poly, "inflation");

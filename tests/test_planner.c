@@ -326,6 +326,23 @@ static void test_errors(void **state)
     assert_int_equal(INIT(P(20, 100), P(150, 10), sizeof planbuf), IMOABC_ERR_BLOCKED);
     assert_int_equal(INIT(P(20, 100), P(20, 100), sizeof planbuf), IMOABC_ERR_INVAL);
     assert_int_equal(INIT(P(NAN, 100), P(20, 100), sizeof planbuf), IMOABC_ERR_INVAL);
+    /* A nadir must lie beyond the ideal (|ST| = 260, 0) by a span one can
+     * divide by: a denormal safety or a length a hair above |ST| is refused
+     * (it made eq. 3.2's share NaN); one cost quantum is the least safety. */
+    cfg.has_nadir = 1;
+    cfg.nadir.length = 400.0;
+    cfg.nadir.safety = 2.2e-310;
+    assert_int_equal(INIT(P(20, 100), P(280, 100), sizeof planbuf), IMOABC_ERR_INVAL);
+    cfg.nadir.length = 260.0 + 1e-8;
+    cfg.nadir.safety = 10.0;
+    assert_int_equal(INIT(P(20, 100), P(280, 100), sizeof planbuf), IMOABC_ERR_INVAL);
+    cfg.nadir.length = 400.0;
+    cfg.nadir.safety = 1.0 / IMOABC_COST_QUANTUM;
+    assert_int_equal(INIT(P(20, 100), P(280, 100), sizeof planbuf), IMOABC_OK);
+    assert_int_equal(imoabc_planner_run(&pl), IMOABC_OK);
+    assert_int_equal(imoabc_planner_result(&pl, &r), IMOABC_OK);
+    assert_true(r.count >= 1 && isfinite(r.hypervolume));
+    cfg.has_nadir = 0;
     assert_int_equal(INIT(P(20, 100), P(280, 100), imoabc_planner_size(&cfg) - 1),
                      IMOABC_ERR_NOMEM);
     assert_int_equal(imoabc_planner_init(NULL, &cfg, &g, P(20, 100), P(280, 100), planbuf, 10),

@@ -355,6 +355,21 @@ static imoabc_status_t place(imoabc_t *pl, const imoabc_path_t *p)
     return IMOABC_OK;
 }
 
+/* Eq. 3.2: the share f_a / (f_a + f_b) of the population method a gets.
+ * Fitness can be infinite (a path far beyond the nadir, or a nadir very
+ * near the ideal), where the quotient would be NaN: an infinite fitness
+ * takes everything, two take half each, and so do two zero ones. */
+static double at_share(double f_a, double f_b)
+{
+    if (isinf(f_a) || isinf(f_b)) {
+        return isinf(f_a) && isinf(f_b) ? 0.5 : (isinf(f_a) ? 1.0 : 0.0);
+    }
+    if (!(f_a + f_b > 0.0)) {
+        return 0.5;
+    }
+    return f_a / (f_a + f_b);
+}
+
 /* Step 1-3 of 3.2: one RRT and one segmentation solution, their fitness
  * (eq. 3.1) and the number of solutions each method gets (eq. 3.2). */
 static imoabc_status_t probe(imoabc_t *pl)
@@ -394,12 +409,10 @@ static imoabc_status_t probe(imoabc_t *pl)
     pl->fitness[1] = seg_ok ? fitness(pl, &s->obj) : 0.0;
     if (!seg_ok) {
         share = 1.0;
-    } else if (pl->fitness[0] + pl->fitness[1] <= 0.0) {
-        share = 0.5;
     } else if (pl->cfg.at_inverse) {
-        share = pl->fitness[1] / (pl->fitness[0] + pl->fitness[1]);
+        share = at_share(pl->fitness[1], pl->fitness[0]);
     } else {
-        share = pl->fitness[0] / (pl->fitness[0] + pl->fitness[1]); /* eq. 3.2 */
+        share = at_share(pl->fitness[0], pl->fitness[1]); /* eq. 3.2 */
     }
     pl->at_rrt = (int32_t)floor(share * (double)room + 0.5);
     pl->at_seg = room - pl->at_rrt;
