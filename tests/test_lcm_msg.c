@@ -113,6 +113,19 @@ static void test_wire_rejects_bad_counts_and_strings(void **state)
                                        sizeof why),
                      IMOABC_ERR_PARSE);
     put_i32(b, MAP_NUM_CELLS_OFF, 6);
+    /* No cells at all: the six cell bytes cut out, num_cells 0. The decoder
+     * would memcpy into the NULL that lcm_malloc(0) gives. */
+    c = malloc((size_t)len);
+    assert_non_null(c);
+    memcpy(c, b, MAP_NUM_CELLS_OFF + 4);
+    memcpy(c + MAP_NUM_CELLS_OFF + 4, b + MAP_NUM_CELLS_OFF + 4 + 6,
+           (size_t)len - (MAP_NUM_CELLS_OFF + 4 + 6));
+    put_i32(c, MAP_NUM_CELLS_OFF, 0);
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_OCCUPANCY_MAP, c, (size_t)len - 6, why,
+                                       sizeof why),
+                     IMOABC_ERR_PARSE);
+    assert_non_null(strstr(why, "without cells"));
+    free(c);
     /* The name is the last field: "small" = length 6 then 6 bytes. Drop its NUL. */
     b[len - 1] = 'x';
     assert_int_equal(imoabc_wire_check(IMOABC_WIRE_OCCUPANCY_MAP, b, (size_t)len, why,

@@ -124,7 +124,12 @@ static void walk_map(cursor_t *c)
 {
     check_hash(c, __imoabc_occupancy_map_t_get_hash());
     skip(c, 8 + 8 + 4 + 4 + 8 + 8 + 8, "truncated header"); /* utime .. origin_y */
-    (void)read_array(c, 1, "negative num_cells");
+    /* A map has at least one cell; and the generated decoder copies the
+     * cell bytes with memcpy into what lcm_malloc(0) returns, NULL, which
+     * is undefined behaviour even for 0 bytes. */
+    if (read_array(c, 1, "negative num_cells") == 0 && c->ok) {
+        fail(c, "a map without cells");
+    }
     (void)read_array(c, 4, "negative num_layers");
     skip(c, 1 + 8 + 8, "truncated nadir");
     read_string(c);

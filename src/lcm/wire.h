@@ -6,7 +6,8 @@
  * memcpy past the buffer, and a failed decode leaks what it had allocated.
  * So every payload the daemon receives is first walked here, without
  * allocating: fingerprint, every count >= 0 and covered by the bytes that
- * follow, every string NUL-terminated, no trailing bytes. A payload that
+ * follow, every string NUL-terminated, no trailing bytes, a map not empty
+ * (its decoder would memcpy into NULL). A payload that
  * passes decodes safely, and its decode allocates at most about its own size.
  */
 #ifndef IMOABC_LCM_WIRE_H
@@ -31,7 +32,8 @@ typedef enum {
 /* Check that data (len bytes) is a well-formed encoding of type. On failure
  * writes a one-line reason (at most reason_len bytes, NUL-terminated; may be
  * NULL). Errors: INVAL (NULL data with len > 0, unknown type), PARSE (wrong
- * fingerprint, truncated, negative count, bad string, trailing bytes). */
+ * fingerprint, truncated, negative count, a map without cells, bad string,
+ * trailing bytes). */
 imoabc_status_t imoabc_wire_check(imoabc_wire_type_t type, const void *data, size_t len,
                                   char *reason, size_t reason_len);
 
