@@ -145,17 +145,14 @@ static int32_t touches_blocked(const seg_t *s, int32_t cx, int32_t cy, double t0
 /* Cost charged for the cell with index cell when the segment crosses its
  * interior. A segment lying along a cell edge (axis-parallel, within
  * IMOABC_TOUCH_EPS of a grid line) is charged the worse of the two cells
- * the edge separates; edge_dx / edge_dy give the index offset of the other
- * cell (0 when the segment is not on an edge). */
+ * the edge separates; edge_d is the index offset of the other cell, 0 when
+ * the segment is not on an edge, and then both reads are the cell itself:
+ * no branch in the walk's hot loop. */
 static double charge(const imoabc_grid_t *g, int32_t cell, int32_t edge_d)
 {
-    float c = g->cost[cell];
+    float c = g->cost[cell], o = g->cost[cell + edge_d];
 
-    if (edge_d != 0) {
-        float o = g->cost[cell + edge_d];
-        c = o > c ? o : c;
-    }
-    return (double)c;
+    return (double)(o > c ? o : c);
 }
 
 /* Offset (in cell indices) of the cell across the grid line that an
@@ -189,7 +186,6 @@ static imoabc_status_t trace(const imoabc_grid_t *grid, imoabc_point_t a, imoabc
     int32_t sx, sy, cx, cy, ex, ey, nx, ny, left, edge_d = 0, cell, row;
     int32_t cells = 0, first_cell = -1, last_cell = -1;
     const uint16_t *near;
-    const float *cost;
 
     if (grid == NULL || out == NULL || !grid->finalized) {
         return IMOABC_ERR_INVAL;
@@ -201,7 +197,6 @@ static imoabc_status_t trace(const imoabc_grid_t *grid, imoabc_point_t a, imoabc
     out->last_cell = -1;
     out->first_cost = 0.0;
     near = grid->near;
-    cost = grid->cost;
     inv = 1.0 / grid->resolution;
     s.ax = (a.x - grid->origin_x) * inv;
     s.ay = (a.y - grid->origin_y) * inv;
@@ -271,12 +266,9 @@ static imoabc_status_t trace(const imoabc_grid_t *grid, imoabc_point_t a, imoabc
         /* Charge crossed interiors only: a cell merely touched at a corner
          * (sub-length within eps) costs nothing. */
         if (want_cost && (t1 - t) * s.len > IMOABC_TOUCH_EPS) {
-            /* The worse of the cell and the one across the edge the segment
-             * runs along; with edge_d 0 both are the cell itself. */
-            float c = cost[cell], o = cost[cell + edge_d];
             first_cell = cells == 0 ? cell : first_cell;
             last_cell = cell;
-            sum += (double)(o > c ? o : c);
+            sum += charge(grid, cell, edge_d);
             cells += 1;
         }
         if (left == 0) {
