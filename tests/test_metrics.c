@@ -13,6 +13,7 @@
 #include <stdio.h>
 #include <cmocka.h>
 
+#include "imoabc/grid.h"
 #include "imoabc/metrics.h"
 #include "imoabc/rng.h"
 
@@ -454,6 +455,27 @@ static void test_rpi(void **state)
     assert_int_equal(imoabc_rpi(0.5, 0.1, NULL), IMOABC_ERR_INVAL);
 }
 
+/* The one nadir rule: finite, length beyond |ST| by more than 1e-9 |ST|,
+ * safety at least one cost quantum (2^-20). Hand-picked boundary cases. */
+static void test_nadir_usable(void **state)
+{
+    const double q = 1.0 / IMOABC_COST_QUANTUM;
+    (void)state;
+    assert_true(imoabc_nadir_usable(obj(400.0, 10.0), 260.0));
+    assert_true(imoabc_nadir_usable(obj(400.0, q), 260.0));
+    assert_false(imoabc_nadir_usable(obj(400.0, q * 0.5), 260.0));
+    assert_false(imoabc_nadir_usable(obj(400.0, 2.2e-310), 260.0));
+    assert_false(imoabc_nadir_usable(obj(400.0, 0.0), 260.0));
+    assert_false(imoabc_nadir_usable(obj(260.0 + 1e-8, 10.0), 260.0));
+    assert_true(imoabc_nadir_usable(obj(260.0 + 1e-6, 10.0), 260.0));
+    assert_false(imoabc_nadir_usable(obj(260.0, 10.0), 260.0));
+    /* Ideal length not known yet: only "beyond 0". */
+    assert_true(imoabc_nadir_usable(obj(1e-3, 10.0), 0.0));
+    assert_false(imoabc_nadir_usable(obj(0.0, 10.0), 0.0));
+    assert_false(imoabc_nadir_usable(obj(NAN, 10.0), 0.0));
+    assert_false(imoabc_nadir_usable(obj(400.0, INFINITY), 0.0));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -470,6 +492,7 @@ int main(void)
         cmocka_unit_test(test_knee_worked),
         cmocka_unit_test(test_knee_errors),
         cmocka_unit_test(test_rpi),
+        cmocka_unit_test(test_nadir_usable),
     };
     return cmocka_run_group_tests_name("metrics", tests, NULL, NULL);
 }

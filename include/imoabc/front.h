@@ -58,9 +58,7 @@ typedef struct {
 /* The checks every planner's init makes of its task, in this order: STATE
  * (grid not finalized), INVAL (non-finite point), OUTSIDE (start or goal
  * outside the map), BLOCKED (start or goal not free), INVAL (start equals
- * goal, or a nadir given that does not lie beyond the ideal point (|ST|, 0):
- * its length must exceed |ST| by more than 1e-9 |ST| and its safety be at
- * least 1 / IMOABC_COST_QUANTUM),
+ * goal, or a nadir given that imoabc_nadir_usable refuses for |ST|),
  * NO_PATH (start and goal in different free regions: no path can exist). */
 imoabc_status_t imoabc_task_check(const imoabc_grid_t *grid, imoabc_point_t start,
                                   imoabc_point_t goal, const imoabc_objectives_t *nadir);

@@ -14,6 +14,14 @@
 #include "imoabc/path.h"
 #include "imoabc/status.h"
 
+/* 1 when nadir can normalise fronts of a task whose ideal length (|ST|) is
+ * ideal_length (0 when not known yet): finite, length above ideal_length by
+ * more than 1e-9 of it (and above 0), safety at least one cost quantum
+ * (1 / IMOABC_COST_QUANTUM, the least non-zero cell cost). A smaller span
+ * passes "> 0" but makes every normalised value infinite. The planners,
+ * the map parser and the LCM map check all apply this one rule. */
+int32_t imoabc_nadir_usable(imoabc_objectives_t nadir, double ideal_length);
+
 /* Normalise n points. in and out may be the same array. */
 imoabc_status_t imoabc_normalize(const imoabc_objectives_t *in, int32_t n,
                                  imoabc_objectives_t ideal, imoabc_objectives_t nadir,

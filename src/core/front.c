@@ -64,17 +64,9 @@ imoabc_status_t imoabc_task_check(const imoabc_grid_t *grid, imoabc_point_t star
     if (start.x == goal.x && start.y == goal.y) {
         return IMOABC_ERR_INVAL; /* nothing to plan */
     }
-    if (nadir != NULL) {
-        /* A nadir must lie beyond the ideal point (|ST|, 0) by a span the
-         * normalisation can divide by: at least one cost quantum (the least
-         * non-zero cost) in safety and a billionth of |ST| in length. A
-         * denormal span passes "> 0" and turns every normalised value into
-         * infinity. */
-        double st = hypot(goal.x - start.x, goal.y - start.y);
-        if (!(nadir->length - st > 1e-9 * st) ||
-            !(nadir->safety >= 1.0 / IMOABC_COST_QUANTUM)) {
-            return IMOABC_ERR_INVAL;
-        }
+    if (nadir != NULL &&
+        !imoabc_nadir_usable(*nadir, hypot(goal.x - start.x, goal.y - start.y))) {
+        return IMOABC_ERR_INVAL; /* a nadir must lie beyond the ideal point (|ST|, 0) */
     }
     if (!imoabc_grid_connected(grid, start, goal)) {
         return IMOABC_ERR_NO_PATH; /* no free region joins them */

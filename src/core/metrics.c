@@ -10,6 +10,8 @@
 
 #include "imoabc/metrics.h"
 
+#include "imoabc/grid.h"
+
 /* Below this many points insertion sort beats heapsort; above it heapsort
  * keeps the worst case at O(n log n) for large unions of fronts. */
 #define METRICS_INSERTION_MAX 48
@@ -27,6 +29,13 @@ static int bounds_valid(imoabc_objectives_t ideal, imoabc_objectives_t nadir)
         return 0;
     }
     return nadir.length > ideal.length && nadir.safety > ideal.safety;
+}
+
+int32_t imoabc_nadir_usable(imoabc_objectives_t nadir, double ideal_length)
+{
+    return obj_finite(nadir) && nadir.length > 0.0 &&
+           nadir.length - ideal_length > 1e-9 * ideal_length &&
+           nadir.safety >= 1.0 / IMOABC_COST_QUANTUM;
 }
 
 imoabc_status_t imoabc_normalize(const imoabc_objectives_t *in, int32_t n,

@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "imoabc/metrics.h"
 #include "imoabc_planner_status_t.h"
 
 static imoabc_status_t reject(imoabc_lcm_verdict_t *v, int32_t code, const char *what)
@@ -101,9 +102,10 @@ imoabc_status_t imoabc_lcm_map_check(const imoabc_occupancy_map_t *m, int64_t ma
         if (!finite2(m->nadir_length, m->nadir_safety)) {
             return reject(v, IMOABC_PLANNER_STATUS_T_CODE_NOT_FINITE, "nadir is not finite");
         }
-        if (!(m->nadir_length > 0.0) || !(m->nadir_safety >= 1.0 / IMOABC_COST_QUANTUM)) {
-            /* As the map format: a safety span under the least cell cost
-             * cannot normalise anything. */
+        imoabc_objectives_t nadir;
+        nadir.length = m->nadir_length;
+        nadir.safety = m->nadir_safety;
+        if (!imoabc_nadir_usable(nadir, 0.0)) {
             return reject(v, IMOABC_PLANNER_STATUS_T_CODE_RANGE,
                           "nadir must be positive, its safety at least 2^-20");
         }

@@ -9,6 +9,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "imoabc/metrics.h"
 #include "mapio/mapio_internal.h"
 
 /* How far W / R may be from an integer and still count as one. */
@@ -167,13 +168,11 @@ static imoabc_status_t header_line(const native_ctx_t *c, native_hdr_t *h, int32
             h->goal.x = v[0];
             h->goal.y = v[1];
         } else {
-            if (!(v[0] > 0.0) || !(v[1] >= 1.0 / IMOABC_COST_QUANTUM)) {
-                /* The least non-zero cell cost is 2^-20: a smaller safety
-                 * span cannot normalise any path that costs anything. */
-                return bad(c, "nadir: length must be positive and safety at least 2^-20");
-            }
             h->nadir.length = v[0];
             h->nadir.safety = v[1];
+            if (!imoabc_nadir_usable(h->nadir, 0.0)) {
+                return bad(c, "nadir: length must be positive and safety at least 2^-20");
+            }
         }
         return IMOABC_OK;
     case K_INFLATION:
@@ -590,7 +589,7 @@ static imoabc_status_t finish_header(const char *path, native_hdr_t *h,
     }
     if (h->seen[K_NADIR] != 0 && h->seen[K_START] != 0 && h->seen[K_GOAL] != 0) {
         double ideal = hypot(h->goal.x - h->start.x, h->goal.y - h->start.y);
-        if (!(h->nadir.length - ideal > 1e-9 * ideal)) {
+        if (!imoabc_nadir_usable(h->nadir, ideal)) {
             return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, h->seen[K_NADIR],
                                      "nadir length %g is not above the ideal length |ST| = %g",
                                      h->nadir.length, ideal);
