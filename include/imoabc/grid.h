@@ -101,6 +101,7 @@ typedef struct {
                             neighbours are blocked; traversal needs the exact
                             touch test only where this is not 0 */
     int32_t finalized;   /* 1 after imoabc_grid_finalize */
+    double inv_resolution; /* 1 / resolution: world to grid is one product */
     double robot_radius; /* map units, see imoabc_grid_set_robot_radius [0] */
     double margin;       /* grid units a segment keeps from blocked cells */
     int32_t blocked_count;

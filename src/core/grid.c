@@ -100,6 +100,7 @@ imoabc_status_t imoabc_grid_init(imoabc_grid_t *grid, int32_t width, int32_t hei
     grid->width = width;
     grid->height = height;
     grid->resolution = resolution;
+    grid->inv_resolution = 1.0 / resolution;
     grid->origin_x = origin_x;
     grid->origin_y = origin_y;
     grid->robot_radius = 0.0;
@@ -679,8 +680,8 @@ imoabc_status_t imoabc_grid_finalize(imoabc_grid_t *grid, const imoabc_inflation
 int32_t imoabc_grid_cell_of(const imoabc_grid_t *grid, imoabc_point_t p, int32_t *cx,
                             int32_t *cy)
 {
-    double gx = (p.x - grid->origin_x) / grid->resolution;
-    double gy = (p.y - grid->origin_y) / grid->resolution;
+    double gx = (p.x - grid->origin_x) * grid->inv_resolution;
+    double gy = (p.y - grid->origin_y) * grid->inv_resolution;
     int32_t ix, iy;
 
     if (!(gx >= 0.0 && gy >= 0.0 && gx <= (double)grid->width && gy <= (double)grid->height)) {
@@ -695,8 +696,8 @@ int32_t imoabc_grid_cell_of(const imoabc_grid_t *grid, imoabc_point_t p, int32_t
 
 int32_t imoabc_grid_point_free(const imoabc_grid_t *grid, imoabc_point_t p)
 {
-    double gx = (p.x - grid->origin_x) / grid->resolution;
-    double gy = (p.y - grid->origin_y) / grid->resolution;
+    double gx = (p.x - grid->origin_x) * grid->inv_resolution;
+    double gy = (p.y - grid->origin_y) * grid->inv_resolution;
 
     if (!(gx >= 0.0 && gy >= 0.0 && gx <= (double)grid->width && gy <= (double)grid->height)) {
         return 0;

@@ -197,7 +197,7 @@ static imoabc_status_t trace(const imoabc_grid_t *grid, imoabc_point_t a, imoabc
     out->last_cell = -1;
     out->first_cost = 0.0;
     near = grid->near;
-    inv = 1.0 / grid->resolution;
+    inv = grid->inv_resolution;
     s.ax = (a.x - grid->origin_x) * inv;
     s.ay = (a.y - grid->origin_y) * inv;
     bx = (b.x - grid->origin_x) * inv;
@@ -301,19 +301,19 @@ imoabc_status_t imoabc_segment_trace(const imoabc_grid_t *grid, imoabc_point_t a
     return trace(grid, a, b, 1, out);
 }
 
-/* Radius (map units) of a disc around world point p, inside the map, that
- * no blocked cell comes within the touch tolerance of. The clearance is
- * centre to centre: p may sit half a cell diagonal from its cell's centre,
- * and the blocked cell reaches half a diagonal towards p. */
-static double free_radius(const imoabc_grid_t *g, double gx, double gy)
+/* Radius (grid units) of a disc around grid point (gx, gy), inside the
+ * map, that no blocked cell comes within the touch tolerance of. The
+ * clearance is centre to centre: the point may sit half a cell diagonal
+ * from its cell's centre, and the blocked cell reaches half a diagonal
+ * towards it; keep_off is that diagonal plus the margin. */
+static double free_radius(const imoabc_grid_t *g, double gx, double gy, double keep_off)
 {
     /* gx, gy >= 0 (inside the map): truncation is floor. */
     int32_t cx = (int32_t)gx, cy = (int32_t)gy;
 
     cx = cx >= g->width ? g->width - 1 : cx;
     cy = cy >= g->height ? g->height - 1 : cy;
-    return (double)g->clearance[cy * g->width + cx] -
-           (1.41421356237309515 + g->margin) * g->resolution;
+    return (double)g->clearance[cy * g->width + cx] * g->inv_resolution - keep_off;
 }
 
 /* Sphere-tracing steps before the exact walk takes over. */
@@ -322,7 +322,7 @@ static double free_radius(const imoabc_grid_t *g, double gx, double gy)
 int32_t imoabc_segment_free(const imoabc_grid_t *grid, imoabc_point_t a, imoabc_point_t b)
 {
     imoabc_trace_t tr;
-    double ax, ay, bx, by, len, done = 0.0;
+    double ax, ay, bx, by, len, ux = 0.0, uy = 0.0, keep_off, inv, done = 0.0;
     imoabc_point_t p = a;
     int32_t k;
 
@@ -330,21 +330,27 @@ int32_t imoabc_segment_free(const imoabc_grid_t *grid, imoabc_point_t a, imoabc_
         !isfinite(b.x) || !isfinite(b.y)) {
         return 0;
     }
-    ax = (a.x - grid->origin_x) / grid->resolution;
-    ay = (a.y - grid->origin_y) / grid->resolution;
-    bx = (b.x - grid->origin_x) / grid->resolution;
-    by = (b.y - grid->origin_y) / grid->resolution;
+    inv = grid->inv_resolution;
+    ax = (a.x - grid->origin_x) * inv;
+    ay = (a.y - grid->origin_y) * inv;
+    bx = (b.x - grid->origin_x) * inv;
+    by = (b.y - grid->origin_y) * inv;
     if (!inside(grid, ax, ay) || !inside(grid, bx, by)) {
         return 0;
     }
     /* Far from obstacles a segment is proved free a disc at a time (the map
      * is convex, so a segment between two inside points stays inside); the
-     * cell walk runs only over the part near an obstacle. In grid units. */
+     * cell walk runs only over the part near an obstacle. In grid units,
+     * along the unit direction (ux, uy): no division inside the march,
+     * whose every step waits on the one before. */
     len = sqrt((bx - ax) * (bx - ax) + (by - ay) * (by - ay));
+    if (len > 0.0) {
+        ux = (bx - ax) / len;
+        uy = (by - ay) / len;
+    }
+    keep_off = 1.41421356237309515 + grid->margin;
     for (k = 0; k < FREE_MARCH_STEPS; ++k) {
-        double r = free_radius(grid, ax + (bx - ax) * (len > 0.0 ? done / len : 0.0),
-                               ay + (by - ay) * (len > 0.0 ? done / len : 0.0)) /
-                   grid->resolution;
+        double r = free_radius(grid, ax + ux * done, ay + uy * done, keep_off);
         if (r >= len - done) {
             return 1;
         }

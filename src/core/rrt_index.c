@@ -16,8 +16,8 @@ static int32_t clamp_bin(int32_t i)
  * others towards bin 0, where the clamp puts them anyway. */
 static void bin_of(const imoabc_rrt_index_t *ix, double x, double y, int32_t *bx, int32_t *by)
 {
-    *bx = clamp_bin((int32_t)((x - ix->x0) / ix->bw));
-    *by = clamp_bin((int32_t)((y - ix->y0) / ix->bh));
+    *bx = clamp_bin((int32_t)((x - ix->x0) * ix->inv_bw));
+    *by = clamp_bin((int32_t)((y - ix->y0) * ix->inv_bh));
 }
 
 void imoabc_rrt_index_init(imoabc_rrt_index_t *ix, int32_t *bins, double x0, double y0,
@@ -28,6 +28,8 @@ void imoabc_rrt_index_init(imoabc_rrt_index_t *ix, int32_t *bins, double x0, dou
     ix->head = bins;
     ix->bw = w / (double)IMOABC_RRT_BUCKETS;
     ix->bh = h / (double)IMOABC_RRT_BUCKETS;
+    ix->inv_bw = 1.0 / ix->bw;
+    ix->inv_bh = 1.0 / ix->bh;
     ix->x0 = x0;
     ix->y0 = y0;
     ix->lox = IMOABC_RRT_BUCKETS;

@@ -24,6 +24,7 @@
 typedef struct {
     int32_t *head;              /* IMOABC_RRT_BUCKETS^2 bins, -1 = empty */
     double bw, bh;              /* bin size, map units */
+    double inv_bw, inv_bh;      /* their inverses: a query's bin is two products */
     double x0, y0;              /* map origin, map units */
     int32_t lox, hix, loy, hiy; /* box of the non-empty bins, inclusive */
 } imoabc_rrt_index_t;
