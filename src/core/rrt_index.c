@@ -81,7 +81,7 @@ static int32_t max3(int32_t a, int32_t b, int32_t c)
 int32_t imoabc_rrt_index_nearest(const imoabc_rrt_index_t *ix, const imoabc_rrt_node_t *nodes,
                                  int32_t count, imoabc_point_t q, double *d2)
 {
-    double best = HUGE_VAL, bmin = ix->bw < ix->bh ? ix->bw : ix->bh;
+    double best = HUGE_VAL, ex, ey;
     int32_t qx, qy, r, r_in, r_out, bi = 0;
 
     if (count <= LINEAR_NODES) {
@@ -98,15 +98,27 @@ int32_t imoabc_rrt_index_nearest(const imoabc_rrt_index_t *ix, const imoabc_rrt_
         return bi;
     }
     bin_of(ix, q.x, q.y, &qx, &qy);
+    /* How far q lies inside its bin from the nearer edge, per axis: the
+     * bins of ring r and beyond are at least (r - 1) bins plus that away.
+     * A q off the map (clamped to an edge bin) gets a negative margin,
+     * which only makes the bound weaker. */
+    ex = q.x - (ix->x0 + (double)qx * ix->bw);
+    ex = ex < ix->bw - ex ? ex : ix->bw - ex;
+    ey = q.y - (ix->y0 + (double)qy * ix->bh);
+    ey = ey < ix->bh - ey ? ey : ix->bh - ey;
     /* Rings nearer than r_in miss the box; rings beyond r_out lie past it. */
     r_in = max3(max3(ix->lox - qx, qx - ix->hix, 0), ix->loy - qy, qy - ix->hiy);
     r_out = max3(max3(qx - ix->lox, ix->hix - qx, 0), qy - ix->loy, ix->hiy - qy);
     for (r = r_in; r <= r_out; ++r) {
         int32_t y, ylo, yhi;
         /* A bin of ring r is r - 1 whole bins away from q's own bin, so no
-         * node in ring r or beyond is nearer than (r - 1) * bmin. */
-        if (best < HUGE_VAL && sqrt(best) <= (double)(r - 1) * bmin) {
-            break;
+         * node in ring r or beyond is nearer than dmin. */
+        if (r >= 1) {
+            double dx = ex + (double)(r - 1) * ix->bw, dy = ey + (double)(r - 1) * ix->bh;
+            double dmin = dx < dy ? dx : dy;
+            if (dmin > 0.0 && best <= dmin * dmin) {
+                break;
+            }
         }
         ylo = qy - r > ix->loy ? qy - r : ix->loy;
         yhi = qy + r < ix->hiy ? qy + r : ix->hiy;
