@@ -87,12 +87,10 @@ typedef struct {
     const imoabc_grid_t *grid;
     imoabc_point_t start, goal;
     imoabc_rng_t rng;
-    imoabc_phase_t phase;
-    int32_t iteration;
+    imoabc_progress_t progress;
     int32_t filled;           /* initialised particles */
     int32_t framed;           /* lines laid out */
     int32_t extended;         /* 1 when the lines reach beyond S-T (trap map) */
-    imoabc_status_t failed;
     double rrt_step;
 
     /* The lines: line k passes through mid[k] along nrm, offsets lo..hi. */

@@ -75,10 +75,8 @@ typedef struct {
     const imoabc_grid_t *grid;
     imoabc_point_t start, goal;
     imoabc_rng_t rng;
-    imoabc_phase_t phase;
-    int32_t iteration;
+    imoabc_progress_t progress;
     int32_t filled;           /* initial individuals so far */
-    imoabc_status_t failed;   /* sticky error of a failed step */
     double rrt_step;
 
     /* Storage carved from the caller's buffer. */

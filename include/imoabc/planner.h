@@ -75,6 +75,14 @@ typedef enum {
     IMOABC_PHASE_DONE = 2    /* max_iterations reached */
 } imoabc_phase_t;
 
+/* How far a planner's steps have got; IMO-ABC, NSGA-II and MO-PSO step
+ * alike (core/progress.c). Internal. */
+typedef struct {
+    imoabc_phase_t phase;
+    int32_t iteration;      /* search iterations done */
+    imoabc_status_t failed; /* sticky error of a failed step */
+} imoabc_progress_t;
+
 /* One food source: a path and its counter of non-updating iterations. */
 typedef struct {
     imoabc_path_t path;
@@ -97,15 +105,13 @@ typedef struct {
     const imoabc_grid_t *grid;
     imoabc_point_t start, goal;
     imoabc_rng_t rng;
-    imoabc_phase_t phase;
-    int32_t iteration;
+    imoabc_progress_t progress;
     int32_t filled;          /* sources in the population so far */
     int32_t seeded;          /* of which came from imoabc_planner_seed */
     int32_t probed;          /* the two probe solutions of 3.2 exist */
     int32_t at_rrt, at_seg;  /* AT_i of eq. 3.2 for RRT and segmentation */
     int32_t rrt_made, seg_made;
     int32_t seg_failed;      /* consecutive segmentation failures */
-    imoabc_status_t failed;  /* sticky error of a failed step */
     double fitness[2];       /* eq. 3.1 fitness of the two probe solutions */
     double rrt_step;
     int32_t seg_lines;

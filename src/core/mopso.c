@@ -12,6 +12,7 @@
 
 #include "core/internal.h"
 #include "core/operators.h"
+#include "core/progress.h"
 #include "imoabc/metrics.h"
 
 /* Feasible placements tried on the S-T lines before the map is taken for
@@ -409,12 +410,10 @@ imoabc_status_t imoabc_mopso_init(imoabc_mopso_t *ps, const imoabc_mopso_config_
     ps->start = start;
     ps->goal = goal;
     imoabc_rng_seed(&ps->rng, cfg->seed, 0x6d6f70736fu); /* a stream of its own */
-    ps->phase = IMOABC_PHASE_INIT;
-    ps->iteration = 0;
+    imoabc_progress_start(&ps->progress);
     ps->filled = 0;
     ps->framed = 0;
     ps->extended = 0;
-    ps->failed = IMOABC_OK;
     ps->lines = 0;
     ps->x = (double *)(void *)(base + l.x);
     ps->v = (double *)(void *)(base + l.v);
@@ -471,7 +470,7 @@ static void nadir_from_swarm(imoabc_mopso_t *ps)
 static void finish_init(imoabc_mopso_t *ps)
 {
     imoabc_front_record(&ps->front, 0);
-    ps->phase = IMOABC_PHASE_SEARCH;
+    ps->progress.phase = IMOABC_PHASE_SEARCH;
 }
 
 static imoabc_status_t init_step(imoabc_mopso_t *ps)
@@ -647,9 +646,9 @@ static void mutate(imoabc_mopso_t *ps, double *x, double *v, double progress, in
 static imoabc_status_t iterate(imoabc_mopso_t *ps)
 {
     int32_t np = ps->cfg.population, n = ps->lines, i, k, best_inf = 0;
-    double progress = (double)ps->iteration / (double)ps->cfg.max_iterations;
+    double progress = (double)ps->progress.iteration / (double)ps->cfg.max_iterations;
     double w = ps->cfg.w_start + (ps->cfg.w_end - ps->cfg.w_start) *
-                                     (double)(ps->iteration + 1) / (double)ps->cfg.max_iterations;
+                                     (double)(ps->progress.iteration + 1) / (double)ps->cfg.max_iterations;
 
     leader_pool(ps);
     for (i = 1; i < np; ++i) {
@@ -697,31 +696,15 @@ imoabc_status_t imoabc_mopso_step(imoabc_mopso_t *ps)
     if (ps == NULL || ps->grid == NULL) {
         return IMOABC_ERR_INVAL;
     }
-    if (ps->phase == IMOABC_PHASE_DONE) {
-        return IMOABC_ERR_DONE;
-    }
-    if (ps->failed != IMOABC_OK) {
-        return ps->failed;
-    }
-    if (ps->phase == IMOABC_PHASE_INIT) {
-        st = init_step(ps);
-        if (st != IMOABC_OK) {
-            ps->failed = st;
-        }
-        return st;
-    }
-    st = iterate(ps);
+    st = imoabc_progress_gate(&ps->progress);
     if (st != IMOABC_OK) {
-        ps->failed = st;
         return st;
     }
-    ps->iteration += 1;
-    imoabc_front_record(&ps->front, ps->iteration);
-    if (ps->iteration >= ps->cfg.max_iterations) {
-        ps->phase = IMOABC_PHASE_DONE;
-        return IMOABC_ERR_DONE;
+    if (ps->progress.phase == IMOABC_PHASE_INIT) {
+        return imoabc_progress_init_done(&ps->progress, init_step(ps));
     }
-    return IMOABC_OK;
+    return imoabc_progress_iteration_done(&ps->progress, iterate(ps), &ps->front,
+                                          ps->cfg.max_iterations);
 }
 
 imoabc_status_t imoabc_mopso_run(imoabc_mopso_t *ps)
@@ -741,7 +724,7 @@ imoabc_status_t imoabc_mopso_run(imoabc_mopso_t *ps)
 
 imoabc_phase_t imoabc_mopso_phase(const imoabc_mopso_t *ps)
 {
-    return ps == NULL ? IMOABC_PHASE_INIT : ps->phase;
+    return ps == NULL ? IMOABC_PHASE_INIT : ps->progress.phase;
 }
 
 imoabc_status_t imoabc_mopso_result(imoabc_mopso_t *ps, imoabc_result_t *res)
@@ -749,5 +732,6 @@ imoabc_status_t imoabc_mopso_result(imoabc_mopso_t *ps, imoabc_result_t *res)
     if (ps == NULL || res == NULL || ps->grid == NULL) {
         return IMOABC_ERR_INVAL;
     }
-    return imoabc_front_result(&ps->front, ps->iteration, ps->phase != IMOABC_PHASE_INIT, res);
+    return imoabc_front_result(&ps->front, ps->progress.iteration,
+                               ps->progress.phase != IMOABC_PHASE_INIT, res);
 }

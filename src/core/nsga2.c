@@ -11,6 +11,7 @@
 
 #include "core/internal.h"
 #include "core/operators.h"
+#include "core/progress.h"
 #include "imoabc/metrics.h"
 
 /* RRT attempts before an initial slot is given up. */
@@ -172,10 +173,8 @@ imoabc_status_t imoabc_nsga2_init(imoabc_nsga2_t *ga, const imoabc_nsga2_config_
     ga->start = start;
     ga->goal = goal;
     imoabc_rng_seed(&ga->rng, cfg->seed, 0x6e736761u); /* a stream of its own */
-    ga->phase = IMOABC_PHASE_INIT;
-    ga->iteration = 0;
+    imoabc_progress_start(&ga->progress);
     ga->filled = 0;
-    ga->failed = IMOABC_OK;
     ga->pool = (imoabc_path_t *)(void *)(base + l.pool);
     ga->parent = (int32_t *)(void *)(base + l.parent);
     ga->rank = (int32_t *)(void *)(base + l.rank);
@@ -475,7 +474,7 @@ static void finish_init(imoabc_nsga2_t *ga)
     }
     sort_rank_crowd(ga, ga->parent, n);
     imoabc_front_record(&ga->front, 0);
-    ga->phase = IMOABC_PHASE_SEARCH;
+    ga->progress.phase = IMOABC_PHASE_SEARCH;
 }
 
 static imoabc_status_t init_step(imoabc_nsga2_t *ga)
@@ -583,31 +582,15 @@ imoabc_status_t imoabc_nsga2_step(imoabc_nsga2_t *ga)
     if (ga == NULL || ga->grid == NULL) {
         return IMOABC_ERR_INVAL;
     }
-    if (ga->phase == IMOABC_PHASE_DONE) {
-        return IMOABC_ERR_DONE;
-    }
-    if (ga->failed != IMOABC_OK) {
-        return ga->failed;
-    }
-    if (ga->phase == IMOABC_PHASE_INIT) {
-        st = init_step(ga);
-        if (st != IMOABC_OK) {
-            ga->failed = st;
-        }
-        return st;
-    }
-    st = generation(ga);
+    st = imoabc_progress_gate(&ga->progress);
     if (st != IMOABC_OK) {
-        ga->failed = st;
         return st;
     }
-    ga->iteration += 1;
-    imoabc_front_record(&ga->front, ga->iteration);
-    if (ga->iteration >= ga->cfg.max_iterations) {
-        ga->phase = IMOABC_PHASE_DONE;
-        return IMOABC_ERR_DONE;
+    if (ga->progress.phase == IMOABC_PHASE_INIT) {
+        return imoabc_progress_init_done(&ga->progress, init_step(ga));
     }
-    return IMOABC_OK;
+    return imoabc_progress_iteration_done(&ga->progress, generation(ga), &ga->front,
+                                          ga->cfg.max_iterations);
 }
 
 imoabc_status_t imoabc_nsga2_run(imoabc_nsga2_t *ga)
@@ -628,7 +611,7 @@ imoabc_status_t imoabc_nsga2_run(imoabc_nsga2_t *ga)
 
 imoabc_phase_t imoabc_nsga2_phase(const imoabc_nsga2_t *ga)
 {
-    return ga == NULL ? IMOABC_PHASE_INIT : ga->phase;
+    return ga == NULL ? IMOABC_PHASE_INIT : ga->progress.phase;
 }
 
 imoabc_status_t imoabc_nsga2_result(imoabc_nsga2_t *ga, imoabc_result_t *res)
@@ -636,5 +619,6 @@ imoabc_status_t imoabc_nsga2_result(imoabc_nsga2_t *ga, imoabc_result_t *res)
     if (ga == NULL || res == NULL || ga->grid == NULL) {
         return IMOABC_ERR_INVAL;
     }
-    return imoabc_front_result(&ga->front, ga->iteration, ga->phase != IMOABC_PHASE_INIT, res);
+    return imoabc_front_result(&ga->front, ga->progress.iteration,
+                               ga->progress.phase != IMOABC_PHASE_INIT, res);
 }

@@ -10,6 +10,7 @@
 
 #include "core/internal.h"
 #include "core/operators.h"
+#include "core/progress.h"
 #include "imoabc/metrics.h"
 
 /* Scratch paths: candidate, crossing child, second child, seed spare. */
@@ -260,8 +261,7 @@ imoabc_status_t imoabc_planner_init(imoabc_t *pl, const imoabc_config_t *cfg,
     pl->start = start;
     pl->goal = goal;
     imoabc_rng_seed(&pl->rng, cfg->seed, 0x1b8ffa35u);
-    pl->phase = IMOABC_PHASE_INIT;
-    pl->iteration = 0;
+    imoabc_progress_start(&pl->progress);
     pl->filled = 0;
     pl->seeded = 0;
     pl->probed = 0;
@@ -270,7 +270,6 @@ imoabc_status_t imoabc_planner_init(imoabc_t *pl, const imoabc_config_t *cfg,
     pl->at_rrt = cfg->population;
     pl->at_seg = 0;
     pl->seg_failed = 0;
-    pl->failed = IMOABC_OK;
     pl->fitness[0] = pl->fitness[1] = 0.0;
     pl->pop = (imoabc_source_t *)(void *)(base + l.pop);
     pl->work = (imoabc_path_t *)(void *)(base + l.work);
@@ -305,7 +304,7 @@ imoabc_status_t imoabc_planner_seed(imoabc_t *pl, const imoabc_path_t *paths, in
     if (pl == NULL || (paths == NULL && count > 0) || count < 0 || accepted == NULL) {
         return IMOABC_ERR_INVAL;
     }
-    if (pl->phase != IMOABC_PHASE_INIT || pl->filled > 0 || pl->front.evaluations > 0) {
+    if (pl->progress.phase != IMOABC_PHASE_INIT || pl->filled > 0 || pl->front.evaluations > 0) {
         return IMOABC_ERR_STATE;
     }
     for (i = 0; i < count && pl->filled < pl->cfg.population; ++i) {
@@ -445,7 +444,7 @@ static void finish_init(imoabc_t *pl)
         imoabc_front_set_nadir_from_worst(&pl->front, ml, ms);
     }
     imoabc_front_record(&pl->front, 0);
-    pl->phase = IMOABC_PHASE_SEARCH;
+    pl->progress.phase = IMOABC_PHASE_SEARCH;
 }
 
 static imoabc_status_t init_step(imoabc_t *pl)
@@ -521,7 +520,7 @@ static void neighbour(imoabc_t *pl, imoabc_path_t *c)
     } else {
         /* eq. 3.3 with Ic counted from 1 to Imax. */
         double kl = pl->cfg.k_min + (pl->cfg.k_max - pl->cfg.k_min) *
-                                        (double)(pl->iteration + 1) /
+                                        (double)(pl->progress.iteration + 1) /
                                         (double)pl->cfg.max_iterations;
         (void)imoabc_op_vns(&o, c, kl, pl->cfg.vns_tries, pl->cfg.shorten_prob);
     }
@@ -645,27 +644,11 @@ static imoabc_status_t scout_stage(imoabc_t *pl)
     return IMOABC_OK;
 }
 
-imoabc_status_t imoabc_planner_step(imoabc_t *pl)
+/* One search iteration: Algorithm 1's employed, onlooker and scout stages. */
+static imoabc_status_t iterate(imoabc_t *pl)
 {
-    imoabc_status_t st;
+    imoabc_status_t st = employed_stage(pl);
 
-    if (pl == NULL || pl->grid == NULL) {
-        return IMOABC_ERR_INVAL;
-    }
-    if (pl->phase == IMOABC_PHASE_DONE) {
-        return IMOABC_ERR_DONE;
-    }
-    if (pl->failed != IMOABC_OK) {
-        return pl->failed;
-    }
-    if (pl->phase == IMOABC_PHASE_INIT) {
-        st = init_step(pl);
-        if (st != IMOABC_OK) {
-            pl->failed = st;
-        }
-        return st;
-    }
-    st = employed_stage(pl);
     if (st == IMOABC_OK) {
         st = onlooker_stage(pl);
     }
@@ -673,17 +656,25 @@ imoabc_status_t imoabc_planner_step(imoabc_t *pl)
         count_stagnation(pl);
         st = scout_stage(pl);
     }
+    return st;
+}
+
+imoabc_status_t imoabc_planner_step(imoabc_t *pl)
+{
+    imoabc_status_t st;
+
+    if (pl == NULL || pl->grid == NULL) {
+        return IMOABC_ERR_INVAL;
+    }
+    st = imoabc_progress_gate(&pl->progress);
     if (st != IMOABC_OK) {
-        pl->failed = st;
         return st;
     }
-    pl->iteration += 1;
-    imoabc_front_record(&pl->front, pl->iteration);
-    if (pl->iteration >= pl->cfg.max_iterations) {
-        pl->phase = IMOABC_PHASE_DONE;
-        return IMOABC_ERR_DONE;
+    if (pl->progress.phase == IMOABC_PHASE_INIT) {
+        return imoabc_progress_init_done(&pl->progress, init_step(pl));
     }
-    return IMOABC_OK;
+    return imoabc_progress_iteration_done(&pl->progress, iterate(pl), &pl->front,
+                                          pl->cfg.max_iterations);
 }
 
 imoabc_status_t imoabc_planner_run(imoabc_t *pl)
@@ -704,7 +695,7 @@ imoabc_status_t imoabc_planner_run(imoabc_t *pl)
 
 imoabc_phase_t imoabc_planner_phase(const imoabc_t *pl)
 {
-    return pl->phase;
+    return pl->progress.phase;
 }
 
 imoabc_status_t imoabc_planner_result(imoabc_t *pl, imoabc_result_t *res)
@@ -712,5 +703,6 @@ imoabc_status_t imoabc_planner_result(imoabc_t *pl, imoabc_result_t *res)
     if (pl == NULL || res == NULL || pl->grid == NULL) {
         return IMOABC_ERR_INVAL;
     }
-    return imoabc_front_result(&pl->front, pl->iteration, pl->phase != IMOABC_PHASE_INIT, res);
+    return imoabc_front_result(&pl->front, pl->progress.iteration,
+                               pl->progress.phase != IMOABC_PHASE_INIT, res);
 }

@@ -1,0 +1,41 @@
+/* progress.c - the step protocol the population planners share. */
+#include "core/progress.h"
+
+void imoabc_progress_start(imoabc_progress_t *p)
+{
+    p->phase = IMOABC_PHASE_INIT;
+    p->iteration = 0;
+    p->failed = IMOABC_OK;
+}
+
+imoabc_status_t imoabc_progress_gate(const imoabc_progress_t *p)
+{
+    if (p->phase == IMOABC_PHASE_DONE) {
+        return IMOABC_ERR_DONE;
+    }
+    return p->failed;
+}
+
+imoabc_status_t imoabc_progress_init_done(imoabc_progress_t *p, imoabc_status_t st)
+{
+    if (st != IMOABC_OK) {
+        p->failed = st;
+    }
+    return st;
+}
+
+imoabc_status_t imoabc_progress_iteration_done(imoabc_progress_t *p, imoabc_status_t st,
+                                               imoabc_front_t *front, int32_t max_iterations)
+{
+    if (st != IMOABC_OK) {
+        p->failed = st;
+        return st;
+    }
+    p->iteration += 1;
+    imoabc_front_record(front, p->iteration);
+    if (p->iteration >= max_iterations) {
+        p->phase = IMOABC_PHASE_DONE;
+        return IMOABC_ERR_DONE;
+    }
+    return IMOABC_OK;
+}

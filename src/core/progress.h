@@ -1,0 +1,35 @@
+/*
+ * core/progress.h - the step protocol that IMO-ABC, NSGA-II and MO-PSO
+ * share; internal.
+ *
+ * A step does one unit of work: while initialising, one initial solution;
+ * afterwards one search iteration, whose archive's hypervolume is recorded.
+ * A step that fails leaves its error sticky: every later step returns it.
+ * After max_iterations the phase is DONE and steps return IMOABC_ERR_DONE.
+ */
+#ifndef IMOABC_CORE_PROGRESS_H
+#define IMOABC_CORE_PROGRESS_H
+
+#include <stdint.h>
+
+#include "imoabc/front.h"
+#include "imoabc/planner.h"
+
+/* A planner that has not stepped yet. */
+void imoabc_progress_start(imoabc_progress_t *p);
+
+/* What a step returns before it does any work: IMOABC_ERR_DONE after the
+ * last iteration, the sticky error of an earlier failed step, else
+ * IMOABC_OK, and the step goes on. */
+imoabc_status_t imoabc_progress_gate(const imoabc_progress_t *p);
+
+/* Settles an initialisation step whose work returned st; returns st. */
+imoabc_status_t imoabc_progress_init_done(imoabc_progress_t *p, imoabc_status_t st);
+
+/* Settles a search iteration whose work returned st: an error sticks and is
+ * returned; else the iteration counts, front records its Hv, and the last
+ * of max_iterations ends the search (IMOABC_ERR_DONE). */
+imoabc_status_t imoabc_progress_iteration_done(imoabc_progress_t *p, imoabc_status_t st,
+                                               imoabc_front_t *front, int32_t max_iterations);
+
+#endif /* IMOABC_CORE_PROGRESS_H */
