@@ -428,282 +428,349 @@ static imoabc_status_t run_baseline(const options_t *o, const imoabc_grid_t *gri
     return st;
 }
 
-int main(int argc, char **argv)
-{
-    options_t o;
+/* The map, the task and the grid a run plans on; buf holds the grid. */
+typedef struct {
     imoabc_map_info_t info;
-    imoabc_map_error_t merr;
     imoabc_grid_t grid;
-    imoabc_status_t st;
-    unsigned char *buf = NULL, *plan_buf = NULL;
-    size_t grid_bytes, plan_bytes = 0;
-    outcome_t out;
-    imoabc_t pl;
-    imoabc_result_t res;
-    imoabc_path_t *boa_paths = NULL;
-    char msg[512];
-    int rc = parse_args(argc, argv, &o), code = 0;
-    double t0;
+    unsigned char *buf;
+} world_t;
 
-    if (rc != 0) {
-        return rc;
-    }
-    memset(&out, 0, sizeof out);
-    st = imoabc_map_probe(o.map, &info, &merr);
+/* Load the map into w (w->buf to be freed by the caller, also on failure),
+ * apply --robot-radius, and settle the task: start and goal from the
+ * options, else the scenario, else the map; the map's nadir. Returns 0 or
+ * the exit code, having said why. */
+static int load_world(options_t *o, world_t *w)
+{
+    imoabc_map_error_t merr;
+    imoabc_status_t st;
+    size_t grid_bytes;
+    char msg[512];
+
+    st = imoabc_map_probe(o->map, &w->info, &merr);
     if (st != IMOABC_OK) {
         imoabc_map_error_format(&merr, msg, (int32_t)sizeof msg);
         return fail(exit_for_map(st), "%s", msg);
     }
-    grid_bytes = imoabc_grid_size(info.width, info.height);
+    grid_bytes = imoabc_grid_size(w->info.width, w->info.height);
     if (grid_bytes == 0) {
-        return fail(EXIT_CAPACITY, "map %s is larger than the compiled grid capacity", o.map);
+        return fail(EXIT_CAPACITY, "map %s is larger than the compiled grid capacity", o->map);
     }
-    buf = malloc(grid_bytes);
-    if (buf == NULL) {
-        return fail(EXIT_CAPACITY, "no memory for a grid of %s", o.map);
+    w->buf = malloc(grid_bytes);
+    if (w->buf == NULL) {
+        return fail(EXIT_CAPACITY, "no memory for a grid of %s", o->map);
     }
-    st = imoabc_grid_init(&grid, info.width, info.height, info.resolution, info.origin_x,
-                          info.origin_y, buf, grid_bytes);
+    st = imoabc_grid_init(&w->grid, w->info.width, w->info.height, w->info.resolution,
+                          w->info.origin_x, w->info.origin_y, w->buf, grid_bytes);
     if (st == IMOABC_OK) {
-        st = imoabc_map_load(o.map, &info, &grid, &merr);
+        st = imoabc_map_load(o->map, &w->info, &w->grid, &merr);
     } else {
         snprintf(merr.reason, sizeof merr.reason, "%s", imoabc_status_str(st));
-        snprintf(merr.file, sizeof merr.file, "%s", o.map);
+        snprintf(merr.file, sizeof merr.file, "%s", o->map);
         merr.line = 0;
     }
     if (st != IMOABC_OK) {
         imoabc_map_error_format(&merr, msg, (int32_t)sizeof msg);
-        free(buf);
         return fail(exit_for_map(st), "%s", msg);
     }
-    if (o.robot_radius > 0.0) {
+    if (o->robot_radius > 0.0) {
         /* Re-derive the layers for the robot's size. */
-        st = imoabc_grid_set_robot_radius(&grid, o.robot_radius);
+        st = imoabc_grid_set_robot_radius(&w->grid, o->robot_radius);
         if (st == IMOABC_OK) {
-            st = imoabc_grid_finalize(&grid, &info.inflation);
+            st = imoabc_grid_finalize(&w->grid, &w->info.inflation);
         }
         if (st != IMOABC_OK) {
-            free(buf);
             return fail(st == IMOABC_ERR_CAPACITY ? EXIT_CAPACITY : EXIT_USAGE,
-                        "--robot-radius %g %s", o.robot_radius,
+                        "--robot-radius %g %s", o->robot_radius,
                         st == IMOABC_ERR_CAPACITY
                             ? "spans more cells than the compiled inflation capacity"
                             : "is invalid");
         }
     }
-    if (o.scen != NULL) {
+    if (o->scen != NULL) {
         imoabc_point_t s, g;
-        st = imoabc_scen_read(o.scen, o.scen_index, info.height, info.resolution, &s, &g, &merr);
+        st = imoabc_scen_read(o->scen, o->scen_index, w->info.height, w->info.resolution, &s, &g,
+                              &merr);
         if (st != IMOABC_OK) {
             imoabc_map_error_format(&merr, msg, (int32_t)sizeof msg);
-            free(buf);
             return fail(st == IMOABC_ERR_IO ? EXIT_MAP_READ : EXIT_MAP_PARSE, "%s", msg);
         }
-        if (!o.has_start) {
-            o.start = s;
-            o.has_start = 1;
+        if (!o->has_start) {
+            o->start = s;
+            o->has_start = 1;
         }
-        if (!o.has_goal) {
-            o.goal = g;
-            o.has_goal = 1;
+        if (!o->has_goal) {
+            o->goal = g;
+            o->has_goal = 1;
         }
     }
-    if (!o.has_start && info.has_start) {
-        o.start = info.start;
-        o.has_start = 1;
+    if (!o->has_start && w->info.has_start) {
+        o->start = w->info.start;
+        o->has_start = 1;
     }
-    if (!o.has_goal && info.has_goal) {
-        o.goal = info.goal;
-        o.has_goal = 1;
+    if (!o->has_goal && w->info.has_goal) {
+        o->goal = w->info.goal;
+        o->has_goal = 1;
     }
-    if (!o.has_start || !o.has_goal) {
-        free(buf);
-        return fail(EXIT_USAGE, "map %s names no %s: give --start and --goal (or --scen)", o.map,
-                    o.has_start ? "goal" : "start");
+    if (!o->has_start || !o->has_goal) {
+        return fail(EXIT_USAGE, "map %s names no %s: give --start and --goal (or --scen)", o->map,
+                    o->has_start ? "goal" : "start");
     }
-    if (o.start.x == o.goal.x && o.start.y == o.goal.y) {
-        free(buf);
+    if (o->start.x == o->goal.x && o->start.y == o->goal.y) {
         return fail(EXIT_USAGE, "start equals goal: nothing to plan");
     }
-    if (info.has_nadir) {
-        o.cfg.has_nadir = 1;
-        o.cfg.nadir = info.nadir;
+    if (w->info.has_nadir) {
+        o->cfg.has_nadir = 1;
+        o->cfg.nadir = w->info.nadir;
     }
-    t0 = now_ms();
-    if (strcmp(o.algo, "boa") == 0) {
-        imoabc_boa_config_t bc;
-        imoabc_boa_t boa;
-        imoabc_boa_result_t br;
-        imoabc_objectives_t ideal, nadir;
-        int32_t n = 0;
-        imoabc_boa_config_default(&bc);
-        plan_bytes = imoabc_boa_size(&bc, info.width, info.height);
-        plan_buf = plan_bytes ? malloc(plan_bytes) : NULL;
-        if (plan_buf == NULL) {
-            free(buf);
-            return fail(EXIT_CAPACITY, "no memory for BOA* on %s", o.map);
+    return 0;
+}
+
+/* The exact BOA* front into out; *plan_buf and *paths to be freed by the
+ * caller. Returns 0 or the exit code, having said why. */
+static int run_boa(const options_t *o, const world_t *w, double t0, unsigned char **plan_buf,
+                   imoabc_path_t **paths, outcome_t *out)
+{
+    imoabc_boa_config_t bc;
+    imoabc_boa_t boa;
+    imoabc_boa_result_t br;
+    imoabc_objectives_t ideal, nadir;
+    imoabc_status_t st;
+    size_t bytes;
+    int32_t n = 0;
+
+    imoabc_boa_config_default(&bc);
+    bytes = imoabc_boa_size(&bc, w->info.width, w->info.height);
+    *plan_buf = bytes ? malloc(bytes) : NULL;
+    if (*plan_buf == NULL) {
+        return fail(EXIT_CAPACITY, "no memory for BOA* on %s", o->map);
+    }
+    st = imoabc_boa_init(&boa, &bc, &w->grid, o->start, o->goal, *plan_buf, bytes);
+    while (st == IMOABC_OK) {
+        st = imoabc_boa_step(&boa);
+        if (st == IMOABC_OK && o->deadline_ms > 0.0 && now_ms() - t0 >= o->deadline_ms) {
+            out->hit_deadline = 1;
+            break;
         }
-        st = imoabc_boa_init(&boa, &bc, &grid, o.start, o.goal, plan_buf, plan_bytes);
-        while (st == IMOABC_OK) {
-            st = imoabc_boa_step(&boa);
-            if (st == IMOABC_OK && o.deadline_ms > 0.0 && now_ms() - t0 >= o.deadline_ms) {
-                out.hit_deadline = 1;
-                break;
-            }
+    }
+    if (st == IMOABC_ERR_DONE || out->hit_deadline) {
+        st = imoabc_boa_result(&boa, &br);
+        *paths = st == IMOABC_OK ? malloc(((size_t)br.solutions + 1) * sizeof **paths) : NULL;
+        if (*paths == NULL) {
+            st = IMOABC_ERR_NOMEM;
+        } else {
+            st = imoabc_boa_front(&boa, *paths, br.solutions + 1, &n);
         }
-        if (st == IMOABC_ERR_DONE || out.hit_deadline) {
-            st = imoabc_boa_result(&boa, &br);
-            boa_paths = st == IMOABC_OK ? malloc(((size_t)br.solutions + 1) * sizeof *boa_paths) : NULL;
-            if (boa_paths == NULL) {
-                st = IMOABC_ERR_NOMEM;
-            } else {
-                st = imoabc_boa_front(&boa, boa_paths, br.solutions + 1, &n);
-            }
-            out.evaluations = br.expansions;
+        out->evaluations = br.expansions;
+    }
+    if (st != IMOABC_OK) {
+        fprintf(stderr, "imoabc-plan: BOA* on %s: %s\n", o->map, imoabc_status_str(st));
+        return exit_for_plan(st);
+    }
+    ideal.length = hypot(o->goal.x - o->start.x, o->goal.y - o->start.y);
+    ideal.safety = 0.0;
+    nadir = o->cfg.nadir;
+    if (!o->cfg.has_nadir) {
+        nadir.length = n > 0 ? 1.1 * (*paths)[n - 1].obj.length : 2.0 * ideal.length;
+        nadir.safety = n > 0 ? fmax(1.0, 1.1 * (*paths)[0].obj.safety) : 1.0;
+    }
+    out->paths = *paths;
+    out->count = n;
+    out->hv = front_hv(*paths, n, ideal, nadir, &out->knee);
+    out->iterations = 0;
+    return 0;
+}
+
+/* IMO-ABC, step by step until done or the deadline; *plan_buf (to be freed
+ * by the caller) holds the planner, and res points into it. */
+static imoabc_status_t run_imoabc(const options_t *o, const world_t *w, double t0,
+                                  unsigned char **plan_buf, imoabc_result_t *res,
+                                  int *hit_deadline)
+{
+    static imoabc_t pl;
+    size_t bytes = imoabc_planner_size(&o->cfg);
+    imoabc_status_t st;
+
+    *plan_buf = bytes ? malloc(bytes) : NULL;
+    if (*plan_buf == NULL) {
+        return IMOABC_ERR_NOMEM;
+    }
+    st = imoabc_planner_init(&pl, &o->cfg, &w->grid, o->start, o->goal, *plan_buf, bytes);
+    while (st == IMOABC_OK) {
+        double t_step = now_ms(), t_end;
+        st = imoabc_planner_step(&pl);
+        t_end = now_ms();
+        /* Stop when another step like this one would end past the deadline. */
+        if (st == IMOABC_OK && o->deadline_ms > 0.0 &&
+            t_end + (t_end - t_step) - t0 >= o->deadline_ms) {
+            *hit_deadline = 1;
+            break;
         }
-        if (st != IMOABC_OK) {
-            code = exit_for_plan(st);
-            fprintf(stderr, "imoabc-plan: BOA* on %s: %s\n", o.map, imoabc_status_str(st));
-            goto done;
-        }
-        ideal.length = hypot(o.goal.x - o.start.x, o.goal.y - o.start.y);
-        ideal.safety = 0.0;
-        nadir = o.cfg.nadir;
-        if (!o.cfg.has_nadir) {
-            nadir.length = n > 0 ? 1.1 * boa_paths[n - 1].obj.length : 2.0 * ideal.length;
-            nadir.safety = n > 0 ? fmax(1.0, 1.1 * boa_paths[0].obj.safety) : 1.0;
-        }
-        out.paths = boa_paths;
-        out.count = n;
-        out.hv = front_hv(boa_paths, n, ideal, nadir, &out.knee);
-        out.iterations = 0;
-    } else if (strcmp(o.algo, "nsga2") == 0 || strcmp(o.algo, "mopso") == 0) {
-        st = run_baseline(&o, &grid, t0, &plan_buf, &res, &out.hit_deadline);
-        if (st != IMOABC_OK) {
-            code = exit_for_plan(st);
-            fprintf(stderr, "imoabc-plan: %s on %s: %s%s\n", algo_label(o.algo), o.map,
-                    imoabc_status_str(st), out.hit_deadline ? " (deadline reached)" : "");
-            goto done;
-        }
-        out.paths = res.paths;
-        out.count = res.count;
-        out.knee = res.knee;
-        out.hv = res.hypervolume;
-        out.iterations = res.iterations;
-        out.evaluations = res.evaluations;
-        out.hv_history = res.hv_history;
+    }
+    if (st == IMOABC_ERR_DONE) {
+        st = IMOABC_OK;
+    }
+    if (st == IMOABC_OK) {
+        st = imoabc_planner_result(&pl, res);
+    }
+    if (st == IMOABC_OK && res->count == 0) {
+        st = IMOABC_ERR_NO_PATH; /* deadline before the first path */
+    }
+    return st;
+}
+
+/* The one-line error for a planner that failed with st. */
+static void say_plan_failure(const options_t *o, const world_t *w, imoabc_status_t st,
+                             int hit_deadline)
+{
+    const imoabc_map_info_t *info = &w->info;
+
+    if (st == IMOABC_ERR_OUTSIDE || st == IMOABC_ERR_BLOCKED) {
+        int s_bad = st == IMOABC_ERR_OUTSIDE
+                        ? (o->start.x < info->origin_x || o->start.y < info->origin_y ||
+                           o->start.x > info->origin_x + info->width * info->resolution ||
+                           o->start.y > info->origin_y + info->height * info->resolution)
+                        : !imoabc_grid_point_free(&w->grid, o->start);
+        fprintf(stderr, "imoabc-plan: %s: %s (%.6g, %.6g) is %s\n", o->map,
+                s_bad ? "start" : "goal", s_bad ? o->start.x : o->goal.x,
+                s_bad ? o->start.y : o->goal.y,
+                st == IMOABC_ERR_OUTSIDE ? "outside the map" : "inside an obstacle");
+    } else if (st == IMOABC_ERR_NO_PATH) {
+        fprintf(stderr, "imoabc-plan: %s: no collision-free path from (%.6g, %.6g) to "
+                "(%.6g, %.6g)%s\n", o->map, o->start.x, o->start.y, o->goal.x, o->goal.y,
+                hit_deadline ? " before the deadline" : "");
     } else {
-        plan_bytes = imoabc_planner_size(&o.cfg);
-        plan_buf = plan_bytes ? malloc(plan_bytes) : NULL;
-        if (plan_buf == NULL) {
-            free(buf);
+        fprintf(stderr, "imoabc-plan: %s: %s\n", o->map, imoabc_status_str(st));
+    }
+}
+
+/* The summary on stdout. */
+static void print_summary(const options_t *o, const world_t *w, const outcome_t *out)
+{
+    printf("map         %s (%s, %d x %d cells, %g units a cell)\n", o->map, w->info.name,
+           (int)w->info.width, (int)w->info.height, w->info.resolution);
+    printf("task        (%.6g, %.6g) -> (%.6g, %.6g), algorithm %s\n", o->start.x, o->start.y,
+           o->goal.x, o->goal.y, algo_label(o->algo));
+    printf("solutions   %d\n", (int)out->count);
+    if (out->count > 0) {
+        printf("shortest    length %.2f  safety %.2f\n", out->paths[0].obj.length,
+               out->paths[0].obj.safety);
+        printf("knee        length %.2f  safety %.2f\n", out->paths[out->knee].obj.length,
+               out->paths[out->knee].obj.safety);
+        printf("safest      length %.2f  safety %.2f\n", out->paths[out->count - 1].obj.length,
+               out->paths[out->count - 1].obj.safety);
+    }
+    printf("Hv          %.4f%s\n", out->hv,
+           o->cfg.has_nadir ? "" : " (nadir frozen from this run)");
+    if (strcmp(o->algo, "boa") == 0) {
+        printf("expansions  %lld\n", (long long)out->evaluations);
+    } else {
+        printf("iterations  %d\nevaluations %lld\n", (int)out->iterations,
+               (long long)out->evaluations);
+    }
+    printf("wall time   %.2f ms%s\n", out->wall_ms,
+           out->hit_deadline ? " (deadline reached)" : "");
+}
+
+/* The files the options ask for. Returns 0 or the exit code, having said
+ * why. */
+static int write_outputs(const options_t *o, const world_t *w, const outcome_t *out)
+{
+    if (o->front_csv != NULL && !write_front_csv(o->front_csv, out)) {
+        return fail(EXIT_OUTPUT, "cannot write %s: %s", o->front_csv, strerror(errno));
+    }
+    if (o->paths_csv != NULL && !write_paths_csv(o->paths_csv, out)) {
+        return fail(EXIT_OUTPUT, "cannot write %s: %s", o->paths_csv, strerror(errno));
+    }
+    if (o->hv_csv != NULL && out->hv_history == NULL) {
+        return fail(EXIT_USAGE, "--hv-csv: %s records no Hv history", o->algo);
+    }
+    if (o->hv_csv != NULL && !write_hv_csv(o->hv_csv, out)) {
+        return fail(EXIT_OUTPUT, "cannot write %s: %s", o->hv_csv, strerror(errno));
+    }
+    if (o->png != NULL) {
+        char err[256], title[160];
+        imoabc_status_t st;
+        snprintf(title, sizeof title, "%s - %s, %d Pareto paths", w->info.name,
+                 algo_label(o->algo), (int)out->count);
+        st = imoabc_render_plan_png(o->png, &w->grid, o->start, o->goal, out->paths, out->count,
+                                    out->knee, title, o->png_width, err, sizeof err);
+        if (st != IMOABC_OK) {
+            return fail(st == IMOABC_ERR_IO ? EXIT_OUTPUT : EXIT_INTERNAL,
+                        "cannot render %s: %s", o->png, err);
+        }
+    }
+    return 0;
+}
+
+/* Plan with the chosen algorithm into out. Returns 0 or the exit code,
+ * having said why; *plan_buf and *boa_paths to be freed by the caller. */
+static int plan(const options_t *o, const world_t *w, unsigned char **plan_buf,
+                imoabc_path_t **boa_paths, outcome_t *out)
+{
+    static imoabc_result_t res;
+    double t0 = now_ms();
+    imoabc_status_t st;
+    int code;
+
+    if (strcmp(o->algo, "boa") == 0) {
+        code = run_boa(o, w, t0, plan_buf, boa_paths, out);
+        out->wall_ms = now_ms() - t0;
+        return code;
+    }
+    if (strcmp(o->algo, "nsga2") == 0 || strcmp(o->algo, "mopso") == 0) {
+        st = run_baseline(o, &w->grid, t0, plan_buf, &res, &out->hit_deadline);
+        if (st != IMOABC_OK) {
+            fprintf(stderr, "imoabc-plan: %s on %s: %s%s\n", algo_label(o->algo), o->map,
+                    imoabc_status_str(st), out->hit_deadline ? " (deadline reached)" : "");
+            return exit_for_plan(st);
+        }
+    } else {
+        st = run_imoabc(o, w, t0, plan_buf, &res, &out->hit_deadline);
+        if (st == IMOABC_ERR_NOMEM && *plan_buf == NULL) {
             return fail(EXIT_CAPACITY, "no memory for the planner");
         }
-        st = imoabc_planner_init(&pl, &o.cfg, &grid, o.start, o.goal, plan_buf, plan_bytes);
-        while (st == IMOABC_OK) {
-            double t_step = now_ms(), t_end;
-            st = imoabc_planner_step(&pl);
-            t_end = now_ms();
-            /* Stop when another step like this one would end past the deadline. */
-            if (st == IMOABC_OK && o.deadline_ms > 0.0 &&
-                t_end + (t_end - t_step) - t0 >= o.deadline_ms) {
-                out.hit_deadline = 1;
-                break;
-            }
-        }
-        if (st == IMOABC_ERR_DONE) {
-            st = IMOABC_OK;
-        }
-        if (st == IMOABC_OK) {
-            st = imoabc_planner_result(&pl, &res);
-        }
-        if (st == IMOABC_OK && res.count == 0) {
-            st = IMOABC_ERR_NO_PATH; /* deadline before the first path */
-        }
         if (st != IMOABC_OK) {
-            code = exit_for_plan(st);
-            if (st == IMOABC_ERR_OUTSIDE || st == IMOABC_ERR_BLOCKED) {
-                int s_bad = st == IMOABC_ERR_OUTSIDE
-                                ? (o.start.x < info.origin_x || o.start.y < info.origin_y ||
-                                   o.start.x > info.origin_x + info.width * info.resolution ||
-                                   o.start.y > info.origin_y + info.height * info.resolution)
-                                : !imoabc_grid_point_free(&grid, o.start);
-                snprintf(msg, sizeof msg, "%s (%.6g, %.6g) is %s", s_bad ? "start" : "goal",
-                         s_bad ? o.start.x : o.goal.x, s_bad ? o.start.y : o.goal.y,
-                         st == IMOABC_ERR_OUTSIDE ? "outside the map" : "inside an obstacle");
-                fprintf(stderr, "imoabc-plan: %s: %s\n", o.map, msg);
-            } else if (st == IMOABC_ERR_NO_PATH) {
-                fprintf(stderr, "imoabc-plan: %s: no collision-free path from (%.6g, %.6g) to "
-                        "(%.6g, %.6g)%s\n", o.map, o.start.x, o.start.y, o.goal.x, o.goal.y,
-                        out.hit_deadline ? " before the deadline" : "");
-            } else {
-                fprintf(stderr, "imoabc-plan: %s: %s\n", o.map, imoabc_status_str(st));
-            }
-            goto done;
-        }
-        out.paths = res.paths;
-        out.count = res.count;
-        out.knee = res.knee;
-        out.hv = res.hypervolume;
-        out.iterations = res.iterations;
-        out.evaluations = res.evaluations;
-        out.hv_history = res.hv_history;
-    }
-    out.wall_ms = now_ms() - t0;
-    if (!o.quiet) {
-        printf("map         %s (%s, %d x %d cells, %g units a cell)\n", o.map, info.name,
-               (int)info.width, (int)info.height, info.resolution);
-        printf("task        (%.6g, %.6g) -> (%.6g, %.6g), algorithm %s\n", o.start.x, o.start.y,
-               o.goal.x, o.goal.y, algo_label(o.algo));
-        printf("solutions   %d\n", (int)out.count);
-        if (out.count > 0) {
-            printf("shortest    length %.2f  safety %.2f\n", out.paths[0].obj.length,
-                   out.paths[0].obj.safety);
-            printf("knee        length %.2f  safety %.2f\n", out.paths[out.knee].obj.length,
-                   out.paths[out.knee].obj.safety);
-            printf("safest      length %.2f  safety %.2f\n", out.paths[out.count - 1].obj.length,
-                   out.paths[out.count - 1].obj.safety);
-        }
-        printf("Hv          %.4f%s\n", out.hv, o.cfg.has_nadir ? "" : " (nadir frozen from this run)");
-        if (strcmp(o.algo, "boa") == 0) {
-            printf("expansions  %lld\n", (long long)out.evaluations);
-        } else {
-            printf("iterations  %d\nevaluations %lld\n", (int)out.iterations,
-                   (long long)out.evaluations);
-        }
-        printf("wall time   %.2f ms%s\n", out.wall_ms, out.hit_deadline ? " (deadline reached)" : "");
-    }
-    if (o.front_csv != NULL && !write_front_csv(o.front_csv, &out)) {
-        code = fail(EXIT_OUTPUT, "cannot write %s: %s", o.front_csv, strerror(errno));
-        goto done;
-    }
-    if (o.paths_csv != NULL && !write_paths_csv(o.paths_csv, &out)) {
-        code = fail(EXIT_OUTPUT, "cannot write %s: %s", o.paths_csv, strerror(errno));
-        goto done;
-    }
-    if (o.hv_csv != NULL && out.hv_history == NULL) {
-        code = fail(EXIT_USAGE, "--hv-csv: %s records no Hv history", o.algo);
-        goto done;
-    }
-    if (o.hv_csv != NULL && !write_hv_csv(o.hv_csv, &out)) {
-        code = fail(EXIT_OUTPUT, "cannot write %s: %s", o.hv_csv, strerror(errno));
-        goto done;
-    }
-    if (o.png != NULL) {
-        char err[256], title[160];
-        snprintf(title, sizeof title, "%s - %s, %d Pareto paths", info.name,
-                 algo_label(o.algo), (int)out.count);
-        st = imoabc_render_plan_png(o.png, &grid, o.start, o.goal, out.paths, out.count, out.knee,
-                                    title, o.png_width, err, sizeof err);
-        if (st != IMOABC_OK) {
-            code = fail(st == IMOABC_ERR_IO ? EXIT_OUTPUT : EXIT_INTERNAL, "cannot render %s: %s",
-                        o.png, err);
-            goto done;
+            say_plan_failure(o, w, st, out->hit_deadline);
+            return exit_for_plan(st);
         }
     }
-done:
+    out->paths = res.paths;
+    out->count = res.count;
+    out->knee = res.knee;
+    out->hv = res.hypervolume;
+    out->iterations = res.iterations;
+    out->evaluations = res.evaluations;
+    out->hv_history = res.hv_history;
+    out->wall_ms = now_ms() - t0;
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    options_t o;
+    world_t w;
+    outcome_t out;
+    unsigned char *plan_buf = NULL;
+    imoabc_path_t *boa_paths = NULL;
+    int code = parse_args(argc, argv, &o);
+
+    if (code != 0) {
+        return code;
+    }
+    memset(&w, 0, sizeof w);
+    memset(&out, 0, sizeof out);
+    code = load_world(&o, &w);
+    if (code == 0) {
+        code = plan(&o, &w, &plan_buf, &boa_paths, &out);
+    }
+    if (code == 0) {
+        if (!o.quiet) {
+            print_summary(&o, &w, &out);
+        }
+        code = write_outputs(&o, &w, &out);
+    }
     free(boa_paths);
     free(plan_buf);
-    free(buf);
+    free(w.buf);
     return code;
 }
