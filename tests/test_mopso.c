@@ -19,58 +19,12 @@
 #define HEAPCOUNT_WRAP_FREE
 #include "support/heapcount.h"
 #include "support/frontcheck.h"
+#include "support/worlds.h"
 
 /* ---- fixtures ------------------------------------------------------------ */
 
-static unsigned char gridbuf[1 << 20];
 static unsigned char psbuf[1 << 23];
 static imoabc_mopso_t ps; /* large: static, not on the stack */
-
-static imoabc_point_t P(double x, double y)
-{
-    imoabc_point_t p;
-    p.x = x;
-    p.y = y;
-    return p;
-}
-
-static void finalize(imoabc_grid_t *g)
-{
-    imoabc_inflation_t inf;
-    imoabc_inflation_default(&inf);
-    assert_int_equal(imoabc_grid_finalize(g, &inf), IMOABC_OK);
-}
-
-/* 300 x 90 units, walls below y = 30 and above y = 60: a 3-cell corridor
- * whose middle row (y 40..50) costs 0.4 and its sides 0.7. From (25, 45)
- * to (275, 45) the straight line crosses 26 cells of the middle row; any
- * other path is longer and crosses at least as many cells, none cheaper:
- * the front is the one point (250, 26 * 0.4). */
-static imoabc_grid_t corridor(void)
-{
-    imoabc_grid_t g;
-    assert_int_equal(imoabc_grid_init(&g, 30, 9, 10.0, 0.0, 0.0, gridbuf, sizeof gridbuf),
-                     IMOABC_OK);
-    assert_int_equal(imoabc_grid_add_rect(&g, 0, 0, 300, 30), IMOABC_OK);
-    assert_int_equal(imoabc_grid_add_rect(&g, 0, 60, 300, 90), IMOABC_OK);
-    finalize(&g);
-    return g;
-}
-
-/* 300 x 200 units, one block from y = 50 to y = 170 across x 100..200.
- * Start and goal at y = 130: the short way is over the block through a
- * 3-cell gap (inflation cost all the way), the long way under it, where
- * the rows below y = 20 are more than 3 cells from the block and cost 0.
- * Both are on the front: over is the shortest, under the safest. */
-static imoabc_grid_t two_routes(void)
-{
-    imoabc_grid_t g;
-    assert_int_equal(imoabc_grid_init(&g, 30, 20, 10.0, 0.0, 0.0, gridbuf, sizeof gridbuf),
-                     IMOABC_OK);
-    assert_int_equal(imoabc_grid_add_rect(&g, 100, 50, 200, 170), IMOABC_OK);
-    finalize(&g);
-    return g;
-}
 
 static imoabc_mopso_config_t small_config(uint64_t seed)
 {
@@ -88,26 +42,6 @@ static void run(const imoabc_mopso_config_t *cfg, const imoabc_grid_t *g, imoabc
     assert_int_equal(imoabc_mopso_init(&ps, cfg, g, s, t, psbuf, sizeof psbuf), IMOABC_OK);
     assert_int_equal(imoabc_mopso_run(&ps), IMOABC_OK);
     assert_int_equal(imoabc_mopso_result(&ps, res), IMOABC_OK);
-}
-
-static double max_y(const imoabc_path_t *p)
-{
-    double m = -HUGE_VAL;
-    int i;
-    for (i = 0; i < p->count; ++i) {
-        m = fmax(m, p->pt[i].y);
-    }
-    return m;
-}
-
-static double min_y(const imoabc_path_t *p)
-{
-    double m = HUGE_VAL;
-    int i;
-    for (i = 0; i < p->count; ++i) {
-        m = fmin(m, p->pt[i].y);
-    }
-    return m;
 }
 
 /* ---- tests ----------------------------------------------------------------- */
