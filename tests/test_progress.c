@@ -1,6 +1,6 @@
 /* test_progress.c - the step protocol the population planners share, worked
- * by hand: the gate, a failing initial step, three search iterations and a
- * failing one. */
+ * by hand: the gate, a failing initial step, the start of the search, three
+ * search iterations and a failing one. */
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -64,7 +64,10 @@ static void test_iterations_count_record_and_end(void **state)
     (void)state;
     make_front(&f);
     imoabc_progress_start(&p);
-    p.phase = IMOABC_PHASE_SEARCH; /* as a planner's finished init leaves it */
+    imoabc_progress_search(&p, &f);
+    assert_int_equal(p.phase, IMOABC_PHASE_SEARCH);
+    assert_true(f.hv_history[0] >= 0.0); /* the initial population's Hv */
+    assert_true(f.hv_history[1] < 0.0);
     assert_int_equal(imoabc_progress_iteration_done(&p, IMOABC_OK, &f, MAX_IT), IMOABC_OK);
     assert_int_equal(p.iteration, 1);
     assert_true(f.hv_history[1] >= 0.0);
@@ -87,7 +90,7 @@ static void test_iteration_failure_is_not_counted(void **state)
     (void)state;
     make_front(&f);
     imoabc_progress_start(&p);
-    p.phase = IMOABC_PHASE_SEARCH;
+    imoabc_progress_search(&p, &f);
     assert_int_equal(imoabc_progress_iteration_done(&p, IMOABC_OK, &f, MAX_IT), IMOABC_OK);
     assert_int_equal(imoabc_progress_iteration_done(&p, IMOABC_ERR_COLLISION, &f, MAX_IT),
                      IMOABC_ERR_COLLISION);

@@ -469,8 +469,7 @@ static void nadir_from_swarm(imoabc_mopso_t *ps)
 
 static void finish_init(imoabc_mopso_t *ps)
 {
-    imoabc_front_record(&ps->front, 0);
-    ps->progress.phase = IMOABC_PHASE_SEARCH;
+    imoabc_progress_search(&ps->progress, &ps->front);
 }
 
 static imoabc_status_t init_step(imoabc_mopso_t *ps)

@@ -473,8 +473,7 @@ static void finish_init(imoabc_nsga2_t *ga)
         ga->parent[i] = i;
     }
     sort_rank_crowd(ga, ga->parent, n);
-    imoabc_front_record(&ga->front, 0);
-    ga->progress.phase = IMOABC_PHASE_SEARCH;
+    imoabc_progress_search(&ga->progress, &ga->front);
 }
 
 static imoabc_status_t init_step(imoabc_nsga2_t *ga)

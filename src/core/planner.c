@@ -443,8 +443,7 @@ static void finish_init(imoabc_t *pl)
         }
         imoabc_front_set_nadir_from_worst(&pl->front, ml, ms);
     }
-    imoabc_front_record(&pl->front, 0);
-    pl->progress.phase = IMOABC_PHASE_SEARCH;
+    imoabc_progress_search(&pl->progress, &pl->front);
 }
 
 static imoabc_status_t init_step(imoabc_t *pl)

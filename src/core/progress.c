@@ -24,6 +24,12 @@ imoabc_status_t imoabc_progress_init_done(imoabc_progress_t *p, imoabc_status_t 
     return st;
 }
 
+void imoabc_progress_search(imoabc_progress_t *p, imoabc_front_t *front)
+{
+    imoabc_front_record(front, 0);
+    p->phase = IMOABC_PHASE_SEARCH;
+}
+
 imoabc_status_t imoabc_progress_iteration_done(imoabc_progress_t *p, imoabc_status_t st,
                                                imoabc_front_t *front, int32_t max_iterations)
 {

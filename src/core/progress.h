@@ -26,6 +26,10 @@ imoabc_status_t imoabc_progress_gate(const imoabc_progress_t *p);
 /* Settles an initialisation step whose work returned st; returns st. */
 imoabc_status_t imoabc_progress_init_done(imoabc_progress_t *p, imoabc_status_t st);
 
+/* Ends initialisation: front records the initial population's Hv as
+ * iteration 0, and the search begins. */
+void imoabc_progress_search(imoabc_progress_t *p, imoabc_front_t *front);
+
 /* Settles a search iteration whose work returned st: an error sticks and is
  * returned; else the iteration counts, front records its Hv, and the last
  * of max_iterations ends the search (IMOABC_ERR_DONE). */
