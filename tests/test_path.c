@@ -185,6 +185,20 @@ static void test_joint_rule(void **state)
     close_to(p.obj.length, 4.0, 1e-12);
     close_to(p.obj.safety, lc(&g, 0, 0) + lc(&g, 1, 0) + lc(&g, 2, 0) + lc(&g, 2, 1) + lc(&g, 2, 2),
              1e-12);
+    /* The same from the segments' summaries. */
+    {
+        imoabc_seg_summary_t sums[IMOABC_MAX_PATH_POINTS - 1];
+        imoabc_path_t q = p;
+        assert_int_equal(imoabc_path_evaluate_summed(&g, &q, NULL, sums), IMOABC_OK);
+        assert_int_equal(sums[0].first_cell, 0);
+        assert_int_equal(sums[0].last_cell, 2);
+        assert_int_equal(sums[1].first_cell, 2); /* the joint's cell, counted once */
+        assert_int_equal(sums[1].last_cell, 8);
+        close_to(sums[1].first_cost, lc(&g, 2, 0), 0.0);
+        q.obj.safety = -1.0;
+        imoabc_path_objectives(&q, sums);
+        assert_true(q.obj.safety == p.obj.safety && q.obj.length == p.obj.length);
+    }
     /* A joint on a cell edge separates two different cells: no discount. */
     p.pt[1] = P(2.0, 0.5);
     p.pt[2] = P(2.0, 0.5 + 1e-3);
@@ -212,6 +226,23 @@ static void test_evaluate_errors(void **state)
     close_to(p.obj.length, -1.0, 0.0); /* untouched on error */
     p.pt[1] = P(NAN, 2.5);
     assert_int_equal(imoabc_path_evaluate(&g, &p), IMOABC_ERR_INVAL);
+    {
+        /* A colliding or bad segment has no summary, and leaves *out alone. */
+        imoabc_seg_summary_t s, sums[IMOABC_MAX_PATH_POINTS - 1];
+        s.cost = 7.0;
+        s.first_cell = 99;
+        assert_int_equal(imoabc_segment_summary(&g, P(0.5, 0.5), P(2.5, 2.5), NULL, &s), 0);
+        assert_int_equal(imoabc_segment_summary(&g, P(0.5, 0.5), P(NAN, 2.5), NULL, &s), 0);
+        assert_int_equal(imoabc_segment_summary(&g, P(0.5, 0.5), P(0.5, 2.5), NULL, NULL), 0);
+        assert_true(s.cost == 7.0 && s.first_cell == 99);
+        assert_int_equal(imoabc_segment_summary(&g, P(0.5, 0.5), P(0.5, 2.5), NULL, &s), 1);
+        assert_int_equal(s.first_cell, 0);
+        assert_int_equal(s.last_cell, 6);
+        p.pt[1] = P(0.5, 2.5);
+        assert_int_equal(imoabc_path_evaluate_summed(&g, &p, NULL, NULL), IMOABC_ERR_INVAL);
+        p.pt[1] = P(2.5, 2.5);
+        assert_int_equal(imoabc_path_evaluate_summed(&g, &p, NULL, sums), IMOABC_ERR_COLLISION);
+    }
     assert_int_equal(imoabc_segcache_init(NULL, entries, 64), IMOABC_ERR_INVAL);
     assert_int_equal(imoabc_segcache_init(NULL, entries, 63), IMOABC_ERR_INVAL);
 }
@@ -283,6 +314,24 @@ static void test_against_checker(void **state)
                 assert_int_equal(imoabc_path_evaluate_cached(&g, &q, &cache), IMOABC_OK);
                 assert_true(q.obj.safety == p.obj.safety);
                 close_to(p.obj.length, imoabc_path_length(&p), 0.0);
+                {
+                    /* Summaries, through the cache or not, give the same. */
+                    imoabc_seg_summary_t sums[IMOABC_MAX_PATH_POINTS - 1], one;
+                    assert_int_equal(imoabc_path_evaluate_summed(&g, &q, &cache, sums),
+                                     IMOABC_OK);
+                    assert_true(q.obj.safety == p.obj.safety);
+                    for (k = 0; k + 1 < p.count; ++k) {
+                        assert_int_equal(
+                            imoabc_segment_summary(&g, p.pt[k], p.pt[k + 1], NULL, &one), 1);
+                        assert_true(one.cost == sums[k].cost &&
+                                    one.first_cost == sums[k].first_cost &&
+                                    one.first_cell == sums[k].first_cell &&
+                                    one.last_cell == sums[k].last_cell);
+                    }
+                    q.obj.safety = -1.0;
+                    imoabc_path_objectives(&q, sums);
+                    assert_true(q.obj.safety == p.obj.safety && q.obj.length == p.obj.length);
+                }
                 {
                     int ok = 1;
                     for (k = 0; k + 1 < p.count; ++k) {

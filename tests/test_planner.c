@@ -141,6 +141,63 @@ static void test_ablations(void **state)
     }
 }
 
+/* Candidates are evaluated from the segment summaries their operators
+ * keep. After every step, each source's objectives must equal a full
+ * evaluation of its points, and each kept summary a fresh trace of its
+ * segment: a summary gone stale would show here. All ablations, and a
+ * seeded start (whose seed path has a repeated point). */
+static void test_sources_match_their_points(void **state)
+{
+    imoabc_grid_t g = two_routes();
+    uint32_t modes[4] = {0u, IMOABC_ABLATE_NH, IMOABC_ABLATE_NV, IMOABC_ABLATE_NG};
+    imoabc_path_t seed;
+    int m, steps = 0;
+    (void)state;
+    seed.count = 5;
+    seed.pt[0] = P(20, 100);
+    seed.pt[1] = P(60, 185);
+    seed.pt[2] = P(60, 185);
+    seed.pt[3] = P(240, 185);
+    seed.pt[4] = P(280, 100);
+    for (m = 0; m < 4; ++m) {
+        imoabc_config_t cfg = small_config(31 + (uint64_t)m);
+        imoabc_t pl;
+        imoabc_status_t st = IMOABC_OK;
+        int32_t accepted;
+        cfg.ablation = modes[m];
+        cfg.limit = 3; /* scouts early and often */
+        assert_int_equal(imoabc_planner_init(&pl, &cfg, &g, P(20, 100), P(280, 100), planbuf,
+                                             sizeof planbuf),
+                         IMOABC_OK);
+        assert_int_equal(imoabc_planner_seed(&pl, &seed, 1, &accepted), IMOABC_OK);
+        assert_int_equal(accepted, 1);
+        while (st == IMOABC_OK) {
+            int32_t i, k;
+            st = imoabc_planner_step(&pl);
+            ++steps;
+            for (i = 0; i < pl.filled; ++i) {
+                const imoabc_path_t *src = &pl.pop[i].path;
+                const imoabc_seg_summary_t *sums =
+                    pl.sums + (size_t)i * (IMOABC_MAX_PATH_POINTS - 1);
+                imoabc_path_t fresh = *src;
+                assert_int_equal(imoabc_path_evaluate(&g, &fresh), IMOABC_OK);
+                assert_true(fresh.obj.length == src->obj.length);
+                assert_true(fresh.obj.safety == src->obj.safety);
+                for (k = 0; k + 1 < src->count; ++k) {
+                    imoabc_trace_t tr;
+                    assert_int_equal(
+                        imoabc_segment_trace(&g, src->pt[k], src->pt[k + 1], &tr), IMOABC_OK);
+                    assert_true(sums[k].cost == tr.cost && sums[k].first_cost == tr.first_cost);
+                    assert_int_equal(sums[k].first_cell, tr.first_cell);
+                    assert_int_equal(sums[k].last_cell, tr.last_cell);
+                }
+            }
+        }
+        assert_int_equal(st, IMOABC_ERR_DONE);
+    }
+    assert_true(steps > 4 * 30);
+}
+
 /* Stop early, as a deadline would: the archive so far is a valid result. */
 static void test_anytime(void **state)
 {
@@ -373,7 +430,7 @@ int main(void)
         cmocka_unit_test(test_deterministic),    cmocka_unit_test(test_ablations),
         cmocka_unit_test(test_anytime),          cmocka_unit_test(test_seed),
         cmocka_unit_test(test_no_heap_in_step),  cmocka_unit_test(test_robot_radius),
-        cmocka_unit_test(test_errors),
+        cmocka_unit_test(test_errors),           cmocka_unit_test(test_sources_match_their_points),
     };
     return cmocka_run_group_tests_name("planner", tests, NULL, NULL);
 }

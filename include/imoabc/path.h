@@ -96,6 +96,37 @@ imoabc_status_t imoabc_path_evaluate_cached(const imoabc_grid_t *grid, imoabc_pa
 int32_t imoabc_segment_free_cached(const imoabc_grid_t *grid, imoabc_point_t a,
                                    imoabc_point_t b, imoabc_segcache_t *cache);
 
+/* What a path's safety needs from one segment's trace: its cost, and its
+ * first and last crossed cells for the joint-cell rule. A search keeps one
+ * per segment next to each path it changes, so that a candidate's objectives
+ * are a sum over its segments and no unchanged segment is looked up again.
+ * Summaries are only valid for the grid they were traced on. */
+typedef struct {
+    double cost;        /* sum of crossed cells' costs */
+    double first_cost;  /* cost charged for first_cell */
+    int32_t first_cell; /* index of the first crossed cell, -1 when none */
+    int32_t last_cell;  /* index of the last crossed cell, -1 when none */
+} imoabc_seg_summary_t;
+
+/* 1 when segment a-b is collision-free, with its summary in *out (0, and
+ * *out unchanged, when it collides or the input is bad). The same walk as
+ * imoabc_segment_trace, through cache when it is not NULL: worth it for a
+ * segment that may have been checked before. */
+int32_t imoabc_segment_summary(const imoabc_grid_t *grid, imoabc_point_t a, imoabc_point_t b,
+                               imoabc_segcache_t *cache, imoabc_seg_summary_t *out);
+
+/* imoabc_path_evaluate_cached that also writes the summary of segment k
+ * (points k, k + 1) to sums[k], k = 0 .. count - 2. sums holds at least
+ * IMOABC_MAX_PATH_POINTS - 1 elements. Errors as imoabc_path_evaluate. */
+imoabc_status_t imoabc_path_evaluate_summed(const imoabc_grid_t *grid, imoabc_path_t *path,
+                                            imoabc_segcache_t *cache,
+                                            imoabc_seg_summary_t *sums);
+
+/* path->obj from the summaries of its count - 1 segments: bit for bit what
+ * imoabc_path_evaluate gives when the summaries are those of the path's
+ * segments. Nothing is checked: the caller keeps them in step. */
+void imoabc_path_objectives(imoabc_path_t *path, const imoabc_seg_summary_t *sums);
+
 /* Euclidean length of the polyline, map units. */
 double imoabc_path_length(const imoabc_path_t *path);
 

@@ -119,6 +119,7 @@ typedef struct {
     /* Storage carved from the caller's buffer. */
     imoabc_source_t *pop;    /* cfg.population sources */
     imoabc_path_t *work;     /* scratch paths */
+    imoabc_seg_summary_t *sums; /* segment summaries of the sources and work paths */
     imoabc_rrt_node_t *nodes;
     imoabc_point_t *chain;   /* RRT path extraction */
     int32_t *bins;           /* RRT nearest-neighbour index */

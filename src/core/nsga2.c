@@ -306,7 +306,8 @@ static void mutate(imoabc_nsga2_t *ga, imoabc_path_t *p)
     int32_t kind = rng_below(ga, 3);
 
     if (kind == 0) {
-        (void)imoabc_op_fixed_move(&o, p, ga->cfg.mutation_radius_cells * ga->grid->resolution,
+        (void)imoabc_op_fixed_move(&o, p, NULL,
+                                   ga->cfg.mutation_radius_cells * ga->grid->resolution,
                                    ga->cfg.mutation_tries);
     } else if (kind == 1) {
         (void)mutate_insert(ga, &o, p);
@@ -320,7 +321,7 @@ static void refine(imoabc_nsga2_t *ga, imoabc_path_t *p)
     imoabc_ops_t o = ops_of(ga);
 
     if (imoabc_rng_uniform(&ga->rng) < ga->cfg.refine_prob) {
-        (void)imoabc_op_shorten(&o, p);
+        (void)imoabc_op_shorten(&o, p, NULL);
     }
     if (imoabc_rng_uniform(&ga->rng) < ga->cfg.refine_prob) {
         (void)refine_clearance(ga, p);
@@ -554,7 +555,7 @@ static imoabc_status_t generation(imoabc_nsga2_t *ga)
         imoabc_path_t *c = &ga->pool[ga->idx2[i]];
         imoabc_status_t st;
         if (!(imoabc_rng_uniform(&ga->rng) < ga->cfg.crossover_prob) ||
-            !imoabc_op_cross(&o, &ga->pool[a], &ga->pool[b], c)) {
+            !imoabc_op_cross(&o, &ga->pool[a], NULL, &ga->pool[b], NULL, c, NULL)) {
             imoabc_path_copy(c, &ga->pool[a]);
         }
         if (imoabc_rng_uniform(&ga->rng) < ga->cfg.mutation_prob) {

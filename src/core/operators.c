@@ -46,6 +46,26 @@ static int32_t path_seg_free(const imoabc_ops_t *ops, imoabc_point_t a, imoabc_p
     return imoabc_segment_free_cached(ops->grid, a, b, ops->cache);
 }
 
+/* The same check for an operator that keeps its path's segment summaries
+ * (sum != NULL): the walk that proves the segment free also gives its
+ * summary. Shortening and crossing test the same pairs of points again and
+ * again while their paths stay unchanged, so they go through the cache. */
+static int32_t seg_free_into(const imoabc_ops_t *ops, imoabc_point_t a, imoabc_point_t b,
+                             imoabc_seg_summary_t *sum)
+{
+    return sum != NULL ? imoabc_segment_summary(ops->grid, a, b, ops->cache, sum)
+                       : path_seg_free(ops, a, b);
+}
+
+/* For a point the local search has just drawn: no segment to it was ever
+ * walked, so with summaries the cache is skipped, lookup and store. */
+static int32_t drawn_seg_free(const imoabc_ops_t *ops, imoabc_point_t a, imoabc_point_t b,
+                              imoabc_seg_summary_t *sum)
+{
+    return sum != NULL ? imoabc_segment_summary(ops->grid, a, b, NULL, sum)
+                       : path_seg_free(ops, a, b);
+}
+
 /* A new point must be free before any segment to it can be: this O(1) test
  * rejects most bad draws without walking a segment's cells. */
 static int32_t point_ok(const imoabc_ops_t *ops, imoabc_point_t p)
@@ -305,8 +325,10 @@ imoabc_status_t imoabc_op_random(const imoabc_ops_t *ops, imoabc_path_t *out)
 
 /* ---- path-shortening ---------------------------------------------------- */
 
-int32_t imoabc_op_shorten(const imoabc_ops_t *ops, imoabc_path_t *path)
+int32_t imoabc_op_shorten(const imoabc_ops_t *ops, imoabc_path_t *path,
+                          imoabc_seg_summary_t *sums)
 {
+    imoabc_seg_summary_t joined;
     int32_t i, j, k, m;
 
     if (path->count < 3) {
@@ -314,8 +336,15 @@ int32_t imoabc_op_shorten(const imoabc_ops_t *ops, imoabc_path_t *path)
     }
     i = (int32_t)imoabc_rng_below(ops->rng, (uint32_t)(path->count - 2));
     j = i + 2 + (int32_t)imoabc_rng_below(ops->rng, (uint32_t)(path->count - i - 2));
-    if (!path_seg_free(ops, path->pt[i], path->pt[j])) {
+    if (!seg_free_into(ops, path->pt[i], path->pt[j], sums != NULL ? &joined : NULL)) {
         return 0;
+    }
+    if (sums != NULL) {
+        /* Segment i now joins points i and j; segments j.. follow it. */
+        sums[i] = joined;
+        for (k = j; k + 1 < path->count; ++k) {
+            sums[i + 1 + (k - j)] = sums[k];
+        }
     }
     m = i + 1;
     for (k = j; k < path->count; ++k) {
@@ -327,9 +356,40 @@ int32_t imoabc_op_shorten(const imoabc_ops_t *ops, imoabc_path_t *path)
 
 /* ---- path-crossing ------------------------------------------------------ */
 
-int32_t imoabc_op_cross(const imoabc_ops_t *ops, const imoabc_path_t *a,
-                        const imoabc_path_t *b, imoabc_path_t *child)
+/* Summaries of a crossing child: a's segments up to the cut, the joint, and
+ * b's segments from its cut point on. A parent with repeated points loses
+ * them in the child (drop_repeats), which shifts its segments; that child's
+ * segments are traced again instead (they are free: they are a parent's). */
+static int32_t cross_sums(const imoabc_ops_t *ops, const imoabc_path_t *child, int32_t cut_a,
+                          const imoabc_seg_summary_t *as, int32_t cut_b, const imoabc_path_t *b,
+                          const imoabc_seg_summary_t *bs, const imoabc_seg_summary_t *joint,
+                          imoabc_seg_summary_t *cs)
 {
+    int32_t i, ok = 1;
+
+    if (child->count == cut_a + 1 + (b->count - cut_b)) {
+        for (i = 0; i < cut_a; ++i) {
+            cs[i] = as[i];
+        }
+        cs[cut_a] = *joint;
+        for (i = cut_b; i + 1 < b->count; ++i) {
+            cs[cut_a + 1 + (i - cut_b)] = bs[i];
+        }
+        return 1;
+    }
+    for (i = 0; i + 1 < child->count && ok; ++i) {
+        ok = imoabc_segment_summary(ops->grid, child->pt[i], child->pt[i + 1], ops->cache, &cs[i]);
+    }
+    return ok;
+}
+
+int32_t imoabc_op_cross(const imoabc_ops_t *ops, const imoabc_path_t *a,
+                        const imoabc_seg_summary_t *as, const imoabc_path_t *b,
+                        const imoabc_seg_summary_t *bs, imoabc_path_t *child,
+                        imoabc_seg_summary_t *cs)
+{
+    imoabc_seg_summary_t joint;
+    int32_t summed = as != NULL && bs != NULL && cs != NULL;
     int32_t perm[IMOABC_MAX_PATH_POINTS], order[IMOABC_MAX_PATH_POINTS];
     double d2[IMOABC_MAX_PATH_POINTS];
     int32_t na = a->count - 2, nb = b->count - 2, i, r;
@@ -365,7 +425,8 @@ int32_t imoabc_op_cross(const imoabc_ops_t *ops, const imoabc_path_t *a,
         for (k = 0; k < nb; ++k) {
             int32_t ib = order[k];
             int32_t n = perm[r] + 1 + (b->count - ib);
-            if (n > IMOABC_MAX_PATH_POINTS || !path_seg_free(ops, p, b->pt[ib])) {
+            if (n > IMOABC_MAX_PATH_POINTS ||
+                !seg_free_into(ops, p, b->pt[ib], summed ? &joint : NULL)) {
                 continue;
             }
             child->count = 0;
@@ -376,7 +437,8 @@ int32_t imoabc_op_cross(const imoabc_ops_t *ops, const imoabc_path_t *a,
                 child->pt[child->count++] = b->pt[i];
             }
             drop_repeats(child);
-            return 1;
+            /* Only a parent that does not match its summaries could fail. */
+            return !summed || cross_sums(ops, child, perm[r], as, ib, b, bs, &joint, cs);
         }
     }
     return 0;
@@ -411,10 +473,12 @@ static int32_t inside_map(const imoabc_ops_t *ops, imoabc_point_t q)
 }
 
 /* Move point i of path to a uniform random point of the disc of radius r
- * around it, keeping both adjacent segments free. Returns 1 on success. */
-static int32_t move_point(const imoabc_ops_t *ops, imoabc_path_t *path, int32_t i, double r,
-                          int32_t tries)
+ * around it, keeping both adjacent segments free (and, with sums, their
+ * summaries). Returns 1 on success. */
+static int32_t move_point(const imoabc_ops_t *ops, imoabc_path_t *path,
+                          imoabc_seg_summary_t *sums, int32_t i, double r, int32_t tries)
 {
+    imoabc_seg_summary_t in, out;
     imoabc_point_t p = path->pt[i];
     int32_t t;
 
@@ -423,16 +487,21 @@ static int32_t move_point(const imoabc_ops_t *ops, imoabc_path_t *path, int32_t 
         if (!inside_map(ops, q) || !point_ok(ops, q)) {
             continue;
         }
-        if (path_seg_free(ops, path->pt[i - 1], q) && path_seg_free(ops, q, path->pt[i + 1])) {
+        if (drawn_seg_free(ops, path->pt[i - 1], q, sums != NULL ? &in : NULL) &&
+            drawn_seg_free(ops, q, path->pt[i + 1], sums != NULL ? &out : NULL)) {
             path->pt[i] = q;
+            if (sums != NULL) {
+                sums[i - 1] = in;
+                sums[i] = out;
+            }
             return 1;
         }
     }
     return 0;
 }
 
-int32_t imoabc_op_vns(const imoabc_ops_t *ops, imoabc_path_t *path, double k_l, int32_t tries,
-                      double shorten_prob)
+int32_t imoabc_op_vns(const imoabc_ops_t *ops, imoabc_path_t *path, imoabc_seg_summary_t *sums,
+                      double k_l, int32_t tries, double shorten_prob)
 {
     double diag = sqrt(ops->world_w * ops->world_w + ops->world_h * ops->world_h);
     int32_t moved = 0, chosen = 0, i;
@@ -448,7 +517,7 @@ int32_t imoabc_op_vns(const imoabc_ops_t *ops, imoabc_path_t *path, double k_l, 
         if (r >= (double)IMOABC_CLEARANCE_NONE * 0.5) {
             r = diag;
         }
-        moved += move_point(ops, path, i, r, tries);
+        moved += move_point(ops, path, sums, i, r, tries);
     }
     if (chosen == 0 && path->count > 2) {
         /* "at least one point of each path" takes part (paper 4.3). */
@@ -458,16 +527,16 @@ int32_t imoabc_op_vns(const imoabc_ops_t *ops, imoabc_path_t *path, double k_l, 
         if (r >= (double)IMOABC_CLEARANCE_NONE * 0.5) {
             r = diag;
         }
-        moved += move_point(ops, path, i, r, tries);
+        moved += move_point(ops, path, sums, i, r, tries);
     }
     if (imoabc_rng_uniform(ops->rng) < shorten_prob) {
-        (void)imoabc_op_shorten(ops, path);
+        (void)imoabc_op_shorten(ops, path, sums);
     }
     return moved;
 }
 
-int32_t imoabc_op_fixed_move(const imoabc_ops_t *ops, imoabc_path_t *path, double radius,
-                             int32_t tries)
+int32_t imoabc_op_fixed_move(const imoabc_ops_t *ops, imoabc_path_t *path,
+                             imoabc_seg_summary_t *sums, double radius, int32_t tries)
 {
     int32_t i;
 
@@ -475,5 +544,5 @@ int32_t imoabc_op_fixed_move(const imoabc_ops_t *ops, imoabc_path_t *path, doubl
         return 0;
     }
     i = 1 + (int32_t)imoabc_rng_below(ops->rng, (uint32_t)(path->count - 2));
-    return move_point(ops, path, i, radius, tries);
+    return move_point(ops, path, sums, i, radius, tries);
 }

@@ -51,27 +51,40 @@ imoabc_status_t imoabc_op_random(const imoabc_ops_t *ops, imoabc_path_t *out);
 /* A uniform random point of the disc of radius r (map units) round c. */
 imoabc_point_t imoabc_draw_in_disc(imoabc_rng_t *rng, imoabc_point_t c, double r);
 
+/* Segment summaries. The operators below change an existing path. Given
+ * the summaries of its segments (sums[k] for points k, k + 1, as written by
+ * imoabc_path_evaluate_summed; room for IMOABC_MAX_PATH_POINTS - 1), they
+ * keep them in step with every change, and imoabc_path_objectives then
+ * evaluates the result without walking or looking up any segment again.
+ * With NULL summaries they check segments through ops->cache instead, for
+ * an evaluation through the cache afterwards. Either way the path, the
+ * draws and so the results are the same. */
+
 /* Path-shortening (paper 3.3): two random non-adjacent points joined when
  * the segment between them is free. Returns 1 when the path changed. */
-int32_t imoabc_op_shorten(const imoabc_ops_t *ops, imoabc_path_t *path);
+int32_t imoabc_op_shorten(const imoabc_ops_t *ops, imoabc_path_t *path,
+                          imoabc_seg_summary_t *sums);
 
 /* Path-crossing (paper 3.4): a random interior point of a joined to the
  * nearest interior point of b that it sees; the child is a's head and b's
- * tail. Returns 1 and writes child when a pair was found, 0 otherwise. */
+ * tail. Returns 1 and writes child when a pair was found, 0 otherwise.
+ * Summaries are kept when as, bs and cs are all given. */
 int32_t imoabc_op_cross(const imoabc_ops_t *ops, const imoabc_path_t *a,
-                        const imoabc_path_t *b, imoabc_path_t *child);
+                        const imoabc_seg_summary_t *as, const imoabc_path_t *b,
+                        const imoabc_seg_summary_t *bs, imoabc_path_t *child,
+                        imoabc_seg_summary_t *cs);
 
 /* Variable-neighbourhood local search (paper 3.5): each interior point is
  * chosen with probability k_l (at least one), moved to a random point within
  * its clearance radius when both adjacent segments stay free (up to tries
  * draws); then path-shortening with probability shorten_prob. Returns the
  * number of points moved. */
-int32_t imoabc_op_vns(const imoabc_ops_t *ops, imoabc_path_t *path, double k_l, int32_t tries,
-                      double shorten_prob);
+int32_t imoabc_op_vns(const imoabc_ops_t *ops, imoabc_path_t *path, imoabc_seg_summary_t *sums,
+                      double k_l, int32_t tries, double shorten_prob);
 
 /* Fixed-neighbourhood move used by the NV ablation: one random interior
  * point moved within `radius` map units. Returns 1 when it moved. */
-int32_t imoabc_op_fixed_move(const imoabc_ops_t *ops, imoabc_path_t *path, double radius,
-                             int32_t tries);
+int32_t imoabc_op_fixed_move(const imoabc_ops_t *ops, imoabc_path_t *path,
+                             imoabc_seg_summary_t *sums, double radius, int32_t tries);
 
 #endif

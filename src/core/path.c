@@ -467,8 +467,45 @@ int32_t imoabc_segment_free_cached(const imoabc_grid_t *grid, imoabc_point_t a,
     return trace_cached(grid, a, b, cache, &tr) == IMOABC_OK && !tr.collides;
 }
 
-imoabc_status_t imoabc_path_evaluate_cached(const imoabc_grid_t *grid, imoabc_path_t *path,
-                                            imoabc_segcache_t *cache)
+static void summary_of(const imoabc_trace_t *tr, imoabc_seg_summary_t *out)
+{
+    out->cost = tr->cost;
+    out->first_cost = tr->first_cost;
+    out->first_cell = tr->first_cell;
+    out->last_cell = tr->last_cell;
+}
+
+int32_t imoabc_segment_summary(const imoabc_grid_t *grid, imoabc_point_t a, imoabc_point_t b,
+                               imoabc_segcache_t *cache, imoabc_seg_summary_t *out)
+{
+    imoabc_trace_t tr;
+
+    if (out == NULL || trace_cached(grid, a, b, cache, &tr) != IMOABC_OK || tr.collides) {
+        return 0;
+    }
+    summary_of(&tr, out);
+    return 1;
+}
+
+/* The joint-cell rule, the one place it is applied: a segment adds its cost,
+ * less its first cell's charge when that cell is the previous segment's last
+ * (the cell holding a joint is crossed by both, and counts once). *last is
+ * the last crossed cell so far, -1 before any. */
+static void add_segment(double *safety, int32_t *last, const imoabc_seg_summary_t *s)
+{
+    *safety += s->cost;
+    if (s->first_cell >= 0) {
+        if (s->first_cell == *last) {
+            *safety -= s->first_cost;
+        }
+        *last = s->last_cell;
+    }
+}
+
+/* Evaluate path through the cache, writing each segment's summary to
+ * sums[k] when sums is not NULL. */
+static imoabc_status_t evaluate(const imoabc_grid_t *grid, imoabc_path_t *path,
+                                imoabc_segcache_t *cache, imoabc_seg_summary_t *sums)
 {
     double safety = 0.0;
     int32_t last_cell = -1;
@@ -480,6 +517,7 @@ imoabc_status_t imoabc_path_evaluate_cached(const imoabc_grid_t *grid, imoabc_pa
     }
     for (i = 0; i + 1 < path->count; ++i) {
         imoabc_trace_t tr;
+        imoabc_seg_summary_t s;
         imoabc_status_t st = trace_cached(grid, path->pt[i], path->pt[i + 1], cache, &tr);
         if (st != IMOABC_OK) {
             return st;
@@ -487,18 +525,44 @@ imoabc_status_t imoabc_path_evaluate_cached(const imoabc_grid_t *grid, imoabc_pa
         if (tr.collides) {
             return IMOABC_ERR_COLLISION;
         }
-        safety += tr.cost;
-        /* The cell holding a joint is crossed by both segments: count it once. */
-        if (tr.cells > 0 && tr.first_cell == last_cell) {
-            safety -= tr.first_cost;
-        }
-        if (tr.cells > 0) {
-            last_cell = tr.last_cell;
+        summary_of(&tr, &s);
+        add_segment(&safety, &last_cell, &s);
+        if (sums != NULL) {
+            sums[i] = s;
         }
     }
     path->obj.length = imoabc_path_length(path);
     path->obj.safety = safety;
     return IMOABC_OK;
+}
+
+imoabc_status_t imoabc_path_evaluate_cached(const imoabc_grid_t *grid, imoabc_path_t *path,
+                                            imoabc_segcache_t *cache)
+{
+    return evaluate(grid, path, cache, NULL);
+}
+
+imoabc_status_t imoabc_path_evaluate_summed(const imoabc_grid_t *grid, imoabc_path_t *path,
+                                            imoabc_segcache_t *cache,
+                                            imoabc_seg_summary_t *sums)
+{
+    if (sums == NULL) {
+        return IMOABC_ERR_INVAL;
+    }
+    return evaluate(grid, path, cache, sums);
+}
+
+void imoabc_path_objectives(imoabc_path_t *path, const imoabc_seg_summary_t *sums)
+{
+    double safety = 0.0;
+    int32_t last_cell = -1;
+    int32_t i;
+
+    for (i = 0; i + 1 < path->count; ++i) {
+        add_segment(&safety, &last_cell, &sums[i]);
+    }
+    path->obj.length = imoabc_path_length(path);
+    path->obj.safety = safety;
 }
 
 imoabc_status_t imoabc_path_evaluate(const imoabc_grid_t *grid, imoabc_path_t *path)

@@ -78,8 +78,11 @@ imoabc_status_t imoabc_config_check(const imoabc_config_t *cfg)
 
 /* ---- memory ------------------------------------------------------------ */
 
+/* Summaries of each segment of a path, one block per source and work path. */
+#define PATH_SEGS (IMOABC_MAX_PATH_POINTS - 1)
+
 typedef struct {
-    size_t pop, work, nodes, chain, bins, front, total;
+    size_t pop, work, sums, nodes, chain, bins, front, total;
 } layout_t;
 
 static layout_t plan_layout(const imoabc_config_t *cfg)
@@ -91,6 +94,9 @@ static layout_t plan_layout(const imoabc_config_t *cfg)
     off += imoabc_align_size((size_t)cfg->population * sizeof(imoabc_source_t));
     l.work = off;
     off += imoabc_align_size(WORK_PATHS * sizeof(imoabc_path_t));
+    l.sums = off;
+    off += imoabc_align_size((size_t)(cfg->population + WORK_PATHS) * PATH_SEGS *
+                             sizeof(imoabc_seg_summary_t));
     l.nodes = off;
     off += imoabc_align_size((size_t)(cfg->rrt_max_nodes + 1) * sizeof(imoabc_rrt_node_t));
     l.chain = off;
@@ -151,11 +157,47 @@ static imoabc_ops_t ops_of(imoabc_t *pl)
     return o;
 }
 
-/* Evaluate a candidate and offer it to the archive. Operators keep paths
- * feasible, so a collision here would be a bug: it is reported, not hidden. */
-static imoabc_status_t evaluate(imoabc_t *pl, imoabc_path_t *p)
+/* Segment summaries of source i and of work path w. */
+static imoabc_seg_summary_t *pop_sums(const imoabc_t *pl, int32_t i)
 {
-    return imoabc_front_evaluate(&pl->front, pl->grid, p);
+    return pl->sums + (size_t)i * PATH_SEGS;
+}
+
+static imoabc_seg_summary_t *work_sums(const imoabc_t *pl, int32_t w)
+{
+    return pl->sums + (size_t)(pl->cfg.population + w) * PATH_SEGS;
+}
+
+/* A path with its summaries. */
+static void copy_summed(imoabc_path_t *dst, imoabc_seg_summary_t *dst_sums,
+                        const imoabc_path_t *src, const imoabc_seg_summary_t *src_sums)
+{
+    int32_t k;
+
+    imoabc_path_copy(dst, src);
+    for (k = 0; k + 1 < src->count; ++k) {
+        dst_sums[k] = src_sums[k];
+    }
+}
+
+/* Evaluate a new path (its segments traced, through the cache), keep its
+ * summaries in sums and offer it to the archive. Operators keep paths
+ * feasible, so a collision here would be a bug: it is reported, not hidden. */
+static imoabc_status_t evaluate(imoabc_t *pl, imoabc_path_t *p, imoabc_seg_summary_t *sums)
+{
+    imoabc_status_t st = imoabc_path_evaluate_summed(pl->grid, p, &pl->front.cache, sums);
+
+    pl->front.evaluations += 1;
+    return st != IMOABC_OK ? st : imoabc_front_offer(&pl->front, p);
+}
+
+/* Evaluate a candidate from the summaries its operators kept, and offer it. */
+static imoabc_status_t evaluate_summed(imoabc_t *pl, imoabc_path_t *p,
+                                       const imoabc_seg_summary_t *sums)
+{
+    imoabc_path_objectives(p, sums);
+    pl->front.evaluations += 1;
+    return imoabc_front_offer(&pl->front, p);
 }
 
 /* Normalised distance to the ideal point (eq. 3.1). */
@@ -223,7 +265,7 @@ static imoabc_status_t make_hybrid(imoabc_t *pl, int32_t use_rrt, imoabc_path_t 
         st = use_rrt ? make_rrt(pl, out) : make_seg(pl, out);
     }
     if (st == IMOABC_OK) {
-        (void)imoabc_op_shorten(&o, out);
+        (void)imoabc_op_shorten(&o, out, NULL);
     }
     return st;
 }
@@ -273,6 +315,7 @@ imoabc_status_t imoabc_planner_init(imoabc_t *pl, const imoabc_config_t *cfg,
     pl->fitness[0] = pl->fitness[1] = 0.0;
     pl->pop = (imoabc_source_t *)(void *)(base + l.pop);
     pl->work = (imoabc_path_t *)(void *)(base + l.work);
+    pl->sums = (imoabc_seg_summary_t *)(void *)(base + l.sums);
     pl->nodes = (imoabc_rrt_node_t *)(void *)(base + l.nodes);
     pl->chain = (imoabc_point_t *)(void *)(base + l.chain);
     pl->bins = (int32_t *)(void *)(base + l.bins);
@@ -309,6 +352,7 @@ imoabc_status_t imoabc_planner_seed(imoabc_t *pl, const imoabc_path_t *paths, in
     }
     for (i = 0; i < count && pl->filled < pl->cfg.population; ++i) {
         imoabc_path_t *p = &pl->pop[pl->filled].path;
+        imoabc_seg_summary_t *sums = pop_sums(pl, pl->filled);
         const imoabc_path_t *s = &paths[i];
         imoabc_status_t st;
         if (s->count < 2 || s->count > IMOABC_MAX_PATH_POINTS) {
@@ -318,7 +362,7 @@ imoabc_status_t imoabc_planner_seed(imoabc_t *pl, const imoabc_path_t *paths, in
         /* The robot moved or the goal changed: re-anchor the ends. */
         p->pt[0] = pl->start;
         p->pt[p->count - 1] = pl->goal;
-        st = evaluate(pl, p);
+        st = evaluate(pl, p, sums);
         if (st == IMOABC_ERR_COLLISION) {
             continue;
         }
@@ -346,7 +390,7 @@ static imoabc_status_t place(imoabc_t *pl, const imoabc_path_t *p)
     imoabc_path_copy(&s->path, p);
     s->trials = 0;
     s->updated = 0;
-    st = evaluate(pl, &s->path);
+    st = evaluate(pl, &s->path, pop_sums(pl, pl->filled));
     if (st != IMOABC_OK) {
         return st;
     }
@@ -384,13 +428,13 @@ static imoabc_status_t probe(imoabc_t *pl)
     if (st != IMOABC_OK) {
         return st;
     }
-    (void)imoabc_op_shorten(&o, r);
+    (void)imoabc_op_shorten(&o, r, NULL);
     st = imoabc_op_segmentation(&o, pl->seg_lines, pl->cfg.seg_tries, s);
     seg_ok = st == IMOABC_OK;
     if (!seg_ok) {
         pl->seg_failed = SEG_GIVE_UP; /* cannot succeed here: RRT does all */
     } else {
-        (void)imoabc_op_shorten(&o, s);
+        (void)imoabc_op_shorten(&o, s, NULL);
     }
     /* Through the cache: place() evaluates them again, as it does every
      * new source, and then finds every segment there. */
@@ -485,12 +529,13 @@ static imoabc_status_t init_step(imoabc_t *pl)
 /* Replace source i by candidate c when c dominates it (steps 7-8). The
  * counter of non-updating iterations is settled once per iteration, in
  * count_stagnation: Lm counts iterations (paper 4.3), not failed trials. */
-static void greedy_select(imoabc_t *pl, int32_t i, const imoabc_path_t *c)
+static void greedy_select(imoabc_t *pl, int32_t i, const imoabc_path_t *c,
+                          const imoabc_seg_summary_t *c_sums)
 {
     imoabc_source_t *s = &pl->pop[i];
 
     if (imoabc_dominates(&c->obj, &s->path.obj)) {
-        imoabc_path_copy(&s->path, c);
+        copy_summed(&s->path, pop_sums(pl, i), c, c_sums);
         s->updated = 1;
     }
 }
@@ -508,20 +553,21 @@ static void count_stagnation(imoabc_t *pl)
     }
 }
 
-/* Neighbourhood search of steps 6-12 on candidate c (in place). */
-static void neighbour(imoabc_t *pl, imoabc_path_t *c)
+/* Neighbourhood search of steps 6-12 on candidate c (in place), keeping
+ * its summaries. */
+static void neighbour(imoabc_t *pl, imoabc_path_t *c, imoabc_seg_summary_t *c_sums)
 {
     imoabc_ops_t o = ops_of(pl);
 
     if (pl->cfg.ablation & IMOABC_ABLATE_NV) {
-        (void)imoabc_op_fixed_move(&o, c, NV_RADIUS_CELLS * pl->grid->resolution,
+        (void)imoabc_op_fixed_move(&o, c, c_sums, NV_RADIUS_CELLS * pl->grid->resolution,
                                    pl->cfg.vns_tries);
     } else {
         /* eq. 3.3 with Ic counted from 1 to Imax. */
         double kl = pl->cfg.k_min + (pl->cfg.k_max - pl->cfg.k_min) *
                                         (double)(pl->progress.iteration + 1) /
                                         (double)pl->cfg.max_iterations;
-        (void)imoabc_op_vns(&o, c, kl, pl->cfg.vns_tries, pl->cfg.shorten_prob);
+        (void)imoabc_op_vns(&o, c, c_sums, kl, pl->cfg.vns_tries, pl->cfg.shorten_prob);
     }
 }
 
@@ -532,17 +578,20 @@ static imoabc_status_t employed_stage(imoabc_t *pl)
 
     for (i = 0; i < n; ++i) {
         imoabc_path_t *c = &pl->work[0];
+        imoabc_seg_summary_t *cs = work_sums(pl, 0);
+        int32_t j = (i + 1) % n;
         imoabc_status_t st;
         /* Path-crossing with the adjacent source, then the local search. */
-        if (!imoabc_op_cross(&o, &pl->pop[i].path, &pl->pop[(i + 1) % n].path, c)) {
-            imoabc_path_copy(c, &pl->pop[i].path);
+        if (!imoabc_op_cross(&o, &pl->pop[i].path, pop_sums(pl, i), &pl->pop[j].path,
+                             pop_sums(pl, j), c, cs)) {
+            copy_summed(c, cs, &pl->pop[i].path, pop_sums(pl, i));
         }
-        neighbour(pl, c);
-        st = evaluate(pl, c);
+        neighbour(pl, c, cs);
+        st = evaluate_summed(pl, c, cs);
         if (st != IMOABC_OK) {
             return st;
         }
-        greedy_select(pl, i, c);
+        greedy_select(pl, i, c, cs);
     }
     return IMOABC_OK;
 }
@@ -553,21 +602,22 @@ static imoabc_status_t onlooker_stage(imoabc_t *pl)
 
     for (i = 0; i < n; ++i) {
         imoabc_path_t *c = &pl->work[0];
+        imoabc_seg_summary_t *cs = work_sums(pl, 0);
         imoabc_status_t st;
         int32_t k = (int32_t)imoabc_rng_below(&pl->rng, (uint32_t)(n - 1));
         k = k >= i ? k + 1 : k; /* a solution other than i */
         if (imoabc_dominates(&pl->pop[k].path.obj, &pl->pop[i].path.obj)) {
             /* Step 16: the better of i and k becomes the current solution i. */
-            imoabc_path_copy(&pl->pop[i].path, &pl->pop[k].path);
+            copy_summed(&pl->pop[i].path, pop_sums(pl, i), &pl->pop[k].path, pop_sums(pl, k));
             pl->pop[i].updated = 1;
         }
-        imoabc_path_copy(c, &pl->pop[i].path);
-        neighbour(pl, c);
-        st = evaluate(pl, c);
+        copy_summed(c, cs, &pl->pop[i].path, pop_sums(pl, i));
+        neighbour(pl, c, cs);
+        st = evaluate_summed(pl, c, cs);
         if (st != IMOABC_OK) {
             return st;
         }
-        greedy_select(pl, i, c);
+        greedy_select(pl, i, c, cs);
     }
     return IMOABC_OK;
 }
@@ -585,8 +635,8 @@ static int32_t cross_extremes(imoabc_t *pl, imoabc_path_t *out)
     if (ar->count < 2 || imoabc_archive_extremes(ar, &lm, &sm) != IMOABC_OK || lm == sm) {
         return 0;
     }
-    ok1 = imoabc_op_cross(&o, &ar->slots[lm], &ar->slots[sm], out);
-    ok2 = imoabc_op_cross(&o, &ar->slots[sm], &ar->slots[lm], c2);
+    ok1 = imoabc_op_cross(&o, &ar->slots[lm], NULL, &ar->slots[sm], NULL, out, NULL);
+    ok2 = imoabc_op_cross(&o, &ar->slots[sm], NULL, &ar->slots[lm], NULL, c2, NULL);
     if (ok1 && imoabc_path_evaluate_cached(pl->grid, out, &pl->front.cache) != IMOABC_OK) {
         ok1 = 0;
     }
@@ -633,9 +683,15 @@ static imoabc_status_t scout_stage(imoabc_t *pl)
         }
         imoabc_path_copy(&pl->pop[i].path, c);
         pl->pop[i].trials = 0;
-        /* A crossing child was evaluated (and counted) when it was chosen. */
-        st = crossed ? imoabc_front_offer(&pl->front, &pl->pop[i].path)
-                     : evaluate(pl, &pl->pop[i].path);
+        if (crossed) {
+            /* Evaluated (and counted) when it was chosen; this pass, through
+             * the cache, only writes its summaries. */
+            st = imoabc_path_evaluate_summed(pl->grid, &pl->pop[i].path, &pl->front.cache,
+                                             pop_sums(pl, i));
+            st = st != IMOABC_OK ? st : imoabc_front_offer(&pl->front, &pl->pop[i].path);
+        } else {
+            st = evaluate(pl, &pl->pop[i].path, pop_sums(pl, i));
+        }
         if (st != IMOABC_OK) {
             return st;
         }
