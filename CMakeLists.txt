@@ -32,8 +32,9 @@ add_compile_options(-Wall -Wextra -Wpedantic -Werror -Wshadow -Wstrict-prototype
 add_compile_definitions(_POSIX_C_SOURCE=200809L)
 include_directories(include src tests)
 # OPT ?= -O3 -g when no build type is asked for; a build type brings its own.
+# -fno-tree-slp-vectorize as in the Makefile (4-8 % on bench-core).
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  add_compile_options(-O3 -g)
+  add_compile_options(-O3 -g -fno-tree-slp-vectorize)
 endif()
 if(IMOABC_SANITIZE)
   set(IMOABC_SAN_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer

@@ -14,7 +14,11 @@ DESTDIR ?=
 CC      ?= cc
 # -O3: the traversal and search loops gain 5-7 % over -O2 (make bench-core,
 # side by side); results are bit-identical, as no fast-math is involved.
-OPT     ?= -O3 -g
+# -fno-tree-slp-vectorize: GCC 12 packs pairs of doubles (a point passed in
+# two registers and spilled) into one 16-byte load right after two 8-byte
+# stores, which stalls store forwarding on every segment lookup; without
+# it bench-core runs 4-8 % faster (16 paired rounds), bit-identical results.
+OPT     ?= -O3 -g -fno-tree-slp-vectorize
 
 ifeq ($(SAN),1)
 BUILD   ?= build-san
