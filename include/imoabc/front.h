@@ -79,10 +79,13 @@ imoabc_status_t imoabc_front_init(imoabc_front_t *f, int32_t archive_capacity,
 /* Offer an evaluated, feasible path to the archive. */
 imoabc_status_t imoabc_front_offer(imoabc_front_t *f, const imoabc_path_t *path);
 
-/* Evaluate a candidate (counted) and offer it. COLLISION when it collides:
- * operators keep paths feasible, so that is a bug to report, not to hide. */
+/* Evaluate a candidate (counted) through the front's segment cache and
+ * offer it. When sums is not NULL it also receives the summary of each of
+ * the path's segments (imoabc_path_evaluate_summed). COLLISION when it
+ * collides: operators keep paths feasible, so that is a bug to report, not
+ * to hide. */
 imoabc_status_t imoabc_front_evaluate(imoabc_front_t *f, const imoabc_grid_t *grid,
-                                      imoabc_path_t *path);
+                                      imoabc_path_t *path, imoabc_seg_summary_t *sums);
 
 /* The nadir a run freezes when its map gives none: 1.1 times the worst
  * length and safety seen (safety at least 1, length beyond the ideal). */

@@ -142,9 +142,10 @@ imoabc_status_t imoabc_front_offer(imoabc_front_t *f, const imoabc_path_t *path)
 }
 
 imoabc_status_t imoabc_front_evaluate(imoabc_front_t *f, const imoabc_grid_t *grid,
-                                      imoabc_path_t *path)
+                                      imoabc_path_t *path, imoabc_seg_summary_t *sums)
 {
-    imoabc_status_t st = imoabc_path_evaluate_cached(grid, path, &f->cache);
+    imoabc_status_t st = sums != NULL ? imoabc_path_evaluate_summed(grid, path, &f->cache, sums)
+                                      : imoabc_path_evaluate_cached(grid, path, &f->cache);
 
     f->evaluations += 1;
     if (st != IMOABC_OK) {

@@ -133,7 +133,7 @@ static imoabc_ops_t ops_of(imoabc_nsga2_t *ga)
  * a collision here is a bug and is reported, not hidden. */
 static imoabc_status_t evaluate(imoabc_nsga2_t *ga, imoabc_path_t *p)
 {
-    return imoabc_front_evaluate(&ga->front, ga->grid, p);
+    return imoabc_front_evaluate(&ga->front, ga->grid, p, NULL);
 }
 
 static int32_t rng_below(imoabc_nsga2_t *ga, int32_t n)

@@ -185,10 +185,7 @@ static void copy_summed(imoabc_path_t *dst, imoabc_seg_summary_t *dst_sums,
  * feasible, so a collision here would be a bug: it is reported, not hidden. */
 static imoabc_status_t evaluate(imoabc_t *pl, imoabc_path_t *p, imoabc_seg_summary_t *sums)
 {
-    imoabc_status_t st = imoabc_path_evaluate_summed(pl->grid, p, &pl->front.cache, sums);
-
-    pl->front.evaluations += 1;
-    return st != IMOABC_OK ? st : imoabc_front_offer(&pl->front, p);
+    return imoabc_front_evaluate(&pl->front, pl->grid, p, sums);
 }
 
 /* Evaluate a candidate from the summaries its operators kept, and offer it. */
