@@ -620,11 +620,14 @@ static imoabc_status_t onlooker_stage(imoabc_t *pl)
 }
 
 /* Global search (3.6, eq. 3.4): cross the archive's longest and least safe
- * members both ways and keep the better child by dominance. */
-static int32_t cross_extremes(imoabc_t *pl, imoabc_path_t *out)
+ * members both ways and keep the better child by dominance, in out with its
+ * summaries in out_sums. */
+static int32_t cross_extremes(imoabc_t *pl, imoabc_path_t *out, imoabc_seg_summary_t *out_sums)
 {
     imoabc_ops_t o = ops_of(pl);
     imoabc_path_t *c2 = &pl->work[2];
+    imoabc_seg_summary_t *c2_sums = work_sums(pl, 2);
+    imoabc_segcache_t *cache = &pl->front.cache;
     int32_t lm, sm, ok1, ok2;
 
     const imoabc_archive_t *ar = &pl->front.archive;
@@ -634,16 +637,16 @@ static int32_t cross_extremes(imoabc_t *pl, imoabc_path_t *out)
     }
     ok1 = imoabc_op_cross(&o, &ar->slots[lm], NULL, &ar->slots[sm], NULL, out, NULL);
     ok2 = imoabc_op_cross(&o, &ar->slots[sm], NULL, &ar->slots[lm], NULL, c2, NULL);
-    if (ok1 && imoabc_path_evaluate_cached(pl->grid, out, &pl->front.cache) != IMOABC_OK) {
+    if (ok1 && imoabc_path_evaluate_summed(pl->grid, out, cache, out_sums) != IMOABC_OK) {
         ok1 = 0;
     }
-    if (ok2 && imoabc_path_evaluate_cached(pl->grid, c2, &pl->front.cache) != IMOABC_OK) {
+    if (ok2 && imoabc_path_evaluate_summed(pl->grid, c2, cache, c2_sums) != IMOABC_OK) {
         ok2 = 0;
     }
     pl->front.evaluations += ok1 + ok2;
     if (ok2 && (!ok1 || imoabc_dominates(&c2->obj, &out->obj) ||
                 (!imoabc_dominates(&out->obj, &c2->obj) && imoabc_rng_uniform(&pl->rng) < 0.5))) {
-        imoabc_path_copy(out, c2);
+        copy_summed(out, out_sums, c2, c2_sums);
     }
     return ok1 || ok2;
 }
@@ -654,6 +657,7 @@ static imoabc_status_t scout_stage(imoabc_t *pl)
 
     for (i = 0; i < n; ++i) {
         imoabc_path_t *c = &pl->work[1];
+        imoabc_seg_summary_t *cs = work_sums(pl, 1);
         imoabc_status_t st = IMOABC_OK;
         int32_t crossed = 0;
         if (pl->pop[i].trials < pl->cfg.limit) {
@@ -662,7 +666,7 @@ static imoabc_status_t scout_stage(imoabc_t *pl)
         if (pl->cfg.ablation & IMOABC_ABLATE_NG) {
             st = make_random(pl, c);
         } else {
-            crossed = imoabc_rng_uniform(&pl->rng) >= 0.5 && cross_extremes(pl, c);
+            crossed = imoabc_rng_uniform(&pl->rng) >= 0.5 && cross_extremes(pl, c, cs);
             if (!crossed) {
                 /* Hybrid initialisation, each method with its eq. 3.2 share. */
                 int32_t use_rrt = imoabc_rng_uniform(&pl->rng) *
@@ -678,15 +682,13 @@ static imoabc_status_t scout_stage(imoabc_t *pl)
         if (st != IMOABC_OK) {
             return st;
         }
-        imoabc_path_copy(&pl->pop[i].path, c);
         pl->pop[i].trials = 0;
         if (crossed) {
-            /* Evaluated (and counted) when it was chosen; this pass, through
-             * the cache, only writes its summaries. */
-            st = imoabc_path_evaluate_summed(pl->grid, &pl->pop[i].path, &pl->front.cache,
-                                             pop_sums(pl, i));
-            st = st != IMOABC_OK ? st : imoabc_front_offer(&pl->front, &pl->pop[i].path);
+            /* Evaluated (and counted) when it was chosen. */
+            copy_summed(&pl->pop[i].path, pop_sums(pl, i), c, cs);
+            st = imoabc_front_offer(&pl->front, &pl->pop[i].path);
         } else {
+            imoabc_path_copy(&pl->pop[i].path, c);
             st = evaluate(pl, &pl->pop[i].path, pop_sums(pl, i));
         }
         if (st != IMOABC_OK) {
