@@ -101,6 +101,18 @@ static imoabc_ops_t ops_on(const imoabc_grid_t *g, imoabc_rng_t *rng, imoabc_seg
     return o;
 }
 
+/* Operators on g drawing from rng, seeded with seed, through a cleared cache. */
+static imoabc_ops_t seeded_ops(const imoabc_grid_t *g, imoabc_rng_t *rng, imoabc_segcache_t *cache,
+                               uint64_t seed)
+{
+    assert_int_equal(imoabc_segcache_init(cache, entries, 256), IMOABC_OK);
+    imoabc_rng_seed(rng, seed, 1u);
+    return ops_on(g, rng, cache);
+}
+
+/* Summaries for every segment a path can have. */
+typedef imoabc_seg_summary_t sums_t[IMOABC_MAX_PATH_POINTS - 1];
+
 /* Every summary equals a fresh trace of its segment, and the objectives
  * from the summaries equal a full evaluation, bit for bit. */
 static void assert_summaries_match(const imoabc_grid_t *g, const imoabc_path_t *p,
@@ -153,13 +165,11 @@ static void test_local_operators_keep_summaries(void **state)
     imoabc_segcache_t cache;
     imoabc_ops_t o, t;
     imoabc_path_t p, q;
-    static imoabc_seg_summary_t sums[IMOABC_MAX_PATH_POINTS - 1];
+    static sums_t sums;
     int32_t round, moved = 0, shortened = 0;
 
     (void)state;
-    assert_int_equal(imoabc_segcache_init(&cache, entries, 256), IMOABC_OK);
-    imoabc_rng_seed(&rng, 7u, 1u);
-    o = ops_on(&g, &rng, &cache);
+    o = seeded_ops(&g, &rng, &cache, 7u);
     rrt_path(&o, &p, sums);
     assert_true(p.count >= 3);
     q = p;
@@ -201,14 +211,11 @@ static void test_cross_keeps_summaries(void **state)
     imoabc_segcache_t cache;
     imoabc_ops_t o, t;
     imoabc_path_t a, b, child, twin_child;
-    static imoabc_seg_summary_t as[IMOABC_MAX_PATH_POINTS - 1], bs[IMOABC_MAX_PATH_POINTS - 1],
-        cs[IMOABC_MAX_PATH_POINTS - 1];
+    static sums_t as, bs, cs;
     int32_t round, crossed = 0;
 
     (void)state;
-    assert_int_equal(imoabc_segcache_init(&cache, entries, 256), IMOABC_OK);
-    imoabc_rng_seed(&rng, 11u, 1u);
-    o = ops_on(&g, &rng, &cache);
+    o = seeded_ops(&g, &rng, &cache, 11u);
     for (round = 0; round < 60; ++round) {
         int32_t x, y;
         rrt_path(&o, &a, as);
@@ -237,14 +244,11 @@ static void test_cross_with_repeated_point(void **state)
     imoabc_segcache_t cache;
     imoabc_ops_t o;
     imoabc_path_t a, b, child;
-    static imoabc_seg_summary_t as[IMOABC_MAX_PATH_POINTS - 1], bs[IMOABC_MAX_PATH_POINTS - 1],
-        cs[IMOABC_MAX_PATH_POINTS - 1];
+    static sums_t as, bs, cs;
     int32_t round, crossed = 0;
 
     (void)state;
-    assert_int_equal(imoabc_segcache_init(&cache, entries, 256), IMOABC_OK);
-    imoabc_rng_seed(&rng, 3u, 1u);
-    o = ops_on(&g, &rng, &cache);
+    o = seeded_ops(&g, &rng, &cache, 3u);
     /* a: (10,10) (20,100) (20,100) (40,190) (190,190); b: (10,10) (10,190)
      * (190,190). Cut at a's second (20,100), the child repeats it, and
      * loses it: its segment 1 is the joint, not a's zero-length segment. */
