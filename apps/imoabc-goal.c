@@ -132,8 +132,10 @@ static int parse_args(int argc, char **argv, goal_opts_t *o)
     o->request_id = imoabc_cli_utime_now() % 1000000000;
 
     for (i = 1; i < argc; ++i) {
-        const char *a = argv[i], *v;
-        int bad = 0;
+        /* The last argument is matched with "" for its value, so that an
+         * unknown option there is reported as unknown. */
+        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : "";
+        int bad = 0, missing = i + 1 >= argc;
 
         if (strcmp(a, "--help") == 0) {
             usage(stdout);
@@ -147,11 +149,7 @@ static int parse_args(int argc, char **argv, goal_opts_t *o)
             o->fit = 0;
             continue;
         }
-        if (i + 1 >= argc) {
-            fprintf(stderr, "imoabc-goal: %s needs a value (see --help)\n", a);
-            return -1;
-        }
-        v = argv[++i];
+        ++i;
         if (strcmp(a, "--goal") == 0) {
             bad = imoabc_cli_pair(v, &o->goal_x, &o->goal_y);
             o->has_goal = 1;
@@ -206,6 +204,10 @@ static int parse_args(int argc, char **argv, goal_opts_t *o)
             o->ch_pareto = v;
         } else {
             fprintf(stderr, "imoabc-goal: unknown option %s (see --help)\n", a);
+            return -1;
+        }
+        if (missing) {
+            fprintf(stderr, "imoabc-goal: %s needs a value (see --help)\n", a);
             return -1;
         }
         if (bad) {

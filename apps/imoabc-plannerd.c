@@ -72,21 +72,19 @@ static void sleep_ms(int ms)
     }
 }
 
-int main(int argc, char **argv)
+/* Parse argv into o, *url and *quiet. Returns -1 to go on, else the exit
+ * code (0 after --help, 2 for a bad option, with a one-line reason). The
+ * last argument is matched with "" for its value, so that an unknown option
+ * there is reported as unknown and a known one as missing its value. */
+static int parse_options(int argc, char **argv, imoabc_plannerd_options_t *o, const char **url,
+                         int *quiet)
 {
-    imoabc_plannerd_options_t o;
-    imoabc_plannerd_t *d;
-    const char *url = getenv("LCM_DEFAULT_URL");
-    char reason[160];
-    lcm_t *lc = NULL;
-    int i, backoff_ms = 100, quiet = 0;
-    int32_t attempt = 0;
-    struct sigaction sa;
+    int i;
 
-    imoabc_plannerd_options_default(&o);
     for (i = 1; i < argc; i++) {
         const char *a = argv[i];
-        const char *v = i + 1 < argc ? argv[i + 1] : NULL;
+        const char *v = i + 1 < argc ? argv[i + 1] : "";
+        int missing = i + 1 >= argc;
         long long n = 0;
         double x = 0.0;
         int bad = 0;
@@ -95,76 +93,76 @@ int main(int argc, char **argv)
             return 0;
         }
         if (strcmp(a, "--quiet") == 0) {
-            quiet = 1;
+            *quiet = 1;
             continue;
-        }
-        if (v == NULL) {
-            fprintf(stderr, "imoabc-plannerd: %s needs a value (see --help)\n", a);
-            return 2;
         }
         i++;
         if (strcmp(a, "--lcm-url") == 0) {
-            url = v;
+            *url = v;
         } else if (strcmp(a, "--map-channel") == 0) {
-            o.ch_map = v;
+            o->ch_map = v;
         } else if (strcmp(a, "--request-channel") == 0) {
-            o.ch_request = v;
+            o->ch_request = v;
         } else if (strcmp(a, "--state-channel") == 0) {
-            o.ch_state = v;
+            o->ch_state = v;
         } else if (strcmp(a, "--pareto-channel") == 0) {
-            o.ch_pareto = v;
+            o->ch_pareto = v;
         } else if (strcmp(a, "--wheels-channel") == 0) {
-            o.ch_wheels = v;
+            o->ch_wheels = v;
         } else if (strcmp(a, "--status-channel") == 0) {
-            o.ch_status = v;
+            o->ch_status = v;
         } else if (strcmp(a, "--max-cells") == 0) {
             bad = imoabc_cli_long(v, 1, IMOABC_MAX_CELLS, &n);
-            o.max_cells = n;
+            o->max_cells = n;
         } else if (strcmp(a, "--population") == 0) {
             bad = imoabc_cli_long(v, 2, IMOABC_MAX_POPULATION, &n);
-            o.population = (int32_t)n;
+            o->population = (int32_t)n;
         } else if (strcmp(a, "--iterations") == 0) {
             bad = imoabc_cli_long(v, 1, IMOABC_MAX_ITERATIONS, &n);
-            o.default_iterations = (int32_t)n;
+            o->default_iterations = (int32_t)n;
         } else if (strcmp(a, "--max-iterations") == 0) {
             bad = imoabc_cli_long(v, 1, IMOABC_MAX_ITERATIONS, &n);
-            o.max_iterations = (int32_t)n;
+            o->max_iterations = (int32_t)n;
         } else if (strcmp(a, "--deadline-ms") == 0) {
             bad = imoabc_cli_long(v, 0, 600000, &n);
-            o.default_deadline_ms = (int32_t)n;
+            o->default_deadline_ms = (int32_t)n;
         } else if (strcmp(a, "--replan-deadline-ms") == 0) {
             bad = imoabc_cli_long(v, 0, 600000, &n);
-            o.replan_deadline_ms = (int32_t)n;
+            o->replan_deadline_ms = (int32_t)n;
         } else if (strcmp(a, "--seed") == 0) {
             bad = imoabc_cli_long(v, 0, 0x7fffffffffffffffLL, &n);
-            o.default_seed = (uint64_t)n;
+            o->default_seed = (uint64_t)n;
         } else if (strcmp(a, "--control-hz") == 0) {
-            bad = imoabc_cli_double(v, 1.0, 1000.0, &o.control_rate_hz);
+            bad = imoabc_cli_double(v, 1.0, 1000.0, &o->control_rate_hz);
         } else if (strcmp(a, "--status-hz") == 0) {
-            bad = imoabc_cli_double(v, 0.01, 100.0, &o.status_rate_hz);
+            bad = imoabc_cli_double(v, 0.01, 100.0, &o->status_rate_hz);
         } else if (strcmp(a, "--state-timeout") == 0) {
-            bad = imoabc_cli_double(v, 0.001, 60.0, &o.state_timeout_s);
+            bad = imoabc_cli_double(v, 0.001, 60.0, &o->state_timeout_s);
         } else if (strcmp(a, "--map-unit-m") == 0) {
-            bad = imoabc_cli_double(v, 1e-9, 1e6, &o.tracker.map_unit_m);
+            bad = imoabc_cli_double(v, 1e-9, 1e6, &o->tracker.map_unit_m);
         } else if (strcmp(a, "--wheel-radius") == 0) {
-            bad = imoabc_cli_double(v, 1e-6, 100.0, &o.robot.wheel_radius_m);
+            bad = imoabc_cli_double(v, 1e-6, 100.0, &o->robot.wheel_radius_m);
         } else if (strcmp(a, "--track-width") == 0) {
-            bad = imoabc_cli_double(v, 1e-6, 100.0, &o.robot.track_width_m);
+            bad = imoabc_cli_double(v, 1e-6, 100.0, &o->robot.track_width_m);
         } else if (strcmp(a, "--max-wheel-speed") == 0) {
-            bad = imoabc_cli_double(v, 1e-6, 1e6, &o.robot.max_wheel_speed_rad_s);
+            bad = imoabc_cli_double(v, 1e-6, 1e6, &o->robot.max_wheel_speed_rad_s);
         } else if (strcmp(a, "--max-wheel-accel") == 0) {
-            bad = imoabc_cli_double(v, 1e-6, 1e6, &o.robot.max_wheel_accel_rad_s2);
+            bad = imoabc_cli_double(v, 1e-6, 1e6, &o->robot.max_wheel_accel_rad_s2);
         } else if (strcmp(a, "--robot-radius") == 0) {
-            bad = imoabc_cli_double(v, 0.0, 1e9, &o.robot_radius);
+            bad = imoabc_cli_double(v, 0.0, 1e9, &o->robot_radius);
         } else if (strcmp(a, "--max-speed") == 0) {
-            bad = imoabc_cli_double(v, 0.0, 1e6, &o.tracker.max_speed_m_s);
+            bad = imoabc_cli_double(v, 0.0, 1e6, &o->tracker.max_speed_m_s);
         } else if (strcmp(a, "--lookahead") == 0) {
-            bad = imoabc_cli_double(v, 1e-9, 1e6, &o.tracker.lookahead_m);
+            bad = imoabc_cli_double(v, 1e-9, 1e6, &o->tracker.lookahead_m);
         } else if (strcmp(a, "--goal-tolerance") == 0) {
             bad = imoabc_cli_double(v, 1e-9, 1e6, &x);
-            o.tracker.goal_tolerance_m = x;
+            o->tracker.goal_tolerance_m = x;
         } else {
             fprintf(stderr, "imoabc-plannerd: unknown option %s (see --help)\n", a);
+            return 2;
+        }
+        if (missing) {
+            fprintf(stderr, "imoabc-plannerd: %s needs a value (see --help)\n", a);
             return 2;
         }
         if (bad) {
@@ -172,15 +170,13 @@ int main(int argc, char **argv)
             return 2;
         }
     }
-    if (quiet) {
-        o.log = NULL;
-    }
+    return -1;
+}
 
-    d = imoabc_plannerd_create(&o, reason, sizeof reason);
-    if (d == NULL) {
-        fprintf(stderr, "imoabc-plannerd: %s\n", reason);
-        return 1;
-    }
+/* SIGINT and SIGTERM stop the daemon cleanly; SIGPIPE is ignored. */
+static void install_signals(void)
+{
+    struct sigaction sa;
 
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = on_signal;
@@ -190,10 +186,16 @@ int main(int argc, char **argv)
     /* A hub that goes away must cost a reconnect, not the process. */
     sa.sa_handler = SIG_IGN;
     sigaction(SIGPIPE, &sa, NULL);
+}
 
-    if (!quiet) {
-        fprintf(stderr, "imoabc-plannerd: started, LCM %s\n", url != NULL ? url : "(default)");
-    }
+/* Serve d on LCM until a signal: create the lcm_t (again, with backoff,
+ * whenever it is missing or its connection is lost) and spin it. */
+static void serve(imoabc_plannerd_t *d, const char *url, int quiet)
+{
+    lcm_t *lc = NULL;
+    int backoff_ms = 100;
+    int32_t attempt = 0;
+
     while (!g_stop) {
         if (lc == NULL) {
             lc = lcm_create(url);
@@ -234,6 +236,34 @@ int main(int argc, char **argv)
         imoabc_plannerd_detach(d);
         lcm_destroy(lc);
     }
+}
+
+int main(int argc, char **argv)
+{
+    imoabc_plannerd_options_t o;
+    imoabc_plannerd_t *d;
+    const char *url = getenv("LCM_DEFAULT_URL");
+    char reason[160];
+    int quiet = 0, code;
+
+    imoabc_plannerd_options_default(&o);
+    code = parse_options(argc, argv, &o, &url, &quiet);
+    if (code >= 0) {
+        return code;
+    }
+    if (quiet) {
+        o.log = NULL;
+    }
+    d = imoabc_plannerd_create(&o, reason, sizeof reason);
+    if (d == NULL) {
+        fprintf(stderr, "imoabc-plannerd: %s\n", reason);
+        return 1;
+    }
+    install_signals();
+    if (!quiet) {
+        fprintf(stderr, "imoabc-plannerd: started, LCM %s\n", url != NULL ? url : "(default)");
+    }
+    serve(d, url, quiet);
     imoabc_plannerd_destroy(d);
     if (!quiet) {
         fprintf(stderr, "imoabc-plannerd: stopped\n");

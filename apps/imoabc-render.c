@@ -195,7 +195,10 @@ static int parse_args(int argc, char **argv, options_t *o)
     o->ch_state = "IMOABC_ROBOT_STATE";
     o->ch_pareto = "IMOABC_PARETO_SET";
     for (i = 1; i < argc; i++) {
-        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+        /* The last argument is matched with "" for its value, so that an
+         * unknown option there is reported as unknown. */
+        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : "";
+        int missing = i + 1 >= argc;
         if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
             usage(stdout);
             exit(0);
@@ -206,10 +209,6 @@ static int parse_args(int argc, char **argv, options_t *o)
         }
         if (a[0] != '-' || a[1] != '-') {
             fprintf(stderr, PROG ": unexpected argument '%s' (see --help)\n", a);
-            return -1;
-        }
-        if (v == NULL) {
-            fprintf(stderr, PROG ": %s needs a value (see --help)\n", a);
             return -1;
         }
         i++;
@@ -295,6 +294,10 @@ static int parse_args(int argc, char **argv, options_t *o)
             o->ch_pareto = c2 + 1;
         } else {
             fprintf(stderr, PROG ": unknown option %s (see --help)\n", a);
+            return -1;
+        }
+        if (missing) {
+            fprintf(stderr, PROG ": %s needs a value (see --help)\n", a);
             return -1;
         }
     }

@@ -180,8 +180,10 @@ static int parse_args(int argc, char **argv, sim_opts_t *o)
     imoabc_robot_default(&o->robot);
 
     for (i = 1; i < argc; ++i) {
-        const char *a = argv[i], *v;
-        int bad = 0;
+        /* The last argument is matched with "" for its value, so that an
+         * unknown option there is reported as unknown. */
+        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : "";
+        int bad = 0, missing = i + 1 >= argc;
 
         if (strcmp(a, "--help") == 0) {
             usage(stdout);
@@ -191,11 +193,7 @@ static int parse_args(int argc, char **argv, sim_opts_t *o)
             o->quiet = 1;
             continue;
         }
-        if (i + 1 >= argc) {
-            fprintf(stderr, "imoabc-sim: %s needs a value (see --help)\n", a);
-            return -1;
-        }
-        v = argv[++i];
+        ++i;
         if (strcmp(a, "--map") == 0) {
             o->map_path = v;
         } else if (strcmp(a, "--lcm-url") == 0) {
@@ -237,6 +235,10 @@ static int parse_args(int argc, char **argv, sim_opts_t *o)
             bad = imoabc_cli_double(v, 0.0, 1e9, &o->max_time_s);
         } else {
             fprintf(stderr, "imoabc-sim: unknown option %s (see --help)\n", a);
+            return -1;
+        }
+        if (missing) {
+            fprintf(stderr, "imoabc-sim: %s needs a value (see --help)\n", a);
             return -1;
         }
         if (bad) {

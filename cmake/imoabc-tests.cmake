@@ -62,7 +62,8 @@ endforeach()
 # ---- TEST_OBJS_ / TEST_LIBS_, object flags and prerequisites, by hand ----
 # Tests whose extras are set here; a fragment configuring any other test by
 # name is reported below, since its objects and libraries would be missing.
-set(IMOABC_CMAKE_TEST_NAMES test_render test_collision test_bench test_badinput test_plan_cli)
+set(IMOABC_CMAKE_TEST_NAMES test_render test_collision test_bench test_badinput test_plan_cli
+    test_app_cli)
 
 function(imoabc_test_extras name)
   if(name MATCHES "^test_lcm_")
@@ -86,6 +87,11 @@ function(imoabc_test_extras name)
     target_compile_definitions(${name} PRIVATE
       "IMOABC_PLAN_BIN=\"$<TARGET_FILE:imoabc-plan>\""
       "IMOABC_TEST_WORK=\"${CMAKE_BINARY_DIR}/tests\"")
+  elseif(name STREQUAL "test_app_cli")
+    # mk/sim.mk: runs the LCM programs and the renderer with bad command lines.
+    add_dependencies(${name} imoabc-plannerd imoabc-sim imoabc-goal imoabc-render)
+    target_compile_definitions(${name} PRIVATE
+      "IMOABC_BIN_DIR=\"${CMAKE_BINARY_DIR}/bin\"")
   elseif(name STREQUAL "test_badinput")
     # mk/fuzz.mk: the bad-input catalogue links the LCM glue and the CSV readers.
     target_link_libraries(${name} PRIVATE imoabc_lcmtest imoabc_lcm imoabc_render)

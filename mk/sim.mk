@@ -58,3 +58,8 @@ test-integration: $(SIM) $(GOAL) $(PLANNERD) $(IT_SIM)
 	$(IT_SIM)
 	IMOABC_BIN=$(CURDIR)/$(BUILD)/bin IMOABC_IT_OUT=$(CURDIR)/$(BUILD)/integration \
 	    tests/lcm/integration.sh
+
+# tests/test_app_cli.c runs the LCM programs and the renderer with bad
+# command lines (imoabc-plan has test_plan_cli).
+$(BUILD)/tests/test_app_cli.o: CPPFLAGS += -DIMOABC_BIN_DIR='"$(BUILD)/bin"'
+$(BUILD)/tests/test_app_cli: | $$(PLANNERD) $$(SIM) $$(GOAL) $$(RENDER_APP)

@@ -1,0 +1,212 @@
+/* test_app_cli.c - the command lines of imoabc-plannerd, imoabc-sim,
+ * imoabc-goal and imoabc-render as a user meets them: --help, an unknown
+ * option (also as the last argument, where it used to be taken for a
+ * known option missing its value), a known option missing its value, and a
+ * bad value. Each gets its own one-line message and the documented exit
+ * status, before any LCM connection or file is opened. (imoabc-plan has
+ * its own test, test_plan_cli.c.) */
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <stdint.h>
+#include <cmocka.h>
+
+#include <fcntl.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#ifndef IMOABC_BIN_DIR
+#define IMOABC_BIN_DIR "build/bin"
+#endif
+
+#define MAX_ARGS 8
+
+typedef struct {
+    int status;      /* exit status */
+    char out[4096];  /* stdout, truncated */
+    char err[1024];  /* stderr, truncated */
+} outcome_t;
+
+/* Read fd to its end into buf (NUL-terminated, truncated to len - 1). */
+static void slurp(int fd, char *buf, size_t len)
+{
+    size_t used = 0;
+    char sink[256];
+
+    for (;;) {
+        ssize_t n = used + 1 < len ? read(fd, buf + used, len - 1 - used)
+                                   : read(fd, sink, sizeof sink);
+        if (n <= 0) {
+            break;
+        }
+        if (used + 1 < len) {
+            used += (size_t)n;
+        }
+    }
+    buf[used] = '\0';
+    close(fd);
+}
+
+/* Run IMOABC_BIN_DIR/prog with the NULL-terminated args; stdin is
+ * /dev/null, so nothing can wait on it. */
+static void run(const char *prog, const char *const *args, outcome_t *r)
+{
+    char path[512];
+    const char *argv[MAX_ARGS + 2];
+    int out[2], err[2], status = 0, n = 0;
+    pid_t pid;
+
+    snprintf(path, sizeof path, "%s/%s", IMOABC_BIN_DIR, prog);
+    argv[n++] = path;
+    while (args[n - 1] != NULL && n <= MAX_ARGS) {
+        argv[n] = args[n - 1];
+        ++n;
+    }
+    argv[n] = NULL;
+    assert_int_equal(pipe(out), 0);
+    assert_int_equal(pipe(err), 0);
+    pid = fork();
+    if (pid == 0) {
+        int in = open("/dev/null", O_RDONLY);
+        if (in >= 0) {
+            dup2(in, 0);
+        }
+        dup2(out[1], 1);
+        dup2(err[1], 2);
+        close(out[0]);
+        close(err[0]);
+        execv(path, (char *const *)argv);
+        _exit(127);
+    }
+    assert_true(pid > 0);
+    close(out[1]);
+    close(err[1]);
+    /* --help texts fit the pipe's buffer, so reading one pipe after the
+     * other cannot stall the child. */
+    slurp(out[0], r->out, sizeof r->out);
+    slurp(err[0], r->err, sizeof r->err);
+    assert_int_equal(waitpid(pid, &status, 0), pid);
+    assert_true(WIFEXITED(status));
+    r->status = WEXITSTATUS(status);
+}
+
+/* One line on stderr, holding want. */
+static void assert_one_line(const outcome_t *r, const char *want)
+{
+    const char *nl = strchr(r->err, '\n');
+    if (strstr(r->err, want) == NULL || nl == NULL || nl[1] != '\0') {
+        fail_msg("stderr '%s' is not one line holding '%s'", r->err, want);
+    }
+}
+
+/* A program's usage errors: prog, its exit status for them, a known option
+ * that takes a value, a value it rejects, and an option that takes any
+ * string (so only a missing value can be wrong with it). */
+typedef struct {
+    const char *prog;
+    int usage_status;
+    const char *option;
+    const char *bad_value;
+    const char *string_option;
+} program_t;
+
+static const program_t programs[] = {
+    {"imoabc-plannerd", 2, "--population", "1", "--map-channel"},
+    {"imoabc-sim", 1, "--rate-hz", "fast", "--map"},
+    {"imoabc-goal", 1, "--iterations", "-5", "--map"},
+    {"imoabc-render", 2, "--width", "3", "--title"},
+};
+
+static void test_help(void **state)
+{
+    size_t k;
+    (void)state;
+    for (k = 0; k < sizeof programs / sizeof programs[0]; ++k) {
+        const program_t *p = &programs[k];
+        const char *args[] = {"--help", NULL};
+        outcome_t r;
+        run(p->prog, args, &r);
+        assert_int_equal(r.status, 0);
+        assert_true(strncmp(r.out, "usage: ", 7) == 0);
+        /* The option used below is one --help documents. */
+        assert_non_null(strstr(r.out, p->option));
+        assert_string_equal(r.err, "");
+    }
+}
+
+static void test_unknown_option(void **state)
+{
+    size_t k;
+    (void)state;
+    for (k = 0; k < sizeof programs / sizeof programs[0]; ++k) {
+        const program_t *p = &programs[k];
+        const char *last[] = {"--no-such-option", NULL};
+        const char *inner[] = {"--no-such-option", "1", p->option, "2", NULL};
+        outcome_t r;
+        run(p->prog, last, &r);
+        assert_int_equal(r.status, p->usage_status);
+        assert_one_line(&r, "unknown option --no-such-option");
+        run(p->prog, inner, &r);
+        assert_int_equal(r.status, p->usage_status);
+        assert_one_line(&r, "unknown option --no-such-option");
+    }
+}
+
+static void test_missing_value(void **state)
+{
+    size_t k;
+    (void)state;
+    for (k = 0; k < sizeof programs / sizeof programs[0]; ++k) {
+        const program_t *p = &programs[k];
+        const char *args[] = {p->string_option, NULL};
+        const char *numeric[] = {p->option, NULL};
+        char want[128];
+        outcome_t r;
+        run(p->prog, args, &r);
+        assert_int_equal(r.status, p->usage_status);
+        snprintf(want, sizeof want, "%s needs a value", p->string_option);
+        assert_one_line(&r, want);
+        /* An option whose value is checked as it is read: the missing value
+         * is reported as needed (plannerd, sim, goal) or, by imoabc-render,
+         * as the empty value '' next to what the option wants. */
+        run(p->prog, numeric, &r);
+        assert_int_equal(r.status, p->usage_status);
+        assert_one_line(&r, p->option);
+        if (strstr(r.err, "needs a value") == NULL) {
+            assert_string_equal(p->prog, "imoabc-render");
+            assert_one_line(&r, "'': want");
+        }
+    }
+}
+
+static void test_bad_value(void **state)
+{
+    size_t k;
+    (void)state;
+    for (k = 0; k < sizeof programs / sizeof programs[0]; ++k) {
+        const program_t *p = &programs[k];
+        const char *args[] = {p->option, p->bad_value, NULL};
+        char quoted[64];
+        outcome_t r;
+        run(p->prog, args, &r);
+        assert_int_equal(r.status, p->usage_status);
+        /* The message names the option and shows the value it rejected. */
+        snprintf(quoted, sizeof quoted, "'%s'", p->bad_value);
+        assert_one_line(&r, p->option);
+        assert_one_line(&r, quoted);
+    }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_help),
+        cmocka_unit_test(test_unknown_option),
+        cmocka_unit_test(test_missing_value),
+        cmocka_unit_test(test_bad_value),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
