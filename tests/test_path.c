@@ -11,6 +11,7 @@
 #include "imoabc/path.h"
 #include "imoabc/rng.h"
 #include "support/checker.h"
+#include "support/point.h"
 
 static unsigned char buf[1 << 20];
 static imoabc_seg_entry_t entries[64];
@@ -29,14 +30,6 @@ static void finalize_plain(imoabc_grid_t *g)
     imoabc_inflation_default(&none);
     none.count = 0;
     assert_int_equal(imoabc_grid_finalize(g, &none), IMOABC_OK);
-}
-
-static imoabc_point_t P(double x, double y)
-{
-    imoabc_point_t p;
-    p.x = x;
-    p.y = y;
-    return p;
 }
 
 static void close_to(double a, double b, double tol)

@@ -16,19 +16,12 @@
 #define HEAPCOUNT_WRAP_FREE
 #include "support/heapcount.h"
 #include "support/frontcheck.h"
+#include "support/point.h"
 
 /* ---- fixtures ------------------------------------------------------------ */
 
 static unsigned char gridbuf[1 << 20];
 static unsigned char planbuf[1 << 23];
-
-static imoabc_point_t P(double x, double y)
-{
-    imoabc_point_t p;
-    p.x = x;
-    p.y = y;
-    return p;
-}
 
 /* 300 x 200 units at 10 units a cell, a block in the middle with a short
  * and a long way round, so the front has several members. */

@@ -13,16 +13,9 @@
 
 #include "imoabc/grid.h"
 #include "imoabc/path.h"
+#include "support/point.h"
 
 static unsigned char gridbuf[1 << 20];
-
-static imoabc_point_t P(double x, double y)
-{
-    imoabc_point_t p;
-    p.x = x;
-    p.y = y;
-    return p;
-}
 
 static void finalize(imoabc_grid_t *g)
 {
