@@ -69,7 +69,7 @@ static void usage(FILE *f)
             "  --k-range MIN,MAX   VNS proportion interval [Kmin, Kmax] (default 0.1,0.5)\n"
             "  --archive N         bound of the non-dominated archive (default 100)\n"
             "  --seed N            PRNG seed (default 1)\n"
-            "  --deadline-ms T     stop after T ms of planning and keep the best so far\n"
+            "  --deadline-ms T     stop before T ms of planning pass; keep the best so far\n"
             "  --nh | --nv | --ng  ablations: no hybrid init / no VNS / no global search\n"
             "  --inverse-at        eq. 3.2 inverted (more solutions to the better method)\n"
             "  --robot-radius R    keep every path R map units from every obstacle\n"
@@ -283,6 +283,21 @@ static double now_ms(void)
     return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec / 1e6;
 }
 
+/* 1 when --deadline-ms leaves no room for another step as long as the one
+ * that began at t_step (planning began at t0): every algorithm then stops
+ * before the deadline rather than one step after it, as the daemon does.
+ * Never without a deadline. */
+static int deadline_reached(const options_t *o, double t0, double t_step)
+{
+    double t_end;
+
+    if (!(o->deadline_ms > 0.0)) {
+        return 0;
+    }
+    t_end = now_ms();
+    return t_end + (t_end - t_step) - t0 >= o->deadline_ms;
+}
+
 /* What the output stage needs, from whichever algorithm ran. */
 typedef struct {
     const imoabc_path_t *paths;
@@ -410,8 +425,9 @@ static imoabc_status_t run_baseline(const options_t *o, const imoabc_grid_t *gri
     st = is_ga ? imoabc_nsga2_init(&ga, &gc, grid, o->start, o->goal, *plan_buf, bytes)
                : imoabc_mopso_init(&ps, &pc, grid, o->start, o->goal, *plan_buf, bytes);
     while (st == IMOABC_OK) {
+        double t_step = now_ms();
         st = is_ga ? imoabc_nsga2_step(&ga) : imoabc_mopso_step(&ps);
-        if (st == IMOABC_OK && o->deadline_ms > 0.0 && now_ms() - t0 >= o->deadline_ms) {
+        if (st == IMOABC_OK && deadline_reached(o, t0, t_step)) {
             *hit_deadline = 1;
             break;
         }
@@ -546,8 +562,9 @@ static int run_boa(const options_t *o, const world_t *w, double t0, unsigned cha
     }
     st = imoabc_boa_init(&boa, &bc, &w->grid, o->start, o->goal, *plan_buf, bytes);
     while (st == IMOABC_OK) {
+        double t_step = now_ms();
         st = imoabc_boa_step(&boa);
-        if (st == IMOABC_OK && o->deadline_ms > 0.0 && now_ms() - t0 >= o->deadline_ms) {
+        if (st == IMOABC_OK && deadline_reached(o, t0, t_step)) {
             out->hit_deadline = 1;
             break;
         }
@@ -596,12 +613,9 @@ static imoabc_status_t run_imoabc(const options_t *o, const world_t *w, double t
     }
     st = imoabc_planner_init(&pl, &o->cfg, &w->grid, o->start, o->goal, *plan_buf, bytes);
     while (st == IMOABC_OK) {
-        double t_step = now_ms(), t_end;
+        double t_step = now_ms();
         st = imoabc_planner_step(&pl);
-        t_end = now_ms();
-        /* Stop when another step like this one would end past the deadline. */
-        if (st == IMOABC_OK && o->deadline_ms > 0.0 &&
-            t_end + (t_end - t_step) - t0 >= o->deadline_ms) {
+        if (st == IMOABC_OK && deadline_reached(o, t0, t_step)) {
             *hit_deadline = 1;
             break;
         }
