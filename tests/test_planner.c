@@ -341,6 +341,7 @@ static void test_errors(void **state)
     imoabc_result_t r;
     size_t n;
     (void)state;
+    assert_int_equal(imoabc_planner_phase(NULL), IMOABC_PHASE_INIT);
     bad = cfg;
     bad.k_min = 0.6;
     bad.k_max = 0.5;

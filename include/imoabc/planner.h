@@ -165,7 +165,7 @@ imoabc_status_t imoabc_planner_step(imoabc_t *pl);
 /* Run until done. Equivalent to stepping until the status is not OK. */
 imoabc_status_t imoabc_planner_run(imoabc_t *pl);
 
-/* Current phase. */
+/* Current phase (IMOABC_PHASE_INIT for NULL). */
 imoabc_phase_t imoabc_planner_phase(const imoabc_t *pl);
 
 /* The archive so far. Errors: INVAL. */

@@ -749,7 +749,7 @@ imoabc_status_t imoabc_planner_run(imoabc_t *pl)
 
 imoabc_phase_t imoabc_planner_phase(const imoabc_t *pl)
 {
-    return pl->progress.phase;
+    return pl == NULL ? IMOABC_PHASE_INIT : pl->progress.phase;
 }
 
 imoabc_status_t imoabc_planner_result(imoabc_t *pl, imoabc_result_t *res)
