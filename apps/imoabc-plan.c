@@ -632,6 +632,18 @@ static imoabc_status_t run_imoabc(const options_t *o, const world_t *w, double t
     return st;
 }
 
+/* 1 when blocked point p is not in an obstacle but only too near one for
+ * the robot's radius (a cell the radius blocks, or the margin reaching a
+ * neighbour): then the user must move the point or shrink the radius. */
+static int radius_blocks(const options_t *o, const world_t *w, imoabc_point_t p)
+{
+    int32_t cx, cy;
+
+    return o->robot_radius > 0.0 && imoabc_grid_cell_of(&w->grid, p, &cx, &cy) == 0 &&
+           w->grid.blocked[(size_t)cy * (size_t)w->grid.width + (size_t)cx] !=
+               IMOABC_CELL_OBSTACLE;
+}
+
 /* The one-line error for a planner that failed with st. */
 static void say_plan_failure(const options_t *o, const world_t *w, imoabc_status_t st,
                              int hit_deadline)
@@ -644,10 +656,16 @@ static void say_plan_failure(const options_t *o, const world_t *w, imoabc_status
                            o->start.x > info->origin_x + info->width * info->resolution ||
                            o->start.y > info->origin_y + info->height * info->resolution)
                         : !imoabc_grid_point_free(&w->grid, o->start);
-        fprintf(stderr, "imoabc-plan: %s: %s (%.6g, %.6g) is %s\n", o->map,
-                s_bad ? "start" : "goal", s_bad ? o->start.x : o->goal.x,
-                s_bad ? o->start.y : o->goal.y,
-                st == IMOABC_ERR_OUTSIDE ? "outside the map" : "inside an obstacle");
+        imoabc_point_t bad = s_bad ? o->start : o->goal;
+        if (st == IMOABC_ERR_BLOCKED && radius_blocks(o, w, bad)) {
+            fprintf(stderr, "imoabc-plan: %s: %s (%.6g, %.6g) is nearer an obstacle than "
+                    "--robot-radius %g\n", o->map, s_bad ? "start" : "goal", bad.x, bad.y,
+                    o->robot_radius);
+        } else {
+            fprintf(stderr, "imoabc-plan: %s: %s (%.6g, %.6g) is %s\n", o->map,
+                    s_bad ? "start" : "goal", bad.x, bad.y,
+                    st == IMOABC_ERR_OUTSIDE ? "outside the map" : "inside an obstacle");
+        }
     } else if (st == IMOABC_ERR_NO_PATH) {
         fprintf(stderr, "imoabc-plan: %s: no collision-free path from (%.6g, %.6g) to "
                 "(%.6g, %.6g)%s\n", o->map, o->start.x, o->start.y, o->goal.x, o->goal.y,

@@ -25,17 +25,19 @@
 #define IMOABC_TEST_WORK "build/tests"
 #endif
 
-/* Run the program with args (NULL-terminated), output to /dev/null; its exit code. */
-static int run(const char *const *args)
+/* Run the program with args (NULL-terminated), stdout to /dev/null and
+ * stderr to err_path (/dev/null when NULL); its exit code. */
+static int run_to(const char *const *args, const char *err_path)
 {
     pid_t pid = fork();
     int status = 0;
 
     if (pid == 0) {
         int fd = open("/dev/null", O_WRONLY);
-        if (fd >= 0) {
+        int efd = err_path != NULL ? open(err_path, O_WRONLY | O_CREAT | O_TRUNC, 0644) : fd;
+        if (fd >= 0 && efd >= 0) {
             dup2(fd, 1);
-            dup2(fd, 2);
+            dup2(efd, 2);
         }
         execv(IMOABC_PLAN_BIN, (char *const *)args);
         _exit(127);
@@ -44,6 +46,11 @@ static int run(const char *const *args)
     assert_int_equal(waitpid(pid, &status, 0), pid);
     assert_true(WIFEXITED(status));
     return WEXITSTATUS(status);
+}
+
+static int run(const char *const *args)
+{
+    return run_to(args, NULL);
 }
 
 static void write_file(const char *path, const char *text)
@@ -96,6 +103,57 @@ static void test_exit_codes(void **state)
     assert_int_equal(rc, 8);
     RUN("--map", "maps/map1.map", "--iters", "2", "--pop", "10", "--front-csv", out);
     assert_int_equal(rc, 9);
+}
+
+/* The whole of a small file, NUL-terminated. */
+static void read_text(const char *path, char *buf, size_t len)
+{
+    FILE *f = fopen(path, "r");
+    size_t n;
+
+    assert_non_null(f);
+    n = fread(buf, 1, len - 1, f);
+    buf[n] = '\0';
+    assert_int_equal(fclose(f), 0);
+}
+
+/* A start or goal that is blocked only by --robot-radius is reported as
+ * that, not as "inside an obstacle": the user must move the point or shrink
+ * the radius, not look for an obstacle that is not there. Wall x in
+ * [50, 60]: (62, 50) is 2 units from it, (55, 50) inside it. */
+static void test_blocked_messages(void **state)
+{
+    char walled[512], err[512], text[1024];
+    int rc;
+    (void)state;
+    snprintf(walled, sizeof walled, "%s/cli-wall.map", IMOABC_TEST_WORK);
+    snprintf(err, sizeof err, "%s/cli-wall.err", IMOABC_TEST_WORK);
+    write_file(walled, "imoabc-map 1\nsize 100 100\nresolution 10\nstart 15 15\ngoal 85 85\n"
+                       "rect 50 0 60 60\n");
+
+    {
+        const char *a[] = {IMOABC_PLAN_BIN, "--map", walled, "--goal", "62,50", "--robot-radius",
+                           "5", NULL};
+        rc = run_to(a, err);
+    }
+    assert_int_equal(rc, 6);
+    read_text(err, text, sizeof text);
+    assert_non_null(strstr(text, "goal (62, 50) is nearer an obstacle than --robot-radius 5\n"));
+    {
+        const char *a[] = {IMOABC_PLAN_BIN, "--map", walled, "--start", "55,50",
+                           "--robot-radius", "5", NULL};
+        rc = run_to(a, err);
+    }
+    assert_int_equal(rc, 6);
+    read_text(err, text, sizeof text);
+    assert_non_null(strstr(text, "start (55, 50) is inside an obstacle\n"));
+    {
+        /* Without the radius the same goal is free, and the plan succeeds. */
+        const char *a[] = {IMOABC_PLAN_BIN, "--map", walled, "--goal", "62,50", "--iters", "2",
+                           "--pop", "10", NULL};
+        rc = run_to(a, err);
+    }
+    assert_int_equal(rc, 0);
 }
 
 /* The CSV files agree with each other and with the map: every path is
@@ -175,6 +233,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_exit_codes),
+        cmocka_unit_test(test_blocked_messages),
         cmocka_unit_test(test_outputs),
     };
     struct stat st;
