@@ -632,18 +632,6 @@ static imoabc_status_t run_imoabc(const options_t *o, const world_t *w, double t
     return st;
 }
 
-/* 1 when blocked point p is not in an obstacle but only too near one for
- * the robot's radius (a cell the radius blocks, or the margin reaching a
- * neighbour): then the user must move the point or shrink the radius. */
-static int radius_blocks(const options_t *o, const world_t *w, imoabc_point_t p)
-{
-    int32_t cx, cy;
-
-    return o->robot_radius > 0.0 && imoabc_grid_cell_of(&w->grid, p, &cx, &cy) == 0 &&
-           w->grid.blocked[(size_t)cy * (size_t)w->grid.width + (size_t)cx] !=
-               IMOABC_CELL_OBSTACLE;
-}
-
 /* The one-line error for a planner that failed with st. */
 static void say_plan_failure(const options_t *o, const world_t *w, imoabc_status_t st,
                              int hit_deadline)
@@ -657,7 +645,7 @@ static void say_plan_failure(const options_t *o, const world_t *w, imoabc_status
                            o->start.y > info->origin_y + info->height * info->resolution)
                         : !imoabc_grid_point_free(&w->grid, o->start);
         imoabc_point_t bad = s_bad ? o->start : o->goal;
-        if (st == IMOABC_ERR_BLOCKED && radius_blocks(o, w, bad)) {
+        if (st == IMOABC_ERR_BLOCKED && imoabc_grid_point_kind(&w->grid, bad) == IMOABC_CELL_ROBOT) {
             fprintf(stderr, "imoabc-plan: %s: %s (%.6g, %.6g) is nearer an obstacle than "
                     "--robot-radius %g\n", o->map, s_bad ? "start" : "goal", bad.x, bad.y,
                     o->robot_radius);

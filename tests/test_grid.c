@@ -345,6 +345,42 @@ static void test_robot_radius(void **state)
     }
 }
 
+/* What blocks a point, worked by hand: obstacle cell (5, 5) of a 10 x 10
+ * grid of unit cells; a robot radius of 1.5 cells makes its 8 neighbours
+ * robot cells and leaves a margin of 0.5. */
+static void test_point_kind(void **state)
+{
+    static const struct {
+        double x, y;
+        uint8_t point_robot, radius_1_5;
+    } cases[] = {
+        {5.5, 5.5, IMOABC_CELL_OBSTACLE, IMOABC_CELL_OBSTACLE}, /* in the obstacle */
+        {5.0, 5.5, IMOABC_CELL_OBSTACLE, IMOABC_CELL_OBSTACLE}, /* on its edge */
+        {4.5, 5.5, IMOABC_CELL_FREE, IMOABC_CELL_ROBOT},        /* in a robot cell */
+        {3.7, 5.5, IMOABC_CELL_FREE, IMOABC_CELL_ROBOT},        /* margin reaches x 4.2 */
+        {3.2, 5.5, IMOABC_CELL_FREE, IMOABC_CELL_FREE},         /* margin ends at x 3.7 */
+        {1.5, 1.5, IMOABC_CELL_FREE, IMOABC_CELL_FREE},
+        {-1.0, 0.0, IMOABC_CELL_OBSTACLE, IMOABC_CELL_OBSTACLE}, /* off the map */
+    };
+    imoabc_inflation_t inf;
+    size_t i;
+    int pass;
+    (void)state;
+    imoabc_inflation_default(&inf);
+    for (pass = 0; pass < 2; ++pass) {
+        imoabc_grid_t g = make(10, 10, 1.0);
+        assert_int_equal(imoabc_grid_set_cell(&g, 5, 5, 1.0f, 1), IMOABC_OK);
+        assert_int_equal(imoabc_grid_set_robot_radius(&g, pass == 0 ? 0.0 : 1.5), IMOABC_OK);
+        assert_int_equal(imoabc_grid_finalize(&g, &inf), IMOABC_OK);
+        for (i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
+            imoabc_point_t p = {cases[i].x, cases[i].y};
+            uint8_t want = pass == 0 ? cases[i].point_robot : cases[i].radius_1_5;
+            assert_int_equal(imoabc_grid_point_kind(&g, p), want);
+            assert_int_equal(imoabc_grid_point_free(&g, p), want == IMOABC_CELL_FREE);
+        }
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -354,6 +390,7 @@ int main(void)
         cmocka_unit_test(test_inflation_radius), cmocka_unit_test(test_edt_brute_force),
         cmocka_unit_test(test_edt_empty_map),    cmocka_unit_test(test_components),
         cmocka_unit_test(test_point_queries),    cmocka_unit_test(test_robot_radius),
+        cmocka_unit_test(test_point_kind),
     };
     return cmocka_run_group_tests_name("grid", tests, NULL, NULL);
 }

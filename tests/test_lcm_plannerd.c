@@ -226,10 +226,22 @@ static void test_rejections(void **state)
     r.goal_x = 600.0;
     expect_request_rejected(f, &r, IMOABC_PLANNER_STATUS_T_CODE_OUTSIDE,
                             IMOABC_PARETO_SET_T_STATUS_ERROR);
+    assert_string_equal(f->col.last_reject_reason, "goal (600, 250) is outside the map");
     lt_request_default(&r, 3);
     r.goal_x = 250.0;
     expect_request_rejected(f, &r, IMOABC_PLANNER_STATUS_T_CODE_BLOCKED,
                             IMOABC_PARETO_SET_T_STATUS_ERROR);
+    assert_string_equal(f->col.last_reject_reason, "goal (250, 250) is inside an obstacle");
+    /* A start 3 units right of the wall (x 200-300) is free space, but the
+     * default body's radius, hypot(0.03 + 0.01, 0.0225) m = 4.59 units,
+     * keeps the robot out: the reason says that, not "obstacle". */
+    lt_request_default(&r, 3);
+    r.start_x = 303.0;
+    expect_request_rejected(f, &r, IMOABC_PLANNER_STATUS_T_CODE_BLOCKED,
+                            IMOABC_PARETO_SET_T_STATUS_ERROR);
+    assert_string_equal(f->col.last_reject_reason,
+                        "start (303, 250) is nearer an obstacle than the robot radius "
+                        "(4.58939 map units)");
     /* start_from_robot with no robot state. */
     lt_request_default(&r, 4);
     r.start_from_robot = 1;

@@ -180,6 +180,12 @@ int32_t imoabc_grid_cell_of(const imoabc_grid_t *grid, imoabc_point_t p, int32_t
  * corners, every cell whose closure holds p) is free. */
 int32_t imoabc_grid_point_free(const imoabc_grid_t *grid, imoabc_point_t p);
 
+/* What keeps p from being free, for telling a user: IMOABC_CELL_FREE when
+ * imoabc_grid_point_free(p); IMOABC_CELL_OBSTACLE when p lies in or on an
+ * obstacle cell, or outside the map; else IMOABC_CELL_ROBOT: only the robot
+ * radius (imoabc_grid_set_robot_radius) keeps p out. */
+uint8_t imoabc_grid_point_kind(const imoabc_grid_t *grid, imoabc_point_t p);
+
 /* Clearance (map units) at p's cell; 0 outside the map or in a blocked cell. */
 double imoabc_grid_clearance_at(const imoabc_grid_t *grid, imoabc_point_t p);
 

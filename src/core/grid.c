@@ -705,6 +705,33 @@ int32_t imoabc_grid_point_free(const imoabc_grid_t *grid, imoabc_point_t p)
     return imoabc_touch_free(grid, gx, gy);
 }
 
+uint8_t imoabc_grid_point_kind(const imoabc_grid_t *grid, imoabc_point_t p)
+{
+    double gx = (p.x - grid->origin_x) * grid->inv_resolution;
+    double gy = (p.y - grid->origin_y) * grid->inv_resolution;
+    int32_t x, y;
+
+    if (imoabc_grid_point_free(grid, p)) {
+        return IMOABC_CELL_FREE;
+    }
+    if (!(gx >= 0.0 && gy >= 0.0 && gx <= (double)grid->width && gy <= (double)grid->height)) {
+        return IMOABC_CELL_OBSTACLE;
+    }
+    /* The cells whose closure holds p, as the point robot's touch test. */
+    for (y = (int32_t)floor(gy - IMOABC_TOUCH_EPS); y <= (int32_t)floor(gy + IMOABC_TOUCH_EPS);
+         ++y) {
+        for (x = (int32_t)floor(gx - IMOABC_TOUCH_EPS);
+             x <= (int32_t)floor(gx + IMOABC_TOUCH_EPS); ++x) {
+            if (x >= 0 && y >= 0 && x < grid->width && y < grid->height &&
+                grid->blocked[(size_t)y * (size_t)grid->width + (size_t)x] ==
+                    IMOABC_CELL_OBSTACLE) {
+                return IMOABC_CELL_OBSTACLE;
+            }
+        }
+    }
+    return IMOABC_CELL_ROBOT;
+}
+
 double imoabc_grid_clearance_at(const imoabc_grid_t *grid, imoabc_point_t p)
 {
     int32_t cx, cy;

@@ -86,8 +86,9 @@ struct imoabc_plannerd {
     size_t out_xy_cap;
     unsigned char *enc;
     size_t enc_cap;
-    char reason[256];
+    char reason[256];  /* the outgoing status message's copy */
     char chan[64];
+    char why[256];     /* a refusal being worded, before publish_status copies it */
 
     /* Log rate limiting. */
     int64_t log_window_us;
@@ -445,6 +446,37 @@ static void fail_request(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, i
     publish_empty_set(d, r, set_status, replan);
 }
 
+/* d->why for a plan the planner would not start (status s): the point at
+ * fault named, and one kept out only by the robot's radius told from one
+ * inside an obstacle, so that the sender knows what to move. */
+static void refusal_reason(imoabc_plannerd_t *d, imoabc_status_t s, imoabc_point_t start,
+                           imoabc_point_t goal)
+{
+    int32_t cx, cy;
+    int start_bad;
+    imoabc_point_t p;
+
+    if (s != IMOABC_ERR_OUTSIDE && s != IMOABC_ERR_BLOCKED) {
+        snprintf(d->why, sizeof d->why, "cannot plan from (%g, %g) to (%g, %g): %s",
+                 start.x, start.y, goal.x, goal.y, imoabc_status_str(s));
+        return;
+    }
+    start_bad = s == IMOABC_ERR_OUTSIDE ? imoabc_grid_cell_of(&d->grid, start, &cx, &cy) != 0
+                                        : !imoabc_grid_point_free(&d->grid, start);
+    p = start_bad ? start : goal;
+    if (s == IMOABC_ERR_OUTSIDE) {
+        snprintf(d->why, sizeof d->why, "%s (%g, %g) is outside the map",
+                 start_bad ? "start" : "goal", p.x, p.y);
+    } else if (imoabc_grid_point_kind(&d->grid, p) == IMOABC_CELL_ROBOT) {
+        snprintf(d->why, sizeof d->why,
+                 "%s (%g, %g) is nearer an obstacle than the robot radius (%g map units)",
+                 start_bad ? "start" : "goal", p.x, p.y, planning_radius(d));
+    } else {
+        snprintf(d->why, sizeof d->why, "%s (%g, %g) is inside an obstacle",
+                 start_bad ? "start" : "goal", p.x, p.y);
+    }
+}
+
 /* Plan for request r (a new request, or a replan of the active one after a
  * new map) and publish the Pareto set; start following the chosen path. */
 static void run_plan(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, int64_t recv_us,
@@ -504,10 +536,9 @@ static void run_plan(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, int64
     s = imoabc_planner_init(&d->planner, &cfg, &d->grid, start, goal, d->ws + d->grid_cap,
                             d->ws_len - d->grid_cap);
     if (s != IMOABC_OK) {
-        snprintf(d->reason, sizeof d->reason, "cannot plan from (%g, %g) to (%g, %g): %s",
-                 start.x, start.y, goal.x, goal.y, imoabc_status_str(s));
+        refusal_reason(d, s, start, goal);
         fail_request(d, r, replan, status_code_of(s), IMOABC_PARETO_SET_T_STATUS_ERROR,
-                     d->reason);
+                     d->why);
         return;
     }
     if (replan && d->seed_count > 0) {
@@ -563,9 +594,9 @@ static void run_plan(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, int64
     }
 
     if (s != IMOABC_OK && s != IMOABC_ERR_DONE && s != IMOABC_ERR_NO_PATH) {
-        snprintf(d->reason, sizeof d->reason, "planner step failed: %s", imoabc_status_str(s));
+        snprintf(d->why, sizeof d->why, "planner step failed: %s", imoabc_status_str(s));
         fail_request(d, r, replan, IMOABC_PLANNER_STATUS_T_CODE_INTERNAL,
-                     IMOABC_PARETO_SET_T_STATUS_ERROR, d->reason);
+                     IMOABC_PARETO_SET_T_STATUS_ERROR, d->why);
         return;
     }
     if (imoabc_planner_result(&d->planner, &res) != IMOABC_OK) {

@@ -121,6 +121,8 @@ static void on_status(const lcm_recv_buf_t *rb, const char *ch,
     c->status_count++;
     if (m->event == IMOABC_PLANNER_STATUS_T_EVENT_REJECTED && m->code >= 0 && m->code < 16) {
         c->rejected_by_code[m->code]++;
+        snprintf(c->last_reject_reason, sizeof c->last_reject_reason, "%s",
+                 m->reason != NULL ? m->reason : "");
     }
     if (m->event == IMOABC_PLANNER_STATUS_T_EVENT_GOAL_REACHED) {
         c->goal_reached++;

@@ -54,6 +54,7 @@ typedef struct {
     int map_accepted;
     int replans;
     imoabc_planner_status_t last_status_fields; /* strings not kept */
+    char last_reject_reason[256];    /* reason of the last EVENT_REJECTED */
     int wheels_count;
     imoabc_wheel_speeds_t last_wheels;
     lcm_t *lc;
