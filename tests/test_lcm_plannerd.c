@@ -235,7 +235,7 @@ static void test_rejections(void **state)
     /* A start 3 units right of the wall (x 200-300) is free space, but the
      * default body's radius, hypot(0.03 + 0.01, 0.0225) m = 4.59 units,
      * keeps the robot out: the reason says that, not "obstacle". */
-    lt_request_default(&r, 3);
+    lt_request_default(&r, 30);
     r.start_x = 303.0;
     expect_request_rejected(f, &r, IMOABC_PLANNER_STATUS_T_CODE_BLOCKED,
                             IMOABC_PARETO_SET_T_STATUS_ERROR);
