@@ -76,7 +76,8 @@ imoabc_status_t imoabc_front_init(imoabc_front_t *f, int32_t archive_capacity,
                                   imoabc_point_t goal, const imoabc_objectives_t *nadir,
                                   void *buf, size_t len);
 
-/* Offer an evaluated, feasible path to the archive. */
+/* Offer an evaluated, feasible path to the archive. Not counted: for a path
+ * already counted when it was evaluated. */
 imoabc_status_t imoabc_front_offer(imoabc_front_t *f, const imoabc_path_t *path);
 
 /* Evaluate a candidate (counted) through the front's segment cache and
@@ -86,6 +87,13 @@ imoabc_status_t imoabc_front_offer(imoabc_front_t *f, const imoabc_path_t *path)
  * to hide. */
 imoabc_status_t imoabc_front_evaluate(imoabc_front_t *f, const imoabc_grid_t *grid,
                                       imoabc_path_t *path, imoabc_seg_summary_t *sums);
+
+/* Offer a candidate whose segment summaries its operators kept (sums, one
+ * per segment, as imoabc_path_evaluate_summed writes them): its objectives
+ * are summed from them (imoabc_path_objectives), with no segment traced,
+ * and it is counted as one evaluation, as imoabc_front_evaluate counts. */
+imoabc_status_t imoabc_front_offer_summed(imoabc_front_t *f, imoabc_path_t *path,
+                                          const imoabc_seg_summary_t *sums);
 
 /* The nadir a run freezes when its map gives none: 1.1 times the worst
  * length and safety seen (safety at least 1, length beyond the ideal). */

@@ -154,6 +154,14 @@ imoabc_status_t imoabc_front_evaluate(imoabc_front_t *f, const imoabc_grid_t *gr
     return imoabc_front_offer(f, path);
 }
 
+imoabc_status_t imoabc_front_offer_summed(imoabc_front_t *f, imoabc_path_t *path,
+                                          const imoabc_seg_summary_t *sums)
+{
+    imoabc_path_objectives(path, sums);
+    f->evaluations += 1;
+    return imoabc_front_offer(f, path);
+}
+
 void imoabc_front_set_nadir_from_worst(imoabc_front_t *f, double worst_length,
                                        double worst_safety)
 {

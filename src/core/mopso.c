@@ -175,12 +175,11 @@ static imoabc_status_t evaluate(imoabc_mopso_t *ps, const double *x, imoabc_obje
     int32_t k, blocked = 0;
 
     build_path(ps, x, p);
-    ps->front.evaluations += 1;
-    st = imoabc_path_evaluate_cached(ps->grid, p, &ps->front.cache);
+    st = imoabc_front_evaluate(&ps->front, ps->grid, p, NULL);
     if (st == IMOABC_OK) {
         *obj = p->obj;
         *viol = 0.0;
-        return imoabc_front_offer(&ps->front, p);
+        return IMOABC_OK;
     }
     if (st != IMOABC_ERR_COLLISION) {
         return st;

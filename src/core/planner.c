@@ -192,9 +192,7 @@ static imoabc_status_t evaluate(imoabc_t *pl, imoabc_path_t *p, imoabc_seg_summa
 static imoabc_status_t evaluate_summed(imoabc_t *pl, imoabc_path_t *p,
                                        const imoabc_seg_summary_t *sums)
 {
-    imoabc_path_objectives(p, sums);
-    pl->front.evaluations += 1;
-    return imoabc_front_offer(&pl->front, p);
+    return imoabc_front_offer_summed(&pl->front, p, sums);
 }
 
 /* Normalised distance to the ideal point (eq. 3.1). */
@@ -620,14 +618,13 @@ static imoabc_status_t onlooker_stage(imoabc_t *pl)
 }
 
 /* Global search (3.6, eq. 3.4): cross the archive's longest and least safe
- * members both ways and keep the better child by dominance, in out with its
- * summaries in out_sums. */
+ * members both ways, offer both children, and keep the better by dominance
+ * in out, with its summaries in out_sums. */
 static int32_t cross_extremes(imoabc_t *pl, imoabc_path_t *out, imoabc_seg_summary_t *out_sums)
 {
     imoabc_ops_t o = ops_of(pl);
     imoabc_path_t *c2 = &pl->work[2];
     imoabc_seg_summary_t *c2_sums = work_sums(pl, 2);
-    imoabc_segcache_t *cache = &pl->front.cache;
     int32_t lm, sm, ok1, ok2;
 
     const imoabc_archive_t *ar = &pl->front.archive;
@@ -637,13 +634,15 @@ static int32_t cross_extremes(imoabc_t *pl, imoabc_path_t *out, imoabc_seg_summa
     }
     ok1 = imoabc_op_cross(&o, &ar->slots[lm], NULL, &ar->slots[sm], NULL, out, NULL);
     ok2 = imoabc_op_cross(&o, &ar->slots[sm], NULL, &ar->slots[lm], NULL, c2, NULL);
-    if (ok1 && imoabc_path_evaluate_summed(pl->grid, out, cache, out_sums) != IMOABC_OK) {
+    /* Both children are offered, as every evaluated candidate is: the one
+     * not kept may still be non-dominated. (Crossing read the archive's
+     * members; it is only changed after both children exist.) */
+    if (ok1 && evaluate(pl, out, out_sums) != IMOABC_OK) {
         ok1 = 0;
     }
-    if (ok2 && imoabc_path_evaluate_summed(pl->grid, c2, cache, c2_sums) != IMOABC_OK) {
+    if (ok2 && evaluate(pl, c2, c2_sums) != IMOABC_OK) {
         ok2 = 0;
     }
-    pl->front.evaluations += ok1 + ok2;
     if (ok2 && (!ok1 || imoabc_dominates(&c2->obj, &out->obj) ||
                 (!imoabc_dominates(&out->obj, &c2->obj) && imoabc_rng_uniform(&pl->rng) < 0.5))) {
         copy_summed(out, out_sums, c2, c2_sums);
@@ -684,9 +683,8 @@ static imoabc_status_t scout_stage(imoabc_t *pl)
         }
         pl->pop[i].trials = 0;
         if (crossed) {
-            /* Evaluated (and counted) when it was chosen. */
+            /* Evaluated, counted and offered when it was made. */
             copy_summed(&pl->pop[i].path, pop_sums(pl, i), c, cs);
-            st = imoabc_front_offer(&pl->front, &pl->pop[i].path);
         } else {
             imoabc_path_copy(&pl->pop[i].path, c);
             st = evaluate(pl, &pl->pop[i].path, pop_sums(pl, i));
