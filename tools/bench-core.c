@@ -296,7 +296,10 @@ int main(int argc, char **argv)
             "seeds (a seed gives the same front in every pass). Hv is normalised with each "
             "map's frozen nadir (Table 3 of the paper) and the ideal (|ST|, 0).\n\n",
             runs, passes, runs * passes, runs);
-    fprintf(out, "The target is a median of at most %.0f ms per run on each map on one core.\n\n",
+    fprintf(out, "The target is a median of at most %.0f ms per run on each map on one core. "
+                 "The wall time `imoabc-plan` prints is one sample, not this median: one seed, "
+                 "which may be a slow one, in a fresh process, whose first run also pays for "
+                 "page faults and cold caches.\n\n",
             TARGET_MS);
     fprintf(out, "| map | cells | median ms | target | p10-p90 ms | max ms | Hv mean +- sd | knee length "
                  "mean +- sd | knee safety mean +- sd | archive mean | evaluations | workspace bytes |\n");
