@@ -67,6 +67,13 @@ static void write_file(const char *path, const char *text)
         rc = run(a_);                                              \
     } while (0)
 
+/* RUN with stderr kept in the file err. */
+#define RUN_ERR(err, ...)                                          \
+    do {                                                           \
+        const char *a_[] = {IMOABC_PLAN_BIN, __VA_ARGS__, NULL};   \
+        rc = run_to(a_, err);                                      \
+    } while (0)
+
 static void test_exit_codes(void **state)
 {
     char bad[512], walled[512], out[512];
@@ -131,28 +138,16 @@ static void test_blocked_messages(void **state)
     write_file(walled, "imoabc-map 1\nsize 100 100\nresolution 10\nstart 15 15\ngoal 85 85\n"
                        "rect 50 0 60 60\n");
 
-    {
-        const char *a[] = {IMOABC_PLAN_BIN, "--map", walled, "--goal", "62,50", "--robot-radius",
-                           "5", NULL};
-        rc = run_to(a, err);
-    }
+    RUN_ERR(err, "--map", walled, "--goal", "62,50", "--robot-radius", "5");
     assert_int_equal(rc, 6);
     read_text(err, text, sizeof text);
     assert_non_null(strstr(text, "goal (62, 50) is nearer an obstacle than --robot-radius 5\n"));
-    {
-        const char *a[] = {IMOABC_PLAN_BIN, "--map", walled, "--start", "55,50",
-                           "--robot-radius", "5", NULL};
-        rc = run_to(a, err);
-    }
+    RUN_ERR(err, "--map", walled, "--start", "55,50", "--robot-radius", "5");
     assert_int_equal(rc, 6);
     read_text(err, text, sizeof text);
     assert_non_null(strstr(text, "start (55, 50) is inside an obstacle\n"));
-    {
-        /* Without the radius the same goal is free, and the plan succeeds. */
-        const char *a[] = {IMOABC_PLAN_BIN, "--map", walled, "--goal", "62,50", "--iters", "2",
-                           "--pop", "10", NULL};
-        rc = run_to(a, err);
-    }
+    /* Without the radius the same goal is free, and the plan succeeds. */
+    RUN_ERR(err, "--map", walled, "--goal", "62,50", "--iters", "2", "--pop", "10");
     assert_int_equal(rc, 0);
 }
 
