@@ -477,6 +477,155 @@ static void refusal_reason(imoabc_plannerd_t *d, imoabc_status_t s, imoabc_point
     }
 }
 
+/* Where the plan for r starts: the robot's pose for a replan or for a
+ * request that asks for it (a replan without a fresh pose falls back to
+ * the request's start). 0, after fail_request, when start_from_robot has
+ * no fresh robot state. */
+static int plan_start(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, int replan,
+                      imoabc_point_t *start)
+{
+    imoabc_pose_t pose;
+
+    start->x = r->start_x;
+    start->y = r->start_y;
+    if (!replan && !r->start_from_robot) {
+        return 1;
+    }
+    if (current_pose(d, mono_us(), &pose)) {
+        start->x = pose.x;
+        start->y = pose.y;
+    } else if (r->start_from_robot) {
+        fail_request(d, r, replan, IMOABC_PLANNER_STATUS_T_CODE_NO_STATE,
+                     IMOABC_PARETO_SET_T_STATUS_ERROR,
+                     "start_from_robot set but no fresh robot state");
+        return 0;
+    }
+    return 1;
+}
+
+/* Configure the planner for r (the daemon's population, the request's
+ * budget and seed, the map's nadir) into *cfg and initialise it from start
+ * to goal; a replan is seeded with the last Pareto set, trimmed to the new
+ * start. 0, after fail_request, when it cannot start. */
+static int init_planner(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, int replan,
+                        imoabc_point_t start, imoabc_point_t goal, imoabc_config_t *cfg)
+{
+    imoabc_status_t s;
+    size_t need;
+    int32_t i, kept = 0, accepted = 0;
+
+    imoabc_config_default(cfg);
+    cfg->population = d->o.population;
+    cfg->max_iterations = r->max_iterations > 0 ? r->max_iterations : d->o.default_iterations;
+    cfg->seed = r->seed != 0 ? (uint64_t)r->seed : d->o.default_seed;
+    cfg->has_nadir = d->has_nadir;
+    cfg->nadir = d->nadir;
+    need = imoabc_planner_size(cfg);
+    if (need == 0 || need > d->ws_len - d->grid_cap) {
+        fail_request(d, r, replan, IMOABC_PLANNER_STATUS_T_CODE_SIZE,
+                     IMOABC_PARETO_SET_T_STATUS_ERROR, "budget exceeds the planner workspace");
+        return 0;
+    }
+    s = imoabc_planner_init(&d->planner, cfg, &d->grid, start, goal, d->ws + d->grid_cap,
+                            d->ws_len - d->grid_cap);
+    if (s != IMOABC_OK) {
+        refusal_reason(d, s, start, goal);
+        fail_request(d, r, replan, status_code_of(s), IMOABC_PARETO_SET_T_STATUS_ERROR,
+                     d->why);
+        return 0;
+    }
+    if (replan && d->seed_count > 0) {
+        /* Trim in place: seeds are the daemon's own copies. */
+        for (i = 0; i < d->seed_count; i++) {
+            if (trim_seed(&d->seeds[i], start, goal, &d->seeds[kept])) {
+                kept++;
+            }
+        }
+        if (kept > 0) {
+            (void)imoabc_planner_seed(&d->planner, d->seeds, kept, &accepted);
+        }
+    }
+    return 1;
+}
+
+/* The monotonic time (us) the plan must answer by, 0 for none: the
+ * request's deadline, counted from its receipt; for a replan the sooner of
+ * that and --replan-deadline-ms, counted from now; for a request without
+ * one, the daemon's default. */
+static int64_t plan_deadline_us(const imoabc_plannerd_t *d, const imoabc_plan_request_t *r,
+                                int replan, int64_t recv_us)
+{
+    int32_t deadline_ms = replan ? d->o.replan_deadline_ms : 0;
+
+    if (r->deadline_ms > 0) {
+        deadline_ms = replan && deadline_ms > 0 && deadline_ms < r->deadline_ms ? deadline_ms
+                                                                                 : r->deadline_ms;
+    } else if (!replan) {
+        deadline_ms = d->o.default_deadline_ms;
+    }
+    if (deadline_ms <= 0) {
+        return 0;
+    }
+    return (replan ? mono_us() : recv_us) + (int64_t)deadline_ms * 1000;
+}
+
+/* The planning loop: step until the planner is done, fails, or another
+ * step would end past deadline_us (0: none; *hit_deadline is then set).
+ * No heap, no receiving. While a replan runs the robot keeps being driven
+ * along the old path on a dead-reckoned pose. Returns the last status. */
+static imoabc_status_t plan_loop(imoabc_plannerd_t *d, const imoabc_config_t *cfg,
+                                 int64_t deadline_us, int *hit_deadline)
+{
+    imoabc_status_t s = IMOABC_OK;
+    int32_t steps, max_steps = cfg->population + cfg->max_iterations + 16;
+
+    *hit_deadline = 0;
+    if (d->o.plan_loop_hook != NULL) {
+        d->o.plan_loop_hook(d->o.hook_user, 1);
+    }
+    for (steps = 0; steps < max_steps; steps++) {
+        int64_t t_step = mono_us(), t_end;
+        s = imoabc_planner_step(&d->planner);
+        if (s != IMOABC_OK) {
+            break;
+        }
+        t_end = mono_us();
+        /* Anytime: stop when another step like this one would end past the
+         * deadline, so the answer comes before it, not a step after. */
+        if (deadline_us > 0 && t_end + (t_end - t_step) >= deadline_us) {
+            *hit_deadline = 1;
+            break;
+        }
+        control_tick(d, t_end);
+    }
+    if (d->o.plan_loop_hook != NULL) {
+        d->o.plan_loop_hook(d->o.hook_user, 0);
+    }
+    return s;
+}
+
+/* After a plan that found paths: follow res's path follow (-1: none), or
+ * stop the robot and settle. */
+static void follow_or_settle(imoabc_plannerd_t *d, const imoabc_result_t *res, int32_t follow)
+{
+    if (follow >= 0 && imoabc_tracker_set_path(&d->tracker, &res->paths[follow]) == IMOABC_OK) {
+        if (!d->following) {
+            d->next_control_us = mono_us();
+        }
+        d->following = 1;
+        d->st.state = IMOABC_PLANNER_STATUS_T_STATE_FOLLOWING;
+        return;
+    }
+    if (d->following) {
+        publish_wheels(d, 0.0, 0.0);
+        stop_following(d);
+    }
+    if (d->goal_active || d->st.state == IMOABC_PLANNER_STATUS_T_STATE_PLANNING) {
+        d->st.state = IMOABC_PLANNER_STATUS_T_STATE_IDLE;
+    }
+    d->goal_active = 0;
+}
+
 /* Plan for request r (a new request, or a replan of the active one after a
  * new map) and publish the Pareto set; start following the chosen path. */
 static void run_plan(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, int64_t recv_us,
@@ -485,13 +634,11 @@ static void run_plan(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, int64
     imoabc_config_t cfg;
     imoabc_point_t start, goal;
     imoabc_result_t res;
-    imoabc_status_t s = IMOABC_OK;
+    imoabc_status_t s;
     imoabc_pareto_set_t m;
-    int64_t deadline_us = 0, t_end;
-    int32_t deadline_ms, steps, max_steps, follow = -1, accepted = 0;
+    int32_t follow = -1;
     int hit_deadline = 0, n;
-    size_t need;
-    imoabc_pose_t pose;
+    int64_t deadline_us;
 
     d->req = *r;
     d->goal_active = 1;
@@ -503,95 +650,14 @@ static void run_plan(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, int64
     }
     goal.x = r->goal_x;
     goal.y = r->goal_y;
-    if (replan || r->start_from_robot) {
-        if (current_pose(d, mono_us(), &pose)) {
-            start.x = pose.x;
-            start.y = pose.y;
-        } else if (r->start_from_robot) {
-            fail_request(d, r, replan, IMOABC_PLANNER_STATUS_T_CODE_NO_STATE,
-                         IMOABC_PARETO_SET_T_STATUS_ERROR,
-                         "start_from_robot set but no fresh robot state");
-            return;
-        } else {
-            start.x = r->start_x;
-            start.y = r->start_y;
-        }
-    } else {
-        start.x = r->start_x;
-        start.y = r->start_y;
-    }
-
-    imoabc_config_default(&cfg);
-    cfg.population = d->o.population;
-    cfg.max_iterations = r->max_iterations > 0 ? r->max_iterations : d->o.default_iterations;
-    cfg.seed = r->seed != 0 ? (uint64_t)r->seed : d->o.default_seed;
-    cfg.has_nadir = d->has_nadir;
-    cfg.nadir = d->nadir;
-    need = imoabc_planner_size(&cfg);
-    if (need == 0 || need > d->ws_len - d->grid_cap) {
-        fail_request(d, r, replan, IMOABC_PLANNER_STATUS_T_CODE_SIZE,
-                     IMOABC_PARETO_SET_T_STATUS_ERROR, "budget exceeds the planner workspace");
+    if (!plan_start(d, r, replan, &start) || !init_planner(d, r, replan, start, goal, &cfg)) {
         return;
     }
-    s = imoabc_planner_init(&d->planner, &cfg, &d->grid, start, goal, d->ws + d->grid_cap,
-                            d->ws_len - d->grid_cap);
-    if (s != IMOABC_OK) {
-        refusal_reason(d, s, start, goal);
-        fail_request(d, r, replan, status_code_of(s), IMOABC_PARETO_SET_T_STATUS_ERROR,
-                     d->why);
-        return;
-    }
-    if (replan && d->seed_count > 0) {
-        int32_t i, kept = 0;
-        /* Trim in place: seeds are the daemon's own copies. */
-        for (i = 0; i < d->seed_count; i++) {
-            if (trim_seed(&d->seeds[i], start, goal, &d->seeds[kept])) {
-                kept++;
-            }
-        }
-        if (kept > 0) {
-            (void)imoabc_planner_seed(&d->planner, d->seeds, kept, &accepted);
-        }
-    }
-
-    deadline_ms = replan ? d->o.replan_deadline_ms : 0;
-    if (r->deadline_ms > 0) {
-        deadline_ms = replan && deadline_ms > 0 && deadline_ms < r->deadline_ms ? deadline_ms
-                                                                                 : r->deadline_ms;
-    } else if (!replan) {
-        deadline_ms = d->o.default_deadline_ms;
-    }
-    if (deadline_ms > 0) {
-        deadline_us = (replan ? mono_us() : recv_us) + (int64_t)deadline_ms * 1000;
-    }
+    deadline_us = plan_deadline_us(d, r, replan, recv_us);
     d->st.state = IMOABC_PLANNER_STATUS_T_STATE_PLANNING;
     publish_status(d, IMOABC_PLANNER_STATUS_T_EVENT_PLAN_STARTED, 0, d->o.ch_request,
                    replan ? "replanning" : "planning");
-
-    /* The planning loop: no heap, no receiving. While a replan runs the
-     * robot keeps being driven along the old path on a dead-reckoned pose. */
-    if (d->o.plan_loop_hook != NULL) {
-        d->o.plan_loop_hook(d->o.hook_user, 1);
-    }
-    max_steps = cfg.population + cfg.max_iterations + 16;
-    for (steps = 0; steps < max_steps; steps++) {
-        int64_t t_step = mono_us();
-        s = imoabc_planner_step(&d->planner);
-        if (s != IMOABC_OK) {
-            break;
-        }
-        t_end = mono_us();
-        /* Anytime: stop when another step like this one would end past the
-         * deadline, so the answer comes before it, not a step after. */
-        if (deadline_us > 0 && t_end + (t_end - t_step) >= deadline_us) {
-            hit_deadline = 1;
-            break;
-        }
-        control_tick(d, t_end);
-    }
-    if (d->o.plan_loop_hook != NULL) {
-        d->o.plan_loop_hook(d->o.hook_user, 0);
-    }
+    s = plan_loop(d, &cfg, deadline_us, &hit_deadline);
 
     if (s != IMOABC_OK && s != IMOABC_ERR_DONE && s != IMOABC_ERR_NO_PATH) {
         snprintf(d->why, sizeof d->why, "planner step failed: %s", imoabc_status_str(s));
@@ -655,22 +721,7 @@ static void run_plan(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, int64
           (long long)r->request_id, replan ? " (replan)" : "", (int)res.count, (int)res.knee,
           res.hypervolume, (int)res.iterations, m.wall_time_ms,
           hit_deadline ? ", deadline" : "");
-    if (follow >= 0 && imoabc_tracker_set_path(&d->tracker, &res.paths[follow]) == IMOABC_OK) {
-        if (!d->following) {
-            d->next_control_us = mono_us();
-        }
-        d->following = 1;
-        d->st.state = IMOABC_PLANNER_STATUS_T_STATE_FOLLOWING;
-    } else {
-        if (d->following) {
-            publish_wheels(d, 0.0, 0.0);
-            stop_following(d);
-        }
-        if (d->goal_active || d->st.state == IMOABC_PLANNER_STATUS_T_STATE_PLANNING) {
-            d->st.state = IMOABC_PLANNER_STATUS_T_STATE_IDLE;
-        }
-        d->goal_active = 0;
-    }
+    follow_or_settle(d, &res, follow);
     publish_status(d, IMOABC_PLANNER_STATUS_T_EVENT_PLAN_DONE, 0, d->o.ch_request,
                    hit_deadline ? "planned (deadline)" : "planned");
 }
