@@ -442,7 +442,7 @@ static void on_status(const lcm_recv_buf_t *rbuf, const char *channel,
     if (m->event == IMOABC_PLANNER_STATUS_T_EVENT_REJECTED) {
         g->done = 1;
         g->result = g->rs.collision ? 2 : 3;
-        say(g, "FAILED: the planner gave up on request %lld: %s (code %d)",
+        say(g, "FAILED: the planner refused request %lld: %s (code %d)",
             (long long)m->request_id, m->reason != NULL ? m->reason : "", (int)m->code);
         return;
     }

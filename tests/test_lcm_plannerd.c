@@ -178,6 +178,8 @@ static void test_request_to_pareto_set(void **state)
 }
 
 /* Send one request, expect an empty set with set_status and a rejection. */
+/* The rejection is a status about r's own request id, even for the
+ * daemon's first request (its sender matches answers by that id). */
 static void expect_request_rejected(fx_t *f, const imoabc_plan_request_t *r, int32_t code,
                                     int8_t set_status)
 {
@@ -188,6 +190,7 @@ static void expect_request_rejected(fx_t *f, const imoabc_plan_request_t *r, int
     assert_int_equal(f->col.last_set->num_paths, 0);
     assert_int_equal(f->col.last_set->request_id, r->request_id);
     assert_int_equal(f->col.rejected_by_code[code], before + 1);
+    assert_int_equal(f->col.last_reject_request_id, r->request_id);
 }
 
 /* Publish raw bytes on a channel, spin, expect one rejection with code. */
@@ -253,10 +256,12 @@ static void test_rejections(void **state)
     r.goal_y = NAN;
     expect_rejected(f, "IMOABC_PLAN_REQUEST", lt_encode_request(&r, &len), &len,
                     IMOABC_PLANNER_STATUS_T_CODE_NOT_FINITE);
+    assert_int_equal(f->col.last_reject_request_id, 5); /* readable: its own id */
     lt_request_default(&r, 6);
     r.max_iterations = 201;
     expect_rejected(f, "IMOABC_PLAN_REQUEST", lt_encode_request(&r, &len), &len,
                     IMOABC_PLANNER_STATUS_T_CODE_RANGE);
+    assert_int_equal(f->col.last_reject_request_id, 6);
     /* Bytes that are no plan request at all, and an oversized payload. */
     memset(junk, 0xa5, sizeof junk);
     {
@@ -307,18 +312,14 @@ static void test_rejections(void **state)
     assert_int_equal(imoabc_grid_add_rect(&trap.grid, 440, 210, 450, 290), IMOABC_OK);
     assert_int_equal(imoabc_grid_finalize(&trap.grid, &trap.inf), IMOABC_OK);
     pub_map(f, &trap, 2);
+    /* The walls close the goal's region (x 450-500, y 220-280) against the
+     * map's edge: the planner's start-up test refuses it. */
     lt_request_default(&r, 7);
-    {
-        int before = f->col.rejected_by_code[IMOABC_PLANNER_STATUS_T_CODE_NO_PATH];
-        int sets = f->col.pareto_count;
-        pub_req(f, &r);
-        wait_sets(f, sets + 1);
-        assert_int_equal(f->col.last_set->num_paths, 0);
-        assert_true(f->col.last_set->status == IMOABC_PARETO_SET_T_STATUS_NO_PATH ||
-                    f->col.last_set->status == IMOABC_PARETO_SET_T_STATUS_ERROR);
-        assert_true(f->col.last_status_fields.code == IMOABC_PLANNER_STATUS_T_CODE_NO_PATH ||
-                    f->col.rejected_by_code[IMOABC_PLANNER_STATUS_T_CODE_NO_PATH] == before + 1);
-    }
+    expect_request_rejected(f, &r, IMOABC_PLANNER_STATUS_T_CODE_NO_PATH,
+                            IMOABC_PARETO_SET_T_STATUS_ERROR);
+    assert_string_equal(f->col.last_reject_reason,
+                        "no collision-free path from (20, 250) to (480, 250): no free region "
+                        "holds both");
     lt_grid_free(&trap);
 
     /* Still answers a valid request after all of that. */

@@ -226,8 +226,9 @@ static void publish_raw(imoabc_plannerd_t *d, const char *channel, const void *b
     }
 }
 
-static void publish_status(imoabc_plannerd_t *d, int8_t event, int32_t code,
-                           const char *channel, const char *reason)
+/* A planner_status_t about request request_id (-1: none). */
+static void publish_status_about(imoabc_plannerd_t *d, int8_t event, int32_t code,
+                                 const char *channel, const char *reason, int64_t request_id)
 {
     imoabc_planner_status_t s;
     int n;
@@ -241,7 +242,7 @@ static void publish_status(imoabc_plannerd_t *d, int8_t event, int32_t code,
     s.code = code;
     s.channel = d->chan;
     s.reason = d->reason;
-    s.request_id = (d->goal_active || d->st.plans > 0) ? d->req.request_id : -1;
+    s.request_id = request_id;
     s.map_id = d->have_map ? d->map_id : -1;
     s.iterations = d->last_iterations;
     s.num_paths = d->last_paths;
@@ -252,11 +253,30 @@ static void publish_status(imoabc_plannerd_t *d, int8_t event, int32_t code,
     publish_raw(d, d->o.ch_status, d->enc, n);
 }
 
-static void reject(imoabc_plannerd_t *d, const char *channel, int32_t code, const char *why)
+/* A planner_status_t about the active or last request (d->req, whose id is
+ * -1 before the first): a rejection of it, even of the first, carries its
+ * id, so that its sender can tell the answer is about its request. */
+static void publish_status(imoabc_plannerd_t *d, int8_t event, int32_t code,
+                           const char *channel, const char *reason)
+{
+    publish_status_about(d, event, code, channel, reason, d->req.request_id);
+}
+
+/* Refuse a message on channel: counted, logged (rate-limited) and
+ * answered with a status about request request_id. */
+static void reject_about(imoabc_plannerd_t *d, const char *channel, int32_t code,
+                         const char *why, int64_t request_id)
 {
     d->st.rejected++;
     logf_(d, 1, "rejected a message on %s (code %d): %s", channel, (int)code, why);
-    publish_status(d, IMOABC_PLANNER_STATUS_T_EVENT_REJECTED, code, channel, why);
+    publish_status_about(d, IMOABC_PLANNER_STATUS_T_EVENT_REJECTED, code, channel, why,
+                         request_id);
+}
+
+/* Refuse a message that is not a request the daemon could read. */
+static void reject(imoabc_plannerd_t *d, const char *channel, int32_t code, const char *why)
+{
+    reject_about(d, channel, code, why, d->req.request_id);
 }
 
 static void publish_wheels(imoabc_plannerd_t *d, double w1, double w2)
@@ -456,6 +476,14 @@ static void refusal_reason(imoabc_plannerd_t *d, imoabc_status_t s, imoabc_point
     int start_bad;
     imoabc_point_t p;
 
+    if (s == IMOABC_ERR_NO_PATH) {
+        /* The planner's start-up test: the two lie in free regions that no
+         * collision-free path joins (a goal walled in, say). */
+        snprintf(d->why, sizeof d->why,
+                 "no collision-free path from (%g, %g) to (%g, %g): no free region holds both",
+                 start.x, start.y, goal.x, goal.y);
+        return;
+    }
     if (s != IMOABC_ERR_OUTSIDE && s != IMOABC_ERR_BLOCKED) {
         snprintf(d->why, sizeof d->why, "cannot plan from (%g, %g) to (%g, %g): %s",
                  start.x, start.y, goal.x, goal.y, imoabc_status_str(s));
@@ -805,8 +833,10 @@ static void on_request(imoabc_plannerd_t *d, const char *ch, const void *data, s
         return;
     }
     if (imoabc_lcm_request_check(&r, d->o.max_iterations, &v) != IMOABC_OK) {
+        /* Readable, so its sender is told by its own request id. */
+        int64_t id = r.request_id;
         imoabc_plan_request_t_decode_cleanup(&r);
-        reject(d, ch, v.code, v.reason);
+        reject_about(d, ch, v.code, v.reason, id);
         return;
     }
     d->pend = r; /* fixed-size type: nothing to clean up */

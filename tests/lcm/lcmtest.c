@@ -123,6 +123,7 @@ static void on_status(const lcm_recv_buf_t *rb, const char *ch,
         c->rejected_by_code[m->code]++;
         snprintf(c->last_reject_reason, sizeof c->last_reject_reason, "%s",
                  m->reason != NULL ? m->reason : "");
+        c->last_reject_request_id = m->request_id;
     }
     if (m->event == IMOABC_PLANNER_STATUS_T_EVENT_GOAL_REACHED) {
         c->goal_reached++;

@@ -55,6 +55,7 @@ typedef struct {
     int replans;
     imoabc_planner_status_t last_status_fields; /* strings not kept */
     char last_reject_reason[256];    /* reason of the last EVENT_REJECTED */
+    int64_t last_reject_request_id;  /* and the request it was about */
     int wheels_count;
     imoabc_wheel_speeds_t last_wheels;
     lcm_t *lc;
