@@ -11,6 +11,8 @@
 #   - the simulator's last line says "no collision";
 #   - imoabc-goal printed REACHED;
 #   - the log file exists and is not empty.
+# And once, on the first map, a goal inside an obstacle: the daemon refuses
+# it, and imoabc-goal must say why and exit 3 at once, not at its timeout.
 #
 # usage: tests/lcm/integration.sh [MAP...]     (default: maps/*.map)
 # Environment: IMOABC_BIN as for lcm-demo.sh; IMOABC_IT_OUT [build/integration].
@@ -76,5 +78,29 @@ for map in "${MAPS[@]}"; do
         fail=1
     fi
 done
+
+# The refusal: a goal inside Map1's right-hand block (360-390 x 230-270).
+if [ "$(basename "${MAPS[0]}")" = map1.map ]; then
+    dir=$OUT/refused
+    mkdir -p "$dir"
+    t0=$(date +%s)
+    port=$(free_port 9)
+    "$ROOT/apps/lcm-demo.sh" --map "${MAPS[0]}" --goal 380,250 --out "$dir" --port "$port" \
+        --timeout "$TIMEOUT" --quiet > "$dir.out" 2>&1
+    rc=$?
+    took=$(( $(date +%s) - t0 ))
+    why=""
+    [ "$rc" = 3 ] || why="lcm-demo.sh exited with $rc, not 3"
+    [ -z "$why" ] && ! grep -q 'refused request .*: goal (380, 250) is inside an obstacle (code 7)' \
+        "$dir/goal.log" && why="imoabc-goal did not report the refusal and its reason"
+    [ -z "$why" ] && [ "$took" -ge "$TIMEOUT" ] && why="it took the whole timeout"
+    if [ -z "$why" ]; then
+        echo "ok   refused: $(grep -h 'refused' "$dir/goal.log" | sed 's/^imoabc-goal: //') (${took} s)"
+    else
+        echo "FAIL refused: $why (see $dir)"
+        sed 's/^/     /' "$dir.out"
+        fail=1
+    fi
+fi
 echo "integration: ${#MAPS[@]} map(s) in $(( $(date +%s) - start )) s"
 exit $fail
