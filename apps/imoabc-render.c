@@ -616,6 +616,36 @@ static const char *title_of(const options_t *o, const state_t *s, const char *wh
     return buf;
 }
 
+/* Paths drawn on a map they do not fit: from another map, a log replayed
+ * against the wrong file, or hand-edited points. They are drawn as given,
+ * and one warning line says how many and where the first one fails. */
+static void warn_infeasible_paths(const state_t *s)
+{
+    int32_t i, k, bad = 0, first = -1, seg = -1;
+
+    for (i = 0; i < s->n_paths; i++) {
+        const imoabc_path_t *p = &s->paths[i];
+        for (k = 0; k + 1 < p->count; k++) {
+            if (!imoabc_segment_free(&s->grid, p->pt[k], p->pt[k + 1])) {
+                break;
+            }
+        }
+        if (k + 1 < p->count) {
+            if (bad++ == 0) {
+                first = i;
+                seg = k;
+            }
+        }
+    }
+    if (bad > 0) {
+        const imoabc_point_t *a = &s->paths[first].pt[seg], *b = a + 1;
+        fprintf(stderr,
+                PROG ": warning: %d of %d paths are not collision-free on this map; the "
+                     "first, path %d, at segment %d (%g, %g)-(%g, %g); drawn as given\n",
+                (int)bad, (int)s->n_paths, (int)first, (int)seg, a->x, a->y, b->x, b->y);
+    }
+}
+
 static int write_map_png(const options_t *o, state_t *s)
 {
     imoabc_scene_t sc;
@@ -623,6 +653,7 @@ static int write_map_png(const options_t *o, state_t *s)
     char err[512], title[160];
     double unit_m = o->map_unit_m;
     imoabc_status_t st;
+    warn_infeasible_paths(s);
     imoabc_scene_init(&sc, &s->grid);
     sc.has_start = s->has_start;
     sc.has_goal = s->has_goal;

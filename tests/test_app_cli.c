@@ -3,8 +3,9 @@
  * option (also as the last argument, where it used to be taken for a
  * known option missing its value), a known option missing its value, and a
  * bad value. Each gets its own one-line message and the documented exit
- * status, before any LCM connection or file is opened. (imoabc-plan has
- * its own test, test_plan_cli.c.) */
+ * status, before any LCM connection or file is opened. And what
+ * imoabc-render tells on stderr about paths that do not fit the map it
+ * draws them on. (imoabc-plan has its own test, test_plan_cli.c.) */
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -200,6 +201,49 @@ static void test_bad_value(void **state)
     }
 }
 
+static void write_text(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    assert_true(fputs(text, f) >= 0);
+    assert_int_equal(fclose(f), 0);
+}
+
+/* Paths drawn on a map they do not fit are drawn, with one warning line.
+ * On Map1 the row y = 485 is clear of every block (none reaches above
+ * y = 460), while the straight line y = 250 runs into the block
+ * 110-140 x 230-270 on its first and only segment. */
+static void test_render_warns_on_infeasible_paths(void **state)
+{
+    char dir[] = "/tmp/imoabc-render-XXXXXX", fits[64], hits[64], png[64];
+    outcome_t r;
+    (void)state;
+    assert_non_null(mkdtemp(dir));
+    snprintf(fits, sizeof fits, "%s/fits.csv", dir);
+    snprintf(hits, sizeof hits, "%s/hits.csv", dir);
+    snprintf(png, sizeof png, "%s/out.png", dir);
+    write_text(fits, "path,point,x,y\n0,0,20,250\n0,1,20,485\n0,2,480,485\n0,3,480,250\n");
+    write_text(hits, "path,point,x,y\n0,0,20,250\n0,1,20,485\n0,2,480,485\n0,3,480,250\n"
+                     "1,0,20,250\n1,1,480,250\n");
+    {
+        const char *args[] = {"--map", "maps/map1.map", "--paths-csv", fits, "--png", png, NULL};
+        run("imoabc-render", args, &r);
+        assert_int_equal(r.status, 0);
+        assert_string_equal(r.err, "");
+    }
+    {
+        const char *args[] = {"--map", "maps/map1.map", "--paths-csv", hits, "--png", png, NULL};
+        run("imoabc-render", args, &r);
+        assert_int_equal(r.status, 0);
+        assert_one_line(&r, "warning: 1 of 2 paths are not collision-free on this map; the "
+                            "first, path 1, at segment 0 (20, 250)-(480, 250); drawn as given");
+    }
+    assert_int_equal(unlink(fits), 0);
+    assert_int_equal(unlink(hits), 0);
+    assert_int_equal(unlink(png), 0);
+    assert_int_equal(rmdir(dir), 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -207,6 +251,7 @@ int main(void)
         cmocka_unit_test(test_unknown_option),
         cmocka_unit_test(test_missing_value),
         cmocka_unit_test(test_bad_value),
+        cmocka_unit_test(test_render_warns_on_infeasible_paths),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
