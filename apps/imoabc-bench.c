@@ -1429,6 +1429,62 @@ static int cmp_upoint(const void *a, const void *b)
     return x->src - y->src;
 }
 
+/* The nadir of the non-dominated points of u[0..n) (sorted in place by
+ * length, then safety; a point is kept when it is strictly safer than
+ * every shorter kept point): the longest length and the worst safety among
+ * them, and which source each came from. Returns how many were kept. */
+static int32_t union_nadir(upoint_t *u, int32_t n, imoabc_objectives_t *dn, int32_t *src_l,
+                           int32_t *src_s)
+{
+    double best_s = INFINITY;
+    int32_t i, k = 0;
+
+    dn->length = -INFINITY;
+    dn->safety = -INFINITY;
+    qsort(u, (size_t)n, sizeof *u, cmp_upoint);
+    for (i = 0; i < n; ++i) {
+        if (u[i].p.safety < best_s) {
+            best_s = u[i].p.safety;
+            k++;
+            if (u[i].p.length > dn->length) {
+                dn->length = u[i].p.length;
+                *src_l = u[i].src;
+            }
+            if (u[i].p.safety > dn->safety) {
+                dn->safety = u[i].p.safety;
+                *src_s = u[i].src;
+            }
+        }
+    }
+    return k;
+}
+
+/* Mean Hv of IMO-ABC's final fronts on map m against ideal and nadir (0
+ * without runs); -1 when a front's Hv cannot be computed. */
+static int mean_imoabc_hv(const job_t *jobs, const record_t *recs, int32_t njobs, int32_t m,
+                          imoabc_objectives_t ideal, imoabc_objectives_t nadir, double *mean)
+{
+    int32_t i, cnt = 0;
+    double sum = 0.0;
+
+    for (i = 0; i < njobs; ++i) {
+        double h;
+        if (jobs[i].map != m || jobs[i].algo != ALG_IMOABC) {
+            continue;
+        }
+        if (front_hv(recs[i].front, recs[i].count, ideal, nadir, &h) != IMOABC_OK) {
+            return -1;
+        }
+        sum += h;
+        cnt++;
+    }
+    *mean = cnt > 0 ? sum / cnt : 0.0;
+    return 0;
+}
+
+/* The nadir derived from the union of every final front (all algorithms
+ * and BOA*) against each map's frozen one, with IMO-ABC's and BOA*'s Hv
+ * under both. */
 static int study_nadir(const bench_t *b)
 {
     algo_t algs[ALG_COUNT];
@@ -1462,9 +1518,9 @@ static int study_nadir(const bench_t *b)
     imoabc_table_head(&t, 9, "BOA* Hv, frozen", IMOABC_ALIGN_RIGHT);
     imoabc_table_head(&t, 10, "BOA* Hv, derived", IMOABC_ALIGN_RIGHT);
     for (m = 0; m < b->nmaps && rc == 0; ++m) {
-        int32_t n = 0, k = 0, nb, src_l = -1, src_s = -1;
-        double best_s = INFINITY, hv_f = 0.0, hv_d = 0.0, hb_f = 0.0, hb_d = 0.0;
-        imoabc_objectives_t dn = {-INFINITY, -INFINITY};
+        int32_t n = 0, k, nb, src_l = -1, src_s = -1;
+        double hv_f = 0.0, hv_d = 0.0, hb_f = 0.0, hb_d = 0.0;
+        imoabc_objectives_t dn;
         char cell[IMOABC_TABLE_CELL];
         const map_t *mp = &b->maps[m];
         for (i = 0; i < njobs; ++i) {
@@ -1489,50 +1545,15 @@ static int study_nadir(const bench_t *b)
             u[n].src = ALG_COUNT;
             n++;
         }
-        /* Non-dominated filter: sorted by length (then safety), a point is
-         * kept when it is strictly safer than every shorter kept point. */
-        qsort(u, (size_t)n, sizeof *u, cmp_upoint);
-        for (i = 0; i < n; ++i) {
-            if (u[i].p.safety < best_s) {
-                best_s = u[i].p.safety;
-                k++;
-                if (u[i].p.length > dn.length) {
-                    dn.length = u[i].p.length;
-                    src_l = u[i].src;
-                }
-                if (u[i].p.safety > dn.safety) {
-                    dn.safety = u[i].p.safety;
-                    src_s = u[i].src;
-                }
-            }
+        k = union_nadir(u, n, &dn, &src_l, &src_s);
+        if (mean_imoabc_hv(jobs, recs, njobs, m, mp->ideal, mp->nadir, &hv_f) != 0 ||
+            mean_imoabc_hv(jobs, recs, njobs, m, mp->ideal, dn, &hv_d) != 0) {
+            rc = EXIT_RUN;
         }
-        /* Mean IMO-ABC Hv under both nadirs, and BOA*'s. */
-        {
-            int32_t cnt = 0;
-            for (i = 0; i < njobs; ++i) {
-                double h1, h2;
-                if (jobs[i].map != m || jobs[i].algo != ALG_IMOABC) {
-                    continue;
-                }
-                if (front_hv(recs[i].front, recs[i].count, mp->ideal, mp->nadir, &h1) !=
-                        IMOABC_OK ||
-                    front_hv(recs[i].front, recs[i].count, mp->ideal, dn, &h2) != IMOABC_OK) {
-                    rc = EXIT_RUN;
-                    break;
-                }
-                hv_f += h1;
-                hv_d += h2;
-                cnt++;
-            }
-            if (cnt > 0) {
-                hv_f /= cnt;
-                hv_d /= cnt;
-            }
-            if (front_hv(boa, nb, mp->ideal, mp->nadir, &hb_f) != IMOABC_OK ||
-                front_hv(boa, nb, mp->ideal, dn, &hb_d) != IMOABC_OK) {
-                hb_f = NAN;
-                hb_d = NAN;
-            }
+        if (front_hv(boa, nb, mp->ideal, mp->nadir, &hb_f) != IMOABC_OK ||
+            front_hv(boa, nb, mp->ideal, dn, &hb_d) != IMOABC_OK) {
+            hb_f = NAN;
+            hb_d = NAN;
         }
         imoabc_table_add_row(&t, &row);
         imoabc_table_text(&t, row, 0, mp->info.name);
