@@ -61,6 +61,16 @@ done
 for p in "${pids[@]}"; do wait "$p"; done
 
 fail=0
+# report NAME WHY OK-TEXT DIR: one line, ok or FAIL (with the run's output).
+report() {
+    if [ -z "$2" ]; then
+        echo "ok   $1: $3"
+    else
+        echo "FAIL $1: $2 (see $4)"
+        sed 's/^/     /' "$4.out"
+        fail=1
+    fi
+}
 for map in "${MAPS[@]}"; do
     name=$(basename "$map" .map)
     dir=$OUT/$name
@@ -70,13 +80,7 @@ for map in "${MAPS[@]}"; do
     [ -z "$why" ] && ! tail -n 1 "$dir/sim.log" | grep -q 'no collision' && why="the simulator reports a collision"
     [ -z "$why" ] && ! grep -q 'REACHED' "$dir/goal.log" && why="imoabc-goal did not report REACHED"
     [ -z "$why" ] && [ ! -s "$dir/demo.lcmlog" ] && why="no LCM log written"
-    if [ -z "$why" ]; then
-        echo "ok   $name: $(grep -h 'REACHED' "$dir/goal.log" | sed 's/^imoabc-goal: //')"
-    else
-        echo "FAIL $name: $why (see $dir)"
-        sed 's/^/     /' "$dir.out"
-        fail=1
-    fi
+    report "$name" "$why" "$(grep -h 'REACHED' "$dir/goal.log" 2>/dev/null | sed 's/^imoabc-goal: //')" "$dir"
 done
 
 # The refusal: a goal inside Map1's right-hand block (360-390 x 230-270).
@@ -94,13 +98,7 @@ if [ "$(basename "${MAPS[0]}")" = map1.map ]; then
     [ -z "$why" ] && ! grep -q 'refused request .*: goal (380, 250) is inside an obstacle (code 7)' \
         "$dir/goal.log" && why="imoabc-goal did not report the refusal and its reason"
     [ -z "$why" ] && [ "$took" -ge "$TIMEOUT" ] && why="it took the whole timeout"
-    if [ -z "$why" ]; then
-        echo "ok   refused: $(grep -h 'refused' "$dir/goal.log" | sed 's/^imoabc-goal: //') (${took} s)"
-    else
-        echo "FAIL refused: $why (see $dir)"
-        sed 's/^/     /' "$dir.out"
-        fail=1
-    fi
+    report refused "$why" "$(grep -h 'refused' "$dir/goal.log" 2>/dev/null | sed 's/^imoabc-goal: //') (${took} s)" "$dir"
 fi
 echo "integration: ${#MAPS[@]} map(s) in $(( $(date +%s) - start )) s"
 exit $fail
