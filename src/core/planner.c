@@ -619,35 +619,44 @@ static imoabc_status_t onlooker_stage(imoabc_t *pl)
 
 /* Global search (3.6, eq. 3.4): cross the archive's longest and least safe
  * members both ways, offer both children, and keep the better by dominance
- * in out, with its summaries in out_sums. */
-static int32_t cross_extremes(imoabc_t *pl, imoabc_path_t *out, imoabc_seg_summary_t *out_sums)
+ * in out, with its summaries in out_sums. *crossed is 0 when the archive
+ * has no two extremes or they cannot be crossed. A child that does not
+ * evaluate is a bug, reported as evaluate's status. */
+static imoabc_status_t cross_extremes(imoabc_t *pl, imoabc_path_t *out,
+                                      imoabc_seg_summary_t *out_sums, int32_t *crossed)
 {
     imoabc_ops_t o = ops_of(pl);
     imoabc_path_t *c2 = &pl->work[2];
     imoabc_seg_summary_t *c2_sums = work_sums(pl, 2);
+    imoabc_status_t st = IMOABC_OK;
     int32_t lm, sm, ok1, ok2;
 
     const imoabc_archive_t *ar = &pl->front.archive;
 
+    *crossed = 0;
     if (ar->count < 2 || imoabc_archive_extremes(ar, &lm, &sm) != IMOABC_OK || lm == sm) {
-        return 0;
+        return IMOABC_OK;
     }
     ok1 = imoabc_op_cross(&o, &ar->slots[lm], NULL, &ar->slots[sm], NULL, out, NULL);
     ok2 = imoabc_op_cross(&o, &ar->slots[sm], NULL, &ar->slots[lm], NULL, c2, NULL);
     /* Both children are offered, as every evaluated candidate is: the one
      * not kept may still be non-dominated. (Crossing read the archive's
      * members; it is only changed after both children exist.) */
-    if (ok1 && evaluate(pl, out, out_sums) != IMOABC_OK) {
-        ok1 = 0;
+    if (ok1) {
+        st = evaluate(pl, out, out_sums);
     }
-    if (ok2 && evaluate(pl, c2, c2_sums) != IMOABC_OK) {
-        ok2 = 0;
+    if (ok2 && st == IMOABC_OK) {
+        st = evaluate(pl, c2, c2_sums);
+    }
+    if (st != IMOABC_OK) {
+        return st;
     }
     if (ok2 && (!ok1 || imoabc_dominates(&c2->obj, &out->obj) ||
                 (!imoabc_dominates(&out->obj, &c2->obj) && imoabc_rng_uniform(&pl->rng) < 0.5))) {
         copy_summed(out, out_sums, c2, c2_sums);
     }
-    return ok1 || ok2;
+    *crossed = ok1 || ok2;
+    return IMOABC_OK;
 }
 
 static imoabc_status_t scout_stage(imoabc_t *pl)
@@ -665,8 +674,10 @@ static imoabc_status_t scout_stage(imoabc_t *pl)
         if (pl->cfg.ablation & IMOABC_ABLATE_NG) {
             st = make_random(pl, c);
         } else {
-            crossed = imoabc_rng_uniform(&pl->rng) >= 0.5 && cross_extremes(pl, c, cs);
-            if (!crossed) {
+            if (imoabc_rng_uniform(&pl->rng) >= 0.5) {
+                st = cross_extremes(pl, c, cs, &crossed);
+            }
+            if (st == IMOABC_OK && !crossed) {
                 /* Hybrid initialisation, each method with its eq. 3.2 share. */
                 int32_t use_rrt = imoabc_rng_uniform(&pl->rng) *
                                       (double)(pl->at_rrt + pl->at_seg) <
