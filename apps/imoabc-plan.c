@@ -655,9 +655,14 @@ static void say_plan_failure(const options_t *o, const world_t *w, imoabc_status
                     st == IMOABC_ERR_OUTSIDE ? "outside the map" : "inside an obstacle");
         }
     } else if (st == IMOABC_ERR_NO_PATH) {
+        /* Why: the deadline, or start and goal in free regions that no path
+         * joins (a goal walled in); else the search found none in time. */
+        const char *why = hit_deadline ? " before the deadline"
+                          : !imoabc_grid_connected(&w->grid, o->start, o->goal)
+                              ? ": no free region holds both"
+                              : "";
         fprintf(stderr, "imoabc-plan: %s: no collision-free path from (%.6g, %.6g) to "
-                "(%.6g, %.6g)%s\n", o->map, o->start.x, o->start.y, o->goal.x, o->goal.y,
-                hit_deadline ? " before the deadline" : "");
+                "(%.6g, %.6g)%s\n", o->map, o->start.x, o->start.y, o->goal.x, o->goal.y, why);
     } else {
         fprintf(stderr, "imoabc-plan: %s: %s\n", o->map, imoabc_status_str(st));
     }

@@ -74,11 +74,24 @@ static void write_file(const char *path, const char *text)
         rc = run_to(a_, err);                                      \
     } while (0)
 
+/* The whole of a small file, NUL-terminated. */
+static void read_text(const char *path, char *buf, size_t len)
+{
+    FILE *f = fopen(path, "r");
+    size_t n;
+
+    assert_non_null(f);
+    n = fread(buf, 1, len - 1, f);
+    buf[n] = '\0';
+    assert_int_equal(fclose(f), 0);
+}
+
 static void test_exit_codes(void **state)
 {
-    char bad[512], walled[512], out[512];
+    char bad[512], walled[512], out[512], err[512], text[1024];
     int rc;
     (void)state;
+    snprintf(err, sizeof err, "%s/cli-exit.err", IMOABC_TEST_WORK);
     snprintf(bad, sizeof bad, "%s/cli-bad.map", IMOABC_TEST_WORK);
     snprintf(walled, sizeof walled, "%s/cli-walled.map", IMOABC_TEST_WORK);
     snprintf(out, sizeof out, "%s/no-such-dir/front.csv", IMOABC_TEST_WORK);
@@ -104,24 +117,16 @@ static void test_exit_codes(void **state)
     assert_int_equal(rc, 5);
     RUN("--map", "maps/map1.map", "--goal", "250,250");
     assert_int_equal(rc, 6);
-    RUN("--map", walled);
+    RUN_ERR(err, "--map", walled);
     assert_int_equal(rc, 7);
+    /* The wall x 50-60 spans the map: the reason says the two are apart. */
+    read_text(err, text, sizeof text);
+    assert_non_null(strstr(text, "no collision-free path from (15, 15) to (85, 85): no free "
+                                 "region holds both\n"));
     RUN("--map", "maps/map1.map", "--robot-radius", "1e9");
     assert_int_equal(rc, 8);
     RUN("--map", "maps/map1.map", "--iters", "2", "--pop", "10", "--front-csv", out);
     assert_int_equal(rc, 9);
-}
-
-/* The whole of a small file, NUL-terminated. */
-static void read_text(const char *path, char *buf, size_t len)
-{
-    FILE *f = fopen(path, "r");
-    size_t n;
-
-    assert_non_null(f);
-    n = fread(buf, 1, len - 1, f);
-    buf[n] = '\0';
-    assert_int_equal(fclose(f), 0);
 }
 
 /* A start or goal that is blocked only by --robot-radius is reported as
