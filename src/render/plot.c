@@ -636,13 +636,23 @@ imoabc_status_t imoabc_render_hv_frame(const imoabc_hv_series_t *series, int32_t
     return IMOABC_OK;
 }
 
+/* A convergence series' legend text: its (clipped) name and how many runs
+ * its band is over. */
+static void hv_label(char *dst, size_t n, const imoabc_hv_series_t *se)
+{
+    char name[40];
+
+    clip_label(name, sizeof name, se->name);
+    (void)snprintf(dst, n, "%s (%d run%s)", name, (int)se->runs, se->runs == 1 ? "" : "s");
+}
+
 static imoabc_status_t draw_hv(imoabc_rnd_canvas_t *cv, const frame_t *F,
                                const imoabc_hv_series_t *series, int32_t n, const char *title,
                                char *err, size_t err_len)
 {
     imoabc_rnd_rgba_t ink = imoabc_rnd_hex(0x000000u, 255);
     double s = (double)F->s, row = (double)((RND_LINE + 4) * F->s), ex, ey, tw = 0.0, mid;
-    char name[40], label[64];
+    char label[64];
     int32_t i, it;
     frame_draw(cv, F, title, "iteration", "hypervolume (normalised)");
     for (i = 0; i < n; i++) {
@@ -678,8 +688,7 @@ static imoabc_status_t draw_hv(imoabc_rnd_canvas_t *cv, const frame_t *F,
         free(x);
     }
     for (i = 0; i < n; i++) {
-        clip_label(name, sizeof name, series[i].name);
-        (void)snprintf(label, sizeof label, "%s (%d runs)", name, (int)series[i].runs);
+        hv_label(label, sizeof label, &series[i]);
         tw = fmax(tw, imoabc_rnd_text_width(label, F->s));
     }
     tw = fmax(tw, imoabc_rnd_text_width("band: mean +/- 1 sd", F->s));
@@ -705,8 +714,7 @@ static imoabc_status_t draw_hv(imoabc_rnd_canvas_t *cv, const frame_t *F,
         band.a = 64;
         imoabc_rnd_rect(cv, ex, mid - 4 * s, ex + 24 * s, mid + 4 * s, band);
         imoabc_rnd_segment(cv, ex, mid, ex + 24 * s, mid, 2 * s, imoabc_rnd_series_colour(i));
-        clip_label(name, sizeof name, series[i].name);
-        (void)snprintf(label, sizeof label, "%s (%d runs)", name, (int)series[i].runs);
+        hv_label(label, sizeof label, &series[i]);
         imoabc_rnd_text(cv, ex + 30 * s, ey, label, F->s, ink);
         ey += row;
     }
