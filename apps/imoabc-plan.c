@@ -636,23 +636,25 @@ static imoabc_status_t run_imoabc(const options_t *o, const world_t *w, double t
 static void say_plan_failure(const options_t *o, const world_t *w, imoabc_status_t st,
                              int hit_deadline)
 {
-    const imoabc_map_info_t *info = &w->info;
-
     if (st == IMOABC_ERR_OUTSIDE || st == IMOABC_ERR_BLOCKED) {
-        int s_bad = st == IMOABC_ERR_OUTSIDE
-                        ? (o->start.x < info->origin_x || o->start.y < info->origin_y ||
-                           o->start.x > info->origin_x + info->width * info->resolution ||
-                           o->start.y > info->origin_y + info->height * info->resolution)
-                        : !imoabc_grid_point_free(&w->grid, o->start);
+        const imoabc_grid_t *g = &w->grid;
+        int32_t cx, cy;
+        int s_bad = st == IMOABC_ERR_OUTSIDE ? imoabc_grid_cell_of(g, o->start, &cx, &cy) != 0
+                                             : !imoabc_grid_point_free(g, o->start);
         imoabc_point_t bad = s_bad ? o->start : o->goal;
-        if (st == IMOABC_ERR_BLOCKED && imoabc_grid_point_kind(&w->grid, bad) == IMOABC_CELL_ROBOT) {
+        const char *which = s_bad ? "start" : "goal";
+        if (st == IMOABC_ERR_OUTSIDE) {
+            /* The bounds too: a ROS map's origin is rarely (0, 0). */
+            fprintf(stderr, "imoabc-plan: %s: %s (%.6g, %.6g) is outside the map [%.6g, %.6g] x "
+                    "[%.6g, %.6g]\n", o->map, which, bad.x, bad.y, g->origin_x,
+                    g->origin_x + imoabc_grid_world_width(g), g->origin_y,
+                    g->origin_y + imoabc_grid_world_height(g));
+        } else if (imoabc_grid_point_kind(g, bad) == IMOABC_CELL_ROBOT) {
             fprintf(stderr, "imoabc-plan: %s: %s (%.6g, %.6g) is nearer an obstacle than "
-                    "--robot-radius %g\n", o->map, s_bad ? "start" : "goal", bad.x, bad.y,
-                    o->robot_radius);
+                    "--robot-radius %g\n", o->map, which, bad.x, bad.y, o->robot_radius);
         } else {
-            fprintf(stderr, "imoabc-plan: %s: %s (%.6g, %.6g) is %s\n", o->map,
-                    s_bad ? "start" : "goal", bad.x, bad.y,
-                    st == IMOABC_ERR_OUTSIDE ? "outside the map" : "inside an obstacle");
+            fprintf(stderr, "imoabc-plan: %s: %s (%.6g, %.6g) is inside an obstacle\n", o->map,
+                    which, bad.x, bad.y);
         }
     } else if (st == IMOABC_ERR_NO_PATH) {
         /* Why: the deadline, or start and goal in free regions that no path

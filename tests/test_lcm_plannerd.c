@@ -229,7 +229,8 @@ static void test_rejections(void **state)
     r.goal_x = 600.0;
     expect_request_rejected(f, &r, IMOABC_PLANNER_STATUS_T_CODE_OUTSIDE,
                             IMOABC_PARETO_SET_T_STATUS_ERROR);
-    assert_string_equal(f->col.last_reject_reason, "goal (600, 250) is outside the map");
+    assert_string_equal(f->col.last_reject_reason,
+                        "goal (600, 250) is outside the map [0, 500] x [0, 500]");
     lt_request_default(&r, 3);
     r.goal_x = 250.0;
     expect_request_rejected(f, &r, IMOABC_PLANNER_STATUS_T_CODE_BLOCKED,

@@ -115,6 +115,14 @@ static void test_exit_codes(void **state)
     assert_int_equal(rc, 4);
     RUN("--map", "maps/map1.map", "--start", "600,10");
     assert_int_equal(rc, 5);
+    /* The message gives the map's bounds: this ROS map is 4 x 3 pixels of
+     * 0.25 m with its origin at (10, -5), so [10, 11] x [-5, -4.25]. */
+    RUN_ERR(err, "--map", "tests/data/mapio/ros_16.yaml", "--start", "10.2,-4.8", "--goal",
+            "13.8,-1.2");
+    assert_int_equal(rc, 5);
+    read_text(err, text, sizeof text);
+    assert_non_null(
+        strstr(text, "goal (13.8, -1.2) is outside the map [10, 11] x [-5, -4.25]\n"));
     RUN("--map", "maps/map1.map", "--goal", "250,250");
     assert_int_equal(rc, 6);
     RUN_ERR(err, "--map", walled);

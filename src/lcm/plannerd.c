@@ -493,8 +493,10 @@ static void refusal_reason(imoabc_plannerd_t *d, imoabc_status_t s, imoabc_point
                                         : !imoabc_grid_point_free(&d->grid, start);
     p = start_bad ? start : goal;
     if (s == IMOABC_ERR_OUTSIDE) {
-        snprintf(d->why, sizeof d->why, "%s (%g, %g) is outside the map",
-                 start_bad ? "start" : "goal", p.x, p.y);
+        snprintf(d->why, sizeof d->why, "%s (%g, %g) is outside the map [%g, %g] x [%g, %g]",
+                 start_bad ? "start" : "goal", p.x, p.y, d->grid.origin_x,
+                 d->grid.origin_x + imoabc_grid_world_width(&d->grid), d->grid.origin_y,
+                 d->grid.origin_y + imoabc_grid_world_height(&d->grid));
     } else if (imoabc_grid_point_kind(&d->grid, p) == IMOABC_CELL_ROBOT) {
         snprintf(d->why, sizeof d->why,
                  "%s (%g, %g) is nearer an obstacle than the robot radius (%g map units)",
