@@ -638,9 +638,7 @@ static void say_plan_failure(const options_t *o, const world_t *w, imoabc_status
 {
     if (st == IMOABC_ERR_OUTSIDE || st == IMOABC_ERR_BLOCKED) {
         const imoabc_grid_t *g = &w->grid;
-        int32_t cx, cy;
-        int s_bad = st == IMOABC_ERR_OUTSIDE ? imoabc_grid_cell_of(g, o->start, &cx, &cy) != 0
-                                             : !imoabc_grid_point_free(g, o->start);
+        int s_bad = imoabc_task_start_at_fault(g, o->start, st);
         imoabc_point_t bad = s_bad ? o->start : o->goal;
         const char *which = s_bad ? "start" : "goal";
         if (st == IMOABC_ERR_OUTSIDE) {

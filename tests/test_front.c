@@ -96,10 +96,31 @@ static void test_every_way_in_counts(void **state)
     assert_int_equal(f.archive.count, 1);
 }
 
+/* Which point a refused task is about, against imoabc_task_check's own
+ * status: off the map (x 12) and inside the obstacle cell (5, 5), each as
+ * start and as goal. */
+static void test_point_at_fault(void **state)
+{
+    imoabc_grid_t g;
+    imoabc_front_t f;
+    const imoabc_point_t free_pt = P(0.5, 0.5), off = P(12.0, 0.5), in = P(5.5, 5.5);
+    (void)state;
+    make(&g, &f);
+    assert_int_equal(imoabc_task_check(&g, off, free_pt, NULL), IMOABC_ERR_OUTSIDE);
+    assert_int_equal(imoabc_task_start_at_fault(&g, off, IMOABC_ERR_OUTSIDE), 1);
+    assert_int_equal(imoabc_task_check(&g, free_pt, off, NULL), IMOABC_ERR_OUTSIDE);
+    assert_int_equal(imoabc_task_start_at_fault(&g, free_pt, IMOABC_ERR_OUTSIDE), 0);
+    assert_int_equal(imoabc_task_check(&g, in, free_pt, NULL), IMOABC_ERR_BLOCKED);
+    assert_int_equal(imoabc_task_start_at_fault(&g, in, IMOABC_ERR_BLOCKED), 1);
+    assert_int_equal(imoabc_task_check(&g, free_pt, in, NULL), IMOABC_ERR_BLOCKED);
+    assert_int_equal(imoabc_task_start_at_fault(&g, free_pt, IMOABC_ERR_BLOCKED), 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_every_way_in_counts),
+        cmocka_unit_test(test_point_at_fault),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

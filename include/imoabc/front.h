@@ -63,6 +63,13 @@ typedef struct {
 imoabc_status_t imoabc_task_check(const imoabc_grid_t *grid, imoabc_point_t start,
                                   imoabc_point_t goal, const imoabc_objectives_t *nadir);
 
+/* For an OUTSIDE or BLOCKED status of imoabc_task_check (or of a planner's
+ * init, which makes it): 1 when the start is the point at fault, 0 when it
+ * is the goal. The start is tested first, by the same test, so that a
+ * message can name the right one. */
+int32_t imoabc_task_start_at_fault(const imoabc_grid_t *grid, imoabc_point_t start,
+                                   imoabc_status_t st);
+
 /* Bytes a front with this archive capacity and iteration bound needs; 0 when
  * either is out of range. */
 size_t imoabc_front_size(int32_t archive_capacity, int32_t max_iterations);

@@ -74,6 +74,15 @@ imoabc_status_t imoabc_task_check(const imoabc_grid_t *grid, imoabc_point_t star
     return IMOABC_OK;
 }
 
+int32_t imoabc_task_start_at_fault(const imoabc_grid_t *grid, imoabc_point_t start,
+                                   imoabc_status_t st)
+{
+    int32_t c;
+
+    return st == IMOABC_ERR_OUTSIDE ? imoabc_grid_cell_of(grid, start, &c, &c) != 0
+                                    : !imoabc_grid_point_free(grid, start);
+}
+
 size_t imoabc_front_size(int32_t archive_capacity, int32_t max_iterations)
 {
     if (archive_capacity < 2 || archive_capacity > IMOABC_MAX_ARCHIVE || max_iterations < 1 ||

@@ -714,8 +714,8 @@ uint8_t imoabc_grid_point_kind(const imoabc_grid_t *grid, imoabc_point_t p)
     if (imoabc_grid_point_free(grid, p)) {
         return IMOABC_CELL_FREE;
     }
-    if (!(gx >= 0.0 && gy >= 0.0 && gx <= (double)grid->width && gy <= (double)grid->height)) {
-        return IMOABC_CELL_OBSTACLE;
+    if (imoabc_grid_cell_of(grid, p, &x, &y) != 0) {
+        return IMOABC_CELL_OBSTACLE; /* off the map */
     }
     /* The cells whose closure holds p, as the point robot's touch test. */
     for (y = (int32_t)floor(gy - IMOABC_TOUCH_EPS); y <= (int32_t)floor(gy + IMOABC_TOUCH_EPS);

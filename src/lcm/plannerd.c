@@ -472,7 +472,6 @@ static void fail_request(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, i
 static void refusal_reason(imoabc_plannerd_t *d, imoabc_status_t s, imoabc_point_t start,
                            imoabc_point_t goal)
 {
-    int32_t cx, cy;
     int start_bad;
     imoabc_point_t p;
 
@@ -489,8 +488,7 @@ static void refusal_reason(imoabc_plannerd_t *d, imoabc_status_t s, imoabc_point
                  start.x, start.y, goal.x, goal.y, imoabc_status_str(s));
         return;
     }
-    start_bad = s == IMOABC_ERR_OUTSIDE ? imoabc_grid_cell_of(&d->grid, start, &cx, &cy) != 0
-                                        : !imoabc_grid_point_free(&d->grid, start);
+    start_bad = imoabc_task_start_at_fault(&d->grid, start, s);
     p = start_bad ? start : goal;
     if (s == IMOABC_ERR_OUTSIDE) {
         snprintf(d->why, sizeof d->why, "%s (%g, %g) is outside the map [%g, %g] x [%g, %g]",
