@@ -269,7 +269,7 @@ static void test_against_checker(void **state)
     imoabc_inflation_t inf;
     imoabc_rng_t rng;
     imoabc_segcache_t cache;
-    int trial, free_count = 0, agree = 0, compared = 0;
+    int trial, free_count = 0, agree = 0, compared = 0, collided_hits = 0;
     (void)state;
     imoabc_rng_seed(&rng, 42, 3);
     imoabc_inflation_default(&inf);
@@ -348,9 +348,31 @@ static void test_against_checker(void **state)
                     }
                 }
             }
+            for (k = 0; k + 1 < p.count; ++k) {
+                /* Every segment's verdict, asked twice through the cache
+                 * (the second time a hit, collided or free), is the walk's. */
+                imoabc_trace_t tr;
+                int64_t hits;
+                assert_int_equal(imoabc_segment_trace(&g, p.pt[k], p.pt[k + 1], &tr), IMOABC_OK);
+                assert_int_equal(imoabc_segment_free_cached(&g, p.pt[k], p.pt[k + 1], &cache),
+                                 !tr.collides);
+                hits = cache.hits;
+                assert_int_equal(imoabc_segment_free_cached(&g, p.pt[k], p.pt[k + 1], &cache),
+                                 !tr.collides);
+                assert_true(cache.hits == hits + 1); /* a collided segment is kept too */
+                collided_hits += tr.collides;
+            }
+            if (!lib) {
+                q = p;
+                assert_int_equal(imoabc_path_evaluate_cached(&g, &q, &cache),
+                                 IMOABC_ERR_COLLISION);
+                assert_int_equal(imoabc_path_evaluate_cached(&g, &q, &cache),
+                                 IMOABC_ERR_COLLISION);
+            }
             agree += lib == chk;
         }
     }
+    assert_true(collided_hits > 100);
     /* Enough cases were exercised, and the checker rarely sees a touch the
      * library misses in the other direction (only eps-scale grazes). */
     assert_true(free_count > 200);

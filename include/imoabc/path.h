@@ -65,14 +65,16 @@ imoabc_status_t imoabc_path_evaluate(const imoabc_grid_t *grid, imoabc_path_t *p
 /* A direct-mapped cache of evaluated segments for repeated evaluations on
  * one grid. Search operators change a few points of a path at a time, so a
  * candidate shares most segments with its parent: through the cache its
- * evaluation looks those up instead of walking their cells again. Entries
+ * evaluation looks those up instead of walking their cells again; a
+ * collided segment is kept too, so asking again about it walks nothing. Entries
  * are keyed by the exact endpoint coordinates; a clash overwrites. The
  * caller owns the entries (a power-of-two count) and must clear the cache
  * (imoabc_segcache_init) whenever the grid changes. */
 typedef struct {
     double ax, ay, bx, by;
     double cost, first_cost;
-    int32_t first_cell, last_cell, cells, used;
+    int32_t first_cell, last_cell, cells;
+    int32_t used; /* 0 empty, 1 free (summary valid), 2 collides */
 } imoabc_seg_entry_t;
 
 typedef struct {

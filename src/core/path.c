@@ -416,8 +416,10 @@ static imoabc_seg_entry_t *cache_slot(imoabc_segcache_t *c, imoabc_point_t a, im
     return &c->entries[(uint32_t)(h >> 40) & c->mask];
 }
 
-/* Trace one segment, through the cache when there is one. Only free
- * segments are stored, so a hit also means "free". */
+/* Trace one segment, through the cache when there is one. A collided
+ * segment is stored too (used == 2, no summary): shortening and crossing
+ * ask again about the same blocked shortcuts while their paths stay
+ * unchanged, and each such miss walked the cells up to the obstacle. */
 static imoabc_status_t trace_cached(const imoabc_grid_t *grid, imoabc_point_t a,
                                     imoabc_point_t b, imoabc_segcache_t *cache,
                                     imoabc_trace_t *tr)
@@ -430,18 +432,22 @@ static imoabc_status_t trace_cached(const imoabc_grid_t *grid, imoabc_point_t a,
     }
     e = cache_slot(cache, a, b);
     if (e->used && e->ax == a.x && e->ay == a.y && e->bx == b.x && e->by == b.y) {
+        cache->hits += 1;
+        if (e->used == 2) {
+            tr->collides = 1;
+            return IMOABC_OK;
+        }
         tr->collides = 0;
         tr->cost = e->cost;
         tr->first_cost = e->first_cost;
         tr->first_cell = e->first_cell;
         tr->last_cell = e->last_cell;
         tr->cells = e->cells;
-        cache->hits += 1;
         return IMOABC_OK;
     }
     cache->misses += 1;
     st = trace(grid, a, b, 1, tr);
-    if (st == IMOABC_OK && !tr->collides) {
+    if (st == IMOABC_OK) {
         e->ax = a.x;
         e->ay = a.y;
         e->bx = b.x;
@@ -451,7 +457,7 @@ static imoabc_status_t trace_cached(const imoabc_grid_t *grid, imoabc_point_t a,
         e->first_cell = tr->first_cell;
         e->last_cell = tr->last_cell;
         e->cells = tr->cells;
-        e->used = 1;
+        e->used = tr->collides ? 2 : 1;
     }
     return st;
 }
