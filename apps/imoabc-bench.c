@@ -889,7 +889,8 @@ static int compare_plots(const bench_t *b, const job_t *jobs, const record_t *re
         snprintf(title, sizeof title, "%s: final fronts, seed %llu", b->maps[m].info.name,
                  (unsigned long long)b->seed_base);
         st = imoabc_render_front_png(path, s, n, &b->maps[m].ideal, &b->maps[m].nadir, title,
-                                     PNG_WIDTH, err, sizeof err);
+                                     imoabc_map_unit_name(b->maps[m].info.format), PNG_WIDTH,
+                                     err, sizeof err);
         if (st != IMOABC_OK) {
             fprintf(stderr, "imoabc-bench: %s: %s\n", path, err);
             return EXIT_OUTPUT;

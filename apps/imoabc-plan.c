@@ -718,7 +718,8 @@ static int write_outputs(const options_t *o, const world_t *w, const outcome_t *
         snprintf(title, sizeof title, "%s - %s, %d Pareto paths", w->info.name,
                  algo_label(o->algo), (int)out->count);
         st = imoabc_render_plan_png(o->png, &w->grid, o->start, o->goal, out->paths, out->count,
-                                    out->knee, title, o->png_width, err, sizeof err);
+                                    out->knee, title, imoabc_map_unit_name(w->info.format),
+                                    o->png_width, err, sizeof err);
         if (st != IMOABC_OK) {
             return fail(st == IMOABC_ERR_IO ? EXIT_OUTPUT : EXIT_INTERNAL,
                         "cannot render %s: %s", o->png, err);

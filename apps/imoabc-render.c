@@ -104,7 +104,8 @@ static void usage(FILE *out)
             "  --ideal L,S            ideal point [(|ST|, 0) from the map's start, goal]\n"
             "  --nadir L,S            nadir point [the map's frozen nadir]\n"
             "  --map-unit-m M         metres per map unit, for the robot's footprint\n"
-            "                         [0.01; 1 for ROS maps]\n"
+            "                         [0.01; 1 for ROS maps]; 1 also labels the\n"
+            "                         images in m\n"
             "  --footprint L,W[,OFF]  footprint box, map units, centre OFF ahead of the\n"
             "                         pose [the default robot's body]\n"
             "  --no-footprint         draw the trajectory without boxes\n"
@@ -602,6 +603,17 @@ static int read_csvs(const options_t *o, state_t *s)
 
 /* ---- outputs ---- */
 
+/* What one world unit is, for the images' labels. A --map-unit-m of 1 says
+ * metres; any other value leaves the map's own unit; without the option the
+ * map's format decides (a ROS map is in metres). */
+static const char *units_of(const options_t *o, const state_t *s)
+{
+    if (o->map_unit_m > 0.0) {
+        return o->map_unit_m == 1.0 ? "m" : "map units";
+    }
+    return s->has_info ? imoabc_map_unit_name(s->info.format) : "map units";
+}
+
 static const char *title_of(const options_t *o, const state_t *s, const char *what, char *buf,
                             size_t n)
 {
@@ -694,6 +706,7 @@ static int write_map_png(const options_t *o, state_t *s)
         }
     }
     sc.title = title_of(o, s, s->n_poses > 0 ? "robot run" : "Pareto set", title, sizeof title);
+    sc.units = units_of(o, s);
     st = imoabc_render_scene_png(o->png, &sc, o->width_px, err, sizeof err);
     if (st != IMOABC_OK) {
         fprintf(stderr, PROG ": %s: %s\n", o->png, err);
@@ -741,8 +754,8 @@ static int write_front_png(const options_t *o, state_t *s)
         pn = &nadir;
     }
     if (imoabc_render_front_png(o->front_png, se, o->n_fronts, pi, pn,
-                                title_of(o, s, "Pareto front", title, sizeof title), o->width_px,
-                                err, sizeof err) != IMOABC_OK) {
+                                title_of(o, s, "Pareto front", title, sizeof title),
+                                units_of(o, s), o->width_px, err, sizeof err) != IMOABC_OK) {
         fprintf(stderr, PROG ": %s: %s\n", o->front_png, err);
         return -1;
     }

@@ -197,6 +197,7 @@ static void test_native_basic(void **state)
 
     load_ok(DATA "basic.map", &m);
     assert_int_equal(m.info.format, IMOABC_MAP_NATIVE);
+    assert_string_equal(imoabc_map_unit_name(m.info.format), "map units");
     assert_int_equal(m.info.width, 5);
     assert_int_equal(m.info.height, 3);
     near(m.info.resolution, 2.0, 0.0);
@@ -604,6 +605,7 @@ static void test_ros_trinary(void **state)
 
     load_ok(DATA "ros_basic.yaml", &m);
     assert_int_equal(m.info.format, IMOABC_MAP_ROS);
+    assert_string_equal(imoabc_map_unit_name(m.info.format), "m"); /* map_server: metres */
     assert_int_equal(m.info.width, 4);
     assert_int_equal(m.info.height, 3);
     near(m.info.resolution, 0.5, 0.0);
@@ -967,6 +969,7 @@ static void test_movingai_map(void **state)
 
     load_ok(DATA "small.map", &m);
     assert_int_equal(m.info.format, IMOABC_MAP_MOVINGAI);
+    assert_string_equal(imoabc_map_unit_name(m.info.format), "cells");
     assert_int_equal(m.info.width, 5);
     assert_int_equal(m.info.height, 4);
     near(m.info.resolution, 1.0, 0.0);

@@ -362,10 +362,10 @@ static void test_png_roundtrip_and_determinism(void **state)
     scene_full(&sc);
     out_path(a, sizeof a, "render-a.png");
     out_path(b, sizeof b, "render-b.png");
-    assert_int_equal(imoabc_render_plan_png(a, &grid, sc.start, sc.goal, paths, 2, 1, "t", 640,
+    assert_int_equal(imoabc_render_plan_png(a, &grid, sc.start, sc.goal, paths, 2, 1, "t", NULL, 640,
                                             err, sizeof err),
                      IMOABC_OK);
-    assert_int_equal(imoabc_render_plan_png(b, &grid, sc.start, sc.goal, paths, 2, 1, "t", 640,
+    assert_int_equal(imoabc_render_plan_png(b, &grid, sc.start, sc.goal, paths, 2, 1, "t", NULL, 640,
                                             err, sizeof err),
                      IMOABC_OK);
     fa = slurp(a, &na);
@@ -419,7 +419,7 @@ static void test_front_pixels(void **state)
     len = (size_t)F.width_px * (size_t)F.height_px * 4;
     rgba = malloc(len);
     assert_non_null(rgba);
-    assert_int_equal(imoabc_render_front_rgba(s, 2, &ideal, &nadir, "fronts", 1000, rgba, len,
+    assert_int_equal(imoabc_render_front_rgba(s, 2, &ideal, &nadir, "fronts", NULL, 1000, rgba, len,
                                               err, sizeof err),
                      IMOABC_OK);
     sx = (F.box_x1_px - F.box_x0_px) / (F.x_max - F.x_min);
@@ -442,6 +442,86 @@ static void test_front_pixels(void **state)
     py = F.box_y1_px;
     assert_int_equal(pixel(rgba, 1000, (int32_t)floor(px), (int32_t)floor(py) - 1), 0x8C8C8Cu);
     free(rgba);
+}
+
+/* Bounding box of the pixels where two images of one size differ; returns
+ * how many differ. */
+static long diff_box(const uint8_t *a, const uint8_t *b, int32_t w, int32_t h, int32_t *x0,
+                     int32_t *y0, int32_t *x1, int32_t *y1)
+{
+    long n = 0;
+    int32_t x, y;
+    *x0 = w;
+    *y0 = h;
+    *x1 = -1;
+    *y1 = -1;
+    for (y = 0; y < h; y++) {
+        for (x = 0; x < w; x++) {
+            if (pixel(a, w, x, y) != pixel(b, w, x, y)) {
+                n++;
+                *x0 = x < *x0 ? x : *x0;
+                *y0 = y < *y0 ? y : *y0;
+                *x1 = x > *x1 ? x : *x1;
+                *y1 = y > *y1 ? y : *y1;
+            }
+        }
+    }
+    return n;
+}
+
+/* The unit a map is in is named in the map image's legend and on the front
+ * plot's length axis, and only there; no unit means "map units". */
+static void test_units_labels(void **state)
+{
+    imoabc_scene_t sc;
+    imoabc_scene_layout_t L;
+    imoabc_objectives_t a[2] = {{460.0, 30.0}, {600.0, 3.0}};
+    imoabc_front_series_t fs[1] = {{"IMO-ABC", a, 2, 0}};
+    imoabc_plot_frame_t F;
+    uint8_t *none, *named, *metres;
+    char err[256];
+    size_t len;
+    int32_t x0, y0, x1, y1;
+    (void)state;
+    scene_full(&sc);
+    none = render_scene(&sc, 800, &L);
+    sc.units = "map units";
+    named = render_scene(&sc, 800, &L);
+    sc.units = "m";
+    metres = render_scene(&sc, 800, &L);
+    assert_int_equal(diff_box(none, named, L.width_px, L.height_px, &x0, &y0, &x1, &y1), 0);
+    assert_true(diff_box(none, metres, L.width_px, L.height_px, &x0, &y0, &x1, &y1) > 0);
+    /* Right of the map, in the legend's column, below its other rows. */
+    assert_true((double)x0 > L.map_x0_px + (double)GW * grid.resolution * L.px_per_unit);
+    assert_true(y0 > L.height_px / 4);
+    free(none);
+    free(named);
+    free(metres);
+
+    assert_int_equal(imoabc_render_front_frame(fs, 1, NULL, NULL, 800, &F, err, sizeof err),
+                     IMOABC_OK);
+    len = (size_t)F.width_px * (size_t)F.height_px * 4;
+    none = malloc(len);
+    named = malloc(len);
+    metres = malloc(len);
+    assert_true(none != NULL && named != NULL && metres != NULL);
+    assert_int_equal(imoabc_render_front_rgba(fs, 1, NULL, NULL, "f", NULL, 800, none, len, err,
+                                              sizeof err),
+                     IMOABC_OK);
+    assert_int_equal(imoabc_render_front_rgba(fs, 1, NULL, NULL, "f", "map units", 800, named,
+                                              len, err, sizeof err),
+                     IMOABC_OK);
+    assert_int_equal(imoabc_render_front_rgba(fs, 1, NULL, NULL, "f", "m", 800, metres, len, err,
+                                              sizeof err),
+                     IMOABC_OK);
+    assert_int_equal(diff_box(none, named, F.width_px, F.height_px, &x0, &y0, &x1, &y1), 0);
+    assert_true(diff_box(none, metres, F.width_px, F.height_px, &x0, &y0, &x1, &y1) > 0);
+    /* Below the axes box and its tick labels: the length axis's title. */
+    assert_true((double)y0 > F.box_y1_px);
+    assert_true((double)x0 > F.box_x0_px && (double)x1 < F.box_x1_px);
+    free(none);
+    free(named);
+    free(metres);
 }
 
 static void test_hv_pixels(void **state)
@@ -559,34 +639,34 @@ static void test_render_errors(void **state)
         s[i].count = 2;
         s[i].knee = -1;
     }
-    assert_int_equal(imoabc_render_front_png(png, NULL, 0, NULL, NULL, NULL, 800, err, sizeof err),
+    assert_int_equal(imoabc_render_front_png(png, NULL, 0, NULL, NULL, NULL, NULL, 800, err, sizeof err),
                      IMOABC_ERR_INVAL);
     s[0].count = 0;
-    assert_int_equal(imoabc_render_front_png(png, s, 1, NULL, NULL, NULL, 800, err, sizeof err),
+    assert_int_equal(imoabc_render_front_png(png, s, 1, NULL, NULL, NULL, NULL, 800, err, sizeof err),
                      IMOABC_ERR_INVAL);
     assert_non_null(strstr(err, "empty"));
     s[0].count = 2;
     s[0].knee = 2;
-    assert_int_equal(imoabc_render_front_png(png, s, 1, NULL, NULL, NULL, 800, err, sizeof err),
+    assert_int_equal(imoabc_render_front_png(png, s, 1, NULL, NULL, NULL, NULL, 800, err, sizeof err),
                      IMOABC_ERR_INVAL);
     s[0].knee = -1;
     s[1].pts = bad;
     s[1].count = 1;
-    assert_int_equal(imoabc_render_front_png(png, s, 2, NULL, NULL, NULL, 800, err, sizeof err),
+    assert_int_equal(imoabc_render_front_png(png, s, 2, NULL, NULL, NULL, NULL, 800, err, sizeof err),
                      IMOABC_ERR_INVAL);
     s[1].pts = a;
     s[1].count = 2;
     assert_int_equal(imoabc_render_front_png(png, s, IMOABC_RENDER_MAX_SERIES + 1, NULL, NULL,
-                                             NULL, 800, err, sizeof err),
+                                             NULL, NULL, 800, err, sizeof err),
                      IMOABC_ERR_CAPACITY);
-    assert_int_equal(imoabc_render_front_png(png, s, 1, NULL, NULL, NULL, 0, err, sizeof err),
+    assert_int_equal(imoabc_render_front_png(png, s, 1, NULL, NULL, NULL, NULL, 0, err, sizeof err),
                      IMOABC_ERR_INVAL);
-    assert_int_equal(imoabc_render_front_png(png, s, 1, bad, NULL, NULL, 800, err, sizeof err),
+    assert_int_equal(imoabc_render_front_png(png, s, 1, bad, NULL, NULL, NULL, 800, err, sizeof err),
                      IMOABC_ERR_INVAL);
-    assert_int_equal(imoabc_render_front_rgba(s, 1, NULL, NULL, NULL, 800, small, sizeof small,
+    assert_int_equal(imoabc_render_front_rgba(s, 1, NULL, NULL, NULL, NULL, 800, small, sizeof small,
                                               err, sizeof err),
                      IMOABC_ERR_NOMEM);
-    assert_int_equal(imoabc_render_front_png(png, s, 1, NULL, NULL, NULL, 800, err, sizeof err),
+    assert_int_equal(imoabc_render_front_png(png, s, 1, NULL, NULL, NULL, NULL, 800, err, sizeof err),
                      IMOABC_ERR_IO);
     /* Hv: out of range, too few iterations, too many series. */
     hs.name = "x";
@@ -892,6 +972,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_small_image_and_trajectory),
         cmocka_unit_test(test_png_roundtrip_and_determinism),
         cmocka_unit_test(test_front_pixels),
+        cmocka_unit_test(test_units_labels),
         cmocka_unit_test(test_hv_pixels),
         cmocka_unit_test(test_render_errors),
         cmocka_unit_test(test_csv_front),

@@ -98,6 +98,12 @@ imoabc_status_t imoabc_scen_read(const char *path, int32_t index, int32_t map_he
                                  double resolution, imoabc_point_t *start,
                                  imoabc_point_t *goal, imoabc_map_error_t *err);
 
+/* The name of one world unit of a map of that format, for labels: "m" for
+ * ROS maps (map_server maps are in metres), "cells" for MovingAI maps (read
+ * at one unit a cell), "map units" for native maps, whose unit is the
+ * file's own, and for anything else. A static string, never NULL. */
+const char *imoabc_map_unit_name(imoabc_map_format_t format);
+
 /* Format an error as "file:line: reason" (or "file: reason") into out. */
 void imoabc_map_error_format(const imoabc_map_error_t *err, char *out, int32_t out_len);
 

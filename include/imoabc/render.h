@@ -93,6 +93,8 @@ typedef struct {
     int32_t footprint_every;
 
     const char *title;           /* NULL or "" for none */
+    const char *units;           /* what a world unit is, for the legend, e.g. "m"
+                                    (imoabc_map_unit_name); NULL: "map units" */
 } imoabc_scene_t;
 
 /* Where a scene's map lands in the image. */
@@ -148,12 +150,12 @@ imoabc_status_t imoabc_render_scene_png(const char *png_path, const imoabc_scene
                                         int32_t width_px, char *err, size_t err_len);
 
 /* The call imoabc-plan makes for --png: a map, start, goal and a Pareto set
- * (count may be 0; knee -1 for none). */
+ * (count may be 0; knee -1 for none); title and units as in the scene. */
 imoabc_status_t imoabc_render_plan_png(const char *png_path, const imoabc_grid_t *grid,
                                        imoabc_point_t start, imoabc_point_t goal,
                                        const imoabc_path_t *paths, int32_t count,
-                                       int32_t knee, const char *title, int32_t width_px,
-                                       char *err, size_t err_len);
+                                       int32_t knee, const char *title, const char *units,
+                                       int32_t width_px, char *err, size_t err_len);
 
 /* ---- front plots (objective space) ---- */
 
@@ -166,16 +168,19 @@ imoabc_status_t imoabc_render_front_frame(const imoabc_front_series_t *series, i
                                           const imoabc_objectives_t *nadir, int32_t width_px,
                                           imoabc_plot_frame_t *frame, char *err,
                                           size_t err_len);
+/* length_units names the unit of the length axis, e.g. "m"
+ * (imoabc_map_unit_name); NULL: "map units". */
 imoabc_status_t imoabc_render_front_rgba(const imoabc_front_series_t *series, int32_t n,
                                          const imoabc_objectives_t *ideal,
                                          const imoabc_objectives_t *nadir, const char *title,
-                                         int32_t width_px, uint8_t *rgba, size_t len,
-                                         char *err, size_t err_len);
+                                         const char *length_units, int32_t width_px,
+                                         uint8_t *rgba, size_t len, char *err, size_t err_len);
 imoabc_status_t imoabc_render_front_png(const char *png_path,
                                         const imoabc_front_series_t *series, int32_t n,
                                         const imoabc_objectives_t *ideal,
                                         const imoabc_objectives_t *nadir, const char *title,
-                                        int32_t width_px, char *err, size_t err_len);
+                                        const char *length_units, int32_t width_px, char *err,
+                                        size_t err_len);
 
 /* ---- hypervolume convergence plots ---- */
 

@@ -165,6 +165,19 @@ imoabc_status_t imoabc_map_load(const char *path, const imoabc_map_info_t *info,
     return st;
 }
 
+const char *imoabc_map_unit_name(imoabc_map_format_t format)
+{
+    switch (format) {
+    case IMOABC_MAP_ROS:
+        return "m";
+    case IMOABC_MAP_MOVINGAI:
+        return "cells";
+    case IMOABC_MAP_NATIVE:
+    default:
+        return "map units";
+    }
+}
+
 void imoabc_map_error_format(const imoabc_map_error_t *err, char *out, int32_t out_len)
 {
     if (out == NULL || out_len <= 0) {

@@ -349,15 +349,17 @@ imoabc_status_t imoabc_render_front_frame(const imoabc_front_series_t *series, i
 static imoabc_status_t draw_front(imoabc_rnd_canvas_t *cv, const frame_t *F,
                                   const imoabc_front_series_t *series, int32_t n,
                                   const imoabc_objectives_t *ideal,
-                                  const imoabc_objectives_t *nadir, const char *title, char *err,
-                                  size_t err_len)
+                                  const imoabc_objectives_t *nadir, const char *title,
+                                  const char *length_units, char *err, size_t err_len)
 {
     imoabc_rnd_rgba_t ink = imoabc_rnd_hex(0x000000u, 255), grey = imoabc_rnd_hex(0x8C8C8Cu, 255);
     double s = (double)F->s, row = (double)((RND_LINE + 4) * F->s), ex, ey, tw = 0.0, mid;
     double ix, iy;
-    char name[48], ideal_label[96], nadir_label[96];
+    char name[48], ideal_label[96], nadir_label[96], x_title[48];
     int32_t i, j, rows = n, any_knee = 0, in;
-    frame_draw(cv, F, title, "length (map units)", "safety (summed cell cost)");
+    (void)snprintf(x_title, sizeof x_title, "length (%.24s)",
+                   length_units != NULL && length_units[0] != '\0' ? length_units : "map units");
+    frame_draw(cv, F, title, x_title, "safety (summed cell cost)");
     for (i = 0; i < n; i++) {
         const imoabc_front_series_t *se = &series[i];
         imoabc_rnd_rgba_t c = imoabc_rnd_series_colour(i);
@@ -479,8 +481,8 @@ static imoabc_status_t draw_front(imoabc_rnd_canvas_t *cv, const frame_t *F,
 imoabc_status_t imoabc_render_front_rgba(const imoabc_front_series_t *series, int32_t n,
                                          const imoabc_objectives_t *ideal,
                                          const imoabc_objectives_t *nadir, const char *title,
-                                         int32_t width_px, uint8_t *rgba, size_t len, char *err,
-                                         size_t err_len)
+                                         const char *length_units, int32_t width_px,
+                                         uint8_t *rgba, size_t len, char *err, size_t err_len)
 {
     frame_t F;
     imoabc_rnd_canvas_t *cv = NULL;
@@ -496,7 +498,7 @@ imoabc_status_t imoabc_render_front_rgba(const imoabc_front_series_t *series, in
     }
     st = imoabc_rnd_canvas_create(&cv, F.pub.width_px, F.pub.height_px, err, err_len);
     if (st == IMOABC_OK) {
-        st = draw_front(cv, &F, series, n, ideal, nadir, title, err, err_len);
+        st = draw_front(cv, &F, series, n, ideal, nadir, title, length_units, err, err_len);
     }
     if (st == IMOABC_OK) {
         st = imoabc_rnd_canvas_read(cv, rgba, len, err, err_len);
@@ -508,7 +510,8 @@ imoabc_status_t imoabc_render_front_rgba(const imoabc_front_series_t *series, in
 imoabc_status_t imoabc_render_front_png(const char *png_path, const imoabc_front_series_t *series,
                                         int32_t n, const imoabc_objectives_t *ideal,
                                         const imoabc_objectives_t *nadir, const char *title,
-                                        int32_t width_px, char *err, size_t err_len)
+                                        const char *length_units, int32_t width_px, char *err,
+                                        size_t err_len)
 {
     int32_t h = (width_px * 3) / 4;
     size_t len;
@@ -528,8 +531,8 @@ imoabc_status_t imoabc_render_front_png(const char *png_path, const imoabc_front
         imoabc_rnd_err(err, err_len, "out of memory");
         return IMOABC_ERR_NOMEM;
     }
-    st =
-        imoabc_render_front_rgba(series, n, ideal, nadir, title, width_px, rgba, len, err, err_len);
+    st = imoabc_render_front_rgba(series, n, ideal, nadir, title, length_units, width_px, rgba,
+                                  len, err, err_len);
     if (st == IMOABC_OK) {
         st = imoabc_rnd_png_write(png_path, rgba, width_px, h, err, err_len);
     }

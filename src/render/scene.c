@@ -557,7 +557,9 @@ static void draw_legend(imoabc_rnd_canvas_t *cv, const layout_t *L, const imoabc
     imoabc_rnd_rect_outline(cv, x, y - s, x + sw, y + 8 * s, 1.0, imoabc_rnd_hex(0xAAAAAAu, 255));
     imoabc_rnd_text(cv, tx, y, "cost 0 to 1", L->s, ink);
     y += row;
-    imoabc_rnd_text(cv, x, y, "units: map", L->s, grey);
+    (void)snprintf(buf, sizeof buf, "units: %.*s", LEGEND_CHARS - 7,
+                   sc->units != NULL && sc->units[0] != '\0' ? sc->units : "map units");
+    imoabc_rnd_text(cv, x, y, buf, L->s, grey);
 }
 
 static imoabc_status_t draw_scene(imoabc_rnd_canvas_t *cv, const layout_t *L,
@@ -658,8 +660,8 @@ imoabc_status_t imoabc_render_scene_png(const char *png_path, const imoabc_scene
 imoabc_status_t imoabc_render_plan_png(const char *png_path, const imoabc_grid_t *grid,
                                        imoabc_point_t start, imoabc_point_t goal,
                                        const imoabc_path_t *paths, int32_t count, int32_t knee,
-                                       const char *title, int32_t width_px, char *err,
-                                       size_t err_len)
+                                       const char *title, const char *units, int32_t width_px,
+                                       char *err, size_t err_len)
 {
     imoabc_scene_t sc;
     imoabc_scene_init(&sc, grid);
@@ -671,5 +673,6 @@ imoabc_status_t imoabc_render_plan_png(const char *png_path, const imoabc_grid_t
     sc.path_count = count;
     sc.knee = knee;
     sc.title = title;
+    sc.units = units;
     return imoabc_render_scene_png(png_path, &sc, width_px, err, err_len);
 }
