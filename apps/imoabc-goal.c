@@ -40,6 +40,7 @@
 #include "imoabc/kinematics.h"
 #include "imoabc/mapio.h"
 #include "cli.h"
+#include "lcm/wire.h"
 
 #include "imoabc_pareto_set_t.h"
 #include "imoabc_plan_request_t.h"
@@ -77,7 +78,7 @@ typedef struct {
     imoabc_robot_state_t rs;
     double sent_t, start_x, start_y, driven, max_cross;
     double last_x, last_y;
-    int64_t states;
+    int64_t states, malformed;
     /* Fitting: phase 0 plans only, phase 1 follows the chosen index. */
     int phase, chosen, need_follow;
     double chosen_length;
@@ -502,6 +503,59 @@ static void on_pareto(const lcm_recv_buf_t *rbuf, const char *channel,
     }
 }
 
+/* The generated decoders trust the counts inside a message (src/lcm/wire.h):
+ * a negative string length or a huge point count would make them read past
+ * the buffer. So each payload is checked before it is decoded, as the
+ * daemon does, and a malformed one is skipped with a note. Returns 1 when
+ * the payload may be decoded. */
+static int well_formed(goal_t *g, imoabc_wire_type_t type, const lcm_recv_buf_t *rbuf,
+                       const char *channel)
+{
+    char why[160];
+
+    if (imoabc_wire_check(type, rbuf->data, (size_t)rbuf->data_size, why, sizeof why) ==
+        IMOABC_OK) {
+        return 1;
+    }
+    if (g->malformed++ < 3) { /* a flood must not drown the log */
+        say(g, "ignored a malformed %s on %s: %s", imoabc_wire_type_name(type), channel, why);
+    }
+    return 0;
+}
+
+static void on_state_raw(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
+{
+    imoabc_robot_state_t m;
+
+    if (well_formed((goal_t *)user, IMOABC_WIRE_ROBOT_STATE, rbuf, channel) &&
+        imoabc_robot_state_t_decode(rbuf->data, 0, (int)rbuf->data_size, &m) >= 0) {
+        on_state(rbuf, channel, &m, user);
+        imoabc_robot_state_t_decode_cleanup(&m);
+    }
+}
+
+static void on_status_raw(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
+{
+    imoabc_planner_status_t m;
+
+    if (well_formed((goal_t *)user, IMOABC_WIRE_PLANNER_STATUS, rbuf, channel) &&
+        imoabc_planner_status_t_decode(rbuf->data, 0, (int)rbuf->data_size, &m) >= 0) {
+        on_status(rbuf, channel, &m, user);
+        imoabc_planner_status_t_decode_cleanup(&m);
+    }
+}
+
+static void on_pareto_raw(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
+{
+    imoabc_pareto_set_t m;
+
+    if (well_formed((goal_t *)user, IMOABC_WIRE_PARETO_SET, rbuf, channel) &&
+        imoabc_pareto_set_t_decode(rbuf->data, 0, (int)rbuf->data_size, &m) >= 0) {
+        on_pareto(rbuf, channel, &m, user);
+        imoabc_pareto_set_t_decode_cleanup(&m);
+    }
+}
+
 static int send_request(goal_t *g, lcm_t *lc)
 {
     imoabc_plan_request_t r;
@@ -542,9 +596,7 @@ int main(int argc, char **argv)
     struct sigaction sa;
     double t0, dist;
     int resends = 0;
-    imoabc_robot_state_t_subscription_t *sub_state;
-    imoabc_planner_status_t_subscription_t *sub_status;
-    imoabc_pareto_set_t_subscription_t *sub_pareto;
+    lcm_subscription_t *sub_state, *sub_status, *sub_pareto;
 
     memset(&g, 0, sizeof g);
     if (parse_args(argc, argv, &g.o) != 0) {
@@ -570,9 +622,9 @@ int main(int argc, char **argv)
         }
         return 1;
     }
-    sub_state = imoabc_robot_state_t_subscribe(lc, g.o.ch_state, on_state, &g);
-    sub_status = imoabc_planner_status_t_subscribe(lc, g.o.ch_status, on_status, &g);
-    sub_pareto = imoabc_pareto_set_t_subscribe(lc, g.o.ch_pareto, on_pareto, &g);
+    sub_state = lcm_subscribe(lc, g.o.ch_state, on_state_raw, &g);
+    sub_status = lcm_subscribe(lc, g.o.ch_status, on_status_raw, &g);
+    sub_pareto = lcm_subscribe(lc, g.o.ch_pareto, on_pareto_raw, &g);
     if (sub_state == NULL || sub_status == NULL || sub_pareto == NULL) {
         fprintf(stderr, "imoabc-goal: cannot subscribe\n");
         g.done = 1;
@@ -640,9 +692,9 @@ int main(int argc, char **argv)
                 dist, g.driven);
         }
     }
-    if (sub_state != NULL) imoabc_robot_state_t_unsubscribe(lc, sub_state);
-    if (sub_status != NULL) imoabc_planner_status_t_unsubscribe(lc, sub_status);
-    if (sub_pareto != NULL) imoabc_pareto_set_t_unsubscribe(lc, sub_pareto);
+    if (sub_state != NULL) lcm_unsubscribe(lc, sub_state);
+    if (sub_status != NULL) lcm_unsubscribe(lc, sub_status);
+    if (sub_pareto != NULL) lcm_unsubscribe(lc, sub_pareto);
     lcm_destroy(lc);
     free(g.grid_buf);
     return g.result;

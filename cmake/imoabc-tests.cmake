@@ -137,7 +137,7 @@ foreach(name IN LISTS IMOABC_MK_TEST_NAMES)
 endforeach()
 
 # ---- integration_sim (tests/lcm/integration_sim.c, mk/sim.mk) ----
-# imoabc-sim as a process over tcpq (it starts the Java hub and the simulator,
+# imoabc-sim and imoabc-goal as processes over tcpq (it starts the Java hub and them,
 # ../bin next to itself, and stops both by PID). make runs it in
 # test-integration; here it is a test, labelled integration (ctest -LE
 # integration leaves it out). It skips itself without java or lcm.jar.
@@ -146,7 +146,7 @@ if(EXISTS "${CMAKE_SOURCE_DIR}/tests/lcm/integration_sim.c")
   set_target_properties(integration_sim PROPERTIES
                         RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tests")
   target_link_libraries(integration_sim PRIVATE imoabc_lcm PkgConfig::IMOABC_CMOCKA m)
-  add_dependencies(integration_sim imoabc-sim)
+  add_dependencies(integration_sim imoabc-sim imoabc-goal)
   imoabc_add_test(integration_sim)
   set_tests_properties(integration_sim PROPERTIES LABELS "integration;lcm"
                        SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")

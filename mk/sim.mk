@@ -49,7 +49,7 @@ IT_SIM     = $(BUILD)/tests/integration_sim
 IT_SIM_OBJ = $(BUILD)/tests/lcm/integration_sim.o
 $(IT_SIM_OBJ): CPPFLAGS += $(LCM_CPPFLAGS)
 $(IT_SIM_OBJ): | $(LCM_GEN_STAMP)
-$(IT_SIM): $(IT_SIM_OBJ) $(LCM_LIB) | $(SIM)
+$(IT_SIM): $(IT_SIM_OBJ) $(LCM_LIB) | $(SIM) $(GOAL)
 	@mkdir -p $(dir $@)
 	$(CC) $(LDFLAGS) $(IT_SIM_OBJ) $(LCM_LIB) $(LCM_LIBS) -lcmocka -lm -o $@
 PROGRAMS += $(IT_SIM)

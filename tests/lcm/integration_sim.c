@@ -12,6 +12,9 @@
  *      with the body's front (P.x + 2 units) at the wall face x = 200, and
  *      the robot stays stopped although commands keep coming;
  *   4. on SIGTERM the simulator exits with status 2 (it collided).
+ * And imoabc-goal as a process: Pareto sets whose counts lie (a huge point
+ * count, a negative path count) are skipped with a note; it neither
+ * crashes nor acts on them, and ends at its timeout (status 4).
  * Skips when Java or lcm.jar is missing.
  */
 #include <stdarg.h>
@@ -38,6 +41,7 @@
 
 #include <lcm/lcm.h>
 
+#include "imoabc_pareto_set_t.h"
 #include "imoabc_robot_state_t.h"
 #include "imoabc_wheel_speeds_t.h"
 
@@ -185,31 +189,19 @@ static int file_has(const char *path, const char *needle)
     return found;
 }
 
-static void test_sim_process(void **state)
+/* Start a tcpq hub of our own on a free port; its URL into url.
+ *
+ * Other tests may start hubs at the same time, and a port free when
+ * checked may be taken before our hub binds it. The hub then logs a
+ * BindException and keeps running; a hub that listens logs a "clients"
+ * line each second. Wait for one or the other; on a loss, next port. */
+static pid_t start_hub(char *url, size_t url_len, const char *hub_log)
 {
-    char port_s[16], url[64], sim[700], hub_log[600];
-    char *hub_argv[6], *sim_argv[12];
-    pid_t hub, simp;
-    lcm_t *lc;
-    seen_t seen;
-    imoabc_robot_state_t_subscription_t *sub;
+    char port_s[16];
+    char *hub_argv[6];
+    pid_t hub = -1;
     int port = 0, p, i, status;
-    double x0, xs;
 
-    (void)state;
-    if (access(LCM_JAR, R_OK) != 0 || system("java -version >/dev/null 2>&1") != 0) {
-        skip();
-    }
-    snprintf(hub_log, sizeof hub_log, "%s/integration_sim.hub.log", g_dir);
-    snprintf(sim, sizeof sim, "%s/../bin/imoabc-sim", g_dir);
-    assert_int_equal(access(sim, X_OK), 0);
-    write_map();
-
-    /* Other tests may start hubs at the same time, and a port free when
-     * checked may be taken before our hub binds it. The hub then logs a
-     * BindException and keeps running; a hub that listens logs a "clients"
-     * line each second. Wait for one or the other; on a loss, next port. */
-    hub = -1;
     for (p = 18300 + (int)(getpid() % 400); p < 18800 && port == 0; ++p) {
         int ours = 0;
         if (port_open(p)) {
@@ -240,7 +232,31 @@ static void test_sim_process(void **state)
     if (port == 0) {
         fail_msg("no tcpq hub of ours came up");
     }
-    snprintf(url, sizeof url, "tcpq://127.0.0.1:%d", port);
+    snprintf(url, url_len, "tcpq://127.0.0.1:%d", port);
+    return hub;
+}
+
+static void test_sim_process(void **state)
+{
+    char url[64], sim[700], hub_log[600];
+    char *sim_argv[12];
+    pid_t hub, simp;
+    lcm_t *lc;
+    seen_t seen;
+    imoabc_robot_state_t_subscription_t *sub;
+    int i, status;
+    double x0, xs;
+
+    (void)state;
+    if (access(LCM_JAR, R_OK) != 0 || system("java -version >/dev/null 2>&1") != 0) {
+        skip();
+    }
+    snprintf(hub_log, sizeof hub_log, "%s/integration_sim.hub.log", g_dir);
+    snprintf(sim, sizeof sim, "%s/../bin/imoabc-sim", g_dir);
+    assert_int_equal(access(sim, X_OK), 0);
+    write_map();
+
+    hub = start_hub(url, sizeof url, hub_log);
 
     sim_argv[0] = sim; sim_argv[1] = "--map"; sim_argv[2] = g_map;
     sim_argv[3] = "--lcm-url"; sim_argv[4] = url; sim_argv[5] = "--map-rate-hz";
@@ -299,10 +315,90 @@ static void test_sim_process(void **state)
     stop(hub, SIGTERM);
 }
 
+/* Write a big-endian int32 into an encoded message. */
+static void put_be32(uint8_t *at, uint32_t v)
+{
+    at[0] = (uint8_t)(v >> 24);
+    at[1] = (uint8_t)(v >> 16);
+    at[2] = (uint8_t)(v >> 8);
+    at[3] = (uint8_t)v;
+}
+
+static void test_goal_skips_malformed(void **state)
+{
+    char url[64], goal[700], hub_log[600], goal_log[600];
+    char *goal_argv[12];
+    double x[2] = {20.0, 480.0}, y[2] = {250.0, 250.0};
+    imoabc_pareto_path_t path;
+    imoabc_pareto_set_t set;
+    uint8_t buf[512];
+    pid_t hub, goalp;
+    lcm_t *lc;
+    int len, i, status;
+
+    (void)state;
+    if (access(LCM_JAR, R_OK) != 0 || system("java -version >/dev/null 2>&1") != 0) {
+        skip();
+    }
+    snprintf(hub_log, sizeof hub_log, "%s/integration_goal.hub.log", g_dir);
+    snprintf(goal_log, sizeof goal_log, "%s/integration_goal.log", g_dir);
+    snprintf(goal, sizeof goal, "%s/../bin/imoabc-goal", g_dir);
+    assert_int_equal(access(goal, X_OK), 0);
+    hub = start_hub(url, sizeof url, hub_log);
+    goal_argv[0] = goal; goal_argv[1] = "--lcm-url"; goal_argv[2] = url;
+    goal_argv[3] = "--goal"; goal_argv[4] = "480,250"; goal_argv[5] = "--timeout";
+    goal_argv[6] = "4"; goal_argv[7] = NULL;
+    goalp = spawn(goal_argv, goal_log);
+    assert_true(goalp > 0);
+    lc = lcm_create(url);
+    assert_non_null(lc);
+
+    /* A well-formed set of one 2-point path, encoded, then made to lie:
+     * fingerprint 8, utime 8, request_id 8, map_id 8, replan 1, status 1,
+     * so num_paths sits at byte 34 and the path's num_points at 38. */
+    memset(&set, 0, sizeof set);
+    memset(&path, 0, sizeof path);
+    path.num_points = 2;
+    path.x = x;
+    path.y = y;
+    set.num_paths = 1;
+    set.paths = &path;
+    set.knee_index = 0;
+    len = imoabc_pareto_set_t_encode(buf, 0, (int)sizeof buf, &set);
+    assert_true(len > 42);
+    assert_int_equal(buf[34] << 24 | buf[35] << 16 | buf[36] << 8 | buf[37], 1);
+    assert_int_equal(buf[38] << 24 | buf[39] << 16 | buf[40] << 8 | buf[41], 2);
+    /* The goal client connects and subscribes within its first second;
+     * publish for two seconds so that it surely hears some. */
+    for (i = 0; i < 20; ++i) {
+        put_be32(buf + 38, 0x10000001u); /* points beyond the message */
+        assert_int_equal(lcm_publish(lc, "IMOABC_PARETO_SET", buf, (unsigned)len), 0);
+        put_be32(buf + 38, 2u);
+        put_be32(buf + 34, 0xFFFFFFFFu); /* -1 paths */
+        assert_int_equal(lcm_publish(lc, "IMOABC_PARETO_SET", buf, (unsigned)len), 0);
+        put_be32(buf + 34, 1u);
+        sleep_s(0.1);
+    }
+    lcm_destroy(lc);
+    for (i = 0; i < 100 && waitpid(goalp, &status, WNOHANG) != goalp; ++i) {
+        sleep_s(0.1);
+    }
+    if (i == 100) {
+        status = stop(goalp, SIGTERM);
+        stop(hub, SIGTERM);
+        fail_msg("imoabc-goal did not end at its timeout");
+    }
+    stop(hub, SIGTERM);
+    assert_true(WIFEXITED(status)); /* not killed by a signal */
+    assert_int_equal(WEXITSTATUS(status), 4);
+    assert_true(file_has(goal_log, "ignored a malformed imoabc.pareto_set_t"));
+}
+
 int main(int argc, char **argv)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_sim_process),
+        cmocka_unit_test(test_goal_skips_malformed),
     };
     const char *slash;
     size_t n;
