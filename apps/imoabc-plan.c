@@ -648,8 +648,11 @@ static void say_plan_failure(const options_t *o, const world_t *w, imoabc_status
                     g->origin_x + imoabc_grid_world_width(g), g->origin_y,
                     g->origin_y + imoabc_grid_world_height(g));
         } else if (imoabc_grid_point_kind(g, bad) == IMOABC_CELL_ROBOT) {
-            fprintf(stderr, "imoabc-plan: %s: %s (%.6g, %.6g) is nearer an obstacle than "
-                    "--robot-radius %g\n", o->map, which, bad.x, bad.y, o->robot_radius);
+            fprintf(stderr, "imoabc-plan: %s: %s (%.6g, %.6g) is nearer %s than "
+                    "--robot-radius %g\n", o->map, which, bad.x, bad.y,
+                    imoabc_grid_edge_distance(g, bad) < o->robot_radius ? "the map's edge"
+                                                                         : "an obstacle",
+                    o->robot_radius);
         } else {
             fprintf(stderr, "imoabc-plan: %s: %s (%.6g, %.6g) is inside an obstacle\n", o->map,
                     which, bad.x, bad.y);

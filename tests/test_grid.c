@@ -9,7 +9,9 @@
 #include <stdlib.h>
 
 #include "imoabc/grid.h"
+#include "imoabc/path.h"
 #include "imoabc/rng.h"
+#include "support/point.h"
 
 static unsigned char buf[1 << 22];
 
@@ -294,9 +296,57 @@ static void test_point_queries(void **state)
     close_to(imoabc_grid_world_height(&g), 30.0, 0.0);
 }
 
+/* With a robot radius the map's edge is a wall, worked by hand on an empty
+ * 12 x 12 grid of unit cells: radius 1.5 cells blocks the outermost ring
+ * (gap 0 < 1) and keeps a further 0.5 from it; the edge adds no inflation
+ * cost; a point robot may touch the edge. */
+static void test_edge_wall(void **state)
+{
+    imoabc_grid_t g = make(12, 12, 1.0);
+    imoabc_inflation_t inf;
+    int x, y;
+    (void)state;
+    imoabc_inflation_default(&inf);
+    close_to(imoabc_grid_edge_distance(&g, P(1.4, 6.0)), 1.4, 1e-12);
+    close_to(imoabc_grid_edge_distance(&g, P(6.0, 11.25)), 0.75, 1e-12);
+    close_to(imoabc_grid_edge_distance(&g, P(-0.5, 6.0)), -0.5, 1e-12);
+    assert_int_equal(imoabc_grid_set_robot_radius(&g, 1.5), IMOABC_OK);
+    assert_int_equal(imoabc_grid_finalize(&g, &inf), IMOABC_OK);
+    for (y = 0; y < 12; ++y) {
+        for (x = 0; x < 12; ++x) {
+            int ring = x == 0 || y == 0 || x == 11 || y == 11;
+            assert_int_equal(g.blocked[y * 12 + x], ring ? IMOABC_CELL_ROBOT : IMOABC_CELL_FREE);
+            if (!ring) {
+                assert_true(g.cost[y * 12 + x] == 0.0f);
+            }
+        }
+    }
+    assert_false(imoabc_grid_point_free(&g, P(1.4, 6.0)));
+    assert_int_equal(imoabc_grid_point_kind(&g, P(1.4, 6.0)), IMOABC_CELL_ROBOT);
+    assert_true(imoabc_grid_point_free(&g, P(1.6, 6.0)));
+    assert_false(imoabc_grid_point_free(&g, P(6.0, 10.6)));
+    assert_true(imoabc_grid_point_free(&g, P(6.0, 10.4)));
+    /* 0.4 cells: no whole cells, the margin alone keeps 0.4 from the edge. */
+    assert_int_equal(imoabc_grid_set_robot_radius(&g, 0.4), IMOABC_OK);
+    assert_int_equal(imoabc_grid_finalize(&g, &inf), IMOABC_OK);
+    assert_int_equal(g.blocked_count, 0);
+    assert_false(imoabc_grid_point_free(&g, P(0.3, 6.0)));
+    assert_true(imoabc_grid_point_free(&g, P(0.5, 6.0)));
+    assert_false(imoabc_grid_point_free(&g, P(0.5, 11.7)));
+    assert_false(imoabc_segment_free(&g, P(2.0, 0.3), P(9.0, 0.3)));
+    assert_true(imoabc_segment_free(&g, P(2.0, 0.5), P(9.0, 0.5)));
+    /* A point robot: the edge is no wall. */
+    assert_int_equal(imoabc_grid_set_robot_radius(&g, 0.0), IMOABC_OK);
+    assert_int_equal(imoabc_grid_finalize(&g, &inf), IMOABC_OK);
+    assert_true(imoabc_grid_point_free(&g, P(0.01, 6.0)));
+    assert_true(imoabc_segment_free(&g, P(2.0, 0.01), P(9.0, 0.01)));
+}
+
 /* Robot radius: brute force over random obstacles. A free cell becomes a
  * robot cell exactly when its gap to some obstacle cell (distance between
- * the nearest points of the two squares) is below floor(radius) cells. */
+ * the nearest points of the two squares) is below floor(radius) cells, or
+ * its gap to the outside of the map (whole cells between it and the edge)
+ * is. */
 static void test_robot_radius(void **state)
 {
     static const double radii[5] = {0.4, 1.0, 1.5, 2.0, 3.7};
@@ -322,6 +372,12 @@ static void test_robot_radius(void **state)
         for (y = 0; y < 14; ++y) {
             for (x = 0; x < 20; ++x) {
                 int want = g.occupancy[y * 20 + x] > 0.0f ? (int)IMOABC_CELL_OBSTACLE : 0;
+                int edge_gap = x < y ? x : y;
+                edge_gap = 19 - x < edge_gap ? 19 - x : edge_gap;
+                edge_gap = 13 - y < edge_gap ? 13 - y : edge_gap;
+                if (want == 0 && edge_gap < k) {
+                    want = (int)IMOABC_CELL_ROBOT;
+                }
                 for (oy = 0; oy < 14 && want == 0; ++oy) {
                     for (ox = 0; ox < 20 && want == 0; ++ox) {
                         double gx = abs(ox - x) > 1 ? abs(ox - x) - 1 : 0;
@@ -390,6 +446,7 @@ int main(void)
         cmocka_unit_test(test_inflation_radius), cmocka_unit_test(test_edt_brute_force),
         cmocka_unit_test(test_edt_empty_map),    cmocka_unit_test(test_components),
         cmocka_unit_test(test_point_queries),    cmocka_unit_test(test_robot_radius),
+        cmocka_unit_test(test_edge_wall),
         cmocka_unit_test(test_point_kind),
     };
     return cmocka_run_group_tests_name("grid", tests, NULL, NULL);

@@ -246,6 +246,14 @@ static void test_rejections(void **state)
     assert_string_equal(f->col.last_reject_reason,
                         "start (303, 250) is nearer an obstacle than the robot radius "
                         "(4.58939 map units)");
+    /* 2 units from the map's right edge, a wall for the body. */
+    lt_request_default(&r, 31);
+    r.goal_x = 498.0;
+    expect_request_rejected(f, &r, IMOABC_PLANNER_STATUS_T_CODE_BLOCKED,
+                            IMOABC_PARETO_SET_T_STATUS_ERROR);
+    assert_string_equal(f->col.last_reject_reason,
+                        "goal (498, 250) is nearer the map's edge than the robot radius "
+                        "(4.58939 map units)");
     /* start_from_robot with no robot state. */
     lt_request_default(&r, 4);
     r.start_from_robot = 1;

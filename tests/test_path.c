@@ -410,8 +410,11 @@ static void test_robot_margin(void **state)
     assert_int_equal(g.blocked[3 * 9 + 3], IMOABC_CELL_ROBOT);
     assert_int_equal(g.blocked[4 * 9 + 4], IMOABC_CELL_OBSTACLE);
     assert_int_equal(g.blocked[2 * 9 + 4], IMOABC_CELL_FREE);
-    assert_false(imoabc_segment_free(&g, P(0.5, 2.6), P(8.5, 2.6)));
-    assert_true(imoabc_segment_free(&g, P(0.5, 2.4), P(8.5, 2.4)));
+    /* The map's edge is a wall for the robot: its outermost ring of cells
+     * is blocked too, so the segments start 1.5 from the edge. */
+    assert_false(imoabc_segment_free(&g, P(1.5, 2.6), P(7.5, 2.6)));
+    assert_true(imoabc_segment_free(&g, P(1.5, 2.4), P(7.5, 2.4)));
+    assert_false(imoabc_segment_free(&g, P(0.5, 2.4), P(8.5, 2.4)));
     /* Back to a point robot: the ring is free again. */
     assert_int_equal(imoabc_grid_set_robot_radius(&g, 0.0), IMOABC_OK);
     assert_int_equal(imoabc_grid_finalize(&g, &inf), IMOABC_OK);

@@ -159,6 +159,11 @@ static void test_blocked_messages(void **state)
     assert_int_equal(rc, 6);
     read_text(err, text, sizeof text);
     assert_non_null(strstr(text, "start (55, 50) is inside an obstacle\n"));
+    /* 3 units from the map's top edge: a wall for a robot of radius 5. */
+    RUN_ERR(err, "--map", walled, "--goal", "85,97", "--robot-radius", "5");
+    assert_int_equal(rc, 6);
+    read_text(err, text, sizeof text);
+    assert_non_null(strstr(text, "goal (85, 97) is nearer the map's edge than --robot-radius 5\n"));
     /* Without the radius the same goal is free, and the plan succeeds. */
     RUN_ERR(err, "--map", walled, "--goal", "62,50", "--iters", "2", "--pop", "10");
     assert_int_equal(rc, 0);

@@ -301,7 +301,9 @@ static double obstacle_distance(const imoabc_grid_t *g, imoabc_point_t p)
 }
 
 /* With a robot radius every point of every path keeps that distance from
- * every obstacle, in whole cells and in the fraction of one alike. */
+ * every obstacle and from the map's edge, in whole cells and in the
+ * fraction of one alike. The route over the block runs in a band 30 units
+ * wide under the top edge: radius 13 leaves it 4. */
 static void test_robot_radius(void **state)
 {
     static const double radii[2] = {4.0, 13.0};
@@ -326,7 +328,9 @@ static void test_robot_radius(void **state)
                     double t = n / 200.0;
                     imoabc_point_t q = P(p->pt[k].x + t * (p->pt[k + 1].x - p->pt[k].x),
                                          p->pt[k].y + t * (p->pt[k + 1].y - p->pt[k].y));
+                    double edge = fmin(fmin(q.x, 300.0 - q.x), fmin(q.y, 200.0 - q.y));
                     assert_true(obstacle_distance(&g, q) >= radii[r] - 1e-6);
+                    assert_true(edge >= radii[r] - 1e-6); /* the body stays on the map */
                 }
             }
         }

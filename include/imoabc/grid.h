@@ -183,8 +183,14 @@ int32_t imoabc_grid_point_free(const imoabc_grid_t *grid, imoabc_point_t p);
 /* What keeps p from being free, for telling a user: IMOABC_CELL_FREE when
  * imoabc_grid_point_free(p); IMOABC_CELL_OBSTACLE when p lies in or on an
  * obstacle cell, or outside the map; else IMOABC_CELL_ROBOT: only the robot
- * radius (imoabc_grid_set_robot_radius) keeps p out. */
+ * radius (imoabc_grid_set_robot_radius) keeps p out, from an obstacle or
+ * from the map's edge (imoabc_grid_edge_distance tells which). */
 uint8_t imoabc_grid_point_kind(const imoabc_grid_t *grid, imoabc_point_t p);
+
+/* Distance (map units) from p to the nearest edge of the map rectangle;
+ * negative outside. With a robot radius the edge is a wall: a point nearer
+ * it than the radius is not free (IMOABC_CELL_ROBOT). */
+double imoabc_grid_edge_distance(const imoabc_grid_t *grid, imoabc_point_t p);
 
 /* Clearance (map units) at p's cell; 0 outside the map or in a blocked cell. */
 double imoabc_grid_clearance_at(const imoabc_grid_t *grid, imoabc_point_t p);

@@ -433,6 +433,9 @@ static void near_masks(imoabc_grid_t *g)
     static const uint16_t bit[9] = {IMOABC_NEAR_SELF, IMOABC_NEAR_W,  IMOABC_NEAR_E,
                                     IMOABC_NEAR_S,    IMOABC_NEAR_N,  IMOABC_NEAR_SW,
                                     IMOABC_NEAR_SE,   IMOABC_NEAR_NW, IMOABC_NEAR_NE};
+    /* For a robot of some size the outside of the map is a wall (the
+     * robot's body must stay on the map); for a point it is not. */
+    int32_t outside_blocks = g->robot_radius > 0.0;
     int32_t x, y, k;
 
     for (y = 0; y < g->height; ++y) {
@@ -440,8 +443,8 @@ static void near_masks(imoabc_grid_t *g)
             uint16_t m = 0u;
             for (k = 0; k < 9; ++k) {
                 int32_t nx = x + dx[k], ny = y + dy[k];
-                if (nx >= 0 && ny >= 0 && nx < g->width && ny < g->height &&
-                    g->blocked[ny * g->width + nx]) {
+                int32_t inside = nx >= 0 && ny >= 0 && nx < g->width && ny < g->height;
+                if (inside ? g->blocked[ny * g->width + nx] != 0u : outside_blocks) {
                     m = (uint16_t)(m | bit[k]);
                 }
             }
@@ -585,6 +588,13 @@ imoabc_status_t imoabc_grid_set_robot_radius(imoabc_grid_t *grid, double radius)
     return IMOABC_OK;
 }
 
+static int32_t min4(int32_t a, int32_t b, int32_t c, int32_t d)
+{
+    int32_t m = a < b ? a : b;
+    m = m < c ? m : c;
+    return m < d ? m : d;
+}
+
 /* Configuration-space obstacles for a robot of grid->robot_radius: whole
  * cells nearer than k = floor(radius) cells to an obstacle become
  * IMOABC_CELL_ROBOT, the fraction left over becomes the touch margin.
@@ -621,6 +631,30 @@ static void robot_cells(imoabc_grid_t *g)
     }
 }
 
+/* For a robot of some size the map's edge is a wall, as the robot's body
+ * must stay on the map: free cells nearer than k whole cells to the outside
+ * (the gap from column x is x cells on the left, width - 1 - x on the
+ * right) become IMOABC_CELL_ROBOT, and the touch tests keep the margin from
+ * the outside (near_masks, path.c). Called after the inflation: unlike an
+ * obstacle the edge adds no cost, as a costmap does not inflate its
+ * border. */
+static void edge_wall(imoabc_grid_t *g)
+{
+    double k = floor(g->robot_radius / g->resolution + 1e-12);
+    int32_t x, y;
+
+    for (y = 0; y < g->height && k >= 1.0; ++y) {
+        for (x = 0; x < g->width; ++x) {
+            size_t i = (size_t)y * (size_t)g->width + (size_t)x;
+            if (g->blocked[i] == IMOABC_CELL_FREE &&
+                (double)min4(x, y, g->width - 1 - x, g->height - 1 - y) < k) {
+                g->blocked[i] = IMOABC_CELL_ROBOT;
+                g->cost[i] = 1.0f;
+            }
+        }
+    }
+}
+
 imoabc_status_t imoabc_grid_finalize(imoabc_grid_t *grid, const imoabc_inflation_t *inf)
 {
     size_t n, i;
@@ -643,10 +677,6 @@ imoabc_status_t imoabc_grid_finalize(imoabc_grid_t *grid, const imoabc_inflation
         }
     }
     robot_cells(grid);
-    grid->blocked_count = 0;
-    for (i = 0; i < n; ++i) {
-        grid->blocked_count += grid->blocked[i] ? 1 : 0;
-    }
     chebyshev(grid, grid->scratch, (float)(IMOABC_MAX_INFLATION_LAYERS + 1));
     for (i = 0; i < n; ++i) {
         float c = grid->occupancy[i];
@@ -661,6 +691,11 @@ imoabc_status_t imoabc_grid_finalize(imoabc_grid_t *grid, const imoabc_inflation
         /* Quantise to multiples of 2^-20: sums of up to 2^32 such costs are
          * exact in double, so safety values are order-independent. */
         grid->cost[i] = (float)(floor((double)c * IMOABC_COST_QUANTUM + 0.5) / IMOABC_COST_QUANTUM);
+    }
+    edge_wall(grid);
+    grid->blocked_count = 0;
+    for (i = 0; i < n; ++i) {
+        grid->blocked_count += grid->blocked[i] ? 1 : 0;
     }
     near_masks(grid);
     label_components(grid);
@@ -730,6 +765,16 @@ uint8_t imoabc_grid_point_kind(const imoabc_grid_t *grid, imoabc_point_t p)
         }
     }
     return IMOABC_CELL_ROBOT;
+}
+
+double imoabc_grid_edge_distance(const imoabc_grid_t *grid, imoabc_point_t p)
+{
+    double dx = p.x - grid->origin_x, dy = p.y - grid->origin_y;
+    double w = imoabc_grid_world_width(grid), h = imoabc_grid_world_height(grid);
+    double d = dx < w - dx ? dx : w - dx;
+
+    d = dy < d ? dy : d;
+    return h - dy < d ? h - dy : d;
 }
 
 double imoabc_grid_clearance_at(const imoabc_grid_t *grid, imoabc_point_t p)

@@ -27,7 +27,9 @@
 static int32_t cell_blocked(const imoabc_grid_t *g, int32_t cx, int32_t cy)
 {
     if (cx < 0 || cy < 0 || cx >= g->width || cy >= g->height) {
-        return 0; /* beyond a closed map edge: not an obstacle */
+        /* Beyond the map's edge: a wall for a robot of some size, whose
+         * body must stay on the map, not for a point (the paper's robot). */
+        return g->robot_radius > 0.0;
     }
     return g->blocked[(size_t)cy * (size_t)g->width + (size_t)cx] != 0;
 }
@@ -302,7 +304,8 @@ imoabc_status_t imoabc_segment_trace(const imoabc_grid_t *grid, imoabc_point_t a
 }
 
 /* Radius (grid units) of a disc around grid point (gx, gy), inside the
- * map, that no blocked cell comes within the touch tolerance of. The
+ * map, that no blocked cell (nor, for a robot of some size, the map's edge)
+ * comes within the touch tolerance of. The
  * clearance is centre to centre: the point may sit half a cell diagonal
  * from its cell's centre, and the blocked cell reaches half a diagonal
  * towards it; keep_off is that diagonal plus the margin. */
@@ -310,10 +313,18 @@ static double free_radius(const imoabc_grid_t *g, double gx, double gy, double k
 {
     /* gx, gy >= 0 (inside the map): truncation is floor. */
     int32_t cx = (int32_t)gx, cy = (int32_t)gy;
+    double r;
 
     cx = cx >= g->width ? g->width - 1 : cx;
     cy = cy >= g->height ? g->height - 1 : cy;
-    return (double)g->clearance[cy * g->width + cx] * g->inv_resolution - keep_off;
+    r = (double)g->clearance[cy * g->width + cx] * g->inv_resolution - keep_off;
+    if (g->robot_radius > 0.0) {
+        /* The map's edge is a wall for a robot of some size (grid.h): the
+         * disc keeps the margin from it too. */
+        double e = MIN2(MIN2(gx, gy), MIN2((double)g->width - gx, (double)g->height - gy));
+        r = MIN2(r, e - g->margin);
+    }
+    return r;
 }
 
 /* Sphere-tracing steps before the exact walk takes over. */

@@ -497,8 +497,11 @@ static void refusal_reason(imoabc_plannerd_t *d, imoabc_status_t s, imoabc_point
                  d->grid.origin_y + imoabc_grid_world_height(&d->grid));
     } else if (imoabc_grid_point_kind(&d->grid, p) == IMOABC_CELL_ROBOT) {
         snprintf(d->why, sizeof d->why,
-                 "%s (%g, %g) is nearer an obstacle than the robot radius (%g map units)",
-                 start_bad ? "start" : "goal", p.x, p.y, planning_radius(d));
+                 "%s (%g, %g) is nearer %s than the robot radius (%g map units)",
+                 start_bad ? "start" : "goal", p.x, p.y,
+                 imoabc_grid_edge_distance(&d->grid, p) < planning_radius(d) ? "the map's edge"
+                                                                              : "an obstacle",
+                 planning_radius(d));
     } else {
         snprintf(d->why, sizeof d->why, "%s (%g, %g) is inside an obstacle",
                  start_bad ? "start" : "goal", p.x, p.y);
