@@ -340,6 +340,52 @@ static void test_rejections(void **state)
     fx_free(f);
 }
 
+/* A map the robot cannot be planned on: at 0.05 units a cell the default
+ * body's radius, 4.59 units, would span 92 cells, beyond the 64 a grid
+ * supports. It is refused with the numbers, and the map in force stays:
+ * the next request is planned on it. */
+static void test_unloadable_map_keeps_map(void **state)
+{
+    imoabc_plannerd_options_t o;
+    imoabc_plan_request_t r;
+    imoabc_occupancy_map_t m;
+    fx_t *f;
+    void *enc, *fine;
+    int len, len2;
+    (void)state;
+
+    fx_options(&o);
+    f = fx_new(&o);
+    pub_map(f, &f->g, 11);
+    lt_request_default(&r, 42);
+    pub_req(f, &r);
+    wait_sets(f, 1);
+    assert_int_equal(f->col.last_set->map_id, 11);
+
+    enc = lt_encode_map(&f->g, 12, &len);
+    assert_true(imoabc_occupancy_map_t_decode(enc, 0, len, &m) >= 0);
+    m.resolution = 0.05;
+    len2 = imoabc_occupancy_map_t_encoded_size(&m);
+    fine = malloc((size_t)len2);
+    assert_non_null(fine);
+    assert_int_equal(imoabc_occupancy_map_t_encode(fine, 0, len2, &m), len2);
+    imoabc_occupancy_map_t_decode_cleanup(&m);
+    free(enc);
+    expect_rejected(f, "IMOABC_MAP", fine, &len2, IMOABC_PLANNER_STATUS_T_CODE_SIZE);
+    assert_non_null(strstr(f->col.last_reject_reason,
+                           "map 12 not loaded: the robot radius, 4.58939 map units, is 92 "
+                           "cells"));
+
+    lt_request_default(&r, 43);
+    pub_req(f, &r);
+    wait_sets(f, 2);
+    assert_int_equal(f->col.last_set->request_id, 43);
+    assert_int_equal(f->col.last_set->map_id, 11);
+    assert_int_equal(f->col.last_set->status, IMOABC_PARETO_SET_T_STATUS_DONE);
+    check_set(f->col.last_set, &f->g.grid, 20.0, 250.0, 480.0, 250.0);
+    fx_free(f);
+}
+
 static void test_deadline_returns_best_so_far(void **state)
 {
     imoabc_plannerd_options_t o;
@@ -543,6 +589,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_request_to_pareto_set),
         cmocka_unit_test(test_rejections),
+        cmocka_unit_test(test_unloadable_map_keeps_map),
         cmocka_unit_test(test_deadline_returns_best_so_far),
         cmocka_unit_test(test_follow_replan_and_reach_goal),
         cmocka_unit_test(test_no_heap_in_planning_loop),

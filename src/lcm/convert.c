@@ -160,6 +160,14 @@ imoabc_status_t imoabc_lcm_map_to_grid_for_robot(const imoabc_occupancy_map_t *m
     if (m->num_layers > IMOABC_MAX_INFLATION_LAYERS) {
         return IMOABC_ERR_CAPACITY;
     }
+    /* Checked before the grid is touched, so that this refusal leaves the
+     * caller's map in force (imoabc_grid_set_robot_radius's own test). */
+    if (!(m->resolution > 0.0) || !isfinite(robot_radius) || robot_radius < 0.0) {
+        return IMOABC_ERR_INVAL;
+    }
+    if (robot_radius / m->resolution > (double)IMOABC_MAX_INFLATION_LAYERS) {
+        return IMOABC_ERR_CAPACITY;
+    }
     st = imoabc_grid_init(grid, m->width, m->height, m->resolution, m->origin_x, m->origin_y,
                           buf, len);
     if (st != IMOABC_OK) {
