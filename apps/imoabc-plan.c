@@ -510,6 +510,12 @@ static int load_world(options_t *o, world_t *w)
             imoabc_map_error_format(&merr, msg, (int32_t)sizeof msg);
             return fail(st == IMOABC_ERR_IO ? EXIT_MAP_READ : EXIT_MAP_PARSE, "%s", msg);
         }
+        /* Scenario points count from the map's lower-left corner, which a
+         * native or ROS map may place anywhere (mapio.h). */
+        s.x += w->info.origin_x;
+        s.y += w->info.origin_y;
+        g.x += w->info.origin_x;
+        g.y += w->info.origin_y;
         if (!o->has_start) {
             o->start = s;
             o->has_start = 1;

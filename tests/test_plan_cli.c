@@ -242,11 +242,52 @@ static void test_outputs(void **state)
     free(mem);
 }
 
+/* A MovingAI scenario's cells count from the map's lower-left corner:
+ * on tests/data/mapio/basic.map (origin (100, 200), 2 units a cell, 3 rows)
+ * cell (0, 0), the top-left, has its centre at (101, 205), and cell (0, 2)
+ * at (101, 201). The paths start and end there. */
+static void test_scen_origin(void **state)
+{
+    char scen[512], paths[512], line[256];
+    double first[2] = {0, 0}, last[2] = {0, 0};
+    FILE *f;
+    int rc, n = 0;
+    (void)state;
+    snprintf(scen, sizeof scen, "%s/cli-basic.scen", IMOABC_TEST_WORK);
+    snprintf(paths, sizeof paths, "%s/cli-basic-paths.csv", IMOABC_TEST_WORK);
+    write_file(scen, "version 1\n0\tbasic.map\t5\t3\t0\t0\t0\t2\t4\n");
+    RUN("--map", "tests/data/mapio/basic.map", "--scen", scen, "--iters", "5", "--paths-csv",
+        paths, "--quiet");
+    assert_int_equal(rc, 0);
+    f = fopen(paths, "r");
+    assert_non_null(f);
+    assert_non_null(fgets(line, sizeof line, f)); /* header */
+    while (fgets(line, sizeof line, f) != NULL) {
+        int path, point;
+        double x, y;
+        assert_int_equal(sscanf(line, "%d,%d,%lf,%lf", &path, &point, &x, &y), 4);
+        if (path == 0) {
+            if (point == 0) {
+                first[0] = x;
+                first[1] = y;
+            }
+            last[0] = x;
+            last[1] = y;
+            ++n;
+        }
+    }
+    fclose(f);
+    assert_true(n >= 2);
+    assert_true(first[0] == 101.0 && first[1] == 205.0);
+    assert_true(last[0] == 101.0 && last[1] == 201.0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_exit_codes),
         cmocka_unit_test(test_blocked_messages),
+        cmocka_unit_test(test_scen_origin),
         cmocka_unit_test(test_outputs),
     };
     struct stat st;
