@@ -741,6 +741,27 @@ static void test_ros_inclusive_thresholds(void **state)
     assert_false(blk(&m, 2, 0));
     near(occ(&m, 2, 0), 0.5, 1e-6);
     unload(&m);
+
+    /* Thresholds that are not exact in binary: maxval 10 and 0.3 / 0.7.
+     * Pixel 7 is occ 3/10, exactly free_thresh: free (1 - 0.7 in doubles
+     * is 0.30000000000000004, which once made it unknown); pixel 3 is occ
+     * 7/10, exactly occupied_thresh: blocked; in negate mode the same
+     * fractions come from pixels 3 and 7. */
+    (void)put("dec.pgm", "P2\n3 1\n10\n7 3 10\n");
+    load_ok(put("dec.yaml", "image: dec.pgm\nresolution: 1\norigin: [0, 0, 0]\nnegate: 0\n"
+                            "occupied_thresh: 0.7\nfree_thresh: 0.3\n"),
+            &m);
+    assert_false(blk(&m, 0, 0));
+    assert_true(blk(&m, 1, 0));
+    assert_false(blk(&m, 2, 0)); /* white */
+    unload(&m);
+    load_ok(put("decn.yaml", "image: dec.pgm\nresolution: 1\norigin: [0, 0, 0]\nnegate: 1\n"
+                             "occupied_thresh: 0.7\nfree_thresh: 0.3\n"),
+            &m);
+    assert_true(blk(&m, 0, 0));
+    assert_false(blk(&m, 1, 0));
+    assert_true(blk(&m, 2, 0));
+    unload(&m);
 }
 
 static void test_ros_negate_raw(void **state)

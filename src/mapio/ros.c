@@ -576,7 +576,10 @@ static void classify(const ros_yaml_t *y, const imoabc_map_info_t *info, int32_t
                      int32_t maxval, int32_t *blocked, float *occ_out)
 {
     double shade = (double)pixel / (double)maxval;
-    double occ = y->negate ? shade : 1.0 - shade;
+    /* One division of integers, not 1 - shade: a pixel exactly on a
+     * threshold (3 / 10 against free_thresh 0.3) then compares equal, as
+     * both are the double nearest the same fraction. */
+    double occ = (double)(y->negate ? pixel : maxval - pixel) / (double)maxval;
     int unknown = 0;
 
     *blocked = 0;
