@@ -84,7 +84,7 @@ static void usage(FILE *f)
             "  --help              this text\n"
             "\n"
             "exit codes: 0 ok, 2 usage, 3 map unreadable, 4 map malformed, 5 start/goal\n"
-            "outside the map, 6 start/goal blocked, 7 no path, 8 capacity, 9 output, 10 internal\n",
+            "outside the map, 6 start/goal blocked, 7 no path found, 8 capacity, 9 output, 10 internal\n",
             IMOABC_RENDER_DEFAULT_WIDTH_PX);
 }
 
@@ -547,6 +547,50 @@ static int load_world(options_t *o, world_t *w)
     return 0;
 }
 
+/* The one-line error for a planner that failed with st. */
+static void say_plan_failure(const options_t *o, const world_t *w, imoabc_status_t st,
+                             int hit_deadline)
+{
+    if (st == IMOABC_ERR_OUTSIDE || st == IMOABC_ERR_BLOCKED) {
+        const imoabc_grid_t *g = &w->grid;
+        int s_bad = imoabc_task_start_at_fault(g, o->start, st);
+        imoabc_point_t bad = s_bad ? o->start : o->goal;
+        const char *which = s_bad ? "start" : "goal";
+        if (st == IMOABC_ERR_OUTSIDE) {
+            /* The bounds too: a ROS map's origin is rarely (0, 0). */
+            fprintf(stderr, "imoabc-plan: %s: %s (%.6g, %.6g) is outside the map [%.6g, %.6g] x "
+                    "[%.6g, %.6g]\n", o->map, which, bad.x, bad.y, g->origin_x,
+                    g->origin_x + imoabc_grid_world_width(g), g->origin_y,
+                    g->origin_y + imoabc_grid_world_height(g));
+        } else if (imoabc_grid_point_kind(g, bad) == IMOABC_CELL_ROBOT) {
+            fprintf(stderr, "imoabc-plan: %s: %s (%.6g, %.6g) is nearer %s than "
+                    "--robot-radius %g\n", o->map, which, bad.x, bad.y,
+                    imoabc_grid_edge_distance(g, bad) < o->robot_radius ? "the map's edge"
+                                                                         : "an obstacle",
+                    o->robot_radius);
+        } else {
+            fprintf(stderr, "imoabc-plan: %s: %s (%.6g, %.6g) is inside an obstacle\n", o->map,
+                    which, bad.x, bad.y);
+        }
+    } else if (st == IMOABC_ERR_NO_PATH) {
+        /* Why: start and goal in free regions that no path joins (a goal
+         * walled in: none exists), or the deadline; else the search found
+         * none in its budget. */
+        const char *why = !imoabc_grid_connected(&w->grid, o->start, o->goal)
+                              ? ": no free region holds both"
+                          : hit_deadline ? " before the deadline"
+                                         : "";
+        fprintf(stderr, "imoabc-plan: %s: %s found no collision-free path from (%.6g, %.6g) to "
+                "(%.6g, %.6g)%s\n", o->map, algo_label(o->algo), o->start.x, o->start.y,
+                o->goal.x, o->goal.y, why);
+    } else if (st == IMOABC_ERR_INVAL && o->start.x == o->goal.x && o->start.y == o->goal.y) {
+        fprintf(stderr, "imoabc-plan: %s: start and goal are the same point (%.6g, %.6g)\n",
+                o->map, o->start.x, o->start.y);
+    } else {
+        fprintf(stderr, "imoabc-plan: %s: %s\n", o->map, imoabc_status_str(st));
+    }
+}
+
 /* The exact BOA* front into out; *plan_buf and *paths to be freed by the
  * caller. Returns 0 or the exit code, having said why. */
 static int run_boa(const options_t *o, const world_t *w, double t0, unsigned char **plan_buf,
@@ -585,8 +629,11 @@ static int run_boa(const options_t *o, const world_t *w, double t0, unsigned cha
         }
         out->evaluations = br.expansions;
     }
+    if (st == IMOABC_OK && n == 0) {
+        st = IMOABC_ERR_NO_PATH; /* the deadline before the first solution */
+    }
     if (st != IMOABC_OK) {
-        fprintf(stderr, "imoabc-plan: BOA* on %s: %s\n", o->map, imoabc_status_str(st));
+        say_plan_failure(o, w, st, out->hit_deadline);
         return exit_for_plan(st);
     }
     ideal.length = hypot(o->goal.x - o->start.x, o->goal.y - o->start.y);
@@ -636,45 +683,6 @@ static imoabc_status_t run_imoabc(const options_t *o, const world_t *w, double t
         st = IMOABC_ERR_NO_PATH; /* deadline before the first path */
     }
     return st;
-}
-
-/* The one-line error for a planner that failed with st. */
-static void say_plan_failure(const options_t *o, const world_t *w, imoabc_status_t st,
-                             int hit_deadline)
-{
-    if (st == IMOABC_ERR_OUTSIDE || st == IMOABC_ERR_BLOCKED) {
-        const imoabc_grid_t *g = &w->grid;
-        int s_bad = imoabc_task_start_at_fault(g, o->start, st);
-        imoabc_point_t bad = s_bad ? o->start : o->goal;
-        const char *which = s_bad ? "start" : "goal";
-        if (st == IMOABC_ERR_OUTSIDE) {
-            /* The bounds too: a ROS map's origin is rarely (0, 0). */
-            fprintf(stderr, "imoabc-plan: %s: %s (%.6g, %.6g) is outside the map [%.6g, %.6g] x "
-                    "[%.6g, %.6g]\n", o->map, which, bad.x, bad.y, g->origin_x,
-                    g->origin_x + imoabc_grid_world_width(g), g->origin_y,
-                    g->origin_y + imoabc_grid_world_height(g));
-        } else if (imoabc_grid_point_kind(g, bad) == IMOABC_CELL_ROBOT) {
-            fprintf(stderr, "imoabc-plan: %s: %s (%.6g, %.6g) is nearer %s than "
-                    "--robot-radius %g\n", o->map, which, bad.x, bad.y,
-                    imoabc_grid_edge_distance(g, bad) < o->robot_radius ? "the map's edge"
-                                                                         : "an obstacle",
-                    o->robot_radius);
-        } else {
-            fprintf(stderr, "imoabc-plan: %s: %s (%.6g, %.6g) is inside an obstacle\n", o->map,
-                    which, bad.x, bad.y);
-        }
-    } else if (st == IMOABC_ERR_NO_PATH) {
-        /* Why: the deadline, or start and goal in free regions that no path
-         * joins (a goal walled in); else the search found none in time. */
-        const char *why = hit_deadline ? " before the deadline"
-                          : !imoabc_grid_connected(&w->grid, o->start, o->goal)
-                              ? ": no free region holds both"
-                              : "";
-        fprintf(stderr, "imoabc-plan: %s: no collision-free path from (%.6g, %.6g) to "
-                "(%.6g, %.6g)%s\n", o->map, o->start.x, o->start.y, o->goal.x, o->goal.y, why);
-    } else {
-        fprintf(stderr, "imoabc-plan: %s: %s\n", o->map, imoabc_status_str(st));
-    }
 }
 
 /* The summary on stdout. */
@@ -747,6 +755,13 @@ static int plan(const options_t *o, const world_t *w, unsigned char **plan_buf,
     imoabc_status_t st;
     int code;
 
+    /* The task is checked once, as every planner's init would: each
+     * algorithm then names a bad start or goal the same way. */
+    st = imoabc_task_check(&w->grid, o->start, o->goal, o->cfg.has_nadir ? &o->cfg.nadir : NULL);
+    if (st != IMOABC_OK) {
+        say_plan_failure(o, w, st, 0);
+        return exit_for_plan(st);
+    }
     if (strcmp(o->algo, "boa") == 0) {
         code = run_boa(o, w, t0, plan_buf, boa_paths, out);
         out->wall_ms = now_ms() - t0;
@@ -755,8 +770,7 @@ static int plan(const options_t *o, const world_t *w, unsigned char **plan_buf,
     if (strcmp(o->algo, "nsga2") == 0 || strcmp(o->algo, "mopso") == 0) {
         st = run_baseline(o, &w->grid, t0, plan_buf, &res, &out->hit_deadline);
         if (st != IMOABC_OK) {
-            fprintf(stderr, "imoabc-plan: %s on %s: %s%s\n", algo_label(o->algo), o->map,
-                    imoabc_status_str(st), out->hit_deadline ? " (deadline reached)" : "");
+            say_plan_failure(o, w, st, out->hit_deadline);
             return exit_for_plan(st);
         }
     } else {

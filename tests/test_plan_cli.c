@@ -159,6 +159,22 @@ static void test_blocked_messages(void **state)
     assert_int_equal(rc, 6);
     read_text(err, text, sizeof text);
     assert_non_null(strstr(text, "start (55, 50) is inside an obstacle\n"));
+    /* Every algorithm names the point at fault the same way. */
+    RUN_ERR(err, "--map", walled, "--start", "55,50", "--algo", "boa");
+    assert_int_equal(rc, 6);
+    read_text(err, text, sizeof text);
+    assert_non_null(strstr(text, "start (55, 50) is inside an obstacle\n"));
+    RUN_ERR(err, "--map", walled, "--start", "55,50", "--algo", "mopso");
+    assert_int_equal(rc, 6);
+    read_text(err, text, sizeof text);
+    assert_non_null(strstr(text, "start (55, 50) is inside an obstacle\n"));
+    /* A deadline before BOA*'s first solution is no path found (7), not
+     * an empty success. */
+    RUN_ERR(err, "--map", "maps/map4.map", "--algo", "boa", "--deadline-ms", "0.001");
+    assert_int_equal(rc, 7);
+    read_text(err, text, sizeof text);
+    assert_non_null(strstr(text, "BOA* found no collision-free path from (430, 80) to (125, 340) "
+                                 "before the deadline\n"));
     /* 3 units from the map's top edge: a wall for a robot of radius 5. */
     RUN_ERR(err, "--map", walled, "--goal", "85,97", "--robot-radius", "5");
     assert_int_equal(rc, 6);
