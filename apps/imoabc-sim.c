@@ -35,6 +35,7 @@
 #include "cli.h"
 
 #include "lcm/convert.h"
+#include "lcm/tcp.h"
 
 #include "imoabc_occupancy_map_t.h"
 #include "imoabc_robot_state_t.h"
@@ -72,6 +73,7 @@ typedef struct {
 typedef struct {
     sim_opts_t o;
     lcm_t *lc;
+    int tcp; /* lc runs over tcpq (lcm/tcp.h) */
     imoabc_wheel_speeds_t_subscription_t *sub;
     imoabc_grid_t grid;
     void *grid_buf;
@@ -380,6 +382,7 @@ static int connect_lcm(sim_t *s)
     }
     /* Only the newest command matters. */
     (void)imoabc_wheel_speeds_t_subscription_set_queue_capacity(s->sub, 4);
+    s->tcp = imoabc_lcm_tcp_attach(s->lc); /* else commands cap the state rate at 20 Hz */
     return 0;
 }
 
@@ -546,6 +549,9 @@ static int run(sim_t *s)
         wait_s = fmin(next_step, next_state) - imoabc_cli_mono_s();
         if (s->lc != NULL && lcm_get_fileno(s->lc) >= 0) {
             int ms = wait_s > 0.0 ? (int)ceil(wait_s * 1000.0) : 0;
+            if (s->tcp) {
+                imoabc_lcm_tcp_before_read(s->lc);
+            }
             if (lcm_handle_timeout(s->lc, ms) < 0) {
                 disconnect_lcm(s);
             }

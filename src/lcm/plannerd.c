@@ -1,12 +1,5 @@
 /* plannerd.c - the planner daemon's engine (see plannerd.h). */
-/* TCP_QUICKACK is a Linux extension outside POSIX. */
-#define _DEFAULT_SOURCE 1
-
 #include "lcm/plannerd.h"
-
-#include <netinet/in.h>
-#include <netinet/tcp.h>
-#include <sys/socket.h>
 
 #include <math.h>
 #include <stdarg.h>
@@ -17,6 +10,7 @@
 #include "imoabc/grid.h"
 #include "imoabc/path.h"
 #include "lcm/convert.h"
+#include "lcm/tcp.h"
 #include "lcm/wire.h"
 
 #include "imoabc_occupancy_map_t.h"
@@ -112,33 +106,18 @@ static int64_t wall_us(void)
     return (int64_t)ts.tv_sec * 1000000 + (int64_t)(ts.tv_nsec / 1000);
 }
 
-/* The tcpq hub (LCM 1.3's Java TCPService) writes each message as several
- * small unbuffered writes on a socket with Nagle's algorithm on, so every
- * hop waits for our ACK; with delayed ACKs that is ~40 ms a message. Asking
- * for immediate ACKs before each read removes that wait. Our own writes go
- * out without Nagle delay. Both only on TCP streams. */
+/* Low-latency tcpq (lcm/tcp.h): at attach, whether the connection is TCP;
+ * then immediate ACKs before every read. */
 static void tcp_tune(imoabc_plannerd_t *d, int at_attach)
 {
-    int fd, one = 1;
-    if (d->lc == NULL || (!at_attach && !d->tcp)) {
-        return;
-    }
-    fd = lcm_get_fileno(d->lc);
-    if (fd < 0) {
+    if (d->lc == NULL) {
         return;
     }
     if (at_attach) {
-        int type = 0;
-        socklen_t len = sizeof type;
-        d->tcp = getsockopt(fd, SOL_SOCKET, SO_TYPE, &type, &len) == 0 && type == SOCK_STREAM;
-        if (!d->tcp) {
-            return;
-        }
-        (void)setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+        d->tcp = imoabc_lcm_tcp_attach(d->lc);
+    } else if (d->tcp) {
+        imoabc_lcm_tcp_before_read(d->lc);
     }
-#ifdef TCP_QUICKACK
-    (void)setsockopt(fd, IPPROTO_TCP, TCP_QUICKACK, &one, sizeof one);
-#endif
 }
 
 static void logf_(imoabc_plannerd_t *d, int limited, const char *fmt, ...)
