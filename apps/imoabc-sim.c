@@ -302,6 +302,13 @@ static int load_map(sim_t *s)
                 imoabc_status_str(st));
         return -1;
     }
+    /* The map file's frozen nadir travels with the map, so that the daemon
+     * normalises (Hv, knee) as imoabc-plan does on the same file. */
+    if (s->info.has_nadir) {
+        s->map_msg.has_nadir = 1;
+        s->map_msg.nadir_length = s->info.nadir.length;
+        s->map_msg.nadir_safety = s->info.nadir.safety;
+    }
     return 0;
 }
 

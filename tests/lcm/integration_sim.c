@@ -5,6 +5,7 @@
  * Starts a tcpq hub and the simulator (both by fork/exec, both stopped by
  * PID), on a map the test writes: 500 x 500 units, a wall at x in [200, 260],
  * the robot at (100, 250) heading +x. Then, over LCM:
+ *   0. the map message carries the file's frozen nadir;
  *   1. a NaN wheel command is rejected: the robot does not move;
  *   2. a command far beyond the wheel limit is clamped: the reported speed
  *      never exceeds R * max_wheel_speed (45 units/s) and the robot moves;
@@ -41,6 +42,7 @@
 
 #include <lcm/lcm.h>
 
+#include "imoabc_occupancy_map_t.h"
 #include "imoabc_pareto_set_t.h"
 #include "imoabc_robot_state_t.h"
 #include "imoabc_wheel_speeds_t.h"
@@ -55,7 +57,22 @@ typedef struct {
     imoabc_robot_state_t last;
     int have;
     double max_v;
+    int maps, map_has_nadir;
+    double map_nadir_length, map_nadir_safety;
 } seen_t;
+
+static void on_map(const lcm_recv_buf_t *rbuf, const char *channel,
+                   const imoabc_occupancy_map_t *m, void *user)
+{
+    seen_t *s = (seen_t *)user;
+
+    (void)rbuf;
+    (void)channel;
+    s->maps++;
+    s->map_has_nadir = m->has_nadir;
+    s->map_nadir_length = m->nadir_length;
+    s->map_nadir_safety = m->nadir_safety;
+}
 
 static void sleep_s(double s)
 {
@@ -168,7 +185,7 @@ static void write_map(void)
 
     assert_non_null(f);
     fputs("imoabc-map 1\nname sim-test\nsize 500 500\nresolution 10\norigin 0 0\n"
-          "start 100 250\ngoal 400 250\nrect 200 0 260 500\n",
+          "start 100 250\ngoal 400 250\nnadir 900.5 42.25\nrect 200 0 260 500\n",
           f);
     fclose(f);
 }
@@ -244,6 +261,7 @@ static void test_sim_process(void **state)
     lcm_t *lc;
     seen_t seen;
     imoabc_robot_state_t_subscription_t *sub;
+    imoabc_occupancy_map_t_subscription_t *map_sub;
     int i, status;
     double x0, xs;
 
@@ -260,7 +278,7 @@ static void test_sim_process(void **state)
 
     sim_argv[0] = sim; sim_argv[1] = "--map"; sim_argv[2] = g_map;
     sim_argv[3] = "--lcm-url"; sim_argv[4] = url; sim_argv[5] = "--map-rate-hz";
-    sim_argv[6] = "0"; sim_argv[7] = NULL;
+    sim_argv[6] = "5"; sim_argv[7] = NULL;
     simp = spawn(sim_argv, g_log);
     assert_true(simp > 0);
 
@@ -270,9 +288,16 @@ static void test_sim_process(void **state)
     assert_true(lcm_get_fileno(lc) >= 0);
     sub = imoabc_robot_state_t_subscribe(lc, "IMOABC_ROBOT_STATE", on_state, &seen);
     assert_non_null(sub);
-    for (i = 0; i < 100 && !seen.have; ++i) {
+    map_sub = imoabc_occupancy_map_t_subscribe(lc, "IMOABC_MAP", on_map, &seen);
+    assert_non_null(map_sub);
+    for (i = 0; i < 100 && (!seen.have || seen.maps == 0); ++i) {
         lcm_handle_timeout(lc, 50);
     }
+    /* 0. The map carries the file's frozen nadir, as imoabc-plan uses it. */
+    assert_true(seen.maps > 0);
+    assert_int_equal(seen.map_has_nadir, 1);
+    assert_true(seen.map_nadir_length == 900.5 && seen.map_nadir_safety == 42.25);
+    imoabc_occupancy_map_t_unsubscribe(lc, map_sub);
     if (!seen.have) {
         stop(simp, SIGTERM);
         stop(hub, SIGTERM);
