@@ -260,17 +260,17 @@ static void test_rejections(void **state)
     expect_request_rejected(f, &r, IMOABC_PLANNER_STATUS_T_CODE_NO_STATE,
                             IMOABC_PARETO_SET_T_STATUS_ERROR);
 
-    /* Invalid requests are refused before planning: status only. */
+    /* Invalid but readable requests are refused before planning, by their
+     * own id, and each still gets its one empty set (a client may wait on
+     * the Pareto channel alone). */
     lt_request_default(&r, 5);
     r.goal_y = NAN;
-    expect_rejected(f, "IMOABC_PLAN_REQUEST", lt_encode_request(&r, &len), &len,
-                    IMOABC_PLANNER_STATUS_T_CODE_NOT_FINITE);
-    assert_int_equal(f->col.last_reject_request_id, 5); /* readable: its own id */
+    expect_request_rejected(f, &r, IMOABC_PLANNER_STATUS_T_CODE_NOT_FINITE,
+                            IMOABC_PARETO_SET_T_STATUS_ERROR);
     lt_request_default(&r, 6);
     r.max_iterations = 201;
-    expect_rejected(f, "IMOABC_PLAN_REQUEST", lt_encode_request(&r, &len), &len,
-                    IMOABC_PLANNER_STATUS_T_CODE_RANGE);
-    assert_int_equal(f->col.last_reject_request_id, 6);
+    expect_request_rejected(f, &r, IMOABC_PLANNER_STATUS_T_CODE_RANGE,
+                            IMOABC_PARETO_SET_T_STATUS_ERROR);
     /* Bytes that are no plan request at all, and an oversized payload. */
     memset(junk, 0xa5, sizeof junk);
     {

@@ -831,10 +831,12 @@ static void on_request(imoabc_plannerd_t *d, const char *ch, const void *data, s
         return;
     }
     if (imoabc_lcm_request_check(&r, d->o.max_iterations, &v) != IMOABC_OK) {
-        /* Readable, so its sender is told by its own request id. */
-        int64_t id = r.request_id;
+        /* Readable, so its sender is told by its own request id, and gets
+         * its one (empty) set like every request the daemon could read: a
+         * client may wait on the Pareto channel alone. */
+        reject_about(d, ch, v.code, v.reason, r.request_id);
+        publish_empty_set(d, &r, IMOABC_PARETO_SET_T_STATUS_ERROR, 0);
         imoabc_plan_request_t_decode_cleanup(&r);
-        reject_about(d, ch, v.code, v.reason, id);
         return;
     }
     d->pend = r; /* fixed-size type: nothing to clean up */
