@@ -558,18 +558,18 @@ static void say_plan_failure(const options_t *o, const world_t *w, imoabc_status
         const char *which = s_bad ? "start" : "goal";
         if (st == IMOABC_ERR_OUTSIDE) {
             /* The bounds too: a ROS map's origin is rarely (0, 0). */
-            fprintf(stderr, "imoabc-plan: %s: %s (%.6g, %.6g) is outside the map [%.6g, %.6g] x "
-                    "[%.6g, %.6g]\n", o->map, which, bad.x, bad.y, g->origin_x,
+            fprintf(stderr, "imoabc-plan: %s: %s (%.9g, %.9g) is outside the map [%.9g, %.9g] x "
+                    "[%.9g, %.9g]\n", o->map, which, bad.x, bad.y, g->origin_x,
                     g->origin_x + imoabc_grid_world_width(g), g->origin_y,
                     g->origin_y + imoabc_grid_world_height(g));
         } else if (imoabc_grid_point_kind(g, bad) == IMOABC_CELL_ROBOT) {
-            fprintf(stderr, "imoabc-plan: %s: %s (%.6g, %.6g) is nearer %s than "
+            fprintf(stderr, "imoabc-plan: %s: %s (%.9g, %.9g) is nearer %s than "
                     "--robot-radius %g\n", o->map, which, bad.x, bad.y,
                     imoabc_grid_edge_distance(g, bad) < o->robot_radius ? "the map's edge"
                                                                          : "an obstacle",
                     o->robot_radius);
         } else {
-            fprintf(stderr, "imoabc-plan: %s: %s (%.6g, %.6g) is inside an obstacle\n", o->map,
+            fprintf(stderr, "imoabc-plan: %s: %s (%.9g, %.9g) is inside an obstacle\n", o->map,
                     which, bad.x, bad.y);
         }
     } else if (st == IMOABC_ERR_NO_PATH) {
@@ -580,11 +580,11 @@ static void say_plan_failure(const options_t *o, const world_t *w, imoabc_status
                               ? ": no free region holds both"
                           : hit_deadline ? " before the deadline"
                                          : "";
-        fprintf(stderr, "imoabc-plan: %s: %s found no collision-free path from (%.6g, %.6g) to "
-                "(%.6g, %.6g)%s\n", o->map, algo_label(o->algo), o->start.x, o->start.y,
+        fprintf(stderr, "imoabc-plan: %s: %s found no collision-free path from (%.9g, %.9g) to "
+                "(%.9g, %.9g)%s\n", o->map, algo_label(o->algo), o->start.x, o->start.y,
                 o->goal.x, o->goal.y, why);
     } else if (st == IMOABC_ERR_INVAL && o->start.x == o->goal.x && o->start.y == o->goal.y) {
-        fprintf(stderr, "imoabc-plan: %s: start and goal are the same point (%.6g, %.6g)\n",
+        fprintf(stderr, "imoabc-plan: %s: start and goal are the same point (%.9g, %.9g)\n",
                 o->map, o->start.x, o->start.y);
     } else {
         fprintf(stderr, "imoabc-plan: %s: %s\n", o->map, imoabc_status_str(st));
@@ -690,7 +690,7 @@ static void print_summary(const options_t *o, const world_t *w, const outcome_t 
 {
     printf("map         %s (%s, %d x %d cells, %g units a cell)\n", o->map, w->info.name,
            (int)w->info.width, (int)w->info.height, w->info.resolution);
-    printf("task        (%.6g, %.6g) -> (%.6g, %.6g), algorithm %s\n", o->start.x, o->start.y,
+    printf("task        (%.9g, %.9g) -> (%.9g, %.9g), algorithm %s\n", o->start.x, o->start.y,
            o->goal.x, o->goal.y, algo_label(o->algo));
     printf("solutions   %d\n", (int)out->count);
     if (out->count > 0) {

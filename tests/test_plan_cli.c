@@ -175,6 +175,18 @@ static void test_blocked_messages(void **state)
     read_text(err, text, sizeof text);
     assert_non_null(strstr(text, "BOA* found no collision-free path from (430, 80) to (125, 340) "
                                  "before the deadline\n"));
+    /* Coordinates far from zero (a UTM origin) keep their digits. */
+    {
+        char utm[512];
+        snprintf(utm, sizeof utm, "%s/cli-utm.map", IMOABC_TEST_WORK);
+        write_file(utm, "imoabc-map 1\nsize 100 100\nresolution 10\norigin 500000 4649776\n"
+                        "start 500015.5 4649790.25\ngoal 500085 4649860\n");
+        RUN_ERR(err, "--map", utm, "--goal", "500150.5,4649800.25");
+        assert_int_equal(rc, 5);
+        read_text(err, text, sizeof text);
+        assert_non_null(strstr(text, "goal (500150.5, 4649800.25) is outside the map [500000, "
+                                     "500100] x [4649776, 4649876]\n"));
+    }
     /* 3 units from the map's top edge: a wall for a robot of radius 5. */
     RUN_ERR(err, "--map", walled, "--goal", "85,97", "--robot-radius", "5");
     assert_int_equal(rc, 6);

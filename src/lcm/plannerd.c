@@ -458,31 +458,36 @@ static void refusal_reason(imoabc_plannerd_t *d, imoabc_status_t s, imoabc_point
         /* The planner's start-up test: the two lie in free regions that no
          * collision-free path joins (a goal walled in, say). */
         snprintf(d->why, sizeof d->why,
-                 "no collision-free path from (%g, %g) to (%g, %g): no free region holds both",
+                 "no collision-free path from (%.9g, %.9g) to (%.9g, %.9g): no free region holds both",
                  start.x, start.y, goal.x, goal.y);
         return;
     }
+    if (s == IMOABC_ERR_INVAL && start.x == goal.x && start.y == goal.y) {
+        snprintf(d->why, sizeof d->why, "start and goal are the same point (%.9g, %.9g)",
+                 start.x, start.y);
+        return;
+    }
     if (s != IMOABC_ERR_OUTSIDE && s != IMOABC_ERR_BLOCKED) {
-        snprintf(d->why, sizeof d->why, "cannot plan from (%g, %g) to (%g, %g): %s",
+        snprintf(d->why, sizeof d->why, "cannot plan from (%.9g, %.9g) to (%.9g, %.9g): %s",
                  start.x, start.y, goal.x, goal.y, imoabc_status_str(s));
         return;
     }
     start_bad = imoabc_task_start_at_fault(&d->grid, start, s);
     p = start_bad ? start : goal;
     if (s == IMOABC_ERR_OUTSIDE) {
-        snprintf(d->why, sizeof d->why, "%s (%g, %g) is outside the map [%g, %g] x [%g, %g]",
+        snprintf(d->why, sizeof d->why, "%s (%.9g, %.9g) is outside the map [%.9g, %.9g] x [%.9g, %.9g]",
                  start_bad ? "start" : "goal", p.x, p.y, d->grid.origin_x,
                  d->grid.origin_x + imoabc_grid_world_width(&d->grid), d->grid.origin_y,
                  d->grid.origin_y + imoabc_grid_world_height(&d->grid));
     } else if (imoabc_grid_point_kind(&d->grid, p) == IMOABC_CELL_ROBOT) {
         snprintf(d->why, sizeof d->why,
-                 "%s (%g, %g) is nearer %s than the robot radius (%g map units)",
+                 "%s (%.9g, %.9g) is nearer %s than the robot radius (%g map units)",
                  start_bad ? "start" : "goal", p.x, p.y,
                  imoabc_grid_edge_distance(&d->grid, p) < planning_radius(d) ? "the map's edge"
                                                                               : "an obstacle",
                  planning_radius(d));
     } else {
-        snprintf(d->why, sizeof d->why, "%s (%g, %g) is inside an obstacle",
+        snprintf(d->why, sizeof d->why, "%s (%.9g, %.9g) is inside an obstacle",
                  start_bad ? "start" : "goal", p.x, p.y);
     }
 }
