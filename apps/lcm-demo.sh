@@ -56,7 +56,7 @@ while [ $# -gt 0 ]; do
         --start) SIM_ARGS="$SIM_ARGS --start $2"; shift 2 ;;
         --goal) GOAL_ARGS="--goal $2"; shift 2 ;;
         --) shift; break ;;
-        -h|--help) sed -n '2,28p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+        -h|--help) sed -n '2,26p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
         *) die "unknown option $1 (see --help)" ;;
     esac
 done
@@ -122,8 +122,8 @@ start_hub() { # port -> 0 when our hub listens on it
     HUB_PID=$!
     started $HUB_PID TERM
     while [ $n -lt 100 ]; do
-        if grep -q 'Exception' "$OUT/hub.log"; then break; fi
-        if grep -q 'clients' "$OUT/hub.log" && port_open "$1"; then return 0; fi
+        if grep -q 'Exception' "$OUT/hub.log" 2>/dev/null; then break; fi
+        if grep -q 'clients' "$OUT/hub.log" 2>/dev/null && port_open "$1"; then return 0; fi
         kill -0 $HUB_PID 2>/dev/null || break
         sleep 0.1; n=$((n + 1))
     done
@@ -151,9 +151,10 @@ rm -f "$LOG"
 lcm-logger --lcm-url="$URL" -f "$LOG" >"$OUT/logger.log" 2>&1 &
 started $! INT
 
-# The daemon starts first and the simulator publishes the map once: the
-# daemon replans on every map message it receives, even a repeat of the same
-# map_id, so a periodic republish would restart the run every time.
+# The daemon starts first. The simulator republishes the map every second
+# (its default), so a daemon restarted mid-run still gets it; the daemon
+# ignores a repeat of the map in force (same map_id), so this never
+# restarts a run.
 "$BIN/imoabc-plannerd" --lcm-url "$URL" "$@" >"$OUT/plannerd.log" 2>&1 &
 started $! TERM
 n=0
@@ -164,7 +165,7 @@ done
 sleep 0.3
 
 # shellcheck disable=SC2086
-"$BIN/imoabc-sim" --map "$MAP" --lcm-url "$URL" --map-rate-hz 0 $SIM_ARGS >"$OUT/sim.log" 2>&1 &
+"$BIN/imoabc-sim" --map "$MAP" --lcm-url "$URL" $SIM_ARGS >"$OUT/sim.log" 2>&1 &
 SIM_PID=$!
 started $SIM_PID TERM
 

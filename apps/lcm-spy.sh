@@ -25,7 +25,7 @@ while [ $# -gt 0 ]; do
     --lcm-url) url="$2"; shift 2 ;;
     --lcm-url=*) url="${1#--lcm-url=}"; shift ;;
     --jar) jar="$2"; shift 2 ;;
-    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) break ;;
     esac
 done
