@@ -20,6 +20,7 @@
  * equals the first; the followed path is checked again all the same.
  *
  * Exit status: 0 goal reached, 2 collision, 3 planner failure, 4 timeout,
+ * 5 superseded (the daemon took up another client's request),
  * 1 usage or LCM error. The demo (apps/lcm-demo.sh) and the integration
  * test rely on it.
  */
@@ -109,7 +110,8 @@ static void usage(FILE *f)
           "  --status-channel NAME    [IMOABC_PLANNER_STATUS]\n"
           "  --pareto-channel NAME    [IMOABC_PARETO_SET]\n"
           "  --quiet\n"
-          "exit status: 0 reached, 2 collision, 3 planner failure, 4 timeout, 1 error\n",
+          "exit status: 0 reached, 2 collision, 3 planner failure, 4 timeout,\n"
+          "             5 superseded by another request, 1 error\n",
           f);
 }
 
@@ -428,6 +430,16 @@ static void on_status(const lcm_recv_buf_t *rbuf, const char *channel,
         m->code == IMOABC_PLANNER_STATUS_T_CODE_NO_MAP &&
         (m->request_id == g->o.request_id || m->request_id == -1)) {
         g->no_map = 1; /* resend once the daemon has the map */
+        return;
+    }
+    /* Another client's request took the robot over once ours was under
+     * way: ours will never finish, so say so rather than wait it out. */
+    if (g->sent && !g->done && g->acked && m->request_id != g->o.request_id &&
+        m->request_id >= 0 && m->event == IMOABC_PLANNER_STATUS_T_EVENT_PLAN_STARTED) {
+        g->done = 1;
+        g->result = 5;
+        say(g, "SUPERSEDED: the planner took up request %lld in place of ours (%lld)",
+            (long long)m->request_id, (long long)g->o.request_id);
         return;
     }
     if (!g->sent || g->done || m->request_id != g->o.request_id) {

@@ -146,7 +146,7 @@ if(EXISTS "${CMAKE_SOURCE_DIR}/tests/lcm/integration_sim.c")
   set_target_properties(integration_sim PROPERTIES
                         RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tests")
   target_link_libraries(integration_sim PRIVATE imoabc_lcm PkgConfig::IMOABC_CMOCKA m)
-  add_dependencies(integration_sim imoabc-sim imoabc-goal)
+  add_dependencies(integration_sim imoabc-sim imoabc-goal imoabc-plannerd)
   imoabc_add_test(integration_sim)
   set_tests_properties(integration_sim PROPERTIES LABELS "integration;lcm"
                        SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")

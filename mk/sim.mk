@@ -44,12 +44,13 @@ LCM_DEMO_ARGS ?=
 lcm-demo: $(SIM) $(GOAL) $(PLANNERD)
 	IMOABC_BIN=$(CURDIR)/$(BUILD)/bin apps/lcm-demo.sh $(LCM_DEMO_ARGS)
 
-# The simulator as a process: command hygiene and the collision stop.
+# The simulator and the goal client as processes: command hygiene, the
+# collision stop, malformed sets, a superseded goal.
 IT_SIM     = $(BUILD)/tests/integration_sim
 IT_SIM_OBJ = $(BUILD)/tests/lcm/integration_sim.o
 $(IT_SIM_OBJ): CPPFLAGS += $(LCM_CPPFLAGS)
 $(IT_SIM_OBJ): | $(LCM_GEN_STAMP)
-$(IT_SIM): $(IT_SIM_OBJ) $(LCM_LIB) | $(SIM) $(GOAL)
+$(IT_SIM): $(IT_SIM_OBJ) $(LCM_LIB) | $(SIM) $(GOAL) $(PLANNERD)
 	@mkdir -p $(dir $@)
 	$(CC) $(LDFLAGS) $(IT_SIM_OBJ) $(LCM_LIB) $(LCM_LIBS) -lcmocka -lm -o $@
 PROGRAMS += $(IT_SIM)

@@ -15,7 +15,9 @@
  *   4. on SIGTERM the simulator exits with status 2 (it collided).
  * And imoabc-goal as a process: Pareto sets whose counts lie (a huge point
  * count, a negative path count) are skipped with a note; it neither
- * crashes nor acts on them, and ends at its timeout (status 4).
+ * crashes nor acts on them, and ends at its timeout (status 4). With the
+ * daemon too: a goal whose robot another client's goal takes over says so
+ * and exits 5 (superseded) at once, and the other goal is reached.
  * Skips when Java or lcm.jar is missing.
  */
 #include <stdarg.h>
@@ -419,11 +421,94 @@ static void test_goal_skips_malformed(void **state)
     assert_true(file_has(goal_log, "ignored a malformed imoabc.pareto_set_t"));
 }
 
+/* Two clients, one robot: goal A is under way when goal B's request comes;
+ * the daemon takes B up, and A says it was superseded and exits 5 at once
+ * instead of at its timeout. B reaches its goal. */
+static void test_goal_superseded(void **state)
+{
+    char url[64], bin[600], hub_log[600], map[600], sim_log[600], pd_log[600], a_log[600];
+    char b_log[600], goal_a[700], goal_b[700], sim[700], pd[700];
+    char *argv_a[12], *argv_b[12], *argv_sim[12], *argv_pd[8];
+    pid_t hub, simp, pdp, ga, gb;
+    int i, status_a = -1, status_b = -1, a_done = 0, b_done = 0;
+    FILE *f;
+
+    (void)state;
+    if (access(LCM_JAR, R_OK) != 0 || system("java -version >/dev/null 2>&1") != 0) {
+        skip();
+    }
+    snprintf(bin, sizeof bin, "%s/../bin", g_dir);
+    snprintf(hub_log, sizeof hub_log, "%s/integration_two.hub.log", g_dir);
+    snprintf(map, sizeof map, "%s/integration_two.map", g_dir);
+    snprintf(sim_log, sizeof sim_log, "%s/integration_two.sim.log", g_dir);
+    snprintf(pd_log, sizeof pd_log, "%s/integration_two.plannerd.log", g_dir);
+    snprintf(a_log, sizeof a_log, "%s/integration_two.a.log", g_dir);
+    snprintf(b_log, sizeof b_log, "%s/integration_two.b.log", g_dir);
+    snprintf(sim, sizeof sim, "%s/imoabc-sim", bin);
+    snprintf(pd, sizeof pd, "%s/imoabc-plannerd", bin);
+    snprintf(goal_a, sizeof goal_a, "%s/imoabc-goal", bin);
+    snprintf(goal_b, sizeof goal_b, "%s/imoabc-goal", bin);
+    /* A log left by an earlier run would be read before the child
+     * truncates it. */
+    (void)unlink(pd_log);
+    (void)unlink(a_log);
+    (void)unlink(b_log);
+    f = fopen(map, "w");
+    assert_non_null(f);
+    fputs("imoabc-map 1\nname two-goals\nsize 500 500\nresolution 10\n"
+          "start 50 250\ngoal 450 250\nrect 220 200 280 300\n",
+          f);
+    fclose(f);
+
+    hub = start_hub(url, sizeof url, hub_log);
+    argv_pd[0] = pd; argv_pd[1] = "--lcm-url"; argv_pd[2] = url; argv_pd[3] = NULL;
+    pdp = spawn(argv_pd, pd_log);
+    for (i = 0; i < 50 && !file_has(pd_log, "started"); ++i) {
+        sleep_s(0.1);
+    }
+    argv_sim[0] = sim; argv_sim[1] = "--map"; argv_sim[2] = map; argv_sim[3] = "--lcm-url";
+    argv_sim[4] = url; argv_sim[5] = NULL;
+    simp = spawn(argv_sim, sim_log);
+    argv_a[0] = goal_a; argv_a[1] = "--lcm-url"; argv_a[2] = url; argv_a[3] = "--goal";
+    argv_a[4] = "450,250"; argv_a[5] = "--timeout"; argv_a[6] = "60"; argv_a[7] = NULL;
+    ga = spawn(argv_a, a_log);
+    /* B once A's path is being followed. */
+    for (i = 0; i < 200 && !file_has(a_log, "following"); ++i) {
+        sleep_s(0.1);
+    }
+    assert_true(file_has(a_log, "following"));
+    argv_b[0] = goal_b; argv_b[1] = "--lcm-url"; argv_b[2] = url; argv_b[3] = "--goal";
+    argv_b[4] = "250,450"; argv_b[5] = "--timeout"; argv_b[6] = "60"; argv_b[7] = NULL;
+    gb = spawn(argv_b, b_log);
+    for (i = 0; i < 600 && !(a_done && b_done); ++i) {
+        a_done = a_done || waitpid(ga, &status_a, WNOHANG) == ga;
+        b_done = b_done || waitpid(gb, &status_b, WNOHANG) == gb;
+        sleep_s(0.1);
+    }
+    if (!a_done) {
+        status_a = stop(ga, SIGTERM);
+    }
+    if (!b_done) {
+        status_b = stop(gb, SIGTERM);
+    }
+    stop(simp, SIGTERM);
+    stop(pdp, SIGTERM);
+    stop(hub, SIGTERM);
+    assert_true(a_done);
+    assert_true(WIFEXITED(status_a));
+    assert_int_equal(WEXITSTATUS(status_a), 5);
+    assert_true(file_has(a_log, "SUPERSEDED"));
+    assert_true(WIFEXITED(status_b));
+    assert_int_equal(WEXITSTATUS(status_b), 0);
+    assert_true(file_has(b_log, "REACHED"));
+}
+
 int main(int argc, char **argv)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_sim_process),
         cmocka_unit_test(test_goal_skips_malformed),
+        cmocka_unit_test(test_goal_superseded),
     };
     const char *slash;
     size_t n;
