@@ -794,6 +794,29 @@ static int plan(const options_t *o, const world_t *w, unsigned char **plan_buf,
     return 0;
 }
 
+/* A --png image this map cannot have (a tall map drawn wide would exceed
+ * the renderer's height bound) is a usage error found before planning, not
+ * an internal one after it. */
+static int check_png_size(const options_t *o, const world_t *w)
+{
+    imoabc_scene_t sc;
+    imoabc_scene_layout_t layout;
+    char err[256];
+
+    if (o->png == NULL) {
+        return 0;
+    }
+    imoabc_scene_init(&sc, &w->grid);
+    sc.title = "the title"; /* the layout depends on whether there is one */
+    sc.has_start = sc.has_goal = 1;
+    sc.start = o->start;
+    sc.goal = o->goal;
+    if (imoabc_render_scene_layout(&sc, o->png_width, &layout, err, sizeof err) != IMOABC_OK) {
+        return fail(EXIT_USAGE, "--png-width %d: %s", (int)o->png_width, err);
+    }
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     options_t o;
@@ -809,6 +832,9 @@ int main(int argc, char **argv)
     memset(&w, 0, sizeof w);
     memset(&out, 0, sizeof out);
     code = load_world(&o, &w);
+    if (code == 0) {
+        code = check_png_size(&o, &w);
+    }
     if (code == 0) {
         code = plan(&o, &w, &plan_buf, &boa_paths, &out);
     }

@@ -175,6 +175,17 @@ static void test_blocked_messages(void **state)
     read_text(err, text, sizeof text);
     assert_non_null(strstr(text, "BOA* found no collision-free path from (430, 80) to (125, 340) "
                                  "before the deadline\n"));
+    /* An image this map cannot have is a usage error, before planning. */
+    {
+        char thin[512];
+        snprintf(thin, sizeof thin, "%s/cli-thin.map", IMOABC_TEST_WORK);
+        write_file(thin, "imoabc-map 1\nsize 1 4096\nresolution 1\nstart 0.5 1\n"
+                         "goal 0.5 4095\n");
+        RUN_ERR(err, "--map", thin, "--png", "build/tests/cli-thin.png", "--png-width", "5000");
+        assert_int_equal(rc, 2);
+        read_text(err, text, sizeof text);
+        assert_non_null(strstr(text, "--png-width 5000: image would be 8400 px tall (max 8192)"));
+    }
     /* Coordinates far from zero (a UTM origin) keep their digits. */
     {
         char utm[512];
