@@ -1591,6 +1591,8 @@ static void usage(FILE *f)
             "\n"
             "The experiments of the paper's section 4 on the given maps (default\n"
             "maps/map1.map .. maps/map4.map); tables as Markdown and CSV, plots as PNG.\n"
+            "Each map must give start, goal and a frozen nadir (native maps' start, goal\n"
+            "and nadir lines), as the paper's Table 3 does for its maps.\n"
             "\n"
             "studies:\n"
             "  ablation      IMO-ABC against -NH, -NV, -NG: mean Hv, RPI, rank-sum test\n"
@@ -1659,7 +1661,14 @@ static int load_map(map_t *m, const char *path)
         return -1;
     }
     if (!m->info.has_start || !m->info.has_goal || !m->info.has_nadir) {
-        fprintf(stderr, "imoabc-bench: %s: the map must name start, goal and nadir\n", path);
+        fprintf(stderr, "imoabc-bench: %s: the map must name start, goal and nadir (a native "
+                        "map's start, goal and nadir lines)\n", path);
+        return -1;
+    }
+    if (strchr(m->info.name, '/') != NULL) {
+        /* The name is part of output file names (convergence-NAME.md). */
+        fprintf(stderr, "imoabc-bench: %s: the map's name '%s' holds a '/' and cannot name an "
+                        "output file\n", path, m->info.name);
         return -1;
     }
     m->ideal.length = hypot(m->info.goal.x - m->info.start.x, m->info.goal.y - m->info.start.y);
@@ -1759,6 +1768,13 @@ int main(int argc, char **argv)
     if (rc == 0 && mkdir(b.out, 0777) != 0 && errno != EEXIST) {
         fprintf(stderr, "imoabc-bench: cannot create %s: %s\n", b.out, strerror(errno));
         rc = EXIT_OUTPUT;
+    }
+    if (rc == 0) {
+        struct stat sb;
+        if (stat(b.out, &sb) != 0 || !S_ISDIR(sb.st_mode)) {
+            fprintf(stderr, "imoabc-bench: --out %s is not a directory\n", b.out);
+            rc = EXIT_OUTPUT;
+        }
     }
     if (rc == 0 && (strcmp(study, "ablation") == 0 || strcmp(study, "all") == 0)) {
         rc = study_ablation(&b);

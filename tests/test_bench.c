@@ -610,6 +610,31 @@ static void test_program(void **state)
         assert_int_equal(run_bench(no_map), 3);
         assert_int_equal(run_bench(bad_out), 5);
     }
+    /* --out naming a file, not a directory: 5 before any run; a map whose
+     * name cannot be part of a file name: 3. */
+    {
+        char file[64], slash_map[64];
+        FILE *f;
+        const char *out_file[] = {IMOABC_BENCH_BIN, "ablation", "--runs", "1", "--iters", "1",
+                                  "--quiet", "--out", file, map, NULL};
+        const char *slashed[] = {IMOABC_BENCH_BIN, "convergence", "--runs", "1", "--iters", "1",
+                                 "--quiet", "--out", "no-such-dir", slash_map, NULL};
+        snprintf(file, sizeof file, "test_bench_file_%ld", (long)getpid());
+        snprintf(slash_map, sizeof slash_map, "test_bench_slash_%ld.map", (long)getpid());
+        f = fopen(file, "w");
+        assert_non_null(f);
+        fclose(f);
+        f = fopen(slash_map, "w");
+        assert_non_null(f);
+        fputs("imoabc-map 1\nname a/b\nsize 100 100\nresolution 10\nstart 15 15\n"
+              "goal 85 85\nnadir 200 10\n",
+              f);
+        fclose(f);
+        assert_int_equal(run_bench(out_file), 5);
+        assert_int_equal(run_bench(slashed), 3);
+        remove(file);
+        remove(slash_map);
+    }
 }
 
 int main(void)
