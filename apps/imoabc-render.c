@@ -772,6 +772,13 @@ static int write_hv_png(const options_t *o, state_t *s)
         se[i].hv = s->hv[i];
         se[i].runs = s->hv_runs[i];
         se[i].iterations = s->hv_its[i];
+        if (se[i].iterations < 2) {
+            /* The input's fault, not the image's: a run stopped in its
+             * initialisation (imoabc-plan --deadline-ms) records one Hv. */
+            fprintf(stderr, PROG ": %s: a convergence plot needs at least 2 iterations a run; "
+                            "this history has %d\n", o->hvs[i].path, (int)se[i].iterations);
+            return -1;
+        }
     }
     if (imoabc_render_hv_png(o->hv_png, se, o->n_hvs,
                              title_of(o, s, "Hv convergence", title, sizeof title), o->width_px,

@@ -249,7 +249,13 @@ imoabc_status_t imoabc_front_result(imoabc_front_t *f, int32_t iterations, int32
     res->hv_history = f->hv_history;
     res->ideal = f->ideal;
     res->nadir = f->nadir;
-    res->hypervolume = recorded ? f->hv_history[iterations] : imoabc_front_hv(f);
+    if (!recorded) {
+        /* Stopped before this iteration's record (a deadline in the
+         * initialisation): the history ends on the Hv of what there is, so
+         * that it agrees with the result's. */
+        f->hv_history[iterations] = imoabc_front_hv(f);
+    }
+    res->hypervolume = f->hv_history[iterations];
     if (res->count > 0) {
         for (i = 0; i < res->count; ++i) {
             f->objs[i] = f->sorted[i].obj;
