@@ -63,16 +63,17 @@ static void usage(FILE *f)
             "  --algo NAME         imoabc (default), boa (exact 8-connected grid front),\n"
             "                      nsga2 or mopso (baselines, docs/baselines.md; they use\n"
             "                      --pop, --iters, --archive and --seed)\n"
-            "  --pop N             population size Ps (default 100)\n"
-            "  --iters N           iterations Imax (default 100)\n"
+            "  --pop N             population size Ps, 4..%d (default 100)\n"
+            "  --iters N           iterations Imax, 1..%d (default 100)\n"
             "  --limit N           trials before a scout, Lm (default 15)\n"
             "  --k-range MIN,MAX   VNS proportion interval [Kmin, Kmax] (default 0.1,0.5)\n"
-            "  --archive N         bound of the non-dominated archive (default 100)\n"
+            "  --archive N         bound of the non-dominated archive, 2..%d (default 100)\n"
             "  --seed N            PRNG seed (default 1)\n"
             "  --deadline-ms T     stop before T ms of planning pass; keep the best so far\n"
             "  --nh | --nv | --ng  ablations: no hybrid init / no VNS / no global search\n"
             "  --inverse-at        eq. 3.2 inverted (more solutions to the better method)\n"
-            "  --robot-radius R    keep every path R map units from every obstacle\n"
+            "  --robot-radius R    keep every path R map units from every obstacle and\n"
+            "                      from the map's edge\n"
             "                      (default 0: a point robot, as the paper plans)\n"
             "output:\n"
             "  --front-csv FILE    one row per solution: path,length,safety,knee\n"
@@ -85,6 +86,7 @@ static void usage(FILE *f)
             "\n"
             "exit codes: 0 ok, 2 usage, 3 map unreadable, 4 map malformed, 5 start/goal\n"
             "outside the map, 6 start/goal blocked, 7 no path found, 8 capacity, 9 output, 10 internal\n",
+            (int)IMOABC_MAX_POPULATION, (int)IMOABC_MAX_ITERATIONS, (int)IMOABC_MAX_ARCHIVE,
             IMOABC_RENDER_DEFAULT_WIDTH_PX);
 }
 
@@ -152,7 +154,7 @@ static int parse_args(int argc, char **argv, options_t *o)
         } else if (strcmp(a, "--scen-index") == 0) {
             NEED_VALUE();
             if (imoabc_cli_long(v, 0, 100000000L, &n) != 0) {
-                return fail(EXIT_USAGE, "--scen-index wants an integer >= 0, got '%s'", v);
+                return fail(EXIT_USAGE, "--scen-index wants an integer in [0, 100000000], got '%s'", v);
             }
             o->scen_index = (int)n;
         } else if (strcmp(a, "--algo") == 0) {
@@ -179,7 +181,7 @@ static int parse_args(int argc, char **argv, options_t *o)
         } else if (strcmp(a, "--limit") == 0) {
             NEED_VALUE();
             if (imoabc_cli_long(v, 1, 1000000L, &n) != 0) {
-                return fail(EXIT_USAGE, "--limit wants an integer >= 1, got '%s'", v);
+                return fail(EXIT_USAGE, "--limit wants an integer in [1, 1000000], got '%s'", v);
             }
             o->cfg.limit = (int32_t)n;
         } else if (strcmp(a, "--archive") == 0) {
@@ -199,13 +201,13 @@ static int parse_args(int argc, char **argv, options_t *o)
         } else if (strcmp(a, "--seed") == 0) {
             NEED_VALUE();
             if (imoabc_cli_long(v, 0, 2147483647L, &n) != 0) {
-                return fail(EXIT_USAGE, "--seed wants an integer >= 0, got '%s'", v);
+                return fail(EXIT_USAGE, "--seed wants an integer in [0, 2147483647], got '%s'", v);
             }
             o->cfg.seed = (uint64_t)n;
         } else if (strcmp(a, "--deadline-ms") == 0) {
             NEED_VALUE();
             if (imoabc_cli_double(v, -HUGE_VAL, HUGE_VAL, &x) != 0 || x <= 0.0 || x > 86400000.0) {
-                return fail(EXIT_USAGE, "--deadline-ms wants a positive number of ms, got '%s'", v);
+                return fail(EXIT_USAGE, "--deadline-ms wants ms in (0, 86400000] (a day), got '%s'", v);
             }
             o->deadline_ms = x;
         } else if (strcmp(a, "--robot-radius") == 0) {
