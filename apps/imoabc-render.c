@@ -231,6 +231,10 @@ static int parse_args(int argc, char **argv, options_t *o)
             } else {
                 o->hvs[*n] = named(v, hv_names[*n], sizeof hv_names[0]);
             }
+            if ((front ? o->fronts[*n] : o->hvs[*n]).path[0] == '\0') {
+                fprintf(stderr, PROG ": %s '%s' names no file\n", a, v);
+                return -1;
+            }
             (*n)++;
         } else if (strcmp(a, "--png") == 0) {
             o->png = v;

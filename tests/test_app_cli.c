@@ -201,6 +201,21 @@ static void test_bad_value(void **state)
     }
 }
 
+/* imoabc-render: a series argument NAME= with no file is a usage error. */
+static void test_render_series_without_file(void **state)
+{
+    const char *hv[] = {"--hv-csv", "A=", "--hv-png", "build/tests/never.png", NULL};
+    const char *front[] = {"--front-csv", "B=", "--front-png", "build/tests/never.png", NULL};
+    outcome_t r;
+    (void)state;
+    run("imoabc-render", hv, &r);
+    assert_int_equal(r.status, 2);
+    assert_one_line(&r, "--hv-csv 'A=' names no file");
+    run("imoabc-render", front, &r);
+    assert_int_equal(r.status, 2);
+    assert_one_line(&r, "--front-csv 'B=' names no file");
+}
+
 static void write_text(const char *path, const char *text)
 {
     FILE *f = fopen(path, "w");
@@ -251,6 +266,7 @@ int main(void)
         cmocka_unit_test(test_unknown_option),
         cmocka_unit_test(test_missing_value),
         cmocka_unit_test(test_bad_value),
+        cmocka_unit_test(test_render_series_without_file),
         cmocka_unit_test(test_render_warns_on_infeasible_paths),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
