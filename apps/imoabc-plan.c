@@ -252,6 +252,20 @@ static int parse_args(int argc, char **argv, options_t *o)
     if (o->map == NULL) {
         return fail(EXIT_USAGE, "--map FILE is required (see --help)");
     }
+    {
+        /* Output names are checked here, before any planning or writing. */
+        const char *outs[4] = {o->front_csv, o->paths_csv, o->hv_csv, o->png};
+        static const char *const names[4] = {"--front-csv", "--paths-csv", "--hv-csv", "--png"};
+        int k;
+        for (k = 0; k < 4; ++k) {
+            if (outs[k] != NULL && outs[k][0] == '\0') {
+                return fail(EXIT_USAGE, "%s wants a file name, got ''", names[k]);
+            }
+        }
+    }
+    if (o->hv_csv != NULL && strcmp(o->algo, "boa") == 0) {
+        return fail(EXIT_USAGE, "--hv-csv: boa records no Hv history (it is no iterative search)");
+    }
     return 0;
 }
 
@@ -724,9 +738,6 @@ static int write_outputs(const options_t *o, const world_t *w, const outcome_t *
     }
     if (o->paths_csv != NULL && !write_paths_csv(o->paths_csv, out)) {
         return fail(EXIT_OUTPUT, "cannot write %s: %s", o->paths_csv, strerror(errno));
-    }
-    if (o->hv_csv != NULL && out->hv_history == NULL) {
-        return fail(EXIT_USAGE, "--hv-csv: %s records no Hv history", o->algo);
     }
     if (o->hv_csv != NULL && !write_hv_csv(o->hv_csv, out)) {
         return fail(EXIT_OUTPUT, "cannot write %s: %s", o->hv_csv, strerror(errno));

@@ -487,6 +487,12 @@ static void test_error_format(void **state)
     assert_string_equal(out, "maps/a.map: unknown keyword 'x'");
     imoabc_map_error_format(&err, tiny, (int32_t)sizeof tiny);
     assert_string_equal(tiny, "maps/a.");
+    /* Quoted file bytes that would act on a terminal show as '?'; UTF-8
+     * text stays. */
+    (void)snprintf(err.reason, sizeof err.reason, "'\033[31mRED\033[0m\r' caf\xc3\xa9");
+    imoabc_map_error_format(&err, out, (int32_t)sizeof out);
+    assert_string_equal(out, "maps/a.map: '?[31mRED?[0m?' caf\xc3\xa9");
+    (void)snprintf(err.reason, sizeof err.reason, "unknown keyword 'x'");
     imoabc_map_error_format(NULL, out, (int32_t)sizeof out);
     assert_string_equal(out, "");
     imoabc_map_error_format(&err, NULL, 10); /* must not crash */

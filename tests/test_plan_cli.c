@@ -109,6 +109,18 @@ static void test_exit_codes(void **state)
     assert_int_equal(rc, 2);
     RUN("--pop", "10");
     assert_int_equal(rc, 2);
+    /* Output options that cannot be served are usage errors, found before
+     * planning: nothing is written. */
+    {
+        char front[512];
+        snprintf(front, sizeof front, "%s/cli-never-front.csv", IMOABC_TEST_WORK);
+        (void)remove(front);
+        RUN("--map", "maps/map1.map", "--png", "");
+        assert_int_equal(rc, 2);
+        RUN("--map", "maps/map1.map", "--algo", "boa", "--hv-csv", "x.csv", "--front-csv", front);
+        assert_int_equal(rc, 2);
+        assert_true(access(front, F_OK) != 0);
+    }
     RUN("--map", "maps/no-such-map.map");
     assert_int_equal(rc, 3);
     RUN("--map", bad);

@@ -193,4 +193,16 @@ void imoabc_map_error_format(const imoabc_map_error_t *err, char *out, int32_t o
     } else {
         (void)snprintf(out, (size_t)out_len, "%s: %s", err->file, err->reason);
     }
+    /* A reason may quote the file: control bytes (an escape sequence, a
+     * carriage return) would act on the user's terminal, so they show as
+     * '?'. Bytes of 0x80 and up stay: they are UTF-8 text. */
+    {
+        int32_t i;
+        for (i = 0; i < out_len && out[i] != '\0'; ++i) {
+            unsigned char c = (unsigned char)out[i];
+            if (c < 0x20u || c == 0x7Fu) {
+                out[i] = '?';
+            }
+        }
+    }
 }
