@@ -340,6 +340,48 @@ static void test_rejections(void **state)
     fx_free(f);
 }
 
+/* A flood of bad messages is logged in bursts of 10 a second; the count
+ * of the rest comes within about a second of the flood's end, at a
+ * heartbeat, not with some later rejection. */
+static void test_rejection_log_summary(void **state)
+{
+    imoabc_plannerd_options_t o;
+    unsigned char junk[64];
+    char line[256];
+    fx_t *f;
+    FILE *log = tmpfile();
+    int i, shown = 0, summary = 0;
+    int64_t end;
+    (void)state;
+
+    assert_non_null(log);
+    fx_options(&o);
+    o.log = log;
+    o.status_rate_hz = 5.0;
+    f = fx_new(&o);
+    memset(junk, 0xa5, sizeof junk);
+    for (i = 0; i < 25; ++i) {
+        assert_int_equal(lcm_publish(f->lc, "IMOABC_PLAN_REQUEST", junk, sizeof junk), 0);
+    }
+    end = lt_now_us() + 5000000;
+    while (lt_now_us() < end && summary == 0) {
+        assert_true(imoabc_plannerd_spin(f->d, 50) >= 0);
+        fflush(log);
+        rewind(log);
+        shown = 0;
+        while (fgets(line, sizeof line, log) != NULL) {
+            shown += strstr(line, "rejected a message on IMOABC_PLAN_REQUEST") != NULL;
+            summary += strstr(line, "15 more rejections not logged") != NULL;
+        }
+        fseek(log, 0, SEEK_END);
+    }
+    assert_int_equal(f->col.rejected_by_code[IMOABC_PLANNER_STATUS_T_CODE_DECODE], 25);
+    assert_int_equal(shown, 10);
+    assert_int_equal(summary, 1);
+    fx_free(f);
+    fclose(log);
+}
+
 /* A map the robot cannot be planned on: at 0.05 units a cell the default
  * body's radius, 4.59 units, would span 92 cells, beyond the 64 a grid
  * supports. It is refused with the numbers, and the map in force stays:
@@ -590,6 +632,7 @@ int main(void)
         cmocka_unit_test(test_request_to_pareto_set),
         cmocka_unit_test(test_rejections),
         cmocka_unit_test(test_unloadable_map_keeps_map),
+        cmocka_unit_test(test_rejection_log_summary),
         cmocka_unit_test(test_deadline_returns_best_so_far),
         cmocka_unit_test(test_follow_replan_and_reach_goal),
         cmocka_unit_test(test_no_heap_in_planning_loop),

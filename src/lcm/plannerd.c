@@ -120,25 +120,34 @@ static void tcp_tune(imoabc_plannerd_t *d, int at_attach)
     }
 }
 
+/* Close the rate limit's window once a second has passed: say how many
+ * rejections it kept out of the log. Called at each rejection and at each
+ * heartbeat, so that the count of a flood's tail comes within a second of
+ * its end, not with the next rejection, however late. */
+static void log_window_close(imoabc_plannerd_t *d, int64_t now)
+{
+    if (now - d->log_window_us < 1000000) {
+        return;
+    }
+    if (d->log_suppressed > 0 && d->o.log != NULL) {
+        fprintf(d->o.log, "imoabc-plannerd: %lld more rejections not logged\n",
+                (long long)d->log_suppressed);
+        fflush(d->o.log);
+    }
+    d->log_window_us = now;
+    d->log_in_window = 0;
+    d->log_suppressed = 0;
+}
+
 static void logf_(imoabc_plannerd_t *d, int limited, const char *fmt, ...)
 {
     va_list ap;
-    int64_t now;
 
     if (d->o.log == NULL) {
         return;
     }
     if (limited) {
-        now = mono_us();
-        if (now - d->log_window_us >= 1000000) {
-            if (d->log_suppressed > 0) {
-                fprintf(d->o.log, "imoabc-plannerd: %lld more rejections not logged\n",
-                        (long long)d->log_suppressed);
-            }
-            d->log_window_us = now;
-            d->log_in_window = 0;
-            d->log_suppressed = 0;
-        }
+        log_window_close(d, mono_us());
         if (d->log_in_window >= LOG_BURST) {
             d->log_suppressed++;
             return;
@@ -1086,6 +1095,7 @@ static void do_work(imoabc_plannerd_t *d)
     if (now >= d->next_status_us) {
         d->next_status_us = now + (int64_t)(1e6 / d->o.status_rate_hz);
         publish_status(d, IMOABC_PLANNER_STATUS_T_EVENT_HEARTBEAT, 0, "", "");
+        log_window_close(d, now);
     }
 }
 
