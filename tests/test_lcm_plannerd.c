@@ -524,6 +524,10 @@ static void test_follow_replan_and_reach_goal(void **state)
     assert_int_equal(f->col.pareto_count, 2);
     assert_int_equal(f->col.replans, 1);
     assert_int_equal(f->col.last_set->replan, 1);
+    /* The replan's PLAN_DONE came while the robot was following the old
+     * path: its distance to the goal is unknown on the new path (-1), not
+     * the old path's last value. */
+    assert_true(f->col.plan_done_distance == -1.0);
     assert_int_equal(f->col.last_set->map_id, 2);
     assert_true(f->col.last_set->follow_index >= 0);
     assert_true(hypot(bot.pose.x - 480.0, bot.pose.y - 250.0) < 5.0);

@@ -637,6 +637,7 @@ static void follow_or_settle(imoabc_plannerd_t *d, const imoabc_result_t *res, i
             d->next_control_us = mono_us();
         }
         d->following = 1;
+        d->last_dist = -1.0; /* unknown until the tracker's first step on this path */
         d->st.state = IMOABC_PLANNER_STATUS_T_STATE_FOLLOWING;
         return;
     }

@@ -137,6 +137,9 @@ static void on_status(const lcm_recv_buf_t *rb, const char *ch,
     if (m->event == IMOABC_PLANNER_STATUS_T_EVENT_REPLAN) {
         c->replans++;
     }
+    if (m->event == IMOABC_PLANNER_STATUS_T_EVENT_PLAN_DONE) {
+        c->plan_done_distance = m->distance_to_goal;
+    }
     c->last_status_fields = *m;
     c->last_status_fields.channel = NULL;
     c->last_status_fields.reason = NULL;
