@@ -524,6 +524,39 @@ static void test_units_labels(void **state)
     free(metres);
 }
 
+/* Cells blocked only by the robot's radius get a legend swatch of their
+ * colour, and only when the map has some. */
+static void test_robot_cells_legend(void **state)
+{
+    imoabc_scene_t sc;
+    imoabc_scene_layout_t L;
+    uint8_t *rgba;
+    int32_t x, y;
+    long without = 0, with = 0;
+    (void)state;
+    scene_full(&sc);
+    rgba = render_scene(&sc, 800, &L);
+    for (y = 0; y < L.height_px; y++) {
+        for (x = (int32_t)(L.map_x0_px + (double)GW * grid.resolution * L.px_per_unit) + 2;
+             x < L.width_px; x++) {
+            without += pixel(rgba, L.width_px, x, y) == IMOABC_RENDER_RGB_ROBOT_CELL;
+        }
+    }
+    free(rgba);
+    blk[5 * GW + 17] = IMOABC_CELL_ROBOT; /* next to the wall */
+    rgba = render_scene(&sc, 800, &L);
+    for (y = 0; y < L.height_px; y++) {
+        for (x = (int32_t)(L.map_x0_px + (double)GW * grid.resolution * L.px_per_unit) + 2;
+             x < L.width_px; x++) {
+            with += pixel(rgba, L.width_px, x, y) == IMOABC_RENDER_RGB_ROBOT_CELL;
+        }
+    }
+    free(rgba);
+    blk[5 * GW + 17] = 0;
+    assert_int_equal(without, 0);
+    assert_true(with >= 100); /* a swatch of 24 x 9 scale units at least */
+}
+
 static void test_hv_pixels(void **state)
 {
     double hv[2 * 11];
@@ -973,6 +1006,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_png_roundtrip_and_determinism),
         cmocka_unit_test(test_front_pixels),
         cmocka_unit_test(test_units_labels),
+        cmocka_unit_test(test_robot_cells_legend),
         cmocka_unit_test(test_hv_pixels),
         cmocka_unit_test(test_render_errors),
         cmocka_unit_test(test_csv_front),

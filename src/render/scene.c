@@ -132,6 +132,20 @@ static void axis_ticks(double lo, double hi, int32_t target, double *step, int32
     imoabc_rnd_nice_range(&a, &b, target, step, dec);
 }
 
+/* 1 when some cell is blocked only by the robot's radius (the legend then
+ * has a swatch for them). */
+static int32_t has_robot_cells(const imoabc_grid_t *g)
+{
+    size_t n = (size_t)g->width * (size_t)g->height, i;
+
+    for (i = 0; i < n; i++) {
+        if (g->blocked[i] == IMOABC_CELL_ROBOT) {
+            return 1;
+        }
+    }
+    return 0;
+}
+
 /* The most ticks (target 5 down to 2) whose labels, each label_room px
  * along the axis, fit length_px without crowding. */
 static void fit_ticks(double lo, double hi, double length_px, int32_t s, int32_t vertical,
@@ -197,7 +211,7 @@ static void compute_layout(const imoabc_scene_t *sc, int32_t width_px, layout_t 
     L->pub.px_per_unit = ppu;
     L->legend_x0 = left + L->map_w + L->margin;
     L->legend_y0 = (double)L->top;
-    rows = 13 + (sc->pose_count > 0 ? 2 : 0);
+    rows = 13 + (sc->pose_count > 0 ? 2 : 0) + has_robot_cells(g);
     legend_h = (double)(rows * (RND_LINE + 4) * s);
     L->pub.width_px = width_px;
     L->pub.height_px = (int32_t)ceil((double)L->top + fmax(L->map_h, legend_h) + bottom);
@@ -547,6 +561,12 @@ static void draw_legend(imoabc_rnd_canvas_t *cv, const layout_t *L, const imoabc
                     imoabc_rnd_hex(IMOABC_RENDER_RGB_BLOCKED, 255));
     imoabc_rnd_text(cv, tx, y, "blocked", L->s, ink);
     y += row;
+    if (has_robot_cells(sc->grid)) {
+        imoabc_rnd_rect(cv, x, y - s, x + sw, y + 8 * s,
+                        imoabc_rnd_hex(IMOABC_RENDER_RGB_ROBOT_CELL, 255));
+        imoabc_rnd_text(cv, tx, y, "robot's radius", L->s, ink);
+        y += row;
+    }
     for (i = 0; i < 8; i++) {
         double a = x + sw * (double)i / 8.0, b = x + sw * (double)(i + 1) / 8.0;
         imoabc_rnd_rect(cv, a, y - s, b, y + 8 * s,
