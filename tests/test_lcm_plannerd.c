@@ -143,6 +143,19 @@ static void check_set(const imoabc_pareto_set_t *s, const imoabc_grid_t *g, doub
     }
 }
 
+/* A daemon with map 11 that has answered request 42 with one set. */
+static fx_t *fx_planned_once(imoabc_plannerd_options_t *o, imoabc_plan_request_t *r)
+{
+    fx_t *f;
+    fx_options(o);
+    f = fx_new(o);
+    pub_map(f, &f->g, 11);
+    lt_request_default(r, 42);
+    pub_req(f, r);
+    wait_sets(f, 1);
+    return f;
+}
+
 static void test_request_to_pareto_set(void **state)
 {
     imoabc_plannerd_options_t o;
@@ -151,12 +164,7 @@ static void test_request_to_pareto_set(void **state)
     fx_t *f;
     (void)state;
 
-    fx_options(&o);
-    f = fx_new(&o);
-    pub_map(f, &f->g, 11);
-    lt_request_default(&r, 42);
-    pub_req(f, &r);
-    wait_sets(f, 1);
+    f = fx_planned_once(&o, &r);
     assert_int_equal(f->col.last_set->request_id, 42);
     assert_int_equal(f->col.last_set->map_id, 11);
     assert_int_equal(f->col.last_set->status, IMOABC_PARETO_SET_T_STATUS_DONE);
@@ -396,12 +404,7 @@ static void test_unloadable_map_keeps_map(void **state)
     int len, len2;
     (void)state;
 
-    fx_options(&o);
-    f = fx_new(&o);
-    pub_map(f, &f->g, 11);
-    lt_request_default(&r, 42);
-    pub_req(f, &r);
-    wait_sets(f, 1);
+    f = fx_planned_once(&o, &r);
     assert_int_equal(f->col.last_set->map_id, 11);
 
     enc = lt_encode_map(&f->g, 12, &len);

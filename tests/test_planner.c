@@ -191,7 +191,8 @@ static void test_sources_match_their_points(void **state)
     assert_true(steps > 4 * 30);
 }
 
-/* Stop early, as a deadline would: the archive so far is a valid result. */
+/* Stop early, as a deadline would: the archive so far is a valid result,
+ * also inside the initialisation. */
 static void test_anytime(void **state)
 {
     imoabc_grid_t g = two_routes();
@@ -212,6 +213,11 @@ static void test_anytime(void **state)
     assert_int_equal(imoabc_planner_phase(&pl), IMOABC_PHASE_INIT);
     assert_int_equal(imoabc_planner_result(&pl, &r), IMOABC_OK);
     check_front(&g, &r, P(20, 100), P(280, 100));
+    /* Inside the initialisation: 0 iterations, and the history's one entry
+     * is the Hv the result reports (it once stayed 0). */
+    assert_int_equal(r.iterations, 0);
+    assert_true(r.hypervolume > 0.0);
+    assert_true(r.hv_history[0] == r.hypervolume);
     while (imoabc_planner_phase(&pl) == IMOABC_PHASE_INIT) {
         assert_int_equal(imoabc_planner_step(&pl), IMOABC_OK);
     }
@@ -337,31 +343,6 @@ static void test_robot_radius(void **state)
     }
 }
 
-/* Stopped inside the initialisation, as a deadline can stop it: the
- * result has 0 iterations, the paths made so far, and a history whose one
- * entry is the Hv the result reports (it once stayed 0). */
-static void test_result_during_init(void **state)
-{
-    imoabc_grid_t g = two_routes();
-    imoabc_config_t cfg = small_config(5);
-    imoabc_t pl;
-    imoabc_result_t r;
-    int k;
-    (void)state;
-    assert_int_equal(imoabc_planner_init(&pl, &cfg, &g, P(20, 100), P(280, 100), planbuf,
-                                         sizeof planbuf),
-                     IMOABC_OK);
-    for (k = 0; k < 4; ++k) {
-        assert_int_equal(imoabc_planner_step(&pl), IMOABC_OK);
-    }
-    assert_int_equal(imoabc_planner_phase(&pl), IMOABC_PHASE_INIT);
-    assert_int_equal(imoabc_planner_result(&pl, &r), IMOABC_OK);
-    assert_int_equal(r.iterations, 0);
-    assert_true(r.count >= 1);
-    assert_true(r.hypervolume > 0.0);
-    assert_true(r.hv_history[0] == r.hypervolume);
-}
-
 static void test_errors(void **state)
 {
     imoabc_grid_t g = two_routes();
@@ -453,7 +434,6 @@ int main(void)
         cmocka_unit_test(test_deterministic),    cmocka_unit_test(test_ablations),
         cmocka_unit_test(test_anytime),          cmocka_unit_test(test_seed),
         cmocka_unit_test(test_no_heap_in_step),  cmocka_unit_test(test_robot_radius),
-        cmocka_unit_test(test_result_during_init),
         cmocka_unit_test(test_errors),           cmocka_unit_test(test_sources_match_their_points),
     };
     return cmocka_run_group_tests_name("planner", tests, NULL, NULL);

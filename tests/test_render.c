@@ -524,6 +524,19 @@ static void test_units_labels(void **state)
     free(metres);
 }
 
+/* Pixels of exactly rgb right of the map (the legend's column). */
+static long legend_pixels(const uint8_t *rgba, const imoabc_scene_layout_t *L, uint32_t rgb)
+{
+    int32_t x, y, x0 = (int32_t)(L->map_x0_px + (double)GW * grid.resolution * L->px_per_unit) + 2;
+    long n = 0;
+    for (y = 0; y < L->height_px; y++) {
+        for (x = x0; x < L->width_px; x++) {
+            n += pixel(rgba, L->width_px, x, y) == rgb;
+        }
+    }
+    return n;
+}
+
 /* Cells blocked only by the robot's radius get a legend swatch of their
  * colour, and only when the map has some. */
 static void test_robot_cells_legend(void **state)
@@ -531,26 +544,15 @@ static void test_robot_cells_legend(void **state)
     imoabc_scene_t sc;
     imoabc_scene_layout_t L;
     uint8_t *rgba;
-    int32_t x, y;
-    long without = 0, with = 0;
+    long without, with;
     (void)state;
     scene_full(&sc);
     rgba = render_scene(&sc, 800, &L);
-    for (y = 0; y < L.height_px; y++) {
-        for (x = (int32_t)(L.map_x0_px + (double)GW * grid.resolution * L.px_per_unit) + 2;
-             x < L.width_px; x++) {
-            without += pixel(rgba, L.width_px, x, y) == IMOABC_RENDER_RGB_ROBOT_CELL;
-        }
-    }
+    without = legend_pixels(rgba, &L, IMOABC_RENDER_RGB_ROBOT_CELL);
     free(rgba);
     blk[5 * GW + 17] = IMOABC_CELL_ROBOT; /* next to the wall */
     rgba = render_scene(&sc, 800, &L);
-    for (y = 0; y < L.height_px; y++) {
-        for (x = (int32_t)(L.map_x0_px + (double)GW * grid.resolution * L.px_per_unit) + 2;
-             x < L.width_px; x++) {
-            with += pixel(rgba, L.width_px, x, y) == IMOABC_RENDER_RGB_ROBOT_CELL;
-        }
-    }
+    with = legend_pixels(rgba, &L, IMOABC_RENDER_RGB_ROBOT_CELL);
     free(rgba);
     blk[5 * GW + 17] = 0;
     assert_int_equal(without, 0);
