@@ -588,6 +588,13 @@ imoabc_status_t imoabc_grid_set_robot_radius(imoabc_grid_t *grid, double radius)
     return IMOABC_OK;
 }
 
+/* The robot's radius in whole cells, k = floor(radius / resolution); the
+ * tolerance keeps a radius of exactly k cells from losing one to rounding. */
+static double robot_whole_cells(const imoabc_grid_t *g)
+{
+    return floor(g->robot_radius / g->resolution + 1e-12);
+}
+
 static int32_t min4(int32_t a, int32_t b, int32_t c, int32_t d)
 {
     int32_t m = a < b ? a : b;
@@ -608,7 +615,7 @@ static void robot_cells(imoabc_grid_t *g)
 {
     size_t n = (size_t)g->width * (size_t)g->height, i;
     double cells = g->robot_radius / g->resolution;
-    double k = floor(cells + 1e-12);
+    double k = robot_whole_cells(g);
     const uint8_t ring = 3u; /* temporary mark: next to an obstacle */
 
     g->margin = cells - k > IMOABC_TOUCH_EPS ? cells - k : IMOABC_TOUCH_EPS;
@@ -640,7 +647,7 @@ static void robot_cells(imoabc_grid_t *g)
  * border. */
 static void edge_wall(imoabc_grid_t *g)
 {
-    double k = floor(g->robot_radius / g->resolution + 1e-12);
+    double k = robot_whole_cells(g);
     int32_t x, y;
 
     for (y = 0; y < g->height && k >= 1.0; ++y) {

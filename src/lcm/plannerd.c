@@ -791,26 +791,25 @@ static void on_map(imoabc_plannerd_t *d, const char *ch, const void *data, size_
         reject(d, ch, IMOABC_PLANNER_STATUS_T_CODE_SIZE, "map exceeds the grid workspace");
         return;
     }
-    /* The robot's radius in cells is bounded (grid.h): too fine a map, or a
-     * wrong --map-unit-m, is refused here with the numbers to fix it, and
-     * the map in force stays. */
-    if (planning_radius(d) / m.resolution > (double)IMOABC_MAX_INFLATION_LAYERS) {
-        snprintf(v.reason, sizeof v.reason,
-                 "map %lld not loaded: the robot radius, %g map units, is %.0f cells at its "
-                 "resolution %g, beyond the %d a grid supports (is --map-unit-m right?)",
-                 (long long)m.map_id, planning_radius(d), planning_radius(d) / m.resolution,
-                 m.resolution, IMOABC_MAX_INFLATION_LAYERS);
-        imoabc_occupancy_map_t_decode_cleanup(&m);
-        reject(d, ch, IMOABC_PLANNER_STATUS_T_CODE_SIZE, v.reason);
-        return;
-    }
     s = imoabc_lcm_map_to_grid_for_robot(&m, planning_radius(d), &d->grid, d->ws, d->grid_cap);
     if (s != IMOABC_OK) {
         /* The conversion checks before it writes: a grid still finalized
          * is the map in force, untouched. */
         d->have_map = d->have_map && d->grid.finalized;
-        snprintf(v.reason, sizeof v.reason, "map %lld not loaded: %s%s", (long long)m.map_id,
-                 imoabc_status_str(s), d->have_map ? " (the map in force stays)" : "");
+        if (s == IMOABC_ERR_CAPACITY &&
+            planning_radius(d) / m.resolution > (double)IMOABC_MAX_INFLATION_LAYERS) {
+            /* Too fine a map for the robot's radius in cells (grid.h), or
+             * a wrong --map-unit-m: the numbers to fix it. */
+            snprintf(v.reason, sizeof v.reason,
+                     "map %lld not loaded: the robot radius, %g map units, is %.0f cells at its "
+                     "resolution %g, beyond the %d a grid supports (is --map-unit-m right?)",
+                     (long long)m.map_id, planning_radius(d), planning_radius(d) / m.resolution,
+                     m.resolution, IMOABC_MAX_INFLATION_LAYERS);
+        } else {
+            snprintf(v.reason, sizeof v.reason, "map %lld not loaded: %s%s",
+                     (long long)m.map_id, imoabc_status_str(s),
+                     d->have_map ? " (the map in force stays)" : "");
+        }
         imoabc_occupancy_map_t_decode_cleanup(&m);
         reject(d, ch, status_code_of(s), v.reason);
         return;
