@@ -469,6 +469,29 @@ static void test_detect_errors(void **state)
     assert_int_equal(imoabc_map_probe(DATA "missing.map", &info, NULL), IMOABC_ERR_IO);
 }
 
+/* A UTF-8 byte-order mark before the first line, as some editors write,
+ * is not part of the text: a native map and a ROS YAML with one load as
+ * without it (the YAML once lost its first key to it). */
+static void test_byte_order_mark(void **state)
+{
+    loaded_t m;
+    (void)state;
+    load_ok(put("bom.map", "\xef\xbb\xbfimoabc-map 1\nname BOM\nsize 100 60\nresolution 10\n"
+                           "start 15 15\ngoal 85 45\nrect 40 0 60 30\n"),
+            &m);
+    assert_int_equal(m.info.format, IMOABC_MAP_NATIVE);
+    assert_string_equal(m.info.name, "BOM");
+    assert_true(blk(&m, 4, 0) && !blk(&m, 4, 5));
+    unload(&m);
+    (void)put("bom.pgm", "P2\n2 1\n10\n0 10\n");
+    load_ok(put("bom.yaml", "\xef\xbb\xbfimage: bom.pgm\nresolution: 1\norigin: [0, 0, 0]\n"
+                            "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.2\n"),
+            &m);
+    assert_int_equal(m.info.format, IMOABC_MAP_ROS);
+    assert_true(blk(&m, 0, 0) && !blk(&m, 1, 0));
+    unload(&m);
+}
+
 static void test_error_format(void **state)
 {
     imoabc_map_error_t err;
@@ -1293,6 +1316,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_ros_plain_pgm),
         cmocka_unit_test(test_ros_negate_raw),
         cmocka_unit_test(test_ros_inclusive_thresholds),
+        cmocka_unit_test(test_byte_order_mark),
         cmocka_unit_test(test_ros_errors),
         cmocka_unit_test(test_ros_real_map),
         cmocka_unit_test(test_movingai_map),

@@ -127,6 +127,12 @@ int imoabc_mapio_read_line(imoabc_mapio_reader_t *r, imoabc_map_error_t *err)
                                  "file has more than %ld lines", (long)IMOABC_MAPIO_MAX_LINES);
     }
     r->buf[n] = '\0';
+    if (r->line == 0 && n >= 3 && (unsigned char)r->buf[0] == 0xEFu &&
+        (unsigned char)r->buf[1] == 0xBBu && (unsigned char)r->buf[2] == 0xBFu) {
+        /* A UTF-8 byte-order mark, as some editors write one: not text. */
+        memmove(r->buf, r->buf + 3, (size_t)(n - 3) + 1u);
+        n -= 3;
+    }
     r->len = n;
     r->line++;
     return 1;
