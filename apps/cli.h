@@ -5,6 +5,8 @@
  *
  * Parsers return 0 and write *out when the whole string is a number within
  * [lo, hi] (finite for doubles), -1 otherwise, leaving *out untouched.
+ * Decimal only: strtod would also take hexadecimal (0x14), which map files
+ * refuse, so the command line refuses it too (imoabc_cli_strtod).
  */
 #ifndef IMOABC_APPS_CLI_H
 #define IMOABC_APPS_CLI_H
@@ -14,6 +16,25 @@
 #include <stdint.h>
 #include <stdlib.h>
 #include <time.h>
+
+/* strtod for decimal numbers only, end as strtod's: strtod also reads
+ * hexadecimal (0x14), which map files refuse. */
+static inline double imoabc_cli_strtod(const char *s, char **end)
+{
+    const char *p = s;
+
+    while (*p == ' ' || *p == '\t') {
+        p++;
+    }
+    if (*p == '+' || *p == '-') {
+        p++;
+    }
+    if (p[0] == '0' && (p[1] == 'x' || p[1] == 'X')) {
+        *end = (char *)(uintptr_t)s; /* no number read */
+        return 0.0;
+    }
+    return strtod(s, end);
+}
 
 static inline int imoabc_cli_long(const char *s, long long lo, long long hi, long long *out)
 {
@@ -35,7 +56,7 @@ static inline int imoabc_cli_double(const char *s, double lo, double hi, double 
     double v;
 
     errno = 0;
-    v = strtod(s, &end);
+    v = imoabc_cli_strtod(s, &end);
     if (errno != 0 || end == s || *end != '\0' || !isfinite(v) || !(v >= lo && v <= hi)) {
         return -1;
     }
@@ -50,12 +71,12 @@ static inline int imoabc_cli_pair(const char *s, double *x, double *y)
     double a, b;
 
     errno = 0;
-    a = strtod(s, &end);
+    a = imoabc_cli_strtod(s, &end);
     if (errno != 0 || end == s || *end != ',' || !isfinite(a)) {
         return -1;
     }
     s = end + 1;
-    b = strtod(s, &end);
+    b = imoabc_cli_strtod(s, &end);
     if (errno != 0 || end == s || *end != '\0' || !isfinite(b)) {
         return -1;
     }

@@ -22,6 +22,7 @@
 #include "imoabc/kinematics.h"
 #include "imoabc/mapio.h"
 #include "imoabc/render.h"
+#include "cli.h"
 #include "imoabc_occupancy_map_t.h"
 #include "imoabc_pareto_set_t.h"
 #include "imoabc_robot_state_t.h"
@@ -125,7 +126,7 @@ static int parse_pair(const char *s, double *a, double *b, double *c, int32_t *n
     const char *p = s;
     for (k = 0; k < 3; k++) {
         errno = 0;
-        v[k] = strtod(p, &end);
+        v[k] = imoabc_cli_strtod(p, &end);
         if (end == p || errno != 0 || !isfinite(v[k])) {
             return 0;
         }
@@ -265,7 +266,7 @@ static int parse_args(int argc, char **argv, options_t *o)
             *(a[2] == 'i' ? &o->has_ideal : &o->has_nadir) = 1;
         } else if (strcmp(a, "--map-unit-m") == 0) {
             char *end;
-            o->map_unit_m = strtod(v, &end);
+            o->map_unit_m = imoabc_cli_strtod(v, &end);
             if (end == v || *end != '\0' || !(o->map_unit_m > 0.0) || !isfinite(o->map_unit_m)) {
                 fprintf(stderr, PROG ": --map-unit-m '%s': want a number > 0\n", v);
                 return -1;

@@ -144,7 +144,7 @@ static int parse_pose(const char *s, imoabc_pose_t *p)
 
     while (n < 3) {
         errno = 0;
-        v[n] = strtod(c, &end);
+        v[n] = imoabc_cli_strtod(c, &end);
         if (errno != 0 || end == c || !isfinite(v[n])) {
             return -1;
         }

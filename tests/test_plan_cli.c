@@ -109,6 +109,8 @@ static void test_exit_codes(void **state)
     assert_int_equal(rc, 2);
     RUN("--pop", "10");
     assert_int_equal(rc, 2);
+    RUN("--map", "maps/map1.map", "--start", "0x14,250"); /* decimal only, as in map files */
+    assert_int_equal(rc, 2);
     /* Output options that cannot be served are usage errors, found before
      * planning: nothing is written. */
     {
