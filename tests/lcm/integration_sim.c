@@ -110,6 +110,23 @@ static int port_open(int port)
     return ok;
 }
 
+/* Every process a test starts, so that the teardown stops what a failed
+ * assertion left running (a test that starts a server stops it). */
+#define MAX_SPAWNED 16
+static pid_t g_spawned[MAX_SPAWNED];
+
+static void remember(pid_t pid, int add)
+{
+    int i;
+
+    for (i = 0; i < MAX_SPAWNED; ++i) {
+        if (add ? g_spawned[i] == 0 : g_spawned[i] == pid) {
+            g_spawned[i] = add ? pid : 0;
+            return;
+        }
+    }
+}
+
 static pid_t spawn(char *const argv[], const char *out_path)
 {
     pid_t pid = fork();
@@ -125,7 +142,21 @@ static pid_t spawn(char *const argv[], const char *out_path)
         execvp(argv[0], argv);
         _exit(127);
     }
+    if (pid > 0) {
+        remember(pid, 1);
+    }
     return pid;
+}
+
+/* 1 when pid has exited, its status in *status; a reaped PID is forgotten,
+ * so that nothing later signals a number the system may have reused. */
+static int reaped(pid_t pid, int *status)
+{
+    if (pid > 0 && waitpid(pid, status, WNOHANG) == pid) {
+        remember(pid, 0);
+        return 1;
+    }
+    return 0;
 }
 
 static int stop(pid_t pid, int sig)
@@ -135,6 +166,7 @@ static int stop(pid_t pid, int sig)
     if (pid <= 0) {
         return -1;
     }
+    remember(pid, 0);
     kill(pid, sig);
     for (i = 0; i < 50; ++i) {
         if (waitpid(pid, &status, WNOHANG) == pid) {
@@ -232,7 +264,11 @@ static pid_t start_hub(char *url, size_t url_len, const char *hub_log)
         hub = spawn(hub_argv, hub_log);
         assert_true(hub > 0);
         for (i = 0; i < 100; ++i) {
-            if (file_has(hub_log, "Exception") || waitpid(hub, &status, WNOHANG) == hub) {
+            if (file_has(hub_log, "Exception")) {
+                break;
+            }
+            if (reaped(hub, &status)) {
+                hub = -1; /* exited: nothing to stop */
                 break;
             }
             if (file_has(hub_log, "clients") && port_open(p)) {
@@ -407,7 +443,7 @@ static void test_goal_skips_malformed(void **state)
         sleep_s(0.1);
     }
     lcm_destroy(lc);
-    for (i = 0; i < 100 && waitpid(goalp, &status, WNOHANG) != goalp; ++i) {
+    for (i = 0; i < 100 && !reaped(goalp, &status); ++i) {
         sleep_s(0.1);
     }
     if (i == 100) {
@@ -481,8 +517,8 @@ static void test_goal_superseded(void **state)
     argv_b[4] = "250,450"; argv_b[5] = "--timeout"; argv_b[6] = "60"; argv_b[7] = NULL;
     gb = spawn(argv_b, b_log);
     for (i = 0; i < 600 && !(a_done && b_done); ++i) {
-        a_done = a_done || waitpid(ga, &status_a, WNOHANG) == ga;
-        b_done = b_done || waitpid(gb, &status_b, WNOHANG) == gb;
+        a_done = a_done || reaped(ga, &status_a);
+        b_done = b_done || reaped(gb, &status_b);
         sleep_s(0.1);
     }
     if (!a_done) {
@@ -503,12 +539,26 @@ static void test_goal_superseded(void **state)
     assert_true(file_has(b_log, "REACHED"));
 }
 
+/* Stop, by PID, whatever the test started and did not stop. */
+static int stop_leftovers(void **state)
+{
+    int i;
+
+    (void)state;
+    for (i = 0; i < MAX_SPAWNED; ++i) {
+        if (g_spawned[i] > 0) {
+            (void)stop(g_spawned[i], SIGTERM);
+        }
+    }
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_sim_process),
-        cmocka_unit_test(test_goal_skips_malformed),
-        cmocka_unit_test(test_goal_superseded),
+        cmocka_unit_test_teardown(test_sim_process, stop_leftovers),
+        cmocka_unit_test_teardown(test_goal_skips_malformed, stop_leftovers),
+        cmocka_unit_test_teardown(test_goal_superseded, stop_leftovers),
     };
     const char *slash;
     size_t n;
