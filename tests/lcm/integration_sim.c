@@ -378,6 +378,27 @@ static void test_sim_process(void **state)
     stop(hub, SIGTERM);
 }
 
+/* Start imoabc-goal (next to this binary) on url towards goal "X,Y",
+ * giving up after timeout_s; its output in log, emptied first (a log left
+ * by an earlier run would be read before the child truncates it). */
+static pid_t spawn_goal(const char *url, const char *goal, const char *timeout_s,
+                        const char *log)
+{
+    char bin[700];
+    char *argv[8];
+    pid_t pid;
+
+    snprintf(bin, sizeof bin, "%s/../bin/imoabc-goal", g_dir);
+    assert_int_equal(access(bin, X_OK), 0);
+    (void)unlink(log);
+    argv[0] = bin; argv[1] = "--lcm-url"; argv[2] = (char *)(uintptr_t)url;
+    argv[3] = "--goal"; argv[4] = (char *)(uintptr_t)goal; argv[5] = "--timeout";
+    argv[6] = (char *)(uintptr_t)timeout_s; argv[7] = NULL;
+    pid = spawn(argv, log);
+    assert_true(pid > 0);
+    return pid;
+}
+
 /* Write a big-endian int32 into an encoded message. */
 static void put_be32(uint8_t *at, uint32_t v)
 {
@@ -389,8 +410,7 @@ static void put_be32(uint8_t *at, uint32_t v)
 
 static void test_goal_skips_malformed(void **state)
 {
-    char url[64], goal[700], hub_log[600], goal_log[600];
-    char *goal_argv[12];
+    char url[64], hub_log[600], goal_log[600];
     double x[2] = {20.0, 480.0}, y[2] = {250.0, 250.0};
     imoabc_pareto_path_t path;
     imoabc_pareto_set_t set;
@@ -405,14 +425,8 @@ static void test_goal_skips_malformed(void **state)
     }
     snprintf(hub_log, sizeof hub_log, "%s/integration_goal.hub.log", g_dir);
     snprintf(goal_log, sizeof goal_log, "%s/integration_goal.log", g_dir);
-    snprintf(goal, sizeof goal, "%s/../bin/imoabc-goal", g_dir);
-    assert_int_equal(access(goal, X_OK), 0);
     hub = start_hub(url, sizeof url, hub_log);
-    goal_argv[0] = goal; goal_argv[1] = "--lcm-url"; goal_argv[2] = url;
-    goal_argv[3] = "--goal"; goal_argv[4] = "480,250"; goal_argv[5] = "--timeout";
-    goal_argv[6] = "4"; goal_argv[7] = NULL;
-    goalp = spawn(goal_argv, goal_log);
-    assert_true(goalp > 0);
+    goalp = spawn_goal(url, "480,250", "4", goal_log);
     lc = lcm_create(url);
     assert_non_null(lc);
 
@@ -463,8 +477,8 @@ static void test_goal_skips_malformed(void **state)
 static void test_goal_superseded(void **state)
 {
     char url[64], bin[600], hub_log[600], map[600], sim_log[600], pd_log[600], a_log[600];
-    char b_log[600], goal_a[700], goal_b[700], sim[700], pd[700];
-    char *argv_a[12], *argv_b[12], *argv_sim[12], *argv_pd[8];
+    char b_log[600], sim[700], pd[700];
+    char *argv_sim[12], *argv_pd[8];
     pid_t hub, simp, pdp, ga, gb;
     int i, status_a = -1, status_b = -1, a_done = 0, b_done = 0;
     FILE *f;
@@ -482,13 +496,9 @@ static void test_goal_superseded(void **state)
     snprintf(b_log, sizeof b_log, "%s/integration_two.b.log", g_dir);
     snprintf(sim, sizeof sim, "%s/imoabc-sim", bin);
     snprintf(pd, sizeof pd, "%s/imoabc-plannerd", bin);
-    snprintf(goal_a, sizeof goal_a, "%s/imoabc-goal", bin);
-    snprintf(goal_b, sizeof goal_b, "%s/imoabc-goal", bin);
     /* A log left by an earlier run would be read before the child
      * truncates it. */
     (void)unlink(pd_log);
-    (void)unlink(a_log);
-    (void)unlink(b_log);
     f = fopen(map, "w");
     assert_non_null(f);
     fputs("imoabc-map 1\nname two-goals\nsize 500 500\nresolution 10\n"
@@ -505,17 +515,13 @@ static void test_goal_superseded(void **state)
     argv_sim[0] = sim; argv_sim[1] = "--map"; argv_sim[2] = map; argv_sim[3] = "--lcm-url";
     argv_sim[4] = url; argv_sim[5] = NULL;
     simp = spawn(argv_sim, sim_log);
-    argv_a[0] = goal_a; argv_a[1] = "--lcm-url"; argv_a[2] = url; argv_a[3] = "--goal";
-    argv_a[4] = "450,250"; argv_a[5] = "--timeout"; argv_a[6] = "60"; argv_a[7] = NULL;
-    ga = spawn(argv_a, a_log);
+    ga = spawn_goal(url, "450,250", "60", a_log);
     /* B once A's path is being followed. */
     for (i = 0; i < 200 && !file_has(a_log, "following"); ++i) {
         sleep_s(0.1);
     }
     assert_true(file_has(a_log, "following"));
-    argv_b[0] = goal_b; argv_b[1] = "--lcm-url"; argv_b[2] = url; argv_b[3] = "--goal";
-    argv_b[4] = "250,450"; argv_b[5] = "--timeout"; argv_b[6] = "60"; argv_b[7] = NULL;
-    gb = spawn(argv_b, b_log);
+    gb = spawn_goal(url, "250,450", "60", b_log);
     for (i = 0; i < 600 && !(a_done && b_done); ++i) {
         a_done = a_done || reaped(ga, &status_a);
         b_done = b_done || reaped(gb, &status_b);
