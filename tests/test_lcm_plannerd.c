@@ -459,6 +459,35 @@ static void test_deadline_returns_best_so_far(void **state)
     fx_free(f);
 }
 
+/* Heartbeats keep coming while a plan runs, with the state PLANNING: a
+ * client watching them must be able to tell a long plan from a dead
+ * daemon. 1000 iterations of 100 sources take over a hundred milliseconds
+ * here, ten and more heartbeat periods at 100 Hz; the assertion only
+ * needs one, so a faster machine passes too. */
+static void test_heartbeat_while_planning(void **state)
+{
+    imoabc_plannerd_options_t o;
+    imoabc_plan_request_t r;
+    fx_t *f;
+    (void)state;
+
+    fx_options(&o);
+    o.population = 100;
+    o.max_iterations = 1000;
+    o.status_rate_hz = 100.0;
+    f = fx_new(&o);
+    pub_map(f, &f->g, 1);
+    lt_request_default(&r, 10);
+    r.max_iterations = 1000;
+    r.follow = IMOABC_PLAN_REQUEST_T_FOLLOW_NONE;
+    pub_req(f, &r);
+    wait_sets(f, 1);
+    assert_int_equal(f->col.last_set->status, IMOABC_PARETO_SET_T_STATUS_DONE);
+    assert_int_equal(f->col.last_set->iterations, 1000);
+    assert_true(f->col.planning_heartbeats >= 1);
+    fx_free(f);
+}
+
 /* Closed loop: a stand-in robot driven by the published wheel speeds. */
 static void test_follow_replan_and_reach_goal(void **state)
 {
@@ -641,6 +670,7 @@ int main(void)
         cmocka_unit_test(test_unloadable_map_keeps_map),
         cmocka_unit_test(test_rejection_log_summary),
         cmocka_unit_test(test_deadline_returns_best_so_far),
+        cmocka_unit_test(test_heartbeat_while_planning),
         cmocka_unit_test(test_follow_replan_and_reach_goal),
         cmocka_unit_test(test_no_heap_in_planning_loop),
         cmocka_unit_test(test_create_rejects_bad_options),

@@ -593,10 +593,24 @@ static int64_t plan_deadline_us(const imoabc_plannerd_t *d, const imoabc_plan_re
     return (replan ? mono_us() : recv_us) + (int64_t)deadline_ms * 1000;
 }
 
+/* The heartbeat, when one is due. Called between planning steps too: a
+ * client that watches heartbeats to tell a live daemon from a dead one
+ * must not lose it during a long plan. */
+static void heartbeat_tick(imoabc_plannerd_t *d, int64_t now)
+{
+    if (now < d->next_status_us) {
+        return;
+    }
+    d->next_status_us = now + (int64_t)(1e6 / d->o.status_rate_hz);
+    publish_status(d, IMOABC_PLANNER_STATUS_T_EVENT_HEARTBEAT, 0, "", "");
+    log_window_close(d, now);
+}
+
 /* The planning loop: step until the planner is done, fails, or another
  * step would end past deadline_us (0: none; *hit_deadline is then set).
  * No heap, no receiving. While a replan runs the robot keeps being driven
- * along the old path on a dead-reckoned pose. Returns the last status. */
+ * along the old path on a dead-reckoned pose, and heartbeats keep their
+ * rate. Returns the last status. */
 static imoabc_status_t plan_loop(imoabc_plannerd_t *d, const imoabc_config_t *cfg,
                                  int64_t deadline_us, int *hit_deadline)
 {
@@ -621,6 +635,7 @@ static imoabc_status_t plan_loop(imoabc_plannerd_t *d, const imoabc_config_t *cf
             break;
         }
         control_tick(d, t_end);
+        heartbeat_tick(d, t_end);
     }
     if (d->o.plan_loop_hook != NULL) {
         d->o.plan_loop_hook(d->o.hook_user, 0);
@@ -1092,11 +1107,7 @@ static void do_work(imoabc_plannerd_t *d)
     }
     now = mono_us();
     control_tick(d, now);
-    if (now >= d->next_status_us) {
-        d->next_status_us = now + (int64_t)(1e6 / d->o.status_rate_hz);
-        publish_status(d, IMOABC_PLANNER_STATUS_T_EVENT_HEARTBEAT, 0, "", "");
-        log_window_close(d, now);
-    }
+    heartbeat_tick(d, now);
 }
 
 int imoabc_plannerd_spin(imoabc_plannerd_t *d, int timeout_ms)

@@ -53,6 +53,7 @@ typedef struct {
     int reconnected;
     int map_accepted;
     int replans;
+    int planning_heartbeats;         /* EVENT_HEARTBEAT with STATE_PLANNING */
     double plan_done_distance;       /* distance_to_goal of the last EVENT_PLAN_DONE */
     imoabc_planner_status_t last_status_fields; /* strings not kept */
     char last_reject_reason[256];    /* reason of the last EVENT_REJECTED */
