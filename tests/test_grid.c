@@ -203,37 +203,51 @@ static void test_inflation_radius(void **state)
     assert_int_equal(imoabc_grid_finalize(NULL, &inf), IMOABC_ERR_INVAL);
 }
 
-/* The distance transform against brute force over all blocked cells. */
-static void test_edt_brute_force(void **state)
+/* The distance transform of a w x h grid with count random blocked cells
+ * against brute force over all blocked cells. */
+static void edt_matches_brute_force(int w, int h, double res, int count, uint64_t seed)
 {
-    imoabc_grid_t g = make(23, 17, 0.5);
+    imoabc_grid_t g = make(w, h, res);
     imoabc_inflation_t inf;
     imoabc_rng_t rng;
     int i, x, y;
-    (void)state;
+
     imoabc_inflation_default(&inf);
-    imoabc_rng_seed(&rng, 7, 1);
-    for (i = 0; i < 30; ++i) {
-        assert_int_equal(imoabc_grid_set_cell(&g, (int32_t)imoabc_rng_below(&rng, 23),
-                                              (int32_t)imoabc_rng_below(&rng, 17), 1.0f, 1),
+    imoabc_rng_seed(&rng, seed, 1);
+    for (i = 0; i < count; ++i) {
+        assert_int_equal(imoabc_grid_set_cell(&g, (int32_t)imoabc_rng_below(&rng, (uint32_t)w),
+                                              (int32_t)imoabc_rng_below(&rng, (uint32_t)h), 1.0f, 1),
                          IMOABC_OK);
     }
     assert_int_equal(imoabc_grid_finalize(&g, &inf), IMOABC_OK);
-    for (y = 0; y < 17; ++y) {
-        for (x = 0; x < 23; ++x) {
+    for (y = 0; y < h; ++y) {
+        for (x = 0; x < w; ++x) {
             double best = 1e30;
             int bx, by;
-            for (by = 0; by < 17; ++by) {
-                for (bx = 0; bx < 23; ++bx) {
-                    if (g.blocked[by * 23 + bx]) {
-                        double d = hypot(bx - x, by - y) * 0.5;
+            for (by = 0; by < h; ++by) {
+                for (bx = 0; bx < w; ++bx) {
+                    if (g.blocked[by * w + bx]) {
+                        double d = hypot(bx - x, by - y) * res;
                         best = d < best ? d : best;
                     }
                 }
             }
-            close_to(g.clearance[y * 23 + x], best, 1e-5);
+            close_to(g.clearance[y * w + x], best, 1e-5);
         }
     }
+}
+
+/* Dense and sparse obstacles: with one or three blocked cells most columns
+ * hold none, and their cells' distances come through the rows alone. */
+static void test_edt_brute_force(void **state)
+{
+    (void)state;
+    edt_matches_brute_force(23, 17, 0.5, 30, 7);
+    edt_matches_brute_force(23, 17, 0.5, 1, 8);
+    edt_matches_brute_force(40, 9, 1.0, 3, 9);
+    edt_matches_brute_force(7, 61, 0.25, 3, 10);
+    edt_matches_brute_force(1, 33, 1.0, 2, 11);
+    edt_matches_brute_force(33, 1, 1.0, 2, 12);
 }
 
 static void test_edt_empty_map(void **state)

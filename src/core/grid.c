@@ -379,6 +379,13 @@ imoabc_status_t imoabc_inflation_from_radius(imoabc_inflation_t *inf, double rad
 /* Chebyshev distance (cells) to the nearest blocked cell, into dist, by the
  * two-pass chamfer with unit weights on all eight neighbours, which is
  * exact for the L-infinity metric. Values saturate at cap. */
+/* The smaller of two distances, which are never NaN: a compare, where
+ * fminf is a library call on the baseline x86-64 target. */
+static float min_dist(float a, float b)
+{
+    return b < a ? b : a;
+}
+
 static void chebyshev(const imoabc_grid_t *g, float *dist, float cap)
 {
     int32_t w = g->width, h = g->height, x, y;
@@ -388,16 +395,16 @@ static void chebyshev(const imoabc_grid_t *g, float *dist, float cap)
             size_t i = (size_t)y * (size_t)w + (size_t)x;
             float d = g->blocked[i] ? 0.0f : cap;
             if (y > 0) {
-                d = fminf(d, dist[i - (size_t)w] + 1.0f);
+                d = min_dist(d, dist[i - (size_t)w] + 1.0f);
                 if (x > 0) {
-                    d = fminf(d, dist[i - (size_t)w - 1u] + 1.0f);
+                    d = min_dist(d, dist[i - (size_t)w - 1u] + 1.0f);
                 }
                 if (x + 1 < w) {
-                    d = fminf(d, dist[i - (size_t)w + 1u] + 1.0f);
+                    d = min_dist(d, dist[i - (size_t)w + 1u] + 1.0f);
                 }
             }
             if (x > 0) {
-                d = fminf(d, dist[i - 1u] + 1.0f);
+                d = min_dist(d, dist[i - 1u] + 1.0f);
             }
             dist[i] = d;
         }
@@ -407,16 +414,16 @@ static void chebyshev(const imoabc_grid_t *g, float *dist, float cap)
             size_t i = (size_t)y * (size_t)w + (size_t)x;
             float d = dist[i];
             if (y + 1 < h) {
-                d = fminf(d, dist[i + (size_t)w] + 1.0f);
+                d = min_dist(d, dist[i + (size_t)w] + 1.0f);
                 if (x > 0) {
-                    d = fminf(d, dist[i + (size_t)w - 1u] + 1.0f);
+                    d = min_dist(d, dist[i + (size_t)w - 1u] + 1.0f);
                 }
                 if (x + 1 < w) {
-                    d = fminf(d, dist[i + (size_t)w + 1u] + 1.0f);
+                    d = min_dist(d, dist[i + (size_t)w + 1u] + 1.0f);
                 }
             }
             if (x + 1 < w) {
-                d = fminf(d, dist[i + 1u] + 1.0f);
+                d = min_dist(d, dist[i + 1u] + 1.0f);
             }
             dist[i] = d;
         }
@@ -552,17 +559,30 @@ static void distance_transform(imoabc_grid_t *g)
     int32_t w = g->width, h = g->height, x, y;
     float *col = g->scratch;
 
-    /* Columns: squared vertical distances (exact in float: at most 4095^2). */
-    for (x = 0; x < w; ++x) {
-        for (y = 0; y < h; ++y) {
-            l.f[y] = g->blocked[(size_t)y * (size_t)w + (size_t)x] ? 0.0 : EDT_INF;
-        }
-        edt_1d(l.f, h, l.d, l.v, l.z);
-        for (y = 0; y < h; ++y) {
-            col[(size_t)y * (size_t)w + (size_t)x] = (float)l.d[y];
+    /* Columns: in a binary column the squared distance transform is the
+     * square of the distance to the column's nearest blocked cell. A sweep
+     * down and a sweep up over whole rows find it for every column at
+     * once, in memory order; walking each column on its own touched a new
+     * cache line per cell and took most of a large map's finalize. Exact
+     * in float: whole cells, at most 4095, squares below 2^24; a column
+     * with no blocked cell keeps EDT_INF (adding 1 to it changes nothing). */
+    for (y = 0; y < h; ++y) {
+        const uint8_t *b = g->blocked + (size_t)y * (size_t)w;
+        float *c = col + (size_t)y * (size_t)w;
+        for (x = 0; x < w; ++x) {
+            c[x] = b[x] ? 0.0f : (y > 0 ? c[x - w] + 1.0f : (float)EDT_INF);
         }
     }
-    /* Rows. */
+    for (y = h - 2; y >= 0; --y) {
+        float *c = col + (size_t)y * (size_t)w;
+        for (x = 0; x < w; ++x) {
+            c[x] = min_dist(c[x], c[x + w] + 1.0f);
+        }
+    }
+    for (x = 0; x < w * h; ++x) {
+        col[x] = col[x] < (float)EDT_INF ? col[x] * col[x] : (float)EDT_INF;
+    }
+    /* Rows: the lower envelope of the columns' parabolas. */
     for (y = 0; y < h; ++y) {
         for (x = 0; x < w; ++x) {
             l.f[x] = (double)col[(size_t)y * (size_t)w + (size_t)x];
@@ -696,8 +716,10 @@ imoabc_status_t imoabc_grid_finalize(imoabc_grid_t *grid, const imoabc_inflation
             }
         }
         /* Quantise to multiples of 2^-20: sums of up to 2^32 such costs are
-         * exact in double, so safety values are order-independent. */
-        grid->cost[i] = (float)(floor((double)c * IMOABC_COST_QUANTUM + 0.5) / IMOABC_COST_QUANTUM);
+         * exact in double, so safety values are order-independent. c is in
+         * [0, 1], so truncation is floor (and no library call). */
+        grid->cost[i] = (float)((double)(int64_t)((double)c * IMOABC_COST_QUANTUM + 0.5) /
+                                IMOABC_COST_QUANTUM);
     }
     edge_wall(grid);
     grid->blocked_count = 0;
