@@ -8,7 +8,8 @@
  * --passes times, so a slow spell of a shared machine falls on every map
  * alike rather than on whichever map was running; the median is over all
  * passes. Then Map1 rasterized at 10, 5, 2 and 1 units a cell to show how
- * time grows with resolution. Writes a Markdown section to --out.
+ * time grows with resolution, and the time to build the grid of large
+ * indoor maps. Writes a Markdown section to --out.
  */
 #include <math.h>
 #include <stdio.h>
@@ -252,6 +253,69 @@ static int parse_count(const char *arg, int max)
     return e == arg || *e != '\0' || v < 1 || v > max ? -1 : (int)v;
 }
 
+/* An indoor map of side n cells at 0.05 units a cell: walls every 100
+ * cells, two cells thick, with a door in each wall span, and a block of
+ * furniture in every room. */
+static void indoor_map(imoabc_grid_t *g, int32_t n)
+{
+    int32_t x, y;
+
+    for (y = 0; y < n; ++y) {
+        for (x = 0; x < n; ++x) {
+            int32_t wall = (x % 100 < 2 && y % 100 > 30) || (y % 100 < 2 && x % 100 > 30);
+            int32_t furniture = x % 100 > 55 && x % 100 < 75 && y % 100 > 60 && y % 100 < 70;
+            if (wall || furniture) {
+                (void)imoabc_grid_set_cell(g, x, y, 1.0f, 1);
+            }
+        }
+    }
+}
+
+/* Building a map's grid: the daemon does it for every new map message,
+ * and cannot drive the robot meanwhile. */
+static int finalize_study(FILE *out)
+{
+    static const int32_t sides[3] = {512, 1024, 2048};
+    int k, r;
+
+    fprintf(out, "\n### Map loading\n\nBuilding a grid (`imoabc_grid_finalize`: robot cells, "
+                 "inflation, near masks, connectivity, the exact distance transform) for a robot "
+                 "of radius 4 cells, on synthetic indoor maps at 0.05 units a cell (walls every "
+                 "100 cells with doors, a piece of furniture in each room), as the daemon does "
+                 "for each new map message; median of 5 builds.\n\n");
+    fprintf(out, "| cells | median ms | ns a cell | grid bytes |\n|---|---|---|---|\n");
+    for (k = 0; k < 3; ++k) {
+        int32_t n = sides[k];
+        size_t bytes = imoabc_grid_size(n, n);
+        void *mem = malloc(bytes);
+        imoabc_grid_t g;
+        imoabc_inflation_t inf;
+        double ms[5], med;
+        if (mem == NULL ||
+            imoabc_grid_init(&g, n, n, 0.05, 0.0, 0.0, mem, bytes) != IMOABC_OK) {
+            free(mem);
+            return 0;
+        }
+        indoor_map(&g, n);
+        imoabc_inflation_default(&inf);
+        for (r = 0; r < 5; ++r) {
+            double t0 = now_ms();
+            if (imoabc_grid_set_robot_radius(&g, 0.2) != IMOABC_OK ||
+                imoabc_grid_finalize(&g, &inf) != IMOABC_OK) {
+                free(mem);
+                return 0;
+            }
+            ms[r] = now_ms() - t0;
+        }
+        free(mem);
+        med = quantile(ms, 5, 0.5);
+        fprintf(out, "| %dx%d | %.1f | %.0f | %zu |\n", (int)n, (int)n, med,
+                med * 1e6 / ((double)n * (double)n), bytes);
+        printf("finalize %dx%d: median %.1f ms\n", (int)n, (int)n, med);
+    }
+    return 1;
+}
+
 int main(int argc, char **argv)
 {
     const char *paths[MAX_MAPS];
@@ -353,6 +417,7 @@ int main(int argc, char **argv)
             close_map(&maps[k]);
         }
     }
+    ok = ok && finalize_study(out);
     fprintf(out, "\n");
     free(series);
     if (!ok) {
