@@ -15,9 +15,11 @@
  * footprint (imoabc_collision_sweep, grown by --fit-margin-m for the
  * tracker's deviation), the requested one is kept if it fits, else the
  * fitting path nearest the ideal point (the knee rule, eq. 3.1), and a
- * second request with the same seed asks the daemon to follow that index.
- * The planner is deterministic for a seed, map and start, so the second set
- * equals the first; the followed path is checked again all the same.
+ * second request with the same seed and the first one's start (not the
+ * robot's pose at that moment) asks the daemon to follow that index. The
+ * planner is deterministic for a seed, map and start, so without a deadline
+ * the second set equals the first; the followed path is checked again all
+ * the same.
  *
  * Exit status: 0 goal reached, 2 collision, 3 planner failure, 4 timeout,
  * 5 superseded (the daemon took up another client's request),
@@ -77,7 +79,8 @@ typedef struct {
     goal_opts_t o;
     int have_state, have_map, sent, acked, done, result, no_map;
     imoabc_robot_state_t rs;
-    double sent_t, start_x, start_y, driven, max_cross;
+    double sent_t, driven, max_cross;
+    double start_x, start_y, start_theta; /* the first request's start */
     double last_x, last_y;
     int64_t states, malformed;
     /* Fitting: phase 0 plans only, phase 1 follows the chosen index. */
@@ -575,10 +578,25 @@ static int send_request(goal_t *g, lcm_t *lc)
     memset(&r, 0, sizeof r);
     r.utime = imoabc_cli_utime_now();
     r.request_id = g->o.request_id;
-    r.start_from_robot = 1;
-    r.start_x = g->rs.x;
-    r.start_y = g->rs.y;
-    r.start_theta = g->rs.theta;
+    if (g->o.fit && g->phase == 1) {
+        /* The second run plans from the first run's start, not from where
+         * the robot is now: the robot may have moved since (the first
+         * request stopped any path it was on, and it brakes), and only the
+         * same start gives the same set, in which the index chosen is the
+         * path whose fit was checked. */
+        r.start_from_robot = 0;
+        r.start_x = g->start_x;
+        r.start_y = g->start_y;
+        r.start_theta = g->start_theta;
+    } else {
+        r.start_from_robot = 1;
+        r.start_x = g->rs.x;
+        r.start_y = g->rs.y;
+        r.start_theta = g->rs.theta;
+        g->start_x = g->rs.x;
+        g->start_y = g->rs.y;
+        g->start_theta = g->rs.theta;
+    }
     r.goal_x = g->o.goal_x;
     r.goal_y = g->o.goal_y;
     r.max_iterations = g->o.iterations;
@@ -596,8 +614,6 @@ static int send_request(goal_t *g, lcm_t *lc)
     g->sent = 1;
     g->sent_t = imoabc_cli_mono_s();
     g->no_map = 0;
-    g->start_x = g->rs.x;
-    g->start_y = g->rs.y;
     return imoabc_plan_request_t_publish(lc, g->o.ch_request, &r);
 }
 

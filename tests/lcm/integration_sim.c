@@ -46,6 +46,8 @@
 
 #include "imoabc_occupancy_map_t.h"
 #include "imoabc_pareto_set_t.h"
+#include "imoabc_plan_request_t.h"
+#include "imoabc_planner_status_t.h"
 #include "imoabc_robot_state_t.h"
 #include "imoabc_wheel_speeds_t.h"
 
@@ -399,6 +401,119 @@ static pid_t spawn_goal(const char *url, const char *goal, const char *timeout_s
     return pid;
 }
 
+/* The requests a test's stand-in daemon has heard. */
+typedef struct {
+    imoabc_plan_request_t req[4];
+    int n;
+} requests_t;
+
+static void on_request(const lcm_recv_buf_t *rbuf, const char *channel,
+                       const imoabc_plan_request_t *m, void *user)
+{
+    requests_t *r = (requests_t *)user;
+
+    (void)rbuf;
+    (void)channel;
+    if (r->n < 4) {
+        r->req[r->n++] = *m;
+    }
+}
+
+/* With --map, imoabc-goal first asks only for a plan, checks which path
+ * the body fits along, then asks the daemon to follow that path's index.
+ * The second request must plan from the first one's start, not from where
+ * the robot has got to meanwhile: only the same start gives the same set,
+ * in which the index means the path that was checked. Here the test plays
+ * the daemon and moves the robot between the two requests. */
+static void test_goal_follow_request_keeps_start(void **state)
+{
+    char url[64], hub_log[600], goal_log[600], map[600], bin[700];
+    char *argv[10];
+    double x[2] = {100.0, 400.0}, y[2] = {250.0, 250.0};
+    imoabc_pareto_path_t path;
+    imoabc_pareto_set_t set;
+    imoabc_planner_status_t st;
+    imoabc_robot_state_t rs;
+    imoabc_plan_request_t_subscription_t *sub;
+    requests_t heard;
+    pid_t hub, goalp;
+    lcm_t *lc;
+    int i, answered = 0;
+    FILE *f;
+
+    (void)state;
+    if (access(LCM_JAR, R_OK) != 0 || system("java -version >/dev/null 2>&1") != 0) {
+        skip();
+    }
+    snprintf(hub_log, sizeof hub_log, "%s/integration_keep.hub.log", g_dir);
+    snprintf(goal_log, sizeof goal_log, "%s/integration_keep.log", g_dir);
+    snprintf(map, sizeof map, "%s/integration_keep.map", g_dir);
+    snprintf(bin, sizeof bin, "%s/../bin/imoabc-goal", g_dir);
+    f = fopen(map, "w");
+    assert_non_null(f);
+    fputs("imoabc-map 1\nname open\nsize 500 500\nresolution 10\nstart 100 250\n"
+          "goal 400 250\n",
+          f);
+    fclose(f);
+    hub = start_hub(url, sizeof url, hub_log);
+    lc = lcm_create(url);
+    assert_non_null(lc);
+    memset(&heard, 0, sizeof heard);
+    sub = imoabc_plan_request_t_subscribe(lc, "IMOABC_PLAN_REQUEST", on_request, &heard);
+    assert_non_null(sub);
+    (void)unlink(goal_log);
+    argv[0] = bin; argv[1] = "--lcm-url"; argv[2] = url; argv[3] = "--map";
+    argv[4] = map; argv[5] = "--timeout"; argv[6] = "8"; argv[7] = NULL;
+    goalp = spawn(argv, goal_log);
+    assert_true(goalp > 0);
+
+    memset(&rs, 0, sizeof rs);
+    rs.x = 100.0;
+    rs.y = 250.0;
+    memset(&st, 0, sizeof st);
+    st.channel = "";
+    st.reason = "";
+    st.request_id = -1;
+    st.map_id = 1;
+    st.distance_to_goal = -1.0;
+    memset(&set, 0, sizeof set);
+    memset(&path, 0, sizeof path);
+    path.num_points = 2;
+    path.x = x;
+    path.y = y;
+    path.length = 300.0;
+    set.num_paths = 1;
+    set.paths = &path;
+    set.follow_index = -1;
+    set.status = IMOABC_PARETO_SET_T_STATUS_DONE;
+    for (i = 0; i < 80 && heard.n < 2; ++i) {
+        assert_int_equal(imoabc_robot_state_t_publish(lc, "IMOABC_ROBOT_STATE", &rs), 0);
+        assert_int_equal(imoabc_planner_status_t_publish(lc, "IMOABC_PLANNER_STATUS", &st), 0);
+        (void)lcm_handle_timeout(lc, 100);
+        if (heard.n == 1 && !answered) {
+            /* Plan only, as asked; then the robot moves on. */
+            assert_int_equal(heard.req[0].follow, IMOABC_PLAN_REQUEST_T_FOLLOW_NONE);
+            set.request_id = heard.req[0].request_id;
+            assert_int_equal(imoabc_pareto_set_t_publish(lc, "IMOABC_PARETO_SET", &set), 0);
+            answered = 1;
+            rs.x = 130.0;
+            rs.y = 262.0;
+        }
+    }
+    imoabc_plan_request_t_unsubscribe(lc, sub);
+    lcm_destroy(lc);
+    (void)stop(goalp, SIGTERM);
+    stop(hub, SIGTERM);
+    assert_int_equal(heard.n, 2);
+    assert_true(heard.req[0].start_from_robot == 1);
+    assert_true(heard.req[0].start_x == 100.0 && heard.req[0].start_y == 250.0);
+    assert_int_equal(heard.req[1].follow, IMOABC_PLAN_REQUEST_T_FOLLOW_INDEX);
+    assert_int_equal(heard.req[1].follow_index, 0);
+    assert_int_equal(heard.req[1].seed, heard.req[0].seed);
+    assert_true(heard.req[1].start_from_robot == 0);
+    assert_true(heard.req[1].start_x == 100.0 && heard.req[1].start_y == 250.0);
+}
+
 /* Write a big-endian int32 into an encoded message. */
 static void put_be32(uint8_t *at, uint32_t v)
 {
@@ -565,6 +680,7 @@ int main(int argc, char **argv)
         cmocka_unit_test_teardown(test_sim_process, stop_leftovers),
         cmocka_unit_test_teardown(test_goal_skips_malformed, stop_leftovers),
         cmocka_unit_test_teardown(test_goal_superseded, stop_leftovers),
+        cmocka_unit_test_teardown(test_goal_follow_request_keeps_start, stop_leftovers),
     };
     const char *slash;
     size_t n;
