@@ -248,6 +248,15 @@ static int file_has(const char *path, const char *needle)
  * checked may be taken before our hub binds it. The hub then logs a
  * BindException and keeps running; a hub that listens logs a "clients"
  * line each second. Wait for one or the other; on a loss, next port. */
+/* The tests that need a tcpq hub are skipped where LCM's Java hub cannot
+ * run (cmocka's skip() ends the test from here). */
+static void skip_without_hub(void)
+{
+    if (access(LCM_JAR, R_OK) != 0 || system("java -version >/dev/null 2>&1") != 0) {
+        skip();
+    }
+}
+
 static pid_t start_hub(char *url, size_t url_len, const char *hub_log)
 {
     char port_s[16];
@@ -306,9 +315,7 @@ static void test_sim_process(void **state)
     double x0, xs;
 
     (void)state;
-    if (access(LCM_JAR, R_OK) != 0 || system("java -version >/dev/null 2>&1") != 0) {
-        skip();
-    }
+    skip_without_hub();
     snprintf(hub_log, sizeof hub_log, "%s/integration_sim.hub.log", g_dir);
     snprintf(sim, sizeof sim, "%s/../bin/imoabc-sim", g_dir);
     assert_int_equal(access(sim, X_OK), 0);
@@ -442,9 +449,7 @@ static void test_goal_follow_request_keeps_start(void **state)
     FILE *f;
 
     (void)state;
-    if (access(LCM_JAR, R_OK) != 0 || system("java -version >/dev/null 2>&1") != 0) {
-        skip();
-    }
+    skip_without_hub();
     snprintf(hub_log, sizeof hub_log, "%s/integration_keep.hub.log", g_dir);
     snprintf(goal_log, sizeof goal_log, "%s/integration_keep.log", g_dir);
     snprintf(map, sizeof map, "%s/integration_keep.map", g_dir);
@@ -535,9 +540,7 @@ static void test_goal_skips_malformed(void **state)
     int len, i, status;
 
     (void)state;
-    if (access(LCM_JAR, R_OK) != 0 || system("java -version >/dev/null 2>&1") != 0) {
-        skip();
-    }
+    skip_without_hub();
     snprintf(hub_log, sizeof hub_log, "%s/integration_goal.hub.log", g_dir);
     snprintf(goal_log, sizeof goal_log, "%s/integration_goal.log", g_dir);
     hub = start_hub(url, sizeof url, hub_log);
@@ -599,9 +602,7 @@ static void test_goal_superseded(void **state)
     FILE *f;
 
     (void)state;
-    if (access(LCM_JAR, R_OK) != 0 || system("java -version >/dev/null 2>&1") != 0) {
-        skip();
-    }
+    skip_without_hub();
     snprintf(bin, sizeof bin, "%s/../bin", g_dir);
     snprintf(hub_log, sizeof hub_log, "%s/integration_two.hub.log", g_dir);
     snprintf(map, sizeof map, "%s/integration_two.map", g_dir);
