@@ -283,6 +283,60 @@ static void test_components(void **state)
     assert_int_equal(g.component_count, 2);
 }
 
+/* Components of random mazes against a flood fill written here: equal
+ * labels exactly within each 4-connected region of free cells, numbered
+ * 1, 2, ... in the order of each region's first cell, row by row. U-bends
+ * and spirals, where two runs of a row join only further down, are common
+ * at this density. */
+static void test_components_brute_force(void **state)
+{
+    static int32_t want[40 * 30], stack[40 * 30];
+    imoabc_inflation_t inf;
+    imoabc_rng_t rng;
+    int trial;
+    (void)state;
+
+    imoabc_inflation_default(&inf);
+    imoabc_rng_seed(&rng, 21, 3);
+    for (trial = 0; trial < 20; ++trial) {
+        int w = 5 + (int)imoabc_rng_below(&rng, 36), h = 1 + (int)imoabc_rng_below(&rng, 30);
+        imoabc_grid_t g = make(w, h, 1.0);
+        int i, label = 0;
+        for (i = 0; i < w * h; ++i) {
+            if (imoabc_rng_uniform(&rng) < 0.4) {
+                assert_int_equal(imoabc_grid_set_cell(&g, i % w, i / w, 1.0f, 1), IMOABC_OK);
+            }
+        }
+        assert_int_equal(imoabc_grid_finalize(&g, &inf), IMOABC_OK);
+        for (i = 0; i < w * h; ++i) {
+            want[i] = g.blocked[i] ? -1 : 0;
+        }
+        for (i = 0; i < w * h; ++i) {
+            int top = 0;
+            if (want[i] != 0) {
+                continue;
+            }
+            want[i] = ++label;
+            stack[top++] = i;
+            while (top > 0) {
+                int c = stack[--top], k;
+                int nb[4] = {c % w > 0 ? c - 1 : -1, c % w < w - 1 ? c + 1 : -1,
+                             c >= w ? c - w : -1, c + w < w * h ? c + w : -1};
+                for (k = 0; k < 4; ++k) {
+                    if (nb[k] >= 0 && want[nb[k]] == 0) {
+                        want[nb[k]] = label;
+                        stack[top++] = nb[k];
+                    }
+                }
+            }
+        }
+        assert_int_equal(g.component_count, label);
+        for (i = 0; i < w * h; ++i) {
+            assert_int_equal(g.component[i], want[i]);
+        }
+    }
+}
+
 static void test_point_queries(void **state)
 {
     imoabc_grid_t g;
@@ -459,6 +513,7 @@ int main(void)
         cmocka_unit_test(test_polygon_errors),   cmocka_unit_test(test_inflation_layers),
         cmocka_unit_test(test_inflation_radius), cmocka_unit_test(test_edt_brute_force),
         cmocka_unit_test(test_edt_empty_map),    cmocka_unit_test(test_components),
+        cmocka_unit_test(test_components_brute_force),
         cmocka_unit_test(test_point_queries),    cmocka_unit_test(test_robot_radius),
         cmocka_unit_test(test_edge_wall),
         cmocka_unit_test(test_point_kind),

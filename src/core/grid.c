@@ -462,42 +462,64 @@ static void near_masks(imoabc_grid_t *g)
 
 /* ---- connectivity ------------------------------------------------------ */
 
-/* Label the 4-connected components of free cells (breadth-first, the
- * queue in the scratch layer). A feasible segment visits a chain of free
- * cells that share edges, so two points in different components can never
- * be joined: this is the planner's fast "no path exists" test. */
+/* The root of cell c's set: the smallest cell index in it. Path halving
+ * keeps the chains short; each step at least halves the distance to the
+ * root, and indices only decrease towards it, so the loop ends. */
+static int32_t set_root(int32_t *parent, int32_t c)
+{
+    while (parent[c] != c) {
+        parent[c] = parent[parent[c]];
+        c = parent[c];
+    }
+    return c;
+}
+
+/* Join the sets of free cells a and b under the smaller root. */
+static void set_join(int32_t *parent, int32_t a, int32_t b)
+{
+    int32_t ra = set_root(parent, a), rb = set_root(parent, b);
+
+    if (ra < rb) {
+        parent[rb] = ra;
+    } else {
+        parent[ra] = rb;
+    }
+}
+
+/* Label the 4-connected components of free cells. A feasible segment
+ * visits a chain of free cells that share edges, so two points in
+ * different components can never be joined: this is the planner's fast
+ * "no path exists" test. Two passes in memory order (union-find over the
+ * left and lower neighbours, the sets in the scratch layer; then labels):
+ * a breadth-first fill jumped between rows and missed the cache on large
+ * maps. Components are numbered 1, 2, ... in the order of their first
+ * cell, row by row, as a fill seeded row by row numbers them. */
 static void label_components(imoabc_grid_t *g)
 {
-    int32_t *queue = (int32_t *)(void *)g->scratch;
-    int32_t w = g->width, h = g->height;
-    int32_t n = w * h, i, label = 0;
+    int32_t *parent = (int32_t *)(void *)g->scratch;
+    int32_t w = g->width, n = g->width * g->height, i, label = 0;
 
     for (i = 0; i < n; ++i) {
-        g->component[i] = g->blocked[i] ? -1 : 0;
-    }
-    for (i = 0; i < n; ++i) {
-        int32_t head = 0, tail = 0;
-        if (g->component[i] != 0) {
+        parent[i] = i;
+        if (g->blocked[i]) {
             continue;
         }
-        ++label;
-        g->component[i] = label;
-        queue[tail++] = i;
-        /* Each cell enters the queue once: tail <= n bounds the loop. */
-        while (head < tail) {
-            int32_t c = queue[head++], x = c % w, y = c / w, k;
-            int32_t nb[4];
-            nb[0] = x > 0 ? c - 1 : -1;
-            nb[1] = x + 1 < w ? c + 1 : -1;
-            nb[2] = y > 0 ? c - w : -1;
-            nb[3] = y + 1 < h ? c + w : -1;
-            for (k = 0; k < 4; ++k) {
-                if (nb[k] >= 0 && g->component[nb[k]] == 0) {
-                    g->component[nb[k]] = label;
-                    queue[tail++] = nb[k];
-                }
-            }
+        if (i % w > 0 && !g->blocked[i - 1]) {
+            set_join(parent, i, i - 1);
         }
+        if (i >= w && !g->blocked[i - w]) {
+            set_join(parent, i, i - w);
+        }
+    }
+    for (i = 0; i < n; ++i) {
+        int32_t r;
+        if (g->blocked[i]) {
+            g->component[i] = -1;
+            continue;
+        }
+        /* The root is the set's first cell, so it is labelled first. */
+        r = set_root(parent, i);
+        g->component[i] = r == i ? ++label : g->component[r];
     }
     g->component_count = label;
 }
