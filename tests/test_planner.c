@@ -256,6 +256,71 @@ static void test_seed(void **state)
     assert_int_equal(imoabc_planner_seed(&pl, seeds, 1, &accepted), IMOABC_ERR_STATE);
 }
 
+/* Seeding may come in several calls before the first step; a path with a
+ * point that is not finite refuses the whole call, and nothing of it is
+ * taken. */
+static void test_seed_calls(void **state)
+{
+    imoabc_grid_t g = two_routes();
+    imoabc_config_t cfg = small_config(4);
+    imoabc_t pl;
+    imoabc_path_t seeds[2];
+    int32_t accepted = -1;
+    (void)state;
+    seeds[0].count = 2; /* straight through the block */
+    seeds[0].pt[0] = P(20, 100);
+    seeds[0].pt[1] = P(280, 100);
+    seeds[1].count = 4;
+    seeds[1].pt[0] = P(20, 100);
+    seeds[1].pt[1] = P(60, 185);
+    seeds[1].pt[2] = P(240, 185);
+    seeds[1].pt[3] = P(280, 100);
+    assert_int_equal(imoabc_planner_init(&pl, &cfg, &g, P(20, 100), P(280, 100), planbuf,
+                                         sizeof planbuf),
+                     IMOABC_OK);
+    assert_int_equal(imoabc_planner_seed(&pl, seeds, 1, &accepted), IMOABC_OK);
+    assert_int_equal(accepted, 0);
+    seeds[1].pt[2].x = NAN;
+    assert_int_equal(imoabc_planner_seed(&pl, seeds + 1, 1, &accepted), IMOABC_ERR_INVAL);
+    assert_int_equal(pl.filled, 0);
+    seeds[1].pt[2].x = 240.0;
+    accepted = -1;
+    assert_int_equal(imoabc_planner_seed(&pl, seeds + 1, 1, &accepted), IMOABC_OK);
+    assert_int_equal(accepted, 1);
+    assert_int_equal(pl.filled, 1);
+    assert_int_equal(imoabc_planner_step(&pl), IMOABC_OK);
+    assert_int_equal(imoabc_planner_seed(&pl, seeds + 1, 1, &accepted), IMOABC_ERR_STATE);
+}
+
+/* A failed init leaves no run behind, not the one before it: stepping
+ * that one on would use memory its caller may already have freed. */
+static void test_failed_init_drops_run(void **state)
+{
+    imoabc_grid_t g = two_routes();
+    imoabc_config_t cfg = small_config(4);
+    imoabc_t pl;
+    imoabc_result_t r;
+    imoabc_path_t seed;
+    int32_t accepted;
+    (void)state;
+    memset(&pl, 0, sizeof pl);
+    assert_int_equal(imoabc_planner_step(&pl), IMOABC_ERR_STATE);
+    assert_int_equal(imoabc_planner_result(&pl, &r), IMOABC_ERR_STATE);
+    assert_int_equal(imoabc_planner_init(&pl, &cfg, &g, P(20, 100), P(280, 100), planbuf,
+                                         sizeof planbuf),
+                     IMOABC_OK);
+    assert_int_equal(imoabc_planner_step(&pl), IMOABC_OK);
+    /* (150, 100) lies in the block between the two routes. */
+    assert_int_equal(imoabc_planner_init(&pl, &cfg, &g, P(20, 100), P(150, 100), planbuf,
+                                         sizeof planbuf),
+                     IMOABC_ERR_BLOCKED);
+    assert_int_equal(imoabc_planner_step(&pl), IMOABC_ERR_STATE);
+    assert_int_equal(imoabc_planner_result(&pl, &r), IMOABC_ERR_STATE);
+    seed.count = 0;
+    assert_int_equal(imoabc_planner_seed(&pl, &seed, 0, &accepted), IMOABC_ERR_STATE);
+    assert_int_equal(imoabc_planner_run(&pl), IMOABC_ERR_STATE);
+}
+
 static void test_no_heap_in_step(void **state)
 {
     imoabc_grid_t g = two_routes();
@@ -433,6 +498,7 @@ int main(void)
         cmocka_unit_test(test_two_routes_front), cmocka_unit_test(test_open_field),
         cmocka_unit_test(test_deterministic),    cmocka_unit_test(test_ablations),
         cmocka_unit_test(test_anytime),          cmocka_unit_test(test_seed),
+        cmocka_unit_test(test_seed_calls),       cmocka_unit_test(test_failed_init_drops_run),
         cmocka_unit_test(test_no_heap_in_step),  cmocka_unit_test(test_robot_radius),
         cmocka_unit_test(test_errors),           cmocka_unit_test(test_sources_match_their_points),
     };

@@ -108,6 +108,7 @@ typedef struct {
     imoabc_progress_t progress;
     int32_t filled;          /* sources in the population so far */
     int32_t seeded;          /* of which came from imoabc_planner_seed */
+    int32_t stepped;         /* a step has run since init */
     int32_t probed;          /* the two probe solutions of 3.2 exist */
     int32_t at_rrt, at_seg;  /* AT_i of eq. 3.2 for RRT and segmentation */
     int32_t rrt_made, seg_made;
@@ -145,21 +146,28 @@ imoabc_status_t imoabc_workspace_size(const imoabc_config_t *cfg, int32_t width,
 /* Prepare a run from start to goal on a finalized grid. Errors: INVAL,
  * CAPACITY, NOMEM (len too small), OUTSIDE / BLOCKED (start or goal), STATE
  * (grid not finalized), NO_PATH (start and goal lie in different free regions,
- * so no collision-free path exists). INVAL also when start equals goal. */
+ * so no collision-free path exists). INVAL also when start equals goal.
+ * After any error pl holds no run (an earlier one on it is dropped): seed,
+ * step and result return STATE until an init succeeds. */
 imoabc_status_t imoabc_planner_init(imoabc_t *pl, const imoabc_config_t *cfg,
                                     const imoabc_grid_t *grid, imoabc_point_t start,
                                     imoabc_point_t goal, void *buf, size_t len);
 
 /* Seed the run with known feasible paths (e.g. the archive of a previous run
- * on an earlier map). Call after init and before the first step. Paths that
- * collide on the current grid are skipped; *accepted counts the others.
- * Errors: INVAL, STATE (already stepped). */
+ * on an earlier map). Call after init and before the first step, once or
+ * more (until the population is full). Each path's ends are moved to the
+ * run's start and goal. Paths with fewer than 2 or more than
+ * IMOABC_MAX_PATH_POINTS points, and paths that collide on the current
+ * grid, are skipped; *accepted counts the others. Errors: INVAL (NULL, a
+ * negative count, or a point that is not finite: then nothing is seeded),
+ * STATE (no successful init, or already stepped). */
 imoabc_status_t imoabc_planner_seed(imoabc_t *pl, const imoabc_path_t *paths, int32_t count,
                                     int32_t *accepted);
 
 /* One unit of work (see above). Returns OK while more work remains, DONE
  * after the last iteration, NO_PATH when initialisation could not find a
- * single collision-free path (the goal is unreachable for the RRT bound). */
+ * single collision-free path (the goal is unreachable for the RRT bound),
+ * INVAL for NULL, STATE without a successful init. */
 imoabc_status_t imoabc_planner_step(imoabc_t *pl);
 
 /* Run until done. Equivalent to stepping until the status is not OK. */
@@ -168,7 +176,7 @@ imoabc_status_t imoabc_planner_run(imoabc_t *pl);
 /* Current phase (IMOABC_PHASE_INIT for NULL). */
 imoabc_phase_t imoabc_planner_phase(const imoabc_t *pl);
 
-/* The archive so far. Errors: INVAL. */
+/* The archive so far. Errors: INVAL (NULL), STATE (no successful init). */
 imoabc_status_t imoabc_planner_result(imoabc_t *pl, imoabc_result_t *res);
 
 #endif /* IMOABC_PLANNER_H */

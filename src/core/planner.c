@@ -276,7 +276,13 @@ imoabc_status_t imoabc_planner_init(imoabc_t *pl, const imoabc_config_t *cfg,
     unsigned char *base;
     double st_len, diag;
 
-    if (pl == NULL || cfg == NULL || grid == NULL || buf == NULL) {
+    if (pl == NULL) {
+        return IMOABC_ERR_INVAL;
+    }
+    /* Not initialised until this call succeeds: a failed re-init must not
+     * leave the old run steppable over memory the caller may free. */
+    pl->grid = NULL;
+    if (cfg == NULL || grid == NULL || buf == NULL) {
         return IMOABC_ERR_INVAL;
     }
     st = imoabc_config_check(cfg);
@@ -294,13 +300,13 @@ imoabc_status_t imoabc_planner_init(imoabc_t *pl, const imoabc_config_t *cfg,
     }
     base = imoabc_align_ptr(buf) - IMOABC_ALIGN;
     pl->cfg = *cfg;
-    pl->grid = grid;
     pl->start = start;
     pl->goal = goal;
     imoabc_rng_seed(&pl->rng, cfg->seed, 0x1b8ffa35u);
     imoabc_progress_start(&pl->progress);
     pl->filled = 0;
     pl->seeded = 0;
+    pl->stepped = 0;
     pl->probed = 0;
     pl->rrt_made = 0;
     pl->seg_made = 0;
@@ -331,6 +337,7 @@ imoabc_status_t imoabc_planner_init(imoabc_t *pl, const imoabc_config_t *cfg,
         n = n < 3.0 ? 3.0 : (n > 30.0 ? 30.0 : n);
         pl->seg_lines = (int32_t)n;
     }
+    pl->grid = grid; /* initialised */
     return IMOABC_OK;
 }
 
@@ -342,8 +349,17 @@ imoabc_status_t imoabc_planner_seed(imoabc_t *pl, const imoabc_path_t *paths, in
     if (pl == NULL || (paths == NULL && count > 0) || count < 0 || accepted == NULL) {
         return IMOABC_ERR_INVAL;
     }
-    if (pl->progress.phase != IMOABC_PHASE_INIT || pl->filled > 0 || pl->front.evaluations > 0) {
+    if (pl->grid == NULL || pl->stepped) {
         return IMOABC_ERR_STATE;
+    }
+    /* All or nothing: a bad point refuses the call before any path is taken. */
+    for (i = 0; i < count; ++i) {
+        int32_t k;
+        for (k = 0; k < paths[i].count && k < IMOABC_MAX_PATH_POINTS; ++k) {
+            if (!isfinite(paths[i].pt[k].x) || !isfinite(paths[i].pt[k].y)) {
+                return IMOABC_ERR_INVAL;
+            }
+        }
     }
     for (i = 0; i < count && pl->filled < pl->cfg.population; ++i) {
         imoabc_path_t *p = &pl->pop[pl->filled].path;
@@ -362,6 +378,10 @@ imoabc_status_t imoabc_planner_seed(imoabc_t *pl, const imoabc_path_t *paths, in
             continue;
         }
         if (st != IMOABC_OK) {
+            /* Not the path's fault (the points are finite): the paths taken
+             * so far stay, and are counted. */
+            pl->seeded = pl->filled;
+            *accepted = n;
             return st;
         }
         pl->pop[pl->filled].trials = 0;
@@ -726,9 +746,13 @@ imoabc_status_t imoabc_planner_step(imoabc_t *pl)
 {
     imoabc_status_t st;
 
-    if (pl == NULL || pl->grid == NULL) {
+    if (pl == NULL) {
         return IMOABC_ERR_INVAL;
     }
+    if (pl->grid == NULL) {
+        return IMOABC_ERR_STATE;
+    }
+    pl->stepped = 1;
     st = imoabc_progress_gate(&pl->progress);
     if (st != IMOABC_OK) {
         return st;
@@ -763,8 +787,11 @@ imoabc_phase_t imoabc_planner_phase(const imoabc_t *pl)
 
 imoabc_status_t imoabc_planner_result(imoabc_t *pl, imoabc_result_t *res)
 {
-    if (pl == NULL || res == NULL || pl->grid == NULL) {
+    if (pl == NULL || res == NULL) {
         return IMOABC_ERR_INVAL;
+    }
+    if (pl->grid == NULL) {
+        return IMOABC_ERR_STATE;
     }
     return imoabc_front_result(&pl->front, pl->progress.iteration,
                                pl->progress.phase != IMOABC_PHASE_INIT, res);
