@@ -595,7 +595,11 @@ static void say_plan_failure(const options_t *o, const world_t *w, imoabc_status
         const char *why = !imoabc_grid_connected(&w->grid, o->start, o->goal)
                               ? ": no free region holds both"
                           : hit_deadline ? " before the deadline"
-                                         : "";
+                          : strcmp(o->algo, "boa") == 0
+                              ? " on its graph of cell centres (8-connected, no corner cutting); "
+                                "a free path may still exist off that graph"
+                              : " within its budget; a path may still exist (try more --iters, "
+                                "--pop or another --seed)";
         fprintf(stderr, "imoabc-plan: %s: %s found no collision-free path from (%.9g, %.9g) to "
                 "(%.9g, %.9g)%s\n", o->map, algo_label(o->algo), o->start.x, o->start.y,
                 o->goal.x, o->goal.y, why);

@@ -614,6 +614,70 @@ static void test_corridor(void **state)
     assert_true(fabs(checker_path_safety(&fx->grid, &fx->front[0]) - 2.25) < 1e-6);
 }
 
+/* Distance from (px, py) to the nearest obstacle cell (IMOABC_CELL_OBSTACLE,
+ * not the robot's cells) or the map's edge, map units, by brute force. */
+static double clearance_brute(const imoabc_grid_t *g, double px, double py)
+{
+    double best = fmin(fmin(px, py), fmin(g->width * g->resolution - px,
+                                          g->height * g->resolution - py));
+    int32_t x, y;
+
+    for (y = 0; y < g->height; ++y) {
+        for (x = 0; x < g->width; ++x) {
+            if (g->blocked[y * g->width + x] == IMOABC_CELL_OBSTACLE) {
+                double x0 = x * g->resolution, y0 = y * g->resolution;
+                double dx = fmax(fmax(x0 - px, px - (x0 + g->resolution)), 0.0);
+                double dy = fmax(fmax(y0 - py, py - (y0 + g->resolution)), 0.0);
+                best = fmin(best, hypot(dx, dy));
+            }
+        }
+    }
+    return best;
+}
+
+/* A robot radius whose fraction of a cell is more than a half (0.6 cells
+ * here, and 1.7): a free cell's centre next to an obstacle or the edge is
+ * then within the radius of it, and so is a move along such cells. Every
+ * path of the front must keep the radius, checked by sampling against the
+ * obstacles themselves; the search once ignored the fraction and returned
+ * paths that failed the library's own check. */
+static void test_robot_radius_fraction(void **state)
+{
+    static const double radii[2] = {0.6, 1.7};
+    fixture_t *fx = *state;
+    int32_t count, r, i, k;
+
+    for (r = 0; r < 2; ++r) {
+        imoabc_status_t st;
+        free(fx->grid_buf);
+        /* Over a wall from below, then down before a wall from above. */
+        fx_grid(fx, 18, 12, 1.0);
+        assert_int_equal(imoabc_grid_add_rect(&fx->grid, 6, 0, 8, 6), IMOABC_OK);
+        assert_int_equal(imoabc_grid_add_rect(&fx->grid, 13, 7, 14, 12), IMOABC_OK);
+        assert_int_equal(imoabc_grid_set_robot_radius(&fx->grid, radii[r]), IMOABC_OK);
+        fx_finalize(fx);
+        fx_alloc_boa(fx);
+        st = imoabc_boa_init(&fx->boa, &fx->cfg, &fx->grid, centre(&fx->grid, 2, 2), centre(&fx->grid, 15, 2),
+                             fx->boa_buf, fx->boa_len);
+        assert_int_equal(st, IMOABC_OK);
+        assert_int_equal(imoabc_boa_run(&fx->boa), IMOABC_ERR_DONE);
+        assert_int_equal(imoabc_boa_front(&fx->boa, fx->front, FRONT_CAP, &count), IMOABC_OK);
+        assert_true(count >= 1);
+        for (i = 0; i < count; ++i) {
+            const imoabc_path_t *p = &fx->front[i];
+            for (k = 0; k + 1 < p->count; ++k) {
+                int32_t j;
+                for (j = 0; j <= 200; ++j) {
+                    double t = j / 200.0;
+                    double x = p->pt[k].x + t * (p->pt[k + 1].x - p->pt[k].x);
+                    double y = p->pt[k].y + t * (p->pt[k + 1].y - p->pt[k].y);
+                    assert_true(clearance_brute(&fx->grid, x, y) >= radii[r] - 1e-9);
+                }
+            }
+        }
+    }
+}
+
 /* An open field: every shortest octile path is also the cheapest, so the
  * front is one point, whatever the uniform cost. */
 static void test_open_field(void **state)
@@ -1020,6 +1084,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_bruteforce_tiny, setup, teardown),
         cmocka_unit_test_setup_teardown(test_label_correcting, setup, teardown),
         cmocka_unit_test_setup_teardown(test_corridor, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_robot_radius_fraction, setup, teardown),
         cmocka_unit_test_setup_teardown(test_open_field, setup, teardown),
         cmocka_unit_test_setup_teardown(test_two_routes, setup, teardown),
         cmocka_unit_test_setup_teardown(test_exact_endpoints, setup, teardown),

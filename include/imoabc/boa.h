@@ -7,7 +7,10 @@
  * needs both side cells free (no corner cutting), which matches the
  * conservative collision rule of path.h: the segment between two diagonal
  * cell centres touches the closures of all four cells around their shared
- * corner.
+ * corner. For a robot radius whose fraction of a cell (grid->margin) is
+ * above one half, a cell whose centre is not free (next to an obstacle or
+ * the map's edge) and a move whose segment is not free are left out too,
+ * tested by path.h's rule itself, so every path returned passes it.
  *
  * Objectives of a cell path c0 (start cell), c1, ..., ck (goal cell):
  *   length = (straight moves + sqrt 2 * diagonal moves) * resolution, map units;

@@ -232,19 +232,42 @@ static int64_t cell_cost_q(const imoabc_grid_t *grid, int32_t c)
     return (int64_t)(v * IMOABC_BOA_COST_SCALE + 0.5);
 }
 
+static imoabc_point_t cell_centre(const imoabc_grid_t *grid, int32_t c)
+{
+    imoabc_point_t p;
+
+    p.x = grid->origin_x + ((double)(c % grid->width) + 0.5) * grid->resolution;
+    p.y = grid->origin_y + ((double)(c / grid->width) + 0.5) * grid->resolution;
+    return p;
+}
+
+/* A robot's radius of k whole cells and a fraction f (grid->margin) blocks
+ * the cells within k of an obstacle and keeps f from the rest. Up to half
+ * a cell, f leaves every free cell's centre, and every move between the
+ * centres of free cells allowed below, free too. Beyond it, a centre next
+ * to an obstacle or the map's edge lies within f of it, and so may a move:
+ * then both are tested by the rule of path.h itself. */
+#define BOA_MARGIN_EXACT 0.5
+
 static int32_t cell_free(const imoabc_grid_t *grid, int32_t cx, int32_t cy)
 {
+    int32_t c;
+
     if (cx < 0 || cy < 0 || cx >= grid->width || cy >= grid->height) {
         return 0;
     }
-    return grid->blocked[cy * grid->width + cx] == 0;
+    c = cy * grid->width + cx;
+    return grid->blocked[c] == 0 &&
+           (grid->margin < BOA_MARGIN_EXACT || imoabc_grid_point_free(grid, cell_centre(grid, c)));
 }
 
 /* Neighbour of cell (cx, cy) in direction k, or -1 when the move is not
- * allowed: outside, blocked, or a diagonal whose side cells are not free. */
+ * allowed: outside, blocked, a diagonal whose side cells are not free, or
+ * (with a margin beyond half a cell) a move that collides. */
 static int32_t neighbour(const imoabc_grid_t *grid, int32_t cx, int32_t cy, int32_t k)
 {
     int32_t nx = cx + k_dx[k], ny = cy + k_dy[k];
+    int32_t c = cy * grid->width + cx, n = ny * grid->width + nx;
 
     if (!cell_free(grid, nx, ny)) {
         return -1;
@@ -252,7 +275,11 @@ static int32_t neighbour(const imoabc_grid_t *grid, int32_t cx, int32_t cy, int3
     if (k >= 4 && (!cell_free(grid, nx, cy) || !cell_free(grid, cx, ny))) {
         return -1;
     }
-    return ny * grid->width + nx;
+    if (grid->margin >= BOA_MARGIN_EXACT &&
+        !imoabc_segment_free(grid, cell_centre(grid, c), cell_centre(grid, n))) {
+        return -1;
+    }
+    return n;
 }
 
 /* ---- backward Dijkstra (indexed binary heap on cells) -------------------- */
@@ -689,15 +716,6 @@ imoabc_status_t imoabc_boa_solution_cells(const imoabc_boa_t *boa, int32_t index
         node = boa->nodes[node].parent;
     }
     return IMOABC_OK;
-}
-
-static imoabc_point_t cell_centre(const imoabc_grid_t *grid, int32_t c)
-{
-    imoabc_point_t p;
-
-    p.x = grid->origin_x + ((double)(c % grid->width) + 0.5) * grid->resolution;
-    p.y = grid->origin_y + ((double)(c / grid->width) + 0.5) * grid->resolution;
-    return p;
 }
 
 /* 1 when p lies on segment a-b (within a tolerance relative to the cell
