@@ -14,6 +14,8 @@
 #include <string.h>
 #include <time.h>
 
+#include <sys/stat.h>
+
 #include "imoabc/boa.h"
 #include "imoabc/imoabc.h"
 #include "imoabc/mapio.h"
@@ -105,6 +107,68 @@ static int fail(int code, const char *fmt, ...)
     va_end(ap);
     fputc('\n', stderr);
     return code;
+}
+
+/* Where a file is, for telling two names of one file apart: the device
+ * and inode of the file when it exists, else those of its directory and
+ * its last name. Returns 0 when neither can be found. */
+typedef struct {
+    dev_t dev;
+    ino_t ino;
+    const char *base; /* NULL when the file exists */
+} file_id_t;
+
+static int file_id(const char *path, file_id_t *id)
+{
+    struct stat st;
+    char dir[1024];
+    const char *slash = strrchr(path, '/');
+    size_t n;
+
+    if (stat(path, &st) == 0) {
+        id->dev = st.st_dev;
+        id->ino = st.st_ino;
+        id->base = NULL;
+        return 1;
+    }
+    n = slash == NULL ? 0 : (size_t)(slash - path);
+    if (n >= sizeof dir) {
+        return 0;
+    }
+    if (slash == NULL) {
+        strcpy(dir, ".");
+    } else {
+        memcpy(dir, path, n);
+        dir[n] = '\0';
+        if (n == 0) {
+            strcpy(dir, "/");
+        }
+    }
+    if (stat(dir, &st) != 0) {
+        return 0;
+    }
+    id->dev = st.st_dev;
+    id->ino = st.st_ino;
+    id->base = slash == NULL ? path : slash + 1;
+    return 1;
+}
+
+/* 1 when a and b name one file: the same name, the same existing file (as
+ * through a link or another path), or the same name in the same directory. */
+static int same_file(const char *a, const char *b)
+{
+    file_id_t ia, ib;
+
+    if (strcmp(a, b) == 0) {
+        return 1;
+    }
+    if (!file_id(a, &ia) || !file_id(b, &ib) || ia.dev != ib.dev || ia.ino != ib.ino) {
+        return 0;
+    }
+    if (ia.base == NULL || ib.base == NULL) {
+        return ia.base == ib.base;
+    }
+    return strcmp(ia.base, ib.base) == 0;
 }
 
 /* Returns 0 on success, else an exit code (after printing the reason). */
@@ -253,13 +317,26 @@ static int parse_args(int argc, char **argv, options_t *o)
         return fail(EXIT_USAGE, "--map FILE is required (see --help)");
     }
     {
-        /* Output names are checked here, before any planning or writing. */
+        /* Output names are checked here, before any planning or writing:
+         * none may be empty, name an input, or name another output. */
         const char *outs[4] = {o->front_csv, o->paths_csv, o->hv_csv, o->png};
         static const char *const names[4] = {"--front-csv", "--paths-csv", "--hv-csv", "--png"};
-        int k;
+        int k, j;
         for (k = 0; k < 4; ++k) {
-            if (outs[k] != NULL && outs[k][0] == '\0') {
+            if (outs[k] == NULL) {
+                continue;
+            }
+            if (outs[k][0] == '\0') {
                 return fail(EXIT_USAGE, "%s wants a file name, got ''", names[k]);
+            }
+            if (same_file(outs[k], o->map) || (o->scen != NULL && same_file(outs[k], o->scen))) {
+                return fail(EXIT_USAGE, "%s %s would overwrite an input", names[k], outs[k]);
+            }
+            for (j = 0; j < k; ++j) {
+                if (outs[j] != NULL && same_file(outs[j], outs[k])) {
+                    return fail(EXIT_USAGE, "%s and %s name the same file, %s", names[j],
+                                names[k], outs[k]);
+                }
             }
         }
     }
@@ -733,18 +810,48 @@ static void print_summary(const options_t *o, const world_t *w, const outcome_t 
            out->hit_deadline ? " (deadline reached)" : "");
 }
 
-/* The files the options ask for. Returns 0 or the exit code, having said
- * why. */
+/* Remove the outputs of a run that failed part way: a half-written CSV
+ * would read as a short result, and the files written before it belong to
+ * a run that did not finish. */
+static void remove_outputs(const char *const *written, int n)
+{
+    int k;
+
+    for (k = 0; k < n; ++k) {
+        (void)remove(written[k]);
+    }
+}
+
+/* The files the options ask for, all or none. Returns 0 or the exit code,
+ * having said why. */
 static int write_outputs(const options_t *o, const world_t *w, const outcome_t *out)
 {
-    if (o->front_csv != NULL && !write_front_csv(o->front_csv, out)) {
-        return fail(EXIT_OUTPUT, "cannot write %s: %s", o->front_csv, strerror(errno));
-    }
-    if (o->paths_csv != NULL && !write_paths_csv(o->paths_csv, out)) {
-        return fail(EXIT_OUTPUT, "cannot write %s: %s", o->paths_csv, strerror(errno));
-    }
-    if (o->hv_csv != NULL && !write_hv_csv(o->hv_csv, out)) {
-        return fail(EXIT_OUTPUT, "cannot write %s: %s", o->hv_csv, strerror(errno));
+    const char *written[4];
+    int n = 0;
+    struct {
+        const char *file;
+        int (*write)(const char *, const outcome_t *);
+    } csv[3];
+    int k;
+
+    csv[0].file = o->front_csv;
+    csv[0].write = write_front_csv;
+    csv[1].file = o->paths_csv;
+    csv[1].write = write_paths_csv;
+    csv[2].file = o->hv_csv;
+    csv[2].write = write_hv_csv;
+    for (k = 0; k < 3; ++k) {
+        if (csv[k].file == NULL) {
+            continue;
+        }
+        written[n++] = csv[k].file;
+        errno = 0;
+        if (!csv[k].write(csv[k].file, out)) {
+            int why = errno != 0 ? errno : EIO;
+            remove_outputs(written, n);
+            return fail(EXIT_OUTPUT, "cannot write %s: %s (no output kept)", csv[k].file,
+                        strerror(why));
+        }
     }
     if (o->png != NULL) {
         char err[256], title[160];
@@ -755,8 +862,10 @@ static int write_outputs(const options_t *o, const world_t *w, const outcome_t *
                                     out->knee, title, imoabc_map_unit_name(w->info.format),
                                     o->png_width, err, sizeof err);
         if (st != IMOABC_OK) {
+            /* The PNG writer removes its own half-written file. */
+            remove_outputs(written, n);
             return fail(st == IMOABC_ERR_IO ? EXIT_OUTPUT : EXIT_INTERNAL,
-                        "cannot render %s: %s", o->png, err);
+                        "cannot render %s: %s (no output kept)", o->png, err);
         }
     }
     return 0;

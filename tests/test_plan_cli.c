@@ -10,6 +10,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <signal.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -335,6 +337,70 @@ static void test_scen_origin(void **state)
     assert_true(last[0] == 101.0 && last[1] == 201.0);
 }
 
+/* Run with the file size limit at 4 KiB (a full disk, in effect): its exit
+ * code. */
+static int run_small_files(const char *const *args)
+{
+    pid_t pid = fork();
+    int status = 0;
+
+    if (pid == 0) {
+        struct rlimit lim;
+        int fd = open("/dev/null", O_WRONLY);
+        lim.rlim_cur = lim.rlim_max = 4096;
+        signal(SIGXFSZ, SIG_IGN); /* a failed write, not a killed process */
+        if (fd < 0 || setrlimit(RLIMIT_FSIZE, &lim) != 0) {
+            _exit(126);
+        }
+        dup2(fd, 1);
+        dup2(fd, 2);
+        execv(IMOABC_PLAN_BIN, (char *const *)args);
+        _exit(127);
+    }
+    assert_true(pid > 0);
+    assert_int_equal(waitpid(pid, &status, 0), pid);
+    assert_true(WIFEXITED(status));
+    return WEXITSTATUS(status);
+}
+
+/* Outputs are all or none: no output may name an input or another output
+ * (refused before planning, the input untouched), and a write that fails
+ * leaves no half-written file and none of the run's other outputs. */
+static void test_outputs_all_or_none(void **state)
+{
+    const char *map = IMOABC_TEST_WORK "/cli-victim.map";
+    const char *kept = IMOABC_TEST_WORK "/cli-kept.csv";
+    const char *big = IMOABC_TEST_WORK "/cli-big.csv";
+    const char *text = "imoabc-map 1\nsize 500 500\nresolution 10\nstart 20 250\n"
+                       "goal 480 250\nrect 200 100 300 400\n";
+    char now[512];
+    int rc;
+    (void)state;
+
+    write_file(map, text);
+    RUN("--map", map, "--paths-csv", map, "--quiet");
+    assert_int_equal(rc, 2);
+    read_text(map, now, sizeof now);
+    assert_string_equal(now, text);
+    (void)unlink(kept);
+    RUN("--map", map, "--front-csv", kept, "--paths-csv", IMOABC_TEST_WORK "/./cli-kept.csv",
+        "--quiet");
+    assert_int_equal(rc, 2);
+    assert_int_equal(access(kept, F_OK), -1);
+    RUN("--map", map, "--front-csv", kept, "--paths-csv", IMOABC_TEST_WORK "/no-such-dir/p.csv",
+        "--quiet");
+    assert_int_equal(rc, 9);
+    assert_int_equal(access(kept, F_OK), -1);
+    {
+        /* The front fits in 4 KiB, the paths do not. */
+        const char *a[] = {IMOABC_PLAN_BIN, "--map", map, "--front-csv", kept, "--paths-csv",
+                           big, "--quiet", NULL};
+        assert_int_equal(run_small_files(a), 9);
+    }
+    assert_int_equal(access(kept, F_OK), -1);
+    assert_int_equal(access(big, F_OK), -1);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -342,6 +408,7 @@ int main(void)
         cmocka_unit_test(test_blocked_messages),
         cmocka_unit_test(test_scen_origin),
         cmocka_unit_test(test_outputs),
+        cmocka_unit_test(test_outputs_all_or_none),
     };
     struct stat st;
     if (stat(IMOABC_PLAN_BIN, &st) != 0) {

@@ -4,6 +4,7 @@
  * Only IHDR, IDAT and IEND are written (no time or text chunks) with fixed
  * compression settings, so equal pixels give equal files.
  */
+#include <errno.h>
 #include <png.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -25,6 +26,14 @@ static void png_quiet_warning(png_structp png, png_const_charp msg)
 {
     (void)png;
     (void)msg;
+}
+
+/* libpng's default error handler prints "libpng error: ..." on stderr
+ * before it jumps; the caller's message says it in one line instead. */
+static void png_quiet_error(png_structp png, png_const_charp msg)
+{
+    (void)msg;
+    png_longjmp(png, 1);
 }
 
 static imoabc_status_t write_rows(png_job_t *job, const uint8_t *rgba, int32_t width,
@@ -74,7 +83,8 @@ imoabc_status_t imoabc_rnd_png_write(const char *path, const uint8_t *rgba, int3
         imoabc_rnd_err(err, err_len, "%s: cannot open for writing", path);
         return IMOABC_ERR_IO;
     }
-    job.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, png_quiet_warning);
+    job.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, png_quiet_error,
+                                      png_quiet_warning);
     if (job.png != NULL) {
         job.info = png_create_info_struct(job.png);
     }
@@ -86,6 +96,7 @@ imoabc_status_t imoabc_rnd_png_write(const char *path, const uint8_t *rgba, int3
         imoabc_rnd_err(err, err_len, "out of memory in libpng");
         return IMOABC_ERR_NOMEM;
     }
+    errno = 0;
     st = write_rows(&job, rgba, width, height);
     png_destroy_write_struct(&job.png, &job.info);
     if (fclose(job.fp) != 0 && st == IMOABC_OK) {
@@ -93,8 +104,9 @@ imoabc_status_t imoabc_rnd_png_write(const char *path, const uint8_t *rgba, int3
     }
     free(job.row);
     if (st != IMOABC_OK) {
+        int why = errno != 0 ? errno : EIO;
         (void)remove(path);
-        imoabc_rnd_err(err, err_len, "%s: write failed", path);
+        imoabc_rnd_err(err, err_len, "%s: write failed: %s", path, strerror(why));
     }
     return st;
 }
