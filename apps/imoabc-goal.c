@@ -454,8 +454,13 @@ static void on_status(const lcm_recv_buf_t *rbuf, const char *channel,
         return;
     }
     /* Failures are taken from rejection events only: a heartbeat may still
-     * carry the state of an earlier attempt of this request. */
-    if (m->event == IMOABC_PLANNER_STATUS_T_EVENT_REJECTED) {
+     * carry the state of an earlier attempt of this request. And only from
+     * those about the request channel: the rejection of someone's bad map
+     * or state message carries the active request's id too, and the
+     * daemon goes on with our goal. (The robot's own collision is seen in
+     * its state.) */
+    if (m->event == IMOABC_PLANNER_STATUS_T_EVENT_REJECTED &&
+        (m->channel == NULL || strcmp(m->channel, g->o.ch_request) == 0)) {
         g->done = 1;
         g->result = g->rs.collision ? 2 : 3;
         say(g, "FAILED: the planner refused request %lld: %s (code %d)",

@@ -488,6 +488,138 @@ static void test_heartbeat_while_planning(void **state)
     fx_free(f);
 }
 
+/* Spin the daemon for ms milliseconds; with s, report the robot state s
+ * every 20 ms meanwhile (a robot standing still). */
+static void spin_for(fx_t *f, int ms, const imoabc_robot_state_t *s)
+{
+    int64_t end = lt_now_us() + (int64_t)ms * 1000, next = 0;
+    int len;
+
+    while (lt_now_us() < end) {
+        if (s != NULL && lt_now_us() >= next) {
+            next = lt_now_us() + 20000;
+            pub(f, "IMOABC_ROBOT_STATE", lt_encode_state(s, &len), &len);
+        }
+        assert_true(imoabc_plannerd_spin(f->d, 2) >= 0);
+    }
+}
+
+/* The daemon follows request 77 from a robot standing at (20, 250). */
+static fx_t *fx_following(imoabc_plannerd_options_t *o, imoabc_robot_state_t *s, int8_t follow,
+                          int32_t follow_index)
+{
+    imoabc_plan_request_t r;
+    imoabc_plannerd_stats_t st;
+    fx_t *f;
+    int len;
+
+    fx_options(o);
+    f = fx_new(o);
+    pub_map(f, &f->g, 1);
+    memset(s, 0, sizeof *s);
+    s->x = 20.0;
+    s->y = 250.0;
+    pub(f, "IMOABC_ROBOT_STATE", lt_encode_state(s, &len), &len);
+    lt_request_default(&r, 77);
+    r.start_from_robot = 1;
+    r.follow = follow;
+    r.follow_index = follow_index;
+    pub_req(f, &r);
+    wait_sets(f, 1);
+    imoabc_plannerd_stats(f->d, &st);
+    assert_int_equal(st.state, IMOABC_PLANNER_STATUS_T_STATE_FOLLOWING);
+    return f;
+}
+
+/* Someone else's bad input while a goal is followed: unreadable request
+ * bytes are refused naming no request (id -1), a map claiming id -1 ("no
+ * map" in statuses) is refused, and a readable request that cannot start
+ * (its goal inside the wall) is refused with its own id before it takes
+ * the robot over, so the goal in force goes on. */
+static void test_refusals_leave_the_goal(void **state)
+{
+    imoabc_plannerd_options_t o;
+    imoabc_plan_request_t r;
+    imoabc_robot_state_t s;
+    imoabc_plannerd_stats_t st;
+    unsigned char junk[40];
+    void *enc;
+    fx_t *f;
+    int len, sets, wheels;
+    (void)state;
+
+    f = fx_following(&o, &s, IMOABC_PLAN_REQUEST_T_FOLLOW_KNEE, 0);
+    memset(junk, 0x5a, sizeof junk);
+    len = (int)sizeof junk;
+    {
+        unsigned char *copy = malloc(sizeof junk);
+        assert_non_null(copy);
+        memcpy(copy, junk, sizeof junk);
+        expect_rejected(f, "IMOABC_PLAN_REQUEST", copy, &len, IMOABC_PLANNER_STATUS_T_CODE_DECODE);
+    }
+    assert_int_equal(f->col.last_reject_request_id, -1);
+    enc = lt_encode_map(&f->g, -1, &len);
+    expect_rejected(f, "IMOABC_MAP", enc, &len, IMOABC_PLANNER_STATUS_T_CODE_RANGE);
+    assert_non_null(strstr(f->col.last_reject_reason, "map_id -1"));
+
+    sets = f->col.pareto_count;
+    lt_request_default(&r, 99);
+    r.goal_x = 250.0; /* inside the wall x in [200, 300], y in [100, 400] */
+    r.goal_y = 250.0;
+    enc = lt_encode_request(&r, &len);
+    expect_rejected(f, "IMOABC_PLAN_REQUEST", enc, &len, IMOABC_PLANNER_STATUS_T_CODE_BLOCKED);
+    assert_int_equal(f->col.last_reject_request_id, 99);
+    spin_for(f, 100, &s);
+    assert_int_equal(f->col.pareto_count, sets + 1); /* request 99's empty set */
+    assert_int_equal(f->col.last_set->request_id, 99);
+    imoabc_plannerd_stats(f->d, &st);
+    assert_int_equal(st.state, IMOABC_PLANNER_STATUS_T_STATE_FOLLOWING);
+    wheels = f->col.wheels_count;
+    spin_for(f, 200, &s);
+    assert_true(f->col.wheels_count > wheels);
+    assert_int_equal(f->col.last_wheels.request_id, 77);
+    fx_free(f);
+}
+
+/* A replan starts from where the robot is. With its state gone stale the
+ * daemon does not know that, so the replan waits for a fresh state, then
+ * plans from it; and a goal followed by index follows the new set's knee,
+ * since an index names a path of the old set. */
+static void test_replan_rules(void **state)
+{
+    imoabc_plannerd_options_t o;
+    imoabc_robot_state_t s;
+    lt_grid_t g1;
+    fx_t *f;
+    int len, sets;
+    (void)state;
+
+    f = fx_following(&o, &s, IMOABC_PLAN_REQUEST_T_FOLLOW_INDEX, 1000); /* the last path */
+    assert_true(f->col.last_set->num_paths >= 3);
+    assert_int_equal(f->col.last_set->follow_index, f->col.last_set->num_paths - 1);
+    sets = f->col.pareto_count;
+    spin_for(f, 700, NULL); /* past --state-timeout: the state is stale */
+    assert_int_equal(lt_grid_make(&g1, 1), 0);
+    pub(f, "IMOABC_MAP", lt_encode_map(&g1, 2, &len), &len);
+    spin_for(f, 300, NULL);
+    assert_int_equal(f->col.pareto_count, sets);
+    assert_int_equal(f->col.replans, 0);
+    /* The robot reports again, somewhere else. */
+    s.x = 60.0;
+    s.y = 240.0;
+    spin_for(f, 50, &s);
+    wait_sets(f, sets + 1);
+    assert_int_equal(f->col.replans, 1);
+    assert_int_equal(f->col.last_set->replan, 1);
+    assert_true(f->col.last_set->num_paths >= 1);
+    assert_true(fabs(f->col.last_set->paths[0].x[0] - 60.0) < 1e-9);
+    assert_true(fabs(f->col.last_set->paths[0].y[0] - 240.0) < 1e-9);
+    assert_true(f->col.last_set->knee_index != f->col.last_set->num_paths - 1);
+    assert_int_equal(f->col.last_set->follow_index, f->col.last_set->knee_index);
+    lt_grid_free(&g1);
+    fx_free(f);
+}
+
 /* Closed loop: a stand-in robot driven by the published wheel speeds. */
 static void test_follow_replan_and_reach_goal(void **state)
 {
@@ -671,6 +803,8 @@ int main(void)
         cmocka_unit_test(test_rejection_log_summary),
         cmocka_unit_test(test_deadline_returns_best_so_far),
         cmocka_unit_test(test_heartbeat_while_planning),
+        cmocka_unit_test(test_refusals_leave_the_goal),
+        cmocka_unit_test(test_replan_rules),
         cmocka_unit_test(test_follow_replan_and_reach_goal),
         cmocka_unit_test(test_no_heap_in_planning_loop),
         cmocka_unit_test(test_create_rejects_bad_options),

@@ -39,6 +39,13 @@ imoabc_status_t imoabc_lcm_map_check(const imoabc_occupancy_map_t *m, int64_t ma
     if (m == NULL) {
         return reject(v, IMOABC_PLANNER_STATUS_T_CODE_INTERNAL, "no map");
     }
+    if (m->map_id < 0) {
+        /* Statuses say map_id -1 for "no map": a map may not look like none. */
+        snprintf(v->reason, sizeof v->reason, "map_id %lld: must be >= 0",
+                 (long long)m->map_id);
+        v->code = IMOABC_PLANNER_STATUS_T_CODE_RANGE;
+        return IMOABC_ERR_INVAL;
+    }
     if (m->width < 1 || m->height < 1) {
         snprintf(v->reason, sizeof v->reason, "map size %d x %d: both must be >= 1",
                  (int)m->width, (int)m->height);

@@ -454,6 +454,24 @@ static void fail_request(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, i
     publish_empty_set(d, r, set_status, replan);
 }
 
+/* A plan that cannot start. A new request is refused before it takes the
+ * robot over: the goal in force, if any, goes on, and only the sender is
+ * told (its id, its empty set), as for a request that fails its checks on
+ * arrival. A replan of the goal in force fails that goal. */
+static void refuse_plan(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, int replan,
+                        int32_t code, const char *why)
+{
+    if (replan) {
+        fail_request(d, r, replan, code, IMOABC_PARETO_SET_T_STATUS_ERROR, why);
+        return;
+    }
+    d->st.rejected++;
+    logf_(d, 0, "request %lld refused: %s", (long long)r->request_id, why);
+    publish_status_about(d, IMOABC_PLANNER_STATUS_T_EVENT_REJECTED, code, d->o.ch_request, why,
+                         r->request_id);
+    publish_empty_set(d, r, IMOABC_PARETO_SET_T_STATUS_ERROR, 0);
+}
+
 /* d->why for a plan the planner would not start (status s): the point at
  * fault named, and one kept out only by the robot's radius told from one
  * inside an obstacle, so that the sender knows what to move. */
@@ -519,9 +537,8 @@ static int plan_start(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, int 
         start->x = pose.x;
         start->y = pose.y;
     } else if (r->start_from_robot) {
-        fail_request(d, r, replan, IMOABC_PLANNER_STATUS_T_CODE_NO_STATE,
-                     IMOABC_PARETO_SET_T_STATUS_ERROR,
-                     "start_from_robot set but no fresh robot state");
+        refuse_plan(d, r, replan, IMOABC_PLANNER_STATUS_T_CODE_NO_STATE,
+                    "start_from_robot set but no fresh robot state");
         return 0;
     }
     return 1;
@@ -546,16 +563,15 @@ static int init_planner(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, in
     cfg->nadir = d->nadir;
     need = imoabc_planner_size(cfg);
     if (need == 0 || need > d->ws_len - d->grid_cap) {
-        fail_request(d, r, replan, IMOABC_PLANNER_STATUS_T_CODE_SIZE,
-                     IMOABC_PARETO_SET_T_STATUS_ERROR, "budget exceeds the planner workspace");
+        refuse_plan(d, r, replan, IMOABC_PLANNER_STATUS_T_CODE_SIZE,
+                    "budget exceeds the planner workspace");
         return 0;
     }
     s = imoabc_planner_init(&d->planner, cfg, &d->grid, start, goal, d->ws + d->grid_cap,
                             d->ws_len - d->grid_cap);
     if (s != IMOABC_OK) {
         refusal_reason(d, s, start, goal);
-        fail_request(d, r, replan, status_code_of(s), IMOABC_PARETO_SET_T_STATUS_ERROR,
-                     d->why);
+        refuse_plan(d, r, replan, status_code_of(s), d->why);
         return 0;
     }
     if (replan && d->seed_count > 0) {
@@ -680,18 +696,28 @@ static void run_plan(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, int64
     int hit_deadline = 0, n;
     int64_t deadline_us;
 
-    d->req = *r;
-    d->goal_active = 1;
-    d->replan_due = 0;
+    if (replan) {
+        d->replan_due = 0;
+    }
     if (!d->have_map) {
-        fail_request(d, r, replan, IMOABC_PLANNER_STATUS_T_CODE_NO_MAP,
-                     IMOABC_PARETO_SET_T_STATUS_ERROR, "no valid map received yet");
+        refuse_plan(d, r, replan, IMOABC_PLANNER_STATUS_T_CODE_NO_MAP,
+                    "no valid map received yet");
         return;
     }
     goal.x = r->goal_x;
     goal.y = r->goal_y;
     if (!plan_start(d, r, replan, &start) || !init_planner(d, r, replan, start, goal, &cfg)) {
         return;
+    }
+    /* The plan starts: the request takes the robot over (PLAN_STARTED
+     * below tells the sender of the one it supersedes). One that only
+     * plans stops any path being followed. */
+    d->req = *r;
+    d->goal_active = 1;
+    d->replan_due = 0;
+    if (!replan && r->follow == IMOABC_PLAN_REQUEST_T_FOLLOW_NONE && d->following) {
+        publish_wheels(d, 0.0, 0.0);
+        stop_following(d);
     }
     deadline_us = plan_deadline_us(d, r, replan, recv_us);
     d->st.state = IMOABC_PLANNER_STATUS_T_STATE_PLANNING;
@@ -726,7 +752,11 @@ static void run_plan(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, int64
     if (res.count > 0) {
         memcpy(d->seeds, res.paths, (size_t)res.count * sizeof *d->seeds);
         d->seed_count = res.count;
-        follow = imoabc_lcm_choose_path(&res, r->follow, r->follow_index);
+        /* An index means a path of the set it was chosen from; a replan's
+         * set is another, so the replan follows its knee instead. */
+        follow = replan && r->follow == IMOABC_PLAN_REQUEST_T_FOLLOW_INDEX
+                     ? imoabc_lcm_choose_path(&res, IMOABC_PLAN_REQUEST_T_FOLLOW_KNEE, 0)
+                     : imoabc_lcm_choose_path(&res, r->follow, r->follow_index);
     }
     /* While a replan ran, the old path may have ended (goal reached) or the
      * robot reported a collision: then there is nothing left to follow. */
@@ -848,15 +878,17 @@ static void on_request(imoabc_plannerd_t *d, const char *ch, const void *data, s
     imoabc_plan_request_t r;
     imoabc_lcm_verdict_t v;
 
+    /* Bytes that are no readable request name no request: their refusal
+     * carries id -1, so that no client takes it for the refusal of its own. */
     if (len > SMALL_MSG_MAX) {
-        reject(d, ch, IMOABC_PLANNER_STATUS_T_CODE_SIZE, "oversized plan request");
+        reject_about(d, ch, IMOABC_PLANNER_STATUS_T_CODE_SIZE, "oversized plan request", -1);
         return;
     }
     if (imoabc_wire_check(IMOABC_WIRE_PLAN_REQUEST, data, len, v.reason, sizeof v.reason) !=
             IMOABC_OK ||
         imoabc_plan_request_t_decode(data, 0, (int)len, &r) < 0) {
-        reject(d, ch, IMOABC_PLANNER_STATUS_T_CODE_DECODE,
-               v.reason[0] != '\0' ? v.reason : "the generated decoder refused it");
+        reject_about(d, ch, IMOABC_PLANNER_STATUS_T_CODE_DECODE,
+                     v.reason[0] != '\0' ? v.reason : "the generated decoder refused it", -1);
         return;
     }
     if (imoabc_lcm_request_check(&r, d->o.max_iterations, &v) != IMOABC_OK) {
@@ -1087,6 +1119,18 @@ void imoabc_plannerd_note_reconnect(imoabc_plannerd_t *d, int32_t attempt)
     publish_status(d, IMOABC_PLANNER_STATUS_T_EVENT_RECONNECTED, 0, "", why);
 }
 
+/* A replan starts from where the robot is. With a robot that has reported
+ * but whose state has gone stale (it is held still meanwhile), that place
+ * is unknown: the replan waits for a fresh state rather than plan from the
+ * request's start, which the robot left long ago. A daemon that never had
+ * a robot state plans from the request's start. */
+static int replan_pose_known(imoabc_plannerd_t *d)
+{
+    imoabc_pose_t pose;
+
+    return !d->have_state || current_pose(d, mono_us(), &pose);
+}
+
 static void do_work(imoabc_plannerd_t *d)
 {
     int64_t now;
@@ -1094,12 +1138,8 @@ static void do_work(imoabc_plannerd_t *d)
     if (d->pend_valid) {
         imoabc_plan_request_t r = d->pend;
         d->pend_valid = 0;
-        if (r.follow == IMOABC_PLAN_REQUEST_T_FOLLOW_NONE && d->following) {
-            publish_wheels(d, 0.0, 0.0);
-            stop_following(d);
-        }
         run_plan(d, &r, d->pend_recv_us, 0);
-    } else if (d->replan_due && d->goal_active) {
+    } else if (d->replan_due && d->goal_active && replan_pose_known(d)) {
         imoabc_plan_request_t r = d->req;
         publish_status(d, IMOABC_PLANNER_STATUS_T_EVENT_REPLAN, 0, d->o.ch_map,
                        "new map while a goal is active: replanning");

@@ -519,6 +519,90 @@ static void test_goal_follow_request_keeps_start(void **state)
     assert_true(heard.req[1].start_x == 100.0 && heard.req[1].start_y == 250.0);
 }
 
+/* A status that rejects someone's bad map carries the active request's id
+ * too: imoabc-goal must not take it for the refusal of its request (it
+ * exited 3 while the daemon drove on). A rejection on the request channel
+ * with its id is its refusal. The test plays the daemon. */
+static void test_goal_ignores_others_refusals(void **state)
+{
+    char url[64], hub_log[600], goal_log[600], bin[700];
+    char *argv[10];
+    imoabc_planner_status_t st;
+    imoabc_robot_state_t rs;
+    imoabc_plan_request_t_subscription_t *sub;
+    requests_t heard;
+    pid_t hub, goalp;
+    lcm_t *lc;
+    int i, status = -1, done = 0;
+
+    (void)state;
+    skip_without_hub();
+    snprintf(hub_log, sizeof hub_log, "%s/integration_others.hub.log", g_dir);
+    snprintf(goal_log, sizeof goal_log, "%s/integration_others.log", g_dir);
+    snprintf(bin, sizeof bin, "%s/../bin/imoabc-goal", g_dir);
+    hub = start_hub(url, sizeof url, hub_log);
+    lc = lcm_create(url);
+    assert_non_null(lc);
+    memset(&heard, 0, sizeof heard);
+    sub = imoabc_plan_request_t_subscribe(lc, "IMOABC_PLAN_REQUEST", on_request, &heard);
+    assert_non_null(sub);
+    (void)unlink(goal_log);
+    argv[0] = bin; argv[1] = "--lcm-url"; argv[2] = url; argv[3] = "--goal";
+    argv[4] = "400,250"; argv[5] = "--timeout"; argv[6] = "10"; argv[7] = NULL;
+    goalp = spawn(argv, goal_log);
+    assert_true(goalp > 0);
+
+    memset(&rs, 0, sizeof rs);
+    rs.x = 100.0;
+    rs.y = 250.0;
+    memset(&st, 0, sizeof st);
+    st.channel = "";
+    st.reason = "";
+    st.request_id = -1;
+    st.map_id = 1;
+    st.distance_to_goal = -1.0;
+    for (i = 0; i < 80 && heard.n < 1; ++i) {
+        assert_int_equal(imoabc_robot_state_t_publish(lc, "IMOABC_ROBOT_STATE", &rs), 0);
+        assert_int_equal(imoabc_planner_status_t_publish(lc, "IMOABC_PLANNER_STATUS", &st), 0);
+        (void)lcm_handle_timeout(lc, 100);
+    }
+    assert_int_equal(heard.n, 1);
+    /* Under way; then someone's bad map is refused, stamped with our id. */
+    st.request_id = heard.req[0].request_id;
+    st.state = IMOABC_PLANNER_STATUS_T_STATE_FOLLOWING;
+    st.event = IMOABC_PLANNER_STATUS_T_EVENT_PLAN_DONE;
+    assert_int_equal(imoabc_planner_status_t_publish(lc, "IMOABC_PLANNER_STATUS", &st), 0);
+    st.event = IMOABC_PLANNER_STATUS_T_EVENT_REJECTED;
+    st.code = IMOABC_PLANNER_STATUS_T_CODE_RANGE;
+    st.channel = "IMOABC_MAP";
+    st.reason = "cell 0 has code 101";
+    for (i = 0; i < 15 && !done; ++i) {
+        assert_int_equal(imoabc_planner_status_t_publish(lc, "IMOABC_PLANNER_STATUS", &st), 0);
+        assert_int_equal(imoabc_robot_state_t_publish(lc, "IMOABC_ROBOT_STATE", &rs), 0);
+        sleep_s(0.1);
+        done = reaped(goalp, &status);
+    }
+    assert_false(done); /* still watching its goal */
+    /* Now its own request is refused. */
+    st.channel = "IMOABC_PLAN_REQUEST";
+    st.reason = "no collision-free path";
+    for (i = 0; i < 30 && !done; ++i) {
+        assert_int_equal(imoabc_planner_status_t_publish(lc, "IMOABC_PLANNER_STATUS", &st), 0);
+        sleep_s(0.1);
+        done = reaped(goalp, &status);
+    }
+    imoabc_plan_request_t_unsubscribe(lc, sub);
+    lcm_destroy(lc);
+    if (!done) {
+        status = stop(goalp, SIGTERM);
+    }
+    stop(hub, SIGTERM);
+    assert_true(done);
+    assert_true(WIFEXITED(status));
+    assert_int_equal(WEXITSTATUS(status), 3);
+    assert_true(file_has(goal_log, "refused request"));
+}
+
 /* Write a big-endian int32 into an encoded message. */
 static void put_be32(uint8_t *at, uint32_t v)
 {
@@ -682,6 +766,7 @@ int main(int argc, char **argv)
         cmocka_unit_test_teardown(test_goal_skips_malformed, stop_leftovers),
         cmocka_unit_test_teardown(test_goal_superseded, stop_leftovers),
         cmocka_unit_test_teardown(test_goal_follow_request_keeps_start, stop_leftovers),
+        cmocka_unit_test_teardown(test_goal_ignores_others_refusals, stop_leftovers),
     };
     const char *slash;
     size_t n;
