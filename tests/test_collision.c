@@ -520,6 +520,36 @@ static void test_sweep_vs_brute_force(void **state)
     assert_true(turn_hits > 0);
 }
 
+/* A path whose points are all equal: the robot stays put, and that one
+ * pose is checked, inside the blocked cell [50, 60]^2 and away from it. It
+ * was once passed unchecked (no segment of positive length). */
+static void test_sweep_standing(void **state)
+{
+    imoabc_grid_t g = make_grid();
+    imoabc_robot_t rb;
+    imoabc_collision_config_t cfg;
+    imoabc_sweep_result_t r;
+    imoabc_path_t p;
+
+    (void)state;
+    imoabc_robot_default(&rb);
+    imoabc_collision_config_default(&cfg);
+    memset(&p, 0, sizeof p);
+    p.count = 3;
+    p.pt[0].x = p.pt[1].x = p.pt[2].x = 55.0;
+    p.pt[0].y = p.pt[1].y = p.pt[2].y = 55.0;
+    assert_int_equal(imoabc_collision_sweep(&g, &rb, &p, 0.0, 0.01, 0.0, &cfg, &r), IMOABC_OK);
+    assert_int_equal(r.collides, 1);
+    assert_int_equal(r.poses_checked, 1);
+    p.pt[0].x = p.pt[1].x = p.pt[2].x = 20.0;
+    assert_int_equal(imoabc_collision_sweep(&g, &rb, &p, 1.0, 0.01, 0.0, &cfg, &r), IMOABC_OK);
+    assert_int_equal(r.collides, 0);
+    assert_int_equal(r.poses_checked, 1);
+    /* Without a start heading there is no pose to check. */
+    assert_int_equal(imoabc_collision_sweep(&g, &rb, &p, NAN, 0.01, 0.0, &cfg, &r),
+                     IMOABC_ERR_INVAL);
+}
+
 static void test_sweep_errors(void **state)
 {
     imoabc_grid_t g = make_grid();
@@ -569,6 +599,7 @@ int main(void)
         cmocka_unit_test(test_no_allocation),
         cmocka_unit_test(test_sweep_straight),
         cmocka_unit_test(test_sweep_vs_brute_force),
+        cmocka_unit_test(test_sweep_standing),
         cmocka_unit_test(test_sweep_errors),
     };
 

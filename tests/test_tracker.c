@@ -257,6 +257,7 @@ static void test_set_command_and_errors(void **state)
     const double same[] = {1.0, 1.0, 1.0, 1.0};
     const double xy[] = {0.0, 0.0, 10.0, 0.0};
     imoabc_path_t path = make_path(xy, 2), p2;
+    int32_t kept;
 
     (void)state;
     setup_default();
@@ -282,16 +283,23 @@ static void test_set_command_and_errors(void **state)
     rbad = fx.robot; rbad.track_width_m = 0.0;
     assert_int_equal(imoabc_tracker_init(&fresh, &fx.cfg, &rbad), IMOABC_ERR_INVAL);
     assert_int_equal(imoabc_tracker_init(NULL, &fx.cfg, &fx.robot), IMOABC_ERR_INVAL);
-    /* INVAL: paths. */
+    /* INVAL: paths. A refused path leaves the one in force (an all-equal
+     * path once dropped it, and the robot stopped on a rejected update). */
+    assert_int_equal(imoabc_tracker_set_path(&fx.tr, &path), IMOABC_OK);
+    kept = fx.tr.count;
+    assert_true(kept >= 2);
     assert_int_equal(imoabc_tracker_set_path(&fx.tr, NULL), IMOABC_ERR_INVAL);
     p2 = make_path(same, 2);
     assert_int_equal(imoabc_tracker_set_path(&fx.tr, &p2), IMOABC_ERR_INVAL);
+    assert_int_equal(fx.tr.count, kept);
     p2 = path; p2.count = 1;
     assert_int_equal(imoabc_tracker_set_path(&fx.tr, &p2), IMOABC_ERR_INVAL);
     p2 = path; p2.count = IMOABC_MAX_PATH_POINTS + 1;
     assert_int_equal(imoabc_tracker_set_path(&fx.tr, &p2), IMOABC_ERR_INVAL);
     p2 = path; p2.pt[1].y = INFINITY;
     assert_int_equal(imoabc_tracker_set_path(&fx.tr, &p2), IMOABC_ERR_INVAL);
+    assert_int_equal(fx.tr.count, kept);
+    assert_int_equal(imoabc_tracker_clear(&fx.tr), IMOABC_OK);
     /* INVAL: poses and commands. */
     assert_int_equal(imoabc_tracker_update(&fx.tr, &nanpose, &out), IMOABC_ERR_INVAL);
     assert_int_equal(imoabc_tracker_update(&fx.tr, &pose, NULL), IMOABC_ERR_INVAL);

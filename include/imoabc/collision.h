@@ -95,9 +95,12 @@ typedef struct {
  * the polyline. Poses are sampled at most min(half width, resolution / 4)
  * apart along segments and 3 degrees apart in turns, and at most
  * IMOABC_COLLISION_MAX_SWEEP poses are checked in all.
+ * A path whose points are all equal is the robot staying put: its one pose
+ * is checked at start_theta_rad.
  * Errors: INVAL (NULL, bad robot, config, scale or margin, path with fewer
- * than 2 or more than IMOABC_MAX_PATH_POINTS points or non-finite ones),
- * CAPACITY (more poses than IMOABC_COLLISION_MAX_SWEEP would be needed). */
+ * than 2 or more than IMOABC_MAX_PATH_POINTS points or non-finite ones, all
+ * points equal without a finite start_theta_rad), CAPACITY (more poses than
+ * IMOABC_COLLISION_MAX_SWEEP would be needed). */
 #ifndef IMOABC_COLLISION_MAX_SWEEP
 #define IMOABC_COLLISION_MAX_SWEEP 1000000L
 #endif

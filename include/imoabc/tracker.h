@@ -113,8 +113,9 @@ imoabc_status_t imoabc_tracker_init(imoabc_tracker_t *tr, const imoabc_tracker_c
 /* Follow path (map units, start first). Points closer than 1e-9 m to their
  * predecessor are dropped; the path must keep at least two distinct points.
  * The current wheel command is kept, so a new path mid-run is joined
- * smoothly. Errors: INVAL (NULL, non-finite point, count < 2 or beyond
- * IMOABC_MAX_PATH_POINTS, all points equal), STATE (not initialised). */
+ * smoothly. Errors: INVAL (NULL, non-finite point, in map units or in
+ * metres, count < 2 or beyond IMOABC_MAX_PATH_POINTS, all points equal),
+ * STATE (not initialised); a path refused leaves the one in force. */
 imoabc_status_t imoabc_tracker_set_path(imoabc_tracker_t *tr, const imoabc_path_t *path);
 
 /* Drop the path and command zero from now on (rate limited). */

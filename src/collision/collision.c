@@ -320,5 +320,16 @@ imoabc_status_t imoabc_collision_sweep(const imoabc_grid_t *grid, const imoabc_r
         }
         heading = th;
     }
+    if (out->poses_checked == 0) {
+        /* Every point the same: the robot stays where it is. That pose is
+         * checked at the start heading; without one there is none to check. */
+        if (!isfinite(start_theta_rad)) {
+            return IMOABC_ERR_INVAL;
+        }
+        if (sweep_pose(grid, r, path->pt[0].x, path->pt[0].y, start_theta_rad, map_unit_m,
+                       margin, cfg, out)) {
+            out->segment = 0;
+        }
+    }
     return IMOABC_OK;
 }

@@ -98,12 +98,28 @@ imoabc_status_t imoabc_tracker_set_path(imoabc_tracker_t *tr, const imoabc_path_
     if (path->count < 2 || path->count > IMOABC_MAX_PATH_POINTS) {
         return IMOABC_ERR_INVAL;
     }
-    for (i = 0; i < path->count; ++i) {
-        if (!isfinite(path->pt[i].x) || !isfinite(path->pt[i].y)) {
+    s = tr->cfg.map_unit_m;
+    /* Checked whole before the path in force is touched: a path refused
+     * must leave the robot on the one it follows. */
+    {
+        imoabc_point_t last = {0.0, 0.0};
+        for (i = 0; i < path->count; ++i) {
+            imoabc_point_t q;
+            q.x = path->pt[i].x * s;
+            q.y = path->pt[i].y * s;
+            if (!isfinite(q.x) || !isfinite(q.y)) {
+                return IMOABC_ERR_INVAL; /* not finite, or not in metres */
+            }
+            if (n == 0 || hypot(q.x - last.x, q.y - last.y) >= TR_MIN_SEG_M) {
+                last = q;
+                ++n;
+            }
+        }
+        if (n < 2) {
             return IMOABC_ERR_INVAL;
         }
     }
-    s = tr->cfg.map_unit_m;
+    n = 0;
     for (i = 0; i < path->count; ++i) {
         imoabc_point_t q;
         q.x = path->pt[i].x * s;
@@ -113,10 +129,6 @@ imoabc_status_t imoabc_tracker_set_path(imoabc_tracker_t *tr, const imoabc_path_
         }
         tr->pt[n] = q;
         ++n;
-    }
-    if (n < 2) {
-        tr->count = 0;
-        return IMOABC_ERR_INVAL;
     }
     tr->count = n;
     for (i = 0; i < n; ++i) {
