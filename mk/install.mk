@@ -9,6 +9,7 @@ install: lib programs
 	install -m 644 include/imoabc/*.h $(DESTDIR)$(PREFIX)/include/imoabc/
 	install -m 644 $(LIB) $(DESTDIR)$(PREFIX)/lib/
 	install -m 644 $(BUILD)/libimoabc-render.a $(DESTDIR)$(PREFIX)/lib/
+	install -m 644 $(BUILD)/libimoabc-collision.a $(DESTDIR)$(PREFIX)/lib/
 	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@VERSION@|$(VERSION)|' packaging/imoabc.pc.in \
 	    > $(DESTDIR)$(PREFIX)/lib/pkgconfig/imoabc.pc
 	sed -e 's|@VERSION@|$(VERSION)|' packaging/imoabcConfig.cmake.in \
@@ -23,6 +24,7 @@ install: lib programs
 uninstall:
 	rm -rf $(DESTDIR)$(PREFIX)/include/imoabc $(DESTDIR)$(PREFIX)/lib/cmake/imoabc
 	rm -f $(DESTDIR)$(PREFIX)/lib/libimoabc.a $(DESTDIR)$(PREFIX)/lib/libimoabc-render.a \
+	    $(DESTDIR)$(PREFIX)/lib/libimoabc-collision.a \
 	    $(DESTDIR)$(PREFIX)/lib/pkgconfig/imoabc.pc
 	for p in $(notdir $(INSTALL_PROGRAMS)); do rm -f $(DESTDIR)$(PREFIX)/bin/$$p; done
 	rm -f $(DESTDIR)$(PREFIX)/share/java/imoabc-types.jar

@@ -13,6 +13,15 @@ CFLAGS_src_collision_ = $(CCD_CFLAGS)
 COLLISION_SRC = $(wildcard src/collision/*.c)
 COLLISION_OBJ = $(patsubst %.c,$(BUILD)/%.o,$(COLLISION_SRC))
 
+# Installed with collision.h, for users of the footprint check.
+COLLISION_LIB = $(BUILD)/libimoabc-collision.a
+$(COLLISION_LIB): $(COLLISION_OBJ)
+	@mkdir -p $(dir $@)
+	rm -f $@
+	ar rcs $@ $^
+
+lib: $(COLLISION_LIB)
+
 TEST_OBJS_test_collision = $(COLLISION_OBJ)
 TEST_LIBS_test_collision = $(CCD_LIBS)
 

@@ -5,10 +5,26 @@ set -euo pipefail
 prefix=$(mktemp -d)
 trap 'rm -rf "$prefix"' EXIT
 make --no-print-directory install PREFIX="$prefix/usr" >/dev/null
+# pkg-config's flags alone must link (the library is static: libm is in Libs).
 PKG_CONFIG_PATH="$prefix/usr/lib/pkgconfig" cc -std=c99 -Wall -Wextra -Werror \
     examples/plan_minimal.c $(PKG_CONFIG_PATH="$prefix/usr/lib/pkgconfig" pkg-config --cflags --libs imoabc) \
-    -lm -o "$prefix/plan_pc"
+    -o "$prefix/plan_pc"
 "$prefix/plan_pc" | grep -q knee
+# Every installed header has its library: collision.h links against
+# libimoabc-collision.a and libccd.
+cat > "$prefix/collide.c" <<'EOF_C'
+#include <imoabc/collision.h>
+int main(void)
+{
+    imoabc_collision_config_t cfg;
+    imoabc_collision_config_default(&cfg);
+    return 0;
+}
+EOF_C
+cc -std=c99 -Wall -Wextra -Werror -I"$prefix/usr/include" "$prefix/collide.c" \
+    -L"$prefix/usr/lib" -limoabc-collision -limoabc $(pkg-config --libs ccd) -lm \
+    -o "$prefix/collide"
+"$prefix/collide"
 cmake -S examples/cmake-consumer -B "$prefix/cmake-build" -DCMAKE_PREFIX_PATH="$prefix/usr" >/dev/null
 cmake --build "$prefix/cmake-build" >/dev/null
 "$prefix/cmake-build/plan_minimal" | grep -q knee
