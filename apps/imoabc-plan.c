@@ -40,7 +40,7 @@ enum {
 
 typedef struct {
     const char *map, *scen, *front_csv, *paths_csv, *hv_csv, *png, *algo;
-    int has_start, has_goal, scen_index, png_width, quiet;
+    int has_start, has_goal, scen_index, has_scen_index, png_width, quiet;
     double robot_radius;
     imoabc_point_t start, goal;
     double deadline_ms;
@@ -197,6 +197,12 @@ static int parse_args(int argc, char **argv, options_t *o)
             exit(0);
         } else if (strcmp(a, "--map") == 0) {
             NEED_VALUE();
+            if (o->map != NULL) {
+                return fail(EXIT_USAGE, "--map given twice ('%s', then '%s')", o->map, v);
+            }
+            if (v[0] == '\0') {
+                return fail(EXIT_USAGE, "--map wants a file name, got ''");
+            }
             o->map = v;
         } else if (strcmp(a, "--start") == 0 || strcmp(a, "--goal") == 0) {
             NEED_VALUE();
@@ -214,6 +220,9 @@ static int parse_args(int argc, char **argv, options_t *o)
             }
         } else if (strcmp(a, "--scen") == 0) {
             NEED_VALUE();
+            if (o->scen != NULL) {
+                return fail(EXIT_USAGE, "--scen given twice ('%s', then '%s')", o->scen, v);
+            }
             o->scen = v;
         } else if (strcmp(a, "--scen-index") == 0) {
             NEED_VALUE();
@@ -221,6 +230,7 @@ static int parse_args(int argc, char **argv, options_t *o)
                 return fail(EXIT_USAGE, "--scen-index wants an integer in [0, 100000000], got '%s'", v);
             }
             o->scen_index = (int)n;
+            o->has_scen_index = 1;
         } else if (strcmp(a, "--algo") == 0) {
             NEED_VALUE();
             if (strcmp(v, "imoabc") != 0 && strcmp(v, "boa") != 0 && strcmp(v, "nsga2") != 0 &&
@@ -315,6 +325,9 @@ static int parse_args(int argc, char **argv, options_t *o)
     }
     if (o->map == NULL) {
         return fail(EXIT_USAGE, "--map FILE is required (see --help)");
+    }
+    if (o->has_scen_index && o->scen == NULL) {
+        return fail(EXIT_USAGE, "--scen-index needs --scen FILE");
     }
     {
         /* Output names are checked here, before any planning or writing:
@@ -785,8 +798,16 @@ static imoabc_status_t run_imoabc(const options_t *o, const world_t *w, double t
 /* The summary on stdout. */
 static void print_summary(const options_t *o, const world_t *w, const outcome_t *out)
 {
-    printf("map         %s (%s, %d x %d cells, %g units a cell)\n", o->map, w->info.name,
-           (int)w->info.width, (int)w->info.height, w->info.resolution);
+    /* In the map's own unit: metres for ROS maps; a MovingAI map is
+     * measured in its cells. */
+    if (w->info.format == IMOABC_MAP_MOVINGAI) {
+        printf("map         %s (%s, %d x %d cells)\n", o->map, w->info.name,
+               (int)w->info.width, (int)w->info.height);
+    } else {
+        printf("map         %s (%s, %d x %d cells of %g %s)\n", o->map, w->info.name,
+               (int)w->info.width, (int)w->info.height, w->info.resolution,
+               imoabc_map_unit_name(w->info.format));
+    }
     printf("task        (%.9g, %.9g) -> (%.9g, %.9g), algorithm %s\n", o->start.x, o->start.y,
            o->goal.x, o->goal.y, algo_label(o->algo));
     printf("solutions   %d\n", (int)out->count);

@@ -107,6 +107,18 @@ static void test_exit_codes(void **state)
     assert_int_equal(rc, 2);
     RUN("--map", "maps/map1.map", "--pop", "3");
     assert_int_equal(rc, 2);
+    /* A second --map would silently win; an empty one is no file name; an
+     * index without its scenario file would be ignored. */
+    RUN_ERR(err, "--map", "maps/map1.map", "--map", "maps/map2.map");
+    assert_int_equal(rc, 2);
+    read_text(err, text, sizeof text);
+    assert_non_null(strstr(text, "--map given twice"));
+    RUN("--map", "");
+    assert_int_equal(rc, 2);
+    RUN_ERR(err, "--map", "maps/map1.map", "--scen-index", "3");
+    assert_int_equal(rc, 2);
+    read_text(err, text, sizeof text);
+    assert_non_null(strstr(text, "--scen-index needs --scen"));
     RUN("--map", "maps/map1.map", "--start", "20,250", "--goal", "20,250");
     assert_int_equal(rc, 2);
     RUN("--pop", "10");
