@@ -861,18 +861,22 @@ static void test_ros_errors(void **state)
     (void)put("hdr.pgm", "P5\n4 3\n");
     expect_probe_error_in(put_yaml("e_hdr.yaml", "hdr.pgm", "negate: 0\n"), IMOABC_ERR_PARSE, 3,
                           "ends before its maxval", "hdr.pgm");
+    /* Header errors name the line of the number at fault (maxval: 3). */
     (void)put_pgm("max0.pgm", "P5\n4 3\n0\n", k_pixels, 12);
-    expect_probe_error_in(put_yaml("e_max0.yaml", "max0.pgm", "negate: 0\n"), IMOABC_ERR_PARSE, 4,
+    expect_probe_error_in(put_yaml("e_max0.yaml", "max0.pgm", "negate: 0\n"), IMOABC_ERR_PARSE, 3,
                           "maxval 0 is outside 1..65535", "max0.pgm");
+    (void)put("wlong.pgm", "P5\n# a comment\n99999999999 5\n255\n");
+    expect_probe_error_in(put_yaml("e_wlong.yaml", "wlong.pgm", "negate: 0\n"),
+                          IMOABC_ERR_CAPACITY, 3, "more than 10 digits", "wlong.pgm");
     (void)put_pgm("maxbig.pgm", "P5\n4 3\n65536\n", k_pixels, 12);
     expect_probe_error_in(put_yaml("e_maxbig.yaml", "maxbig.pgm", "negate: 0\n"), IMOABC_ERR_PARSE,
-                          4, "maxval 65536", "maxbig.pgm");
+                          3, "maxval 65536", "maxbig.pgm");
     (void)put_pgm("w0.pgm", "P5\n0 3\n255\n", k_pixels, 12);
-    expect_probe_error_in(put_yaml("e_w0.yaml", "w0.pgm", "negate: 0\n"), IMOABC_ERR_PARSE, 4,
+    expect_probe_error_in(put_yaml("e_w0.yaml", "w0.pgm", "negate: 0\n"), IMOABC_ERR_PARSE, 2,
                           "has none", "w0.pgm");
     (void)put_pgm("huge.pgm", "P5\n5000 2\n255\n", k_pixels, 12);
     expect_probe_error_in(put_yaml("e_huge.yaml", "huge.pgm", "negate: 0\n"), IMOABC_ERR_CAPACITY,
-                          4, "this build allows", "huge.pgm");
+                          2, "this build allows", "huge.pgm");
     (void)put("above.pgm", "P2\n2 1\n9\n3\n12\n");
     expect_probe_error_in(put_yaml("e_above.yaml", "above.pgm", "negate: 0\n"), IMOABC_ERR_PARSE, 5,
                           "value 12 above maxval 9", "above.pgm");
@@ -1074,6 +1078,10 @@ static void test_movingai_errors(void **state)
     expect_probe_error(put("m_noh.map", "type octile\nwidth 1\nmap\n.\n"), IMOABC_ERR_PARSE, 3,
                        "'map' before the height line");
     expect_probe_error(put("m_badh.map", "type octile\nheight -1\n"), IMOABC_ERR_PARSE, 2,
+                       "height must be a positive integer");
+    expect_probe_error(put("m_bigh.map", "type octile\nheight 99999999999999999999\n"),
+                       IMOABC_ERR_CAPACITY, 2, "beyond this build's");
+    expect_probe_error(put("m_zeroh.map", "type octile\nheight 000\n"), IMOABC_ERR_PARSE, 2,
                        "height must be a positive integer");
     expect_probe_error(put("m_duph.map", "type octile\nheight 1\nheight 1\n"), IMOABC_ERR_PARSE,
                        3, "duplicate 'height'");

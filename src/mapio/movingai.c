@@ -60,6 +60,13 @@ static imoabc_status_t mai_body(imoabc_mapio_reader_t *r, const char *path,
                                          "duplicate '%s' line", t.tok[0]);
             }
             if (imoabc_mapio_parse_uint(t.tok[1], 1000000000L, &v) != 0 || v < 1) {
+                if (t.tok[1][strspn(t.tok[1], "0123456789")] == '\0' && t.tok[1][0] != '\0' &&
+                    strspn(t.tok[1], "0") < strlen(t.tok[1])) {
+                    /* A positive integer, only too large for any grid. */
+                    return imoabc_mapio_fail(err, IMOABC_ERR_CAPACITY, path, r->line,
+                                             "%s %.40s is beyond this build's %d a side",
+                                             t.tok[0], t.tok[1], IMOABC_MAX_GRID_DIM);
+                }
                 return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, r->line,
                                          "%s must be a positive integer, not '%.40s'", t.tok[0],
                                          t.tok[1]);

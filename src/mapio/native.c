@@ -540,7 +540,7 @@ static imoabc_status_t finish_header(const char *path, native_hdr_t *h,
     if (qw > (double)IMOABC_MAX_GRID_DIM + 0.5 || qh > (double)IMOABC_MAX_GRID_DIM + 0.5 ||
         qw * qh > (double)IMOABC_MAX_CELLS + 0.5) {
         return imoabc_mapio_fail(err, IMOABC_ERR_CAPACITY, path, h->seen[K_SIZE],
-                                 "map is %.0f x %.0f cells; this build allows %d a side and "
+                                 "map is %.6g x %.6g cells; this build allows %d a side and "
                                  "%ld in all",
                                  qw, qh, IMOABC_MAX_GRID_DIM, (long)IMOABC_MAX_CELLS);
     }

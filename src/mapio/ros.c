@@ -372,7 +372,8 @@ static imoabc_status_t yaml_read(const char *path, ros_yaml_t *y, imoabc_map_err
 typedef struct {
     FILE *fp;
     const char *path;
-    int32_t line;    /* 1-based, counted in the header and in P2 data */
+    int32_t line;     /* 1-based, counted in the header and in P2 data */
+    int32_t num_line; /* the line the last number read began on */
     int32_t plain;   /* 1 for P2 */
     int32_t width, height;
     int32_t maxval;
@@ -420,6 +421,7 @@ static int pgm_number(pgm_t *g, int64_t *out, int consume, const char **why)
     if (ch == EOF) {
         return 1;
     }
+    g->num_line = g->line;
     for (i = 0; i < 12; i++) {
         if (ch >= '0' && ch <= '9') {
             if (digits >= 10) {
@@ -466,6 +468,7 @@ static imoabc_status_t pgm_open(pgm_t *g, const char *path, imoabc_map_error_t *
 {
     int64_t v[3] = {0, 0, 0};
     static const char *const what[3] = {"width", "height", "maxval"};
+    int32_t lines[3] = {1, 1, 1};
     int m0, m1;
     int32_t i;
     imoabc_status_t st;
@@ -492,25 +495,33 @@ static imoabc_status_t pgm_open(pgm_t *g, const char *path, imoabc_map_error_t *
     for (i = 0; i < 3; i++) {
         const char *why = "";
         int rc = pgm_number(g, &v[i], i == 2 && !g->plain, &why);
+        lines[i] = g->num_line;
         if (rc == 1) {
             return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, g->line,
                                      "PGM header ends before its %s", what[i]);
         }
+        if (rc < 0 && i < 2 && strcmp(why, "number too long") == 0) {
+            /* All digits, only too many: a size beyond any capacity. */
+            return imoabc_mapio_fail(err, IMOABC_ERR_CAPACITY, path, lines[i],
+                                     "PGM %s has more than 10 digits; this build allows %d a "
+                                     "side",
+                                     what[i], IMOABC_MAX_GRID_DIM);
+        }
         if (rc < 0) {
-            return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, g->line,
+            return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, lines[i],
                                      "PGM header %s: %s", what[i], why);
         }
     }
     if (v[2] < 1 || v[2] > 65535) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, g->line,
+        return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, lines[2],
                                  "PGM maxval %lld is outside 1..65535", (long long)v[2]);
     }
     if (v[0] < 1 || v[1] < 1) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, g->line,
+        return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, lines[0],
                                  "PGM image is %lld x %lld pixels: it has none", (long long)v[0],
                                  (long long)v[1]);
     }
-    st = imoabc_mapio_check_dims(v[0], v[1], path, g->line, err);
+    st = imoabc_mapio_check_dims(v[0], v[1], path, lines[0], err);
     if (st != IMOABC_OK) {
         return st;
     }
