@@ -72,6 +72,7 @@ static void usage(FILE *f)
             "  --archive N         bound of the non-dominated archive, 2..%d (default 100)\n"
             "  --seed N            PRNG seed (default 1)\n"
             "  --deadline-ms T     stop before T ms of planning pass; keep the best so far\n"
+            "                      (the first step, which finds a first path, always runs)\n"
             "  --nh | --nv | --ng  ablations: no hybrid init / no VNS / no global search\n"
             "  --inverse-at        eq. 3.2 inverted (more solutions to the better method)\n"
             "  --robot-radius R    keep every path R map units from every obstacle and\n"
