@@ -86,6 +86,17 @@ static void test_forward_inverse(void **state)
     assert_int_equal(imoabc_kinematics_forward(NULL, 0.0, 0.0, &v, &w), IMOABC_ERR_INVAL);
     assert_int_equal(imoabc_kinematics_inverse(&r, INFINITY, 0.0, &w1, &w2), IMOABC_ERR_INVAL);
     assert_int_equal(imoabc_kinematics_inverse(&r, 0.0, 0.0, &w1, NULL), IMOABC_ERR_INVAL);
+    /* Finite inputs whose results are beyond a double: refused, not inf. */
+    v = 1.0;
+    assert_int_equal(imoabc_kinematics_forward(&r, 1.7e308, 1.7e308, &v, &w), IMOABC_ERR_INVAL);
+    assert_near(v, 1.0, 0.0);
+    assert_int_equal(imoabc_kinematics_inverse(&r, 1.7e308, 1.7e308, &w1, &w2),
+                     IMOABC_ERR_INVAL);
+    {
+        imoabc_pose_t p = {0.0, 0.0, 0.0}, q = {5.0, 5.0, 0.0};
+        assert_int_equal(imoabc_kinematics_integrate(&p, 1e308, 0.0, 1e10, &q), IMOABC_ERR_INVAL);
+        assert_near(q.x, 5.0, 0.0);
+    }
 }
 
 /* Straight line: theta = 30 deg, v = 2, dt = 3 -> moves 6 along the heading. */

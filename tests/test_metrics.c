@@ -199,6 +199,11 @@ static void test_hv_errors(void **state)
     assert_int_equal(imoabc_hypervolume(p, 1, obj(NAN, 1.0), scratch, &hv), IMOABC_ERR_INVAL);
     assert_int_equal(imoabc_hypervolume(p, 1, obj(1.0, INFINITY), scratch, &hv),
                      IMOABC_ERR_INVAL);
+    /* Finite, but an area beyond a double: refused, not inf. */
+    p[0] = obj(-1e308, -1e308);
+    hv = 7.0;
+    assert_int_equal(imoabc_hypervolume(p, 1, ref, scratch, &hv), IMOABC_ERR_INVAL);
+    assert_true(hv == 7.0);
 }
 
 /* ---- hypervolume against brute force ---------------------------------- */
@@ -448,6 +453,8 @@ static void test_rpi(void **state)
 
     assert_int_equal(imoabc_rpi(0.0, 0.0, &r), IMOABC_ERR_INVAL);
     assert_int_equal(imoabc_rpi(-0.5, 0.1, &r), IMOABC_ERR_INVAL);
+    /* A denormal best: the ratio would be -inf. */
+    assert_int_equal(imoabc_rpi(1e-320, 1.0, &r), IMOABC_ERR_INVAL);
     assert_int_equal(imoabc_rpi(NAN, 0.1, &r), IMOABC_ERR_INVAL);
     assert_int_equal(imoabc_rpi(INFINITY, 0.1, &r), IMOABC_ERR_INVAL);
     assert_int_equal(imoabc_rpi(0.5, NAN, &r), IMOABC_ERR_INVAL);

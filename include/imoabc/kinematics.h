@@ -57,7 +57,8 @@ void imoabc_robot_default(imoabc_robot_t *r);
 imoabc_status_t imoabc_robot_check(const imoabc_robot_t *r);
 
 /* Wheels -> body twist: v (m/s), w (rad/s) from w1 (right), w2 (left) in
- * rad/s. Errors: INVAL (NULL, invalid robot, non-finite speeds). */
+ * rad/s. Errors: INVAL (NULL, invalid robot, non-finite speeds, or finite
+ * ones whose result is beyond a double; the outputs are then untouched). */
 imoabc_status_t imoabc_kinematics_forward(const imoabc_robot_t *r, double w1_rad_s,
                                           double w2_rad_s, double *v_m_s, double *w_rad_s);
 
@@ -84,7 +85,8 @@ imoabc_status_t imoabc_kinematics_limit(const imoabc_robot_t *r, double prev_w1_
  * constant speeds: the robot moves on the circular arc of radius v / w (a
  * straight line when w = 0), with no Euler error; the formula stays
  * accurate as w -> 0. v is in the pose's length unit per second.
- * in and out may alias. Errors: INVAL (NULL, non-finite, dt_s < 0). */
+ * in and out may alias. Errors: INVAL (NULL, non-finite, dt_s < 0, or a
+ * resulting pose beyond a double; out is then untouched). */
 imoabc_status_t imoabc_kinematics_integrate(const imoabc_pose_t *in, double v, double w_rad_s,
                                             double dt_s, imoabc_pose_t *out);
 

@@ -31,7 +31,8 @@ imoabc_status_t imoabc_normalize(const imoabc_objectives_t *in, int32_t n,
  * reference point (ref_l, ref_s), usually (1, 1). Points need not be mutually
  * non-dominated; points that do not strictly dominate the reference add
  * nothing. scratch holds n points and is overwritten. Result in *hv.
- * Errors: INVAL (NULL with n > 0, negative n, non-finite). */
+ * Errors: INVAL (NULL with n > 0, negative n, non-finite, or finite values
+ * whose area overflows a double; *hv is then untouched). */
 imoabc_status_t imoabc_hypervolume(const imoabc_objectives_t *pts, int32_t n,
                                    imoabc_objectives_t ref, imoabc_objectives_t *scratch,
                                    double *hv);
@@ -49,7 +50,8 @@ imoabc_status_t imoabc_knee(const imoabc_objectives_t *pts, int32_t n,
                             int32_t *knee);
 
 /* Relative percentage increase (eq. 4.3): (hv_best - hv) / hv_best * 100.
- * Errors: INVAL (hv_best <= 0 or non-finite values). */
+ * Errors: INVAL (hv_best <= 0, non-finite values, or a result that
+ * overflows; *rpi is then untouched). */
 imoabc_status_t imoabc_rpi(double hv_best, double hv, double *rpi);
 
 #endif /* IMOABC_METRICS_H */

@@ -65,9 +65,16 @@ imoabc_status_t imoabc_kinematics_forward(const imoabc_robot_t *r, double w1_rad
         !isfinite(w1_rad_s) || !isfinite(w2_rad_s)) {
         return IMOABC_ERR_INVAL;
     }
-    *v_m_s = r->wheel_radius_m * (w1_rad_s + w2_rad_s) * 0.5;
-    /* Standard form; the paper's eq. 2.4 divides by 2 instead of by l. */
-    *w_rad_s = r->wheel_radius_m * (w1_rad_s - w2_rad_s) / r->track_width_m;
+    {
+        double v = r->wheel_radius_m * (w1_rad_s + w2_rad_s) * 0.5;
+        /* Standard form; the paper's eq. 2.4 divides by 2 instead of by l. */
+        double w = r->wheel_radius_m * (w1_rad_s - w2_rad_s) / r->track_width_m;
+        if (!isfinite(v) || !isfinite(w)) {
+            return IMOABC_ERR_INVAL; /* finite wheel speeds, but beyond a double */
+        }
+        *v_m_s = v;
+        *w_rad_s = w;
+    }
     return IMOABC_OK;
 }
 
@@ -81,6 +88,10 @@ imoabc_status_t imoabc_kinematics_inverse(const imoabc_robot_t *r, double v_m_s,
         return IMOABC_ERR_INVAL;
     }
     half = 0.5 * w_rad_s * r->track_width_m;
+    if (!isfinite((v_m_s + half) / r->wheel_radius_m) ||
+        !isfinite((v_m_s - half) / r->wheel_radius_m)) {
+        return IMOABC_ERR_INVAL; /* finite speeds, but beyond a double */
+    }
     *w1_rad_s = (v_m_s + half) / r->wheel_radius_m;
     *w2_rad_s = (v_m_s - half) / r->wheel_radius_m;
     return IMOABC_OK;
@@ -161,6 +172,10 @@ imoabc_status_t imoabc_kinematics_integrate(const imoabc_pose_t *in, double v, d
     chord = v * dt_s * sinc(half);
     th = in->theta_rad;
     mid = th + half;
+    if (!isfinite(half) || !isfinite(chord) || !isfinite(in->x + chord * cos(mid)) ||
+        !isfinite(in->y + chord * sin(mid))) {
+        return IMOABC_ERR_INVAL; /* finite inputs, but a pose beyond a double */
+    }
     out->x = in->x + chord * cos(mid);
     out->y = in->y + chord * sin(mid);
     out->theta_rad = imoabc_angle_wrap(th + 2.0 * half);

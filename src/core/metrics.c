@@ -192,6 +192,9 @@ imoabc_status_t imoabc_hypervolume(const imoabc_objectives_t *pts, int32_t n,
             prev_s = scratch[i].safety;
         }
     }
+    if (!isfinite(area)) {
+        return IMOABC_ERR_INVAL; /* finite points, but an area beyond a double */
+    }
     *hv = area;
     return IMOABC_OK;
 }
@@ -272,9 +275,15 @@ imoabc_status_t imoabc_knee(const imoabc_objectives_t *pts, int32_t n,
 
 imoabc_status_t imoabc_rpi(double hv_best, double hv, double *rpi)
 {
+    double v;
+
     if (rpi == NULL || !isfinite(hv_best) || !isfinite(hv) || !(hv_best > 0.0)) {
         return IMOABC_ERR_INVAL;
     }
-    *rpi = (hv_best - hv) / hv_best * 100.0;
+    v = (hv_best - hv) / hv_best * 100.0;
+    if (!isfinite(v)) {
+        return IMOABC_ERR_INVAL; /* a denormal hv_best: the ratio overflows */
+    }
+    *rpi = v;
     return IMOABC_OK;
 }
