@@ -485,6 +485,10 @@ static void test_heartbeat_while_planning(void **state)
     assert_int_equal(f->col.last_set->status, IMOABC_PARETO_SET_T_STATUS_DONE);
     assert_int_equal(f->col.last_set->iterations, 1000);
     assert_true(f->col.planning_heartbeats >= 1);
+    /* They tell how far the plan has got (before, the last plan's count:
+     * none here). */
+    assert_true(f->col.planning_iterations_max >= 1);
+    assert_true(f->col.planning_iterations_max <= 1000);
     fx_free(f);
 }
 

@@ -651,6 +651,9 @@ static imoabc_status_t plan_loop(imoabc_plannerd_t *d, const imoabc_config_t *cf
             break;
         }
         control_tick(d, t_end);
+        /* A heartbeat during the plan tells how far it has got. */
+        d->last_iterations = d->planner.progress.iteration;
+        d->last_paths = d->planner.front.archive.count;
         heartbeat_tick(d, t_end);
     }
     if (d->o.plan_loop_hook != NULL) {

@@ -140,6 +140,9 @@ static void on_status(const lcm_recv_buf_t *rb, const char *ch,
     if (m->event == IMOABC_PLANNER_STATUS_T_EVENT_HEARTBEAT &&
         m->state == IMOABC_PLANNER_STATUS_T_STATE_PLANNING) {
         c->planning_heartbeats++;
+        if (m->iterations > c->planning_iterations_max) {
+            c->planning_iterations_max = m->iterations;
+        }
     }
     if (m->event == IMOABC_PLANNER_STATUS_T_EVENT_PLAN_DONE) {
         c->plan_done_distance = m->distance_to_goal;

@@ -54,6 +54,7 @@ typedef struct {
     int map_accepted;
     int replans;
     int planning_heartbeats;         /* EVENT_HEARTBEAT with STATE_PLANNING */
+    int planning_iterations_max;     /* the most iterations one of them gave */
     double plan_done_distance;       /* distance_to_goal of the last EVENT_PLAN_DONE */
     imoabc_planner_status_t last_status_fields; /* strings not kept */
     char last_reject_reason[256];    /* reason of the last EVENT_REJECTED */
