@@ -280,6 +280,10 @@ static void test_set_command_and_errors(void **state)
     assert_int_equal(imoabc_tracker_config_check(&bad), IMOABC_ERR_INVAL);
     bad = fx.cfg; bad.min_speed_m_s = -1.0;
     assert_int_equal(imoabc_tracker_config_check(&bad), IMOABC_ERR_INVAL);
+    bad = fx.cfg; bad.max_speed_m_s = 0.1; bad.min_speed_m_s = 0.2;
+    assert_int_equal(imoabc_tracker_config_check(&bad), IMOABC_ERR_INVAL);
+    bad.max_speed_m_s = 0.0; /* the wheel limit: no cap to compare with */
+    assert_int_equal(imoabc_tracker_config_check(&bad), IMOABC_OK);
     rbad = fx.robot; rbad.track_width_m = 0.0;
     assert_int_equal(imoabc_tracker_init(&fresh, &fx.cfg, &rbad), IMOABC_ERR_INVAL);
     assert_int_equal(imoabc_tracker_init(NULL, &fx.cfg, &fx.robot), IMOABC_ERR_INVAL);

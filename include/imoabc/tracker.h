@@ -63,7 +63,8 @@ typedef struct {
     double max_speed_m_s;     /* cap on v; 0 means the wheel limit R * max_wheel_speed
                                  [0.3]: two thirds of the default robot's 0.45,
                                  leaving the wheels room to steer */
-    double min_speed_m_s;     /* creep speed of the final approach, >= 0 [0.02] */
+    double min_speed_m_s;     /* creep speed of the final approach, >= 0 and at
+                                 most a non-zero max_speed_m_s [0.02] */
     double decel_m_s2;        /* planned deceleration; 0 means half of what the
                                  wheels can do, R * max_wheel_accel / 2 [0] */
 } imoabc_tracker_config_t;

@@ -50,6 +50,9 @@ imoabc_status_t imoabc_tracker_config_check(const imoabc_tracker_config_t *cfg)
     if (!nonneg_finite(cfg->corner_angle_rad) || cfg->corner_angle_rad > TR_PI) {
         return IMOABC_ERR_INVAL;
     }
+    if (cfg->max_speed_m_s > 0.0 && cfg->min_speed_m_s > cfg->max_speed_m_s) {
+        return IMOABC_ERR_INVAL; /* a creep speed above the cap */
+    }
     if (!pos_finite(cfg->turn_in_place_rad) || cfg->turn_in_place_rad > TR_PI ||
         !pos_finite(cfg->turn_exit_rad) || cfg->turn_exit_rad > cfg->turn_in_place_rad) {
         return IMOABC_ERR_INVAL;

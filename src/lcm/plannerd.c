@@ -1045,7 +1045,14 @@ imoabc_plannerd_t *imoabc_plannerd_create(const imoabc_plannerd_options_t *o, ch
         return NULL;
     }
     if (imoabc_tracker_init(&d->tracker, &d->o.tracker, &d->o.robot) != IMOABC_OK) {
-        snprintf(reason, reason_len, "robot or tracker parameters not accepted");
+        if (d->o.tracker.max_speed_m_s > 0.0 &&
+            d->o.tracker.min_speed_m_s > d->o.tracker.max_speed_m_s) {
+            snprintf(reason, reason_len,
+                     "--max-speed %g m/s is below the final approach's creep speed, %g m/s",
+                     d->o.tracker.max_speed_m_s, d->o.tracker.min_speed_m_s);
+        } else {
+            snprintf(reason, reason_len, "robot or tracker parameters not accepted");
+        }
         imoabc_plannerd_destroy(d);
         return NULL;
     }
