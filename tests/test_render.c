@@ -815,6 +815,16 @@ static void test_csv_paths_and_hv(void **state)
     assert_int_equal(imoabc_render_read_paths_csv(p, ps, 4, &n, err, sizeof err),
                      IMOABC_ERR_CAPACITY);
     remove(p);
+    /* A first row that does not start path 0 names the one row that would. */
+    out_path(p, sizeof p, "render-first.csv");
+    fp = fopen(p, "w");
+    assert_non_null(fp);
+    fprintf(fp, "path,point,x,y\n1,0,5,5\n");
+    fclose(fp);
+    assert_int_equal(imoabc_render_read_paths_csv(p, ps, 4, &n, err, sizeof err),
+                     IMOABC_ERR_PARSE);
+    assert_non_null(strstr(err, "(expected path 0 point 0)"));
+    remove(p);
     assert_int_equal(imoabc_render_read_paths_csv(NULL, ps, 4, &n, err, sizeof err),
                      IMOABC_ERR_INVAL);
 

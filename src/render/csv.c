@@ -295,11 +295,18 @@ imoabc_status_t imoabc_render_read_paths_csv(const char *csv_path, imoabc_path_t
             memset(&paths[n], 0, sizeof paths[n]);
             n++;
         } else if (n == 0 || id != (long)(n - 1) || pt != (long)paths[n - 1].count) {
-            imoabc_rnd_err(err, err_len,
-                           "%s:%ld: path %ld point %ld out of order (expected path %d "
-                           "point %d or path %d point 0)",
-                           c.path, c.line, id, pt, (int)(n > 0 ? n - 1 : 0),
-                           (int)(n > 0 ? paths[n - 1].count : 0), (int)n);
+            if (n == 0) {
+                /* Before any path the only row that fits starts path 0. */
+                imoabc_rnd_err(err, err_len,
+                               "%s:%ld: path %ld point %ld out of order (expected path 0 point 0)",
+                               c.path, c.line, id, pt);
+            } else {
+                imoabc_rnd_err(err, err_len,
+                               "%s:%ld: path %ld point %ld out of order (expected path %d "
+                               "point %d or path %d point 0)",
+                               c.path, c.line, id, pt, (int)n - 1, (int)paths[n - 1].count,
+                               (int)n);
+            }
             st = IMOABC_ERR_PARSE;
             break;
         }
