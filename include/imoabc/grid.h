@@ -170,6 +170,10 @@ imoabc_status_t imoabc_grid_set_robot_radius(imoabc_grid_t *grid, double radius)
  * called again after more changes. Errors: INVAL (NULL, bad layer values). */
 imoabc_status_t imoabc_grid_finalize(imoabc_grid_t *grid, const imoabc_inflation_t *inf);
 
+/* The queries below run in the planner's inner loops and check nothing of
+ * their arguments: grid must be an initialised grid (finalized, for the
+ * ones that read costs, blocking or clearance) and the out pointers valid. */
+
 /* World point -> cell. Returns 0 and writes the cell when the point is inside
  * the map rectangle [origin, origin + size] (the top and right edges belong
  * to the last cell); returns -1 otherwise. */

@@ -170,7 +170,9 @@ imoabc_status_t imoabc_planner_seed(imoabc_t *pl, const imoabc_path_t *paths, in
  * INVAL for NULL, STATE without a successful init. */
 imoabc_status_t imoabc_planner_step(imoabc_t *pl);
 
-/* Run until done. Equivalent to stepping until the status is not OK. */
+/* Run until done: steps until the status is not OK. Returns OK when the run
+ * completed (the last step's DONE), else the status that stopped it
+ * (NO_PATH, STATE, INVAL). */
 imoabc_status_t imoabc_planner_run(imoabc_t *pl);
 
 /* Current phase (IMOABC_PHASE_INIT for NULL). */
