@@ -215,7 +215,9 @@ static void serve(imoabc_plannerd_t *d, const char *url, int quiet)
                 continue;
             }
             if (attempt > 0) {
+                /* The attempts of this outage; the next one counts anew. */
                 imoabc_plannerd_note_reconnect(d, attempt);
+                attempt = 0;
             }
             backoff_ms = 100;
         }
