@@ -147,11 +147,13 @@ static int32_t has_robot_cells(const imoabc_grid_t *g)
 }
 
 /* The most ticks (target 5 down to 2) whose labels, each label_room px
- * along the axis, fit length_px without crowding. */
+ * along the axis, fit length_px without crowding. When not even two fit (a
+ * map a few pixels thin along this axis), the step doubles until at most
+ * one tick is left: one label rather than labels on top of each other. */
 static void fit_ticks(double lo, double hi, double length_px, int32_t s, int32_t vertical,
                       double *step, int32_t *dec)
 {
-    int32_t target;
+    int32_t target, guard;
     for (target = 5; target >= 2; target--) {
         double room, n;
         axis_ticks(lo, hi, target, step, dec);
@@ -161,6 +163,9 @@ static void fit_ticks(double lo, double hi, double length_px, int32_t s, int32_t
         if (n * (room + 3.0 * RND_ADVANCE * s) <= length_px + room) {
             return;
         }
+    }
+    for (guard = 0; guard < 64 && *step <= hi - lo; guard++) {
+        *step *= 2.0;
     }
 }
 
