@@ -167,6 +167,33 @@ static uint8_t *render_scene(const imoabc_scene_t *sc, int32_t width, imoabc_sce
     return rgba;
 }
 
+/* A map far from its origin (1e12 map units, within the format's range):
+ * its tick multiples are beyond any int, and converting them to one left
+ * both axes without ticks or labels. A tick mark below the frame must be
+ * drawn in black within the map's span. */
+static void test_far_origin_ticks(void **state)
+{
+    imoabc_scene_t sc;
+    imoabc_scene_layout_t L;
+    uint8_t *rgba;
+    int32_t x, y, s, black = 0;
+    (void)state;
+    build_grid();
+    grid.origin_x = 999999999900.0;
+    grid.origin_y = 999999999900.0;
+    imoabc_scene_init(&sc, &grid);
+    rgba = render_scene(&sc, 1000, &L);
+    s = 2; /* the scale at 1000 px */
+    y = (int32_t)floor(L.map_y0_px + GH * grid.resolution * L.px_per_unit) + 3 * s;
+    for (x = (int32_t)ceil(L.map_x0_px); x < (int32_t)(L.map_x0_px + GW * grid.resolution *
+                                                          L.px_per_unit);
+         x++) {
+        black += pixel(rgba, L.width_px, x, y) == 0x000000u;
+    }
+    assert_true(black > 0);
+    free(rgba);
+}
+
 static void test_scene_pixels(void **state)
 {
     imoabc_scene_t sc;
@@ -1012,6 +1039,7 @@ int main(int argc, char **argv)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_scene_pixels),
+        cmocka_unit_test(test_far_origin_ticks),
         cmocka_unit_test(test_paths_clipped_to_map),
         cmocka_unit_test(test_layout_frame),
         cmocka_unit_test(test_small_image_and_trajectory),

@@ -569,3 +569,21 @@ void imoabc_rnd_nice_range(double *lo, double *hi, int32_t target, double *step,
     *decimals = dec > 0 ? dec : 0;
     *step = st;
 }
+
+int32_t imoabc_rnd_ticks(double lo, double hi, double step, int32_t max, double *k0)
+{
+    double a, b, n;
+
+    *k0 = 0.0;
+    if (!(step > 0.0) || !isfinite(step) || !isfinite(lo) || !isfinite(hi)) {
+        return 0;
+    }
+    a = ceil(lo / step - 1e-9);
+    b = floor(hi / step + 1e-9);
+    if (!isfinite(a) || !isfinite(b) || b < a) {
+        return 0;
+    }
+    *k0 = a;
+    n = b - a + 1.0;
+    return n > (double)max ? max : (int32_t)n;
+}

@@ -99,6 +99,12 @@ const char *const *imoabc_rnd_glyph(char ch);
  * decimals the labels need. */
 void imoabc_rnd_nice_range(double *lo, double *hi, int32_t target, double *step, int32_t *decimals);
 
+/* The ticks of step inside [lo, hi] (within 1e-9 steps): how many, at most
+ * max, and the first one's index k0 (tick i is at (k0 + i) * step). k0 is
+ * a double: a map far from its origin (a UTM one) has multiples beyond any
+ * int. 0 ticks for a step that is not positive and finite. */
+int32_t imoabc_rnd_ticks(double lo, double hi, double step, int32_t max, double *k0);
+
 /* Write rgba (top row first) as 8-bit RGB PNG. Errors: INVAL, IO. */
 imoabc_status_t imoabc_rnd_png_write(const char *path, const uint8_t *rgba, int32_t width,
                                      int32_t height, char *err, size_t err_len);

@@ -33,9 +33,10 @@ static double label_width(double lo, double hi, double step, int32_t dec, int32_
 {
     char buf[64];
     double w = 0.0;
-    int32_t k, k0 = (int32_t)ceil(lo / step - 1e-9), k1 = (int32_t)floor(hi / step + 1e-9);
-    for (k = k0; k <= k1 && k - k0 < MAX_TICKS; k++) {
-        (void)snprintf(buf, sizeof buf, "%.*f", (int)dec, (double)k * step);
+    double k0;
+    int32_t k, n = imoabc_rnd_ticks(lo, hi, step, MAX_TICKS, &k0);
+    for (k = 0; k < n; k++) {
+        (void)snprintf(buf, sizeof buf, "%.*f", (int)dec, (k0 + (double)k) * step);
         w = fmax(w, imoabc_rnd_text_width(buf, s));
     }
     return w;
@@ -101,23 +102,24 @@ static void frame_draw(imoabc_rnd_canvas_t *cv, const frame_t *F, const char *ti
     double s = (double)F->s, x0 = F->pub.box_x0_px, y0 = F->pub.box_y0_px;
     double x1 = F->pub.box_x1_px, y1 = F->pub.box_y1_px, p, w;
     char buf[64];
-    int32_t k, k0, k1;
-    k0 = (int32_t)ceil(F->pub.x_min / F->x_step - 1e-9);
-    k1 = (int32_t)floor(F->pub.x_max / F->x_step + 1e-9);
-    for (k = k0; k <= k1 && k - k0 < MAX_TICKS; k++) {
-        p = fx(F, (double)k * F->x_step);
+    double k0;
+    int32_t k, n;
+    n = imoabc_rnd_ticks(F->pub.x_min, F->pub.x_max, F->x_step, MAX_TICKS, &k0);
+    for (k = 0; k < n; k++) {
+        double v = (k0 + (double)k) * F->x_step;
+        p = fx(F, v);
         imoabc_rnd_rect(cv, p - s * 0.5, y0, p + s * 0.5, y1, grid);
         imoabc_rnd_rect(cv, p - s * 0.5, y1, p + s * 0.5, y1 + 5 * s, ink);
-        (void)snprintf(buf, sizeof buf, "%.*f", (int)F->x_dec, (double)k * F->x_step);
+        (void)snprintf(buf, sizeof buf, "%.*f", (int)F->x_dec, v);
         imoabc_rnd_text(cv, p - imoabc_rnd_text_width(buf, F->s) * 0.5, y1 + 7 * s, buf, F->s, ink);
     }
-    k0 = (int32_t)ceil(F->pub.y_min / F->y_step - 1e-9);
-    k1 = (int32_t)floor(F->pub.y_max / F->y_step + 1e-9);
-    for (k = k0; k <= k1 && k - k0 < MAX_TICKS; k++) {
-        p = fy(F, (double)k * F->y_step);
+    n = imoabc_rnd_ticks(F->pub.y_min, F->pub.y_max, F->y_step, MAX_TICKS, &k0);
+    for (k = 0; k < n; k++) {
+        double v = (k0 + (double)k) * F->y_step;
+        p = fy(F, v);
         imoabc_rnd_rect(cv, x0, p - s * 0.5, x1, p + s * 0.5, grid);
         imoabc_rnd_rect(cv, x0 - 5 * s, p - s * 0.5, x0, p + s * 0.5, ink);
-        (void)snprintf(buf, sizeof buf, "%.*f", (int)F->y_dec, (double)k * F->y_step);
+        (void)snprintf(buf, sizeof buf, "%.*f", (int)F->y_dec, v);
         imoabc_rnd_text(cv, x0 - 7 * s - imoabc_rnd_text_width(buf, F->s),
                         p - RND_GLYPH_CAP * s * 0.5, buf, F->s, ink);
     }

@@ -114,10 +114,10 @@ static imoabc_status_t check_scene(const imoabc_scene_t *sc, int32_t width_px, c
 static double ticks_label_width(double lo, double hi, double step, int32_t dec, int32_t s)
 {
     char buf[64];
-    double w = 0.0, v;
-    int32_t k, k0 = (int32_t)ceil(lo / step - 1e-9), k1 = (int32_t)floor(hi / step + 1e-9);
-    for (k = k0; k <= k1 && k - k0 < MAX_TICKS; k++) {
-        v = (double)k * step;
+    double w = 0.0, v, k0;
+    int32_t k, n = imoabc_rnd_ticks(lo, hi, step, MAX_TICKS, &k0);
+    for (k = 0; k < n; k++) {
+        v = (k0 + (double)k) * step;
         (void)snprintf(buf, sizeof buf, "%.*f", (int)dec, v);
         w = fmax(w, imoabc_rnd_text_width(buf, s));
     }
@@ -300,25 +300,23 @@ static void draw_axes(imoabc_rnd_canvas_t *cv, const layout_t *L, const imoabc_g
     imoabc_rnd_rgba_t ink = imoabc_rnd_hex(0x000000u, 255);
     double ww = (double)g->width * g->resolution, wh = (double)g->height * g->resolution;
     double x0 = L->pub.map_x0_px, y0 = L->pub.map_y0_px, x1 = x0 + L->map_w, y1 = y0 + L->map_h;
-    double s = (double)L->s, px, py, v;
+    double s = (double)L->s, px, py, v, k0;
     char buf[64];
-    int32_t k, k0, k1;
+    int32_t k, n;
     /* The frame lies just outside the map so that no cell is covered. */
     imoabc_rnd_rect_outline(cv, x0 - s, y0 - s, x1 + s, y1 + s, s, ink);
-    k0 = (int32_t)ceil(g->origin_x / L->x_step - 1e-9);
-    k1 = (int32_t)floor((g->origin_x + ww) / L->x_step + 1e-9);
-    for (k = k0; k <= k1 && k - k0 < MAX_TICKS; k++) {
-        v = (double)k * L->x_step;
+    n = imoabc_rnd_ticks(g->origin_x, g->origin_x + ww, L->x_step, MAX_TICKS, &k0);
+    for (k = 0; k < n; k++) {
+        v = (k0 + (double)k) * L->x_step;
         to_px(L, g, v, g->origin_y, &px, &py);
         imoabc_rnd_rect(cv, px - s * 0.5, y1 + s, px + s * 0.5, y1 + 5 * s, ink);
         (void)snprintf(buf, sizeof buf, "%.*f", (int)L->x_dec, v);
         imoabc_rnd_text(cv, px - imoabc_rnd_text_width(buf, L->s) * 0.5, y1 + 7 * s, buf, L->s,
                         ink);
     }
-    k0 = (int32_t)ceil(g->origin_y / L->y_step - 1e-9);
-    k1 = (int32_t)floor((g->origin_y + wh) / L->y_step + 1e-9);
-    for (k = k0; k <= k1 && k - k0 < MAX_TICKS; k++) {
-        v = (double)k * L->y_step;
+    n = imoabc_rnd_ticks(g->origin_y, g->origin_y + wh, L->y_step, MAX_TICKS, &k0);
+    for (k = 0; k < n; k++) {
+        v = (k0 + (double)k) * L->y_step;
         to_px(L, g, g->origin_x, v, &px, &py);
         imoabc_rnd_rect(cv, x0 - 5 * s, py - s * 0.5, x0 - s, py + s * 0.5, ink);
         (void)snprintf(buf, sizeof buf, "%.*f", (int)L->y_dec, v);
