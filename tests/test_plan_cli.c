@@ -28,8 +28,10 @@
 #endif
 
 /* Run the program with args (NULL-terminated), stdout to /dev/null and
- * stderr to err_path (/dev/null when NULL); its exit code. */
-static int run_to(const char *const *args, const char *err_path)
+ * stderr to err_path (/dev/null when NULL), its files limited to
+ * max_file_bytes when that is not 0 (a full disk, in effect: a write past
+ * it fails); its exit code. */
+static int run_limited(const char *const *args, const char *err_path, long max_file_bytes)
 {
     pid_t pid = fork();
     int status = 0;
@@ -41,6 +43,14 @@ static int run_to(const char *const *args, const char *err_path)
             dup2(fd, 1);
             dup2(efd, 2);
         }
+        if (max_file_bytes > 0) {
+            struct rlimit lim;
+            lim.rlim_cur = lim.rlim_max = (rlim_t)max_file_bytes;
+            signal(SIGXFSZ, SIG_IGN); /* a failed write, not a killed process */
+            if (setrlimit(RLIMIT_FSIZE, &lim) != 0) {
+                _exit(126);
+            }
+        }
         execv(IMOABC_PLAN_BIN, (char *const *)args);
         _exit(127);
     }
@@ -48,6 +58,11 @@ static int run_to(const char *const *args, const char *err_path)
     assert_int_equal(waitpid(pid, &status, 0), pid);
     assert_true(WIFEXITED(status));
     return WEXITSTATUS(status);
+}
+
+static int run_to(const char *const *args, const char *err_path)
+{
+    return run_limited(args, err_path, 0);
 }
 
 static int run(const char *const *args)
@@ -349,32 +364,6 @@ static void test_scen_origin(void **state)
     assert_true(last[0] == 101.0 && last[1] == 201.0);
 }
 
-/* Run with the file size limit at 4 KiB (a full disk, in effect): its exit
- * code. */
-static int run_small_files(const char *const *args)
-{
-    pid_t pid = fork();
-    int status = 0;
-
-    if (pid == 0) {
-        struct rlimit lim;
-        int fd = open("/dev/null", O_WRONLY);
-        lim.rlim_cur = lim.rlim_max = 4096;
-        signal(SIGXFSZ, SIG_IGN); /* a failed write, not a killed process */
-        if (fd < 0 || setrlimit(RLIMIT_FSIZE, &lim) != 0) {
-            _exit(126);
-        }
-        dup2(fd, 1);
-        dup2(fd, 2);
-        execv(IMOABC_PLAN_BIN, (char *const *)args);
-        _exit(127);
-    }
-    assert_true(pid > 0);
-    assert_int_equal(waitpid(pid, &status, 0), pid);
-    assert_true(WIFEXITED(status));
-    return WEXITSTATUS(status);
-}
-
 /* Outputs are all or none: no output may name an input or another output
  * (refused before planning, the input untouched), and a write that fails
  * leaves no half-written file and none of the run's other outputs. */
@@ -407,7 +396,7 @@ static void test_outputs_all_or_none(void **state)
         /* The front fits in 4 KiB, the paths do not. */
         const char *a[] = {IMOABC_PLAN_BIN, "--map", map, "--front-csv", kept, "--paths-csv",
                            big, "--quiet", NULL};
-        assert_int_equal(run_small_files(a), 9);
+        assert_int_equal(run_limited(a, NULL, 4096), 9);
     }
     assert_int_equal(access(kept, F_OK), -1);
     assert_int_equal(access(big, F_OK), -1);

@@ -426,6 +426,73 @@ static void on_request(const lcm_recv_buf_t *rbuf, const char *channel,
     }
 }
 
+/* A test playing the daemon for one imoabc-goal on a hub: what it hears,
+ * and the robot state and planner status (a map in force) it reports. */
+typedef struct {
+    lcm_t *lc;
+    imoabc_plan_request_t_subscription_t *sub;
+    requests_t heard;
+    imoabc_robot_state_t rs;
+    imoabc_planner_status_t st;
+    pid_t goal;
+} stand_in_t;
+
+/* Connect to url and start imoabc-goal with args after its --lcm-url
+ * (at most 6, NULL-terminated), its output in log; the robot stands at
+ * (100, 250). */
+static void stand_in_start(stand_in_t *si, const char *url, const char *const *args,
+                           const char *log)
+{
+    char bin[700];
+    char *argv[10];
+    int k;
+
+    memset(si, 0, sizeof *si);
+    si->lc = lcm_create(url);
+    assert_non_null(si->lc);
+    si->sub = imoabc_plan_request_t_subscribe(si->lc, "IMOABC_PLAN_REQUEST", on_request,
+                                              &si->heard);
+    assert_non_null(si->sub);
+    snprintf(bin, sizeof bin, "%s/../bin/imoabc-goal", g_dir);
+    argv[0] = bin;
+    argv[1] = "--lcm-url";
+    argv[2] = (char *)(uintptr_t)url;
+    for (k = 0; k < 6 && args[k] != NULL; ++k) {
+        argv[3 + k] = (char *)(uintptr_t)args[k];
+    }
+    argv[3 + k] = NULL;
+    (void)unlink(log);
+    si->goal = spawn(argv, log);
+    assert_true(si->goal > 0);
+    si->rs.x = 100.0;
+    si->rs.y = 250.0;
+    si->st.channel = "";
+    si->st.reason = "";
+    si->st.request_id = -1;
+    si->st.map_id = 1;
+    si->st.distance_to_goal = -1.0;
+}
+
+/* Report the robot and the map in force until imoabc-goal has sent n
+ * requests (8 s at most). */
+static void stand_in_until_requests(stand_in_t *si, int n)
+{
+    int i;
+
+    for (i = 0; i < 80 && si->heard.n < n; ++i) {
+        assert_int_equal(imoabc_robot_state_t_publish(si->lc, "IMOABC_ROBOT_STATE", &si->rs), 0);
+        assert_int_equal(
+            imoabc_planner_status_t_publish(si->lc, "IMOABC_PLANNER_STATUS", &si->st), 0);
+        (void)lcm_handle_timeout(si->lc, 100);
+    }
+}
+
+static void stand_in_close(stand_in_t *si)
+{
+    imoabc_plan_request_t_unsubscribe(si->lc, si->sub);
+    lcm_destroy(si->lc);
+}
+
 /* With --map, imoabc-goal first asks only for a plan, checks which path
  * the body fits along, then asks the daemon to follow that path's index.
  * The second request must plan from the first one's start, not from where
@@ -434,18 +501,13 @@ static void on_request(const lcm_recv_buf_t *rbuf, const char *channel,
  * the daemon and moves the robot between the two requests. */
 static void test_goal_follow_request_keeps_start(void **state)
 {
-    char url[64], hub_log[600], goal_log[600], map[600], bin[700];
-    char *argv[10];
+    char url[64], hub_log[600], goal_log[600], map[600];
     double x[2] = {100.0, 400.0}, y[2] = {250.0, 250.0};
+    const char *args[5];
     imoabc_pareto_path_t path;
     imoabc_pareto_set_t set;
-    imoabc_planner_status_t st;
-    imoabc_robot_state_t rs;
-    imoabc_plan_request_t_subscription_t *sub;
-    requests_t heard;
-    pid_t hub, goalp;
-    lcm_t *lc;
-    int i, answered = 0;
+    stand_in_t si;
+    pid_t hub;
     FILE *f;
 
     (void)state;
@@ -453,7 +515,6 @@ static void test_goal_follow_request_keeps_start(void **state)
     snprintf(hub_log, sizeof hub_log, "%s/integration_keep.hub.log", g_dir);
     snprintf(goal_log, sizeof goal_log, "%s/integration_keep.log", g_dir);
     snprintf(map, sizeof map, "%s/integration_keep.map", g_dir);
-    snprintf(bin, sizeof bin, "%s/../bin/imoabc-goal", g_dir);
     f = fopen(map, "w");
     assert_non_null(f);
     fputs("imoabc-map 1\nname open\nsize 500 500\nresolution 10\nstart 100 250\n"
@@ -461,26 +522,12 @@ static void test_goal_follow_request_keeps_start(void **state)
           f);
     fclose(f);
     hub = start_hub(url, sizeof url, hub_log);
-    lc = lcm_create(url);
-    assert_non_null(lc);
-    memset(&heard, 0, sizeof heard);
-    sub = imoabc_plan_request_t_subscribe(lc, "IMOABC_PLAN_REQUEST", on_request, &heard);
-    assert_non_null(sub);
-    (void)unlink(goal_log);
-    argv[0] = bin; argv[1] = "--lcm-url"; argv[2] = url; argv[3] = "--map";
-    argv[4] = map; argv[5] = "--timeout"; argv[6] = "8"; argv[7] = NULL;
-    goalp = spawn(argv, goal_log);
-    assert_true(goalp > 0);
-
-    memset(&rs, 0, sizeof rs);
-    rs.x = 100.0;
-    rs.y = 250.0;
-    memset(&st, 0, sizeof st);
-    st.channel = "";
-    st.reason = "";
-    st.request_id = -1;
-    st.map_id = 1;
-    st.distance_to_goal = -1.0;
+    args[0] = "--map"; args[1] = map; args[2] = "--timeout"; args[3] = "8"; args[4] = NULL;
+    stand_in_start(&si, url, args, goal_log);
+    stand_in_until_requests(&si, 1);
+    assert_int_equal(si.heard.n, 1);
+    /* Plan only, as asked: one path, along which the body fits. */
+    assert_int_equal(si.heard.req[0].follow, IMOABC_PLAN_REQUEST_T_FOLLOW_NONE);
     memset(&set, 0, sizeof set);
     memset(&path, 0, sizeof path);
     path.num_points = 2;
@@ -491,32 +538,41 @@ static void test_goal_follow_request_keeps_start(void **state)
     set.paths = &path;
     set.follow_index = -1;
     set.status = IMOABC_PARETO_SET_T_STATUS_DONE;
-    for (i = 0; i < 80 && heard.n < 2; ++i) {
-        assert_int_equal(imoabc_robot_state_t_publish(lc, "IMOABC_ROBOT_STATE", &rs), 0);
-        assert_int_equal(imoabc_planner_status_t_publish(lc, "IMOABC_PLANNER_STATUS", &st), 0);
-        (void)lcm_handle_timeout(lc, 100);
-        if (heard.n == 1 && !answered) {
-            /* Plan only, as asked; then the robot moves on. */
-            assert_int_equal(heard.req[0].follow, IMOABC_PLAN_REQUEST_T_FOLLOW_NONE);
-            set.request_id = heard.req[0].request_id;
-            assert_int_equal(imoabc_pareto_set_t_publish(lc, "IMOABC_PARETO_SET", &set), 0);
-            answered = 1;
-            rs.x = 130.0;
-            rs.y = 262.0;
+    set.request_id = si.heard.req[0].request_id;
+    assert_int_equal(imoabc_pareto_set_t_publish(si.lc, "IMOABC_PARETO_SET", &set), 0);
+    /* Then the robot moves on. */
+    si.rs.x = 130.0;
+    si.rs.y = 262.0;
+    stand_in_until_requests(&si, 2);
+    stand_in_close(&si);
+    (void)stop(si.goal, SIGTERM);
+    stop(hub, SIGTERM);
+    assert_int_equal(si.heard.n, 2);
+    assert_true(si.heard.req[0].start_from_robot == 1);
+    assert_true(si.heard.req[0].start_x == 100.0 && si.heard.req[0].start_y == 250.0);
+    assert_int_equal(si.heard.req[1].follow, IMOABC_PLAN_REQUEST_T_FOLLOW_INDEX);
+    assert_int_equal(si.heard.req[1].follow_index, 0);
+    assert_int_equal(si.heard.req[1].seed, si.heard.req[0].seed);
+    assert_true(si.heard.req[1].start_from_robot == 0);
+    assert_true(si.heard.req[1].start_x == 100.0 && si.heard.req[1].start_y == 250.0);
+}
+
+/* Publish st every 100 ms, up to n times, until imoabc-goal ends (1, and
+ * its wait status in *status) or not (0). */
+static int goal_ends_within(stand_in_t *si, int n, int *status)
+{
+    int i;
+
+    for (i = 0; i < n; ++i) {
+        assert_int_equal(
+            imoabc_planner_status_t_publish(si->lc, "IMOABC_PLANNER_STATUS", &si->st), 0);
+        assert_int_equal(imoabc_robot_state_t_publish(si->lc, "IMOABC_ROBOT_STATE", &si->rs), 0);
+        sleep_s(0.1);
+        if (reaped(si->goal, status)) {
+            return 1;
         }
     }
-    imoabc_plan_request_t_unsubscribe(lc, sub);
-    lcm_destroy(lc);
-    (void)stop(goalp, SIGTERM);
-    stop(hub, SIGTERM);
-    assert_int_equal(heard.n, 2);
-    assert_true(heard.req[0].start_from_robot == 1);
-    assert_true(heard.req[0].start_x == 100.0 && heard.req[0].start_y == 250.0);
-    assert_int_equal(heard.req[1].follow, IMOABC_PLAN_REQUEST_T_FOLLOW_INDEX);
-    assert_int_equal(heard.req[1].follow_index, 0);
-    assert_int_equal(heard.req[1].seed, heard.req[0].seed);
-    assert_true(heard.req[1].start_from_robot == 0);
-    assert_true(heard.req[1].start_x == 100.0 && heard.req[1].start_y == 250.0);
+    return 0;
 }
 
 /* A status that rejects someone's bad map carries the active request's id
@@ -525,76 +581,40 @@ static void test_goal_follow_request_keeps_start(void **state)
  * with its id is its refusal. The test plays the daemon. */
 static void test_goal_ignores_others_refusals(void **state)
 {
-    char url[64], hub_log[600], goal_log[600], bin[700];
-    char *argv[10];
-    imoabc_planner_status_t st;
-    imoabc_robot_state_t rs;
-    imoabc_plan_request_t_subscription_t *sub;
-    requests_t heard;
-    pid_t hub, goalp;
-    lcm_t *lc;
-    int i, status = -1, done = 0;
+    char url[64], hub_log[600], goal_log[600];
+    const char *args[5];
+    stand_in_t si;
+    pid_t hub;
+    int status = -1, done;
 
     (void)state;
     skip_without_hub();
     snprintf(hub_log, sizeof hub_log, "%s/integration_others.hub.log", g_dir);
     snprintf(goal_log, sizeof goal_log, "%s/integration_others.log", g_dir);
-    snprintf(bin, sizeof bin, "%s/../bin/imoabc-goal", g_dir);
     hub = start_hub(url, sizeof url, hub_log);
-    lc = lcm_create(url);
-    assert_non_null(lc);
-    memset(&heard, 0, sizeof heard);
-    sub = imoabc_plan_request_t_subscribe(lc, "IMOABC_PLAN_REQUEST", on_request, &heard);
-    assert_non_null(sub);
-    (void)unlink(goal_log);
-    argv[0] = bin; argv[1] = "--lcm-url"; argv[2] = url; argv[3] = "--goal";
-    argv[4] = "400,250"; argv[5] = "--timeout"; argv[6] = "10"; argv[7] = NULL;
-    goalp = spawn(argv, goal_log);
-    assert_true(goalp > 0);
-
-    memset(&rs, 0, sizeof rs);
-    rs.x = 100.0;
-    rs.y = 250.0;
-    memset(&st, 0, sizeof st);
-    st.channel = "";
-    st.reason = "";
-    st.request_id = -1;
-    st.map_id = 1;
-    st.distance_to_goal = -1.0;
-    for (i = 0; i < 80 && heard.n < 1; ++i) {
-        assert_int_equal(imoabc_robot_state_t_publish(lc, "IMOABC_ROBOT_STATE", &rs), 0);
-        assert_int_equal(imoabc_planner_status_t_publish(lc, "IMOABC_PLANNER_STATUS", &st), 0);
-        (void)lcm_handle_timeout(lc, 100);
-    }
-    assert_int_equal(heard.n, 1);
+    args[0] = "--goal"; args[1] = "400,250"; args[2] = "--timeout"; args[3] = "10";
+    args[4] = NULL;
+    stand_in_start(&si, url, args, goal_log);
+    stand_in_until_requests(&si, 1);
+    assert_int_equal(si.heard.n, 1);
     /* Under way; then someone's bad map is refused, stamped with our id. */
-    st.request_id = heard.req[0].request_id;
-    st.state = IMOABC_PLANNER_STATUS_T_STATE_FOLLOWING;
-    st.event = IMOABC_PLANNER_STATUS_T_EVENT_PLAN_DONE;
-    assert_int_equal(imoabc_planner_status_t_publish(lc, "IMOABC_PLANNER_STATUS", &st), 0);
-    st.event = IMOABC_PLANNER_STATUS_T_EVENT_REJECTED;
-    st.code = IMOABC_PLANNER_STATUS_T_CODE_RANGE;
-    st.channel = "IMOABC_MAP";
-    st.reason = "cell 0 has code 101";
-    for (i = 0; i < 15 && !done; ++i) {
-        assert_int_equal(imoabc_planner_status_t_publish(lc, "IMOABC_PLANNER_STATUS", &st), 0);
-        assert_int_equal(imoabc_robot_state_t_publish(lc, "IMOABC_ROBOT_STATE", &rs), 0);
-        sleep_s(0.1);
-        done = reaped(goalp, &status);
-    }
+    si.st.request_id = si.heard.req[0].request_id;
+    si.st.state = IMOABC_PLANNER_STATUS_T_STATE_FOLLOWING;
+    si.st.event = IMOABC_PLANNER_STATUS_T_EVENT_PLAN_DONE;
+    assert_int_equal(imoabc_planner_status_t_publish(si.lc, "IMOABC_PLANNER_STATUS", &si.st), 0);
+    si.st.event = IMOABC_PLANNER_STATUS_T_EVENT_REJECTED;
+    si.st.code = IMOABC_PLANNER_STATUS_T_CODE_RANGE;
+    si.st.channel = "IMOABC_MAP";
+    si.st.reason = "cell 0 has code 101";
+    done = goal_ends_within(&si, 15, &status);
     assert_false(done); /* still watching its goal */
     /* Now its own request is refused. */
-    st.channel = "IMOABC_PLAN_REQUEST";
-    st.reason = "no collision-free path";
-    for (i = 0; i < 30 && !done; ++i) {
-        assert_int_equal(imoabc_planner_status_t_publish(lc, "IMOABC_PLANNER_STATUS", &st), 0);
-        sleep_s(0.1);
-        done = reaped(goalp, &status);
-    }
-    imoabc_plan_request_t_unsubscribe(lc, sub);
-    lcm_destroy(lc);
+    si.st.channel = "IMOABC_PLAN_REQUEST";
+    si.st.reason = "no collision-free path";
+    done = goal_ends_within(&si, 30, &status);
+    stand_in_close(&si);
     if (!done) {
-        status = stop(goalp, SIGTERM);
+        status = stop(si.goal, SIGTERM);
     }
     stop(hub, SIGTERM);
     assert_true(done);
