@@ -603,6 +603,10 @@ static void test_replan_rules(void **state)
     assert_int_equal(f->col.last_set->follow_index, f->col.last_set->num_paths - 1);
     sets = f->col.pareto_count;
     spin_for(f, 700, NULL); /* past --state-timeout: the state is stale */
+    /* Said once, so that a watcher sees why the robot stopped. */
+    assert_int_equal(f->col.rejected_by_code[IMOABC_PLANNER_STATUS_T_CODE_NO_STATE], 1);
+    assert_string_equal(f->col.last_reject_reason,
+                        "no fresh robot state: holding the robot still");
     assert_int_equal(lt_grid_make(&g1, 1), 0);
     pub(f, "IMOABC_MAP", lt_encode_map(&g1, 2, &len), &len);
     spin_for(f, 300, NULL);

@@ -67,6 +67,7 @@ struct imoabc_plannerd {
     imoabc_pose_t dr_pose;       /* dead-reckoned pose (map units) */
     int64_t dr_us;
     double last_dist;
+    int holding;                 /* following, but held still for want of a fresh state */
     int64_t next_control_us, next_status_us;
 
     /* Seeds for replans: the archive of the last run. */
@@ -339,6 +340,7 @@ static int current_pose(imoabc_plannerd_t *d, int64_t now, imoabc_pose_t *pose)
 static void stop_following(imoabc_plannerd_t *d)
 {
     d->following = 0;
+    d->holding = 0;
     (void)imoabc_tracker_clear(&d->tracker);
     (void)imoabc_tracker_set_command(&d->tracker, 0.0, 0.0);
 }
@@ -370,11 +372,21 @@ static void control_tick(imoabc_plannerd_t *d, int64_t now)
         return;
     }
     if (!current_pose(d, now, &pose)) {
-        /* No fresh state: hold still until the robot reports again. */
+        /* No fresh state: hold still until the robot reports again, and
+         * say so once, so that a watcher sees why the robot stopped. */
         (void)imoabc_tracker_set_command(&d->tracker, 0.0, 0.0);
         publish_wheels(d, 0.0, 0.0);
+        if (!d->holding) {
+            d->holding = 1;
+            logf_(d, 0, "no fresh robot state for %g s: holding the robot still",
+                  d->o.state_timeout_s);
+            publish_status(d, IMOABC_PLANNER_STATUS_T_EVENT_REJECTED,
+                           IMOABC_PLANNER_STATUS_T_CODE_NO_STATE, d->o.ch_state,
+                           "no fresh robot state: holding the robot still");
+        }
         return;
     }
+    d->holding = 0;
     if (imoabc_tracker_update(&d->tracker, &pose, &out) != IMOABC_OK) {
         publish_wheels(d, 0.0, 0.0);
         return;
