@@ -611,8 +611,8 @@ static int load_world(options_t *o, world_t *w)
     }
     if (o->scen != NULL) {
         imoabc_point_t s, g;
-        st = imoabc_scen_read(o->scen, o->scen_index, w->info.height, w->info.resolution, &s, &g,
-                              &merr);
+        st = imoabc_scen_read(o->scen, o->scen_index, w->info.width, w->info.height,
+                              w->info.resolution, &s, &g, &merr);
         if (st != IMOABC_OK) {
             imoabc_map_error_format(&merr, msg, (int32_t)sizeof msg);
             return fail(st == IMOABC_ERR_IO ? EXIT_MAP_READ : EXIT_MAP_PARSE, "%s", msg);

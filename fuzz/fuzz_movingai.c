@@ -26,6 +26,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     remove(map_path);
     if (sep != NULL && map_len + 1 < size) {
         int32_t index = (int32_t)data[map_len + 1] - 8; /* a few negative indices too */
+        int32_t width = s == IMOABC_OK ? info.width : 4;
         int32_t height = s == IMOABC_OK ? info.height : 4;
         double res = s == IMOABC_OK ? info.resolution : 1.0;
         imoabc_point_t a, b;
@@ -33,7 +34,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         size_t scen_len = size - map_len - 2;
         if (fuzz_write_file("in.scen", scen, scen_len, scen_path, sizeof scen_path) != 0)
             return 0;
-        s = imoabc_scen_read(scen_path, index, height, res, &a, &b, &err);
+        s = imoabc_scen_read(scen_path, index, width, height, res, &a, &b, &err);
         FUZZ_CHECK(s == IMOABC_OK || s == IMOABC_ERR_IO || s == IMOABC_ERR_PARSE ||
                    s == IMOABC_ERR_INVAL);
         if (s == IMOABC_OK) {

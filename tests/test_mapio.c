@@ -1101,50 +1101,54 @@ static void test_scen(void **state)
 
     /* Entry 0: start (1, 0), goal (4, 3) on a 4-row map: file y counts
      * from the top, so grid rows 3 and 0; cell centres. */
-    assert_int_equal(imoabc_scen_read(DATA "small.scen", 0, 4, 1.0, &s, &g, &err), IMOABC_OK);
+    assert_int_equal(imoabc_scen_read(DATA "small.scen", 0, 5, 4, 1.0, &s, &g, &err), IMOABC_OK);
     near(s.x, 1.5, 0.0);
     near(s.y, 3.5, 0.0);
     near(g.x, 4.5, 0.0);
     near(g.y, 0.5, 0.0);
     /* Entry 1 (after a blank line), at 2 units a cell: start (0, 1) ->
      * (0.5, 2.5) * 2; goal (2, 2) -> (2.5, 1.5) * 2. */
-    assert_int_equal(imoabc_scen_read(DATA "small.scen", 1, 4, 2.0, &s, &g, &err), IMOABC_OK);
+    assert_int_equal(imoabc_scen_read(DATA "small.scen", 1, 5, 4, 2.0, &s, &g, &err), IMOABC_OK);
     near(s.x, 1.0, 0.0);
     near(s.y, 5.0, 0.0);
     near(g.x, 5.0, 0.0);
     near(g.y, 3.0, 0.0);
     /* Blank-separated fields work as well. */
     assert_int_equal(imoabc_scen_read(put("sp.scen", "version 1.0\n3 x.map 5 4 0 0 1 1 1.41\n"),
-                                      0, 4, 1.0, &s, &g, &err),
+                                      0, 5, 4, 1.0, &s, &g, &err),
                      IMOABC_OK);
     near(s.y, 3.5, 0.0);
     near(g.x, 1.5, 0.0);
 
-    expect_error_of(imoabc_scen_read(DATA "small.scen", 2, 4, 1.0, &s, &g, &err), &err,
+    expect_error_of(imoabc_scen_read(DATA "small.scen", 2, 5, 4, 1.0, &s, &g, &err), &err,
                     IMOABC_ERR_INVAL, 0, "no scenario 2: the file has 2", "small.scen");
-    expect_error_of(imoabc_scen_read(DATA "small.scen", 0, 5, 1.0, &s, &g, &err), &err,
-                    IMOABC_ERR_INVAL, 2, "for a map 4 rows high, not 5", "small.scen");
-    expect_error_of(imoabc_scen_read(DATA "small.scen", -1, 4, 1.0, &s, &g, &err), &err,
+    expect_error_of(imoabc_scen_read(DATA "small.scen", 0, 5, 5, 1.0, &s, &g, &err), &err,
+                    IMOABC_ERR_INVAL, 2, "for a map of 5 x 4 cells, not 5 x 5", "small.scen");
+    /* A map of another width too: it once passed, and the start or goal
+     * then lay outside the map or in the wrong cell. */
+    expect_error_of(imoabc_scen_read(DATA "small.scen", 0, 6, 4, 1.0, &s, &g, &err), &err,
+                    IMOABC_ERR_INVAL, 2, "for a map of 5 x 4 cells, not 6 x 4", "small.scen");
+    expect_error_of(imoabc_scen_read(DATA "small.scen", -1, 5, 4, 1.0, &s, &g, &err), &err,
                     IMOABC_ERR_INVAL, 0, "index must be >= 0", NULL);
-    expect_error_of(imoabc_scen_read(DATA "small.scen", 0, 4, 0.0, &s, &g, &err), &err,
+    expect_error_of(imoabc_scen_read(DATA "small.scen", 0, 5, 4, 0.0, &s, &g, &err), &err,
                     IMOABC_ERR_INVAL, 0, "resolution", NULL);
-    assert_int_equal(imoabc_scen_read(DATA "small.scen", 0, 4, 1.0, NULL, &g, &err),
+    assert_int_equal(imoabc_scen_read(DATA "small.scen", 0, 5, 4, 1.0, NULL, &g, &err),
                      IMOABC_ERR_INVAL);
-    expect_error_of(imoabc_scen_read(put("v.scen", "version 2\n"), 0, 4, 1.0, &s, &g, &err),
+    expect_error_of(imoabc_scen_read(put("v.scen", "version 2\n"), 0, 5, 4, 1.0, &s, &g, &err),
                     &err, IMOABC_ERR_PARSE, 1, "version 1", "v.scen");
     expect_error_of(imoabc_scen_read(put("f.scen", "version 1\n0\tm.map\t5\t4\t1\t0\t4\t3\n"), 0,
-                                     4, 1.0, &s, &g, &err),
+                                     5, 4, 1.0, &s, &g, &err),
                     &err, IMOABC_ERR_PARSE, 2, "has 8 fields, expected 9", "f.scen");
     expect_error_of(imoabc_scen_read(put("n.scen", "version 1\n0\tm.map\t5\t4\t1\t-1\t4\t3\t2\n"),
-                                     0, 4, 1.0, &s, &g, &err),
+                                     0, 5, 4, 1.0, &s, &g, &err),
                     &err, IMOABC_ERR_PARSE, 2, "field 6 ('-1')", "n.scen");
     expect_error_of(imoabc_scen_read(put("o.scen", "version 1\n0\tm.map\t5\t4\t5\t0\t4\t3\t2\n"),
-                                     0, 4, 1.0, &s, &g, &err),
+                                     0, 5, 4, 1.0, &s, &g, &err),
                     &err, IMOABC_ERR_PARSE, 2, "outside the scenario's 5 x 4 map", "o.scen");
     expect_error_of(imoabc_scen_read(put("l.scen", "version 1\n0\tm.map\t5\t4\t1\t0\t4\t3\tfar\n"),
-                                     0, 4, 1.0, &s, &g, &err),
+                                     0, 5, 4, 1.0, &s, &g, &err),
                     &err, IMOABC_ERR_PARSE, 2, "optimal length", "l.scen");
-    expect_error_of(imoabc_scen_read(scratch("none.scen"), 0, 4, 1.0, &s, &g, &err), &err,
+    expect_error_of(imoabc_scen_read(scratch("none.scen"), 0, 5, 4, 1.0, &s, &g, &err), &err,
                     IMOABC_ERR_IO, 0, "cannot open", "none.scen");
 }
 
@@ -1233,7 +1237,7 @@ static void test_mutants(void **state)
                 path = put_bytes(names[s], buf, len);
             }
             if (s == 5) {
-                st = imoabc_scen_read(path, 1, 4, 1.0, &a, &b, &err);
+                st = imoabc_scen_read(path, 1, 5, 4, 1.0, &a, &b, &err);
             } else {
                 st = load_map(path, &m, &err);
                 free(m.buf);
@@ -1284,9 +1288,9 @@ static void test_no_heap(void **state)
         imoabc_point_t s, gl;
         imoabc_map_error_t err;
         long before = heapcount_calls;
-        assert_int_equal(imoabc_scen_read(DATA "small.scen", 1, 4, 1.0, &s, &gl, &err),
+        assert_int_equal(imoabc_scen_read(DATA "small.scen", 1, 5, 4, 1.0, &s, &gl, &err),
                          IMOABC_OK);
-        assert_int_equal(imoabc_scen_read(DATA "small.scen", 9, 4, 1.0, &s, &gl, &err),
+        assert_int_equal(imoabc_scen_read(DATA "small.scen", 9, 5, 4, 1.0, &s, &gl, &err),
                          IMOABC_ERR_INVAL);
         assert_int_equal(heapcount_calls, before);
     }

@@ -91,11 +91,12 @@ imoabc_status_t imoabc_map_load(const char *path, const imoabc_map_info_t *info,
 /* Read entry index (0-based, counting scenario lines) of a MovingAI .scen
  * file: start and goal in world units of the map as loaded (cell centres,
  * y flipped so that y grows upwards; origin (0, 0): add the grid's origin
- * if it differs). map_height is the map's height in cells. Errors: IO,
- * PARSE, INVAL (index beyond the file, an entry made for a map of another
- * height, index < 0, map_height < 1, resolution not positive, NULL). */
-imoabc_status_t imoabc_scen_read(const char *path, int32_t index, int32_t map_height,
-                                 double resolution, imoabc_point_t *start,
+ * if it differs). map_width and map_height are the map's size in cells.
+ * Errors: IO, PARSE, INVAL (index beyond the file, an entry made for a map
+ * of another size, index < 0, a size below 1 x 1, resolution not positive,
+ * NULL). */
+imoabc_status_t imoabc_scen_read(const char *path, int32_t index, int32_t map_width,
+                                 int32_t map_height, double resolution, imoabc_point_t *start,
                                  imoabc_point_t *goal, imoabc_map_error_t *err);
 
 /* The name of one world unit of a map of that format, for labels: "m" for

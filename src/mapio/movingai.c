@@ -220,8 +220,9 @@ static int32_t scen_fields(char *s, char **f)
 
 /* Parse one scenario line (fields already split) into start and goal. */
 static imoabc_status_t scen_entry(char *const *f, int32_t line, const char *path,
-                                  int32_t map_height, double resolution, imoabc_point_t *start,
-                                  imoabc_point_t *goal, imoabc_map_error_t *err)
+                                  int32_t map_width, int32_t map_height, double resolution,
+                                  imoabc_point_t *start, imoabc_point_t *goal,
+                                  imoabc_map_error_t *err)
 {
     int64_t v[7];
     double opt = 0.0;
@@ -246,10 +247,11 @@ static imoabc_status_t scen_entry(char *const *f, int32_t line, const char *path
                                  "start or goal lies outside the scenario's %lld x %lld map",
                                  (long long)v[1], (long long)v[2]);
     }
-    if (v[2] != map_height) {
+    if (v[1] != map_width || v[2] != map_height) {
         return imoabc_mapio_fail(err, IMOABC_ERR_INVAL, path, line,
-                                 "scenario is for a map %lld rows high, not %d",
-                                 (long long)v[2], (int)map_height);
+                                 "scenario is for a map of %lld x %lld cells, not %d x %d",
+                                 (long long)v[1], (long long)v[2], (int)map_width,
+                                 (int)map_height);
     }
     /* Cell centres; file y counts rows from the top. */
     start->x = ((double)v[3] + 0.5) * resolution;
@@ -260,8 +262,9 @@ static imoabc_status_t scen_entry(char *const *f, int32_t line, const char *path
 }
 
 static imoabc_status_t scen_body(imoabc_mapio_reader_t *r, const char *path, int32_t index,
-                                 int32_t map_height, double resolution, imoabc_point_t *start,
-                                 imoabc_point_t *goal, imoabc_map_error_t *err)
+                                 int32_t map_width, int32_t map_height, double resolution,
+                                 imoabc_point_t *start, imoabc_point_t *goal,
+                                 imoabc_map_error_t *err)
 {
     imoabc_mapio_tokens_t t;
     int32_t i, seen = -1;
@@ -310,13 +313,14 @@ static imoabc_status_t scen_body(imoabc_mapio_reader_t *r, const char *path, int
                                      "width height startx starty goalx goaly optimal)",
                                      (int)n);
         }
-        return scen_entry(f, r->line, path, map_height, resolution, start, goal, err);
+        return scen_entry(f, r->line, path, map_width, map_height, resolution, start, goal,
+                          err);
     }
     return imoabc_mapio_fail(err, IMOABC_ERR_CAPACITY, path, 0, "too many lines");
 }
 
-imoabc_status_t imoabc_scen_read(const char *path, int32_t index, int32_t map_height,
-                                 double resolution, imoabc_point_t *start,
+imoabc_status_t imoabc_scen_read(const char *path, int32_t index, int32_t map_width,
+                                 int32_t map_height, double resolution, imoabc_point_t *start,
                                  imoabc_point_t *goal, imoabc_map_error_t *err)
 {
     imoabc_mapio_reader_t r;
@@ -327,16 +331,17 @@ imoabc_status_t imoabc_scen_read(const char *path, int32_t index, int32_t map_he
                                  "scen_read needs a path, start and goal");
     }
     imoabc_mapio_err_reset(err, path);
-    if (index < 0 || map_height < 1 || !(resolution > 0.0) || !isfinite(resolution)) {
+    if (index < 0 || map_width < 1 || map_height < 1 || !(resolution > 0.0) ||
+        !isfinite(resolution)) {
         return imoabc_mapio_fail(err, IMOABC_ERR_INVAL, path, 0,
-                                 "index must be >= 0, map_height >= 1 and resolution a "
+                                 "index must be >= 0, the map's size >= 1 x 1 and resolution a "
                                  "positive number");
     }
     st = imoabc_mapio_open(&r, path, err);
     if (st != IMOABC_OK) {
         return st;
     }
-    st = scen_body(&r, path, index, map_height, resolution, start, goal, err);
+    st = scen_body(&r, path, index, map_width, map_height, resolution, start, goal, err);
     imoabc_mapio_close(&r);
     return st;
 }
