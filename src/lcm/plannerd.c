@@ -63,11 +63,11 @@ struct imoabc_plannerd {
     /* Following. */
     imoabc_tracker_t tracker;
     int following;
+    int holding;                 /* following, but held still for want of a fresh state */
     double cmd_w1, cmd_w2;       /* last command published */
     imoabc_pose_t dr_pose;       /* dead-reckoned pose (map units) */
     int64_t dr_us;
     double last_dist;
-    int holding;                 /* following, but held still for want of a fresh state */
     int64_t next_control_us, next_status_us;
 
     /* Seeds for replans: the archive of the last run. */
