@@ -467,9 +467,9 @@ static void fail_request(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, i
 }
 
 /* A plan that cannot start. A new request is refused before it takes the
- * robot over: the goal in force, if any, goes on, and only the sender is
- * told (its id, its empty set), as for a request that fails its checks on
- * arrival. A replan of the goal in force fails that goal. */
+ * robot over, exactly as one that fails its checks on arrival (on_request):
+ * the goal in force, if any, goes on, and only the sender is told (its id,
+ * its empty set). A replan of the goal in force fails that goal. */
 static void refuse_plan(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, int replan,
                         int32_t code, const char *why)
 {
@@ -477,10 +477,7 @@ static void refuse_plan(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, in
         fail_request(d, r, replan, code, IMOABC_PARETO_SET_T_STATUS_ERROR, why);
         return;
     }
-    d->st.rejected++;
-    logf_(d, 0, "request %lld refused: %s", (long long)r->request_id, why);
-    publish_status_about(d, IMOABC_PLANNER_STATUS_T_EVENT_REJECTED, code, d->o.ch_request, why,
-                         r->request_id);
+    reject_about(d, d->o.ch_request, code, why, r->request_id);
     publish_empty_set(d, r, IMOABC_PARETO_SET_T_STATUS_ERROR, 0);
 }
 
