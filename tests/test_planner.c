@@ -227,6 +227,27 @@ static void test_anytime(void **state)
     check_front(&g, &r, P(20, 100), P(280, 100));
 }
 
+/* Two seeds on two_routes: over the block (free), and straight through it. */
+static imoabc_path_t route_over(void)
+{
+    imoabc_path_t p;
+    p.count = 4;
+    p.pt[0] = P(20, 100);
+    p.pt[1] = P(60, 185);
+    p.pt[2] = P(240, 185);
+    p.pt[3] = P(280, 100);
+    return p;
+}
+
+static imoabc_path_t route_through(void)
+{
+    imoabc_path_t p;
+    p.count = 2;
+    p.pt[0] = P(20, 100);
+    p.pt[1] = P(280, 100);
+    return p;
+}
+
 /* Seeding with earlier paths: colliding ones are skipped. */
 static void test_seed(void **state)
 {
@@ -237,14 +258,8 @@ static void test_seed(void **state)
     imoabc_path_t seeds[2];
     int32_t accepted = -1;
     (void)state;
-    seeds[0].count = 4;
-    seeds[0].pt[0] = P(20, 100);
-    seeds[0].pt[1] = P(60, 185);
-    seeds[0].pt[2] = P(240, 185);
-    seeds[0].pt[3] = P(280, 100);
-    seeds[1].count = 2; /* straight through the block */
-    seeds[1].pt[0] = P(20, 100);
-    seeds[1].pt[1] = P(280, 100);
+    seeds[0] = route_over();
+    seeds[1] = route_through();
     assert_int_equal(imoabc_planner_init(&pl, &cfg, &g, P(20, 100), P(280, 100), planbuf,
                                          sizeof planbuf),
                      IMOABC_OK);
@@ -267,14 +282,8 @@ static void test_seed_calls(void **state)
     imoabc_path_t seeds[2];
     int32_t accepted = -1;
     (void)state;
-    seeds[0].count = 2; /* straight through the block */
-    seeds[0].pt[0] = P(20, 100);
-    seeds[0].pt[1] = P(280, 100);
-    seeds[1].count = 4;
-    seeds[1].pt[0] = P(20, 100);
-    seeds[1].pt[1] = P(60, 185);
-    seeds[1].pt[2] = P(240, 185);
-    seeds[1].pt[3] = P(280, 100);
+    seeds[0] = route_through();
+    seeds[1] = route_over();
     assert_int_equal(imoabc_planner_init(&pl, &cfg, &g, P(20, 100), P(280, 100), planbuf,
                                          sizeof planbuf),
                      IMOABC_OK);
