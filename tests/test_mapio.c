@@ -678,6 +678,39 @@ static void test_ros_trinary(void **state)
     unload(&m);
 }
 
+/* The image a map reads besides itself: a ROS image resolved against the
+ * YAML's folder (kept absolute when absolute), none for the one-file
+ * formats, and the YAML's own errors. */
+static void test_image_path(void **state)
+{
+    char out[1200];
+    imoabc_map_error_t err;
+    (void)state;
+
+    assert_int_equal(imoabc_map_image_path(DATA "ros_basic.yaml", out, sizeof out, &err),
+                     IMOABC_OK);
+    assert_string_equal(out, DATA "ros_basic.pgm");
+    put("abs.yaml", "image: /srv/maps/floor.pgm\nresolution: 1\norigin: [0, 0, 0]\nnegate: 0\n"
+                    "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
+    assert_int_equal(imoabc_map_image_path(scratch("abs.yaml"), out, sizeof out, &err),
+                     IMOABC_OK);
+    assert_string_equal(out, "/srv/maps/floor.pgm");
+    /* Too small for the answer: IO, and out left empty. */
+    assert_int_equal(imoabc_map_image_path(scratch("abs.yaml"), out, 8, &err), IMOABC_ERR_IO);
+    assert_string_equal(out, "");
+    assert_int_equal(imoabc_map_image_path("maps/map1.map", out, sizeof out, &err), IMOABC_OK);
+    assert_string_equal(out, "");
+    assert_int_equal(imoabc_map_image_path(scratch("none.yaml"), out, sizeof out, &err),
+                     IMOABC_ERR_IO);
+    assert_string_equal(out, "");
+    put("noimage.yaml", "resolution: 1\norigin: [0, 0, 0]\n");
+    assert_int_equal(imoabc_map_image_path(scratch("noimage.yaml"), out, sizeof out, &err),
+                     IMOABC_ERR_PARSE);
+    assert_int_equal(imoabc_map_image_path(NULL, out, sizeof out, &err), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_map_image_path("maps/map1.map", NULL, 8, &err), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_map_image_path("maps/map1.map", out, 0, &err), IMOABC_ERR_INVAL);
+}
+
 /* The same pixels in 16 bits (p * 257, maxval 65535), mode scale: the
  * unknown band becomes rint(100 (occ - 0.196) / 0.454) percent:
  * 100 -> 90.7 -> 0.91; 200 -> 4.3 -> 0.04; 128 -> 66.5 -> 0.67. */
@@ -1324,6 +1357,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_error_format),
         cmocka_unit_test(test_load_errors),
         cmocka_unit_test(test_ros_trinary),
+        cmocka_unit_test(test_image_path),
         cmocka_unit_test(test_ros_scale_16bit),
         cmocka_unit_test(test_ros_plain_pgm),
         cmocka_unit_test(test_ros_negate_raw),

@@ -99,6 +99,16 @@ imoabc_status_t imoabc_scen_read(const char *path, int32_t index, int32_t map_wi
                                  int32_t map_height, double resolution, imoabc_point_t *start,
                                  imoabc_point_t *goal, imoabc_map_error_t *err);
 
+/* The file a map is read from besides path itself, for a caller that
+ * must not write over its inputs: a ROS map's image, resolved as
+ * imoabc_map_load resolves it (relative to the YAML's folder), into out;
+ * for the formats kept in one file, "". Reads the YAML only, not the
+ * image. On error out is "". Errors: INVAL (NULL, out_len < 1), and those
+ * of the YAML's reading (IO, PARSE, FORMAT); IO also when the resolved path
+ * does not fit in out_len - 1 characters. */
+imoabc_status_t imoabc_map_image_path(const char *path, char *out, int32_t out_len,
+                                      imoabc_map_error_t *err);
+
 /* The name of one world unit of a map of that format, for labels: "m" for
  * ROS maps (map_server maps are in metres), "cells" for MovingAI maps (read
  * at one unit a cell), "map units" for native maps, whose unit is the

@@ -165,6 +165,29 @@ imoabc_status_t imoabc_map_load(const char *path, const imoabc_map_info_t *info,
     return st;
 }
 
+imoabc_status_t imoabc_map_image_path(const char *path, char *out, int32_t out_len,
+                                      imoabc_map_error_t *err)
+{
+    imoabc_map_format_t fmt = IMOABC_MAP_NATIVE;
+    imoabc_status_t st;
+
+    if (path == NULL || out == NULL || out_len < 1) {
+        return imoabc_mapio_fail(err, IMOABC_ERR_INVAL, path, 0,
+                                 "image path needs a path and room for the answer");
+    }
+    imoabc_mapio_err_reset(err, path);
+    out[0] = '\0';
+    st = detect_format(path, &fmt, err);
+    if (st != IMOABC_OK || fmt != IMOABC_MAP_ROS) {
+        return st;
+    }
+    st = imoabc_mapio_ros_image(path, out, (size_t)out_len, err);
+    if (st != IMOABC_OK) {
+        out[0] = '\0';
+    }
+    return st;
+}
+
 const char *imoabc_map_unit_name(imoabc_map_format_t format)
 {
     switch (format) {

@@ -98,6 +98,9 @@ imoabc_status_t imoabc_mapio_ros_probe(const char *path, imoabc_map_info_t *info
                                        imoabc_map_error_t *err);
 imoabc_status_t imoabc_mapio_ros_load(const char *path, const imoabc_map_info_t *info,
                                       imoabc_grid_t *grid, imoabc_map_error_t *err);
+/* The image a ROS YAML names, resolved as ros_load resolves it. */
+imoabc_status_t imoabc_mapio_ros_image(const char *path, char *out, size_t out_len,
+                                       imoabc_map_error_t *err);
 imoabc_status_t imoabc_mapio_movingai_probe(const char *path, imoabc_map_info_t *info,
                                             imoabc_map_error_t *err);
 imoabc_status_t imoabc_mapio_movingai_load(const char *path, const imoabc_map_info_t *info,

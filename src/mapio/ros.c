@@ -741,3 +741,12 @@ imoabc_status_t imoabc_mapio_ros_load(const char *path, const imoabc_map_info_t 
 {
     return ros_read(path, info, NULL, grid, err);
 }
+
+imoabc_status_t imoabc_mapio_ros_image(const char *path, char *out, size_t out_len,
+                                       imoabc_map_error_t *err)
+{
+    ros_yaml_t y;
+    imoabc_status_t st = yaml_read(path, &y, err);
+
+    return st != IMOABC_OK ? st : image_path(path, &y, out, out_len, err);
+}
