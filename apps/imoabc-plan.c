@@ -14,8 +14,6 @@
 #include <string.h>
 #include <time.h>
 
-#include <sys/stat.h>
-
 #include "imoabc/boa.h"
 #include "imoabc/imoabc.h"
 #include "imoabc/mapio.h"
@@ -24,6 +22,7 @@
 #include "imoabc/render.h"
 
 #include "cli.h"
+#include "outputs.h"
 
 /* Exit codes: one per kind of failure, so scripts can tell them apart. */
 enum {
@@ -108,68 +107,6 @@ static int fail(int code, const char *fmt, ...)
     va_end(ap);
     fputc('\n', stderr);
     return code;
-}
-
-/* Where a file is, for telling two names of one file apart: the device
- * and inode of the file when it exists, else those of its directory and
- * its last name. Returns 0 when neither can be found. */
-typedef struct {
-    dev_t dev;
-    ino_t ino;
-    const char *base; /* NULL when the file exists */
-} file_id_t;
-
-static int file_id(const char *path, file_id_t *id)
-{
-    struct stat st;
-    char dir[1024];
-    const char *slash = strrchr(path, '/');
-    size_t n;
-
-    if (stat(path, &st) == 0) {
-        id->dev = st.st_dev;
-        id->ino = st.st_ino;
-        id->base = NULL;
-        return 1;
-    }
-    n = slash == NULL ? 0 : (size_t)(slash - path);
-    if (n >= sizeof dir) {
-        return 0;
-    }
-    if (slash == NULL) {
-        strcpy(dir, ".");
-    } else {
-        memcpy(dir, path, n);
-        dir[n] = '\0';
-        if (n == 0) {
-            strcpy(dir, "/");
-        }
-    }
-    if (stat(dir, &st) != 0) {
-        return 0;
-    }
-    id->dev = st.st_dev;
-    id->ino = st.st_ino;
-    id->base = slash == NULL ? path : slash + 1;
-    return 1;
-}
-
-/* 1 when a and b name one file: the same name, the same existing file (as
- * through a link or another path), or the same name in the same directory. */
-static int same_file(const char *a, const char *b)
-{
-    file_id_t ia, ib;
-
-    if (strcmp(a, b) == 0) {
-        return 1;
-    }
-    if (!file_id(a, &ia) || !file_id(b, &ib) || ia.dev != ib.dev || ia.ino != ib.ino) {
-        return 0;
-    }
-    if (ia.base == NULL || ib.base == NULL) {
-        return ia.base == ib.base;
-    }
-    return strcmp(ia.base, ib.base) == 0;
 }
 
 /* Returns 0 on success, else an exit code (after printing the reason). */
@@ -335,7 +272,10 @@ static int parse_args(int argc, char **argv, options_t *o)
          * none may be empty, name an input, or name another output. */
         const char *outs[4] = {o->front_csv, o->paths_csv, o->hv_csv, o->png};
         static const char *const names[4] = {"--front-csv", "--paths-csv", "--hv-csv", "--png"};
+        imoabc_cli_map_files_t map_files;
         int k, j;
+
+        imoabc_cli_map_files(o->map, &map_files);
         for (k = 0; k < 4; ++k) {
             if (outs[k] == NULL) {
                 continue;
@@ -343,11 +283,12 @@ static int parse_args(int argc, char **argv, options_t *o)
             if (outs[k][0] == '\0') {
                 return fail(EXIT_USAGE, "%s wants a file name, got ''", names[k]);
             }
-            if (same_file(outs[k], o->map) || (o->scen != NULL && same_file(outs[k], o->scen))) {
+            if (imoabc_cli_overwrites_map(outs[k], &map_files) ||
+                (o->scen != NULL && imoabc_cli_same_file(outs[k], o->scen))) {
                 return fail(EXIT_USAGE, "%s %s would overwrite an input", names[k], outs[k]);
             }
             for (j = 0; j < k; ++j) {
-                if (outs[j] != NULL && same_file(outs[j], outs[k])) {
+                if (outs[j] != NULL && imoabc_cli_same_file(outs[j], outs[k])) {
                     return fail(EXIT_USAGE, "%s and %s name the same file, %s", names[j],
                                 names[k], outs[k]);
                 }

@@ -23,6 +23,7 @@
 #include "imoabc/mapio.h"
 #include "imoabc/render.h"
 #include "cli.h"
+#include "outputs.h"
 #include "imoabc_occupancy_map_t.h"
 #include "imoabc_pareto_set_t.h"
 #include "imoabc_robot_state_t.h"
@@ -188,6 +189,53 @@ static char front_names[IMOABC_RENDER_MAX_SERIES][64];
 static char hv_names[IMOABC_RENDER_MAX_SERIES][64];
 static char ch_buf[256];
 
+/* No output may name an input or another output: a PNG written over the
+ * map, a CSV or the log would destroy it. */
+static int check_outputs(const options_t *o)
+{
+    const char *outs[3] = {o->png, o->front_png, o->hv_png};
+    static const char *const names[3] = {"--png", "--front-png", "--hv-png"};
+    const char *ins[2 + 2 * IMOABC_RENDER_MAX_SERIES];
+    imoabc_cli_map_files_t map_files;
+    int32_t n_ins = 0, k, j;
+
+    imoabc_cli_map_files(o->map_path, &map_files);
+    ins[n_ins++] = o->paths_csv;
+    ins[n_ins++] = o->lcm_log;
+    for (k = 0; k < o->n_fronts; k++) {
+        ins[n_ins++] = o->fronts[k].path;
+    }
+    for (k = 0; k < o->n_hvs; k++) {
+        ins[n_ins++] = o->hvs[k].path;
+    }
+    for (k = 0; k < 3; k++) {
+        int overwrites;
+        if (outs[k] == NULL) {
+            continue;
+        }
+        if (outs[k][0] == '\0') {
+            fprintf(stderr, PROG ": %s wants a file name, got ''\n", names[k]);
+            return -1;
+        }
+        overwrites = imoabc_cli_overwrites_map(outs[k], &map_files);
+        for (j = 0; j < n_ins && !overwrites; j++) {
+            overwrites = ins[j] != NULL && imoabc_cli_same_file(outs[k], ins[j]);
+        }
+        if (overwrites) {
+            fprintf(stderr, PROG ": %s %s would overwrite an input\n", names[k], outs[k]);
+            return -1;
+        }
+        for (j = 0; j < k; j++) {
+            if (outs[j] != NULL && imoabc_cli_same_file(outs[j], outs[k])) {
+                fprintf(stderr, PROG ": %s and %s name the same file, %s\n", names[j], names[k],
+                        outs[k]);
+                return -1;
+            }
+        }
+    }
+    return 0;
+}
+
 static int parse_args(int argc, char **argv, options_t *o)
 {
     int i;
@@ -323,7 +371,7 @@ static int parse_args(int argc, char **argv, options_t *o)
         fprintf(stderr, PROG ": --hv-png needs at least one --hv-csv\n");
         return -1;
     }
-    return 0;
+    return check_outputs(o);
 }
 
 static void state_free(state_t *s)
@@ -614,7 +662,10 @@ static int read_csvs(const options_t *o, state_t *s)
 static const char *units_of(const options_t *o, const state_t *s)
 {
     if (o->map_unit_m > 0.0) {
-        return o->map_unit_m == 1.0 ? "m" : "map units";
+        /* 1 says metres; another value only scales the footprint. */
+        if (o->map_unit_m == 1.0) {
+            return "m";
+        }
     }
     return s->has_info ? imoabc_map_unit_name(s->info.format) : "map units";
 }

@@ -259,6 +259,78 @@ static void test_render_warns_on_infeasible_paths(void **state)
     assert_int_equal(rmdir(dir), 0);
 }
 
+static void read_back(const char *path, char *buf, size_t len)
+{
+    FILE *f = fopen(path, "r");
+    size_t n;
+    assert_non_null(f);
+    n = fread(buf, 1, len - 1, f);
+    buf[n] = '\0';
+    assert_int_equal(fclose(f), 0);
+}
+
+/* imoabc-render writes no image over an input (the map, the image a ROS
+ * map names, a CSV) or over another of its images: each is a usage error
+ * before anything is read or written, and the input is left as it was. */
+static void test_render_spares_inputs(void **state)
+{
+    static const char *const yaml_text =
+        "image: m.pgm\nresolution: 1.0\norigin: [0.0, 0.0, 0.0]\nnegate: 0\n"
+        "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
+    static const char *const pgm_text = "P2\n2 2\n255\n254 254\n254 254\n";
+    static const char *const csv_text = "path,length,safety,knee\n0,10,1,1\n";
+    char dir[] = "/tmp/imoabc-render-XXXXXX", yaml[64], pgm[64], pgm_alias[80], csv[64];
+    char now[256];
+    outcome_t r;
+    (void)state;
+    assert_non_null(mkdtemp(dir));
+    snprintf(yaml, sizeof yaml, "%s/m.yaml", dir);
+    snprintf(pgm, sizeof pgm, "%s/m.pgm", dir);
+    snprintf(pgm_alias, sizeof pgm_alias, "%s/./m.pgm", dir);
+    snprintf(csv, sizeof csv, "%s/f.csv", dir);
+    write_text(yaml, yaml_text);
+    write_text(pgm, pgm_text);
+    write_text(csv, csv_text);
+    {
+        const char *args[] = {"--map", yaml, "--png", pgm_alias, NULL};
+        run("imoabc-render", args, &r);
+        assert_int_equal(r.status, 2);
+        assert_one_line(&r, "would overwrite an input");
+    }
+    {
+        const char *args[] = {"--map", yaml, "--png", yaml, NULL};
+        run("imoabc-render", args, &r);
+        assert_int_equal(r.status, 2);
+        assert_one_line(&r, "would overwrite an input");
+    }
+    {
+        const char *args[] = {"--front-csv", csv, "--front-png", csv, NULL};
+        run("imoabc-render", args, &r);
+        assert_int_equal(r.status, 2);
+        assert_one_line(&r, "--front-png");
+    }
+    {
+        char out[80];
+        const char *args[] = {"--map", yaml, "--png", out, "--front-csv", csv, "--front-png",
+                              out, NULL};
+        snprintf(out, sizeof out, "%s/out.png", dir);
+        run("imoabc-render", args, &r);
+        assert_int_equal(r.status, 2);
+        assert_one_line(&r, "--png and --front-png name the same file");
+        assert_int_equal(access(out, F_OK), -1);
+    }
+    read_back(yaml, now, sizeof now);
+    assert_string_equal(now, yaml_text);
+    read_back(pgm, now, sizeof now);
+    assert_string_equal(now, pgm_text);
+    read_back(csv, now, sizeof now);
+    assert_string_equal(now, csv_text);
+    assert_int_equal(unlink(yaml), 0);
+    assert_int_equal(unlink(pgm), 0);
+    assert_int_equal(unlink(csv), 0);
+    assert_int_equal(rmdir(dir), 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -268,6 +340,7 @@ int main(void)
         cmocka_unit_test(test_bad_value),
         cmocka_unit_test(test_render_series_without_file),
         cmocka_unit_test(test_render_warns_on_infeasible_paths),
+        cmocka_unit_test(test_render_spares_inputs),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

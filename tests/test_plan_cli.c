@@ -402,6 +402,33 @@ static void test_outputs_all_or_none(void **state)
     assert_int_equal(access(big, F_OK), -1);
 }
 
+/* A ROS map is two files: an output naming the image its YAML names (here
+ * through another spelling of its folder) would destroy the map too. */
+static void test_outputs_spare_ros_image(void **state)
+{
+    const char *yaml = IMOABC_TEST_WORK "/cli-ros.yaml";
+    const char *pgm = IMOABC_TEST_WORK "/cli-ros.pgm";
+    const char *image = "P2\n3 2\n255\n254 254 254\n254 0 254\n";
+    char now[512];
+    int rc;
+    (void)state;
+
+    write_file(yaml, "image: cli-ros.pgm\nresolution: 1.0\norigin: [0.0, 0.0, 0.0]\n"
+                     "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
+    write_file(pgm, image);
+    RUN("--map", yaml, "--start", "0.5,1.5", "--goal", "2.5,1.5", "--png",
+        IMOABC_TEST_WORK "/../tests/cli-ros.pgm", "--quiet");
+    assert_int_equal(rc, 2);
+    RUN("--map", yaml, "--start", "0.5,1.5", "--goal", "2.5,1.5", "--front-csv", pgm, "--quiet");
+    assert_int_equal(rc, 2);
+    read_text(pgm, now, sizeof now);
+    assert_string_equal(now, image);
+    RUN("--map", yaml, "--start", "0.5,1.5", "--goal", "2.5,1.5", "--quiet");
+    assert_int_equal(rc, 0);
+    assert_int_equal(unlink(yaml), 0);
+    assert_int_equal(unlink(pgm), 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -410,6 +437,7 @@ int main(void)
         cmocka_unit_test(test_scen_origin),
         cmocka_unit_test(test_outputs),
         cmocka_unit_test(test_outputs_all_or_none),
+        cmocka_unit_test(test_outputs_spare_ros_image),
     };
     struct stat st;
     if (stat(IMOABC_PLAN_BIN, &st) != 0) {
