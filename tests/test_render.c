@@ -194,6 +194,45 @@ static void test_far_origin_ticks(void **state)
     free(rgba);
 }
 
+/* Long x labels (a map 1e9 units from its origin): the last one, centred
+ * on its tick at the map's right edge, reaches half its width past the
+ * map. It used to run under the legend's swatches; every label pixel must
+ * now lie left of the legend's first blocked-colour pixel. */
+static void test_x_labels_clear_legend(void **state)
+{
+    imoabc_scene_t sc;
+    imoabc_scene_layout_t L;
+    uint8_t *rgba;
+    int32_t x, y, s = 2, label_right = -1, swatch_left = -1;
+    int32_t map_right, band_top;
+    (void)state;
+    build_grid();
+    grid.origin_x = 1000000000.0;
+    imoabc_scene_init(&sc, &grid);
+    rgba = render_scene(&sc, 1000, &L);
+    map_right = (int32_t)ceil(L.map_x0_px + GW * grid.resolution * L.px_per_unit) + s;
+    band_top = (int32_t)floor(L.map_y0_px + GH * grid.resolution * L.px_per_unit) + 7 * s;
+    for (y = band_top; y < band_top + 7 * s && y < L.height_px; y++) {
+        for (x = map_right + 1; x < L.width_px; x++) {
+            if (pixel(rgba, L.width_px, x, y) == 0x000000u && x > label_right) {
+                label_right = x;
+            }
+        }
+    }
+    for (y = 0; y < L.height_px; y++) {
+        for (x = map_right + 1; x < L.width_px; x++) {
+            if (pixel(rgba, L.width_px, x, y) == IMOABC_RENDER_RGB_BLOCKED &&
+                (swatch_left < 0 || x < swatch_left)) {
+                swatch_left = x;
+            }
+        }
+    }
+    assert_true(label_right > map_right); /* the label does reach past the map */
+    assert_true(swatch_left > 0);
+    assert_true(label_right < swatch_left);
+    free(rgba);
+}
+
 static void test_scene_pixels(void **state)
 {
     imoabc_scene_t sc;
@@ -1040,6 +1079,7 @@ int main(int argc, char **argv)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_scene_pixels),
         cmocka_unit_test(test_far_origin_ticks),
+        cmocka_unit_test(test_x_labels_clear_legend),
         cmocka_unit_test(test_paths_clipped_to_map),
         cmocka_unit_test(test_layout_frame),
         cmocka_unit_test(test_small_image_and_trajectory),

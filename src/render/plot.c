@@ -410,6 +410,9 @@ static imoabc_status_t draw_front(imoabc_rnd_canvas_t *cv, const frame_t *F,
         clip_label(name, sizeof name, series[i].name);
         tw = fmax(tw, imoabc_rnd_text_width(name, F->s));
     }
+    if (any_knee) {
+        tw = fmax(tw, imoabc_rnd_text_width("knee", F->s));
+    }
     if (ideal != NULL) {
         ref_px(F, ideal, &ix, &iy, &in);
         (void)snprintf(ideal_label, sizeof ideal_label, "ideal %.1f, %.2f%s", ideal->length,

@@ -124,6 +124,14 @@ static double ticks_label_width(double lo, double hi, double step, int32_t dec, 
     return w;
 }
 
+/* How far right of its tick an x label of width w reaches, less the inset
+ * of the legend's contents (4 s) and a gap of 2 s: the legend box may start
+ * here, its contents then clear the label. */
+static double x_label_reach(double w, int32_t s)
+{
+    return w * 0.5 - 2.0 * (double)s;
+}
+
 /* Ticks for a map axis: the map's own extent is kept (a map is not padded
  * to round numbers); ticks sit on the round values inside it. */
 static void axis_ticks(double lo, double hi, int32_t target, double *step, int32_t *dec)
@@ -194,6 +202,17 @@ static void compute_layout(const imoabc_scene_t *sc, int32_t width_px, layout_t 
     left = ceil(left);
     L->legend_w = (double)(LEGEND_CHARS * RND_ADVANCE * s + 30 * s);
     right = L->legend_w + 2 * L->margin;
+    {
+        /* An x label is centred on its tick, so the last one may reach past
+         * the map's right edge by half its width: room for the widest. */
+        double step;
+        int32_t dec;
+        axis_ticks(g->origin_x, g->origin_x + ww, 5, &step, &dec);
+        right += ceil(fmax(0.0, x_label_reach(
+                                    ticks_label_width(g->origin_x, g->origin_x + ww, step, dec, s),
+                                    s) -
+                                    L->margin));
+    }
     bottom = 4 * s + 3 * s + RND_GLYPH_CAP * s + L->margin;
     avail_w = (double)width_px - left - right;
     ppu = avail_w / ww;
@@ -215,6 +234,19 @@ static void compute_layout(const imoabc_scene_t *sc, int32_t width_px, layout_t 
     L->pub.map_y0_px = (double)L->top;
     L->pub.px_per_unit = ppu;
     L->legend_x0 = left + L->map_w + L->margin;
+    {
+        /* The legend starts clear of the last x label. */
+        char buf[64];
+        double k0, v;
+        int32_t n = imoabc_rnd_ticks(g->origin_x, g->origin_x + ww, L->x_step, MAX_TICKS, &k0);
+        if (n > 0) {
+            v = (k0 + (double)(n - 1)) * L->x_step;
+            (void)snprintf(buf, sizeof buf, "%.*f", (int)L->x_dec, v);
+            L->legend_x0 = fmax(L->legend_x0,
+                                ceil(left + (v - g->origin_x) * ppu +
+                                     x_label_reach(imoabc_rnd_text_width(buf, s), s)));
+        }
+    }
     L->legend_y0 = (double)L->top;
     rows = 13 + (sc->pose_count > 0 ? 2 : 0) + has_robot_cells(g);
     legend_h = (double)(rows * (RND_LINE + 4) * s);
