@@ -1152,6 +1152,21 @@ static void test_scen(void **state)
                      IMOABC_OK);
     near(s.y, 3.5, 0.0);
     near(g.x, 1.5, 0.0);
+    /* Blanks or a tab after the last field are no field. */
+    assert_int_equal(imoabc_scen_read(put("trail.scen", "version 1\n3\tx y.map\t5\t4\t0\t0\t"
+                                                        "1\t1\t1.41   \n"),
+                                      0, 5, 4, 1.0, &s, &g, &err),
+                     IMOABC_OK);
+    near(g.x, 1.5, 0.0);
+    assert_int_equal(imoabc_scen_read(put("trailtab.scen", "version 1\n3\tx.map\t5\t4\t0\t0\t"
+                                                           "1\t2\t1.41\t\n"),
+                                      0, 5, 4, 1.0, &s, &g, &err),
+                     IMOABC_OK);
+    near(g.y, 1.5, 0.0);
+    assert_int_equal(imoabc_scen_read(put("trailsp.scen",
+                                          "version 1\n3 x.map 5 4 0 0 1 1 1.41 \t\n"),
+                                      0, 5, 4, 1.0, &s, &g, &err),
+                     IMOABC_OK);
 
     expect_error_of(imoabc_scen_read(DATA "small.scen", 2, 5, 4, 1.0, &s, &g, &err), &err,
                     IMOABC_ERR_INVAL, 0, "no scenario 2: the file has 2", "small.scen");

@@ -189,11 +189,19 @@ imoabc_status_t imoabc_mapio_movingai_load(const char *path, const imoabc_map_in
 /* ---- .scen -------------------------------------------------------------- */
 
 /* Split a scenario line into exactly 9 fields: by tabs when it has any (a
- * map name may then hold spaces), else by blanks. Returns the field count. */
+ * map name may then hold spaces), else by blanks. Blanks and tabs at the
+ * line's end are no field (editors and generators leave them). Returns the
+ * field count. */
 static int32_t scen_fields(char *s, char **f)
 {
     int32_t n = 0, i = 0;
-    int tabs = strchr(s, '\t') != NULL;
+    size_t len = strlen(s);
+    int tabs;
+
+    while (len > 0 && (s[len - 1] == ' ' || s[len - 1] == '\t')) {
+        s[--len] = '\0';
+    }
+    tabs = strchr(s, '\t') != NULL;
 
     if (tabs) {
         f[n++] = s;
