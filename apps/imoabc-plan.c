@@ -678,6 +678,14 @@ static int run_boa(const options_t *o, const world_t *w, double t0, unsigned cha
             st = IMOABC_ERR_NOMEM;
         } else {
             st = imoabc_boa_front(&boa, *paths, br.solutions + 1, &n);
+            if (st == IMOABC_ERR_CAPACITY) {
+                /* The search succeeded; a solution's cell chain turns more
+                 * often than a path may have points. */
+                return fail(EXIT_CAPACITY,
+                            "%s: BOA* found a path with more turns than this build's %d "
+                            "path points (IMOABC_MAX_PATH_POINTS)",
+                            o->map, (int)IMOABC_MAX_PATH_POINTS);
+            }
         }
         out->evaluations = br.expansions;
     }

@@ -402,6 +402,41 @@ static void test_outputs_all_or_none(void **state)
     assert_int_equal(access(big, F_OK), -1);
 }
 
+/* A serpentine MovingAI map of 40 x 200 cells: walls every fourth row,
+ * their gaps on alternate sides, so a path turns at least four times a wall,
+ * 200 times in all, beyond the 128 points a path may have. BOA*'s search
+ * succeeds; the message must say the path is what does not fit. */
+static void test_boa_path_too_long(void **state)
+{
+    const char *map = IMOABC_TEST_WORK "/cli-serp.map";
+    const char *scen = IMOABC_TEST_WORK "/cli-serp.map.scen";
+    const char *err = IMOABC_TEST_WORK "/cli-serp.err";
+    char text[512];
+    FILE *f = fopen(map, "w");
+    int32_t y, x, rc;
+    (void)state;
+
+    assert_non_null(f);
+    fprintf(f, "type octile\nheight 200\nwidth 40\nmap\n");
+    for (y = 0; y < 200; y++) {
+        for (x = 0; x < 40; x++) {
+            int wall = y % 4 == 3, left_gap = (y / 4) % 2 == 1;
+            int gap = left_gap ? (x == 1 || x == 2) : (x == 37 || x == 38);
+            fputc(wall && !gap ? '@' : '.', f);
+        }
+        fputc('\n', f);
+    }
+    assert_int_equal(fclose(f), 0);
+    write_file(scen, "version 1\n0\tcli-serp.map\t40\t200\t1\t0\t1\t199\t0\n");
+    RUN_ERR(err, "--map", map, "--scen", scen, "--algo", "boa", "--quiet");
+    assert_int_equal(rc, 8);
+    read_text(err, text, sizeof text);
+    assert_non_null(strstr(text, "more turns than this build's 128 path points"));
+    assert_int_equal(unlink(map), 0);
+    assert_int_equal(unlink(scen), 0);
+    assert_int_equal(unlink(err), 0);
+}
+
 /* A ROS map is two files: an output naming the image its YAML names (here
  * through another spelling of its folder) would destroy the map too. */
 static void test_outputs_spare_ros_image(void **state)
@@ -438,6 +473,7 @@ int main(void)
         cmocka_unit_test(test_outputs),
         cmocka_unit_test(test_outputs_all_or_none),
         cmocka_unit_test(test_outputs_spare_ros_image),
+        cmocka_unit_test(test_boa_path_too_long),
     };
     struct stat st;
     if (stat(IMOABC_PLAN_BIN, &st) != 0) {
