@@ -10,7 +10,10 @@
  * corner. For a robot radius whose fraction of a cell (grid->margin) is
  * above one half, a cell whose centre is not free (next to an obstacle or
  * the map's edge) and a move whose segment is not free are left out too,
- * tested by path.h's rule itself, so every path returned passes it.
+ * tested by path.h's rule itself, so every path returned passes it. The
+ * start's and goal's own cells are no exception: when either centre is not
+ * free, the graph holds no path (NO_PATH), although a free start or goal
+ * point may still be joined to the other off the graph.
  *
  * Objectives of a cell path c0 (start cell), c1, ..., ck (goal cell):
  *   length = (straight moves + sqrt 2 * diagonal moves) * resolution, map units;
