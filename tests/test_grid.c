@@ -8,6 +8,7 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "imoabc/front.h"
 #include "imoabc/grid.h"
 #include "imoabc/path.h"
 #include "imoabc/rng.h"
@@ -364,6 +365,51 @@ static void test_point_queries(void **state)
     close_to(imoabc_grid_world_height(&g), 30.0, 0.0);
 }
 
+/* The map's right and top edges, computed as origin + size, are on the map
+ * for every origin and resolution: (0.4 - 0.1) * 10 is 3.0000000000000004,
+ * and a grid-unit test put about one combination in six off the map. The
+ * edge point must map to the last cell, be free on an empty grid, and end
+ * free segments and valid tasks; a point a cell beyond stays outside. */
+static void test_edges_on_map(void **state)
+{
+    static const double origins[] = {0.0, 0.1, 0.3, -2.7, 7.7, 1234.5678, -0.35, 1e5 + 0.1};
+    static const double resolutions[] = {0.1, 0.05, 0.3, 0.7, 2.5, 10.0, 0.025};
+    imoabc_inflation_t inf;
+    size_t io, ir;
+    int32_t w, cx, cy;
+    (void)state;
+    imoabc_inflation_default(&inf);
+    for (io = 0; io < sizeof origins / sizeof origins[0]; ++io) {
+        for (ir = 0; ir < sizeof resolutions / sizeof resolutions[0]; ++ir) {
+            for (w = 1; w <= 24; ++w) {
+                imoabc_grid_t g;
+                double ox = origins[io], oy = -origins[io], res = resolutions[ir];
+                imoabc_point_t corner, mid, beyond;
+                assert_int_equal(imoabc_grid_init(&g, w, w + 1, res, ox, oy, buf, sizeof buf),
+                                 IMOABC_OK);
+                assert_int_equal(imoabc_grid_finalize(&g, &inf), IMOABC_OK);
+                corner = P(ox + imoabc_grid_world_width(&g), oy + imoabc_grid_world_height(&g));
+                /* The same edge as a map file gives it: origin + size in
+                 * decimal, size = cells * resolution. */
+                mid = P(ox + (double)w * res, oy + 0.5 * res);
+                beyond = P(corner.x + res, corner.y);
+                if (imoabc_grid_cell_of(&g, corner, &cx, &cy) != 0 || cx != w - 1 ||
+                    cy != w) {
+                    fail_msg("origin %g res %g width %d: corner (%.17g, %.17g) not in the "
+                             "last cell", ox, res, (int)w, corner.x, corner.y);
+                }
+                assert_true(imoabc_grid_point_free(&g, corner));
+                assert_true(imoabc_grid_point_free(&g, mid));
+                assert_true(imoabc_segment_free(&g, P(ox + 0.5 * res, oy + 0.5 * res), corner));
+                assert_int_equal(imoabc_task_check(&g, P(ox, oy), corner, NULL), IMOABC_OK);
+                assert_int_equal(imoabc_grid_cell_of(&g, beyond, &cx, &cy), -1);
+                assert_false(imoabc_grid_point_free(&g, beyond));
+                assert_false(imoabc_segment_free(&g, mid, beyond));
+            }
+        }
+    }
+}
+
 /* With a robot radius the map's edge is a wall, worked by hand on an empty
  * 12 x 12 grid of unit cells: radius 1.5 cells blocks the outermost ring
  * (gap 0 < 1) and keeps a further 0.5 from it; the edge adds no inflation
@@ -514,7 +560,8 @@ int main(void)
         cmocka_unit_test(test_inflation_radius), cmocka_unit_test(test_edt_brute_force),
         cmocka_unit_test(test_edt_empty_map),    cmocka_unit_test(test_components),
         cmocka_unit_test(test_components_brute_force),
-        cmocka_unit_test(test_point_queries),    cmocka_unit_test(test_robot_radius),
+        cmocka_unit_test(test_point_queries),
+        cmocka_unit_test(test_edges_on_map),    cmocka_unit_test(test_robot_radius),
         cmocka_unit_test(test_edge_wall),
         cmocka_unit_test(test_point_kind),
     };

@@ -102,6 +102,8 @@ typedef struct {
                             touch test only where this is not 0 */
     int32_t finalized;   /* 1 after imoabc_grid_finalize */
     double inv_resolution; /* 1 / resolution: world to grid is one product */
+    double x_lo, x_hi;   /* the map rectangle in world units, widened by the */
+    double y_lo, y_hi;   /* rounding of origin + size (imoabc_grid_cell_of) */
     double robot_radius; /* map units, see imoabc_grid_set_robot_radius [0] */
     double margin;       /* grid units a segment keeps from blocked cells */
     int32_t blocked_count;
@@ -176,7 +178,11 @@ imoabc_status_t imoabc_grid_finalize(imoabc_grid_t *grid, const imoabc_inflation
 
 /* World point -> cell. Returns 0 and writes the cell when the point is inside
  * the map rectangle [origin, origin + size] (the top and right edges belong
- * to the last cell); returns -1 otherwise. */
+ * to the last cell); returns -1 otherwise. The rectangle's bounds allow for
+ * rounding: a point computed as origin_x + imoabc_grid_world_width(grid), or
+ * read from a file as origin + size, is inside, within 4 units in the last
+ * place of |origin| + size. Every test of the library that asks whether a
+ * point is on the map uses this rectangle. */
 int32_t imoabc_grid_cell_of(const imoabc_grid_t *grid, imoabc_point_t p, int32_t *cx,
                             int32_t *cy);
 

@@ -4,6 +4,7 @@
  */
 #include "imoabc/grid.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdint.h>
 
@@ -103,6 +104,17 @@ imoabc_status_t imoabc_grid_init(imoabc_grid_t *grid, int32_t width, int32_t hei
     grid->inv_resolution = 1.0 / resolution;
     grid->origin_x = origin_x;
     grid->origin_y = origin_y;
+    {
+        /* origin + size carries one rounding, and so may a caller's own
+         * sum or a file's decimal edge: a few ulps of slack each side. */
+        double w = (double)width * resolution, h = (double)height * resolution;
+        double sx = 4.0 * DBL_EPSILON * (fabs(origin_x) + w);
+        double sy = 4.0 * DBL_EPSILON * (fabs(origin_y) + h);
+        grid->x_lo = origin_x - sx;
+        grid->x_hi = origin_x + w + sx;
+        grid->y_lo = origin_y - sy;
+        grid->y_hi = origin_y + h + sy;
+    }
     grid->robot_radius = 0.0;
     grid->margin = IMOABC_TOUCH_EPS;
     grid->occupancy = (float *)(void *)p;
@@ -770,11 +782,14 @@ int32_t imoabc_grid_cell_of(const imoabc_grid_t *grid, imoabc_point_t p, int32_t
     double gy = (p.y - grid->origin_y) * grid->inv_resolution;
     int32_t ix, iy;
 
-    if (!(gx >= 0.0 && gy >= 0.0 && gx <= (double)grid->width && gy <= (double)grid->height)) {
+    if (!imoabc_grid_holds(grid, p.x, p.y)) {
         return -1;
     }
+    /* Inside, gx and gy lie within rounding of [0, width] x [0, height]. */
     ix = (int32_t)floor(gx);
     iy = (int32_t)floor(gy);
+    ix = ix < 0 ? 0 : ix;
+    iy = iy < 0 ? 0 : iy;
     *cx = ix >= grid->width ? grid->width - 1 : ix;
     *cy = iy >= grid->height ? grid->height - 1 : iy;
     return 0;
@@ -785,7 +800,7 @@ int32_t imoabc_grid_point_free(const imoabc_grid_t *grid, imoabc_point_t p)
     double gx = (p.x - grid->origin_x) * grid->inv_resolution;
     double gy = (p.y - grid->origin_y) * grid->inv_resolution;
 
-    if (!(gx >= 0.0 && gy >= 0.0 && gx <= (double)grid->width && gy <= (double)grid->height)) {
+    if (!imoabc_grid_holds(grid, p.x, p.y)) {
         return 0;
     }
     return imoabc_touch_free(grid, gx, gy);

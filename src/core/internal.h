@@ -30,6 +30,15 @@ static inline size_t imoabc_align_size(size_t n)
     return (n + (IMOABC_ALIGN - 1u)) & ~(size_t)(IMOABC_ALIGN - 1u);
 }
 
+/* 1 when world point (x, y) lies in the map rectangle of grid.h (its
+ * bounds widened by rounding slack; NaN is outside). A point that passes
+ * may map to grid coordinates a hair outside [0, width] x [0, height]:
+ * cell indices are clamped to the map. */
+static inline int32_t imoabc_grid_holds(const imoabc_grid_t *g, double x, double y)
+{
+    return x >= g->x_lo && x <= g->x_hi && y >= g->y_lo && y <= g->y_hi;
+}
+
 /* 1 when no blocked cell's closure lies within IMOABC_TOUCH_EPS of the
  * grid-space point (gx, gy); cells outside the map are not blocked (the
  * map rectangle is closed). The caller checks that the point is inside. */

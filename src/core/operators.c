@@ -468,8 +468,7 @@ imoabc_point_t imoabc_draw_in_disc(imoabc_rng_t *rng, imoabc_point_t c, double r
 
 static int32_t inside_map(const imoabc_ops_t *ops, imoabc_point_t q)
 {
-    return q.x >= ops->x0 && q.y >= ops->y0 && q.x <= ops->x0 + ops->world_w &&
-           q.y <= ops->y0 + ops->world_h;
+    return imoabc_grid_holds(ops->grid, q.x, q.y);
 }
 
 /* Move point i of path to a uniform random point of the disc of radius r

@@ -39,7 +39,8 @@ int32_t imoabc_touch_free(const imoabc_grid_t *g, double gx, double gy)
     /* The square of half-side margin around the point: conservative for
      * the disc the margin means. */
     int32_t x0, x1, y0, y1, x, y;
-    /* gx, gy >= 0 (the caller's check): truncation is floor. */
+    /* gx, gy > -1 (the caller's map test; below 0 by rounding only):
+     * truncation is floor clamped to the map. */
     int32_t cx = (int32_t)gx, cy = (int32_t)gy;
 
     cx = cx >= g->width ? g->width - 1 : cx;
@@ -80,8 +81,9 @@ static double point_seg_dist2(double px, double py, double x0, double y0, double
 
 /* Index of the first cell a coordinate v in [0, n] enters when moving in
  * direction s, clamped to [0, n - 1]. On a cell edge the direction decides
- * the side. Truncation is floor here because v >= 0 (checked by callers);
- * it avoids a libm call on the hottest path of the library. */
+ * the side. Truncation serves as floor here because v > -1 (the callers'
+ * map test lets v fall below 0 by rounding only, and both then give the
+ * clamped 0); it avoids a libm call on the hottest path of the library. */
 static int32_t start_index(double v, int32_t s, int32_t n)
 {
     int32_t k = (int32_t)v;
@@ -174,11 +176,6 @@ static int32_t edge_offset(double v, int32_t cell_v, int32_t n, int32_t stride)
     return 0;
 }
 
-static int32_t inside(const imoabc_grid_t *g, double gx, double gy)
-{
-    return gx >= 0.0 && gy >= 0.0 && gx <= (double)g->width && gy <= (double)g->height;
-}
-
 /* One pass over the cells of segment a-b; cost only when want_cost. */
 static imoabc_status_t trace(const imoabc_grid_t *grid, imoabc_point_t a, imoabc_point_t b,
                              int32_t want_cost, imoabc_trace_t *out)
@@ -204,7 +201,7 @@ static imoabc_status_t trace(const imoabc_grid_t *grid, imoabc_point_t a, imoabc
     s.ay = (a.y - grid->origin_y) * inv;
     bx = (b.x - grid->origin_x) * inv;
     by = (b.y - grid->origin_y) * inv;
-    if (!inside(grid, s.ax, s.ay) || !inside(grid, bx, by)) {
+    if (!imoabc_grid_holds(grid, a.x, a.y) || !imoabc_grid_holds(grid, b.x, b.y)) {
         /* NaN and infinities fail the inside test too; only then is it
          * worth telling bad input from a segment that leaves the map. */
         if (!isfinite(a.x) || !isfinite(a.y) || !isfinite(b.x) || !isfinite(b.y)) {
@@ -311,7 +308,8 @@ imoabc_status_t imoabc_segment_trace(const imoabc_grid_t *grid, imoabc_point_t a
  * towards it; keep_off is that diagonal plus the margin. */
 static double free_radius(const imoabc_grid_t *g, double gx, double gy, double keep_off)
 {
-    /* gx, gy >= 0 (inside the map): truncation is floor. */
+    /* gx, gy > -1 (inside the map, below 0 by rounding only): truncation
+     * is floor clamped to the map. */
     int32_t cx = (int32_t)gx, cy = (int32_t)gy;
     double r;
 
@@ -346,7 +344,7 @@ int32_t imoabc_segment_free(const imoabc_grid_t *grid, imoabc_point_t a, imoabc_
     ay = (a.y - grid->origin_y) * inv;
     bx = (b.x - grid->origin_x) * inv;
     by = (b.y - grid->origin_y) * inv;
-    if (!inside(grid, ax, ay) || !inside(grid, bx, by)) {
+    if (!imoabc_grid_holds(grid, a.x, a.y) || !imoabc_grid_holds(grid, b.x, b.y)) {
         return 0;
     }
     /* Far from obstacles a segment is proved free a disc at a time (the map
