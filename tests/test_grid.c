@@ -410,6 +410,79 @@ static void test_edges_on_map(void **state)
     }
 }
 
+/* Brute force: p (grid units) keeps more than margin from every blocked
+ * cell's closed square and, for a robot of some size, from the map's edge;
+ * distances are Euclidean, the segment walk's rule at a segment's ends. */
+static int free_by_distance(const imoabc_grid_t *g, double gx, double gy)
+{
+    int32_t x, y;
+    double e = g->margin;
+    if (g->robot_radius > 0.0 &&
+        fmin(fmin(gx, gy), fmin(g->width - gx, g->height - gy)) < e) {
+        return 0;
+    }
+    for (y = 0; y < g->height; ++y) {
+        for (x = 0; x < g->width; ++x) {
+            double dx = fmax(fmax(x - gx, gx - (x + 1)), 0.0);
+            double dy = fmax(fmax(y - gy, gy - (y + 1)), 0.0);
+            if (g->blocked[y * g->width + x] && dx * dx + dy * dy < e * e) {
+                return 0;
+            }
+        }
+    }
+    return 1;
+}
+
+/* A point is free exactly when a segment may end there. Worked by hand: a
+ * robot of radius 0.4 cells, cell (4, 4) blocked; (3.7, 3.7) lies 0.42 from
+ * that cell's corner, so it is free, and so are the segments that end at it
+ * (the point test used to take a square of half-side 0.4, reaching the
+ * corner). Then random points against the brute-force distance rule, and
+ * the zero-length segment, which must agree with the point. */
+static void test_point_free_is_a_disc(void **state)
+{
+    static const double radii[4] = {0.0, 0.4, 0.75, 1.3};
+    imoabc_inflation_t inf;
+    imoabc_rng_t rng;
+    int r, i;
+    (void)state;
+    imoabc_inflation_default(&inf);
+    {
+        imoabc_grid_t g = make(8, 8, 1.0);
+        assert_int_equal(imoabc_grid_set_cell(&g, 4, 4, 1.0f, 1), IMOABC_OK);
+        assert_int_equal(imoabc_grid_set_robot_radius(&g, 0.4), IMOABC_OK);
+        assert_int_equal(imoabc_grid_finalize(&g, &inf), IMOABC_OK);
+        assert_true(imoabc_grid_point_free(&g, P(3.7, 3.7)));
+        assert_true(imoabc_segment_free(&g, P(3.7, 3.7), P(3.7, 3.7)));
+        assert_true(imoabc_segment_free(&g, P(3.7, 3.7), P(1.0, 1.0)));
+        assert_int_equal(imoabc_task_check(&g, P(3.7, 3.7), P(1.0, 1.0), NULL), IMOABC_OK);
+        assert_false(imoabc_grid_point_free(&g, P(3.75, 3.75))); /* 0.354 from the corner */
+        assert_false(imoabc_grid_point_free(&g, P(3.65, 4.5)));  /* 0.35 from the side */
+    }
+    imoabc_rng_seed(&rng, 23, 9);
+    for (r = 0; r < 4; ++r) {
+        imoabc_grid_t g = make(16, 12, 1.0);
+        for (i = 0; i < 10; ++i) {
+            assert_int_equal(imoabc_grid_set_cell(&g, (int32_t)imoabc_rng_below(&rng, 16),
+                                                  (int32_t)imoabc_rng_below(&rng, 12), 1.0f, 1),
+                             IMOABC_OK);
+        }
+        assert_int_equal(imoabc_grid_set_robot_radius(&g, radii[r]), IMOABC_OK);
+        assert_int_equal(imoabc_grid_finalize(&g, &inf), IMOABC_OK);
+        for (i = 0; i < 20000; ++i) {
+            double gx = imoabc_rng_uniform(&rng) * 16.0, gy = imoabc_rng_uniform(&rng) * 12.0;
+            int want = free_by_distance(&g, gx, gy);
+            if (imoabc_grid_point_free(&g, P(gx, gy)) != want ||
+                imoabc_segment_free(&g, P(gx, gy), P(gx, gy)) != want) {
+                fail_msg("radius %g: (%.6f, %.6f) free by distance %d, point test %d, "
+                         "zero segment %d", radii[r], gx, gy, want,
+                         (int)imoabc_grid_point_free(&g, P(gx, gy)),
+                         (int)imoabc_segment_free(&g, P(gx, gy), P(gx, gy)));
+            }
+        }
+    }
+}
+
 /* With a robot radius the map's edge is a wall, worked by hand on an empty
  * 12 x 12 grid of unit cells: radius 1.5 cells blocks the outermost ring
  * (gap 0 < 1) and keeps a further 0.5 from it; the edge adds no inflation
@@ -561,7 +634,8 @@ int main(void)
         cmocka_unit_test(test_edt_empty_map),    cmocka_unit_test(test_components),
         cmocka_unit_test(test_components_brute_force),
         cmocka_unit_test(test_point_queries),
-        cmocka_unit_test(test_edges_on_map),    cmocka_unit_test(test_robot_radius),
+        cmocka_unit_test(test_edges_on_map),
+        cmocka_unit_test(test_point_free_is_a_disc),    cmocka_unit_test(test_robot_radius),
         cmocka_unit_test(test_edge_wall),
         cmocka_unit_test(test_point_kind),
     };

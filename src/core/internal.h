@@ -39,9 +39,12 @@ static inline int32_t imoabc_grid_holds(const imoabc_grid_t *g, double x, double
     return x >= g->x_lo && x <= g->x_hi && y >= g->y_lo && y <= g->y_hi;
 }
 
-/* 1 when no blocked cell's closure lies within IMOABC_TOUCH_EPS of the
- * grid-space point (gx, gy); cells outside the map are not blocked (the
- * map rectangle is closed). The caller checks that the point is inside. */
+/* 1 when no blocked cell's closure comes nearer than grid->margin (grid
+ * units: IMOABC_TOUCH_EPS, or a robot radius's fraction of a cell) to the
+ * grid-space point (gx, gy), by Euclidean distance, as the segment walk
+ * measures it. Cells outside the map are blocked only for a robot of some
+ * size (the map rectangle is closed). The caller checks that the point is
+ * inside. */
 int32_t imoabc_touch_free(const imoabc_grid_t *grid, double gx, double gy);
 
 #endif

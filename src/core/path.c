@@ -24,6 +24,9 @@
 
 #include "core/internal.h"
 
+#define MIN2(a, b) ((a) < (b) ? (a) : (b))
+#define MAX2(a, b) ((a) > (b) ? (a) : (b))
+
 static int32_t cell_blocked(const imoabc_grid_t *g, int32_t cx, int32_t cy)
 {
     if (cx < 0 || cy < 0 || cx >= g->width || cy >= g->height) {
@@ -36,8 +39,11 @@ static int32_t cell_blocked(const imoabc_grid_t *g, int32_t cx, int32_t cy)
 
 int32_t imoabc_touch_free(const imoabc_grid_t *g, double gx, double gy)
 {
-    /* The square of half-side margin around the point: conservative for
-     * the disc the margin means. */
+    /* The disc of radius margin around the point, the rule the segment walk
+     * applies to a segment's ends (sides by distance, corners by distance
+     * to the corner): a point is free exactly when a segment ending there
+     * may end there. */
+    const double e = g->margin;
     int32_t x0, x1, y0, y1, x, y;
     /* gx, gy > -1 (the caller's map test; below 0 by rounding only):
      * truncation is floor clamped to the map. */
@@ -50,13 +56,16 @@ int32_t imoabc_touch_free(const imoabc_grid_t *g, double gx, double gy)
          * a cell) reaches no farther: free, without four floor calls. */
         return 1;
     }
-    x0 = (int32_t)floor(gx - g->margin);
-    x1 = (int32_t)floor(gx + g->margin);
-    y0 = (int32_t)floor(gy - g->margin);
-    y1 = (int32_t)floor(gy + g->margin);
+    x0 = (int32_t)floor(gx - e);
+    x1 = (int32_t)floor(gx + e);
+    y0 = (int32_t)floor(gy - e);
+    y1 = (int32_t)floor(gy + e);
     for (y = y0; y <= y1; ++y) {
         for (x = x0; x <= x1; ++x) {
-            if (cell_blocked(g, x, y)) {
+            /* Distance from the point to cell (x, y)'s closed square. */
+            double dx = MAX2(MAX2((double)x - gx, gx - (double)(x + 1)), 0.0);
+            double dy = MAX2(MAX2((double)y - gy, gy - (double)(y + 1)), 0.0);
+            if (dx * dx + dy * dy < e * e && cell_blocked(g, x, y)) {
                 return 0;
             }
         }
@@ -107,8 +116,6 @@ typedef struct {
     double ax, ay, dx, dy, len;
 } seg_t;
 
-#define MIN2(a, b) ((a) < (b) ? (a) : (b))
-#define MAX2(a, b) ((a) > (b) ? (a) : (b))
 
 /* Conservative touch test of the sub-segment t in [t0, t1] inside cell
  * (cx, cy): the cell itself, and each neighbour across an edge or corner
