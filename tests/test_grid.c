@@ -139,6 +139,46 @@ static void test_polygon_brute_force(void **state)
     }
 }
 
+/* A convex polygon of the full 64 vertices whose four tips, at 0, 90, 180
+ * and 270 degrees, each cross one edge of the cell holding it: every clip
+ * against a cell edge then adds a vertex, 68 in all. The cell's occupancy
+ * is the polygon's area less the four tip triangles beyond the edges,
+ * worked out from the triangles' own geometry, whichever vertex comes
+ * first (the last clipped vertex used to be dropped, by up to 1e-4). */
+static void test_polygon_full_clip(void **state)
+{
+    imoabc_point_t poly[64], rot[64];
+    double area = 0.0, tips = 0.0, base = 0.499, tip = 0.5005;
+    int32_t i, k;
+    (void)state;
+    for (i = 0; i < 64; ++i) {
+        double a = 2.0 * 3.14159265358979323846 * i / 64.0;
+        double r = i % 16 == 0 ? tip : base;
+        poly[i] = P(1.5 + r * cos(a), 1.5 + r * sin(a));
+    }
+    for (i = 0; i < 64; ++i) {
+        const imoabc_point_t *p = &poly[i], *q = &poly[(i + 1) % 64];
+        area += 0.5 * (p->x * q->y - q->x * p->y);
+    }
+    {
+        /* One tip: apex (tip, 0) from the centre, edges to its neighbours at
+         * +-5.625 degrees; the part beyond x = 0.5 is a triangle of height
+         * tip - 0.5 whose base is where those edges cross x = 0.5. */
+        double nx = base * cos(2.0 * 3.14159265358979323846 / 64.0);
+        double ny = base * sin(2.0 * 3.14159265358979323846 / 64.0);
+        double t = (tip - 0.5) / (tip - nx);
+        tips = 4.0 * 0.5 * (2.0 * t * ny) * (tip - 0.5);
+    }
+    for (k = 0; k < 64; ++k) {
+        imoabc_grid_t g = make(3, 3, 1.0);
+        for (i = 0; i < 64; ++i) {
+            rot[i] = poly[(i + k) % 64];
+        }
+        assert_int_equal(imoabc_grid_add_polygon(&g, rot, 64), IMOABC_OK);
+        close_to(occ(&g, 1, 1), area - tips, 1e-7); /* occupancy is a float */
+    }
+}
+
 static void test_polygon_errors(void **state)
 {
     imoabc_grid_t g = make(5, 5, 1.0);
@@ -629,6 +669,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_init_errors),      cmocka_unit_test(test_rect_coverage),
         cmocka_unit_test(test_polygon_coverage), cmocka_unit_test(test_polygon_brute_force),
+        cmocka_unit_test(test_polygon_full_clip),
         cmocka_unit_test(test_polygon_errors),   cmocka_unit_test(test_inflation_layers),
         cmocka_unit_test(test_inflation_radius), cmocka_unit_test(test_edt_brute_force),
         cmocka_unit_test(test_edt_empty_map),    cmocka_unit_test(test_components),

@@ -204,8 +204,11 @@ imoabc_status_t imoabc_grid_add_rect(imoabc_grid_t *grid, double x0, double y0, 
     return IMOABC_OK;
 }
 
-/* Largest polygon after clipping against the four cell edges. */
-#define CLIP_CAP (IMOABC_MAX_POLY_VERTICES + 4)
+/* Largest polygon after clipping against the four cell edges (each clip
+ * of a convex polygon adds at most one vertex), plus one: clip_half stops
+ * short of writing two vertices past its end, and a full polygon must not
+ * stop it. */
+#define CLIP_CAP (IMOABC_MAX_POLY_VERTICES + 5)
 
 /* Clip polygon (in, n) against the half-plane s * (coordinate axis) <= s * c
  * (axis 0 = x, 1 = y; s = +1 keeps the side below c, -1 the side above).
