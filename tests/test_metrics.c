@@ -5,6 +5,7 @@
  * written here independently of src/core/metrics.c: inclusion-exclusion over
  * the union of boxes, and a cell count on a dyadic lattice.
  */
+#include <float.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -88,6 +89,14 @@ static void test_normalize_errors(void **state)
     assert_int_equal(imoabc_normalize(in, 1, ideal, obj(INFINITY, 50.0), out), IMOABC_ERR_INVAL);
     /* NaN in a point: rejected before anything is written */
     assert_int_equal(imoabc_normalize(in, 2, ideal, obj(300.0, 50.0), out), IMOABC_ERR_INVAL);
+    check_close(out[0].length, -7.0, 0.0, "out untouched");
+    /* Finite, but the span (DBL_MAX - -DBL_MAX) or a normalised value
+     * (1e300 over a span of 1e-10) overflows: no infinity, no 0 either. */
+    assert_int_equal(imoabc_normalize(in, 1, obj(-DBL_MAX, -DBL_MAX), obj(DBL_MAX, DBL_MAX), out),
+                     IMOABC_ERR_INVAL);
+    in[1] = obj(1e300, 1.0);
+    assert_int_equal(imoabc_normalize(in, 2, obj(0.0, 0.0), obj(1e-10, 1e-10), out),
+                     IMOABC_ERR_INVAL);
     check_close(out[0].length, -7.0, 0.0, "out untouched");
     /* counts and pointers */
     assert_int_equal(imoabc_normalize(in, -1, ideal, obj(300.0, 50.0), out), IMOABC_ERR_INVAL);
@@ -433,6 +442,18 @@ static void test_knee_errors(void **state)
     assert_int_equal(imoabc_knee(p, 1, ideal, obj(300.0, 0.0), &k), IMOABC_ERR_INVAL);
     assert_int_equal(imoabc_knee(p, 1, ideal, obj(NAN, 50.0), &k), IMOABC_ERR_INVAL);
     assert_int_equal(imoabc_knee(p, 2, ideal, nadir, &k), IMOABC_ERR_INVAL);
+    /* A normalised value beyond a double is refused; below that, points
+     * whose squared norms would overflow are still told apart: 1e200 is
+     * nearer the ideal than 1e250 (by hand: both norms are finite). */
+    p[0] = obj(1e300, 1e300);
+    p[1] = obj(1e200, 1e200);
+    assert_int_equal(imoabc_knee(p, 2, obj(0.0, 0.0), obj(1e-10, 1e-10), &k), IMOABC_ERR_INVAL);
+    p[0] = obj(1e250, 1e250);
+    k = -1;
+    assert_int_equal(imoabc_knee(p, 2, obj(0.0, 0.0), obj(1.0, 1.0), &k), IMOABC_OK);
+    assert_int_equal(k, 1);
+    assert_int_equal(imoabc_knee(p, 1, obj(-DBL_MAX, 0.0), obj(DBL_MAX, 1.0), &k),
+                     IMOABC_ERR_INVAL);
 }
 
 static void test_rpi(void **state)

@@ -22,7 +22,10 @@
  * the map parser and the LCM map check all apply this one rule. */
 int32_t imoabc_nadir_usable(imoabc_objectives_t nadir, double ideal_length);
 
-/* Normalise n points. in and out may be the same array. */
+/* Normalise n points. in and out may be the same array. Errors: INVAL
+ * (NULL with n > 0, negative n, non-finite values, a nadir not strictly
+ * beyond the ideal or a span beyond a double, a normalised value that
+ * overflows); out is then untouched. */
 imoabc_status_t imoabc_normalize(const imoabc_objectives_t *in, int32_t n,
                                  imoabc_objectives_t ideal, imoabc_objectives_t nadir,
                                  imoabc_objectives_t *out);
@@ -44,7 +47,8 @@ imoabc_status_t imoabc_set_coverage(const imoabc_objectives_t *a, int32_t na,
                                     const imoabc_objectives_t *b, int32_t nb, double *sc);
 
 /* Knee: index of the member nearest the ideal point in normalised space
- * (eq. 3.1); ties go to the lower index. Errors: INVAL (n < 1, bad nadir). */
+ * (eq. 3.1); ties go to the lower index. Errors: INVAL (n < 1, bad nadir,
+ * non-finite points, a normalised value that overflows a double). */
 imoabc_status_t imoabc_knee(const imoabc_objectives_t *pts, int32_t n,
                             imoabc_objectives_t ideal, imoabc_objectives_t nadir,
                             int32_t *knee);

@@ -28,7 +28,19 @@ static int bounds_valid(imoabc_objectives_t ideal, imoabc_objectives_t nadir)
     if (!obj_finite(ideal) || !obj_finite(nadir)) {
         return 0;
     }
-    return nadir.length > ideal.length && nadir.safety > ideal.safety;
+    /* The spans must be finite too: (-DBL_MAX, DBL_MAX) overflows. */
+    return nadir.length > ideal.length && nadir.safety > ideal.safety &&
+           isfinite(nadir.length - ideal.length) && isfinite(nadir.safety - ideal.safety);
+}
+
+/* p normalised against ideal and the spans; 0 when either value
+ * overflows a double (a point far beyond a tiny span). */
+static int normalised(imoabc_objectives_t p, imoabc_objectives_t ideal, double span_l,
+                      double span_s, imoabc_objectives_t *out)
+{
+    out->length = (p.length - ideal.length) / span_l;
+    out->safety = (p.safety - ideal.safety) / span_s;
+    return obj_finite(*out);
 }
 
 int32_t imoabc_nadir_usable(imoabc_objectives_t nadir, double ideal_length)
@@ -52,19 +64,18 @@ imoabc_status_t imoabc_normalize(const imoabc_objectives_t *in, int32_t n,
     if (!bounds_valid(ideal, nadir)) {
         return IMOABC_ERR_INVAL;
     }
+    span_l = nadir.length - ideal.length;
+    span_s = nadir.safety - ideal.safety;
     /* Check everything before writing: in and out may alias, and a failed
      * call must leave the caller's data untouched. */
     for (i = 0; i < n; ++i) {
-        if (!obj_finite(in[i])) {
+        imoabc_objectives_t o;
+        if (!obj_finite(in[i]) || !normalised(in[i], ideal, span_l, span_s, &o)) {
             return IMOABC_ERR_INVAL;
         }
     }
-    span_l = nadir.length - ideal.length;
-    span_s = nadir.safety - ideal.safety;
     for (i = 0; i < n; ++i) {
-        imoabc_objectives_t o = in[i];
-        out[i].length = (o.length - ideal.length) / span_l;
-        out[i].safety = (o.safety - ideal.safety) / span_s;
+        (void)normalised(in[i], ideal, span_l, span_s, &out[i]);
     }
     return IMOABC_OK;
 }
@@ -253,19 +264,16 @@ imoabc_status_t imoabc_knee(const imoabc_objectives_t *pts, int32_t n,
     span_l = nadir.length - ideal.length;
     span_s = nadir.safety - ideal.safety;
     for (i = 0; i < n; ++i) {
-        double dl;
-        double ds;
-        double d2;
-        if (!obj_finite(pts[i])) {
+        imoabc_objectives_t o;
+        double d;
+        if (!obj_finite(pts[i]) || !normalised(pts[i], ideal, span_l, span_s, &o)) {
             return IMOABC_ERR_INVAL;
         }
         /* The ideal point normalises to (0, 0), so eq. 3.1 is the norm of
-         * the normalised point; squared distances order the same way. */
-        dl = (pts[i].length - ideal.length) / span_l;
-        ds = (pts[i].safety - ideal.safety) / span_s;
-        d2 = dl * dl + ds * ds;
-        if (best_i < 0 || d2 < best) {
-            best = d2;
+         * the normalised point: hypot, whose squares cannot overflow. */
+        d = hypot(o.length, o.safety);
+        if (best_i < 0 || d < best) {
+            best = d;
             best_i = i;
         }
     }
