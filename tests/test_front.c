@@ -116,11 +116,41 @@ static void test_point_at_fault(void **state)
     assert_int_equal(imoabc_task_start_at_fault(&g, free_pt, IMOABC_ERR_BLOCKED), 0);
 }
 
+/* A front's ideal is |ST|: a start or goal that is not finite, or whose
+ * distance overflows, is INVAL as status.h says of NaN arguments; the
+ * other bad arguments keep their own codes. */
+static void test_init_errors(void **state)
+{
+    imoabc_front_t f;
+    imoabc_objectives_t nadir = {40.0, 10.0};
+    size_t n = imoabc_front_size(8, 4);
+    (void)state;
+    assert_int_equal(imoabc_front_init(&f, 8, 4, P(NAN, 0.5), P(9.5, 0.5), &nadir, front_buf, n),
+                     IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_front_init(&f, 8, 4, P(0.5, 0.5), P(9.5, INFINITY), &nadir,
+                                       front_buf, n),
+                     IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_front_init(&f, 8, 4, P(-1e308, 0.0), P(1e308, 0.0), &nadir,
+                                       front_buf, n),
+                     IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_front_init(&f, 1, 4, P(0.5, 0.5), P(9.5, 0.5), &nadir, front_buf, n),
+                     IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_front_init(&f, IMOABC_MAX_ARCHIVE + 1, 4, P(0.5, 0.5), P(9.5, 0.5),
+                                       &nadir, front_buf, sizeof front_buf),
+                     IMOABC_ERR_CAPACITY);
+    assert_int_equal(imoabc_front_init(&f, 8, 4, P(0.5, 0.5), P(9.5, 0.5), &nadir, front_buf,
+                                       n - 1),
+                     IMOABC_ERR_NOMEM);
+    assert_int_equal(imoabc_front_init(&f, 8, 4, P(0.5, 0.5), P(9.5, 0.5), &nadir, front_buf, n),
+                     IMOABC_OK);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_every_way_in_counts),
         cmocka_unit_test(test_point_at_fault),
+        cmocka_unit_test(test_init_errors),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

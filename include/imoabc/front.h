@@ -77,7 +77,10 @@ size_t imoabc_front_size(int32_t archive_capacity, int32_t max_iterations);
 /* Carve a front from buf (imoabc_front_size bytes, any alignment), with
  * ideal (|ST|, 0) for this start and goal and the given nadir (NULL: none
  * yet; set one with imoabc_front_set_nadir before the first Hv).
- * Errors: INVAL, CAPACITY (archive beyond IMOABC_MAX_ARCHIVE), NOMEM. */
+ * Errors: INVAL (NULL, archive_capacity < 2, max_iterations < 1, a start or
+ * goal that is not finite or whose distance overflows), CAPACITY (archive
+ * beyond IMOABC_MAX_ARCHIVE or iterations beyond IMOABC_MAX_ITERATIONS),
+ * NOMEM. */
 imoabc_status_t imoabc_front_init(imoabc_front_t *f, int32_t archive_capacity,
                                   int32_t max_iterations, imoabc_point_t start,
                                   imoabc_point_t goal, const imoabc_objectives_t *nadir,

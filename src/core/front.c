@@ -102,8 +102,9 @@ imoabc_status_t imoabc_front_init(imoabc_front_t *f, int32_t archive_capacity,
     imoabc_status_t st;
     double dx = goal.x - start.x, dy = goal.y - start.y;
 
-    if (f == NULL || buf == NULL || max_iterations < 1 || archive_capacity < 2) {
-        return IMOABC_ERR_INVAL;
+    if (f == NULL || buf == NULL || max_iterations < 1 || archive_capacity < 2 ||
+        !isfinite(hypot(dx, dy))) {
+        return IMOABC_ERR_INVAL; /* also a NaN or infinite start or goal */
     }
     if (archive_capacity > IMOABC_MAX_ARCHIVE || max_iterations > IMOABC_MAX_ITERATIONS) {
         return IMOABC_ERR_CAPACITY;
