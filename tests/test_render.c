@@ -726,6 +726,8 @@ static void test_render_errors(void **state)
     scene_full(&sc);
     assert_int_equal(imoabc_render_scene_rgba(&sc, 800, small, sizeof small, err, sizeof err),
                      IMOABC_ERR_NOMEM);
+    assert_int_equal(imoabc_render_scene_rgba(&sc, 800, NULL, (size_t)1 << 30, err, sizeof err),
+                     IMOABC_ERR_INVAL);
     /* Unwritable PNG: a directory that does not exist. */
     out_path(png, sizeof png, "no-such-dir/x.png");
     assert_int_equal(imoabc_render_scene_png(png, &sc, 400, err, sizeof err), IMOABC_ERR_IO);
@@ -767,6 +769,33 @@ static void test_render_errors(void **state)
     assert_int_equal(imoabc_render_front_rgba(s, 1, NULL, NULL, NULL, NULL, 800, small, sizeof small,
                                               err, sizeof err),
                      IMOABC_ERR_NOMEM);
+    /* Finite values beyond the plot's range: their axis spans overflowed
+     * to NaN. Refused, as are such an ideal or nadir. */
+    {
+        imoabc_objectives_t huge[2] = {{1e308, -1e308}, {-1e308, 1e308}};
+        imoabc_objectives_t far_ideal = {2e15, 0.0};
+        imoabc_front_series_t hs1 = {"huge", huge, 2, -1};
+        imoabc_plot_frame_t fr;
+        assert_int_equal(imoabc_render_front_frame(&hs1, 1, NULL, NULL, 800, &fr, err,
+                                                   sizeof err),
+                         IMOABC_ERR_INVAL);
+        assert_non_null(strstr(err, "within"));
+        assert_int_equal(imoabc_render_front_frame(s, 1, &far_ideal, NULL, 800, &fr, err,
+                                                   sizeof err),
+                         IMOABC_ERR_INVAL);
+        huge[0].length = IMOABC_RENDER_MAX_VALUE;
+        huge[0].safety = 0.0;
+        huge[1].length = -IMOABC_RENDER_MAX_VALUE;
+        huge[1].safety = IMOABC_RENDER_MAX_VALUE;
+        assert_int_equal(imoabc_render_front_frame(&hs1, 1, NULL, NULL, 800, &fr, err,
+                                                   sizeof err),
+                         IMOABC_OK);
+        assert_true(isfinite(fr.x_min) && isfinite(fr.x_max) && fr.x_max > fr.x_min);
+    }
+    /* No buffer at all is a bad argument, whatever length comes with it. */
+    assert_int_equal(imoabc_render_front_rgba(s, 1, NULL, NULL, NULL, NULL, 800, NULL,
+                                              (size_t)1 << 30, err, sizeof err),
+                     IMOABC_ERR_INVAL);
     assert_int_equal(imoabc_render_front_png(png, s, 1, NULL, NULL, NULL, NULL, 800, err, sizeof err),
                      IMOABC_ERR_IO);
     /* Hv: out of range, too few iterations, too many series. */
@@ -788,6 +817,9 @@ static void test_render_errors(void **state)
     assert_int_equal(imoabc_render_hv_rgba(&hs, 1, NULL, 800, small, sizeof small, err,
                                            sizeof err),
                      IMOABC_ERR_NOMEM);
+    assert_int_equal(imoabc_render_hv_rgba(&hs, 1, NULL, 800, NULL, (size_t)1 << 30, err,
+                                           sizeof err),
+                     IMOABC_ERR_INVAL);
     assert_int_equal(imoabc_render_hv_png(png, &hs, 1, NULL, 800, err, sizeof err),
                      IMOABC_ERR_IO);
 }

@@ -45,6 +45,10 @@
  * label, not data). A title wider than the image is drawn at half size, then
  * cut with "..."; legend names are cut at 32 characters. */
 #define IMOABC_RENDER_MAX_LABEL 80
+/* Largest objective value a front plot takes, in magnitude: no map the
+ * library loads comes near it, tick labels of 16 digits still fit, and
+ * the axes' spans cannot overflow a double. */
+#define IMOABC_RENDER_MAX_VALUE 1e15
 
 /* Fixed colours, 0xRRGGBB. Tests and readers of the images rely on them. */
 #define IMOABC_RENDER_RGB_BACKGROUND 0xFFFFFFu /* image background */
@@ -140,7 +144,7 @@ imoabc_status_t imoabc_render_scene_layout(const imoabc_scene_t *scene, int32_t 
                                            size_t err_len);
 
 /* Render into rgba (len >= 4 * width * height bytes from the layout).
- * Errors: INVAL, NOMEM, STATE. */
+ * Errors: INVAL (a bad scene, rgba NULL), NOMEM (len too small), STATE. */
 imoabc_status_t imoabc_render_scene_rgba(const imoabc_scene_t *scene, int32_t width_px,
                                          uint8_t *rgba, size_t len, char *err,
                                          size_t err_len);
@@ -161,15 +165,18 @@ imoabc_status_t imoabc_render_plan_png(const char *png_path, const imoabc_grid_t
 
 /* The axes fit the fronts. ideal and nadir may be NULL; when given they are
  * marked (black) where they fall inside the axes, or on the frame in their
- * direction (grey) when outside, and the legend gives their values. Errors: INVAL (no series, an empty series, non-finite
- * values), CAPACITY (more than IMOABC_RENDER_MAX_SERIES). */
+ * direction (grey) when outside, and the legend gives their values.
+ * Errors: INVAL (no series, an empty series, values that are not finite or
+ * beyond IMOABC_RENDER_MAX_VALUE in magnitude), CAPACITY (more than
+ * IMOABC_RENDER_MAX_SERIES). */
 imoabc_status_t imoabc_render_front_frame(const imoabc_front_series_t *series, int32_t n,
                                           const imoabc_objectives_t *ideal,
                                           const imoabc_objectives_t *nadir, int32_t width_px,
                                           imoabc_plot_frame_t *frame, char *err,
                                           size_t err_len);
 /* length_units names the unit of the length axis, e.g. "m"
- * (imoabc_map_unit_name); NULL: "map units". */
+ * (imoabc_map_unit_name); NULL: "map units". rgba holds 4 * width * height
+ * bytes of the frame: INVAL when NULL, NOMEM when len is shorter. */
 imoabc_status_t imoabc_render_front_rgba(const imoabc_front_series_t *series, int32_t n,
                                          const imoabc_objectives_t *ideal,
                                          const imoabc_objectives_t *nadir, const char *title,

@@ -216,15 +216,29 @@ imoabc_status_t imoabc_rnd_canvas_create(imoabc_rnd_canvas_t **out, int32_t widt
     return IMOABC_OK;
 }
 
+imoabc_status_t imoabc_rnd_check_pixels(const uint8_t *rgba, size_t len, int32_t width,
+                                        int32_t height, char *err, size_t err_len)
+{
+    if (rgba == NULL) {
+        imoabc_rnd_err(err, err_len, "no pixel buffer");
+        return IMOABC_ERR_INVAL;
+    }
+    if (len < (size_t)width * (size_t)height * 4) {
+        imoabc_rnd_err(err, err_len, "pixel buffer of %zu bytes too small for %dx%d", len,
+                       (int)width, (int)height);
+        return IMOABC_ERR_NOMEM;
+    }
+    return IMOABC_OK;
+}
+
 imoabc_status_t imoabc_rnd_canvas_read(imoabc_rnd_canvas_t *cv, uint8_t *rgba, size_t len,
                                        char *err, size_t err_len)
 {
     size_t row = (size_t)cv->width * 4;
     int32_t y;
-    if (rgba == NULL || len < row * (size_t)cv->height) {
-        imoabc_rnd_err(err, err_len, "pixel buffer of %zu bytes too small for %dx%d", len,
-                       (int)cv->width, (int)cv->height);
-        return IMOABC_ERR_NOMEM;
+    imoabc_status_t st = imoabc_rnd_check_pixels(rgba, len, cv->width, cv->height, err, err_len);
+    if (st != IMOABC_OK) {
+        return st;
     }
     if (cv->msaa) {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, cv->fbo);

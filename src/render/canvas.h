@@ -32,6 +32,11 @@ typedef struct imoabc_rnd_canvas imoabc_rnd_canvas_t;
 /* Reason strings: format into err when it is not NULL. */
 void imoabc_rnd_err(char *err, size_t err_len, const char *fmt, ...);
 
+/* A caller's pixel buffer for a width x height RGBA image: INVAL when NULL,
+ * NOMEM when shorter than 4 * width * height bytes (err says which). */
+imoabc_status_t imoabc_rnd_check_pixels(const uint8_t *rgba, size_t len, int32_t width,
+                                        int32_t height, char *err, size_t err_len);
+
 imoabc_rnd_rgba_t imoabc_rnd_hex(uint32_t rgb, uint8_t alpha);
 /* Perceptual ramp used for the trade-off, t in [0, 1]. */
 imoabc_rnd_rgba_t imoabc_rnd_ramp(double t);

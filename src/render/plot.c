@@ -226,6 +226,13 @@ static void clip_label(char *dst, size_t n, const char *src)
 
 /* ------------------------------------------------------------------ fronts */
 
+/* Finite and within the plot's range of values. */
+static int plottable(const imoabc_objectives_t *o)
+{
+    return fabs(o->length) <= IMOABC_RENDER_MAX_VALUE &&
+           fabs(o->safety) <= IMOABC_RENDER_MAX_VALUE; /* false for NaN */
+}
+
 static imoabc_status_t check_front(const imoabc_front_series_t *series, int32_t n,
                                    const imoabc_objectives_t *ideal,
                                    const imoabc_objectives_t *nadir, int32_t width_px, char *err,
@@ -258,15 +265,16 @@ static imoabc_status_t check_front(const imoabc_front_series_t *series, int32_t 
             return IMOABC_ERR_INVAL;
         }
         for (j = 0; j < series[i].count; j++) {
-            if (!isfinite(series[i].pts[j].length) || !isfinite(series[i].pts[j].safety)) {
-                imoabc_rnd_err(err, err_len, "front %d point %d is not finite", (int)i, (int)j);
+            if (!plottable(&series[i].pts[j])) {
+                imoabc_rnd_err(err, err_len, "front %d point %d is not a finite value within "
+                               "+-%g", (int)i, (int)j, IMOABC_RENDER_MAX_VALUE);
                 return IMOABC_ERR_INVAL;
             }
         }
     }
-    if ((ideal != NULL && (!isfinite(ideal->length) || !isfinite(ideal->safety))) ||
-        (nadir != NULL && (!isfinite(nadir->length) || !isfinite(nadir->safety)))) {
-        imoabc_rnd_err(err, err_len, "ideal or nadir point is not finite");
+    if ((ideal != NULL && !plottable(ideal)) || (nadir != NULL && !plottable(nadir))) {
+        imoabc_rnd_err(err, err_len, "ideal or nadir point is not a finite value within +-%g",
+                       IMOABC_RENDER_MAX_VALUE);
         return IMOABC_ERR_INVAL;
     }
     return IMOABC_OK;
@@ -496,10 +504,9 @@ imoabc_status_t imoabc_render_front_rgba(const imoabc_front_series_t *series, in
         return st;
     }
     front_frame(series, n, ideal, nadir, title, width_px, &F);
-    if (rgba == NULL || len < (size_t)F.pub.width_px * (size_t)F.pub.height_px * 4) {
-        imoabc_rnd_err(err, err_len, "pixel buffer of %zu bytes too small for %dx%d", len,
-                       (int)F.pub.width_px, (int)F.pub.height_px);
-        return IMOABC_ERR_NOMEM;
+    st = imoabc_rnd_check_pixels(rgba, len, F.pub.width_px, F.pub.height_px, err, err_len);
+    if (st != IMOABC_OK) {
+        return st;
     }
     st = imoabc_rnd_canvas_create(&cv, F.pub.width_px, F.pub.height_px, err, err_len);
     if (st == IMOABC_OK) {
@@ -741,10 +748,9 @@ imoabc_status_t imoabc_render_hv_rgba(const imoabc_hv_series_t *series, int32_t 
         return st;
     }
     hv_frame(series, n, title, width_px, &F);
-    if (rgba == NULL || len < (size_t)F.pub.width_px * (size_t)F.pub.height_px * 4) {
-        imoabc_rnd_err(err, err_len, "pixel buffer of %zu bytes too small for %dx%d", len,
-                       (int)F.pub.width_px, (int)F.pub.height_px);
-        return IMOABC_ERR_NOMEM;
+    st = imoabc_rnd_check_pixels(rgba, len, F.pub.width_px, F.pub.height_px, err, err_len);
+    if (st != IMOABC_OK) {
+        return st;
     }
     st = imoabc_rnd_canvas_create(&cv, F.pub.width_px, F.pub.height_px, err, err_len);
     if (st == IMOABC_OK) {

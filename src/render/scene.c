@@ -665,10 +665,9 @@ imoabc_status_t imoabc_render_scene_rgba(const imoabc_scene_t *scene, int32_t wi
     if (st != IMOABC_OK) {
         return st;
     }
-    if (rgba == NULL || len < (size_t)lay.width_px * (size_t)lay.height_px * 4) {
-        imoabc_rnd_err(err, err_len, "pixel buffer of %zu bytes too small for %dx%d", len,
-                       (int)lay.width_px, (int)lay.height_px);
-        return IMOABC_ERR_NOMEM;
+    st = imoabc_rnd_check_pixels(rgba, len, lay.width_px, lay.height_px, err, err_len);
+    if (st != IMOABC_OK) {
+        return st;
     }
     compute_layout(scene, width_px, &L);
     st = imoabc_rnd_canvas_create(&cv, lay.width_px, lay.height_px, err, err_len);
