@@ -242,6 +242,12 @@ static void test_grid_cases(void **state)
     /* Wholly outside the map. */
     check(&g, box(-50.0, -50.0, 0.0, 3.0, 1.0), &r);
     assert_int_equal(r.outside, 1);
+    /* Far beyond any long: its cell range used to be converted unclamped
+     * (undefined behaviour); it is outside like any other. */
+    check(&g, box(1e300, -1e300, 0.0, 3.0, 1.0), &r);
+    assert_int_equal(r.outside, 1);
+    assert_int_equal(r.collides, 1);
+    assert_int_equal(r.cells_checked, 0);
 }
 
 /* The footprint of the default robot: C is d behind P, the box is

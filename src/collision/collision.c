@@ -139,6 +139,20 @@ static int inside_map(const imoabc_grid_t *g, const prism_t *p)
     return 1;
 }
 
+/* floor(v) as a cell index of an axis of n cells, -1 below the axis and n
+ * beyond it: v may be any finite double (a body far off the map), which a
+ * plain conversion to long would leave undefined. */
+static long cell_index(double v, int32_t n)
+{
+    if (v < 0.0) {
+        return -1;
+    }
+    if (v >= (double)n) {
+        return (long)n;
+    }
+    return (long)floor(v);
+}
+
 imoabc_status_t imoabc_collision_check(const imoabc_grid_t *grid, const imoabc_box_t *body,
                                        const imoabc_collision_config_t *cfg,
                                        imoabc_collision_result_t *out)
@@ -170,10 +184,10 @@ imoabc_status_t imoabc_collision_check(const imoabc_grid_t *grid, const imoabc_b
     }
     /* Candidate cells: the bounding box grown by the margin, clipped to the
      * map (outside the map is handled above). */
-    gx0 = (long)floor((body->cx - ex - m - grid->origin_x) / res);
-    gx1 = (long)floor((body->cx + ex + m - grid->origin_x) / res);
-    gy0 = (long)floor((body->cy - ey - m - grid->origin_y) / res);
-    gy1 = (long)floor((body->cy + ey + m - grid->origin_y) / res);
+    gx0 = cell_index((body->cx - ex - m - grid->origin_x) / res, grid->width);
+    gx1 = cell_index((body->cx + ex + m - grid->origin_x) / res, grid->width);
+    gy0 = cell_index((body->cy - ey - m - grid->origin_y) / res, grid->height);
+    gy1 = cell_index((body->cy + ey + m - grid->origin_y) / res, grid->height);
     if (gx0 < 0) gx0 = 0;
     if (gy0 < 0) gy0 = 0;
     if (gx1 > grid->width - 1) gx1 = grid->width - 1;
