@@ -606,18 +606,18 @@ static void say_plan_failure(const options_t *o, const world_t *w, imoabc_status
         const char *which = s_bad ? "start" : "goal";
         if (st == IMOABC_ERR_OUTSIDE) {
             /* The bounds too: a ROS map's origin is rarely (0, 0). */
-            fprintf(stderr, "imoabc-plan: %s: %s (%.12g, %.12g) is outside the map "
-                    "[%.12g, %.12g] x [%.12g, %.12g]\n", o->map, which, bad.x, bad.y, g->origin_x,
+            fprintf(stderr, "imoabc-plan: %s: %s (%.15g, %.15g) is outside the map "
+                    "[%.15g, %.15g] x [%.15g, %.15g]\n", o->map, which, bad.x, bad.y, g->origin_x,
                     g->origin_x + imoabc_grid_world_width(g), g->origin_y,
                     g->origin_y + imoabc_grid_world_height(g));
         } else if (imoabc_grid_point_kind(g, bad) == IMOABC_CELL_ROBOT) {
-            fprintf(stderr, "imoabc-plan: %s: %s (%.12g, %.12g) is nearer %s than "
+            fprintf(stderr, "imoabc-plan: %s: %s (%.15g, %.15g) is nearer %s than "
                     "--robot-radius %g\n", o->map, which, bad.x, bad.y,
                     imoabc_grid_edge_distance(g, bad) < o->robot_radius ? "the map's edge"
                                                                          : "an obstacle",
                     o->robot_radius);
         } else {
-            fprintf(stderr, "imoabc-plan: %s: %s (%.12g, %.12g) is inside an obstacle\n", o->map,
+            fprintf(stderr, "imoabc-plan: %s: %s (%.15g, %.15g) is inside an obstacle\n", o->map,
                     which, bad.x, bad.y);
         }
     } else if (st == IMOABC_ERR_NO_PATH) {
@@ -632,11 +632,11 @@ static void say_plan_failure(const options_t *o, const world_t *w, imoabc_status
                                 "a free path may still exist off that graph"
                               : " within its budget; a path may still exist (try more --iters, "
                                 "--pop or another --seed)";
-        fprintf(stderr, "imoabc-plan: %s: %s found no collision-free path from (%.12g, %.12g) to "
-                "(%.12g, %.12g)%s\n", o->map, algo_label(o->algo), o->start.x, o->start.y,
+        fprintf(stderr, "imoabc-plan: %s: %s found no collision-free path from (%.15g, %.15g) to "
+                "(%.15g, %.15g)%s\n", o->map, algo_label(o->algo), o->start.x, o->start.y,
                 o->goal.x, o->goal.y, why);
     } else if (st == IMOABC_ERR_INVAL && o->start.x == o->goal.x && o->start.y == o->goal.y) {
-        fprintf(stderr, "imoabc-plan: %s: start and goal are the same point (%.12g, %.12g)\n",
+        fprintf(stderr, "imoabc-plan: %s: start and goal are the same point (%.15g, %.15g)\n",
                 o->map, o->start.x, o->start.y);
     } else {
         fprintf(stderr, "imoabc-plan: %s: %s\n", o->map, imoabc_status_str(st));
@@ -758,7 +758,7 @@ static void print_summary(const options_t *o, const world_t *w, const outcome_t 
                (int)w->info.width, (int)w->info.height, w->info.resolution,
                imoabc_map_unit_name(w->info.format));
     }
-    printf("task        (%.12g, %.12g) -> (%.12g, %.12g), algorithm %s\n", o->start.x, o->start.y,
+    printf("task        (%.15g, %.15g) -> (%.15g, %.15g), algorithm %s\n", o->start.x, o->start.y,
            o->goal.x, o->goal.y, algo_label(o->algo));
     printf("solutions   %d\n", (int)out->count);
     if (out->count > 0) {
