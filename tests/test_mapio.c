@@ -888,9 +888,14 @@ static void test_ros_errors(void **state)
     (void)put_pgm("trunc16.pgm", "P5\n4 3\n65535\n", big, 23);
     expect_probe_error_in(put_yaml("e_trunc16.yaml", "trunc16.pgm", "negate: 0\n"),
                           IMOABC_ERR_PARSE, 0, "truncated: 11 of 12 pixels", "trunc16.pgm");
+    /* Five lines; the data ends on line 5 with its last pixel, 3 (once
+     * cited as line 6, the count past the final newline). */
     (void)put("trunc2.pgm", "P2\n2 2\n9\n1 2\n3\n");
     expect_probe_error_in(put_yaml("e_trunc2.yaml", "trunc2.pgm", "negate: 0\n"), IMOABC_ERR_PARSE,
-                          6, "truncated: 3 of 4", "trunc2.pgm");
+                          5, "truncated: 3 of 4", "trunc2.pgm");
+    (void)put("trunc3.pgm", "P2\n2 2\n9\n1 2\n3\n\n# end\n");
+    expect_probe_error_in(put_yaml("e_trunc3.yaml", "trunc3.pgm", "negate: 0\n"), IMOABC_ERR_PARSE,
+                          5, "truncated: 3 of 4", "trunc3.pgm");
     (void)put("hdr.pgm", "P5\n4 3\n");
     expect_probe_error_in(put_yaml("e_hdr.yaml", "hdr.pgm", "negate: 0\n"), IMOABC_ERR_PARSE, 3,
                           "ends before its maxval", "hdr.pgm");

@@ -553,7 +553,9 @@ static imoabc_status_t pgm_pixel(pgm_t *g, int64_t done, int32_t *out, imoabc_ma
                                      "P2 pixel %lld: %s", (long long)done, why);
         }
         if (rc == 1) {
-            return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, g->path, g->line,
+            /* At the end of the file: cite the line of the last number read,
+             * not the line count past the final newline. */
+            return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, g->path, g->num_line,
                                      "PGM data truncated: %lld of %lld pixels", (long long)done,
                                      (long long)total);
         }
