@@ -19,6 +19,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "support/textfile.h"
+
 #ifndef IMOABC_BIN_DIR
 #define IMOABC_BIN_DIR "build/bin"
 #endif
@@ -216,14 +218,6 @@ static void test_render_series_without_file(void **state)
     assert_one_line(&r, "--front-csv 'B=' names no file");
 }
 
-static void write_text(const char *path, const char *text)
-{
-    FILE *f = fopen(path, "w");
-    assert_non_null(f);
-    assert_true(fputs(text, f) >= 0);
-    assert_int_equal(fclose(f), 0);
-}
-
 /* Paths drawn on a map they do not fit are drawn, with one warning line.
  * On Map1 the row y = 485 is clear of every block (none reaches above
  * y = 460), while the straight line y = 250 runs into the block
@@ -257,16 +251,6 @@ static void test_render_warns_on_infeasible_paths(void **state)
     assert_int_equal(unlink(hits), 0);
     assert_int_equal(unlink(png), 0);
     assert_int_equal(rmdir(dir), 0);
-}
-
-static void read_back(const char *path, char *buf, size_t len)
-{
-    FILE *f = fopen(path, "r");
-    size_t n;
-    assert_non_null(f);
-    n = fread(buf, 1, len - 1, f);
-    buf[n] = '\0';
-    assert_int_equal(fclose(f), 0);
 }
 
 /* imoabc-render writes no image over an input (the map, the image a ROS
@@ -319,11 +303,11 @@ static void test_render_spares_inputs(void **state)
         assert_one_line(&r, "--png and --front-png name the same file");
         assert_int_equal(access(out, F_OK), -1);
     }
-    read_back(yaml, now, sizeof now);
+    read_text(yaml, now, sizeof now);
     assert_string_equal(now, yaml_text);
-    read_back(pgm, now, sizeof now);
+    read_text(pgm, now, sizeof now);
     assert_string_equal(now, pgm_text);
-    read_back(csv, now, sizeof now);
+    read_text(csv, now, sizeof now);
     assert_string_equal(now, csv_text);
     assert_int_equal(unlink(yaml), 0);
     assert_int_equal(unlink(pgm), 0);

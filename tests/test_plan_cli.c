@@ -19,6 +19,7 @@
 #include "imoabc/imoabc.h"
 #include "imoabc/mapio.h"
 #include "support/checker.h"
+#include "support/textfile.h"
 
 #ifndef IMOABC_PLAN_BIN
 #define IMOABC_PLAN_BIN "build/bin/imoabc-plan"
@@ -70,14 +71,6 @@ static int run(const char *const *args)
     return run_to(args, NULL);
 }
 
-static void write_file(const char *path, const char *text)
-{
-    FILE *f = fopen(path, "w");
-    assert_non_null(f);
-    fputs(text, f);
-    assert_int_equal(fclose(f), 0);
-}
-
 #define RUN(...)                                                   \
     do {                                                           \
         const char *a_[] = {IMOABC_PLAN_BIN, __VA_ARGS__, NULL};   \
@@ -91,18 +84,6 @@ static void write_file(const char *path, const char *text)
         rc = run_to(a_, err);                                      \
     } while (0)
 
-/* The whole of a small file, NUL-terminated. */
-static void read_text(const char *path, char *buf, size_t len)
-{
-    FILE *f = fopen(path, "r");
-    size_t n;
-
-    assert_non_null(f);
-    n = fread(buf, 1, len - 1, f);
-    buf[n] = '\0';
-    assert_int_equal(fclose(f), 0);
-}
-
 static void test_exit_codes(void **state)
 {
     char bad[512], walled[512], out[512], err[512], text[1024];
@@ -112,8 +93,8 @@ static void test_exit_codes(void **state)
     snprintf(bad, sizeof bad, "%s/cli-bad.map", IMOABC_TEST_WORK);
     snprintf(walled, sizeof walled, "%s/cli-walled.map", IMOABC_TEST_WORK);
     snprintf(out, sizeof out, "%s/no-such-dir/front.csv", IMOABC_TEST_WORK);
-    write_file(bad, "imoabc-map 1\nsize 100 100\nresolution 10\nrect 1 2 3\n");
-    write_file(walled, "imoabc-map 1\nsize 100 100\nresolution 10\nstart 15 15\ngoal 85 85\n"
+    write_text(bad, "imoabc-map 1\nsize 100 100\nresolution 10\nrect 1 2 3\n");
+    write_text(walled, "imoabc-map 1\nsize 100 100\nresolution 10\nstart 15 15\ngoal 85 85\n"
                        "rect 50 0 60 100\n");
 
     RUN("--help");
@@ -191,7 +172,7 @@ static void test_blocked_messages(void **state)
     (void)state;
     snprintf(walled, sizeof walled, "%s/cli-wall.map", IMOABC_TEST_WORK);
     snprintf(err, sizeof err, "%s/cli-wall.err", IMOABC_TEST_WORK);
-    write_file(walled, "imoabc-map 1\nsize 100 100\nresolution 10\nstart 15 15\ngoal 85 85\n"
+    write_text(walled, "imoabc-map 1\nsize 100 100\nresolution 10\nstart 15 15\ngoal 85 85\n"
                        "rect 50 0 60 60\n");
 
     RUN_ERR(err, "--map", walled, "--goal", "62,50", "--robot-radius", "5");
@@ -222,7 +203,7 @@ static void test_blocked_messages(void **state)
     {
         char thin[512];
         snprintf(thin, sizeof thin, "%s/cli-thin.map", IMOABC_TEST_WORK);
-        write_file(thin, "imoabc-map 1\nsize 1 4096\nresolution 1\nstart 0.5 1\n"
+        write_text(thin, "imoabc-map 1\nsize 1 4096\nresolution 1\nstart 0.5 1\n"
                          "goal 0.5 4095\n");
         RUN_ERR(err, "--map", thin, "--png", "build/tests/cli-thin.png", "--png-width", "5000");
         assert_int_equal(rc, 2);
@@ -233,7 +214,7 @@ static void test_blocked_messages(void **state)
     {
         char utm[512];
         snprintf(utm, sizeof utm, "%s/cli-utm.map", IMOABC_TEST_WORK);
-        write_file(utm, "imoabc-map 1\nsize 100 100\nresolution 10\norigin 500000 4649776\n"
+        write_text(utm, "imoabc-map 1\nsize 100 100\nresolution 10\norigin 500000 4649776\n"
                         "start 500015.5 4649790.25\ngoal 500085 4649860\n");
         RUN_ERR(err, "--map", utm, "--goal", "500150.5,4649800.25");
         assert_int_equal(rc, 5);
@@ -337,7 +318,7 @@ static void test_scen_origin(void **state)
     (void)state;
     snprintf(scen, sizeof scen, "%s/cli-basic.scen", IMOABC_TEST_WORK);
     snprintf(paths, sizeof paths, "%s/cli-basic-paths.csv", IMOABC_TEST_WORK);
-    write_file(scen, "version 1\n0\tbasic.map\t5\t3\t0\t0\t0\t2\t4\n");
+    write_text(scen, "version 1\n0\tbasic.map\t5\t3\t0\t0\t0\t2\t4\n");
     RUN("--map", "tests/data/mapio/basic.map", "--scen", scen, "--iters", "5", "--paths-csv",
         paths, "--quiet");
     assert_int_equal(rc, 0);
@@ -378,7 +359,7 @@ static void test_outputs_all_or_none(void **state)
     int rc;
     (void)state;
 
-    write_file(map, text);
+    write_text(map, text);
     RUN("--map", map, "--paths-csv", map, "--quiet");
     assert_int_equal(rc, 2);
     read_text(map, now, sizeof now);
@@ -427,7 +408,7 @@ static void test_boa_path_too_long(void **state)
         fputc('\n', f);
     }
     assert_int_equal(fclose(f), 0);
-    write_file(scen, "version 1\n0\tcli-serp.map\t40\t200\t1\t0\t1\t199\t0\n");
+    write_text(scen, "version 1\n0\tcli-serp.map\t40\t200\t1\t0\t1\t199\t0\n");
     RUN_ERR(err, "--map", map, "--scen", scen, "--algo", "boa", "--quiet");
     assert_int_equal(rc, 8);
     read_text(err, text, sizeof text);
@@ -448,9 +429,9 @@ static void test_outputs_spare_ros_image(void **state)
     int rc;
     (void)state;
 
-    write_file(yaml, "image: cli-ros.pgm\nresolution: 1.0\norigin: [0.0, 0.0, 0.0]\n"
+    write_text(yaml, "image: cli-ros.pgm\nresolution: 1.0\norigin: [0.0, 0.0, 0.0]\n"
                      "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
-    write_file(pgm, image);
+    write_text(pgm, image);
     RUN("--map", yaml, "--start", "0.5,1.5", "--goal", "2.5,1.5", "--png",
         IMOABC_TEST_WORK "/../tests/cli-ros.pgm", "--quiet");
     assert_int_equal(rc, 2);
