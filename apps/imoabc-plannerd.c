@@ -58,6 +58,8 @@ static void usage(FILE *f)
           "  --max-speed M_S          cap on the forward speed; 0 = the wheel limit [0.3]\n"
           "  --lookahead M            pure pursuit lookahead [0.05]\n"
           "  --goal-tolerance M       [0.01]\n"
+          "  --max-off-path M         a robot farther from its path is stopped and replanned\n"
+          "                           for from where it is; 0 = never [0.1]\n"
           "  --quiet                  no log lines\n"
           "  --help\n",
           f);
@@ -157,6 +159,8 @@ static int parse_options(int argc, char **argv, imoabc_plannerd_options_t *o, co
         } else if (strcmp(a, "--goal-tolerance") == 0) {
             bad = imoabc_cli_double(v, 1e-9, 1e6, &x);
             o->tracker.goal_tolerance_m = x;
+        } else if (strcmp(a, "--max-off-path") == 0) {
+            bad = imoabc_cli_double(v, 0.0, 1e6, &o->max_off_path_m);
         } else {
             fprintf(stderr, "imoabc-plannerd: unknown option %s (see --help)\n", a);
             return 2;

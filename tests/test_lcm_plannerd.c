@@ -628,6 +628,68 @@ static void test_replan_rules(void **state)
     fx_free(f);
 }
 
+/* The robot turns up far from the path it follows (here 1.5 m away, as
+ * after a gap in its state during which it was carried off, or a pushed
+ * robot): the daemon stops it and replans from where it is, to the same
+ * goal, without a new map. It used to drive the old path from there. A
+ * robot on its path is not replanned for; with the check off neither is
+ * one that has left it. */
+static void test_off_path_replans(void **state)
+{
+    imoabc_plannerd_options_t o;
+    imoabc_robot_state_t s;
+    imoabc_plannerd_stats_t st;
+    fx_t *f;
+    int sets, wheels;
+    (void)state;
+
+    f = fx_following(&o, &s, IMOABC_PLAN_REQUEST_T_FOLLOW_KNEE, 0);
+    sets = f->col.pareto_count;
+    spin_for(f, 200, &s); /* on its path's first point */
+    assert_int_equal(f->col.replans, 0);
+    assert_int_equal(f->col.pareto_count, sets);
+    s.x = 60.0;
+    s.y = 100.0;
+    spin_for(f, 60, &s);
+    wait_sets(f, sets + 1);
+    assert_int_equal(f->col.replans, 1);
+    assert_int_equal(f->col.last_set->replan, 1);
+    assert_true(f->col.last_set->num_paths >= 1);
+    assert_true(fabs(f->col.last_set->paths[0].x[0] - 60.0) < 1e-9);
+    assert_true(fabs(f->col.last_set->paths[0].y[0] - 100.0) < 1e-9);
+    imoabc_plannerd_stats(f->d, &st);
+    assert_int_equal(st.state, IMOABC_PLANNER_STATUS_T_STATE_FOLLOWING);
+    /* Following the new path from there: no further replan. */
+    spin_for(f, 200, &s);
+    assert_int_equal(f->col.replans, 1);
+    fx_free(f);
+
+    /* The check off: the same jump replans nothing. */
+    fx_options(&o);
+    o.max_off_path_m = 0.0;
+    f = fx_new(&o);
+    pub_map(f, &f->g, 1);
+    s.x = 20.0;
+    s.y = 250.0;
+    spin_for(f, 40, &s);
+    {
+        imoabc_plan_request_t r;
+        lt_request_default(&r, 78);
+        r.start_from_robot = 1;
+        r.follow = IMOABC_PLAN_REQUEST_T_FOLLOW_KNEE;
+        pub_req(f, &r);
+    }
+    wait_sets(f, 1);
+    wheels = f->col.wheels_count;
+    s.x = 60.0;
+    s.y = 100.0;
+    spin_for(f, 300, &s);
+    assert_int_equal(f->col.replans, 0);
+    assert_int_equal(f->col.pareto_count, 1);
+    assert_true(f->col.wheels_count > wheels); /* still driving the old path */
+    fx_free(f);
+}
+
 /* Closed loop: a stand-in robot driven by the published wheel speeds. */
 static void test_follow_replan_and_reach_goal(void **state)
 {
@@ -813,6 +875,7 @@ int main(void)
         cmocka_unit_test(test_heartbeat_while_planning),
         cmocka_unit_test(test_refusals_leave_the_goal),
         cmocka_unit_test(test_replan_rules),
+        cmocka_unit_test(test_off_path_replans),
         cmocka_unit_test(test_follow_replan_and_reach_goal),
         cmocka_unit_test(test_no_heap_in_planning_loop),
         cmocka_unit_test(test_create_rejects_bad_options),

@@ -247,6 +247,36 @@ static void test_duplicates_and_gentle_corner(void **state)
     assert_near(hypot(out.carrot.x - 50.0, out.carrot.y), 3.0, 1e-9);
 }
 
+/* How far the robot is from the path ahead, by hand on an L: (0,0) ->
+ * (100,0) -> (100,100) in map units (1 unit = 0.01 m). Beside the first leg
+ * at (50, 30): 0.30 m. Beyond the corner at (130, -40): the corner is
+ * nearest, hypot(0.3, 0.4) = 0.5 m. Once on the second leg (the first one
+ * passed), a point beside the first leg is measured to the second: the
+ * path behind does not count. */
+static void test_off_path(void **state)
+{
+    const double xy[] = {0.0, 0.0, 100.0, 0.0, 100.0, 100.0};
+    imoabc_path_t path = make_path(xy, 3);
+    imoabc_tracker_output_t out;
+    imoabc_pose_t beside = {50.0, 30.0, 0.0}, beyond = {130.0, -40.0, 0.0};
+    imoabc_pose_t corner = {100.0, 0.0, 1.5707963267948966}, back = {20.0, 10.0, 0.0};
+    (void)state;
+    setup_default();
+    assert_int_equal(imoabc_tracker_update(&fx.tr, &beside, &out), IMOABC_OK);
+    assert_near(out.off_path_m, 0.0, 0.0); /* no path */
+    assert_int_equal(imoabc_tracker_set_path(&fx.tr, &path), IMOABC_OK);
+    assert_int_equal(imoabc_tracker_update(&fx.tr, &beside, &out), IMOABC_OK);
+    assert_near(out.off_path_m, 0.30, 1e-12);
+    assert_int_equal(imoabc_tracker_update(&fx.tr, &beyond, &out), IMOABC_OK);
+    assert_near(out.off_path_m, 0.50, 1e-12);
+    /* At the corner (a stop vertex) the tracker moves on to the second leg. */
+    assert_int_equal(imoabc_tracker_update(&fx.tr, &corner, &out), IMOABC_OK);
+    assert_int_equal(out.segment, 1);
+    assert_near(out.off_path_m, 0.0, 1e-12);
+    assert_int_equal(imoabc_tracker_update(&fx.tr, &back, &out), IMOABC_OK);
+    assert_near(out.off_path_m, hypot(0.80, 0.0), 1e-12); /* to (100, 10) */
+}
+
 static void test_set_command_and_errors(void **state)
 {
     imoabc_tracker_t fresh;
@@ -326,6 +356,7 @@ int main(void)
         cmocka_unit_test(test_closed_loop_limits_and_goal),
         cmocka_unit_test(test_goal_detection),
         cmocka_unit_test(test_duplicates_and_gentle_corner),
+        cmocka_unit_test(test_off_path),
         cmocka_unit_test(test_set_command_and_errors),
     };
 

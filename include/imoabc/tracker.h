@@ -82,6 +82,11 @@ typedef struct {
     double heading_error_rad;   /* alpha, signed, to the carrot */
     double cross_track_m;       /* signed distance of P from the current segment,
                                    positive to the segment's left */
+    double off_path_m;          /* distance of P from the nearest point of the path
+                                   ahead (the current segment and the rest),
+                                   metres; 0 without a path. A robot moved far
+                                   from it (pushed, or a pose jump after a gap)
+                                   wants a new path, not this one */
     double distance_to_goal_m;  /* along the remaining path, metres */
     imoabc_point_t carrot;      /* the pursued point, map units */
 } imoabc_tracker_output_t;

@@ -204,6 +204,26 @@ static imoabc_point_t lerp(imoabc_point_t a, imoabc_point_t b, double t)
 
 /* Step 1: leave behind the segments P has passed. Each pass of the loop
  * either advances the segment or stops, so count passes bound it. */
+static double clampd(double x, double lo, double hi)
+{
+    return fmin(fmax(x, lo), hi);
+}
+
+/* Distance (metres) from p to the nearest point of the path ahead: the
+ * segment being followed and every one after it. */
+static double off_path(const imoabc_tracker_t *tr, imoabc_point_t p)
+{
+    double best = HUGE_VAL;
+    int32_t i;
+
+    for (i = tr->segment; i + 1 < tr->count; ++i) {
+        double len, t = project(tr->pt[i], tr->pt[i + 1], p, &len);
+        t = clampd(t, 0.0, 1.0);
+        best = fmin(best, dist(p, lerp(tr->pt[i], tr->pt[i + 1], t)));
+    }
+    return best;
+}
+
 static void advance(imoabc_tracker_t *tr, imoabc_point_t p)
 {
     int32_t k;
@@ -269,11 +289,6 @@ static void carrot_of(const imoabc_tracker_t *tr, imoabc_point_t p, double looka
             }
         }
     }
-}
-
-static double clampd(double x, double lo, double hi)
-{
-    return fmin(fmax(x, lo), hi);
 }
 
 imoabc_status_t imoabc_tracker_update(imoabc_tracker_t *tr, const imoabc_pose_t *pose,
@@ -373,6 +388,7 @@ imoabc_status_t imoabc_tracker_update(imoabc_tracker_t *tr, const imoabc_pose_t 
     out->segment = tr->segment;
     out->heading_error_rad = alpha;
     out->cross_track_m = cross;
+    out->off_path_m = tr->count >= 2 ? off_path(tr, p) : 0.0;
     out->distance_to_goal_m = tr->reached ? 0.0 : to_goal;
     out->carrot.x = carrot.x / c->map_unit_m;
     out->carrot.y = carrot.y / c->map_unit_m;

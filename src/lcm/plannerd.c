@@ -53,7 +53,10 @@ struct imoabc_plannerd {
     int64_t pend_recv_us;
     imoabc_plan_request_t req;   /* active goal */
     int goal_active;
-    int replan_due;              /* a new map arrived while the goal was active */
+    int replan_due;              /* a new map, or the robot off its path, while the
+                                    goal was active */
+    const char *replan_why;      /* the REPLAN event's text (a static string) */
+    const char *replan_about;    /* and the channel it is about */
 
     /* Robot state. */
     imoabc_robot_state_t rs;
@@ -199,6 +202,7 @@ void imoabc_plannerd_options_default(imoabc_plannerd_options_t *o)
     imoabc_robot_default(&o->robot);
     o->robot_radius = -1.0;
     imoabc_tracker_config_default(&o->tracker);
+    o->max_off_path_m = 0.1;
     o->log = stderr;
 }
 
@@ -389,6 +393,18 @@ static void control_tick(imoabc_plannerd_t *d, int64_t now)
     d->holding = 0;
     if (imoabc_tracker_update(&d->tracker, &pose, &out) != IMOABC_OK) {
         publish_wheels(d, 0.0, 0.0);
+        return;
+    }
+    if (d->o.max_off_path_m > 0.0 && out.off_path_m > d->o.max_off_path_m) {
+        /* Pushed, or back after a gap somewhere else: this path no longer
+         * starts where the robot is. Stop, and plan again from here. */
+        publish_wheels(d, 0.0, 0.0);
+        stop_following(d);
+        d->replan_due = 1;
+        d->replan_why = "robot off its path: replanning from where it is";
+        d->replan_about = d->o.ch_state;
+        logf_(d, 0, "robot %.3f m off the path of request %lld (more than %g): replanning",
+              out.off_path_m, (long long)d->req.request_id, d->o.max_off_path_m);
         return;
     }
     d->last_dist = out.distance_to_goal_m / d->o.tracker.map_unit_m;
@@ -881,6 +897,8 @@ static void on_map(imoabc_plannerd_t *d, const char *ch, const void *data, size_
     imoabc_occupancy_map_t_decode_cleanup(&m);
     if (d->goal_active) {
         d->replan_due = 1;
+        d->replan_why = "new map while a goal is active: replanning";
+        d->replan_about = d->o.ch_map;
     }
     publish_status(d, IMOABC_PLANNER_STATUS_T_EVENT_MAP_ACCEPTED, 0, ch, "map accepted");
 }
@@ -1000,8 +1018,9 @@ imoabc_plannerd_t *imoabc_plannerd_create(const imoabc_plannerd_options_t *o, ch
     }
     if (!(o->control_rate_hz >= 1.0 && o->control_rate_hz <= 1000.0) ||
         !(o->status_rate_hz > 0.0 && o->status_rate_hz <= 100.0) ||
-        !(o->state_timeout_s > 0.0 && o->state_timeout_s <= 60.0)) {
-        snprintf(reason, reason_len, "rates or state timeout out of range");
+        !(o->state_timeout_s > 0.0 && o->state_timeout_s <= 60.0) ||
+        !(o->max_off_path_m >= 0.0 && o->max_off_path_m <= 1e6)) {
+        snprintf(reason, reason_len, "rates, state timeout or off-path distance out of range");
         return NULL;
     }
     if (o->default_iterations < 1 || o->max_iterations < o->default_iterations ||
@@ -1160,8 +1179,8 @@ static void do_work(imoabc_plannerd_t *d)
         run_plan(d, &r, d->pend_recv_us, 0);
     } else if (d->replan_due && d->goal_active && replan_pose_known(d)) {
         imoabc_plan_request_t r = d->req;
-        publish_status(d, IMOABC_PLANNER_STATUS_T_EVENT_REPLAN, 0, d->o.ch_map,
-                       "new map while a goal is active: replanning");
+        publish_status(d, IMOABC_PLANNER_STATUS_T_EVENT_REPLAN, 0, d->replan_about,
+                       d->replan_why);
         run_plan(d, &r, mono_us(), 1);
     }
     now = mono_us();

@@ -67,6 +67,10 @@ typedef struct {
      * for a point, as the paper does. */
     double robot_radius;
     imoabc_tracker_config_t tracker;
+    /* A robot farther than this from the path ahead (metres: pushed, or a
+     * pose that jumped across a gap in its state) is stopped and replanned
+     * for from where it is, to the same goal; 0: never [0.1]. */
+    double max_off_path_m;
 
     /* ---- diagnostics ---- */
     FILE *log;                  /* one line per event; NULL for none [stderr] */
