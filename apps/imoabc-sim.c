@@ -309,6 +309,9 @@ static int load_map(sim_t *s)
         s->map_msg.nadir_length = s->info.nadir.length;
         s->map_msg.nadir_safety = s->info.nadir.safety;
     }
+    /* The id follows the contents: restarted with another map, the
+     * simulator must not look like a repeat of the map in force. */
+    s->map_msg.map_id = imoabc_lcm_map_id_of(&s->map_msg);
     return 0;
 }
 

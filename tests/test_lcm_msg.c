@@ -538,9 +538,47 @@ static void test_pareto_fill_and_choose(void **state)
     assert_int_equal(imoabc_lcm_choose_path(&res, IMOABC_PLAN_REQUEST_T_FOLLOW_KNEE, 0), -1);
 }
 
+/* The id of a map follows what the planner reads of it: the same map
+ * under another utime, name or map_id keeps its id; one cell, the
+ * resolution, the origin, a layer or the nadir changed gives another. */
+static void test_map_id_of(void **state)
+{
+    imoabc_occupancy_map_t a, b;
+    int8_t cells[6];
+    int64_t id;
+    (void)state;
+    small_map(&a);
+    id = imoabc_lcm_map_id_of(&a);
+    assert_true(id >= 0);
+    small_map(&b);
+    b.utime = 99;
+    b.map_id = 7;
+    b.name = (char *)"other";
+    assert_true(imoabc_lcm_map_id_of(&b) == id);
+    memcpy(cells, g_cells, sizeof cells);
+    cells[4] = 1;
+    b.cells = cells;
+    assert_true(imoabc_lcm_map_id_of(&b) != id);
+    small_map(&b);
+    b.resolution = 5.0;
+    assert_true(imoabc_lcm_map_id_of(&b) != id);
+    small_map(&b);
+    b.origin_y = 2.5;
+    assert_true(imoabc_lcm_map_id_of(&b) != id);
+    small_map(&b);
+    b.num_layers = 1;
+    assert_true(imoabc_lcm_map_id_of(&b) != id);
+    small_map(&b);
+    b.has_nadir = 1;
+    b.nadir_length = 500.0;
+    b.nadir_safety = 10.0;
+    assert_true(imoabc_lcm_map_id_of(&b) != id);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_map_id_of),
         cmocka_unit_test(test_wire_accepts_valid_and_every_prefix_fails),
         cmocka_unit_test(test_wire_rejects_bad_counts_and_strings),
         cmocka_unit_test(test_wire_every_type_and_bad_args),

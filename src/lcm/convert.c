@@ -212,6 +212,42 @@ imoabc_status_t imoabc_lcm_map_to_grid_for_robot(const imoabc_occupancy_map_t *m
     return imoabc_grid_finalize(grid, &inf);
 }
 
+/* FNV-1a, 64 bits, over n bytes. */
+static uint64_t fnv1a(uint64_t h, const void *data, size_t n)
+{
+    const unsigned char *p = (const unsigned char *)data;
+    size_t i;
+
+    for (i = 0; i < n; ++i) {
+        h = (h ^ p[i]) * 0x100000001b3ull;
+    }
+    return h;
+}
+
+int64_t imoabc_lcm_map_id_of(const imoabc_occupancy_map_t *m)
+{
+    uint64_t h = 0xcbf29ce484222325ull;
+    double nadir[2] = {0.0, 0.0};
+
+    h = fnv1a(h, &m->width, sizeof m->width);
+    h = fnv1a(h, &m->height, sizeof m->height);
+    h = fnv1a(h, &m->resolution, sizeof m->resolution);
+    h = fnv1a(h, &m->origin_x, sizeof m->origin_x);
+    h = fnv1a(h, &m->origin_y, sizeof m->origin_y);
+    if (m->num_cells > 0 && m->cells != NULL) {
+        h = fnv1a(h, m->cells, (size_t)m->num_cells);
+    }
+    if (m->num_layers > 0 && m->layer_cost != NULL) {
+        h = fnv1a(h, m->layer_cost, (size_t)m->num_layers * sizeof *m->layer_cost);
+    }
+    if (m->has_nadir == 1) {
+        nadir[0] = m->nadir_length;
+        nadir[1] = m->nadir_safety;
+    }
+    h = fnv1a(h, nadir, sizeof nadir);
+    return (int64_t)(h >> 2);
+}
+
 imoabc_status_t imoabc_lcm_map_from_grid(const imoabc_grid_t *grid,
                                          const imoabc_inflation_t *inf, int64_t utime,
                                          int64_t map_id, const char *name,

@@ -84,6 +84,13 @@ imoabc_status_t imoabc_lcm_map_from_grid(const imoabc_grid_t *grid,
                                          imoabc_occupancy_map_t *out, int8_t *cells,
                                          size_t cells_cap, float *layers);
 
+/* An id for map m made from what the planner reads of it: size,
+ * resolution, origin, cells, inflation layers and nadir (not utime, name or
+ * map_id). Two messages of the same map get the same id, a different map
+ * (almost surely) another: a publisher that restarts with another map is
+ * then not taken for a repeat of the old one. In [0, 2^62). */
+int64_t imoabc_lcm_map_id_of(const imoabc_occupancy_map_t *m);
+
 /* Check a plan request: finite poses and goal, start_from_robot 0 or 1,
  * follow in FOLLOW_KNEE..FOLLOW_NONE, follow_index >= 0 with FOLLOW_INDEX,
  * 0 <= max_iterations <= max_iterations_cap, 0 <= deadline_ms <=
