@@ -85,6 +85,7 @@ typedef struct {
     int64_t states, malformed;
     /* Fitting: phase 0 plans only, phase 1 follows the chosen index. */
     int phase, chosen, need_follow;
+    int need_stop; /* a path the body does not fit is being followed: stop it */
     double chosen_length;
     imoabc_grid_t grid;
     void *grid_buf;
@@ -280,9 +281,25 @@ static int load_grid(goal_t *g)
         fprintf(stderr, "imoabc-goal: %s (%s)\n", msg, imoabc_status_str(st));
         return -1;
     }
-    g->scale = g->o.map_unit_m > 0.0 ? g->o.map_unit_m
-                                     : (info.format == IMOABC_MAP_ROS ? 1.0 : 0.01);
     return 0;
+}
+
+/* Metres per map unit: --map-unit-m, else by the map's format (ROS maps
+ * are in metres, the others in the paper maps' centimetres), with or
+ * without the footprint check. */
+static double unit_scale(const goal_opts_t *o)
+{
+    imoabc_map_info_t info;
+
+    if (o->map_unit_m > 0.0) {
+        return o->map_unit_m;
+    }
+    memset(&info, 0, sizeof info);
+    if (o->map_path != NULL && imoabc_map_probe(o->map_path, &info, NULL) == IMOABC_OK &&
+        info.format == IMOABC_MAP_ROS) {
+        return 1.0;
+    }
+    return 0.01;
 }
 
 /* 1 when the body fits along p (starting from the robot's heading). */
@@ -486,6 +503,13 @@ static void on_pareto(const lcm_recv_buf_t *rbuf, const char *channel,
     if (m->status == IMOABC_PARETO_SET_T_STATUS_ERROR) {
         return; /* the status message says why */
     }
+    if (m->status == IMOABC_PARETO_SET_T_STATUS_NO_PATH || m->num_paths == 0) {
+        g->done = 1;
+        g->result = 3;
+        say(g, "FAILED: the planner found no path for request %lld (%d iterations)",
+            (long long)m->request_id, (int)m->iterations);
+        return;
+    }
     if (g->o.fit && g->phase == 0) {
         say(g, "Pareto set: %d paths, Hv %.4f, %d iterations in %.0f ms; checking which the "
                "body fits along", (int)m->num_paths, m->hypervolume, (int)m->iterations,
@@ -500,6 +524,10 @@ static void on_pareto(const lcm_recv_buf_t *rbuf, const char *channel,
             return;
         }
         g->chosen_length = m->paths[g->chosen].length;
+        /* The start the daemon planned from (the robot as it saw it): the
+         * follow request must plan from the same point to get this set. */
+        g->start_x = m->paths[0].x[0];
+        g->start_y = m->paths[0].y[0];
         g->need_follow = 1;
         return;
     }
@@ -507,8 +535,14 @@ static void on_pareto(const lcm_recv_buf_t *rbuf, const char *channel,
         fabs(m->paths[m->follow_index].length - g->chosen_length) > 1e-6) {
         imoabc_sweep_result_t r;
         if (!path_fits(g, &m->paths[m->follow_index], &r)) {
-            say(g, "warning: the daemon's second run differs and the body does not fit along "
-                   "its path #%d", (int)m->follow_index);
+            /* Not the path checked, and one the body does not fit along:
+             * stop the robot rather than let it drive there. */
+            g->need_stop = 1;
+            g->done = 1;
+            g->result = 3;
+            say(g, "FAILED: the daemon's second run differs and the body does not fit along "
+                   "its path #%d; stopping the robot", (int)m->follow_index);
+            return;
         }
     }
     if (m->follow_index >= 0 && m->follow_index < m->num_paths) {
@@ -622,6 +656,27 @@ static int send_request(goal_t *g, lcm_t *lc)
     return imoabc_plan_request_t_publish(lc, g->o.ch_request, &r);
 }
 
+/* Stop the robot: a request that only plans (FOLLOW_NONE) stops the path
+ * being followed as soon as its plan starts; one iteration suffices. */
+static int send_stop(goal_t *g, lcm_t *lc)
+{
+    imoabc_plan_request_t r;
+
+    memset(&r, 0, sizeof r);
+    r.utime = imoabc_cli_utime_now();
+    r.request_id = g->o.request_id + 1;
+    r.start_from_robot = 1;
+    r.start_x = g->rs.x;
+    r.start_y = g->rs.y;
+    r.start_theta = g->rs.theta;
+    r.goal_x = g->o.goal_x;
+    r.goal_y = g->o.goal_y;
+    r.max_iterations = 1;
+    r.seed = g->o.seed;
+    r.follow = IMOABC_PLAN_REQUEST_T_FOLLOW_NONE;
+    return imoabc_plan_request_t_publish(lc, g->o.ch_request, &r);
+}
+
 int main(int argc, char **argv)
 {
     goal_t g;
@@ -635,7 +690,7 @@ int main(int argc, char **argv)
     if (parse_args(argc, argv, &g.o) != 0) {
         return 1;
     }
-    g.scale = g.o.map_unit_m > 0.0 ? g.o.map_unit_m : 0.01;
+    g.scale = unit_scale(&g.o);
     if (g.o.fit && load_grid(&g) != 0) {
         free(g.grid_buf);
         return 1;
@@ -711,6 +766,16 @@ int main(int argc, char **argv)
             fprintf(stderr, "imoabc-goal: LCM connection lost\n");
             g.result = 1;
             break;
+        }
+    }
+    if (g.need_stop) {
+        int k;
+        if (send_stop(&g, lc) != 0) {
+            fprintf(stderr, "imoabc-goal: publishing the stop request failed\n");
+        }
+        /* Keep the connection a moment: closed at once, the request may
+         * never leave it. */
+        for (k = 0; k < 5 && lcm_get_fileno(lc) >= 0 && lcm_handle_timeout(lc, 100) >= 0; ++k) {
         }
     }
     dist = hypot(g.rs.x - g.o.goal_x, g.rs.y - g.o.goal_y);

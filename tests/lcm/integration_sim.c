@@ -495,14 +495,16 @@ static void stand_in_close(stand_in_t *si)
 
 /* With --map, imoabc-goal first asks only for a plan, checks which path
  * the body fits along, then asks the daemon to follow that path's index.
- * The second request must plan from the first one's start, not from where
- * the robot has got to meanwhile: only the same start gives the same set,
- * in which the index means the path that was checked. Here the test plays
+ * The second request must plan from the start the first set was planned
+ * from, not from where the robot has got to meanwhile, nor from the last
+ * state the client saw (the daemon planned from its own, dead-reckoned
+ * pose, here (101, 250.5)): only the same start gives the same set, in
+ * which the index means the path that was checked. Here the test plays
  * the daemon and moves the robot between the two requests. */
 static void test_goal_follow_request_keeps_start(void **state)
 {
     char url[64], hub_log[600], goal_log[600], map[600];
-    double x[2] = {100.0, 400.0}, y[2] = {250.0, 250.0};
+    double x[2] = {101.0, 400.0}, y[2] = {250.5, 250.0};
     const char *args[5];
     imoabc_pareto_path_t path;
     imoabc_pareto_set_t set;
@@ -554,7 +556,7 @@ static void test_goal_follow_request_keeps_start(void **state)
     assert_int_equal(si.heard.req[1].follow_index, 0);
     assert_int_equal(si.heard.req[1].seed, si.heard.req[0].seed);
     assert_true(si.heard.req[1].start_from_robot == 0);
-    assert_true(si.heard.req[1].start_x == 100.0 && si.heard.req[1].start_y == 250.0);
+    assert_true(si.heard.req[1].start_x == 101.0 && si.heard.req[1].start_y == 250.5);
 }
 
 /* Publish st every 100 ms, up to n times, until imoabc-goal ends (1, and
@@ -621,6 +623,179 @@ static void test_goal_ignores_others_refusals(void **state)
     assert_true(WIFEXITED(status));
     assert_int_equal(WEXITSTATUS(status), 3);
     assert_true(file_has(goal_log, "refused request"));
+}
+
+/* A set that holds no path ends imoabc-goal at once with exit 3, with the
+ * footprint check off too (--goal only): it used to wait out its timeout
+ * and exit 4, since only rejection events counted as failures. */
+static void test_goal_no_path_fails_at_once(void **state)
+{
+    char url[64], hub_log[600], goal_log[600];
+    const char *args[5];
+    imoabc_pareto_set_t set;
+    stand_in_t si;
+    pid_t hub;
+    int status = -1, done;
+
+    (void)state;
+    skip_without_hub();
+    snprintf(hub_log, sizeof hub_log, "%s/integration_nopath.hub.log", g_dir);
+    snprintf(goal_log, sizeof goal_log, "%s/integration_nopath.log", g_dir);
+    hub = start_hub(url, sizeof url, hub_log);
+    args[0] = "--goal"; args[1] = "400,250"; args[2] = "--timeout"; args[3] = "20";
+    args[4] = NULL;
+    stand_in_start(&si, url, args, goal_log);
+    stand_in_until_requests(&si, 1);
+    assert_int_equal(si.heard.n, 1);
+    memset(&set, 0, sizeof set);
+    set.num_paths = 0;
+    set.follow_index = -1;
+    set.status = IMOABC_PARETO_SET_T_STATUS_NO_PATH;
+    set.request_id = si.heard.req[0].request_id;
+    assert_int_equal(imoabc_pareto_set_t_publish(si.lc, "IMOABC_PARETO_SET", &set), 0);
+    done = goal_ends_within(&si, 30, &status); /* 3 s, far below the timeout */
+    stand_in_close(&si);
+    if (!done) {
+        status = stop(si.goal, SIGTERM);
+    }
+    stop(hub, SIGTERM);
+    assert_true(done);
+    assert_true(WIFEXITED(status));
+    assert_int_equal(WEXITSTATUS(status), 3);
+    assert_true(file_has(goal_log, "found no path"));
+}
+
+/* The follow request's set differs from the one checked, and the path it
+ * follows crosses a block: imoabc-goal stops the robot (a FOLLOW_NONE
+ * request) and exits 3. It used to warn and let the robot drive on. */
+static void test_goal_stops_unfit_follow(void **state)
+{
+    char url[64], hub_log[600], goal_log[600], map[600];
+    double x1[3] = {100.0, 250.0, 400.0}, y1[3] = {250.0, 400.0, 250.0};
+    double x2[2] = {100.0, 400.0}, y2[2] = {250.0, 250.0};
+    const char *args[5];
+    imoabc_pareto_path_t path;
+    imoabc_pareto_set_t set;
+    stand_in_t si;
+    pid_t hub;
+    int status = -1, done;
+    FILE *f;
+
+    (void)state;
+    skip_without_hub();
+    snprintf(hub_log, sizeof hub_log, "%s/integration_unfit.hub.log", g_dir);
+    snprintf(goal_log, sizeof goal_log, "%s/integration_unfit.log", g_dir);
+    snprintf(map, sizeof map, "%s/integration_unfit.map", g_dir);
+    f = fopen(map, "w");
+    assert_non_null(f);
+    fputs("imoabc-map 1\nname block\nsize 500 500\nresolution 10\nstart 100 250\n"
+          "goal 400 250\nrect 200 200 300 300\n",
+          f);
+    fclose(f);
+    hub = start_hub(url, sizeof url, hub_log);
+    args[0] = "--map"; args[1] = map; args[2] = "--timeout"; args[3] = "20"; args[4] = NULL;
+    stand_in_start(&si, url, args, goal_log);
+    stand_in_until_requests(&si, 1);
+    assert_int_equal(si.heard.n, 1);
+    /* First set: one path over the block, which the body fits along. */
+    memset(&set, 0, sizeof set);
+    memset(&path, 0, sizeof path);
+    path.num_points = 3;
+    path.x = x1;
+    path.y = y1;
+    path.length = 2.0 * hypot(150.0, 150.0);
+    set.num_paths = 1;
+    set.paths = &path;
+    set.follow_index = -1;
+    set.status = IMOABC_PARETO_SET_T_STATUS_DONE;
+    set.request_id = si.heard.req[0].request_id;
+    assert_int_equal(imoabc_pareto_set_t_publish(si.lc, "IMOABC_PARETO_SET", &set), 0);
+    stand_in_until_requests(&si, 2);
+    assert_int_equal(si.heard.n, 2);
+    /* The follow request's set: another path, straight through the block. */
+    path.num_points = 2;
+    path.x = x2;
+    path.y = y2;
+    path.length = 300.0;
+    set.follow_index = 0;
+    set.request_id = si.heard.req[1].request_id;
+    assert_int_equal(imoabc_pareto_set_t_publish(si.lc, "IMOABC_PARETO_SET", &set), 0);
+    done = goal_ends_within(&si, 30, &status);
+    stand_in_until_requests(&si, 3);
+    stand_in_close(&si);
+    if (!done) {
+        status = stop(si.goal, SIGTERM);
+    }
+    stop(hub, SIGTERM);
+    assert_true(done);
+    assert_true(WIFEXITED(status));
+    assert_int_equal(WEXITSTATUS(status), 3);
+    assert_true(file_has(goal_log, "stopping the robot"));
+    assert_int_equal(si.heard.n, 3);
+    assert_int_equal(si.heard.req[2].follow, IMOABC_PLAN_REQUEST_T_FOLLOW_NONE);
+}
+
+/* On a ROS map (metres) the final check's 0.03 m is 0.03 map units, with
+ * the footprint check off too: a robot 0.45 m from the goal has not
+ * reached it, whatever the daemon says. --no-fit used to take the paper
+ * maps' 0.01 m a unit, a tolerance of 3 m. */
+static void test_goal_checks_ros_units(void **state)
+{
+    char url[64], hub_log[600], goal_log[600], yaml[600], pgm[600];
+    const char *args[6];
+    stand_in_t si;
+    pid_t hub;
+    int status = -1, done;
+    FILE *f;
+
+    (void)state;
+    skip_without_hub();
+    snprintf(hub_log, sizeof hub_log, "%s/integration_ros.hub.log", g_dir);
+    snprintf(goal_log, sizeof goal_log, "%s/integration_ros.log", g_dir);
+    snprintf(yaml, sizeof yaml, "%s/integration_ros.yaml", g_dir);
+    snprintf(pgm, sizeof pgm, "%s/integration_ros.pgm", g_dir);
+    f = fopen(yaml, "w");
+    assert_non_null(f);
+    fputs("image: integration_ros.pgm\nresolution: 0.5\norigin: [0.0, 0.0, 0.0]\n"
+          "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
+          f);
+    fclose(f);
+    f = fopen(pgm, "w");
+    assert_non_null(f);
+    fputs("P2\n4 4\n255\n254 254 254 254\n254 254 254 254\n254 254 254 254\n"
+          "254 254 254 254\n",
+          f);
+    fclose(f);
+    hub = start_hub(url, sizeof url, hub_log);
+    args[0] = "--map"; args[1] = yaml; args[2] = "--goal"; args[3] = "1.5,1.0";
+    args[4] = "--no-fit"; args[5] = NULL;
+    stand_in_start(&si, url, args, goal_log);
+    si.rs.x = 0.5;
+    si.rs.y = 1.0;
+    stand_in_until_requests(&si, 1);
+    assert_int_equal(si.heard.n, 1);
+    si.rs.x = 1.95; /* 0.45 m past the goal, reported before the daemon's word */
+    {
+        int k;
+        for (k = 0; k < 5; ++k) {
+            assert_int_equal(
+                imoabc_robot_state_t_publish(si.lc, "IMOABC_ROBOT_STATE", &si.rs), 0);
+            sleep_s(0.05);
+        }
+    }
+    si.st.request_id = si.heard.req[0].request_id;
+    si.st.state = IMOABC_PLANNER_STATUS_T_STATE_GOAL_REACHED;
+    si.st.event = IMOABC_PLANNER_STATUS_T_EVENT_GOAL_REACHED;
+    done = goal_ends_within(&si, 30, &status);
+    stand_in_close(&si);
+    if (!done) {
+        status = stop(si.goal, SIGTERM);
+    }
+    stop(hub, SIGTERM);
+    assert_true(done);
+    assert_true(WIFEXITED(status));
+    assert_int_equal(WEXITSTATUS(status), 3);
+    assert_true(file_has(goal_log, "0.45 units from it"));
 }
 
 /* Write a big-endian int32 into an encoded message. */
@@ -787,6 +962,9 @@ int main(int argc, char **argv)
         cmocka_unit_test_teardown(test_goal_superseded, stop_leftovers),
         cmocka_unit_test_teardown(test_goal_follow_request_keeps_start, stop_leftovers),
         cmocka_unit_test_teardown(test_goal_ignores_others_refusals, stop_leftovers),
+        cmocka_unit_test_teardown(test_goal_no_path_fails_at_once, stop_leftovers),
+        cmocka_unit_test_teardown(test_goal_stops_unfit_follow, stop_leftovers),
+        cmocka_unit_test_teardown(test_goal_checks_ros_units, stop_leftovers),
     };
     const char *slash;
     size_t n;
