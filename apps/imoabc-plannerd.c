@@ -200,6 +200,8 @@ static void serve(imoabc_plannerd_t *d, const char *url, int quiet)
     int backoff_ms = 100;
     int32_t attempt = 0;
 
+    double up_since_s = 0.0;
+
     while (!g_stop) {
         if (lc == NULL) {
             lc = lcm_create(url);
@@ -223,22 +225,38 @@ static void serve(imoabc_plannerd_t *d, const char *url, int quiet)
                 imoabc_plannerd_note_reconnect(d, attempt);
                 attempt = 0;
             }
-            backoff_ms = 100;
+            up_since_s = imoabc_cli_mono_s();
         }
         if (imoabc_plannerd_spin(d, 100) < 0) {
             if (g_stop) {
                 break; /* the signal interrupted the wait: not a lost hub */
             }
-            if (!quiet) {
-                fprintf(stderr, "imoabc-plannerd: LCM connection lost; recreating it\n");
-            }
             imoabc_plannerd_detach(d);
             lcm_destroy(lc);
             lc = NULL;
             attempt++;
+            /* A connection that is lost as soon as it is made (a file://
+             * log at its end, a hub that drops us) must not spin: back off
+             * unless it had stayed up a while. */
+            if (imoabc_cli_mono_s() - up_since_s >= 2.0) {
+                backoff_ms = 100;
+            }
+            if (!quiet) {
+                fprintf(stderr, "imoabc-plannerd: LCM connection lost; recreating it in %d ms\n",
+                        backoff_ms);
+            }
+            sleep_ms(backoff_ms);
+            backoff_ms = backoff_ms * 2 > 2000 ? 2000 : backoff_ms * 2;
         }
     }
     if (lc != NULL) {
+        /* A robot being driven must not keep its last arc after we go. The
+         * socket is drained a moment so that the command leaves it. */
+        if (imoabc_plannerd_stop_robot(d)) {
+            int k;
+            for (k = 0; k < 3 && imoabc_plannerd_spin(d, 50) >= 0; ++k) {
+            }
+        }
         imoabc_plannerd_detach(d);
         lcm_destroy(lc);
     }

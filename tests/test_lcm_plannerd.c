@@ -690,6 +690,31 @@ static void test_off_path_replans(void **state)
     fx_free(f);
 }
 
+/* A daemon stopped while it drives the robot sends a zero command first,
+ * then no more; the goal is dropped (nothing replans it). It used to go
+ * without a word, and the robot kept its last arc until its own timeout. */
+static void test_stop_robot_on_shutdown(void **state)
+{
+    imoabc_plannerd_options_t o;
+    imoabc_robot_state_t s;
+    fx_t *f;
+    int wheels;
+    (void)state;
+
+    f = fx_following(&o, &s, IMOABC_PLAN_REQUEST_T_FOLLOW_KNEE, 0);
+    spin_for(f, 100, &s); /* commands flow (the stand-in robot stays put) */
+    wheels = f->col.wheels_count;
+    assert_true(wheels > 0);
+    assert_int_equal(imoabc_plannerd_stop_robot(f->d), 1);
+    spin_for(f, 200, &s);
+    assert_int_equal(f->col.wheels_count, wheels + 1);
+    assert_true(f->col.last_wheels.w1 == 0.0 && f->col.last_wheels.w2 == 0.0);
+    assert_int_equal(f->col.replans, 0);
+    assert_int_equal(imoabc_plannerd_stop_robot(f->d), 0);
+    assert_int_equal(imoabc_plannerd_stop_robot(NULL), 0);
+    fx_free(f);
+}
+
 /* Closed loop: a stand-in robot driven by the published wheel speeds. */
 static void test_follow_replan_and_reach_goal(void **state)
 {
@@ -876,6 +901,7 @@ int main(void)
         cmocka_unit_test(test_refusals_leave_the_goal),
         cmocka_unit_test(test_replan_rules),
         cmocka_unit_test(test_off_path_replans),
+        cmocka_unit_test(test_stop_robot_on_shutdown),
         cmocka_unit_test(test_follow_replan_and_reach_goal),
         cmocka_unit_test(test_no_heap_in_planning_loop),
         cmocka_unit_test(test_create_rejects_bad_options),

@@ -1233,6 +1233,25 @@ int imoabc_plannerd_spin(imoabc_plannerd_t *d, int timeout_ms)
     return d->broken ? -1 : 0;
 }
 
+int imoabc_plannerd_stop_robot(imoabc_plannerd_t *d)
+{
+    int drove;
+
+    if (d == NULL) {
+        return 0;
+    }
+    drove = d->following;
+    if (drove) {
+        publish_wheels(d, 0.0, 0.0);
+        stop_following(d);
+        logf_(d, 0, "shutting down: robot commanded to stop");
+    }
+    d->goal_active = 0;
+    d->pend_valid = 0; /* nothing new starts while going */
+    d->replan_due = 0;
+    return drove;
+}
+
 void imoabc_plannerd_stats(const imoabc_plannerd_t *d, imoabc_plannerd_stats_t *s)
 {
     if (d != NULL && s != NULL) {

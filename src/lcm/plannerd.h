@@ -118,12 +118,19 @@ void imoabc_plannerd_inject(imoabc_plannerd_t *d, const char *channel, const voi
  * recreating the lcm_t). */
 void imoabc_plannerd_note_reconnect(imoabc_plannerd_t *d, int32_t attempt);
 
+/* Before the daemon goes away: a robot it is driving gets a zero command
+ * at once (else it keeps its last arc until its own wheel timeout), and
+ * following stops. Returns 1 when a command was sent, 0 when nothing was
+ * being driven. The goal, a pending request and a due replan are dropped
+ * either way. */
+int imoabc_plannerd_stop_robot(imoabc_plannerd_t *d);
+
 /* Counters, for tests and the benchmark. */
 typedef struct {
     int64_t handled;      /* messages received */
     int64_t rejected;     /* messages rejected (any reason) */
     int64_t plans;        /* planning runs completed */
-    int64_t replans;      /* of which triggered by a new map */
+    int64_t replans;      /* of which replans (a new map, the robot off its path) */
     int64_t wheel_msgs;   /* wheel speed messages published */
     int64_t publish_errors;
     int8_t state;         /* planner_status_t STATE_* */

@@ -954,6 +954,59 @@ static int stop_leftovers(void **state)
     return 0;
 }
 
+/* Lines of path holding needle. */
+static int lines_with(const char *path, const char *needle)
+{
+    char line[512];
+    FILE *f = fopen(path, "r");
+    int n = 0;
+
+    if (f == NULL) {
+        return 0;
+    }
+    while (fgets(line, sizeof line, f) != NULL) {
+        n += strstr(line, needle) != NULL;
+    }
+    fclose(f);
+    return n;
+}
+
+/* A log replayed straight into the daemon (file://) ends, and every
+ * connection made again ends at once: the daemon recreated it in a busy
+ * loop, 38 517 times in 4 s at full CPU. It now backs off (0.1, 0.2, 0.4,
+ * 0.8 s ...): a handful of attempts in 1.5 s. */
+static void test_plannerd_backs_off_a_lost_log(void **state)
+{
+    char bin[700], log[600], pd_log[600], url[700];
+    char *argv_pd[4];
+    lcm_t *w;
+    imoabc_robot_state_t rs;
+    pid_t pdp;
+    int lost;
+
+    (void)state;
+    snprintf(bin, sizeof bin, "%s/../bin/imoabc-plannerd", g_dir);
+    snprintf(log, sizeof log, "%s/integration_replay.lcmlog", g_dir);
+    snprintf(pd_log, sizeof pd_log, "%s/integration_replay.plannerd.log", g_dir);
+    snprintf(url, sizeof url, "file://%s?mode=w", log);
+    (void)unlink(log);
+    (void)unlink(pd_log);
+    w = lcm_create(url);
+    assert_non_null(w);
+    memset(&rs, 0, sizeof rs);
+    assert_int_equal(imoabc_robot_state_t_publish(w, "IMOABC_ROBOT_STATE", &rs), 0);
+    lcm_destroy(w);
+    snprintf(url, sizeof url, "file://%s?speed=0", log);
+    argv_pd[0] = bin; argv_pd[1] = "--lcm-url"; argv_pd[2] = url; argv_pd[3] = NULL;
+    pdp = spawn(argv_pd, pd_log);
+    assert_true(pdp > 0);
+    sleep_s(1.5);
+    (void)stop(pdp, SIGTERM);
+    lost = lines_with(pd_log, "connection lost");
+    assert_true(lost >= 1);
+    assert_true(lost <= 6);
+}
+
 int main(int argc, char **argv)
 {
     const struct CMUnitTest tests[] = {
@@ -963,6 +1016,7 @@ int main(int argc, char **argv)
         cmocka_unit_test_teardown(test_goal_follow_request_keeps_start, stop_leftovers),
         cmocka_unit_test_teardown(test_goal_ignores_others_refusals, stop_leftovers),
         cmocka_unit_test_teardown(test_goal_no_path_fails_at_once, stop_leftovers),
+        cmocka_unit_test_teardown(test_plannerd_backs_off_a_lost_log, stop_leftovers),
         cmocka_unit_test_teardown(test_goal_stops_unfit_follow, stop_leftovers),
         cmocka_unit_test_teardown(test_goal_checks_ros_units, stop_leftovers),
     };
