@@ -690,6 +690,57 @@ static void test_off_path_replans(void **state)
     fx_free(f);
 }
 
+/* Stops keep to the robot's wheel acceleration (60 rad/s^2 at 50 Hz: 1.2
+ * rad/s a command): when another request takes the robot over without a
+ * path to follow (FOLLOW_NONE), and when the robot's state goes stale, the
+ * command comes down step by step to zero. Both used to drop to zero in
+ * one message. */
+static void test_stops_keep_the_acceleration_limit(void **state)
+{
+    imoabc_plannerd_options_t o;
+    imoabc_plan_request_t r;
+    imoabc_robot_state_t s;
+    fx_t *f;
+    double step;
+    int phase;
+    (void)state;
+
+    for (phase = 0; phase < 2; ++phase) {
+        fx_options(&o);
+        o.robot.max_wheel_accel_rad_s2 = 60.0;
+        step = o.robot.max_wheel_accel_rad_s2 / o.control_rate_hz;
+        f = fx_new(&o);
+        pub_map(f, &f->g, 1);
+        memset(&s, 0, sizeof s);
+        s.x = 20.0;
+        s.y = 250.0;
+        spin_for(f, 40, &s);
+        lt_request_default(&r, 90);
+        r.start_from_robot = 1;
+        r.follow = IMOABC_PLAN_REQUEST_T_FOLLOW_KNEE;
+        pub_req(f, &r);
+        wait_sets(f, 1);
+        spin_for(f, 300, &s); /* speeding up: the stand-in robot stays put */
+        assert_true(fabs(f->col.last_wheels.w1) + fabs(f->col.last_wheels.w2) > 4.0 * step);
+        if (phase == 0) {
+            lt_request_default(&r, 91);
+            r.start_from_robot = 1;
+            r.follow = IMOABC_PLAN_REQUEST_T_FOLLOW_NONE;
+            pub_req(f, &r);
+            wait_sets(f, 2);
+            spin_for(f, 800, &s);
+        } else {
+            spin_for(f, 1500, NULL); /* no state: stale after 0.5 s */
+        }
+        assert_true(f->col.last_wheels.w1 == 0.0 && f->col.last_wheels.w2 == 0.0);
+        if (f->col.max_wheel_step > step + 1e-9) {
+            fail_msg("phase %d: a wheel command changed by %g rad/s, more than %g", phase,
+                     f->col.max_wheel_step, step);
+        }
+        fx_free(f);
+    }
+}
+
 /* A daemon stopped while it drives the robot sends a zero command first,
  * then no more; the goal is dropped (nothing replans it). It used to go
  * without a word, and the robot kept its last arc until its own timeout. */
@@ -707,8 +758,11 @@ static void test_stop_robot_on_shutdown(void **state)
     assert_true(wheels > 0);
     assert_int_equal(imoabc_plannerd_stop_robot(f->d), 1);
     spin_for(f, 200, &s);
-    assert_int_equal(f->col.wheels_count, wheels + 1);
+    assert_true(f->col.wheels_count > wheels);
     assert_true(f->col.last_wheels.w1 == 0.0 && f->col.last_wheels.w2 == 0.0);
+    wheels = f->col.wheels_count;
+    spin_for(f, 200, &s);
+    assert_int_equal(f->col.wheels_count, wheels); /* no more after the zero */
     assert_int_equal(f->col.replans, 0);
     assert_int_equal(imoabc_plannerd_stop_robot(f->d), 0);
     assert_int_equal(imoabc_plannerd_stop_robot(NULL), 0);
@@ -902,6 +956,7 @@ int main(void)
         cmocka_unit_test(test_replan_rules),
         cmocka_unit_test(test_off_path_replans),
         cmocka_unit_test(test_stop_robot_on_shutdown),
+        cmocka_unit_test(test_stops_keep_the_acceleration_limit),
         cmocka_unit_test(test_follow_replan_and_reach_goal),
         cmocka_unit_test(test_no_heap_in_planning_loop),
         cmocka_unit_test(test_create_rejects_bad_options),

@@ -67,6 +67,7 @@ struct imoabc_plannerd {
     imoabc_tracker_t tracker;
     int following;
     int holding;                 /* following, but held still for want of a fresh state */
+    int braking;                 /* not following, the command not yet down to zero */
     double cmd_w1, cmd_w2;       /* last command published */
     imoabc_pose_t dr_pose;       /* dead-reckoned pose (map units) */
     int64_t dr_us;
@@ -341,12 +342,41 @@ static int current_pose(imoabc_plannerd_t *d, int64_t now, imoabc_pose_t *pose)
     return 1;
 }
 
+/* One control period's step of the command in force towards zero, as hard
+ * as the robot's wheel acceleration allows (both wheels by one fraction,
+ * so the robot slows along its arc). Returns 1 once the command is zero. */
+static int brake_step(imoabc_plannerd_t *d)
+{
+    double w1 = 0.0, w2 = 0.0;
+    int32_t limited = 0;
+
+    if (imoabc_kinematics_limit(&d->o.robot, d->cmd_w1, d->cmd_w2, 0.0, 0.0,
+                                d->o.tracker.dt_s, &w1, &w2, &limited) != IMOABC_OK) {
+        w1 = 0.0;
+        w2 = 0.0;
+    }
+    (void)imoabc_tracker_set_command(&d->tracker, w1, w2);
+    publish_wheels(d, w1, w2);
+    return w1 == 0.0 && w2 == 0.0;
+}
+
+/* Stop following: the path goes, and the robot is braked to a stop within
+ * its acceleration limit over the next control ticks. */
 static void stop_following(imoabc_plannerd_t *d)
 {
     d->following = 0;
     d->holding = 0;
     (void)imoabc_tracker_clear(&d->tracker);
+    d->braking = d->cmd_w1 != 0.0 || d->cmd_w2 != 0.0;
+}
+
+/* Stop at once (a collision, shutting down): zero now, no braking. */
+static void halt(imoabc_plannerd_t *d)
+{
+    publish_wheels(d, 0.0, 0.0);
+    stop_following(d);
     (void)imoabc_tracker_set_command(&d->tracker, 0.0, 0.0);
+    d->braking = 0;
 }
 
 static void control_tick(imoabc_plannerd_t *d, int64_t now)
@@ -355,7 +385,7 @@ static void control_tick(imoabc_plannerd_t *d, int64_t now)
     imoabc_pose_t pose;
     int64_t period = (int64_t)(1e6 / d->o.control_rate_hz);
 
-    if (!d->following || now < d->next_control_us) {
+    if ((!d->following && !d->braking) || now < d->next_control_us) {
         return;
     }
     /* Keep the grid of ticks; skip missed ones rather than bursting. */
@@ -363,9 +393,12 @@ static void control_tick(imoabc_plannerd_t *d, int64_t now)
     if (d->next_control_us <= now) {
         d->next_control_us = now + period;
     }
+    if (!d->following) {
+        d->braking = !brake_step(d);
+        return;
+    }
     if (d->have_state && d->rs.collision) {
-        publish_wheels(d, 0.0, 0.0);
-        stop_following(d);
+        halt(d); /* in contact: nothing to brake along */
         d->goal_active = 0;
         d->st.state = IMOABC_PLANNER_STATUS_T_STATE_FAILED;
         logf_(d, 0, "robot reports a collision: stopped following request %lld",
@@ -376,10 +409,10 @@ static void control_tick(imoabc_plannerd_t *d, int64_t now)
         return;
     }
     if (!current_pose(d, now, &pose)) {
-        /* No fresh state: hold still until the robot reports again, and
-         * say so once, so that a watcher sees why the robot stopped. */
-        (void)imoabc_tracker_set_command(&d->tracker, 0.0, 0.0);
-        publish_wheels(d, 0.0, 0.0);
+        /* No fresh state: brake to a stop and hold still until the robot
+         * reports again, and say so once, so that a watcher sees why the
+         * robot stopped. */
+        (void)brake_step(d);
         if (!d->holding) {
             d->holding = 1;
             logf_(d, 0, "no fresh robot state for %g s: holding the robot still",
@@ -392,13 +425,12 @@ static void control_tick(imoabc_plannerd_t *d, int64_t now)
     }
     d->holding = 0;
     if (imoabc_tracker_update(&d->tracker, &pose, &out) != IMOABC_OK) {
-        publish_wheels(d, 0.0, 0.0);
+        (void)brake_step(d);
         return;
     }
     if (d->o.max_off_path_m > 0.0 && out.off_path_m > d->o.max_off_path_m) {
         /* Pushed, or back after a gap somewhere else: this path no longer
          * starts where the robot is. Stop, and plan again from here. */
-        publish_wheels(d, 0.0, 0.0);
         stop_following(d);
         d->replan_due = 1;
         d->replan_why = "robot off its path: replanning from where it is";
@@ -474,7 +506,6 @@ static void fail_request(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, i
     d->st.state = IMOABC_PLANNER_STATUS_T_STATE_FAILED;
     d->goal_active = 0;
     if (d->following) {
-        publish_wheels(d, 0.0, 0.0);
         stop_following(d);
     }
     logf_(d, 0, "request %lld: %s", (long long)r->request_id, why);
@@ -692,16 +723,16 @@ static imoabc_status_t plan_loop(imoabc_plannerd_t *d, const imoabc_config_t *cf
 static void follow_or_settle(imoabc_plannerd_t *d, const imoabc_result_t *res, int32_t follow)
 {
     if (follow >= 0 && imoabc_tracker_set_path(&d->tracker, &res->paths[follow]) == IMOABC_OK) {
-        if (!d->following) {
+        if (!d->following && !d->braking) {
             d->next_control_us = mono_us();
         }
         d->following = 1;
+        d->braking = 0; /* the tracker goes on from the command in force */
         d->last_dist = -1.0; /* unknown until the tracker's first step on this path */
         d->st.state = IMOABC_PLANNER_STATUS_T_STATE_FOLLOWING;
         return;
     }
     if (d->following) {
-        publish_wheels(d, 0.0, 0.0);
         stop_following(d);
     }
     if (d->goal_active || d->st.state == IMOABC_PLANNER_STATUS_T_STATE_PLANNING) {
@@ -744,7 +775,6 @@ static void run_plan(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, int64
     d->goal_active = 1;
     d->replan_due = 0;
     if (!replan && r->follow == IMOABC_PLAN_REQUEST_T_FOLLOW_NONE && d->following) {
-        publish_wheels(d, 0.0, 0.0);
         stop_following(d);
     }
     deadline_us = plan_deadline_us(d, r, replan, recv_us);
@@ -807,7 +837,6 @@ static void run_plan(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, int64
         d->goal_active = 0;
         d->st.state = IMOABC_PLANNER_STATUS_T_STATE_FAILED;
         if (d->following) {
-            publish_wheels(d, 0.0, 0.0);
             stop_following(d);
         }
         logf_(d, 0, "request %lld: no path found", (long long)r->request_id);
@@ -1202,7 +1231,7 @@ int imoabc_plannerd_spin(imoabc_plannerd_t *d, int timeout_ms)
         }
         now = mono_us();
         wake = d->next_status_us;
-        if (d->following && d->next_control_us < wake) {
+        if ((d->following || d->braking) && d->next_control_us < wake) {
             wake = d->next_control_us;
         }
         wait_ms = (int)((wake - now) / 1000);
@@ -1240,10 +1269,9 @@ int imoabc_plannerd_stop_robot(imoabc_plannerd_t *d)
     if (d == NULL) {
         return 0;
     }
-    drove = d->following;
+    drove = d->following || d->braking;
     if (drove) {
-        publish_wheels(d, 0.0, 0.0);
-        stop_following(d);
+        halt(d); /* no time left to brake: the robot stops on its own limits */
         logf_(d, 0, "shutting down: robot commanded to stop");
     }
     d->goal_active = 0;

@@ -8,6 +8,7 @@
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <math.h>
 #include <string.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
@@ -158,6 +159,10 @@ static void on_wheels(const lcm_recv_buf_t *rb, const char *ch, const imoabc_whe
     lt_collector_t *c = user;
     (void)rb;
     (void)ch;
+    if (c->wheels_count > 0) {
+        double d1 = fabs(m->w1 - c->last_wheels.w1), d2 = fabs(m->w2 - c->last_wheels.w2);
+        c->max_wheel_step = fmax(c->max_wheel_step, fmax(d1, d2));
+    }
     c->wheels_count++;
     c->last_wheels = *m;
 }

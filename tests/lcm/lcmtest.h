@@ -61,6 +61,7 @@ typedef struct {
     int64_t last_reject_request_id;  /* and the request it was about */
     int wheels_count;
     imoabc_wheel_speeds_t last_wheels;
+    double max_wheel_step;           /* largest change of a wheel between two commands */
     lcm_t *lc;
     imoabc_pareto_set_t_subscription_t *s_set;
     imoabc_planner_status_t_subscription_t *s_status;
