@@ -43,7 +43,7 @@ static void usage(FILE *f)
           "  --iterations N           Imax when a request says 0 [100]\n"
           "  --max-iterations N       largest Imax a request may ask [1000]\n"
           "  --deadline-ms N          deadline when a request says 0; 0 = none [0]\n"
-          "  --replan-deadline-ms N   budget of a replan after a new map [500]\n"
+          "  --replan-deadline-ms N   budget of a replan (new map, robot off its path) [300]\n"
           "  --seed N                 seed when a request says 0 [1]\n"
           "  --control-hz HZ          wheel speed rate [20]\n"
           "  --status-hz HZ           heartbeat rate [1]\n"

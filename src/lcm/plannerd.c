@@ -195,7 +195,7 @@ void imoabc_plannerd_options_default(imoabc_plannerd_options_t *o)
     o->default_iterations = 100;
     o->max_iterations = 1000;
     o->default_deadline_ms = 0;
-    o->replan_deadline_ms = 500;
+    o->replan_deadline_ms = 300;
     o->default_seed = 1;
     o->control_rate_hz = 20.0;
     o->status_rate_hz = 1.0;

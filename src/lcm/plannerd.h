@@ -51,7 +51,10 @@ typedef struct {
     int32_t default_iterations; /* Imax when a request says 0 [100] */
     int32_t max_iterations;     /* largest Imax a request may ask for [1000] */
     int32_t default_deadline_ms;/* deadline when a request says 0; 0 = none [0] */
-    int32_t replan_deadline_ms; /* budget of a replan after a new map [500] */
+    int32_t replan_deadline_ms; /* budget of a replan, below state_timeout_s so that
+                                   the robot is not held for want of a state
+                                   while it runs (no messages are read while
+                                   planning) [300] */
     uint64_t default_seed;      /* seed when a request says 0 [1] */
 
     /* ---- rates ---- */
