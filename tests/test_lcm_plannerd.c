@@ -690,6 +690,49 @@ static void test_off_path_replans(void **state)
     fx_free(f);
 }
 
+/* A replan after a new map, with the robot reporting far from its old
+ * path: while the replan runs (here several control ticks long), the old
+ * path's off-path check stops the robot but must not ask for a second
+ * replan; the one running started from the robot and is followed. It
+ * asked for one, and a third set came (seen under valgrind in CI). */
+static void test_one_replan_while_off_path(void **state)
+{
+    imoabc_plannerd_options_t o;
+    imoabc_plan_request_t r;
+    imoabc_robot_state_t s;
+    lt_grid_t g1;
+    fx_t *f;
+    int len;
+    (void)state;
+
+    fx_options(&o);
+    o.max_iterations = 1000;
+    f = fx_new(&o);
+    pub_map(f, &f->g, 1);
+    memset(&s, 0, sizeof s);
+    s.x = 20.0;
+    s.y = 250.0;
+    spin_for(f, 40, &s);
+    lt_request_default(&r, 95);
+    r.start_from_robot = 1;
+    r.follow = IMOABC_PLAN_REQUEST_T_FOLLOW_INDEX;
+    r.follow_index = 1000; /* the last, safest path: far from (60, 240) */
+    r.max_iterations = 1000; /* the replan runs to its 300 ms budget: ticks fall inside */
+    pub_req(f, &r);
+    wait_sets(f, 1);
+    assert_int_equal(lt_grid_make(&g1, 1), 0);
+    s.x = 60.0;
+    s.y = 240.0;
+    pub(f, "IMOABC_ROBOT_STATE", lt_encode_state(&s, &len), &len);
+    pub(f, "IMOABC_MAP", lt_encode_map(&g1, 2, &len), &len);
+    wait_sets(f, 2);
+    spin_for(f, 800, &s);
+    assert_int_equal(f->col.replans, 1);
+    assert_int_equal(f->col.pareto_count, 2);
+    lt_grid_free(&g1);
+    fx_free(f);
+}
+
 /* Stops keep to the robot's wheel acceleration (60 rad/s^2 at 50 Hz: 1.2
  * rad/s a command): when another request takes the robot over without a
  * path to follow (FOLLOW_NONE), and when the robot's state goes stale, the
@@ -956,6 +999,7 @@ int main(void)
         cmocka_unit_test(test_replan_rules),
         cmocka_unit_test(test_off_path_replans),
         cmocka_unit_test(test_stop_robot_on_shutdown),
+        cmocka_unit_test(test_one_replan_while_off_path),
         cmocka_unit_test(test_stops_keep_the_acceleration_limit),
         cmocka_unit_test(test_follow_replan_and_reach_goal),
         cmocka_unit_test(test_no_heap_in_planning_loop),

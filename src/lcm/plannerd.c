@@ -68,6 +68,7 @@ struct imoabc_plannerd {
     int following;
     int holding;                 /* following, but held still for want of a fresh state */
     int braking;                 /* not following, the command not yet down to zero */
+    int planning;                /* inside plan_loop: its result is what comes next */
     double cmd_w1, cmd_w2;       /* last command published */
     imoabc_pose_t dr_pose;       /* dead-reckoned pose (map units) */
     int64_t dr_us;
@@ -430,13 +431,18 @@ static void control_tick(imoabc_plannerd_t *d, int64_t now)
     }
     if (d->o.max_off_path_m > 0.0 && out.off_path_m > d->o.max_off_path_m) {
         /* Pushed, or back after a gap somewhere else: this path no longer
-         * starts where the robot is. Stop, and plan again from here. */
+         * starts where the robot is. Stop, and plan again from here, unless
+         * a plan is running now: it started from here, and its path is
+         * what the robot follows next. */
         stop_following(d);
-        d->replan_due = 1;
-        d->replan_why = "robot off its path: replanning from where it is";
-        d->replan_about = d->o.ch_state;
-        logf_(d, 0, "robot %.3f m off the path of request %lld (more than %g): replanning",
-              out.off_path_m, (long long)d->req.request_id, d->o.max_off_path_m);
+        if (!d->planning) {
+            d->replan_due = 1;
+            d->replan_why = "robot off its path: replanning from where it is";
+            d->replan_about = d->o.ch_state;
+        }
+        logf_(d, 0, "robot %.3f m off the path of request %lld (more than %g): %s",
+              out.off_path_m, (long long)d->req.request_id, d->o.max_off_path_m,
+              d->planning ? "stopped until the plan running is done" : "replanning");
         return;
     }
     d->last_dist = out.distance_to_goal_m / d->o.tracker.map_unit_m;
@@ -690,6 +696,7 @@ static imoabc_status_t plan_loop(imoabc_plannerd_t *d, const imoabc_config_t *cf
     int32_t steps, max_steps = cfg->population + cfg->max_iterations + 16;
 
     *hit_deadline = 0;
+    d->planning = 1;
     if (d->o.plan_loop_hook != NULL) {
         d->o.plan_loop_hook(d->o.hook_user, 1);
     }
@@ -715,6 +722,7 @@ static imoabc_status_t plan_loop(imoabc_plannerd_t *d, const imoabc_config_t *cf
     if (d->o.plan_loop_hook != NULL) {
         d->o.plan_loop_hook(d->o.hook_user, 0);
     }
+    d->planning = 0;
     return s;
 }
 
