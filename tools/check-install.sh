@@ -25,10 +25,31 @@ cc -std=c99 -Wall -Wextra -Werror -I"$prefix/usr/include" "$prefix/collide.c" \
     -L"$prefix/usr/lib" -limoabc-collision -limoabc $(pkg-config --libs ccd) -lm \
     -o "$prefix/collide"
 "$prefix/collide"
+# A C++ program links against the C library: the headers declare it
+# extern "C" (without, every call was an undefined C++ symbol).
+cat > "$prefix/plan.cpp" <<'EOF_CXX'
+#include <imoabc/imoabc.h>
+#include <imoabc/collision.h>
+#include <imoabc/kinematics.h>
+#include <imoabc/mapio.h>
+#include <imoabc/tracker.h>
+int main()
+{
+    imoabc_config_t cfg;
+    imoabc_collision_config_t ccfg;
+    imoabc_config_default(&cfg);
+    imoabc_collision_config_default(&ccfg);
+    return imoabc_config_check(&cfg) == IMOABC_OK ? 0 : 1;
+}
+EOF_CXX
+c++ -std=c++17 -Wall -Wextra -Werror -I"$prefix/usr/include" "$prefix/plan.cpp" \
+    -L"$prefix/usr/lib" -limoabc-collision -limoabc $(pkg-config --libs ccd) -lm \
+    -o "$prefix/plan_cxx"
+"$prefix/plan_cxx"
 cmake -S examples/cmake-consumer -B "$prefix/cmake-build" -DCMAKE_PREFIX_PATH="$prefix/usr" >/dev/null
 cmake --build "$prefix/cmake-build" >/dev/null
 "$prefix/cmake-build/plan_minimal" | grep -q knee
 # DESTDIR stages without changing the prefix written into the files.
 make --no-print-directory install PREFIX=/usr/local DESTDIR="$prefix/stage" >/dev/null
 grep -q '^prefix=/usr/local$' "$prefix/stage/usr/local/lib/pkgconfig/imoabc.pc"
-echo "install check: pkg-config and CMake consumers built and ran"
+echo "install check: pkg-config, C++ and CMake consumers built and ran"

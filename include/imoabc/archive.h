@@ -19,6 +19,10 @@
 #include "imoabc/path.h"
 #include "imoabc/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct {
     imoabc_path_t *slots;  /* caller storage, capacity + 1 paths */
     int32_t capacity;      /* maximum members */
@@ -48,5 +52,9 @@ imoabc_status_t imoabc_archive_offer(imoabc_archive_t *ar, const imoabc_path_t *
 /* Indices of the members with the largest length and the largest safety. */
 imoabc_status_t imoabc_archive_extremes(const imoabc_archive_t *ar, int32_t *longest,
                                         int32_t *least_safe);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* IMOABC_ARCHIVE_H */

@@ -57,6 +57,10 @@
 #include "imoabc/path.h"
 #include "imoabc/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Cost heuristic. */
 #define IMOABC_BOA_H_DIJKSTRA 0 /* exact backward Dijkstra on cost (default) */
 #define IMOABC_BOA_H_ZERO 1     /* zero: no preprocessing, more expansions */
@@ -222,5 +226,9 @@ imoabc_status_t imoabc_boa_solution_path(const imoabc_boa_t *boa, int32_t index,
  * or a path beyond IMOABC_MAX_PATH_POINTS), COLLISION. */
 imoabc_status_t imoabc_boa_front(const imoabc_boa_t *boa, imoabc_path_t *paths, int32_t cap,
                                  int32_t *count);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* IMOABC_BOA_H */

@@ -31,6 +31,10 @@
 #include "imoabc/path.h"
 #include "imoabc/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Bound on the candidate cells of one query (a body 256 cells on a side). */
 #ifndef IMOABC_COLLISION_MAX_CELLS
 #define IMOABC_COLLISION_MAX_CELLS 65536L
@@ -109,5 +113,9 @@ imoabc_status_t imoabc_collision_sweep(const imoabc_grid_t *grid, const imoabc_r
                                        double map_unit_m, double margin,
                                        const imoabc_collision_config_t *cfg,
                                        imoabc_sweep_result_t *out);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* IMOABC_COLLISION_H */

@@ -23,6 +23,10 @@
 #include "imoabc/path.h"
 #include "imoabc/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Entries of each planner's segment cache (a power of two). */
 #ifndef IMOABC_SEG_CACHE_ENTRIES
 #define IMOABC_SEG_CACHE_ENTRIES 4096u
@@ -122,5 +126,9 @@ void imoabc_front_record(imoabc_front_t *f, int32_t iteration);
  * recorded, else computed now), the record itself. Errors: INVAL. */
 imoabc_status_t imoabc_front_result(imoabc_front_t *f, int32_t iterations, int32_t recorded,
                                     imoabc_result_t *res);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* IMOABC_FRONT_H */

@@ -34,6 +34,10 @@
 #include "imoabc/config.h"
 #include "imoabc/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Accepted cell sizes and origins, map units: wide enough for any map a
  * robot uses (micrometres to kilometres per cell), narrow enough that no
  * length, area or squared distance can overflow. */
@@ -213,5 +217,9 @@ int32_t imoabc_grid_connected(const imoabc_grid_t *grid, imoabc_point_t a, imoab
 /* Map width and height in map units. */
 double imoabc_grid_world_width(const imoabc_grid_t *grid);
 double imoabc_grid_world_height(const imoabc_grid_t *grid);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* IMOABC_GRID_H */

@@ -29,6 +29,10 @@
 
 #include "imoabc/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* A planar pose: position in the caller's length unit, heading in radians,
  * counter-clockwise from +x, kept in (-pi, pi]. */
 typedef struct {
@@ -102,5 +106,9 @@ imoabc_status_t imoabc_kinematics_centroid_velocity(double theta_rad, double v, 
 
 /* theta wrapped into (-pi, pi]; non-finite input is returned unchanged. */
 double imoabc_angle_wrap(double theta_rad);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* IMOABC_KINEMATICS_H */

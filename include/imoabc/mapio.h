@@ -32,6 +32,10 @@
 #include "imoabc/path.h"
 #include "imoabc/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef enum {
     IMOABC_MAP_NATIVE = 1,
     IMOABC_MAP_ROS = 2,
@@ -117,5 +121,9 @@ const char *imoabc_map_unit_name(imoabc_map_format_t format);
 
 /* Format an error as "file:line: reason" (or "file: reason") into out. */
 void imoabc_map_error_format(const imoabc_map_error_t *err, char *out, int32_t out_len);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* IMOABC_MAPIO_H */

@@ -14,6 +14,10 @@
 #include "imoabc/path.h"
 #include "imoabc/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* 1 when nadir can normalise fronts of a task whose ideal length (|ST|) is
  * ideal_length (0 when not known yet): finite, length above ideal_length by
  * more than 1e-9 of it (and above 0), safety at least one cost quantum
@@ -57,5 +61,9 @@ imoabc_status_t imoabc_knee(const imoabc_objectives_t *pts, int32_t n,
  * Errors: INVAL (hv_best <= 0, non-finite values, or a result that
  * overflows; *rpi is then untouched). */
 imoabc_status_t imoabc_rpi(double hv_best, double hv, double *rpi);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* IMOABC_METRICS_H */

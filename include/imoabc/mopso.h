@@ -50,6 +50,10 @@
 #include "imoabc/rng.h"
 #include "imoabc/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct {
     /* ---- budget, shared with IMO-ABC (defaults in brackets) ---- */
     int32_t population;       /* particles, Ps [100] */
@@ -146,5 +150,9 @@ imoabc_phase_t imoabc_mopso_phase(const imoabc_mopso_t *ps);
 /* The archive so far, as IMO-ABC's result; count 0 while no particle has
  * been feasible. Valid until the next step or init. Errors: INVAL. */
 imoabc_status_t imoabc_mopso_result(imoabc_mopso_t *ps, imoabc_result_t *res);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* IMOABC_MOPSO_H */

@@ -40,6 +40,10 @@
 #include "imoabc/rng.h"
 #include "imoabc/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* How the initial population is drawn. */
 #define IMOABC_NSGA2_INIT_RANDOM 0 /* random feasible polylines (the source's random start) */
 #define IMOABC_NSGA2_INIT_RRT 1    /* one RRT path per individual */
@@ -125,5 +129,9 @@ imoabc_phase_t imoabc_nsga2_phase(const imoabc_nsga2_t *ga);
  * length, knee, Hv, iterations, evaluations, Hv history); valid until the
  * next step or init. Errors: INVAL. */
 imoabc_status_t imoabc_nsga2_result(imoabc_nsga2_t *ga, imoabc_result_t *res);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* IMOABC_NSGA2_H */

@@ -27,6 +27,10 @@
 #include "imoabc/grid.h"
 #include "imoabc/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct {
     double length; /* map units, lower is better */
     double safety; /* summed cell cost, lower is better */
@@ -135,5 +139,9 @@ double imoabc_path_length(const imoabc_path_t *path);
 /* Pareto dominance for minimisation: 1 when a is no worse in both objectives
  * and strictly better in one. */
 int32_t imoabc_dominates(const imoabc_objectives_t *a, const imoabc_objectives_t *b);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* IMOABC_PATH_H */

@@ -34,6 +34,10 @@
 #include "imoabc/rng.h"
 #include "imoabc/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Ablation switches (paper 4.4). */
 #define IMOABC_ABLATE_NH 0x1u /* no hybrid initialisation: random initial paths */
 #define IMOABC_ABLATE_NV 0x2u /* no variable-neighbourhood local search */
@@ -180,5 +184,9 @@ imoabc_phase_t imoabc_planner_phase(const imoabc_t *pl);
 
 /* The archive so far. Errors: INVAL (NULL), STATE (no successful init). */
 imoabc_status_t imoabc_planner_result(imoabc_t *pl, imoabc_result_t *res);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* IMOABC_PLANNER_H */

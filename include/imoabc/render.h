@@ -34,6 +34,10 @@
 #include "imoabc/path.h"
 #include "imoabc/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define IMOABC_RENDER_MIN_WIDTH_PX 320
 #define IMOABC_RENDER_MAX_DIM_PX 8192
 /* Default width of the programs' images (a two-column paper figure at 300 dpi
@@ -231,5 +235,9 @@ imoabc_status_t imoabc_render_read_paths_csv(const char *csv_path, imoabc_path_t
 imoabc_status_t imoabc_render_read_hv_csv(const char *csv_path, double *hv, int32_t cap,
                                           int32_t *runs, int32_t *iterations, char *err,
                                           size_t err_len);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* IMOABC_RENDER_H */

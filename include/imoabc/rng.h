@@ -9,6 +9,10 @@
 
 #include <stdint.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct {
     uint64_t state;
     uint64_t inc;
@@ -25,5 +29,9 @@ double imoabc_rng_uniform(imoabc_rng_t *rng);
 
 /* Uniform integer in [0, n) without modulo bias; returns 0 when n <= 1. */
 uint32_t imoabc_rng_below(imoabc_rng_t *rng, uint32_t n);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* IMOABC_RNG_H */

@@ -7,6 +7,10 @@
 #ifndef IMOABC_STATUS_H
 #define IMOABC_STATUS_H
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef enum {
     IMOABC_OK = 0,
     IMOABC_ERR_INVAL = -1,       /* a NULL pointer, NaN or out-of-range argument */
@@ -25,5 +29,9 @@ typedef enum {
 
 /* A short, static, human-readable description of a status. Never NULL. */
 const char *imoabc_status_str(imoabc_status_t status);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* IMOABC_STATUS_H */

@@ -45,6 +45,10 @@
 #include "imoabc/path.h"
 #include "imoabc/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct {
     double dt_s;              /* control period, > 0 [0.05] (20 Hz) */
     double map_unit_m;        /* metres per map unit, > 0 [0.01]: the paper's maps */
@@ -138,5 +142,9 @@ imoabc_status_t imoabc_tracker_set_command(imoabc_tracker_t *tr, double w1_rad_s
  * Errors: INVAL (NULL, non-finite pose), STATE (not initialised). */
 imoabc_status_t imoabc_tracker_update(imoabc_tracker_t *tr, const imoabc_pose_t *pose,
                                       imoabc_tracker_output_t *out);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* IMOABC_TRACKER_H */
