@@ -6,7 +6,11 @@ INSTALL_PROGRAMS = $(filter $(BUILD)/bin/imoabc-%,$(PROGRAMS))
 install: lib programs
 	install -d $(DESTDIR)$(PREFIX)/include/imoabc $(DESTDIR)$(PREFIX)/lib/pkgconfig \
 	    $(DESTDIR)$(PREFIX)/lib/cmake/imoabc $(DESTDIR)$(PREFIX)/bin
-	install -m 644 include/imoabc/*.h $(DESTDIR)$(PREFIX)/include/imoabc/
+	install -m 644 $(filter-out include/imoabc/config.h,$(wildcard include/imoabc/*.h)) \
+	    $(DESTDIR)$(PREFIX)/include/imoabc/
+	tools/freeze-config.sh "$(CC) $(CPPFLAGS) $(CFLAGS)" include/imoabc/config.h \
+	    $(DESTDIR)$(PREFIX)/include/imoabc/config.h
+	chmod 644 $(DESTDIR)$(PREFIX)/include/imoabc/config.h
 	install -m 644 $(LIB) $(DESTDIR)$(PREFIX)/lib/
 	install -m 644 $(BUILD)/libimoabc-render.a $(DESTDIR)$(PREFIX)/lib/
 	install -m 644 $(BUILD)/libimoabc-collision.a $(DESTDIR)$(PREFIX)/lib/

@@ -25,6 +25,15 @@ cc -std=c99 -Wall -Wextra -Werror -I"$prefix/usr/include" "$prefix/collide.c" \
     -L"$prefix/usr/lib" -limoabc-collision -limoabc $(pkg-config --libs ccd) -lm \
     -o "$prefix/collide"
 "$prefix/collide"
+# The installed config.h holds the capacities the library was built with:
+# a program that defines others would share structs of another layout
+# with the library (wrong results, no error), so it must not compile.
+if cc -std=c99 -DIMOABC_MAX_PATH_POINTS=256 -I"$prefix/usr/include" -c \
+        examples/plan_minimal.c -o "$prefix/mismatch.o" 2>"$prefix/mismatch.err"; then
+    echo "install check: a capacity other than the library's compiled" >&2
+    exit 1
+fi
+grep -q "IMOABC_MAX_PATH_POINTS differs from the installed library's" "$prefix/mismatch.err"
 # A C++ program links against the C library: the headers declare it
 # extern "C" (without, every call was an undefined C++ symbol).
 cat > "$prefix/plan.cpp" <<'EOF_CXX'

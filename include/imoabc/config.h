@@ -4,7 +4,10 @@
  * Every array the library uses has one of these bounds. Exceeding a bound at
  * run time is reported as IMOABC_ERR_CAPACITY, never silently truncated.
  * Override any of them with -D at build time; the static asserts in
- * src/core/capacity.c keep the combinations sane.
+ * src/core/capacity.c keep the combinations sane. They size structs the
+ * library shares with its callers, so a program must use the library's
+ * values: `make install` writes this header with the values the library
+ * was built with, and refuses others at compile time.
  */
 #ifndef IMOABC_CONFIG_H
 #define IMOABC_CONFIG_H
