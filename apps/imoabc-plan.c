@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "imoabc/boa.h"
 #include "imoabc/imoabc.h"
@@ -23,6 +24,9 @@
 
 #include "cli.h"
 #include "outputs.h"
+
+/* Longest output name, with room for the temporary suffix. */
+#define OUT_NAME_MAX 4200
 
 /* Exit codes: one per kind of failure, so scripts can tell them apart. */
 enum {
@@ -784,7 +788,7 @@ static void print_summary(const options_t *o, const world_t *w, const outcome_t 
 /* Remove the outputs of a run that failed part way: a half-written CSV
  * would read as a short result, and the files written before it belong to
  * a run that did not finish. */
-static void remove_outputs(const char *const *written, int n)
+static void remove_outputs(char (*written)[OUT_NAME_MAX], int n)
 {
     int k;
 
@@ -793,11 +797,14 @@ static void remove_outputs(const char *const *written, int n)
     }
 }
 
-/* The files the options ask for, all or none. Returns 0 or the exit code,
- * having said why. */
+/* The files the options ask for, all or none: each is written under a
+ * temporary name beside it, and only when every one is written are they
+ * renamed into place, so a failed run leaves the files that were there
+ * before as they were. Returns 0 or the exit code, having said why. */
 static int write_outputs(const options_t *o, const world_t *w, const outcome_t *out)
 {
-    const char *written[4];
+    char tmp[4][OUT_NAME_MAX];
+    const char *final[4];
     int n = 0;
     struct {
         const char *file;
@@ -811,32 +818,48 @@ static int write_outputs(const options_t *o, const world_t *w, const outcome_t *
     csv[1].write = write_paths_csv;
     csv[2].file = o->hv_csv;
     csv[2].write = write_hv_csv;
-    for (k = 0; k < 3; ++k) {
-        if (csv[k].file == NULL) {
+    for (k = 0; k < 4; ++k) {
+        const char *file = k < 3 ? csv[k].file : o->png;
+        if (file == NULL) {
             continue;
         }
-        written[n++] = csv[k].file;
+        if (snprintf(tmp[n], sizeof tmp[n], "%s.%ld.part", file, (long)getpid()) >=
+            (int)sizeof tmp[n]) {
+            remove_outputs(tmp, n);
+            return fail(EXIT_OUTPUT, "cannot write %s: name too long (no output kept)", file);
+        }
+        final[n] = file;
         errno = 0;
-        if (!csv[k].write(csv[k].file, out)) {
+        if (k < 3 && !csv[k].write(tmp[n], out)) {
             int why = errno != 0 ? errno : EIO;
-            remove_outputs(written, n);
-            return fail(EXIT_OUTPUT, "cannot write %s: %s (no output kept)", csv[k].file,
+            remove_outputs(tmp, n + 1);
+            return fail(EXIT_OUTPUT, "cannot write %s: %s (no output kept)", file,
                         strerror(why));
         }
+        if (k == 3) {
+            char err[256], title[160];
+            imoabc_status_t st;
+            snprintf(title, sizeof title, "%s - %s, %d Pareto paths", w->info.name,
+                     algo_label(o->algo), (int)out->count);
+            st = imoabc_render_plan_png(tmp[n], &w->grid, o->start, o->goal, out->paths,
+                                        out->count, out->knee, title,
+                                        imoabc_map_unit_name(w->info.format), o->png_width,
+                                        err, sizeof err);
+            if (st != IMOABC_OK) {
+                /* The PNG writer removes its own half-written file. */
+                remove_outputs(tmp, n);
+                return fail(st == IMOABC_ERR_IO ? EXIT_OUTPUT : EXIT_INTERNAL,
+                            "cannot render %s: %s (no output kept)", file, err);
+            }
+        }
+        ++n;
     }
-    if (o->png != NULL) {
-        char err[256], title[160];
-        imoabc_status_t st;
-        snprintf(title, sizeof title, "%s - %s, %d Pareto paths", w->info.name,
-                 algo_label(o->algo), (int)out->count);
-        st = imoabc_render_plan_png(o->png, &w->grid, o->start, o->goal, out->paths, out->count,
-                                    out->knee, title, imoabc_map_unit_name(w->info.format),
-                                    o->png_width, err, sizeof err);
-        if (st != IMOABC_OK) {
-            /* The PNG writer removes its own half-written file. */
-            remove_outputs(written, n);
-            return fail(st == IMOABC_ERR_IO ? EXIT_OUTPUT : EXIT_INTERNAL,
-                        "cannot render %s: %s (no output kept)", o->png, err);
+    for (k = 0; k < n; ++k) {
+        if (rename(tmp[k], final[k]) != 0) {
+            int why = errno;
+            remove_outputs(tmp + k, n - k);
+            return fail(EXIT_OUTPUT, "cannot write %s: %s (%d of %d outputs kept)", final[k],
+                        strerror(why), k, n);
         }
     }
     return 0;

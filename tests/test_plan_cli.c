@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <signal.h>
+#include <dirent.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -381,6 +382,31 @@ static void test_outputs_all_or_none(void **state)
     }
     assert_int_equal(access(kept, F_OK), -1);
     assert_int_equal(access(big, F_OK), -1);
+    /* "None" keeps what was there: a file of an earlier run survives a
+     * failed one untouched (it used to be removed), and no temporary is
+     * left beside it; a run that succeeds replaces it. */
+    write_text(kept, "OLD\n");
+    RUN("--map", map, "--front-csv", kept, "--png", IMOABC_TEST_WORK "/no-such-dir/x.png",
+        "--quiet");
+    assert_int_equal(rc, 9);
+    read_text(kept, now, sizeof now);
+    assert_string_equal(now, "OLD\n");
+    {
+        DIR *dir = opendir(IMOABC_TEST_WORK);
+        struct dirent *e;
+        assert_non_null(dir);
+        while ((e = readdir(dir)) != NULL) {
+            if (strstr(e->d_name, "cli-kept.csv.") != NULL) {
+                fail_msg("temporary %s left behind", e->d_name);
+            }
+        }
+        closedir(dir);
+    }
+    RUN("--map", map, "--front-csv", kept, "--quiet");
+    assert_int_equal(rc, 0);
+    read_text(kept, now, sizeof now);
+    assert_true(strncmp(now, "path,length,safety,knee\n", 24) == 0);
+    assert_int_equal(unlink(kept), 0);
 }
 
 /* A serpentine MovingAI map of 40 x 200 cells: walls every fourth row,
