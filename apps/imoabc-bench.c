@@ -41,7 +41,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <signal.h>
 #include <sys/mman.h>
+#if defined(__linux__)
+#include <sys/prctl.h>
+#endif
 #include <sys/stat.h>
 #include <sys/types.h>
 #include <sys/wait.h>
@@ -426,10 +430,19 @@ static int run_all(const bench_t *b, const job_t *jobs, int32_t njobs, record_t 
     if (nw <= 1) {
         worker(b, jobs, njobs, recs, 0, 1);
     } else {
+        pid_t parent = getpid();
         fflush(NULL);
         for (w = 0; w < nw; ++w) {
             pid[w] = fork();
             if (pid[w] == 0) {
+#if defined(__linux__)
+                /* A worker ends with its parent, killed by PID or not: its
+                 * results could go nowhere, and it would hold a core. */
+                (void)prctl(PR_SET_PDEATHSIG, SIGTERM);
+#endif
+                if (getppid() != parent) {
+                    _exit(1); /* the parent went before the line above */
+                }
                 worker(b, jobs, njobs, recs, w, nw);
                 _exit(0);
             }
@@ -483,10 +496,15 @@ static void free_records(record_t *recs, int32_t njobs)
 static int write_table(const bench_t *b, const imoabc_table_t *t, const char *name,
                        const char *title)
 {
-    imoabc_status_t st = imoabc_table_write_files(t, b->out, name, title);
+    imoabc_status_t st;
+
+    errno = 0;
+    st = imoabc_table_write_files(t, b->out, name, title);
     if (st != IMOABC_OK) {
-        fprintf(stderr, "imoabc-bench: cannot write %s/%s.md/.csv: %s\n", b->out, name,
-                imoabc_status_str(st));
+        /* errno tells a failed write from a failed open; the status alone
+         * says IO, whose text is about reading. */
+        fprintf(stderr, "imoabc-bench: cannot write %s/%s.md or %s/%s.csv: %s\n", b->out, name,
+                b->out, name, errno != 0 ? strerror(errno) : imoabc_status_str(st));
         return -1;
     }
     if (!b->quiet) {
@@ -1764,6 +1782,20 @@ int main(int argc, char **argv)
             break;
         }
         b.nmaps++;
+    }
+    for (i = 0; rc == 0 && i < b.nmaps; ++i) {
+        /* A map's name is part of its output files (convergence-NAME.md)
+         * and labels its rows: two of one name would overwrite each other. */
+        int32_t j;
+        for (j = 0; j < i; ++j) {
+            if (strcmp(b.maps[i].info.name, b.maps[j].info.name) == 0) {
+                fprintf(stderr, "imoabc-bench: %s and %s are both named '%s': their outputs "
+                                "would overwrite each other (give one a 'name' line)\n",
+                        b.maps[j].path, b.maps[i].path, b.maps[i].info.name);
+                rc = EXIT_USAGE;
+                break;
+            }
+        }
     }
     if (rc == 0 && mkdir(b.out, 0777) != 0 && errno != EEXIST) {
         fprintf(stderr, "imoabc-bench: cannot create %s: %s\n", b.out, strerror(errno));

@@ -9,13 +9,16 @@
 #include <stdint.h>
 #include <cmocka.h>
 
+#include <dirent.h>
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/types.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "bench/stats.h"
@@ -635,6 +638,132 @@ static void test_program(void **state)
         remove(file);
         remove(slash_map);
     }
+    /* Two maps of one name (the file stem without a name line): their
+     * outputs would overwrite each other, so usage, 2, before any run or
+     * file (no --out directory is made). */
+    {
+        char da[64], db[64], ma[96], mb[96], out[64];
+        FILE *f;
+        const char *twins[] = {IMOABC_BENCH_BIN, "convergence", "--runs", "1", "--iters", "1",
+                               "--quiet", "--out", out, ma, mb, NULL};
+        snprintf(da, sizeof da, "test_bench_a_%ld", (long)getpid());
+        snprintf(db, sizeof db, "test_bench_b_%ld", (long)getpid());
+        snprintf(ma, sizeof ma, "%s/room.map", da);
+        snprintf(mb, sizeof mb, "%s/room.map", db);
+        snprintf(out, sizeof out, "test_bench_twins_%ld", (long)getpid());
+        assert_int_equal(mkdir(da, 0777), 0);
+        assert_int_equal(mkdir(db, 0777), 0);
+        f = fopen(ma, "w");
+        assert_non_null(f);
+        fputs("imoabc-map 1\nsize 100 100\nresolution 10\nstart 15 15\ngoal 85 85\n"
+              "nadir 200 10\n",
+              f);
+        fclose(f);
+        f = fopen(mb, "w");
+        assert_non_null(f);
+        fputs("imoabc-map 1\nsize 100 100\nresolution 10\nstart 15 85\ngoal 85 15\n"
+              "nadir 200 10\n",
+              f);
+        fclose(f);
+        assert_int_equal(run_bench(twins), 2);
+        assert_int_equal(access(out, F_OK), -1);
+        remove(ma);
+        remove(mb);
+        rmdir(da);
+        rmdir(db);
+    }
+}
+
+static void nap_ms(long ms)
+{
+    struct timespec ts;
+    ts.tv_sec = ms / 1000;
+    ts.tv_nsec = (ms % 1000) * 1000000L;
+    (void)nanosleep(&ts, NULL);
+}
+
+/* Parent PID and state letter of process pid from /proc; 0 when it is gone. */
+static int proc_stat(long pid, long *ppid, char *state)
+{
+    char path[64], line[512];
+    const char *close_paren;
+    FILE *f;
+    int ok = 0;
+
+    snprintf(path, sizeof path, "/proc/%ld/stat", pid);
+    f = fopen(path, "r");
+    if (f == NULL) {
+        return 0;
+    }
+    if (fgets(line, sizeof line, f) != NULL && (close_paren = strrchr(line, ')')) != NULL) {
+        ok = sscanf(close_paren + 2, "%c %ld", state, ppid) == 2;
+    }
+    fclose(f);
+    return ok;
+}
+
+/* Workers end with their parent when it is killed by its PID alone (no
+ * process-group signal, as a supervisor sends): they used to go on, owned
+ * by init, each holding a core with nowhere to report. */
+static void test_workers_end_with_parent(void **state)
+{
+    char out[64];
+    pid_t pid, workers[8];
+    int nworkers = 0, i, alive;
+    struct stat st;
+    const char *args[] = {IMOABC_BENCH_BIN, "taguchi", "--runs", "30", "--jobs", "2", "--quiet",
+                          "--out", out, "maps/map1.map", NULL};
+    (void)state;
+    if (stat(IMOABC_BENCH_BIN, &st) != 0) {
+        skip();
+    }
+    snprintf(out, sizeof out, "test_bench_orphans_%ld", (long)getpid());
+    fflush(NULL);
+    pid = fork();
+    if (pid == 0) {
+        FILE *devnull = freopen("/dev/null", "w", stderr);
+        (void)devnull;
+        execv(IMOABC_BENCH_BIN, (char *const *)args);
+        _exit(127);
+    }
+    assert_true(pid > 0);
+    /* Find its workers: the processes whose parent it is. */
+    for (i = 0; i < 100 && nworkers < 2; ++i) {
+        DIR *proc = opendir("/proc");
+        struct dirent *e;
+        nap_ms(20);
+        nworkers = 0;
+        assert_non_null(proc);
+        while ((e = readdir(proc)) != NULL && nworkers < 8) {
+            long ppid = 0, child = atol(e->d_name);
+            char state_c = 0;
+            if (child > 0 && proc_stat(child, &ppid, &state_c) && ppid == (long)pid) {
+                workers[nworkers++] = (pid_t)child;
+            }
+        }
+        closedir(proc);
+    }
+    assert_int_equal(nworkers, 2);
+    assert_int_equal(kill(pid, SIGKILL), 0);
+    assert_int_equal(waitpid(pid, NULL, 0), pid);
+    for (i = 0, alive = 1; i < 100 && alive; ++i) {
+        int k;
+        nap_ms(20);
+        alive = 0;
+        for (k = 0; k < nworkers; ++k) {
+            long ppid = 0;
+            char state_c = 0;
+            /* Gone, or a zombie nobody has reaped yet: ended either way. */
+            alive += proc_stat((long)workers[k], &ppid, &state_c) && state_c != 'Z';
+        }
+    }
+    if (alive) {
+        for (i = 0; i < nworkers; ++i) {
+            (void)kill(workers[i], SIGKILL);
+        }
+        fail_msg("%d worker(s) outlived their parent", alive);
+    }
+    rmdir(out);
 }
 
 int main(void)
@@ -656,6 +785,7 @@ int main(void)
         cmocka_unit_test(test_table_errors),
         cmocka_unit_test(test_table_files),
         cmocka_unit_test(test_program),
+        cmocka_unit_test(test_workers_end_with_parent),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
