@@ -217,6 +217,9 @@ static int rescaled_copy(const char *src, double res, const char *dst)
     if (out != NULL && fclose(out) != 0) {
         ok = 0;
     }
+    if (!ok) {
+        fprintf(stderr, "bench-core: cannot copy %s to %s (is --work a directory?)\n", src, dst);
+    }
     return ok;
 }
 
