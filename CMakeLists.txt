@@ -55,6 +55,8 @@ file(GLOB IMOABC_CORE_SRC CONFIGURE_DEPENDS src/core/*.c)
 file(GLOB IMOABC_MAPIO_SRC CONFIGURE_DEPENDS src/mapio/*.c)
 add_library(imoabc STATIC ${IMOABC_CORE_SRC} ${IMOABC_MAPIO_SRC})
 target_link_libraries(imoabc PUBLIC m)
+# A project that adds this tree with add_subdirectory gets the headers too.
+target_include_directories(imoabc PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
 
 # ---- rendering: OSMesa + libpng, mk/render.mk ----
 file(GLOB IMOABC_RENDER_SRC CONFIGURE_DEPENDS src/render/*.c)
@@ -92,7 +94,7 @@ add_custom_command(
   # lcm-gen leaves unchanged files alone; the outputs must look new to the build.
   COMMAND "${CMAKE_COMMAND}" -E touch ${IMOABC_LCM_GEN_C} ${IMOABC_LCM_GEN_H}
   DEPENDS ${IMOABC_LCM_TYPES}
-  WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}"
+  WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
   COMMENT "lcm-gen -c: C types of lcmtypes/*.lcm"
   VERBATIM)
 add_library(imoabc_lcm_gen OBJECT ${IMOABC_LCM_GEN_C} ${IMOABC_LCM_GEN_H})
@@ -117,10 +119,10 @@ if(IMOABC_JAVA_FOUND)
     OUTPUT "${IMOABC_TYPES_JAR}"
     COMMAND "${CMAKE_COMMAND}" "-DLCM_GEN=${IMOABC_LCM_GEN}" "-DJAVAC=${IMOABC_JAVAC}"
             "-DJAR=${IMOABC_JAR}" "-DCLASSPATH=${IMOABC_LCM_JAVA_CP}"
-            "-DTYPES_DIR=${CMAKE_SOURCE_DIR}/lcmtypes"
+            "-DTYPES_DIR=${CMAKE_CURRENT_SOURCE_DIR}/lcmtypes"
             "-DWORK_DIR=${CMAKE_BINARY_DIR}/gen/java" "-DJAR_FILE=${IMOABC_TYPES_JAR}"
-            -P "${CMAKE_SOURCE_DIR}/cmake/imoabc-lcm-jar.cmake"
-    DEPENDS ${IMOABC_LCM_TYPES} "${CMAKE_SOURCE_DIR}/cmake/imoabc-lcm-jar.cmake"
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/imoabc-lcm-jar.cmake"
+    DEPENDS ${IMOABC_LCM_TYPES} "${CMAKE_CURRENT_SOURCE_DIR}/cmake/imoabc-lcm-jar.cmake"
     COMMENT "lcm-gen -j, javac, jar: imoabc-types.jar"
     VERBATIM)
   add_custom_target(imoabc_types_jar ALL DEPENDS "${IMOABC_TYPES_JAR}")
@@ -161,13 +163,13 @@ file(GLOB IMOABC_BENCH_SRC CONFIGURE_DEPENDS src/bench/*.c)
 if(IMOABC_BENCH_SRC)
   add_library(imoabc_bench OBJECT ${IMOABC_BENCH_SRC})
 endif()
-if(EXISTS "${CMAKE_SOURCE_DIR}/apps/imoabc-bench.c" AND TARGET imoabc_bench)
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/apps/imoabc-bench.c" AND TARGET imoabc_bench)
   add_executable(imoabc-bench apps/imoabc-bench.c)
   target_link_libraries(imoabc-bench PRIVATE imoabc_bench imoabc_render imoabc)
   # The baselines are compiled in once their header and source have landed.
   foreach(baseline nsga2 mopso)
-    if(EXISTS "${CMAKE_SOURCE_DIR}/include/imoabc/${baseline}.h"
-       AND EXISTS "${CMAKE_SOURCE_DIR}/src/core/${baseline}.c")
+    if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/include/imoabc/${baseline}.h"
+       AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/core/${baseline}.c")
       string(TOUPPER ${baseline} upper)
       target_compile_definitions(imoabc-bench PRIVATE IMOABC_BENCH_HAVE_${upper})
     endif()
@@ -190,7 +192,7 @@ if(IMOABC_GNU_MAKE)
   endif()
   add_test(NAME cmake_matches_make
            COMMAND "${CMAKE_COMMAND}" "-DMAKE=${IMOABC_GNU_MAKE}" "-DCTEST=${CMAKE_CTEST_COMMAND}"
-                   "-DSOURCE_DIR=${CMAKE_SOURCE_DIR}" "-DBINARY_DIR=${CMAKE_BINARY_DIR}"
-                   "-DHAVE_JAR=${have_jar}" -P "${CMAKE_SOURCE_DIR}/cmake/imoabc-compare-make.cmake")
+                   "-DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}" "-DBINARY_DIR=${CMAKE_CURRENT_BINARY_DIR}"
+                   "-DHAVE_JAR=${have_jar}" -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/imoabc-compare-make.cmake")
   set_tests_properties(cmake_matches_make PROPERTIES TIMEOUT 120 LABELS build)
 endif()
