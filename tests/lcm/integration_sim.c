@@ -493,6 +493,73 @@ static void stand_in_close(stand_in_t *si)
     lcm_destroy(si->lc);
 }
 
+/* Answer request id with a Pareto set of one path of n points (x, y),
+ * following index follow (-1: none), or with no path when n is 0. */
+static void stand_in_answer(stand_in_t *si, int64_t id, double *x, double *y, int32_t n,
+                            double length, int32_t follow)
+{
+    imoabc_pareto_path_t path;
+    imoabc_pareto_set_t set;
+
+    memset(&set, 0, sizeof set);
+    memset(&path, 0, sizeof path);
+    path.num_points = n;
+    path.x = x;
+    path.y = y;
+    path.length = length;
+    set.num_paths = n > 0 ? 1 : 0;
+    set.paths = &path;
+    set.follow_index = follow;
+    set.status = n > 0 ? IMOABC_PARETO_SET_T_STATUS_DONE : IMOABC_PARETO_SET_T_STATUS_NO_PATH;
+    set.request_id = id;
+    assert_int_equal(imoabc_pareto_set_t_publish(si->lc, "IMOABC_PARETO_SET", &set), 0);
+}
+
+/* End a stand-in test: close si, stop imoabc-goal when it has not ended
+ * by itself (done 0) and the hub, both by PID. Asserts that it ended by
+ * itself, with exit code want. */
+static void stand_in_expect_exit(stand_in_t *si, pid_t hub, int done, int status, int want)
+{
+    stand_in_close(si);
+    if (!done) {
+        status = stop(si->goal, SIGTERM);
+    }
+    stop(hub, SIGTERM);
+    assert_true(done);
+    assert_true(WIFEXITED(status));
+    assert_int_equal(WEXITSTATUS(status), want);
+}
+
+/* Start a hub and imoabc-goal with args (see stand_in_start), its output
+ * in integration_TAG.log (the path into goal_log), and report the robot
+ * and the map until its first request comes. Returns the hub's PID. */
+static pid_t stand_in_begin(stand_in_t *si, const char *tag, const char *const *args,
+                            char *goal_log, size_t len)
+{
+    char url[64], hub_log[600];
+    pid_t hub;
+
+    snprintf(hub_log, sizeof hub_log, "%s/integration_%s.hub.log", g_dir, tag);
+    snprintf(goal_log, len, "%s/integration_%s.log", g_dir, tag);
+    hub = start_hub(url, sizeof url, hub_log);
+    stand_in_start(si, url, args, goal_log);
+    stand_in_until_requests(si, 1);
+    assert_int_equal(si->heard.n, 1);
+    return hub;
+}
+
+/* A map file text in the test directory, its path into path. */
+static void write_test_map(char *path, size_t len, const char *name, const char *text)
+{
+    FILE *f;
+
+    snprintf(path, len, "%s/%s", g_dir, name);
+    f = fopen(path, "w");
+    assert_non_null(f);
+    assert_true(fputs(text, f) >= 0);
+    assert_int_equal(fclose(f), 0);
+}
+
 /* With --map, imoabc-goal first asks only for a plan, checks which path
  * the body fits along, then asks the daemon to follow that path's index.
  * The second request must plan from the start the first set was planned
@@ -503,45 +570,22 @@ static void stand_in_close(stand_in_t *si)
  * the daemon and moves the robot between the two requests. */
 static void test_goal_follow_request_keeps_start(void **state)
 {
-    char url[64], hub_log[600], goal_log[600], map[600];
+    char goal_log[600], map[600];
     double x[2] = {101.0, 400.0}, y[2] = {250.5, 250.0};
     const char *args[5];
-    imoabc_pareto_path_t path;
-    imoabc_pareto_set_t set;
     stand_in_t si;
     pid_t hub;
-    FILE *f;
 
     (void)state;
     skip_without_hub();
-    snprintf(hub_log, sizeof hub_log, "%s/integration_keep.hub.log", g_dir);
-    snprintf(goal_log, sizeof goal_log, "%s/integration_keep.log", g_dir);
-    snprintf(map, sizeof map, "%s/integration_keep.map", g_dir);
-    f = fopen(map, "w");
-    assert_non_null(f);
-    fputs("imoabc-map 1\nname open\nsize 500 500\nresolution 10\nstart 100 250\n"
-          "goal 400 250\n",
-          f);
-    fclose(f);
-    hub = start_hub(url, sizeof url, hub_log);
+    write_test_map(map, sizeof map, "integration_keep.map",
+                   "imoabc-map 1\nname open\nsize 500 500\nresolution 10\nstart 100 250\n"
+                   "goal 400 250\n");
     args[0] = "--map"; args[1] = map; args[2] = "--timeout"; args[3] = "8"; args[4] = NULL;
-    stand_in_start(&si, url, args, goal_log);
-    stand_in_until_requests(&si, 1);
-    assert_int_equal(si.heard.n, 1);
+    hub = stand_in_begin(&si, "keep", args, goal_log, sizeof goal_log);
     /* Plan only, as asked: one path, along which the body fits. */
     assert_int_equal(si.heard.req[0].follow, IMOABC_PLAN_REQUEST_T_FOLLOW_NONE);
-    memset(&set, 0, sizeof set);
-    memset(&path, 0, sizeof path);
-    path.num_points = 2;
-    path.x = x;
-    path.y = y;
-    path.length = 300.0;
-    set.num_paths = 1;
-    set.paths = &path;
-    set.follow_index = -1;
-    set.status = IMOABC_PARETO_SET_T_STATUS_DONE;
-    set.request_id = si.heard.req[0].request_id;
-    assert_int_equal(imoabc_pareto_set_t_publish(si.lc, "IMOABC_PARETO_SET", &set), 0);
+    stand_in_answer(&si, si.heard.req[0].request_id, x, y, 2, 300.0, -1);
     /* Then the robot moves on. */
     si.rs.x = 130.0;
     si.rs.y = 262.0;
@@ -583,7 +627,7 @@ static int goal_ends_within(stand_in_t *si, int n, int *status)
  * with its id is its refusal. The test plays the daemon. */
 static void test_goal_ignores_others_refusals(void **state)
 {
-    char url[64], hub_log[600], goal_log[600];
+    char goal_log[600];
     const char *args[5];
     stand_in_t si;
     pid_t hub;
@@ -591,14 +635,9 @@ static void test_goal_ignores_others_refusals(void **state)
 
     (void)state;
     skip_without_hub();
-    snprintf(hub_log, sizeof hub_log, "%s/integration_others.hub.log", g_dir);
-    snprintf(goal_log, sizeof goal_log, "%s/integration_others.log", g_dir);
-    hub = start_hub(url, sizeof url, hub_log);
     args[0] = "--goal"; args[1] = "400,250"; args[2] = "--timeout"; args[3] = "10";
     args[4] = NULL;
-    stand_in_start(&si, url, args, goal_log);
-    stand_in_until_requests(&si, 1);
-    assert_int_equal(si.heard.n, 1);
+    hub = stand_in_begin(&si, "others", args, goal_log, sizeof goal_log);
     /* Under way; then someone's bad map is refused, stamped with our id. */
     si.st.request_id = si.heard.req[0].request_id;
     si.st.state = IMOABC_PLANNER_STATUS_T_STATE_FOLLOWING;
@@ -614,14 +653,7 @@ static void test_goal_ignores_others_refusals(void **state)
     si.st.channel = "IMOABC_PLAN_REQUEST";
     si.st.reason = "no collision-free path";
     done = goal_ends_within(&si, 30, &status);
-    stand_in_close(&si);
-    if (!done) {
-        status = stop(si.goal, SIGTERM);
-    }
-    stop(hub, SIGTERM);
-    assert_true(done);
-    assert_true(WIFEXITED(status));
-    assert_int_equal(WEXITSTATUS(status), 3);
+    stand_in_expect_exit(&si, hub, done, status, 3);
     assert_true(file_has(goal_log, "refused request"));
 }
 
@@ -630,38 +662,20 @@ static void test_goal_ignores_others_refusals(void **state)
  * and exit 4, since only rejection events counted as failures. */
 static void test_goal_no_path_fails_at_once(void **state)
 {
-    char url[64], hub_log[600], goal_log[600];
+    char goal_log[600];
     const char *args[5];
-    imoabc_pareto_set_t set;
     stand_in_t si;
     pid_t hub;
     int status = -1, done;
 
     (void)state;
     skip_without_hub();
-    snprintf(hub_log, sizeof hub_log, "%s/integration_nopath.hub.log", g_dir);
-    snprintf(goal_log, sizeof goal_log, "%s/integration_nopath.log", g_dir);
-    hub = start_hub(url, sizeof url, hub_log);
     args[0] = "--goal"; args[1] = "400,250"; args[2] = "--timeout"; args[3] = "20";
     args[4] = NULL;
-    stand_in_start(&si, url, args, goal_log);
-    stand_in_until_requests(&si, 1);
-    assert_int_equal(si.heard.n, 1);
-    memset(&set, 0, sizeof set);
-    set.num_paths = 0;
-    set.follow_index = -1;
-    set.status = IMOABC_PARETO_SET_T_STATUS_NO_PATH;
-    set.request_id = si.heard.req[0].request_id;
-    assert_int_equal(imoabc_pareto_set_t_publish(si.lc, "IMOABC_PARETO_SET", &set), 0);
+    hub = stand_in_begin(&si, "nopath", args, goal_log, sizeof goal_log);
+    stand_in_answer(&si, si.heard.req[0].request_id, NULL, NULL, 0, 0.0, -1);
     done = goal_ends_within(&si, 30, &status); /* 3 s, far below the timeout */
-    stand_in_close(&si);
-    if (!done) {
-        status = stop(si.goal, SIGTERM);
-    }
-    stop(hub, SIGTERM);
-    assert_true(done);
-    assert_true(WIFEXITED(status));
-    assert_int_equal(WEXITSTATUS(status), 3);
+    stand_in_expect_exit(&si, hub, done, status, 3);
     assert_true(file_has(goal_log, "found no path"));
 }
 
@@ -670,66 +684,30 @@ static void test_goal_no_path_fails_at_once(void **state)
  * request) and exits 3. It used to warn and let the robot drive on. */
 static void test_goal_stops_unfit_follow(void **state)
 {
-    char url[64], hub_log[600], goal_log[600], map[600];
+    char goal_log[600], map[600];
     double x1[3] = {100.0, 250.0, 400.0}, y1[3] = {250.0, 400.0, 250.0};
     double x2[2] = {100.0, 400.0}, y2[2] = {250.0, 250.0};
     const char *args[5];
-    imoabc_pareto_path_t path;
-    imoabc_pareto_set_t set;
     stand_in_t si;
     pid_t hub;
     int status = -1, done;
-    FILE *f;
 
     (void)state;
     skip_without_hub();
-    snprintf(hub_log, sizeof hub_log, "%s/integration_unfit.hub.log", g_dir);
-    snprintf(goal_log, sizeof goal_log, "%s/integration_unfit.log", g_dir);
-    snprintf(map, sizeof map, "%s/integration_unfit.map", g_dir);
-    f = fopen(map, "w");
-    assert_non_null(f);
-    fputs("imoabc-map 1\nname block\nsize 500 500\nresolution 10\nstart 100 250\n"
-          "goal 400 250\nrect 200 200 300 300\n",
-          f);
-    fclose(f);
-    hub = start_hub(url, sizeof url, hub_log);
+    write_test_map(map, sizeof map, "integration_unfit.map",
+                   "imoabc-map 1\nname block\nsize 500 500\nresolution 10\nstart 100 250\n"
+                   "goal 400 250\nrect 200 200 300 300\n");
     args[0] = "--map"; args[1] = map; args[2] = "--timeout"; args[3] = "20"; args[4] = NULL;
-    stand_in_start(&si, url, args, goal_log);
-    stand_in_until_requests(&si, 1);
-    assert_int_equal(si.heard.n, 1);
+    hub = stand_in_begin(&si, "unfit", args, goal_log, sizeof goal_log);
     /* First set: one path over the block, which the body fits along. */
-    memset(&set, 0, sizeof set);
-    memset(&path, 0, sizeof path);
-    path.num_points = 3;
-    path.x = x1;
-    path.y = y1;
-    path.length = 2.0 * hypot(150.0, 150.0);
-    set.num_paths = 1;
-    set.paths = &path;
-    set.follow_index = -1;
-    set.status = IMOABC_PARETO_SET_T_STATUS_DONE;
-    set.request_id = si.heard.req[0].request_id;
-    assert_int_equal(imoabc_pareto_set_t_publish(si.lc, "IMOABC_PARETO_SET", &set), 0);
+    stand_in_answer(&si, si.heard.req[0].request_id, x1, y1, 3, 2.0 * hypot(150.0, 150.0), -1);
     stand_in_until_requests(&si, 2);
     assert_int_equal(si.heard.n, 2);
     /* The follow request's set: another path, straight through the block. */
-    path.num_points = 2;
-    path.x = x2;
-    path.y = y2;
-    path.length = 300.0;
-    set.follow_index = 0;
-    set.request_id = si.heard.req[1].request_id;
-    assert_int_equal(imoabc_pareto_set_t_publish(si.lc, "IMOABC_PARETO_SET", &set), 0);
+    stand_in_answer(&si, si.heard.req[1].request_id, x2, y2, 2, 300.0, 0);
     done = goal_ends_within(&si, 30, &status);
     stand_in_until_requests(&si, 3);
-    stand_in_close(&si);
-    if (!done) {
-        status = stop(si.goal, SIGTERM);
-    }
-    stop(hub, SIGTERM);
-    assert_true(done);
-    assert_true(WIFEXITED(status));
-    assert_int_equal(WEXITSTATUS(status), 3);
+    stand_in_expect_exit(&si, hub, done, status, 3);
     assert_true(file_has(goal_log, "stopping the robot"));
     assert_int_equal(si.heard.n, 3);
     assert_int_equal(si.heard.req[2].follow, IMOABC_PLAN_REQUEST_T_FOLLOW_NONE);
@@ -741,39 +719,24 @@ static void test_goal_stops_unfit_follow(void **state)
  * maps' 0.01 m a unit, a tolerance of 3 m. */
 static void test_goal_checks_ros_units(void **state)
 {
-    char url[64], hub_log[600], goal_log[600], yaml[600], pgm[600];
+    char goal_log[600], yaml[600], pgm[600];
     const char *args[6];
     stand_in_t si;
     pid_t hub;
     int status = -1, done;
-    FILE *f;
 
     (void)state;
     skip_without_hub();
-    snprintf(hub_log, sizeof hub_log, "%s/integration_ros.hub.log", g_dir);
-    snprintf(goal_log, sizeof goal_log, "%s/integration_ros.log", g_dir);
-    snprintf(yaml, sizeof yaml, "%s/integration_ros.yaml", g_dir);
-    snprintf(pgm, sizeof pgm, "%s/integration_ros.pgm", g_dir);
-    f = fopen(yaml, "w");
-    assert_non_null(f);
-    fputs("image: integration_ros.pgm\nresolution: 0.5\norigin: [0.0, 0.0, 0.0]\n"
-          "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
-          f);
-    fclose(f);
-    f = fopen(pgm, "w");
-    assert_non_null(f);
-    fputs("P2\n4 4\n255\n254 254 254 254\n254 254 254 254\n254 254 254 254\n"
-          "254 254 254 254\n",
-          f);
-    fclose(f);
-    hub = start_hub(url, sizeof url, hub_log);
+    write_test_map(yaml, sizeof yaml, "integration_ros.yaml",
+                   "image: integration_ros.pgm\nresolution: 0.5\norigin: [0.0, 0.0, 0.0]\n"
+                   "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
+    write_test_map(pgm, sizeof pgm, "integration_ros.pgm",
+                   "P2\n4 4\n255\n254 254 254 254\n254 254 254 254\n254 254 254 254\n"
+                   "254 254 254 254\n");
     args[0] = "--map"; args[1] = yaml; args[2] = "--goal"; args[3] = "1.5,1.0";
     args[4] = "--no-fit"; args[5] = NULL;
-    stand_in_start(&si, url, args, goal_log);
-    si.rs.x = 0.5;
+    hub = stand_in_begin(&si, "ros", args, goal_log, sizeof goal_log);
     si.rs.y = 1.0;
-    stand_in_until_requests(&si, 1);
-    assert_int_equal(si.heard.n, 1);
     si.rs.x = 1.95; /* 0.45 m past the goal, reported before the daemon's word */
     {
         int k;
@@ -787,14 +750,7 @@ static void test_goal_checks_ros_units(void **state)
     si.st.state = IMOABC_PLANNER_STATUS_T_STATE_GOAL_REACHED;
     si.st.event = IMOABC_PLANNER_STATUS_T_EVENT_GOAL_REACHED;
     done = goal_ends_within(&si, 30, &status);
-    stand_in_close(&si);
-    if (!done) {
-        status = stop(si.goal, SIGTERM);
-    }
-    stop(hub, SIGTERM);
-    assert_true(done);
-    assert_true(WIFEXITED(status));
-    assert_int_equal(WEXITSTATUS(status), 3);
+    stand_in_expect_exit(&si, hub, done, status, 3);
     assert_true(file_has(goal_log, "0.45 units from it"));
 }
 
