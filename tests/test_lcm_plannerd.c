@@ -508,16 +508,16 @@ static void spin_for(fx_t *f, int ms, const imoabc_robot_state_t *s)
     }
 }
 
-/* The daemon follows request 77 from a robot standing at (20, 250). */
-static fx_t *fx_following(imoabc_plannerd_options_t *o, imoabc_robot_state_t *s, int8_t follow,
-                          int32_t follow_index)
+/* A daemon with options o follows request 77, of max_iterations (0: the
+ * request default's), from a robot standing at (20, 250). */
+static fx_t *fx_following_with(const imoabc_plannerd_options_t *o, imoabc_robot_state_t *s,
+                               int8_t follow, int32_t follow_index, int32_t max_iterations)
 {
     imoabc_plan_request_t r;
     imoabc_plannerd_stats_t st;
     fx_t *f;
     int len;
 
-    fx_options(o);
     f = fx_new(o);
     pub_map(f, &f->g, 1);
     memset(s, 0, sizeof *s);
@@ -528,11 +528,22 @@ static fx_t *fx_following(imoabc_plannerd_options_t *o, imoabc_robot_state_t *s,
     r.start_from_robot = 1;
     r.follow = follow;
     r.follow_index = follow_index;
+    if (max_iterations > 0) {
+        r.max_iterations = max_iterations;
+    }
     pub_req(f, &r);
     wait_sets(f, 1);
     imoabc_plannerd_stats(f->d, &st);
     assert_int_equal(st.state, IMOABC_PLANNER_STATUS_T_STATE_FOLLOWING);
     return f;
+}
+
+/* The same with the test's default options, into o. */
+static fx_t *fx_following(imoabc_plannerd_options_t *o, imoabc_robot_state_t *s, int8_t follow,
+                          int32_t follow_index)
+{
+    fx_options(o);
+    return fx_following_with(o, s, follow, follow_index, 0);
 }
 
 /* Someone else's bad input while a goal is followed: unreadable request
@@ -667,19 +678,7 @@ static void test_off_path_replans(void **state)
     /* The check off: the same jump replans nothing. */
     fx_options(&o);
     o.max_off_path_m = 0.0;
-    f = fx_new(&o);
-    pub_map(f, &f->g, 1);
-    s.x = 20.0;
-    s.y = 250.0;
-    spin_for(f, 40, &s);
-    {
-        imoabc_plan_request_t r;
-        lt_request_default(&r, 78);
-        r.start_from_robot = 1;
-        r.follow = IMOABC_PLAN_REQUEST_T_FOLLOW_KNEE;
-        pub_req(f, &r);
-    }
-    wait_sets(f, 1);
+    f = fx_following_with(&o, &s, IMOABC_PLAN_REQUEST_T_FOLLOW_KNEE, 0, 0);
     wheels = f->col.wheels_count;
     s.x = 60.0;
     s.y = 100.0;
@@ -698,7 +697,6 @@ static void test_off_path_replans(void **state)
 static void test_one_replan_while_off_path(void **state)
 {
     imoabc_plannerd_options_t o;
-    imoabc_plan_request_t r;
     imoabc_robot_state_t s;
     lt_grid_t g1;
     fx_t *f;
@@ -707,19 +705,9 @@ static void test_one_replan_while_off_path(void **state)
 
     fx_options(&o);
     o.max_iterations = 1000;
-    f = fx_new(&o);
-    pub_map(f, &f->g, 1);
-    memset(&s, 0, sizeof s);
-    s.x = 20.0;
-    s.y = 250.0;
-    spin_for(f, 40, &s);
-    lt_request_default(&r, 95);
-    r.start_from_robot = 1;
-    r.follow = IMOABC_PLAN_REQUEST_T_FOLLOW_INDEX;
-    r.follow_index = 1000; /* the last, safest path: far from (60, 240) */
-    r.max_iterations = 1000; /* the replan runs to its 300 ms budget: ticks fall inside */
-    pub_req(f, &r);
-    wait_sets(f, 1);
+    /* The last, safest path, far from (60, 240); 1000 iterations, so the
+     * replan runs to its 300 ms budget and control ticks fall inside. */
+    f = fx_following_with(&o, &s, IMOABC_PLAN_REQUEST_T_FOLLOW_INDEX, 1000, 1000);
     assert_int_equal(lt_grid_make(&g1, 1), 0);
     s.x = 60.0;
     s.y = 240.0;
@@ -752,17 +740,7 @@ static void test_stops_keep_the_acceleration_limit(void **state)
         fx_options(&o);
         o.robot.max_wheel_accel_rad_s2 = 60.0;
         step = o.robot.max_wheel_accel_rad_s2 / o.control_rate_hz;
-        f = fx_new(&o);
-        pub_map(f, &f->g, 1);
-        memset(&s, 0, sizeof s);
-        s.x = 20.0;
-        s.y = 250.0;
-        spin_for(f, 40, &s);
-        lt_request_default(&r, 90);
-        r.start_from_robot = 1;
-        r.follow = IMOABC_PLAN_REQUEST_T_FOLLOW_KNEE;
-        pub_req(f, &r);
-        wait_sets(f, 1);
+        f = fx_following_with(&o, &s, IMOABC_PLAN_REQUEST_T_FOLLOW_KNEE, 0, 0);
         spin_for(f, 300, &s); /* speeding up: the stand-in robot stays put */
         assert_true(fabs(f->col.last_wheels.w1) + fabs(f->col.last_wheels.w2) > 4.0 * step);
         if (phase == 0) {
