@@ -514,10 +514,10 @@ static void test_table_files(void **state)
 
 /* Run the bench with argv (NULL-terminated), output silenced; its exit
  * code, or -1. The child is waited for by its PID. */
-static int run_bench(const char *const *args)
+/* Start the bench with argv, its stderr silenced; its PID. */
+static pid_t spawn_bench(const char *const *args)
 {
     pid_t pid;
-    int status = 0;
 
     fflush(NULL);
     pid = fork();
@@ -527,6 +527,14 @@ static int run_bench(const char *const *args)
         execv(IMOABC_BENCH_BIN, (char *const *)args);
         _exit(127);
     }
+    return pid;
+}
+
+static int run_bench(const char *const *args)
+{
+    pid_t pid = spawn_bench(args);
+    int status = 0;
+
     if (pid < 0 || waitpid(pid, &status, 0) != pid || !WIFEXITED(status)) {
         return -1;
     }
@@ -718,14 +726,7 @@ static void test_workers_end_with_parent(void **state)
         skip();
     }
     snprintf(out, sizeof out, "test_bench_orphans_%ld", (long)getpid());
-    fflush(NULL);
-    pid = fork();
-    if (pid == 0) {
-        FILE *devnull = freopen("/dev/null", "w", stderr);
-        (void)devnull;
-        execv(IMOABC_BENCH_BIN, (char *const *)args);
-        _exit(127);
-    }
+    pid = spawn_bench(args);
     assert_true(pid > 0);
     /* Find its workers: the processes whose parent it is. */
     for (i = 0; i < 100 && nworkers < 2; ++i) {
