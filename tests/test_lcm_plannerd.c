@@ -596,6 +596,20 @@ static void test_refusals_leave_the_goal(void **state)
     fx_free(f);
 }
 
+
+/* The robot reports at (x, y): the next set, the one after the first sets,
+ * must be a replan that starts there. */
+static void expect_replan_from(fx_t *f, imoabc_robot_state_t *s, int sets, double x, double y)
+{
+    s->x = x;
+    s->y = y;
+    spin_for(f, 60, s);
+    wait_sets(f, sets + 1);
+    assert_int_equal(f->col.last_set->replan, 1);
+    assert_true(f->col.last_set->num_paths >= 1);
+    assert_true(fabs(f->col.last_set->paths[0].x[0] - x) < 1e-9);
+    assert_true(fabs(f->col.last_set->paths[0].y[0] - y) < 1e-9);
+}
 /* A replan starts from where the robot is. With its state gone stale the
  * daemon does not know that, so the replan waits for a fresh state, then
  * plans from it; and a goal followed by index follows the new set's knee,
@@ -624,15 +638,8 @@ static void test_replan_rules(void **state)
     assert_int_equal(f->col.pareto_count, sets);
     assert_int_equal(f->col.replans, 0);
     /* The robot reports again, somewhere else. */
-    s.x = 60.0;
-    s.y = 240.0;
-    spin_for(f, 50, &s);
-    wait_sets(f, sets + 1);
+    expect_replan_from(f, &s, sets, 60.0, 240.0);
     assert_int_equal(f->col.replans, 1);
-    assert_int_equal(f->col.last_set->replan, 1);
-    assert_true(f->col.last_set->num_paths >= 1);
-    assert_true(fabs(f->col.last_set->paths[0].x[0] - 60.0) < 1e-9);
-    assert_true(fabs(f->col.last_set->paths[0].y[0] - 240.0) < 1e-9);
     assert_true(f->col.last_set->knee_index != f->col.last_set->num_paths - 1);
     assert_int_equal(f->col.last_set->follow_index, f->col.last_set->knee_index);
     lt_grid_free(&g1);
@@ -659,15 +666,8 @@ static void test_off_path_replans(void **state)
     spin_for(f, 200, &s); /* on its path's first point */
     assert_int_equal(f->col.replans, 0);
     assert_int_equal(f->col.pareto_count, sets);
-    s.x = 60.0;
-    s.y = 100.0;
-    spin_for(f, 60, &s);
-    wait_sets(f, sets + 1);
+    expect_replan_from(f, &s, sets, 60.0, 100.0);
     assert_int_equal(f->col.replans, 1);
-    assert_int_equal(f->col.last_set->replan, 1);
-    assert_true(f->col.last_set->num_paths >= 1);
-    assert_true(fabs(f->col.last_set->paths[0].x[0] - 60.0) < 1e-9);
-    assert_true(fabs(f->col.last_set->paths[0].y[0] - 100.0) < 1e-9);
     imoabc_plannerd_stats(f->d, &st);
     assert_int_equal(st.state, IMOABC_PLANNER_STATUS_T_STATE_FOLLOWING);
     /* Following the new path from there: no further replan. */
