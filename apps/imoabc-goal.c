@@ -71,6 +71,7 @@ typedef struct {
     int fit;             /* choose a path the body fits along */
     double fit_margin_m; /* body growth in the fit check, metres */
     double map_unit_m;   /* 0: by map format */
+    imoabc_map_format_t map_format; /* of --map, as probed once; 0 when unknown */
     imoabc_robot_t robot;
     int quiet;
 } goal_opts_t;
@@ -222,23 +223,29 @@ static int parse_args(int argc, char **argv, goal_opts_t *o)
             return -1;
         }
     }
-    if (!o->has_goal && o->map_path != NULL) {
+    if (o->map_path != NULL) {
+        /* Probed once: a raster map's probe reads every pixel. Its format
+         * gives the unit; without --goal the map must give the goal. */
         imoabc_map_info_t info;
         imoabc_map_error_t err;
         char msg[512];
         memset(&info, 0, sizeof info);
-        if (imoabc_map_probe(o->map_path, &info, &err) != IMOABC_OK) {
+        if (imoabc_map_probe(o->map_path, &info, &err) == IMOABC_OK) {
+            o->map_format = info.format;
+        } else if (!o->has_goal) {
             imoabc_map_error_format(&err, msg, (int32_t)sizeof msg);
             fprintf(stderr, "imoabc-goal: %s\n", msg);
             return -1;
         }
-        if (!info.has_goal) {
-            fprintf(stderr, "imoabc-goal: %s has no goal; give --goal X,Y\n", o->map_path);
-            return -1;
+        if (!o->has_goal) {
+            if (!info.has_goal) {
+                fprintf(stderr, "imoabc-goal: %s has no goal; give --goal X,Y\n", o->map_path);
+                return -1;
+            }
+            o->goal_x = info.goal.x;
+            o->goal_y = info.goal.y;
+            o->has_goal = 1;
         }
-        o->goal_x = info.goal.x;
-        o->goal_y = info.goal.y;
-        o->has_goal = 1;
     }
     if (!o->has_goal) {
         fprintf(stderr, "imoabc-goal: give --goal X,Y or --map FILE (see --help)\n");
@@ -289,17 +296,10 @@ static int load_grid(goal_t *g)
  * without the footprint check. */
 static double unit_scale(const goal_opts_t *o)
 {
-    imoabc_map_info_t info;
-
     if (o->map_unit_m > 0.0) {
         return o->map_unit_m;
     }
-    memset(&info, 0, sizeof info);
-    if (o->map_path != NULL && imoabc_map_probe(o->map_path, &info, NULL) == IMOABC_OK &&
-        info.format == IMOABC_MAP_ROS) {
-        return 1.0;
-    }
-    return 0.01;
+    return o->map_format == IMOABC_MAP_ROS ? 1.0 : 0.01;
 }
 
 /* 1 when the body fits along p (starting from the robot's heading). */
