@@ -8,6 +8,7 @@
 #include <stdint.h>
 
 #include "imoabc/grid.h"
+#include "imoabc/path.h"
 
 #define IMOABC_PI 3.14159265358979323846
 
@@ -46,5 +47,10 @@ static inline int32_t imoabc_grid_holds(const imoabc_grid_t *g, double x, double
  * size (the map rectangle is closed). The caller checks that the point is
  * inside. */
 int32_t imoabc_touch_free(const imoabc_grid_t *grid, double gx, double gy);
+
+/* imoabc_segment_trace by the exact cell walk alone, never the fast walk
+ * (src/core/fast_walk.c): the reference its tests compare it with. */
+imoabc_status_t imoabc_segment_trace_exact(const imoabc_grid_t *grid, imoabc_point_t a,
+                                           imoabc_point_t b, imoabc_trace_t *out);
 
 #endif

@@ -13,6 +13,8 @@
  *   - whether the segment crosses the cell's interior (sub-length > eps), in
  *     which case the cell's cost is charged; an axis-parallel segment lying
  *     along a grid line is charged the worse of the two cells it separates.
+ * A diagonal segment usually goes through the fast walk (fast_walk.c),
+ * which gives this walk's answer without its branch per cell, or declines.
  * Costs are quantised to multiples of 2^-20 by imoabc_grid_finalize, so
  * these double sums are exact: a path's safety does not depend on the order
  * of its additions, and equal paths have bit-equal objectives.
@@ -22,6 +24,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "core/fast_walk.h"
 #include "core/internal.h"
 
 #define MIN2(a, b) ((a) < (b) ? (a) : (b))
@@ -183,9 +186,11 @@ static int32_t edge_offset(double v, int32_t cell_v, int32_t n, int32_t stride)
     return 0;
 }
 
-/* One pass over the cells of segment a-b; cost only when want_cost. */
+/* One pass over the cells of segment a-b; cost only when want_cost. The
+ * fast walk answers first where it can (allow_fast), with the same result
+ * (src/core/fast_walk.c). */
 static imoabc_status_t trace(const imoabc_grid_t *grid, imoabc_point_t a, imoabc_point_t b,
-                             int32_t want_cost, imoabc_trace_t *out)
+                             int32_t want_cost, int32_t allow_fast, imoabc_trace_t *out)
 {
     seg_t s;
     double bx, by, tmx, tmy, tdx, tdy, t, inv, sum = 0.0;
@@ -215,6 +220,9 @@ static imoabc_status_t trace(const imoabc_grid_t *grid, imoabc_point_t a, imoabc
             return IMOABC_ERR_INVAL;
         }
         out->collides = 1;
+        return IMOABC_OK;
+    }
+    if (allow_fast && imoabc_fast_walk(grid, s.ax, s.ay, bx, by, out)) {
         return IMOABC_OK;
     }
     s.dx = bx - s.ax;
@@ -304,7 +312,13 @@ static imoabc_status_t trace(const imoabc_grid_t *grid, imoabc_point_t a, imoabc
 imoabc_status_t imoabc_segment_trace(const imoabc_grid_t *grid, imoabc_point_t a,
                                      imoabc_point_t b, imoabc_trace_t *out)
 {
-    return trace(grid, a, b, 1, out);
+    return trace(grid, a, b, 1, 1, out);
+}
+
+imoabc_status_t imoabc_segment_trace_exact(const imoabc_grid_t *grid, imoabc_point_t a,
+                                           imoabc_point_t b, imoabc_trace_t *out)
+{
+    return trace(grid, a, b, 1, 0, out);
 }
 
 /* Radius (grid units) of a disc around grid point (gx, gy), inside the
@@ -379,7 +393,7 @@ int32_t imoabc_segment_free(const imoabc_grid_t *grid, imoabc_point_t a, imoabc_
         p.x = a.x + (b.x - a.x) * (done / len);
         p.y = a.y + (b.y - a.y) * (done / len);
     }
-    if (trace(grid, p, b, 0, &tr) != IMOABC_OK) {
+    if (trace(grid, p, b, 0, 1, &tr) != IMOABC_OK) {
         return 0;
     }
     return !tr.collides;
@@ -444,7 +458,7 @@ static imoabc_status_t trace_cached(const imoabc_grid_t *grid, imoabc_point_t a,
     imoabc_status_t st;
 
     if (cache == NULL) {
-        return trace(grid, a, b, 1, tr);
+        return trace(grid, a, b, 1, 1, tr);
     }
     e = cache_slot(cache, a, b);
     if (e->used && e->ax == a.x && e->ay == a.y && e->bx == b.x && e->by == b.y) {
@@ -462,7 +476,7 @@ static imoabc_status_t trace_cached(const imoabc_grid_t *grid, imoabc_point_t a,
         return IMOABC_OK;
     }
     cache->misses += 1;
-    st = trace(grid, a, b, 1, tr);
+    st = trace(grid, a, b, 1, 1, tr);
     if (st == IMOABC_OK) {
         e->ax = a.x;
         e->ay = a.y;

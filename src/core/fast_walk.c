@@ -1,0 +1,202 @@
+/*
+ * fast_walk.c - the exact cell walk's answer for a diagonal segment,
+ * without its branch per cell.
+ *
+ * The cell walk (path.c) branches on which grid line comes next, a coin
+ * toss on a diagonal segment that costs a mispredicted branch every other
+ * cell; in the planner's local search that branch was most of the walk's
+ * time. For a diagonal segment on a grid whose margin is the touch
+ * tolerance (a point robot, or a robot radius of whole cells) this walk
+ * takes the same steps with no such branch: it follows the difference of
+ * the next column and row crossing times in 2^-40 fixed point, where
+ * choosing the next line is a sign and a mask. Away from close calls it
+ * gives the cell walk's answer, bit for bit:
+ *   - every choice it makes is decided by far more than the rounding of
+ *     either walk, so it visits the cell walk's cells, and sums their costs
+ *     in the same order;
+ *   - every visited cell is crossed by more than the tolerance, so the cell
+ *     walk charges it too;
+ *   - a straight segment comes within the margin of a cell it does not
+ *     cross only at one of its ends, or near a grid corner whose two lines
+ *     it crosses at nearly the same time: crossing times t and u put the
+ *     corner |t - u| |dx dy| / len >= |t - u| / (tdx + tdy) from the line
+ *     (grid units, tdx = 1 / |dx|). So with both ends clear of the grid
+ *     lines and no two crossings close, the cell walk's touch test fails
+ *     exactly where a visited cell is blocked. An end exactly on a grid
+ *     corner (a map's start and goal often are) counts as a crossing of
+ *     both lines at t = 0 or 1 and touches the four cells around it.
+ * Anything else (an end near a line, two crossings within gap_t, a segment
+ * spanning under 1 / FAST_MAX_TD of a cell on an axis, a larger margin) is
+ * declined, and the cell walk answers. tests/test_fast_walk.c compares the
+ * two on segments of every kind.
+ */
+#include "core/fast_walk.h"
+
+#include <math.h>
+
+#include "core/internal.h"
+
+#define FAST_ONE 1099511627776.0 /* 2^40: fixed-point unit of t in [0, 1] */
+/* Crossing-time steps up to 64 keep every fixed-point time below 2^47. */
+#define FAST_MAX_TD 64.0
+#define FAST_NEVER ((int64_t)1 << 50) /* the next crossing of an axis with no steps */
+
+/* How a segment's end lies, from its offsets fx, fy in its cell. */
+enum { FAST_END_NO, FAST_END_CLEAR, FAST_END_CORNER };
+
+/* FAST_END_CLEAR when the end lies at least d from every grid line,
+ * FAST_END_CORNER when it lies exactly on a grid corner, else FAST_END_NO. */
+static int32_t end_kind(double fx, double fy, double d)
+{
+    if (fx == 0.0 && fy == 0.0) {
+        return FAST_END_CORNER;
+    }
+    return fx >= d && fx <= 1.0 - d && fy >= d && fy <= 1.0 - d ? FAST_END_CLEAR : FAST_END_NO;
+}
+
+/* A segment set up for the walk: its first cell, steps and crossing times
+ * (t in units of 2^-40). */
+typedef struct {
+    int32_t cell, sx, row, nx, ny;
+    int64_t tx0, ty0, dtx, dty, gap;
+} fast_seg_t;
+
+enum { FAST_DECLINE, FAST_DECIDED, FAST_WALK };
+
+/* Set segment (ax, ay)-(bx, by) up in *f: FAST_WALK; FAST_DECIDED when an
+ * end on a grid corner already collides (*out says so); FAST_DECLINE when
+ * the cell walk must answer. */
+static int32_t set_up(const imoabc_grid_t *g, double ax, double ay, double bx, double by,
+                      fast_seg_t *f, imoabc_trace_t *out)
+{
+    const double dx = bx - ax, dy = by - ay, adx = fabs(dx), ady = fabs(dy);
+    /* Both ends are on the map, so coordinates are > -1: truncation is
+     * floor (a coordinate a hair below 0 gives an offset below 0, which is
+     * not clear). */
+    const int32_t ix = (int32_t)ax, iy = (int32_t)ay, jx = (int32_t)bx, jy = (int32_t)by;
+    int32_t ea, eb, cx, cy;
+    double r, tdx, tdy;
+
+    /* Axis-parallel or nearly (edge rules, fixed-point range), a robot
+     * margin beyond the tolerance (the touch test looks past the visited
+     * cells), or one column (no diagonal steps; the step count in walk()
+     * needs a column step and a row step that differ). */
+    if (!(adx * FAST_MAX_TD >= 1.0 && ady * FAST_MAX_TD >= 1.0) ||
+        g->margin > IMOABC_TOUCH_EPS || g->width < 2) {
+        return FAST_DECLINE;
+    }
+    ea = end_kind(ax - (double)ix, ay - (double)iy, 2.0 * g->margin);
+    eb = end_kind(bx - (double)jx, by - (double)jy, 2.0 * g->margin);
+    if (ea == FAST_END_NO || eb == FAST_END_NO) {
+        return FAST_DECLINE;
+    }
+    if ((ea == FAST_END_CORNER && !imoabc_touch_free(g, ax, ay)) ||
+        (eb == FAST_END_CORNER && !imoabc_touch_free(g, bx, by))) {
+        out->collides = 1; /* the cell walk's first or last cell test */
+        return FAST_DECIDED;
+    }
+    f->sx = dx > 0.0 ? 1 : -1;
+    f->row = (dy > 0.0 ? 1 : -1) * g->width;
+    /* A corner start enters the cell in the direction of travel, a corner
+     * end lies in the cell it is reached from (path.c's start_index and
+     * end_index). The map's far edges are corners too, so the cells stay
+     * on the map. */
+    cx = ix - (ea == FAST_END_CORNER && dx < 0.0);
+    cy = iy - (ea == FAST_END_CORNER && dy < 0.0);
+    f->nx = (jx - (eb == FAST_END_CORNER && dx > 0.0) - cx) * f->sx;
+    f->ny = (jy - (eb == FAST_END_CORNER && dy > 0.0) - cy) * (dy > 0.0 ? 1 : -1);
+    f->nx = f->nx > 0 ? f->nx : 0;
+    f->ny = f->ny > 0 ? f->ny : 0;
+    f->cell = cy * g->width + cx;
+    /* The set-up may round differently from the cell walk's (one division
+     * for both steps): the gap below is far wider than that. */
+    r = 1.0 / (adx * ady);
+    tdx = ady * r;
+    tdy = adx * r;
+    /* Close calls: a corner within 4 margins of the segment, or a cell
+     * crossed for under 4 margin / len (len exceeds |dx| and |dy|, so that
+     * is less). In fixed point the bound adds a unit per conversion and per
+     * step, and the set-up's rounding, which is far below a unit. */
+    f->gap = (int64_t)(4.0 * g->margin * (tdx + tdy) * FAST_ONE) + 4 * (int64_t)(f->nx + f->ny) +
+             16;
+    f->dtx = (int64_t)(tdx * FAST_ONE);
+    f->dty = (int64_t)(tdy * FAST_ONE);
+    f->tx0 = f->nx > 0 ? (int64_t)(((double)cx + (double)(dx > 0.0) - ax) * (double)f->sx * tdx *
+                                   FAST_ONE)
+                       : FAST_NEVER;
+    f->ty0 = f->ny > 0 ? (int64_t)(((double)cy + (double)(dy > 0.0) - ay) *
+                                   (dy > 0.0 ? 1.0 : -1.0) * tdy * FAST_ONE)
+                       : FAST_NEVER;
+    return FAST_WALK;
+}
+
+/* Walk set-up segment f into *out: 1, or 0 on a close call. */
+static int32_t walk(const imoabc_grid_t *g, const fast_seg_t *f, imoabc_trace_t *out)
+{
+    const uint16_t *near = g->near;
+    const float *cost = g->cost;
+    const int32_t n = f->nx + f->ny, first = f->cell, row = f->row, dcell = f->sx - f->row;
+    const int64_t gap = f->gap, dty = f->dty, dboth = f->dtx + f->dty;
+    const uint64_t gap2 = 2u * (uint64_t)gap;
+    /* The ends count as crossings at t = 0 and t = 1. */
+    uint64_t close = n > 0 && (f->tx0 < gap || f->ty0 < gap);
+    /* d = (next column crossing) - (next row crossing): a column step adds
+     * dtx to it, a row step takes dty off. */
+    int64_t d = f->tx0 - f->ty0, last;
+    int32_t cell = first, k, kx;
+    double sum = 0.0;
+
+    for (k = 0; k < n; ++k) {
+        /* mx is all ones when the column's line comes first (a tie goes to
+         * the row, as in the cell walk, and is a close call anyway). */
+        int64_t mx = -(int64_t)(d < 0);
+        /* After a close call the steps may be wrong, and may even leave
+         * the map: stop before reading the cell. */
+        if (close != 0u || (near[cell] & IMOABC_NEAR_SELF)) {
+            break; /* blocked: the answer, if the steps so far were right */
+        }
+        sum += (double)cost[cell];
+        close |= (uint64_t)(d + gap) < gap2; /* |d| < gap */
+        cell += row + (dcell & (int32_t)mx);
+        d += (dboth & mx) - dty;
+    }
+    /* Column steps taken: cell - first = kx sx + (k - kx) row. */
+    kx = (int32_t)(((int64_t)cell - first - (int64_t)k * row) / dcell);
+    if (close || kx > f->nx || k - kx > f->ny) {
+        return 0;
+    }
+    if (k < n || (near[cell] & IMOABC_NEAR_SELF)) {
+        out->collides = 1;
+        return 1;
+    }
+    /* The last crossing (the later of the last column and row ones) must
+     * lie a gap before the end, as the first one after the start. */
+    last = kx > 0 ? f->tx0 + (int64_t)(kx - 1) * f->dtx : 0;
+    if (k - kx > 0 && f->ty0 + (int64_t)(k - kx - 1) * dty > last) {
+        last = f->ty0 + (int64_t)(k - kx - 1) * dty;
+    }
+    if (kx != f->nx || (n > 0 && (int64_t)FAST_ONE - last < gap)) {
+        return 0;
+    }
+    out->cost = sum + (double)cost[cell];
+    out->cells = n + 1;
+    out->first_cell = first;
+    out->last_cell = cell;
+    out->first_cost = (double)cost[first];
+    return 1;
+}
+
+int32_t imoabc_fast_walk(const imoabc_grid_t *g, double ax, double ay, double bx, double by,
+                         imoabc_trace_t *out)
+{
+    fast_seg_t f;
+
+    switch (set_up(g, ax, ay, bx, by, &f, out)) {
+    case FAST_DECIDED:
+        return 1;
+    case FAST_WALK:
+        return walk(g, &f, out);
+    default:
+        return 0;
+    }
+}
