@@ -88,6 +88,11 @@ static void check_segment(const imoabc_grid_t *g, imoabc_point_t a, imoabc_point
     if (!imoabc_grid_holds(g, a.x, a.y) || !imoabc_grid_holds(g, b.x, b.y)) {
         return;
     }
+    /* Both walks test a segment's ends by the point rule (the local search
+     * relies on it, and tests no drawn point on its own). */
+    if (!imoabc_grid_point_free(g, a) || !imoabc_grid_point_free(g, b)) {
+        assert_int_equal(exact.collides, 1);
+    }
     t->tried += 1;
     memset(&fast, 0, sizeof fast);
     fast.first_cell = -1;

@@ -483,7 +483,11 @@ static int32_t move_point(const imoabc_ops_t *ops, imoabc_path_t *path,
 
     for (t = 0; t < tries; ++t) {
         imoabc_point_t q = imoabc_draw_in_disc(ops->rng, p, r);
-        if (!inside_map(ops, q) || !point_ok(ops, q)) {
+        /* No point_ok test first: the walks of both segments test q as an
+         * end by the same rule, and in the clearance disc q is rarely
+         * blocked (1 draw in 20 on Map2), so the test cost more than the
+         * walks it saved. */
+        if (!inside_map(ops, q)) {
             continue;
         }
         if (drawn_seg_free(ops, path->pt[i - 1], q, sums != NULL ? &in : NULL) &&
