@@ -160,22 +160,36 @@ static int32_t walk(const imoabc_grid_t *g, const fast_seg_t *f, imoabc_trace_t 
         cell += row + (dcell & (int32_t)mx);
         d += (dboth & mx) - dty;
     }
-    /* Column steps taken: cell - first = kx sx + (k - kx) row. */
-    kx = (int32_t)(((int64_t)cell - first - (int64_t)k * row) / dcell);
-    if (close || kx > f->nx || k - kx > f->ny) {
+    if (close) {
         return 0;
     }
-    if (k < n || (near[cell] & IMOABC_NEAR_SELF)) {
+    if (k < n) {
+        /* Stopped at a blocked cell: column steps so far, from
+         * cell - first = kx sx + (k - kx) row; the answer stands if neither
+         * axis took more steps than it has. */
+        kx = (int32_t)(((int64_t)cell - first - (int64_t)k * row) / dcell);
+        if (kx > f->nx || k - kx > f->ny) {
+            return 0;
+        }
+        out->collides = 1;
+        return 1;
+    }
+    /* All steps taken: they were the cell walk's when the walk ends in its
+     * last cell (with sx != row, one count of column steps gets there). */
+    if (cell != first + f->nx * f->sx + f->ny * row) {
+        return 0;
+    }
+    if (near[cell] & IMOABC_NEAR_SELF) {
         out->collides = 1;
         return 1;
     }
     /* The last crossing (the later of the last column and row ones) must
      * lie a gap before the end, as the first one after the start. */
-    last = kx > 0 ? f->tx0 + (int64_t)(kx - 1) * f->dtx : 0;
-    if (k - kx > 0 && f->ty0 + (int64_t)(k - kx - 1) * dty > last) {
-        last = f->ty0 + (int64_t)(k - kx - 1) * dty;
+    last = f->nx > 0 ? f->tx0 + (int64_t)(f->nx - 1) * f->dtx : 0;
+    if (f->ny > 0 && f->ty0 + (int64_t)(f->ny - 1) * dty > last) {
+        last = f->ty0 + (int64_t)(f->ny - 1) * dty;
     }
-    if (kx != f->nx || (n > 0 && (int64_t)FAST_ONE - last < gap)) {
+    if (n > 0 && (int64_t)FAST_ONE - last < gap) {
         return 0;
     }
     out->cost = sum + (double)cost[cell];
