@@ -117,7 +117,8 @@ static void check_segment(const imoabc_grid_t *g, imoabc_point_t a, imoabc_point
     }
 }
 
-/* A grid coordinate in [0, n]: uniform, on a grid line, or a hair from one. */
+/* A grid coordinate in [0, n]: uniform (kind 0), on a grid line (1), or a
+ * hair from one (2). */
 static double coord(imoabc_rng_t *rng, int32_t n, int32_t kind)
 {
     double v = imoabc_rng_uniform(rng) * (double)n;
@@ -134,8 +135,8 @@ static double coord(imoabc_rng_t *rng, int32_t n, int32_t kind)
     return v;
 }
 
-/* Segments of every kind on grid g: uniform ends; ends on grid corners;
- * ends a hair from grid lines; segments through a grid corner, exactly or
+/* Segments of every kind on grid g: uniform ends; ends on grid lines or
+ * corners; ends a hair from grid lines; segments through a grid corner, exactly or
  * by a hair; nearly axis-parallel ones; short ones; each `per_kind` times. */
 static void sweep(const imoabc_grid_t *g, uint64_t seed, int32_t per_kind, tally_t *by_kind)
 {
@@ -147,11 +148,13 @@ static void sweep(const imoabc_grid_t *g, uint64_t seed, int32_t per_kind, tally
         for (i = 0; i < per_kind; ++i) {
             double ax, ay, bx, by;
             if (kind <= 2) {
-                /* The start of this kind; the end too, or uniform. */
+                /* The start of this kind on one axis or both (on a line,
+                 * or at a corner); the end too, or uniform. */
                 int32_t end_kind = imoabc_rng_uniform(&rng) < 0.5 ? kind : 0;
+                int32_t both = imoabc_rng_uniform(&rng) < 0.5;
                 ax = coord(&rng, g->width, kind);
-                ay = coord(&rng, g->height, kind);
-                bx = coord(&rng, g->width, end_kind);
+                ay = coord(&rng, g->height, both ? kind : 0);
+                bx = coord(&rng, g->width, both ? end_kind : 0);
                 by = coord(&rng, g->height, end_kind);
             } else if (kind == 3) {
                 /* Through corner (vx, vy), or a hair beside it. */
@@ -205,7 +208,7 @@ static void test_agrees_point_robot(void **state)
         tally_t t[6];
         memset(t, 0, sizeof t);
         sweep(&g, 100u + (uint64_t)r, 4000, t);
-        /* Uniform ends and ends on grid corners: the fast walk's own cases. */
+        /* Uniform ends and ends on grid lines: the fast walk's own cases. */
         assert_true(t[0].answered >= t[0].tried * 9 / 10);
         assert_true(t[1].answered >= t[1].tried / 2);
         assert_true(t[0].collided > 0 && t[0].collided < t[0].answered);
@@ -311,6 +314,21 @@ static void test_hand_cases(void **state)
     assert_true(tr.cost == 1.0 + 0.75 + 0.6875);
     assert_int_equal(tr.first_cell, 15);
     assert_int_equal(tr.last_cell, 10);
+
+    /* From (1, 1.5), on the line x = 1 beside the block (0, 1): touched. */
+    memset(&tr, 0, sizeof tr);
+    assert_int_equal(imoabc_fast_walk(&g, 1.0, 1.5, 3.5, 3.25, &tr), 1);
+    assert_int_equal(tr.collides, 1);
+
+    /* From (2, 2.5), on the line x = 2 between free cells, to (3.5, 3.1):
+     * cells (2, 2), (3, 2) (x = 3 at y = 2.9), (3, 3) (y = 3 at x = 3.25). */
+    memset(&tr, 0, sizeof tr);
+    tr.first_cell = tr.last_cell = -1;
+    assert_int_equal(imoabc_fast_walk(&g, 2.0, 2.5, 3.5, 3.1, &tr), 1);
+    assert_int_equal(tr.collides, 0);
+    assert_true(tr.cost == 0.6875 + 0.75 + 1.0);
+    assert_int_equal(tr.first_cell, 10);
+    assert_int_equal(tr.last_cell, 15);
 
     /* Axis-parallel, and an end a hair from a line: declined. */
     assert_int_equal(imoabc_fast_walk(&g, 2.5, 2.5, 3.5, 2.5, &tr), 0);

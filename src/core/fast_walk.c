@@ -23,8 +23,9 @@
  *     (grid units, tdx = 1 / |dx|). So with both ends clear of the grid
  *     lines and no two crossings close, the cell walk's touch test fails
  *     exactly where a visited cell is blocked. An end exactly on a grid
- *     corner (a map's start and goal often are) counts as a crossing of
- *     both lines at t = 0 or 1 and touches the four cells around it.
+ *     line or corner (a map's start and goal often are) counts as a
+ *     crossing of that line at t = 0 or 1, and touches the cells on both
+ *     sides of it.
  * Anything else (an end near a line, two crossings within gap_t, a segment
  * spanning under 1 / FAST_MAX_TD of a cell on an axis, a larger margin) is
  * declined, and the cell walk answers. tests/test_fast_walk.c compares the
@@ -41,17 +42,11 @@
 #define FAST_MAX_TD 64.0
 #define FAST_NEVER ((int64_t)1 << 50) /* the next crossing of an axis with no steps */
 
-/* How a segment's end lies, from its offsets fx, fy in its cell. */
-enum { FAST_END_NO, FAST_END_CLEAR, FAST_END_CORNER };
-
-/* FAST_END_CLEAR when the end lies at least d from every grid line,
- * FAST_END_CORNER when it lies exactly on a grid corner, else FAST_END_NO. */
-static int32_t end_kind(double fx, double fy, double d)
+/* 1 when an end's offset f in its cell (on one axis) lies exactly on a
+ * grid line or at least d from both. */
+static int32_t axis_ok(double f, double d)
 {
-    if (fx == 0.0 && fy == 0.0) {
-        return FAST_END_CORNER;
-    }
-    return fx >= d && fx <= 1.0 - d && fy >= d && fy <= 1.0 - d ? FAST_END_CLEAR : FAST_END_NO;
+    return f == 0.0 || (f >= d && f <= 1.0 - d);
 }
 
 /* A segment set up for the walk: its first cell, steps and crossing times
@@ -64,7 +59,7 @@ typedef struct {
 enum { FAST_DECLINE, FAST_DECIDED, FAST_WALK };
 
 /* Set segment (ax, ay)-(bx, by) up in *f: FAST_WALK; FAST_DECIDED when an
- * end on a grid corner already collides (*out says so); FAST_DECLINE when
+ * end on a grid line already collides (*out says so); FAST_DECLINE when
  * the cell walk must answer. */
 static int32_t set_up(const imoabc_grid_t *g, double ax, double ay, double bx, double by,
                       fast_seg_t *f, imoabc_trace_t *out)
@@ -74,8 +69,8 @@ static int32_t set_up(const imoabc_grid_t *g, double ax, double ay, double bx, d
      * floor (a coordinate a hair below 0 gives an offset below 0, which is
      * not clear). */
     const int32_t ix = (int32_t)ax, iy = (int32_t)ay, jx = (int32_t)bx, jy = (int32_t)by;
-    int32_t ea, eb, cx, cy;
-    double r, tdx, tdy;
+    int32_t cx, cy;
+    double fax, fay, fbx, fby, r, tdx, tdy;
 
     /* Axis-parallel or nearly (edge rules, fixed-point range), a robot
      * margin beyond the tolerance (the touch test looks past the visited
@@ -85,26 +80,31 @@ static int32_t set_up(const imoabc_grid_t *g, double ax, double ay, double bx, d
         g->margin > IMOABC_TOUCH_EPS || g->width < 2) {
         return FAST_DECLINE;
     }
-    ea = end_kind(ax - (double)ix, ay - (double)iy, 2.0 * g->margin);
-    eb = end_kind(bx - (double)jx, by - (double)jy, 2.0 * g->margin);
-    if (ea == FAST_END_NO || eb == FAST_END_NO) {
+    fax = ax - (double)ix;
+    fay = ay - (double)iy;
+    fbx = bx - (double)jx;
+    fby = by - (double)jy;
+    if (!axis_ok(fax, 2.0 * g->margin) || !axis_ok(fay, 2.0 * g->margin) ||
+        !axis_ok(fbx, 2.0 * g->margin) || !axis_ok(fby, 2.0 * g->margin)) {
         return FAST_DECLINE;
     }
-    if ((ea == FAST_END_CORNER && !imoabc_touch_free(g, ax, ay)) ||
-        (eb == FAST_END_CORNER && !imoabc_touch_free(g, bx, by))) {
-        out->collides = 1; /* the cell walk's first or last cell test */
+    /* An end on a grid line touches the cells on both sides of it (four
+     * at a corner), which the cell walk's first or last cell test checks. */
+    if (((fax == 0.0 || fay == 0.0) && !imoabc_touch_free(g, ax, ay)) ||
+        ((fbx == 0.0 || fby == 0.0) && !imoabc_touch_free(g, bx, by))) {
+        out->collides = 1;
         return FAST_DECIDED;
     }
     f->sx = dx > 0.0 ? 1 : -1;
     f->row = (dy > 0.0 ? 1 : -1) * g->width;
-    /* A corner start enters the cell in the direction of travel, a corner
-     * end lies in the cell it is reached from (path.c's start_index and
-     * end_index). The map's far edges are corners too, so the cells stay
+    /* A start on a line enters the cell in the direction of travel, an end
+     * on a line lies in the cell it is reached from (path.c's start_index
+     * and end_index). The map's far edges are lines too, so the cells stay
      * on the map. */
-    cx = ix - (ea == FAST_END_CORNER && dx < 0.0);
-    cy = iy - (ea == FAST_END_CORNER && dy < 0.0);
-    f->nx = (jx - (eb == FAST_END_CORNER && dx > 0.0) - cx) * f->sx;
-    f->ny = (jy - (eb == FAST_END_CORNER && dy > 0.0) - cy) * (dy > 0.0 ? 1 : -1);
+    cx = ix - (fax == 0.0 && dx < 0.0);
+    cy = iy - (fay == 0.0 && dy < 0.0);
+    f->nx = (jx - (fbx == 0.0 && dx > 0.0) - cx) * f->sx;
+    f->ny = (jy - (fby == 0.0 && dy > 0.0) - cy) * (dy > 0.0 ? 1 : -1);
     f->nx = f->nx > 0 ? f->nx : 0;
     f->ny = f->ny > 0 ? f->ny : 0;
     f->cell = cy * g->width + cx;
