@@ -254,6 +254,45 @@ static void test_declines_wide_margin(void **state)
     }
 }
 
+/* A trace as the cell walk starts one. */
+static imoabc_trace_t fresh_trace(void)
+{
+    imoabc_trace_t tr;
+    memset(&tr, 0, sizeof tr);
+    tr.first_cell = -1;
+    tr.last_cell = -1;
+    return tr;
+}
+
+/* The fast walk answers segment (ax, ay)-(bx, by) (grid units) as free,
+ * crossing this many cells at this cost, with this first cell (and its
+ * cost) and last cell. */
+static void expect_free(const imoabc_grid_t *g, double ax, double ay, double bx, double by,
+                        int32_t cells, double cost, int32_t first, double first_cost,
+                        int32_t last)
+{
+    imoabc_trace_t tr = fresh_trace();
+    assert_int_equal(imoabc_fast_walk(g, ax, ay, bx, by, &tr), 1);
+    assert_int_equal(tr.collides, 0);
+    assert_int_equal(tr.cells, cells);
+    assert_true(tr.cost == cost);
+    assert_int_equal(tr.first_cell, first);
+    assert_true(tr.first_cost == first_cost);
+    assert_int_equal(tr.last_cell, last);
+}
+
+/* The fast walk answers the segment as colliding (answer 1), or declines
+ * it (0). */
+static void expect_answer(const imoabc_grid_t *g, double ax, double ay, double bx, double by,
+                          int32_t answer)
+{
+    imoabc_trace_t tr = fresh_trace();
+    assert_int_equal(imoabc_fast_walk(g, ax, ay, bx, by, &tr), answer);
+    if (answer) {
+        assert_int_equal(tr.collides, 1);
+    }
+}
+
 /* Hand-worked cases on a 4 x 4 grid of unit cells, costs labelled by
  * cell. */
 static void test_hand_cases(void **state)
@@ -281,58 +320,32 @@ static void test_hand_cases(void **state)
     /* Between the two diagonal blocks, exactly through their shared corner:
      * the crossings tie, so the fast walk declines; the cell walk finds the
      * touch. */
-    memset(&tr, 0, sizeof tr);
-    assert_int_equal(imoabc_fast_walk(&g, 0.5, 0.5, 1.5, 1.5, &tr), 0);
+    expect_answer(&g, 0.5, 0.5, 1.5, 1.5, 0);
     assert_int_equal(imoabc_segment_trace(&g, P(0.5, 0.5), P(1.5, 1.5), &tr), IMOABC_OK);
     assert_int_equal(tr.collides, 1);
 
     /* From the corner (1, 1) itself, away from the blocks: the corner
-     * touches them, so the segment collides, by the fast walk too. */
-    memset(&tr, 0, sizeof tr);
-    assert_int_equal(imoabc_fast_walk(&g, 1.0, 1.0, 2.5, 3.5, &tr), 1);
-    assert_int_equal(tr.collides, 1);
+     * touches them, so the segment collides, by the fast walk too; so does
+     * one from (1, 1.5), on the line x = 1 beside the block (0, 1). */
+    expect_answer(&g, 1.0, 1.0, 2.5, 3.5, 1);
+    expect_answer(&g, 1.0, 1.5, 3.5, 3.25, 1);
 
     /* From the free corner (2, 2) to (3.5, 2.75): cells (2, 2) and (3, 2)
      * (the line x = 3 is crossed at y = 2.5), costs 11/16 and 12/16. */
-    memset(&tr, 0, sizeof tr);
-    tr.first_cell = tr.last_cell = -1;
-    assert_int_equal(imoabc_fast_walk(&g, 2.0, 2.0, 3.5, 2.75, &tr), 1);
-    assert_int_equal(tr.collides, 0);
-    assert_true(tr.cost == 0.6875 + 0.75);
-    assert_int_equal(tr.cells, 2);
-    assert_int_equal(tr.first_cell, 2 * 4 + 2);
-    assert_int_equal(tr.last_cell, 2 * 4 + 3);
-    assert_true(tr.first_cost == 0.6875);
+    expect_free(&g, 2.0, 2.0, 3.5, 2.75, 2, 0.6875 + 0.75, 10, 0.6875, 11);
 
     /* Down and left from (3.5, 3.25) to the corner (2, 2): cells (3, 3),
      * (3, 2) (y = 3 at x = 3.3), (2, 2) (x = 3 at y = 2.83); the corner is
      * free of blocks. */
-    memset(&tr, 0, sizeof tr);
-    tr.first_cell = tr.last_cell = -1;
-    assert_int_equal(imoabc_fast_walk(&g, 3.5, 3.25, 2.0, 2.0, &tr), 1);
-    assert_int_equal(tr.collides, 0);
-    assert_true(tr.cost == 1.0 + 0.75 + 0.6875);
-    assert_int_equal(tr.first_cell, 15);
-    assert_int_equal(tr.last_cell, 10);
-
-    /* From (1, 1.5), on the line x = 1 beside the block (0, 1): touched. */
-    memset(&tr, 0, sizeof tr);
-    assert_int_equal(imoabc_fast_walk(&g, 1.0, 1.5, 3.5, 3.25, &tr), 1);
-    assert_int_equal(tr.collides, 1);
+    expect_free(&g, 3.5, 3.25, 2.0, 2.0, 3, 1.0 + 0.75 + 0.6875, 15, 1.0, 10);
 
     /* From (2, 2.5), on the line x = 2 between free cells, to (3.5, 3.1):
      * cells (2, 2), (3, 2) (x = 3 at y = 2.9), (3, 3) (y = 3 at x = 3.25). */
-    memset(&tr, 0, sizeof tr);
-    tr.first_cell = tr.last_cell = -1;
-    assert_int_equal(imoabc_fast_walk(&g, 2.0, 2.5, 3.5, 3.1, &tr), 1);
-    assert_int_equal(tr.collides, 0);
-    assert_true(tr.cost == 0.6875 + 0.75 + 1.0);
-    assert_int_equal(tr.first_cell, 10);
-    assert_int_equal(tr.last_cell, 15);
+    expect_free(&g, 2.0, 2.5, 3.5, 3.1, 3, 0.6875 + 0.75 + 1.0, 10, 0.6875, 15);
 
     /* Axis-parallel, and an end a hair from a line: declined. */
-    assert_int_equal(imoabc_fast_walk(&g, 2.5, 2.5, 3.5, 2.5, &tr), 0);
-    assert_int_equal(imoabc_fast_walk(&g, 2.0000001, 2.5, 3.5, 3.25, &tr), 0);
+    expect_answer(&g, 2.5, 2.5, 3.5, 2.5, 0);
+    expect_answer(&g, 2.0000001, 2.5, 3.5, 3.25, 0);
 }
 
 int main(void)
