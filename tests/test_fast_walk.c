@@ -68,30 +68,23 @@ static imoabc_point_t world_of(const imoabc_grid_t *g, double gx, double gy)
     return P(g->origin_x + gx * g->resolution, g->origin_y + gy * g->resolution);
 }
 
-/* The two answers for segment a-b (world units) must agree: the fast
- * walk's when it gives one, and imoabc_segment_trace's always. */
-static void check_segment(const imoabc_grid_t *g, imoabc_point_t a, imoabc_point_t b,
-                          tally_t *t)
+/* The fast walk's answer for segment a-b (world units), when it gives one,
+ * and imoabc_segment_trace's must be the cell walk's, bit for bit. */
+static void check_walks(const imoabc_grid_t *g, imoabc_point_t a, imoabc_point_t b,
+                        const imoabc_trace_t *exact, tally_t *t)
 {
-    imoabc_trace_t exact, fast, traced;
+    imoabc_trace_t fast, traced;
     double inv = g->inv_resolution;
 
-    assert_int_equal(imoabc_segment_trace_exact(g, a, b, &exact), IMOABC_OK);
     assert_int_equal(imoabc_segment_trace(g, a, b, &traced), IMOABC_OK);
-    assert_int_equal(traced.collides, exact.collides);
-    assert_true(traced.cost == exact.cost);
-    assert_true(traced.first_cost == exact.first_cost);
-    assert_int_equal(traced.cells, exact.cells);
-    assert_int_equal(traced.first_cell, exact.first_cell);
-    assert_int_equal(traced.last_cell, exact.last_cell);
-    assert_int_equal(imoabc_segment_free(g, a, b), !exact.collides);
+    assert_int_equal(traced.collides, exact->collides);
+    assert_true(traced.cost == exact->cost);
+    assert_true(traced.first_cost == exact->first_cost);
+    assert_int_equal(traced.cells, exact->cells);
+    assert_int_equal(traced.first_cell, exact->first_cell);
+    assert_int_equal(traced.last_cell, exact->last_cell);
     if (!imoabc_grid_holds(g, a.x, a.y) || !imoabc_grid_holds(g, b.x, b.y)) {
         return;
-    }
-    /* Both walks test a segment's ends by the point rule (the local search
-     * relies on it, and tests no drawn point on its own). */
-    if (!imoabc_grid_point_free(g, a) || !imoabc_grid_point_free(g, b)) {
-        assert_int_equal(exact.collides, 1);
     }
     t->tried += 1;
     memset(&fast, 0, sizeof fast);
@@ -103,18 +96,36 @@ static void check_segment(const imoabc_grid_t *g, imoabc_point_t a, imoabc_point
     }
     t->answered += 1;
     t->collided += fast.collides;
-    if (fast.collides != exact.collides) {
+    if (fast.collides != exact->collides) {
         fail_msg("(%.17g, %.17g)-(%.17g, %.17g): fast walk says %s, cell walk %s", a.x, a.y,
                  b.x, b.y, fast.collides ? "collides" : "free",
-                 exact.collides ? "collides" : "free");
+                 exact->collides ? "collides" : "free");
     }
-    if (!exact.collides) {
-        assert_true(fast.cost == exact.cost);
-        assert_true(fast.first_cost == exact.first_cost);
-        assert_int_equal(fast.cells, exact.cells);
-        assert_int_equal(fast.first_cell, exact.first_cell);
-        assert_int_equal(fast.last_cell, exact.last_cell);
+    if (!exact->collides) {
+        assert_true(fast.cost == exact->cost);
+        assert_true(fast.first_cost == exact->first_cost);
+        assert_int_equal(fast.cells, exact->cells);
+        assert_int_equal(fast.first_cell, exact->first_cell);
+        assert_int_equal(fast.last_cell, exact->last_cell);
     }
+}
+
+/* check_walks, and segment_free and the point test agree with the cell
+ * walk too. */
+static void check_segment(const imoabc_grid_t *g, imoabc_point_t a, imoabc_point_t b,
+                          tally_t *t)
+{
+    imoabc_trace_t exact;
+
+    assert_int_equal(imoabc_segment_trace_exact(g, a, b, &exact), IMOABC_OK);
+    assert_int_equal(imoabc_segment_free(g, a, b), !exact.collides);
+    /* Both walks test a segment's ends by the point rule (the local search
+     * relies on it, and tests no drawn point on its own). */
+    if (imoabc_grid_holds(g, a.x, a.y) && imoabc_grid_holds(g, b.x, b.y) &&
+        (!imoabc_grid_point_free(g, a) || !imoabc_grid_point_free(g, b))) {
+        assert_int_equal(exact.collides, 1);
+    }
+    check_walks(g, a, b, &exact, t);
 }
 
 /* A grid coordinate in [0, n]: uniform (kind 0), on a grid line (1), or a
@@ -236,6 +247,51 @@ static void test_agrees_whole_cell_robot(void **state)
     assert_true(t[1].collided > 0);
 }
 
+/* Far from the origin the map's bounds keep a rounding slack that is a
+ * fair part of a cell (imoabc_grid_holds): an end may lie just past the far
+ * edge, where the cell walk clamps it to the edge cells. The fast walk
+ * must decline such ends rather than step off the map (it used to, and
+ * read past the grid's arrays). Ends are drawn over the bounds with their
+ * slack, and on them exactly. */
+static void test_far_origin(void **state)
+{
+    static const struct {
+        int32_t w, h;
+        double res, ox, oy, robot;
+    } maps[3] = {
+        {16, 16, 1e-3, 1e7, 1e7, 0.0},
+        {64, 64, 1.0, 1e10, -1e10, 1e-7},
+        {32, 32, 1e-3, 1e12, 1e12, 0.0},
+    };
+    imoabc_rng_t rng;
+    int32_t m, i;
+
+    (void)state;
+    imoabc_rng_seed(&rng, 17u, 3u);
+    for (m = 0; m < 3; ++m) {
+        imoabc_grid_t g = random_grid(maps[m].w, maps[m].h, maps[m].res, maps[m].ox, maps[m].oy,
+                                      maps[m].robot, 21u + (uint64_t)m);
+        tally_t t;
+        memset(&t, 0, sizeof t);
+        for (i = 0; i < 20000; ++i) {
+            double e[4];
+            imoabc_point_t a, b;
+            imoabc_trace_t exact;
+            int32_t j;
+            for (j = 0; j < 4; ++j) {
+                double lo = j % 2 == 0 ? g.x_lo : g.y_lo, hi = j % 2 == 0 ? g.x_hi : g.y_hi;
+                double u = imoabc_rng_uniform(&rng);
+                e[j] = u < 0.2 ? hi : (u < 0.3 ? lo : lo + (hi - lo) * imoabc_rng_uniform(&rng));
+            }
+            a = P(e[0], e[1]);
+            b = P(e[2], e[3]);
+            assert_int_equal(imoabc_segment_trace_exact(&g, a, b, &exact), IMOABC_OK);
+            check_walks(&g, a, b, &exact, &t);
+        }
+        assert_true(t.answered > 0);
+    }
+}
+
 /* A robot radius with a fraction of a cell widens the margin: the touch
  * test then looks past the visited cells, so the fast walk declines, and
  * the trace is the cell walk's. */
@@ -354,6 +410,7 @@ int main(void)
         cmocka_unit_test(test_agrees_point_robot),
         cmocka_unit_test(test_agrees_whole_cell_robot),
         cmocka_unit_test(test_declines_wide_margin),
+        cmocka_unit_test(test_far_origin),
         cmocka_unit_test(test_hand_cases),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

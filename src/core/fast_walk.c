@@ -65,9 +65,8 @@ static int32_t set_up(const imoabc_grid_t *g, double ax, double ay, double bx, d
                       fast_seg_t *f, imoabc_trace_t *out)
 {
     const double dx = bx - ax, dy = by - ay, adx = fabs(dx), ady = fabs(dy);
-    /* Both ends are on the map, so coordinates are > -1: truncation is
-     * floor (a coordinate a hair below 0 gives an offset below 0, which is
-     * not clear). */
+    /* Truncation serves as floor where it matters: set_up declines ends
+     * outside [0, width] x [0, height] before it uses their offsets. */
     const int32_t ix = (int32_t)ax, iy = (int32_t)ay, jx = (int32_t)bx, jy = (int32_t)by;
     int32_t cx, cy;
     double fax, fay, fbx, fby, r, tdx, tdy;
@@ -78,6 +77,13 @@ static int32_t set_up(const imoabc_grid_t *g, double ax, double ay, double bx, d
      * needs a column step and a row step that differ). */
     if (!(adx * FAST_MAX_TD >= 1.0 && ady * FAST_MAX_TD >= 1.0) ||
         g->margin > IMOABC_TOUCH_EPS || g->width < 2) {
+        return FAST_DECLINE;
+    }
+    /* imoabc_grid_holds lets an end lie a rounding slack outside the map,
+     * which far from the origin is a fair part of a cell (the cell walk
+     * clamps such ends to the edge cells): only ends on the map proper. */
+    if (!(ax >= 0.0 && ay >= 0.0 && bx >= 0.0 && by >= 0.0 && ax <= (double)g->width &&
+          bx <= (double)g->width && ay <= (double)g->height && by <= (double)g->height)) {
         return FAST_DECLINE;
     }
     fax = ax - (double)ix;

@@ -33,8 +33,9 @@ static inline size_t imoabc_align_size(size_t n)
 
 /* 1 when world point (x, y) lies in the map rectangle of grid.h (its
  * bounds widened by rounding slack; NaN is outside). A point that passes
- * may map to grid coordinates a hair outside [0, width] x [0, height]:
- * cell indices are clamped to the map. */
+ * may map to grid coordinates a hair outside [0, width] x [0, height] (far
+ * from the origin, a fair part of a cell): the cell walk clamps its cell
+ * indices to the map, and the fast walk declines such points. */
 static inline int32_t imoabc_grid_holds(const imoabc_grid_t *g, double x, double y)
 {
     return x >= g->x_lo && x <= g->x_hi && y >= g->y_lo && y <= g->y_hi;
