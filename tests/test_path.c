@@ -381,6 +381,51 @@ static void test_against_checker(void **state)
     assert_true(cache.hits > 0);
 }
 
+/* The clearance march proves a segment free a disc at a time, from the
+ * float clearance of the cells it passes. On a 256 x 256 map with one
+ * blocked cell, (0, 0), a disc about cell (k, k) reaches (k - 1) sqrt 2 to
+ * the blocked cell's corner; the float's rounding up (up to 1e-5 of a cell
+ * here) used to let it reach past the corner, and a segment from (k, k)
+ * that ended just inside the blocked cell was called free. For every k,
+ * the segment to where that disc would reach along the diagonal must
+ * collide whenever its end lies inside the blocked cell, and
+ * segment_free must agree with the cell walk. Both ends are also tried
+ * the other way round, and the segment a tolerance long at the corner. */
+static void test_march_keeps_float_rounding(void **state)
+{
+    static unsigned char big[1 << 22];
+    imoabc_grid_t g;
+    imoabc_inflation_t none;
+    imoabc_trace_t tr;
+    int32_t k, inside = 0;
+
+    (void)state;
+    assert_true(imoabc_grid_size(256, 256) <= sizeof big);
+    assert_int_equal(imoabc_grid_init(&g, 256, 256, 1.0, 0.0, 0.0, big, sizeof big), IMOABC_OK);
+    assert_int_equal(imoabc_grid_set_cell(&g, 0, 0, 1.0f, 1), IMOABC_OK);
+    imoabc_inflation_default(&none);
+    none.count = 0;
+    assert_int_equal(imoabc_grid_finalize(&g, &none), IMOABC_OK);
+    for (k = 2; k < 256; ++k) {
+        double r = (double)g.clearance[k * 256 + k] - 1.41421356237309515 - g.margin;
+        double s = r * (1.0 - 1e-15) / sqrt(2.0);
+        imoabc_point_t a = P((double)k, (double)k), b = P((double)k - s, (double)k - s);
+        assert_int_equal(imoabc_segment_trace(&g, a, b, &tr), IMOABC_OK);
+        assert_int_equal(imoabc_segment_free(&g, a, b), !tr.collides);
+        if (b.x < 1.0) {
+            inside += 1;
+            assert_int_equal(tr.collides, 1);
+            assert_int_equal(imoabc_segment_free(&g, a, b), 0);
+            assert_int_equal(imoabc_segment_free(&g, b, a), 0);
+        }
+    }
+    assert_true(inside > 0);
+    /* Shorter than the tolerance, ending on the blocked cell's corner
+     * region: it touches what its end touches, either way round. */
+    assert_int_equal(imoabc_segment_free(&g, P(1.0000012, 1.0000012), P(1.0000005, 1.0000005)), 0);
+    assert_int_equal(imoabc_segment_free(&g, P(1.0000005, 1.0000005), P(1.0000012, 1.0000012)), 0);
+}
+
 /* A robot of radius 0.5 cell (no whole cells, margin 0.5): a segment may
  * pass an obstacle at 0.6 but not at 0.4; radius 1.5 also blocks the ring of
  * cells round the obstacle. */
@@ -445,6 +490,7 @@ int main(void)
         cmocka_unit_test(test_evaluate_errors),
         cmocka_unit_test(test_against_checker),
         cmocka_unit_test(test_robot_margin),
+        cmocka_unit_test(test_march_keeps_float_rounding),
         cmocka_unit_test(test_dominance),
     };
     return cmocka_run_group_tests_name("path", tests, NULL, NULL);

@@ -21,6 +21,7 @@
  */
 #include "imoabc/path.h"
 
+#include <float.h>
 #include <math.h>
 #include <string.h>
 
@@ -229,7 +230,9 @@ static imoabc_status_t trace(const imoabc_grid_t *grid, imoabc_point_t a, imoabc
     s.dy = by - s.ay;
     s.len = sqrt(s.dx * s.dx + s.dy * s.dy);
     if (s.len <= IMOABC_TOUCH_EPS) {
-        out->collides = !imoabc_touch_free(grid, s.ax, s.ay);
+        /* Shorter than the tolerance: it touches what either end does (so
+         * the answer does not depend on its direction). */
+        out->collides = !imoabc_touch_free(grid, s.ax, s.ay) || !imoabc_touch_free(grid, bx, by);
         return IMOABC_OK;
     }
     /* Signs without branches: their outcome is a coin toss per segment. */
@@ -336,7 +339,10 @@ static double free_radius(const imoabc_grid_t *g, double gx, double gy, double k
 
     cx = cx >= g->width ? g->width - 1 : cx;
     cy = cy >= g->height ? g->height - 1 : cy;
-    r = (double)g->clearance[cy * g->width + cx] * g->inv_resolution - keep_off;
+    /* The clearance is a float: on a large map its rounding reaches 1e-4
+     * of a cell, so the disc gives up a float's relative error of it. */
+    r = (double)g->clearance[cy * g->width + cx] * g->inv_resolution * (1.0 - FLT_EPSILON) -
+        keep_off;
     if (g->robot_radius > 0.0) {
         /* The map's edge is a wall for a robot of some size (grid.h): the
          * disc keeps the margin from it too. */
