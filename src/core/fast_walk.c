@@ -65,10 +65,10 @@ static int32_t set_up(const imoabc_grid_t *g, double ax, double ay, double bx, d
                       fast_seg_t *f, imoabc_trace_t *out)
 {
     const double dx = bx - ax, dy = by - ay, adx = fabs(dx), ady = fabs(dy);
-    /* Truncation serves as floor where it matters: set_up declines ends
-     * outside [0, width] x [0, height] before it uses their offsets. */
+    /* Truncation serves as floor where it matters: an end below 0 gives
+     * an offset below 0, or a cell outside the map, and is declined. */
     const int32_t ix = (int32_t)ax, iy = (int32_t)ay, jx = (int32_t)bx, jy = (int32_t)by;
-    int32_t cx, cy;
+    int32_t cx, cy, ex, ey;
     double fax, fay, fbx, fby, r, tdx, tdy;
 
     /* Axis-parallel or nearly (edge rules, fixed-point range), a robot
@@ -79,19 +79,28 @@ static int32_t set_up(const imoabc_grid_t *g, double ax, double ay, double bx, d
         g->margin > IMOABC_TOUCH_EPS || g->width < 2) {
         return FAST_DECLINE;
     }
-    /* imoabc_grid_holds lets an end lie a rounding slack outside the map,
-     * which far from the origin is a fair part of a cell (the cell walk
-     * clamps such ends to the edge cells): only ends on the map proper. */
-    if (!(ax >= 0.0 && ay >= 0.0 && bx >= 0.0 && by >= 0.0 && ax <= (double)g->width &&
-          bx <= (double)g->width && ay <= (double)g->height && by <= (double)g->height)) {
-        return FAST_DECLINE;
-    }
     fax = ax - (double)ix;
     fay = ay - (double)iy;
     fbx = bx - (double)jx;
     fby = by - (double)jy;
     if (!axis_ok(fax, 2.0 * g->margin) || !axis_ok(fay, 2.0 * g->margin) ||
         !axis_ok(fbx, 2.0 * g->margin) || !axis_ok(fby, 2.0 * g->margin)) {
+        return FAST_DECLINE;
+    }
+    f->sx = dx > 0.0 ? 1 : -1;
+    f->row = (dy > 0.0 ? 1 : -1) * g->width;
+    /* A start on a line enters the cell in the direction of travel, an end
+     * on a line lies in the cell it is reached from (path.c's start_index
+     * and end_index). */
+    cx = ix - (fax == 0.0 && dx < 0.0);
+    cy = iy - (fay == 0.0 && dy < 0.0);
+    ex = jx - (fbx == 0.0 && dx > 0.0);
+    ey = jy - (fby == 0.0 && dy > 0.0);
+    /* imoabc_grid_holds lets an end lie a rounding slack outside the map,
+     * which far from the origin is a fair part of a cell (the cell walk
+     * clamps such ends to the edge cells): only ends on the map proper. */
+    if ((uint32_t)cx >= (uint32_t)g->width || (uint32_t)cy >= (uint32_t)g->height ||
+        (uint32_t)ex >= (uint32_t)g->width || (uint32_t)ey >= (uint32_t)g->height) {
         return FAST_DECLINE;
     }
     /* An end on a grid line touches the cells on both sides of it (four
@@ -101,16 +110,8 @@ static int32_t set_up(const imoabc_grid_t *g, double ax, double ay, double bx, d
         out->collides = 1;
         return FAST_DECIDED;
     }
-    f->sx = dx > 0.0 ? 1 : -1;
-    f->row = (dy > 0.0 ? 1 : -1) * g->width;
-    /* A start on a line enters the cell in the direction of travel, an end
-     * on a line lies in the cell it is reached from (path.c's start_index
-     * and end_index). The map's far edges are lines too, so the cells stay
-     * on the map. */
-    cx = ix - (fax == 0.0 && dx < 0.0);
-    cy = iy - (fay == 0.0 && dy < 0.0);
-    f->nx = (jx - (fbx == 0.0 && dx > 0.0) - cx) * f->sx;
-    f->ny = (jy - (fby == 0.0 && dy > 0.0) - cy) * (dy > 0.0 ? 1 : -1);
+    f->nx = (ex - cx) * f->sx;
+    f->ny = (ey - cy) * (dy > 0.0 ? 1 : -1);
     f->nx = f->nx > 0 ? f->nx : 0;
     f->ny = f->ny > 0 ? f->ny : 0;
     f->cell = cy * g->width + cx;

@@ -341,7 +341,7 @@ static double free_radius(const imoabc_grid_t *g, double gx, double gy, double k
     cy = cy >= g->height ? g->height - 1 : cy;
     /* The clearance is a float: on a large map its rounding reaches 1e-4
      * of a cell, so the disc gives up a float's relative error of it. */
-    r = (double)g->clearance[cy * g->width + cx] * g->inv_resolution * (1.0 - FLT_EPSILON) -
+    r = (double)g->clearance[cy * g->width + cx] * (g->inv_resolution * (1.0 - FLT_EPSILON)) -
         keep_off;
     if (g->robot_radius > 0.0) {
         /* The map's edge is a wall for a robot of some size (grid.h): the
