@@ -51,7 +51,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 # '-' are the programs.
 
 # ---- core library: src/core (libm only) and src/mapio (libc), mk/core.mk ----
-file(GLOB IMOABC_CORE_SRC CONFIGURE_DEPENDS src/core/*.c)
+file(GLOB IMOABC_CORE_SRC CONFIGURE_DEPENDS src/core/*.c src/core/*/*.c)
 file(GLOB IMOABC_MAPIO_SRC CONFIGURE_DEPENDS src/mapio/*.c)
 add_library(imoabc STATIC ${IMOABC_CORE_SRC} ${IMOABC_MAPIO_SRC})
 target_link_libraries(imoabc PUBLIC m)

@@ -1,5 +1,5 @@
 # Core library (src/core: libm only) and map I/O (src/mapio: libc only).
-CORE_SRC  = $(wildcard src/core/*.c)
+CORE_SRC  = $(wildcard src/core/*.c src/core/*/*.c)
 MAPIO_SRC = $(wildcard src/mapio/*.c)
 LIB_OBJ   = $(patsubst %.c,$(BUILD)/%.o,$(CORE_SRC) $(MAPIO_SRC))
 

@@ -133,6 +133,12 @@ imoabc_status_t imoabc_path_evaluate_summed(const imoabc_grid_t *grid, imoabc_pa
  * segments. Nothing is checked: the caller keeps them in step. */
 void imoabc_path_objectives(imoabc_path_t *path, const imoabc_seg_summary_t *sums);
 
+/* The joint-cell rule for a polyline held elsewhere (a smoothed curve's
+ * samples): add segment summary s to the running *safety; *last_cell is -1
+ * before the first segment. Adding a path's segments in order gives
+ * imoabc_path_evaluate's safety bit for bit. */
+void imoabc_path_safety_add(double *safety, int32_t *last_cell, const imoabc_seg_summary_t *s);
+
 /* Euclidean length of the polyline, map units. */
 double imoabc_path_length(const imoabc_path_t *path);
 

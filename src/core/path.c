@@ -544,6 +544,11 @@ static void add_segment(double *safety, int32_t *last, const imoabc_seg_summary_
     }
 }
 
+void imoabc_path_safety_add(double *safety, int32_t *last_cell, const imoabc_seg_summary_t *s)
+{
+    add_segment(safety, last_cell, s);
+}
+
 /* Evaluate path through the cache, writing each segment's summary to
  * sums[k] when sums is not NULL. */
 static imoabc_status_t evaluate(const imoabc_grid_t *grid, imoabc_path_t *path,
