@@ -25,7 +25,8 @@ case $core in /*) ;; *) core=$top/$core ;; esac
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT INT TERM
 
-for f in "$core"/*.c; do
+for f in "$core"/*.c "$core"/*/*.c; do
+    [ -e "$f" ] || continue
     b=$(basename "$f" .c)
     (cd "$work" && $cc -std=c99 -O0 -fcallgraph-info -I"$top/include" -I"$top/src" \
         -c "$f" -o "$b.o") || { echo "core-rules: cannot compile $f"; exit 1; }

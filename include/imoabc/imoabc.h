@@ -20,5 +20,6 @@
 #include "imoabc/boa.h"
 #include "imoabc/kinematics.h"
 #include "imoabc/tracker.h"
+#include "imoabc/smooth.h"
 
 #endif /* IMOABC_IMOABC_H */
