@@ -36,3 +36,5 @@ DEBIAN_PACKAGES += gcc-arm-none-eabi libnewlib-arm-none-eabi
 
 # The planner test counts heap calls during step through link-time wrappers.
 TEST_LDFLAGS_test_planner = -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc -Wl,--wrap=free
+# The smoother's test counts heap calls while it smooths the planners' paths.
+TEST_LDFLAGS_test_smooth = -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc
