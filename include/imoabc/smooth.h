@@ -41,7 +41,7 @@
  * for bit where the samples are a path's points).
  *
  * Memory and work: no allocation; the caller owns the samples
- * (imoabc_curve_init); about 3 KB of stack. Per corner at most
+ * (imoabc_curve_init); about 2 KB of stack. Per corner at most
  * IMOABC_SMOOTH_TRIES blends are checked, each of its sample count in
  * segments, so the work is bounded by IMOABC_SMOOTH_TRIES times the samples
  * imoabc_smooth_bound gives, in segment checks.

@@ -278,6 +278,15 @@ static int32_t put_arc(writer_t *w, const imoabc_blend_arc_t *a, double heading_
     return ok && put(w, a->t2, heading_out, 0.0, 0u, ds);
 }
 
+/* The largest radius corner j (whose geometry is cn) may take: t_hi's, at
+ * most max_radius, at least R. */
+static double largest_radius(const plan_t *p, int32_t j, const imoabc_blend_corner_t *cn)
+{
+    double r = p->t_hi[j] / tan(0.5 * cn->phi);
+
+    return fmax(p->radius, p->max_radius > 0.0 ? fmin(p->max_radius, r) : r);
+}
+
 /* The k-th of IMOABC_SMOOTH_TRIES radii from r_hi down to R, geometrically. */
 static double try_radius(const plan_t *p, double r_hi, int32_t k)
 {
@@ -300,8 +309,7 @@ static int32_t write_corner(const plan_t *p, int32_t j, imoabc_segcache_t *cache
     corner_of(p, j, &cn);
     heading_out = atan2(cn.uy_out, cn.ux_out);
     if (p->t_hi[j] > 0.0) {
-        r_hi = p->t_hi[j] / tan(0.5 * cn.phi);
-        r_hi = fmax(p->radius, p->max_radius > 0.0 ? fmin(p->max_radius, r_hi) : r_hi);
+        r_hi = largest_radius(p, j, &cn);
         for (k = 0; k < IMOABC_SMOOTH_TRIES; ++k) {
             imoabc_blend_arc_t a;
             double r = try_radius(p, r_hi, k), m = imoabc_blend_pieces(r, cn.phi, p->step,
@@ -415,7 +423,7 @@ imoabc_status_t imoabc_smooth_bound(const imoabc_grid_t *grid, const imoabc_smoo
 {
     plan_t p;
     imoabc_blend_corner_t c;
-    double total, r_hi;
+    double total;
     int32_t j;
     imoabc_status_t st = max_samples == NULL ? IMOABC_ERR_INVAL
                                              : plan_points(&p, grid, cfg, path);
@@ -435,9 +443,8 @@ imoabc_status_t imoabc_smooth_bound(const imoabc_grid_t *grid, const imoabc_smoo
         total += 1.0;
         if (p.t_hi[j] > 0.0) {
             corner_of(&p, j, &c);
-            r_hi = p.t_hi[j] / tan(0.5 * c.phi);
-            r_hi = fmax(p.radius, p.max_radius > 0.0 ? fmin(p.max_radius, r_hi) : r_hi);
-            total += imoabc_blend_pieces(r_hi, c.phi, p.step, grid->resolution);
+            total += imoabc_blend_pieces(largest_radius(&p, j, &c), c.phi, p.step,
+                                         grid->resolution);
         }
     }
     *max_samples = total > (double)INT32_MAX ? INT32_MAX : (int32_t)total;
