@@ -39,6 +39,14 @@ static double now_ms(void)
     return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec * 1e-6;
 }
 
+/* A whole decimal number in [lo, hi], else -1. */
+static int parse_int(const char *s, int lo, int hi)
+{
+    char *end;
+    long v = strtol(s, &end, 10);
+    return end != s && *end == '\0' && v >= lo && v <= hi ? (int)v : -1;
+}
+
 static int cmp_double(const void *a, const void *b)
 {
     double x = *(const double *)a, y = *(const double *)b;
@@ -171,9 +179,9 @@ int main(int argc, char **argv)
             return 2;
         }
         if (strcmp(argv[i], "--runs") == 0) {
-            runs = atoi(argv[i + 1]);
+            runs = parse_int(argv[i + 1], 1, MAX_RUNS);
         } else if (strcmp(argv[i], "--repeat") == 0) {
-            repeat = atoi(argv[i + 1]);
+            repeat = parse_int(argv[i + 1], 1, MAX_REPEAT);
         } else if (strcmp(argv[i], "--out") == 0) {
             outfile = argv[i + 1];
         } else {
