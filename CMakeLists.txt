@@ -50,8 +50,8 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 # Makefile's file names (libimoabc-render.a, libimoabc-lcm.a); the names with
 # '-' are the programs.
 
-# ---- core library: src/core (libm only) and src/mapio (libc), mk/core.mk ----
-file(GLOB IMOABC_CORE_SRC CONFIGURE_DEPENDS src/core/*.c)
+# ---- core library: src/core and its rooms (libm only) and src/mapio (libc), mk/core.mk ----
+file(GLOB_RECURSE IMOABC_CORE_SRC CONFIGURE_DEPENDS src/core/*.c)
 file(GLOB IMOABC_MAPIO_SRC CONFIGURE_DEPENDS src/mapio/*.c)
 add_library(imoabc STATIC ${IMOABC_CORE_SRC} ${IMOABC_MAPIO_SRC})
 target_link_libraries(imoabc PUBLIC m)
@@ -169,7 +169,7 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/apps/imoabc-bench.c" AND TARGET imoabc_be
   # The baselines are compiled in once their header and source have landed.
   foreach(baseline nsga2 mopso)
     if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/include/imoabc/${baseline}.h"
-       AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/core/${baseline}.c")
+       AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/core/planners/${baseline}.c")
       string(TOUPPER ${baseline} upper)
       target_compile_definitions(imoabc-bench PRIVATE IMOABC_BENCH_HAVE_${upper})
     endif()

@@ -1,4 +1,4 @@
-# BOA*, the exact bi-objective reference (src/core/boa.c is picked up by
+# BOA*, the exact bi-objective reference (src/core/planners/boa.c is picked up by
 # mk/core.mk), and boa-calibrate, the tool that compares the bundled maps
 # with the paper's numbers (docs/maps.md).
 

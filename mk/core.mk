@@ -1,5 +1,7 @@
-# Core library (src/core: libm only) and map I/O (src/mapio: libc only).
-CORE_SRC  = $(wildcard src/core/*.c)
+# Core library (src/core and its rooms: libm only) and map I/O (src/mapio:
+# libc only). rwildcard: every file below a folder that matches a pattern.
+rwildcard = $(foreach d,$(wildcard $(1:=/*)),$(call rwildcard,$d,$2) $(filter $(subst *,%,$2),$d))
+CORE_SRC  = $(sort $(call rwildcard,src/core,*.c))
 MAPIO_SRC = $(wildcard src/mapio/*.c)
 LIB_OBJ   = $(patsubst %.c,$(BUILD)/%.o,$(CORE_SRC) $(MAPIO_SRC))
 
@@ -26,9 +28,11 @@ ARM_FLAGS = -std=c99 -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16 
 .PHONY: cortex-m4
 cortex-m4:
 	@mkdir -p build-arm
+	@rm -f build-arm/*.o build-arm/libimoabc-m4.a
 	@for f in $(CORE_SRC); do \
 	    echo "$(ARM_CC) $$f"; \
-	    $(ARM_CC) $(ARM_FLAGS) -c $$f -o build-arm/$$(basename $$f .c).o || exit 1; \
+	    o=$$(echo $${f#src/} | tr / _); \
+	    $(ARM_CC) $(ARM_FLAGS) -c $$f -o build-arm/$${o%.c}.o || exit 1; \
 	done
 	arm-none-eabi-ar rcs build-arm/libimoabc-m4.a build-arm/*.o
 	@echo "core builds freestanding for Cortex-M4: build-arm/libimoabc-m4.a"

@@ -7,7 +7,7 @@
  * points offered so far while the capacity is not reached, and, when it is,
  * the previous members plus the candidate with the most crowded interior
  * point removed, the crowding computed the textbook NSGA-II way (one sort
- * per objective). Nothing here reuses src/core/archive.c.
+ * per objective). Nothing here reuses src/core/pareto/archive.c.
  */
 #include <math.h>
 #include <stdarg.h>

@@ -2,7 +2,7 @@
  * test_boa.c - BOA* against hand-worked fronts and a brute-force
  * enumeration of every simple 8-connected path on tiny grids.
  *
- * The enumerator shares nothing with src/core/boa.c: a depth-first walk with
+ * The enumerator shares nothing with src/core/planners/boa.c: a depth-first walk with
  * an explicit stack over simple paths, objectives summed in double, and a
  * quadratic non-dominated filter.
  */

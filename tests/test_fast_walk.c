@@ -14,7 +14,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "core/fast_walk.h"
+#include "core/world/fast_walk.h"
 #include "core/internal.h"
 #include "imoabc/grid.h"
 #include "imoabc/path.h"

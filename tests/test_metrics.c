@@ -2,7 +2,7 @@
  * test_metrics.c - normalisation, hypervolume, set coverage, knee and RPI.
  *
  * Expectations are worked by hand in the comments or come from brute force
- * written here independently of src/core/metrics.c: inclusion-exclusion over
+ * written here independently of src/core/pareto/metrics.c: inclusion-exclusion over
  * the union of boxes, and a cell count on a dyadic lattice.
  */
 #include <float.h>

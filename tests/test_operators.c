@@ -9,7 +9,7 @@
 
 #include <math.h>
 
-#include "core/operators.h"
+#include "core/operators/operators.h"
 
 #define DRAWS 40000
 

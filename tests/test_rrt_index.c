@@ -6,7 +6,7 @@
 #include <stdint.h>
 #include <cmocka.h>
 
-#include "core/rrt_index.h"
+#include "core/operators/rrt_index.h"
 #include "imoabc/rng.h"
 
 #define NODES 600

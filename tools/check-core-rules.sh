@@ -2,7 +2,8 @@
 # tools/check-core-rules.sh - fail when the core (src/core) breaks the rules
 # that make it fit for a robot's onboard computer (docs/reliability.md):
 #
-#   1. no recursion, direct or mutual: every src/core/*.c is compiled with
+#   1. no recursion, direct or mutual: every .c file below src/core (the
+#      top level and its rooms: world/, operators/, ...) is compiled with
 #      gcc -fcallgraph-info at -O0 (so that nothing is inlined away) and the
 #      call graph of all files together must be acyclic; calls through
 #      function pointers are refused too, since the graph cannot see them;
@@ -25,11 +26,14 @@ case $core in /*) ;; *) core=$top/$core ;; esac
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT INT TERM
 
-for f in "$core"/*.c; do
-    b=$(basename "$f" .c)
+# Objects are named after the file's path below the core (world/grid.c ->
+# world__grid.o), so that files of the same name in two rooms stay apart.
+find "$core" -name '*.c' | sort > "$work/sources"
+while read -r f; do
+    b=$(echo "${f#"$core"/}" | sed 's|/|__|g; s|\.c$||')
     (cd "$work" && $cc -std=c99 -O0 -fcallgraph-info -I"$top/include" -I"$top/src" \
         -c "$f" -o "$b.o") || { echo "core-rules: cannot compile $f"; exit 1; }
-done
+done < "$work/sources"
 
 python3 - "$work" "$core" <<'PY'
 import glob, os, re, subprocess, sys
@@ -88,7 +92,7 @@ log1p isnan isinf""".split())
 LIBC_OK = set("memcpy memset memmove memcmp".split())
 for obj in sorted(glob.glob(os.path.join(work, "*.o"))):
     out = subprocess.run(["nm", obj], capture_output=True, text=True, check=True).stdout
-    src = os.path.relpath(os.path.join(core, os.path.basename(obj)[:-2] + ".c"))
+    src = os.path.relpath(os.path.join(core, os.path.basename(obj)[:-2].replace("__", "/") + ".c"))
     for line in out.splitlines():
         parts = line.split()
         if len(parts) == 2 and parts[0] == "U":
@@ -103,7 +107,8 @@ for obj in sorted(glob.glob(os.path.join(work, "*.o"))):
 
 # ---- 4. loops with a visible bound ----
 loop_re = re.compile(r'\bfor\s*\([^;]*;\s*;|\bwhile\s*\(\s*(1|true|TRUE)\s*\)')
-for f in sorted(glob.glob(os.path.join(core, "*.c"))):
+sources = sorted(glob.glob(os.path.join(core, "**", "*.c"), recursive=True))
+for f in sources:
     text = open(f).read()
     f = os.path.relpath(f)
     text = re.sub(r'/\*.*?\*/', lambda m: "\n" * m.group(0).count("\n"), text, flags=re.S)
@@ -118,5 +123,5 @@ if bad:
     print("core-rules: %d finding(s)" % len(bad))
     sys.exit(1)
 print("core-rules: %d files, %d functions: no recursion, no allocation or I/O, no state, bounded loops"
-      % (len(glob.glob(os.path.join(core, "*.c"))), len(defined)))
+      % (len(sources), len(defined)))
 PY

@@ -50,7 +50,7 @@ static inline int32_t imoabc_grid_holds(const imoabc_grid_t *g, double x, double
 int32_t imoabc_touch_free(const imoabc_grid_t *grid, double gx, double gy);
 
 /* imoabc_segment_trace by the exact cell walk alone, never the fast walk
- * (src/core/fast_walk.c): the reference its tests compare it with. */
+ * (src/core/world/fast_walk.c): the reference its tests compare it with. */
 imoabc_status_t imoabc_segment_trace_exact(const imoabc_grid_t *grid, imoabc_point_t a,
                                            imoabc_point_t b, imoabc_trace_t *out);
 

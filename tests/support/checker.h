@@ -1,7 +1,7 @@
 /*
  * tests/support/checker.h - an independent collision checker for tests.
  *
- * It shares no code with src/core/path.c: it samples each segment densely
+ * It shares no code with src/core/world/path.c: it samples each segment densely
  * and, at every sample, looks at every cell whose closure is within eps of
  * the sample. A path the planner returns must pass it.
  */

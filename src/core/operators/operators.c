@@ -2,12 +2,12 @@
  * operators.c - initialisation methods and path operators of IMO-ABC
  * (paper 3.2-3.5). Choices the paper leaves open are in docs/algorithm.md.
  */
-#include "core/operators.h"
+#include "core/operators/operators.h"
 
 #include <math.h>
 
 #include "core/internal.h"
-#include "core/rrt_index.h"
+#include "core/operators/rrt_index.h"
 
 void imoabc_path_copy(imoabc_path_t *dst, const imoabc_path_t *src)
 {

@@ -12,7 +12,7 @@
 
 /* The walk of segment (ax, ay)-(bx, by), in grid units with both ends on
  * the map (the caller's imoabc_grid_holds test), into *out, exactly as the
- * cell walk of src/core/path.c reports it: returns 1. Returns 0, with *out
+ * cell walk of src/core/world/path.c reports it: returns 1. Returns 0, with *out
  * untouched, where it cannot be sure of that answer (an axis-parallel
  * segment, an end near a grid line, a close call at a grid corner, a robot
  * margin beyond the touch tolerance); the caller then walks cell by cell.

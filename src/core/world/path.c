@@ -25,7 +25,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "core/fast_walk.h"
+#include "core/world/fast_walk.h"
 #include "core/internal.h"
 
 #define MIN2(a, b) ((a) < (b) ? (a) : (b))
@@ -189,7 +189,7 @@ static int32_t edge_offset(double v, int32_t cell_v, int32_t n, int32_t stride)
 
 /* One pass over the cells of segment a-b; cost only when want_cost. The
  * fast walk answers first where it can (allow_fast), with the same result
- * (src/core/fast_walk.c). */
+ * (src/core/world/fast_walk.c). */
 static imoabc_status_t trace(const imoabc_grid_t *grid, imoabc_point_t a, imoabc_point_t b,
                              int32_t want_cost, int32_t allow_fast, imoabc_trace_t *out)
 {

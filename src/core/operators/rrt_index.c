@@ -1,5 +1,5 @@
 /* rrt_index.c - exact nearest-neighbour search over a growing RRT. */
-#include "core/rrt_index.h"
+#include "core/operators/rrt_index.h"
 
 #include <math.h>
 

@@ -7,7 +7,7 @@
 #include <math.h>
 
 #include "core/internal.h"
-#include "core/operators.h"
+#include "core/operators/operators.h"
 #include "imoabc/metrics.h"
 
 typedef struct {

@@ -11,7 +11,7 @@
 #include <math.h>
 
 #include "core/internal.h"
-#include "core/operators.h"
+#include "core/operators/operators.h"
 #include "core/progress.h"
 #include "imoabc/metrics.h"
 

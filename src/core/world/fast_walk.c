@@ -31,7 +31,7 @@
  * declined, and the cell walk answers. tests/test_fast_walk.c compares the
  * two on segments of every kind.
  */
-#include "core/fast_walk.h"
+#include "core/world/fast_walk.h"
 
 #include <math.h>
 
