@@ -1,5 +1,6 @@
 /*
- * core/operators.h - the path operators of IMO-ABC (paper 3.2-3.6); internal.
+ * core/operators/operators.h - the path operators of IMO-ABC (paper 3.2-3.6),
+ * shared by the planners; internal.
  *
  * Every operator works on caller-owned paths, draws from the caller's PRNG,
  * and keeps paths feasible: a point or segment is only accepted after the
@@ -16,6 +17,7 @@
 #include "imoabc/planner.h"
 #include "imoabc/rng.h"
 #include "imoabc/status.h"
+#include "core/internal.h"
 
 typedef struct {
     const imoabc_grid_t *grid;
@@ -26,6 +28,79 @@ typedef struct {
     imoabc_segcache_t *cache;  /* segments of candidate paths; may be NULL */
 } imoabc_ops_t;
 
+/* The context of a run on grid from start to goal: the map's extent comes
+ * from the grid; cache may be NULL. */
+void imoabc_ops_init(imoabc_ops_t *ops, const imoabc_grid_t *grid, imoabc_rng_t *rng,
+                     imoabc_point_t start, imoabc_point_t goal, imoabc_segcache_t *cache);
+
+/* Remove points that repeat their predecessor exactly: zero-length segments
+ * carry nothing and would confuse crossing. The last point keeps the goal's
+ * coordinates because a dropped repeat has the same ones. */
+void imoabc_ops_drop_repeats(imoabc_path_t *p);
+
+/* ---- the tests every operator makes (inline: they sit in the inner loops) ---- */
+
+static inline double ops_dist2(imoabc_point_t a, imoabc_point_t b)
+{
+    double dx = a.x - b.x, dy = a.y - b.y;
+    return dx * dx + dy * dy;
+}
+
+static inline imoabc_point_t ops_random_point(const imoabc_ops_t *ops)
+{
+    imoabc_point_t p;
+    p.x = ops->x0 + imoabc_rng_uniform(ops->rng) * ops->world_w;
+    p.y = ops->y0 + imoabc_rng_uniform(ops->rng) * ops->world_h;
+    return p;
+}
+
+static inline int32_t ops_seg_free(const imoabc_ops_t *ops, imoabc_point_t a,
+                                   imoabc_point_t b)
+{
+    return imoabc_segment_free(ops->grid, a, b);
+}
+
+/* A segment that becomes part of a candidate path: checked through the
+ * segment cache, so the candidate's evaluation finds its cost there. */
+static inline int32_t ops_path_seg_free(const imoabc_ops_t *ops, imoabc_point_t a,
+                                        imoabc_point_t b)
+{
+    return imoabc_segment_free_cached(ops->grid, a, b, ops->cache);
+}
+
+/* The same check for an operator that keeps its path's segment summaries
+ * (sum != NULL): the walk that proves the segment free also gives its
+ * summary. Shortening and crossing test the same pairs of points again and
+ * again while their paths stay unchanged, so they go through the cache. */
+static inline int32_t ops_seg_free_into(const imoabc_ops_t *ops, imoabc_point_t a,
+                                        imoabc_point_t b, imoabc_seg_summary_t *sum)
+{
+    return sum != NULL ? imoabc_segment_summary(ops->grid, a, b, ops->cache, sum)
+                       : ops_path_seg_free(ops, a, b);
+}
+
+/* For a point the local search has just drawn: no segment to it was ever
+ * walked, so with summaries the cache is skipped, lookup and store. */
+static inline int32_t ops_drawn_seg_free(const imoabc_ops_t *ops, imoabc_point_t a,
+                                         imoabc_point_t b, imoabc_seg_summary_t *sum)
+{
+    return sum != NULL ? imoabc_segment_summary(ops->grid, a, b, NULL, sum)
+                       : ops_path_seg_free(ops, a, b);
+}
+
+/* A new point must be free before any segment to it can be: this O(1) test
+ * rejects most bad draws without walking a segment's cells. */
+static inline int32_t ops_point_ok(const imoabc_ops_t *ops, imoabc_point_t p)
+{
+    return imoabc_grid_point_free(ops->grid, p);
+}
+
+/* 1 when q lies on the map. */
+static inline int32_t ops_inside_map(const imoabc_ops_t *ops, imoabc_point_t q)
+{
+    return imoabc_grid_holds(ops->grid, q.x, q.y);
+}
+
 /* Copy the points of src into dst (objectives too). */
 void imoabc_path_copy(imoabc_path_t *dst, const imoabc_path_t *src);
 
@@ -33,7 +108,8 @@ void imoabc_path_copy(imoabc_path_t *dst, const imoabc_path_t *src);
  * probability goal_bias), extension by step, until a new node lies within
  * step of the goal and sees it. Paths longer than IMOABC_MAX_PATH_POINTS are
  * reduced by a greedy line-of-sight pass. nodes and chain hold max_nodes + 1
- * elements, bins IMOABC_RRT_BUCKETS^2 (the nearest-neighbour index). Errors: NO_PATH (node bound hit), CAPACITY (cannot fit). */
+ * elements, bins IMOABC_RRT_BUCKETS^2 (the nearest-neighbour index).
+ * Errors: NO_PATH (node bound hit), CAPACITY (cannot fit). */
 imoabc_status_t imoabc_op_rrt(const imoabc_ops_t *ops, imoabc_rrt_node_t *nodes,
                               imoabc_point_t *chain, int32_t *bins, int32_t max_nodes,
                               double step, double goal_bias, imoabc_path_t *out);
