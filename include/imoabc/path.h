@@ -61,6 +61,10 @@ imoabc_status_t imoabc_segment_trace(const imoabc_grid_t *grid, imoabc_point_t a
 /* 1 when segment a-b is collision-free, 0 otherwise (also for bad input). */
 int32_t imoabc_segment_free(const imoabc_grid_t *grid, imoabc_point_t a, imoabc_point_t b);
 
+/* Copy the points and objectives of src into dst: only the count points in
+ * use, not the whole capacity. */
+void imoabc_path_copy(imoabc_path_t *dst, const imoabc_path_t *src);
+
 /* Compute length and safety of path into path->obj.
  * Errors: INVAL (NULL, count < 2 or > capacity, non-finite points),
  * COLLISION (a segment collides; obj is left unchanged). */

@@ -49,6 +49,15 @@ static inline int32_t imoabc_grid_holds(const imoabc_grid_t *g, double x, double
  * inside. */
 int32_t imoabc_touch_free(const imoabc_grid_t *grid, double gx, double gy);
 
+/* 1 when a width x height grid is within the caps (IMOABC_MAX_GRID_DIM a
+ * side, IMOABC_MAX_CELLS in all). */
+int32_t imoabc_grid_dims_ok(int32_t width, int32_t height);
+
+/* Parameter interval [lo, hi] of the points m + s * n that lie in the map
+ * (n not zero; an empty interval when the line misses the map). */
+void imoabc_grid_line_span(const imoabc_grid_t *grid, imoabc_point_t m, imoabc_point_t n,
+                           double *lo, double *hi);
+
 /* imoabc_segment_trace by the exact cell walk alone, never the fast walk
  * (src/core/world/fast_walk.c): the reference its tests compare it with. */
 imoabc_status_t imoabc_segment_trace_exact(const imoabc_grid_t *grid, imoabc_point_t a,

@@ -101,9 +101,6 @@ static inline int32_t ops_inside_map(const imoabc_ops_t *ops, imoabc_point_t q)
     return imoabc_grid_holds(ops->grid, q.x, q.y);
 }
 
-/* Copy the points of src into dst (objectives too). */
-void imoabc_path_copy(imoabc_path_t *dst, const imoabc_path_t *src);
-
 /* RRT from start to goal (paper 3.2): uniform samples (the goal with
  * probability goal_bias), extension by step, until a new node lies within
  * step of the goal and sees it. Paths longer than IMOABC_MAX_PATH_POINTS are

@@ -6,17 +6,6 @@
 
 #include <math.h>
 
-void imoabc_path_copy(imoabc_path_t *dst, const imoabc_path_t *src)
-{
-    int32_t i;
-
-    dst->count = src->count;
-    for (i = 0; i < src->count; ++i) {
-        dst->pt[i] = src->pt[i];
-    }
-    dst->obj = src->obj;
-}
-
 void imoabc_ops_init(imoabc_ops_t *ops, const imoabc_grid_t *grid, imoabc_rng_t *rng,
                      imoabc_point_t start, imoabc_point_t goal, imoabc_segcache_t *cache)
 {

@@ -6,26 +6,6 @@
 
 #include <math.h>
 
-/* Parameter interval [lo, hi] of the points m + s * n inside the map. */
-static void line_span(const imoabc_ops_t *ops, imoabc_point_t m, imoabc_point_t n, double *lo,
-                      double *hi)
-{
-    double a = -HUGE_VAL, b = HUGE_VAL;
-
-    if (fabs(n.x) > 1e-12) {
-        double s0 = (ops->x0 - m.x) / n.x, s1 = (ops->x0 + ops->world_w - m.x) / n.x;
-        a = fmax(a, fmin(s0, s1));
-        b = fmin(b, fmax(s0, s1));
-    }
-    if (fabs(n.y) > 1e-12) {
-        double s0 = (ops->y0 - m.y) / n.y, s1 = (ops->y0 + ops->world_h - m.y) / n.y;
-        a = fmax(a, fmin(s0, s1));
-        b = fmin(b, fmax(s0, s1));
-    }
-    *lo = a;
-    *hi = b;
-}
-
 imoabc_status_t imoabc_op_segmentation(const imoabc_ops_t *ops, int32_t lines, int32_t tries,
                                        imoabc_path_t *out)
 {
@@ -46,7 +26,7 @@ imoabc_status_t imoabc_op_segmentation(const imoabc_ops_t *ops, int32_t lines, i
         double f = (double)(k + 1) / (double)(lines + 1);
         mid[k].x = ops->start.x + f * dx;
         mid[k].y = ops->start.y + f * dy;
-        line_span(ops, mid[k], nrm, &lo[k], &hi[k]);
+        imoabc_grid_line_span(ops->grid, mid[k], nrm, &lo[k], &hi[k]);
         used[k] = 0;
     }
     /* Depth-first placement with an explicit level counter: when a line has

@@ -47,17 +47,6 @@ static int archive_valid(const imoabc_archive_t *ar)
            ar->count <= ar->capacity;
 }
 
-/* Copy only the used points: a full path struct is mostly empty capacity. */
-static void path_copy(imoabc_path_t *dst, const imoabc_path_t *src)
-{
-    int32_t i;
-    dst->count = src->count;
-    for (i = 0; i < src->count; ++i) {
-        dst->pt[i] = src->pt[i];
-    }
-    dst->obj = src->obj;
-}
-
 imoabc_status_t imoabc_archive_init(imoabc_archive_t *ar, imoabc_path_t *slots,
                                     double *crowd, int32_t *order, int32_t capacity)
 {
@@ -112,7 +101,7 @@ static void remove_dominated(imoabc_archive_t *ar, const imoabc_objectives_t *c)
         if (lo >= hi) {
             break;
         }
-        path_copy(&ar->slots[lo], &ar->slots[hi]);
+        imoabc_path_copy(&ar->slots[lo], &ar->slots[hi]);
         remap[hi] = (double)lo;
         ++lo;
         --hi;
@@ -216,7 +205,7 @@ static int32_t insert_with_prune(imoabc_archive_t *ar, const imoabc_path_t *cand
     }
     slot = ar->order[victim];
     if (slot != cap) {
-        path_copy(&ar->slots[slot], cand);
+        imoabc_path_copy(&ar->slots[slot], cand);
         ar->order[pc] = slot;
     }
     for (p = victim; p < n - 1; ++p) {
@@ -254,7 +243,7 @@ imoabc_status_t imoabc_archive_offer(imoabc_archive_t *ar, const imoabc_path_t *
         remove_dominated(ar, c);
     }
     if (ar->count < ar->capacity) {
-        path_copy(&ar->slots[ar->count], path);
+        imoabc_path_copy(&ar->slots[ar->count], path);
         (void)order_insert(ar, path, ar->count, ar->count);
         ar->count += 1;
         *inserted = 1;

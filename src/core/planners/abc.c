@@ -145,15 +145,7 @@ imoabc_status_t imoabc_workspace_size(const imoabc_config_t *cfg, int32_t width,
 static imoabc_ops_t ops_of(imoabc_t *pl)
 {
     imoabc_ops_t o;
-    o.grid = pl->grid;
-    o.rng = &pl->rng;
-    o.start = pl->start;
-    o.goal = pl->goal;
-    o.world_w = imoabc_grid_world_width(pl->grid);
-    o.world_h = imoabc_grid_world_height(pl->grid);
-    o.x0 = pl->grid->origin_x;
-    o.y0 = pl->grid->origin_y;
-    o.cache = &pl->front.cache;
+    imoabc_ops_init(&o, pl->grid, &pl->rng, pl->start, pl->goal, &pl->front.cache);
     return o;
 }
 

@@ -16,6 +16,8 @@
 
 #include <stdint.h>
 
+#include "core/internal.h"
+
 #define BOA_INF INT64_MAX
 #define BOA_ALIGN 8u
 
@@ -79,19 +81,11 @@ static int32_t size_add(size_t *total, size_t count, size_t elem)
     return 1;
 }
 
-static int32_t dims_ok(int32_t width, int32_t height)
-{
-    if (width < 1 || height < 1 || width > IMOABC_MAX_GRID_DIM || height > IMOABC_MAX_GRID_DIM) {
-        return 0;
-    }
-    return (long)width * (long)height <= (long)IMOABC_MAX_CELLS;
-}
-
 size_t imoabc_boa_size(const imoabc_boa_config_t *cfg, int32_t width, int32_t height)
 {
     size_t total = BOA_ALIGN, cells;
 
-    if (imoabc_boa_config_check(cfg) != IMOABC_OK || !dims_ok(width, height)) {
+    if (imoabc_boa_config_check(cfg) != IMOABC_OK || !imoabc_grid_dims_ok(width, height)) {
         return 0;
     }
     cells = (size_t)width * (size_t)height;
@@ -142,7 +136,7 @@ imoabc_status_t imoabc_boa_init(imoabc_boa_t *boa, const imoabc_boa_config_t *cf
     if (!is_finite(start.x) || !is_finite(start.y) || !is_finite(goal.x) || !is_finite(goal.y)) {
         return IMOABC_ERR_INVAL;
     }
-    if (!dims_ok(grid->width, grid->height)) {
+    if (!imoabc_grid_dims_ok(grid->width, grid->height)) {
         return IMOABC_ERR_CAPACITY;
     }
     if (!grid->finalized || grid->blocked == NULL || grid->cost == NULL) {

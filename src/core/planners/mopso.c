@@ -209,28 +209,6 @@ static int32_t cdominates(const imoabc_objectives_t *a, double va, const imoabc_
 
 /* ---- the lines --------------------------------------------------------- */
 
-/* Offsets s for which mid + s * nrm lies in the map. */
-static void line_span(const imoabc_mopso_t *ps, imoabc_point_t m, double *lo, double *hi)
-{
-    double x0 = ps->grid->origin_x, y0 = ps->grid->origin_y;
-    double x1 = x0 + imoabc_grid_world_width(ps->grid);
-    double y1 = y0 + imoabc_grid_world_height(ps->grid);
-    double a = -HUGE_VAL, b = HUGE_VAL;
-
-    if (fabs(ps->nrm.x) > 1e-12) {
-        double s0 = (x0 - m.x) / ps->nrm.x, s1 = (x1 - m.x) / ps->nrm.x;
-        a = fmax(a, fmin(s0, s1));
-        b = fmin(b, fmax(s0, s1));
-    }
-    if (fabs(ps->nrm.y) > 1e-12) {
-        double s0 = (y0 - m.y) / ps->nrm.y, s1 = (y1 - m.y) / ps->nrm.y;
-        a = fmax(a, fmin(s0, s1));
-        b = fmin(b, fmax(s0, s1));
-    }
-    *lo = a;
-    *hi = b;
-}
-
 /* n lines at S + t (T - S), t evenly spaced strictly inside (t0, t1). Lines
  * that miss the map (possible only beyond S-T) get an empty span and are
  * clamped to the nearest map point by their span [lo, lo]. */
@@ -244,7 +222,7 @@ static void lay_lines(imoabc_mopso_t *ps, int32_t n, double t0, double t1)
         double t = t0 + (t1 - t0) * (double)(k + 1) / (double)(n + 1);
         ps->mid[k].x = ps->start.x + t * dx;
         ps->mid[k].y = ps->start.y + t * dy;
-        line_span(ps, ps->mid[k], &ps->lo[k], &ps->hi[k]);
+        imoabc_grid_line_span(ps->grid, ps->mid[k], ps->nrm, &ps->lo[k], &ps->hi[k]);
         if (!(ps->hi[k] >= ps->lo[k])) {
             ps->hi[k] = ps->lo[k] = 0.0;
         }
@@ -341,15 +319,7 @@ static imoabc_status_t lay_frame(imoabc_mopso_t *ps)
     if (try_frame(ps, auto_lines(ps, len), 0.0, 1.0, 1)) {
         return IMOABC_OK;
     }
-    o.cache = &ps->front.cache;
-    o.grid = ps->grid;
-    o.rng = &ps->rng;
-    o.start = ps->start;
-    o.goal = ps->goal;
-    o.world_w = imoabc_grid_world_width(ps->grid);
-    o.world_h = imoabc_grid_world_height(ps->grid);
-    o.x0 = ps->grid->origin_x;
-    o.y0 = ps->grid->origin_y;
+    imoabc_ops_init(&o, ps->grid, &ps->rng, ps->start, ps->goal, &ps->front.cache);
     for (a = 0; a < MOPSO_RRT_ATTEMPTS && st == IMOABC_ERR_NO_PATH; ++a) {
         st = imoabc_op_rrt(&o, ps->nodes, ps->chain, ps->bins, ps->cfg.rrt_max_nodes,
                            ps->rrt_step, ps->cfg.rrt_goal_bias, ps->work);

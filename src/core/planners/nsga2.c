@@ -117,15 +117,7 @@ size_t imoabc_nsga2_size(const imoabc_nsga2_config_t *cfg)
 static imoabc_ops_t ops_of(imoabc_nsga2_t *ga)
 {
     imoabc_ops_t o;
-    o.grid = ga->grid;
-    o.rng = &ga->rng;
-    o.start = ga->start;
-    o.goal = ga->goal;
-    o.world_w = imoabc_grid_world_width(ga->grid);
-    o.world_h = imoabc_grid_world_height(ga->grid);
-    o.x0 = ga->grid->origin_x;
-    o.y0 = ga->grid->origin_y;
-    o.cache = &ga->front.cache;
+    imoabc_ops_init(&o, ga->grid, &ga->rng, ga->start, ga->goal, &ga->front.cache);
     return o;
 }
 

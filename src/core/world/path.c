@@ -31,52 +31,6 @@
 #define MIN2(a, b) ((a) < (b) ? (a) : (b))
 #define MAX2(a, b) ((a) > (b) ? (a) : (b))
 
-static int32_t cell_blocked(const imoabc_grid_t *g, int32_t cx, int32_t cy)
-{
-    if (cx < 0 || cy < 0 || cx >= g->width || cy >= g->height) {
-        /* Beyond the map's edge: a wall for a robot of some size, whose
-         * body must stay on the map, not for a point (the paper's robot). */
-        return g->robot_radius > 0.0;
-    }
-    return g->blocked[(size_t)cy * (size_t)g->width + (size_t)cx] != 0;
-}
-
-int32_t imoabc_touch_free(const imoabc_grid_t *g, double gx, double gy)
-{
-    /* The disc of radius margin around the point, the rule the segment walk
-     * applies to a segment's ends (sides by distance, corners by distance
-     * to the corner): a point is free exactly when a segment ending there
-     * may end there. */
-    const double e = g->margin;
-    int32_t x0, x1, y0, y1, x, y;
-    /* gx, gy > -1 (the caller's map test; below 0 by rounding only):
-     * truncation is floor clamped to the map. */
-    int32_t cx = (int32_t)gx, cy = (int32_t)gy;
-
-    cx = cx >= g->width ? g->width - 1 : cx;
-    cy = cy >= g->height ? g->height - 1 : cy;
-    if (g->near[(size_t)cy * (size_t)g->width + (size_t)cx] == 0u) {
-        /* Neither the cell nor a neighbour is blocked, and the margin (under
-         * a cell) reaches no farther: free, without four floor calls. */
-        return 1;
-    }
-    x0 = (int32_t)floor(gx - e);
-    x1 = (int32_t)floor(gx + e);
-    y0 = (int32_t)floor(gy - e);
-    y1 = (int32_t)floor(gy + e);
-    for (y = y0; y <= y1; ++y) {
-        for (x = x0; x <= x1; ++x) {
-            /* Distance from the point to cell (x, y)'s closed square. */
-            double dx = MAX2(MAX2((double)x - gx, gx - (double)(x + 1)), 0.0);
-            double dy = MAX2(MAX2((double)y - gy, gy - (double)(y + 1)), 0.0);
-            if (dx * dx + dy * dy < e * e && cell_blocked(g, x, y)) {
-                return 0;
-            }
-        }
-    }
-    return 1;
-}
-
 /* Squared distance from point (px, py) to segment (x0, y0)-(x1, y1). */
 static double point_seg_dist2(double px, double py, double x0, double y0, double x1,
                               double y1)
@@ -616,4 +570,15 @@ int32_t imoabc_dominates(const imoabc_objectives_t *a, const imoabc_objectives_t
 {
     return a->length <= b->length && a->safety <= b->safety &&
            (a->length < b->length || a->safety < b->safety);
+}
+
+void imoabc_path_copy(imoabc_path_t *dst, const imoabc_path_t *src)
+{
+    int32_t i;
+
+    dst->count = src->count;
+    for (i = 0; i < src->count; ++i) {
+        dst->pt[i] = src->pt[i];
+    }
+    dst->obj = src->obj;
 }

@@ -1,0 +1,462 @@
+/*
+ * finalize.c - what imoabc_grid_finalize derives from the occupancy (paper
+ * 2.2, SPEC "World and grid"): the inflation layers and cell costs, the
+ * free regions (connectivity), the exact Euclidean distance transform
+ * (clearance) and the cells a robot of some radius cannot enter.
+ */
+#include "imoabc/grid.h"
+
+#include <float.h>
+#include <math.h>
+#include <stdint.h>
+
+#include "core/internal.h"
+
+/* Line work arrays sit after the four float layers; see line_bytes. */
+typedef struct {
+    int32_t *v;
+    double *z;
+    double *f;
+    double *d;
+} edt_lines_t;
+
+static edt_lines_t edt_lines(const imoabc_grid_t *g)
+{
+    edt_lines_t l;
+    size_t n = (size_t)g->width * (size_t)g->height;
+    int32_t longest = g->width > g->height ? g->width : g->height;
+    unsigned char *p = (unsigned char *)(g->scratch + n);
+
+    l.z = (double *)(void *)p;
+    l.f = l.z + longest + 1;
+    l.d = l.f + longest;
+    l.v = (int32_t *)(void *)(l.d + longest);
+    return l;
+}
+
+/* ---- inflation ---------------------------------------------------------- */
+
+void imoabc_inflation_default(imoabc_inflation_t *inf)
+{
+    int32_t i;
+
+    for (i = 0; i < IMOABC_MAX_INFLATION_LAYERS; ++i) {
+        inf->layer_cost[i] = 0.0f;
+    }
+    inf->count = 3;
+    inf->layer_cost[0] = 0.7f;
+    inf->layer_cost[1] = 0.4f;
+    inf->layer_cost[2] = 0.1f;
+}
+
+imoabc_status_t imoabc_inflation_from_radius(imoabc_inflation_t *inf, double radius,
+                                             double decay, double peak,
+                                             double resolution)
+{
+    double layers;
+    int32_t i, n;
+
+    if (inf == NULL || !isfinite(radius) || !isfinite(decay) || !isfinite(peak) ||
+        !isfinite(resolution) || radius < 0.0 || decay < 0.0 || peak < 0.0 || peak > 1.0 ||
+        !(resolution > 0.0)) {
+        return IMOABC_ERR_INVAL;
+    }
+    layers = ceil(radius / resolution - 1e-9);
+    if (layers > (double)IMOABC_MAX_INFLATION_LAYERS) {
+        return IMOABC_ERR_CAPACITY;
+    }
+    n = (int32_t)layers;
+    for (i = 0; i < IMOABC_MAX_INFLATION_LAYERS; ++i) {
+        inf->layer_cost[i] = 0.0f;
+    }
+    for (i = 0; i < n; ++i) {
+        inf->layer_cost[i] = (float)(peak * exp(-decay * (double)i * resolution));
+    }
+    inf->count = n;
+    return IMOABC_OK;
+}
+
+/* Chebyshev distance (cells) to the nearest blocked cell, into dist, by the
+ * two-pass chamfer with unit weights on all eight neighbours, which is
+ * exact for the L-infinity metric. Values saturate at cap. */
+/* The smaller of two distances, which are never NaN: a compare, where
+ * fminf is a library call on the baseline x86-64 target. */
+static float min_dist(float a, float b)
+{
+    return b < a ? b : a;
+}
+
+static void chebyshev(const imoabc_grid_t *g, float *dist, float cap)
+{
+    int32_t w = g->width, h = g->height, x, y;
+
+    for (y = 0; y < h; ++y) {
+        for (x = 0; x < w; ++x) {
+            size_t i = (size_t)y * (size_t)w + (size_t)x;
+            float d = g->blocked[i] ? 0.0f : cap;
+            if (y > 0) {
+                d = min_dist(d, dist[i - (size_t)w] + 1.0f);
+                if (x > 0) {
+                    d = min_dist(d, dist[i - (size_t)w - 1u] + 1.0f);
+                }
+                if (x + 1 < w) {
+                    d = min_dist(d, dist[i - (size_t)w + 1u] + 1.0f);
+                }
+            }
+            if (x > 0) {
+                d = min_dist(d, dist[i - 1u] + 1.0f);
+            }
+            dist[i] = d;
+        }
+    }
+    for (y = h - 1; y >= 0; --y) {
+        for (x = w - 1; x >= 0; --x) {
+            size_t i = (size_t)y * (size_t)w + (size_t)x;
+            float d = dist[i];
+            if (y + 1 < h) {
+                d = min_dist(d, dist[i + (size_t)w] + 1.0f);
+                if (x > 0) {
+                    d = min_dist(d, dist[i + (size_t)w - 1u] + 1.0f);
+                }
+                if (x + 1 < w) {
+                    d = min_dist(d, dist[i + (size_t)w + 1u] + 1.0f);
+                }
+            }
+            if (x + 1 < w) {
+                d = min_dist(d, dist[i + 1u] + 1.0f);
+            }
+            dist[i] = d;
+        }
+    }
+}
+
+/* Per cell, which of itself and its eight neighbours are blocked
+ * (IMOABC_NEAR_* bits): traversal tests only the sides a segment gets near,
+ * and skips a cell whose mask is 0 without looking further. */
+static void near_masks(imoabc_grid_t *g)
+{
+    static const int32_t dx[9] = {0, -1, 1, 0, 0, -1, 1, -1, 1};
+    static const int32_t dy[9] = {0, 0, 0, -1, 1, -1, -1, 1, 1};
+    static const uint16_t bit[9] = {IMOABC_NEAR_SELF, IMOABC_NEAR_W,  IMOABC_NEAR_E,
+                                    IMOABC_NEAR_S,    IMOABC_NEAR_N,  IMOABC_NEAR_SW,
+                                    IMOABC_NEAR_SE,   IMOABC_NEAR_NW, IMOABC_NEAR_NE};
+    /* For a robot of some size the outside of the map is a wall (the
+     * robot's body must stay on the map); for a point it is not. */
+    int32_t outside_blocks = g->robot_radius > 0.0;
+    int32_t x, y, k;
+
+    for (y = 0; y < g->height; ++y) {
+        for (x = 0; x < g->width; ++x) {
+            uint16_t m = 0u;
+            for (k = 0; k < 9; ++k) {
+                int32_t nx = x + dx[k], ny = y + dy[k];
+                int32_t inside = nx >= 0 && ny >= 0 && nx < g->width && ny < g->height;
+                if (inside ? g->blocked[ny * g->width + nx] != 0u : outside_blocks) {
+                    m = (uint16_t)(m | bit[k]);
+                }
+            }
+            g->near[y * g->width + x] = m;
+        }
+    }
+}
+
+/* ---- connectivity ------------------------------------------------------ */
+
+/* The root of cell c's set: the smallest cell index in it. Path halving
+ * keeps the chains short; each step at least halves the distance to the
+ * root, and indices only decrease towards it, so the loop ends. */
+static int32_t set_root(int32_t *parent, int32_t c)
+{
+    while (parent[c] != c) {
+        parent[c] = parent[parent[c]];
+        c = parent[c];
+    }
+    return c;
+}
+
+/* Join the sets of free cells a and b under the smaller root. */
+static void set_join(int32_t *parent, int32_t a, int32_t b)
+{
+    int32_t ra = set_root(parent, a), rb = set_root(parent, b);
+
+    if (ra < rb) {
+        parent[rb] = ra;
+    } else {
+        parent[ra] = rb;
+    }
+}
+
+/* Label the 4-connected components of free cells. A feasible segment
+ * visits a chain of free cells that share edges, so two points in
+ * different components can never be joined: this is the planner's fast
+ * "no path exists" test. Two passes in memory order (union-find over the
+ * left and lower neighbours, the sets in the scratch layer; then labels):
+ * a breadth-first fill jumped between rows and missed the cache on large
+ * maps. Components are numbered 1, 2, ... in the order of their first
+ * cell, row by row, as a fill seeded row by row numbers them. */
+static void label_components(imoabc_grid_t *g)
+{
+    int32_t *parent = (int32_t *)(void *)g->scratch;
+    int32_t w = g->width, n = g->width * g->height, i, label = 0;
+
+    for (i = 0; i < n; ++i) {
+        parent[i] = i;
+        if (g->blocked[i]) {
+            continue;
+        }
+        if (i % w > 0 && !g->blocked[i - 1]) {
+            set_join(parent, i, i - 1);
+        }
+        if (i >= w && !g->blocked[i - w]) {
+            set_join(parent, i, i - w);
+        }
+    }
+    for (i = 0; i < n; ++i) {
+        int32_t r;
+        if (g->blocked[i]) {
+            g->component[i] = -1;
+            continue;
+        }
+        /* The root is the set's first cell, so it is labelled first. */
+        r = set_root(parent, i);
+        g->component[i] = r == i ? ++label : g->component[r];
+    }
+    g->component_count = label;
+}
+
+/* ---- exact Euclidean distance transform ---------------------------------- */
+
+#define EDT_INF 1e20
+
+/* One-dimensional squared distance transform of f (n samples) into d
+ * (Felzenszwalb & Huttenlocher 2012, "Distance Transforms of Sampled
+ * Functions", lower envelope of parabolas). */
+static void edt_1d(const double *f, int32_t n, double *d, int32_t *v, double *z)
+{
+    int32_t k = 0;
+    int32_t q;
+
+    v[0] = 0;
+    z[0] = -EDT_INF;
+    z[1] = EDT_INF;
+    for (q = 1; q < n; ++q) {
+        double s;
+        int32_t guard;
+        /* The envelope loses at most k parabolas here; k < n bounds it. */
+        for (guard = 0; guard <= n; ++guard) {
+            double vq = (double)v[k];
+            s = ((f[q] + (double)q * (double)q) - (f[v[k]] + vq * vq)) /
+                (2.0 * (double)q - 2.0 * vq);
+            if (s > z[k] || k == 0) {
+                break;
+            }
+            --k;
+        }
+        if (s <= z[k]) {
+            /* k == 0 and the new parabola dominates everywhere. */
+            v[0] = q;
+            z[0] = -EDT_INF;
+            z[1] = EDT_INF;
+            continue;
+        }
+        ++k;
+        v[k] = q;
+        z[k] = s;
+        z[k + 1] = EDT_INF;
+    }
+    k = 0;
+    for (q = 0; q < n; ++q) {
+        double dq;
+        while (z[k + 1] < (double)q && k < n - 1) {
+            ++k;
+        }
+        dq = (double)q - (double)v[k];
+        d[q] = dq * dq + f[v[k]];
+    }
+}
+
+static void distance_transform(imoabc_grid_t *g)
+{
+    edt_lines_t l = edt_lines(g);
+    int32_t w = g->width, h = g->height, x, y;
+    float *col = g->scratch;
+
+    /* Columns: in a binary column the squared distance transform is the
+     * square of the distance to the column's nearest blocked cell. A sweep
+     * down and a sweep up over whole rows find it for every column at
+     * once, in memory order; walking each column on its own touched a new
+     * cache line per cell and took most of a large map's finalize. Exact
+     * in float: whole cells, at most 4095, squares below 2^24; a column
+     * with no blocked cell keeps EDT_INF (adding 1 to it changes nothing). */
+    for (y = 0; y < h; ++y) {
+        const uint8_t *b = g->blocked + (size_t)y * (size_t)w;
+        float *c = col + (size_t)y * (size_t)w;
+        for (x = 0; x < w; ++x) {
+            c[x] = b[x] ? 0.0f : (y > 0 ? c[x - w] + 1.0f : (float)EDT_INF);
+        }
+    }
+    for (y = h - 2; y >= 0; --y) {
+        float *c = col + (size_t)y * (size_t)w;
+        for (x = 0; x < w; ++x) {
+            c[x] = min_dist(c[x], c[x + w] + 1.0f);
+        }
+    }
+    for (x = 0; x < w * h; ++x) {
+        col[x] = col[x] < (float)EDT_INF ? col[x] * col[x] : (float)EDT_INF;
+    }
+    /* Rows: the lower envelope of the columns' parabolas. */
+    for (y = 0; y < h; ++y) {
+        for (x = 0; x < w; ++x) {
+            l.f[x] = (double)col[(size_t)y * (size_t)w + (size_t)x];
+        }
+        edt_1d(l.f, w, l.d, l.v, l.z);
+        for (x = 0; x < w; ++x) {
+            g->clearance[(size_t)y * (size_t)w + (size_t)x] =
+                (float)(sqrt(l.d[x]) * g->resolution);
+        }
+    }
+}
+
+imoabc_status_t imoabc_grid_set_robot_radius(imoabc_grid_t *grid, double radius)
+{
+    if (grid == NULL || !isfinite(radius) || radius < 0.0) {
+        return IMOABC_ERR_INVAL;
+    }
+    if (radius / grid->resolution > (double)IMOABC_MAX_INFLATION_LAYERS) {
+        return IMOABC_ERR_CAPACITY;
+    }
+    grid->robot_radius = radius;
+    grid->finalized = 0;
+    return IMOABC_OK;
+}
+
+/* The robot's radius in whole cells, k = floor(radius / resolution); the
+ * tolerance keeps a radius of exactly k cells from losing one to rounding. */
+static double robot_whole_cells(const imoabc_grid_t *g)
+{
+    return floor(g->robot_radius / g->resolution + 1e-12);
+}
+
+static int32_t min4(int32_t a, int32_t b, int32_t c, int32_t d)
+{
+    int32_t m = a < b ? a : b;
+    m = m < c ? m : c;
+    return m < d ? m : d;
+}
+
+/* Configuration-space obstacles for a robot of grid->robot_radius: whole
+ * cells nearer than k = floor(radius) cells to an obstacle become
+ * IMOABC_CELL_ROBOT, the fraction left over becomes the touch margin.
+ * The gap between two cells is the distance between their nearest points;
+ * for a cell outside the obstacles' 8-neighbourhood D it equals the
+ * centre-to-centre distance to the nearest cell of D, so one distance
+ * transform over D gives it. Every point within k cells of an obstacle
+ * lies in a cell with gap < k, hence a point a further `margin` from those
+ * cells is radius from every obstacle. */
+static void robot_cells(imoabc_grid_t *g)
+{
+    size_t n = (size_t)g->width * (size_t)g->height, i;
+    double cells = g->robot_radius / g->resolution;
+    double k = robot_whole_cells(g);
+    const uint8_t ring = 3u; /* temporary mark: next to an obstacle */
+
+    g->margin = cells - k > IMOABC_TOUCH_EPS ? cells - k : IMOABC_TOUCH_EPS;
+    if (k < 1.0) {
+        return;
+    }
+    chebyshev(g, g->scratch, 2.0f);
+    for (i = 0; i < n; ++i) {
+        if (g->blocked[i] == IMOABC_CELL_FREE && g->scratch[i] <= 1.0f) {
+            g->blocked[i] = ring;
+        }
+    }
+    distance_transform(g); /* clearance: centre distance to D, map units */
+    for (i = 0; i < n; ++i) {
+        if (g->blocked[i] == ring ||
+            (g->blocked[i] == IMOABC_CELL_FREE &&
+             (double)g->clearance[i] < k * g->resolution - 1e-9 * g->resolution)) {
+            g->blocked[i] = IMOABC_CELL_ROBOT;
+        }
+    }
+}
+
+/* For a robot of some size the map's edge is a wall, as the robot's body
+ * must stay on the map: free cells nearer than k whole cells to the outside
+ * (the gap from column x is x cells on the left, width - 1 - x on the
+ * right) become IMOABC_CELL_ROBOT, and the touch tests keep the margin from
+ * the outside (near_masks, path.c). Called after the inflation: unlike an
+ * obstacle the edge adds no cost, as a costmap does not inflate its
+ * border. */
+static void edge_wall(imoabc_grid_t *g)
+{
+    double k = robot_whole_cells(g);
+    int32_t x, y;
+
+    for (y = 0; y < g->height && k >= 1.0; ++y) {
+        for (x = 0; x < g->width; ++x) {
+            size_t i = (size_t)y * (size_t)g->width + (size_t)x;
+            if (g->blocked[i] == IMOABC_CELL_FREE &&
+                (double)min4(x, y, g->width - 1 - x, g->height - 1 - y) < k) {
+                g->blocked[i] = IMOABC_CELL_ROBOT;
+                g->cost[i] = 1.0f;
+            }
+        }
+    }
+}
+
+imoabc_status_t imoabc_grid_finalize(imoabc_grid_t *grid, const imoabc_inflation_t *inf)
+{
+    size_t n, i;
+    int32_t k;
+
+    if (grid == NULL || inf == NULL || inf->count < 0 ||
+        inf->count > IMOABC_MAX_INFLATION_LAYERS) {
+        return IMOABC_ERR_INVAL;
+    }
+    for (k = 0; k < inf->count; ++k) {
+        if (!(inf->layer_cost[k] >= 0.0f && inf->layer_cost[k] <= 1.0f)) {
+            return IMOABC_ERR_INVAL;
+        }
+    }
+    n = (size_t)grid->width * (size_t)grid->height;
+    /* A finalize after a change starts from the map's own obstacles. */
+    for (i = 0; i < n; ++i) {
+        if (grid->blocked[i] == IMOABC_CELL_ROBOT) {
+            grid->blocked[i] = IMOABC_CELL_FREE;
+        }
+    }
+    robot_cells(grid);
+    chebyshev(grid, grid->scratch, (float)(IMOABC_MAX_INFLATION_LAYERS + 1));
+    for (i = 0; i < n; ++i) {
+        float c = grid->occupancy[i];
+        if (grid->blocked[i]) {
+            c = 1.0f;
+        } else {
+            int32_t d = (int32_t)grid->scratch[i];
+            if (d >= 1 && d <= inf->count && inf->layer_cost[d - 1] > c) {
+                c = inf->layer_cost[d - 1];
+            }
+        }
+        /* Quantise to multiples of 2^-20: sums of up to 2^32 such costs are
+         * exact in double, so safety values are order-independent. c is in
+         * [0, 1], so truncation is floor (and no library call). */
+        grid->cost[i] = (float)((double)(int64_t)((double)c * IMOABC_COST_QUANTUM + 0.5) /
+                                IMOABC_COST_QUANTUM);
+    }
+    edge_wall(grid);
+    grid->blocked_count = 0;
+    for (i = 0; i < n; ++i) {
+        grid->blocked_count += grid->blocked[i] ? 1 : 0;
+    }
+    near_masks(grid);
+    label_components(grid);
+    if (grid->blocked_count > 0) {
+        distance_transform(grid);
+    } else {
+        for (i = 0; i < n; ++i) {
+            grid->clearance[i] = IMOABC_CLEARANCE_NONE;
+        }
+    }
+    grid->finalized = 1;
+    return IMOABC_OK;
+}
