@@ -30,7 +30,7 @@ set(CMAKE_C_EXTENSIONS OFF)     # -std=c99, not gnu99
 add_compile_options(-Wall -Wextra -Wpedantic -Werror -Wshadow -Wstrict-prototypes
                     -Wmissing-prototypes -Wconversion -Wno-sign-conversion)
 add_compile_definitions(_POSIX_C_SOURCE=200809L)
-include_directories(include src tests)
+include_directories(include src)   # tests/: cmake/imoabc-tests.cmake, for the tests only
 # OPT ?= -O3 -g when no build type is asked for; a build type brings its own.
 # -fno-tree-slp-vectorize as in the Makefile (4-8 % on bench-core).
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

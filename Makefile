@@ -31,7 +31,7 @@ endif
 
 WARN     = -std=c99 -Wall -Wextra -Wpedantic -Werror -Wshadow -Wstrict-prototypes \
            -Wmissing-prototypes -Wconversion -Wno-sign-conversion
-CPPFLAGS = -Iinclude -Isrc -Itests -D_POSIX_C_SOURCE=200809L
+CPPFLAGS = -Iinclude -Isrc -D_POSIX_C_SOURCE=200809L
 CFLAGS   = $(OPT) $(WARN) $(SANFLAGS) $(EXTRA_CFLAGS)
 LDFLAGS  = $(SANFLAGS) $(EXTRA_LDFLAGS)
 
@@ -88,6 +88,10 @@ deps:
 	    $$SUDO apt-get update -qq && \
 	    DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $$missing; \
 	else echo "all Debian packages present"; fi
+
+# The test helpers (tests/support, tests/lcm) are for the tests and the fuzz
+# targets; the library and the programs never see them.
+$(BUILD)/tests/%.o $(BUILD)/fuzz/%.o: CPPFLAGS += -Itests
 
 $(BUILD)/%.o: %.c
 	@mkdir -p $(dir $@)

@@ -22,6 +22,10 @@ function(imoabc_add_test name)
   endif()
 endfunction()
 
+# The test helpers (tests/support, tests/lcm) are found from tests/; only
+# the tests and the fuzz targets, which are defined from here on, see them.
+include_directories("${CMAKE_SOURCE_DIR}/tests")
+
 add_library(imoabc_checker OBJECT tests/support/checker.c)
 
 # tests/lcm/lcmtest.c: helpers of the LCM tests and of bench-lcm.

@@ -3,7 +3,7 @@
  * first line of defence (src/lcm): the structural wire check, then the
  * generated decoder only on what passed (the decoders trust counts), then
  * the validation and conversion a receiver applies:
- *   occupancy_map_t   map_check, map_copy, map_to_grid  (daemon, render)
+ *   occupancy_map_t   map_check, map_to_grid  (daemon, render)
  *   plan_request_t    request_check                     (daemon)
  *   pareto_set_t      path_from_msg per path            (render, goal tool)
  *   wheel_speeds_t    decode and the kinematic limit    (simulator)
@@ -54,7 +54,7 @@
 
 static void check_map(const uint8_t *p, size_t n)
 {
-    imoabc_occupancy_map_t m, copy;
+    imoabc_occupancy_map_t m;
     imoabc_lcm_verdict_t v;
     imoabc_status_t s;
     FUZZ_CHECK(imoabc_occupancy_map_t_decode(p, 0, (int)n, &m) >= 0);
@@ -64,23 +64,16 @@ static void check_map(const uint8_t *p, size_t n)
     FUZZ_CHECK(memchr(v.reason, '\0', sizeof v.reason) != NULL);
     if (s == IMOABC_OK) {
         size_t cap = imoabc_grid_size(m.width, m.height);
-        int8_t *cells = malloc((size_t)m.num_cells + 1);
-        float layers[IMOABC_MAX_INFLATION_LAYERS];
-        char name[IMOABC_LCM_NAME_MAX];
         void *buf = malloc(cap);
         imoabc_grid_t g;
         FUZZ_CHECK(v.code == 0);
-        if (cells != NULL && buf != NULL) {
-            s = imoabc_lcm_map_copy(&m, &copy, cells, (size_t)m.num_cells, layers, name);
-            FUZZ_CHECK(s == IMOABC_OK);
-            FUZZ_CHECK(memchr(name, '\0', sizeof name) != NULL);
+        if (buf != NULL) {
             s = imoabc_lcm_map_to_grid(&m, &g, buf, cap);
             FUZZ_CHECK(s == IMOABC_OK);
             FUZZ_CHECK(g.finalized && g.width == m.width && g.height == m.height);
             /* Too small a buffer is refused, not overrun. */
             FUZZ_CHECK(imoabc_lcm_map_to_grid(&m, &g, buf, cap - 1) != IMOABC_OK);
         }
-        free(cells);
         free(buf);
     } else {
         FUZZ_CHECK(v.code > 0);

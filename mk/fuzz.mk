@@ -79,7 +79,7 @@ cppcheck: $$(LCM_GEN_STAMP)
 LINT_JOBS ?= 2
 clang-tidy: $$(LCM_GEN_STAMP)
 	tools/run-clang-tidy.sh $(LINT_JOBS) $(LINT_SRC) -- \
-	    $(CPPFLAGS) $(LCM_CPPFLAGS) $(RENDER_CFLAGS) $(CCD_CFLAGS) -std=c99
+	    $(CPPFLAGS) -Itests $(LCM_CPPFLAGS) $(RENDER_CFLAGS) $(CCD_CFLAGS) -std=c99
 lint: cppcheck clang-tidy core-rules
 core-rules:
 	tools/check-core-rules.sh

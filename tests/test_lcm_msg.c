@@ -344,20 +344,18 @@ static void test_map_to_grid_hand_worked(void **state)
     free(buf);
 }
 
-static void test_map_round_trip_and_copy(void **state)
+static void test_map_round_trip(void **state)
 {
     lt_grid_t a;
-    imoabc_occupancy_map_t m, c;
+    imoabc_occupancy_map_t m;
     imoabc_grid_t b;
     size_t n = 2500, i;
-    int8_t *cells = malloc(n), *cells2 = malloc(n);
-    float layers[IMOABC_MAX_INFLATION_LAYERS], layers2[IMOABC_MAX_INFLATION_LAYERS];
-    char name[IMOABC_LCM_NAME_MAX];
+    int8_t *cells = malloc(n);
+    float layers[IMOABC_MAX_INFLATION_LAYERS];
     void *buf = malloc(imoabc_grid_size(50, 50));
     (void)state;
 
     assert_non_null(cells);
-    assert_non_null(cells2);
     assert_non_null(buf);
     assert_int_equal(lt_grid_make(&a, 1), 0);
     assert_int_equal(imoabc_lcm_map_from_grid(&a.grid, &a.inf, 9, 4, "m", &m, cells, n - 1,
@@ -370,13 +368,7 @@ static void test_map_round_trip_and_copy(void **state)
     /* The wall x in [200, 300] covers cells 20..29 exactly. */
     assert_int_equal(m.cells[25 * 50 + 20], 100);
     assert_int_equal(m.cells[25 * 50 + 19], 0);
-    assert_int_equal(imoabc_lcm_map_copy(&m, &c, cells2, n - 1, layers2, name),
-                     IMOABC_ERR_CAPACITY);
-    assert_int_equal(imoabc_lcm_map_copy(&m, &c, cells2, n, layers2, name), IMOABC_OK);
-    assert_ptr_equal(c.cells, cells2);
-    assert_string_equal(c.name, "m");
-    assert_int_equal(imoabc_lcm_map_copy(NULL, &c, cells2, n, layers2, name), IMOABC_ERR_INVAL);
-    assert_int_equal(imoabc_lcm_map_to_grid(&c, &b, buf, imoabc_grid_size(50, 50)), IMOABC_OK);
+    assert_int_equal(imoabc_lcm_map_to_grid(&m, &b, buf, imoabc_grid_size(50, 50)), IMOABC_OK);
     for (i = 0; i < n; i++) {
         assert_int_equal(b.blocked[i], a.grid.blocked[i]);
         assert_float_equal(b.cost[i], a.grid.cost[i], 1e-6f);
@@ -386,7 +378,6 @@ static void test_map_round_trip_and_copy(void **state)
     lt_grid_free(&a);
     free(buf);
     free(cells);
-    free(cells2);
 }
 
 static void expect_req_code(const imoabc_plan_request_t *r, int32_t code)
@@ -584,7 +575,7 @@ int main(void)
         cmocka_unit_test(test_wire_every_type_and_bad_args),
         cmocka_unit_test(test_map_check),
         cmocka_unit_test(test_map_to_grid_hand_worked),
-        cmocka_unit_test(test_map_round_trip_and_copy),
+        cmocka_unit_test(test_map_round_trip),
         cmocka_unit_test(test_request_and_state_check),
         cmocka_unit_test(test_pareto_fill_and_choose),
     };

@@ -120,31 +120,6 @@ imoabc_status_t imoabc_lcm_map_check(const imoabc_occupancy_map_t *m, int64_t ma
     return accept(v);
 }
 
-imoabc_status_t imoabc_lcm_map_copy(const imoabc_occupancy_map_t *src,
-                                    imoabc_occupancy_map_t *dst, int8_t *cells,
-                                    size_t cells_cap, float *layers, char *name)
-{
-    if (src == NULL || dst == NULL || cells == NULL || layers == NULL || name == NULL ||
-        src->num_cells < 0 || src->num_layers < 0) {
-        return IMOABC_ERR_INVAL;
-    }
-    if ((size_t)src->num_cells > cells_cap || src->num_layers > IMOABC_MAX_INFLATION_LAYERS) {
-        return IMOABC_ERR_CAPACITY;
-    }
-    *dst = *src;
-    if (src->num_cells > 0) {
-        memcpy(cells, src->cells, (size_t)src->num_cells);
-    }
-    if (src->num_layers > 0) {
-        memcpy(layers, src->layer_cost, (size_t)src->num_layers * sizeof(float));
-    }
-    snprintf(name, IMOABC_LCM_NAME_MAX, "%s", src->name != NULL ? src->name : "");
-    dst->cells = cells;
-    dst->layer_cost = layers;
-    dst->name = name;
-    return IMOABC_OK;
-}
-
 imoabc_status_t imoabc_lcm_map_to_grid(const imoabc_occupancy_map_t *m, imoabc_grid_t *grid,
                                        void *buf, size_t len)
 {

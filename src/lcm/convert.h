@@ -31,9 +31,6 @@
 #define IMOABC_LCM_CELL_UNKNOWN ((int8_t)-1)
 #define IMOABC_LCM_CELL_BLOCKED ((int8_t)100)
 
-/* Longest map name kept, bytes including the NUL. */
-#define IMOABC_LCM_NAME_MAX 64
-
 /* Largest deadline a request may ask for, ms (ten minutes). */
 #define IMOABC_LCM_MAX_DEADLINE_MS 600000
 
@@ -51,15 +48,6 @@ typedef struct {
  * (v says why); INVAL also for NULL arguments. */
 imoabc_status_t imoabc_lcm_map_check(const imoabc_occupancy_map_t *m, int64_t max_cells,
                                      imoabc_lcm_verdict_t *v);
-
-/* Copy a checked map into caller storage: cells (cells_cap bytes), layers
- * (IMOABC_MAX_INFLATION_LAYERS floats) and name (IMOABC_LCM_NAME_MAX bytes,
- * truncated: the name is informational). dst's arrays point into that
- * storage. Errors: INVAL (NULL), CAPACITY (num_cells > cells_cap or too
- * many layers). */
-imoabc_status_t imoabc_lcm_map_copy(const imoabc_occupancy_map_t *src,
-                                    imoabc_occupancy_map_t *dst, int8_t *cells,
-                                    size_t cells_cap, float *layers, char *name);
 
 /* Build a finalized grid from a checked map over buf (len bytes, at least
  * imoabc_grid_size(width, height)). Errors: INVAL, CAPACITY, NOMEM as
