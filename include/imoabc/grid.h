@@ -101,6 +101,7 @@ typedef struct {
 
     /* Internals. */
     float *scratch;      /* distance-transform work space */
+    double *lines;       /* the distance transform's per-line work arrays */
     uint16_t *near;      /* IMOABC_NEAR_* bits: which of the cell and its 8
                             neighbours are blocked; traversal needs the exact
                             touch test only where this is not 0 */

@@ -7,29 +7,19 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "core/arena.h"
+#include "imoabc/front.h"
 #include "imoabc/grid.h"
 #include "imoabc/path.h"
 
 #define IMOABC_PI 3.14159265358979323846
 
-/* Alignment of every array carved from a caller's buffer. */
+/* Alignment of every array carved from a caller's buffer (core/arena.h). */
 #define IMOABC_ALIGN 16u
 
 /* Grid-unit tolerance of the conservative collision test: a cell within
  * this distance of a segment counts as touched. */
 #define IMOABC_TOUCH_EPS 1e-6
-
-static inline unsigned char *imoabc_align_ptr(void *p)
-{
-    uintptr_t u = (uintptr_t)p;
-    u = (u + (IMOABC_ALIGN - 1u)) & ~(uintptr_t)(IMOABC_ALIGN - 1u);
-    return (unsigned char *)u;
-}
-
-static inline size_t imoabc_align_size(size_t n)
-{
-    return (n + (IMOABC_ALIGN - 1u)) & ~(size_t)(IMOABC_ALIGN - 1u);
-}
 
 /* 1 when world point (x, y) lies in the map rectangle of grid.h (its
  * bounds widened by rounding slack; NaN is outside). A point that passes
@@ -62,5 +52,17 @@ void imoabc_grid_line_span(const imoabc_grid_t *grid, imoabc_point_t m, imoabc_p
  * (src/core/world/fast_walk.c): the reference its tests compare it with. */
 imoabc_status_t imoabc_segment_trace_exact(const imoabc_grid_t *grid, imoabc_point_t a,
                                            imoabc_point_t b, imoabc_trace_t *out);
+
+/* Take a front's arrays for this archive capacity and iteration bound
+ * from a (the front's part of imoabc_front_init, for a planner that carves
+ * its front from its own arena); check the arena, then imoabc_front_setup. */
+void imoabc_front_carve(imoabc_front_t *f, imoabc_arena_t *a, int32_t archive_capacity,
+                        int32_t max_iterations);
+
+/* The rest of imoabc_front_init on a carved front, whose arguments the
+ * caller has checked. Errors: INVAL from the archive or cache. */
+imoabc_status_t imoabc_front_setup(imoabc_front_t *f, int32_t archive_capacity,
+                                   int32_t max_iterations, imoabc_point_t start,
+                                   imoabc_point_t goal, const imoabc_objectives_t *nadir);
 
 #endif

@@ -10,34 +10,21 @@
 #include "core/operators/operators.h"
 #include "imoabc/metrics.h"
 
-typedef struct {
-    size_t slots, crowd, order, sorted, objs, objs2, hv, cache, total;
-} front_layout_t;
-
-static front_layout_t layout(int32_t capacity, int32_t max_iterations)
+void imoabc_front_carve(imoabc_front_t *f, imoabc_arena_t *a, int32_t archive_capacity,
+                        int32_t max_iterations)
 {
-    front_layout_t l;
-    size_t cap1 = (size_t)IMOABC_ARCHIVE_SLOTS(capacity);
-    size_t off = IMOABC_ALIGN; /* slack for aligning the caller's pointer */
+    size_t cap1 = (size_t)IMOABC_ARCHIVE_SLOTS(archive_capacity);
 
-    l.slots = off;
-    off += imoabc_align_size(cap1 * sizeof(imoabc_path_t));
-    l.crowd = off;
-    off += imoabc_align_size(cap1 * sizeof(double));
-    l.order = off;
-    off += imoabc_align_size(cap1 * sizeof(int32_t));
-    l.sorted = off;
-    off += imoabc_align_size(cap1 * sizeof(imoabc_path_t));
-    l.objs = off;
-    off += imoabc_align_size(cap1 * sizeof(imoabc_objectives_t));
-    l.objs2 = off;
-    off += imoabc_align_size(cap1 * sizeof(imoabc_objectives_t));
-    l.hv = off;
-    off += imoabc_align_size((size_t)(max_iterations + 1) * sizeof(double));
-    l.cache = off;
-    off += imoabc_align_size(IMOABC_SEG_CACHE_ENTRIES * sizeof(imoabc_seg_entry_t));
-    l.total = off;
-    return l;
+    f->archive.slots = imoabc_arena_take(a, cap1, sizeof(imoabc_path_t), IMOABC_ALIGN);
+    f->archive.crowd = imoabc_arena_take(a, cap1, sizeof(double), IMOABC_ALIGN);
+    f->archive.order = imoabc_arena_take(a, cap1, sizeof(int32_t), IMOABC_ALIGN);
+    f->sorted = imoabc_arena_take(a, cap1, sizeof(imoabc_path_t), IMOABC_ALIGN);
+    f->objs = imoabc_arena_take(a, cap1, sizeof(imoabc_objectives_t), IMOABC_ALIGN);
+    f->objs_scratch = imoabc_arena_take(a, cap1, sizeof(imoabc_objectives_t), IMOABC_ALIGN);
+    f->hv_history = imoabc_arena_take(a, (size_t)max_iterations + 1u, sizeof(double),
+                                      IMOABC_ALIGN);
+    f->cache.entries = imoabc_arena_take(a, IMOABC_SEG_CACHE_ENTRIES,
+                                         sizeof(imoabc_seg_entry_t), IMOABC_ALIGN);
 }
 
 imoabc_status_t imoabc_task_check(const imoabc_grid_t *grid, imoabc_point_t start,
@@ -85,51 +72,35 @@ int32_t imoabc_task_start_at_fault(const imoabc_grid_t *grid, imoabc_point_t sta
 
 size_t imoabc_front_size(int32_t archive_capacity, int32_t max_iterations)
 {
+    imoabc_arena_t a;
+    imoabc_front_t f;
+
     if (archive_capacity < 2 || archive_capacity > IMOABC_MAX_ARCHIVE || max_iterations < 1 ||
         max_iterations > IMOABC_MAX_ITERATIONS) {
         return 0;
     }
-    return layout(archive_capacity, max_iterations).total;
+    imoabc_arena_init(&a, NULL, 0);
+    imoabc_front_carve(&f, &a, archive_capacity, max_iterations);
+    return imoabc_arena_used(&a);
 }
 
-imoabc_status_t imoabc_front_init(imoabc_front_t *f, int32_t archive_capacity,
-                                  int32_t max_iterations, imoabc_point_t start,
-                                  imoabc_point_t goal, const imoabc_objectives_t *nadir,
-                                  void *buf, size_t len)
+imoabc_status_t imoabc_front_setup(imoabc_front_t *f, int32_t archive_capacity,
+                                   int32_t max_iterations, imoabc_point_t start,
+                                   imoabc_point_t goal, const imoabc_objectives_t *nadir)
 {
-    front_layout_t l;
-    unsigned char *base;
     imoabc_status_t st;
     double dx = goal.x - start.x, dy = goal.y - start.y;
 
-    if (f == NULL || buf == NULL || max_iterations < 1 || archive_capacity < 2 ||
-        !isfinite(hypot(dx, dy))) {
-        return IMOABC_ERR_INVAL; /* also a NaN or infinite start or goal */
-    }
-    if (archive_capacity > IMOABC_MAX_ARCHIVE || max_iterations > IMOABC_MAX_ITERATIONS) {
-        return IMOABC_ERR_CAPACITY;
-    }
-    l = layout(archive_capacity, max_iterations);
-    if (len < l.total) {
-        return IMOABC_ERR_NOMEM;
-    }
-    base = imoabc_align_ptr(buf) - IMOABC_ALIGN;
-    st = imoabc_archive_init(&f->archive, (imoabc_path_t *)(void *)(base + l.slots),
-                             (double *)(void *)(base + l.crowd),
-                             (int32_t *)(void *)(base + l.order), archive_capacity);
+    st = imoabc_archive_init(&f->archive, f->archive.slots, f->archive.crowd,
+                             f->archive.order, archive_capacity);
     if (st == IMOABC_OK) {
-        st = imoabc_segcache_init(&f->cache, (imoabc_seg_entry_t *)(void *)(base + l.cache),
-                                  IMOABC_SEG_CACHE_ENTRIES);
+        st = imoabc_segcache_init(&f->cache, f->cache.entries, IMOABC_SEG_CACHE_ENTRIES);
     }
     if (st != IMOABC_OK) {
         return st;
     }
-    f->sorted = (imoabc_path_t *)(void *)(base + l.sorted);
     f->sorted_count = 0;
     f->sorted_valid = 0;
-    f->objs = (imoabc_objectives_t *)(void *)(base + l.objs);
-    f->objs_scratch = (imoabc_objectives_t *)(void *)(base + l.objs2);
-    f->hv_history = (double *)(void *)(base + l.hv);
     f->hv_history[0] = 0.0;
     f->max_iterations = max_iterations;
     f->ideal.length = sqrt(dx * dx + dy * dy);
@@ -141,6 +112,29 @@ imoabc_status_t imoabc_front_init(imoabc_front_t *f, int32_t archive_capacity,
     }
     f->evaluations = 0;
     return IMOABC_OK;
+}
+
+imoabc_status_t imoabc_front_init(imoabc_front_t *f, int32_t archive_capacity,
+                                  int32_t max_iterations, imoabc_point_t start,
+                                  imoabc_point_t goal, const imoabc_objectives_t *nadir,
+                                  void *buf, size_t len)
+{
+    imoabc_arena_t a;
+    double dx = goal.x - start.x, dy = goal.y - start.y;
+
+    if (f == NULL || buf == NULL || max_iterations < 1 || archive_capacity < 2 ||
+        !isfinite(hypot(dx, dy))) {
+        return IMOABC_ERR_INVAL; /* also a NaN or infinite start or goal */
+    }
+    if (archive_capacity > IMOABC_MAX_ARCHIVE || max_iterations > IMOABC_MAX_ITERATIONS) {
+        return IMOABC_ERR_CAPACITY;
+    }
+    imoabc_arena_init(&a, buf, len);
+    imoabc_front_carve(f, &a, archive_capacity, max_iterations);
+    if (imoabc_arena_failed(&a)) {
+        return IMOABC_ERR_NOMEM;
+    }
+    return imoabc_front_setup(f, archive_capacity, max_iterations, start, goal, nadir);
 }
 
 imoabc_status_t imoabc_front_offer(imoabc_front_t *f, const imoabc_path_t *path)

@@ -81,32 +81,31 @@ imoabc_status_t imoabc_config_check(const imoabc_config_t *cfg)
 /* Summaries of each segment of a path, one block per source and work path. */
 #define PATH_SEGS (IMOABC_MAX_PATH_POINTS - 1)
 
-typedef struct {
-    size_t pop, work, sums, nodes, chain, bins, front, total;
-} layout_t;
-
-static layout_t plan_layout(const imoabc_config_t *cfg)
+/* Take the planner's arrays, then its front's, from a. */
+static void plan_carve(imoabc_t *pl, const imoabc_config_t *cfg, imoabc_arena_t *a)
 {
-    layout_t l;
-    size_t off = IMOABC_ALIGN; /* slack for aligning the caller's pointer */
+    size_t nodes = (size_t)cfg->rrt_max_nodes + 1u;
 
-    l.pop = off;
-    off += imoabc_align_size((size_t)cfg->population * sizeof(imoabc_source_t));
-    l.work = off;
-    off += imoabc_align_size(WORK_PATHS * sizeof(imoabc_path_t));
-    l.sums = off;
-    off += imoabc_align_size((size_t)(cfg->population + WORK_PATHS) * PATH_SEGS *
-                             sizeof(imoabc_seg_summary_t));
-    l.nodes = off;
-    off += imoabc_align_size((size_t)(cfg->rrt_max_nodes + 1) * sizeof(imoabc_rrt_node_t));
-    l.chain = off;
-    off += imoabc_align_size((size_t)(cfg->rrt_max_nodes + 1) * sizeof(imoabc_point_t));
-    l.bins = off;
-    off += imoabc_align_size(IMOABC_RRT_BUCKETS * IMOABC_RRT_BUCKETS * sizeof(int32_t));
-    l.front = off;
-    off += imoabc_align_size(imoabc_front_size(cfg->archive_capacity, cfg->max_iterations));
-    l.total = off;
-    return l;
+    pl->pop = imoabc_arena_take(a, (size_t)cfg->population, sizeof(imoabc_source_t),
+                                IMOABC_ALIGN);
+    pl->work = imoabc_arena_take(a, WORK_PATHS, sizeof(imoabc_path_t), IMOABC_ALIGN);
+    pl->sums = imoabc_arena_take(a, (size_t)(cfg->population + WORK_PATHS) * PATH_SEGS,
+                                 sizeof(imoabc_seg_summary_t), IMOABC_ALIGN);
+    pl->nodes = imoabc_arena_take(a, nodes, sizeof(imoabc_rrt_node_t), IMOABC_ALIGN);
+    pl->chain = imoabc_arena_take(a, nodes, sizeof(imoabc_point_t), IMOABC_ALIGN);
+    pl->bins = imoabc_arena_take(a, IMOABC_RRT_BUCKETS * IMOABC_RRT_BUCKETS, sizeof(int32_t),
+                                 IMOABC_ALIGN);
+    imoabc_front_carve(&pl->front, a, cfg->archive_capacity, cfg->max_iterations);
+}
+
+static size_t plan_bytes(const imoabc_config_t *cfg)
+{
+    imoabc_arena_t a;
+    imoabc_t pl;
+
+    imoabc_arena_init(&a, NULL, 0);
+    plan_carve(&pl, cfg, &a);
+    return imoabc_arena_used(&a);
 }
 
 size_t imoabc_planner_size(const imoabc_config_t *cfg)
@@ -114,7 +113,7 @@ size_t imoabc_planner_size(const imoabc_config_t *cfg)
     if (imoabc_config_check(cfg) != IMOABC_OK) {
         return 0;
     }
-    return plan_layout(cfg).total;
+    return plan_bytes(cfg);
 }
 
 imoabc_status_t imoabc_workspace_size(const imoabc_config_t *cfg, int32_t width,
@@ -136,7 +135,7 @@ imoabc_status_t imoabc_workspace_size(const imoabc_config_t *cfg, int32_t width,
     if (g == 0) {
         return IMOABC_ERR_CAPACITY;
     }
-    *bytes = g + plan_layout(cfg).total;
+    *bytes = g + plan_bytes(cfg);
     return IMOABC_OK;
 }
 
@@ -264,8 +263,7 @@ imoabc_status_t imoabc_planner_init(imoabc_t *pl, const imoabc_config_t *cfg,
                                     imoabc_point_t goal, void *buf, size_t len)
 {
     imoabc_status_t st;
-    layout_t l;
-    unsigned char *base;
+    imoabc_arena_t a;
     double st_len, diag;
 
     if (pl == NULL) {
@@ -286,11 +284,11 @@ imoabc_status_t imoabc_planner_init(imoabc_t *pl, const imoabc_config_t *cfg,
         return st;
     }
     st_len = hypot(goal.x - start.x, goal.y - start.y);
-    l = plan_layout(cfg);
-    if (len < l.total) {
+    imoabc_arena_init(&a, buf, len);
+    plan_carve(pl, cfg, &a);
+    if (imoabc_arena_failed(&a)) {
         return IMOABC_ERR_NOMEM;
     }
-    base = imoabc_align_ptr(buf) - IMOABC_ALIGN;
     pl->cfg = *cfg;
     pl->start = start;
     pl->goal = goal;
@@ -306,15 +304,8 @@ imoabc_status_t imoabc_planner_init(imoabc_t *pl, const imoabc_config_t *cfg,
     pl->at_seg = 0;
     pl->seg_failed = 0;
     pl->fitness[0] = pl->fitness[1] = 0.0;
-    pl->pop = (imoabc_source_t *)(void *)(base + l.pop);
-    pl->work = (imoabc_path_t *)(void *)(base + l.work);
-    pl->sums = (imoabc_seg_summary_t *)(void *)(base + l.sums);
-    pl->nodes = (imoabc_rrt_node_t *)(void *)(base + l.nodes);
-    pl->chain = (imoabc_point_t *)(void *)(base + l.chain);
-    pl->bins = (int32_t *)(void *)(base + l.bins);
-    st = imoabc_front_init(&pl->front, cfg->archive_capacity, cfg->max_iterations, start, goal,
-                           cfg->has_nadir ? &cfg->nadir : NULL, base + l.front,
-                           l.total - l.front);
+    st = imoabc_front_setup(&pl->front, cfg->archive_capacity, cfg->max_iterations, start, goal,
+                            cfg->has_nadir ? &cfg->nadir : NULL);
     if (st != IMOABC_OK) {
         return st;
     }

@@ -19,7 +19,6 @@
 #include "core/internal.h"
 
 #define BOA_INF INT64_MAX
-#define BOA_ALIGN 8u
 
 /* Default capacities (documented in boa.h). */
 #define BOA_DEFAULT_NODES 2097152
@@ -65,49 +64,33 @@ imoabc_status_t imoabc_boa_config_check(const imoabc_boa_config_t *cfg)
     return IMOABC_OK;
 }
 
-/* Adds count * elem bytes plus alignment slack to *total; 0 on overflow. */
-static int32_t size_add(size_t *total, size_t count, size_t elem)
+/* Take the search's arrays for a grid of cells cells from a. */
+static void boa_carve(imoabc_boa_t *boa, const imoabc_boa_config_t *cfg, size_t cells,
+                      imoabc_arena_t *a)
 {
-    size_t bytes;
-
-    if (elem != 0 && count > (SIZE_MAX - BOA_ALIGN) / elem) {
-        return 0;
-    }
-    bytes = count * elem + BOA_ALIGN;
-    if (*total > SIZE_MAX - bytes) {
-        return 0;
-    }
-    *total += bytes;
-    return 1;
+    boa->h_cost = imoabc_arena_take(a, cells, sizeof(int64_t), IMOABC_ALIGN);
+    boa->g2_min = imoabc_arena_take(a, cells, sizeof(int64_t), IMOABC_ALIGN);
+    boa->dj_heap = imoabc_arena_take(a, cells, sizeof(int32_t), IMOABC_ALIGN);
+    boa->dj_pos = imoabc_arena_take(a, cells, sizeof(int32_t), IMOABC_ALIGN);
+    boa->nodes = imoabc_arena_take(a, (size_t)cfg->max_nodes, sizeof(imoabc_boa_node_t),
+                                   IMOABC_ALIGN);
+    boa->open = imoabc_arena_take(a, (size_t)cfg->max_open, sizeof(imoabc_boa_open_t),
+                                  IMOABC_ALIGN);
+    boa->solutions = imoabc_arena_take(a, (size_t)cfg->max_solutions, sizeof(int32_t),
+                                       IMOABC_ALIGN);
 }
 
 size_t imoabc_boa_size(const imoabc_boa_config_t *cfg, int32_t width, int32_t height)
 {
-    size_t total = BOA_ALIGN, cells;
+    imoabc_arena_t a;
+    imoabc_boa_t boa;
 
     if (imoabc_boa_config_check(cfg) != IMOABC_OK || !imoabc_grid_dims_ok(width, height)) {
         return 0;
     }
-    cells = (size_t)width * (size_t)height;
-    if (!size_add(&total, cells, sizeof(int64_t)) || !size_add(&total, cells, sizeof(int64_t)) ||
-        !size_add(&total, cells, sizeof(int32_t)) || !size_add(&total, cells, sizeof(int32_t)) ||
-        !size_add(&total, (size_t)cfg->max_nodes, sizeof(imoabc_boa_node_t)) ||
-        !size_add(&total, (size_t)cfg->max_open, sizeof(imoabc_boa_open_t)) ||
-        !size_add(&total, (size_t)cfg->max_solutions, sizeof(int32_t))) {
-        return 0;
-    }
-    return total;
-}
-
-/* Next BOA_ALIGN-aligned address at or after *cursor, then advance it. */
-static void *carve(unsigned char **cursor, size_t count, size_t elem)
-{
-    uintptr_t p = (uintptr_t)*cursor;
-    uintptr_t aligned = (p + (BOA_ALIGN - 1u)) & ~(uintptr_t)(BOA_ALIGN - 1u);
-    unsigned char *out = *cursor + (aligned - p);
-
-    *cursor = out + count * elem;
-    return out;
+    imoabc_arena_init(&a, NULL, 0);
+    boa_carve(&boa, cfg, (size_t)width * (size_t)height, &a);
+    return imoabc_arena_used(&a);
 }
 
 static int32_t is_finite(double v)
@@ -121,8 +104,8 @@ imoabc_status_t imoabc_boa_init(imoabc_boa_t *boa, const imoabc_boa_config_t *cf
 {
     imoabc_status_t st;
     int32_t sx, sy, gx, gy;
-    size_t need, cells;
-    unsigned char *cursor;
+    size_t need;
+    imoabc_arena_t a;
 
     if (boa == NULL || grid == NULL || buf == NULL) {
         return IMOABC_ERR_INVAL;
@@ -146,7 +129,9 @@ imoabc_status_t imoabc_boa_init(imoabc_boa_t *boa, const imoabc_boa_config_t *cf
     if (need == 0) {
         return IMOABC_ERR_CAPACITY;
     }
-    if (len < need) {
+    imoabc_arena_init(&a, buf, len);
+    boa_carve(boa, cfg, (size_t)grid->width * (size_t)grid->height, &a);
+    if (imoabc_arena_failed(&a)) {
         return IMOABC_ERR_NOMEM;
     }
     if (imoabc_grid_cell_of(grid, start, &sx, &sy) != 0 ||
@@ -166,18 +151,6 @@ imoabc_status_t imoabc_boa_init(imoabc_boa_t *boa, const imoabc_boa_config_t *cf
     boa->cells = grid->width * grid->height;
     boa->error = IMOABC_OK;
     boa->fill_next = 0;
-
-    cells = (size_t)boa->cells;
-    cursor = (unsigned char *)buf;
-    boa->h_cost = (int64_t *)carve(&cursor, cells, sizeof(int64_t));
-    boa->g2_min = (int64_t *)carve(&cursor, cells, sizeof(int64_t));
-    boa->dj_heap = (int32_t *)carve(&cursor, cells, sizeof(int32_t));
-    boa->dj_pos = (int32_t *)carve(&cursor, cells, sizeof(int32_t));
-    boa->nodes = (imoabc_boa_node_t *)carve(&cursor, (size_t)cfg->max_nodes,
-                                            sizeof(imoabc_boa_node_t));
-    boa->open = (imoabc_boa_open_t *)carve(&cursor, (size_t)cfg->max_open,
-                                           sizeof(imoabc_boa_open_t));
-    boa->solutions = (int32_t *)carve(&cursor, (size_t)cfg->max_solutions, sizeof(int32_t));
 
     boa->dj_count = 0;
     boa->node_count = 0;

@@ -86,54 +86,46 @@ imoabc_status_t imoabc_mopso_config_check(const imoabc_mopso_config_t *cfg)
 
 /* ---- memory ------------------------------------------------------------ */
 
-typedef struct {
-    size_t x, v, pb, pbv, viol, pbo, obj, work, nodes, chain, bins, lcrowd, lidx, lpos, front,
-        total;
-} layout_t;
-
-static size_t take(size_t *off, size_t bytes)
+/* Take the state's arrays, then its front's, from a. Per-particle vectors
+ * are sized for IMOABC_MAX_SEG_LINES: the line count of an auto layout is
+ * known only once the map is seen. */
+static void pso_carve(imoabc_mopso_t *ps, const imoabc_mopso_config_t *cfg, imoabc_arena_t *a)
 {
-    size_t at = *off;
-    *off += imoabc_align_size(bytes);
-    return at;
-}
-
-/* Per-particle vectors are sized for IMOABC_MAX_SEG_LINES: the line count
- * of an auto layout is known only once the map is seen. */
-static layout_t pso_layout(const imoabc_mopso_config_t *cfg)
-{
-    layout_t l;
     size_t np = (size_t)cfg->population;
-    size_t vec = np * IMOABC_MAX_SEG_LINES * sizeof(double);
+    size_t vec = np * IMOABC_MAX_SEG_LINES;
     size_t cap1 = (size_t)IMOABC_ARCHIVE_SLOTS(cfg->archive_capacity);
     size_t nodes = (size_t)cfg->rrt_max_nodes + 1u;
-    size_t off = IMOABC_ALIGN;
 
-    l.x = take(&off, vec);
-    l.v = take(&off, vec);
-    l.pb = take(&off, vec);
-    l.pbv = take(&off, np * sizeof(double));
-    l.viol = take(&off, np * sizeof(double));
-    l.pbo = take(&off, np * sizeof(imoabc_objectives_t));
-    l.obj = take(&off, np * sizeof(imoabc_objectives_t));
-    l.work = take(&off, sizeof(imoabc_path_t));
-    l.nodes = take(&off, nodes * sizeof(imoabc_rrt_node_t));
-    l.chain = take(&off, nodes * sizeof(imoabc_point_t));
-    l.bins = take(&off, IMOABC_RRT_BUCKETS * IMOABC_RRT_BUCKETS * sizeof(int32_t));
-    l.lcrowd = take(&off, cap1 * sizeof(double));
-    l.lidx = take(&off, cap1 * sizeof(int32_t));
-    l.lpos = take(&off, cap1 * IMOABC_MAX_SEG_LINES * sizeof(double));
-    l.front = take(&off, imoabc_front_size(cfg->archive_capacity, cfg->max_iterations));
-    l.total = off;
-    return l;
+    ps->x = imoabc_arena_take(a, vec, sizeof(double), IMOABC_ALIGN);
+    ps->v = imoabc_arena_take(a, vec, sizeof(double), IMOABC_ALIGN);
+    ps->pb = imoabc_arena_take(a, vec, sizeof(double), IMOABC_ALIGN);
+    ps->pb_viol = imoabc_arena_take(a, np, sizeof(double), IMOABC_ALIGN);
+    ps->viol = imoabc_arena_take(a, np, sizeof(double), IMOABC_ALIGN);
+    ps->pb_obj = imoabc_arena_take(a, np, sizeof(imoabc_objectives_t), IMOABC_ALIGN);
+    ps->obj = imoabc_arena_take(a, np, sizeof(imoabc_objectives_t), IMOABC_ALIGN);
+    ps->work = imoabc_arena_take(a, 1u, sizeof(imoabc_path_t), IMOABC_ALIGN);
+    ps->nodes = imoabc_arena_take(a, nodes, sizeof(imoabc_rrt_node_t), IMOABC_ALIGN);
+    ps->chain = imoabc_arena_take(a, nodes, sizeof(imoabc_point_t), IMOABC_ALIGN);
+    ps->bins = imoabc_arena_take(a, IMOABC_RRT_BUCKETS * IMOABC_RRT_BUCKETS, sizeof(int32_t),
+                                 IMOABC_ALIGN);
+    ps->lead_crowd = imoabc_arena_take(a, cap1, sizeof(double), IMOABC_ALIGN);
+    ps->lead_idx = imoabc_arena_take(a, cap1, sizeof(int32_t), IMOABC_ALIGN);
+    ps->lead_pos = imoabc_arena_take(a, cap1 * IMOABC_MAX_SEG_LINES, sizeof(double),
+                                     IMOABC_ALIGN);
+    imoabc_front_carve(&ps->front, a, cfg->archive_capacity, cfg->max_iterations);
 }
 
 size_t imoabc_mopso_size(const imoabc_mopso_config_t *cfg)
 {
+    imoabc_arena_t a;
+    imoabc_mopso_t ps;
+
     if (imoabc_mopso_config_check(cfg) != IMOABC_OK) {
         return 0;
     }
-    return pso_layout(cfg).total;
+    imoabc_arena_init(&a, NULL, 0);
+    pso_carve(&ps, cfg, &a);
+    return imoabc_arena_used(&a);
 }
 
 /* ---- helpers ------------------------------------------------------------- */
@@ -354,8 +346,7 @@ imoabc_status_t imoabc_mopso_init(imoabc_mopso_t *ps, const imoabc_mopso_config_
                                   imoabc_point_t goal, void *buf, size_t len)
 {
     imoabc_status_t st;
-    layout_t l;
-    unsigned char *base;
+    imoabc_arena_t a;
     double diag;
 
     if (ps == NULL || cfg == NULL || grid == NULL || buf == NULL) {
@@ -370,11 +361,11 @@ imoabc_status_t imoabc_mopso_init(imoabc_mopso_t *ps, const imoabc_mopso_config_
     if (st != IMOABC_OK) {
         return st;
     }
-    l = pso_layout(cfg);
-    if (len < l.total) {
+    imoabc_arena_init(&a, buf, len);
+    pso_carve(ps, cfg, &a);
+    if (imoabc_arena_failed(&a)) {
         return IMOABC_ERR_NOMEM;
     }
-    base = imoabc_align_ptr(buf);
     ps->cfg = *cfg;
     ps->start = start;
     ps->goal = goal;
@@ -384,23 +375,8 @@ imoabc_status_t imoabc_mopso_init(imoabc_mopso_t *ps, const imoabc_mopso_config_
     ps->framed = 0;
     ps->extended = 0;
     ps->lines = 0;
-    ps->x = (double *)(void *)(base + l.x);
-    ps->v = (double *)(void *)(base + l.v);
-    ps->pb = (double *)(void *)(base + l.pb);
-    ps->pb_viol = (double *)(void *)(base + l.pbv);
-    ps->viol = (double *)(void *)(base + l.viol);
-    ps->pb_obj = (imoabc_objectives_t *)(void *)(base + l.pbo);
-    ps->obj = (imoabc_objectives_t *)(void *)(base + l.obj);
-    ps->work = (imoabc_path_t *)(void *)(base + l.work);
-    ps->nodes = (imoabc_rrt_node_t *)(void *)(base + l.nodes);
-    ps->chain = (imoabc_point_t *)(void *)(base + l.chain);
-    ps->bins = (int32_t *)(void *)(base + l.bins);
-    ps->lead_crowd = (double *)(void *)(base + l.lcrowd);
-    ps->lead_idx = (int32_t *)(void *)(base + l.lidx);
-    ps->lead_pos = (double *)(void *)(base + l.lpos);
-    st = imoabc_front_init(&ps->front, cfg->archive_capacity, cfg->max_iterations, start, goal,
-                           cfg->has_nadir ? &cfg->nadir : NULL, base + l.front,
-                           l.total - l.front);
+    st = imoabc_front_setup(&ps->front, cfg->archive_capacity, cfg->max_iterations, start, goal,
+                            cfg->has_nadir ? &cfg->nadir : NULL);
     if (st != IMOABC_OK) {
         return st;
     }

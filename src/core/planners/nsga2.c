@@ -71,45 +71,37 @@ imoabc_status_t imoabc_nsga2_config_check(const imoabc_nsga2_config_t *cfg)
 
 /* ---- memory ------------------------------------------------------------ */
 
-typedef struct {
-    size_t pool, parent, rank, crowd, idx, idx2, members, nodes, chain, bins, front, total;
-} layout_t;
-
-static size_t take(size_t *off, size_t bytes)
+/* Take the state's arrays, then its front's, from a. */
+static void ga_carve(imoabc_nsga2_t *ga, const imoabc_nsga2_config_t *cfg, imoabc_arena_t *a)
 {
-    size_t at = *off;
-    *off += imoabc_align_size(bytes);
-    return at;
-}
-
-static layout_t ga_layout(const imoabc_nsga2_config_t *cfg)
-{
-    layout_t l;
     size_t n2 = 2u * (size_t)cfg->population;
     size_t nodes = (size_t)cfg->rrt_max_nodes + 1u;
-    size_t off = IMOABC_ALIGN; /* slack for aligning the caller's pointer */
 
-    l.pool = take(&off, n2 * sizeof(imoabc_path_t));
-    l.parent = take(&off, (size_t)cfg->population * sizeof(int32_t));
-    l.rank = take(&off, n2 * sizeof(int32_t));
-    l.crowd = take(&off, n2 * sizeof(double));
-    l.idx = take(&off, n2 * sizeof(int32_t));
-    l.idx2 = take(&off, n2 * sizeof(int32_t));
-    l.members = take(&off, n2 * sizeof(int32_t));
-    l.nodes = take(&off, nodes * sizeof(imoabc_rrt_node_t));
-    l.chain = take(&off, nodes * sizeof(imoabc_point_t));
-    l.bins = take(&off, IMOABC_RRT_BUCKETS * IMOABC_RRT_BUCKETS * sizeof(int32_t));
-    l.front = take(&off, imoabc_front_size(cfg->archive_capacity, cfg->max_iterations));
-    l.total = off;
-    return l;
+    ga->pool = imoabc_arena_take(a, n2, sizeof(imoabc_path_t), IMOABC_ALIGN);
+    ga->parent = imoabc_arena_take(a, (size_t)cfg->population, sizeof(int32_t), IMOABC_ALIGN);
+    ga->rank = imoabc_arena_take(a, n2, sizeof(int32_t), IMOABC_ALIGN);
+    ga->crowd = imoabc_arena_take(a, n2, sizeof(double), IMOABC_ALIGN);
+    ga->idx = imoabc_arena_take(a, n2, sizeof(int32_t), IMOABC_ALIGN);
+    ga->idx2 = imoabc_arena_take(a, n2, sizeof(int32_t), IMOABC_ALIGN);
+    ga->members = imoabc_arena_take(a, n2, sizeof(int32_t), IMOABC_ALIGN);
+    ga->nodes = imoabc_arena_take(a, nodes, sizeof(imoabc_rrt_node_t), IMOABC_ALIGN);
+    ga->chain = imoabc_arena_take(a, nodes, sizeof(imoabc_point_t), IMOABC_ALIGN);
+    ga->bins = imoabc_arena_take(a, IMOABC_RRT_BUCKETS * IMOABC_RRT_BUCKETS, sizeof(int32_t),
+                                 IMOABC_ALIGN);
+    imoabc_front_carve(&ga->front, a, cfg->archive_capacity, cfg->max_iterations);
 }
 
 size_t imoabc_nsga2_size(const imoabc_nsga2_config_t *cfg)
 {
+    imoabc_arena_t a;
+    imoabc_nsga2_t ga;
+
     if (imoabc_nsga2_config_check(cfg) != IMOABC_OK) {
         return 0;
     }
-    return ga_layout(cfg).total;
+    imoabc_arena_init(&a, NULL, 0);
+    ga_carve(&ga, cfg, &a);
+    return imoabc_arena_used(&a);
 }
 
 /* ---- helpers ------------------------------------------------------------- */
@@ -140,8 +132,7 @@ imoabc_status_t imoabc_nsga2_init(imoabc_nsga2_t *ga, const imoabc_nsga2_config_
                                   imoabc_point_t goal, void *buf, size_t len)
 {
     imoabc_status_t st;
-    layout_t l;
-    unsigned char *base;
+    imoabc_arena_t a;
     double diag;
 
     if (ga == NULL || cfg == NULL || grid == NULL || buf == NULL) {
@@ -156,30 +147,19 @@ imoabc_status_t imoabc_nsga2_init(imoabc_nsga2_t *ga, const imoabc_nsga2_config_
     if (st != IMOABC_OK) {
         return st;
     }
-    l = ga_layout(cfg);
-    if (len < l.total) {
+    imoabc_arena_init(&a, buf, len);
+    ga_carve(ga, cfg, &a);
+    if (imoabc_arena_failed(&a)) {
         return IMOABC_ERR_NOMEM;
     }
-    base = imoabc_align_ptr(buf);
     ga->cfg = *cfg;
     ga->start = start;
     ga->goal = goal;
     imoabc_rng_seed(&ga->rng, cfg->seed, 0x6e736761u); /* a stream of its own */
     imoabc_progress_start(&ga->progress);
     ga->filled = 0;
-    ga->pool = (imoabc_path_t *)(void *)(base + l.pool);
-    ga->parent = (int32_t *)(void *)(base + l.parent);
-    ga->rank = (int32_t *)(void *)(base + l.rank);
-    ga->crowd = (double *)(void *)(base + l.crowd);
-    ga->idx = (int32_t *)(void *)(base + l.idx);
-    ga->idx2 = (int32_t *)(void *)(base + l.idx2);
-    ga->members = (int32_t *)(void *)(base + l.members);
-    ga->nodes = (imoabc_rrt_node_t *)(void *)(base + l.nodes);
-    ga->chain = (imoabc_point_t *)(void *)(base + l.chain);
-    ga->bins = (int32_t *)(void *)(base + l.bins);
-    st = imoabc_front_init(&ga->front, cfg->archive_capacity, cfg->max_iterations, start, goal,
-                           cfg->has_nadir ? &cfg->nadir : NULL, base + l.front,
-                           l.total - l.front);
+    st = imoabc_front_setup(&ga->front, cfg->archive_capacity, cfg->max_iterations, start, goal,
+                            cfg->has_nadir ? &cfg->nadir : NULL);
     if (st != IMOABC_OK) {
         return st;
     }

@@ -12,7 +12,7 @@
 
 #include "core/internal.h"
 
-/* Line work arrays sit after the four float layers; see line_bytes. */
+/* The line work arrays, in grid->lines (see line_bytes in grid.c). */
 typedef struct {
     int32_t *v;
     double *z;
@@ -23,11 +23,9 @@ typedef struct {
 static edt_lines_t edt_lines(const imoabc_grid_t *g)
 {
     edt_lines_t l;
-    size_t n = (size_t)g->width * (size_t)g->height;
     int32_t longest = g->width > g->height ? g->width : g->height;
-    unsigned char *p = (unsigned char *)(g->scratch + n);
 
-    l.z = (double *)(void *)p;
+    l.z = g->lines;
     l.f = l.z + longest + 1;
     l.d = l.f + longest;
     l.v = (int32_t *)(void *)(l.d + longest);

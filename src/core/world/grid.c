@@ -33,28 +33,42 @@ int32_t imoabc_grid_dims_ok(int32_t width, int32_t height)
     return (long)width * (long)height <= IMOABC_MAX_CELLS;
 }
 
+/* Take the layers of a width x height grid from a: four float layers,
+ * the distance transform's line work (lines), the components, the blocked
+ * bytes and the neighbour masks. */
+static void grid_carve(imoabc_grid_t *g, int32_t width, int32_t height, imoabc_arena_t *a)
+{
+    size_t n = (size_t)width * (size_t)height;
+    int32_t longest = width > height ? width : height;
+
+    g->occupancy = imoabc_arena_take(a, n, sizeof(float), IMOABC_ALIGN);
+    g->cost = imoabc_arena_take(a, n, sizeof(float), IMOABC_ALIGN);
+    g->clearance = imoabc_arena_take(a, n, sizeof(float), IMOABC_ALIGN);
+    g->scratch = imoabc_arena_take(a, n, sizeof(float), IMOABC_ALIGN);
+    g->lines = imoabc_arena_take(a, line_bytes(longest), 1u, IMOABC_ALIGN);
+    g->component = imoabc_arena_take(a, n, sizeof(int32_t), IMOABC_ALIGN);
+    g->blocked = imoabc_arena_take(a, n, sizeof(uint8_t), IMOABC_ALIGN);
+    g->near = imoabc_arena_take(a, n, sizeof(uint16_t), IMOABC_ALIGN);
+}
+
 size_t imoabc_grid_size(int32_t width, int32_t height)
 {
-    size_t n;
-    int32_t longest;
+    imoabc_arena_t a;
+    imoabc_grid_t g;
 
     if (!imoabc_grid_dims_ok(width, height)) {
         return 0;
     }
-    n = (size_t)width * (size_t)height;
-    longest = width > height ? width : height;
-    return IMOABC_ALIGN + 4u * n * sizeof(float) + n * sizeof(int32_t) + line_bytes(longest) +
-           imoabc_align_size(n) + n * sizeof(uint16_t);
+    imoabc_arena_init(&a, NULL, 0);
+    grid_carve(&g, width, height, &a);
+    return imoabc_arena_used(&a);
 }
 
 imoabc_status_t imoabc_grid_init(imoabc_grid_t *grid, int32_t width, int32_t height,
                                  double resolution, double origin_x, double origin_y,
                                  void *buf, size_t len)
 {
-    size_t n;
-    size_t need;
-    unsigned char *p;
-    int32_t longest;
+    imoabc_arena_t a;
 
     if (grid == NULL || buf == NULL) {
         return IMOABC_ERR_INVAL;
@@ -70,13 +84,11 @@ imoabc_status_t imoabc_grid_init(imoabc_grid_t *grid, int32_t width, int32_t hei
     if (!imoabc_grid_dims_ok(width, height)) {
         return IMOABC_ERR_CAPACITY;
     }
-    need = imoabc_grid_size(width, height);
-    if (len < need) {
+    imoabc_arena_init(&a, buf, len);
+    grid_carve(grid, width, height, &a);
+    if (imoabc_arena_failed(&a)) {
         return IMOABC_ERR_NOMEM;
     }
-    n = (size_t)width * (size_t)height;
-    longest = width > height ? width : height;
-    p = imoabc_align_ptr(buf);
     grid->width = width;
     grid->height = height;
     grid->resolution = resolution;
@@ -96,14 +108,6 @@ imoabc_status_t imoabc_grid_init(imoabc_grid_t *grid, int32_t width, int32_t hei
     }
     grid->robot_radius = 0.0;
     grid->margin = IMOABC_TOUCH_EPS;
-    grid->occupancy = (float *)(void *)p;
-    grid->cost = grid->occupancy + n;
-    grid->clearance = grid->cost + n;
-    grid->scratch = grid->clearance + n;
-    p = (unsigned char *)(grid->scratch + n) + line_bytes(longest);
-    grid->component = (int32_t *)(void *)p;
-    grid->blocked = (uint8_t *)(grid->component + n);
-    grid->near = (uint16_t *)(void *)(grid->blocked + imoabc_align_size(n));
     imoabc_grid_clear(grid);
     return IMOABC_OK;
 }
