@@ -1007,7 +1007,7 @@ static int32_t boa_front(const map_t *m, imoabc_objectives_t *out, int32_t cap)
 {
     imoabc_boa_config_t bc;
     imoabc_boa_t *boa = malloc(sizeof *boa);
-    imoabc_boa_result_t br;
+    imoabc_boa_stats_t br;
     imoabc_path_t *paths = NULL;
     void *buf = NULL;
     size_t n;
@@ -1024,7 +1024,7 @@ static int32_t boa_front(const map_t *m, imoabc_objectives_t *out, int32_t cap)
     if (st == IMOABC_OK) {
         st = imoabc_boa_run(boa);
     }
-    if (st != IMOABC_ERR_DONE || imoabc_boa_result(boa, &br) != IMOABC_OK) {
+    if (st != IMOABC_ERR_DONE || imoabc_boa_stats(boa, &br) != IMOABC_OK) {
         goto out;
     }
     paths = malloc(((size_t)br.solutions + 1) * sizeof *paths);

@@ -654,7 +654,7 @@ static int run_boa(const options_t *o, const world_t *w, double t0, unsigned cha
 {
     imoabc_boa_config_t bc;
     imoabc_boa_t boa;
-    imoabc_boa_result_t br;
+    imoabc_boa_stats_t br;
     imoabc_objectives_t ideal, nadir;
     imoabc_status_t st;
     size_t bytes;
@@ -676,7 +676,7 @@ static int run_boa(const options_t *o, const world_t *w, double t0, unsigned cha
         }
     }
     if (st == IMOABC_ERR_DONE || out->hit_deadline) {
-        st = imoabc_boa_result(&boa, &br);
+        st = imoabc_boa_stats(&boa, &br);
         *paths = st == IMOABC_OK ? malloc(((size_t)br.solutions + 1) * sizeof **paths) : NULL;
         if (*paths == NULL) {
             st = IMOABC_ERR_NOMEM;

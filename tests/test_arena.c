@@ -13,7 +13,7 @@
  *   - one byte less is NOMEM, at the worst alignment and at the best.
  * The last array carved is the front's segment cache for IMO-ABC, NSGA-II
  * and MO-PSO (the front is carved after the planner's own arrays), the
- * solutions for BOA* and the neighbour masks for the grid.
+ * result's scratch objectives for BOA* and the neighbour masks for the grid.
  */
 #include <stdarg.h>
 #include <stddef.h>
@@ -435,7 +435,12 @@ static const unsigned char *boa_end(void *ctx, const unsigned char *lo, size_t l
     inside(lo, lo + len, c->boa.nodes, (size_t)c->cfg.max_nodes * sizeof(imoabc_boa_node_t));
     inside(lo, lo + len, c->boa.open, (size_t)c->cfg.max_open * sizeof(imoabc_boa_open_t));
     inside(lo, lo + len, c->boa.solutions, (size_t)c->cfg.max_solutions * sizeof(int32_t));
-    return (const unsigned char *)(c->boa.solutions + c->cfg.max_solutions);
+    inside(lo, lo + len, c->boa.res_paths, (size_t)c->cfg.max_solutions * sizeof(imoabc_path_t));
+    inside(lo, lo + len, c->boa.res_objs,
+           (size_t)c->cfg.max_solutions * sizeof(imoabc_objectives_t));
+    inside(lo, lo + len, c->boa.res_scratch,
+           (size_t)c->cfg.max_solutions * sizeof(imoabc_objectives_t));
+    return (const unsigned char *)(c->boa.res_scratch + c->cfg.max_solutions);
 }
 
 static void test_boa_size_is_what_init_carves(void **state)

@@ -357,12 +357,12 @@ static void check_cells(const imoabc_grid_t *g, const int32_t *cells, int32_t n,
 static void check_against(fixture_t *fx, const bf_front_t *bf_in)
 {
     bf_front_t bf = *bf_in;
-    imoabc_boa_result_t res;
+    imoabc_boa_stats_t res;
     int32_t i, count = 0;
     int32_t cells[MAX_CELLS];
 
     qsort(bf.pt, (size_t)bf.count, sizeof bf.pt[0], cmp_bf);
-    assert_int_equal(imoabc_boa_result(&fx->boa, &res), IMOABC_OK);
+    assert_int_equal(imoabc_boa_stats(&fx->boa, &res), IMOABC_OK);
     assert_int_equal(res.complete, 1);
     assert_int_equal(res.solutions, bf.count);
     for (i = 0; i < bf.count; ++i) {
@@ -585,7 +585,7 @@ static void test_bundled_maps(void **state)
 static void test_corridor(void **state)
 {
     fixture_t *fx = *state;
-    imoabc_boa_result_t res;
+    imoabc_boa_stats_t res;
     imoabc_boa_solution_t sol;
     int32_t x, count;
 
@@ -598,7 +598,7 @@ static void test_corridor(void **state)
     }
     fx_finalize(fx);
     assert_int_equal(fx_run(fx, 0, 1, 8, 1), IMOABC_ERR_DONE);
-    assert_int_equal(imoabc_boa_result(&fx->boa, &res), IMOABC_OK);
+    assert_int_equal(imoabc_boa_stats(&fx->boa, &res), IMOABC_OK);
     assert_int_equal(res.solutions, 1);
     assert_int_equal(imoabc_boa_solution(&fx->boa, 0, &sol), IMOABC_OK);
     assert_true(fabs(sol.obj.length - 80.0) < TOL);
@@ -806,7 +806,7 @@ static void test_steps_and_prefix(void **state)
 {
     fixture_t *fx = *state;
     imoabc_rng_t rng;
-    imoabc_boa_result_t full, part;
+    imoabc_boa_stats_t full, part;
     imoabc_boa_solution_t full_sol[FRONT_CAP];
     imoabc_status_t st = IMOABC_OK;
     int32_t i, steps = 0, prefix_seen = 0;
@@ -817,7 +817,7 @@ static void test_steps_and_prefix(void **state)
     assert_int_equal(imoabc_grid_set_cell(&fx->grid, 28, 27, 0.0f, 0), IMOABC_OK);
     fx_finalize(fx);
     assert_int_equal(fx_run(fx, 1, 1, 28, 27), IMOABC_ERR_DONE);
-    assert_int_equal(imoabc_boa_result(&fx->boa, &full), IMOABC_OK);
+    assert_int_equal(imoabc_boa_stats(&fx->boa, &full), IMOABC_OK);
     assert_true(full.solutions > 3);
     for (i = 0; i < full.solutions; ++i) {
         assert_int_equal(imoabc_boa_solution(&fx->boa, i, &full_sol[i]), IMOABC_OK);
@@ -835,7 +835,7 @@ static void test_steps_and_prefix(void **state)
     while (st == IMOABC_OK && steps < 10000000) {
         st = imoabc_boa_step(&fx->boa);
         steps++;
-        assert_int_equal(imoabc_boa_result(&fx->boa, &part), IMOABC_OK);
+        assert_int_equal(imoabc_boa_stats(&fx->boa, &part), IMOABC_OK);
         if (st == IMOABC_OK && part.solutions > 0 && part.solutions < full.solutions) {
             imoabc_boa_solution_t sol;
             assert_int_equal(part.complete, 0);
@@ -849,7 +849,7 @@ static void test_steps_and_prefix(void **state)
     assert_true(prefix_seen);
     /* Done repeats. */
     assert_int_equal(imoabc_boa_step(&fx->boa), IMOABC_ERR_DONE);
-    assert_int_equal(imoabc_boa_result(&fx->boa, &part), IMOABC_OK);
+    assert_int_equal(imoabc_boa_stats(&fx->boa, &part), IMOABC_OK);
     assert_int_equal(part.solutions, full.solutions);
     assert_int_equal(part.complete, 1);
     assert_int_equal(part.expansions, full.expansions);
@@ -883,7 +883,7 @@ static void test_no_allocation(void **state)
 static void test_capacity(void **state)
 {
     fixture_t *fx = *state;
-    imoabc_boa_result_t res;
+    imoabc_boa_stats_t res;
     int32_t cells[4], n, count, i;
 
     build_two_routes(fx);
@@ -891,7 +891,7 @@ static void test_capacity(void **state)
     fx->cfg.max_nodes = 3;
     assert_int_equal(fx_run(fx, 0, 2, 6, 2), IMOABC_ERR_CAPACITY);
     assert_int_equal(imoabc_boa_step(&fx->boa), IMOABC_ERR_CAPACITY);
-    assert_int_equal(imoabc_boa_result(&fx->boa, &res), IMOABC_OK);
+    assert_int_equal(imoabc_boa_stats(&fx->boa, &res), IMOABC_OK);
     assert_int_equal(res.error, IMOABC_ERR_CAPACITY);
     assert_int_equal(res.complete, 0);
     fx_config(fx);
@@ -902,7 +902,7 @@ static void test_capacity(void **state)
     /* Solutions: the first (shortest) one is kept and valid. */
     fx->cfg.max_solutions = 1;
     assert_int_equal(fx_run(fx, 0, 2, 6, 2), IMOABC_ERR_CAPACITY);
-    assert_int_equal(imoabc_boa_result(&fx->boa, &res), IMOABC_OK);
+    assert_int_equal(imoabc_boa_stats(&fx->boa, &res), IMOABC_OK);
     assert_int_equal(res.solutions, 1);
     fx_config(fx);
     /* Front and cell buffers. */
@@ -925,7 +925,7 @@ static void test_capacity(void **state)
     }
     fx_finalize(fx);
     assert_int_equal(fx_run(fx, 0, 0, 68, 67), IMOABC_ERR_DONE);
-    assert_int_equal(imoabc_boa_result(&fx->boa, &res), IMOABC_OK);
+    assert_int_equal(imoabc_boa_stats(&fx->boa, &res), IMOABC_OK);
     assert_int_equal(res.solutions, 1);
     assert_int_equal(imoabc_boa_solution_path(&fx->boa, 0, &fx->front[0]), IMOABC_ERR_CAPACITY);
     assert_int_equal(imoabc_boa_front(&fx->boa, fx->front, FRONT_CAP, &count),
@@ -939,7 +939,7 @@ static void test_errors(void **state)
     imoabc_boa_t zero;
     imoabc_grid_t fake;
     imoabc_point_t s, g, nan_pt;
-    imoabc_boa_result_t res;
+    imoabc_boa_stats_t res;
     imoabc_boa_solution_t sol;
     int32_t count, n, cells[8];
 
@@ -978,14 +978,14 @@ static void test_errors(void **state)
                      IMOABC_ERR_INVAL);
     /* A failed init leaves the state unusable, not half-usable. */
     assert_int_equal(imoabc_boa_step(&fx->boa), IMOABC_ERR_STATE);
-    assert_int_equal(imoabc_boa_result(&fx->boa, &res), IMOABC_ERR_STATE);
+    assert_int_equal(imoabc_boa_stats(&fx->boa, &res), IMOABC_ERR_STATE);
     assert_int_equal(imoabc_boa_solution(&fx->boa, 0, &sol), IMOABC_ERR_STATE);
     assert_int_equal(imoabc_boa_front(&fx->boa, fx->front, FRONT_CAP, &count), IMOABC_ERR_STATE);
     memset(&zero, 0, sizeof zero);
     assert_int_equal(imoabc_boa_step(&zero), IMOABC_ERR_STATE);
     assert_int_equal(imoabc_boa_step(NULL), IMOABC_ERR_INVAL);
     assert_int_equal(imoabc_boa_run(NULL), IMOABC_ERR_INVAL);
-    assert_int_equal(imoabc_boa_result(NULL, &res), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_boa_stats(NULL, &res), IMOABC_ERR_INVAL);
 
     /* Buffer, grid state and caps. */
     assert_int_equal(imoabc_boa_init(&fx->boa, &fx->cfg, &fx->grid, s, g, fx->boa_buf,
@@ -1029,7 +1029,7 @@ static void test_errors(void **state)
     assert_int_equal(imoabc_boa_solution_path(&fx->boa, 5, &fx->front[0]), IMOABC_ERR_INVAL);
     assert_int_equal(imoabc_boa_front(&fx->boa, NULL, 3, &count), IMOABC_ERR_INVAL);
     assert_int_equal(imoabc_boa_front(&fx->boa, fx->front, FRONT_CAP, NULL), IMOABC_ERR_INVAL);
-    assert_int_equal(imoabc_boa_result(&fx->boa, NULL), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_boa_stats(&fx->boa, NULL), IMOABC_ERR_INVAL);
 
     /* The grid changed under the solutions: the polylines now collide.
      * (Changes go through set_cell + finalize: traversal reads the derived

@@ -214,7 +214,7 @@ static uint64_t run_boa(const world_t *w)
 {
     static imoabc_boa_t boa;
     imoabc_boa_config_t cfg;
-    imoabc_boa_result_t br;
+    imoabc_boa_stats_t br;
     imoabc_path_t *paths;
     digest_t d = {14695981039346656037ull};
     int32_t count, i;
@@ -230,7 +230,7 @@ static uint64_t run_boa(const world_t *w)
     assert_int_equal(imoabc_boa_init(&boa, &cfg, &w->grid, w->info.start, w->info.goal, buf, n),
                      IMOABC_OK);
     assert_int_equal(imoabc_boa_run(&boa), IMOABC_ERR_DONE);
-    assert_int_equal(imoabc_boa_result(&boa, &br), IMOABC_OK);
+    assert_int_equal(imoabc_boa_stats(&boa, &br), IMOABC_OK);
     paths = malloc(((size_t)br.solutions + 1) * sizeof *paths);
     assert_non_null(paths);
     assert_int_equal(imoabc_boa_front(&boa, paths, br.solutions + 1, &count), IMOABC_OK);

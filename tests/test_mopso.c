@@ -299,9 +299,9 @@ static void test_init_errors(void **state)
     assert_int_equal(INIT(P(20, 130), P(280, 130), imoabc_mopso_size(&cfg) - 1),
                      IMOABC_ERR_NOMEM);
     /* A failed init leaves a state that step and result refuse. */
-    assert_int_equal(imoabc_mopso_step(&ps), IMOABC_ERR_INVAL);
-    assert_int_equal(imoabc_mopso_result(&ps, &r), IMOABC_ERR_INVAL);
-    assert_int_equal(imoabc_mopso_run(&ps), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_mopso_step(&ps), IMOABC_ERR_STATE);
+    assert_int_equal(imoabc_mopso_result(&ps, &r), IMOABC_ERR_STATE);
+    assert_int_equal(imoabc_mopso_run(&ps), IMOABC_ERR_STATE);
     assert_int_equal(imoabc_mopso_init(NULL, &cfg, &g, P(20, 130), P(280, 130), psbuf, 10),
                      IMOABC_ERR_INVAL);
     assert_int_equal(imoabc_mopso_init(&ps, NULL, &g, P(20, 130), P(280, 130), psbuf, 10),

@@ -255,9 +255,9 @@ static void test_init_errors(void **state)
     assert_int_equal(INIT(P(20, 130), P(280, 130), imoabc_nsga2_size(&cfg) - 1),
                      IMOABC_ERR_NOMEM);
     /* A failed init leaves a state that step and result refuse. */
-    assert_int_equal(imoabc_nsga2_step(&ga), IMOABC_ERR_INVAL);
-    assert_int_equal(imoabc_nsga2_result(&ga, &r), IMOABC_ERR_INVAL);
-    assert_int_equal(imoabc_nsga2_run(&ga), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_nsga2_step(&ga), IMOABC_ERR_STATE);
+    assert_int_equal(imoabc_nsga2_result(&ga, &r), IMOABC_ERR_STATE);
+    assert_int_equal(imoabc_nsga2_run(&ga), IMOABC_ERR_STATE);
     assert_int_equal(imoabc_nsga2_init(NULL, &cfg, &g, P(20, 130), P(280, 130), gabuf, 10),
                      IMOABC_ERR_INVAL);
     assert_int_equal(imoabc_nsga2_init(&ga, NULL, &g, P(20, 130), P(280, 130), gabuf, 10),

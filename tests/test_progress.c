@@ -30,74 +30,74 @@ static void make_front(imoabc_front_t *f)
 
 static void test_start_and_gate(void **state)
 {
-    imoabc_progress_t p;
+    imoabc_steps_t p;
 
     (void)state;
-    imoabc_progress_start(&p);
+    imoabc_steps_start(&p);
     assert_int_equal(p.phase, IMOABC_PHASE_INIT);
     assert_int_equal(p.iteration, 0);
-    assert_int_equal(imoabc_progress_gate(&p), IMOABC_OK);
+    assert_int_equal(imoabc_steps_gate(&p), IMOABC_OK);
     p.phase = IMOABC_PHASE_DONE;
-    assert_int_equal(imoabc_progress_gate(&p), IMOABC_ERR_DONE);
+    assert_int_equal(imoabc_steps_gate(&p), IMOABC_ERR_DONE);
 }
 
 static void test_init_failure_sticks(void **state)
 {
-    imoabc_progress_t p;
+    imoabc_steps_t p;
 
     (void)state;
-    imoabc_progress_start(&p);
-    assert_int_equal(imoabc_progress_init_done(&p, IMOABC_OK), IMOABC_OK);
-    assert_int_equal(imoabc_progress_gate(&p), IMOABC_OK);
-    assert_int_equal(imoabc_progress_init_done(&p, IMOABC_ERR_NO_PATH), IMOABC_ERR_NO_PATH);
+    imoabc_steps_start(&p);
+    assert_int_equal(imoabc_steps_init_done(&p, IMOABC_OK), IMOABC_OK);
+    assert_int_equal(imoabc_steps_gate(&p), IMOABC_OK);
+    assert_int_equal(imoabc_steps_init_done(&p, IMOABC_ERR_NO_PATH), IMOABC_ERR_NO_PATH);
     /* Every later step returns the first error, and does no work. */
-    assert_int_equal(imoabc_progress_gate(&p), IMOABC_ERR_NO_PATH);
-    assert_int_equal(imoabc_progress_gate(&p), IMOABC_ERR_NO_PATH);
+    assert_int_equal(imoabc_steps_gate(&p), IMOABC_ERR_NO_PATH);
+    assert_int_equal(imoabc_steps_gate(&p), IMOABC_ERR_NO_PATH);
     assert_int_equal(p.phase, IMOABC_PHASE_INIT);
 }
 
 static void test_iterations_count_record_and_end(void **state)
 {
     imoabc_front_t f;
-    imoabc_progress_t p;
+    imoabc_steps_t p;
 
     (void)state;
     make_front(&f);
-    imoabc_progress_start(&p);
-    imoabc_progress_search(&p, &f);
+    imoabc_steps_start(&p);
+    imoabc_steps_search(&p, &f);
     assert_int_equal(p.phase, IMOABC_PHASE_SEARCH);
     assert_true(f.hv_history[0] >= 0.0); /* the initial population's Hv */
     assert_true(f.hv_history[1] < 0.0);
-    assert_int_equal(imoabc_progress_iteration_done(&p, IMOABC_OK, &f, MAX_IT), IMOABC_OK);
+    assert_int_equal(imoabc_steps_iteration_done(&p, IMOABC_OK, &f, MAX_IT), IMOABC_OK);
     assert_int_equal(p.iteration, 1);
     assert_true(f.hv_history[1] >= 0.0);
     assert_true(f.hv_history[2] < 0.0);
-    assert_int_equal(imoabc_progress_iteration_done(&p, IMOABC_OK, &f, MAX_IT), IMOABC_OK);
+    assert_int_equal(imoabc_steps_iteration_done(&p, IMOABC_OK, &f, MAX_IT), IMOABC_OK);
     /* The last iteration ends the search. */
-    assert_int_equal(imoabc_progress_iteration_done(&p, IMOABC_OK, &f, MAX_IT),
-                     IMOABC_ERR_DONE);
+    assert_int_equal(imoabc_steps_iteration_done(&p, IMOABC_OK, &f, MAX_IT),
+                  IMOABC_ERR_DONE);
     assert_int_equal(p.iteration, MAX_IT);
     assert_int_equal(p.phase, IMOABC_PHASE_DONE);
     assert_true(f.hv_history[MAX_IT] >= 0.0);
-    assert_int_equal(imoabc_progress_gate(&p), IMOABC_ERR_DONE);
+    assert_int_equal(imoabc_steps_gate(&p), IMOABC_ERR_DONE);
 }
 
 static void test_iteration_failure_is_not_counted(void **state)
 {
     imoabc_front_t f;
-    imoabc_progress_t p;
+    imoabc_steps_t p;
 
     (void)state;
     make_front(&f);
-    imoabc_progress_start(&p);
-    imoabc_progress_search(&p, &f);
-    assert_int_equal(imoabc_progress_iteration_done(&p, IMOABC_OK, &f, MAX_IT), IMOABC_OK);
-    assert_int_equal(imoabc_progress_iteration_done(&p, IMOABC_ERR_COLLISION, &f, MAX_IT),
-                     IMOABC_ERR_COLLISION);
+    imoabc_steps_start(&p);
+    imoabc_steps_search(&p, &f);
+    assert_int_equal(imoabc_steps_iteration_done(&p, IMOABC_OK, &f, MAX_IT), IMOABC_OK);
+    assert_int_equal(imoabc_steps_iteration_done(&p, IMOABC_ERR_COLLISION, &f, MAX_IT),
+                  IMOABC_ERR_COLLISION);
     assert_int_equal(p.iteration, 1);
     assert_true(f.hv_history[2] < 0.0);
     assert_int_equal(p.phase, IMOABC_PHASE_SEARCH);
-    assert_int_equal(imoabc_progress_gate(&p), IMOABC_ERR_COLLISION);
+    assert_int_equal(imoabc_steps_gate(&p), IMOABC_ERR_COLLISION);
 }
 
 int main(void)

@@ -343,7 +343,7 @@ static int calibrate(const char *path, const knee_t *knee, FILE *csv, int32_t ru
     imoabc_grid_t grid;
     imoabc_boa_config_t cfg;
     imoabc_boa_t boa;
-    imoabc_boa_result_t res;
+    imoabc_boa_stats_t res;
     imoabc_path_t *front = NULL, *pulled = NULL;
     void *gbuf = NULL, *bbuf = NULL;
     size_t glen, blen;
@@ -390,7 +390,7 @@ static int calibrate(const char *path, const knee_t *knee, FILE *csv, int32_t ru
     }
     t0 = now_s();
     st = imoabc_boa_run(&boa);
-    imoabc_boa_result(&boa, &res);
+    imoabc_boa_stats(&boa, &res);
     printf("%s (%s): %dx%d cells, %d blocked; BOA* %s in %.2f s, %lld expansions, "
            "%d nodes, open peak %d\n",
            path, info.name, (int)grid.width, (int)grid.height, (int)grid.blocked_count,

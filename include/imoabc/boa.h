@@ -35,8 +35,9 @@
  *   st = imoabc_boa_init(&boa, &cfg, &grid, start, goal, buf, n);
  *   while ((st = imoabc_boa_step(&boa)) == IMOABC_OK && !deadline_passed()) {}
  *   -- st: DONE (complete front), NO_PATH, CAPACITY, or OK (stopped early)
- *   imoabc_boa_result(&boa, &res);            -- counts and statistics
- *   imoabc_boa_front(&boa, paths, cap, &count); -- polylines, re-evaluated
+ *   imoabc_boa_result(&boa, &res);   -- the front, as every search gives it
+ *   imoabc_boa_stats(&boa, &stats);  -- counts and statistics
+ *   imoabc_boa_front(&boa, paths, cap, &count); -- polylines into caller storage
  *
  * Each step does a bounded amount of work (cfg.expansions_per_step cell
  * pops or array fills), so a caller can stop at a deadline. Solutions found
@@ -53,8 +54,10 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "imoabc/front.h"
 #include "imoabc/grid.h"
 #include "imoabc/path.h"
+#include "imoabc/progress.h"
 #include "imoabc/status.h"
 
 #ifdef __cplusplus
@@ -126,7 +129,7 @@ typedef struct {
     int32_t nodes_used;      /* high-water mark of the node pool */
     int32_t open_peak;       /* high-water mark of the open list */
     imoabc_status_t error;   /* the capacity error that stopped the search, else OK */
-} imoabc_boa_result_t;
+} imoabc_boa_stats_t;
 
 /* Search state. Fields are internal; use the functions below. */
 typedef struct {
@@ -154,6 +157,9 @@ typedef struct {
     int32_t solution_count;
     int64_t expansions;
     int64_t heuristic_pops;
+    imoabc_path_t *res_paths;     /* cfg.max_solutions: the front imoabc_boa_result shows */
+    imoabc_objectives_t *res_objs, *res_scratch; /* cfg.max_solutions each: its Hv and knee */
+    double res_hv;                /* the Hv of the last imoabc_boa_result */
 } imoabc_boa_t;
 
 /* Defaults as in brackets above. */
@@ -165,7 +171,8 @@ imoabc_status_t imoabc_boa_config_check(const imoabc_boa_config_t *cfg);
 /* Bytes of buffer a search with cfg on a width x height grid needs; 0 when
  * cfg or the dimensions are invalid or beyond the caps (or the total does
  * not fit a size_t). About 24 bytes a cell + 24 a node + 40 an open entry +
- * 4 a solution: with the defaults and a 50 x 50 grid some 134 MB; lower
+ * 4 + 2100 a solution (its polyline for imoabc_boa_result): with the
+ * defaults and a 50 x 50 grid some 143 MB; lower
  * max_nodes and max_open for small targets. */
 size_t imoabc_boa_size(const imoabc_boa_config_t *cfg, int32_t width, int32_t height);
 
@@ -197,7 +204,23 @@ imoabc_status_t imoabc_boa_run(imoabc_boa_t *boa);
  *
  * The accessors below also return STATE when boa has not been initialised
  * successfully (a zeroed struct or a failed init). */
-imoabc_status_t imoabc_boa_result(const imoabc_boa_t *boa, imoabc_boa_result_t *res);
+imoabc_status_t imoabc_boa_stats(const imoabc_boa_t *boa, imoabc_boa_stats_t *res);
+
+/* The solutions so far as the other searches report theirs: res->paths is
+ * the re-evaluated front of imoabc_boa_front (sorted by length), pointing
+ * into buf until the next step, result or init; knee and Hv against the
+ * ideal (|ST|, 0) and a nadir of 1.1 x the front's worst objectives
+ * (imoabc_nadir_from_worst); iterations 0, evaluations = labels expanded,
+ * hv_history the one value of Hv. Errors: INVAL (NULL), STATE (no
+ * successful init), CAPACITY and COLLISION as imoabc_boa_front. */
+imoabc_status_t imoabc_boa_result(imoabc_boa_t *boa, imoabc_result_t *res);
+
+/* Progress read-out (imoabc/progress.h): phase INIT while preparing the
+ * cells and the heuristic, SEARCH, then DONE (also after a capacity error,
+ * which error holds, or when no path exists: error NO_PATH); evaluations
+ * = labels expanded, archive_count = solutions found. Errors: INVAL,
+ * STATE. */
+imoabc_status_t imoabc_boa_progress(const imoabc_boa_t *boa, imoabc_progress_t *p);
 
 /* Grid objectives of solution index (0 = shortest). Errors: INVAL (NULL,
  * index outside [0, solutions)). */

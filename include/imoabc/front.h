@@ -109,8 +109,13 @@ imoabc_status_t imoabc_front_evaluate(imoabc_front_t *f, const imoabc_grid_t *gr
 imoabc_status_t imoabc_front_offer_summed(imoabc_front_t *f, imoabc_path_t *path,
                                           const imoabc_seg_summary_t *sums);
 
-/* The nadir a run freezes when its map gives none: 1.1 times the worst
- * length and safety seen (safety at least 1, length beyond the ideal). */
+/* The nadir a run uses when its map gives none: 1.1 times the worst
+ * length and safety seen (safety at least 1, length beyond the ideal
+ * length |ST|). */
+imoabc_objectives_t imoabc_nadir_from_worst(double ideal_length, double worst_length,
+                                            double worst_safety);
+
+/* imoabc_nadir_from_worst for the front's ideal, frozen into the front. */
 void imoabc_front_set_nadir_from_worst(imoabc_front_t *f, double worst_length,
                                        double worst_safety);
 

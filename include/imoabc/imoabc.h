@@ -14,10 +14,13 @@
 #include "imoabc/archive.h"
 #include "imoabc/metrics.h"
 #include "imoabc/front.h"
+#include "imoabc/progress.h"
+#include "imoabc/rrt.h"
 #include "imoabc/planner.h"
 #include "imoabc/nsga2.h"
 #include "imoabc/mopso.h"
 #include "imoabc/boa.h"
+#include "imoabc/search.h"
 #include "imoabc/kinematics.h"
 #include "imoabc/tracker.h"
 

@@ -46,7 +46,9 @@
 #include "imoabc/config.h"
 #include "imoabc/grid.h"
 #include "imoabc/path.h"
-#include "imoabc/planner.h"
+#include "imoabc/front.h"
+#include "imoabc/progress.h"
+#include "imoabc/rrt.h"
 #include "imoabc/rng.h"
 #include "imoabc/status.h"
 
@@ -91,7 +93,7 @@ typedef struct {
     const imoabc_grid_t *grid;
     imoabc_point_t start, goal;
     imoabc_rng_t rng;
-    imoabc_progress_t progress;
+    imoabc_steps_t progress;
     int32_t filled;           /* initialised particles */
     int32_t framed;           /* lines laid out */
     int32_t extended;         /* 1 when the lines reach beyond S-T (trap map) */
@@ -138,7 +140,8 @@ imoabc_status_t imoabc_mopso_init(imoabc_mopso_t *ps, const imoabc_mopso_config_
 
 /* One unit of work. OK while more remains, DONE after the last iteration,
  * NO_PATH when the lines cannot be laid out (the RRT found no path);
- * errors are sticky. INVAL for NULL or an uninitialised state. */
+ * errors are sticky. INVAL for NULL, STATE without a successful init
+ * (a zeroed state or a failed init). */
 imoabc_status_t imoabc_mopso_step(imoabc_mopso_t *ps);
 
 /* Step until done; OK when the last iteration completed. */
@@ -147,8 +150,12 @@ imoabc_status_t imoabc_mopso_run(imoabc_mopso_t *ps);
 /* Current phase (IMOABC_PHASE_INIT for NULL). */
 imoabc_phase_t imoabc_mopso_phase(const imoabc_mopso_t *ps);
 
+/* Progress read-out (imoabc/progress.h), as imoabc_planner_progress.
+ * Errors: INVAL (NULL), STATE (no successful init). */
+imoabc_status_t imoabc_mopso_progress(const imoabc_mopso_t *ps, imoabc_progress_t *p);
+
 /* The archive so far, as IMO-ABC's result; count 0 while no particle has
- * been feasible. Valid until the next step or init. Errors: INVAL. */
+ * been feasible. Valid until the next step or init. Errors: INVAL (NULL), STATE (no successful init). */
 imoabc_status_t imoabc_mopso_result(imoabc_mopso_t *ps, imoabc_result_t *res);
 
 #ifdef __cplusplus

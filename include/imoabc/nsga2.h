@@ -36,7 +36,9 @@
 #include "imoabc/archive.h"
 #include "imoabc/grid.h"
 #include "imoabc/path.h"
-#include "imoabc/planner.h"
+#include "imoabc/front.h"
+#include "imoabc/progress.h"
+#include "imoabc/rrt.h"
 #include "imoabc/rng.h"
 #include "imoabc/status.h"
 
@@ -79,7 +81,7 @@ typedef struct {
     const imoabc_grid_t *grid;
     imoabc_point_t start, goal;
     imoabc_rng_t rng;
-    imoabc_progress_t progress;
+    imoabc_steps_t progress;
     int32_t filled;           /* initial individuals so far */
     double rrt_step;
 
@@ -116,7 +118,8 @@ imoabc_status_t imoabc_nsga2_init(imoabc_nsga2_t *ga, const imoabc_nsga2_config_
 
 /* One unit of work. OK while more remains, DONE after the last generation,
  * NO_PATH when not one initial path could be built; errors are sticky.
- * INVAL for NULL or an uninitialised state. */
+ * INVAL for NULL, STATE without a successful init (a zeroed state or a
+ * failed init). */
 imoabc_status_t imoabc_nsga2_step(imoabc_nsga2_t *ga);
 
 /* Step until done; OK when the last generation completed. */
@@ -125,9 +128,13 @@ imoabc_status_t imoabc_nsga2_run(imoabc_nsga2_t *ga);
 /* Current phase (IMOABC_PHASE_INIT for NULL). */
 imoabc_phase_t imoabc_nsga2_phase(const imoabc_nsga2_t *ga);
 
+/* Progress read-out (imoabc/progress.h), as imoabc_planner_progress.
+ * Errors: INVAL (NULL), STATE (no successful init). */
+imoabc_status_t imoabc_nsga2_progress(const imoabc_nsga2_t *ga, imoabc_progress_t *p);
+
 /* The archive so far, in the same form as IMO-ABC's result (paths sorted by
  * length, knee, Hv, iterations, evaluations, Hv history); valid until the
- * next step or init. Errors: INVAL. */
+ * next step or init. Errors: INVAL (NULL), STATE (no successful init). */
 imoabc_status_t imoabc_nsga2_result(imoabc_nsga2_t *ga, imoabc_result_t *res);
 
 #ifdef __cplusplus

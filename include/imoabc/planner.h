@@ -31,7 +31,9 @@
 #include "imoabc/front.h"
 #include "imoabc/grid.h"
 #include "imoabc/path.h"
+#include "imoabc/progress.h"
 #include "imoabc/rng.h"
+#include "imoabc/rrt.h"
 #include "imoabc/status.h"
 
 #ifdef __cplusplus
@@ -73,20 +75,6 @@ typedef struct {
 
 /* Results are an imoabc_result_t (imoabc/front.h). */
 
-typedef enum {
-    IMOABC_PHASE_INIT = 0,   /* building the initial population */
-    IMOABC_PHASE_SEARCH = 1, /* iterating */
-    IMOABC_PHASE_DONE = 2    /* max_iterations reached */
-} imoabc_phase_t;
-
-/* How far a planner's steps have got; IMO-ABC, NSGA-II and MO-PSO step
- * alike (core/progress.c). Internal. */
-typedef struct {
-    imoabc_phase_t phase;
-    int32_t iteration;      /* search iterations done */
-    imoabc_status_t failed; /* sticky error of a failed step */
-} imoabc_progress_t;
-
 /* One food source: a path and its counter of non-updating iterations. */
 typedef struct {
     imoabc_path_t path;
@@ -94,22 +82,13 @@ typedef struct {
     int32_t updated;  /* updated during the current iteration */
 } imoabc_source_t;
 
-/* Bins per axis of the RRT's nearest-neighbour index. */
-#define IMOABC_RRT_BUCKETS 16
-
-typedef struct {
-    double x, y;
-    int32_t parent;  /* index of the parent node, -1 for the root */
-    int32_t next;    /* next node in the same nearest-neighbour bin */
-} imoabc_rrt_node_t;
-
 /* Planner state. Fields are internal; read results with imoabc_planner_result. */
 typedef struct {
     imoabc_config_t cfg;
     const imoabc_grid_t *grid;
     imoabc_point_t start, goal;
     imoabc_rng_t rng;
-    imoabc_progress_t progress;
+    imoabc_steps_t progress;
     int32_t filled;          /* sources in the population so far */
     int32_t seeded;          /* of which came from imoabc_planner_seed */
     int32_t stepped;         /* a step has run since init */
@@ -181,6 +160,11 @@ imoabc_status_t imoabc_planner_run(imoabc_t *pl);
 
 /* Current phase (IMOABC_PHASE_INIT for NULL). */
 imoabc_phase_t imoabc_planner_phase(const imoabc_t *pl);
+
+/* Progress read-out (imoabc/progress.h): phase, iterations, evaluations,
+ * archive members, the sticky error. Errors: INVAL (NULL), STATE (no
+ * successful init). */
+imoabc_status_t imoabc_planner_progress(const imoabc_t *pl, imoabc_progress_t *p);
 
 /* The archive so far. Errors: INVAL (NULL), STATE (no successful init). */
 imoabc_status_t imoabc_planner_result(imoabc_t *pl, imoabc_result_t *res);

@@ -65,4 +65,9 @@ imoabc_status_t imoabc_front_setup(imoabc_front_t *f, int32_t archive_capacity,
                                    int32_t max_iterations, imoabc_point_t start,
                                    imoabc_point_t goal, const imoabc_objectives_t *nadir);
 
+/* Normalised hypervolume of n points against (1, 1) (see imoabc_front_hv):
+ * objs is normalised in place, scratch holds n points. 0 for none. */
+double imoabc_hv_normalised(imoabc_objectives_t *objs, int32_t n, imoabc_objectives_t ideal,
+                            imoabc_objectives_t nadir, imoabc_objectives_t *scratch);
+
 #endif

@@ -13,27 +13,31 @@
 #include <stdint.h>
 
 #include "imoabc/front.h"
-#include "imoabc/planner.h"
+#include "imoabc/progress.h"
 
 /* A planner that has not stepped yet. */
-void imoabc_progress_start(imoabc_progress_t *p);
+void imoabc_steps_start(imoabc_steps_t *p);
 
 /* What a step returns before it does any work: IMOABC_ERR_DONE after the
  * last iteration, the sticky error of an earlier failed step, else
  * IMOABC_OK, and the step goes on. */
-imoabc_status_t imoabc_progress_gate(const imoabc_progress_t *p);
+imoabc_status_t imoabc_steps_gate(const imoabc_steps_t *p);
 
 /* Settles an initialisation step whose work returned st; returns st. */
-imoabc_status_t imoabc_progress_init_done(imoabc_progress_t *p, imoabc_status_t st);
+imoabc_status_t imoabc_steps_init_done(imoabc_steps_t *p, imoabc_status_t st);
 
 /* Ends initialisation: front records the initial population's Hv as
  * iteration 0, and the search begins. */
-void imoabc_progress_search(imoabc_progress_t *p, imoabc_front_t *front);
+void imoabc_steps_search(imoabc_steps_t *p, imoabc_front_t *front);
 
 /* Settles a search iteration whose work returned st: an error sticks and is
  * returned; else the iteration counts, front records its Hv, and the last
  * of max_iterations ends the search (IMOABC_ERR_DONE). */
-imoabc_status_t imoabc_progress_iteration_done(imoabc_progress_t *p, imoabc_status_t st,
-                                               imoabc_front_t *front, int32_t max_iterations);
+imoabc_status_t imoabc_steps_iteration_done(imoabc_steps_t *p, imoabc_status_t st,
+                                            imoabc_front_t *front, int32_t max_iterations);
+
+/* The public read-out of a population planner: its steps and its front. */
+void imoabc_steps_report(const imoabc_steps_t *p, const imoabc_front_t *front,
+                         imoabc_progress_t *out);
 
 #endif /* IMOABC_CORE_PROGRESS_H */

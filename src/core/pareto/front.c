@@ -166,38 +166,55 @@ imoabc_status_t imoabc_front_offer_summed(imoabc_front_t *f, imoabc_path_t *path
     return imoabc_front_offer(f, path);
 }
 
+imoabc_objectives_t imoabc_nadir_from_worst(double ideal_length, double worst_length,
+                                            double worst_safety)
+{
+    imoabc_objectives_t n;
+
+    n.length = fmax(1.1 * worst_length, ideal_length * 1.1 + 1e-9);
+    n.safety = fmax(1.1 * worst_safety, 1.0);
+    return n;
+}
+
 void imoabc_front_set_nadir_from_worst(imoabc_front_t *f, double worst_length,
                                        double worst_safety)
 {
-    f->nadir.length = fmax(1.1 * worst_length, f->ideal.length * 1.1 + 1e-9);
-    f->nadir.safety = fmax(1.1 * worst_safety, 1.0);
+    f->nadir = imoabc_nadir_from_worst(f->ideal.length, worst_length, worst_safety);
 }
 
-double imoabc_front_hv(imoabc_front_t *f)
+double imoabc_hv_normalised(imoabc_objectives_t *objs, int32_t n, imoabc_objectives_t ideal,
+                            imoabc_objectives_t nadir, imoabc_objectives_t *scratch)
 {
     imoabc_objectives_t ref;
     double hv = 0.0;
-    int32_t i, n = f->archive.count;
+    int32_t i;
 
     ref.length = 1.0;
     ref.safety = 1.0;
-    for (i = 0; i < n; ++i) {
-        f->objs[i] = f->archive.slots[i].obj;
-    }
-    if (n == 0 || imoabc_normalize(f->objs, n, f->ideal, f->nadir, f->objs) != IMOABC_OK) {
+    if (n == 0 || imoabc_normalize(objs, n, ideal, nadir, objs) != IMOABC_OK) {
         return 0.0;
     }
     /* The ideal point bounds every feasible path from below (|ST|, 0), so a
      * normalised value below 0 is rounding (a straight path's summed length a
      * few ulps under |ST|); left as is it lifts Hv above 1. */
     for (i = 0; i < n; ++i) {
-        f->objs[i].length = f->objs[i].length < 0.0 ? 0.0 : f->objs[i].length;
-        f->objs[i].safety = f->objs[i].safety < 0.0 ? 0.0 : f->objs[i].safety;
+        objs[i].length = objs[i].length < 0.0 ? 0.0 : objs[i].length;
+        objs[i].safety = objs[i].safety < 0.0 ? 0.0 : objs[i].safety;
     }
-    if (imoabc_hypervolume(f->objs, n, ref, f->objs_scratch, &hv) != IMOABC_OK) {
+    if (imoabc_hypervolume(objs, n, ref, scratch, &hv) != IMOABC_OK) {
         return 0.0;
     }
     return hv;
+}
+
+double imoabc_front_hv(imoabc_front_t *f)
+{
+    int32_t i, n = f->archive.count;
+
+    for (i = 0; i < n; ++i) {
+        f->objs[i] = f->archive.slots[i].obj;
+    }
+    return imoabc_hv_normalised(f->objs, n, f->ideal, f->nadir, f->objs_scratch);
 }
 
 void imoabc_front_record(imoabc_front_t *f, int32_t iteration)

@@ -293,7 +293,7 @@ imoabc_status_t imoabc_planner_init(imoabc_t *pl, const imoabc_config_t *cfg,
     pl->start = start;
     pl->goal = goal;
     imoabc_rng_seed(&pl->rng, cfg->seed, 0x1b8ffa35u);
-    imoabc_progress_start(&pl->progress);
+    imoabc_steps_start(&pl->progress);
     pl->filled = 0;
     pl->seeded = 0;
     pl->stepped = 0;
@@ -485,7 +485,7 @@ static void finish_init(imoabc_t *pl)
         }
         imoabc_front_set_nadir_from_worst(&pl->front, ml, ms);
     }
-    imoabc_progress_search(&pl->progress, &pl->front);
+    imoabc_steps_search(&pl->progress, &pl->front);
 }
 
 static imoabc_status_t init_step(imoabc_t *pl)
@@ -736,15 +736,15 @@ imoabc_status_t imoabc_planner_step(imoabc_t *pl)
         return IMOABC_ERR_STATE;
     }
     pl->stepped = 1;
-    st = imoabc_progress_gate(&pl->progress);
+    st = imoabc_steps_gate(&pl->progress);
     if (st != IMOABC_OK) {
         return st;
     }
     if (pl->progress.phase == IMOABC_PHASE_INIT) {
-        return imoabc_progress_init_done(&pl->progress, init_step(pl));
+        return imoabc_steps_init_done(&pl->progress, init_step(pl));
     }
-    return imoabc_progress_iteration_done(&pl->progress, iterate(pl), &pl->front,
-                                          pl->cfg.max_iterations);
+    return imoabc_steps_iteration_done(&pl->progress, iterate(pl), &pl->front,
+                                       pl->cfg.max_iterations);
 }
 
 imoabc_status_t imoabc_planner_run(imoabc_t *pl)
@@ -778,4 +778,16 @@ imoabc_status_t imoabc_planner_result(imoabc_t *pl, imoabc_result_t *res)
     }
     return imoabc_front_result(&pl->front, pl->progress.iteration,
                                pl->progress.phase != IMOABC_PHASE_INIT, res);
+}
+
+imoabc_status_t imoabc_planner_progress(const imoabc_t *pl, imoabc_progress_t *p)
+{
+    if (pl == NULL || p == NULL) {
+        return IMOABC_ERR_INVAL;
+    }
+    if (pl->grid == NULL) {
+        return IMOABC_ERR_STATE;
+    }
+    imoabc_steps_report(&pl->progress, &pl->front, p);
+    return IMOABC_OK;
 }

@@ -17,6 +17,7 @@
 #include <stdint.h>
 
 #include "core/internal.h"
+#include "core/planners/boa_internal.h"
 
 #define BOA_INF INT64_MAX
 
@@ -78,6 +79,12 @@ static void boa_carve(imoabc_boa_t *boa, const imoabc_boa_config_t *cfg, size_t 
                                   IMOABC_ALIGN);
     boa->solutions = imoabc_arena_take(a, (size_t)cfg->max_solutions, sizeof(int32_t),
                                        IMOABC_ALIGN);
+    boa->res_paths = imoabc_arena_take(a, (size_t)cfg->max_solutions, sizeof(imoabc_path_t),
+                                       IMOABC_ALIGN);
+    boa->res_objs = imoabc_arena_take(a, (size_t)cfg->max_solutions,
+                                      sizeof(imoabc_objectives_t), IMOABC_ALIGN);
+    boa->res_scratch = imoabc_arena_take(a, (size_t)cfg->max_solutions,
+                                         sizeof(imoabc_objectives_t), IMOABC_ALIGN);
 }
 
 size_t imoabc_boa_size(const imoabc_boa_config_t *cfg, int32_t width, int32_t height)
@@ -107,11 +114,14 @@ imoabc_status_t imoabc_boa_init(imoabc_boa_t *boa, const imoabc_boa_config_t *cf
     size_t need;
     imoabc_arena_t a;
 
-    if (boa == NULL || grid == NULL || buf == NULL) {
+    if (boa == NULL) {
         return IMOABC_ERR_INVAL;
     }
     boa->phase = IMOABC_BOA_PHASE_FAILED;
-    boa->grid = NULL;
+    boa->grid = NULL; /* a failed init leaves a state that step refuses */
+    if (grid == NULL || buf == NULL) {
+        return IMOABC_ERR_INVAL;
+    }
     st = imoabc_boa_config_check(cfg);
     if (st != IMOABC_OK) {
         return st;
@@ -159,6 +169,7 @@ imoabc_status_t imoabc_boa_init(imoabc_boa_t *boa, const imoabc_boa_config_t *cf
     boa->solution_count = 0;
     boa->expansions = 0;
     boa->heuristic_pops = 0;
+    boa->res_hv = 0.0;
     boa->phase = IMOABC_BOA_PHASE_PREPARE;
     return IMOABC_OK;
 }
@@ -199,7 +210,7 @@ static int64_t cell_cost_q(const imoabc_grid_t *grid, int32_t c)
     return (int64_t)(v * IMOABC_BOA_COST_SCALE + 0.5);
 }
 
-static imoabc_point_t cell_centre(const imoabc_grid_t *grid, int32_t c)
+imoabc_point_t imoabc_boa_cell_centre(const imoabc_grid_t *grid, int32_t c)
 {
     imoabc_point_t p;
 
@@ -225,7 +236,7 @@ static int32_t cell_free(const imoabc_grid_t *grid, int32_t cx, int32_t cy)
     }
     c = cy * grid->width + cx;
     return grid->blocked[c] == 0 &&
-           (grid->margin < BOA_MARGIN_EXACT || imoabc_grid_point_free(grid, cell_centre(grid, c)));
+           (grid->margin < BOA_MARGIN_EXACT || imoabc_grid_point_free(grid, imoabc_boa_cell_centre(grid, c)));
 }
 
 /* Neighbour of cell (cx, cy) in direction k, or -1 when the move is not
@@ -243,7 +254,7 @@ static int32_t neighbour(const imoabc_grid_t *grid, int32_t cx, int32_t cy, int3
         return -1;
     }
     if (grid->margin >= BOA_MARGIN_EXACT &&
-        !imoabc_segment_free(grid, cell_centre(grid, c), cell_centre(grid, n))) {
+        !imoabc_segment_free(grid, imoabc_boa_cell_centre(grid, c), imoabc_boa_cell_centre(grid, n))) {
         return -1;
     }
     return n;
@@ -585,255 +596,4 @@ imoabc_status_t imoabc_boa_run(imoabc_boa_t *boa)
         st = imoabc_boa_step(boa);
     }
     return st;
-}
-
-imoabc_status_t imoabc_boa_result(const imoabc_boa_t *boa, imoabc_boa_result_t *res)
-{
-    if (boa == NULL || res == NULL) {
-        return IMOABC_ERR_INVAL;
-    }
-    if (boa->grid == NULL) {
-        return IMOABC_ERR_STATE;
-    }
-    res->solutions = boa->solution_count;
-    res->complete = boa->phase == IMOABC_BOA_PHASE_DONE;
-    res->phase = boa->phase;
-    res->expansions = boa->expansions;
-    res->heuristic_pops = boa->heuristic_pops;
-    res->nodes_used = boa->node_count;
-    res->open_peak = boa->open_peak;
-    res->error = boa->error;
-    return IMOABC_OK;
-}
-
-/* ---- solutions ------------------------------------------------------------ */
-
-static imoabc_status_t check_index(const imoabc_boa_t *boa, int32_t index)
-{
-    if (boa == NULL) {
-        return IMOABC_ERR_INVAL;
-    }
-    if (boa->grid == NULL) {
-        return IMOABC_ERR_STATE;
-    }
-    if (index < 0 || index >= boa->solution_count) {
-        return IMOABC_ERR_INVAL;
-    }
-    return IMOABC_OK;
-}
-
-/* Cells on the chain ending at node; 0 when the chain is broken. */
-static int32_t chain_length(const imoabc_boa_t *boa, int32_t node)
-{
-    int32_t n = 0;
-
-    /* Bound: a chain visits each pool node at most once. */
-    while (node >= 0 && n <= boa->node_count) {
-        n++;
-        node = boa->nodes[node].parent;
-    }
-    return node < 0 ? n : 0;
-}
-
-imoabc_status_t imoabc_boa_solution(const imoabc_boa_t *boa, int32_t index,
-                                    imoabc_boa_solution_t *sol)
-{
-    imoabc_status_t st = check_index(boa, index);
-    const imoabc_boa_node_t *n;
-
-    if (st != IMOABC_OK) {
-        return st;
-    }
-    if (sol == NULL) {
-        return IMOABC_ERR_INVAL;
-    }
-    n = &boa->nodes[boa->solutions[index]];
-    sol->straight = n->straight;
-    sol->diagonal = n->diagonal;
-    sol->cells = chain_length(boa, boa->solutions[index]);
-    sol->obj.length = ((double)n->straight + 1.41421356237309504880 * (double)n->diagonal) *
-                      boa->grid->resolution;
-    sol->obj.safety = (double)n->cost_q / IMOABC_BOA_COST_SCALE;
-    return IMOABC_OK;
-}
-
-imoabc_status_t imoabc_boa_solution_cells(const imoabc_boa_t *boa, int32_t index,
-                                          int32_t *cells, int32_t cap, int32_t *count)
-{
-    imoabc_status_t st = check_index(boa, index);
-    int32_t n, node, i;
-
-    if (st != IMOABC_OK) {
-        return st;
-    }
-    if (count == NULL || (cells == NULL && cap > 0) || cap < 0) {
-        return IMOABC_ERR_INVAL;
-    }
-    node = boa->solutions[index];
-    n = chain_length(boa, node);
-    *count = n;
-    if (n == 0) {
-        return IMOABC_ERR_STATE; /* a broken chain: the state was overwritten */
-    }
-    if (n > cap || cells == NULL) {
-        return IMOABC_ERR_CAPACITY;
-    }
-    for (i = n - 1; i >= 0; --i) {
-        cells[i] = boa->nodes[node].cell;
-        node = boa->nodes[node].parent;
-    }
-    return IMOABC_OK;
-}
-
-/* 1 when p lies on segment a-b (within a tolerance relative to the cell
- * size), so that dropping p changes neither the path's cells nor its
- * length. */
-static int32_t on_segment(imoabc_point_t a, imoabc_point_t p, imoabc_point_t b, double res)
-{
-    double abx = b.x - a.x, aby = b.y - a.y;
-    double apx = p.x - a.x, apy = p.y - a.y;
-    double cross = abx * apy - aby * apx;
-    double tol = 1e-9 * res * res;
-
-    if (cross > tol || cross < -tol) {
-        return 0;
-    }
-    return apx * (b.x - p.x) + apy * (b.y - p.y) >= -tol;
-}
-
-/* Remove point i of path (0 < i < count - 1). */
-static void drop_point(imoabc_path_t *path, int32_t i)
-{
-    int32_t j;
-
-    for (j = i; j + 1 < path->count; ++j) {
-        path->pt[j] = path->pt[j + 1];
-    }
-    path->count--;
-}
-
-imoabc_status_t imoabc_boa_solution_path(const imoabc_boa_t *boa, int32_t index,
-                                         imoabc_path_t *path)
-{
-    imoabc_status_t st = check_index(boa, index);
-    const imoabc_grid_t *grid;
-    int32_t node, prev_dir = -1, n = 0, i, w;
-
-    if (st != IMOABC_OK) {
-        return st;
-    }
-    if (path == NULL) {
-        return IMOABC_ERR_INVAL;
-    }
-    grid = boa->grid;
-    w = grid->width;
-    node = boa->solutions[index];
-    if (chain_length(boa, node) == 0) {
-        return IMOABC_ERR_STATE;
-    }
-
-    /* Walk goal -> start, writing points in reverse: the goal point, then
-     * the cell centres where the move direction changes (and the two end
-     * cells), then the start point. */
-    path->pt[n++] = boa->goal;
-    /* Bound: the chain is finite (chain_length checked it). */
-    while (node >= 0) {
-        int32_t parent = boa->nodes[node].parent;
-        int32_t c = boa->nodes[node].cell;
-        int32_t dir = -1;
-
-        if (parent >= 0) {
-            int32_t pc = boa->nodes[parent].cell;
-            dir = (c / w - pc / w + 1) * 3 + (c % w - pc % w + 1);
-        }
-        if (dir != prev_dir || parent < 0 || prev_dir < 0) {
-            if (n >= IMOABC_MAX_PATH_POINTS - 1) {
-                return IMOABC_ERR_CAPACITY;
-            }
-            path->pt[n++] = cell_centre(grid, c);
-        }
-        prev_dir = dir;
-        node = parent;
-    }
-    path->pt[n++] = boa->start;
-    path->count = n;
-    for (i = 0; i < n / 2; ++i) {
-        imoabc_point_t t = path->pt[i];
-        path->pt[i] = path->pt[n - 1 - i];
-        path->pt[n - 1 - i] = t;
-    }
-
-    /* The end cells' centres are dropped when the exact start or goal lies on
-     * the same straight run (or on the centre itself). */
-    if (path->count > 2 && on_segment(path->pt[0], path->pt[1], path->pt[2], grid->resolution)) {
-        drop_point(path, 1);
-    }
-    if (path->count > 2 &&
-        on_segment(path->pt[path->count - 3], path->pt[path->count - 2],
-                   path->pt[path->count - 1], grid->resolution)) {
-        drop_point(path, path->count - 2);
-    }
-    /* The first and last segments leave the cell graph: check them before
-     * the full evaluation so the error says what is wrong. */
-    if (!imoabc_segment_free(grid, path->pt[0], path->pt[1]) ||
-        !imoabc_segment_free(grid, path->pt[path->count - 2], path->pt[path->count - 1])) {
-        return IMOABC_ERR_COLLISION;
-    }
-    return imoabc_path_evaluate(grid, path);
-}
-
-/* Lexicographic (length, safety) order. */
-static int32_t obj_before(const imoabc_objectives_t *a, const imoabc_objectives_t *b)
-{
-    if (a->length != b->length) {
-        return a->length < b->length;
-    }
-    return a->safety < b->safety;
-}
-
-imoabc_status_t imoabc_boa_front(const imoabc_boa_t *boa, imoabc_path_t *paths, int32_t cap,
-                                 int32_t *count)
-{
-    int32_t i, j, kept = 0;
-    double best_safety = 0.0;
-
-    if (boa == NULL || count == NULL || cap < 0 || (paths == NULL && cap > 0)) {
-        return IMOABC_ERR_INVAL;
-    }
-    if (boa->grid == NULL) {
-        return IMOABC_ERR_STATE;
-    }
-    *count = 0;
-    if (boa->solution_count > cap) {
-        return IMOABC_ERR_CAPACITY;
-    }
-    for (i = 0; i < boa->solution_count; ++i) {
-        imoabc_status_t st = imoabc_boa_solution_path(boa, i, &paths[i]);
-        if (st != IMOABC_OK) {
-            return st;
-        }
-    }
-    /* Insertion sort by (length, safety): BOA* found them by grid length,
-     * and the polylines add the same start and goal offsets, so this is
-     * near-sorted and costs about one pass. Bound: n^2 in the worst case. */
-    for (i = 1; i < boa->solution_count; ++i) {
-        for (j = i; j > 0 && obj_before(&paths[j].obj, &paths[j - 1].obj); --j) {
-            imoabc_path_t t = paths[j];
-            paths[j] = paths[j - 1];
-            paths[j - 1] = t;
-        }
-    }
-    /* In that order a member is dominated (or repeats an earlier member's
-     * objectives) exactly when some earlier member is at least as safe. */
-    for (i = 0; i < boa->solution_count; ++i) {
-        if (i == 0 || paths[i].obj.safety < best_safety) {
-            best_safety = paths[i].obj.safety;
-            if (kept != i) {
-                paths[kept] = paths[i];
-            }
-            kept++;
-        }
-    }
-    *count = kept;
-    return IMOABC_OK;
 }

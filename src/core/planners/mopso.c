@@ -349,10 +349,13 @@ imoabc_status_t imoabc_mopso_init(imoabc_mopso_t *ps, const imoabc_mopso_config_
     imoabc_arena_t a;
     double diag;
 
-    if (ps == NULL || cfg == NULL || grid == NULL || buf == NULL) {
+    if (ps == NULL) {
         return IMOABC_ERR_INVAL;
     }
     ps->grid = NULL; /* a failed init leaves a state that step refuses */
+    if (cfg == NULL || grid == NULL || buf == NULL) {
+        return IMOABC_ERR_INVAL;
+    }
     st = imoabc_mopso_config_check(cfg);
     if (st != IMOABC_OK) {
         return st;
@@ -370,7 +373,7 @@ imoabc_status_t imoabc_mopso_init(imoabc_mopso_t *ps, const imoabc_mopso_config_
     ps->start = start;
     ps->goal = goal;
     imoabc_rng_seed(&ps->rng, cfg->seed, 0x6d6f70736fu); /* a stream of its own */
-    imoabc_progress_start(&ps->progress);
+    imoabc_steps_start(&ps->progress);
     ps->filled = 0;
     ps->framed = 0;
     ps->extended = 0;
@@ -414,7 +417,7 @@ static void nadir_from_swarm(imoabc_mopso_t *ps)
 
 static void finish_init(imoabc_mopso_t *ps)
 {
-    imoabc_progress_search(&ps->progress, &ps->front);
+    imoabc_steps_search(&ps->progress, &ps->front);
 }
 
 static imoabc_status_t init_step(imoabc_mopso_t *ps)
@@ -637,18 +640,21 @@ imoabc_status_t imoabc_mopso_step(imoabc_mopso_t *ps)
 {
     imoabc_status_t st;
 
-    if (ps == NULL || ps->grid == NULL) {
+    if (ps == NULL) {
         return IMOABC_ERR_INVAL;
     }
-    st = imoabc_progress_gate(&ps->progress);
+    if (ps->grid == NULL) {
+        return IMOABC_ERR_STATE;
+    }
+    st = imoabc_steps_gate(&ps->progress);
     if (st != IMOABC_OK) {
         return st;
     }
     if (ps->progress.phase == IMOABC_PHASE_INIT) {
-        return imoabc_progress_init_done(&ps->progress, init_step(ps));
+        return imoabc_steps_init_done(&ps->progress, init_step(ps));
     }
-    return imoabc_progress_iteration_done(&ps->progress, iterate(ps), &ps->front,
-                                          ps->cfg.max_iterations);
+    return imoabc_steps_iteration_done(&ps->progress, iterate(ps), &ps->front,
+                                       ps->cfg.max_iterations);
 }
 
 imoabc_status_t imoabc_mopso_run(imoabc_mopso_t *ps)
@@ -656,8 +662,11 @@ imoabc_status_t imoabc_mopso_run(imoabc_mopso_t *ps)
     imoabc_status_t st = IMOABC_OK;
     int64_t guard, bound;
 
-    if (ps == NULL || ps->grid == NULL) {
+    if (ps == NULL) {
         return IMOABC_ERR_INVAL;
+    }
+    if (ps->grid == NULL) {
+        return IMOABC_ERR_STATE;
     }
     bound = (int64_t)ps->cfg.population + ps->cfg.max_iterations + 2;
     for (guard = 0; guard < bound && st == IMOABC_OK; ++guard) {
@@ -673,9 +682,24 @@ imoabc_phase_t imoabc_mopso_phase(const imoabc_mopso_t *ps)
 
 imoabc_status_t imoabc_mopso_result(imoabc_mopso_t *ps, imoabc_result_t *res)
 {
-    if (ps == NULL || res == NULL || ps->grid == NULL) {
+    if (ps == NULL || res == NULL) {
         return IMOABC_ERR_INVAL;
+    }
+    if (ps->grid == NULL) {
+        return IMOABC_ERR_STATE;
     }
     return imoabc_front_result(&ps->front, ps->progress.iteration,
                                ps->progress.phase != IMOABC_PHASE_INIT, res);
+}
+
+imoabc_status_t imoabc_mopso_progress(const imoabc_mopso_t *ps, imoabc_progress_t *p)
+{
+    if (ps == NULL || p == NULL) {
+        return IMOABC_ERR_INVAL;
+    }
+    if (ps->grid == NULL) {
+        return IMOABC_ERR_STATE;
+    }
+    imoabc_steps_report(&ps->progress, &ps->front, p);
+    return IMOABC_OK;
 }

@@ -135,10 +135,13 @@ imoabc_status_t imoabc_nsga2_init(imoabc_nsga2_t *ga, const imoabc_nsga2_config_
     imoabc_arena_t a;
     double diag;
 
-    if (ga == NULL || cfg == NULL || grid == NULL || buf == NULL) {
+    if (ga == NULL) {
         return IMOABC_ERR_INVAL;
     }
     ga->grid = NULL; /* a failed init leaves a state that step refuses */
+    if (cfg == NULL || grid == NULL || buf == NULL) {
+        return IMOABC_ERR_INVAL;
+    }
     st = imoabc_nsga2_config_check(cfg);
     if (st != IMOABC_OK) {
         return st;
@@ -156,7 +159,7 @@ imoabc_status_t imoabc_nsga2_init(imoabc_nsga2_t *ga, const imoabc_nsga2_config_
     ga->start = start;
     ga->goal = goal;
     imoabc_rng_seed(&ga->rng, cfg->seed, 0x6e736761u); /* a stream of its own */
-    imoabc_progress_start(&ga->progress);
+    imoabc_steps_start(&ga->progress);
     ga->filled = 0;
     st = imoabc_front_setup(&ga->front, cfg->archive_capacity, cfg->max_iterations, start, goal,
                             cfg->has_nadir ? &cfg->nadir : NULL);
@@ -446,7 +449,7 @@ static void finish_init(imoabc_nsga2_t *ga)
         ga->parent[i] = i;
     }
     sort_rank_crowd(ga, ga->parent, n);
-    imoabc_progress_search(&ga->progress, &ga->front);
+    imoabc_steps_search(&ga->progress, &ga->front);
 }
 
 static imoabc_status_t init_step(imoabc_nsga2_t *ga)
@@ -551,18 +554,21 @@ imoabc_status_t imoabc_nsga2_step(imoabc_nsga2_t *ga)
 {
     imoabc_status_t st;
 
-    if (ga == NULL || ga->grid == NULL) {
+    if (ga == NULL) {
         return IMOABC_ERR_INVAL;
     }
-    st = imoabc_progress_gate(&ga->progress);
+    if (ga->grid == NULL) {
+        return IMOABC_ERR_STATE;
+    }
+    st = imoabc_steps_gate(&ga->progress);
     if (st != IMOABC_OK) {
         return st;
     }
     if (ga->progress.phase == IMOABC_PHASE_INIT) {
-        return imoabc_progress_init_done(&ga->progress, init_step(ga));
+        return imoabc_steps_init_done(&ga->progress, init_step(ga));
     }
-    return imoabc_progress_iteration_done(&ga->progress, generation(ga), &ga->front,
-                                          ga->cfg.max_iterations);
+    return imoabc_steps_iteration_done(&ga->progress, generation(ga), &ga->front,
+                                       ga->cfg.max_iterations);
 }
 
 imoabc_status_t imoabc_nsga2_run(imoabc_nsga2_t *ga)
@@ -570,8 +576,11 @@ imoabc_status_t imoabc_nsga2_run(imoabc_nsga2_t *ga)
     imoabc_status_t st = IMOABC_OK;
     int64_t guard, bound;
 
-    if (ga == NULL || ga->grid == NULL) {
+    if (ga == NULL) {
         return IMOABC_ERR_INVAL;
+    }
+    if (ga->grid == NULL) {
+        return IMOABC_ERR_STATE;
     }
     /* Init takes population steps, the search max_iterations. */
     bound = (int64_t)ga->cfg.population + ga->cfg.max_iterations + 2;
@@ -588,9 +597,24 @@ imoabc_phase_t imoabc_nsga2_phase(const imoabc_nsga2_t *ga)
 
 imoabc_status_t imoabc_nsga2_result(imoabc_nsga2_t *ga, imoabc_result_t *res)
 {
-    if (ga == NULL || res == NULL || ga->grid == NULL) {
+    if (ga == NULL || res == NULL) {
         return IMOABC_ERR_INVAL;
+    }
+    if (ga->grid == NULL) {
+        return IMOABC_ERR_STATE;
     }
     return imoabc_front_result(&ga->front, ga->progress.iteration,
                                ga->progress.phase != IMOABC_PHASE_INIT, res);
+}
+
+imoabc_status_t imoabc_nsga2_progress(const imoabc_nsga2_t *ga, imoabc_progress_t *p)
+{
+    if (ga == NULL || p == NULL) {
+        return IMOABC_ERR_INVAL;
+    }
+    if (ga->grid == NULL) {
+        return IMOABC_ERR_STATE;
+    }
+    imoabc_steps_report(&ga->progress, &ga->front, p);
+    return IMOABC_OK;
 }
