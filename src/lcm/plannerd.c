@@ -5,12 +5,12 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "imoabc/grid.h"
 #include "imoabc/path.h"
+#include "lcm/clock.h"
 #include "lcm/convert.h"
-#include "lcm/tcp.h"
+#include "lcm/hub.h"
 #include "lcm/wire.h"
 
 #include "imoabc_occupancy_map_t.h"
@@ -31,10 +31,7 @@
 
 struct imoabc_plannerd {
     imoabc_plannerd_options_t o;
-    lcm_t *lc;
-    lcm_subscription_t *sub_map, *sub_req, *sub_state;
-    int broken; /* a publish or handle failed: the connection needs recreating */
-    int tcp;    /* the provider's fileno is a TCP stream (tcpq) */
+    imoabc_lcm_hub_t hub;
 
     /* Workspace: the grid for the largest map, then one planner. */
     unsigned char *ws;
@@ -98,34 +95,6 @@ struct imoabc_plannerd {
     imoabc_plannerd_stats_t st;
 };
 
-static int64_t mono_us(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (int64_t)ts.tv_sec * 1000000 + (int64_t)(ts.tv_nsec / 1000);
-}
-
-static int64_t wall_us(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_REALTIME, &ts);
-    return (int64_t)ts.tv_sec * 1000000 + (int64_t)(ts.tv_nsec / 1000);
-}
-
-/* Low-latency tcpq (lcm/tcp.h): at attach, whether the connection is TCP;
- * then immediate ACKs before every read. */
-static void tcp_tune(imoabc_plannerd_t *d, int at_attach)
-{
-    if (d->lc == NULL) {
-        return;
-    }
-    if (at_attach) {
-        d->tcp = imoabc_lcm_tcp_attach(d->lc);
-    } else if (d->tcp) {
-        imoabc_lcm_tcp_before_read(d->lc);
-    }
-}
-
 /* Close the rate limit's window once a second has passed: say how many
  * rejections it kept out of the log. Called at each rejection and at each
  * heartbeat, so that the count of a flood's tail comes within a second of
@@ -153,7 +122,7 @@ static void logf_(imoabc_plannerd_t *d, int limited, const char *fmt, ...)
         return;
     }
     if (limited) {
-        log_window_close(d, mono_us());
+        log_window_close(d, imoabc_lcm_mono_us());
         if (d->log_in_window >= LOG_BURST) {
             d->log_suppressed++;
             return;
@@ -212,13 +181,7 @@ void imoabc_plannerd_options_default(imoabc_plannerd_options_t *o)
 
 static void publish_raw(imoabc_plannerd_t *d, const char *channel, const void *buf, int len)
 {
-    if (d->lc == NULL || len <= 0) {
-        return;
-    }
-    if (lcm_publish(d->lc, channel, buf, (unsigned int)len) < 0) {
-        d->st.publish_errors++;
-        d->broken = 1;
-    }
+    imoabc_lcm_hub_publish(&d->hub, channel, buf, len);
 }
 
 /* A planner_status_t about request request_id (-1: none). */
@@ -231,7 +194,7 @@ static void publish_status_about(imoabc_plannerd_t *d, int8_t event, int32_t cod
     memset(&s, 0, sizeof s);
     snprintf(d->chan, sizeof d->chan, "%s", channel != NULL ? channel : "");
     snprintf(d->reason, sizeof d->reason, "%s", reason != NULL ? reason : "");
-    s.utime = wall_us();
+    s.utime = imoabc_lcm_wall_us();
     s.state = d->st.state;
     s.event = event;
     s.code = code;
@@ -280,7 +243,7 @@ static void publish_wheels(imoabc_plannerd_t *d, double w1, double w2)
     unsigned char buf[64];
     int n;
 
-    m.utime = wall_us();
+    m.utime = imoabc_lcm_wall_us();
     m.request_id = d->req.request_id;
     m.w1 = w1;
     m.w2 = w2;
@@ -299,7 +262,7 @@ static void publish_empty_set(imoabc_plannerd_t *d, const imoabc_plan_request_t 
     int n;
 
     memset(&m, 0, sizeof m);
-    m.utime = wall_us();
+    m.utime = imoabc_lcm_wall_us();
     m.request_id = r->request_id;
     m.map_id = d->have_map ? d->map_id : -1;
     m.replan = (int8_t)(replan ? 1 : 0);
@@ -595,7 +558,7 @@ static int plan_start(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, int 
     if (!replan && !r->start_from_robot) {
         return 1;
     }
-    if (current_pose(d, mono_us(), &pose)) {
+    if (current_pose(d, imoabc_lcm_mono_us(), &pose)) {
         start->x = pose.x;
         start->y = pose.y;
     } else if (r->start_from_robot) {
@@ -668,7 +631,7 @@ static int64_t plan_deadline_us(const imoabc_plannerd_t *d, const imoabc_plan_re
     if (deadline_ms <= 0) {
         return 0;
     }
-    return (replan ? mono_us() : recv_us) + (int64_t)deadline_ms * 1000;
+    return (replan ? imoabc_lcm_mono_us() : recv_us) + (int64_t)deadline_ms * 1000;
 }
 
 /* The heartbeat, when one is due. Called between planning steps too: a
@@ -701,12 +664,12 @@ static imoabc_status_t plan_loop(imoabc_plannerd_t *d, const imoabc_config_t *cf
         d->o.plan_loop_hook(d->o.hook_user, 1);
     }
     for (steps = 0; steps < max_steps; steps++) {
-        int64_t t_step = mono_us(), t_end;
+        int64_t t_step = imoabc_lcm_mono_us(), t_end;
         s = imoabc_planner_step(&d->planner);
         if (s != IMOABC_OK) {
             break;
         }
-        t_end = mono_us();
+        t_end = imoabc_lcm_mono_us();
         /* Anytime: stop when another step like this one would end past the
          * deadline, so the answer comes before it, not a step after. */
         if (deadline_us > 0 && t_end + (t_end - t_step) >= deadline_us) {
@@ -732,7 +695,7 @@ static void follow_or_settle(imoabc_plannerd_t *d, const imoabc_result_t *res, i
 {
     if (follow >= 0 && imoabc_tracker_set_path(&d->tracker, &res->paths[follow]) == IMOABC_OK) {
         if (!d->following && !d->braking) {
-            d->next_control_us = mono_us();
+            d->next_control_us = imoabc_lcm_mono_us();
         }
         d->following = 1;
         d->braking = 0; /* the tracker goes on from the command in force */
@@ -829,7 +792,7 @@ static void run_plan(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, int64
     if (replan && !d->goal_active) {
         follow = -1;
     }
-    m.utime = wall_us();
+    m.utime = imoabc_lcm_wall_us();
     m.request_id = r->request_id;
     m.map_id = d->map_id;
     m.replan = (int8_t)(replan ? 1 : 0);
@@ -837,7 +800,7 @@ static void run_plan(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, int64
                : hit_deadline ? IMOABC_PARETO_SET_T_STATUS_DEADLINE
                               : IMOABC_PARETO_SET_T_STATUS_DONE;
     m.follow_index = follow;
-    m.wall_time_ms = (double)(mono_us() - recv_us) / 1000.0;
+    m.wall_time_ms = (double)(imoabc_lcm_mono_us() - recv_us) / 1000.0;
     n = imoabc_pareto_set_t_encode(d->enc, 0, (int)d->enc_cap, &m);
     publish_raw(d, d->o.ch_pareto, d->enc, n);
 
@@ -969,7 +932,7 @@ static void on_request(imoabc_plannerd_t *d, const char *ch, const void *data, s
     }
     d->pend = r; /* fixed-size type: nothing to clean up */
     d->pend_valid = 1;
-    d->pend_recv_us = mono_us();
+    d->pend_recv_us = imoabc_lcm_mono_us();
 }
 
 static void on_state(imoabc_plannerd_t *d, const char *ch, const void *data, size_t len)
@@ -994,7 +957,7 @@ static void on_state(imoabc_plannerd_t *d, const char *ch, const void *data, siz
     }
     d->rs = s;
     d->have_state = 1;
-    d->rs_us = mono_us();
+    d->rs_us = imoabc_lcm_mono_us();
 }
 
 void imoabc_plannerd_inject(imoabc_plannerd_t *d, const char *channel, const void *data,
@@ -1015,10 +978,9 @@ void imoabc_plannerd_inject(imoabc_plannerd_t *d, const char *channel, const voi
     }
 }
 
-static void raw_handler(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
+static void raw_handler(void *user, const char *channel, const void *data, size_t len)
 {
-    imoabc_plannerd_inject((imoabc_plannerd_t *)user, channel, rbuf->data,
-                           (size_t)rbuf->data_size);
+    imoabc_plannerd_inject((imoabc_plannerd_t *)user, channel, data, len);
 }
 
 /* ------------------------------------------------------------ lifecycle */
@@ -1092,6 +1054,7 @@ imoabc_plannerd_t *imoabc_plannerd_create(const imoabc_plannerd_options_t *o, ch
         return NULL;
     }
     d->o = *o;
+    imoabc_lcm_hub_init(&d->hub, raw_handler, d);
     d->o.tracker.dt_s = 1.0 / o->control_rate_hz;
     d->grid_cap = grid_bytes;
     d->ws_len = grid_bytes + plan_bytes;
@@ -1125,7 +1088,7 @@ imoabc_plannerd_t *imoabc_plannerd_create(const imoabc_plannerd_options_t *o, ch
     d->req.request_id = -1;
     d->last_dist = -1.0;
     d->st.state = IMOABC_PLANNER_STATUS_T_STATE_IDLE;
-    d->next_status_us = mono_us();
+    d->next_status_us = imoabc_lcm_mono_us();
     return d;
 }
 
@@ -1144,43 +1107,24 @@ void imoabc_plannerd_destroy(imoabc_plannerd_t *d)
 
 int imoabc_plannerd_attach(imoabc_plannerd_t *d, lcm_t *lc)
 {
+    /* Maps are big: keep few queued; only the latest robot state matters. */
+    const imoabc_lcm_hub_sub_t subs[3] = {
+        {d != NULL ? d->o.ch_map : NULL, 2},
+        {d != NULL ? d->o.ch_request : NULL, 0},
+        {d != NULL ? d->o.ch_state : NULL, 1},
+    };
+
     if (d == NULL || lc == NULL) {
         return -1;
     }
-    imoabc_plannerd_detach(d);
-    d->lc = lc;
-    d->broken = 0;
-    d->sub_map = lcm_subscribe(lc, d->o.ch_map, raw_handler, d);
-    d->sub_req = lcm_subscribe(lc, d->o.ch_request, raw_handler, d);
-    d->sub_state = lcm_subscribe(lc, d->o.ch_state, raw_handler, d);
-    if (d->sub_map == NULL || d->sub_req == NULL || d->sub_state == NULL) {
-        imoabc_plannerd_detach(d);
-        return -1;
-    }
-    tcp_tune(d, 1);
-    /* Only the latest robot state matters; maps are big: keep few queued. */
-    (void)lcm_subscription_set_queue_capacity(d->sub_state, 1);
-    (void)lcm_subscription_set_queue_capacity(d->sub_map, 2);
-    return 0;
+    return imoabc_lcm_hub_attach(&d->hub, lc, subs, 3);
 }
 
 void imoabc_plannerd_detach(imoabc_plannerd_t *d)
 {
-    if (d == NULL || d->lc == NULL) {
-        return;
+    if (d != NULL) {
+        imoabc_lcm_hub_detach(&d->hub);
     }
-    if (d->sub_map != NULL) {
-        lcm_unsubscribe(d->lc, d->sub_map);
-    }
-    if (d->sub_req != NULL) {
-        lcm_unsubscribe(d->lc, d->sub_req);
-    }
-    if (d->sub_state != NULL) {
-        lcm_unsubscribe(d->lc, d->sub_state);
-    }
-    d->sub_map = d->sub_req = d->sub_state = NULL;
-    d->lc = NULL;
-    d->tcp = 0;
 }
 
 void imoabc_plannerd_note_reconnect(imoabc_plannerd_t *d, int32_t attempt)
@@ -1203,7 +1147,7 @@ static int replan_pose_known(imoabc_plannerd_t *d)
 {
     imoabc_pose_t pose;
 
-    return !d->have_state || current_pose(d, mono_us(), &pose);
+    return !d->have_state || current_pose(d, imoabc_lcm_mono_us(), &pose);
 }
 
 static void do_work(imoabc_plannerd_t *d)
@@ -1218,9 +1162,9 @@ static void do_work(imoabc_plannerd_t *d)
         imoabc_plan_request_t r = d->req;
         publish_status(d, IMOABC_PLANNER_STATUS_T_EVENT_REPLAN, 0, d->replan_about,
                        d->replan_why);
-        run_plan(d, &r, mono_us(), 1);
+        run_plan(d, &r, imoabc_lcm_mono_us(), 1);
     }
-    now = mono_us();
+    now = imoabc_lcm_mono_us();
     control_tick(d, now);
     heartbeat_tick(d, now);
 }
@@ -1233,11 +1177,11 @@ int imoabc_plannerd_spin(imoabc_plannerd_t *d, int timeout_ms)
     if (d == NULL) {
         return -1;
     }
-    if (d->lc != NULL) {
-        if (d->broken || lcm_get_fileno(d->lc) < 0) {
+    if (imoabc_lcm_hub_attached(&d->hub)) {
+        if (imoabc_lcm_hub_lost(&d->hub)) {
             return -1;
         }
-        now = mono_us();
+        now = imoabc_lcm_mono_us();
         wake = d->next_status_us;
         if ((d->following || d->braking) && d->next_control_us < wake) {
             wake = d->next_control_us;
@@ -1249,25 +1193,18 @@ int imoabc_plannerd_spin(imoabc_plannerd_t *d, int timeout_ms)
         if (wait_ms > timeout_ms) {
             wait_ms = timeout_ms;
         }
-        tcp_tune(d, 0);
-        rc = lcm_handle_timeout(d->lc, wait_ms);
+        rc = imoabc_lcm_hub_handle(&d->hub, wait_ms);
         /* Drain what is queued, bounded, so work is not starved by a flood
          * and a burst does not wait a whole period per message. */
         for (i = 0; rc > 0 && i < HANDLE_BURST && !d->pend_valid; i++) {
-            if (lcm_get_fileno(d->lc) < 0) {
-                rc = -1;
-                break;
-            }
-            tcp_tune(d, 0);
-            rc = lcm_handle_timeout(d->lc, 0);
+            rc = imoabc_lcm_hub_handle(&d->hub, 0);
         }
         if (rc < 0) {
-            d->broken = 1;
             return -1;
         }
     }
     do_work(d);
-    return d->broken ? -1 : 0;
+    return d->hub.broken ? -1 : 0;
 }
 
 int imoabc_plannerd_stop_robot(imoabc_plannerd_t *d)
@@ -1292,5 +1229,6 @@ void imoabc_plannerd_stats(const imoabc_plannerd_t *d, imoabc_plannerd_stats_t *
 {
     if (d != NULL && s != NULL) {
         *s = d->st;
+        s->publish_errors = d->hub.publish_errors;
     }
 }
