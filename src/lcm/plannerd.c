@@ -11,19 +11,12 @@
 #include "lcm/clock.h"
 #include "lcm/convert.h"
 #include "lcm/hub.h"
-#include "lcm/wire.h"
+#include "lcm/plannerd_intake.h"
 
 #include "imoabc_occupancy_map_t.h"
 #include "imoabc_pareto_set_t.h"
 #include "imoabc_planner_status_t.h"
 #include "imoabc_wheel_speeds_t.h"
-
-/* Rejection log lines per second; the rest are counted and summarised. */
-#define LOG_BURST 10
-
-/* Largest payload accepted on the request and state channels: the types
- * are fixed-size, so anything longer is malformed anyway. */
-#define SMALL_MSG_MAX 4096
 
 /* Messages handled per service pass at most (bounds the loop while a
  * flood is queued). */
@@ -87,55 +80,11 @@ struct imoabc_plannerd {
     char chan[64];
     char why[256];     /* a refusal being worded, before publish_status copies it */
 
-    /* Log rate limiting. */
-    int64_t log_window_us;
-    int32_t log_in_window;
-    int64_t log_suppressed;
+    imoabc_pd_intake_t in;
+    imoabc_pd_log_t log;
 
     imoabc_plannerd_stats_t st;
 };
-
-/* Close the rate limit's window once a second has passed: say how many
- * rejections it kept out of the log. Called at each rejection and at each
- * heartbeat, so that the count of a flood's tail comes within a second of
- * its end, not with the next rejection, however late. */
-static void log_window_close(imoabc_plannerd_t *d, int64_t now)
-{
-    if (now - d->log_window_us < 1000000) {
-        return;
-    }
-    if (d->log_suppressed > 0 && d->o.log != NULL) {
-        fprintf(d->o.log, "imoabc-plannerd: %lld more rejections not logged\n",
-                (long long)d->log_suppressed);
-        fflush(d->o.log);
-    }
-    d->log_window_us = now;
-    d->log_in_window = 0;
-    d->log_suppressed = 0;
-}
-
-static void logf_(imoabc_plannerd_t *d, int limited, const char *fmt, ...)
-{
-    va_list ap;
-
-    if (d->o.log == NULL) {
-        return;
-    }
-    if (limited) {
-        log_window_close(d, imoabc_lcm_mono_us());
-        if (d->log_in_window >= LOG_BURST) {
-            d->log_suppressed++;
-            return;
-        }
-        d->log_in_window++;
-    }
-    fputs("imoabc-plannerd: ", d->o.log);
-    va_start(ap, fmt);
-    vfprintf(d->o.log, fmt, ap);
-    va_end(ap);
-    fputc('\n', d->o.log);
-    fflush(d->o.log);
-}
 
 /* The radius paths keep from obstacles, map units: the option, or the
  * circle about the reference point P that holds the body box (C lies d
@@ -205,8 +154,8 @@ static void publish_status_about(imoabc_plannerd_t *d, int8_t event, int32_t cod
     s.iterations = d->last_iterations;
     s.num_paths = d->last_paths;
     s.distance_to_goal = d->following ? d->last_dist : -1.0;
-    s.messages_handled = d->st.handled;
-    s.messages_rejected = d->st.rejected;
+    s.messages_handled = d->in.handled;
+    s.messages_rejected = d->in.rejected;
     n = imoabc_planner_status_t_encode(d->enc, 0, (int)d->enc_cap, &s);
     publish_raw(d, d->o.ch_status, d->enc, n);
 }
@@ -225,8 +174,8 @@ static void publish_status(imoabc_plannerd_t *d, int8_t event, int32_t code,
 static void reject_about(imoabc_plannerd_t *d, const char *channel, int32_t code,
                          const char *why, int64_t request_id)
 {
-    d->st.rejected++;
-    logf_(d, 1, "rejected a message on %s (code %d): %s", channel, (int)code, why);
+    d->in.rejected++;
+    imoabc_pd_log(&d->log, 1, "rejected a message on %s (code %d): %s", channel, (int)code, why);
     publish_status_about(d, IMOABC_PLANNER_STATUS_T_EVENT_REJECTED, code, channel, why,
                          request_id);
 }
@@ -365,7 +314,7 @@ static void control_tick(imoabc_plannerd_t *d, int64_t now)
         halt(d); /* in contact: nothing to brake along */
         d->goal_active = 0;
         d->st.state = IMOABC_PLANNER_STATUS_T_STATE_FAILED;
-        logf_(d, 0, "robot reports a collision: stopped following request %lld",
+        imoabc_pd_log(&d->log, 0, "robot reports a collision: stopped following request %lld",
               (long long)d->req.request_id);
         publish_status(d, IMOABC_PLANNER_STATUS_T_EVENT_REJECTED,
                        IMOABC_PLANNER_STATUS_T_CODE_RANGE, d->o.ch_state,
@@ -379,7 +328,7 @@ static void control_tick(imoabc_plannerd_t *d, int64_t now)
         (void)brake_step(d);
         if (!d->holding) {
             d->holding = 1;
-            logf_(d, 0, "no fresh robot state for %g s: holding the robot still",
+            imoabc_pd_log(&d->log, 0, "no fresh robot state for %g s: holding the robot still",
                   d->o.state_timeout_s);
             publish_status(d, IMOABC_PLANNER_STATUS_T_EVENT_REJECTED,
                            IMOABC_PLANNER_STATUS_T_CODE_NO_STATE, d->o.ch_state,
@@ -403,7 +352,7 @@ static void control_tick(imoabc_plannerd_t *d, int64_t now)
             d->replan_why = "robot off its path: replanning from where it is";
             d->replan_about = d->o.ch_state;
         }
-        logf_(d, 0, "robot %.3f m off the path of request %lld (more than %g): %s",
+        imoabc_pd_log(&d->log, 0, "robot %.3f m off the path of request %lld (more than %g): %s",
               out.off_path_m, (long long)d->req.request_id, d->o.max_off_path_m,
               d->planning ? "stopped until the plan running is done" : "replanning");
         return;
@@ -414,7 +363,7 @@ static void control_tick(imoabc_plannerd_t *d, int64_t now)
         d->following = 0;
         d->goal_active = 0;
         d->st.state = IMOABC_PLANNER_STATUS_T_STATE_GOAL_REACHED;
-        logf_(d, 0, "goal of request %lld reached", (long long)d->req.request_id);
+        imoabc_pd_log(&d->log, 0, "goal of request %lld reached", (long long)d->req.request_id);
         publish_status(d, IMOABC_PLANNER_STATUS_T_EVENT_GOAL_REACHED, 0, "", "goal reached");
     }
 }
@@ -471,13 +420,13 @@ static int32_t status_code_of(imoabc_status_t s)
 static void fail_request(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, int replan,
                          int32_t code, int8_t set_status, const char *why)
 {
-    d->st.rejected++;
+    d->in.rejected++;
     d->st.state = IMOABC_PLANNER_STATUS_T_STATE_FAILED;
     d->goal_active = 0;
     if (d->following) {
         stop_following(d);
     }
-    logf_(d, 0, "request %lld: %s", (long long)r->request_id, why);
+    imoabc_pd_log(&d->log, 0, "request %lld: %s", (long long)r->request_id, why);
     publish_status(d, IMOABC_PLANNER_STATUS_T_EVENT_REJECTED, code, d->o.ch_request, why);
     publish_empty_set(d, r, set_status, replan);
 }
@@ -644,7 +593,7 @@ static void heartbeat_tick(imoabc_plannerd_t *d, int64_t now)
     }
     d->next_status_us = now + (int64_t)(1e6 / d->o.status_rate_hz);
     publish_status(d, IMOABC_PLANNER_STATUS_T_EVENT_HEARTBEAT, 0, "", "");
-    log_window_close(d, now);
+    imoabc_pd_log_window_close(&d->log, now);
 }
 
 /* The planning loop: step until the planner is done, fails, or another
@@ -810,12 +759,12 @@ static void run_plan(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, int64
         if (d->following) {
             stop_following(d);
         }
-        logf_(d, 0, "request %lld: no path found", (long long)r->request_id);
+        imoabc_pd_log(&d->log, 0, "request %lld: no path found", (long long)r->request_id);
         publish_status(d, IMOABC_PLANNER_STATUS_T_EVENT_PLAN_DONE,
                        IMOABC_PLANNER_STATUS_T_CODE_NO_PATH, d->o.ch_request, "no path found");
         return;
     }
-    logf_(d, 0, "request %lld%s: %d paths, knee %d, Hv %.4f, %d iterations, %.1f ms%s",
+    imoabc_pd_log(&d->log, 0, "request %lld%s: %d paths, knee %d, Hv %.4f, %d iterations, %.1f ms%s",
           (long long)r->request_id, replan ? " (replan)" : "", (int)res.count, (int)res.knee,
           res.hypervolume, (int)res.iterations, m.wall_time_ms,
           hit_deadline ? ", deadline" : "");
@@ -826,41 +775,21 @@ static void run_plan(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, int64
 
 /* ------------------------------------------------------------ receiving */
 
-static void on_map(imoabc_plannerd_t *d, const char *ch, const void *data, size_t len)
+/* A map that passed the gate: load it, unless it is the one in force. */
+static void on_map(imoabc_plannerd_t *d, const char *ch, const imoabc_occupancy_map_t *mp)
 {
-    imoabc_occupancy_map_t m;
+    const imoabc_occupancy_map_t m = *mp;
     imoabc_lcm_verdict_t v;
     imoabc_status_t s;
     size_t need;
 
-    /* 1 byte per cell plus generous room for the header and layers. */
-    if (len > (size_t)d->o.max_cells + 65536u) {
-        snprintf(v.reason, sizeof v.reason, "map payload of %zu bytes exceeds the capacity",
-                 len);
-        reject(d, ch, IMOABC_PLANNER_STATUS_T_CODE_SIZE, v.reason);
-        return;
-    }
-    if (imoabc_wire_check(IMOABC_WIRE_OCCUPANCY_MAP, data, len, v.reason, sizeof v.reason) !=
-            IMOABC_OK ||
-        imoabc_occupancy_map_t_decode(data, 0, (int)len, &m) < 0) {
-        reject(d, ch, IMOABC_PLANNER_STATUS_T_CODE_DECODE,
-               v.reason[0] != '\0' ? v.reason : "the generated decoder refused it");
-        return;
-    }
-    if (imoabc_lcm_map_check(&m, d->o.max_cells, &v) != IMOABC_OK) {
-        imoabc_occupancy_map_t_decode_cleanup(&m);
-        reject(d, ch, v.code, v.reason);
-        return;
-    }
     /* Senders republish the map for late joiners: the same id is the same
      * map (occupancy_map_t.lcm), so neither reload nor replan. */
     if (d->have_map && m.map_id == d->map_id) {
-        imoabc_occupancy_map_t_decode_cleanup(&m);
         return;
     }
     need = imoabc_grid_size(m.width, m.height);
     if (need == 0 || need > d->grid_cap) {
-        imoabc_occupancy_map_t_decode_cleanup(&m);
         reject(d, ch, IMOABC_PLANNER_STATUS_T_CODE_SIZE, "map exceeds the grid workspace");
         return;
     }
@@ -883,7 +812,6 @@ static void on_map(imoabc_plannerd_t *d, const char *ch, const void *data, size_
                      (long long)m.map_id, imoabc_status_str(s),
                      d->have_map ? " (the map in force stays)" : "");
         }
-        imoabc_occupancy_map_t_decode_cleanup(&m);
         reject(d, ch, status_code_of(s), v.reason);
         return;
     }
@@ -892,9 +820,8 @@ static void on_map(imoabc_plannerd_t *d, const char *ch, const void *data, size_
     d->has_nadir = m.has_nadir == 1;
     d->nadir.length = m.nadir_length;
     d->nadir.safety = m.nadir_safety;
-    logf_(d, 0, "map %lld accepted: %d x %d cells at %g, %d blocked", (long long)m.map_id,
+    imoabc_pd_log(&d->log, 0, "map %lld accepted: %d x %d cells at %g, %d blocked", (long long)m.map_id,
           (int)m.width, (int)m.height, m.resolution, (int)d->grid.blocked_count);
-    imoabc_occupancy_map_t_decode_cleanup(&m);
     if (d->goal_active) {
         d->replan_due = 1;
         d->replan_why = "new map while a goal is active: replanning";
@@ -903,79 +830,46 @@ static void on_map(imoabc_plannerd_t *d, const char *ch, const void *data, size_
     publish_status(d, IMOABC_PLANNER_STATUS_T_EVENT_MAP_ACCEPTED, 0, ch, "map accepted");
 }
 
-static void on_request(imoabc_plannerd_t *d, const char *ch, const void *data, size_t len)
+/* A payload the gate refused: counted, logged and answered. A readable
+ * request is answered by its own id, and gets its one (empty) set like
+ * every request the daemon could read: a client may wait on the Pareto
+ * channel alone. */
+static void on_refused(imoabc_plannerd_t *d, const char *ch, const imoabc_pd_msg_t *msg)
 {
-    imoabc_plan_request_t r;
-    imoabc_lcm_verdict_t v;
+    int64_t about = msg->about == IMOABC_PD_ABOUT_SENDER   ? msg->u.request.request_id
+                    : msg->about == IMOABC_PD_ABOUT_NOBODY ? -1
+                                                            : d->req.request_id;
 
-    /* Bytes that are no readable request name no request: their refusal
-     * carries id -1, so that no client takes it for the refusal of its own. */
-    if (len > SMALL_MSG_MAX) {
-        reject_about(d, ch, IMOABC_PLANNER_STATUS_T_CODE_SIZE, "oversized plan request", -1);
-        return;
+    reject_about(d, ch, msg->verdict.code, msg->verdict.reason, about);
+    if (msg->about == IMOABC_PD_ABOUT_SENDER) {
+        publish_empty_set(d, &msg->u.request, IMOABC_PARETO_SET_T_STATUS_ERROR, 0);
     }
-    if (imoabc_wire_check(IMOABC_WIRE_PLAN_REQUEST, data, len, v.reason, sizeof v.reason) !=
-            IMOABC_OK ||
-        imoabc_plan_request_t_decode(data, 0, (int)len, &r) < 0) {
-        reject_about(d, ch, IMOABC_PLANNER_STATUS_T_CODE_DECODE,
-                     v.reason[0] != '\0' ? v.reason : "the generated decoder refused it", -1);
-        return;
-    }
-    if (imoabc_lcm_request_check(&r, d->o.max_iterations, &v) != IMOABC_OK) {
-        /* Readable, so its sender is told by its own request id, and gets
-         * its one (empty) set like every request the daemon could read: a
-         * client may wait on the Pareto channel alone. */
-        reject_about(d, ch, v.code, v.reason, r.request_id);
-        publish_empty_set(d, &r, IMOABC_PARETO_SET_T_STATUS_ERROR, 0);
-        imoabc_plan_request_t_decode_cleanup(&r);
-        return;
-    }
-    d->pend = r; /* fixed-size type: nothing to clean up */
-    d->pend_valid = 1;
-    d->pend_recv_us = imoabc_lcm_mono_us();
-}
-
-static void on_state(imoabc_plannerd_t *d, const char *ch, const void *data, size_t len)
-{
-    imoabc_robot_state_t s;
-    imoabc_lcm_verdict_t v;
-
-    if (len > SMALL_MSG_MAX) {
-        reject(d, ch, IMOABC_PLANNER_STATUS_T_CODE_SIZE, "oversized robot state");
-        return;
-    }
-    if (imoabc_wire_check(IMOABC_WIRE_ROBOT_STATE, data, len, v.reason, sizeof v.reason) !=
-            IMOABC_OK ||
-        imoabc_robot_state_t_decode(data, 0, (int)len, &s) < 0) {
-        reject(d, ch, IMOABC_PLANNER_STATUS_T_CODE_DECODE,
-               v.reason[0] != '\0' ? v.reason : "the generated decoder refused it");
-        return;
-    }
-    if (imoabc_lcm_state_check(&s, &v) != IMOABC_OK) {
-        reject(d, ch, v.code, v.reason);
-        return;
-    }
-    d->rs = s;
-    d->have_state = 1;
-    d->rs_us = imoabc_lcm_mono_us();
 }
 
 void imoabc_plannerd_inject(imoabc_plannerd_t *d, const char *channel, const void *data,
                             size_t len)
 {
+    imoabc_pd_msg_t msg;
+
     if (d == NULL || channel == NULL || (data == NULL && len > 0)) {
         return;
     }
-    d->st.handled++;
-    if (strcmp(channel, d->o.ch_map) == 0) {
-        on_map(d, channel, data, len);
-    } else if (strcmp(channel, d->o.ch_request) == 0) {
-        on_request(d, channel, data, len);
-    } else if (strcmp(channel, d->o.ch_state) == 0) {
-        on_state(d, channel, data, len);
-    } else {
-        d->st.handled--;
+    switch (imoabc_pd_intake_gate(&d->in, channel, data, len, &msg)) {
+    case IMOABC_PD_MSG_MAP: on_map(d, channel, &msg.u.map); break;
+    case IMOABC_PD_MSG_REQUEST:
+        d->pend = msg.u.request;
+        d->pend_valid = 1;
+        d->pend_recv_us = imoabc_lcm_mono_us();
+        break;
+    case IMOABC_PD_MSG_STATE:
+        d->rs = msg.u.state;
+        d->have_state = 1;
+        d->rs_us = imoabc_lcm_mono_us();
+        break;
+    case IMOABC_PD_MSG_REFUSED: on_refused(d, channel, &msg); break;
+    default: break;
     }
+    imoabc_pd_msg_release(&msg);
 }
 
 static void raw_handler(void *user, const char *channel, const void *data, size_t len)
@@ -1055,6 +949,8 @@ imoabc_plannerd_t *imoabc_plannerd_create(const imoabc_plannerd_options_t *o, ch
     }
     d->o = *o;
     imoabc_lcm_hub_init(&d->hub, raw_handler, d);
+    imoabc_pd_intake_init(&d->in, &d->o);
+    imoabc_pd_log_init(&d->log, d->o.log);
     d->o.tracker.dt_s = 1.0 / o->control_rate_hz;
     d->grid_cap = grid_bytes;
     d->ws_len = grid_bytes + plan_bytes;
@@ -1134,7 +1030,7 @@ void imoabc_plannerd_note_reconnect(imoabc_plannerd_t *d, int32_t attempt)
         return;
     }
     snprintf(why, sizeof why, "LCM connection recreated (attempt %d)", (int)attempt);
-    logf_(d, 0, "%s", why);
+    imoabc_pd_log(&d->log, 0, "%s", why);
     publish_status(d, IMOABC_PLANNER_STATUS_T_EVENT_RECONNECTED, 0, "", why);
 }
 
@@ -1217,7 +1113,7 @@ int imoabc_plannerd_stop_robot(imoabc_plannerd_t *d)
     drove = d->following || d->braking;
     if (drove) {
         halt(d); /* no time left to brake: the robot stops on its own limits */
-        logf_(d, 0, "shutting down: robot commanded to stop");
+        imoabc_pd_log(&d->log, 0, "shutting down: robot commanded to stop");
     }
     d->goal_active = 0;
     d->pend_valid = 0; /* nothing new starts while going */
@@ -1229,6 +1125,8 @@ void imoabc_plannerd_stats(const imoabc_plannerd_t *d, imoabc_plannerd_stats_t *
 {
     if (d != NULL && s != NULL) {
         *s = d->st;
+        s->handled = d->in.handled;
+        s->rejected = d->in.rejected;
         s->publish_errors = d->hub.publish_errors;
     }
 }
