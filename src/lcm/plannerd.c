@@ -11,12 +11,12 @@
 #include "lcm/clock.h"
 #include "lcm/convert.h"
 #include "lcm/hub.h"
+#include "lcm/plannerd_follow.h"
 #include "lcm/plannerd_intake.h"
 
 #include "imoabc_occupancy_map_t.h"
 #include "imoabc_pareto_set_t.h"
 #include "imoabc_planner_status_t.h"
-#include "imoabc_wheel_speeds_t.h"
 
 /* Messages handled per service pass at most (bounds the loop while a
  * flood is queued). */
@@ -48,22 +48,9 @@ struct imoabc_plannerd {
     const char *replan_why;      /* the REPLAN event's text (a static string) */
     const char *replan_about;    /* and the channel it is about */
 
-    /* Robot state. */
-    imoabc_robot_state_t rs;
-    int have_state;
-    int64_t rs_us;               /* monotonic time it arrived */
-
-    /* Following. */
-    imoabc_tracker_t tracker;
-    int following;
-    int holding;                 /* following, but held still for want of a fresh state */
-    int braking;                 /* not following, the command not yet down to zero */
+    imoabc_pd_follow_t follow;
     int planning;                /* inside plan_loop: its result is what comes next */
-    double cmd_w1, cmd_w2;       /* last command published */
-    imoabc_pose_t dr_pose;       /* dead-reckoned pose (map units) */
-    int64_t dr_us;
-    double last_dist;
-    int64_t next_control_us, next_status_us;
+    int64_t next_status_us;
 
     /* Seeds for replans: the archive of the last run. */
     imoabc_path_t *seeds;
@@ -153,7 +140,7 @@ static void publish_status_about(imoabc_plannerd_t *d, int8_t event, int32_t cod
     s.map_id = d->have_map ? d->map_id : -1;
     s.iterations = d->last_iterations;
     s.num_paths = d->last_paths;
-    s.distance_to_goal = d->following ? d->last_dist : -1.0;
+    s.distance_to_goal = imoabc_pd_follow_distance(&d->follow);
     s.messages_handled = d->in.handled;
     s.messages_rejected = d->in.rejected;
     n = imoabc_planner_status_t_encode(d->enc, 0, (int)d->enc_cap, &s);
@@ -186,23 +173,6 @@ static void reject(imoabc_plannerd_t *d, const char *channel, int32_t code, cons
     reject_about(d, channel, code, why, d->req.request_id);
 }
 
-static void publish_wheels(imoabc_plannerd_t *d, double w1, double w2)
-{
-    imoabc_wheel_speeds_t m;
-    unsigned char buf[64];
-    int n;
-
-    m.utime = imoabc_lcm_wall_us();
-    m.request_id = d->req.request_id;
-    m.w1 = w1;
-    m.w2 = w2;
-    n = imoabc_wheel_speeds_t_encode(buf, 0, (int)sizeof buf, &m);
-    publish_raw(d, d->o.ch_wheels, buf, n);
-    d->cmd_w1 = w1;
-    d->cmd_w2 = w2;
-    d->st.wheel_msgs++;
-}
-
 /* An empty answer, so that a requester always hears back. */
 static void publish_empty_set(imoabc_plannerd_t *d, const imoabc_plan_request_t *r,
                               int8_t status, int replan)
@@ -226,145 +196,58 @@ static void publish_empty_set(imoabc_plannerd_t *d, const imoabc_plan_request_t 
 
 /* ------------------------------------------------------------ following */
 
-/* Pose of P now: the last robot state advanced by the command in force
- * (the state is at most state_timeout_s old, so the guess stays short). */
-static int current_pose(imoabc_plannerd_t *d, int64_t now, imoabc_pose_t *pose)
-{
-    double v_m_s, w_rad_s, dt;
-    imoabc_pose_t base;
-
-    if (!d->have_state || now - d->rs_us > (int64_t)(d->o.state_timeout_s * 1e6)) {
-        return 0;
-    }
-    if (d->dr_us < d->rs_us) { /* a fresh state replaces the dead reckoning */
-        d->dr_pose.x = d->rs.x;
-        d->dr_pose.y = d->rs.y;
-        d->dr_pose.theta_rad = d->rs.theta;
-        d->dr_us = d->rs_us;
-    }
-    base = d->dr_pose;
-    dt = (double)(now - d->dr_us) * 1e-6;
-    if (dt > 0.0 &&
-        imoabc_kinematics_forward(&d->o.robot, d->cmd_w1, d->cmd_w2, &v_m_s, &w_rad_s) ==
-            IMOABC_OK &&
-        imoabc_kinematics_integrate(&base, v_m_s / d->o.tracker.map_unit_m, w_rad_s, dt,
-                                    &d->dr_pose) == IMOABC_OK) {
-        d->dr_us = now;
-    }
-    *pose = d->dr_pose;
-    return 1;
-}
-
-/* One control period's step of the command in force towards zero, as hard
- * as the robot's wheel acceleration allows (both wheels by one fraction,
- * so the robot slows along its arc). Returns 1 once the command is zero. */
-static int brake_step(imoabc_plannerd_t *d)
-{
-    double w1 = 0.0, w2 = 0.0;
-    int32_t limited = 0;
-
-    if (imoabc_kinematics_limit(&d->o.robot, d->cmd_w1, d->cmd_w2, 0.0, 0.0,
-                                d->o.tracker.dt_s, &w1, &w2, &limited) != IMOABC_OK) {
-        w1 = 0.0;
-        w2 = 0.0;
-    }
-    (void)imoabc_tracker_set_command(&d->tracker, w1, w2);
-    publish_wheels(d, w1, w2);
-    return w1 == 0.0 && w2 == 0.0;
-}
-
-/* Stop following: the path goes, and the robot is braked to a stop within
- * its acceleration limit over the next control ticks. */
+/* Stop following, if the robot is: it brakes to a stop over the next
+ * control ticks. */
 static void stop_following(imoabc_plannerd_t *d)
 {
-    d->following = 0;
-    d->holding = 0;
-    (void)imoabc_tracker_clear(&d->tracker);
-    d->braking = d->cmd_w1 != 0.0 || d->cmd_w2 != 0.0;
+    if (d->follow.following) {
+        imoabc_pd_follow_stop(&d->follow);
+    }
 }
 
-/* Stop at once (a collision, shutting down): zero now, no braking. */
-static void halt(imoabc_plannerd_t *d)
-{
-    publish_wheels(d, 0.0, 0.0);
-    stop_following(d);
-    (void)imoabc_tracker_set_command(&d->tracker, 0.0, 0.0);
-    d->braking = 0;
-}
-
+/* The control tick, when one is due, and what it tells: the goal and the
+ * status follow from it here. */
 static void control_tick(imoabc_plannerd_t *d, int64_t now)
 {
-    imoabc_tracker_output_t out;
-    imoabc_pose_t pose;
-    int64_t period = (int64_t)(1e6 / d->o.control_rate_hz);
+    double off_path_m = 0.0;
 
-    if ((!d->following && !d->braking) || now < d->next_control_us) {
-        return;
-    }
-    /* Keep the grid of ticks; skip missed ones rather than bursting. */
-    d->next_control_us += period;
-    if (d->next_control_us <= now) {
-        d->next_control_us = now + period;
-    }
-    if (!d->following) {
-        d->braking = !brake_step(d);
-        return;
-    }
-    if (d->have_state && d->rs.collision) {
-        halt(d); /* in contact: nothing to brake along */
+    switch (imoabc_pd_follow_tick(&d->follow, now, d->req.request_id, &off_path_m)) {
+    case IMOABC_PD_TICK_COLLISION:
         d->goal_active = 0;
         d->st.state = IMOABC_PLANNER_STATUS_T_STATE_FAILED;
         imoabc_pd_log(&d->log, 0, "robot reports a collision: stopped following request %lld",
-              (long long)d->req.request_id);
+                      (long long)d->req.request_id);
         publish_status(d, IMOABC_PLANNER_STATUS_T_EVENT_REJECTED,
                        IMOABC_PLANNER_STATUS_T_CODE_RANGE, d->o.ch_state,
                        "robot reports a collision; following stopped");
-        return;
-    }
-    if (!current_pose(d, now, &pose)) {
-        /* No fresh state: brake to a stop and hold still until the robot
-         * reports again, and say so once, so that a watcher sees why the
-         * robot stopped. */
-        (void)brake_step(d);
-        if (!d->holding) {
-            d->holding = 1;
-            imoabc_pd_log(&d->log, 0, "no fresh robot state for %g s: holding the robot still",
-                  d->o.state_timeout_s);
-            publish_status(d, IMOABC_PLANNER_STATUS_T_EVENT_REJECTED,
-                           IMOABC_PLANNER_STATUS_T_CODE_NO_STATE, d->o.ch_state,
-                           "no fresh robot state: holding the robot still");
-        }
-        return;
-    }
-    d->holding = 0;
-    if (imoabc_tracker_update(&d->tracker, &pose, &out) != IMOABC_OK) {
-        (void)brake_step(d);
-        return;
-    }
-    if (d->o.max_off_path_m > 0.0 && out.off_path_m > d->o.max_off_path_m) {
-        /* Pushed, or back after a gap somewhere else: this path no longer
-         * starts where the robot is. Stop, and plan again from here, unless
-         * a plan is running now: it started from here, and its path is
-         * what the robot follows next. */
-        stop_following(d);
+        break;
+    case IMOABC_PD_TICK_HOLD:
+        /* Say once why the robot stopped, so that a watcher sees it. */
+        imoabc_pd_log(&d->log, 0, "no fresh robot state for %g s: holding the robot still",
+                      d->o.state_timeout_s);
+        publish_status(d, IMOABC_PLANNER_STATUS_T_EVENT_REJECTED,
+                       IMOABC_PLANNER_STATUS_T_CODE_NO_STATE, d->o.ch_state,
+                       "no fresh robot state: holding the robot still");
+        break;
+    case IMOABC_PD_TICK_OFF_PATH:
+        /* Plan again from here, unless a plan is running now: it started
+         * from here, and its path is what the robot follows next. */
         if (!d->planning) {
             d->replan_due = 1;
             d->replan_why = "robot off its path: replanning from where it is";
             d->replan_about = d->o.ch_state;
         }
         imoabc_pd_log(&d->log, 0, "robot %.3f m off the path of request %lld (more than %g): %s",
-              out.off_path_m, (long long)d->req.request_id, d->o.max_off_path_m,
-              d->planning ? "stopped until the plan running is done" : "replanning");
-        return;
-    }
-    d->last_dist = out.distance_to_goal_m / d->o.tracker.map_unit_m;
-    publish_wheels(d, out.w1_rad_s, out.w2_rad_s);
-    if (out.goal_reached && fabs(out.w1_rad_s) < 1e-9 && fabs(out.w2_rad_s) < 1e-9) {
-        d->following = 0;
+                      off_path_m, (long long)d->req.request_id, d->o.max_off_path_m,
+                      d->planning ? "stopped until the plan running is done" : "replanning");
+        break;
+    case IMOABC_PD_TICK_GOAL:
         d->goal_active = 0;
         d->st.state = IMOABC_PLANNER_STATUS_T_STATE_GOAL_REACHED;
         imoabc_pd_log(&d->log, 0, "goal of request %lld reached", (long long)d->req.request_id);
         publish_status(d, IMOABC_PLANNER_STATUS_T_EVENT_GOAL_REACHED, 0, "", "goal reached");
+        break;
+    default: break;
     }
 }
 
@@ -423,9 +306,7 @@ static void fail_request(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, i
     d->in.rejected++;
     d->st.state = IMOABC_PLANNER_STATUS_T_STATE_FAILED;
     d->goal_active = 0;
-    if (d->following) {
-        stop_following(d);
-    }
+    stop_following(d);
     imoabc_pd_log(&d->log, 0, "request %lld: %s", (long long)r->request_id, why);
     publish_status(d, IMOABC_PLANNER_STATUS_T_EVENT_REJECTED, code, d->o.ch_request, why);
     publish_empty_set(d, r, set_status, replan);
@@ -507,7 +388,7 @@ static int plan_start(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, int 
     if (!replan && !r->start_from_robot) {
         return 1;
     }
-    if (current_pose(d, imoabc_lcm_mono_us(), &pose)) {
+    if (imoabc_pd_follow_pose(&d->follow, imoabc_lcm_mono_us(), &pose)) {
         start->x = pose.x;
         start->y = pose.y;
     } else if (r->start_from_robot) {
@@ -642,19 +523,12 @@ static imoabc_status_t plan_loop(imoabc_plannerd_t *d, const imoabc_config_t *cf
  * stop the robot and settle. */
 static void follow_or_settle(imoabc_plannerd_t *d, const imoabc_result_t *res, int32_t follow)
 {
-    if (follow >= 0 && imoabc_tracker_set_path(&d->tracker, &res->paths[follow]) == IMOABC_OK) {
-        if (!d->following && !d->braking) {
-            d->next_control_us = imoabc_lcm_mono_us();
-        }
-        d->following = 1;
-        d->braking = 0; /* the tracker goes on from the command in force */
-        d->last_dist = -1.0; /* unknown until the tracker's first step on this path */
+    if (follow >= 0 &&
+        imoabc_pd_follow_path(&d->follow, &res->paths[follow], imoabc_lcm_mono_us())) {
         d->st.state = IMOABC_PLANNER_STATUS_T_STATE_FOLLOWING;
         return;
     }
-    if (d->following) {
-        stop_following(d);
-    }
+    stop_following(d);
     if (d->goal_active || d->st.state == IMOABC_PLANNER_STATUS_T_STATE_PLANNING) {
         d->st.state = IMOABC_PLANNER_STATUS_T_STATE_IDLE;
     }
@@ -694,7 +568,7 @@ static void run_plan(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, int64
     d->req = *r;
     d->goal_active = 1;
     d->replan_due = 0;
-    if (!replan && r->follow == IMOABC_PLAN_REQUEST_T_FOLLOW_NONE && d->following) {
+    if (!replan && r->follow == IMOABC_PLAN_REQUEST_T_FOLLOW_NONE) {
         stop_following(d);
     }
     deadline_us = plan_deadline_us(d, r, replan, recv_us);
@@ -756,9 +630,7 @@ static void run_plan(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, int64
     if (res.count == 0) {
         d->goal_active = 0;
         d->st.state = IMOABC_PLANNER_STATUS_T_STATE_FAILED;
-        if (d->following) {
-            stop_following(d);
-        }
+        stop_following(d);
         imoabc_pd_log(&d->log, 0, "request %lld: no path found", (long long)r->request_id);
         publish_status(d, IMOABC_PLANNER_STATUS_T_EVENT_PLAN_DONE,
                        IMOABC_PLANNER_STATUS_T_CODE_NO_PATH, d->o.ch_request, "no path found");
@@ -862,9 +734,7 @@ void imoabc_plannerd_inject(imoabc_plannerd_t *d, const char *channel, const voi
         d->pend_recv_us = imoabc_lcm_mono_us();
         break;
     case IMOABC_PD_MSG_STATE:
-        d->rs = msg.u.state;
-        d->have_state = 1;
-        d->rs_us = imoabc_lcm_mono_us();
+        imoabc_pd_follow_state(&d->follow, &msg.u.state, imoabc_lcm_mono_us());
         break;
     case IMOABC_PD_MSG_REFUSED: on_refused(d, channel, &msg); break;
     default: break;
@@ -968,21 +838,12 @@ imoabc_plannerd_t *imoabc_plannerd_create(const imoabc_plannerd_options_t *o, ch
         imoabc_plannerd_destroy(d);
         return NULL;
     }
-    if (imoabc_tracker_init(&d->tracker, &d->o.tracker, &d->o.robot) != IMOABC_OK) {
-        if (d->o.tracker.max_speed_m_s > 0.0 &&
-            d->o.tracker.min_speed_m_s > d->o.tracker.max_speed_m_s) {
-            snprintf(reason, reason_len,
-                     "--max-speed %g m/s is below the final approach's creep speed, %g m/s",
-                     d->o.tracker.max_speed_m_s, d->o.tracker.min_speed_m_s);
-        } else {
-            snprintf(reason, reason_len, "robot or tracker parameters not accepted");
-        }
+    if (imoabc_pd_follow_init(&d->follow, &d->o, &d->hub, reason, reason_len) != 0) {
         imoabc_plannerd_destroy(d);
         return NULL;
     }
     d->map_id = -1;
     d->req.request_id = -1;
-    d->last_dist = -1.0;
     d->st.state = IMOABC_PLANNER_STATUS_T_STATE_IDLE;
     d->next_status_us = imoabc_lcm_mono_us();
     return d;
@@ -1034,18 +895,6 @@ void imoabc_plannerd_note_reconnect(imoabc_plannerd_t *d, int32_t attempt)
     publish_status(d, IMOABC_PLANNER_STATUS_T_EVENT_RECONNECTED, 0, "", why);
 }
 
-/* A replan starts from where the robot is. With a robot that has reported
- * but whose state has gone stale (it is held still meanwhile), that place
- * is unknown: the replan waits for a fresh state rather than plan from the
- * request's start, which the robot left long ago. A daemon that never had
- * a robot state plans from the request's start. */
-static int replan_pose_known(imoabc_plannerd_t *d)
-{
-    imoabc_pose_t pose;
-
-    return !d->have_state || current_pose(d, imoabc_lcm_mono_us(), &pose);
-}
-
 static void do_work(imoabc_plannerd_t *d)
 {
     int64_t now;
@@ -1054,7 +903,8 @@ static void do_work(imoabc_plannerd_t *d)
         imoabc_plan_request_t r = d->pend;
         d->pend_valid = 0;
         run_plan(d, &r, d->pend_recv_us, 0);
-    } else if (d->replan_due && d->goal_active && replan_pose_known(d)) {
+    } else if (d->replan_due && d->goal_active &&
+               imoabc_pd_follow_pose_known(&d->follow, imoabc_lcm_mono_us())) {
         imoabc_plan_request_t r = d->req;
         publish_status(d, IMOABC_PLANNER_STATUS_T_EVENT_REPLAN, 0, d->replan_about,
                        d->replan_why);
@@ -1067,7 +917,7 @@ static void do_work(imoabc_plannerd_t *d)
 
 int imoabc_plannerd_spin(imoabc_plannerd_t *d, int timeout_ms)
 {
-    int64_t now, wake;
+    int64_t now, wake, due;
     int i, rc = 0, wait_ms;
 
     if (d == NULL) {
@@ -1079,8 +929,9 @@ int imoabc_plannerd_spin(imoabc_plannerd_t *d, int timeout_ms)
         }
         now = imoabc_lcm_mono_us();
         wake = d->next_status_us;
-        if ((d->following || d->braking) && d->next_control_us < wake) {
-            wake = d->next_control_us;
+        due = imoabc_pd_follow_due_us(&d->follow);
+        if (due < wake) {
+            wake = due;
         }
         wait_ms = (int)((wake - now) / 1000);
         if (wait_ms < 0) {
@@ -1110,9 +961,10 @@ int imoabc_plannerd_stop_robot(imoabc_plannerd_t *d)
     if (d == NULL) {
         return 0;
     }
-    drove = d->following || d->braking;
+    drove = imoabc_pd_follow_driving(&d->follow);
     if (drove) {
-        halt(d); /* no time left to brake: the robot stops on its own limits */
+        /* no time left to brake: the robot stops on its own limits */
+        imoabc_pd_follow_halt(&d->follow, d->req.request_id);
         imoabc_pd_log(&d->log, 0, "shutting down: robot commanded to stop");
     }
     d->goal_active = 0;
@@ -1127,6 +979,7 @@ void imoabc_plannerd_stats(const imoabc_plannerd_t *d, imoabc_plannerd_stats_t *
         *s = d->st;
         s->handled = d->in.handled;
         s->rejected = d->in.rejected;
+        s->wheel_msgs = d->follow.wheel_msgs;
         s->publish_errors = d->hub.publish_errors;
     }
 }

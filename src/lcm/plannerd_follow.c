@@ -1,0 +1,215 @@
+/* plannerd_follow.c - the planner daemon's following and braking (plannerd_follow.h). */
+#include "lcm/plannerd_follow.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "lcm/clock.h"
+
+#include "imoabc_wheel_speeds_t.h"
+
+int imoabc_pd_follow_init(imoabc_pd_follow_t *f, const imoabc_plannerd_options_t *o,
+                          imoabc_lcm_hub_t *hub, char *reason, size_t reason_len)
+{
+    memset(f, 0, sizeof *f);
+    f->hub = hub;
+    f->ch_wheels = o->ch_wheels;
+    f->robot = o->robot;
+    f->cfg = o->tracker;
+    f->period_us = (int64_t)(1e6 / o->control_rate_hz);
+    f->state_timeout_us = (int64_t)(o->state_timeout_s * 1e6);
+    f->max_off_path_m = o->max_off_path_m;
+    f->last_dist = -1.0;
+    if (imoabc_tracker_init(&f->tracker, &f->cfg, &f->robot) == IMOABC_OK) {
+        return 0;
+    }
+    if (f->cfg.max_speed_m_s > 0.0 && f->cfg.min_speed_m_s > f->cfg.max_speed_m_s) {
+        snprintf(reason, reason_len,
+                 "--max-speed %g m/s is below the final approach's creep speed, %g m/s",
+                 f->cfg.max_speed_m_s, f->cfg.min_speed_m_s);
+    } else {
+        snprintf(reason, reason_len, "robot or tracker parameters not accepted");
+    }
+    return -1;
+}
+
+static void publish_wheels(imoabc_pd_follow_t *f, double w1, double w2, int64_t request_id)
+{
+    imoabc_wheel_speeds_t m;
+    unsigned char buf[64];
+    int n;
+
+    m.utime = imoabc_lcm_wall_us();
+    m.request_id = request_id;
+    m.w1 = w1;
+    m.w2 = w2;
+    n = imoabc_wheel_speeds_t_encode(buf, 0, (int)sizeof buf, &m);
+    imoabc_lcm_hub_publish(f->hub, f->ch_wheels, buf, n);
+    f->cmd_w1 = w1;
+    f->cmd_w2 = w2;
+    f->wheel_msgs++;
+}
+
+void imoabc_pd_follow_state(imoabc_pd_follow_t *f, const imoabc_robot_state_t *rs, int64_t now)
+{
+    f->rs = *rs;
+    f->have_state = 1;
+    f->rs_us = now;
+}
+
+/* The state is at most state_timeout_us old, so the guess stays short. */
+int imoabc_pd_follow_pose(imoabc_pd_follow_t *f, int64_t now, imoabc_pose_t *pose)
+{
+    double v_m_s, w_rad_s, dt;
+    imoabc_pose_t base;
+
+    if (!f->have_state || now - f->rs_us > f->state_timeout_us) {
+        return 0;
+    }
+    if (f->dr_us < f->rs_us) { /* a fresh state replaces the dead reckoning */
+        f->dr_pose.x = f->rs.x;
+        f->dr_pose.y = f->rs.y;
+        f->dr_pose.theta_rad = f->rs.theta;
+        f->dr_us = f->rs_us;
+    }
+    base = f->dr_pose;
+    dt = (double)(now - f->dr_us) * 1e-6;
+    if (dt > 0.0 &&
+        imoabc_kinematics_forward(&f->robot, f->cmd_w1, f->cmd_w2, &v_m_s, &w_rad_s) ==
+            IMOABC_OK &&
+        imoabc_kinematics_integrate(&base, v_m_s / f->cfg.map_unit_m, w_rad_s, dt,
+                                    &f->dr_pose) == IMOABC_OK) {
+        f->dr_us = now;
+    }
+    *pose = f->dr_pose;
+    return 1;
+}
+
+/* A replan starts from where the robot is. With a robot that has reported
+ * but whose state has gone stale (it is held still meanwhile), that place
+ * is unknown: the replan waits for a fresh state rather than plan from the
+ * request's start, which the robot left long ago. A daemon that never had
+ * a robot state plans from the request's start. */
+int imoabc_pd_follow_pose_known(imoabc_pd_follow_t *f, int64_t now)
+{
+    imoabc_pose_t pose;
+
+    return !f->have_state || imoabc_pd_follow_pose(f, now, &pose);
+}
+
+/* One control period's step of the command in force towards zero, as hard
+ * as the robot's wheel acceleration allows (both wheels by one fraction,
+ * so the robot slows along its arc). Returns 1 once the command is zero. */
+static int brake_step(imoabc_pd_follow_t *f, int64_t request_id)
+{
+    double w1 = 0.0, w2 = 0.0;
+    int32_t limited = 0;
+
+    if (imoabc_kinematics_limit(&f->robot, f->cmd_w1, f->cmd_w2, 0.0, 0.0, f->cfg.dt_s, &w1,
+                                &w2, &limited) != IMOABC_OK) {
+        w1 = 0.0;
+        w2 = 0.0;
+    }
+    (void)imoabc_tracker_set_command(&f->tracker, w1, w2);
+    publish_wheels(f, w1, w2, request_id);
+    return w1 == 0.0 && w2 == 0.0;
+}
+
+int imoabc_pd_follow_path(imoabc_pd_follow_t *f, const imoabc_path_t *path, int64_t now)
+{
+    if (imoabc_tracker_set_path(&f->tracker, path) != IMOABC_OK) {
+        return 0;
+    }
+    if (!f->following && !f->braking) {
+        f->next_control_us = now;
+    }
+    f->following = 1;
+    f->braking = 0;      /* the tracker goes on from the command in force */
+    f->last_dist = -1.0; /* unknown until the tracker's first step on this path */
+    return 1;
+}
+
+void imoabc_pd_follow_stop(imoabc_pd_follow_t *f)
+{
+    f->following = 0;
+    f->holding = 0;
+    (void)imoabc_tracker_clear(&f->tracker);
+    f->braking = f->cmd_w1 != 0.0 || f->cmd_w2 != 0.0;
+}
+
+void imoabc_pd_follow_halt(imoabc_pd_follow_t *f, int64_t request_id)
+{
+    publish_wheels(f, 0.0, 0.0, request_id);
+    imoabc_pd_follow_stop(f);
+    (void)imoabc_tracker_set_command(&f->tracker, 0.0, 0.0);
+    f->braking = 0;
+}
+
+imoabc_pd_tick_t imoabc_pd_follow_tick(imoabc_pd_follow_t *f, int64_t now, int64_t request_id,
+                                       double *off_path_m)
+{
+    imoabc_tracker_output_t out;
+    imoabc_pose_t pose;
+
+    if ((!f->following && !f->braking) || now < f->next_control_us) {
+        return IMOABC_PD_TICK_NONE;
+    }
+    /* Keep the grid of ticks; skip missed ones rather than bursting. */
+    f->next_control_us += f->period_us;
+    if (f->next_control_us <= now) {
+        f->next_control_us = now + f->period_us;
+    }
+    if (!f->following) {
+        f->braking = !brake_step(f, request_id);
+        return IMOABC_PD_TICK_NONE;
+    }
+    if (f->have_state && f->rs.collision) {
+        imoabc_pd_follow_halt(f, request_id); /* in contact: nothing to brake along */
+        return IMOABC_PD_TICK_COLLISION;
+    }
+    if (!imoabc_pd_follow_pose(f, now, &pose)) {
+        /* No fresh state: brake to a stop and hold still until the robot
+         * reports again; the first such tick says so. */
+        (void)brake_step(f, request_id);
+        if (!f->holding) {
+            f->holding = 1;
+            return IMOABC_PD_TICK_HOLD;
+        }
+        return IMOABC_PD_TICK_NONE;
+    }
+    f->holding = 0;
+    if (imoabc_tracker_update(&f->tracker, &pose, &out) != IMOABC_OK) {
+        (void)brake_step(f, request_id);
+        return IMOABC_PD_TICK_NONE;
+    }
+    if (f->max_off_path_m > 0.0 && out.off_path_m > f->max_off_path_m) {
+        /* Pushed, or back after a gap somewhere else: this path no longer
+         * starts where the robot is. */
+        imoabc_pd_follow_stop(f);
+        *off_path_m = out.off_path_m;
+        return IMOABC_PD_TICK_OFF_PATH;
+    }
+    f->last_dist = out.distance_to_goal_m / f->cfg.map_unit_m;
+    publish_wheels(f, out.w1_rad_s, out.w2_rad_s, request_id);
+    if (out.goal_reached && fabs(out.w1_rad_s) < 1e-9 && fabs(out.w2_rad_s) < 1e-9) {
+        f->following = 0;
+        return IMOABC_PD_TICK_GOAL;
+    }
+    return IMOABC_PD_TICK_NONE;
+}
+
+int imoabc_pd_follow_driving(const imoabc_pd_follow_t *f)
+{
+    return f->following || f->braking;
+}
+
+int64_t imoabc_pd_follow_due_us(const imoabc_pd_follow_t *f)
+{
+    return imoabc_pd_follow_driving(f) ? f->next_control_us : INT64_MAX;
+}
+
+double imoabc_pd_follow_distance(const imoabc_pd_follow_t *f)
+{
+    return f->following ? f->last_dist : -1.0;
+}
