@@ -1,0 +1,426 @@
+/* plannerd_plan.c - the planner daemon's planning (plannerd_plan.h). */
+#include "lcm/plannerd_plan.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "imoabc/front.h"
+#include "lcm/clock.h"
+
+#include "imoabc_planner_status_t.h"
+
+/* The radius paths keep from obstacles, map units: the option, or the
+ * circle about the reference point P that holds the body box (C lies d
+ * behind P, the box is centred on C), which the body sweeps when it turns
+ * on the spot about P. */
+double imoabc_pd_plan_radius(const imoabc_plannerd_options_t *o)
+{
+    const imoabc_robot_t *r = &o->robot;
+    if (o->robot_radius >= 0.0) {
+        return o->robot_radius;
+    }
+    return hypot(0.5 * r->body_length_m + r->centroid_offset_m, 0.5 * r->body_width_m) /
+           o->tracker.map_unit_m;
+}
+
+static size_t pareto_encode_bound(void)
+{
+    /* hash, header, count, per path (count, x, y, length, safety), trailer */
+    return 8u + 26u + 4u +
+           (size_t)IMOABC_MAX_ARCHIVE * (4u + 16u * (size_t)IMOABC_MAX_PATH_POINTS + 16u) +
+           76u + 1024u;
+}
+
+int imoabc_pd_plan_init(imoabc_pd_plan_t *p, const imoabc_plannerd_options_t *o,
+                        imoabc_lcm_hub_t *hub, char *reason, size_t reason_len)
+{
+    imoabc_config_t cfg;
+    int32_t side;
+    size_t grid_bytes, plan_bytes;
+
+    memset(p, 0, sizeof *p);
+    imoabc_config_default(&cfg);
+    cfg.population = o->population;
+    cfg.max_iterations = o->max_iterations;
+    if (imoabc_config_check(&cfg) != IMOABC_OK) {
+        snprintf(reason, reason_len, "population %d or max iterations %d not accepted",
+                 (int)o->population, (int)o->max_iterations);
+        return -1;
+    }
+    side = (int32_t)ceil(sqrt((double)o->max_cells));
+    if (side > IMOABC_MAX_GRID_DIM) {
+        side = IMOABC_MAX_GRID_DIM;
+    }
+    /* A square of side^2 >= max_cells cells, plus the line work space of the
+     * longest edge a map may have (grid.h sizes grow with both). */
+    grid_bytes = imoabc_grid_size(side, side) + imoabc_grid_size(IMOABC_MAX_GRID_DIM, 1);
+    plan_bytes = imoabc_planner_size(&cfg);
+    if (grid_bytes == 0 || plan_bytes == 0) {
+        snprintf(reason, reason_len, "cannot size the workspace");
+        return -1;
+    }
+    p->hub = hub;
+    p->ch_pareto = o->ch_pareto;
+    p->population = o->population;
+    p->default_iterations = o->default_iterations;
+    p->default_seed = o->default_seed;
+    p->default_deadline_ms = o->default_deadline_ms;
+    p->replan_deadline_ms = o->replan_deadline_ms;
+    p->radius = imoabc_pd_plan_radius(o);
+    p->loop_hook = o->plan_loop_hook;
+    p->hook_user = o->hook_user;
+    p->map_id = -1;
+    p->grid_cap = grid_bytes;
+    p->ws_len = grid_bytes + plan_bytes;
+    p->ws = (unsigned char *)malloc(p->ws_len);
+    p->seeds = (imoabc_path_t *)malloc((size_t)IMOABC_MAX_ARCHIVE * sizeof *p->seeds);
+    p->out_paths =
+        (imoabc_pareto_path_t *)calloc((size_t)IMOABC_MAX_ARCHIVE, sizeof *p->out_paths);
+    p->out_xy_cap = 2u * (size_t)IMOABC_MAX_ARCHIVE * (size_t)IMOABC_MAX_PATH_POINTS;
+    p->out_xy = (double *)malloc(p->out_xy_cap * sizeof *p->out_xy);
+    p->enc_cap = pareto_encode_bound();
+    p->enc = (unsigned char *)malloc(p->enc_cap);
+    if (p->ws == NULL || p->seeds == NULL || p->out_paths == NULL || p->out_xy == NULL ||
+        p->enc == NULL) {
+        snprintf(reason, reason_len, "out of memory for a %zu-byte workspace", p->ws_len);
+        return -1;
+    }
+    return 0;
+}
+
+void imoabc_pd_plan_free(imoabc_pd_plan_t *p)
+{
+    free(p->ws);
+    free(p->seeds);
+    free(p->out_paths);
+    free(p->out_xy);
+    free(p->enc);
+    p->ws = NULL;
+    p->seeds = NULL;
+    p->out_paths = NULL;
+    p->out_xy = NULL;
+    p->enc = NULL;
+}
+
+static int32_t status_code_of(imoabc_status_t s)
+{
+    switch (s) {
+    case IMOABC_ERR_OUTSIDE: return IMOABC_PLANNER_STATUS_T_CODE_OUTSIDE;
+    case IMOABC_ERR_BLOCKED: return IMOABC_PLANNER_STATUS_T_CODE_BLOCKED;
+    case IMOABC_ERR_NO_PATH: return IMOABC_PLANNER_STATUS_T_CODE_NO_PATH;
+    case IMOABC_ERR_CAPACITY:
+    case IMOABC_ERR_NOMEM: return IMOABC_PLANNER_STATUS_T_CODE_SIZE;
+    case IMOABC_ERR_INVAL: return IMOABC_PLANNER_STATUS_T_CODE_RANGE;
+    default: return IMOABC_PLANNER_STATUS_T_CODE_INTERNAL;
+    }
+}
+
+/* ------------------------------------------------------------------ map */
+
+int imoabc_pd_plan_map(imoabc_pd_plan_t *p, const imoabc_occupancy_map_t *mp,
+                       imoabc_lcm_verdict_t *v)
+{
+    const imoabc_occupancy_map_t m = *mp;
+    imoabc_status_t s;
+    size_t need;
+
+    /* Senders republish the map for late joiners: the same id is the same
+     * map (occupancy_map_t.lcm), so neither reload nor replan. */
+    if (p->have_map && m.map_id == p->map_id) {
+        return 0;
+    }
+    need = imoabc_grid_size(m.width, m.height);
+    if (need == 0 || need > p->grid_cap) {
+        v->code = IMOABC_PLANNER_STATUS_T_CODE_SIZE;
+        snprintf(v->reason, sizeof v->reason, "%s", "map exceeds the grid workspace");
+        return -1;
+    }
+    s = imoabc_lcm_map_to_grid_for_robot(&m, p->radius, &p->grid, p->ws, p->grid_cap);
+    if (s != IMOABC_OK) {
+        /* The conversion checks before it writes: a grid still finalized
+         * is the map in force, untouched. */
+        p->have_map = p->have_map && p->grid.finalized;
+        if (s == IMOABC_ERR_CAPACITY &&
+            p->radius / m.resolution > (double)IMOABC_MAX_INFLATION_LAYERS) {
+            /* Too fine a map for the robot's radius in cells (grid.h), or
+             * a wrong --map-unit-m: the numbers to fix it. */
+            snprintf(v->reason, sizeof v->reason,
+                     "map %lld not loaded: the robot radius, %g map units, is %.0f cells at its "
+                     "resolution %g, beyond the %d a grid supports (is --map-unit-m right?)",
+                     (long long)m.map_id, p->radius, p->radius / m.resolution, m.resolution,
+                     IMOABC_MAX_INFLATION_LAYERS);
+        } else {
+            snprintf(v->reason, sizeof v->reason, "map %lld not loaded: %s%s",
+                     (long long)m.map_id, imoabc_status_str(s),
+                     p->have_map ? " (the map in force stays)" : "");
+        }
+        v->code = status_code_of(s);
+        return -1;
+    }
+    p->have_map = 1;
+    p->map_id = m.map_id;
+    p->has_nadir = m.has_nadir == 1;
+    p->nadir.length = m.nadir_length;
+    p->nadir.safety = m.nadir_safety;
+    return 1;
+}
+
+int64_t imoabc_pd_plan_map_id(const imoabc_pd_plan_t *p)
+{
+    return p->have_map ? p->map_id : -1;
+}
+
+/* ---------------------------------------------------------------- start */
+
+/* Keep the part of a previous path ahead of the robot: the robot's
+ * position, then the vertices after the segment nearest to it. */
+static int32_t trim_seed(const imoabc_path_t *in, imoabc_point_t from, imoabc_point_t goal,
+                         imoabc_path_t *out)
+{
+    int32_t i, best = 0, k;
+    double best_d = HUGE_VAL;
+
+    for (i = 0; i + 1 < in->count; i++) {
+        double ax = in->pt[i].x, ay = in->pt[i].y;
+        double dx = in->pt[i + 1].x - ax, dy = in->pt[i + 1].y - ay;
+        double l2 = dx * dx + dy * dy, t = 0.0, ex, ey, dd;
+        if (l2 > 0.0) {
+            t = ((from.x - ax) * dx + (from.y - ay) * dy) / l2;
+            t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+        }
+        ex = ax + t * dx - from.x;
+        ey = ay + t * dy - from.y;
+        dd = ex * ex + ey * ey;
+        if (dd < best_d) {
+            best_d = dd;
+            best = i;
+        }
+    }
+    out->pt[0] = from;
+    k = 1;
+    for (i = best + 1; i < in->count && k < IMOABC_MAX_PATH_POINTS; i++) {
+        out->pt[k++] = in->pt[i];
+    }
+    out->pt[k - 1] = goal; /* the goal is the same request's goal */
+    out->count = k;
+    return k >= 2;
+}
+
+/* p->why for a plan the planner would not start (status s): the point at
+ * fault named, and one kept out only by the robot's radius told from one
+ * inside an obstacle, so that the sender knows what to move. */
+static void refusal_reason(imoabc_pd_plan_t *p, imoabc_status_t s, imoabc_point_t start,
+                           imoabc_point_t goal)
+{
+    int start_bad;
+    imoabc_point_t q;
+
+    if (s == IMOABC_ERR_NO_PATH) {
+        /* The planner's start-up test: the two lie in free regions that no
+         * collision-free path joins (a goal walled in, say). */
+        snprintf(p->why, sizeof p->why,
+                 "no collision-free path from (%.9g, %.9g) to (%.9g, %.9g): no free region holds both",
+                 start.x, start.y, goal.x, goal.y);
+        return;
+    }
+    if (s == IMOABC_ERR_INVAL && start.x == goal.x && start.y == goal.y) {
+        snprintf(p->why, sizeof p->why, "start and goal are the same point (%.9g, %.9g)",
+                 start.x, start.y);
+        return;
+    }
+    if (s != IMOABC_ERR_OUTSIDE && s != IMOABC_ERR_BLOCKED) {
+        snprintf(p->why, sizeof p->why, "cannot plan from (%.9g, %.9g) to (%.9g, %.9g): %s",
+                 start.x, start.y, goal.x, goal.y, imoabc_status_str(s));
+        return;
+    }
+    start_bad = imoabc_task_start_at_fault(&p->grid, start, s);
+    q = start_bad ? start : goal;
+    if (s == IMOABC_ERR_OUTSIDE) {
+        snprintf(p->why, sizeof p->why, "%s (%.9g, %.9g) is outside the map [%.9g, %.9g] x [%.9g, %.9g]",
+                 start_bad ? "start" : "goal", q.x, q.y, p->grid.origin_x,
+                 p->grid.origin_x + imoabc_grid_world_width(&p->grid), p->grid.origin_y,
+                 p->grid.origin_y + imoabc_grid_world_height(&p->grid));
+    } else if (imoabc_grid_point_kind(&p->grid, q) == IMOABC_CELL_ROBOT) {
+        snprintf(p->why, sizeof p->why,
+                 "%s (%.9g, %.9g) is nearer %s than the robot radius (%g map units)",
+                 start_bad ? "start" : "goal", q.x, q.y,
+                 imoabc_grid_edge_distance(&p->grid, q) < p->radius ? "the map's edge"
+                                                                    : "an obstacle",
+                 p->radius);
+    } else {
+        snprintf(p->why, sizeof p->why, "%s (%.9g, %.9g) is inside an obstacle",
+                 start_bad ? "start" : "goal", q.x, q.y);
+    }
+}
+
+int32_t imoabc_pd_plan_begin(imoabc_pd_plan_t *p, const imoabc_plan_request_t *r, int replan,
+                             imoabc_point_t start, imoabc_point_t goal)
+{
+    imoabc_config_t cfg;
+    imoabc_status_t s;
+    size_t need;
+    int32_t i, kept = 0, accepted = 0;
+
+    imoabc_config_default(&cfg);
+    cfg.population = p->population;
+    cfg.max_iterations = r->max_iterations > 0 ? r->max_iterations : p->default_iterations;
+    cfg.seed = r->seed != 0 ? (uint64_t)r->seed : p->default_seed;
+    cfg.has_nadir = p->has_nadir;
+    cfg.nadir = p->nadir;
+    need = imoabc_planner_size(&cfg);
+    if (need == 0 || need > p->ws_len - p->grid_cap) {
+        snprintf(p->why, sizeof p->why, "%s", "budget exceeds the planner workspace");
+        return IMOABC_PLANNER_STATUS_T_CODE_SIZE;
+    }
+    s = imoabc_planner_init(&p->planner, &cfg, &p->grid, start, goal, p->ws + p->grid_cap,
+                            p->ws_len - p->grid_cap);
+    if (s != IMOABC_OK) {
+        refusal_reason(p, s, start, goal);
+        return status_code_of(s);
+    }
+    p->max_steps = cfg.population + cfg.max_iterations + 16;
+    if (replan && p->seed_count > 0) {
+        /* Trim in place: seeds are the daemon's own copies. */
+        for (i = 0; i < p->seed_count; i++) {
+            if (trim_seed(&p->seeds[i], start, goal, &p->seeds[kept])) {
+                kept++;
+            }
+        }
+        if (kept > 0) {
+            (void)imoabc_planner_seed(&p->planner, p->seeds, kept, &accepted);
+        }
+    }
+    return 0;
+}
+
+/* The request's deadline, counted from its receipt; for a replan the
+ * sooner of that and --replan-deadline-ms, counted from now; for a request
+ * without one, the daemon's default. */
+int64_t imoabc_pd_plan_deadline_us(const imoabc_pd_plan_t *p, const imoabc_plan_request_t *r,
+                                   int replan, int64_t recv_us)
+{
+    int32_t deadline_ms = replan ? p->replan_deadline_ms : 0;
+
+    if (r->deadline_ms > 0) {
+        deadline_ms = replan && deadline_ms > 0 && deadline_ms < r->deadline_ms ? deadline_ms
+                                                                                 : r->deadline_ms;
+    } else if (!replan) {
+        deadline_ms = p->default_deadline_ms;
+    }
+    if (deadline_ms <= 0) {
+        return 0;
+    }
+    return (replan ? imoabc_lcm_mono_us() : recv_us) + (int64_t)deadline_ms * 1000;
+}
+
+/* ------------------------------------------------------------------ run */
+
+/* While a replan runs the robot keeps being driven along the old path on
+ * a dead-reckoned pose (h->drive), and heartbeats keep their rate, telling
+ * how far the plan has got (h->beat). */
+imoabc_status_t imoabc_pd_plan_run(imoabc_pd_plan_t *p, int64_t deadline_us,
+                                   const imoabc_pd_plan_hooks_t *h, int *hit_deadline)
+{
+    imoabc_status_t s = IMOABC_OK;
+    int32_t steps;
+
+    *hit_deadline = 0;
+    p->planning = 1;
+    if (p->loop_hook != NULL) {
+        p->loop_hook(p->hook_user, 1);
+    }
+    for (steps = 0; steps < p->max_steps; steps++) {
+        int64_t t_step = imoabc_lcm_mono_us(), t_end;
+        s = imoabc_planner_step(&p->planner);
+        if (s != IMOABC_OK) {
+            break;
+        }
+        t_end = imoabc_lcm_mono_us();
+        /* Anytime: stop when another step like this one would end past the
+         * deadline, so the answer comes before it, not a step after. */
+        if (deadline_us > 0 && t_end + (t_end - t_step) >= deadline_us) {
+            *hit_deadline = 1;
+            break;
+        }
+        if (h->drive != NULL) {
+            h->drive(h->user, t_end);
+        }
+        p->iterations = p->planner.progress.iteration;
+        p->paths = p->planner.front.archive.count;
+        if (h->beat != NULL) {
+            h->beat(h->user, t_end);
+        }
+    }
+    if (p->loop_hook != NULL) {
+        p->loop_hook(p->hook_user, 0);
+    }
+    p->planning = 0;
+    return s;
+}
+
+int32_t imoabc_pd_plan_result(imoabc_pd_plan_t *p, imoabc_status_t s)
+{
+    if (s != IMOABC_OK && s != IMOABC_ERR_DONE && s != IMOABC_ERR_NO_PATH) {
+        snprintf(p->why, sizeof p->why, "planner step failed: %s", imoabc_status_str(s));
+        return IMOABC_PLANNER_STATUS_T_CODE_INTERNAL;
+    }
+    if (imoabc_planner_result(&p->planner, &p->res) != IMOABC_OK) {
+        snprintf(p->why, sizeof p->why, "%s", "planner result unavailable");
+        return IMOABC_PLANNER_STATUS_T_CODE_INTERNAL;
+    }
+    memset(&p->set, 0, sizeof p->set);
+    if (imoabc_lcm_pareto_fill(&p->res, &p->set, p->out_paths, IMOABC_MAX_ARCHIVE, p->out_xy,
+                               p->out_xy_cap) != IMOABC_OK) {
+        snprintf(p->why, sizeof p->why, "%s", "result does not fit the message");
+        return IMOABC_PLANNER_STATUS_T_CODE_INTERNAL;
+    }
+    p->iterations = p->res.iterations;
+    p->paths = p->res.count;
+    if (p->res.count > 0) {
+        memcpy(p->seeds, p->res.paths, (size_t)p->res.count * sizeof *p->seeds);
+        p->seed_count = p->res.count;
+    }
+    return 0;
+}
+
+/* -------------------------------------------------------------- publish */
+
+double imoabc_pd_plan_publish_set(imoabc_pd_plan_t *p, const imoabc_plan_request_t *r,
+                                  int replan, int8_t status, int32_t follow, int64_t recv_us)
+{
+    imoabc_pareto_set_t *m = &p->set;
+    int n;
+
+    m->utime = imoabc_lcm_wall_us();
+    m->request_id = r->request_id;
+    m->map_id = p->map_id;
+    m->replan = (int8_t)(replan ? 1 : 0);
+    m->status = status;
+    m->follow_index = follow;
+    m->wall_time_ms = (double)(imoabc_lcm_mono_us() - recv_us) / 1000.0;
+    n = imoabc_pareto_set_t_encode(p->enc, 0, (int)p->enc_cap, m);
+    imoabc_lcm_hub_publish(p->hub, p->ch_pareto, p->enc, n);
+    return m->wall_time_ms;
+}
+
+void imoabc_pd_plan_publish_empty(imoabc_pd_plan_t *p, const imoabc_plan_request_t *r,
+                                  int8_t status, int replan)
+{
+    imoabc_pareto_set_t m;
+    int n;
+
+    memset(&m, 0, sizeof m);
+    m.utime = imoabc_lcm_wall_us();
+    m.request_id = r->request_id;
+    m.map_id = imoabc_pd_plan_map_id(p);
+    m.replan = (int8_t)(replan ? 1 : 0);
+    m.status = status;
+    m.num_paths = 0;
+    m.paths = p->out_paths;
+    m.knee_index = -1;
+    m.follow_index = -1;
+    n = imoabc_pareto_set_t_encode(p->enc, 0, (int)p->enc_cap, &m);
+    imoabc_lcm_hub_publish(p->hub, p->ch_pareto, p->enc, n);
+}

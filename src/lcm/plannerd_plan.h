@@ -1,0 +1,144 @@
+/*
+ * src/lcm/plannerd_plan.h - the planner daemon's planning: the map in
+ * force (a grid in the workspace), the planner on the rest of it, the
+ * seeds of replans, and the Pareto sets it publishes.
+ *
+ * This module is the daemon's only caller of the planner (its _size,
+ * _init, _seed, _step, _result and its progress read-out): a move onto
+ * another planner interface touches this file alone.
+ *
+ * One plan, in the engine's order: imoabc_pd_plan_begin (configure,
+ * initialise, seed a replan), imoabc_pd_plan_run (the planning loop),
+ * imoabc_pd_plan_result (the result, in the outgoing message and as the
+ * next replan's seeds), imoabc_pd_plan_publish_set. A refusal comes back
+ * as a planner_status_t CODE_* with its reason in p->why; the engine
+ * answers it. The module decides nothing about goals and following.
+ *
+ * Memory: imoabc_pd_plan_init allocates the workspace (a grid for the
+ * largest accepted map, then one planner), the seeds and the outgoing
+ * message storage once; nothing afterwards, and the planning loop makes no
+ * heap call. Internal to the daemon (src/lcm/plannerd*.c).
+ */
+#ifndef IMOABC_LCM_PLANNERD_PLAN_H
+#define IMOABC_LCM_PLANNERD_PLAN_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "imoabc/grid.h"
+#include "imoabc/path.h"
+#include "imoabc/planner.h"
+#include "lcm/convert.h"
+#include "lcm/hub.h"
+#include "lcm/plannerd.h"
+
+#include "imoabc_occupancy_map_t.h"
+#include "imoabc_pareto_set_t.h"
+#include "imoabc_plan_request_t.h"
+
+/* What the planning loop calls between two planner steps, at now: drive
+ * (the control tick, before the progress read-out is updated) and beat
+ * (the heartbeat, after). Either may be NULL. */
+typedef struct {
+    void (*drive)(void *user, int64_t now);
+    void (*beat)(void *user, int64_t now);
+    void *user;
+} imoabc_pd_plan_hooks_t;
+
+typedef struct {
+    /* ---- set at init ---- */
+    imoabc_lcm_hub_t *hub;           /* Pareto sets go out through it ... */
+    const char *ch_pareto;           /* ... on this channel */
+    int32_t population;
+    int32_t default_iterations;
+    uint64_t default_seed;
+    int32_t default_deadline_ms, replan_deadline_ms;
+    double radius;                   /* kept from obstacles, map units (planning_radius) */
+    void (*loop_hook)(void *user, int entering);
+    void *hook_user;
+
+    /* ---- the workspace: the grid at the front, then the planner ---- */
+    unsigned char *ws;
+    size_t ws_len;
+    size_t grid_cap;                 /* bytes reserved for the grid */
+    imoabc_grid_t grid;
+    int have_map;
+    int64_t map_id;
+    int has_nadir;
+    imoabc_objectives_t nadir;
+    imoabc_t planner;
+    int32_t max_steps;               /* bound of the planning loop for the planner's budget */
+    int planning;                    /* inside imoabc_pd_plan_run */
+
+    /* ---- seeds for replans: the archive of the last run ---- */
+    imoabc_path_t *seeds;
+    int32_t seed_count;
+
+    /* ---- read-out for the status: the last (or running) plan ---- */
+    int32_t iterations, paths;
+
+    /* ---- outgoing: the last result as a message, its storage ---- */
+    imoabc_result_t res;
+    imoabc_pareto_set_t set;
+    imoabc_pareto_path_t *out_paths;
+    double *out_xy;
+    size_t out_xy_cap;
+    unsigned char *enc;
+    size_t enc_cap;
+    char why[256];                   /* the reason of the last refusal */
+} imoabc_pd_plan_t;
+
+/* The radius paths keep from obstacles for these options, map units. */
+double imoabc_pd_plan_radius(const imoabc_plannerd_options_t *o);
+
+/* Check the planner's options and allocate. 0, or -1 with reason (then
+ * imoabc_pd_plan_free what is there). */
+int imoabc_pd_plan_init(imoabc_pd_plan_t *p, const imoabc_plannerd_options_t *o,
+                        imoabc_lcm_hub_t *hub, char *reason, size_t reason_len);
+
+/* Free what init allocated; the struct may then be zeroed or dropped. */
+void imoabc_pd_plan_free(imoabc_pd_plan_t *p);
+
+/* A map that passed the intake gate. Returns 1 loaded (the map in force
+ * now), 0 the map in force already (the same id: nothing done), -1
+ * refused: v says why (the map in force, if any, stays). */
+int imoabc_pd_plan_map(imoabc_pd_plan_t *p, const imoabc_occupancy_map_t *m,
+                       imoabc_lcm_verdict_t *v);
+
+/* The id of the map in force, -1 for none. */
+int64_t imoabc_pd_plan_map_id(const imoabc_pd_plan_t *p);
+
+/* Configure the planner for r (the daemon's population, the request's
+ * budget and seed, the map's nadir) and initialise it from start to goal;
+ * a replan is seeded with the last Pareto set, trimmed to the new start.
+ * 0 when it is ready to run; else a CODE_*, with p->why. */
+int32_t imoabc_pd_plan_begin(imoabc_pd_plan_t *p, const imoabc_plan_request_t *r, int replan,
+                             imoabc_point_t start, imoabc_point_t goal);
+
+/* The monotonic time (us) a plan for r received at recv_us must answer
+ * by, 0 for none. */
+int64_t imoabc_pd_plan_deadline_us(const imoabc_pd_plan_t *p, const imoabc_plan_request_t *r,
+                                   int replan, int64_t recv_us);
+
+/* The planning loop: step until the planner is done, fails, or another
+ * step would end past deadline_us (0: none; *hit_deadline is then set),
+ * calling h between steps. No heap, no receiving. Returns the last
+ * planner status. */
+imoabc_status_t imoabc_pd_plan_run(imoabc_pd_plan_t *p, int64_t deadline_us,
+                                   const imoabc_pd_plan_hooks_t *h, int *hit_deadline);
+
+/* After the loop ended with s: the result in p->res and in the outgoing
+ * message, its paths the seeds of the next replan. 0, else CODE_INTERNAL
+ * with p->why. */
+int32_t imoabc_pd_plan_result(imoabc_pd_plan_t *p, imoabc_status_t s);
+
+/* Publish the result as r's Pareto set with status and follow_index
+ * follow; wall_time_ms (returned) counts from recv_us. */
+double imoabc_pd_plan_publish_set(imoabc_pd_plan_t *p, const imoabc_plan_request_t *r,
+                                  int replan, int8_t status, int32_t follow, int64_t recv_us);
+
+/* An empty Pareto set for r, so that a requester always hears back. */
+void imoabc_pd_plan_publish_empty(imoabc_pd_plan_t *p, const imoabc_plan_request_t *r,
+                                  int8_t status, int replan);
+
+#endif /* IMOABC_LCM_PLANNERD_PLAN_H */
