@@ -1,14 +1,21 @@
 /*
  * src/lcm/plannerd.h - the planner daemon's engine, independent of how the
- * process is started, so that tests can run it in-process over memq://.
+ * process is started (apps/imoabc-plannerd.c), so that tests can run it
+ * in-process over memq://.
  *
  * Channels (names are options): it subscribes to the map, plan requests
  * and robot state; publishes Pareto sets, wheel speeds and planner status.
  * docs/lcm.md describes the messages, channels and rates.
  *
- * Memory: imoabc_plannerd_init allocates everything once: the planning
+ * Inside, one module a job: the hub link (hub.h), the receive gate every
+ * message passes (plannerd_intake.h), planning (plannerd_plan.h: the only
+ * caller of the planner), following and braking (plannerd_follow.h); this
+ * engine (plannerd.c) runs the top loop and decides what a message or a
+ * tick means for the goal in force and what status it answers with.
+ *
+ * Memory: imoabc_plannerd_create allocates everything once: the planning
  * workspace (a grid for the largest accepted map and one planner), the
- * outgoing message storage and encode buffer, and the seed paths for
+ * outgoing message storage and encode buffers, and the seed paths for
  * replans. After that the daemon's own code allocates nothing; the planning
  * loop (planner steps, clock checks, tracker steps on a dead-reckoned pose,
  * encoding) makes no heap call. LCM itself allocates when it decodes a
@@ -88,6 +95,13 @@ typedef struct imoabc_plannerd imoabc_plannerd_t;
 
 /* Defaults as above. */
 void imoabc_plannerd_options_default(imoabc_plannerd_options_t *o);
+
+/* The checks imoabc_plannerd_create makes before it allocates: channels,
+ * capacity, rates, iterations and deadlines. 0, or -1 with reason. The
+ * population and the robot are checked by the planner and the tracker,
+ * in imoabc_plannerd_create. */
+int imoabc_plannerd_options_check(const imoabc_plannerd_options_t *o, char *reason,
+                                  size_t reason_len);
 
 /* Allocate and prepare a daemon (no LCM yet). Returns NULL when the options
  * are invalid or memory is short; reason (may be NULL) says why. */

@@ -12,7 +12,7 @@
  * A payload that passes comes out decoded and checked; one that fails
  * comes out as a verdict: a planner_status_t CODE_*, a one-line reason, and
  * whom the refusal is about. The gate publishes nothing: the engine answers
- * the refusal (imoabc_pd_reject: counted, logged, a status).
+ * the refusal (counted, logged, a status: reject_about in plannerd.c).
  *
  * The log: one line per event on the daemon's FILE; rejections are limited
  * to IMOABC_PD_LOG_BURST lines a second, the rest counted and summed up in
@@ -93,7 +93,7 @@ void imoabc_pd_intake_init(imoabc_pd_intake_t *in, const imoabc_plannerd_options
 
 /* The gate: channel and payload (len bytes) in, msg out. Returns msg->kind.
  * Counts every payload on a served channel as handled (not as rejected:
- * the caller's imoabc_pd_reject does that). Call imoabc_pd_msg_release
+ * the engine does that when it answers). Call imoabc_pd_msg_release
  * once the message has been used, whatever the kind. */
 imoabc_pd_msg_kind_t imoabc_pd_intake_gate(imoabc_pd_intake_t *in, const char *channel,
                                            const void *data, size_t len, imoabc_pd_msg_t *msg);
