@@ -98,7 +98,7 @@ static void publish_status(imoabc_plannerd_t *d, int8_t event, int32_t code,
 static void reject_about(imoabc_plannerd_t *d, const char *channel, int32_t code,
                          const char *why, int64_t request_id)
 {
-    d->in.rejected++;
+    imoabc_pd_intake_refused(&d->in);
     imoabc_pd_log(&d->log, 1, "rejected a message on %s (code %d): %s", channel, (int)code, why);
     publish_status_about(d, IMOABC_PLANNER_STATUS_T_EVENT_REJECTED, code, channel, why,
                          request_id);
@@ -179,7 +179,7 @@ static void control_tick(imoabc_plannerd_t *d, int64_t now)
 static void fail_request(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, int replan,
                          int32_t code, int8_t set_status, const char *why)
 {
-    d->in.rejected++;
+    imoabc_pd_intake_refused(&d->in);
     d->state = IMOABC_PLANNER_STATUS_T_STATE_FAILED;
     d->goal_active = 0;
     stop_following(d);

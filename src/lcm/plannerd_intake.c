@@ -140,6 +140,11 @@ imoabc_pd_msg_kind_t imoabc_pd_intake_gate(imoabc_pd_intake_t *in, const char *c
     return kind;
 }
 
+void imoabc_pd_intake_refused(imoabc_pd_intake_t *in)
+{
+    in->rejected++;
+}
+
 void imoabc_pd_msg_release(imoabc_pd_msg_t *msg)
 {
     switch (msg->holds) {

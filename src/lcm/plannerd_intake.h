@@ -98,6 +98,10 @@ void imoabc_pd_intake_init(imoabc_pd_intake_t *in, const imoabc_plannerd_options
 imoabc_pd_msg_kind_t imoabc_pd_intake_gate(imoabc_pd_intake_t *in, const char *channel,
                                            const void *data, size_t len, imoabc_pd_msg_t *msg);
 
+/* Count one refusal: the gate's, once the engine has answered it, or one
+ * of the engine's own (a request it cannot plan). */
+void imoabc_pd_intake_refused(imoabc_pd_intake_t *in);
+
 /* Free what the decoder allocated (nothing for a payload it never saw). */
 void imoabc_pd_msg_release(imoabc_pd_msg_t *msg);
 
