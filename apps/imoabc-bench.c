@@ -249,15 +249,15 @@ static int ensure(void **buf, size_t *len, size_t n)
 static imoabc_status_t run_imoabc(const map_t *m, const job_t *j, record_t *rec, void **work,
                                   size_t *work_len)
 {
-    static imoabc_t pl; /* large; one per worker process */
-    imoabc_config_t cfg;
+    static imoabc_abc_t pl; /* large; one per worker process */
+    imoabc_abc_config_t cfg;
     imoabc_result_t res;
     imoabc_status_t st;
     size_t n;
     int32_t guard;
     double t0;
 
-    imoabc_config_default(&cfg);
+    imoabc_abc_config_default(&cfg);
     cfg.population = j->population;
     cfg.limit = j->limit;
     cfg.k_min = j->k_min;
@@ -270,7 +270,7 @@ static imoabc_status_t run_imoabc(const map_t *m, const job_t *j, record_t *rec,
                                        : 0u;
     cfg.has_nadir = 1;
     cfg.nadir = m->nadir;
-    n = imoabc_planner_size(&cfg);
+    n = imoabc_abc_size(&cfg);
     if (n == 0) {
         return IMOABC_ERR_INVAL;
     }
@@ -278,17 +278,17 @@ static imoabc_status_t run_imoabc(const map_t *m, const job_t *j, record_t *rec,
         return IMOABC_ERR_NOMEM;
     }
     t0 = now_s();
-    st = imoabc_planner_init(&pl, &cfg, &m->grid, m->info.start, m->info.goal, *work, n);
+    st = imoabc_abc_init(&pl, &cfg, &m->grid, m->info.start, m->info.goal, *work, n);
     /* One step per initial solution, then one per iteration. */
     for (guard = 0; st == IMOABC_OK && guard < cfg.population + cfg.max_iterations + 2;
          ++guard) {
-        st = imoabc_planner_step(&pl);
+        st = imoabc_abc_step(&pl);
     }
     rec->time_s = now_s() - t0;
     if (st != IMOABC_ERR_DONE && st != IMOABC_OK) {
         return st;
     }
-    st = imoabc_planner_result(&pl, &res);
+    st = imoabc_abc_result(&pl, &res);
     if (st != IMOABC_OK) {
         return st;
     }

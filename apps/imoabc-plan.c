@@ -47,7 +47,7 @@ typedef struct {
     double robot_radius;
     imoabc_point_t start, goal;
     double deadline_ms;
-    imoabc_config_t cfg;
+    imoabc_abc_config_t cfg;
 } options_t;
 
 static void usage(FILE *f)
@@ -118,7 +118,7 @@ static int parse_args(int argc, char **argv, options_t *o)
 {
     int i;
     memset(o, 0, sizeof *o);
-    imoabc_config_default(&o->cfg);
+    imoabc_abc_config_default(&o->cfg);
     o->algo = "imoabc";
     o->png_width = IMOABC_RENDER_DEFAULT_WIDTH_PX;
     o->deadline_ms = -1.0;
@@ -720,18 +720,18 @@ static imoabc_status_t run_imoabc(const options_t *o, const world_t *w, double t
                                   unsigned char **plan_buf, imoabc_result_t *res,
                                   int *hit_deadline)
 {
-    static imoabc_t pl;
-    size_t bytes = imoabc_planner_size(&o->cfg);
+    static imoabc_abc_t pl;
+    size_t bytes = imoabc_abc_size(&o->cfg);
     imoabc_status_t st;
 
     *plan_buf = bytes ? malloc(bytes) : NULL;
     if (*plan_buf == NULL) {
         return IMOABC_ERR_NOMEM;
     }
-    st = imoabc_planner_init(&pl, &o->cfg, &w->grid, o->start, o->goal, *plan_buf, bytes);
+    st = imoabc_abc_init(&pl, &o->cfg, &w->grid, o->start, o->goal, *plan_buf, bytes);
     while (st == IMOABC_OK) {
         double t_step = now_ms();
-        st = imoabc_planner_step(&pl);
+        st = imoabc_abc_step(&pl);
         if (st == IMOABC_OK && deadline_reached(o, t0, t_step)) {
             *hit_deadline = 1;
             break;
@@ -741,7 +741,7 @@ static imoabc_status_t run_imoabc(const options_t *o, const world_t *w, double t
         st = IMOABC_OK;
     }
     if (st == IMOABC_OK) {
-        st = imoabc_planner_result(&pl, res);
+        st = imoabc_abc_result(&pl, res);
     }
     if (st == IMOABC_OK && res->count == 0) {
         st = IMOABC_ERR_NO_PATH; /* deadline before the first path */

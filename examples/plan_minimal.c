@@ -12,18 +12,18 @@
 
 int main(void)
 {
-    imoabc_config_t cfg;
+    imoabc_abc_config_t cfg;
     imoabc_inflation_t inf;
     imoabc_grid_t grid;
-    imoabc_t planner;
+    imoabc_abc_t planner;
     imoabc_result_t res;
     imoabc_point_t start = {20.0, 100.0}, goal = {280.0, 100.0};
     size_t bytes, grid_bytes;
     unsigned char *mem;
     int32_t i;
 
-    imoabc_config_default(&cfg);            /* the paper's Ps 100, Lm 15, 100 iterations */
-    if (imoabc_workspace_size(&cfg, 30, 20, &bytes) != IMOABC_OK) {
+    imoabc_abc_config_default(&cfg);            /* the paper's Ps 100, Lm 15, 100 iterations */
+    if (imoabc_abc_workspace_size(&cfg, 30, 20, &bytes) != IMOABC_OK) {
         return 1;
     }
     mem = malloc(bytes);                     /* the caller owns all memory */
@@ -36,10 +36,10 @@ int main(void)
     imoabc_inflation_default(&inf);                          /* layers 0.7, 0.4, 0.1 */
     imoabc_grid_finalize(&grid, &inf);
 
-    if (imoabc_planner_init(&planner, &cfg, &grid, start, goal, mem + grid_bytes,
-                            bytes - grid_bytes) != IMOABC_OK ||
-        imoabc_planner_run(&planner) != IMOABC_OK ||
-        imoabc_planner_result(&planner, &res) != IMOABC_OK) {
+    if (imoabc_abc_init(&planner, &cfg, &grid, start, goal, mem + grid_bytes,
+                        bytes - grid_bytes) != IMOABC_OK ||
+        imoabc_abc_run(&planner) != IMOABC_OK ||
+        imoabc_abc_result(&planner, &res) != IMOABC_OK) {
         return 1;
     }
     for (i = 0; i < res.count; ++i) {

@@ -5,7 +5,7 @@
  * or degenerate, direct cell writes, inflation layers), a planner
  * configuration that is sometimes absurd, and start and goal points that
  * may lie outside the map or in obstacles; the planner then runs a bounded
- * number of steps. Every status must be one planner.h documents, and every
+ * number of steps. Every status must be one abc.h documents, and every
  * path it returns must pass the independent dense-sampling checker
  * (tests/support/checker.c) and re-evaluate to the same objectives: the
  * planner may fail, but it may never return a path through an obstacle.
@@ -19,7 +19,7 @@
 #include "imoabc/grid.h"
 #include "imoabc/metrics.h"
 #include "imoabc/path.h"
-#include "imoabc/planner.h"
+#include "imoabc/abc.h"
 #include "support/checker.h"
 
 #define MAX_STEPS 120
@@ -65,9 +65,9 @@ static void build_obstacles(fuzz_bytes_t *b, imoabc_grid_t *g)
     }
 }
 
-static void make_config(fuzz_bytes_t *b, imoabc_config_t *c)
+static void make_config(fuzz_bytes_t *b, imoabc_abc_config_t *c)
 {
-    imoabc_config_default(c);
+    imoabc_abc_config_default(c);
     c->population = 4 + (int32_t)(fuzz_u8(b) % 13);
     c->max_iterations = 1 + (int32_t)(fuzz_u8(b) % 3);
     c->limit = 1 + (int32_t)(fuzz_u8(b) % 16);
@@ -101,7 +101,7 @@ static void make_config(fuzz_bytes_t *b, imoabc_config_t *c)
     }
 }
 
-static void check_result(const imoabc_t *pl_c, imoabc_t *pl, const imoabc_grid_t *g,
+static void check_result(const imoabc_abc_t *pl_c, imoabc_abc_t *pl, const imoabc_grid_t *g,
                          imoabc_point_t start, imoabc_point_t goal)
 {
     imoabc_result_t r;
@@ -109,7 +109,7 @@ static void check_result(const imoabc_t *pl_c, imoabc_t *pl, const imoabc_grid_t
     int32_t i, j, knee;
     double hv, sc;
     (void)pl_c;
-    FUZZ_CHECK(imoabc_planner_result(pl, &r) == IMOABC_OK);
+    FUZZ_CHECK(imoabc_abc_result(pl, &r) == IMOABC_OK);
     FUZZ_CHECK(r.count >= 0 && r.count <= pl->cfg.archive_capacity);
     FUZZ_CHECK(r.count == 0 ? r.knee == -1 : (r.knee >= 0 && r.knee < r.count));
     if (!(r.hypervolume >= 0.0 && r.hypervolume <= 1.0)) {
@@ -154,8 +154,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fuzz_bytes_t b;
     imoabc_grid_t grid;
     imoabc_inflation_t inf;
-    imoabc_config_t cfg;
-    imoabc_t *pl;
+    imoabc_abc_config_t cfg;
+    imoabc_abc_t *pl;
     imoabc_point_t start, goal;
     int32_t w, h, i, accepted;
     double res, W, H;
@@ -168,19 +168,19 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     h = 1 + (int32_t)(fuzz_u8(&b) % 40);
     res = fuzz_range(&b, 0.01, 20.0);
     make_config(&b, &cfg);
-    s = imoabc_workspace_size(&cfg, w, h, &total);
+    s = imoabc_abc_workspace_size(&cfg, w, h, &total);
     FUZZ_CHECK(s == IMOABC_OK || s == IMOABC_ERR_INVAL || s == IMOABC_ERR_CAPACITY);
     glen = imoabc_grid_size(w, h);
     FUZZ_CHECK(glen > 0);
     if (s != IMOABC_OK) {
-        FUZZ_CHECK(imoabc_config_check(&cfg) != IMOABC_OK);
-        FUZZ_CHECK(imoabc_planner_size(&cfg) == 0);
+        FUZZ_CHECK(imoabc_abc_config_check(&cfg) != IMOABC_OK);
+        FUZZ_CHECK(imoabc_abc_size(&cfg) == 0);
         cfg.population = 4; /* go on with a sane config: the grid is still worth it */
-        imoabc_config_default(&cfg);
+        imoabc_abc_config_default(&cfg);
         cfg.population = 6;
         cfg.max_iterations = 2;
         cfg.rrt_max_nodes = 200;
-        FUZZ_CHECK(imoabc_workspace_size(&cfg, w, h, &total) == IMOABC_OK);
+        FUZZ_CHECK(imoabc_abc_workspace_size(&cfg, w, h, &total) == IMOABC_OK);
     }
     FUZZ_CHECK(total > glen);
     buf = malloc(total);
@@ -211,7 +211,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     /* Planning before finalize is a STATE error. */
     start.x = grid.origin_x + 0.5 * res;
     start.y = grid.origin_y + 0.5 * res;
-    s = imoabc_planner_init(pl, &cfg, &grid, start, start, buf + glen, total - glen);
+    s = imoabc_abc_init(pl, &cfg, &grid, start, start, buf + glen, total - glen);
     FUZZ_CHECK(s != IMOABC_OK);
     s = imoabc_grid_finalize(&grid, &inf);
     FUZZ_CHECK(s == IMOABC_OK || s == IMOABC_ERR_INVAL);
@@ -227,8 +227,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     goal.y = grid.origin_y + fuzz_range(&b, -0.05 * H, 1.05 * H);
     if (fuzz_u8(&b) == 0x5a) goal = start;
 
-    s = imoabc_planner_init(pl, &cfg, &grid, start, goal, buf + glen,
-                            (fuzz_u8(&b) == 0x33) ? (total - glen) / 2 : total - glen);
+    s = imoabc_abc_init(pl, &cfg, &grid, start, goal, buf + glen,
+                        (fuzz_u8(&b) == 0x33) ? (total - glen) / 2 : total - glen);
     FUZZ_CHECK(init_status_ok(s));
     if (s == IMOABC_OK) {
         FUZZ_CHECK(imoabc_grid_point_free(&grid, start) && imoabc_grid_point_free(&grid, goal));
@@ -239,14 +239,14 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             line.count = 2;
             line.pt[0] = start;
             line.pt[1] = goal;
-            s = imoabc_planner_seed(pl, &line, 1, &accepted);
+            s = imoabc_abc_seed(pl, &line, 1, &accepted);
             /* INVAL is documented: with an absurd (finite) resolution such as
              * 1e289 the length overflows to infinity and the archive refuses it. */
             FUZZ_CHECK(s == IMOABC_OK || s == IMOABC_ERR_INVAL);
             if (s == IMOABC_OK) FUZZ_CHECK(accepted == 0 || accepted == 1);
         }
         for (i = 0; i < MAX_STEPS; i++) {
-            s = imoabc_planner_step(pl);
+            s = imoabc_abc_step(pl);
             FUZZ_CHECK(s == IMOABC_OK || s == IMOABC_ERR_DONE || s == IMOABC_ERR_NO_PATH);
             if (s != IMOABC_OK) break;
         }

@@ -29,7 +29,7 @@
 #include "imoabc/grid.h"
 #include "imoabc/mopso.h"
 #include "imoabc/nsga2.h"
-#include "imoabc/planner.h"
+#include "imoabc/abc.h"
 
 #define WORST 1u /* offset from a 16-byte boundary with the longest lead-in */
 #define ALIGNMENTS 16u
@@ -244,22 +244,22 @@ static const unsigned char *front_end(const imoabc_front_t *f, const unsigned ch
 /* -- IMO-ABC -- */
 
 typedef struct {
-    imoabc_t pl;
-    imoabc_config_t cfg;
+    imoabc_abc_t pl;
+    imoabc_abc_config_t cfg;
     const imoabc_grid_t *g;
 } abc_ctx_t;
 
 static imoabc_status_t abc_init(void *ctx, unsigned char *b, size_t len)
 {
     abc_ctx_t *c = ctx;
-    return imoabc_planner_init(&c->pl, &c->cfg, c->g, at(0.5, 0.5),
-                               at(c->g->width - 0.5, c->g->height - 0.5), b, len);
+    return imoabc_abc_init(&c->pl, &c->cfg, c->g, at(0.5, 0.5),
+                           at(c->g->width - 0.5, c->g->height - 0.5), b, len);
 }
 
 static const unsigned char *abc_end(void *ctx, const unsigned char *lo, size_t len)
 {
     const abc_ctx_t *c = ctx;
-    inside(lo, lo + len, c->pl.pop, (size_t)c->cfg.population * sizeof(imoabc_source_t));
+    inside(lo, lo + len, c->pl.pop, (size_t)c->cfg.population * sizeof(imoabc_abc_source_t));
     inside(lo, lo + len, c->pl.work, sizeof(imoabc_path_t));
     inside(lo, lo + len, c->pl.sums, sizeof(imoabc_seg_summary_t));
     inside(lo, lo + len, c->pl.nodes, (size_t)c->cfg.rrt_max_nodes * sizeof(imoabc_rrt_node_t));
@@ -291,11 +291,11 @@ static void test_abc_size_is_what_init_carves(void **state)
         imoabc_grid_t g;
         unsigned char *gb = empty_grid(&g, dims[d].w, dims[d].h);
         for (k = 0; k < 3; ++k) {
-            imoabc_config_default(&c.cfg);
+            imoabc_abc_config_default(&c.cfg);
             vary(k, &c.cfg.population, &c.cfg.archive_capacity, &c.cfg.max_iterations,
                  &c.cfg.rrt_max_nodes);
             c.g = &g;
-            contract(&c, imoabc_planner_size(&c.cfg), abc_init, abc_end);
+            contract(&c, imoabc_abc_size(&c.cfg), abc_init, abc_end);
         }
         free(gb);
     }

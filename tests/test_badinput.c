@@ -33,7 +33,7 @@
 #include "imoabc/kinematics.h"
 #include "imoabc/mapio.h"
 #include "imoabc/path.h"
-#include "imoabc/planner.h"
+#include "imoabc/abc.h"
 #include "imoabc/render.h"
 #include "lcm/convert.h"
 #include "lcm/lcmtest.h"
@@ -236,8 +236,8 @@ static void test_api(void **state)
 {
     imoabc_grid_t g, w;
     void *gb, *wb, *pbuf;
-    imoabc_config_t cfg;
-    imoabc_t *pl = malloc(sizeof *pl);
+    imoabc_abc_config_t cfg;
+    imoabc_abc_t *pl = malloc(sizeof *pl);
     imoabc_point_t in = {0.5, 0.5}, out = {10.5, 0.5}, blocked = {1.5, 8.5}, right = {8.5, 0.5};
     imoabc_point_t bow[4] = {{1, 1}, {3, 3}, {3, 1}, {1, 3}};
     imoabc_point_t concave[5] = {{1, 1}, {5, 1}, {3, 3}, {5, 5}, {1, 5}};
@@ -250,10 +250,10 @@ static void test_api(void **state)
     assert_non_null(pl);
     small_grid(&g, &gb, 0);
     small_grid(&w, &wb, 1);
-    imoabc_config_default(&cfg);
+    imoabc_abc_config_default(&cfg);
     cfg.population = 8;
     cfg.max_iterations = 2;
-    plen = imoabc_planner_size(&cfg);
+    plen = imoabc_abc_size(&cfg);
     pbuf = malloc(plen);
     assert_non_null(pbuf);
 
@@ -280,30 +280,30 @@ static void test_api(void **state)
                   IMOABC_ERR_INVAL);
 
     expect_status("planner: start outside the map",
-                  imoabc_planner_init(pl, &cfg, &g, out, in, pbuf, plen), IMOABC_ERR_OUTSIDE);
+                  imoabc_abc_init(pl, &cfg, &g, out, in, pbuf, plen), IMOABC_ERR_OUTSIDE);
     expect_status("planner: goal in a blocked cell",
-                  imoabc_planner_init(pl, &cfg, &g, in, blocked, pbuf, plen), IMOABC_ERR_BLOCKED);
-    expect_status("planner: start equals goal", imoabc_planner_init(pl, &cfg, &g, in, in, pbuf, plen),
+                  imoabc_abc_init(pl, &cfg, &g, in, blocked, pbuf, plen), IMOABC_ERR_BLOCKED);
+    expect_status("planner: start equals goal", imoabc_abc_init(pl, &cfg, &g, in, in, pbuf, plen),
                   IMOABC_ERR_INVAL);
     expect_status("planner: unreachable goal (walled off)",
-                  imoabc_planner_init(pl, &cfg, &w, in, right, pbuf, plen), IMOABC_ERR_NO_PATH);
+                  imoabc_abc_init(pl, &cfg, &w, in, right, pbuf, plen), IMOABC_ERR_NO_PATH);
     expect_status("planner: NaN start",
-                  imoabc_planner_init(pl, &cfg, &g, (imoabc_point_t){NAN, 1}, right, pbuf, plen),
+                  imoabc_abc_init(pl, &cfg, &g, (imoabc_point_t){NAN, 1}, right, pbuf, plen),
                   IMOABC_ERR_INVAL);
     expect_status("planner: buffer too small",
-                  imoabc_planner_init(pl, &cfg, &g, in, right, pbuf, plen / 2), IMOABC_ERR_NOMEM);
+                  imoabc_abc_init(pl, &cfg, &g, in, right, pbuf, plen / 2), IMOABC_ERR_NOMEM);
     cfg.population = 0;
-    expect_status("config: zero population", imoabc_config_check(&cfg), IMOABC_ERR_INVAL);
+    expect_status("config: zero population", imoabc_abc_config_check(&cfg), IMOABC_ERR_INVAL);
     cfg.population = 1000000;
-    expect_status("config: absurd population", imoabc_config_check(&cfg), IMOABC_ERR_CAPACITY);
+    expect_status("config: absurd population", imoabc_abc_config_check(&cfg), IMOABC_ERR_CAPACITY);
     cfg.population = 8;
     cfg.max_iterations = 0;
-    expect_status("config: zero iterations", imoabc_config_check(&cfg), IMOABC_ERR_INVAL);
+    expect_status("config: zero iterations", imoabc_abc_config_check(&cfg), IMOABC_ERR_INVAL);
     cfg.max_iterations = 2000000000;
-    expect_status("config: absurd iterations", imoabc_config_check(&cfg), IMOABC_ERR_CAPACITY);
+    expect_status("config: absurd iterations", imoabc_abc_config_check(&cfg), IMOABC_ERR_CAPACITY);
     cfg.max_iterations = 2;
     cfg.k_min = NAN;
-    expect_status("config: NaN Kmin", imoabc_workspace_size(&cfg, 10, 10, &need), IMOABC_ERR_INVAL);
+    expect_status("config: NaN Kmin", imoabc_abc_workspace_size(&cfg, 10, 10, &need), IMOABC_ERR_INVAL);
     cfg.k_min = 0.1;
 
     p.count = 1;
@@ -317,12 +317,12 @@ static void test_api(void **state)
                   IMOABC_ERR_INVAL);
 
     /* Out of order: seeding after a step. */
-    assert_int_equal(imoabc_planner_init(pl, &cfg, &g, in, right, pbuf, plen), IMOABC_OK);
-    assert_int_equal(imoabc_planner_step(pl), IMOABC_OK);
+    assert_int_equal(imoabc_abc_init(pl, &cfg, &g, in, right, pbuf, plen), IMOABC_OK);
+    assert_int_equal(imoabc_abc_step(pl), IMOABC_OK);
     {
         int32_t acc;
         p.count = 2;
-        expect_status("planner: seed after the first step", imoabc_planner_seed(pl, &p, 1, &acc),
+        expect_status("planner: seed after the first step", imoabc_abc_seed(pl, &p, 1, &acc),
                       IMOABC_ERR_STATE);
     }
     free(pbuf);

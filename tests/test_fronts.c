@@ -31,7 +31,7 @@
 #include "imoabc/mopso.h"
 #include "imoabc/nsga2.h"
 #include "imoabc/path.h"
-#include "imoabc/planner.h"
+#include "imoabc/abc.h"
 
 #define RECORD "tests/data/fronts.txt"
 #define MAPS 4
@@ -135,25 +135,25 @@ static void load_world(world_t *w, int32_t m, double robot_radius)
 
 static uint64_t run_imoabc(const world_t *w, uint64_t seed, uint32_t ablation)
 {
-    static imoabc_t pl;
-    imoabc_config_t cfg;
+    static imoabc_abc_t pl;
+    imoabc_abc_config_t cfg;
     imoabc_result_t res;
     void *buf;
     size_t n;
     uint64_t h;
 
-    imoabc_config_default(&cfg);
+    imoabc_abc_config_default(&cfg);
     cfg.seed = seed;
     cfg.ablation = ablation;
     cfg.has_nadir = w->info.has_nadir;
     cfg.nadir = w->info.nadir;
-    n = imoabc_planner_size(&cfg);
+    n = imoabc_abc_size(&cfg);
     buf = malloc(n);
     assert_non_null(buf);
-    assert_int_equal(imoabc_planner_init(&pl, &cfg, &w->grid, w->info.start, w->info.goal, buf, n),
+    assert_int_equal(imoabc_abc_init(&pl, &cfg, &w->grid, w->info.start, w->info.goal, buf, n),
                      IMOABC_OK);
-    assert_int_equal(imoabc_planner_run(&pl), IMOABC_OK);
-    assert_int_equal(imoabc_planner_result(&pl, &res), IMOABC_OK);
+    assert_int_equal(imoabc_abc_run(&pl), IMOABC_OK);
+    assert_int_equal(imoabc_abc_result(&pl, &res), IMOABC_OK);
     h = digest_result(&res);
     free(buf);
     return h;

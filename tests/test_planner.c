@@ -38,22 +38,22 @@ static imoabc_grid_t two_routes(void)
     return g;
 }
 
-static imoabc_config_t small_config(uint64_t seed)
+static imoabc_abc_config_t small_config(uint64_t seed)
 {
-    imoabc_config_t c;
-    imoabc_config_default(&c);
+    imoabc_abc_config_t c;
+    imoabc_abc_config_default(&c);
     c.population = 30;
     c.max_iterations = 30;
     c.seed = seed;
     return c;
 }
 
-static void run(imoabc_t *pl, const imoabc_config_t *cfg, const imoabc_grid_t *g,
+static void run(imoabc_abc_t *pl, const imoabc_abc_config_t *cfg, const imoabc_grid_t *g,
                 imoabc_point_t s, imoabc_point_t t, imoabc_result_t *res)
 {
-    assert_int_equal(imoabc_planner_init(pl, cfg, g, s, t, planbuf, sizeof planbuf), IMOABC_OK);
-    assert_int_equal(imoabc_planner_run(pl), IMOABC_OK);
-    assert_int_equal(imoabc_planner_result(pl, res), IMOABC_OK);
+    assert_int_equal(imoabc_abc_init(pl, cfg, g, s, t, planbuf, sizeof planbuf), IMOABC_OK);
+    assert_int_equal(imoabc_abc_run(pl), IMOABC_OK);
+    assert_int_equal(imoabc_abc_result(pl, res), IMOABC_OK);
 }
 
 /* ---- tests ----------------------------------------------------------------- */
@@ -61,8 +61,8 @@ static void run(imoabc_t *pl, const imoabc_config_t *cfg, const imoabc_grid_t *g
 static void test_two_routes_front(void **state)
 {
     imoabc_grid_t g = two_routes();
-    imoabc_config_t cfg = small_config(3);
-    imoabc_t pl;
+    imoabc_abc_config_t cfg = small_config(3);
+    imoabc_abc_t pl;
     imoabc_result_t r;
     (void)state;
     run(&pl, &cfg, &g, P(20, 100), P(280, 100), &r);
@@ -80,8 +80,8 @@ static void test_open_field(void **state)
 {
     imoabc_grid_t g;
     imoabc_inflation_t inf;
-    imoabc_config_t cfg = small_config(5);
-    imoabc_t pl;
+    imoabc_abc_config_t cfg = small_config(5);
+    imoabc_abc_t pl;
     imoabc_result_t r;
     (void)state;
     imoabc_inflation_default(&inf);
@@ -98,8 +98,8 @@ static void test_open_field(void **state)
 static void test_deterministic(void **state)
 {
     imoabc_grid_t g = two_routes();
-    imoabc_config_t cfg = small_config(11);
-    imoabc_t pl;
+    imoabc_abc_config_t cfg = small_config(11);
+    imoabc_abc_t pl;
     imoabc_result_t r;
     imoabc_objectives_t first[IMOABC_MAX_ARCHIVE];
     int n, i;
@@ -124,8 +124,8 @@ static void test_ablations(void **state)
     int m;
     (void)state;
     for (m = 0; m < 4; ++m) {
-        imoabc_config_t cfg = small_config(21);
-        imoabc_t pl;
+        imoabc_abc_config_t cfg = small_config(21);
+        imoabc_abc_t pl;
         imoabc_result_t r;
         cfg.ablation = modes[m];
         cfg.at_inverse = m == 3;
@@ -153,20 +153,20 @@ static void test_sources_match_their_points(void **state)
     seed.pt[3] = P(240, 185);
     seed.pt[4] = P(280, 100);
     for (m = 0; m < 4; ++m) {
-        imoabc_config_t cfg = small_config(31 + (uint64_t)m);
-        imoabc_t pl;
+        imoabc_abc_config_t cfg = small_config(31 + (uint64_t)m);
+        imoabc_abc_t pl;
         imoabc_status_t st = IMOABC_OK;
         int32_t accepted;
         cfg.ablation = modes[m];
         cfg.limit = 3; /* scouts early and often */
-        assert_int_equal(imoabc_planner_init(&pl, &cfg, &g, P(20, 100), P(280, 100), planbuf,
-                                             sizeof planbuf),
+        assert_int_equal(imoabc_abc_init(&pl, &cfg, &g, P(20, 100), P(280, 100), planbuf,
+                                         sizeof planbuf),
                          IMOABC_OK);
-        assert_int_equal(imoabc_planner_seed(&pl, &seed, 1, &accepted), IMOABC_OK);
+        assert_int_equal(imoabc_abc_seed(&pl, &seed, 1, &accepted), IMOABC_OK);
         assert_int_equal(accepted, 1);
         while (st == IMOABC_OK) {
             int32_t i, k;
-            st = imoabc_planner_step(&pl);
+            st = imoabc_abc_step(&pl);
             ++steps;
             for (i = 0; i < pl.filled; ++i) {
                 const imoabc_path_t *src = &pl.pop[i].path;
@@ -196,33 +196,33 @@ static void test_sources_match_their_points(void **state)
 static void test_anytime(void **state)
 {
     imoabc_grid_t g = two_routes();
-    imoabc_config_t cfg = small_config(8);
-    imoabc_t pl;
+    imoabc_abc_config_t cfg = small_config(8);
+    imoabc_abc_t pl;
     imoabc_result_t r;
     int k;
     (void)state;
-    assert_int_equal(imoabc_planner_init(&pl, &cfg, &g, P(20, 100), P(280, 100), planbuf,
-                                         sizeof planbuf),
+    assert_int_equal(imoabc_abc_init(&pl, &cfg, &g, P(20, 100), P(280, 100), planbuf,
+                                     sizeof planbuf),
                      IMOABC_OK);
-    assert_int_equal(imoabc_planner_result(&pl, &r), IMOABC_OK);
+    assert_int_equal(imoabc_abc_result(&pl, &r), IMOABC_OK);
     assert_int_equal(r.count, 0);
     assert_int_equal(r.knee, -1);
     for (k = 0; k < 5; ++k) {
-        assert_int_equal(imoabc_planner_step(&pl), IMOABC_OK);
+        assert_int_equal(imoabc_abc_step(&pl), IMOABC_OK);
     }
-    assert_int_equal(imoabc_planner_phase(&pl), IMOABC_PHASE_INIT);
-    assert_int_equal(imoabc_planner_result(&pl, &r), IMOABC_OK);
+    assert_int_equal(imoabc_abc_phase(&pl), IMOABC_PHASE_INIT);
+    assert_int_equal(imoabc_abc_result(&pl, &r), IMOABC_OK);
     check_front(&g, &r, P(20, 100), P(280, 100));
     /* Inside the initialisation: 0 iterations, and the history's one entry
      * is the Hv the result reports (it once stayed 0). */
     assert_int_equal(r.iterations, 0);
     assert_true(r.hypervolume > 0.0);
     assert_true(r.hv_history[0] == r.hypervolume);
-    while (imoabc_planner_phase(&pl) == IMOABC_PHASE_INIT) {
-        assert_int_equal(imoabc_planner_step(&pl), IMOABC_OK);
+    while (imoabc_abc_phase(&pl) == IMOABC_PHASE_INIT) {
+        assert_int_equal(imoabc_abc_step(&pl), IMOABC_OK);
     }
-    assert_int_equal(imoabc_planner_step(&pl), IMOABC_OK);
-    assert_int_equal(imoabc_planner_result(&pl, &r), IMOABC_OK);
+    assert_int_equal(imoabc_abc_step(&pl), IMOABC_OK);
+    assert_int_equal(imoabc_abc_result(&pl, &r), IMOABC_OK);
     assert_int_equal(r.iterations, 1);
     check_front(&g, &r, P(20, 100), P(280, 100));
 }
@@ -252,23 +252,23 @@ static imoabc_path_t route_through(void)
 static void test_seed(void **state)
 {
     imoabc_grid_t g = two_routes();
-    imoabc_config_t cfg = small_config(4);
-    imoabc_t pl;
+    imoabc_abc_config_t cfg = small_config(4);
+    imoabc_abc_t pl;
     imoabc_result_t r;
     imoabc_path_t seeds[2];
     int32_t accepted = -1;
     (void)state;
     seeds[0] = route_over();
     seeds[1] = route_through();
-    assert_int_equal(imoabc_planner_init(&pl, &cfg, &g, P(20, 100), P(280, 100), planbuf,
-                                         sizeof planbuf),
+    assert_int_equal(imoabc_abc_init(&pl, &cfg, &g, P(20, 100), P(280, 100), planbuf,
+                                     sizeof planbuf),
                      IMOABC_OK);
-    assert_int_equal(imoabc_planner_seed(&pl, seeds, 2, &accepted), IMOABC_OK);
+    assert_int_equal(imoabc_abc_seed(&pl, seeds, 2, &accepted), IMOABC_OK);
     assert_int_equal(accepted, 1);
-    assert_int_equal(imoabc_planner_run(&pl), IMOABC_OK);
-    assert_int_equal(imoabc_planner_result(&pl, &r), IMOABC_OK);
+    assert_int_equal(imoabc_abc_run(&pl), IMOABC_OK);
+    assert_int_equal(imoabc_abc_result(&pl, &r), IMOABC_OK);
     check_front(&g, &r, P(20, 100), P(280, 100));
-    assert_int_equal(imoabc_planner_seed(&pl, seeds, 1, &accepted), IMOABC_ERR_STATE);
+    assert_int_equal(imoabc_abc_seed(&pl, seeds, 1, &accepted), IMOABC_ERR_STATE);
 }
 
 /* Seeding may come in several calls before the first step; a path with a
@@ -277,28 +277,28 @@ static void test_seed(void **state)
 static void test_seed_calls(void **state)
 {
     imoabc_grid_t g = two_routes();
-    imoabc_config_t cfg = small_config(4);
-    imoabc_t pl;
+    imoabc_abc_config_t cfg = small_config(4);
+    imoabc_abc_t pl;
     imoabc_path_t seeds[2];
     int32_t accepted = -1;
     (void)state;
     seeds[0] = route_through();
     seeds[1] = route_over();
-    assert_int_equal(imoabc_planner_init(&pl, &cfg, &g, P(20, 100), P(280, 100), planbuf,
-                                         sizeof planbuf),
+    assert_int_equal(imoabc_abc_init(&pl, &cfg, &g, P(20, 100), P(280, 100), planbuf,
+                                     sizeof planbuf),
                      IMOABC_OK);
-    assert_int_equal(imoabc_planner_seed(&pl, seeds, 1, &accepted), IMOABC_OK);
+    assert_int_equal(imoabc_abc_seed(&pl, seeds, 1, &accepted), IMOABC_OK);
     assert_int_equal(accepted, 0);
     seeds[1].pt[2].x = NAN;
-    assert_int_equal(imoabc_planner_seed(&pl, seeds + 1, 1, &accepted), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_abc_seed(&pl, seeds + 1, 1, &accepted), IMOABC_ERR_INVAL);
     assert_int_equal(pl.filled, 0);
     seeds[1].pt[2].x = 240.0;
     accepted = -1;
-    assert_int_equal(imoabc_planner_seed(&pl, seeds + 1, 1, &accepted), IMOABC_OK);
+    assert_int_equal(imoabc_abc_seed(&pl, seeds + 1, 1, &accepted), IMOABC_OK);
     assert_int_equal(accepted, 1);
     assert_int_equal(pl.filled, 1);
-    assert_int_equal(imoabc_planner_step(&pl), IMOABC_OK);
-    assert_int_equal(imoabc_planner_seed(&pl, seeds + 1, 1, &accepted), IMOABC_ERR_STATE);
+    assert_int_equal(imoabc_abc_step(&pl), IMOABC_OK);
+    assert_int_equal(imoabc_abc_seed(&pl, seeds + 1, 1, &accepted), IMOABC_ERR_STATE);
 }
 
 /* A failed init leaves no run behind, not the one before it: stepping
@@ -306,40 +306,40 @@ static void test_seed_calls(void **state)
 static void test_failed_init_drops_run(void **state)
 {
     imoabc_grid_t g = two_routes();
-    imoabc_config_t cfg = small_config(4);
-    imoabc_t pl;
+    imoabc_abc_config_t cfg = small_config(4);
+    imoabc_abc_t pl;
     imoabc_result_t r;
     imoabc_path_t seed;
     int32_t accepted;
     (void)state;
     memset(&pl, 0, sizeof pl);
-    assert_int_equal(imoabc_planner_step(&pl), IMOABC_ERR_STATE);
-    assert_int_equal(imoabc_planner_result(&pl, &r), IMOABC_ERR_STATE);
-    assert_int_equal(imoabc_planner_init(&pl, &cfg, &g, P(20, 100), P(280, 100), planbuf,
-                                         sizeof planbuf),
+    assert_int_equal(imoabc_abc_step(&pl), IMOABC_ERR_STATE);
+    assert_int_equal(imoabc_abc_result(&pl, &r), IMOABC_ERR_STATE);
+    assert_int_equal(imoabc_abc_init(&pl, &cfg, &g, P(20, 100), P(280, 100), planbuf,
+                                     sizeof planbuf),
                      IMOABC_OK);
-    assert_int_equal(imoabc_planner_step(&pl), IMOABC_OK);
+    assert_int_equal(imoabc_abc_step(&pl), IMOABC_OK);
     /* (150, 100) lies in the block between the two routes. */
-    assert_int_equal(imoabc_planner_init(&pl, &cfg, &g, P(20, 100), P(150, 100), planbuf,
-                                         sizeof planbuf),
+    assert_int_equal(imoabc_abc_init(&pl, &cfg, &g, P(20, 100), P(150, 100), planbuf,
+                                     sizeof planbuf),
                      IMOABC_ERR_BLOCKED);
-    assert_int_equal(imoabc_planner_step(&pl), IMOABC_ERR_STATE);
-    assert_int_equal(imoabc_planner_result(&pl, &r), IMOABC_ERR_STATE);
+    assert_int_equal(imoabc_abc_step(&pl), IMOABC_ERR_STATE);
+    assert_int_equal(imoabc_abc_result(&pl, &r), IMOABC_ERR_STATE);
     seed.count = 0;
-    assert_int_equal(imoabc_planner_seed(&pl, &seed, 0, &accepted), IMOABC_ERR_STATE);
-    assert_int_equal(imoabc_planner_run(&pl), IMOABC_ERR_STATE);
+    assert_int_equal(imoabc_abc_seed(&pl, &seed, 0, &accepted), IMOABC_ERR_STATE);
+    assert_int_equal(imoabc_abc_run(&pl), IMOABC_ERR_STATE);
 }
 
 static void test_no_heap_in_step(void **state)
 {
     imoabc_grid_t g = two_routes();
-    imoabc_config_t cfg = small_config(9);
-    imoabc_t pl;
+    imoabc_abc_config_t cfg = small_config(9);
+    imoabc_abc_t pl;
     imoabc_result_t r;
     imoabc_status_t st = IMOABC_OK;
     (void)state;
-    assert_int_equal(imoabc_planner_init(&pl, &cfg, &g, P(20, 100), P(280, 100), planbuf,
-                                         sizeof planbuf),
+    assert_int_equal(imoabc_abc_init(&pl, &cfg, &g, P(20, 100), P(280, 100), planbuf,
+                                     sizeof planbuf),
                      IMOABC_OK);
     /* The wrappers work: a malloc here is seen. */
     heapcount_enabled = 1;
@@ -351,13 +351,13 @@ static void test_no_heap_in_step(void **state)
     assert_int_equal(heapcount_calls, 2);
     heapcount_calls = 0;
     while (st == IMOABC_OK) {
-        st = imoabc_planner_step(&pl);
+        st = imoabc_abc_step(&pl);
     }
-    assert_int_equal(imoabc_planner_result(&pl, &r), IMOABC_OK);
+    assert_int_equal(imoabc_abc_result(&pl, &r), IMOABC_OK);
     heapcount_enabled = 0;
     assert_int_equal(st, IMOABC_ERR_DONE);
     assert_int_equal(heapcount_calls, 0);
-    assert_int_equal(imoabc_planner_step(&pl), IMOABC_ERR_DONE);
+    assert_int_equal(imoabc_abc_step(&pl), IMOABC_ERR_DONE);
 }
 
 /* Smallest distance, in map units, from p to any obstacle cell (brute force
@@ -392,8 +392,8 @@ static void test_robot_radius(void **state)
     for (r = 0; r < 2; ++r) {
         imoabc_grid_t g = two_routes();
         imoabc_inflation_t inf;
-        imoabc_config_t cfg = small_config(6);
-        imoabc_t pl;
+        imoabc_abc_config_t cfg = small_config(6);
+        imoabc_abc_t pl;
         imoabc_result_t res;
         int i, k, n;
         imoabc_inflation_default(&inf);
@@ -420,41 +420,41 @@ static void test_robot_radius(void **state)
 static void test_errors(void **state)
 {
     imoabc_grid_t g = two_routes();
-    imoabc_config_t cfg = small_config(1), bad;
-    imoabc_t pl;
+    imoabc_abc_config_t cfg = small_config(1), bad;
+    imoabc_abc_t pl;
     imoabc_result_t r;
     size_t n;
     (void)state;
-    assert_int_equal(imoabc_planner_phase(NULL), IMOABC_PHASE_INIT);
+    assert_int_equal(imoabc_abc_phase(NULL), IMOABC_PHASE_INIT);
     bad = cfg;
     bad.k_min = 0.6;
     bad.k_max = 0.5;
-    assert_int_equal(imoabc_config_check(&bad), IMOABC_ERR_INVAL);
-    assert_int_equal(imoabc_planner_size(&bad), 0);
+    assert_int_equal(imoabc_abc_config_check(&bad), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_abc_size(&bad), 0);
     bad = cfg;
     bad.population = 0;
-    assert_int_equal(imoabc_config_check(&bad), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_abc_config_check(&bad), IMOABC_ERR_INVAL);
     bad = cfg;
     bad.max_iterations = 0;
-    assert_int_equal(imoabc_config_check(&bad), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_abc_config_check(&bad), IMOABC_ERR_INVAL);
     bad = cfg;
     bad.population = IMOABC_MAX_POPULATION + 1;
-    assert_int_equal(imoabc_config_check(&bad), IMOABC_ERR_CAPACITY);
+    assert_int_equal(imoabc_abc_config_check(&bad), IMOABC_ERR_CAPACITY);
     bad = cfg;
     bad.max_iterations = IMOABC_MAX_ITERATIONS + 1;
-    assert_int_equal(imoabc_config_check(&bad), IMOABC_ERR_CAPACITY);
+    assert_int_equal(imoabc_abc_config_check(&bad), IMOABC_ERR_CAPACITY);
     bad = cfg;
     bad.has_nadir = 1;
     bad.nadir.length = NAN;
-    assert_int_equal(imoabc_config_check(&bad), IMOABC_ERR_INVAL);
-    assert_int_equal(imoabc_workspace_size(&cfg, 30, 20, &n), IMOABC_OK);
-    assert_true(n == imoabc_grid_size(30, 20) + imoabc_planner_size(&cfg));
-    assert_int_equal(imoabc_workspace_size(&cfg, IMOABC_MAX_GRID_DIM + 1, 2, &n),
+    assert_int_equal(imoabc_abc_config_check(&bad), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_abc_workspace_size(&cfg, 30, 20, &n), IMOABC_OK);
+    assert_true(n == imoabc_grid_size(30, 20) + imoabc_abc_size(&cfg));
+    assert_int_equal(imoabc_abc_workspace_size(&cfg, IMOABC_MAX_GRID_DIM + 1, 2, &n),
                      IMOABC_ERR_CAPACITY);
-    assert_int_equal(imoabc_workspace_size(&cfg, 0, 2, &n), IMOABC_ERR_INVAL);
-    assert_int_equal(imoabc_workspace_size(&cfg, 3, 2, NULL), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_abc_workspace_size(&cfg, 0, 2, &n), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_abc_workspace_size(&cfg, 3, 2, NULL), IMOABC_ERR_INVAL);
 
-#define INIT(s, t, len) imoabc_planner_init(&pl, &cfg, &g, s, t, planbuf, len)
+#define INIT(s, t, len) imoabc_abc_init(&pl, &cfg, &g, s, t, planbuf, len)
     assert_int_equal(INIT(P(-5, 100), P(280, 100), sizeof planbuf), IMOABC_ERR_OUTSIDE);
     assert_int_equal(INIT(P(20, 100), P(280, 300), sizeof planbuf), IMOABC_ERR_OUTSIDE);
     assert_int_equal(INIT(P(150, 100), P(280, 100), sizeof planbuf), IMOABC_ERR_BLOCKED);
@@ -474,13 +474,13 @@ static void test_errors(void **state)
     cfg.nadir.length = 400.0;
     cfg.nadir.safety = 1.0 / IMOABC_COST_QUANTUM;
     assert_int_equal(INIT(P(20, 100), P(280, 100), sizeof planbuf), IMOABC_OK);
-    assert_int_equal(imoabc_planner_run(&pl), IMOABC_OK);
-    assert_int_equal(imoabc_planner_result(&pl, &r), IMOABC_OK);
+    assert_int_equal(imoabc_abc_run(&pl), IMOABC_OK);
+    assert_int_equal(imoabc_abc_result(&pl, &r), IMOABC_OK);
     assert_true(r.count >= 1 && isfinite(r.hypervolume));
     cfg.has_nadir = 0;
-    assert_int_equal(INIT(P(20, 100), P(280, 100), imoabc_planner_size(&cfg) - 1),
+    assert_int_equal(INIT(P(20, 100), P(280, 100), imoabc_abc_size(&cfg) - 1),
                      IMOABC_ERR_NOMEM);
-    assert_int_equal(imoabc_planner_init(NULL, &cfg, &g, P(20, 100), P(280, 100), planbuf, 10),
+    assert_int_equal(imoabc_abc_init(NULL, &cfg, &g, P(20, 100), P(280, 100), planbuf, 10),
                      IMOABC_ERR_INVAL);
     /* A goal walled in: different free regions, no path can exist. */
     assert_int_equal(imoabc_grid_add_rect(&g, 240, 60, 300, 70), IMOABC_OK);
@@ -494,9 +494,9 @@ static void test_errors(void **state)
     }
     assert_int_equal(INIT(P(20, 100), P(280, 100), sizeof planbuf), IMOABC_ERR_NO_PATH);
 #undef INIT
-    assert_int_equal(imoabc_planner_result(NULL, &r), IMOABC_ERR_INVAL);
-    assert_int_equal(imoabc_planner_step(NULL), IMOABC_ERR_INVAL);
-    assert_int_equal(imoabc_planner_run(NULL), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_abc_result(NULL, &r), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_abc_step(NULL), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_abc_run(NULL), IMOABC_ERR_INVAL);
     assert_string_equal(imoabc_status_str(IMOABC_ERR_NO_PATH), "no collision-free path found");
     assert_string_equal(imoabc_status_str((imoabc_status_t)42), "unknown status");
 }

@@ -72,10 +72,10 @@ static void run_direct(const imoabc_search_config_t *cfg, const imoabc_grid_t *g
 {
     switch (cfg->algo) {
     case IMOABC_ALGO_ABC:
-        assert_int_equal(imoabc_planner_init(&sb.u.abc, &cfg->u.abc, g, s, t, buf_b, sizeof buf_b),
+        assert_int_equal(imoabc_abc_init(&sb.u.abc, &cfg->u.abc, g, s, t, buf_b, sizeof buf_b),
                          IMOABC_OK);
-        assert_int_equal(imoabc_planner_run(&sb.u.abc), IMOABC_OK);
-        assert_int_equal(imoabc_planner_result(&sb.u.abc, res), IMOABC_OK);
+        assert_int_equal(imoabc_abc_run(&sb.u.abc), IMOABC_OK);
+        assert_int_equal(imoabc_abc_result(&sb.u.abc, res), IMOABC_OK);
         break;
     case IMOABC_ALGO_NSGA2:
         assert_int_equal(

@@ -41,7 +41,7 @@ typedef struct {
     const char *path;
     imoabc_map_info_t info;
     imoabc_grid_t grid;
-    imoabc_config_t cfg;
+    imoabc_abc_config_t cfg;
     void *gmem, *pmem;
     size_t pbytes;
     series_t *s;
@@ -129,14 +129,14 @@ static int open_map(const char *path, bench_map_t *m, series_t *s)
         close_map(m);
         return 0;
     }
-    imoabc_config_default(&m->cfg);
+    imoabc_abc_config_default(&m->cfg);
     if (m->info.has_nadir) {
         m->cfg.has_nadir = 1;
         m->cfg.nadir = m->info.nadir;
     }
-    m->pbytes = imoabc_planner_size(&m->cfg);
+    m->pbytes = imoabc_abc_size(&m->cfg);
     m->pmem = malloc(m->pbytes);
-    if (imoabc_workspace_size(&m->cfg, m->info.width, m->info.height, &s->workspace) !=
+    if (imoabc_abc_workspace_size(&m->cfg, m->info.width, m->info.height, &s->workspace) !=
             IMOABC_OK ||
         m->pmem == NULL) {
         close_map(m);
@@ -152,23 +152,23 @@ static int open_map(const char *path, bench_map_t *m, series_t *s)
 /* One timed run of seed on map m; pass 0 also keeps the front's numbers. */
 static int run_once(bench_map_t *m, int seed, int pass)
 {
-    imoabc_t pl;
+    imoabc_abc_t pl;
     imoabc_result_t r;
     double t0, t1;
     series_t *s = m->s;
 
     m->cfg.seed = (uint64_t)seed;
     t0 = now_ms();
-    if (imoabc_planner_init(&pl, &m->cfg, &m->grid, m->info.start, m->info.goal, m->pmem,
-                            m->pbytes) != IMOABC_OK ||
-        imoabc_planner_run(&pl) != IMOABC_OK) {
+    if (imoabc_abc_init(&pl, &m->cfg, &m->grid, m->info.start, m->info.goal, m->pmem,
+                        m->pbytes) != IMOABC_OK ||
+        imoabc_abc_run(&pl) != IMOABC_OK) {
         fprintf(stderr, "bench-core: %s seed %d failed\n", m->path, seed);
         return 0;
     }
     t1 = now_ms();
     s->ms[s->n_ms++] = t1 - t0;
     if (pass == 0) {
-        imoabc_planner_result(&pl, &r);
+        imoabc_abc_result(&pl, &r);
         s->hv[s->n] = r.hypervolume;
         s->kl[s->n] = r.paths[r.knee].obj.length;
         s->ks[s->n] = r.paths[r.knee].obj.safety;

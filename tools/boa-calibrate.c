@@ -31,7 +31,7 @@
 #include "imoabc/mapio.h"
 #include "imoabc/metrics.h"
 #include "imoabc/path.h"
-#include "imoabc/planner.h"
+#include "imoabc/abc.h"
 
 #define MAX_MAPS 16
 
@@ -282,17 +282,17 @@ static void report_front(const char *name, const char *kind, const imoabc_path_t
 static void run_imoabc(const imoabc_grid_t *grid, const imoabc_map_info_t *info, int32_t runs,
                        FILE *csv)
 {
-    imoabc_config_t cfg;
+    imoabc_abc_config_t cfg;
     size_t len;
     void *buf;
     double sl = 0.0, sl2 = 0.0, ss = 0.0, ss2 = 0.0, st_sum = 0.0, hv = 0.0;
     int32_t r, ok = 0;
-    imoabc_t *pl = malloc(sizeof *pl);
+    imoabc_abc_t *pl = malloc(sizeof *pl);
 
-    imoabc_config_default(&cfg);
+    imoabc_abc_config_default(&cfg);
     cfg.has_nadir = info->has_nadir;
     cfg.nadir = info->nadir;
-    len = imoabc_planner_size(&cfg);
+    len = imoabc_abc_size(&cfg);
     buf = malloc(len);
     if (pl == NULL || buf == NULL) {
         free(pl);
@@ -303,12 +303,12 @@ static void run_imoabc(const imoabc_grid_t *grid, const imoabc_map_info_t *info,
         imoabc_result_t res;
         double t0 = now_s();
         cfg.seed = (uint64_t)r;
-        if (imoabc_planner_init(pl, &cfg, grid, info->start, info->goal, buf, len) != IMOABC_OK) {
+        if (imoabc_abc_init(pl, &cfg, grid, info->start, info->goal, buf, len) != IMOABC_OK) {
             break;
         }
-        imoabc_planner_run(pl);
+        imoabc_abc_run(pl);
         st_sum += now_s() - t0;
-        if (imoabc_planner_result(pl, &res) != IMOABC_OK || res.count == 0 || res.knee < 0) {
+        if (imoabc_abc_result(pl, &res) != IMOABC_OK || res.count == 0 || res.knee < 0) {
             continue;
         }
         {

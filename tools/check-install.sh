@@ -44,11 +44,11 @@ cat > "$prefix/plan.cpp" <<'EOF_CXX'
 #include <imoabc/tracker.h>
 int main()
 {
-    imoabc_config_t cfg;
+    imoabc_abc_config_t cfg;
     imoabc_collision_config_t ccfg;
-    imoabc_config_default(&cfg);
+    imoabc_abc_config_default(&cfg);
     imoabc_collision_config_default(&ccfg);
-    return imoabc_config_check(&cfg) == IMOABC_OK ? 0 : 1;
+    return imoabc_abc_config_check(&cfg) == IMOABC_OK ? 0 : 1;
 }
 EOF_CXX
 c++ -std=c++17 -Wall -Wextra -Werror -I"$prefix/usr/include" "$prefix/plan.cpp" \

@@ -16,7 +16,7 @@
 #include "imoabc/front.h"
 #include "imoabc/progress.h"
 #include "imoabc/rrt.h"
-#include "imoabc/planner.h"
+#include "imoabc/abc.h"
 #include "imoabc/nsga2.h"
 #include "imoabc/mopso.h"
 #include "imoabc/boa.h"

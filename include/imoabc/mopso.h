@@ -22,7 +22,7 @@
  * are spread over the S-T extent that one RRT path needs instead; see
  * docs/baselines.md.
  *
- * Use (the same shape as planner.h):
+ * Use (the same shape as abc.h):
  *   imoabc_mopso_config_t cfg; imoabc_mopso_config_default(&cfg);
  *   size_t n = imoabc_mopso_size(&cfg);
  *   imoabc_mopso_init(&ps, &cfg, &grid, start, goal, buf, n);
@@ -82,7 +82,7 @@ typedef struct {
     double rrt_goal_bias;     /* [0.05] */
     int32_t rrt_max_nodes;    /* <= IMOABC_MAX_RRT_NODES [4000] */
 
-    /* ---- normalisation (Hv record), as imoabc_config_t ---- */
+    /* ---- normalisation (Hv record), as imoabc_abc_config_t ---- */
     int32_t has_nadir;        /* [0] */
     imoabc_objectives_t nadir; /* without one: 1.1 x the worst feasible initial path */
 } imoabc_mopso_config_t;
@@ -150,7 +150,7 @@ imoabc_status_t imoabc_mopso_run(imoabc_mopso_t *ps);
 /* Current phase (IMOABC_PHASE_INIT for NULL). */
 imoabc_phase_t imoabc_mopso_phase(const imoabc_mopso_t *ps);
 
-/* Progress read-out (imoabc/progress.h), as imoabc_planner_progress.
+/* Progress read-out (imoabc/progress.h), as imoabc_abc_progress.
  * Errors: INVAL (NULL), STATE (no successful init). */
 imoabc_status_t imoabc_mopso_progress(const imoabc_mopso_t *ps, imoabc_progress_t *p);
 

@@ -12,7 +12,7 @@
  * feasible; each is offered to the archive, which is what the result
  * returns. docs/baselines.md lists every choice and the tuning.
  *
- * Use (the same shape as planner.h):
+ * Use (the same shape as abc.h):
  *   imoabc_nsga2_config_t cfg; imoabc_nsga2_config_default(&cfg);
  *   size_t n = imoabc_nsga2_size(&cfg);  -- bytes, 0 when cfg is invalid
  *   imoabc_nsga2_init(&ga, &cfg, &grid, start, goal, buf, n);
@@ -70,7 +70,7 @@ typedef struct {
     double rrt_goal_bias;     /* probability of sampling the goal [0.05] */
     int32_t rrt_max_nodes;    /* tree bound, <= IMOABC_MAX_RRT_NODES [4000] */
 
-    /* ---- normalisation (Hv record), as imoabc_config_t ---- */
+    /* ---- normalisation (Hv record), as imoabc_abc_config_t ---- */
     int32_t has_nadir;        /* 1 when nadir holds a frozen nadir point [0] */
     imoabc_objectives_t nadir; /* without one: 1.1 x the worst of the first population */
 } imoabc_nsga2_config_t;
@@ -128,7 +128,7 @@ imoabc_status_t imoabc_nsga2_run(imoabc_nsga2_t *ga);
 /* Current phase (IMOABC_PHASE_INIT for NULL). */
 imoabc_phase_t imoabc_nsga2_phase(const imoabc_nsga2_t *ga);
 
-/* Progress read-out (imoabc/progress.h), as imoabc_planner_progress.
+/* Progress read-out (imoabc/progress.h), as imoabc_abc_progress.
  * Errors: INVAL (NULL), STATE (no successful init). */
 imoabc_status_t imoabc_nsga2_progress(const imoabc_nsga2_t *ga, imoabc_progress_t *p);
 

@@ -1,6 +1,6 @@
 /*
  * imoabc/search.h - one interface over the four searches of the core:
- * IMO-ABC (imoabc/planner.h), NSGA-II (nsga2.h), MO-PSO (mopso.h) and the
+ * IMO-ABC (imoabc/abc.h), NSGA-II (nsga2.h), MO-PSO (mopso.h) and the
  * exact BOA* (boa.h).
  *
  * Use:
@@ -39,7 +39,7 @@
 #include "imoabc/grid.h"
 #include "imoabc/mopso.h"
 #include "imoabc/nsga2.h"
-#include "imoabc/planner.h"
+#include "imoabc/abc.h"
 #include "imoabc/progress.h"
 #include "imoabc/status.h"
 
@@ -48,7 +48,7 @@ extern "C" {
 #endif
 
 typedef enum {
-    IMOABC_ALGO_ABC = 0,   /* IMO-ABC, the paper's algorithm (planner.h) */
+    IMOABC_ALGO_ABC = 0,   /* IMO-ABC, the paper's algorithm (abc.h) */
     IMOABC_ALGO_NSGA2 = 1, /* NSGA-II baseline (nsga2.h) */
     IMOABC_ALGO_MOPSO = 2, /* MO-PSO baseline (mopso.h) */
     IMOABC_ALGO_BOA = 3    /* BOA*, the exact reference (boa.h) */
@@ -61,7 +61,7 @@ typedef enum {
 typedef struct {
     imoabc_algo_t algo;
     union {
-        imoabc_config_t abc;
+        imoabc_abc_config_t abc;
         imoabc_nsga2_config_t nsga2;
         imoabc_mopso_config_t mopso;
         imoabc_boa_config_t boa;
@@ -72,7 +72,7 @@ typedef struct {
 typedef struct {
     imoabc_algo_t algo;
     union {
-        imoabc_t abc;
+        imoabc_abc_t abc;
         imoabc_nsga2_t nsga2;
         imoabc_mopso_t mopso;
         imoabc_boa_t boa;

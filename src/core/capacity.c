@@ -10,7 +10,7 @@
 #include "imoabc/front.h"
 #include "imoabc/grid.h"
 #include "imoabc/path.h"
-#include "imoabc/planner.h"
+#include "imoabc/abc.h"
 
 #define IMOABC_STATIC_ASSERT(name, cond) typedef char imoabc_static_assert_##name[(cond) ? 1 : -1]
 

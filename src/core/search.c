@@ -25,7 +25,7 @@ imoabc_status_t imoabc_search_config_default(imoabc_search_config_t *cfg, imoabc
     }
     cfg->algo = algo;
     switch (algo) {
-    case IMOABC_ALGO_ABC: imoabc_config_default(&cfg->u.abc); return IMOABC_OK;
+    case IMOABC_ALGO_ABC: imoabc_abc_config_default(&cfg->u.abc); return IMOABC_OK;
     case IMOABC_ALGO_NSGA2: imoabc_nsga2_config_default(&cfg->u.nsga2); return IMOABC_OK;
     case IMOABC_ALGO_MOPSO: imoabc_mopso_config_default(&cfg->u.mopso); return IMOABC_OK;
     case IMOABC_ALGO_BOA: imoabc_boa_config_default(&cfg->u.boa); return IMOABC_OK;
@@ -39,7 +39,7 @@ size_t imoabc_search_size(const imoabc_search_config_t *cfg, int32_t width, int3
         return 0;
     }
     switch (cfg->algo) {
-    case IMOABC_ALGO_ABC: return imoabc_planner_size(&cfg->u.abc);
+    case IMOABC_ALGO_ABC: return imoabc_abc_size(&cfg->u.abc);
     case IMOABC_ALGO_NSGA2: return imoabc_nsga2_size(&cfg->u.nsga2);
     case IMOABC_ALGO_MOPSO: return imoabc_mopso_size(&cfg->u.mopso);
     case IMOABC_ALGO_BOA: return imoabc_boa_size(&cfg->u.boa, width, height);
@@ -57,7 +57,7 @@ imoabc_status_t imoabc_search_init(imoabc_search_t *s, const imoabc_search_confi
     s->algo = cfg->algo;
     switch (cfg->algo) {
     case IMOABC_ALGO_ABC:
-        return imoabc_planner_init(&s->u.abc, &cfg->u.abc, grid, start, goal, buf, len);
+        return imoabc_abc_init(&s->u.abc, &cfg->u.abc, grid, start, goal, buf, len);
     case IMOABC_ALGO_NSGA2:
         return imoabc_nsga2_init(&s->u.nsga2, &cfg->u.nsga2, grid, start, goal, buf, len);
     case IMOABC_ALGO_MOPSO:
@@ -74,7 +74,7 @@ imoabc_status_t imoabc_search_step(imoabc_search_t *s)
         return IMOABC_ERR_INVAL;
     }
     switch (s->algo) {
-    case IMOABC_ALGO_ABC: return imoabc_planner_step(&s->u.abc);
+    case IMOABC_ALGO_ABC: return imoabc_abc_step(&s->u.abc);
     case IMOABC_ALGO_NSGA2: return imoabc_nsga2_step(&s->u.nsga2);
     case IMOABC_ALGO_MOPSO: return imoabc_mopso_step(&s->u.mopso);
     case IMOABC_ALGO_BOA: return imoabc_boa_step(&s->u.boa);
@@ -88,7 +88,7 @@ imoabc_status_t imoabc_search_result(imoabc_search_t *s, imoabc_result_t *res)
         return IMOABC_ERR_INVAL;
     }
     switch (s->algo) {
-    case IMOABC_ALGO_ABC: return imoabc_planner_result(&s->u.abc, res);
+    case IMOABC_ALGO_ABC: return imoabc_abc_result(&s->u.abc, res);
     case IMOABC_ALGO_NSGA2: return imoabc_nsga2_result(&s->u.nsga2, res);
     case IMOABC_ALGO_MOPSO: return imoabc_mopso_result(&s->u.mopso, res);
     case IMOABC_ALGO_BOA: return imoabc_boa_result(&s->u.boa, res);
@@ -102,7 +102,7 @@ imoabc_status_t imoabc_search_progress(const imoabc_search_t *s, imoabc_progress
         return IMOABC_ERR_INVAL;
     }
     switch (s->algo) {
-    case IMOABC_ALGO_ABC: return imoabc_planner_progress(&s->u.abc, p);
+    case IMOABC_ALGO_ABC: return imoabc_abc_progress(&s->u.abc, p);
     case IMOABC_ALGO_NSGA2: return imoabc_nsga2_progress(&s->u.nsga2, p);
     case IMOABC_ALGO_MOPSO: return imoabc_mopso_progress(&s->u.mopso, p);
     case IMOABC_ALGO_BOA: return imoabc_boa_progress(&s->u.boa, p);

@@ -20,7 +20,7 @@
 
 #include "imoabc/grid.h"
 #include "imoabc/path.h"
-#include "imoabc/planner.h"
+#include "imoabc/abc.h"
 #include "imoabc/status.h"
 
 #include "imoabc_occupancy_map_t.h"

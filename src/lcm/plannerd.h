@@ -34,7 +34,7 @@
 #include <lcm/lcm.h>
 
 #include "imoabc/kinematics.h"
-#include "imoabc/planner.h"
+#include "imoabc/abc.h"
 #include "imoabc/tracker.h"
 
 #include "imoabc_plan_request_t.h"

@@ -36,15 +36,15 @@ static size_t pareto_encode_bound(void)
 int imoabc_pd_plan_init(imoabc_pd_plan_t *p, const imoabc_plannerd_options_t *o,
                         imoabc_lcm_hub_t *hub, char *reason, size_t reason_len)
 {
-    imoabc_config_t cfg;
+    imoabc_abc_config_t cfg;
     int32_t side;
     size_t grid_bytes, plan_bytes;
 
     memset(p, 0, sizeof *p);
-    imoabc_config_default(&cfg);
+    imoabc_abc_config_default(&cfg);
     cfg.population = o->population;
     cfg.max_iterations = o->max_iterations;
-    if (imoabc_config_check(&cfg) != IMOABC_OK) {
+    if (imoabc_abc_config_check(&cfg) != IMOABC_OK) {
         snprintf(reason, reason_len, "population %d or max iterations %d not accepted",
                  (int)o->population, (int)o->max_iterations);
         return -1;
@@ -56,7 +56,7 @@ int imoabc_pd_plan_init(imoabc_pd_plan_t *p, const imoabc_plannerd_options_t *o,
     /* A square of side^2 >= max_cells cells, plus the line work space of the
      * longest edge a map may have (grid.h sizes grow with both). */
     grid_bytes = imoabc_grid_size(side, side) + imoabc_grid_size(IMOABC_MAX_GRID_DIM, 1);
-    plan_bytes = imoabc_planner_size(&cfg);
+    plan_bytes = imoabc_abc_size(&cfg);
     if (grid_bytes == 0 || plan_bytes == 0) {
         snprintf(reason, reason_len, "cannot size the workspace");
         return -1;
@@ -258,24 +258,24 @@ static void refusal_reason(imoabc_pd_plan_t *p, imoabc_status_t s, imoabc_point_
 int32_t imoabc_pd_plan_begin(imoabc_pd_plan_t *p, const imoabc_plan_request_t *r, int replan,
                              imoabc_point_t start, imoabc_point_t goal)
 {
-    imoabc_config_t cfg;
+    imoabc_abc_config_t cfg;
     imoabc_status_t s;
     size_t need;
     int32_t i, kept = 0, accepted = 0;
 
-    imoabc_config_default(&cfg);
+    imoabc_abc_config_default(&cfg);
     cfg.population = p->population;
     cfg.max_iterations = r->max_iterations > 0 ? r->max_iterations : p->default_iterations;
     cfg.seed = r->seed != 0 ? (uint64_t)r->seed : p->default_seed;
     cfg.has_nadir = p->has_nadir;
     cfg.nadir = p->nadir;
-    need = imoabc_planner_size(&cfg);
+    need = imoabc_abc_size(&cfg);
     if (need == 0 || need > p->ws_len - p->grid_cap) {
         snprintf(p->why, sizeof p->why, "%s", "budget exceeds the planner workspace");
         return IMOABC_PLANNER_STATUS_T_CODE_SIZE;
     }
-    s = imoabc_planner_init(&p->planner, &cfg, &p->grid, start, goal, p->ws + p->grid_cap,
-                            p->ws_len - p->grid_cap);
+    s = imoabc_abc_init(&p->planner, &cfg, &p->grid, start, goal, p->ws + p->grid_cap,
+                        p->ws_len - p->grid_cap);
     if (s != IMOABC_OK) {
         refusal_reason(p, s, start, goal);
         return status_code_of(s);
@@ -289,7 +289,7 @@ int32_t imoabc_pd_plan_begin(imoabc_pd_plan_t *p, const imoabc_plan_request_t *r
             }
         }
         if (kept > 0) {
-            (void)imoabc_planner_seed(&p->planner, p->seeds, kept, &accepted);
+            (void)imoabc_abc_seed(&p->planner, p->seeds, kept, &accepted);
         }
     }
     return 0;
@@ -333,7 +333,7 @@ imoabc_status_t imoabc_pd_plan_run(imoabc_pd_plan_t *p, int64_t deadline_us,
     }
     for (steps = 0; steps < p->max_steps; steps++) {
         int64_t t_step = imoabc_lcm_mono_us(), t_end;
-        s = imoabc_planner_step(&p->planner);
+        s = imoabc_abc_step(&p->planner);
         if (s != IMOABC_OK) {
             break;
         }
@@ -366,7 +366,7 @@ int32_t imoabc_pd_plan_result(imoabc_pd_plan_t *p, imoabc_status_t s)
         snprintf(p->why, sizeof p->why, "planner step failed: %s", imoabc_status_str(s));
         return IMOABC_PLANNER_STATUS_T_CODE_INTERNAL;
     }
-    if (imoabc_planner_result(&p->planner, &p->res) != IMOABC_OK) {
+    if (imoabc_abc_result(&p->planner, &p->res) != IMOABC_OK) {
         snprintf(p->why, sizeof p->why, "%s", "planner result unavailable");
         return IMOABC_PLANNER_STATUS_T_CODE_INTERNAL;
     }

@@ -27,7 +27,7 @@
 
 #include "imoabc/grid.h"
 #include "imoabc/path.h"
-#include "imoabc/planner.h"
+#include "imoabc/abc.h"
 #include "lcm/convert.h"
 #include "lcm/hub.h"
 #include "lcm/plannerd.h"
@@ -66,7 +66,7 @@ typedef struct {
     int64_t map_id;
     int has_nadir;
     imoabc_objectives_t nadir;
-    imoabc_t planner;
+    imoabc_abc_t planner;
     int32_t max_steps;               /* bound of the planning loop for the planner's budget */
     int planning;                    /* inside imoabc_pd_plan_run */
 

@@ -14,7 +14,7 @@
 
 #include "imoabc/grid.h"
 #include "imoabc/path.h"
-#include "imoabc/planner.h"
+#include "imoabc/abc.h"
 #include "imoabc/rng.h"
 #include "imoabc/status.h"
 #include "core/internal.h"

@@ -19,7 +19,7 @@
 #include <stdint.h>
 
 #include "imoabc/path.h"
-#include "imoabc/planner.h"
+#include "imoabc/abc.h"
 
 typedef struct {
     int32_t *head;              /* IMOABC_RRT_BUCKETS^2 bins, -1 = empty */

@@ -1,10 +1,10 @@
 /*
- * planner.c - IMO-ABC (paper Algorithm 1): hybrid initialisation, employed,
+ * abc.c - IMO-ABC (paper Algorithm 1): hybrid initialisation, employed,
  * onlooker and scout stages, the bounded archive and the Hv record.
- * Operators are in operators.c; choices the paper leaves open are listed in
- * docs/algorithm.md.
+ * Operators are in src/core/operators/; choices the paper leaves open are
+ * listed in docs/algorithm.md.
  */
-#include "imoabc/planner.h"
+#include "imoabc/abc.h"
 
 #include <math.h>
 
@@ -23,7 +23,7 @@
 /* Fixed neighbourhood radius of the NV ablation, in cells. */
 #define NV_RADIUS_CELLS 3.0
 
-void imoabc_config_default(imoabc_config_t *cfg)
+void imoabc_abc_config_default(imoabc_abc_config_t *cfg)
 {
     cfg->population = 100;
     cfg->limit = 15;
@@ -51,7 +51,7 @@ static int32_t prob_ok(double p)
     return p >= 0.0 && p <= 1.0;
 }
 
-imoabc_status_t imoabc_config_check(const imoabc_config_t *cfg)
+imoabc_status_t imoabc_abc_config_check(const imoabc_abc_config_t *cfg)
 {
     if (cfg == NULL) {
         return IMOABC_ERR_INVAL;
@@ -82,11 +82,11 @@ imoabc_status_t imoabc_config_check(const imoabc_config_t *cfg)
 #define PATH_SEGS (IMOABC_MAX_PATH_POINTS - 1)
 
 /* Take the planner's arrays, then its front's, from a. */
-static void plan_carve(imoabc_t *pl, const imoabc_config_t *cfg, imoabc_arena_t *a)
+static void plan_carve(imoabc_abc_t *pl, const imoabc_abc_config_t *cfg, imoabc_arena_t *a)
 {
     size_t nodes = (size_t)cfg->rrt_max_nodes + 1u;
 
-    pl->pop = imoabc_arena_take(a, (size_t)cfg->population, sizeof(imoabc_source_t),
+    pl->pop = imoabc_arena_take(a, (size_t)cfg->population, sizeof(imoabc_abc_source_t),
                                 IMOABC_ALIGN);
     pl->work = imoabc_arena_take(a, WORK_PATHS, sizeof(imoabc_path_t), IMOABC_ALIGN);
     pl->sums = imoabc_arena_take(a, (size_t)(cfg->population + WORK_PATHS) * PATH_SEGS,
@@ -98,28 +98,28 @@ static void plan_carve(imoabc_t *pl, const imoabc_config_t *cfg, imoabc_arena_t 
     imoabc_front_carve(&pl->front, a, cfg->archive_capacity, cfg->max_iterations);
 }
 
-static size_t plan_bytes(const imoabc_config_t *cfg)
+static size_t plan_bytes(const imoabc_abc_config_t *cfg)
 {
     imoabc_arena_t a;
-    imoabc_t pl;
+    imoabc_abc_t pl;
 
     imoabc_arena_init(&a, NULL, 0);
     plan_carve(&pl, cfg, &a);
     return imoabc_arena_used(&a);
 }
 
-size_t imoabc_planner_size(const imoabc_config_t *cfg)
+size_t imoabc_abc_size(const imoabc_abc_config_t *cfg)
 {
-    if (imoabc_config_check(cfg) != IMOABC_OK) {
+    if (imoabc_abc_config_check(cfg) != IMOABC_OK) {
         return 0;
     }
     return plan_bytes(cfg);
 }
 
-imoabc_status_t imoabc_workspace_size(const imoabc_config_t *cfg, int32_t width,
-                                      int32_t height, size_t *bytes)
+imoabc_status_t imoabc_abc_workspace_size(const imoabc_abc_config_t *cfg, int32_t width,
+                                          int32_t height, size_t *bytes)
 {
-    imoabc_status_t st = imoabc_config_check(cfg);
+    imoabc_status_t st = imoabc_abc_config_check(cfg);
     size_t g;
 
     if (bytes == NULL) {
@@ -141,7 +141,7 @@ imoabc_status_t imoabc_workspace_size(const imoabc_config_t *cfg, int32_t width,
 
 /* ---- helpers ------------------------------------------------------------ */
 
-static imoabc_ops_t ops_of(imoabc_t *pl)
+static imoabc_ops_t ops_of(imoabc_abc_t *pl)
 {
     imoabc_ops_t o;
     imoabc_ops_init(&o, pl->grid, &pl->rng, pl->start, pl->goal, &pl->front.cache);
@@ -149,12 +149,12 @@ static imoabc_ops_t ops_of(imoabc_t *pl)
 }
 
 /* Segment summaries of source i and of work path w. */
-static imoabc_seg_summary_t *pop_sums(const imoabc_t *pl, int32_t i)
+static imoabc_seg_summary_t *pop_sums(const imoabc_abc_t *pl, int32_t i)
 {
     return pl->sums + (size_t)i * PATH_SEGS;
 }
 
-static imoabc_seg_summary_t *work_sums(const imoabc_t *pl, int32_t w)
+static imoabc_seg_summary_t *work_sums(const imoabc_abc_t *pl, int32_t w)
 {
     return pl->sums + (size_t)(pl->cfg.population + w) * PATH_SEGS;
 }
@@ -174,20 +174,20 @@ static void copy_summed(imoabc_path_t *dst, imoabc_seg_summary_t *dst_sums,
 /* Evaluate a new path (its segments traced, through the cache), keep its
  * summaries in sums and offer it to the archive. Operators keep paths
  * feasible, so a collision here would be a bug: it is reported, not hidden. */
-static imoabc_status_t evaluate(imoabc_t *pl, imoabc_path_t *p, imoabc_seg_summary_t *sums)
+static imoabc_status_t evaluate(imoabc_abc_t *pl, imoabc_path_t *p, imoabc_seg_summary_t *sums)
 {
     return imoabc_front_evaluate(&pl->front, pl->grid, p, sums);
 }
 
 /* Evaluate a candidate from the summaries its operators kept, and offer it. */
-static imoabc_status_t evaluate_summed(imoabc_t *pl, imoabc_path_t *p,
+static imoabc_status_t evaluate_summed(imoabc_abc_t *pl, imoabc_path_t *p,
                                        const imoabc_seg_summary_t *sums)
 {
     return imoabc_front_offer_summed(&pl->front, p, sums);
 }
 
 /* Normalised distance to the ideal point (eq. 3.1). */
-static double fitness(const imoabc_t *pl, const imoabc_objectives_t *o)
+static double fitness(const imoabc_abc_t *pl, const imoabc_objectives_t *o)
 {
     const imoabc_objectives_t *id = &pl->front.ideal, *nd = &pl->front.nadir;
     double l = (o->length - id->length) / (nd->length - id->length);
@@ -195,7 +195,7 @@ static double fitness(const imoabc_t *pl, const imoabc_objectives_t *o)
     return sqrt(l * l + s * s);
 }
 
-static imoabc_status_t make_rrt(imoabc_t *pl, imoabc_path_t *out)
+static imoabc_status_t make_rrt(imoabc_abc_t *pl, imoabc_path_t *out)
 {
     imoabc_ops_t o = ops_of(pl);
     imoabc_status_t st = IMOABC_ERR_NO_PATH;
@@ -209,7 +209,7 @@ static imoabc_status_t make_rrt(imoabc_t *pl, imoabc_path_t *out)
 }
 
 /* Space segmentation, falling back to RRT where it cannot succeed. */
-static imoabc_status_t make_seg(imoabc_t *pl, imoabc_path_t *out)
+static imoabc_status_t make_seg(imoabc_abc_t *pl, imoabc_path_t *out)
 {
     imoabc_ops_t o = ops_of(pl);
 
@@ -224,7 +224,7 @@ static imoabc_status_t make_seg(imoabc_t *pl, imoabc_path_t *out)
     return make_rrt(pl, out);
 }
 
-static imoabc_status_t make_random(imoabc_t *pl, imoabc_path_t *out)
+static imoabc_status_t make_random(imoabc_abc_t *pl, imoabc_path_t *out)
 {
     imoabc_ops_t o = ops_of(pl);
     imoabc_status_t st = imoabc_op_random(&o, out);
@@ -240,7 +240,7 @@ static imoabc_status_t make_random(imoabc_t *pl, imoabc_path_t *out)
 /* One new solution by the hybrid strategy: method h_i with probability
  * AT_i / Ps (Step 4 of 3.2 spread over the population), then the
  * path-shortening of Algorithm 1 step 2. */
-static imoabc_status_t make_hybrid(imoabc_t *pl, int32_t use_rrt, imoabc_path_t *out)
+static imoabc_status_t make_hybrid(imoabc_abc_t *pl, int32_t use_rrt, imoabc_path_t *out)
 {
     imoabc_ops_t o = ops_of(pl);
     imoabc_status_t st;
@@ -258,9 +258,9 @@ static imoabc_status_t make_hybrid(imoabc_t *pl, int32_t use_rrt, imoabc_path_t 
 
 /* ---- init --------------------------------------------------------------- */
 
-imoabc_status_t imoabc_planner_init(imoabc_t *pl, const imoabc_config_t *cfg,
-                                    const imoabc_grid_t *grid, imoabc_point_t start,
-                                    imoabc_point_t goal, void *buf, size_t len)
+imoabc_status_t imoabc_abc_init(imoabc_abc_t *pl, const imoabc_abc_config_t *cfg,
+                                const imoabc_grid_t *grid, imoabc_point_t start,
+                                imoabc_point_t goal, void *buf, size_t len)
 {
     imoabc_status_t st;
     imoabc_arena_t a;
@@ -275,7 +275,7 @@ imoabc_status_t imoabc_planner_init(imoabc_t *pl, const imoabc_config_t *cfg,
     if (cfg == NULL || grid == NULL || buf == NULL) {
         return IMOABC_ERR_INVAL;
     }
-    st = imoabc_config_check(cfg);
+    st = imoabc_abc_config_check(cfg);
     if (st != IMOABC_OK) {
         return st;
     }
@@ -324,8 +324,8 @@ imoabc_status_t imoabc_planner_init(imoabc_t *pl, const imoabc_config_t *cfg,
     return IMOABC_OK;
 }
 
-imoabc_status_t imoabc_planner_seed(imoabc_t *pl, const imoabc_path_t *paths, int32_t count,
-                                    int32_t *accepted)
+imoabc_status_t imoabc_abc_seed(imoabc_abc_t *pl, const imoabc_path_t *paths, int32_t count,
+                                int32_t *accepted)
 {
     int32_t i, n = 0;
 
@@ -380,9 +380,9 @@ imoabc_status_t imoabc_planner_seed(imoabc_t *pl, const imoabc_path_t *paths, in
 /* ---- initialisation steps ---------------------------------------------- */
 
 /* Put a freshly generated path into the population. */
-static imoabc_status_t place(imoabc_t *pl, const imoabc_path_t *p)
+static imoabc_status_t place(imoabc_abc_t *pl, const imoabc_path_t *p)
 {
-    imoabc_source_t *s = &pl->pop[pl->filled];
+    imoabc_abc_source_t *s = &pl->pop[pl->filled];
     imoabc_status_t st;
 
     imoabc_path_copy(&s->path, p);
@@ -413,7 +413,7 @@ static double at_share(double f_a, double f_b)
 
 /* Step 1-3 of 3.2: one RRT and one segmentation solution, their fitness
  * (eq. 3.1) and the number of solutions each method gets (eq. 3.2). */
-static imoabc_status_t probe(imoabc_t *pl)
+static imoabc_status_t probe(imoabc_abc_t *pl)
 {
     imoabc_path_t *r = &pl->work[0], *s = &pl->work[1];
     imoabc_ops_t o = ops_of(pl);
@@ -472,7 +472,7 @@ static imoabc_status_t probe(imoabc_t *pl)
     return st;
 }
 
-static void finish_init(imoabc_t *pl)
+static void finish_init(imoabc_abc_t *pl)
 {
     int32_t i;
 
@@ -488,7 +488,7 @@ static void finish_init(imoabc_t *pl)
     imoabc_steps_search(&pl->progress, &pl->front);
 }
 
-static imoabc_status_t init_step(imoabc_t *pl)
+static imoabc_status_t init_step(imoabc_abc_t *pl)
 {
     imoabc_path_t *p = &pl->work[0];
     imoabc_status_t st;
@@ -527,10 +527,10 @@ static imoabc_status_t init_step(imoabc_t *pl)
 /* Replace source i by candidate c when c dominates it (steps 7-8). The
  * counter of non-updating iterations is settled once per iteration, in
  * count_stagnation: Lm counts iterations (paper 4.3), not failed trials. */
-static void greedy_select(imoabc_t *pl, int32_t i, const imoabc_path_t *c,
+static void greedy_select(imoabc_abc_t *pl, int32_t i, const imoabc_path_t *c,
                           const imoabc_seg_summary_t *c_sums)
 {
-    imoabc_source_t *s = &pl->pop[i];
+    imoabc_abc_source_t *s = &pl->pop[i];
 
     if (imoabc_dominates(&c->obj, &s->path.obj)) {
         copy_summed(&s->path, pop_sums(pl, i), c, c_sums);
@@ -540,12 +540,12 @@ static void greedy_select(imoabc_t *pl, int32_t i, const imoabc_path_t *c,
 
 /* Step 10: one more non-updating iteration for every source that neither
  * stage improved. */
-static void count_stagnation(imoabc_t *pl)
+static void count_stagnation(imoabc_abc_t *pl)
 {
     int32_t i;
 
     for (i = 0; i < pl->cfg.population; ++i) {
-        imoabc_source_t *s = &pl->pop[i];
+        imoabc_abc_source_t *s = &pl->pop[i];
         s->trials = s->updated ? 0 : s->trials + 1;
         s->updated = 0;
     }
@@ -553,7 +553,7 @@ static void count_stagnation(imoabc_t *pl)
 
 /* Neighbourhood search of steps 6-12 on candidate c (in place), keeping
  * its summaries. */
-static void neighbour(imoabc_t *pl, imoabc_path_t *c, imoabc_seg_summary_t *c_sums)
+static void neighbour(imoabc_abc_t *pl, imoabc_path_t *c, imoabc_seg_summary_t *c_sums)
 {
     imoabc_ops_t o = ops_of(pl);
 
@@ -569,7 +569,7 @@ static void neighbour(imoabc_t *pl, imoabc_path_t *c, imoabc_seg_summary_t *c_su
     }
 }
 
-static imoabc_status_t employed_stage(imoabc_t *pl)
+static imoabc_status_t employed_stage(imoabc_abc_t *pl)
 {
     imoabc_ops_t o = ops_of(pl);
     int32_t i, n = pl->cfg.population;
@@ -594,7 +594,7 @@ static imoabc_status_t employed_stage(imoabc_t *pl)
     return IMOABC_OK;
 }
 
-static imoabc_status_t onlooker_stage(imoabc_t *pl)
+static imoabc_status_t onlooker_stage(imoabc_abc_t *pl)
 {
     int32_t i, n = pl->cfg.population;
 
@@ -625,7 +625,7 @@ static imoabc_status_t onlooker_stage(imoabc_t *pl)
  * in out, with its summaries in out_sums. *crossed is 0 when the archive
  * has no two extremes or they cannot be crossed. A child that does not
  * evaluate is a bug, reported as evaluate's status. */
-static imoabc_status_t cross_extremes(imoabc_t *pl, imoabc_path_t *out,
+static imoabc_status_t cross_extremes(imoabc_abc_t *pl, imoabc_path_t *out,
                                       imoabc_seg_summary_t *out_sums, int32_t *crossed)
 {
     imoabc_ops_t o = ops_of(pl);
@@ -662,7 +662,7 @@ static imoabc_status_t cross_extremes(imoabc_t *pl, imoabc_path_t *out,
     return IMOABC_OK;
 }
 
-static imoabc_status_t scout_stage(imoabc_t *pl)
+static imoabc_status_t scout_stage(imoabc_abc_t *pl)
 {
     int32_t i, n = pl->cfg.population;
 
@@ -711,7 +711,7 @@ static imoabc_status_t scout_stage(imoabc_t *pl)
 }
 
 /* One search iteration: Algorithm 1's employed, onlooker and scout stages. */
-static imoabc_status_t iterate(imoabc_t *pl)
+static imoabc_status_t iterate(imoabc_abc_t *pl)
 {
     imoabc_status_t st = employed_stage(pl);
 
@@ -725,7 +725,7 @@ static imoabc_status_t iterate(imoabc_t *pl)
     return st;
 }
 
-imoabc_status_t imoabc_planner_step(imoabc_t *pl)
+imoabc_status_t imoabc_abc_step(imoabc_abc_t *pl)
 {
     imoabc_status_t st;
 
@@ -747,7 +747,7 @@ imoabc_status_t imoabc_planner_step(imoabc_t *pl)
                                        pl->cfg.max_iterations);
 }
 
-imoabc_status_t imoabc_planner_run(imoabc_t *pl)
+imoabc_status_t imoabc_abc_run(imoabc_abc_t *pl)
 {
     imoabc_status_t st = IMOABC_OK;
     int64_t guard;
@@ -758,17 +758,17 @@ imoabc_status_t imoabc_planner_run(imoabc_t *pl)
         return IMOABC_ERR_INVAL;
     }
     for (guard = 0; guard < bound && st == IMOABC_OK; ++guard) {
-        st = imoabc_planner_step(pl);
+        st = imoabc_abc_step(pl);
     }
     return st == IMOABC_ERR_DONE ? IMOABC_OK : st;
 }
 
-imoabc_phase_t imoabc_planner_phase(const imoabc_t *pl)
+imoabc_phase_t imoabc_abc_phase(const imoabc_abc_t *pl)
 {
     return pl == NULL ? IMOABC_PHASE_INIT : pl->progress.phase;
 }
 
-imoabc_status_t imoabc_planner_result(imoabc_t *pl, imoabc_result_t *res)
+imoabc_status_t imoabc_abc_result(imoabc_abc_t *pl, imoabc_result_t *res)
 {
     if (pl == NULL || res == NULL) {
         return IMOABC_ERR_INVAL;
@@ -780,7 +780,7 @@ imoabc_status_t imoabc_planner_result(imoabc_t *pl, imoabc_result_t *res)
                                pl->progress.phase != IMOABC_PHASE_INIT, res);
 }
 
-imoabc_status_t imoabc_planner_progress(const imoabc_t *pl, imoabc_progress_t *p)
+imoabc_status_t imoabc_abc_progress(const imoabc_abc_t *pl, imoabc_progress_t *p)
 {
     if (pl == NULL || p == NULL) {
         return IMOABC_ERR_INVAL;

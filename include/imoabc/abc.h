@@ -1,27 +1,27 @@
 /*
- * imoabc/planner.h - IMO-ABC, the improved multi-objective artificial bee
+ * imoabc/abc.h - IMO-ABC, the improved multi-objective artificial bee
  * colony of Yu et al. 2023 (paper section 3, Algorithm 1).
  *
  * Use:
- *   imoabc_config_t cfg; imoabc_config_default(&cfg);
- *   size_t n; imoabc_workspace_size(&cfg, w, h, &n);    -- total bytes
+ *   imoabc_abc_config_t cfg; imoabc_abc_config_default(&cfg);
+ *   size_t n; imoabc_abc_workspace_size(&cfg, w, h, &n);    -- total bytes
  *   ... build the grid in the first imoabc_grid_size(w, h) bytes ...
- *   imoabc_planner_init(&pl, &cfg, &grid, start, goal,
- *                       buf + imoabc_grid_size(w, h), n - imoabc_grid_size(w, h));
- *   while (imoabc_planner_step(&pl) == IMOABC_OK && !deadline_passed()) {}
- *   imoabc_planner_result(&pl, &res);
+ *   imoabc_abc_init(&pl, &cfg, &grid, start, goal,
+ *                   buf + imoabc_grid_size(w, h), n - imoabc_grid_size(w, h));
+ *   while (imoabc_abc_step(&pl) == IMOABC_OK && !deadline_passed()) {}
+ *   imoabc_abc_result(&pl, &res);
  *
- * imoabc_planner_step does one bounded unit of work: while the population is
+ * imoabc_abc_step does one bounded unit of work: while the population is
  * being initialised, one initial solution; afterwards one full iteration
  * (employed, onlooker and scout stages). So a caller can stop at a deadline
  * at any step and keep the archive found so far. The core reads no clock.
  *
- * Memory: the planner never allocates; all state lives in the imoabc_t the
- * caller owns and in the buffer passed to init (imoabc_planner_size(&cfg)
+ * Memory: the planner never allocates; all state lives in the imoabc_abc_t
+ * the caller owns and in the buffer passed to init (imoabc_abc_size(&cfg)
  * bytes). The grid must stay alive and unchanged while the planner runs.
  */
-#ifndef IMOABC_PLANNER_H
-#define IMOABC_PLANNER_H
+#ifndef IMOABC_ABC_H
+#define IMOABC_ABC_H
 
 #include <stddef.h>
 #include <stdint.h>
@@ -71,7 +71,7 @@ typedef struct {
     int32_t has_nadir;      /* 1 when nadir holds a frozen nadir point [0] */
     imoabc_objectives_t nadir; /* frozen nadir; without one the planner freezes
                                   1.1 x the worst objectives of its first population */
-} imoabc_config_t;
+} imoabc_abc_config_t;
 
 /* Results are an imoabc_result_t (imoabc/front.h). */
 
@@ -80,17 +80,17 @@ typedef struct {
     imoabc_path_t path;
     int32_t trials;   /* iterations in a row without an update */
     int32_t updated;  /* updated during the current iteration */
-} imoabc_source_t;
+} imoabc_abc_source_t;
 
-/* Planner state. Fields are internal; read results with imoabc_planner_result. */
+/* Planner state. Fields are internal; read results with imoabc_abc_result. */
 typedef struct {
-    imoabc_config_t cfg;
+    imoabc_abc_config_t cfg;
     const imoabc_grid_t *grid;
     imoabc_point_t start, goal;
     imoabc_rng_t rng;
     imoabc_steps_t progress;
     int32_t filled;          /* sources in the population so far */
-    int32_t seeded;          /* of which came from imoabc_planner_seed */
+    int32_t seeded;          /* of which came from imoabc_abc_seed */
     int32_t stepped;         /* a step has run since init */
     int32_t probed;          /* the two probe solutions of 3.2 exist */
     int32_t at_rrt, at_seg;  /* AT_i of eq. 3.2 for RRT and segmentation */
@@ -101,30 +101,30 @@ typedef struct {
     int32_t seg_lines;
 
     /* Storage carved from the caller's buffer. */
-    imoabc_source_t *pop;    /* cfg.population sources */
+    imoabc_abc_source_t *pop;    /* cfg.population sources */
     imoabc_path_t *work;     /* scratch paths */
     imoabc_seg_summary_t *sums; /* segment summaries of the sources and work paths */
     imoabc_rrt_node_t *nodes;
     imoabc_point_t *chain;   /* RRT path extraction */
     int32_t *bins;           /* RRT nearest-neighbour index */
     imoabc_front_t front;    /* archive, segment cache, normalisation, Hv record */
-} imoabc_t;
+} imoabc_abc_t;
 
 /* Paper defaults. */
-void imoabc_config_default(imoabc_config_t *cfg);
+void imoabc_abc_config_default(imoabc_abc_config_t *cfg);
 
 /* Check a configuration. Errors: INVAL (out of range), CAPACITY (beyond a
  * compile-time cap). */
-imoabc_status_t imoabc_config_check(const imoabc_config_t *cfg);
+imoabc_status_t imoabc_abc_config_check(const imoabc_abc_config_t *cfg);
 
 /* Bytes the planner needs for cfg (0 when cfg is invalid). */
-size_t imoabc_planner_size(const imoabc_config_t *cfg);
+size_t imoabc_abc_size(const imoabc_abc_config_t *cfg);
 
 /* Total bytes for one planning job on a w x h grid: the grid's bytes
- * (imoabc_grid_size) followed by the planner's (imoabc_planner_size).
+ * (imoabc_grid_size) followed by the planner's (imoabc_abc_size).
  * Errors: INVAL / CAPACITY as for the config and the grid. */
-imoabc_status_t imoabc_workspace_size(const imoabc_config_t *cfg, int32_t width,
-                                      int32_t height, size_t *bytes);
+imoabc_status_t imoabc_abc_workspace_size(const imoabc_abc_config_t *cfg, int32_t width,
+                                          int32_t height, size_t *bytes);
 
 /* Prepare a run from start to goal on a finalized grid. Errors: INVAL,
  * CAPACITY, NOMEM (len too small), OUTSIDE / BLOCKED (start or goal), STATE
@@ -132,9 +132,9 @@ imoabc_status_t imoabc_workspace_size(const imoabc_config_t *cfg, int32_t width,
  * so no collision-free path exists). INVAL also when start equals goal.
  * After any error pl holds no run (an earlier one on it is dropped): seed,
  * step and result return STATE until an init succeeds. */
-imoabc_status_t imoabc_planner_init(imoabc_t *pl, const imoabc_config_t *cfg,
-                                    const imoabc_grid_t *grid, imoabc_point_t start,
-                                    imoabc_point_t goal, void *buf, size_t len);
+imoabc_status_t imoabc_abc_init(imoabc_abc_t *pl, const imoabc_abc_config_t *cfg,
+                                const imoabc_grid_t *grid, imoabc_point_t start,
+                                imoabc_point_t goal, void *buf, size_t len);
 
 /* Seed the run with known feasible paths (e.g. the archive of a previous run
  * on an earlier map). Call after init and before the first step, once or
@@ -144,33 +144,33 @@ imoabc_status_t imoabc_planner_init(imoabc_t *pl, const imoabc_config_t *cfg,
  * grid, are skipped; *accepted counts the others. Errors: INVAL (NULL, a
  * negative count, or a point that is not finite: then nothing is seeded),
  * STATE (no successful init, or already stepped). */
-imoabc_status_t imoabc_planner_seed(imoabc_t *pl, const imoabc_path_t *paths, int32_t count,
-                                    int32_t *accepted);
+imoabc_status_t imoabc_abc_seed(imoabc_abc_t *pl, const imoabc_path_t *paths, int32_t count,
+                                int32_t *accepted);
 
 /* One unit of work (see above). Returns OK while more work remains, DONE
  * after the last iteration, NO_PATH when initialisation could not find a
  * single collision-free path (the goal is unreachable for the RRT bound),
  * INVAL for NULL, STATE without a successful init. */
-imoabc_status_t imoabc_planner_step(imoabc_t *pl);
+imoabc_status_t imoabc_abc_step(imoabc_abc_t *pl);
 
 /* Run until done: steps until the status is not OK. Returns OK when the run
  * completed (the last step's DONE), else the status that stopped it
  * (NO_PATH, STATE, INVAL). */
-imoabc_status_t imoabc_planner_run(imoabc_t *pl);
+imoabc_status_t imoabc_abc_run(imoabc_abc_t *pl);
 
 /* Current phase (IMOABC_PHASE_INIT for NULL). */
-imoabc_phase_t imoabc_planner_phase(const imoabc_t *pl);
+imoabc_phase_t imoabc_abc_phase(const imoabc_abc_t *pl);
 
 /* Progress read-out (imoabc/progress.h): phase, iterations, evaluations,
  * archive members, the sticky error. Errors: INVAL (NULL), STATE (no
  * successful init). */
-imoabc_status_t imoabc_planner_progress(const imoabc_t *pl, imoabc_progress_t *p);
+imoabc_status_t imoabc_abc_progress(const imoabc_abc_t *pl, imoabc_progress_t *p);
 
 /* The archive so far. Errors: INVAL (NULL), STATE (no successful init). */
-imoabc_status_t imoabc_planner_result(imoabc_t *pl, imoabc_result_t *res);
+imoabc_status_t imoabc_abc_result(imoabc_abc_t *pl, imoabc_result_t *res);
 
 #ifdef __cplusplus
 }
 #endif
 
-#endif /* IMOABC_PLANNER_H */
+#endif /* IMOABC_ABC_H */
