@@ -1,9 +1,10 @@
 /*
  * imoabc-plan - plan a Pareto set of paths (length vs safety) on a map file.
  *
- * Thin: parses options, loads the map with mapio, runs the core planner
- * (IMO-ABC, or BOA* for the exact grid front) under an iteration budget and
- * an optional wall-clock deadline, then prints a summary and writes the
+ * Thin: parses options, loads the map with mapio, runs the chosen search
+ * (IMO-ABC, the NSGA-II or MO-PSO baseline, or BOA* for the exact grid
+ * front) through the driver (imoabc/run.h) under an iteration budget and an
+ * optional wall-clock deadline, then prints a summary and writes the
  * requested CSV and PNG files.
  */
 #include <errno.h>
@@ -21,6 +22,8 @@
 #include "imoabc/mopso.h"
 #include "imoabc/nsga2.h"
 #include "imoabc/render.h"
+#include "imoabc/run.h"
+#include "imoabc/search.h"
 
 #include "cli.h"
 #include "outputs.h"
@@ -335,19 +338,11 @@ static double now_ms(void)
     return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec / 1e6;
 }
 
-/* 1 when --deadline-ms leaves no room for another step as long as the one
- * that began at t_step (planning began at t0): every algorithm then stops
- * before the deadline rather than one step after it, as the daemon does.
- * Never without a deadline. */
-static int deadline_reached(const options_t *o, double t0, double t_step)
+/* The driver's clock: seconds on the same monotonic clock. */
+static double now_s(void *user)
 {
-    double t_end;
-
-    if (!(o->deadline_ms > 0.0)) {
-        return 0;
-    }
-    t_end = now_ms();
-    return t_end + (t_end - t_step) - t0 >= o->deadline_ms;
+    (void)user;
+    return now_ms() / 1e3;
 }
 
 /* What the output stage needs, from whichever algorithm ran. */
@@ -406,94 +401,58 @@ static int write_hv_csv(const char *file, const outcome_t *r)
     return fclose(f) == 0;
 }
 
-/* Normalised Hv of an arbitrary front (BOA* has no planner to ask). */
-static double front_hv(const imoabc_path_t *p, int32_t n, imoabc_objectives_t ideal,
-                       imoabc_objectives_t nadir, int32_t *knee)
+/* The algorithm of an --algo value. */
+static imoabc_algo_t algo_of(const char *algo)
 {
-    static imoabc_objectives_t objs[IMOABC_MAX_ARCHIVE * 16], scratch[IMOABC_MAX_ARCHIVE * 16];
-    imoabc_objectives_t ref = {1.0, 1.0};
-    double hv = 0.0;
-    int32_t i;
-    if (n > (int32_t)(sizeof objs / sizeof objs[0])) {
-        n = (int32_t)(sizeof objs / sizeof objs[0]);
+    if (strcmp(algo, "boa") == 0) {
+        return IMOABC_ALGO_BOA;
     }
-    for (i = 0; i < n; ++i) {
-        objs[i] = p[i].obj;
+    if (strcmp(algo, "nsga2") == 0) {
+        return IMOABC_ALGO_NSGA2;
     }
-    *knee = -1;
-    if (n > 0 && imoabc_knee(objs, n, ideal, nadir, knee) != IMOABC_OK) {
-        *knee = 0;
+    if (strcmp(algo, "mopso") == 0) {
+        return IMOABC_ALGO_MOPSO;
     }
-    if (n == 0 || imoabc_normalize(objs, n, ideal, nadir, objs) != IMOABC_OK ||
-        imoabc_hypervolume(objs, n, ref, scratch, &hv) != IMOABC_OK) {
-        return 0.0;
-    }
-    return hv;
+    return IMOABC_ALGO_ABC;
 }
 
 /* Display name of an --algo value. */
 static const char *algo_label(const char *algo)
 {
-    if (strcmp(algo, "boa") == 0) {
-        return "BOA*";
-    }
-    if (strcmp(algo, "nsga2") == 0) {
-        return "NSGA-II";
-    }
-    if (strcmp(algo, "mopso") == 0) {
-        return "MO-PSO";
-    }
-    return "IMO-ABC";
+    return imoabc_algo_name(algo_of(algo));
 }
 
-/* The NSGA-II and MO-PSO baselines under the same budget options as
- * IMO-ABC (population, iterations, archive, seed, the map's nadir) and the
- * same deadline rule. The result points into *plan_buf (caller frees). */
-static imoabc_status_t run_baseline(const options_t *o, const imoabc_grid_t *grid, double t0,
-                                    unsigned char **plan_buf, imoabc_result_t *res,
-                                    int *hit_deadline)
+/* The search --algo asks for: IMO-ABC as configured; the NSGA-II and
+ * MO-PSO baselines under the same budget options (population, iterations,
+ * archive, seed); BOA* with its defaults. All with the map's nadir. */
+static void search_config(const options_t *o, imoabc_search_config_t *sc)
 {
-    static imoabc_nsga2_t ga;
-    static imoabc_mopso_t ps;
-    int is_ga = strcmp(o->algo, "nsga2") == 0;
-    imoabc_nsga2_config_t gc;
-    imoabc_mopso_config_t pc;
-    imoabc_status_t st;
-    size_t bytes;
+    const imoabc_abc_config_t *c = &o->cfg;
 
-    imoabc_nsga2_config_default(&gc);
-    imoabc_mopso_config_default(&pc);
-    gc.population = pc.population = o->cfg.population;
-    gc.max_iterations = pc.max_iterations = o->cfg.max_iterations;
-    gc.archive_capacity = pc.archive_capacity = o->cfg.archive_capacity;
-    gc.seed = pc.seed = o->cfg.seed;
-    gc.has_nadir = pc.has_nadir = o->cfg.has_nadir;
-    gc.nadir = pc.nadir = o->cfg.nadir;
-    bytes = is_ga ? imoabc_nsga2_size(&gc) : imoabc_mopso_size(&pc);
-    *plan_buf = bytes ? malloc(bytes) : NULL;
-    if (*plan_buf == NULL) {
-        return IMOABC_ERR_NOMEM;
+    (void)imoabc_search_config_default(sc, algo_of(o->algo));
+    switch (sc->algo) {
+    case IMOABC_ALGO_ABC: sc->u.abc = *c; break;
+    case IMOABC_ALGO_NSGA2:
+        sc->u.nsga2.population = c->population;
+        sc->u.nsga2.max_iterations = c->max_iterations;
+        sc->u.nsga2.archive_capacity = c->archive_capacity;
+        sc->u.nsga2.seed = c->seed;
+        sc->u.nsga2.has_nadir = c->has_nadir;
+        sc->u.nsga2.nadir = c->nadir;
+        break;
+    case IMOABC_ALGO_MOPSO:
+        sc->u.mopso.population = c->population;
+        sc->u.mopso.max_iterations = c->max_iterations;
+        sc->u.mopso.archive_capacity = c->archive_capacity;
+        sc->u.mopso.seed = c->seed;
+        sc->u.mopso.has_nadir = c->has_nadir;
+        sc->u.mopso.nadir = c->nadir;
+        break;
+    case IMOABC_ALGO_BOA:
+        sc->u.boa.has_nadir = c->has_nadir;
+        sc->u.boa.nadir = c->nadir;
+        break;
     }
-    st = is_ga ? imoabc_nsga2_init(&ga, &gc, grid, o->start, o->goal, *plan_buf, bytes)
-               : imoabc_mopso_init(&ps, &pc, grid, o->start, o->goal, *plan_buf, bytes);
-    while (st == IMOABC_OK) {
-        double t_step = now_ms();
-        st = is_ga ? imoabc_nsga2_step(&ga) : imoabc_mopso_step(&ps);
-        if (st == IMOABC_OK && deadline_reached(o, t0, t_step)) {
-            *hit_deadline = 1;
-            break;
-        }
-    }
-    if (st == IMOABC_ERR_DONE) {
-        st = IMOABC_OK;
-    }
-    if (st == IMOABC_OK) {
-        st = is_ga ? imoabc_nsga2_result(&ga, res) : imoabc_mopso_result(&ps, res);
-    }
-    if (st == IMOABC_OK && res->count == 0) {
-        st = IMOABC_ERR_NO_PATH; /* deadline (or swarm) before the first feasible path */
-    }
-    return st;
 }
 
 /* The map, the task and the grid a run plans on; buf holds the grid. */
@@ -647,108 +606,6 @@ static void say_plan_failure(const options_t *o, const world_t *w, imoabc_status
     }
 }
 
-/* The exact BOA* front into out; *plan_buf and *paths to be freed by the
- * caller. Returns 0 or the exit code, having said why. */
-static int run_boa(const options_t *o, const world_t *w, double t0, unsigned char **plan_buf,
-                   imoabc_path_t **paths, outcome_t *out)
-{
-    imoabc_boa_config_t bc;
-    imoabc_boa_t boa;
-    imoabc_boa_stats_t br;
-    imoabc_objectives_t ideal, nadir;
-    imoabc_status_t st;
-    size_t bytes;
-    int32_t n = 0;
-
-    imoabc_boa_config_default(&bc);
-    bytes = imoabc_boa_size(&bc, w->info.width, w->info.height);
-    *plan_buf = bytes ? malloc(bytes) : NULL;
-    if (*plan_buf == NULL) {
-        return fail(EXIT_CAPACITY, "no memory for BOA* on %s", o->map);
-    }
-    st = imoabc_boa_init(&boa, &bc, &w->grid, o->start, o->goal, *plan_buf, bytes);
-    while (st == IMOABC_OK) {
-        double t_step = now_ms();
-        st = imoabc_boa_step(&boa);
-        if (st == IMOABC_OK && deadline_reached(o, t0, t_step)) {
-            out->hit_deadline = 1;
-            break;
-        }
-    }
-    if (st == IMOABC_ERR_DONE || out->hit_deadline) {
-        st = imoabc_boa_stats(&boa, &br);
-        *paths = st == IMOABC_OK ? malloc(((size_t)br.solutions + 1) * sizeof **paths) : NULL;
-        if (*paths == NULL) {
-            st = IMOABC_ERR_NOMEM;
-        } else {
-            st = imoabc_boa_front(&boa, *paths, br.solutions + 1, &n);
-            if (st == IMOABC_ERR_CAPACITY) {
-                /* The search succeeded; a solution's cell chain turns more
-                 * often than a path may have points. */
-                return fail(EXIT_CAPACITY,
-                            "%s: BOA* found a path with more turns than this build's %d "
-                            "path points (IMOABC_MAX_PATH_POINTS)",
-                            o->map, (int)IMOABC_MAX_PATH_POINTS);
-            }
-        }
-        out->evaluations = br.expansions;
-    }
-    if (st == IMOABC_OK && n == 0) {
-        st = IMOABC_ERR_NO_PATH; /* the deadline before the first solution */
-    }
-    if (st != IMOABC_OK) {
-        say_plan_failure(o, w, st, out->hit_deadline);
-        return exit_for_plan(st);
-    }
-    ideal.length = hypot(o->goal.x - o->start.x, o->goal.y - o->start.y);
-    ideal.safety = 0.0;
-    nadir = o->cfg.nadir;
-    if (!o->cfg.has_nadir) {
-        nadir.length = n > 0 ? 1.1 * (*paths)[n - 1].obj.length : 2.0 * ideal.length;
-        nadir.safety = n > 0 ? fmax(1.0, 1.1 * (*paths)[0].obj.safety) : 1.0;
-    }
-    out->paths = *paths;
-    out->count = n;
-    out->hv = front_hv(*paths, n, ideal, nadir, &out->knee);
-    out->iterations = 0;
-    return 0;
-}
-
-/* IMO-ABC, step by step until done or the deadline; *plan_buf (to be freed
- * by the caller) holds the planner, and res points into it. */
-static imoabc_status_t run_imoabc(const options_t *o, const world_t *w, double t0,
-                                  unsigned char **plan_buf, imoabc_result_t *res,
-                                  int *hit_deadline)
-{
-    static imoabc_abc_t pl;
-    size_t bytes = imoabc_abc_size(&o->cfg);
-    imoabc_status_t st;
-
-    *plan_buf = bytes ? malloc(bytes) : NULL;
-    if (*plan_buf == NULL) {
-        return IMOABC_ERR_NOMEM;
-    }
-    st = imoabc_abc_init(&pl, &o->cfg, &w->grid, o->start, o->goal, *plan_buf, bytes);
-    while (st == IMOABC_OK) {
-        double t_step = now_ms();
-        st = imoabc_abc_step(&pl);
-        if (st == IMOABC_OK && deadline_reached(o, t0, t_step)) {
-            *hit_deadline = 1;
-            break;
-        }
-    }
-    if (st == IMOABC_ERR_DONE) {
-        st = IMOABC_OK;
-    }
-    if (st == IMOABC_OK) {
-        st = imoabc_abc_result(&pl, res);
-    }
-    if (st == IMOABC_OK && res->count == 0) {
-        st = IMOABC_ERR_NO_PATH; /* deadline before the first path */
-    }
-    return st;
-}
-
 /* The summary on stdout. */
 static void print_summary(const options_t *o, const world_t *w, const outcome_t *out)
 {
@@ -865,15 +722,21 @@ static int write_outputs(const options_t *o, const world_t *w, const outcome_t *
     return 0;
 }
 
-/* Plan with the chosen algorithm into out. Returns 0 or the exit code,
- * having said why; *plan_buf and *boa_paths to be freed by the caller. */
-static int plan(const options_t *o, const world_t *w, unsigned char **plan_buf,
-                imoabc_path_t **boa_paths, outcome_t *out)
+/* Plan with the chosen algorithm into out, through the driver: every
+ * algorithm runs to its end or stops before --deadline-ms (the driver's
+ * rule: no room for another step as long as the last). Returns 0 or the
+ * exit code, having said why; *plan_buf (which out points into) to be
+ * freed by the caller. */
+static int plan(const options_t *o, const world_t *w, unsigned char **plan_buf, outcome_t *out)
 {
+    static imoabc_search_t search; /* large: static, not on the stack */
     static imoabc_result_t res;
+    imoabc_search_config_t sc;
+    imoabc_run_budget_t budget;
+    imoabc_run_report_t rep;
     double t0 = now_ms();
     imoabc_status_t st;
-    int code;
+    size_t bytes;
 
     /* The task is checked once, as every planner's init would: each
      * algorithm then names a bad start or goal the same way. */
@@ -882,26 +745,39 @@ static int plan(const options_t *o, const world_t *w, unsigned char **plan_buf,
         say_plan_failure(o, w, st, 0);
         return exit_for_plan(st);
     }
-    if (strcmp(o->algo, "boa") == 0) {
-        code = run_boa(o, w, t0, plan_buf, boa_paths, out);
-        out->wall_ms = now_ms() - t0;
-        return code;
+    search_config(o, &sc);
+    bytes = imoabc_search_size(&sc, w->info.width, w->info.height);
+    *plan_buf = bytes ? malloc(bytes) : NULL;
+    if (*plan_buf == NULL) {
+        return fail(EXIT_CAPACITY, "no memory for %s on %s", algo_label(o->algo), o->map);
     }
-    if (strcmp(o->algo, "nsga2") == 0 || strcmp(o->algo, "mopso") == 0) {
-        st = run_baseline(o, &w->grid, t0, plan_buf, &res, &out->hit_deadline);
-        if (st != IMOABC_OK) {
-            say_plan_failure(o, w, st, out->hit_deadline);
-            return exit_for_plan(st);
-        }
-    } else {
-        st = run_imoabc(o, w, t0, plan_buf, &res, &out->hit_deadline);
-        if (st == IMOABC_ERR_NOMEM && *plan_buf == NULL) {
-            return fail(EXIT_CAPACITY, "no memory for the planner");
-        }
-        if (st != IMOABC_OK) {
-            say_plan_failure(o, w, st, out->hit_deadline);
-            return exit_for_plan(st);
-        }
+    imoabc_run_budget_default(&budget);
+    if (o->deadline_ms > 0.0) {
+        budget.clock = now_s;
+        budget.deadline_s = o->deadline_ms / 1e3;
+    }
+    st = imoabc_search_init(&search, &sc, &w->grid, o->start, o->goal, *plan_buf, bytes);
+    if (st == IMOABC_OK) {
+        st = imoabc_run(&search, &budget, NULL, NULL, &rep);
+        out->hit_deadline = rep.stop == IMOABC_RUN_DEADLINE;
+    }
+    if (st == IMOABC_OK) {
+        st = imoabc_search_result(&search, &res);
+    }
+    if (st == IMOABC_ERR_CAPACITY && sc.algo == IMOABC_ALGO_BOA) {
+        /* The search succeeded; a solution's cell chain turns more often
+         * than a path may have points. */
+        return fail(EXIT_CAPACITY,
+                    "%s: BOA* found a path with more turns than this build's %d "
+                    "path points (IMOABC_MAX_PATH_POINTS)",
+                    o->map, (int)IMOABC_MAX_PATH_POINTS);
+    }
+    if (st == IMOABC_OK && res.count == 0) {
+        st = IMOABC_ERR_NO_PATH; /* the deadline before the first path */
+    }
+    if (st != IMOABC_OK) {
+        say_plan_failure(o, w, st, out->hit_deadline);
+        return exit_for_plan(st);
     }
     out->paths = res.paths;
     out->count = res.count;
@@ -909,7 +785,8 @@ static int plan(const options_t *o, const world_t *w, unsigned char **plan_buf,
     out->hv = res.hypervolume;
     out->iterations = res.iterations;
     out->evaluations = res.evaluations;
-    out->hv_history = res.hv_history;
+    /* BOA* has no iterations: no Hv record to write. */
+    out->hv_history = sc.algo == IMOABC_ALGO_BOA ? NULL : res.hv_history;
     out->wall_ms = now_ms() - t0;
     return 0;
 }
@@ -943,7 +820,6 @@ int main(int argc, char **argv)
     world_t w;
     outcome_t out;
     unsigned char *plan_buf = NULL;
-    imoabc_path_t *boa_paths = NULL;
     int code = parse_args(argc, argv, &o);
 
     if (code != 0) {
@@ -956,7 +832,7 @@ int main(int argc, char **argv)
         code = check_png_size(&o, &w);
     }
     if (code == 0) {
-        code = plan(&o, &w, &plan_buf, &boa_paths, &out);
+        code = plan(&o, &w, &plan_buf, &out);
     }
     if (code == 0) {
         if (!o.quiet) {
@@ -964,7 +840,6 @@ int main(int argc, char **argv)
         }
         code = write_outputs(&o, &w, &out);
     }
-    free(boa_paths);
     free(plan_buf);
     free(w.buf);
     return code;

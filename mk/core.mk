@@ -1,9 +1,11 @@
-# Core library (src/core and its rooms: libm only) and map I/O (src/mapio:
-# libc only). rwildcard: every file below a folder that matches a pattern.
+# Core library (src/core and its rooms: libm only), the planner driver
+# (src/run: the caller's clock and callback, nothing else) and map I/O
+# (src/mapio: libc only). cortex-m4 builds src/core alone. rwildcard: every file below a folder that matches a pattern.
 rwildcard = $(foreach d,$(wildcard $(1:=/*)),$(call rwildcard,$d,$2) $(filter $(subst *,%,$2),$d))
 CORE_SRC  = $(sort $(call rwildcard,src/core,*.c))
+RUN_SRC   = $(wildcard src/run/*.c)
 MAPIO_SRC = $(wildcard src/mapio/*.c)
-LIB_OBJ   = $(patsubst %.c,$(BUILD)/%.o,$(CORE_SRC) $(MAPIO_SRC))
+LIB_OBJ   = $(patsubst %.c,$(BUILD)/%.o,$(CORE_SRC) $(RUN_SRC) $(MAPIO_SRC))
 
 $(LIB): $(LIB_OBJ)
 	@mkdir -p $(dir $@)

@@ -81,6 +81,9 @@ typedef struct {
     int32_t max_solutions;       /* Pareto-optimal points kept [4096] */
     int32_t expansions_per_step; /* work bound of one imoabc_boa_step [4096] */
     int32_t cost_heuristic;      /* IMOABC_BOA_H_* [IMOABC_BOA_H_DIJKSTRA] */
+    int32_t has_nadir;           /* 1 when nadir holds a frozen nadir point, for the
+                                    Hv and knee of imoabc_boa_result [0] */
+    imoabc_objectives_t nadir;   /* without one: 1.1 x the front's worst objectives */
 } imoabc_boa_config_t;
 
 typedef enum {
@@ -165,7 +168,8 @@ typedef struct {
 /* Defaults as in brackets above. */
 void imoabc_boa_config_default(imoabc_boa_config_t *cfg);
 
-/* Check a configuration. Errors: INVAL (NULL, a count < 1, unknown heuristic). */
+/* Check a configuration. Errors: INVAL (NULL, a count < 1, unknown
+ * heuristic, a nadir given that is not finite and positive). */
 imoabc_status_t imoabc_boa_config_check(const imoabc_boa_config_t *cfg);
 
 /* Bytes of buffer a search with cfg on a width x height grid needs; 0 when
@@ -209,8 +213,8 @@ imoabc_status_t imoabc_boa_stats(const imoabc_boa_t *boa, imoabc_boa_stats_t *re
 /* The solutions so far as the other searches report theirs: res->paths is
  * the re-evaluated front of imoabc_boa_front (sorted by length), pointing
  * into buf until the next step, result or init; knee and Hv against the
- * ideal (|ST|, 0) and a nadir of 1.1 x the front's worst objectives
- * (imoabc_nadir_from_worst); iterations 0, evaluations = labels expanded,
+ * ideal (|ST|, 0) and cfg.nadir, or without one a nadir of 1.1 x the
+ * front's worst objectives (imoabc_nadir_from_worst); iterations 0, evaluations = labels expanded,
  * hv_history the one value of Hv. Errors: INVAL (NULL), STATE (no
  * successful init), CAPACITY and COLLISION as imoabc_boa_front. */
 imoabc_status_t imoabc_boa_result(imoabc_boa_t *boa, imoabc_result_t *res);

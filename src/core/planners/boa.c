@@ -38,6 +38,11 @@
 static const int32_t k_dx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
 static const int32_t k_dy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 
+static int32_t is_finite(double v)
+{
+    return v == v && v < 1e300 && v > -1e300;
+}
+
 void imoabc_boa_config_default(imoabc_boa_config_t *cfg)
 {
     if (cfg == NULL) {
@@ -48,6 +53,9 @@ void imoabc_boa_config_default(imoabc_boa_config_t *cfg)
     cfg->max_solutions = BOA_DEFAULT_SOLUTIONS;
     cfg->expansions_per_step = BOA_DEFAULT_EXPANSIONS;
     cfg->cost_heuristic = IMOABC_BOA_H_DIJKSTRA;
+    cfg->has_nadir = 0;
+    cfg->nadir.length = 0.0;
+    cfg->nadir.safety = 0.0;
 }
 
 imoabc_status_t imoabc_boa_config_check(const imoabc_boa_config_t *cfg)
@@ -60,6 +68,10 @@ imoabc_status_t imoabc_boa_config_check(const imoabc_boa_config_t *cfg)
         return IMOABC_ERR_INVAL;
     }
     if (cfg->cost_heuristic != IMOABC_BOA_H_DIJKSTRA && cfg->cost_heuristic != IMOABC_BOA_H_ZERO) {
+        return IMOABC_ERR_INVAL;
+    }
+    if (cfg->has_nadir && !(is_finite(cfg->nadir.length) && cfg->nadir.length > 0.0 &&
+                            is_finite(cfg->nadir.safety) && cfg->nadir.safety > 0.0)) {
         return IMOABC_ERR_INVAL;
     }
     return IMOABC_OK;
@@ -100,10 +112,6 @@ size_t imoabc_boa_size(const imoabc_boa_config_t *cfg, int32_t width, int32_t he
     return imoabc_arena_used(&a);
 }
 
-static int32_t is_finite(double v)
-{
-    return v == v && v < 1e300 && v > -1e300;
-}
 
 imoabc_status_t imoabc_boa_init(imoabc_boa_t *boa, const imoabc_boa_config_t *cfg,
                                 const imoabc_grid_t *grid, imoabc_point_t start,

@@ -291,7 +291,9 @@ imoabc_status_t imoabc_boa_result(imoabc_boa_t *boa, imoabc_result_t *res)
         worst_length = fmax(worst_length, boa->res_paths[i].obj.length);
         worst_safety = fmax(worst_safety, boa->res_paths[i].obj.safety);
     }
-    res->nadir = imoabc_nadir_from_worst(res->ideal.length, worst_length, worst_safety);
+    res->nadir = boa->cfg.has_nadir
+                     ? boa->cfg.nadir
+                     : imoabc_nadir_from_worst(res->ideal.length, worst_length, worst_safety);
     for (i = 0; i < n; ++i) {
         boa->res_objs[i] = boa->res_paths[i].obj;
     }
