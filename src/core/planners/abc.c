@@ -1,6 +1,7 @@
 /*
- * abc.c - IMO-ABC (paper Algorithm 1): hybrid initialisation, employed,
- * onlooker and scout stages, the bounded archive and the Hv record.
+ * abc.c - IMO-ABC (paper Algorithm 1): configuration, memory, the hybrid
+ * initialisation, the step protocol and the result; the employed, onlooker
+ * and scout stages are in abc_search.c.
  * Operators are in src/core/operators/; choices the paper leaves open are
  * listed in docs/algorithm.md.
  */
@@ -10,18 +11,15 @@
 
 #include "core/internal.h"
 #include "core/operators/operators.h"
+#include "core/planners/abc_internal.h"
 #include "core/progress.h"
 #include "imoabc/metrics.h"
 
-/* Scratch paths: candidate, crossing child, second child, seed spare. */
-#define WORK_PATHS 4
 /* RRT attempts before initialisation reports NO_PATH. */
 #define RRT_ATTEMPTS 3
 /* Consecutive segmentation failures after which the map is deemed one
  * where segmentation cannot succeed (a goal in a trap): RRT takes over. */
 #define SEG_GIVE_UP 3
-/* Fixed neighbourhood radius of the NV ablation, in cells. */
-#define NV_RADIUS_CELLS 3.0
 
 void imoabc_abc_config_default(imoabc_abc_config_t *cfg)
 {
@@ -78,8 +76,6 @@ imoabc_status_t imoabc_abc_config_check(const imoabc_abc_config_t *cfg)
 
 /* ---- memory ------------------------------------------------------------ */
 
-/* Summaries of each segment of a path, one block per source and work path. */
-#define PATH_SEGS (IMOABC_MAX_PATH_POINTS - 1)
 
 /* Take the planner's arrays, then its front's, from a. */
 static void plan_carve(imoabc_abc_t *pl, const imoabc_abc_config_t *cfg, imoabc_arena_t *a)
@@ -141,51 +137,6 @@ imoabc_status_t imoabc_abc_workspace_size(const imoabc_abc_config_t *cfg, int32_
 
 /* ---- helpers ------------------------------------------------------------ */
 
-static imoabc_ops_t ops_of(imoabc_abc_t *pl)
-{
-    imoabc_ops_t o;
-    imoabc_ops_init(&o, pl->grid, &pl->rng, pl->start, pl->goal, &pl->front.cache);
-    return o;
-}
-
-/* Segment summaries of source i and of work path w. */
-static imoabc_seg_summary_t *pop_sums(const imoabc_abc_t *pl, int32_t i)
-{
-    return pl->sums + (size_t)i * PATH_SEGS;
-}
-
-static imoabc_seg_summary_t *work_sums(const imoabc_abc_t *pl, int32_t w)
-{
-    return pl->sums + (size_t)(pl->cfg.population + w) * PATH_SEGS;
-}
-
-/* A path with its summaries. */
-static void copy_summed(imoabc_path_t *dst, imoabc_seg_summary_t *dst_sums,
-                        const imoabc_path_t *src, const imoabc_seg_summary_t *src_sums)
-{
-    int32_t k;
-
-    imoabc_path_copy(dst, src);
-    for (k = 0; k + 1 < src->count; ++k) {
-        dst_sums[k] = src_sums[k];
-    }
-}
-
-/* Evaluate a new path (its segments traced, through the cache), keep its
- * summaries in sums and offer it to the archive. Operators keep paths
- * feasible, so a collision here would be a bug: it is reported, not hidden. */
-static imoabc_status_t evaluate(imoabc_abc_t *pl, imoabc_path_t *p, imoabc_seg_summary_t *sums)
-{
-    return imoabc_front_evaluate(&pl->front, pl->grid, p, sums);
-}
-
-/* Evaluate a candidate from the summaries its operators kept, and offer it. */
-static imoabc_status_t evaluate_summed(imoabc_abc_t *pl, imoabc_path_t *p,
-                                       const imoabc_seg_summary_t *sums)
-{
-    return imoabc_front_offer_summed(&pl->front, p, sums);
-}
-
 /* Normalised distance to the ideal point (eq. 3.1). */
 static double fitness(const imoabc_abc_t *pl, const imoabc_objectives_t *o)
 {
@@ -224,7 +175,7 @@ static imoabc_status_t make_seg(imoabc_abc_t *pl, imoabc_path_t *out)
     return make_rrt(pl, out);
 }
 
-static imoabc_status_t make_random(imoabc_abc_t *pl, imoabc_path_t *out)
+imoabc_status_t imoabc_abc_make_random(imoabc_abc_t *pl, imoabc_path_t *out)
 {
     imoabc_ops_t o = ops_of(pl);
     imoabc_status_t st = imoabc_op_random(&o, out);
@@ -237,16 +188,13 @@ static imoabc_status_t make_random(imoabc_abc_t *pl, imoabc_path_t *out)
     return st;
 }
 
-/* One new solution by the hybrid strategy: method h_i with probability
- * AT_i / Ps (Step 4 of 3.2 spread over the population), then the
- * path-shortening of Algorithm 1 step 2. */
-static imoabc_status_t make_hybrid(imoabc_abc_t *pl, int32_t use_rrt, imoabc_path_t *out)
+imoabc_status_t imoabc_abc_make_hybrid(imoabc_abc_t *pl, int32_t use_rrt, imoabc_path_t *out)
 {
     imoabc_ops_t o = ops_of(pl);
     imoabc_status_t st;
 
     if (pl->cfg.ablation & IMOABC_ABLATE_NH) {
-        st = make_random(pl, out);
+        st = imoabc_abc_make_random(pl, out);
     } else {
         st = use_rrt ? make_rrt(pl, out) : make_seg(pl, out);
     }
@@ -498,7 +446,7 @@ static imoabc_status_t init_step(imoabc_abc_t *pl)
             st = probe(pl);
         } else {
             int32_t use_rrt = pl->rrt_made < pl->at_rrt || pl->seg_made >= pl->at_seg;
-            st = make_hybrid(pl, use_rrt, p);
+            st = imoabc_abc_make_hybrid(pl, use_rrt, p);
             if (st == IMOABC_OK) {
                 st = place(pl, p);
                 pl->rrt_made += use_rrt;
@@ -522,209 +470,6 @@ static imoabc_status_t init_step(imoabc_abc_t *pl)
     return IMOABC_OK;
 }
 
-/* ---- the search --------------------------------------------------------- */
-
-/* Replace source i by candidate c when c dominates it (steps 7-8). The
- * counter of non-updating iterations is settled once per iteration, in
- * count_stagnation: Lm counts iterations (paper 4.3), not failed trials. */
-static void greedy_select(imoabc_abc_t *pl, int32_t i, const imoabc_path_t *c,
-                          const imoabc_seg_summary_t *c_sums)
-{
-    imoabc_abc_source_t *s = &pl->pop[i];
-
-    if (imoabc_dominates(&c->obj, &s->path.obj)) {
-        copy_summed(&s->path, pop_sums(pl, i), c, c_sums);
-        s->updated = 1;
-    }
-}
-
-/* Step 10: one more non-updating iteration for every source that neither
- * stage improved. */
-static void count_stagnation(imoabc_abc_t *pl)
-{
-    int32_t i;
-
-    for (i = 0; i < pl->cfg.population; ++i) {
-        imoabc_abc_source_t *s = &pl->pop[i];
-        s->trials = s->updated ? 0 : s->trials + 1;
-        s->updated = 0;
-    }
-}
-
-/* Neighbourhood search of steps 6-12 on candidate c (in place), keeping
- * its summaries. */
-static void neighbour(imoabc_abc_t *pl, imoabc_path_t *c, imoabc_seg_summary_t *c_sums)
-{
-    imoabc_ops_t o = ops_of(pl);
-
-    if (pl->cfg.ablation & IMOABC_ABLATE_NV) {
-        (void)imoabc_op_fixed_move(&o, c, c_sums, NV_RADIUS_CELLS * pl->grid->resolution,
-                                   pl->cfg.vns_tries);
-    } else {
-        /* eq. 3.3 with Ic counted from 1 to Imax. */
-        double kl = pl->cfg.k_min + (pl->cfg.k_max - pl->cfg.k_min) *
-                                        (double)(pl->progress.iteration + 1) /
-                                        (double)pl->cfg.max_iterations;
-        (void)imoabc_op_vns(&o, c, c_sums, kl, pl->cfg.vns_tries, pl->cfg.shorten_prob);
-    }
-}
-
-static imoabc_status_t employed_stage(imoabc_abc_t *pl)
-{
-    imoabc_ops_t o = ops_of(pl);
-    int32_t i, n = pl->cfg.population;
-
-    for (i = 0; i < n; ++i) {
-        imoabc_path_t *c = &pl->work[0];
-        imoabc_seg_summary_t *cs = work_sums(pl, 0);
-        int32_t j = (i + 1) % n;
-        imoabc_status_t st;
-        /* Path-crossing with the adjacent source, then the local search. */
-        if (!imoabc_op_cross(&o, &pl->pop[i].path, pop_sums(pl, i), &pl->pop[j].path,
-                             pop_sums(pl, j), c, cs)) {
-            copy_summed(c, cs, &pl->pop[i].path, pop_sums(pl, i));
-        }
-        neighbour(pl, c, cs);
-        st = evaluate_summed(pl, c, cs);
-        if (st != IMOABC_OK) {
-            return st;
-        }
-        greedy_select(pl, i, c, cs);
-    }
-    return IMOABC_OK;
-}
-
-static imoabc_status_t onlooker_stage(imoabc_abc_t *pl)
-{
-    int32_t i, n = pl->cfg.population;
-
-    for (i = 0; i < n; ++i) {
-        imoabc_path_t *c = &pl->work[0];
-        imoabc_seg_summary_t *cs = work_sums(pl, 0);
-        imoabc_status_t st;
-        int32_t k = (int32_t)imoabc_rng_below(&pl->rng, (uint32_t)(n - 1));
-        k = k >= i ? k + 1 : k; /* a solution other than i */
-        if (imoabc_dominates(&pl->pop[k].path.obj, &pl->pop[i].path.obj)) {
-            /* Step 16: the better of i and k becomes the current solution i. */
-            copy_summed(&pl->pop[i].path, pop_sums(pl, i), &pl->pop[k].path, pop_sums(pl, k));
-            pl->pop[i].updated = 1;
-        }
-        copy_summed(c, cs, &pl->pop[i].path, pop_sums(pl, i));
-        neighbour(pl, c, cs);
-        st = evaluate_summed(pl, c, cs);
-        if (st != IMOABC_OK) {
-            return st;
-        }
-        greedy_select(pl, i, c, cs);
-    }
-    return IMOABC_OK;
-}
-
-/* Global search (3.6, eq. 3.4): cross the archive's longest and least safe
- * members both ways, offer both children, and keep the better by dominance
- * in out, with its summaries in out_sums. *crossed is 0 when the archive
- * has no two extremes or they cannot be crossed. A child that does not
- * evaluate is a bug, reported as evaluate's status. */
-static imoabc_status_t cross_extremes(imoabc_abc_t *pl, imoabc_path_t *out,
-                                      imoabc_seg_summary_t *out_sums, int32_t *crossed)
-{
-    imoabc_ops_t o = ops_of(pl);
-    imoabc_path_t *c2 = &pl->work[2];
-    imoabc_seg_summary_t *c2_sums = work_sums(pl, 2);
-    imoabc_status_t st = IMOABC_OK;
-    int32_t lm, sm, ok1, ok2;
-
-    const imoabc_archive_t *ar = &pl->front.archive;
-
-    *crossed = 0;
-    if (ar->count < 2 || imoabc_archive_extremes(ar, &lm, &sm) != IMOABC_OK || lm == sm) {
-        return IMOABC_OK;
-    }
-    ok1 = imoabc_op_cross(&o, &ar->slots[lm], NULL, &ar->slots[sm], NULL, out, NULL);
-    ok2 = imoabc_op_cross(&o, &ar->slots[sm], NULL, &ar->slots[lm], NULL, c2, NULL);
-    /* Both children are offered, as every evaluated candidate is: the one
-     * not kept may still be non-dominated. (Crossing read the archive's
-     * members; it is only changed after both children exist.) */
-    if (ok1) {
-        st = evaluate(pl, out, out_sums);
-    }
-    if (ok2 && st == IMOABC_OK) {
-        st = evaluate(pl, c2, c2_sums);
-    }
-    if (st != IMOABC_OK) {
-        return st;
-    }
-    if (ok2 && (!ok1 || imoabc_dominates(&c2->obj, &out->obj) ||
-                (!imoabc_dominates(&out->obj, &c2->obj) && imoabc_rng_uniform(&pl->rng) < 0.5))) {
-        copy_summed(out, out_sums, c2, c2_sums);
-    }
-    *crossed = ok1 || ok2;
-    return IMOABC_OK;
-}
-
-static imoabc_status_t scout_stage(imoabc_abc_t *pl)
-{
-    int32_t i, n = pl->cfg.population;
-
-    for (i = 0; i < n; ++i) {
-        imoabc_path_t *c = &pl->work[1];
-        imoabc_seg_summary_t *cs = work_sums(pl, 1);
-        imoabc_status_t st = IMOABC_OK;
-        int32_t crossed = 0;
-        if (pl->pop[i].trials < pl->cfg.limit) {
-            continue;
-        }
-        if (pl->cfg.ablation & IMOABC_ABLATE_NG) {
-            st = make_random(pl, c);
-        } else {
-            if (imoabc_rng_uniform(&pl->rng) >= 0.5) {
-                st = cross_extremes(pl, c, cs, &crossed);
-            }
-            if (st == IMOABC_OK && !crossed) {
-                /* Hybrid initialisation, each method with its eq. 3.2 share. */
-                int32_t use_rrt = imoabc_rng_uniform(&pl->rng) *
-                                      (double)(pl->at_rrt + pl->at_seg) <
-                                  (double)pl->at_rrt;
-                st = make_hybrid(pl, use_rrt || (pl->cfg.ablation & IMOABC_ABLATE_NH), c);
-            }
-        }
-        if (st == IMOABC_ERR_NO_PATH) {
-            pl->pop[i].trials = 0; /* keep the old source; try again later */
-            continue;
-        }
-        if (st != IMOABC_OK) {
-            return st;
-        }
-        pl->pop[i].trials = 0;
-        if (crossed) {
-            /* Evaluated, counted and offered when it was made. */
-            copy_summed(&pl->pop[i].path, pop_sums(pl, i), c, cs);
-        } else {
-            imoabc_path_copy(&pl->pop[i].path, c);
-            st = evaluate(pl, &pl->pop[i].path, pop_sums(pl, i));
-        }
-        if (st != IMOABC_OK) {
-            return st;
-        }
-    }
-    return IMOABC_OK;
-}
-
-/* One search iteration: Algorithm 1's employed, onlooker and scout stages. */
-static imoabc_status_t iterate(imoabc_abc_t *pl)
-{
-    imoabc_status_t st = employed_stage(pl);
-
-    if (st == IMOABC_OK) {
-        st = onlooker_stage(pl);
-    }
-    if (st == IMOABC_OK) {
-        count_stagnation(pl);
-        st = scout_stage(pl);
-    }
-    return st;
-}
-
 imoabc_status_t imoabc_abc_step(imoabc_abc_t *pl)
 {
     imoabc_status_t st;
@@ -743,7 +488,7 @@ imoabc_status_t imoabc_abc_step(imoabc_abc_t *pl)
     if (pl->progress.phase == IMOABC_PHASE_INIT) {
         return imoabc_steps_init_done(&pl->progress, init_step(pl));
     }
-    return imoabc_steps_iteration_done(&pl->progress, iterate(pl), &pl->front,
+    return imoabc_steps_iteration_done(&pl->progress, imoabc_abc_iterate(pl), &pl->front,
                                        pl->cfg.max_iterations);
 }
 

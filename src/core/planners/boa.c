@@ -21,12 +21,6 @@
 
 #define BOA_INF INT64_MAX
 
-/* Default capacities (documented in boa.h). */
-#define BOA_DEFAULT_NODES 2097152
-#define BOA_DEFAULT_OPEN 2097152
-#define BOA_DEFAULT_SOLUTIONS 4096
-#define BOA_DEFAULT_EXPANSIONS 4096
-
 /* Cells filled per expansion of the step budget in the PREPARE phase. */
 #define BOA_FILL_PER_UNIT 16
 
@@ -41,40 +35,6 @@ static const int32_t k_dy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 static int32_t is_finite(double v)
 {
     return v == v && v < 1e300 && v > -1e300;
-}
-
-void imoabc_boa_config_default(imoabc_boa_config_t *cfg)
-{
-    if (cfg == NULL) {
-        return;
-    }
-    cfg->max_nodes = BOA_DEFAULT_NODES;
-    cfg->max_open = BOA_DEFAULT_OPEN;
-    cfg->max_solutions = BOA_DEFAULT_SOLUTIONS;
-    cfg->expansions_per_step = BOA_DEFAULT_EXPANSIONS;
-    cfg->cost_heuristic = IMOABC_BOA_H_DIJKSTRA;
-    cfg->has_nadir = 0;
-    cfg->nadir.length = 0.0;
-    cfg->nadir.safety = 0.0;
-}
-
-imoabc_status_t imoabc_boa_config_check(const imoabc_boa_config_t *cfg)
-{
-    if (cfg == NULL) {
-        return IMOABC_ERR_INVAL;
-    }
-    if (cfg->max_nodes < 1 || cfg->max_open < 1 || cfg->max_solutions < 1 ||
-        cfg->expansions_per_step < 1) {
-        return IMOABC_ERR_INVAL;
-    }
-    if (cfg->cost_heuristic != IMOABC_BOA_H_DIJKSTRA && cfg->cost_heuristic != IMOABC_BOA_H_ZERO) {
-        return IMOABC_ERR_INVAL;
-    }
-    if (cfg->has_nadir && !(is_finite(cfg->nadir.length) && cfg->nadir.length > 0.0 &&
-                            is_finite(cfg->nadir.safety) && cfg->nadir.safety > 0.0)) {
-        return IMOABC_ERR_INVAL;
-    }
-    return IMOABC_OK;
 }
 
 /* Take the search's arrays for a grid of cells cells from a. */
