@@ -22,7 +22,7 @@ int main(void)
     unsigned char *mem;
     int32_t i;
 
-    imoabc_abc_config_default(&cfg);            /* the paper's Ps 100, Lm 15, 100 iterations */
+    imoabc_abc_config_default(&cfg);         /* the paper's Ps 100, Lm 15, 100 iterations */
     if (imoabc_abc_workspace_size(&cfg, 30, 20, &bytes) != IMOABC_OK) {
         return 1;
     }
