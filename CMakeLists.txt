@@ -160,21 +160,9 @@ set_target_properties(boa-calibrate PROPERTIES
 # imoabc-bench: mk/bench.mk, the paper's experiments, with the statistics and
 # table writers of src/bench (also linked by tests/test_bench.c).
 file(GLOB IMOABC_BENCH_SRC CONFIGURE_DEPENDS src/bench/*.c)
-if(IMOABC_BENCH_SRC)
-  add_library(imoabc_bench OBJECT ${IMOABC_BENCH_SRC})
-endif()
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/apps/imoabc-bench.c" AND TARGET imoabc_bench)
-  add_executable(imoabc-bench apps/imoabc-bench.c)
-  target_link_libraries(imoabc-bench PRIVATE imoabc_bench imoabc_render imoabc)
-  # The baselines are compiled in once their header and source have landed.
-  foreach(baseline nsga2 mopso)
-    if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/include/imoabc/${baseline}.h"
-       AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/core/${baseline}.c")
-      string(TOUPPER ${baseline} upper)
-      target_compile_definitions(imoabc-bench PRIVATE IMOABC_BENCH_HAVE_${upper})
-    endif()
-  endforeach()
-endif()
+add_library(imoabc_bench OBJECT ${IMOABC_BENCH_SRC})
+add_executable(imoabc-bench apps/imoabc-bench.c)
+target_link_libraries(imoabc-bench PRIVATE imoabc_bench imoabc_render imoabc)
 
 # ---- tests (tests/test_*.c, bench-lcm) and fuzz corpus replays ----
 enable_testing()

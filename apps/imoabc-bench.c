@@ -26,10 +26,6 @@
  * mapping, so the tables depend only on the seeds, never on scheduling
  * (running times excepted).
  *
- * NSGA-II and MO-PSO are compiled in when their headers exist
- * (IMOABC_BENCH_HAVE_NSGA2 / IMOABC_BENCH_HAVE_MOPSO, set by mk/bench.mk);
- * without them compare and convergence report IMO-ABC alone.
- *
  * A program, not the library: it allocates, forks and writes files.
  * Exit codes: 0 ok, 2 usage, 3 map unreadable or malformed, 4 a run failed,
  * 5 an output file could not be written.
@@ -57,13 +53,9 @@
 #include "imoabc/boa.h"
 #include "imoabc/imoabc.h"
 #include "imoabc/mapio.h"
-#include "imoabc/render.h"
-#ifdef IMOABC_BENCH_HAVE_NSGA2
-#include "imoabc/nsga2.h"
-#endif
-#ifdef IMOABC_BENCH_HAVE_MOPSO
 #include "imoabc/mopso.h"
-#endif
+#include "imoabc/nsga2.h"
+#include "imoabc/render.h"
 
 enum { EXIT_USAGE = 2, EXIT_MAP = 3, EXIT_RUN = 4, EXIT_OUTPUT = 5 };
 
@@ -86,21 +78,6 @@ typedef enum {
 
 static const char *const algo_name[ALG_COUNT] = {"IMO-ABC",    "IMO-ABC-NH", "IMO-ABC-NV",
                                                  "IMO-ABC-NG", "NSGA-II",    "MO-PSO"};
-
-static int algo_available(algo_t a)
-{
-#ifndef IMOABC_BENCH_HAVE_NSGA2
-    if (a == ALG_NSGA2) {
-        return 0;
-    }
-#endif
-#ifndef IMOABC_BENCH_HAVE_MOPSO
-    if (a == ALG_MOPSO) {
-        return 0;
-    }
-#endif
-    return a >= 0 && a < ALG_COUNT;
-}
 
 typedef struct {
     const char *path;
@@ -348,21 +325,17 @@ static imoabc_status_t run_imoabc(const map_t *m, const job_t *j, record_t *rec,
         return record_result(m, &r_, rec);                                                   \
     } while (0)
 
-#ifdef IMOABC_BENCH_HAVE_NSGA2
 static imoabc_status_t run_nsga2(const map_t *m, const job_t *j, record_t *rec, void **work,
                                  size_t *work_len)
 {
     RUN_BASELINE(imoabc_nsga2, imoabc_nsga2_t, imoabc_nsga2_config_t);
 }
-#endif
 
-#ifdef IMOABC_BENCH_HAVE_MOPSO
 static imoabc_status_t run_mopso(const map_t *m, const job_t *j, record_t *rec, void **work,
                                  size_t *work_len)
 {
     RUN_BASELINE(imoabc_mopso, imoabc_mopso_t, imoabc_mopso_config_t);
 }
-#endif
 
 static imoabc_status_t run_job(const bench_t *b, const job_t *j, record_t *rec, void **work,
                                size_t *work_len)
@@ -375,14 +348,10 @@ static imoabc_status_t run_job(const bench_t *b, const job_t *j, record_t *rec, 
     case ALG_NV:
     case ALG_NG:
         return run_imoabc(m, j, rec, work, work_len);
-#ifdef IMOABC_BENCH_HAVE_NSGA2
     case ALG_NSGA2:
         return run_nsga2(m, j, rec, work, work_len);
-#endif
-#ifdef IMOABC_BENCH_HAVE_MOPSO
     case ALG_MOPSO:
         return run_mopso(m, j, rec, work, work_len);
-#endif
     default:
         return IMOABC_ERR_INVAL;
     }
@@ -726,15 +695,10 @@ static int study_ablation(const bench_t *b)
 
 static int n_compared(algo_t *algs)
 {
-    int n = 0;
-    algs[n++] = ALG_IMOABC;
-    if (algo_available(ALG_NSGA2)) {
-        algs[n++] = ALG_NSGA2;
-    }
-    if (algo_available(ALG_MOPSO)) {
-        algs[n++] = ALG_MOPSO;
-    }
-    return n;
+    algs[0] = ALG_IMOABC;
+    algs[1] = ALG_NSGA2;
+    algs[2] = ALG_MOPSO;
+    return 3;
 }
 
 /* Mean SC(A, B) over runs paired by index (run r of A against run r of B). */
@@ -831,17 +795,13 @@ static int compare_tables(const bench_t *b, const job_t *jobs, const record_t *r
     }
 
     /* Set coverage (Table 10): IMO-ABC against each baseline, both ways. */
-    imoabc_table_init(&t, 1 + 2 * (nalgs - 1 > 0 ? nalgs - 1 : 1));
+    imoabc_table_init(&t, 1 + 2 * (nalgs - 1));
     imoabc_table_head(&t, 0, "Map", IMOABC_ALIGN_LEFT);
     for (a = 1; a < nalgs; ++a) {
         snprintf(cell, sizeof cell, "SC(IMO-ABC, %s)", algo_name[algs[a]]);
         imoabc_table_head(&t, 2 * a - 1, cell, IMOABC_ALIGN_RIGHT);
         snprintf(cell, sizeof cell, "SC(%s, IMO-ABC)", algo_name[algs[a]]);
         imoabc_table_head(&t, 2 * a, cell, IMOABC_ALIGN_RIGHT);
-    }
-    if (nalgs == 1) {
-        imoabc_table_head(&t, 1, "no baseline built", IMOABC_ALIGN_LEFT);
-        imoabc_table_head(&t, 2, "", IMOABC_ALIGN_LEFT);
     }
     {
         double sum[2 * ALG_COUNT];
@@ -926,10 +886,6 @@ static int study_compare(const bench_t *b)
     int64_t budget[MAX_MAPS];
     int rc;
 
-    if (nalgs == 1) {
-        fprintf(stderr, "imoabc-bench: compare: NSGA-II and MO-PSO are not built in "
-                        "(include/imoabc/nsga2.h, mopso.h); IMO-ABC alone\n");
-    }
     if (jobs == NULL || run_all(b, jobs, njobs, &recs, "compare, equal iterations") != 0) {
         free(jobs);
         return EXIT_RUN;
@@ -950,7 +906,7 @@ static int study_compare(const bench_t *b)
         int32_t n = collect(jobs, recs, njobs, ALG_IMOABC, m, F_EVALS, x);
         budget[m] = (int64_t)llround(mean_of(x, n));
     }
-    if (rc == 0 && nalgs > 1) {
+    if (rc == 0) {
         job_t *j2 = malloc((size_t)njobs * sizeof *j2);
         if (j2 == NULL) {
             rc = EXIT_RUN;

@@ -78,7 +78,7 @@ function(imoabc_test_extras name)
   elseif(name STREQUAL "test_collision")
     # mk/sim.mk
     target_link_libraries(${name} PRIVATE imoabc_collision)
-  elseif(name STREQUAL "test_bench" AND TARGET imoabc_bench)
+  elseif(name STREQUAL "test_bench")
     # mk/bench.mk
     target_link_libraries(${name} PRIVATE imoabc_bench)
   elseif(name STREQUAL "test_plan_cli")

@@ -11,13 +11,6 @@ BENCH_OBJ     = $(patsubst %.c,$(BUILD)/%.o,$(BENCH_SRC))
 BENCH_APP     = $(BUILD)/bin/imoabc-bench
 BENCH_APP_OBJ = $(BUILD)/apps/imoabc-bench.o
 
-# The baselines are compiled in once their header and source have landed.
-BENCH_DEFS = $(if $(word 2,$(wildcard include/imoabc/nsga2.h src/core/nsga2.c)),-DIMOABC_BENCH_HAVE_NSGA2) \
-             $(if $(word 2,$(wildcard include/imoabc/mopso.h src/core/mopso.c)),-DIMOABC_BENCH_HAVE_MOPSO)
-$(BENCH_APP_OBJ): CPPFLAGS += $(BENCH_DEFS)
-# Rebuilt when a baseline lands, so the defines above take effect.
-$(BENCH_APP_OBJ): $(wildcard include/imoabc/nsga2.h include/imoabc/mopso.h src/core/nsga2.c src/core/mopso.c)
-
 $(BENCH_APP): $(BENCH_APP_OBJ) $(BENCH_OBJ) $$(RENDER_LIB) $(LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(LDFLAGS) $(BENCH_APP_OBJ) $(BENCH_OBJ) $(RENDER_LIB) $(LIB) $(RENDER_LIBS) -lm -o $@
