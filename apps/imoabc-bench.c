@@ -223,31 +223,142 @@ static int ensure(void **buf, size_t *len, size_t n)
     return 0;
 }
 
-static imoabc_status_t run_imoabc(const map_t *m, const job_t *j, record_t *rec, void **work,
-                                  size_t *work_len)
+/* One worker runs one job at a time: one state of whichever algorithm.
+ * Large, so static (one per worker process). */
+typedef union {
+    imoabc_t abc;
+    imoabc_nsga2_t nsga2;
+    imoabc_mopso_t mopso;
+} state_t;
+
+typedef union {
+    imoabc_config_t abc;
+    imoabc_nsga2_config_t nsga2;
+    imoabc_mopso_config_t mopso;
+} config_t;
+
+/* Which of the unions' members algorithm a uses. */
+typedef enum { KIND_ABC, KIND_NSGA2, KIND_MOPSO } kind_t;
+
+static kind_t kind_of(algo_t a)
 {
-    static imoabc_t pl; /* large; one per worker process */
-    imoabc_config_t cfg;
+    return a == ALG_NSGA2 ? KIND_NSGA2 : a == ALG_MOPSO ? KIND_MOPSO : KIND_ABC;
+}
+
+/* The configuration of job j on map m; the step cap (one step per initial
+ * solution, then one per iteration) into *cap. */
+static void configure(kind_t k, const map_t *m, const job_t *j, config_t *c, int32_t *cap)
+{
+    switch (k) {
+    case KIND_ABC:
+        imoabc_config_default(&c->abc);
+        c->abc.population = j->population;
+        c->abc.limit = j->limit;
+        c->abc.k_min = j->k_min;
+        c->abc.k_max = j->k_max;
+        c->abc.max_iterations = j->iterations;
+        c->abc.seed = j->seed;
+        c->abc.ablation = j->algo == ALG_NH   ? IMOABC_ABLATE_NH
+                          : j->algo == ALG_NV ? IMOABC_ABLATE_NV
+                          : j->algo == ALG_NG ? IMOABC_ABLATE_NG
+                                              : 0u;
+        c->abc.has_nadir = 1;
+        c->abc.nadir = m->nadir;
+        *cap = c->abc.population + c->abc.max_iterations + 2;
+        break;
+    case KIND_NSGA2:
+        imoabc_nsga2_config_default(&c->nsga2);
+        c->nsga2.seed = j->seed;
+        c->nsga2.max_iterations = j->iterations;
+        c->nsga2.has_nadir = 1;
+        c->nsga2.nadir = m->nadir;
+        *cap = c->nsga2.population + c->nsga2.max_iterations + 2;
+        break;
+    case KIND_MOPSO:
+        imoabc_mopso_config_default(&c->mopso);
+        c->mopso.seed = j->seed;
+        c->mopso.max_iterations = j->iterations;
+        c->mopso.has_nadir = 1;
+        c->mopso.nadir = m->nadir;
+        *cap = c->mopso.population + c->mopso.max_iterations + 2;
+        break;
+    }
+}
+
+static size_t state_size(kind_t k, const config_t *c)
+{
+    switch (k) {
+    case KIND_NSGA2:
+        return imoabc_nsga2_size(&c->nsga2);
+    case KIND_MOPSO:
+        return imoabc_mopso_size(&c->mopso);
+    default:
+        return imoabc_planner_size(&c->abc);
+    }
+}
+
+static imoabc_status_t state_init(kind_t k, state_t *s, const config_t *c, const map_t *m,
+                                  void *buf, size_t n)
+{
+    const imoabc_grid_t *g = &m->grid;
+    imoabc_point_t start = m->info.start, goal = m->info.goal;
+
+    switch (k) {
+    case KIND_NSGA2:
+        return imoabc_nsga2_init(&s->nsga2, &c->nsga2, g, start, goal, buf, n);
+    case KIND_MOPSO:
+        return imoabc_mopso_init(&s->mopso, &c->mopso, g, start, goal, buf, n);
+    default:
+        return imoabc_planner_init(&s->abc, &c->abc, g, start, goal, buf, n);
+    }
+}
+
+static imoabc_status_t state_step(kind_t k, state_t *s)
+{
+    switch (k) {
+    case KIND_NSGA2:
+        return imoabc_nsga2_step(&s->nsga2);
+    case KIND_MOPSO:
+        return imoabc_mopso_step(&s->mopso);
+    default:
+        return imoabc_planner_step(&s->abc);
+    }
+}
+
+static imoabc_status_t state_result(kind_t k, state_t *s, imoabc_result_t *res)
+{
+    switch (k) {
+    case KIND_NSGA2:
+        return imoabc_nsga2_result(&s->nsga2, res);
+    case KIND_MOPSO:
+        return imoabc_mopso_result(&s->mopso, res);
+    default:
+        return imoabc_planner_result(&s->abc, res);
+    }
+}
+
+/* Every algorithm is driven alike: init, then steps until the planner is
+ * done (or the step cap). With an evaluation budget the run stops at the
+ * first step that reaches it; the caller sets the iteration cap to where
+ * the budget is expected to run out, since schedules (MO-PSO's inertia and
+ * mutation) are paced by the cap. */
+static imoabc_status_t run_planner(const map_t *m, const job_t *j, record_t *rec, void **work,
+                                   size_t *work_len)
+{
+    static state_t s;
+    config_t c;
     imoabc_result_t res;
     imoabc_status_t st;
+    kind_t k = kind_of(j->algo);
     size_t n;
-    int32_t guard;
+    int32_t guard, cap = 0;
     double t0;
 
-    imoabc_config_default(&cfg);
-    cfg.population = j->population;
-    cfg.limit = j->limit;
-    cfg.k_min = j->k_min;
-    cfg.k_max = j->k_max;
-    cfg.max_iterations = j->iterations;
-    cfg.seed = j->seed;
-    cfg.ablation = j->algo == ALG_NH   ? IMOABC_ABLATE_NH
-                   : j->algo == ALG_NV ? IMOABC_ABLATE_NV
-                   : j->algo == ALG_NG ? IMOABC_ABLATE_NG
-                                       : 0u;
-    cfg.has_nadir = 1;
-    cfg.nadir = m->nadir;
-    n = imoabc_planner_size(&cfg);
+    if (j->algo < 0 || j->algo >= ALG_COUNT) {
+        return IMOABC_ERR_INVAL;
+    }
+    configure(k, m, j, &c, &cap);
+    n = state_size(k, &c);
     if (n == 0) {
         return IMOABC_ERR_INVAL;
     }
@@ -255,106 +366,28 @@ static imoabc_status_t run_imoabc(const map_t *m, const job_t *j, record_t *rec,
         return IMOABC_ERR_NOMEM;
     }
     t0 = now_s();
-    st = imoabc_planner_init(&pl, &cfg, &m->grid, m->info.start, m->info.goal, *work, n);
-    /* One step per initial solution, then one per iteration. */
-    for (guard = 0; st == IMOABC_OK && guard < cfg.population + cfg.max_iterations + 2;
-         ++guard) {
-        st = imoabc_planner_step(&pl);
+    st = state_init(k, &s, &c, m, *work, n);
+    for (guard = 0; st == IMOABC_OK && guard < cap; ++guard) {
+        st = state_step(k, &s);
+        if (st == IMOABC_OK && j->eval_budget > 0) {
+            imoabc_status_t q = state_result(k, &s, &res);
+            if (q != IMOABC_OK) {
+                return q;
+            }
+            if (res.evaluations >= j->eval_budget) {
+                break;
+            }
+        }
     }
     rec->time_s = now_s() - t0;
     if (st != IMOABC_ERR_DONE && st != IMOABC_OK) {
         return st;
     }
-    st = imoabc_planner_result(&pl, &res);
+    st = state_result(k, &s, &res);
     if (st != IMOABC_OK) {
         return st;
     }
     return record_result(m, &res, rec);
-}
-
-/* The baselines share the planner's API shape: config_default, size, init,
- * step (OK while work remains), result into an imoabc_result_t. One macro
- * body serves both, so they are driven exactly alike. With an evaluation
- * budget the run stops at the first step that reaches it; the caller sets
- * the iteration cap to where the budget is expected to run out, since
- * schedules (MO-PSO's inertia and mutation) are paced by the cap. */
-#define RUN_BASELINE(PFX, TYPE, CFGTYPE)                                                     \
-    do {                                                                                     \
-        static TYPE s_;                                                                      \
-        CFGTYPE c_;                                                                          \
-        imoabc_result_t r_;                                                                  \
-        imoabc_status_t st_;                                                                 \
-        size_t n_;                                                                           \
-        int32_t g_, cap_;                                                                    \
-        double t0_;                                                                          \
-        PFX##_config_default(&c_);                                                           \
-        c_.seed = j->seed;                                                                   \
-        c_.max_iterations = j->iterations;                                                   \
-        c_.has_nadir = 1;                                                                    \
-        c_.nadir = m->nadir;                                                                 \
-        n_ = PFX##_size(&c_);                                                                \
-        if (n_ == 0) {                                                                       \
-            return IMOABC_ERR_INVAL;                                                         \
-        }                                                                                    \
-        if (ensure(work, work_len, n_) != 0) {                                               \
-            return IMOABC_ERR_NOMEM;                                                         \
-        }                                                                                    \
-        cap_ = c_.population + c_.max_iterations + 2;                                        \
-        t0_ = now_s();                                                                       \
-        st_ = PFX##_init(&s_, &c_, &m->grid, m->info.start, m->info.goal, *work, n_);        \
-        for (g_ = 0; st_ == IMOABC_OK && g_ < cap_; ++g_) {                                  \
-            st_ = PFX##_step(&s_);                                                           \
-            if (st_ == IMOABC_OK && j->eval_budget > 0) {                                    \
-                imoabc_status_t q_ = PFX##_result(&s_, &r_);                                 \
-                if (q_ != IMOABC_OK) {                                                       \
-                    return q_;                                                               \
-                }                                                                            \
-                if (r_.evaluations >= j->eval_budget) {                                      \
-                    break;                                                                   \
-                }                                                                            \
-            }                                                                                \
-        }                                                                                    \
-        rec->time_s = now_s() - t0_;                                                         \
-        if (st_ != IMOABC_ERR_DONE && st_ != IMOABC_OK) {                                    \
-            return st_;                                                                      \
-        }                                                                                    \
-        st_ = PFX##_result(&s_, &r_);                                                        \
-        if (st_ != IMOABC_OK) {                                                              \
-            return st_;                                                                      \
-        }                                                                                    \
-        return record_result(m, &r_, rec);                                                   \
-    } while (0)
-
-static imoabc_status_t run_nsga2(const map_t *m, const job_t *j, record_t *rec, void **work,
-                                 size_t *work_len)
-{
-    RUN_BASELINE(imoabc_nsga2, imoabc_nsga2_t, imoabc_nsga2_config_t);
-}
-
-static imoabc_status_t run_mopso(const map_t *m, const job_t *j, record_t *rec, void **work,
-                                 size_t *work_len)
-{
-    RUN_BASELINE(imoabc_mopso, imoabc_mopso_t, imoabc_mopso_config_t);
-}
-
-static imoabc_status_t run_job(const bench_t *b, const job_t *j, record_t *rec, void **work,
-                               size_t *work_len)
-{
-    const map_t *m = &b->maps[j->map];
-
-    switch (j->algo) {
-    case ALG_IMOABC:
-    case ALG_NH:
-    case ALG_NV:
-    case ALG_NG:
-        return run_imoabc(m, j, rec, work, work_len);
-    case ALG_NSGA2:
-        return run_nsga2(m, j, rec, work, work_len);
-    case ALG_MOPSO:
-        return run_mopso(m, j, rec, work, work_len);
-    default:
-        return IMOABC_ERR_INVAL;
-    }
 }
 
 static void worker(const bench_t *b, const job_t *jobs, int32_t njobs, record_t *recs,
@@ -367,7 +400,7 @@ static void worker(const bench_t *b, const job_t *jobs, int32_t njobs, record_t 
     for (i = w; i < njobs; i += nw) {
         imoabc_status_t st;
         memset(&recs[i], 0, sizeof recs[i]);
-        st = run_job(b, &jobs[i], &recs[i], &work, &work_len);
+        st = run_planner(&b->maps[jobs[i].map], &jobs[i], &recs[i], &work, &work_len);
         recs[i].status = (int32_t)st;
         recs[i].done = 1;
     }
