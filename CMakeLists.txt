@@ -161,7 +161,9 @@ set_target_properties(boa-calibrate PROPERTIES
 # table writers of src/bench (also linked by tests/test_bench.c).
 file(GLOB IMOABC_BENCH_SRC CONFIGURE_DEPENDS src/bench/*.c)
 add_library(imoabc_bench OBJECT ${IMOABC_BENCH_SRC})
-add_executable(imoabc-bench apps/imoabc-bench.c)
+# The program: apps/bench/main.c and one file per study.
+file(GLOB IMOABC_BENCH_APP_SRC CONFIGURE_DEPENDS apps/bench/*.c)
+add_executable(imoabc-bench ${IMOABC_BENCH_APP_SRC})
 target_link_libraries(imoabc-bench PRIVATE imoabc_bench imoabc_render imoabc)
 
 # ---- tests (tests/test_*.c, bench-lcm) and fuzz corpus replays ----

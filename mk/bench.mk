@@ -9,7 +9,9 @@
 BENCH_SRC     = $(wildcard src/bench/*.c)
 BENCH_OBJ     = $(patsubst %.c,$(BUILD)/%.o,$(BENCH_SRC))
 BENCH_APP     = $(BUILD)/bin/imoabc-bench
-BENCH_APP_OBJ = $(BUILD)/apps/imoabc-bench.o
+# The program: apps/bench/main.c and one file per study (apps/bench/*.c).
+BENCH_APP_SRC = $(wildcard apps/bench/*.c)
+BENCH_APP_OBJ = $(patsubst %.c,$(BUILD)/%.o,$(BENCH_APP_SRC))
 
 $(BENCH_APP): $(BENCH_APP_OBJ) $(BENCH_OBJ) $$(RENDER_LIB) $(LIB)
 	@mkdir -p $(dir $@)

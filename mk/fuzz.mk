@@ -67,7 +67,8 @@ fuzz: fuzz-build
 	fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_TIME) $(FUZZ_NAMES)
 
 # ---- static analysis ----
-LINT_SRC = $(sort $(wildcard src/*/*.c) $(wildcard apps/*.c) $(wildcard tools/*.c) \
+LINT_SRC = $(sort $(wildcard src/*/*.c) $(wildcard apps/*.c) $(wildcard apps/bench/*.c) \
+             $(wildcard tools/*.c) \
              $(wildcard fuzz/*.c) $(wildcard tests/support/*.c) tests/test_badinput.c \
              $(wildcard tests/lcm/load_*.c))
 .PHONY: lint cppcheck clang-tidy core-rules
