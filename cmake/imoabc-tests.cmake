@@ -79,8 +79,11 @@ function(imoabc_test_extras name)
     # mk/sim.mk
     target_link_libraries(${name} PRIVATE imoabc_collision)
   elseif(name STREQUAL "test_bench")
-    # mk/bench.mk
+    # mk/bench.mk: also runs imoabc-bench (exit codes, one worker against two).
     target_link_libraries(${name} PRIVATE imoabc_bench)
+    add_dependencies(${name} imoabc-bench)
+    target_compile_definitions(${name} PRIVATE
+      "IMOABC_BENCH_BIN=\"$<TARGET_FILE:imoabc-bench>\"")
   elseif(name STREQUAL "test_plan_cli")
     # mk/plan.mk: runs imoabc-plan as a user would.
     add_dependencies(${name} imoabc-plan)
