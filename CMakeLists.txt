@@ -129,22 +129,25 @@ if(IMOABC_JAVA_FOUND)
 endif()
 
 # ---- programs (bin/ unless the Makefile puts them elsewhere) ----
+# apps/cli.c: the option table every program parses its command line with.
+add_library(imoabc_cli OBJECT apps/cli.c)
+
 # imoabc-plan: mk/plan.mk
 add_executable(imoabc-plan apps/imoabc-plan.c)
-target_link_libraries(imoabc-plan PRIVATE imoabc_render imoabc)
+target_link_libraries(imoabc-plan PRIVATE imoabc_cli imoabc_render imoabc)
 
 # imoabc-render: mk/render.mk (maps, CSV files and LCM logs)
 add_executable(imoabc-render apps/imoabc-render.c)
-target_link_libraries(imoabc-render PRIVATE imoabc_render imoabc_lcm imoabc)
+target_link_libraries(imoabc-render PRIVATE imoabc_cli imoabc_render imoabc_lcm imoabc)
 
 # imoabc-plannerd: mk/lcm.mk
 add_executable(imoabc-plannerd apps/imoabc-plannerd.c)
-target_link_libraries(imoabc-plannerd PRIVATE imoabc_lcm imoabc)
+target_link_libraries(imoabc-plannerd PRIVATE imoabc_cli imoabc_lcm imoabc)
 
 # imoabc-sim and imoabc-goal: mk/sim.mk
 foreach(prog imoabc-sim imoabc-goal)
   add_executable(${prog} apps/${prog}.c)
-  target_link_libraries(${prog} PRIVATE imoabc_collision imoabc_lcm imoabc)
+  target_link_libraries(${prog} PRIVATE imoabc_cli imoabc_collision imoabc_lcm imoabc)
 endforeach()
 
 # bench-core: mk/plan.mk

@@ -72,9 +72,9 @@ PLANNERD     = $(BUILD)/bin/imoabc-plannerd
 PLANNERD_OBJ = $(BUILD)/apps/imoabc-plannerd.o
 $(PLANNERD_OBJ): CPPFLAGS += $(LCM_CPPFLAGS)
 $(PLANNERD_OBJ): | $(LCM_GEN_STAMP)
-$(PLANNERD): $(PLANNERD_OBJ) $(LCM_LIB) $(LIB)
+$(PLANNERD): $(PLANNERD_OBJ) $(CLI_OBJ) $(LCM_LIB) $(LIB)
 	@mkdir -p $(dir $@)
-	$(CC) $(LDFLAGS) $(PLANNERD_OBJ) $(LCM_LIB) $(LIB) $(LCM_LIBS) -lm -o $@
+	$(CC) $(LDFLAGS) $(PLANNERD_OBJ) $(CLI_OBJ) $(LCM_LIB) $(LIB) $(LCM_LIBS) -lm -o $@
 PROGRAMS += $(PLANNERD)
 
 # ---- tests: tests/test_lcm_*.c link the glue and liblcm ----

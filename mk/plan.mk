@@ -1,15 +1,15 @@
 # imoabc-plan: the command-line planner (map I/O, core, BOA*, renderer).
 PLAN     = $(BUILD)/bin/imoabc-plan
 PLAN_OBJ = $(BUILD)/apps/imoabc-plan.o
-$(PLAN): $(PLAN_OBJ) $$(RENDER_LIB) $(LIB)
+$(PLAN): $(PLAN_OBJ) $(CLI_OBJ) $$(RENDER_LIB) $(LIB)
 	@mkdir -p $(dir $@)
-	$(CC) $(LDFLAGS) $(PLAN_OBJ) $(RENDER_LIB) $(LIB) $(RENDER_LIBS) -lm -o $@
+	$(CC) $(LDFLAGS) $(PLAN_OBJ) $(CLI_OBJ) $(RENDER_LIB) $(LIB) $(RENDER_LIBS) -lm -o $@
 PROGRAMS += $(PLAN)
 
 # ---- make bench-core: docs/bench/core.md ----
 BENCH_CORE     = $(BUILD)/bin/bench-core
 BENCH_CORE_OBJ = $(BUILD)/tools/bench-core.o
-$(BENCH_CORE): $(BENCH_CORE_OBJ) $(LIB)
+$(BENCH_CORE): $(BENCH_CORE_OBJ) $(CLI_OBJ) $(LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(LDFLAGS) $^ -lm -o $@
 BENCH_TARGETS += bench-core

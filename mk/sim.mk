@@ -30,9 +30,9 @@ SIM     = $(BUILD)/bin/imoabc-sim
 SIM_OBJ = $(BUILD)/apps/imoabc-sim.o
 $(SIM_OBJ): CPPFLAGS += $(LCM_CPPFLAGS)
 $(SIM_OBJ): | $(LCM_GEN_STAMP)
-$(SIM): $(SIM_OBJ) $(COLLISION_OBJ) $(LCM_LIB) $(LIB)
+$(SIM): $(SIM_OBJ) $(CLI_OBJ) $(COLLISION_OBJ) $(LCM_LIB) $(LIB)
 	@mkdir -p $(dir $@)
-	$(CC) $(LDFLAGS) $(SIM_OBJ) $(COLLISION_OBJ) $(LCM_LIB) $(LIB) $(LCM_LIBS) $(CCD_LIBS) -lm -o $@
+	$(CC) $(LDFLAGS) $(SIM_OBJ) $(CLI_OBJ) $(COLLISION_OBJ) $(LCM_LIB) $(LIB) $(LCM_LIBS) $(CCD_LIBS) -lm -o $@
 PROGRAMS += $(SIM)
 
 # ---- the goal sender and watcher used by the demo ----
@@ -40,9 +40,9 @@ GOAL     = $(BUILD)/bin/imoabc-goal
 GOAL_OBJ = $(BUILD)/apps/imoabc-goal.o
 $(GOAL_OBJ): CPPFLAGS += $(LCM_CPPFLAGS)
 $(GOAL_OBJ): | $(LCM_GEN_STAMP)
-$(GOAL): $(GOAL_OBJ) $(COLLISION_OBJ) $(LCM_LIB) $(LIB)
+$(GOAL): $(GOAL_OBJ) $(CLI_OBJ) $(COLLISION_OBJ) $(LCM_LIB) $(LIB)
 	@mkdir -p $(dir $@)
-	$(CC) $(LDFLAGS) $(GOAL_OBJ) $(COLLISION_OBJ) $(LCM_LIB) $(LIB) $(LCM_LIBS) $(CCD_LIBS) -lm -o $@
+	$(CC) $(LDFLAGS) $(GOAL_OBJ) $(CLI_OBJ) $(COLLISION_OBJ) $(LCM_LIB) $(LIB) $(LCM_LIBS) $(CCD_LIBS) -lm -o $@
 PROGRAMS += $(GOAL)
 
 # ---- the one-command demo and the multi-process integration test ----
