@@ -93,37 +93,34 @@ typedef struct {
     double scale;
 } goal_t;
 
-static void usage(FILE *f)
+/* --follow knee | shortest | safest | INDEX */
+static int read_follow(const imoabc_cli_opt_t *opt, const char *value, char *why, size_t len)
 {
-    fputs("usage: imoabc-goal (--goal X,Y | --map FILE) [options]\n"
-          "  --goal X,Y               goal, map units\n"
-          "  --map FILE               take the goal from this map file\n"
-          "  --lcm-url URL            LCM provider (default: $LCM_DEFAULT_URL, else LCM's)\n"
-          "  --follow WHICH           knee | shortest | safest | INDEX [knee]\n"
-          "  --iterations N           Imax, 0 = the daemon's default [0]\n"
-          "  --deadline-ms N          planning budget, 0 = the daemon's default [0]\n"
-          "  --seed N                 planner seed, 0 = the daemon's default [0]\n"
-          "  --request-id N           [derived from the clock]\n"
-          "  --timeout S              give up after S seconds [120]\n"
-          "  --check-tolerance-m M    the final pose must be within M metres [0.03]\n"
-          "  --no-fit                 follow the requested path without the footprint check\n"
-          "  --fit-margin-m M         grow the body by M metres in the check [0.015]\n"
-          "  --map-unit-m M           metres per map unit [0.01; 1 for ROS maps]\n"
-          "  --body-length M, --body-width M, --centroid-offset M  [0.06, 0.045, 0.01]\n"
-          "  --request-channel NAME   [IMOABC_PLAN_REQUEST]\n"
-          "  --state-channel NAME     [IMOABC_ROBOT_STATE]\n"
-          "  --status-channel NAME    [IMOABC_PLANNER_STATUS]\n"
-          "  --pareto-channel NAME    [IMOABC_PARETO_SET]\n"
-          "  --quiet\n"
-          "exit status: 0 reached, 2 collision, 3 planner failure, 4 timeout,\n"
-          "             5 superseded by another request, 1 error\n",
-          f);
+    goal_opts_t *o = (goal_opts_t *)opt->dest;
+    long long n = 0;
+
+    if (strcmp(value, "knee") == 0) {
+        o->follow = IMOABC_PLAN_REQUEST_T_FOLLOW_KNEE;
+    } else if (strcmp(value, "shortest") == 0) {
+        o->follow = IMOABC_PLAN_REQUEST_T_FOLLOW_SHORTEST;
+    } else if (strcmp(value, "safest") == 0) {
+        o->follow = IMOABC_PLAN_REQUEST_T_FOLLOW_SAFEST;
+    } else if (imoabc_cli_long(value, 0, 1000000, &n) == 0) {
+        o->follow = IMOABC_PLAN_REQUEST_T_FOLLOW_INDEX;
+        o->follow_index = (int32_t)n;
+    } else {
+        snprintf(why, len, "want knee, shortest, safest or a path index 0..1000000");
+        return -1;
+    }
+    return 0;
 }
 
+/* Returns -1 to go on, else the exit status (0 after --help). */
 static int parse_args(int argc, char **argv, goal_opts_t *o)
 {
-    int i;
-    long long n = 0; /* imoabc_cli_long leaves it unwritten on error */
+    imoabc_point_t goal = {0.0, 0.0};
+    double deadline_ms = 0.0;
+    int no_fit = 0, code;
 
     memset(o, 0, sizeof *o);
     o->url = getenv("LCM_DEFAULT_URL");
@@ -138,91 +135,67 @@ static int parse_args(int argc, char **argv, goal_opts_t *o)
     o->fit_margin_m = 0.015;
     imoabc_robot_default(&o->robot);
     o->request_id = imoabc_cli_utime_now() % 1000000000;
-
-    for (i = 1; i < argc; ++i) {
-        /* The last argument is matched with "" for its value, so that an
-         * unknown option there is reported as unknown. */
-        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : "";
-        int bad = 0, missing = i + 1 >= argc;
-
-        if (strcmp(a, "--help") == 0) {
-            usage(stdout);
-            exit(0);
-        }
-        if (strcmp(a, "--quiet") == 0) {
-            o->quiet = 1;
-            continue;
-        }
-        if (strcmp(a, "--no-fit") == 0) {
-            o->fit = 0;
-            continue;
-        }
-        ++i;
-        if (strcmp(a, "--goal") == 0) {
-            bad = imoabc_cli_pair(v, &o->goal_x, &o->goal_y);
-            o->has_goal = 1;
-        } else if (strcmp(a, "--map") == 0) {
-            o->map_path = v;
-        } else if (strcmp(a, "--lcm-url") == 0) {
-            o->url = v;
-        } else if (strcmp(a, "--follow") == 0) {
-            if (strcmp(v, "knee") == 0) {
-                o->follow = IMOABC_PLAN_REQUEST_T_FOLLOW_KNEE;
-            } else if (strcmp(v, "shortest") == 0) {
-                o->follow = IMOABC_PLAN_REQUEST_T_FOLLOW_SHORTEST;
-            } else if (strcmp(v, "safest") == 0) {
-                o->follow = IMOABC_PLAN_REQUEST_T_FOLLOW_SAFEST;
-            } else if ((bad = imoabc_cli_long(v, 0, 1000000, &n)) == 0) {
-                o->follow = IMOABC_PLAN_REQUEST_T_FOLLOW_INDEX;
-                o->follow_index = (int32_t)n;
-            }
-        } else if (strcmp(a, "--iterations") == 0) {
-            bad = imoabc_cli_long(v, 0, 1000000, &n);
-            o->iterations = (int32_t)n;
-        } else if (strcmp(a, "--deadline-ms") == 0) {
-            bad = imoabc_cli_long(v, 0, 600000, &n);
-            o->deadline_ms = (int32_t)n;
-        } else if (strcmp(a, "--seed") == 0) {
-            bad = imoabc_cli_long(v, 0, INT64_MAX, &n);
-            o->seed = (int64_t)n;
-        } else if (strcmp(a, "--request-id") == 0) {
-            bad = imoabc_cli_long(v, 0, INT64_MAX, &n);
-            o->request_id = (int64_t)n;
-        } else if (strcmp(a, "--timeout") == 0) {
-            bad = imoabc_cli_double(v, -HUGE_VAL, HUGE_VAL, &o->timeout_s) || o->timeout_s <= 0.0;
-        } else if (strcmp(a, "--check-tolerance-m") == 0) {
-            bad = imoabc_cli_double(v, -HUGE_VAL, HUGE_VAL, &o->check_tol_m) || o->check_tol_m <= 0.0;
-        } else if (strcmp(a, "--fit-margin-m") == 0) {
-            bad = imoabc_cli_double(v, -HUGE_VAL, HUGE_VAL, &o->fit_margin_m) || o->fit_margin_m < 0.0;
-        } else if (strcmp(a, "--map-unit-m") == 0) {
-            bad = imoabc_cli_double(v, -HUGE_VAL, HUGE_VAL, &o->map_unit_m) || o->map_unit_m <= 0.0;
-        } else if (strcmp(a, "--body-length") == 0) {
-            bad = imoabc_cli_double(v, -HUGE_VAL, HUGE_VAL, &o->robot.body_length_m) || o->robot.body_length_m <= 0.0;
-        } else if (strcmp(a, "--body-width") == 0) {
-            bad = imoabc_cli_double(v, -HUGE_VAL, HUGE_VAL, &o->robot.body_width_m) || o->robot.body_width_m <= 0.0;
-        } else if (strcmp(a, "--centroid-offset") == 0) {
-            bad = imoabc_cli_double(v, -HUGE_VAL, HUGE_VAL, &o->robot.centroid_offset_m) || o->robot.centroid_offset_m < 0.0;
-        } else if (strcmp(a, "--request-channel") == 0) {
-            o->ch_request = v;
-        } else if (strcmp(a, "--state-channel") == 0) {
-            o->ch_state = v;
-        } else if (strcmp(a, "--status-channel") == 0) {
-            o->ch_status = v;
-        } else if (strcmp(a, "--pareto-channel") == 0) {
-            o->ch_pareto = v;
-        } else {
-            fprintf(stderr, "imoabc-goal: unknown option %s (see --help)\n", a);
-            return -1;
-        }
-        if (missing) {
-            fprintf(stderr, "imoabc-goal: %s needs a value (see --help)\n", a);
-            return -1;
-        }
-        if (bad) {
-            fprintf(stderr, "imoabc-goal: bad value '%s' for %s\n", v, a);
-            return -1;
-        }
+    {
+        imoabc_cli_opt_t opts[] = {
+            {IMOABC_CLI_GROUP("goal:")},
+            {IMOABC_CLI_POINT("--goal", "X,Y", "map units", -HUGE_VAL, HUGE_VAL, &goal, "goal"),
+             .dflt = "the goal of --map", .given = &o->has_goal},
+            {IMOABC_CLI_FILE("--map", &o->map_path, "take the goal from this map file")},
+            {IMOABC_CLI_CUSTOM("--follow", "WHICH", read_follow, o,
+                               "path to follow: knee, shortest, safest or INDEX"),
+             .dflt = "knee"},
+            {IMOABC_CLI_INT("--iterations", "N", NULL, 0, IMOABC_MAX_ITERATIONS, &o->iterations,
+                            "Imax, 0 = the daemon's default")},
+            {IMOABC_CLI_DEADLINE_MS(&deadline_ms, "planning budget, rounded up to whole ms; "
+                                                  "0 = the daemon's default")},
+            {IMOABC_CLI_INT("--seed", "N", NULL, 0, INT64_MAX, &o->seed,
+                            "planner seed, 0 = the daemon's default")},
+            {IMOABC_CLI_INT("--request-id", "N", NULL, 0, INT64_MAX, &o->request_id,
+                            "the request's id"),
+             .dflt = "derived from the clock"},
+            {IMOABC_CLI_DOUBLE("--timeout", "S", "s", 0.001, 1e9, &o->timeout_s,
+                               "give up after S seconds")},
+            {IMOABC_CLI_DOUBLE("--check-tolerance-m", "M", "m", 1e-9, 1e6, &o->check_tol_m,
+                               "the final pose must be within M metres of the goal")},
+            {IMOABC_CLI_GROUP("the body's fit:")},
+            {IMOABC_CLI_FLAG("--no-fit", &no_fit,
+                             "follow the requested path without the footprint check")},
+            {IMOABC_CLI_DOUBLE("--fit-margin-m", "M", "m", 0.0, 1e6, &o->fit_margin_m,
+                               "grow the body by M metres in the check")},
+            {IMOABC_CLI_MAP_UNIT_M(&o->map_unit_m), .dflt = "0.01; 1 for ROS maps"},
+            IMOABC_CLI_ROBOT_BODY(&o->robot),
+            {IMOABC_CLI_GROUP("LCM:")},
+            {IMOABC_CLI_STRING("--lcm-url", "URL", &o->url, "LCM provider"),
+             .dflt = "$LCM_DEFAULT_URL, else LCM's"},
+            {IMOABC_CLI_STRING("--request-channel", "NAME", &o->ch_request,
+                               "plan requests, sent")},
+            {IMOABC_CLI_STRING("--state-channel", "NAME", &o->ch_state, "robot states, received")},
+            {IMOABC_CLI_STRING("--status-channel", "NAME", &o->ch_status,
+                               "planner status, received")},
+            {IMOABC_CLI_STRING("--pareto-channel", "NAME", &o->ch_pareto,
+                               "Pareto sets, received")},
+            {IMOABC_CLI_GROUP("other:")},
+            {IMOABC_CLI_FLAG("--quiet", &o->quiet, "only the result line")},
+        };
+        const imoabc_cli_t cli = {
+            .prog = "imoabc-goal",
+            .synopsis = "(--goal X,Y | --map FILE) [options]",
+            .about = "Sends a goal to imoabc-plannerd and watches the robot reach it.\n",
+            .epilog = "exit status: 0 reached, 2 collision, 3 planner failure, 4 timeout,\n"
+                      "             5 superseded by another request, 1 error\n",
+            .opts = opts,
+            .n_opts = IMOABC_CLI_COUNT(opts),
+            .usage_status = 1,
+        };
+        code = imoabc_cli_run(&cli, argc, argv);
     }
+    if (code >= 0) {
+        return code;
+    }
+    o->goal_x = goal.x;
+    o->goal_y = goal.y;
+    o->deadline_ms = (int32_t)ceil(deadline_ms);
+    o->fit = !no_fit;
     if (o->map_path != NULL) {
         /* Probed once: a raster map's probe reads every pixel. Its format
          * gives the unit; without --goal the map must give the goal. */
@@ -235,12 +208,12 @@ static int parse_args(int argc, char **argv, goal_opts_t *o)
         } else if (!o->has_goal) {
             imoabc_map_error_format(&err, msg, (int32_t)sizeof msg);
             fprintf(stderr, "imoabc-goal: %s\n", msg);
-            return -1;
+            return 1;
         }
         if (!o->has_goal) {
             if (!info.has_goal) {
                 fprintf(stderr, "imoabc-goal: %s has no goal; give --goal X,Y\n", o->map_path);
-                return -1;
+                return 1;
             }
             o->goal_x = info.goal.x;
             o->goal_y = info.goal.y;
@@ -249,12 +222,12 @@ static int parse_args(int argc, char **argv, goal_opts_t *o)
     }
     if (!o->has_goal) {
         fprintf(stderr, "imoabc-goal: give --goal X,Y or --map FILE (see --help)\n");
-        return -1;
+        return 1;
     }
     if (o->map_path == NULL) {
         o->fit = 0; /* nothing to check against */
     }
-    return 0;
+    return -1;
 }
 
 static void say(const goal_t *g, const char *fmt, ...);
@@ -687,8 +660,11 @@ int main(int argc, char **argv)
     lcm_subscription_t *sub_state, *sub_status, *sub_pareto;
 
     memset(&g, 0, sizeof g);
-    if (parse_args(argc, argv, &g.o) != 0) {
-        return 1;
+    {
+        int code = parse_args(argc, argv, &g.o);
+        if (code >= 0) {
+            return code;
+        }
     }
     g.scale = unit_scale(&g.o);
     if (g.o.fit && load_grid(&g) != 0) {

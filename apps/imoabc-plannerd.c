@@ -9,6 +9,7 @@
  * the lcm_t and its subscriptions, with backoff. docs/lcm.md has the rest.
  */
 #include <errno.h>
+#include <math.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -18,6 +19,7 @@
 #include <lcm/lcm.h>
 
 #include "cli.h"
+#include "lcm/convert.h"
 #include "lcm/plannerd.h"
 
 static volatile sig_atomic_t g_stop = 0; /* set by the signal handler only */
@@ -26,44 +28,6 @@ static void on_signal(int sig)
 {
     (void)sig;
     g_stop = 1;
-}
-
-static void usage(FILE *f)
-{
-    fputs("usage: imoabc-plannerd [options]\n"
-          "  --lcm-url URL            LCM provider (default: $LCM_DEFAULT_URL, else LCM's)\n"
-          "  --map-channel NAME       [IMOABC_MAP]\n"
-          "  --request-channel NAME   [IMOABC_PLAN_REQUEST]\n"
-          "  --state-channel NAME     [IMOABC_ROBOT_STATE]\n"
-          "  --pareto-channel NAME    [IMOABC_PARETO_SET]\n"
-          "  --wheels-channel NAME    [IMOABC_WHEEL_SPEEDS]\n"
-          "  --status-channel NAME    [IMOABC_PLANNER_STATUS]\n"
-          "  --max-cells N            largest map accepted, cells [4194304]\n"
-          "  --population N           Ps [100]\n"
-          "  --iterations N           Imax when a request says 0 [100]\n"
-          "  --max-iterations N       largest Imax a request may ask [1000]\n"
-          "  --deadline-ms N          deadline when a request says 0; 0 = none [0]\n"
-          "  --replan-deadline-ms N   budget of a replan (new map, robot off its path) [300]\n"
-          "  --seed N                 seed when a request says 0 [1]\n"
-          "  --control-hz HZ          wheel speed rate [20]\n"
-          "  --status-hz HZ           heartbeat rate [1]\n"
-          "  --state-timeout S        robot state older than this: stop [0.5]\n"
-          "  --map-unit-m M           metres per map unit [0.01]\n"
-          "  --wheel-radius M         R [0.015]\n"
-          "  --track-width M          l [0.045]\n"
-          "  --max-wheel-speed RAD_S  [30]\n"
-          "  --max-wheel-accel RAD_S2 [60]\n"
-          "  --robot-radius UNITS     clearance every path keeps from obstacles, map units;\n"
-          "                           0 plans for a point [the circle about P holding the\n"
-          "                           default robot's body: the daemon has no body options]\n"
-          "  --max-speed M_S          cap on the forward speed; 0 = the wheel limit [0.3]\n"
-          "  --lookahead M            pure pursuit lookahead [0.05]\n"
-          "  --goal-tolerance M       [0.01]\n"
-          "  --max-off-path M         a robot farther from its path is stopped and replanned\n"
-          "                           for from where it is; 0 = never [0.1]\n"
-          "  --quiet                  no log lines\n"
-          "  --help\n",
-          f);
 }
 
 static void sleep_ms(int ms)
@@ -75,107 +39,82 @@ static void sleep_ms(int ms)
     }
 }
 
+/* The daemon counts whole milliseconds, as a plan request does. */
+typedef char deadline_bound_is_the_protocols[IMOABC_CLI_MAX_DEADLINE_MS == IMOABC_LCM_MAX_DEADLINE_MS
+                                                 ? 1
+                                                 : -1];
+
 /* Parse argv into o, *url and *quiet. Returns -1 to go on, else the exit
- * code (0 after --help, 2 for a bad option, with a one-line reason). The
- * last argument is matched with "" for its value, so that an unknown option
- * there is reported as unknown and a known one as missing its value. */
+ * code (0 after --help, 2 for a bad option, with a one-line reason). */
 static int parse_options(int argc, char **argv, imoabc_plannerd_options_t *o, const char **url,
                          int *quiet)
 {
-    int i;
+    double deadline_ms = o->default_deadline_ms;
+    imoabc_cli_opt_t opts[] = {
+        {IMOABC_CLI_GROUP("LCM:")},
+        {IMOABC_CLI_STRING("--lcm-url", "URL", url, "LCM provider"),
+         .dflt = "$LCM_DEFAULT_URL, else LCM's"},
+        {IMOABC_CLI_STRING("--map-channel", "NAME", &o->ch_map, "maps, received")},
+        {IMOABC_CLI_STRING("--request-channel", "NAME", &o->ch_request, "plan requests, received")},
+        {IMOABC_CLI_STRING("--state-channel", "NAME", &o->ch_state, "robot states, received")},
+        {IMOABC_CLI_STRING("--pareto-channel", "NAME", &o->ch_pareto, "Pareto sets, sent")},
+        {IMOABC_CLI_STRING("--wheels-channel", "NAME", &o->ch_wheels, "wheel speeds, sent")},
+        {IMOABC_CLI_STRING("--status-channel", "NAME", &o->ch_status, "planner status, sent")},
+        {IMOABC_CLI_GROUP("planning:")},
+        {IMOABC_CLI_INT("--max-cells", "N", "cells", 1, IMOABC_MAX_CELLS, &o->max_cells,
+                        "largest map accepted")},
+        {IMOABC_CLI_INT("--population", "N", NULL, 4, IMOABC_MAX_POPULATION, &o->population,
+                        "population size Ps")},
+        {IMOABC_CLI_INT("--iterations", "N", NULL, 1, IMOABC_MAX_ITERATIONS,
+                        &o->default_iterations, "Imax when a request says 0")},
+        {IMOABC_CLI_INT("--max-iterations", "N", NULL, 1, IMOABC_MAX_ITERATIONS,
+                        &o->max_iterations, "largest Imax a request may ask for")},
+        {IMOABC_CLI_DEADLINE_MS(&deadline_ms, "deadline when a request says 0, rounded up to "
+                                              "whole ms; 0 = none")},
+        {IMOABC_CLI_INT("--replan-deadline-ms", "MS", "ms", 0, IMOABC_CLI_MAX_DEADLINE_MS,
+                        &o->replan_deadline_ms,
+                        "budget of a replan (a new map, the robot off its path)")},
+        {IMOABC_CLI_INT("--seed", "N", NULL, 0, INT64_MAX, &o->default_seed,
+                        "seed when a request says 0")},
+        {IMOABC_CLI_GROUP("rates:")},
+        {IMOABC_CLI_DOUBLE("--control-hz", "HZ", "Hz", 1.0, 1000.0, &o->control_rate_hz,
+                           "wheel speed rate while following")},
+        {IMOABC_CLI_DOUBLE("--status-hz", "HZ", "Hz", 0.01, 100.0, &o->status_rate_hz,
+                           "heartbeat rate")},
+        {IMOABC_CLI_DOUBLE("--state-timeout", "S", "s", 0.001, 60.0, &o->state_timeout_s,
+                           "a robot state older than this: the robot is stopped")},
+        {IMOABC_CLI_GROUP("robot:")},
+        {IMOABC_CLI_MAP_UNIT_M(&o->tracker.map_unit_m)},
+        IMOABC_CLI_ROBOT_WHEELS(&o->robot),
+        IMOABC_CLI_ROBOT_BODY(&o->robot),
+        {IMOABC_CLI_ROBOT_RADIUS(&o->robot_radius),
+         .dflt = "the circle about P that holds the body"},
+        {IMOABC_CLI_GROUP("following:")},
+        {IMOABC_CLI_DOUBLE("--max-speed", "V", "m/s", 0.0, 1e6, &o->tracker.max_speed_m_s,
+                           "cap on the forward speed; 0 = the wheel limit")},
+        {IMOABC_CLI_DOUBLE("--lookahead", "M", "m", 1e-9, 1e6, &o->tracker.lookahead_m,
+                           "pure pursuit lookahead")},
+        {IMOABC_CLI_DOUBLE("--goal-tolerance", "M", "m", 1e-9, 1e6,
+                           &o->tracker.goal_tolerance_m, "the goal is reached this close")},
+        {IMOABC_CLI_DOUBLE("--max-off-path", "M", "m", 0.0, 1e6, &o->max_off_path_m,
+                           "a robot farther from its path is stopped and replanned for from "
+                           "where it is; 0 = never")},
+        {IMOABC_CLI_GROUP("other:")},
+        {IMOABC_CLI_FLAG("--quiet", quiet, "no log lines")},
+    };
+    const imoabc_cli_t cli = {
+        .prog = "imoabc-plannerd",
+        .synopsis = "[options]",
+        .about = "The IMO-ABC planner daemon on LCM: plans a Pareto set for each plan request\n"
+                 "and follows the chosen path (docs/lcm.md).\n",
+        .opts = opts,
+        .n_opts = IMOABC_CLI_COUNT(opts),
+        .usage_status = 2,
+    };
+    int code = imoabc_cli_run(&cli, argc, argv);
 
-    for (i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        const char *v = i + 1 < argc ? argv[i + 1] : "";
-        int missing = i + 1 >= argc;
-        long long n = 0;
-        double x = 0.0;
-        int bad = 0;
-        if (strcmp(a, "--help") == 0) {
-            usage(stdout);
-            return 0;
-        }
-        if (strcmp(a, "--quiet") == 0) {
-            *quiet = 1;
-            continue;
-        }
-        i++;
-        if (strcmp(a, "--lcm-url") == 0) {
-            *url = v;
-        } else if (strcmp(a, "--map-channel") == 0) {
-            o->ch_map = v;
-        } else if (strcmp(a, "--request-channel") == 0) {
-            o->ch_request = v;
-        } else if (strcmp(a, "--state-channel") == 0) {
-            o->ch_state = v;
-        } else if (strcmp(a, "--pareto-channel") == 0) {
-            o->ch_pareto = v;
-        } else if (strcmp(a, "--wheels-channel") == 0) {
-            o->ch_wheels = v;
-        } else if (strcmp(a, "--status-channel") == 0) {
-            o->ch_status = v;
-        } else if (strcmp(a, "--max-cells") == 0) {
-            bad = imoabc_cli_long(v, 1, IMOABC_MAX_CELLS, &n);
-            o->max_cells = n;
-        } else if (strcmp(a, "--population") == 0) {
-            bad = imoabc_cli_long(v, 2, IMOABC_MAX_POPULATION, &n);
-            o->population = (int32_t)n;
-        } else if (strcmp(a, "--iterations") == 0) {
-            bad = imoabc_cli_long(v, 1, IMOABC_MAX_ITERATIONS, &n);
-            o->default_iterations = (int32_t)n;
-        } else if (strcmp(a, "--max-iterations") == 0) {
-            bad = imoabc_cli_long(v, 1, IMOABC_MAX_ITERATIONS, &n);
-            o->max_iterations = (int32_t)n;
-        } else if (strcmp(a, "--deadline-ms") == 0) {
-            bad = imoabc_cli_long(v, 0, 600000, &n);
-            o->default_deadline_ms = (int32_t)n;
-        } else if (strcmp(a, "--replan-deadline-ms") == 0) {
-            bad = imoabc_cli_long(v, 0, 600000, &n);
-            o->replan_deadline_ms = (int32_t)n;
-        } else if (strcmp(a, "--seed") == 0) {
-            bad = imoabc_cli_long(v, 0, 0x7fffffffffffffffLL, &n);
-            o->default_seed = (uint64_t)n;
-        } else if (strcmp(a, "--control-hz") == 0) {
-            bad = imoabc_cli_double(v, 1.0, 1000.0, &o->control_rate_hz);
-        } else if (strcmp(a, "--status-hz") == 0) {
-            bad = imoabc_cli_double(v, 0.01, 100.0, &o->status_rate_hz);
-        } else if (strcmp(a, "--state-timeout") == 0) {
-            bad = imoabc_cli_double(v, 0.001, 60.0, &o->state_timeout_s);
-        } else if (strcmp(a, "--map-unit-m") == 0) {
-            bad = imoabc_cli_double(v, 1e-9, 1e6, &o->tracker.map_unit_m);
-        } else if (strcmp(a, "--wheel-radius") == 0) {
-            bad = imoabc_cli_double(v, 1e-6, 100.0, &o->robot.wheel_radius_m);
-        } else if (strcmp(a, "--track-width") == 0) {
-            bad = imoabc_cli_double(v, 1e-6, 100.0, &o->robot.track_width_m);
-        } else if (strcmp(a, "--max-wheel-speed") == 0) {
-            bad = imoabc_cli_double(v, 1e-6, 1e6, &o->robot.max_wheel_speed_rad_s);
-        } else if (strcmp(a, "--max-wheel-accel") == 0) {
-            bad = imoabc_cli_double(v, 1e-6, 1e6, &o->robot.max_wheel_accel_rad_s2);
-        } else if (strcmp(a, "--robot-radius") == 0) {
-            bad = imoabc_cli_double(v, 0.0, 1e9, &o->robot_radius);
-        } else if (strcmp(a, "--max-speed") == 0) {
-            bad = imoabc_cli_double(v, 0.0, 1e6, &o->tracker.max_speed_m_s);
-        } else if (strcmp(a, "--lookahead") == 0) {
-            bad = imoabc_cli_double(v, 1e-9, 1e6, &o->tracker.lookahead_m);
-        } else if (strcmp(a, "--goal-tolerance") == 0) {
-            bad = imoabc_cli_double(v, 1e-9, 1e6, &x);
-            o->tracker.goal_tolerance_m = x;
-        } else if (strcmp(a, "--max-off-path") == 0) {
-            bad = imoabc_cli_double(v, 0.0, 1e6, &o->max_off_path_m);
-        } else {
-            fprintf(stderr, "imoabc-plannerd: unknown option %s (see --help)\n", a);
-            return 2;
-        }
-        if (missing) {
-            fprintf(stderr, "imoabc-plannerd: %s needs a value (see --help)\n", a);
-            return 2;
-        }
-        if (bad) {
-            fprintf(stderr, "imoabc-plannerd: bad value '%s' for %s\n", v, a);
-            return 2;
-        }
-    }
-    return -1;
+    o->default_deadline_ms = (int32_t)ceil(deadline_ms);
+    return code;
 }
 
 /* SIGINT and SIGTERM stop the daemon cleanly; SIGPIPE is ignored. */

@@ -107,34 +107,6 @@ static void logf_(const sim_t *s, const char *fmt, ...)
     va_end(ap);
 }
 
-static void usage(FILE *f)
-{
-    fputs("usage: imoabc-sim --map FILE [options]\n"
-          "  --map FILE               map to load (native .map, ROS .yaml, MovingAI .map)\n"
-          "  --lcm-url URL            LCM provider (default: $LCM_DEFAULT_URL, else LCM's)\n"
-          "  --map-channel NAME       [IMOABC_MAP]\n"
-          "  --state-channel NAME     [IMOABC_ROBOT_STATE]\n"
-          "  --wheels-channel NAME    [IMOABC_WHEEL_SPEEDS]\n"
-          "  --rate-hz HZ             robot state rate [50]\n"
-          "  --map-rate-hz HZ         map republish rate, 0 = only at start [1]\n"
-          "  --dt S                   integration step [0.005]\n"
-          "  --start X,Y[,THETA]      start pose of P, map units and rad\n"
-          "                           [the map's start, heading towards its goal]\n"
-          "  --map-unit-m M           metres per map unit [0.01; 1 for ROS maps]\n"
-          "  --wheel-radius M         R [0.015]\n"
-          "  --track-width M          l [0.045]\n"
-          "  --centroid-offset M      d, C behind P [0.01]\n"
-          "  --body-length M          [0.06]\n"
-          "  --body-width M           [0.045]\n"
-          "  --max-wheel-speed RAD_S  [30]\n"
-          "  --max-wheel-accel RAD_S2 [60]\n"
-          "  --wheel-timeout S        stop without commands for S seconds [0.5]\n"
-          "  --max-time S             exit after S seconds, 0 = never [0]\n"
-          "  --quiet                  no log lines\n"
-          "  --help\n",
-          f);
-}
-
 static int parse_pose(const char *s, imoabc_pose_t *p)
 {
     double v[3] = {0.0, 0.0, 0.0};
@@ -166,9 +138,19 @@ static int parse_pose(const char *s, imoabc_pose_t *p)
     return 0;
 }
 
+static int read_pose(const imoabc_cli_opt_t *opt, const char *value, char *why, size_t len)
+{
+    if (parse_pose(value, (imoabc_pose_t *)opt->dest) != 0) {
+        snprintf(why, len, "want X,Y or X,Y,THETA, decimal numbers (map units, rad)");
+        return -1;
+    }
+    return 0;
+}
+
+/* Returns -1 to go on, else the exit status (0 after --help). */
 static int parse_args(int argc, char **argv, sim_opts_t *o)
 {
-    int i;
+    int code;
 
     memset(o, 0, sizeof *o);
     o->url = getenv("LCM_DEFAULT_URL");
@@ -180,83 +162,59 @@ static int parse_args(int argc, char **argv, sim_opts_t *o)
     o->dt_s = 0.005;
     o->wheel_timeout_s = 0.5;
     imoabc_robot_default(&o->robot);
-
-    for (i = 1; i < argc; ++i) {
-        /* The last argument is matched with "" for its value, so that an
-         * unknown option there is reported as unknown. */
-        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : "";
-        int bad = 0, missing = i + 1 >= argc;
-
-        if (strcmp(a, "--help") == 0) {
-            usage(stdout);
-            exit(0);
-        }
-        if (strcmp(a, "--quiet") == 0) {
-            o->quiet = 1;
-            continue;
-        }
-        ++i;
-        if (strcmp(a, "--map") == 0) {
-            o->map_path = v;
-        } else if (strcmp(a, "--lcm-url") == 0) {
-            o->url = v;
-        } else if (strcmp(a, "--map-channel") == 0) {
-            o->ch_map = v;
-        } else if (strcmp(a, "--state-channel") == 0) {
-            o->ch_state = v;
-        } else if (strcmp(a, "--wheels-channel") == 0) {
-            o->ch_wheels = v;
-        } else if (strcmp(a, "--rate-hz") == 0) {
-            bad = imoabc_cli_double(v, 0.1, 1000.0, &o->rate_hz);
-        } else if (strcmp(a, "--map-rate-hz") == 0) {
-            bad = imoabc_cli_double(v, 0.0, 100.0, &o->map_rate_hz);
-        } else if (strcmp(a, "--dt") == 0) {
-            bad = imoabc_cli_double(v, 1e-5, 1.0, &o->dt_s);
-        } else if (strcmp(a, "--start") == 0) {
-            bad = parse_pose(v, &o->start);
-            o->has_start = 1;
-        } else if (strcmp(a, "--map-unit-m") == 0) {
-            bad = imoabc_cli_double(v, 1e-9, 1e6, &o->map_unit_m);
-        } else if (strcmp(a, "--wheel-radius") == 0) {
-            bad = imoabc_cli_double(v, 1e-9, 1e3, &o->robot.wheel_radius_m);
-        } else if (strcmp(a, "--track-width") == 0) {
-            bad = imoabc_cli_double(v, 1e-9, 1e3, &o->robot.track_width_m);
-        } else if (strcmp(a, "--centroid-offset") == 0) {
-            bad = imoabc_cli_double(v, 0.0, 1e3, &o->robot.centroid_offset_m);
-        } else if (strcmp(a, "--body-length") == 0) {
-            bad = imoabc_cli_double(v, 1e-9, 1e3, &o->robot.body_length_m);
-        } else if (strcmp(a, "--body-width") == 0) {
-            bad = imoabc_cli_double(v, 1e-9, 1e3, &o->robot.body_width_m);
-        } else if (strcmp(a, "--max-wheel-speed") == 0) {
-            bad = imoabc_cli_double(v, 1e-9, 1e6, &o->robot.max_wheel_speed_rad_s);
-        } else if (strcmp(a, "--max-wheel-accel") == 0) {
-            bad = imoabc_cli_double(v, 1e-9, 1e9, &o->robot.max_wheel_accel_rad_s2);
-        } else if (strcmp(a, "--wheel-timeout") == 0) {
-            bad = imoabc_cli_double(v, 0.0, 1e6, &o->wheel_timeout_s);
-        } else if (strcmp(a, "--max-time") == 0) {
-            bad = imoabc_cli_double(v, 0.0, 1e9, &o->max_time_s);
-        } else {
-            fprintf(stderr, "imoabc-sim: unknown option %s (see --help)\n", a);
-            return -1;
-        }
-        if (missing) {
-            fprintf(stderr, "imoabc-sim: %s needs a value (see --help)\n", a);
-            return -1;
-        }
-        if (bad) {
-            fprintf(stderr, "imoabc-sim: bad value '%s' for %s\n", v, a);
-            return -1;
-        }
+    {
+        imoabc_cli_opt_t opts[] = {
+            {IMOABC_CLI_GROUP("map and LCM:")},
+            {IMOABC_CLI_FILE("--map", &o->map_path,
+                             "map to load (native .map, ROS .yaml, MovingAI .map); required")},
+            {IMOABC_CLI_STRING("--lcm-url", "URL", &o->url, "LCM provider"),
+             .dflt = "$LCM_DEFAULT_URL, else LCM's"},
+            {IMOABC_CLI_STRING("--map-channel", "NAME", &o->ch_map, "the map, sent")},
+            {IMOABC_CLI_STRING("--state-channel", "NAME", &o->ch_state, "robot states, sent")},
+            {IMOABC_CLI_STRING("--wheels-channel", "NAME", &o->ch_wheels,
+                               "wheel speeds, received")},
+            {IMOABC_CLI_DOUBLE("--rate-hz", "HZ", "Hz", 0.1, 1000.0, &o->rate_hz,
+                               "robot state rate")},
+            {IMOABC_CLI_DOUBLE("--map-rate-hz", "HZ", "Hz", 0.0, 100.0, &o->map_rate_hz,
+                               "map republish rate, 0 = only at start")},
+            {IMOABC_CLI_GROUP("simulation:")},
+            {IMOABC_CLI_DOUBLE("--dt", "S", "s", 1e-5, 1.0, &o->dt_s, "integration step")},
+            {IMOABC_CLI_CUSTOM("--start", "X,Y[,THETA]", read_pose, &o->start,
+                               "start pose of P, map units and rad"),
+             .dflt = "the map's start, heading towards its goal", .given = &o->has_start},
+            {IMOABC_CLI_DOUBLE("--wheel-timeout", "S", "s", 0.0, 1e6, &o->wheel_timeout_s,
+                               "stop without commands for S seconds")},
+            {IMOABC_CLI_DOUBLE("--max-time", "S", "s", 0.0, 1e9, &o->max_time_s,
+                               "exit after S seconds, 0 = never")},
+            {IMOABC_CLI_GROUP("robot:")},
+            {IMOABC_CLI_MAP_UNIT_M(&o->map_unit_m), .dflt = "0.01; 1 for ROS maps"},
+            IMOABC_CLI_ROBOT_WHEELS(&o->robot),
+            IMOABC_CLI_ROBOT_BODY(&o->robot),
+            {IMOABC_CLI_GROUP("other:")},
+            {IMOABC_CLI_FLAG("--quiet", &o->quiet, "no log lines")},
+        };
+        const imoabc_cli_t cli = {
+            .prog = "imoabc-sim",
+            .synopsis = "--map FILE [options]",
+            .about = "Kinematic simulator of the differential-drive robot on LCM (docs/robot.md).\n",
+            .opts = opts,
+            .n_opts = IMOABC_CLI_COUNT(opts),
+            .usage_status = 1,
+        };
+        code = imoabc_cli_run(&cli, argc, argv);
+    }
+    if (code >= 0) {
+        return code;
     }
     if (o->map_path == NULL) {
         fprintf(stderr, "imoabc-sim: --map FILE is required (see --help)\n");
-        return -1;
+        return 1;
     }
     if (imoabc_robot_check(&o->robot) != IMOABC_OK) {
         fprintf(stderr, "imoabc-sim: robot parameters out of range\n");
-        return -1;
+        return 1;
     }
-    return 0;
+    return -1;
 }
 
 static int load_map(sim_t *s)
@@ -590,10 +548,12 @@ int main(int argc, char **argv)
         fprintf(stderr, "imoabc-sim: out of memory\n");
         return 1;
     }
-    if (parse_args(argc, argv, &s->o) != 0) {
+    rc = parse_args(argc, argv, &s->o);
+    if (rc >= 0) {
         free(s);
-        return 1;
+        return rc;
     }
+    rc = 1;
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = on_signal;
     sigemptyset(&sa.sa_mask);
