@@ -51,10 +51,10 @@ typedef struct {
     const char *png, *front_png, *hv_png;
     const char *title;
     int32_t width_px;
-    int32_t has_ideal, has_nadir;
+    int has_ideal, has_nadir;
     imoabc_objectives_t ideal, nadir;
     double map_unit_m;          /* 0 = by map format */
-    int32_t has_footprint, no_footprint;
+    int has_footprint, no_footprint;
     double fp_length, fp_width, fp_offset;
     const char *ch_map, *ch_state, *ch_pareto;
     int32_t last_set;           /* 1: the log's last Pareto set, 0: its first */
@@ -82,42 +82,6 @@ typedef struct {
     int32_t log_has_set;
     imoabc_objectives_t log_ideal, log_nadir;
 } state_t;
-
-static void usage(FILE *out)
-{
-    fprintf(out,
-            "usage: " PROG " [inputs] [outputs] [options]\n"
-            "\n"
-            "Inputs:\n"
-            "  --map FILE             map: native .map, ROS .yaml, MovingAI .map\n"
-            "  --paths-csv FILE       Pareto set paths (imoabc-plan --paths-csv)\n"
-            "  --front-csv [NAME=]FILE  a front (imoabc-plan --front-csv); repeatable,\n"
-            "                         one series per file; the first one gives the map\n"
-            "                         image its objectives and knee\n"
-            "  --hv-csv [NAME=]FILE   Hv histories, header run,iteration,hv; repeatable\n"
-            "  --lcm-log FILE         LCM log of a run: map, a Pareto set, trajectory\n"
-            "Outputs (at least one):\n"
-            "  --png FILE             map image (map, Pareto set, trajectory)\n"
-            "  --front-png FILE       front plot of the --front-csv files\n"
-            "  --hv-png FILE          convergence plot of the --hv-csv files\n"
-            "Options:\n"
-            "  --width PX             image width [%d], %d..%d\n"
-            "  --title TEXT           title [the map's name]\n"
-            "  --ideal L,S            ideal point [(|ST|, 0) from the map's start, goal]\n"
-            "  --nadir L,S            nadir point [the map's frozen nadir]\n"
-            "  --map-unit-m M         metres per map unit, for the robot's footprint\n"
-            "                         [0.01; 1 for ROS maps]; 1 also labels the\n"
-            "                         images in m\n"
-            "  --footprint L,W[,OFF]  footprint box, map units, centre OFF ahead of the\n"
-            "                         pose [the default robot's body]\n"
-            "  --no-footprint         draw the trajectory without boxes\n"
-            "  --pareto-set first|last  which of the log's Pareto sets to draw [first:\n"
-            "                         the plan from the start; later ones are replans]\n"
-            "  --channels MAP,STATE,PARETO  log channels\n"
-            "                         [IMOABC_MAP,IMOABC_ROBOT_STATE,IMOABC_PARETO_SET]\n"
-            "  -h, --help             this text\n",
-            IMOABC_RENDER_DEFAULT_WIDTH_PX, IMOABC_RENDER_MIN_WIDTH_PX, IMOABC_RENDER_MAX_DIM_PX);
-}
 
 static int parse_pair(const char *s, double *a, double *b, double *c, int32_t *n)
 {
@@ -236,142 +200,160 @@ static int check_outputs(const options_t *o)
     return 0;
 }
 
+/* --front-csv and --hv-csv [NAME=]FILE, each given up to
+ * IMOABC_RENDER_MAX_SERIES times. */
+static int read_series(const imoabc_cli_opt_t *opt, const char *value, char *why, size_t len)
+{
+    options_t *o = (options_t *)opt->dest;
+    int front = opt->name[2] == 'f';
+    int32_t *n = front ? &o->n_fronts : &o->n_hvs;
+    named_file_t *f;
+
+    if (*n >= IMOABC_RENDER_MAX_SERIES) {
+        snprintf(why, len, "at most %d %s files", IMOABC_RENDER_MAX_SERIES, opt->name);
+        return -1;
+    }
+    f = front ? &o->fronts[*n] : &o->hvs[*n];
+    *f = named(value, front ? front_names[*n] : hv_names[*n], sizeof front_names[0]);
+    if (f->path[0] == '\0') {
+        snprintf(why, len, "names no file");
+        return -1;
+    }
+    (*n)++;
+    return 0;
+}
+
+/* --ideal and --nadir LENGTH,SAFETY */
+static int read_objectives(const imoabc_cli_opt_t *opt, const char *value, char *why, size_t len)
+{
+    imoabc_objectives_t *p = (imoabc_objectives_t *)opt->dest;
+
+    if (!parse_pair(value, &p->length, &p->safety, NULL, NULL)) {
+        snprintf(why, len, "want LENGTH,SAFETY, two decimal numbers");
+        return -1;
+    }
+    return 0;
+}
+
+/* --footprint LENGTH,WIDTH[,OFFSET], map units */
+static int read_footprint(const imoabc_cli_opt_t *opt, const char *value, char *why, size_t len)
+{
+    options_t *o = (options_t *)opt->dest;
+    int32_t k = 0;
+
+    if (!parse_pair(value, &o->fp_length, &o->fp_width, &o->fp_offset, &k) ||
+        !(o->fp_length > 0.0) || !(o->fp_width > 0.0)) {
+        snprintf(why, len, "want LENGTH,WIDTH[,OFFSET], LENGTH and WIDTH > 0");
+        return -1;
+    }
+    return 0;
+}
+
+/* --channels MAP,STATE,PARETO */
+static int read_channels(const imoabc_cli_opt_t *opt, const char *value, char *why, size_t len)
+{
+    options_t *o = (options_t *)opt->dest;
+    char *c1, *c2;
+
+    (void)snprintf(ch_buf, sizeof ch_buf, "%s", value);
+    c1 = strchr(ch_buf, ',');
+    c2 = c1 != NULL ? strchr(c1 + 1, ',') : NULL;
+    if (c1 == NULL || c2 == NULL || strchr(c2 + 1, ',') != NULL) {
+        snprintf(why, len, "want MAP,STATE,PARETO");
+        return -1;
+    }
+    *c1 = *c2 = '\0';
+    o->ch_map = ch_buf;
+    o->ch_state = c1 + 1;
+    o->ch_pareto = c2 + 1;
+    return 0;
+}
+
+/* Returns -1 to go on, else the exit status (0 after --help). */
 static int parse_args(int argc, char **argv, options_t *o)
 {
-    int i;
+    static const char *const sets[] = {"first", "last", NULL};
+    const char *set = sets[0];
+    int code;
+
     memset(o, 0, sizeof *o);
     o->width_px = IMOABC_RENDER_DEFAULT_WIDTH_PX;
     o->ch_map = "IMOABC_MAP";
     o->ch_state = "IMOABC_ROBOT_STATE";
     o->ch_pareto = "IMOABC_PARETO_SET";
-    for (i = 1; i < argc; i++) {
-        /* The last argument is matched with "" for its value, so that an
-         * unknown option there is reported as unknown. */
-        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : "";
-        int missing = i + 1 >= argc;
-        if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
-            usage(stdout);
-            exit(0);
-        }
-        if (strcmp(a, "--no-footprint") == 0) {
-            o->no_footprint = 1;
-            continue;
-        }
-        if (a[0] != '-' || a[1] != '-') {
-            fprintf(stderr, PROG ": unexpected argument '%s' (see --help)\n", a);
-            return -1;
-        }
-        i++;
-        if (strcmp(a, "--map") == 0) {
-            o->map_path = v;
-        } else if (strcmp(a, "--paths-csv") == 0) {
-            o->paths_csv = v;
-        } else if (strcmp(a, "--lcm-log") == 0) {
-            o->lcm_log = v;
-        } else if (strcmp(a, "--front-csv") == 0 || strcmp(a, "--hv-csv") == 0) {
-            int front = a[2] == 'f';
-            int32_t *n = front ? &o->n_fronts : &o->n_hvs;
-            if (*n >= IMOABC_RENDER_MAX_SERIES) {
-                fprintf(stderr, PROG ": at most %d %s files\n", IMOABC_RENDER_MAX_SERIES, a);
-                return -1;
-            }
-            if (front) {
-                o->fronts[*n] = named(v, front_names[*n], sizeof front_names[0]);
-            } else {
-                o->hvs[*n] = named(v, hv_names[*n], sizeof hv_names[0]);
-            }
-            if ((front ? o->fronts[*n] : o->hvs[*n]).path[0] == '\0') {
-                fprintf(stderr, PROG ": %s '%s' names no file\n", a, v);
-                return -1;
-            }
-            (*n)++;
-        } else if (strcmp(a, "--png") == 0) {
-            o->png = v;
-        } else if (strcmp(a, "--front-png") == 0) {
-            o->front_png = v;
-        } else if (strcmp(a, "--hv-png") == 0) {
-            o->hv_png = v;
-        } else if (strcmp(a, "--title") == 0) {
-            o->title = v;
-        } else if (strcmp(a, "--width") == 0) {
-            char *end;
-            long w;
-            errno = 0;
-            w = strtol(v, &end, 10);
-            if (end == v || *end != '\0' || errno != 0 || w < IMOABC_RENDER_MIN_WIDTH_PX ||
-                w > IMOABC_RENDER_MAX_DIM_PX) {
-                fprintf(stderr, PROG ": --width '%s': want an integer %d..%d\n", v,
-                        IMOABC_RENDER_MIN_WIDTH_PX, IMOABC_RENDER_MAX_DIM_PX);
-                return -1;
-            }
-            o->width_px = (int32_t)w;
-        } else if (strcmp(a, "--ideal") == 0 || strcmp(a, "--nadir") == 0) {
-            imoabc_objectives_t *p = a[2] == 'i' ? &o->ideal : &o->nadir;
-            if (!parse_pair(v, &p->length, &p->safety, NULL, NULL)) {
-                fprintf(stderr, PROG ": %s '%s': want LENGTH,SAFETY\n", a, v);
-                return -1;
-            }
-            *(a[2] == 'i' ? &o->has_ideal : &o->has_nadir) = 1;
-        } else if (strcmp(a, "--map-unit-m") == 0) {
-            char *end;
-            o->map_unit_m = imoabc_cli_strtod(v, &end);
-            if (end == v || *end != '\0' || !(o->map_unit_m > 0.0) || !isfinite(o->map_unit_m)) {
-                fprintf(stderr, PROG ": --map-unit-m '%s': want a number > 0\n", v);
-                return -1;
-            }
-        } else if (strcmp(a, "--footprint") == 0) {
-            int32_t k = 0;
-            if (!parse_pair(v, &o->fp_length, &o->fp_width, &o->fp_offset, &k) ||
-                !(o->fp_length > 0.0) || !(o->fp_width > 0.0)) {
-                fprintf(stderr, PROG ": --footprint '%s': want LENGTH,WIDTH[,OFFSET] > 0\n", v);
-                return -1;
-            }
-            o->has_footprint = 1;
-        } else if (strcmp(a, "--pareto-set") == 0) {
-            if (strcmp(v, "first") != 0 && strcmp(v, "last") != 0) {
-                fprintf(stderr, PROG ": --pareto-set '%s': want first or last\n", v);
-                return -1;
-            }
-            o->last_set = v[0] == 'l';
-        } else if (strcmp(a, "--channels") == 0) {
-            char *c1, *c2;
-            (void)snprintf(ch_buf, sizeof ch_buf, "%s", v);
-            c1 = strchr(ch_buf, ',');
-            c2 = c1 != NULL ? strchr(c1 + 1, ',') : NULL;
-            if (c1 == NULL || c2 == NULL || strchr(c2 + 1, ',') != NULL) {
-                fprintf(stderr, PROG ": --channels '%s': want MAP,STATE,PARETO\n", v);
-                return -1;
-            }
-            *c1 = *c2 = '\0';
-            o->ch_map = ch_buf;
-            o->ch_state = c1 + 1;
-            o->ch_pareto = c2 + 1;
-        } else {
-            fprintf(stderr, PROG ": unknown option %s (see --help)\n", a);
-            return -1;
-        }
-        if (missing) {
-            fprintf(stderr, PROG ": %s needs a value (see --help)\n", a);
-            return -1;
-        }
+    {
+        imoabc_cli_opt_t opts[] = {
+            {IMOABC_CLI_GROUP("inputs:")},
+            {IMOABC_CLI_FILE("--map", &o->map_path, "map: native .map, ROS .yaml, MovingAI .map")},
+            {IMOABC_CLI_FILE("--paths-csv", &o->paths_csv,
+                             "Pareto set paths (imoabc-plan --paths-csv)")},
+            {IMOABC_CLI_CUSTOM("--front-csv", "[NAME=]FILE", read_series, o,
+                               "a front (imoabc-plan --front-csv), one series per file; the "
+                               "first one gives the map image its objectives and knee"),
+             .repeat = 1},
+            {IMOABC_CLI_CUSTOM("--hv-csv", "[NAME=]FILE", read_series, o,
+                               "Hv histories, header run,iteration,hv"),
+             .repeat = 1},
+            {IMOABC_CLI_FILE("--lcm-log", &o->lcm_log,
+                             "LCM log of a run: map, a Pareto set, trajectory")},
+            {IMOABC_CLI_GROUP("outputs (at least one):")},
+            {IMOABC_CLI_FILE("--png", &o->png, "map image (map, Pareto set, trajectory)")},
+            {IMOABC_CLI_FILE("--front-png", &o->front_png, "front plot of the --front-csv files")},
+            {IMOABC_CLI_FILE("--hv-png", &o->hv_png, "convergence plot of the --hv-csv files")},
+            {IMOABC_CLI_GROUP("options:")},
+            {IMOABC_CLI_INT("--width", "PX", "px", IMOABC_RENDER_MIN_WIDTH_PX,
+                            IMOABC_RENDER_MAX_DIM_PX, &o->width_px, "image width")},
+            {IMOABC_CLI_STRING("--title", "TEXT", &o->title, "title"),
+             .dflt = "the map's name"},
+            {IMOABC_CLI_CUSTOM("--ideal", "L,S", read_objectives, &o->ideal, "ideal point"),
+             .dflt = "(|ST|, 0) from the map's start, goal", .given = &o->has_ideal},
+            {IMOABC_CLI_CUSTOM("--nadir", "L,S", read_objectives, &o->nadir, "nadir point"),
+             .dflt = "the map's frozen nadir", .given = &o->has_nadir},
+            {IMOABC_CLI_MAP_UNIT_M(&o->map_unit_m), .dflt = "0.01; 1 for ROS maps"},
+            {IMOABC_CLI_CUSTOM("--footprint", "L,W[,OFF]", read_footprint, o,
+                               "footprint box, map units, centre OFF ahead of the pose"),
+             .dflt = "the default robot's body", .given = &o->has_footprint},
+            {IMOABC_CLI_FLAG("--no-footprint", &o->no_footprint,
+                             "draw the trajectory without boxes")},
+            {IMOABC_CLI_CHOICE("--pareto-set", "WHICH", sets, &set,
+                               "which of the log's Pareto sets to draw: first, the plan from "
+                               "the start; later ones are replans")},
+            {IMOABC_CLI_CUSTOM("--channels", "MAP,STATE,PARETO", read_channels, o,
+                               "log channels"),
+             .dflt = "IMOABC_MAP,IMOABC_ROBOT_STATE,IMOABC_PARETO_SET"},
+        };
+        const imoabc_cli_t cli = {
+            .prog = PROG,
+            .synopsis = "[inputs] [outputs] [options]",
+            .about = "PNG images from the files the other programs write (docs/rendering.md).\n"
+                     "--map-unit-m scales the robot's footprint; 1 also labels the images in m.\n",
+            .opts = opts,
+            .n_opts = IMOABC_CLI_COUNT(opts),
+            .usage_status = 2,
+        };
+        code = imoabc_cli_run(&cli, argc, argv);
     }
+    if (code >= 0) {
+        return code;
+    }
+    o->last_set = strcmp(set, "last") == 0;
     if (o->png == NULL && o->front_png == NULL && o->hv_png == NULL) {
         fprintf(stderr, PROG ": nothing to do: give --png, --front-png or --hv-png\n");
-        return -1;
+        return 2;
     }
     if (o->png != NULL && o->map_path == NULL && o->lcm_log == NULL) {
         fprintf(stderr, PROG ": --png needs --map or --lcm-log\n");
-        return -1;
+        return 2;
     }
     if (o->front_png != NULL && o->n_fronts == 0) {
         fprintf(stderr, PROG ": --front-png needs at least one --front-csv\n");
-        return -1;
+        return 2;
     }
     if (o->hv_png != NULL && o->n_hvs == 0) {
         fprintf(stderr, PROG ": --hv-png needs at least one --hv-csv\n");
-        return -1;
+        return 2;
     }
-    return check_outputs(o);
+    return check_outputs(o) != 0 ? 2 : -1;
 }
 
 static void state_free(state_t *s)
@@ -850,9 +832,11 @@ int main(int argc, char **argv)
     options_t o;
     static state_t s;
     int rc = 0;
-    if (parse_args(argc, argv, &o) != 0) {
-        return 2;
+    rc = parse_args(argc, argv, &o);
+    if (rc >= 0) {
+        return rc;
     }
+    rc = 0;
     memset(&s, 0, sizeof s);
     s.knee = -1;
     s.paths = malloc(sizeof *s.paths * MAX_PATHS);

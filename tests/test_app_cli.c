@@ -212,10 +212,10 @@ static void test_render_series_without_file(void **state)
     (void)state;
     run("imoabc-render", hv, &r);
     assert_int_equal(r.status, 2);
-    assert_one_line(&r, "--hv-csv 'A=' names no file");
+    assert_one_line(&r, "--hv-csv 'A=': names no file");
     run("imoabc-render", front, &r);
     assert_int_equal(r.status, 2);
-    assert_one_line(&r, "--front-csv 'B=' names no file");
+    assert_one_line(&r, "--front-csv 'B=': names no file");
 }
 
 /* Paths drawn on a map they do not fit are drawn, with one warning line.
