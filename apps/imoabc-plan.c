@@ -50,52 +50,6 @@ typedef struct {
     imoabc_config_t cfg;
 } options_t;
 
-static void usage(FILE *f)
-{
-    fprintf(f,
-            "usage: imoabc-plan --map FILE [options]\n"
-            "\n"
-            "Plans a set of Pareto-optimal paths trading path length against path safety\n"
-            "(summed cell cost; lower is safer) and prints a summary.\n"
-            "\n"
-            "map and task:\n"
-            "  --map FILE          native .map, ROS map_server .yaml, or MovingAI .map\n"
-            "  --start X,Y         start in map units (default: the map's own start)\n"
-            "  --goal X,Y          goal in map units (default: the map's own goal)\n"
-            "  --scen FILE         MovingAI scenario file giving start and goal\n"
-            "  --scen-index K      scenario line to use, from 0 (default 0)\n"
-            "algorithm:\n"
-            "  --algo NAME         imoabc (default), boa (exact 8-connected grid front),\n"
-            "                      nsga2 or mopso (baselines, docs/baselines.md; they use\n"
-            "                      --pop, --iters, --archive and --seed)\n"
-            "  --pop N             population size Ps, 4..%d (default 100)\n"
-            "  --iters N           iterations Imax, 1..%d (default 100)\n"
-            "  --limit N           trials before a scout, Lm (default 15)\n"
-            "  --k-range MIN,MAX   VNS proportion interval [Kmin, Kmax] (default 0.1,0.5)\n"
-            "  --archive N         bound of the non-dominated archive, 2..%d (default 100)\n"
-            "  --seed N            PRNG seed (default 1)\n"
-            "  --deadline-ms T     stop before T ms of planning pass; keep the best so far\n"
-            "                      (the first step, which finds a first path, always runs)\n"
-            "  --nh | --nv | --ng  ablations: no hybrid init / no VNS / no global search\n"
-            "  --inverse-at        eq. 3.2 inverted (more solutions to the better method)\n"
-            "  --robot-radius R    keep every path R map units from every obstacle and\n"
-            "                      from the map's edge\n"
-            "                      (default 0: a point robot, as the paper plans)\n"
-            "output:\n"
-            "  --front-csv FILE    one row per solution: path,length,safety,knee\n"
-            "  --paths-csv FILE    one row per point: path,point,x,y (map units)\n"
-            "  --hv-csv FILE       Hv after each iteration: run,iteration,hv (not for boa)\n"
-            "  --png FILE          render the map and the Pareto set to a PNG\n"
-            "  --png-width PX      image width (default %d)\n"
-            "  --quiet             print nothing but errors\n"
-            "  --help              this text\n"
-            "\n"
-            "exit codes: 0 ok, 2 usage, 3 map unreadable, 4 map malformed, 5 start/goal\n"
-            "outside the map, 6 start/goal blocked, 7 no path found, 8 capacity, 9 output, 10 internal\n",
-            (int)IMOABC_MAX_POPULATION, (int)IMOABC_MAX_ITERATIONS, (int)IMOABC_MAX_ARCHIVE,
-            IMOABC_RENDER_DEFAULT_WIDTH_PX);
-}
-
 #ifdef __GNUC__
 static int fail(int code, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 #endif
@@ -113,158 +67,99 @@ static int fail(int code, const char *fmt, ...)
     return code;
 }
 
-/* Returns 0 on success, else an exit code (after printing the reason). */
+static const char *const algos[] = {"imoabc", "boa", "nsga2", "mopso", NULL};
+
+/* Returns -1 to go on, else the exit code (0 after --help; else after printing the
+ * reason). */
 static int parse_args(int argc, char **argv, options_t *o)
 {
-    int i;
+    imoabc_point_t k_range;
+    int nh = 0, nv = 0, ng = 0, inverse_at = 0, code;
+
     memset(o, 0, sizeof *o);
     imoabc_config_default(&o->cfg);
-    o->algo = "imoabc";
+    o->algo = algos[0];
     o->png_width = IMOABC_RENDER_DEFAULT_WIDTH_PX;
-    o->deadline_ms = -1.0;
-    for (i = 1; i < argc; ++i) {
-        const char *a = argv[i];
-        const char *v = i + 1 < argc ? argv[i + 1] : NULL;
-        long long n;
-        double x, y;
-#define NEED_VALUE()                                                          \
-    do {                                                                      \
-        if (v == NULL) {                                                      \
-            return fail(EXIT_USAGE, "option %s needs a value", a);      \
-        }                                                                     \
-        ++i;                                                                  \
-    } while (0)
-        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-            usage(stdout);
-            exit(0);
-        } else if (strcmp(a, "--map") == 0) {
-            NEED_VALUE();
-            if (o->map != NULL) {
-                return fail(EXIT_USAGE, "--map given twice ('%s', then '%s')", o->map, v);
-            }
-            if (v[0] == '\0') {
-                return fail(EXIT_USAGE, "--map wants a file name, got ''");
-            }
-            o->map = v;
-        } else if (strcmp(a, "--start") == 0 || strcmp(a, "--goal") == 0) {
-            NEED_VALUE();
-            if (imoabc_cli_pair(v, &x, &y) != 0) {
-                return fail(EXIT_USAGE, "%s wants X,Y in map units, got '%s'", a, v);
-            }
-            if (a[2] == 's') {
-                o->has_start = 1;
-                o->start.x = x;
-                o->start.y = y;
-            } else {
-                o->has_goal = 1;
-                o->goal.x = x;
-                o->goal.y = y;
-            }
-        } else if (strcmp(a, "--scen") == 0) {
-            NEED_VALUE();
-            if (o->scen != NULL) {
-                return fail(EXIT_USAGE, "--scen given twice ('%s', then '%s')", o->scen, v);
-            }
-            o->scen = v;
-        } else if (strcmp(a, "--scen-index") == 0) {
-            NEED_VALUE();
-            if (imoabc_cli_long(v, 0, 100000000L, &n) != 0) {
-                return fail(EXIT_USAGE, "--scen-index wants an integer in [0, 100000000], got '%s'", v);
-            }
-            o->scen_index = (int)n;
-            o->has_scen_index = 1;
-        } else if (strcmp(a, "--algo") == 0) {
-            NEED_VALUE();
-            if (strcmp(v, "imoabc") != 0 && strcmp(v, "boa") != 0 && strcmp(v, "nsga2") != 0 &&
-                strcmp(v, "mopso") != 0) {
-                return fail(EXIT_USAGE, "--algo wants imoabc, boa, nsga2 or mopso, got '%s'", v);
-            }
-            o->algo = v;
-        } else if (strcmp(a, "--pop") == 0) {
-            NEED_VALUE();
-            if (imoabc_cli_long(v, 4, IMOABC_MAX_POPULATION, &n) != 0) {
-                return fail(EXIT_USAGE, "--pop wants an integer in [4, %d], got '%s'",
-                            (int)IMOABC_MAX_POPULATION, v);
-            }
-            o->cfg.population = (int32_t)n;
-        } else if (strcmp(a, "--iters") == 0) {
-            NEED_VALUE();
-            if (imoabc_cli_long(v, 1, IMOABC_MAX_ITERATIONS, &n) != 0) {
-                return fail(EXIT_USAGE, "--iters wants an integer in [1, %d], got '%s'",
-                            (int)IMOABC_MAX_ITERATIONS, v);
-            }
-            o->cfg.max_iterations = (int32_t)n;
-        } else if (strcmp(a, "--limit") == 0) {
-            NEED_VALUE();
-            if (imoabc_cli_long(v, 1, 1000000L, &n) != 0) {
-                return fail(EXIT_USAGE, "--limit wants an integer in [1, 1000000], got '%s'", v);
-            }
-            o->cfg.limit = (int32_t)n;
-        } else if (strcmp(a, "--archive") == 0) {
-            NEED_VALUE();
-            if (imoabc_cli_long(v, 2, IMOABC_MAX_ARCHIVE, &n) != 0) {
-                return fail(EXIT_USAGE, "--archive wants an integer in [2, %d], got '%s'",
-                            (int)IMOABC_MAX_ARCHIVE, v);
-            }
-            o->cfg.archive_capacity = (int32_t)n;
-        } else if (strcmp(a, "--k-range") == 0) {
-            NEED_VALUE();
-            if (imoabc_cli_pair(v, &x, &y) != 0 || x < 0.0 || y > 1.0 || x > y) {
-                return fail(EXIT_USAGE, "--k-range wants MIN,MAX with 0 <= MIN <= MAX <= 1, got '%s'", v);
-            }
-            o->cfg.k_min = x;
-            o->cfg.k_max = y;
-        } else if (strcmp(a, "--seed") == 0) {
-            NEED_VALUE();
-            if (imoabc_cli_long(v, 0, 2147483647L, &n) != 0) {
-                return fail(EXIT_USAGE, "--seed wants an integer in [0, 2147483647], got '%s'", v);
-            }
-            o->cfg.seed = (uint64_t)n;
-        } else if (strcmp(a, "--deadline-ms") == 0) {
-            NEED_VALUE();
-            if (imoabc_cli_double(v, -HUGE_VAL, HUGE_VAL, &x) != 0 || x <= 0.0 || x > 86400000.0) {
-                return fail(EXIT_USAGE, "--deadline-ms wants ms in (0, 86400000] (a day), got '%s'", v);
-            }
-            o->deadline_ms = x;
-        } else if (strcmp(a, "--robot-radius") == 0) {
-            NEED_VALUE();
-            if (imoabc_cli_double(v, -HUGE_VAL, HUGE_VAL, &x) != 0 || x < 0.0) {
-                return fail(EXIT_USAGE, "--robot-radius wants map units >= 0, got '%s'", v);
-            }
-            o->robot_radius = x;
-        } else if (strcmp(a, "--nh") == 0) {
-            o->cfg.ablation |= IMOABC_ABLATE_NH;
-        } else if (strcmp(a, "--nv") == 0) {
-            o->cfg.ablation |= IMOABC_ABLATE_NV;
-        } else if (strcmp(a, "--ng") == 0) {
-            o->cfg.ablation |= IMOABC_ABLATE_NG;
-        } else if (strcmp(a, "--inverse-at") == 0) {
-            o->cfg.at_inverse = 1;
-        } else if (strcmp(a, "--front-csv") == 0) {
-            NEED_VALUE();
-            o->front_csv = v;
-        } else if (strcmp(a, "--paths-csv") == 0) {
-            NEED_VALUE();
-            o->paths_csv = v;
-        } else if (strcmp(a, "--hv-csv") == 0) {
-            NEED_VALUE();
-            o->hv_csv = v;
-        } else if (strcmp(a, "--png") == 0) {
-            NEED_VALUE();
-            o->png = v;
-        } else if (strcmp(a, "--png-width") == 0) {
-            NEED_VALUE();
-            if (imoabc_cli_long(v, IMOABC_RENDER_MIN_WIDTH_PX, IMOABC_RENDER_MAX_DIM_PX, &n) != 0) {
-                return fail(EXIT_USAGE, "--png-width wants pixels in [320, 8192], got '%s'", v);
-            }
-            o->png_width = (int)n;
-        } else if (strcmp(a, "--quiet") == 0) {
-            o->quiet = 1;
-        } else {
-            return fail(EXIT_USAGE, "unknown option '%s' (see --help)", a);
-        }
-#undef NEED_VALUE
+    k_range.x = o->cfg.k_min;
+    k_range.y = o->cfg.k_max;
+    {
+        imoabc_cli_opt_t opts[] = {
+            {IMOABC_CLI_GROUP("map and task:")},
+            {IMOABC_CLI_FILE("--map", &o->map,
+                             "native .map, ROS map_server .yaml, or MovingAI .map; required")},
+            {IMOABC_CLI_POINT("--start", "X,Y", "map units", -HUGE_VAL, HUGE_VAL, &o->start,
+                              "start"),
+             .dflt = "the map's own start", .given = &o->has_start},
+            {IMOABC_CLI_POINT("--goal", "X,Y", "map units", -HUGE_VAL, HUGE_VAL, &o->goal,
+                              "goal"),
+             .dflt = "the map's own goal", .given = &o->has_goal},
+            {IMOABC_CLI_FILE("--scen", &o->scen, "MovingAI scenario file giving start and goal")},
+            {IMOABC_CLI_INT("--scen-index", "K", NULL, 0, 100000000, &o->scen_index,
+                            "scenario line to use, from 0"),
+             .given = &o->has_scen_index},
+            {IMOABC_CLI_GROUP("algorithm:")},
+            {IMOABC_CLI_CHOICE("--algo", "NAME", algos, &o->algo,
+                               "imoabc; boa, the exact 8-connected grid front; nsga2 or mopso, "
+                               "the baselines (docs/baselines.md), which use --pop, --iters, "
+                               "--archive and --seed")},
+            {IMOABC_CLI_INT("--pop", "N", NULL, 4, IMOABC_MAX_POPULATION, &o->cfg.population,
+                            "population size Ps")},
+            {IMOABC_CLI_INT("--iters", "N", NULL, 1, IMOABC_MAX_ITERATIONS,
+                            &o->cfg.max_iterations, "iterations Imax")},
+            {IMOABC_CLI_INT("--limit", "N", NULL, 1, 1000000, &o->cfg.limit,
+                            "trials before a scout, Lm")},
+            {IMOABC_CLI_POINT("--k-range", "MIN,MAX", NULL, 0.0, 1.0, &k_range,
+                              "VNS proportion interval [Kmin, Kmax], MIN <= MAX")},
+            {IMOABC_CLI_INT("--archive", "N", NULL, 2, IMOABC_MAX_ARCHIVE,
+                            &o->cfg.archive_capacity, "bound of the non-dominated archive")},
+            {IMOABC_CLI_INT("--seed", "N", NULL, 0, 2147483647, &o->cfg.seed, "PRNG seed")},
+            {IMOABC_CLI_DEADLINE_MS(&o->deadline_ms,
+                                    "stop before MS of planning pass and keep the best so far "
+                                    "(the first step, which finds a first path, always runs); "
+                                    "0 = none")},
+            {IMOABC_CLI_FLAG("--nh", &nh, "ablation: no hybrid initialisation")},
+            {IMOABC_CLI_FLAG("--nv", &nv, "ablation: no VNS")},
+            {IMOABC_CLI_FLAG("--ng", &ng, "ablation: no global search")},
+            {IMOABC_CLI_FLAG("--inverse-at", &inverse_at,
+                             "eq. 3.2 inverted (more solutions to the better method)")},
+            {IMOABC_CLI_ROBOT_RADIUS(&o->robot_radius)},
+            {IMOABC_CLI_GROUP("output:")},
+            {IMOABC_CLI_FILE("--front-csv", &o->front_csv,
+                             "one row per solution: path,length,safety,knee")},
+            {IMOABC_CLI_FILE("--paths-csv", &o->paths_csv,
+                             "one row per point: path,point,x,y (map units)")},
+            {IMOABC_CLI_FILE("--hv-csv", &o->hv_csv,
+                             "Hv after each iteration: run,iteration,hv (not for boa)")},
+            {IMOABC_CLI_FILE("--png", &o->png, "render the map and the Pareto set to a PNG")},
+            {IMOABC_CLI_INT("--png-width", "PX", "px", IMOABC_RENDER_MIN_WIDTH_PX,
+                            IMOABC_RENDER_MAX_DIM_PX, &o->png_width, "image width")},
+            {IMOABC_CLI_FLAG("--quiet", &o->quiet, "print nothing but errors")},
+        };
+        const imoabc_cli_t cli = {
+            .prog = "imoabc-plan",
+            .synopsis = "--map FILE [options]",
+            .about = "Plans a set of Pareto-optimal paths trading path length against path safety\n"
+                     "(summed cell cost; lower is safer) and prints a summary.\n",
+            .epilog = "exit codes: 0 ok, 2 usage, 3 map unreadable, 4 map malformed, 5 start/goal\n"
+                      "outside the map, 6 start/goal blocked, 7 no path found, 8 capacity,\n"
+                      "9 output, 10 internal\n",
+            .opts = opts,
+            .n_opts = IMOABC_CLI_COUNT(opts),
+            .usage_status = EXIT_USAGE,
+        };
+        code = imoabc_cli_run(&cli, argc, argv);
     }
+    if (code >= 0) {
+        return code;
+    }
+    if (k_range.x > k_range.y) {
+        return fail(EXIT_USAGE, "--k-range '%g,%g': MIN is above MAX", k_range.x, k_range.y);
+    }
+    o->cfg.k_min = k_range.x;
+    o->cfg.k_max = k_range.y;
+    o->cfg.ablation |= (nh ? IMOABC_ABLATE_NH : 0u) | (nv ? IMOABC_ABLATE_NV : 0u) |
+                       (ng ? IMOABC_ABLATE_NG : 0u);
+    o->cfg.at_inverse = inverse_at;
     if (o->map == NULL) {
         return fail(EXIT_USAGE, "--map FILE is required (see --help)");
     }
@@ -284,9 +179,6 @@ static int parse_args(int argc, char **argv, options_t *o)
             if (outs[k] == NULL) {
                 continue;
             }
-            if (outs[k][0] == '\0') {
-                return fail(EXIT_USAGE, "%s wants a file name, got ''", names[k]);
-            }
             if (imoabc_cli_overwrites_map(outs[k], &map_files) ||
                 (o->scen != NULL && imoabc_cli_same_file(outs[k], o->scen))) {
                 return fail(EXIT_USAGE, "%s %s would overwrite an input", names[k], outs[k]);
@@ -302,7 +194,7 @@ static int parse_args(int argc, char **argv, options_t *o)
     if (o->hv_csv != NULL && strcmp(o->algo, "boa") == 0) {
         return fail(EXIT_USAGE, "--hv-csv: boa records no Hv history (it is no iterative search)");
     }
-    return 0;
+    return -1;
 }
 
 static int exit_for_map(imoabc_status_t st)
@@ -946,7 +838,7 @@ int main(int argc, char **argv)
     imoabc_path_t *boa_paths = NULL;
     int code = parse_args(argc, argv, &o);
 
-    if (code != 0) {
+    if (code >= 0) {
         return code;
     }
     memset(&w, 0, sizeof w);
