@@ -152,11 +152,11 @@ endforeach()
 
 # bench-core: mk/plan.mk
 add_executable(bench-core tools/bench-core.c)
-target_link_libraries(bench-core PRIVATE imoabc)
+target_link_libraries(bench-core PRIVATE imoabc_cli imoabc)
 
 # boa-calibrate: mk/boa.mk, in tools/
 add_executable(boa-calibrate tools/boa-calibrate.c)
-target_link_libraries(boa-calibrate PRIVATE imoabc)
+target_link_libraries(boa-calibrate PRIVATE imoabc_cli imoabc)
 set_target_properties(boa-calibrate PROPERTIES
                       RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
 

@@ -6,9 +6,9 @@
 TEST_LDFLAGS_test_boa = -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc
 
 BOA_CALIBRATE = $(BUILD)/tools/boa-calibrate
-$(BOA_CALIBRATE): $(BUILD)/tools/boa-calibrate.o $(LIB)
+$(BOA_CALIBRATE): $(BUILD)/tools/boa-calibrate.o $(CLI_OBJ) $(LIB)
 	@mkdir -p $(dir $@)
-	$(CC) $(LDFLAGS) $< $(LIB) -lm -o $@
+	$(CC) $(LDFLAGS) $^ -lm -o $@
 PROGRAMS += $(BOA_CALIBRATE)
 
 # Calibration report of the four bundled maps against the paper's knees
@@ -17,5 +17,5 @@ IMOABC_RUNS ?= 10
 .PHONY: calibrate-maps
 calibrate-maps: $(BOA_CALIBRATE)
 	$(BOA_CALIBRATE) --imoabc $(IMOABC_RUNS) \
-	    --knee 484.78 13.35 --knee 568.34 26.88 --knee 659.28 5.23 --knee 510.27 5.34 \
+	    --knee 484.78,13.35 --knee 568.34,26.88 --knee 659.28,5.23 --knee 510.27,5.34 \
 	    maps/map1.map maps/map2.map maps/map3.map maps/map4.map

@@ -20,6 +20,8 @@
 #include "imoabc/imoabc.h"
 #include "imoabc/mapio.h"
 
+#include "../apps/cli.h"
+
 #define MAX_RUNS 200
 #define MAX_PASSES 5
 #define MAX_MAPS 8
@@ -249,13 +251,6 @@ static void map_row(FILE *out, const char *path, const series_t *s)
     printf("%s: median %.1f ms, Hv %.4f\n", path, med, hm);
 }
 
-static int parse_count(const char *arg, int max)
-{
-    char *e = NULL;
-    long v = strtol(arg, &e, 10);
-    return e == arg || *e != '\0' || v < 1 || v > max ? -1 : (int)v;
-}
-
 /* An indoor map of side n cells at 0.05 units a cell: walls every 100
  * cells, two cells thick, with a door in each wall span, and a block of
  * furniture in every room. */
@@ -329,23 +324,36 @@ int main(int argc, char **argv)
     FILE *out;
     static const double res[4] = {10.0, 5.0, 2.0, 1.0};
 
-    for (i = 1; i < argc; ++i) {
-        if (strcmp(argv[i], "--out") == 0 && i + 1 < argc) {
-            out_path = argv[++i];
-        } else if (strcmp(argv[i], "--runs") == 0 && i + 1 < argc) {
-            runs = parse_count(argv[++i], MAX_RUNS);
-        } else if (strcmp(argv[i], "--passes") == 0 && i + 1 < argc) {
-            passes = parse_count(argv[++i], MAX_PASSES);
-        } else if (strcmp(argv[i], "--work") == 0 && i + 1 < argc) {
-            work = argv[++i];
-        } else if (nmaps < MAX_MAPS) {
-            paths[nmaps++] = argv[i];
+    {
+        imoabc_cli_opt_t opts[] = {
+            {IMOABC_CLI_GROUP("options:")},
+            {IMOABC_CLI_FILE("--out", &out_path, "the Markdown section to write; required")},
+            {IMOABC_CLI_INT("--runs", "N", NULL, 1, MAX_RUNS, &runs, "seeds per map")},
+            {IMOABC_CLI_INT("--passes", "P", NULL, 1, MAX_PASSES, &passes,
+                            "sweeps over the maps")},
+            {IMOABC_CLI_STRING("--work", "DIR", &work, "directory for the scratch files"), .ilo = 1},
+        };
+        const imoabc_cli_t cli = {
+            .prog = "bench-core",
+            .synopsis = "--out FILE [options] MAP...",
+            .about = "Times the core planner on the maps (docs/bench/core.md).\n",
+            .opts = opts,
+            .n_opts = IMOABC_CLI_COUNT(opts),
+            .usage_status = 2,
+            .args_metavar = "MAP",
+            .args = paths,
+            .n_args = &nmaps,
+            .max_args = MAX_MAPS,
+        };
+        int code = imoabc_cli_run(&cli, argc, argv);
+        if (code < 0 && (out_path == NULL || nmaps == 0)) {
+            fprintf(stderr, "bench-core: give --out FILE and at least one MAP (see --help)\n");
+            code = 2;
         }
-    }
-    if (out_path == NULL || nmaps == 0 || runs < 1 || passes < 1 || series == NULL) {
-        fprintf(stderr, "usage: bench-core --out FILE [--runs N] [--passes P] [--work DIR] MAP...\n");
-        free(series);
-        return 2;
+        if (code >= 0 || series == NULL) {
+            free(series);
+            return code >= 0 ? code : 2;
+        }
     }
     out = fopen(out_path, "w");
     if (out == NULL) {

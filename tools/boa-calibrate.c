@@ -1,7 +1,7 @@
 /*
  * boa-calibrate - how a map compares with the paper's numbers, by BOA*.
  *
- *   boa-calibrate [--knee L S]... [--csv FILE] [--imoabc N] MAP...
+ *   boa-calibrate [--knee L,S]... [--csv FILE] [--imoabc N] MAP...
  *
  * For each map: the exact BOA* front on the 8-connected cell graph, its
  * polylines re-evaluated by the library's objective code, and the same
@@ -12,7 +12,7 @@
  * knee length, and the knee (eq. 3.1) against the map's nadir; and the
  * any-angle shortest path by a visibility graph over the obstacles' corners.
  *
- * --knee L S  the paper's knee point for the first map (repeat per map, in
+ * --knee L,S  the paper's knee point for the first map (repeat per map, in
  *             order); without it the knee-length rows are left out.
  * --csv FILE  append every front member as map,kind,length,safety.
  * --imoabc N  also run IMO-ABC (paper defaults, the map's nadir) with seeds
@@ -32,6 +32,8 @@
 #include "imoabc/metrics.h"
 #include "imoabc/path.h"
 #include "imoabc/planner.h"
+
+#include "../apps/cli.h"
 
 #define MAX_MAPS 16
 
@@ -447,60 +449,82 @@ out:
     return rc;
 }
 
+/* --knee L,S: the next map's knee. */
+static int read_knee(const imoabc_cli_opt_t *opt, const char *value, char *why, size_t len)
+{
+    knee_t *knees = (knee_t *)opt->dest;
+    int32_t n = 0;
+    double l, s;
+
+    while (n < MAX_MAPS && knees[n].has) {
+        n++;
+    }
+    if (n == MAX_MAPS) {
+        snprintf(why, len, "at most %d knees", MAX_MAPS);
+        return -1;
+    }
+    if (imoabc_cli_pair(value, &l, &s) != 0) {
+        snprintf(why, len, "want LENGTH,SAFETY, two decimal numbers");
+        return -1;
+    }
+    knees[n].length = l;
+    knees[n].safety = s;
+    knees[n].has = 1;
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     knee_t knees[MAX_MAPS];
-    int32_t nknee = 0, nmap = 0, i;
+    const char *maps[MAX_MAPS];
+    const char *csv_path = NULL;
+    int nmaps = 0, i, code;
     FILE *csv = NULL;
     int rc = 0;
     int32_t runs = 0;
 
     memset(knees, 0, sizeof knees);
-    for (i = 1; i < argc; ++i) {
-        if (strcmp(argv[i], "--knee") == 0 && i + 2 < argc && nknee < MAX_MAPS) {
-            char *e1 = NULL, *e2 = NULL;
-            knees[nknee].length = strtod(argv[i + 1], &e1);
-            knees[nknee].safety = strtod(argv[i + 2], &e2);
-            if (e1 == argv[i + 1] || *e1 != '\0' || e2 == argv[i + 2] || *e2 != '\0') {
-                fprintf(stderr, "boa-calibrate: --knee takes two numbers, got '%s' '%s'\n",
-                        argv[i + 1], argv[i + 2]);
-                return 2;
-            }
-            knees[nknee].has = 1;
-            nknee++;
-            i += 2;
-        } else if (strcmp(argv[i], "--csv") == 0 && i + 1 < argc) {
-            csv = fopen(argv[++i], "a");
-            if (csv == NULL) {
-                fprintf(stderr, "cannot open %s\n", argv[i]);
-                return 2;
-            }
-        } else if (strcmp(argv[i], "--imoabc") == 0 && i + 1 < argc) {
-            char *e = NULL;
-            long v = strtol(argv[++i], &e, 10);
-            if (e == argv[i] || *e != '\0' || v < 0 || v > 100000) {
-                fprintf(stderr, "boa-calibrate: --imoabc takes a run count in [0, 100000]\n");
-                return 2;
-            }
-            runs = (int32_t)v;
-        } else if (argv[i][0] == '-') {
-            fprintf(stderr, "usage: boa-calibrate [--knee L S]... [--csv FILE] [--imoabc N] MAP...\n");
+    {
+        imoabc_cli_opt_t opts[] = {
+            {IMOABC_CLI_GROUP("options:")},
+            {IMOABC_CLI_CUSTOM("--knee", "L,S", read_knee, knees,
+                               "the paper's knee point of the next map, in order; without it "
+                               "the knee-length rows are left out"),
+             .repeat = 1},
+            {IMOABC_CLI_FILE("--csv", &csv_path, "append every front member as "
+                                                  "map,kind,length,safety")},
+            {IMOABC_CLI_INT("--imoabc", "N", NULL, 0, 100000, &runs,
+                            "also run IMO-ABC with seeds 1..N, as Table 9")},
+        };
+        const imoabc_cli_t cli = {
+            .prog = "boa-calibrate",
+            .synopsis = "[options] MAP...",
+            .about = "How a map compares with the paper's numbers, by BOA* (docs/maps.md).\n",
+            .opts = opts,
+            .n_opts = IMOABC_CLI_COUNT(opts),
+            .usage_status = 2,
+            .args_metavar = "MAP",
+            .args = maps,
+            .n_args = &nmaps,
+            .max_args = MAX_MAPS,
+        };
+        code = imoabc_cli_run(&cli, argc, argv);
+        if (code >= 0) {
+            return code;
+        }
+    }
+    if (csv_path != NULL) {
+        csv = fopen(csv_path, "a");
+        if (csv == NULL) {
+            fprintf(stderr, "cannot open %s\n", csv_path);
             return 2;
         }
     }
-    for (i = 1; i < argc; ++i) {
-        if (strcmp(argv[i], "--knee") == 0) {
-            i += 2;
-        } else if (strcmp(argv[i], "--csv") == 0 || strcmp(argv[i], "--imoabc") == 0) {
-            i += 1;
-        } else {
-            knee_t none = {0.0, 0.0, 0};
-            if (knees[nmap].has) {
-                printf("paper knee: %.2f, %.2f\n", knees[nmap].length, knees[nmap].safety);
-            }
-            rc |= calibrate(argv[i], nmap < MAX_MAPS ? &knees[nmap] : &none, csv, runs);
-            nmap++;
+    for (i = 0; i < nmaps; ++i) {
+        if (knees[i].has) {
+            printf("paper knee: %.2f, %.2f\n", knees[i].length, knees[i].safety);
         }
+        rc |= calibrate(maps[i], &knees[i], csv, runs);
     }
     if (csv != NULL) {
         fclose(csv);
