@@ -186,26 +186,28 @@ typedef struct {
 /* The fields of one table entry, inside braces: {IMOABC_CLI_INT(...)}, so
  * that .dflt, .given or .repeat can follow: {IMOABC_CLI_INT(...), .dflt = "x"}. */
 #define IMOABC_CLI_GROUP(title) .type = IMOABC_CLI_T_HEADING, .name = (title)
-#define IMOABC_CLI_FLAG(nm, d, hl) .type = IMOABC_CLI_T_FLAG, .name = (nm), .dest = (d), .help = (hl)
+#define IMOABC_CLI_FLAG(nm, d, hl)                                                                 \
+    .type = IMOABC_CLI_T_FLAG, .name = (nm), .dest = (d), .help = (hl)
 #define IMOABC_CLI_INT(nm, mv, un, l, h, d, hl)                                                    \
-    .type = IMOABC_CLI_T_INT, .name = (nm), .metavar = (mv), .unit = (un), .ilo = (l), .ihi = (h),   \
+    .type = IMOABC_CLI_T_INT, .name = (nm), .metavar = (mv), .unit = (un), .ilo = (l), .ihi = (h), \
     .dest = (d), .dest_size = sizeof *(d), .help = (hl)
 #define IMOABC_CLI_DOUBLE(nm, mv, un, l, h, d, hl)                                                 \
-    .type = IMOABC_CLI_T_DOUBLE, .name = (nm), .metavar = (mv), .unit = (un), .lo = (l), .hi = (h),  \
-    .dest = (d), .help = (hl)
+    .type = IMOABC_CLI_T_DOUBLE, .name = (nm), .metavar = (mv), .unit = (un), .lo = (l),          \
+    .hi = (h), .dest = (d), .help = (hl)
 #define IMOABC_CLI_STRING(nm, mv, d, hl)                                                           \
     .type = IMOABC_CLI_T_STRING, .name = (nm), .metavar = (mv), .dest = (d), .help = (hl)
 /* A file name: a string that may not be empty. */
 #define IMOABC_CLI_FILE(nm, d, hl)                                                                 \
-    .type = IMOABC_CLI_T_STRING, .name = (nm), .metavar = "FILE", .ilo = 1, .dest = (d), .help = (hl)
+    .type = IMOABC_CLI_T_STRING, .name = (nm), .metavar = "FILE", .ilo = 1, .dest = (d),          \
+    .help = (hl)
 #define IMOABC_CLI_POINT(nm, mv, un, l, h, d, hl)                                                  \
-    .type = IMOABC_CLI_T_POINT, .name = (nm), .metavar = (mv), .unit = (un), .lo = (l), .hi = (h),   \
+    .type = IMOABC_CLI_T_POINT, .name = (nm), .metavar = (mv), .unit = (un), .lo = (l), .hi = (h), \
     .dest = (d), .help = (hl)
 #define IMOABC_CLI_CHOICE(nm, mv, ch, d, hl)                                                       \
-    .type = IMOABC_CLI_T_CHOICE, .name = (nm), .metavar = (mv), .choices = (ch), .dest = (d),        \
+    .type = IMOABC_CLI_T_CHOICE, .name = (nm), .metavar = (mv), .choices = (ch), .dest = (d),      \
     .help = (hl)
 #define IMOABC_CLI_CUSTOM(nm, mv, fn, d, hl)                                                       \
-    .type = IMOABC_CLI_T_CUSTOM, .name = (nm), .metavar = (mv), .parse = (fn), .dest = (d),          \
+    .type = IMOABC_CLI_T_CUSTOM, .name = (nm), .metavar = (mv), .parse = (fn), .dest = (d),        \
     .help = (hl)
 
 /* ---- the robot: one definition for imoabc-plan, the daemon, the simulator

@@ -40,9 +40,8 @@ static void sleep_ms(int ms)
 }
 
 /* The daemon counts whole milliseconds, as a plan request does. */
-typedef char deadline_bound_is_the_protocols[IMOABC_CLI_MAX_DEADLINE_MS == IMOABC_LCM_MAX_DEADLINE_MS
-                                                 ? 1
-                                                 : -1];
+typedef char deadline_bound_is_the_protocols
+    [IMOABC_CLI_MAX_DEADLINE_MS == IMOABC_LCM_MAX_DEADLINE_MS ? 1 : -1];
 
 /* Parse argv into o, *url and *quiet. Returns -1 to go on, else the exit
  * code (0 after --help, 2 for a bad option, with a one-line reason). */

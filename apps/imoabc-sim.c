@@ -196,7 +196,8 @@ static int parse_args(int argc, char **argv, sim_opts_t *o)
         const imoabc_cli_t cli = {
             .prog = "imoabc-sim",
             .synopsis = "--map FILE [options]",
-            .about = "Kinematic simulator of the differential-drive robot on LCM (docs/robot.md).\n",
+            .about = "Kinematic simulator of the differential-drive robot on LCM\n"
+                     "(docs/robot.md).\n",
             .opts = opts,
             .n_opts = IMOABC_CLI_COUNT(opts),
             .usage_status = 1,

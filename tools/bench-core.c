@@ -331,7 +331,8 @@ int main(int argc, char **argv)
             {IMOABC_CLI_INT("--runs", "N", NULL, 1, MAX_RUNS, &runs, "seeds per map")},
             {IMOABC_CLI_INT("--passes", "P", NULL, 1, MAX_PASSES, &passes,
                             "sweeps over the maps")},
-            {IMOABC_CLI_STRING("--work", "DIR", &work, "directory for the scratch files"), .ilo = 1},
+            {IMOABC_CLI_STRING("--work", "DIR", &work, "directory for the scratch files"),
+             .ilo = 1},
         };
         const imoabc_cli_t cli = {
             .prog = "bench-core",
