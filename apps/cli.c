@@ -229,6 +229,9 @@ static int names_option(const imoabc_cli_t *cli, const char *a)
     if (a[0] != '-' || a[1] != '-') {
         return is_help(a);
     }
+    if (a[2] == '\0') {
+        return 1; /* "--" ends the options: no value either */
+    }
     eq = strchr(a, '=');
     return is_help(a) || find(cli, a, eq != NULL ? (size_t)(eq - a) : strlen(a)) != NULL;
 }
@@ -331,7 +334,7 @@ int imoabc_cli_parse(const imoabc_cli_t *cli, int argc, char **argv, char *msg, 
 {
     int count[IMOABC_CLI_MAX_OPTS];
     const char *first[IMOABC_CLI_MAX_OPTS];
-    int i, k, n_args = 0;
+    int i, k, n_args = 0, after_dashes = 0;
 
     if (cli->n_opts > IMOABC_CLI_MAX_OPTS) {
         say(msg, msg_len, "option table of %d entries, at most %d", cli->n_opts,
@@ -350,10 +353,14 @@ int imoabc_cli_parse(const imoabc_cli_t *cli, int argc, char **argv, char *msg, 
         const imoabc_cli_opt_t *o;
         char why[256];
 
-        if (is_help(a)) {
+        if (!after_dashes && strcmp(a, "--") == 0) {
+            after_dashes = 1; /* what follows are arguments, even "-x" */
+            continue;
+        }
+        if (!after_dashes && is_help(a)) {
             return 1;
         }
-        if (a[0] != '-' || a[1] == '\0' || (a[1] == '-' && a[2] == '\0')) {
+        if (after_dashes || a[0] != '-' || a[1] == '\0') {
             if (cli->args == NULL) {
                 say(msg, msg_len, "unexpected argument '%s' (see --help)", a);
                 return -1;

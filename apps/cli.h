@@ -17,8 +17,8 @@
  *         {IMOABC_CLI_INT("--seed", "N", NULL, 0, 2147483647, &o->seed, "PRNG seed")},
  *         {IMOABC_CLI_ROBOT_RADIUS(&o->robot_radius)},
  *     };
- *     imoabc_cli_t cli = {.prog = "imoabc-x", .synopsis = "[options]", .opts = opts,
- *                         .n_opts = IMOABC_CLI_COUNT(opts), .usage_status = 2};
+ *     imoabc_cli_t cli = {.prog = "imoabc-x", .synopsis = "[options]",
+ *                         IMOABC_CLI_TABLE(opts), .usage_status = 2};
  *     int code = imoabc_cli_run(&cli, argc, argv);   -1: go on, else exit with it
  *
  * The variables hold their defaults before the call: --help shows them.
@@ -182,6 +182,8 @@ typedef struct {
 } imoabc_cli_t;
 
 #define IMOABC_CLI_COUNT(a) ((int)(sizeof(a) / sizeof((a)[0])))
+/* .opts and .n_opts of an imoabc_cli_t, from an array of entries. */
+#define IMOABC_CLI_TABLE(a) .opts = (a), .n_opts = IMOABC_CLI_COUNT(a)
 
 /* The fields of one table entry, inside braces: {IMOABC_CLI_INT(...)}, so
  * that .dflt, .given or .repeat can follow: {IMOABC_CLI_INT(...), .dflt = "x"}. */
@@ -256,10 +258,16 @@ typedef struct {
     {IMOABC_CLI_MAX_WHEEL_SPEED(&(r)->max_wheel_speed_rad_s)},                                     \
     {IMOABC_CLI_MAX_WHEEL_ACCEL(&(r)->max_wheel_accel_rad_s2)}
 
-/* Read argv against the table, setting what the options point to. Returns
- * 0 to go on, 1 when --help (or -h) was asked for (nothing more is read),
- * -1 on an error, with msg (one line, no program name) saying which option,
- * which value and what was wanted. */
+/* Read argv against the table, setting what the options point to; argv[0]
+ * is the program's name and is skipped (a program with subcommands passes
+ * argc - 1, argv + 1 with the subcommand's own table). A value follows its
+ * option as the next word (--seed 7) or after '=' (--seed=7); a word that
+ * names an option (or is "--") is no value. "--" ends the options: every
+ * word after it is an argument. An option given twice is an error unless
+ * .repeat; a flag given twice is simply set. Returns 0 to go on, 1 when
+ * --help (or -h) was asked for (nothing more is read), -1 on an error, with
+ * msg (one line, no program name) saying which option, which value and
+ * what was wanted: its range and unit for a number. */
 int imoabc_cli_parse(const imoabc_cli_t *cli, int argc, char **argv, char *msg, size_t msg_len);
 
 /* Write the --help text: usage, about, the options by group with their

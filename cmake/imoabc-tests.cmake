@@ -63,7 +63,7 @@ endforeach()
 # Tests whose extras are set here; a fragment configuring any other test by
 # name is reported below, since its objects and libraries would be missing.
 set(IMOABC_CMAKE_TEST_NAMES test_render test_collision test_bench test_badinput test_plan_cli
-    test_app_cli)
+    test_app_cli test_cli)
 
 function(imoabc_test_extras name)
   if(name MATCHES "^test_lcm_")
@@ -92,6 +92,9 @@ function(imoabc_test_extras name)
     add_dependencies(${name} imoabc-plannerd imoabc-sim imoabc-goal imoabc-render)
     target_compile_definitions(${name} PRIVATE
       "IMOABC_BIN_DIR=\"${CMAKE_BINARY_DIR}/bin\"")
+  elseif(name STREQUAL "test_cli")
+    # mk/apps.mk: the option table of apps/cli.h.
+    target_link_libraries(${name} PRIVATE imoabc_cli)
   elseif(name STREQUAL "test_badinput")
     # mk/fuzz.mk: the bad-input catalogue links the LCM glue and the CSV readers.
     target_link_libraries(${name} PRIVATE imoabc_lcmtest imoabc_lcm imoabc_render)
