@@ -183,8 +183,7 @@ static int parse_args(int argc, char **argv, goal_opts_t *o)
             .about = "Sends a goal to imoabc-plannerd and watches the robot reach it.\n",
             .epilog = "exit status: 0 reached, 2 collision, 3 planner failure, 4 timeout,\n"
                       "             5 superseded by another request, 1 error\n",
-            .opts = opts,
-            .n_opts = IMOABC_CLI_COUNT(opts),
+            IMOABC_CLI_TABLE(opts),
             .usage_status = 1,
         };
         code = imoabc_cli_run(&cli, argc, argv);

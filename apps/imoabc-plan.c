@@ -143,8 +143,7 @@ static int parse_args(int argc, char **argv, options_t *o)
             .epilog = "exit codes: 0 ok, 2 usage, 3 map unreadable, 4 map malformed, 5 start/goal\n"
                       "outside the map, 6 start/goal blocked, 7 no path found, 8 capacity,\n"
                       "9 output, 10 internal\n",
-            .opts = opts,
-            .n_opts = IMOABC_CLI_COUNT(opts),
+            IMOABC_CLI_TABLE(opts),
             .usage_status = EXIT_USAGE,
         };
         code = imoabc_cli_run(&cli, argc, argv);

@@ -106,8 +106,7 @@ static int parse_options(int argc, char **argv, imoabc_plannerd_options_t *o, co
         .synopsis = "[options]",
         .about = "The IMO-ABC planner daemon on LCM: plans a Pareto set for each plan request\n"
                  "and follows the chosen path (docs/lcm.md).\n",
-        .opts = opts,
-        .n_opts = IMOABC_CLI_COUNT(opts),
+        IMOABC_CLI_TABLE(opts),
         .usage_status = 2,
     };
     int code = imoabc_cli_run(&cli, argc, argv);

@@ -327,8 +327,7 @@ static int parse_args(int argc, char **argv, options_t *o)
             .synopsis = "[inputs] [outputs] [options]",
             .about = "PNG images from the files the other programs write (docs/rendering.md).\n"
                      "--map-unit-m scales the robot's footprint; 1 also labels the images in m.\n",
-            .opts = opts,
-            .n_opts = IMOABC_CLI_COUNT(opts),
+            IMOABC_CLI_TABLE(opts),
             .usage_status = 2,
         };
         code = imoabc_cli_run(&cli, argc, argv);

@@ -147,6 +147,21 @@ static int read_pose(const imoabc_cli_opt_t *opt, const char *value, char *why, 
     return 0;
 }
 
+/* What the table cannot say alone: --map is required, and the robot must
+ * make sense as a whole. -1 to go on, else the exit status. */
+static int check_opts(const sim_opts_t *o)
+{
+    if (o->map_path == NULL) {
+        fprintf(stderr, "imoabc-sim: --map FILE is required (see --help)\n");
+        return 1;
+    }
+    if (imoabc_robot_check(&o->robot) != IMOABC_OK) {
+        fprintf(stderr, "imoabc-sim: robot parameters out of range\n");
+        return 1;
+    }
+    return -1;
+}
+
 /* Returns -1 to go on, else the exit status (0 after --help). */
 static int parse_args(int argc, char **argv, sim_opts_t *o)
 {
@@ -198,24 +213,12 @@ static int parse_args(int argc, char **argv, sim_opts_t *o)
             .synopsis = "--map FILE [options]",
             .about = "Kinematic simulator of the differential-drive robot on LCM\n"
                      "(docs/robot.md).\n",
-            .opts = opts,
-            .n_opts = IMOABC_CLI_COUNT(opts),
+            IMOABC_CLI_TABLE(opts),
             .usage_status = 1,
         };
         code = imoabc_cli_run(&cli, argc, argv);
     }
-    if (code >= 0) {
-        return code;
-    }
-    if (o->map_path == NULL) {
-        fprintf(stderr, "imoabc-sim: --map FILE is required (see --help)\n");
-        return 1;
-    }
-    if (imoabc_robot_check(&o->robot) != IMOABC_OK) {
-        fprintf(stderr, "imoabc-sim: robot parameters out of range\n");
-        return 1;
-    }
-    return -1;
+    return code >= 0 ? code : check_opts(o);
 }
 
 static int load_map(sim_t *s)
