@@ -420,6 +420,18 @@ static int load_world(options_t *o, world_t *w)
     }
     st = imoabc_grid_init(&w->grid, w->info.width, w->info.height, w->info.resolution,
                           w->info.origin_x, w->info.origin_y, w->buf, grid_bytes);
+    if (st == IMOABC_OK && o->robot_radius > 0.0) {
+        /* Before the load: imoabc_map_load keeps the radius and finalizes
+         * the grid once, for the robot's size. */
+        st = imoabc_grid_set_robot_radius(&w->grid, o->robot_radius);
+        if (st != IMOABC_OK) {
+            return fail(st == IMOABC_ERR_CAPACITY ? EXIT_CAPACITY : EXIT_USAGE,
+                        "--robot-radius %g %s", o->robot_radius,
+                        st == IMOABC_ERR_CAPACITY
+                            ? "spans more cells than the compiled inflation capacity"
+                            : "is invalid");
+        }
+    }
     if (st == IMOABC_OK) {
         st = imoabc_map_load(o->map, &w->info, &w->grid, &merr);
     } else {
@@ -430,20 +442,6 @@ static int load_world(options_t *o, world_t *w)
     if (st != IMOABC_OK) {
         imoabc_map_error_format(&merr, msg, (int32_t)sizeof msg);
         return fail(exit_for_map(st), "%s", msg);
-    }
-    if (o->robot_radius > 0.0) {
-        /* Re-derive the layers for the robot's size. */
-        st = imoabc_grid_set_robot_radius(&w->grid, o->robot_radius);
-        if (st == IMOABC_OK) {
-            st = imoabc_grid_finalize(&w->grid, &w->info.inflation);
-        }
-        if (st != IMOABC_OK) {
-            return fail(st == IMOABC_ERR_CAPACITY ? EXIT_CAPACITY : EXIT_USAGE,
-                        "--robot-radius %g %s", o->robot_radius,
-                        st == IMOABC_ERR_CAPACITY
-                            ? "spans more cells than the compiled inflation capacity"
-                            : "is invalid");
-        }
     }
     if (o->scen != NULL) {
         imoabc_point_t s, g;

@@ -84,7 +84,8 @@ imoabc_status_t imoabc_map_probe(const char *path, imoabc_map_info_t *info,
                                  imoabc_map_error_t *err);
 
 /* Fill an initialised grid (dimensions as probed) with the map's cells and
- * finalize it with info->inflation. Errors as above, and INVAL when the
+ * finalize it with info->inflation, for the robot radius the grid was given
+ * (imoabc_grid_set_robot_radius before the load; the load keeps it). Errors as above, and INVAL when the
  * grid's dimensions differ from the map's, when a native or ROS grid's
  * resolution or origin differ from the file's (a MovingAI grid may use any),
  * when the options are out of range, or when info was probed from a map of
