@@ -41,7 +41,6 @@
 #include "imoabc_robot_state_t.h"
 #include "imoabc_wheel_speeds_t.h"
 
-#define SIM_PI 3.14159265358979323846
 /* Integration steps done at once when the process fell behind wall time;
  * beyond that the simulation skips time rather than spin. */
 #define SIM_MAX_CATCHUP 200

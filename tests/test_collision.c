@@ -15,7 +15,6 @@
 #include "imoabc/kinematics.h"
 #include "imoabc/rng.h"
 
-#define PI 3.14159265358979323846
 
 /* ---- heap-call counting ----------------------------------------------
  * libccd is a shared library, so -Wl,--wrap would not see its calls; the
@@ -84,7 +83,7 @@ static double sat_gap(const imoabc_box_t *a, const imoabc_box_t *b)
     corners(a, ax, ay);
     corners(b, bx, by);
     for (i = 0; i < 4; ++i) {
-        double th = boxes[i / 2]->theta_rad + (i % 2) * PI / 2.0;
+        double th = boxes[i / 2]->theta_rad + (i % 2) * IMOABC_PI / 2.0;
         double nx = cos(th), ny = sin(th);
         double amin = 1e300, amax = -1e300, bmin = 1e300, bmax = -1e300;
         for (k = 0; k < 4; ++k) {
@@ -137,14 +136,14 @@ static void test_boxes_hand_worked(void **state)
      * 0.5 sqrt(2) = 0.70711 from its centre. Against a's right edge x = 0.5:
      * centre at 1.2 leaves a gap of 1.2 - 0.70711 - 0.5 = -0.00711 (overlap),
      * centre at 1.21 a gap of +0.00289. */
-    assert_int_equal(hit_of(a, box(1.2, 0.0, PI / 4.0, 0.5, 0.5)), 1);
-    assert_int_equal(hit_of(a, box(1.21, 0.0, PI / 4.0, 0.5, 0.5)), 0);
+    assert_int_equal(hit_of(a, box(1.2, 0.0, IMOABC_PI / 4.0, 0.5, 0.5)), 1);
+    assert_int_equal(hit_of(a, box(1.21, 0.0, IMOABC_PI / 4.0, 0.5, 0.5)), 0);
     /* A thin bar (half edges 2 x 0.1) at -45 deg passing a's corner
      * (0.5, 0.5): its centre line is s from the corner along (1, 1)/sqrt2,
      * so it clears the corner for s > 0.1 and overlaps for s < 0.1. */
-    assert_int_equal(hit_of(a, box(0.5 + 0.11 / sqrt(2.0), 0.5 + 0.11 / sqrt(2.0), -PI / 4.0,
+    assert_int_equal(hit_of(a, box(0.5 + 0.11 / sqrt(2.0), 0.5 + 0.11 / sqrt(2.0), -IMOABC_PI / 4.0,
                                    2.0, 0.1)), 0);
-    assert_int_equal(hit_of(a, box(0.5 + 0.09 / sqrt(2.0), 0.5 + 0.09 / sqrt(2.0), -PI / 4.0,
+    assert_int_equal(hit_of(a, box(0.5 + 0.09 / sqrt(2.0), 0.5 + 0.09 / sqrt(2.0), -IMOABC_PI / 4.0,
                                    2.0, 0.1)), 1);
 }
 
@@ -158,12 +157,12 @@ static void test_boxes_vs_sat(void **state)
     (void)state;
     imoabc_rng_seed(&rng, 2023u, 7u);
     for (i = 0; i < 5000; ++i) {
-        imoabc_box_t a = box(0.0, 0.0, 2.0 * PI * imoabc_rng_uniform(&rng),
+        imoabc_box_t a = box(0.0, 0.0, 2.0 * IMOABC_PI * imoabc_rng_uniform(&rng),
                              0.1 + 3.0 * imoabc_rng_uniform(&rng),
                              0.1 + 3.0 * imoabc_rng_uniform(&rng));
         imoabc_box_t b = box(-6.0 + 12.0 * imoabc_rng_uniform(&rng),
                              -6.0 + 12.0 * imoabc_rng_uniform(&rng),
-                             2.0 * PI * imoabc_rng_uniform(&rng),
+                             2.0 * IMOABC_PI * imoabc_rng_uniform(&rng),
                              0.1 + 3.0 * imoabc_rng_uniform(&rng),
                              0.1 + 3.0 * imoabc_rng_uniform(&rng));
         double gap = sat_gap(&a, &b);
@@ -229,9 +228,9 @@ static void test_grid_cases(void **state)
     assert_int_equal(r.collides, 0);
     check(&g, box(47.0, 47.0, 0.0, 3.0, 3.0), &r);
     assert_int_equal(r.collides, 1);
-    check(&g, box(47.8, 47.8, PI / 4.0, 3.0, 3.0), &r);
+    check(&g, box(47.8, 47.8, IMOABC_PI / 4.0, 3.0, 3.0), &r);
     assert_int_equal(r.collides, 0);
-    check(&g, box(47.9, 47.9, PI / 4.0, 3.0, 3.0), &r);
+    check(&g, box(47.9, 47.9, IMOABC_PI / 4.0, 3.0, 3.0), &r);
     assert_int_equal(r.collides, 1);
     /* Leaving the map: outside, a collision; touching the map edge is fine. */
     check(&g, box(2.0, 50.0, 0.0, 3.0, 1.0), &r);
@@ -255,7 +254,7 @@ static void test_grid_cases(void **state)
 static void test_footprint(void **state)
 {
     imoabc_robot_t rb;
-    imoabc_pose_t p = {100.0, 50.0, PI / 2.0};
+    imoabc_pose_t p = {100.0, 50.0, IMOABC_PI / 2.0};
     imoabc_box_t b;
 
     (void)state;
@@ -291,7 +290,7 @@ static void test_grid_vs_sat(void **state)
     for (i = 0; i < 3000; ++i) {
         imoabc_box_t b = box(10.0 + 80.0 * imoabc_rng_uniform(&rng),
                              10.0 + 80.0 * imoabc_rng_uniform(&rng),
-                             2.0 * PI * imoabc_rng_uniform(&rng),
+                             2.0 * IMOABC_PI * imoabc_rng_uniform(&rng),
                              1.0 + 6.0 * imoabc_rng_uniform(&rng),
                              1.0 + 4.0 * imoabc_rng_uniform(&rng));
         imoabc_collision_result_t r;
@@ -453,8 +452,8 @@ static double brute_sweep_gap(const imoabc_robot_t *rb, const imoabc_path_t *p,
         double th = atan2(by - ay, bx - ax), len = hypot(bx - ax, by - ay);
         int n = (int)ceil(len / 0.05);
         if (!isnan(prev)) {
-            double d = remainder(th - prev, 2.0 * PI);
-            int m = (int)ceil(fabs(d) / (0.05 * PI / 180.0));
+            double d = remainder(th - prev, 2.0 * IMOABC_PI);
+            int m = (int)ceil(fabs(d) / (0.05 * IMOABC_PI / 180.0));
             for (k = 0; k <= m; ++k) {
                 imoabc_pose_t pp = {ax, ay, prev + d * k / (m > 0 ? m : 1)};
                 imoabc_box_t b;
@@ -491,7 +490,7 @@ static void test_sweep_vs_brute_force(void **state)
         imoabc_sweep_result_t r;
         double vx = 35.0 + 30.0 * imoabc_rng_uniform(&rng);
         double vy = 35.0 + 30.0 * imoabc_rng_uniform(&rng);
-        double a = 2.0 * PI * imoabc_rng_uniform(&rng), b = 2.0 * PI * imoabc_rng_uniform(&rng);
+        double a = 2.0 * IMOABC_PI * imoabc_rng_uniform(&rng), b = 2.0 * IMOABC_PI * imoabc_rng_uniform(&rng);
         double worst;
         memset(&p, 0, sizeof p);
         p.count = 3;

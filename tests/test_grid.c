@@ -152,7 +152,7 @@ static void test_polygon_full_clip(void **state)
     int32_t i, k;
     (void)state;
     for (i = 0; i < 64; ++i) {
-        double a = 2.0 * 3.14159265358979323846 * i / 64.0;
+        double a = 2.0 * IMOABC_PI * i / 64.0;
         double r = i % 16 == 0 ? tip : base;
         poly[i] = P(1.5 + r * cos(a), 1.5 + r * sin(a));
     }
@@ -164,8 +164,8 @@ static void test_polygon_full_clip(void **state)
         /* One tip: apex (tip, 0) from the centre, edges to its neighbours at
          * +-5.625 degrees; the part beyond x = 0.5 is a triangle of height
          * tip - 0.5 whose base is where those edges cross x = 0.5. */
-        double nx = base * cos(2.0 * 3.14159265358979323846 / 64.0);
-        double ny = base * sin(2.0 * 3.14159265358979323846 / 64.0);
+        double nx = base * cos(2.0 * IMOABC_PI / 64.0);
+        double ny = base * sin(2.0 * IMOABC_PI / 64.0);
         double t = (tip - 0.5) / (tip - nx);
         tips = 4.0 * 0.5 * (2.0 * t * ny) * (tip - 0.5);
     }

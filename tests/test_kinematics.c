@@ -7,9 +7,9 @@
 
 #include <math.h>
 
+#include "imoabc/grid.h"
 #include "imoabc/kinematics.h"
 
-#define PI 3.14159265358979323846
 
 /* assert_float_equal casts to float; this keeps double precision. */
 #define assert_near(a, b, tol) \
@@ -102,13 +102,13 @@ static void test_forward_inverse(void **state)
 /* Straight line: theta = 30 deg, v = 2, dt = 3 -> moves 6 along the heading. */
 static void test_integrate_straight(void **state)
 {
-    imoabc_pose_t p = {1.0, 2.0, PI / 6.0}, q;
+    imoabc_pose_t p = {1.0, 2.0, IMOABC_PI / 6.0}, q;
 
     (void)state;
     assert_int_equal(imoabc_kinematics_integrate(&p, 2.0, 0.0, 3.0, &q), IMOABC_OK);
-    assert_near(q.x, 1.0 + 6.0 * cos(PI / 6.0), 1e-12);
-    assert_near(q.y, 2.0 + 6.0 * sin(PI / 6.0), 1e-12);
-    assert_near(q.theta_rad, PI / 6.0, 1e-15);
+    assert_near(q.x, 1.0 + 6.0 * cos(IMOABC_PI / 6.0), 1e-12);
+    assert_near(q.y, 2.0 + 6.0 * sin(IMOABC_PI / 6.0), 1e-12);
+    assert_near(q.theta_rad, IMOABC_PI / 6.0, 1e-15);
 }
 
 /* Constant curvature: from the origin heading +x, v = 1, w = 0.5 is a circle
@@ -132,7 +132,7 @@ static void test_integrate_arc(void **state)
     assert_near(q.x, 2.0 * sin(a), 1e-10);
     assert_near(q.y, 2.0 - 2.0 * cos(a), 1e-10);
     /* A full circle returns to the start, heading wrapped. */
-    assert_int_equal(imoabc_kinematics_integrate(&p, 1.0, 0.5, 4.0 * PI, &q), IMOABC_OK);
+    assert_int_equal(imoabc_kinematics_integrate(&p, 1.0, 0.5, 4.0 * IMOABC_PI, &q), IMOABC_OK);
     assert_near(q.x, 0.0, 1e-12);
     assert_near(q.y, 0.0, 1e-12);
     assert_near(fabs(q.theta_rad), 0.0, 1e-12);
@@ -151,7 +151,7 @@ static void test_integrate_turn_in_place(void **state)
     assert_int_equal(imoabc_kinematics_integrate(&p, 0.0, 1.0, 0.5, &q), IMOABC_OK);
     assert_near(q.x, 3.0, 0.0);
     assert_near(q.y, -1.0, 0.0);
-    assert_near(q.theta_rad, 3.5 - 2.0 * PI, 1e-12);
+    assert_near(q.theta_rad, 3.5 - 2.0 * IMOABC_PI, 1e-12);
     assert_int_equal(imoabc_kinematics_integrate(&p, 0.0, 1.0, -0.5, &q), IMOABC_ERR_INVAL);
     assert_int_equal(imoabc_kinematics_integrate(&p, NAN, 1.0, 0.5, &q), IMOABC_ERR_INVAL);
     assert_int_equal(imoabc_kinematics_integrate(NULL, 0.0, 1.0, 0.5, &q), IMOABC_ERR_INVAL);
@@ -162,10 +162,10 @@ static void test_integrate_turn_in_place(void **state)
 static void test_angle_wrap(void **state)
 {
     (void)state;
-    assert_near(imoabc_angle_wrap(PI), PI, 1e-15);
-    assert_near(imoabc_angle_wrap(-PI), PI, 1e-15);
-    assert_near(imoabc_angle_wrap(3.0 * PI / 2.0), -PI / 2.0, 1e-12);
-    assert_near(imoabc_angle_wrap(1e6), remainder(1e6, 2.0 * PI), 1e-9);
+    assert_near(imoabc_angle_wrap(IMOABC_PI), IMOABC_PI, 1e-15);
+    assert_near(imoabc_angle_wrap(-IMOABC_PI), IMOABC_PI, 1e-15);
+    assert_near(imoabc_angle_wrap(3.0 * IMOABC_PI / 2.0), -IMOABC_PI / 2.0, 1e-12);
+    assert_near(imoabc_angle_wrap(1e6), remainder(1e6, 2.0 * IMOABC_PI), 1e-9);
     assert_true(isnan(imoabc_angle_wrap(NAN)));
 }
 
@@ -173,14 +173,14 @@ static void test_angle_wrap(void **state)
  * exact arc, taken by central differences, matches eq. 2.3. */
 static void test_centroid(void **state)
 {
-    imoabc_pose_t p = {1.0, 1.0, PI / 2.0}, c, a, b, ca, cb;
+    imoabc_pose_t p = {1.0, 1.0, IMOABC_PI / 2.0}, c, a, b, ca, cb;
     double d = 0.25, v = 0.7, w = -1.3, h = 1e-5, vx, vy;
 
     (void)state;
     assert_int_equal(imoabc_kinematics_centroid(&p, d, &c), IMOABC_OK);
     assert_near(c.x, 1.0, 1e-15);
     assert_near(c.y, 0.75, 1e-15);
-    assert_near(c.theta_rad, PI / 2.0, 0.0);
+    assert_near(c.theta_rad, IMOABC_PI / 2.0, 0.0);
 
     p.theta_rad = 0.4;
     assert_int_equal(imoabc_kinematics_integrate(&p, v, w, h, &b), IMOABC_OK);

@@ -370,7 +370,7 @@ static void test_native_errors(void **state)
                        "odd count");
     n = snprintf(poly, sizeof poly, "poly");
     for (i = 0; i < IMOABC_MAX_POLY_VERTICES + 1; i++) {
-        double a = 2.0 * 3.14159265358979 * i / (IMOABC_MAX_POLY_VERTICES + 1);
+        double a = 2.0 * IMOABC_PI * i / (IMOABC_MAX_POLY_VERTICES + 1);
         n += snprintf(poly + n, sizeof poly - (size_t)n, " %.6f %.6f", 5 + 4 * cos(a),
                       5 + 4 * sin(a));
     }

@@ -8,10 +8,10 @@
 #include <math.h>
 #include <string.h>
 
+#include "imoabc/grid.h"
 #include "imoabc/kinematics.h"
 #include "imoabc/tracker.h"
 
-#define PI 3.14159265358979323846
 #define assert_near(a, b, tol) \
     assert_true(fabs((double)(a) - (double)(b)) <= (tol))
 

@@ -38,6 +38,9 @@
 extern "C" {
 #endif
 
+/* pi, the one definition every module and program uses. */
+#define IMOABC_PI 3.14159265358979323846
+
 /* Accepted cell sizes and origins, map units: wide enough for any map a
  * robot uses (micrometres to kilometres per cell), narrow enough that no
  * length, area or squared distance can overflow. */

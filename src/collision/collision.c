@@ -261,7 +261,7 @@ static int sweep_turn(const imoabc_grid_t *grid, const imoabc_robot_t *r, double
 {
     double d = imoabc_angle_wrap(b - a);
     /* 3 degrees a sample: at most 60 over half a turn. */
-    long n = (long)ceil(fabs(d) / (3.0 * 3.14159265358979323846 / 180.0)), k;
+    long n = (long)ceil(fabs(d) / (3.0 * IMOABC_PI / 180.0)), k;
 
     for (k = 1; k <= n; ++k) {
         if (sweep_pose(grid, r, x, y, a + d * (double)k / (double)n, scale, margin, cfg, out)) {

@@ -10,8 +10,6 @@
 #include "imoabc/grid.h"
 #include "imoabc/path.h"
 
-#define IMOABC_PI 3.14159265358979323846
-
 /* Alignment of every array carved from a caller's buffer. */
 #define IMOABC_ALIGN 16u
 

@@ -1,11 +1,11 @@
 /* kinematics.c - differential-drive model of paper 2.1 (see kinematics.h). */
 #include "imoabc/kinematics.h"
+#include "imoabc/grid.h"
 
 #include <math.h>
 #include <stddef.h>
 
-#define KIN_PI 3.14159265358979323846
-#define KIN_TWO_PI (2.0 * KIN_PI)
+#define KIN_TWO_PI (2.0 * IMOABC_PI)
 
 void imoabc_robot_default(imoabc_robot_t *r)
 {
@@ -49,10 +49,10 @@ double imoabc_angle_wrap(double theta_rad)
     /* remainder() lands in [-pi, pi] in one step, with no loop whose count
      * would depend on the size of the input. */
     t = remainder(theta_rad, KIN_TWO_PI);
-    if (t <= -KIN_PI) {
+    if (t <= -IMOABC_PI) {
         t += KIN_TWO_PI;
     }
-    if (t > KIN_PI) {
+    if (t > IMOABC_PI) {
         t -= KIN_TWO_PI;
     }
     return t;

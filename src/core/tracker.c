@@ -4,7 +4,6 @@
 #include <math.h>
 #include <stddef.h>
 
-#define TR_PI 3.14159265358979323846
 /* Points closer than this (metres) to their predecessor are dropped. */
 #define TR_MIN_SEG_M 1e-9
 
@@ -47,13 +46,13 @@ imoabc_status_t imoabc_tracker_config_check(const imoabc_tracker_config_t *cfg)
         !nonneg_finite(cfg->min_speed_m_s) || !nonneg_finite(cfg->decel_m_s2)) {
         return IMOABC_ERR_INVAL;
     }
-    if (!nonneg_finite(cfg->corner_angle_rad) || cfg->corner_angle_rad > TR_PI) {
+    if (!nonneg_finite(cfg->corner_angle_rad) || cfg->corner_angle_rad > IMOABC_PI) {
         return IMOABC_ERR_INVAL;
     }
     if (cfg->max_speed_m_s > 0.0 && cfg->min_speed_m_s > cfg->max_speed_m_s) {
         return IMOABC_ERR_INVAL; /* a creep speed above the cap */
     }
-    if (!pos_finite(cfg->turn_in_place_rad) || cfg->turn_in_place_rad > TR_PI ||
+    if (!pos_finite(cfg->turn_in_place_rad) || cfg->turn_in_place_rad > IMOABC_PI ||
         !pos_finite(cfg->turn_exit_rad) || cfg->turn_exit_rad > cfg->turn_in_place_rad) {
         return IMOABC_ERR_INVAL;
     }

@@ -15,7 +15,6 @@
 /* How far W / R may be from an integer and still count as one. */
 #define NATIVE_CELL_TOL 1e-9
 
-#define NATIVE_PI 3.14159265358979323846
 
 enum {
     K_NAME,
@@ -290,7 +289,7 @@ static const char *polygon_problem(const imoabc_point_t *v, int32_t n, int32_t *
     }
     /* A convex polygon turns once around; a star whose turns all have the
      * same sign turns twice or more and crosses itself. */
-    if (turning > 2.0 * NATIVE_PI + 1e-6) {
+    if (turning > 2.0 * IMOABC_PI + 1e-6) {
         return "polygon is self-intersecting (it winds around more than once)";
     }
     return NULL;

@@ -22,7 +22,6 @@
 #include "render/canvas.h"
 
 #define MSAA_SAMPLES 4
-#define PI 3.14159265358979323846
 
 struct imoabc_rnd_canvas {
     int32_t width, height;
@@ -338,7 +337,7 @@ void imoabc_rnd_rect_outline(imoabc_rnd_canvas_t *cv, double x0, double y0, doub
 void imoabc_rnd_disc(imoabc_rnd_canvas_t *cv, double cx, double cy, double r, imoabc_rnd_rgba_t c)
 {
     /* Enough sides that the polygon's error stays under a tenth of a pixel. */
-    int32_t sides = (int32_t)ceil(PI / acos(1.0 - fmin(0.1 / fmax(r, 0.1), 1.0)));
+    int32_t sides = (int32_t)ceil(IMOABC_PI / acos(1.0 - fmin(0.1 / fmax(r, 0.1), 1.0)));
     int32_t i;
     (void)cv;
     if (sides < 8) {
@@ -351,7 +350,7 @@ void imoabc_rnd_disc(imoabc_rnd_canvas_t *cv, double cx, double cy, double r, im
     glBegin(GL_TRIANGLE_FAN);
     glVertex2d(cx, cy);
     for (i = 0; i <= sides; i++) {
-        double a = 2.0 * PI * (double)i / (double)sides;
+        double a = 2.0 * IMOABC_PI * (double)i / (double)sides;
         glVertex2d(cx + r * cos(a), cy + r * sin(a));
     }
     glEnd();
