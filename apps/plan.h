@@ -1,0 +1,84 @@
+/*
+ * apps/plan.h - what the two files of imoabc-plan share: apps/imoabc-plan.c
+ * reads the options, loads the map and plans; apps/plan_report.c tells
+ * the user (the summary, one line per failure, the exit codes) and writes
+ * the CSV and PNG files. Program-local: nothing here is installed.
+ */
+#ifndef IMOABC_APPS_PLAN_H
+#define IMOABC_APPS_PLAN_H
+
+#include <stdint.h>
+
+#include "imoabc/imoabc.h"
+#include "imoabc/mapio.h"
+
+/* Exit codes: one per kind of failure, so scripts can tell them apart. */
+enum {
+    EXIT_USAGE = 2,      /* bad or missing option, start equals goal */
+    EXIT_MAP_READ = 3,   /* map or scenario file cannot be read */
+    EXIT_MAP_PARSE = 4,  /* map or scenario file is malformed or unsupported */
+    EXIT_OUTSIDE = 5,    /* start or goal outside the map */
+    EXIT_BLOCKED = 6,    /* start or goal in an obstacle */
+    EXIT_NO_PATH = 7,    /* no collision-free path exists / was found */
+    EXIT_CAPACITY = 8,   /* map or run beyond the compiled capacities, or no memory */
+    EXIT_OUTPUT = 9,     /* an output file cannot be written */
+    EXIT_INTERNAL = 10   /* anything else: a bug, please report */
+};
+
+typedef struct {
+    const char *map, *scen, *front_csv, *paths_csv, *hv_csv, *png, *algo;
+    int has_start, has_goal, scen_index, has_scen_index, png_width, quiet;
+    double robot_radius;
+    imoabc_point_t start, goal;
+    double deadline_ms;
+    imoabc_config_t cfg;
+} options_t;
+
+/* What the output stage needs, from whichever algorithm ran. */
+typedef struct {
+    const imoabc_path_t *paths;
+    const double *hv_history; /* iterations + 1 entries, NULL for BOA* */
+    int32_t count, knee, iterations;
+    int64_t evaluations;
+    double hv, wall_ms;
+    int hit_deadline;
+} outcome_t;
+
+/* The map, the task and the grid a run plans on; buf holds the grid. */
+typedef struct {
+    imoabc_map_info_t info;
+    imoabc_grid_t grid;
+    unsigned char *buf;
+} world_t;
+
+#ifdef __GNUC__
+int fail(int code, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+#endif
+/* One line on stderr naming the problem; returns the exit code. */
+int fail(int code, const char *fmt, ...);
+
+/* The exit code for a map that failed to load, a planner that failed. */
+int exit_for_map(imoabc_status_t st);
+int exit_for_plan(imoabc_status_t st);
+
+/* Normalised Hv of an arbitrary front (BOA* has no planner to ask), its
+ * knee in *knee. */
+double front_hv(const imoabc_path_t *p, int32_t n, imoabc_objectives_t ideal,
+                imoabc_objectives_t nadir, int32_t *knee);
+
+/* The one-line error on stderr for a planner that failed with st. */
+void say_plan_failure(const options_t *o, const world_t *w, imoabc_status_t st,
+                      int hit_deadline);
+
+/* A --png image this map cannot have, told before planning. Returns 0 or
+ * the exit code, having said why. */
+int check_png_size(const options_t *o, const world_t *w);
+
+/* The summary on stdout. */
+void print_summary(const options_t *o, const world_t *w, const outcome_t *out);
+
+/* The files the options ask for, all or none. Returns 0 or the exit code,
+ * having said why. */
+int write_outputs(const options_t *o, const world_t *w, const outcome_t *out);
+
+#endif

@@ -1,0 +1,327 @@
+/*
+ * apps/plan_report.c - what imoabc-plan tells and writes (apps/plan.h): the
+ * summary, the one-line reasons and exit codes of failures, and the CSV and
+ * PNG outputs, written all or none.
+ */
+#include <errno.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "imoabc/render.h"
+
+#include "plan.h"
+
+/* Longest output name, with room for the temporary suffix. */
+#define OUT_NAME_MAX 4200
+
+/* One line on stderr naming the problem; returns the exit code. */
+int fail(int code, const char *fmt, ...)
+{
+    va_list ap;
+
+    fprintf(stderr, "imoabc-plan: ");
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fputc('\n', stderr);
+    return code;
+}
+
+int exit_for_map(imoabc_status_t st)
+{
+    switch (st) {
+    case IMOABC_ERR_IO: return EXIT_MAP_READ;
+    case IMOABC_ERR_CAPACITY: return EXIT_CAPACITY;
+    case IMOABC_ERR_NOMEM: return EXIT_CAPACITY;
+    default: return EXIT_MAP_PARSE;
+    }
+}
+
+int exit_for_plan(imoabc_status_t st)
+{
+    switch (st) {
+    case IMOABC_ERR_OUTSIDE: return EXIT_OUTSIDE;
+    case IMOABC_ERR_BLOCKED: return EXIT_BLOCKED;
+    case IMOABC_ERR_NO_PATH: return EXIT_NO_PATH;
+    case IMOABC_ERR_CAPACITY: return EXIT_CAPACITY;
+    case IMOABC_ERR_NOMEM: return EXIT_CAPACITY;
+    case IMOABC_ERR_INVAL: return EXIT_USAGE;
+    default: return EXIT_INTERNAL;
+    }
+}
+
+/* Normalised Hv of an arbitrary front (BOA* has no planner to ask). */
+double front_hv(const imoabc_path_t *p, int32_t n, imoabc_objectives_t ideal,
+                imoabc_objectives_t nadir, int32_t *knee)
+{
+    static imoabc_objectives_t objs[IMOABC_MAX_ARCHIVE * 16], scratch[IMOABC_MAX_ARCHIVE * 16];
+    imoabc_objectives_t ref = {1.0, 1.0};
+    double hv = 0.0;
+    int32_t i;
+    if (n > (int32_t)(sizeof objs / sizeof objs[0])) {
+        n = (int32_t)(sizeof objs / sizeof objs[0]);
+    }
+    for (i = 0; i < n; ++i) {
+        objs[i] = p[i].obj;
+    }
+    *knee = -1;
+    if (n > 0 && imoabc_knee(objs, n, ideal, nadir, knee) != IMOABC_OK) {
+        *knee = 0;
+    }
+    if (n == 0 || imoabc_normalize(objs, n, ideal, nadir, objs) != IMOABC_OK ||
+        imoabc_hypervolume(objs, n, ref, scratch, &hv) != IMOABC_OK) {
+        return 0.0;
+    }
+    return hv;
+}
+
+/* Display name of an --algo value. */
+static const char *algo_label(const char *algo)
+{
+    if (strcmp(algo, "boa") == 0) {
+        return "BOA*";
+    }
+    if (strcmp(algo, "nsga2") == 0) {
+        return "NSGA-II";
+    }
+    if (strcmp(algo, "mopso") == 0) {
+        return "MO-PSO";
+    }
+    return "IMO-ABC";
+}
+
+/* The one-line error for a planner that failed with st. */
+void say_plan_failure(const options_t *o, const world_t *w, imoabc_status_t st,
+                      int hit_deadline)
+{
+    if (st == IMOABC_ERR_OUTSIDE || st == IMOABC_ERR_BLOCKED) {
+        const imoabc_grid_t *g = &w->grid;
+        int s_bad = imoabc_task_start_at_fault(g, o->start, st);
+        imoabc_point_t bad = s_bad ? o->start : o->goal;
+        const char *which = s_bad ? "start" : "goal";
+        if (st == IMOABC_ERR_OUTSIDE) {
+            /* The bounds too: a ROS map's origin is rarely (0, 0). */
+            fprintf(stderr, "imoabc-plan: %s: %s (%.15g, %.15g) is outside the map "
+                    "[%.15g, %.15g] x [%.15g, %.15g]\n", o->map, which, bad.x, bad.y, g->origin_x,
+                    g->origin_x + imoabc_grid_world_width(g), g->origin_y,
+                    g->origin_y + imoabc_grid_world_height(g));
+        } else if (imoabc_grid_point_kind(g, bad) == IMOABC_CELL_ROBOT) {
+            fprintf(stderr, "imoabc-plan: %s: %s (%.15g, %.15g) is nearer %s than "
+                    "--robot-radius %g\n", o->map, which, bad.x, bad.y,
+                    imoabc_grid_edge_distance(g, bad) < o->robot_radius ? "the map's edge"
+                                                                         : "an obstacle",
+                    o->robot_radius);
+        } else {
+            fprintf(stderr, "imoabc-plan: %s: %s (%.15g, %.15g) is inside an obstacle\n", o->map,
+                    which, bad.x, bad.y);
+        }
+    } else if (st == IMOABC_ERR_NO_PATH) {
+        /* Why: start and goal in free regions that no path joins (a goal
+         * walled in: none exists), or the deadline; else the search found
+         * none in its budget. */
+        const char *why = !imoabc_grid_connected(&w->grid, o->start, o->goal)
+                              ? ": no free region holds both"
+                          : hit_deadline ? " before the deadline"
+                          : strcmp(o->algo, "boa") == 0
+                              ? " on its graph of cell centres (8-connected, no corner cutting); "
+                                "a free path may still exist off that graph"
+                              : " within its budget; a path may still exist (try more --iters, "
+                                "--pop or another --seed)";
+        fprintf(stderr, "imoabc-plan: %s: %s found no collision-free path from (%.15g, %.15g) to "
+                "(%.15g, %.15g)%s\n", o->map, algo_label(o->algo), o->start.x, o->start.y,
+                o->goal.x, o->goal.y, why);
+    } else if (st == IMOABC_ERR_INVAL && o->start.x == o->goal.x && o->start.y == o->goal.y) {
+        fprintf(stderr, "imoabc-plan: %s: start and goal are the same point (%.15g, %.15g)\n",
+                o->map, o->start.x, o->start.y);
+    } else {
+        fprintf(stderr, "imoabc-plan: %s: %s\n", o->map, imoabc_status_str(st));
+    }
+}
+
+static int write_front_csv(const char *file, const outcome_t *r)
+{
+    FILE *f = fopen(file, "w");
+    int32_t i;
+    if (f == NULL) {
+        return 0;
+    }
+    fprintf(f, "path,length,safety,knee\n");
+    for (i = 0; i < r->count; ++i) {
+        fprintf(f, "%d,%.17g,%.17g,%d\n", (int)i, r->paths[i].obj.length, r->paths[i].obj.safety,
+                i == r->knee ? 1 : 0);
+    }
+    return fclose(f) == 0;
+}
+
+static int write_paths_csv(const char *file, const outcome_t *r)
+{
+    FILE *f = fopen(file, "w");
+    int32_t i, k;
+    if (f == NULL) {
+        return 0;
+    }
+    fprintf(f, "path,point,x,y\n");
+    for (i = 0; i < r->count; ++i) {
+        for (k = 0; k < r->paths[i].count; ++k) {
+            fprintf(f, "%d,%d,%.17g,%.17g\n", (int)i, (int)k, r->paths[i].pt[k].x,
+                    r->paths[i].pt[k].y);
+        }
+    }
+    return fclose(f) == 0;
+}
+
+static int write_hv_csv(const char *file, const outcome_t *r)
+{
+    FILE *f = fopen(file, "w");
+    int32_t i;
+    if (f == NULL) {
+        return 0;
+    }
+    fprintf(f, "run,iteration,hv\n");
+    for (i = 0; r->hv_history != NULL && i <= r->iterations; ++i) {
+        fprintf(f, "0,%d,%.17g\n", (int)i, r->hv_history[i]);
+    }
+    return fclose(f) == 0;
+}
+
+/* The summary on stdout. */
+void print_summary(const options_t *o, const world_t *w, const outcome_t *out)
+{
+    /* In the map's own unit: metres for ROS maps; a MovingAI map is
+     * measured in its cells. */
+    if (w->info.format == IMOABC_MAP_MOVINGAI) {
+        printf("map         %s (%s, %d x %d cells)\n", o->map, w->info.name,
+               (int)w->info.width, (int)w->info.height);
+    } else {
+        printf("map         %s (%s, %d x %d cells of %g %s)\n", o->map, w->info.name,
+               (int)w->info.width, (int)w->info.height, w->info.resolution,
+               imoabc_map_unit_name(w->info.format));
+    }
+    printf("task        (%.15g, %.15g) -> (%.15g, %.15g), algorithm %s\n", o->start.x, o->start.y,
+           o->goal.x, o->goal.y, algo_label(o->algo));
+    printf("solutions   %d\n", (int)out->count);
+    if (out->count > 0) {
+        printf("shortest    length %.2f  safety %.2f\n", out->paths[0].obj.length,
+               out->paths[0].obj.safety);
+        printf("knee        length %.2f  safety %.2f\n", out->paths[out->knee].obj.length,
+               out->paths[out->knee].obj.safety);
+        printf("safest      length %.2f  safety %.2f\n", out->paths[out->count - 1].obj.length,
+               out->paths[out->count - 1].obj.safety);
+    }
+    printf("Hv          %.4f%s\n", out->hv,
+           o->cfg.has_nadir ? "" : " (nadir frozen from this run)");
+    if (strcmp(o->algo, "boa") == 0) {
+        printf("expansions  %lld\n", (long long)out->evaluations);
+    } else {
+        printf("iterations  %d\nevaluations %lld\n", (int)out->iterations,
+               (long long)out->evaluations);
+    }
+    printf("wall time   %.2f ms%s\n", out->wall_ms,
+           out->hit_deadline ? " (deadline reached)" : "");
+}
+
+/* Remove the outputs of a run that failed part way: a half-written CSV
+ * would read as a short result, and the files written before it belong to
+ * a run that did not finish. */
+static void remove_outputs(char (*written)[OUT_NAME_MAX], int n)
+{
+    int k;
+
+    for (k = 0; k < n; ++k) {
+        (void)remove(written[k]);
+    }
+}
+
+/* The files the options ask for, all or none: each is written under a
+ * temporary name beside it, and only when every one is written are they
+ * renamed into place, so a failed run leaves the files that were there
+ * before as they were. Returns 0 or the exit code, having said why. */
+int write_outputs(const options_t *o, const world_t *w, const outcome_t *out)
+{
+    char tmp[4][OUT_NAME_MAX];
+    const char *final[4];
+    int n = 0;
+    struct {
+        const char *file;
+        int (*write)(const char *, const outcome_t *);
+    } csv[3];
+    int k;
+
+    csv[0].file = o->front_csv;
+    csv[0].write = write_front_csv;
+    csv[1].file = o->paths_csv;
+    csv[1].write = write_paths_csv;
+    csv[2].file = o->hv_csv;
+    csv[2].write = write_hv_csv;
+    for (k = 0; k < 4; ++k) {
+        const char *file = k < 3 ? csv[k].file : o->png;
+        if (file == NULL) {
+            continue;
+        }
+        if (snprintf(tmp[n], sizeof tmp[n], "%s.%ld.part", file, (long)getpid()) >=
+            (int)sizeof tmp[n]) {
+            remove_outputs(tmp, n);
+            return fail(EXIT_OUTPUT, "cannot write %s: name too long (no output kept)", file);
+        }
+        final[n] = file;
+        errno = 0;
+        if (k < 3 && !csv[k].write(tmp[n], out)) {
+            int why = errno != 0 ? errno : EIO;
+            remove_outputs(tmp, n + 1);
+            return fail(EXIT_OUTPUT, "cannot write %s: %s (no output kept)", file,
+                        strerror(why));
+        }
+        if (k == 3) {
+            char err[256], title[160];
+            imoabc_status_t st;
+            snprintf(title, sizeof title, "%s - %s, %d Pareto paths", w->info.name,
+                     algo_label(o->algo), (int)out->count);
+            st = imoabc_render_plan_png(tmp[n], &w->grid, o->start, o->goal, out->paths,
+                                        out->count, out->knee, title,
+                                        imoabc_map_unit_name(w->info.format), o->png_width,
+                                        err, sizeof err);
+            if (st != IMOABC_OK) {
+                /* The PNG writer removes its own half-written file. */
+                remove_outputs(tmp, n);
+                return fail(st == IMOABC_ERR_IO ? EXIT_OUTPUT : EXIT_INTERNAL,
+                            "cannot render %s: %s (no output kept)", file, err);
+            }
+        }
+        ++n;
+    }
+    for (k = 0; k < n; ++k) {
+        if (rename(tmp[k], final[k]) != 0) {
+            int why = errno;
+            remove_outputs(tmp + k, n - k);
+            return fail(EXIT_OUTPUT, "cannot write %s: %s (%d of %d outputs kept)", final[k],
+                        strerror(why), k, n);
+        }
+    }
+    return 0;
+}
+
+/* A --png image this map cannot have (a tall map drawn wide would exceed
+ * the renderer's height bound) is a usage error found before planning, not
+ * an internal one after it. */
+int check_png_size(const options_t *o, const world_t *w)
+{
+    imoabc_scene_t sc;
+    imoabc_scene_layout_t layout;
+    char err[256];
+
+    if (o->png == NULL) {
+        return 0;
+    }
+    imoabc_scene_init(&sc, &w->grid);
+    sc.title = "the title"; /* the layout depends on whether there is one */
+    sc.has_start = sc.has_goal = 1;
+    sc.start = o->start;
+    sc.goal = o->goal;
+    if (imoabc_render_scene_layout(&sc, o->png_width, &layout, err, sizeof err) != IMOABC_OK) {
+        return fail(EXIT_USAGE, "--png-width %d: %s", (int)o->png_width, err);
+    }
+    return 0;
+}
