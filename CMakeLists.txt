@@ -137,7 +137,7 @@ add_executable(imoabc-plan apps/imoabc-plan.c apps/plan_report.c)
 target_link_libraries(imoabc-plan PRIVATE imoabc_cli imoabc_render imoabc)
 
 # imoabc-render: mk/render.mk (maps, CSV files and LCM logs)
-add_executable(imoabc-render apps/imoabc-render.c)
+add_executable(imoabc-render apps/imoabc-render.c apps/render_input.c)
 target_link_libraries(imoabc-render PRIVATE imoabc_cli imoabc_render imoabc_lcm imoabc)
 
 # imoabc-plannerd: mk/lcm.mk

@@ -34,7 +34,7 @@ endif
 
 # ---- imoabc-render: reads maps, CSV files and LCM logs (needs the LCM glue) ----
 RENDER_APP     = $(BUILD)/bin/imoabc-render
-RENDER_APP_OBJ = $(BUILD)/apps/imoabc-render.o
+RENDER_APP_OBJ = $(BUILD)/apps/imoabc-render.o $(BUILD)/apps/render_input.o
 $(RENDER_APP_OBJ): CPPFLAGS += $(LCM_CPPFLAGS)
 $(RENDER_APP_OBJ): | $(LCM_GEN_STAMP)
 $(RENDER_APP): $(RENDER_APP_OBJ) $(CLI_OBJ) $(RENDER_LIB) $$(LCM_LIB) $(LIB)
