@@ -149,6 +149,7 @@ foreach(prog imoabc-sim imoabc-goal)
   add_executable(${prog} apps/${prog}.c)
   target_link_libraries(${prog} PRIVATE imoabc_cli imoabc_collision imoabc_lcm imoabc)
 endforeach()
+target_sources(imoabc-goal PRIVATE apps/goal_options.c apps/goal_fit.c)
 
 # bench-core: mk/plan.mk
 add_executable(bench-core tools/bench-core.c)

@@ -37,7 +37,7 @@ PROGRAMS += $(SIM)
 
 # ---- the goal sender and watcher used by the demo ----
 GOAL     = $(BUILD)/bin/imoabc-goal
-GOAL_OBJ = $(BUILD)/apps/imoabc-goal.o
+GOAL_OBJ = $(BUILD)/apps/imoabc-goal.o $(BUILD)/apps/goal_options.o $(BUILD)/apps/goal_fit.o
 $(GOAL_OBJ): CPPFLAGS += $(LCM_CPPFLAGS)
 $(GOAL_OBJ): | $(LCM_GEN_STAMP)
 $(GOAL): $(GOAL_OBJ) $(CLI_OBJ) $(COLLISION_OBJ) $(LCM_LIB) $(LIB)
