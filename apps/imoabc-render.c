@@ -169,12 +169,13 @@ static int read_series(const imoabc_cli_opt_t *opt, const char *value, char *why
 /* --ideal and --nadir LENGTH,SAFETY */
 static int read_objectives(const imoabc_cli_opt_t *opt, const char *value, char *why, size_t len)
 {
-    imoabc_objectives_t *p = (imoabc_objectives_t *)opt->dest;
+    imoabc_objectives_t v;
 
-    if (!parse_pair(value, &p->length, &p->safety, NULL, NULL)) {
+    if (!parse_pair(value, &v.length, &v.safety, NULL, NULL)) {
         snprintf(why, len, "want LENGTH,SAFETY, two decimal numbers");
         return -1;
     }
+    *(imoabc_objectives_t *)opt->dest = v;
     return 0;
 }
 
@@ -182,13 +183,17 @@ static int read_objectives(const imoabc_cli_opt_t *opt, const char *value, char 
 static int read_footprint(const imoabc_cli_opt_t *opt, const char *value, char *why, size_t len)
 {
     options_t *o = (options_t *)opt->dest;
+    double length = 0.0, width = 0.0, offset = 0.0;
     int32_t k = 0;
 
-    if (!parse_pair(value, &o->fp_length, &o->fp_width, &o->fp_offset, &k) ||
-        !(o->fp_length > 0.0) || !(o->fp_width > 0.0)) {
+    /* Read into locals: a refused value leaves the options as they were. */
+    if (!parse_pair(value, &length, &width, &offset, &k) || !(length > 0.0) || !(width > 0.0)) {
         snprintf(why, len, "want LENGTH,WIDTH[,OFFSET], LENGTH and WIDTH > 0");
         return -1;
     }
+    o->fp_length = length;
+    o->fp_width = width;
+    o->fp_offset = offset;
     return 0;
 }
 
