@@ -395,6 +395,34 @@ static void test_run_status(void **state)
     assert_int_equal(imoabc_cli_run(&cli, 2, bad), 2);
 }
 
+/* A program with subcommands (imoabc-bench STUDY [options] [MAP...])
+ * parses what follows the subcommand with that subcommand's table:
+ * argc - 1, argv + 1, so the subcommand is the skipped argv[0]. */
+static void test_subcommand(void **state)
+{
+    int32_t runs = 30;
+    const char *maps[4];
+    int n_maps = 0;
+    imoabc_cli_opt_t opts[] = {
+        {IMOABC_CLI_INT("--runs", "N", NULL, 1, 1000, &runs, "runs per map")},
+    };
+    const imoabc_cli_t cli = {.prog = "imoabc-bench compare", .synopsis = "[options] [MAP...]",
+                              IMOABC_CLI_TABLE(opts), .usage_status = 2,
+                              .args_metavar = "MAP...", .args = maps, .n_args = &n_maps,
+                              .max_args = 4};
+    char *argv[] = {(char *)(uintptr_t) "imoabc-bench", (char *)(uintptr_t) "compare",
+                    (char *)(uintptr_t) "a.map", (char *)(uintptr_t) "--runs=3",
+                    (char *)(uintptr_t) "b.map", NULL};
+    char msg[256];
+
+    (void)state;
+    assert_int_equal(imoabc_cli_parse(&cli, 5 - 1, argv + 1, msg, sizeof msg), 0);
+    assert_int_equal(runs, 3);
+    assert_int_equal(n_maps, 2);
+    assert_string_equal(maps[0], "a.map");
+    assert_string_equal(maps[1], "b.map");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -408,6 +436,7 @@ int main(void)
         cmocka_unit_test(test_help_asked),
         cmocka_unit_test(test_help_text),
         cmocka_unit_test(test_run_status),
+        cmocka_unit_test(test_subcommand),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
