@@ -223,6 +223,14 @@ typedef struct {
  * checks that the two agree). */
 #define IMOABC_CLI_MAX_DEADLINE_MS 600000
 
+/* The planner's seed: a plan request's int64, non-negative; what 0 means is
+ * the program's to say in hl. */
+#define IMOABC_CLI_SEED(d, hl) IMOABC_CLI_INT("--seed", "N", NULL, 0, INT64_MAX, d, hl)
+/* The LCM provider of the programs on LCM. */
+#define IMOABC_CLI_LCM_URL(d)                                                                      \
+    IMOABC_CLI_STRING("--lcm-url", "URL", d, "LCM provider"),                                     \
+        .dflt = "$LCM_DEFAULT_URL, else LCM's"
+
 #define IMOABC_CLI_ROBOT_RADIUS(d)                                                                 \
     IMOABC_CLI_DOUBLE("--robot-radius", "R", "map units", 0.0, 1e9, d,                            \
                       "clearance every path keeps from obstacles and from the map's edge; "      \

@@ -68,7 +68,7 @@ static int parse_args(int argc, char **argv, options_t *o)
                               "VNS proportion interval [Kmin, Kmax], MIN <= MAX")},
             {IMOABC_CLI_INT("--archive", "N", NULL, 2, IMOABC_MAX_ARCHIVE,
                             &o->cfg.archive_capacity, "bound of the non-dominated archive")},
-            {IMOABC_CLI_INT("--seed", "N", NULL, 0, 2147483647, &o->cfg.seed, "PRNG seed")},
+            {IMOABC_CLI_SEED(&o->cfg.seed, "PRNG seed")},
             {IMOABC_CLI_DEADLINE_MS(&o->deadline_ms,
                                     "stop before MS of planning pass and keep the best so far "
                                     "(the first step, which finds a first path, always runs); "

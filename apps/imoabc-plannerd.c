@@ -51,8 +51,7 @@ static int parse_options(int argc, char **argv, imoabc_plannerd_options_t *o, co
     double deadline_ms = o->default_deadline_ms;
     imoabc_cli_opt_t opts[] = {
         {IMOABC_CLI_GROUP("LCM:")},
-        {IMOABC_CLI_STRING("--lcm-url", "URL", url, "LCM provider"),
-         .dflt = "$LCM_DEFAULT_URL, else LCM's"},
+        {IMOABC_CLI_LCM_URL(url)},
         {IMOABC_CLI_STRING("--map-channel", "NAME", &o->ch_map, "maps, received")},
         {IMOABC_CLI_STRING("--request-channel", "NAME", &o->ch_request, "plan requests, received")},
         {IMOABC_CLI_STRING("--state-channel", "NAME", &o->ch_state, "robot states, received")},
@@ -73,8 +72,7 @@ static int parse_options(int argc, char **argv, imoabc_plannerd_options_t *o, co
         {IMOABC_CLI_INT("--replan-deadline-ms", "MS", "ms", 0, IMOABC_CLI_MAX_DEADLINE_MS,
                         &o->replan_deadline_ms,
                         "budget of a replan (a new map, the robot off its path)")},
-        {IMOABC_CLI_INT("--seed", "N", NULL, 0, INT64_MAX, &o->default_seed,
-                        "seed when a request says 0")},
+        {IMOABC_CLI_SEED(&o->default_seed, "seed when a request says 0")},
         {IMOABC_CLI_GROUP("rates:")},
         {IMOABC_CLI_DOUBLE("--control-hz", "HZ", "Hz", 1.0, 1000.0, &o->control_rate_hz,
                            "wheel speed rate while following")},
