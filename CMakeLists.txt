@@ -129,31 +129,35 @@ if(IMOABC_JAVA_FOUND)
 endif()
 
 # ---- programs (bin/ unless the Makefile puts them elsewhere) ----
+# apps/cli.c: the option table every program parses its command line with.
+add_library(imoabc_cli OBJECT apps/cli.c)
+
 # imoabc-plan: mk/plan.mk
-add_executable(imoabc-plan apps/imoabc-plan.c)
-target_link_libraries(imoabc-plan PRIVATE imoabc_render imoabc)
+add_executable(imoabc-plan apps/imoabc-plan.c apps/plan_report.c)
+target_link_libraries(imoabc-plan PRIVATE imoabc_cli imoabc_render imoabc)
 
 # imoabc-render: mk/render.mk (maps, CSV files and LCM logs)
-add_executable(imoabc-render apps/imoabc-render.c)
-target_link_libraries(imoabc-render PRIVATE imoabc_render imoabc_lcm imoabc)
+add_executable(imoabc-render apps/imoabc-render.c apps/render_input.c)
+target_link_libraries(imoabc-render PRIVATE imoabc_cli imoabc_render imoabc_lcm imoabc)
 
 # imoabc-plannerd: mk/lcm.mk
 add_executable(imoabc-plannerd apps/imoabc-plannerd.c)
-target_link_libraries(imoabc-plannerd PRIVATE imoabc_lcm imoabc)
+target_link_libraries(imoabc-plannerd PRIVATE imoabc_cli imoabc_lcm imoabc)
 
 # imoabc-sim and imoabc-goal: mk/sim.mk
 foreach(prog imoabc-sim imoabc-goal)
   add_executable(${prog} apps/${prog}.c)
-  target_link_libraries(${prog} PRIVATE imoabc_collision imoabc_lcm imoabc)
+  target_link_libraries(${prog} PRIVATE imoabc_cli imoabc_collision imoabc_lcm imoabc)
 endforeach()
+target_sources(imoabc-goal PRIVATE apps/goal_options.c apps/goal_fit.c)
 
 # bench-core: mk/plan.mk
 add_executable(bench-core tools/bench-core.c)
-target_link_libraries(bench-core PRIVATE imoabc)
+target_link_libraries(bench-core PRIVATE imoabc_cli imoabc)
 
 # boa-calibrate: mk/boa.mk, in tools/
 add_executable(boa-calibrate tools/boa-calibrate.c)
-target_link_libraries(boa-calibrate PRIVATE imoabc)
+target_link_libraries(boa-calibrate PRIVATE imoabc_cli imoabc)
 set_target_properties(boa-calibrate PROPERTIES
                       RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
 

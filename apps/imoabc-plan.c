@@ -4,16 +4,13 @@
  * Thin: parses options, loads the map with mapio, runs the core planner
  * (IMO-ABC, or BOA* for the exact grid front) under an iteration budget and
  * an optional wall-clock deadline, then prints a summary and writes the
- * requested CSV and PNG files.
+ * requested CSV and PNG files (apps/plan_report.c).
  */
-#include <errno.h>
-#include <stdarg.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
-#include <unistd.h>
 
 #include "imoabc/boa.h"
 #include "imoabc/imoabc.h"
@@ -24,247 +21,100 @@
 
 #include "cli.h"
 #include "outputs.h"
+#include "plan.h"
 
-/* Longest output name, with room for the temporary suffix. */
-#define OUT_NAME_MAX 4200
+static const char *const algos[] = {"imoabc", "boa", "nsga2", "mopso", NULL};
 
-/* Exit codes: one per kind of failure, so scripts can tell them apart. */
-enum {
-    EXIT_USAGE = 2,      /* bad or missing option, start equals goal */
-    EXIT_MAP_READ = 3,   /* map or scenario file cannot be read */
-    EXIT_MAP_PARSE = 4,  /* map or scenario file is malformed or unsupported */
-    EXIT_OUTSIDE = 5,    /* start or goal outside the map */
-    EXIT_BLOCKED = 6,    /* start or goal in an obstacle */
-    EXIT_NO_PATH = 7,    /* no collision-free path exists / was found */
-    EXIT_CAPACITY = 8,   /* map or run beyond the compiled capacities, or no memory */
-    EXIT_OUTPUT = 9,     /* an output file cannot be written */
-    EXIT_INTERNAL = 10   /* anything else: a bug, please report */
-};
-
-typedef struct {
-    const char *map, *scen, *front_csv, *paths_csv, *hv_csv, *png, *algo;
-    int has_start, has_goal, scen_index, has_scen_index, png_width, quiet;
-    double robot_radius;
-    imoabc_point_t start, goal;
-    double deadline_ms;
-    imoabc_config_t cfg;
-} options_t;
-
-static void usage(FILE *f)
-{
-    fprintf(f,
-            "usage: imoabc-plan --map FILE [options]\n"
-            "\n"
-            "Plans a set of Pareto-optimal paths trading path length against path safety\n"
-            "(summed cell cost; lower is safer) and prints a summary.\n"
-            "\n"
-            "map and task:\n"
-            "  --map FILE          native .map, ROS map_server .yaml, or MovingAI .map\n"
-            "  --start X,Y         start in map units (default: the map's own start)\n"
-            "  --goal X,Y          goal in map units (default: the map's own goal)\n"
-            "  --scen FILE         MovingAI scenario file giving start and goal\n"
-            "  --scen-index K      scenario line to use, from 0 (default 0)\n"
-            "algorithm:\n"
-            "  --algo NAME         imoabc (default), boa (exact 8-connected grid front),\n"
-            "                      nsga2 or mopso (baselines, docs/baselines.md; they use\n"
-            "                      --pop, --iters, --archive and --seed)\n"
-            "  --pop N             population size Ps, 4..%d (default 100)\n"
-            "  --iters N           iterations Imax, 1..%d (default 100)\n"
-            "  --limit N           trials before a scout, Lm (default 15)\n"
-            "  --k-range MIN,MAX   VNS proportion interval [Kmin, Kmax] (default 0.1,0.5)\n"
-            "  --archive N         bound of the non-dominated archive, 2..%d (default 100)\n"
-            "  --seed N            PRNG seed (default 1)\n"
-            "  --deadline-ms T     stop before T ms of planning pass; keep the best so far\n"
-            "                      (the first step, which finds a first path, always runs)\n"
-            "  --nh | --nv | --ng  ablations: no hybrid init / no VNS / no global search\n"
-            "  --inverse-at        eq. 3.2 inverted (more solutions to the better method)\n"
-            "  --robot-radius R    keep every path R map units from every obstacle and\n"
-            "                      from the map's edge\n"
-            "                      (default 0: a point robot, as the paper plans)\n"
-            "output:\n"
-            "  --front-csv FILE    one row per solution: path,length,safety,knee\n"
-            "  --paths-csv FILE    one row per point: path,point,x,y (map units)\n"
-            "  --hv-csv FILE       Hv after each iteration: run,iteration,hv (not for boa)\n"
-            "  --png FILE          render the map and the Pareto set to a PNG\n"
-            "  --png-width PX      image width (default %d)\n"
-            "  --quiet             print nothing but errors\n"
-            "  --help              this text\n"
-            "\n"
-            "exit codes: 0 ok, 2 usage, 3 map unreadable, 4 map malformed, 5 start/goal\n"
-            "outside the map, 6 start/goal blocked, 7 no path found, 8 capacity, 9 output, 10 internal\n",
-            (int)IMOABC_MAX_POPULATION, (int)IMOABC_MAX_ITERATIONS, (int)IMOABC_MAX_ARCHIVE,
-            IMOABC_RENDER_DEFAULT_WIDTH_PX);
-}
-
-#ifdef __GNUC__
-static int fail(int code, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-#endif
-
-/* One line on stderr naming the problem; returns the exit code. */
-static int fail(int code, const char *fmt, ...)
-{
-    va_list ap;
-
-    fprintf(stderr, "imoabc-plan: ");
-    va_start(ap, fmt);
-    vfprintf(stderr, fmt, ap);
-    va_end(ap);
-    fputc('\n', stderr);
-    return code;
-}
-
-/* Returns 0 on success, else an exit code (after printing the reason). */
+/* Returns -1 to go on, else the exit code (0 after --help; else after printing the
+ * reason). */
 static int parse_args(int argc, char **argv, options_t *o)
 {
-    int i;
+    imoabc_point_t k_range;
+    int nh = 0, nv = 0, ng = 0, inverse_at = 0, code;
+
     memset(o, 0, sizeof *o);
     imoabc_config_default(&o->cfg);
-    o->algo = "imoabc";
+    o->algo = algos[0];
     o->png_width = IMOABC_RENDER_DEFAULT_WIDTH_PX;
-    o->deadline_ms = -1.0;
-    for (i = 1; i < argc; ++i) {
-        const char *a = argv[i];
-        const char *v = i + 1 < argc ? argv[i + 1] : NULL;
-        long long n;
-        double x, y;
-#define NEED_VALUE()                                                          \
-    do {                                                                      \
-        if (v == NULL) {                                                      \
-            return fail(EXIT_USAGE, "option %s needs a value", a);      \
-        }                                                                     \
-        ++i;                                                                  \
-    } while (0)
-        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-            usage(stdout);
-            exit(0);
-        } else if (strcmp(a, "--map") == 0) {
-            NEED_VALUE();
-            if (o->map != NULL) {
-                return fail(EXIT_USAGE, "--map given twice ('%s', then '%s')", o->map, v);
-            }
-            if (v[0] == '\0') {
-                return fail(EXIT_USAGE, "--map wants a file name, got ''");
-            }
-            o->map = v;
-        } else if (strcmp(a, "--start") == 0 || strcmp(a, "--goal") == 0) {
-            NEED_VALUE();
-            if (imoabc_cli_pair(v, &x, &y) != 0) {
-                return fail(EXIT_USAGE, "%s wants X,Y in map units, got '%s'", a, v);
-            }
-            if (a[2] == 's') {
-                o->has_start = 1;
-                o->start.x = x;
-                o->start.y = y;
-            } else {
-                o->has_goal = 1;
-                o->goal.x = x;
-                o->goal.y = y;
-            }
-        } else if (strcmp(a, "--scen") == 0) {
-            NEED_VALUE();
-            if (o->scen != NULL) {
-                return fail(EXIT_USAGE, "--scen given twice ('%s', then '%s')", o->scen, v);
-            }
-            o->scen = v;
-        } else if (strcmp(a, "--scen-index") == 0) {
-            NEED_VALUE();
-            if (imoabc_cli_long(v, 0, 100000000L, &n) != 0) {
-                return fail(EXIT_USAGE, "--scen-index wants an integer in [0, 100000000], got '%s'", v);
-            }
-            o->scen_index = (int)n;
-            o->has_scen_index = 1;
-        } else if (strcmp(a, "--algo") == 0) {
-            NEED_VALUE();
-            if (strcmp(v, "imoabc") != 0 && strcmp(v, "boa") != 0 && strcmp(v, "nsga2") != 0 &&
-                strcmp(v, "mopso") != 0) {
-                return fail(EXIT_USAGE, "--algo wants imoabc, boa, nsga2 or mopso, got '%s'", v);
-            }
-            o->algo = v;
-        } else if (strcmp(a, "--pop") == 0) {
-            NEED_VALUE();
-            if (imoabc_cli_long(v, 4, IMOABC_MAX_POPULATION, &n) != 0) {
-                return fail(EXIT_USAGE, "--pop wants an integer in [4, %d], got '%s'",
-                            (int)IMOABC_MAX_POPULATION, v);
-            }
-            o->cfg.population = (int32_t)n;
-        } else if (strcmp(a, "--iters") == 0) {
-            NEED_VALUE();
-            if (imoabc_cli_long(v, 1, IMOABC_MAX_ITERATIONS, &n) != 0) {
-                return fail(EXIT_USAGE, "--iters wants an integer in [1, %d], got '%s'",
-                            (int)IMOABC_MAX_ITERATIONS, v);
-            }
-            o->cfg.max_iterations = (int32_t)n;
-        } else if (strcmp(a, "--limit") == 0) {
-            NEED_VALUE();
-            if (imoabc_cli_long(v, 1, 1000000L, &n) != 0) {
-                return fail(EXIT_USAGE, "--limit wants an integer in [1, 1000000], got '%s'", v);
-            }
-            o->cfg.limit = (int32_t)n;
-        } else if (strcmp(a, "--archive") == 0) {
-            NEED_VALUE();
-            if (imoabc_cli_long(v, 2, IMOABC_MAX_ARCHIVE, &n) != 0) {
-                return fail(EXIT_USAGE, "--archive wants an integer in [2, %d], got '%s'",
-                            (int)IMOABC_MAX_ARCHIVE, v);
-            }
-            o->cfg.archive_capacity = (int32_t)n;
-        } else if (strcmp(a, "--k-range") == 0) {
-            NEED_VALUE();
-            if (imoabc_cli_pair(v, &x, &y) != 0 || x < 0.0 || y > 1.0 || x > y) {
-                return fail(EXIT_USAGE, "--k-range wants MIN,MAX with 0 <= MIN <= MAX <= 1, got '%s'", v);
-            }
-            o->cfg.k_min = x;
-            o->cfg.k_max = y;
-        } else if (strcmp(a, "--seed") == 0) {
-            NEED_VALUE();
-            if (imoabc_cli_long(v, 0, 2147483647L, &n) != 0) {
-                return fail(EXIT_USAGE, "--seed wants an integer in [0, 2147483647], got '%s'", v);
-            }
-            o->cfg.seed = (uint64_t)n;
-        } else if (strcmp(a, "--deadline-ms") == 0) {
-            NEED_VALUE();
-            if (imoabc_cli_double(v, -HUGE_VAL, HUGE_VAL, &x) != 0 || x <= 0.0 || x > 86400000.0) {
-                return fail(EXIT_USAGE, "--deadline-ms wants ms in (0, 86400000] (a day), got '%s'", v);
-            }
-            o->deadline_ms = x;
-        } else if (strcmp(a, "--robot-radius") == 0) {
-            NEED_VALUE();
-            if (imoabc_cli_double(v, -HUGE_VAL, HUGE_VAL, &x) != 0 || x < 0.0) {
-                return fail(EXIT_USAGE, "--robot-radius wants map units >= 0, got '%s'", v);
-            }
-            o->robot_radius = x;
-        } else if (strcmp(a, "--nh") == 0) {
-            o->cfg.ablation |= IMOABC_ABLATE_NH;
-        } else if (strcmp(a, "--nv") == 0) {
-            o->cfg.ablation |= IMOABC_ABLATE_NV;
-        } else if (strcmp(a, "--ng") == 0) {
-            o->cfg.ablation |= IMOABC_ABLATE_NG;
-        } else if (strcmp(a, "--inverse-at") == 0) {
-            o->cfg.at_inverse = 1;
-        } else if (strcmp(a, "--front-csv") == 0) {
-            NEED_VALUE();
-            o->front_csv = v;
-        } else if (strcmp(a, "--paths-csv") == 0) {
-            NEED_VALUE();
-            o->paths_csv = v;
-        } else if (strcmp(a, "--hv-csv") == 0) {
-            NEED_VALUE();
-            o->hv_csv = v;
-        } else if (strcmp(a, "--png") == 0) {
-            NEED_VALUE();
-            o->png = v;
-        } else if (strcmp(a, "--png-width") == 0) {
-            NEED_VALUE();
-            if (imoabc_cli_long(v, IMOABC_RENDER_MIN_WIDTH_PX, IMOABC_RENDER_MAX_DIM_PX, &n) != 0) {
-                return fail(EXIT_USAGE, "--png-width wants pixels in [320, 8192], got '%s'", v);
-            }
-            o->png_width = (int)n;
-        } else if (strcmp(a, "--quiet") == 0) {
-            o->quiet = 1;
-        } else {
-            return fail(EXIT_USAGE, "unknown option '%s' (see --help)", a);
-        }
-#undef NEED_VALUE
+    k_range.x = o->cfg.k_min;
+    k_range.y = o->cfg.k_max;
+    {
+        imoabc_cli_opt_t opts[] = {
+            {IMOABC_CLI_GROUP("map and task:")},
+            {IMOABC_CLI_FILE("--map", &o->map,
+                             "native .map, ROS map_server .yaml, or MovingAI .map; required")},
+            {IMOABC_CLI_POINT("--start", "X,Y", "map units", -HUGE_VAL, HUGE_VAL, &o->start,
+                              "start"),
+             .dflt = "the map's own start", .given = &o->has_start},
+            {IMOABC_CLI_POINT("--goal", "X,Y", "map units", -HUGE_VAL, HUGE_VAL, &o->goal,
+                              "goal"),
+             .dflt = "the map's own goal", .given = &o->has_goal},
+            {IMOABC_CLI_FILE("--scen", &o->scen, "MovingAI scenario file giving start and goal")},
+            {IMOABC_CLI_INT("--scen-index", "K", NULL, 0, 100000000, &o->scen_index,
+                            "scenario line to use, from 0"),
+             .given = &o->has_scen_index},
+            {IMOABC_CLI_GROUP("algorithm:")},
+            {IMOABC_CLI_CHOICE("--algo", "NAME", algos, &o->algo,
+                               "imoabc; boa, the exact 8-connected grid front; nsga2 or mopso, "
+                               "the baselines (docs/baselines.md), which use --pop, --iters, "
+                               "--archive and --seed")},
+            {IMOABC_CLI_INT("--pop", "N", NULL, 4, IMOABC_MAX_POPULATION, &o->cfg.population,
+                            "population size Ps")},
+            {IMOABC_CLI_INT("--iters", "N", NULL, 1, IMOABC_MAX_ITERATIONS,
+                            &o->cfg.max_iterations, "iterations Imax")},
+            {IMOABC_CLI_INT("--limit", "N", NULL, 1, 1000000, &o->cfg.limit,
+                            "trials before a scout, Lm")},
+            {IMOABC_CLI_POINT("--k-range", "MIN,MAX", NULL, 0.0, 1.0, &k_range,
+                              "VNS proportion interval [Kmin, Kmax], MIN <= MAX")},
+            {IMOABC_CLI_INT("--archive", "N", NULL, 2, IMOABC_MAX_ARCHIVE,
+                            &o->cfg.archive_capacity, "bound of the non-dominated archive")},
+            {IMOABC_CLI_SEED(&o->cfg.seed, "PRNG seed")},
+            {IMOABC_CLI_DEADLINE_MS(&o->deadline_ms,
+                                    "stop before MS of planning pass and keep the best so far "
+                                    "(the first step, which finds a first path, always runs); "
+                                    "0 = none")},
+            {IMOABC_CLI_FLAG("--nh", &nh, "ablation: no hybrid initialisation")},
+            {IMOABC_CLI_FLAG("--nv", &nv, "ablation: no VNS")},
+            {IMOABC_CLI_FLAG("--ng", &ng, "ablation: no global search")},
+            {IMOABC_CLI_FLAG("--inverse-at", &inverse_at,
+                             "eq. 3.2 inverted (more solutions to the better method)")},
+            {IMOABC_CLI_ROBOT_RADIUS(&o->robot_radius)},
+            {IMOABC_CLI_GROUP("output:")},
+            {IMOABC_CLI_FILE("--front-csv", &o->front_csv,
+                             "one row per solution: path,length,safety,knee")},
+            {IMOABC_CLI_FILE("--paths-csv", &o->paths_csv,
+                             "one row per point: path,point,x,y (map units)")},
+            {IMOABC_CLI_FILE("--hv-csv", &o->hv_csv,
+                             "Hv after each iteration: run,iteration,hv (not for boa)")},
+            {IMOABC_CLI_FILE("--png", &o->png, "render the map and the Pareto set to a PNG")},
+            {IMOABC_CLI_INT("--png-width", "PX", "px", IMOABC_RENDER_MIN_WIDTH_PX,
+                            IMOABC_RENDER_MAX_DIM_PX, &o->png_width, "image width")},
+            {IMOABC_CLI_FLAG("--quiet", &o->quiet, "print nothing but errors")},
+        };
+        const imoabc_cli_t cli = {
+            .prog = "imoabc-plan",
+            .synopsis = "--map FILE [options]",
+            .about = "Plans a set of Pareto-optimal paths trading path length against path safety\n"
+                     "(summed cell cost; lower is safer) and prints a summary.\n",
+            .epilog = "exit codes: 0 ok, 2 usage, 3 map unreadable, 4 map malformed, 5 start/goal\n"
+                      "outside the map, 6 start/goal blocked, 7 no path found, 8 capacity,\n"
+                      "9 output, 10 internal\n",
+            IMOABC_CLI_TABLE(opts),
+            .usage_status = EXIT_USAGE,
+        };
+        code = imoabc_cli_run(&cli, argc, argv);
     }
+    if (code >= 0) {
+        return code;
+    }
+    if (k_range.x > k_range.y) {
+        return fail(EXIT_USAGE, "--k-range '%g,%g': MIN is above MAX", k_range.x, k_range.y);
+    }
+    o->cfg.k_min = k_range.x;
+    o->cfg.k_max = k_range.y;
+    o->cfg.ablation |= (nh ? IMOABC_ABLATE_NH : 0u) | (nv ? IMOABC_ABLATE_NV : 0u) |
+                       (ng ? IMOABC_ABLATE_NG : 0u);
+    o->cfg.at_inverse = inverse_at;
     if (o->map == NULL) {
         return fail(EXIT_USAGE, "--map FILE is required (see --help)");
     }
@@ -284,9 +134,6 @@ static int parse_args(int argc, char **argv, options_t *o)
             if (outs[k] == NULL) {
                 continue;
             }
-            if (outs[k][0] == '\0') {
-                return fail(EXIT_USAGE, "%s wants a file name, got ''", names[k]);
-            }
             if (imoabc_cli_overwrites_map(outs[k], &map_files) ||
                 (o->scen != NULL && imoabc_cli_same_file(outs[k], o->scen))) {
                 return fail(EXIT_USAGE, "%s %s would overwrite an input", names[k], outs[k]);
@@ -302,30 +149,7 @@ static int parse_args(int argc, char **argv, options_t *o)
     if (o->hv_csv != NULL && strcmp(o->algo, "boa") == 0) {
         return fail(EXIT_USAGE, "--hv-csv: boa records no Hv history (it is no iterative search)");
     }
-    return 0;
-}
-
-static int exit_for_map(imoabc_status_t st)
-{
-    switch (st) {
-    case IMOABC_ERR_IO: return EXIT_MAP_READ;
-    case IMOABC_ERR_CAPACITY: return EXIT_CAPACITY;
-    case IMOABC_ERR_NOMEM: return EXIT_CAPACITY;
-    default: return EXIT_MAP_PARSE;
-    }
-}
-
-static int exit_for_plan(imoabc_status_t st)
-{
-    switch (st) {
-    case IMOABC_ERR_OUTSIDE: return EXIT_OUTSIDE;
-    case IMOABC_ERR_BLOCKED: return EXIT_BLOCKED;
-    case IMOABC_ERR_NO_PATH: return EXIT_NO_PATH;
-    case IMOABC_ERR_CAPACITY: return EXIT_CAPACITY;
-    case IMOABC_ERR_NOMEM: return EXIT_CAPACITY;
-    case IMOABC_ERR_INVAL: return EXIT_USAGE;
-    default: return EXIT_INTERNAL;
-    }
+    return -1;
 }
 
 static double now_ms(void)
@@ -348,102 +172,6 @@ static int deadline_reached(const options_t *o, double t0, double t_step)
     }
     t_end = now_ms();
     return t_end + (t_end - t_step) - t0 >= o->deadline_ms;
-}
-
-/* What the output stage needs, from whichever algorithm ran. */
-typedef struct {
-    const imoabc_path_t *paths;
-    const double *hv_history; /* iterations + 1 entries, NULL for BOA* */
-    int32_t count, knee, iterations;
-    int64_t evaluations;
-    double hv, wall_ms;
-    int hit_deadline;
-} outcome_t;
-
-static int write_front_csv(const char *file, const outcome_t *r)
-{
-    FILE *f = fopen(file, "w");
-    int32_t i;
-    if (f == NULL) {
-        return 0;
-    }
-    fprintf(f, "path,length,safety,knee\n");
-    for (i = 0; i < r->count; ++i) {
-        fprintf(f, "%d,%.17g,%.17g,%d\n", (int)i, r->paths[i].obj.length, r->paths[i].obj.safety,
-                i == r->knee ? 1 : 0);
-    }
-    return fclose(f) == 0;
-}
-
-static int write_paths_csv(const char *file, const outcome_t *r)
-{
-    FILE *f = fopen(file, "w");
-    int32_t i, k;
-    if (f == NULL) {
-        return 0;
-    }
-    fprintf(f, "path,point,x,y\n");
-    for (i = 0; i < r->count; ++i) {
-        for (k = 0; k < r->paths[i].count; ++k) {
-            fprintf(f, "%d,%d,%.17g,%.17g\n", (int)i, (int)k, r->paths[i].pt[k].x,
-                    r->paths[i].pt[k].y);
-        }
-    }
-    return fclose(f) == 0;
-}
-
-static int write_hv_csv(const char *file, const outcome_t *r)
-{
-    FILE *f = fopen(file, "w");
-    int32_t i;
-    if (f == NULL) {
-        return 0;
-    }
-    fprintf(f, "run,iteration,hv\n");
-    for (i = 0; r->hv_history != NULL && i <= r->iterations; ++i) {
-        fprintf(f, "0,%d,%.17g\n", (int)i, r->hv_history[i]);
-    }
-    return fclose(f) == 0;
-}
-
-/* Normalised Hv of an arbitrary front (BOA* has no planner to ask). */
-static double front_hv(const imoabc_path_t *p, int32_t n, imoabc_objectives_t ideal,
-                       imoabc_objectives_t nadir, int32_t *knee)
-{
-    static imoabc_objectives_t objs[IMOABC_MAX_ARCHIVE * 16], scratch[IMOABC_MAX_ARCHIVE * 16];
-    imoabc_objectives_t ref = {1.0, 1.0};
-    double hv = 0.0;
-    int32_t i;
-    if (n > (int32_t)(sizeof objs / sizeof objs[0])) {
-        n = (int32_t)(sizeof objs / sizeof objs[0]);
-    }
-    for (i = 0; i < n; ++i) {
-        objs[i] = p[i].obj;
-    }
-    *knee = -1;
-    if (n > 0 && imoabc_knee(objs, n, ideal, nadir, knee) != IMOABC_OK) {
-        *knee = 0;
-    }
-    if (n == 0 || imoabc_normalize(objs, n, ideal, nadir, objs) != IMOABC_OK ||
-        imoabc_hypervolume(objs, n, ref, scratch, &hv) != IMOABC_OK) {
-        return 0.0;
-    }
-    return hv;
-}
-
-/* Display name of an --algo value. */
-static const char *algo_label(const char *algo)
-{
-    if (strcmp(algo, "boa") == 0) {
-        return "BOA*";
-    }
-    if (strcmp(algo, "nsga2") == 0) {
-        return "NSGA-II";
-    }
-    if (strcmp(algo, "mopso") == 0) {
-        return "MO-PSO";
-    }
-    return "IMO-ABC";
 }
 
 /* The NSGA-II and MO-PSO baselines under the same budget options as
@@ -496,13 +224,6 @@ static imoabc_status_t run_baseline(const options_t *o, const imoabc_grid_t *gri
     return st;
 }
 
-/* The map, the task and the grid a run plans on; buf holds the grid. */
-typedef struct {
-    imoabc_map_info_t info;
-    imoabc_grid_t grid;
-    unsigned char *buf;
-} world_t;
-
 /* Load the map into w (w->buf to be freed by the caller, also on failure),
  * apply --robot-radius, and settle the task: start and goal from the
  * options, else the scenario, else the map; the map's nadir. Returns 0 or
@@ -529,6 +250,18 @@ static int load_world(options_t *o, world_t *w)
     }
     st = imoabc_grid_init(&w->grid, w->info.width, w->info.height, w->info.resolution,
                           w->info.origin_x, w->info.origin_y, w->buf, grid_bytes);
+    if (st == IMOABC_OK && o->robot_radius > 0.0) {
+        /* Before the load: imoabc_map_load keeps the radius and finalizes
+         * the grid once, for the robot's size. */
+        st = imoabc_grid_set_robot_radius(&w->grid, o->robot_radius);
+        if (st != IMOABC_OK) {
+            return fail(st == IMOABC_ERR_CAPACITY ? EXIT_CAPACITY : EXIT_USAGE,
+                        "--robot-radius %g %s", o->robot_radius,
+                        st == IMOABC_ERR_CAPACITY
+                            ? "spans more cells than the compiled inflation capacity"
+                            : "is invalid");
+        }
+    }
     if (st == IMOABC_OK) {
         st = imoabc_map_load(o->map, &w->info, &w->grid, &merr);
     } else {
@@ -539,20 +272,6 @@ static int load_world(options_t *o, world_t *w)
     if (st != IMOABC_OK) {
         imoabc_map_error_format(&merr, msg, (int32_t)sizeof msg);
         return fail(exit_for_map(st), "%s", msg);
-    }
-    if (o->robot_radius > 0.0) {
-        /* Re-derive the layers for the robot's size. */
-        st = imoabc_grid_set_robot_radius(&w->grid, o->robot_radius);
-        if (st == IMOABC_OK) {
-            st = imoabc_grid_finalize(&w->grid, &w->info.inflation);
-        }
-        if (st != IMOABC_OK) {
-            return fail(st == IMOABC_ERR_CAPACITY ? EXIT_CAPACITY : EXIT_USAGE,
-                        "--robot-radius %g %s", o->robot_radius,
-                        st == IMOABC_ERR_CAPACITY
-                            ? "spans more cells than the compiled inflation capacity"
-                            : "is invalid");
-        }
     }
     if (o->scen != NULL) {
         imoabc_point_t s, g;
@@ -597,54 +316,6 @@ static int load_world(options_t *o, world_t *w)
         o->cfg.nadir = w->info.nadir;
     }
     return 0;
-}
-
-/* The one-line error for a planner that failed with st. */
-static void say_plan_failure(const options_t *o, const world_t *w, imoabc_status_t st,
-                             int hit_deadline)
-{
-    if (st == IMOABC_ERR_OUTSIDE || st == IMOABC_ERR_BLOCKED) {
-        const imoabc_grid_t *g = &w->grid;
-        int s_bad = imoabc_task_start_at_fault(g, o->start, st);
-        imoabc_point_t bad = s_bad ? o->start : o->goal;
-        const char *which = s_bad ? "start" : "goal";
-        if (st == IMOABC_ERR_OUTSIDE) {
-            /* The bounds too: a ROS map's origin is rarely (0, 0). */
-            fprintf(stderr, "imoabc-plan: %s: %s (%.15g, %.15g) is outside the map "
-                    "[%.15g, %.15g] x [%.15g, %.15g]\n", o->map, which, bad.x, bad.y, g->origin_x,
-                    g->origin_x + imoabc_grid_world_width(g), g->origin_y,
-                    g->origin_y + imoabc_grid_world_height(g));
-        } else if (imoabc_grid_point_kind(g, bad) == IMOABC_CELL_ROBOT) {
-            fprintf(stderr, "imoabc-plan: %s: %s (%.15g, %.15g) is nearer %s than "
-                    "--robot-radius %g\n", o->map, which, bad.x, bad.y,
-                    imoabc_grid_edge_distance(g, bad) < o->robot_radius ? "the map's edge"
-                                                                         : "an obstacle",
-                    o->robot_radius);
-        } else {
-            fprintf(stderr, "imoabc-plan: %s: %s (%.15g, %.15g) is inside an obstacle\n", o->map,
-                    which, bad.x, bad.y);
-        }
-    } else if (st == IMOABC_ERR_NO_PATH) {
-        /* Why: start and goal in free regions that no path joins (a goal
-         * walled in: none exists), or the deadline; else the search found
-         * none in its budget. */
-        const char *why = !imoabc_grid_connected(&w->grid, o->start, o->goal)
-                              ? ": no free region holds both"
-                          : hit_deadline ? " before the deadline"
-                          : strcmp(o->algo, "boa") == 0
-                              ? " on its graph of cell centres (8-connected, no corner cutting); "
-                                "a free path may still exist off that graph"
-                              : " within its budget; a path may still exist (try more --iters, "
-                                "--pop or another --seed)";
-        fprintf(stderr, "imoabc-plan: %s: %s found no collision-free path from (%.15g, %.15g) to "
-                "(%.15g, %.15g)%s\n", o->map, algo_label(o->algo), o->start.x, o->start.y,
-                o->goal.x, o->goal.y, why);
-    } else if (st == IMOABC_ERR_INVAL && o->start.x == o->goal.x && o->start.y == o->goal.y) {
-        fprintf(stderr, "imoabc-plan: %s: start and goal are the same point (%.15g, %.15g)\n",
-                o->map, o->start.x, o->start.y);
-    } else {
-        fprintf(stderr, "imoabc-plan: %s: %s\n", o->map, imoabc_status_str(st));
-    }
 }
 
 /* The exact BOA* front into out; *plan_buf and *paths to be freed by the
@@ -749,122 +420,6 @@ static imoabc_status_t run_imoabc(const options_t *o, const world_t *w, double t
     return st;
 }
 
-/* The summary on stdout. */
-static void print_summary(const options_t *o, const world_t *w, const outcome_t *out)
-{
-    /* In the map's own unit: metres for ROS maps; a MovingAI map is
-     * measured in its cells. */
-    if (w->info.format == IMOABC_MAP_MOVINGAI) {
-        printf("map         %s (%s, %d x %d cells)\n", o->map, w->info.name,
-               (int)w->info.width, (int)w->info.height);
-    } else {
-        printf("map         %s (%s, %d x %d cells of %g %s)\n", o->map, w->info.name,
-               (int)w->info.width, (int)w->info.height, w->info.resolution,
-               imoabc_map_unit_name(w->info.format));
-    }
-    printf("task        (%.15g, %.15g) -> (%.15g, %.15g), algorithm %s\n", o->start.x, o->start.y,
-           o->goal.x, o->goal.y, algo_label(o->algo));
-    printf("solutions   %d\n", (int)out->count);
-    if (out->count > 0) {
-        printf("shortest    length %.2f  safety %.2f\n", out->paths[0].obj.length,
-               out->paths[0].obj.safety);
-        printf("knee        length %.2f  safety %.2f\n", out->paths[out->knee].obj.length,
-               out->paths[out->knee].obj.safety);
-        printf("safest      length %.2f  safety %.2f\n", out->paths[out->count - 1].obj.length,
-               out->paths[out->count - 1].obj.safety);
-    }
-    printf("Hv          %.4f%s\n", out->hv,
-           o->cfg.has_nadir ? "" : " (nadir frozen from this run)");
-    if (strcmp(o->algo, "boa") == 0) {
-        printf("expansions  %lld\n", (long long)out->evaluations);
-    } else {
-        printf("iterations  %d\nevaluations %lld\n", (int)out->iterations,
-               (long long)out->evaluations);
-    }
-    printf("wall time   %.2f ms%s\n", out->wall_ms,
-           out->hit_deadline ? " (deadline reached)" : "");
-}
-
-/* Remove the outputs of a run that failed part way: a half-written CSV
- * would read as a short result, and the files written before it belong to
- * a run that did not finish. */
-static void remove_outputs(char (*written)[OUT_NAME_MAX], int n)
-{
-    int k;
-
-    for (k = 0; k < n; ++k) {
-        (void)remove(written[k]);
-    }
-}
-
-/* The files the options ask for, all or none: each is written under a
- * temporary name beside it, and only when every one is written are they
- * renamed into place, so a failed run leaves the files that were there
- * before as they were. Returns 0 or the exit code, having said why. */
-static int write_outputs(const options_t *o, const world_t *w, const outcome_t *out)
-{
-    char tmp[4][OUT_NAME_MAX];
-    const char *final[4];
-    int n = 0;
-    struct {
-        const char *file;
-        int (*write)(const char *, const outcome_t *);
-    } csv[3];
-    int k;
-
-    csv[0].file = o->front_csv;
-    csv[0].write = write_front_csv;
-    csv[1].file = o->paths_csv;
-    csv[1].write = write_paths_csv;
-    csv[2].file = o->hv_csv;
-    csv[2].write = write_hv_csv;
-    for (k = 0; k < 4; ++k) {
-        const char *file = k < 3 ? csv[k].file : o->png;
-        if (file == NULL) {
-            continue;
-        }
-        if (snprintf(tmp[n], sizeof tmp[n], "%s.%ld.part", file, (long)getpid()) >=
-            (int)sizeof tmp[n]) {
-            remove_outputs(tmp, n);
-            return fail(EXIT_OUTPUT, "cannot write %s: name too long (no output kept)", file);
-        }
-        final[n] = file;
-        errno = 0;
-        if (k < 3 && !csv[k].write(tmp[n], out)) {
-            int why = errno != 0 ? errno : EIO;
-            remove_outputs(tmp, n + 1);
-            return fail(EXIT_OUTPUT, "cannot write %s: %s (no output kept)", file,
-                        strerror(why));
-        }
-        if (k == 3) {
-            char err[256], title[160];
-            imoabc_status_t st;
-            snprintf(title, sizeof title, "%s - %s, %d Pareto paths", w->info.name,
-                     algo_label(o->algo), (int)out->count);
-            st = imoabc_render_plan_png(tmp[n], &w->grid, o->start, o->goal, out->paths,
-                                        out->count, out->knee, title,
-                                        imoabc_map_unit_name(w->info.format), o->png_width,
-                                        err, sizeof err);
-            if (st != IMOABC_OK) {
-                /* The PNG writer removes its own half-written file. */
-                remove_outputs(tmp, n);
-                return fail(st == IMOABC_ERR_IO ? EXIT_OUTPUT : EXIT_INTERNAL,
-                            "cannot render %s: %s (no output kept)", file, err);
-            }
-        }
-        ++n;
-    }
-    for (k = 0; k < n; ++k) {
-        if (rename(tmp[k], final[k]) != 0) {
-            int why = errno;
-            remove_outputs(tmp + k, n - k);
-            return fail(EXIT_OUTPUT, "cannot write %s: %s (%d of %d outputs kept)", final[k],
-                        strerror(why), k, n);
-        }
-    }
-    return 0;
-}
-
 /* Plan with the chosen algorithm into out. Returns 0 or the exit code,
  * having said why; *plan_buf and *boa_paths to be freed by the caller. */
 static int plan(const options_t *o, const world_t *w, unsigned char **plan_buf,
@@ -914,29 +469,6 @@ static int plan(const options_t *o, const world_t *w, unsigned char **plan_buf,
     return 0;
 }
 
-/* A --png image this map cannot have (a tall map drawn wide would exceed
- * the renderer's height bound) is a usage error found before planning, not
- * an internal one after it. */
-static int check_png_size(const options_t *o, const world_t *w)
-{
-    imoabc_scene_t sc;
-    imoabc_scene_layout_t layout;
-    char err[256];
-
-    if (o->png == NULL) {
-        return 0;
-    }
-    imoabc_scene_init(&sc, &w->grid);
-    sc.title = "the title"; /* the layout depends on whether there is one */
-    sc.has_start = sc.has_goal = 1;
-    sc.start = o->start;
-    sc.goal = o->goal;
-    if (imoabc_render_scene_layout(&sc, o->png_width, &layout, err, sizeof err) != IMOABC_OK) {
-        return fail(EXIT_USAGE, "--png-width %d: %s", (int)o->png_width, err);
-    }
-    return 0;
-}
-
 int main(int argc, char **argv)
 {
     options_t o;
@@ -946,7 +478,7 @@ int main(int argc, char **argv)
     imoabc_path_t *boa_paths = NULL;
     int code = parse_args(argc, argv, &o);
 
-    if (code != 0) {
+    if (code >= 0) {
         return code;
     }
     memset(&w, 0, sizeof w);
