@@ -224,8 +224,11 @@ typedef struct {
 #define IMOABC_CLI_MAX_DEADLINE_MS 600000
 
 /* The planner's seed: a plan request's int64, non-negative; what 0 means is
- * the program's to say in hl. */
-#define IMOABC_CLI_SEED(d, hl) IMOABC_CLI_INT("--seed", "N", NULL, 0, INT64_MAX, d, hl)
+ * the program's to say in hl. IMOABC_CLI_SEED_NAMED is a seed under another
+ * name and with an upper bound hi (imoabc-bench's --seed-base, the first of
+ * a series of seeds); d an int64_t as for --seed. */
+#define IMOABC_CLI_SEED_NAMED(nm, hi, d, hl) IMOABC_CLI_INT(nm, "N", NULL, 0, hi, d, hl)
+#define IMOABC_CLI_SEED(d, hl) IMOABC_CLI_SEED_NAMED("--seed", INT64_MAX, d, hl)
 /* The LCM provider of the programs on LCM. */
 #define IMOABC_CLI_LCM_URL(d)                                                                      \
     IMOABC_CLI_STRING("--lcm-url", "URL", d, "LCM provider"),                                     \
