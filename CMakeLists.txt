@@ -168,7 +168,7 @@ add_library(imoabc_bench OBJECT ${IMOABC_BENCH_SRC})
 # The program: apps/bench/main.c and one file per study.
 file(GLOB IMOABC_BENCH_APP_SRC CONFIGURE_DEPENDS apps/bench/*.c)
 add_executable(imoabc-bench ${IMOABC_BENCH_APP_SRC})
-target_link_libraries(imoabc-bench PRIVATE imoabc_bench imoabc_render imoabc)
+target_link_libraries(imoabc-bench PRIVATE imoabc_cli imoabc_bench imoabc_render imoabc)
 
 # ---- tests (tests/test_*.c, bench-lcm) and fuzz corpus replays ----
 enable_testing()

@@ -13,9 +13,10 @@ BENCH_APP     = $(BUILD)/bin/imoabc-bench
 BENCH_APP_SRC = $(wildcard apps/bench/*.c)
 BENCH_APP_OBJ = $(patsubst %.c,$(BUILD)/%.o,$(BENCH_APP_SRC))
 
-$(BENCH_APP): $(BENCH_APP_OBJ) $(BENCH_OBJ) $$(RENDER_LIB) $(LIB)
+$(BENCH_APP): $(BENCH_APP_OBJ) $(BENCH_OBJ) $(CLI_OBJ) $$(RENDER_LIB) $(LIB)
 	@mkdir -p $(dir $@)
-	$(CC) $(LDFLAGS) $(BENCH_APP_OBJ) $(BENCH_OBJ) $(RENDER_LIB) $(LIB) $(RENDER_LIBS) -lm -o $@
+	$(CC) $(LDFLAGS) $(BENCH_APP_OBJ) $(BENCH_OBJ) $(CLI_OBJ) $(RENDER_LIB) $(LIB) $(RENDER_LIBS) \
+	    -lm -o $@
 PROGRAMS += $(BENCH_APP)
 
 TEST_OBJS_test_bench = $(BENCH_OBJ)

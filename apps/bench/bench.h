@@ -26,6 +26,8 @@ enum { EXIT_USAGE = 2, EXIT_MAP = 3, EXIT_RUN = 4, EXIT_OUTPUT = 5 };
 
 #define MAX_MAPS 8
 #define MAX_RUNS 200
+#define BENCH_MAX_JOBS 64      /* worker processes, --jobs */
+#define BENCH_MAX_SEED_BASE 1000000000 /* --seed-base */
 #define MAX_HIST 1001          /* Hv history entries kept per run (iterations + 1) */
 #define MAX_BOA 4096           /* points of a BOA* front */
 #define PNG_WIDTH 1000

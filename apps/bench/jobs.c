@@ -88,7 +88,7 @@ static void worker(const bench_t *b, const job_t *jobs, int32_t njobs, record_t 
 static int run_workers(const bench_t *b, const job_t *jobs, int32_t njobs, record_t *recs,
                        int32_t nw)
 {
-    pid_t pid[64];
+    pid_t pid[BENCH_MAX_JOBS];
     pid_t parent = getpid();
     int32_t w, i;
     int bad = 0;

@@ -51,49 +51,6 @@ static const bench_study_t studies[] = {
 };
 #define NSTUDIES ((int32_t)(sizeof studies / sizeof studies[0]))
 
-static void usage(FILE *f)
-{
-    fprintf(f,
-            "usage: imoabc-bench STUDY [options] [MAP...]\n"
-            "\n"
-            "The experiments of the paper's section 4 on the given maps (default\n"
-            "maps/map1.map .. maps/map4.map); tables as Markdown and CSV, plots as PNG.\n"
-            "Each map must give start, goal and a frozen nadir (native maps' start, goal\n"
-            "and nadir lines), as the paper's Table 3 does for its maps.\n"
-            "\n"
-            "studies:\n"
-            "  ablation      IMO-ABC against -NH, -NV, -NG: mean Hv, RPI, rank-sum test\n"
-            "  compare       IMO-ABC against NSGA-II and MO-PSO: knee, time, Hv, set\n"
-            "                coverage; equal iterations and equal evaluations\n"
-            "  convergence   Hv per iteration; final Hv as a ratio of BOA*'s\n"
-            "  taguchi       L16(4^3) study of Ps, Lm, [Kmin, Kmax]\n"
-            "  nadir         nadir derived from all final fronts against the frozen one\n"
-            "  all           every study\n"
-            "options:\n"
-            "  --runs N        runs per algorithm and map (default 30, at most %d)\n"
-            "  --iters N       iterations per run (default 100, at most %d)\n"
-            "  --seed-base N   seed of the first run (default 1)\n"
-            "  --jobs N        worker processes (default 2, at most 64)\n"
-            "  --out DIR       output directory (default docs/experiments)\n"
-            "  --quiet         no progress messages\n"
-            "  --help          this text\n"
-            "exit codes: 0 ok, 2 usage, 3 map unreadable or malformed, 4 a run failed,\n"
-            "5 an output file could not be written\n",
-            MAX_RUNS, MAX_HIST - 1);
-}
-
-
-static int parse_int(const char *s, long lo, long hi, long *out)
-{
-    long long v;
-
-    if (imoabc_cli_long(s, lo, hi, &v) != 0) {
-        return -1;
-    }
-    *out = (long)v;
-    return 0;
-}
-
 static int load_map(map_t *m, const char *path)
 {
     imoabc_map_error_t err;
@@ -156,58 +113,65 @@ static const bench_study_t *find_study(const char *name, int *all)
     return *all ? &studies[0] : NULL;
 }
 
-/* The options and maps after the study, into b and paths[0..*npaths);
- * -1 to go on, else the exit code (0 after --help). */
-static int parse_args(int argc, char **argv, bench_t *b, const char **paths, int32_t *npaths)
-{
-    int i;
+static const char bench_about[] =
+    "The experiments of the paper's section 4 on the given maps (default\n"
+    "maps/map1.map .. maps/map4.map); tables as Markdown and CSV, plots as PNG.\n"
+    "Each map must give start, goal and a frozen nadir (native maps' start, goal\n"
+    "and nadir lines), as the paper's Table 3 does for its maps.\n"
+    "\n"
+    "studies:\n"
+    "  ablation      IMO-ABC against -NH, -NV, -NG: mean Hv, RPI, rank-sum test\n"
+    "  compare       IMO-ABC against NSGA-II and MO-PSO: knee, time, Hv, set\n"
+    "                coverage; equal iterations and equal evaluations\n"
+    "  convergence   Hv per iteration; final Hv as a ratio of BOA*'s\n"
+    "  taguchi       L16(4^3) study of Ps, Lm, [Kmin, Kmax]\n"
+    "  nadir         nadir derived from all final fronts against the frozen one\n"
+    "  all           every study\n";
 
-    for (i = 2; i < argc; ++i) {
-        long v;
-        const char *a = argv[i];
-        int has_val = i + 1 < argc;
-        if (strcmp(a, "--help") == 0) {
-            usage(stdout);
-            return 0;
-        } else if (strcmp(a, "--quiet") == 0) {
-            b->quiet = 1;
-        } else if (strcmp(a, "--runs") == 0 && has_val) {
-            if (parse_int(argv[++i], 1, MAX_RUNS, &v) != 0) {
-                fprintf(stderr, "imoabc-bench: --runs needs 1..%d\n", MAX_RUNS);
-                return EXIT_USAGE;
-            }
-            b->runs = (int32_t)v;
-        } else if (strcmp(a, "--iters") == 0 && has_val) {
-            if (parse_int(argv[++i], 1, MAX_HIST - 1, &v) != 0) {
-                fprintf(stderr, "imoabc-bench: --iters needs 1..%d\n", MAX_HIST - 1);
-                return EXIT_USAGE;
-            }
-            b->iters = (int32_t)v;
-        } else if (strcmp(a, "--jobs") == 0 && has_val) {
-            if (parse_int(argv[++i], 1, 64, &v) != 0) {
-                fprintf(stderr, "imoabc-bench: --jobs needs 1..64\n");
-                return EXIT_USAGE;
-            }
-            b->jobs = (int32_t)v;
-        } else if (strcmp(a, "--seed-base") == 0 && has_val) {
-            if (parse_int(argv[++i], 0, 1000000000L, &v) != 0) {
-                fprintf(stderr, "imoabc-bench: --seed-base needs 0..1000000000\n");
-                return EXIT_USAGE;
-            }
-            b->seed_base = (uint64_t)v;
-        } else if (strcmp(a, "--out") == 0 && has_val) {
-            b->out = argv[++i];
-        } else if (a[0] == '-') {
-            fprintf(stderr, "imoabc-bench: unknown option or missing value: %s\n", a);
-            return EXIT_USAGE;
-        } else if (*npaths < MAX_MAPS) {
-            paths[(*npaths)++] = a;
-        } else {
-            fprintf(stderr, "imoabc-bench: at most %d maps\n", MAX_MAPS);
-            return EXIT_USAGE;
-        }
+static const char bench_epilog[] =
+    "Run r (0-based) of every algorithm on every map uses seed seed-base + r.\n"
+    "exit codes: 0 ok, 2 usage, 3 map unreadable or malformed, 4 a run failed,\n"
+    "5 an output file could not be written\n";
+
+/* The options and maps after the study (argv[1], skipped as the table's
+ * argv[0]), into b and paths[0..*npaths); -1 to go on, else the exit code
+ * (0 after --help). With help set, only --help is written, to help, and 0
+ * returned. */
+static int parse_args(int argc, char **argv, bench_t *b, const char **paths, int32_t *npaths,
+                      FILE *help)
+{
+    int32_t runs = b->runs, iters = b->iters, jobs = b->jobs;
+    int64_t seed_base = (int64_t)b->seed_base;
+    int quiet = b->quiet, n = 0, rc;
+    imoabc_cli_opt_t opts[] = {
+        {IMOABC_CLI_GROUP("options:")},
+        {IMOABC_CLI_INT("--runs", "N", NULL, 1, MAX_RUNS, &runs,
+                        "runs per algorithm and map")},
+        {IMOABC_CLI_INT("--iters", "N", NULL, 1, MAX_HIST - 1, &iters, "iterations per run")},
+        {IMOABC_CLI_SEED_NAMED("--seed-base", BENCH_MAX_SEED_BASE, &seed_base,
+                               "seed of the first run")},
+        {IMOABC_CLI_INT("--jobs", "N", NULL, 1, BENCH_MAX_JOBS, &jobs, "worker processes")},
+        {IMOABC_CLI_STRING("--out", "DIR", &b->out, "output directory"), .ilo = 1},
+        {IMOABC_CLI_FLAG("--quiet", &quiet, "no progress messages")},
+    };
+    const imoabc_cli_t cli = {.prog = "imoabc-bench", .synopsis = "STUDY [options] [MAP...]",
+                              .about = bench_about, .epilog = bench_epilog,
+                              IMOABC_CLI_TABLE(opts), .usage_status = EXIT_USAGE,
+                              .args_metavar = "MAP...", .args = paths, .n_args = &n,
+                              .max_args = MAX_MAPS};
+
+    if (help != NULL) {
+        imoabc_cli_help(&cli, help);
+        return 0;
     }
-    return -1;
+    rc = imoabc_cli_run(&cli, argc - 1, argv + 1);
+    b->runs = runs;
+    b->iters = iters;
+    b->jobs = jobs;
+    b->seed_base = (uint64_t)seed_base;
+    b->quiet = quiet;
+    *npaths = (int32_t)n;
+    return rc;
 }
 
 /* Load the maps, refuse two of one name, make --out: 0 or the exit code. */
@@ -269,20 +233,19 @@ int main(int argc, char **argv)
     b.seed_base = 1;
     b.out = "docs/experiments";
     if (argc < 2) {
-        usage(stderr);
+        (void)parse_args(argc, argv, &b, map_paths, &nmaps, stderr);
         return EXIT_USAGE;
     }
     study = argv[1];
     if (strcmp(study, "--help") == 0 || strcmp(study, "-h") == 0) {
-        usage(stdout);
-        return 0;
+        return parse_args(argc, argv, &b, map_paths, &nmaps, stdout);
     }
     chosen = find_study(study, &all);
     if (chosen == NULL) {
         fprintf(stderr, "imoabc-bench: unknown study '%s' (try --help)\n", study);
         return EXIT_USAGE;
     }
-    rc = parse_args(argc, argv, &b, map_paths, &nmaps);
+    rc = parse_args(argc, argv, &b, map_paths, &nmaps, NULL);
     if (rc >= 0) {
         return rc;
     }
