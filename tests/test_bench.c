@@ -682,6 +682,113 @@ static void test_program(void **state)
     }
 }
 
+/* Run the bench with argv, its stdout and stderr into the file path; its
+ * exit code, or -1. */
+static int run_bench_into(const char *const *args, const char *path)
+{
+    pid_t pid;
+    int status = 0;
+
+    fflush(NULL);
+    pid = fork();
+    if (pid == 0) {
+        if (freopen(path, "w", stdout) == NULL || dup2(fileno(stdout), 2) < 0) {
+            _exit(126);
+        }
+        execv(IMOABC_BENCH_BIN, (char *const *)args);
+        _exit(127);
+    }
+    if (pid < 0 || waitpid(pid, &status, 0) != pid || !WIFEXITED(status)) {
+        return -1;
+    }
+    return WEXITSTATUS(status);
+}
+
+/* The command line is read with the option table (apps/cli.h): --opt=value
+ * as --opt value, a value out of range refused with usage, 2, naming the
+ * option and its range, and --help written from the table. */
+static void test_program_options(void **state)
+{
+    static char one[4096], two[4096], said[8192];
+    char d1[64], d2[64], p1[160], p2[160], said_path[64];
+    const char *map = "maps/map1.map";
+    struct stat st;
+    (void)state;
+
+    if (stat(IMOABC_BENCH_BIN, &st) != 0 || stat(map, &st) != 0) {
+        skip(); /* run from the repository root after make */
+    }
+    snprintf(d1, sizeof d1, "test_bench_eq1_%ld", (long)getpid());
+    snprintf(d2, sizeof d2, "test_bench_eq2_%ld", (long)getpid());
+    snprintf(said_path, sizeof said_path, "test_bench_log_%ld", (long)getpid());
+    {
+        char out_eq[80];
+        const char *spaced[] = {IMOABC_BENCH_BIN, "ablation", "--runs", "2", "--iters", "5",
+                                "--seed-base", "7", "--jobs", "1", "--quiet", "--out", d1, map,
+                                NULL};
+        const char *joined[] = {IMOABC_BENCH_BIN, "ablation", map, "--runs=2", "--iters=5",
+                                "--seed-base=7", "--jobs=1", "--quiet", out_eq, NULL};
+        snprintf(out_eq, sizeof out_eq, "--out=%s", d2);
+        assert_int_equal(run_bench(spaced), 0);
+        assert_int_equal(run_bench(joined), 0);
+    }
+    /* The same options either way: the same tables, byte for byte. */
+    snprintf(p1, sizeof p1, "%s/ablation-nh.csv", d1);
+    snprintf(p2, sizeof p2, "%s/ablation-nh.csv", d2);
+    assert_int_equal(file_text(p1, one, sizeof one), 0);
+    assert_int_equal(file_text(p2, two, sizeof two), 0);
+    assert_string_equal(one, two);
+    remove_outputs(d1);
+    remove_outputs(d2);
+    assert_int_equal(access(d2, F_OK), -1);
+
+    /* Out of range, either spelling: usage, naming the option and range. */
+    {
+        const char *runs_hi[] = {IMOABC_BENCH_BIN, "ablation", "--runs=201", map, NULL};
+        const char *iters_hi[] = {IMOABC_BENCH_BIN, "compare", "--iters", "1001", NULL};
+        const char *jobs_lo[] = {IMOABC_BENCH_BIN, "taguchi", "--jobs=0", NULL};
+        const char *seed_hi[] = {IMOABC_BENCH_BIN, "nadir", "--seed-base=1000000001", NULL};
+        const char *seed_neg[] = {IMOABC_BENCH_BIN, "nadir", "--seed-base", "-1", NULL};
+        assert_int_equal(run_bench_into(runs_hi, said_path), 2);
+        assert_int_equal(file_text(said_path, said, sizeof said), 0);
+        assert_non_null(strstr(said, "--runs"));
+        assert_non_null(strstr(said, "1..200"));
+        assert_int_equal(run_bench_into(iters_hi, said_path), 2);
+        assert_int_equal(file_text(said_path, said, sizeof said), 0);
+        assert_non_null(strstr(said, "--iters"));
+        assert_non_null(strstr(said, "1..1000"));
+        assert_int_equal(run_bench_into(jobs_lo, said_path), 2);
+        assert_int_equal(file_text(said_path, said, sizeof said), 0);
+        assert_non_null(strstr(said, "--jobs"));
+        assert_non_null(strstr(said, "1..64"));
+        assert_int_equal(run_bench_into(seed_hi, said_path), 2);
+        assert_int_equal(file_text(said_path, said, sizeof said), 0);
+        assert_non_null(strstr(said, "--seed-base"));
+        assert_non_null(strstr(said, "0..1000000000"));
+        assert_int_equal(run_bench_into(seed_neg, said_path), 2);
+        assert_int_equal(file_text(said_path, said, sizeof said), 0);
+        assert_non_null(strstr(said, "--seed-base"));
+    }
+    /* --help, after the study or in its place: every option, its range
+     * and default, from the table; status 0. */
+    {
+        const char *help[] = {IMOABC_BENCH_BIN, "--help", NULL};
+        const char *study_help[] = {IMOABC_BENCH_BIN, "compare", "--help", NULL};
+        assert_int_equal(run_bench_into(help, said_path), 0);
+        assert_int_equal(file_text(said_path, said, sizeof said), 0);
+        assert_non_null(strstr(said, "usage: imoabc-bench STUDY [options] [MAP...]"));
+        assert_non_null(strstr(said, "--runs N"));
+        assert_non_null(strstr(said, "(1..200) [30]"));
+        assert_non_null(strstr(said, "--seed-base N"));
+        assert_non_null(strstr(said, "--out DIR"));
+        assert_non_null(strstr(said, "--quiet"));
+        assert_int_equal(run_bench_into(study_help, said_path), 0);
+        assert_int_equal(file_text(said_path, one, sizeof one), 0);
+        assert_non_null(strstr(one, "--jobs N"));
+    }
+    remove(said_path);
+}
+
 static void nap_ms(long ms)
 {
     struct timespec ts;
@@ -786,6 +893,7 @@ int main(void)
         cmocka_unit_test(test_table_errors),
         cmocka_unit_test(test_table_files),
         cmocka_unit_test(test_program),
+        cmocka_unit_test(test_program_options),
         cmocka_unit_test(test_workers_end_with_parent),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
