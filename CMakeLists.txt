@@ -131,52 +131,46 @@ if(IMOABC_JAVA_FOUND)
 endif()
 
 # ---- programs (bin/ unless the Makefile puts them elsewhere) ----
+# apps/cli.c: the option table every program parses its command line with.
+add_library(imoabc_cli OBJECT apps/cli.c)
+
 # imoabc-plan: mk/plan.mk
-add_executable(imoabc-plan apps/imoabc-plan.c)
-target_link_libraries(imoabc-plan PRIVATE imoabc_render imoabc)
+add_executable(imoabc-plan apps/imoabc-plan.c apps/plan_report.c)
+target_link_libraries(imoabc-plan PRIVATE imoabc_cli imoabc_render imoabc)
 
 # imoabc-render: mk/render.mk (maps, CSV files and LCM logs)
-add_executable(imoabc-render apps/imoabc-render.c)
-target_link_libraries(imoabc-render PRIVATE imoabc_render imoabc_lcm imoabc)
+add_executable(imoabc-render apps/imoabc-render.c apps/render_input.c)
+target_link_libraries(imoabc-render PRIVATE imoabc_cli imoabc_render imoabc_lcm imoabc)
 
 # imoabc-plannerd: mk/lcm.mk
 add_executable(imoabc-plannerd apps/imoabc-plannerd.c)
-target_link_libraries(imoabc-plannerd PRIVATE imoabc_lcm imoabc)
+target_link_libraries(imoabc-plannerd PRIVATE imoabc_cli imoabc_lcm imoabc)
 
 # imoabc-sim and imoabc-goal: mk/sim.mk
 foreach(prog imoabc-sim imoabc-goal)
   add_executable(${prog} apps/${prog}.c)
-  target_link_libraries(${prog} PRIVATE imoabc_collision imoabc_lcm imoabc)
+  target_link_libraries(${prog} PRIVATE imoabc_cli imoabc_collision imoabc_lcm imoabc)
 endforeach()
+target_sources(imoabc-goal PRIVATE apps/goal_options.c apps/goal_fit.c)
 
 # bench-core: mk/plan.mk
 add_executable(bench-core tools/bench-core.c)
-target_link_libraries(bench-core PRIVATE imoabc)
+target_link_libraries(bench-core PRIVATE imoabc_cli imoabc)
 
 # boa-calibrate: mk/boa.mk, in tools/
 add_executable(boa-calibrate tools/boa-calibrate.c)
-target_link_libraries(boa-calibrate PRIVATE imoabc)
+target_link_libraries(boa-calibrate PRIVATE imoabc_cli imoabc)
 set_target_properties(boa-calibrate PROPERTIES
                       RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
 
 # imoabc-bench: mk/bench.mk, the paper's experiments, with the statistics and
 # table writers of src/bench (also linked by tests/test_bench.c).
 file(GLOB IMOABC_BENCH_SRC CONFIGURE_DEPENDS src/bench/*.c)
-if(IMOABC_BENCH_SRC)
-  add_library(imoabc_bench OBJECT ${IMOABC_BENCH_SRC})
-endif()
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/apps/imoabc-bench.c" AND TARGET imoabc_bench)
-  add_executable(imoabc-bench apps/imoabc-bench.c)
-  target_link_libraries(imoabc-bench PRIVATE imoabc_bench imoabc_render imoabc)
-  # The baselines are compiled in once their header and source have landed.
-  foreach(baseline nsga2 mopso)
-    if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/include/imoabc/${baseline}.h"
-       AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/core/planners/${baseline}.c")
-      string(TOUPPER ${baseline} upper)
-      target_compile_definitions(imoabc-bench PRIVATE IMOABC_BENCH_HAVE_${upper})
-    endif()
-  endforeach()
-endif()
+add_library(imoabc_bench OBJECT ${IMOABC_BENCH_SRC})
+# The program: apps/bench/main.c and one file per study.
+file(GLOB IMOABC_BENCH_APP_SRC CONFIGURE_DEPENDS apps/bench/*.c)
+add_executable(imoabc-bench ${IMOABC_BENCH_APP_SRC})
+target_link_libraries(imoabc-bench PRIVATE imoabc_cli imoabc_bench imoabc_render imoabc)
 
 # ---- tests (tests/test_*.c, bench-lcm) and fuzz corpus replays ----
 enable_testing()

@@ -12,8 +12,6 @@
 #include "imoabc/grid.h"
 #include "imoabc/path.h"
 
-#define IMOABC_PI 3.14159265358979323846
-
 /* Alignment of every array carved from a caller's buffer (core/arena.h). */
 #define IMOABC_ALIGN 16u
 

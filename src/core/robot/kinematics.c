@@ -1,10 +1,9 @@
 /* kinematics.c - differential-drive model of paper 2.1 (see kinematics.h). */
 #include "imoabc/kinematics.h"
+#include "imoabc/grid.h"
 
 #include <math.h>
 #include <stddef.h>
-
-#include "core/internal.h"
 
 #define KIN_TWO_PI (2.0 * IMOABC_PI)
 

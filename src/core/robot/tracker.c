@@ -4,8 +4,6 @@
 #include <math.h>
 #include <stddef.h>
 
-#include "core/internal.h"
-
 /* Points closer than this (metres) to their predecessor are dropped. */
 #define TR_MIN_SEG_M 1e-9
 
