@@ -4,6 +4,7 @@
 #ifndef IMOABC_CORE_INTERNAL_H
 #define IMOABC_CORE_INTERNAL_H
 
+#include <math.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -62,6 +63,42 @@ void imoabc_front_carve(imoabc_front_t *f, imoabc_arena_t *a, int32_t archive_ca
 imoabc_status_t imoabc_front_setup(imoabc_front_t *f, int32_t archive_capacity,
                                    int32_t max_iterations, imoabc_point_t start,
                                    imoabc_point_t goal, const imoabc_objectives_t *nadir);
+
+/* 1 when p is a probability, in [0, 1] (NaN is not). */
+static inline int32_t imoabc_prob_ok(double p)
+{
+    return p >= 0.0 && p <= 1.0;
+}
+
+/* No frozen nadir: the configuration default of every search. */
+static inline void imoabc_nadir_unset(int32_t *has_nadir, imoabc_objectives_t *nadir)
+{
+    *has_nadir = 0;
+    nadir->length = 0.0;
+    nadir->safety = 0.0;
+}
+
+/* 1 when a configuration's nadir is usable as given: none, or finite and
+ * positive in both objectives. */
+static inline int32_t imoabc_nadir_config_ok(int32_t has_nadir, imoabc_objectives_t nadir)
+{
+    return !has_nadir || (isfinite(nadir.length) && isfinite(nadir.safety) &&
+                          nadir.length > 0.0 && nadir.safety > 0.0);
+}
+
+/* The rule for an unusable state, the same for every search: INVAL when
+ * the state is NULL, STATE when it holds no successful init (its grid,
+ * set last by init, is NULL), else OK. */
+#define IMOABC_STATE_CHECK(s) \
+    ((s) == NULL ? IMOABC_ERR_INVAL : (s)->grid == NULL ? IMOABC_ERR_STATE : IMOABC_OK)
+
+/* The checks a population planner's init makes before it takes memory, in
+ * this order: INVAL (grid or buf NULL), cfg_status (its configuration's
+ * check; INVAL for a NULL configuration), then imoabc_task_check with the
+ * configuration's nadir (NULL: none). */
+imoabc_status_t imoabc_init_check(imoabc_status_t cfg_status, const imoabc_grid_t *grid,
+                                  const void *buf, imoabc_point_t start, imoabc_point_t goal,
+                                  const imoabc_objectives_t *nadir);
 
 /* Normalised hypervolume of n points against (1, 1) (see imoabc_front_hv):
  * objs is normalised in place, scratch holds n points. 0 for none. */

@@ -55,3 +55,9 @@ void imoabc_steps_report(const imoabc_steps_t *p, const imoabc_front_t *front,
     out->archive_count = front->archive.count;
     out->error = p->failed;
 }
+
+imoabc_status_t imoabc_steps_result(const imoabc_steps_t *p, imoabc_front_t *front,
+                                    imoabc_result_t *res)
+{
+    return imoabc_front_result(front, p->iteration, p->phase != IMOABC_PHASE_INIT, res);
+}

@@ -36,6 +36,11 @@ void imoabc_steps_search(imoabc_steps_t *p, imoabc_front_t *front);
 imoabc_status_t imoabc_steps_iteration_done(imoabc_steps_t *p, imoabc_status_t st,
                                             imoabc_front_t *front, int32_t max_iterations);
 
+/* The result of a population planner: its front's, with the iterations
+ * done and their Hv record (recorded unless still initialising). */
+imoabc_status_t imoabc_steps_result(const imoabc_steps_t *p, imoabc_front_t *front,
+                                    imoabc_result_t *res);
+
 /* The public read-out of a population planner: its steps and its front. */
 void imoabc_steps_report(const imoabc_steps_t *p, const imoabc_front_t *front,
                          imoabc_progress_t *out);

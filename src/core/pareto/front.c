@@ -61,6 +61,19 @@ imoabc_status_t imoabc_task_check(const imoabc_grid_t *grid, imoabc_point_t star
     return IMOABC_OK;
 }
 
+imoabc_status_t imoabc_init_check(imoabc_status_t cfg_status, const imoabc_grid_t *grid,
+                                  const void *buf, imoabc_point_t start, imoabc_point_t goal,
+                                  const imoabc_objectives_t *nadir)
+{
+    if (grid == NULL || buf == NULL) {
+        return IMOABC_ERR_INVAL;
+    }
+    if (cfg_status != IMOABC_OK) {
+        return cfg_status;
+    }
+    return imoabc_task_check(grid, start, goal, nadir);
+}
+
 int32_t imoabc_task_start_at_fault(const imoabc_grid_t *grid, imoabc_point_t start,
                                    imoabc_status_t st)
 {

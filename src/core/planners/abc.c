@@ -13,7 +13,6 @@
 #include "core/operators/operators.h"
 #include "core/planners/abc_internal.h"
 #include "core/progress.h"
-#include "imoabc/metrics.h"
 
 /* RRT attempts before initialisation reports NO_PATH. */
 #define RRT_ATTEMPTS 3
@@ -39,14 +38,7 @@ void imoabc_abc_config_default(imoabc_abc_config_t *cfg)
     cfg->seg_tries = 30;
     cfg->vns_tries = 8;
     cfg->shorten_prob = 0.5;
-    cfg->has_nadir = 0;
-    cfg->nadir.length = 0.0;
-    cfg->nadir.safety = 0.0;
-}
-
-static int32_t prob_ok(double p)
-{
-    return p >= 0.0 && p <= 1.0;
+    imoabc_nadir_unset(&cfg->has_nadir, &cfg->nadir);
 }
 
 imoabc_status_t imoabc_abc_config_check(const imoabc_abc_config_t *cfg)
@@ -57,13 +49,12 @@ imoabc_status_t imoabc_abc_config_check(const imoabc_abc_config_t *cfg)
     if (cfg->population < 4 || cfg->limit < 1 || cfg->max_iterations < 1 ||
         cfg->archive_capacity < 2 || cfg->rrt_max_nodes < 2 || cfg->seg_lines < 0 ||
         cfg->seg_tries < 1 || cfg->vns_tries < 1 || !(cfg->rrt_step >= 0.0) ||
-        !isfinite(cfg->rrt_step) || !prob_ok(cfg->rrt_goal_bias) ||
-        !prob_ok(cfg->shorten_prob) || !prob_ok(cfg->k_min) || !prob_ok(cfg->k_max) ||
+        !isfinite(cfg->rrt_step) || !imoabc_prob_ok(cfg->rrt_goal_bias) ||
+        !imoabc_prob_ok(cfg->shorten_prob) || !imoabc_prob_ok(cfg->k_min) || !imoabc_prob_ok(cfg->k_max) ||
         cfg->k_min > cfg->k_max || (cfg->ablation & ~7u) != 0u) {
         return IMOABC_ERR_INVAL;
     }
-    if (cfg->has_nadir && (!isfinite(cfg->nadir.length) || !isfinite(cfg->nadir.safety) ||
-                           !(cfg->nadir.safety > 0.0) || !(cfg->nadir.length > 0.0))) {
+    if (!imoabc_nadir_config_ok(cfg->has_nadir, cfg->nadir)) {
         return IMOABC_ERR_INVAL;
     }
     if (cfg->population > IMOABC_MAX_POPULATION || cfg->archive_capacity > IMOABC_MAX_ARCHIVE ||
@@ -220,14 +211,8 @@ imoabc_status_t imoabc_abc_init(imoabc_abc_t *pl, const imoabc_abc_config_t *cfg
     /* Not initialised until this call succeeds: a failed re-init must not
      * leave the old run steppable over memory the caller may free. */
     pl->grid = NULL;
-    if (cfg == NULL || grid == NULL || buf == NULL) {
-        return IMOABC_ERR_INVAL;
-    }
-    st = imoabc_abc_config_check(cfg);
-    if (st != IMOABC_OK) {
-        return st;
-    }
-    st = imoabc_task_check(grid, start, goal, cfg->has_nadir ? &cfg->nadir : NULL);
+    st = imoabc_init_check(cfg != NULL ? imoabc_abc_config_check(cfg) : IMOABC_ERR_INVAL, grid,
+                           buf, start, goal, cfg != NULL && cfg->has_nadir ? &cfg->nadir : NULL);
     if (st != IMOABC_OK) {
         return st;
     }
@@ -474,11 +459,8 @@ imoabc_status_t imoabc_abc_step(imoabc_abc_t *pl)
 {
     imoabc_status_t st;
 
-    if (pl == NULL) {
-        return IMOABC_ERR_INVAL;
-    }
-    if (pl->grid == NULL) {
-        return IMOABC_ERR_STATE;
+    if (IMOABC_STATE_CHECK(pl) != IMOABC_OK) {
+        return IMOABC_STATE_CHECK(pl);
     }
     pl->stepped = 1;
     st = imoabc_steps_gate(&pl->progress);
@@ -515,23 +497,16 @@ imoabc_phase_t imoabc_abc_phase(const imoabc_abc_t *pl)
 
 imoabc_status_t imoabc_abc_result(imoabc_abc_t *pl, imoabc_result_t *res)
 {
-    if (pl == NULL || res == NULL) {
-        return IMOABC_ERR_INVAL;
+    if (res == NULL || IMOABC_STATE_CHECK(pl) != IMOABC_OK) {
+        return res == NULL ? IMOABC_ERR_INVAL : IMOABC_STATE_CHECK(pl);
     }
-    if (pl->grid == NULL) {
-        return IMOABC_ERR_STATE;
-    }
-    return imoabc_front_result(&pl->front, pl->progress.iteration,
-                               pl->progress.phase != IMOABC_PHASE_INIT, res);
+    return imoabc_steps_result(&pl->progress, &pl->front, res);
 }
 
 imoabc_status_t imoabc_abc_progress(const imoabc_abc_t *pl, imoabc_progress_t *p)
 {
-    if (pl == NULL || p == NULL) {
-        return IMOABC_ERR_INVAL;
-    }
-    if (pl->grid == NULL) {
-        return IMOABC_ERR_STATE;
+    if (p == NULL || IMOABC_STATE_CHECK(pl) != IMOABC_OK) {
+        return p == NULL ? IMOABC_ERR_INVAL : IMOABC_STATE_CHECK(pl);
     }
     imoabc_steps_report(&pl->progress, &pl->front, p);
     return IMOABC_OK;

@@ -60,6 +60,21 @@ static void neighbour(imoabc_abc_t *pl, imoabc_path_t *c, imoabc_seg_summary_t *
     }
 }
 
+/* The local search of candidate c for source i, its evaluation and the
+ * greedy selection (Algorithm 1 steps 6-8), as both stages end. */
+static imoabc_status_t search_and_select(imoabc_abc_t *pl, int32_t i, imoabc_path_t *c,
+                                         imoabc_seg_summary_t *cs)
+{
+    imoabc_status_t st;
+
+    neighbour(pl, c, cs);
+    st = evaluate_summed(pl, c, cs);
+    if (st == IMOABC_OK) {
+        greedy_select(pl, i, c, cs);
+    }
+    return st;
+}
+
 static imoabc_status_t employed_stage(imoabc_abc_t *pl)
 {
     imoabc_ops_t o = ops_of(pl);
@@ -75,12 +90,10 @@ static imoabc_status_t employed_stage(imoabc_abc_t *pl)
                              pop_sums(pl, j), c, cs)) {
             copy_summed(c, cs, &pl->pop[i].path, pop_sums(pl, i));
         }
-        neighbour(pl, c, cs);
-        st = evaluate_summed(pl, c, cs);
+        st = search_and_select(pl, i, c, cs);
         if (st != IMOABC_OK) {
             return st;
         }
-        greedy_select(pl, i, c, cs);
     }
     return IMOABC_OK;
 }
@@ -101,12 +114,10 @@ static imoabc_status_t onlooker_stage(imoabc_abc_t *pl)
             pl->pop[i].updated = 1;
         }
         copy_summed(c, cs, &pl->pop[i].path, pop_sums(pl, i));
-        neighbour(pl, c, cs);
-        st = evaluate_summed(pl, c, cs);
+        st = search_and_select(pl, i, c, cs);
         if (st != IMOABC_OK) {
             return st;
         }
-        greedy_select(pl, i, c, cs);
     }
     return IMOABC_OK;
 }

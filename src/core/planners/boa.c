@@ -537,11 +537,8 @@ static imoabc_status_t step_search(imoabc_boa_t *boa)
 
 imoabc_status_t imoabc_boa_step(imoabc_boa_t *boa)
 {
-    if (boa == NULL) {
-        return IMOABC_ERR_INVAL;
-    }
-    if (boa->grid == NULL) {
-        return IMOABC_ERR_STATE;
+    if (IMOABC_STATE_CHECK(boa) != IMOABC_OK) {
+        return IMOABC_STATE_CHECK(boa);
     }
     switch (boa->phase) {
     case IMOABC_BOA_PHASE_PREPARE: return step_prepare(boa);

@@ -3,8 +3,9 @@
  */
 #include "imoabc/boa.h"
 
-#include <math.h>
 #include <stddef.h>
+
+#include "core/internal.h"
 
 /* Default capacities (documented in boa.h). */
 #define BOA_DEFAULT_NODES 2097152
@@ -22,9 +23,7 @@ void imoabc_boa_config_default(imoabc_boa_config_t *cfg)
     cfg->max_solutions = BOA_DEFAULT_SOLUTIONS;
     cfg->expansions_per_step = BOA_DEFAULT_EXPANSIONS;
     cfg->cost_heuristic = IMOABC_BOA_H_DIJKSTRA;
-    cfg->has_nadir = 0;
-    cfg->nadir.length = 0.0;
-    cfg->nadir.safety = 0.0;
+    imoabc_nadir_unset(&cfg->has_nadir, &cfg->nadir);
 }
 
 imoabc_status_t imoabc_boa_config_check(const imoabc_boa_config_t *cfg)
@@ -39,8 +38,7 @@ imoabc_status_t imoabc_boa_config_check(const imoabc_boa_config_t *cfg)
     if (cfg->cost_heuristic != IMOABC_BOA_H_DIJKSTRA && cfg->cost_heuristic != IMOABC_BOA_H_ZERO) {
         return IMOABC_ERR_INVAL;
     }
-    if (cfg->has_nadir && !(isfinite(cfg->nadir.length) && cfg->nadir.length > 0.0 &&
-                            isfinite(cfg->nadir.safety) && cfg->nadir.safety > 0.0)) {
+    if (!imoabc_nadir_config_ok(cfg->has_nadir, cfg->nadir)) {
         return IMOABC_ERR_INVAL;
     }
     return IMOABC_OK;

@@ -14,11 +14,8 @@
 
 imoabc_status_t imoabc_boa_stats(const imoabc_boa_t *boa, imoabc_boa_stats_t *res)
 {
-    if (boa == NULL || res == NULL) {
-        return IMOABC_ERR_INVAL;
-    }
-    if (boa->grid == NULL) {
-        return IMOABC_ERR_STATE;
+    if (res == NULL || IMOABC_STATE_CHECK(boa) != IMOABC_OK) {
+        return res == NULL ? IMOABC_ERR_INVAL : IMOABC_STATE_CHECK(boa);
     }
     res->solutions = boa->solution_count;
     res->complete = boa->phase == IMOABC_BOA_PHASE_DONE;
@@ -35,11 +32,8 @@ imoabc_status_t imoabc_boa_stats(const imoabc_boa_t *boa, imoabc_boa_stats_t *re
 
 static imoabc_status_t check_index(const imoabc_boa_t *boa, int32_t index)
 {
-    if (boa == NULL) {
-        return IMOABC_ERR_INVAL;
-    }
-    if (boa->grid == NULL) {
-        return IMOABC_ERR_STATE;
+    if (IMOABC_STATE_CHECK(boa) != IMOABC_OK) {
+        return IMOABC_STATE_CHECK(boa);
     }
     if (index < 0 || index >= boa->solution_count) {
         return IMOABC_ERR_INVAL;
@@ -271,11 +265,8 @@ imoabc_status_t imoabc_boa_result(imoabc_boa_t *boa, imoabc_result_t *res)
     double worst_length = 0.0, worst_safety = 0.0;
     int32_t i, n = 0;
 
-    if (boa == NULL || res == NULL) {
-        return IMOABC_ERR_INVAL;
-    }
-    if (boa->grid == NULL) {
-        return IMOABC_ERR_STATE;
+    if (res == NULL || IMOABC_STATE_CHECK(boa) != IMOABC_OK) {
+        return res == NULL ? IMOABC_ERR_INVAL : IMOABC_STATE_CHECK(boa);
     }
     st = imoabc_boa_front(boa, boa->res_paths, boa->cfg.max_solutions, &n);
     if (st != IMOABC_OK) {
@@ -315,11 +306,8 @@ imoabc_status_t imoabc_boa_result(imoabc_boa_t *boa, imoabc_result_t *res)
 
 imoabc_status_t imoabc_boa_progress(const imoabc_boa_t *boa, imoabc_progress_t *p)
 {
-    if (boa == NULL || p == NULL) {
-        return IMOABC_ERR_INVAL;
-    }
-    if (boa->grid == NULL) {
-        return IMOABC_ERR_STATE;
+    if (p == NULL || IMOABC_STATE_CHECK(boa) != IMOABC_OK) {
+        return p == NULL ? IMOABC_ERR_INVAL : IMOABC_STATE_CHECK(boa);
     }
     switch (boa->phase) {
     case IMOABC_BOA_PHASE_SEARCH: p->phase = IMOABC_PHASE_SEARCH; break;

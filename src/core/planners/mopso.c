@@ -14,7 +14,6 @@
 #include "core/operators/operators.h"
 #include "core/planners/baselines.h"
 #include "core/progress.h"
-#include "imoabc/metrics.h"
 
 /* Feasible placements tried on the S-T lines before the map is taken for
  * one where no S-T frame path exists (a trap). */
@@ -246,14 +245,8 @@ imoabc_status_t imoabc_mopso_init(imoabc_mopso_t *ps, const imoabc_mopso_config_
         return IMOABC_ERR_INVAL;
     }
     ps->grid = NULL; /* a failed init leaves a state that step refuses */
-    if (cfg == NULL || grid == NULL || buf == NULL) {
-        return IMOABC_ERR_INVAL;
-    }
-    st = imoabc_mopso_config_check(cfg);
-    if (st != IMOABC_OK) {
-        return st;
-    }
-    st = imoabc_task_check(grid, start, goal, cfg->has_nadir ? &cfg->nadir : NULL);
+    st = imoabc_init_check(cfg != NULL ? imoabc_mopso_config_check(cfg) : IMOABC_ERR_INVAL, grid,
+                           buf, start, goal, cfg != NULL && cfg->has_nadir ? &cfg->nadir : NULL);
     if (st != IMOABC_OK) {
         return st;
     }
@@ -533,11 +526,8 @@ imoabc_status_t imoabc_mopso_step(imoabc_mopso_t *ps)
 {
     imoabc_status_t st;
 
-    if (ps == NULL) {
-        return IMOABC_ERR_INVAL;
-    }
-    if (ps->grid == NULL) {
-        return IMOABC_ERR_STATE;
+    if (IMOABC_STATE_CHECK(ps) != IMOABC_OK) {
+        return IMOABC_STATE_CHECK(ps);
     }
     st = imoabc_steps_gate(&ps->progress);
     if (st != IMOABC_OK) {
@@ -555,11 +545,8 @@ imoabc_status_t imoabc_mopso_run(imoabc_mopso_t *ps)
     imoabc_status_t st = IMOABC_OK;
     int64_t guard, bound;
 
-    if (ps == NULL) {
-        return IMOABC_ERR_INVAL;
-    }
-    if (ps->grid == NULL) {
-        return IMOABC_ERR_STATE;
+    if (IMOABC_STATE_CHECK(ps) != IMOABC_OK) {
+        return IMOABC_STATE_CHECK(ps);
     }
     bound = (int64_t)ps->cfg.population + ps->cfg.max_iterations + 2;
     for (guard = 0; guard < bound && st == IMOABC_OK; ++guard) {
@@ -575,23 +562,16 @@ imoabc_phase_t imoabc_mopso_phase(const imoabc_mopso_t *ps)
 
 imoabc_status_t imoabc_mopso_result(imoabc_mopso_t *ps, imoabc_result_t *res)
 {
-    if (ps == NULL || res == NULL) {
-        return IMOABC_ERR_INVAL;
+    if (res == NULL || IMOABC_STATE_CHECK(ps) != IMOABC_OK) {
+        return res == NULL ? IMOABC_ERR_INVAL : IMOABC_STATE_CHECK(ps);
     }
-    if (ps->grid == NULL) {
-        return IMOABC_ERR_STATE;
-    }
-    return imoabc_front_result(&ps->front, ps->progress.iteration,
-                               ps->progress.phase != IMOABC_PHASE_INIT, res);
+    return imoabc_steps_result(&ps->progress, &ps->front, res);
 }
 
 imoabc_status_t imoabc_mopso_progress(const imoabc_mopso_t *ps, imoabc_progress_t *p)
 {
-    if (ps == NULL || p == NULL) {
-        return IMOABC_ERR_INVAL;
-    }
-    if (ps->grid == NULL) {
-        return IMOABC_ERR_STATE;
+    if (p == NULL || IMOABC_STATE_CHECK(ps) != IMOABC_OK) {
+        return p == NULL ? IMOABC_ERR_INVAL : IMOABC_STATE_CHECK(ps);
     }
     imoabc_steps_report(&ps->progress, &ps->front, p);
     return IMOABC_OK;

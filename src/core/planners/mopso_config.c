@@ -31,14 +31,7 @@ void imoabc_mopso_config_default(imoabc_mopso_config_t *cfg)
     cfg->rrt_step = 0.0;
     cfg->rrt_goal_bias = 0.05;
     cfg->rrt_max_nodes = 4000;
-    cfg->has_nadir = 0;
-    cfg->nadir.length = 0.0;
-    cfg->nadir.safety = 0.0;
-}
-
-static int32_t prob_ok(double p)
-{
-    return p >= 0.0 && p <= 1.0;
+    imoabc_nadir_unset(&cfg->has_nadir, &cfg->nadir);
 }
 
 static int32_t coef_ok(double c)
@@ -54,16 +47,15 @@ imoabc_status_t imoabc_mopso_config_check(const imoabc_mopso_config_t *cfg)
     if (cfg->population < 4 || cfg->max_iterations < 1 || cfg->archive_capacity < 2 ||
         !coef_ok(cfg->w_start) || !coef_ok(cfg->w_end) || cfg->w_start > 2.0 ||
         cfg->w_end > 2.0 || !coef_ok(cfg->c1) || !coef_ok(cfg->c2) ||
-        !(cfg->vmax_frac > 0.0 && cfg->vmax_frac <= 1.0) || !prob_ok(cfg->mutation_prob) ||
+        !(cfg->vmax_frac > 0.0 && cfg->vmax_frac <= 1.0) || !imoabc_prob_ok(cfg->mutation_prob) ||
         !(cfg->mutation_scale > 0.0 && cfg->mutation_scale <= 1.0) ||
-        !prob_ok(cfg->repair_prob) || (cfg->init_feasible != 0 && cfg->init_feasible != 1) ||
+        !imoabc_prob_ok(cfg->repair_prob) || (cfg->init_feasible != 0 && cfg->init_feasible != 1) ||
         cfg->seg_lines < 0 || !(cfg->line_spacing_cells >= 1.0 && cfg->line_spacing_cells <= 1e6) ||
         cfg->seg_tries < 1 || !(cfg->rrt_step >= 0.0) ||
-        !isfinite(cfg->rrt_step) || !prob_ok(cfg->rrt_goal_bias) || cfg->rrt_max_nodes < 2) {
+        !isfinite(cfg->rrt_step) || !imoabc_prob_ok(cfg->rrt_goal_bias) || cfg->rrt_max_nodes < 2) {
         return IMOABC_ERR_INVAL;
     }
-    if (cfg->has_nadir && (!isfinite(cfg->nadir.length) || !isfinite(cfg->nadir.safety) ||
-                           !(cfg->nadir.length > 0.0) || !(cfg->nadir.safety > 0.0))) {
+    if (!imoabc_nadir_config_ok(cfg->has_nadir, cfg->nadir)) {
         return IMOABC_ERR_INVAL;
     }
     if (cfg->population > IMOABC_MAX_POPULATION || cfg->archive_capacity > IMOABC_MAX_ARCHIVE ||

@@ -13,7 +13,6 @@
 #include "core/operators/operators.h"
 #include "core/planners/baselines.h"
 #include "core/progress.h"
-#include "imoabc/metrics.h"
 
 /* RRT attempts before an initial slot is given up. */
 #define NSGA2_RRT_ATTEMPTS 3
@@ -53,14 +52,8 @@ imoabc_status_t imoabc_nsga2_init(imoabc_nsga2_t *ga, const imoabc_nsga2_config_
         return IMOABC_ERR_INVAL;
     }
     ga->grid = NULL; /* a failed init leaves a state that step refuses */
-    if (cfg == NULL || grid == NULL || buf == NULL) {
-        return IMOABC_ERR_INVAL;
-    }
-    st = imoabc_nsga2_config_check(cfg);
-    if (st != IMOABC_OK) {
-        return st;
-    }
-    st = imoabc_task_check(grid, start, goal, cfg->has_nadir ? &cfg->nadir : NULL);
+    st = imoabc_init_check(cfg != NULL ? imoabc_nsga2_config_check(cfg) : IMOABC_ERR_INVAL, grid,
+                           buf, start, goal, cfg != NULL && cfg->has_nadir ? &cfg->nadir : NULL);
     if (st != IMOABC_OK) {
         return st;
     }
@@ -468,11 +461,8 @@ imoabc_status_t imoabc_nsga2_step(imoabc_nsga2_t *ga)
 {
     imoabc_status_t st;
 
-    if (ga == NULL) {
-        return IMOABC_ERR_INVAL;
-    }
-    if (ga->grid == NULL) {
-        return IMOABC_ERR_STATE;
+    if (IMOABC_STATE_CHECK(ga) != IMOABC_OK) {
+        return IMOABC_STATE_CHECK(ga);
     }
     st = imoabc_steps_gate(&ga->progress);
     if (st != IMOABC_OK) {
@@ -490,11 +480,8 @@ imoabc_status_t imoabc_nsga2_run(imoabc_nsga2_t *ga)
     imoabc_status_t st = IMOABC_OK;
     int64_t guard, bound;
 
-    if (ga == NULL) {
-        return IMOABC_ERR_INVAL;
-    }
-    if (ga->grid == NULL) {
-        return IMOABC_ERR_STATE;
+    if (IMOABC_STATE_CHECK(ga) != IMOABC_OK) {
+        return IMOABC_STATE_CHECK(ga);
     }
     /* Init takes population steps, the search max_iterations. */
     bound = (int64_t)ga->cfg.population + ga->cfg.max_iterations + 2;
@@ -511,23 +498,16 @@ imoabc_phase_t imoabc_nsga2_phase(const imoabc_nsga2_t *ga)
 
 imoabc_status_t imoabc_nsga2_result(imoabc_nsga2_t *ga, imoabc_result_t *res)
 {
-    if (ga == NULL || res == NULL) {
-        return IMOABC_ERR_INVAL;
+    if (res == NULL || IMOABC_STATE_CHECK(ga) != IMOABC_OK) {
+        return res == NULL ? IMOABC_ERR_INVAL : IMOABC_STATE_CHECK(ga);
     }
-    if (ga->grid == NULL) {
-        return IMOABC_ERR_STATE;
-    }
-    return imoabc_front_result(&ga->front, ga->progress.iteration,
-                               ga->progress.phase != IMOABC_PHASE_INIT, res);
+    return imoabc_steps_result(&ga->progress, &ga->front, res);
 }
 
 imoabc_status_t imoabc_nsga2_progress(const imoabc_nsga2_t *ga, imoabc_progress_t *p)
 {
-    if (ga == NULL || p == NULL) {
-        return IMOABC_ERR_INVAL;
-    }
-    if (ga->grid == NULL) {
-        return IMOABC_ERR_STATE;
+    if (p == NULL || IMOABC_STATE_CHECK(ga) != IMOABC_OK) {
+        return p == NULL ? IMOABC_ERR_INVAL : IMOABC_STATE_CHECK(ga);
     }
     imoabc_steps_report(&ga->progress, &ga->front, p);
     return IMOABC_OK;

@@ -25,14 +25,7 @@ void imoabc_nsga2_config_default(imoabc_nsga2_config_t *cfg)
     cfg->rrt_step = 0.0;
     cfg->rrt_goal_bias = 0.05;
     cfg->rrt_max_nodes = 4000;
-    cfg->has_nadir = 0;
-    cfg->nadir.length = 0.0;
-    cfg->nadir.safety = 0.0;
-}
-
-static int32_t prob_ok(double p)
-{
-    return p >= 0.0 && p <= 1.0;
+    imoabc_nadir_unset(&cfg->has_nadir, &cfg->nadir);
 }
 
 imoabc_status_t imoabc_nsga2_config_check(const imoabc_nsga2_config_t *cfg)
@@ -41,17 +34,16 @@ imoabc_status_t imoabc_nsga2_config_check(const imoabc_nsga2_config_t *cfg)
         return IMOABC_ERR_INVAL;
     }
     if (cfg->population < 4 || cfg->max_iterations < 1 || cfg->archive_capacity < 2 ||
-        !prob_ok(cfg->crossover_prob) || !prob_ok(cfg->mutation_prob) ||
-        !prob_ok(cfg->refine_prob) || !(cfg->mutation_radius_cells > 0.0) ||
+        !imoabc_prob_ok(cfg->crossover_prob) || !imoabc_prob_ok(cfg->mutation_prob) ||
+        !imoabc_prob_ok(cfg->refine_prob) || !(cfg->mutation_radius_cells > 0.0) ||
         !isfinite(cfg->mutation_radius_cells) || cfg->mutation_tries < 1 ||
         (cfg->init_method != IMOABC_NSGA2_INIT_RANDOM &&
          cfg->init_method != IMOABC_NSGA2_INIT_RRT) ||
-        !(cfg->rrt_step >= 0.0) || !isfinite(cfg->rrt_step) || !prob_ok(cfg->rrt_goal_bias) ||
+        !(cfg->rrt_step >= 0.0) || !isfinite(cfg->rrt_step) || !imoabc_prob_ok(cfg->rrt_goal_bias) ||
         cfg->rrt_max_nodes < 2) {
         return IMOABC_ERR_INVAL;
     }
-    if (cfg->has_nadir && (!isfinite(cfg->nadir.length) || !isfinite(cfg->nadir.safety) ||
-                           !(cfg->nadir.length > 0.0) || !(cfg->nadir.safety > 0.0))) {
+    if (!imoabc_nadir_config_ok(cfg->has_nadir, cfg->nadir)) {
         return IMOABC_ERR_INVAL;
     }
     if (cfg->population > IMOABC_MAX_POPULATION || cfg->archive_capacity > IMOABC_MAX_ARCHIVE ||
