@@ -106,4 +106,14 @@ imoabc_status_t imoabc_mapio_movingai_probe(const char *path, imoabc_map_info_t 
 imoabc_status_t imoabc_mapio_movingai_load(const char *path, const imoabc_map_info_t *info,
                                            imoabc_grid_t *grid, imoabc_map_error_t *err);
 
+/* Why the polygon v[0..n) is not a simple convex polygon, or NULL; vertex
+ * receives the 1-based vertex at fault (0 when global), kept the vertices
+ * left after those on straight edges (native_poly.c). */
+const char *imoabc_mapio_polygon_problem(const imoabc_point_t *v, int32_t n, int32_t *vertex,
+                                         imoabc_point_t *kept, int32_t *n_kept);
+
+/* Area of the convex polygon v[0..n) clipped to [x0, x1] x [y0, y1]. */
+double imoabc_mapio_clipped_area(const imoabc_point_t *v, int32_t n, double x0, double y0,
+                                 double x1, double y1);
+
 #endif /* IMOABC_MAPIO_INTERNAL_H */
