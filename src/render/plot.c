@@ -1,6 +1,6 @@
 /*
  * render/plot.c - line and scatter plots: the Pareto front in objective
- * space and hypervolume convergence over iterations.
+ * space here, hypervolume convergence over iterations in plot_hv.c.
  *
  * Both share one frame: a box with ticks on round numbers (1, 2, 5 x 10^k),
  * light grid lines, axis titles, an optional title and a legend inside the
@@ -13,15 +13,10 @@
 
 #include "imoabc/render.h"
 #include "render/canvas.h"
+#include "render/plot.h"
 
 #define MAX_TICKS 64
 
-typedef struct {
-    imoabc_plot_frame_t pub;
-    int32_t s, margin;
-    double x_step, y_step;
-    int32_t x_dec, y_dec;
-} frame_t;
 
 static int32_t text_scale(int32_t width_px)
 {
@@ -45,8 +40,8 @@ static double label_width(double lo, double hi, double step, int32_t dec, int32_
 /* Fix the value ranges (widened to round numbers) and the box. */
 /* Fix the value ranges (widened to round numbers) and the box. The x axis
  * gets the most ticks (6 down to 2) whose labels do not crowd each other. */
-static void frame_layout(frame_t *F, int32_t width_px, int32_t has_title, double x0, double x1,
-                         double y0, double y1)
+void imoabc_plot_frame_layout(frame_t *F, int32_t width_px, int32_t has_title, double x0, double x1,
+                              double y0, double y1)
 {
     int32_t s = text_scale(width_px), target, count;
     double left, bottom, top, a, b;
@@ -83,20 +78,8 @@ static void frame_layout(frame_t *F, int32_t width_px, int32_t has_title, double
     F->pub.x_max = b;
 }
 
-static double fx(const frame_t *F, double v)
-{
-    return F->pub.box_x0_px + (v - F->pub.x_min) / (F->pub.x_max - F->pub.x_min) *
-                                  (F->pub.box_x1_px - F->pub.box_x0_px);
-}
-
-static double fy(const frame_t *F, double v)
-{
-    return F->pub.box_y1_px - (v - F->pub.y_min) / (F->pub.y_max - F->pub.y_min) *
-                                  (F->pub.box_y1_px - F->pub.box_y0_px);
-}
-
-static void frame_draw(imoabc_rnd_canvas_t *cv, const frame_t *F, const char *title,
-                       const char *x_title, const char *y_title)
+void imoabc_plot_frame_draw(imoabc_rnd_canvas_t *cv, const frame_t *F, const char *title,
+                            const char *x_title, const char *y_title)
 {
     imoabc_rnd_rgba_t ink = imoabc_rnd_hex(0x000000u, 255), grid = imoabc_rnd_hex(0xE6E6E6u, 255);
     double s = (double)F->s, x0 = F->pub.box_x0_px, y0 = F->pub.box_y0_px;
@@ -107,7 +90,7 @@ static void frame_draw(imoabc_rnd_canvas_t *cv, const frame_t *F, const char *ti
     n = imoabc_rnd_ticks(F->pub.x_min, F->pub.x_max, F->x_step, MAX_TICKS, &k0);
     for (k = 0; k < n; k++) {
         double v = (k0 + (double)k) * F->x_step;
-        p = fx(F, v);
+        p = plot_fx(F, v);
         imoabc_rnd_rect(cv, p - s * 0.5, y0, p + s * 0.5, y1, grid);
         imoabc_rnd_rect(cv, p - s * 0.5, y1, p + s * 0.5, y1 + 5 * s, ink);
         (void)snprintf(buf, sizeof buf, "%.*f", (int)F->x_dec, v);
@@ -116,7 +99,7 @@ static void frame_draw(imoabc_rnd_canvas_t *cv, const frame_t *F, const char *ti
     n = imoabc_rnd_ticks(F->pub.y_min, F->pub.y_max, F->y_step, MAX_TICKS, &k0);
     for (k = 0; k < n; k++) {
         double v = (k0 + (double)k) * F->y_step;
-        p = fy(F, v);
+        p = plot_fy(F, v);
         imoabc_rnd_rect(cv, x0, p - s * 0.5, x1, p + s * 0.5, grid);
         imoabc_rnd_rect(cv, x0 - 5 * s, p - s * 0.5, x0, p + s * 0.5, ink);
         (void)snprintf(buf, sizeof buf, "%.*f", (int)F->y_dec, v);
@@ -183,8 +166,9 @@ static void cross(imoabc_rnd_canvas_t *cv, double x, double y, double r, double 
  * top-left, bottom-left, in that order of preference) that covers the
  * fewest of the marks in xs/ys (image px). Writes the top-left of the first
  * entry's text row. */
-static void legend_box(imoabc_rnd_canvas_t *cv, const frame_t *F, int32_t rows, double text_w,
-                       const double *xs, const double *ys, int32_t nmarks, double *ex, double *ey)
+void imoabc_plot_legend_box(imoabc_rnd_canvas_t *cv, const frame_t *F, int32_t rows,
+                            double text_w, const double *xs, const double *ys, int32_t nmarks,
+                            double *ex, double *ey)
 {
     double s = (double)F->s, row = (double)((RND_LINE + 4) * F->s);
     double w = 24 * s + 6 * s + text_w + 12 * s, h = (double)rows * row + 8 * s;
@@ -212,7 +196,7 @@ static void legend_box(imoabc_rnd_canvas_t *cv, const frame_t *F, int32_t rows, 
     *ey = by0 + 6 * s;
 }
 
-static void clip_label(char *dst, size_t n, const char *src)
+void imoabc_plot_clip_label(char *dst, size_t n, const char *src)
 {
     size_t len = src != NULL ? strlen(src) : 0;
     if (src == NULL) {
@@ -304,9 +288,9 @@ static void front_frame(const imoabc_front_series_t *series, int32_t n,
     px = (x1 - x0) * 0.04;
     py = (y1 - y0) * 0.04;
     /* Objectives are non-negative: the axes start at 0, not below. */
-    frame_layout(F, width_px, title != NULL && title[0] != '\0',
-                 x0 >= 0.0 ? fmax(0.0, x0 - px) : x0 - px, x1 + px,
-                 y0 >= 0.0 ? fmax(0.0, y0 - py) : y0 - py, y1 + py);
+    imoabc_plot_frame_layout(F, width_px, title != NULL && title[0] != '\0',
+                             x0 >= 0.0 ? fmax(0.0, x0 - px) : x0 - px, x1 + px,
+                             y0 >= 0.0 ? fmax(0.0, y0 - py) : y0 - py, y1 + py);
 }
 
 static double clampd(double v, double lo, double hi)
@@ -322,8 +306,8 @@ static void ref_px(const frame_t *F, const imoabc_objectives_t *p, double *x, do
     double l = clampd(p->length, F->pub.x_min, F->pub.x_max);
     double sf = clampd(p->safety, F->pub.y_min, F->pub.y_max);
     *inside = l == p->length && sf == p->safety;
-    *x = fx(F, l);
-    *y = fy(F, sf);
+    *x = plot_fx(F, l);
+    *y = plot_fy(F, sf);
 }
 
 static int cmp_length(const void *a, const void *b)
@@ -369,7 +353,7 @@ static imoabc_status_t draw_front(imoabc_rnd_canvas_t *cv, const frame_t *F,
     int32_t i, j, rows = n, any_knee = 0, in;
     (void)snprintf(x_title, sizeof x_title, "length (%.24s)",
                    length_units != NULL && length_units[0] != '\0' ? length_units : "map units");
-    frame_draw(cv, F, title, x_title, "safety (summed cell cost)");
+    imoabc_plot_frame_draw(cv, F, title, x_title, "safety (summed cell cost)");
     for (i = 0; i < n; i++) {
         const imoabc_front_series_t *se = &series[i];
         imoabc_rnd_rgba_t c = imoabc_rnd_series_colour(i);
@@ -383,20 +367,22 @@ static imoabc_status_t draw_front(imoabc_rnd_canvas_t *cv, const frame_t *F,
         /* A thin staircase-free line through the front in length order shows
          * its shape; the markers are the solutions. */
         for (j = 0; j + 1 < se->count; j++) {
-            imoabc_rnd_segment(cv, fx(F, sorted[j].length), fy(F, sorted[j].safety),
-                               fx(F, sorted[j + 1].length), fy(F, sorted[j + 1].safety), s,
+            imoabc_rnd_segment(cv, plot_fx(F, sorted[j].length), plot_fy(F, sorted[j].safety),
+                               plot_fx(F, sorted[j + 1].length),
+                               plot_fy(F, sorted[j + 1].safety), s,
                                imoabc_rnd_mix(c, imoabc_rnd_hex(0xFFFFFFu, 255), 0.35));
         }
         free(sorted);
         for (j = 0; j < se->count; j++) {
-            marker(cv, i, fx(F, se->pts[j].length), fy(F, se->pts[j].safety), 3.0 * s, c);
+            marker(cv, i, plot_fx(F, se->pts[j].length), plot_fy(F, se->pts[j].safety), 3.0 * s, c);
         }
     }
     /* Knees last, as black rings over every series. */
     for (i = 0; i < n; i++) {
         const imoabc_front_series_t *se = &series[i];
         if (se->knee >= 0) {
-            double x = fx(F, se->pts[se->knee].length), y = fy(F, se->pts[se->knee].safety);
+            double x = plot_fx(F, se->pts[se->knee].length);
+            double y = plot_fy(F, se->pts[se->knee].safety);
             imoabc_rnd_disc(cv, x, y, 9.0 * s, ink);
             imoabc_rnd_disc(cv, x, y, 7.5 * s, imoabc_rnd_hex(0xFFFFFFu, 255));
             marker(cv, i, x, y, 4.0 * s, imoabc_rnd_series_colour(i));
@@ -415,7 +401,7 @@ static imoabc_status_t draw_front(imoabc_rnd_canvas_t *cv, const frame_t *F,
     }
     rows += any_knee;
     for (i = 0; i < n; i++) {
-        clip_label(name, sizeof name, series[i].name);
+        imoabc_plot_clip_label(name, sizeof name, series[i].name);
         tw = fmax(tw, imoabc_rnd_text_width(name, F->s));
     }
     if (any_knee) {
@@ -447,8 +433,8 @@ static imoabc_status_t draw_front(imoabc_rnd_canvas_t *cv, const frame_t *F,
         ys = xs + total;
         for (i = 0; i < n; i++) {
             for (j = 0; j < series[i].count; j++, k++) {
-                xs[k] = fx(F, series[i].pts[j].length);
-                ys[k] = fy(F, series[i].pts[j].safety);
+                xs[k] = plot_fx(F, series[i].pts[j].length);
+                ys[k] = plot_fy(F, series[i].pts[j].safety);
             }
         }
         if (ideal != NULL) {
@@ -459,12 +445,12 @@ static imoabc_status_t draw_front(imoabc_rnd_canvas_t *cv, const frame_t *F,
             ref_px(F, nadir, &xs[k], &ys[k], &in);
             k++;
         }
-        legend_box(cv, F, rows, tw, xs, ys, k, &ex, &ey);
+        imoabc_plot_legend_box(cv, F, rows, tw, xs, ys, k, &ex, &ey);
         free(xs);
     }
     for (i = 0; i < n; i++) {
         mid = ey + RND_GLYPH_CAP * s * 0.5;
-        clip_label(name, sizeof name, series[i].name);
+        imoabc_plot_clip_label(name, sizeof name, series[i].name);
         imoabc_rnd_segment(
             cv, ex, mid, ex + 24 * s, mid, s,
             imoabc_rnd_mix(imoabc_rnd_series_colour(i), imoabc_rnd_hex(0xFFFFFFu, 255), 0.35));
@@ -545,247 +531,6 @@ imoabc_status_t imoabc_render_front_png(const char *png_path, const imoabc_front
     }
     st = imoabc_render_front_rgba(series, n, ideal, nadir, title, length_units, width_px, rgba,
                                   len, err, err_len);
-    if (st == IMOABC_OK) {
-        st = imoabc_rnd_png_write(png_path, rgba, width_px, h, err, err_len);
-    }
-    free(rgba);
-    return st;
-}
-
-/* ---------------------------------------------------- hypervolume curves */
-
-static imoabc_status_t check_hv(const imoabc_hv_series_t *series, int32_t n, int32_t width_px,
-                                char *err, size_t err_len)
-{
-    int32_t i;
-    long k, total;
-    if (width_px < IMOABC_RENDER_MIN_WIDTH_PX || width_px > IMOABC_RENDER_MAX_DIM_PX) {
-        imoabc_rnd_err(err, err_len, "image width %d px outside %d..%d", (int)width_px,
-                       IMOABC_RENDER_MIN_WIDTH_PX, IMOABC_RENDER_MAX_DIM_PX);
-        return IMOABC_ERR_INVAL;
-    }
-    if (series == NULL || n < 1) {
-        imoabc_rnd_err(err, err_len, "no hypervolume series to plot");
-        return IMOABC_ERR_INVAL;
-    }
-    if (n > IMOABC_RENDER_MAX_SERIES) {
-        imoabc_rnd_err(err, err_len, "%d series, at most %d per plot", (int)n,
-                       IMOABC_RENDER_MAX_SERIES);
-        return IMOABC_ERR_CAPACITY;
-    }
-    for (i = 0; i < n; i++) {
-        if (series[i].hv == NULL || series[i].runs < 1 || series[i].iterations < 2) {
-            imoabc_rnd_err(err, err_len, "series %d needs >= 1 run of >= 2 iterations", (int)i);
-            return IMOABC_ERR_INVAL;
-        }
-        total = (long)series[i].runs * (long)series[i].iterations;
-        for (k = 0; k < total; k++) {
-            double v = series[i].hv[k];
-            if (!(v >= 0.0 && v <= 1.0)) {
-                imoabc_rnd_err(err, err_len, "series %d value %ld: Hv %g outside [0, 1]", (int)i, k,
-                               v);
-                return IMOABC_ERR_INVAL;
-            }
-        }
-    }
-    return IMOABC_OK;
-}
-
-/* Mean and standard deviation over runs at iteration it. */
-static void hv_stats(const imoabc_hv_series_t *se, int32_t it, double *mean, double *sd)
-{
-    double sum = 0.0, sq = 0.0, m;
-    int32_t r;
-    for (r = 0; r < se->runs; r++) {
-        sum += se->hv[(long)r * se->iterations + it];
-    }
-    m = sum / (double)se->runs;
-    for (r = 0; r < se->runs; r++) {
-        double d = se->hv[(long)r * se->iterations + it] - m;
-        sq += d * d;
-    }
-    *mean = m;
-    *sd = se->runs > 1 ? sqrt(sq / (double)(se->runs - 1)) : 0.0;
-}
-
-static void hv_frame(const imoabc_hv_series_t *series, int32_t n, const char *title,
-                     int32_t width_px, frame_t *F)
-{
-    double lo = 1.0, hi = 0.0, m, sd;
-    int32_t i, it, max_it = 2;
-    for (i = 0; i < n; i++) {
-        if (series[i].iterations > max_it) {
-            max_it = series[i].iterations;
-        }
-        for (it = 0; it < series[i].iterations; it++) {
-            hv_stats(&series[i], it, &m, &sd);
-            lo = fmin(lo, fmax(0.0, m - sd));
-            hi = fmax(hi, fmin(1.0, m + sd));
-        }
-    }
-    frame_layout(F, width_px, title != NULL && title[0] != '\0', 0.0, (double)(max_it - 1), lo, hi);
-    /* Hv lives in [0, 1]: never label beyond it. */
-    if (F->pub.y_min < 0.0) {
-        F->pub.y_min = 0.0;
-    }
-    if (F->pub.y_max > 1.0) {
-        F->pub.y_max = 1.0;
-    }
-}
-
-imoabc_status_t imoabc_render_hv_frame(const imoabc_hv_series_t *series, int32_t n,
-                                       int32_t width_px, imoabc_plot_frame_t *frame, char *err,
-                                       size_t err_len)
-{
-    frame_t F;
-    imoabc_status_t st = check_hv(series, n, width_px, err, err_len);
-    if (st != IMOABC_OK) {
-        return st;
-    }
-    if (frame == NULL) {
-        imoabc_rnd_err(err, err_len, "no frame output");
-        return IMOABC_ERR_INVAL;
-    }
-    hv_frame(series, n, "t", width_px, &F);
-    *frame = F.pub;
-    return IMOABC_OK;
-}
-
-/* A convergence series' legend text: its (clipped) name and how many runs
- * its band is over. */
-static void hv_label(char *dst, size_t n, const imoabc_hv_series_t *se)
-{
-    char name[40];
-
-    clip_label(name, sizeof name, se->name);
-    (void)snprintf(dst, n, "%s (%d run%s)", name, (int)se->runs, se->runs == 1 ? "" : "s");
-}
-
-static imoabc_status_t draw_hv(imoabc_rnd_canvas_t *cv, const frame_t *F,
-                               const imoabc_hv_series_t *series, int32_t n, const char *title,
-                               char *err, size_t err_len)
-{
-    imoabc_rnd_rgba_t ink = imoabc_rnd_hex(0x000000u, 255);
-    double s = (double)F->s, row = (double)((RND_LINE + 4) * F->s), ex, ey, tw = 0.0, mid;
-    char label[64];
-    int32_t i, it;
-    frame_draw(cv, F, title, "iteration", "hypervolume (normalised)");
-    for (i = 0; i < n; i++) {
-        const imoabc_hv_series_t *se = &series[i];
-        int32_t m = se->iterations;
-        double *x = malloc(sizeof *x * (size_t)m * 3), *lo, *hi;
-        if (x == NULL) {
-            imoabc_rnd_err(err, err_len, "out of memory");
-            return IMOABC_ERR_NOMEM;
-        }
-        lo = x + m;
-        hi = lo + m;
-        for (it = 0; it < m; it++) {
-            double mean, sd;
-            hv_stats(se, it, &mean, &sd);
-            x[it] = fx(F, (double)it);
-            lo[it] = fy(F, fmax(0.0, mean - sd));
-            hi[it] = fy(F, fmin(1.0, mean + sd));
-        }
-        if (se->runs > 1) {
-            imoabc_rnd_rgba_t c = imoabc_rnd_series_colour(i);
-            c.a = 64;
-            imoabc_rnd_band(cv, x, lo, hi, m, c);
-        }
-        for (it = 0; it + 1 < m; it++) {
-            double m0, m1, sd;
-            hv_stats(se, it, &m0, &sd);
-            hv_stats(se, it + 1, &m1, &sd);
-            imoabc_rnd_segment(cv, x[it], fy(F, m0), x[it + 1], fy(F, m1), 2.0 * s,
-                               imoabc_rnd_series_colour(i));
-            imoabc_rnd_disc(cv, x[it + 1], fy(F, m1), s, imoabc_rnd_series_colour(i));
-        }
-        free(x);
-    }
-    for (i = 0; i < n; i++) {
-        hv_label(label, sizeof label, &series[i]);
-        tw = fmax(tw, imoabc_rnd_text_width(label, F->s));
-    }
-    tw = fmax(tw, imoabc_rnd_text_width("band: mean +/- 1 sd", F->s));
-    {
-        /* Convergence curves rise to the upper left: prefer the lower right. */
-        double xs[IMOABC_RENDER_MAX_SERIES * 16] = {0}, ys[IMOABC_RENDER_MAX_SERIES * 16] = {0};
-        int32_t k = 0, m;
-        for (i = 0; i < n; i++) {
-            const imoabc_hv_series_t *se = &series[i];
-            for (m = 0; m < 16; m++) {
-                double mean, sd;
-                it = (int32_t)((long)m * (se->iterations - 1) / 15);
-                hv_stats(se, it, &mean, &sd);
-                xs[k] = fx(F, (double)it);
-                ys[k++] = fy(F, mean);
-            }
-        }
-        legend_box(cv, F, n + 1, tw, xs, ys, k, &ex, &ey);
-    }
-    for (i = 0; i < n; i++) {
-        imoabc_rnd_rgba_t band = imoabc_rnd_series_colour(i);
-        mid = ey + RND_GLYPH_CAP * s * 0.5;
-        band.a = 64;
-        imoabc_rnd_rect(cv, ex, mid - 4 * s, ex + 24 * s, mid + 4 * s, band);
-        imoabc_rnd_segment(cv, ex, mid, ex + 24 * s, mid, 2 * s, imoabc_rnd_series_colour(i));
-        hv_label(label, sizeof label, &series[i]);
-        imoabc_rnd_text(cv, ex + 30 * s, ey, label, F->s, ink);
-        ey += row;
-    }
-    imoabc_rnd_text(cv, ex, ey, "band: mean +/- 1 sd", F->s, imoabc_rnd_hex(0x555555u, 255));
-    return IMOABC_OK;
-}
-
-imoabc_status_t imoabc_render_hv_rgba(const imoabc_hv_series_t *series, int32_t n,
-                                      const char *title, int32_t width_px, uint8_t *rgba,
-                                      size_t len, char *err, size_t err_len)
-{
-    frame_t F;
-    imoabc_rnd_canvas_t *cv = NULL;
-    imoabc_status_t st = check_hv(series, n, width_px, err, err_len);
-    if (st != IMOABC_OK) {
-        return st;
-    }
-    hv_frame(series, n, title, width_px, &F);
-    st = imoabc_rnd_check_pixels(rgba, len, F.pub.width_px, F.pub.height_px, err, err_len);
-    if (st != IMOABC_OK) {
-        return st;
-    }
-    st = imoabc_rnd_canvas_create(&cv, F.pub.width_px, F.pub.height_px, err, err_len);
-    if (st == IMOABC_OK) {
-        st = draw_hv(cv, &F, series, n, title, err, err_len);
-    }
-    if (st == IMOABC_OK) {
-        st = imoabc_rnd_canvas_read(cv, rgba, len, err, err_len);
-    }
-    imoabc_rnd_canvas_destroy(cv);
-    return st;
-}
-
-imoabc_status_t imoabc_render_hv_png(const char *png_path, const imoabc_hv_series_t *series,
-                                     int32_t n, const char *title, int32_t width_px, char *err,
-                                     size_t err_len)
-{
-    int32_t h = (width_px * 3) / 4;
-    size_t len;
-    uint8_t *rgba;
-    imoabc_status_t st;
-    if (png_path == NULL || png_path[0] == '\0') {
-        imoabc_rnd_err(err, err_len, "no PNG file name");
-        return IMOABC_ERR_INVAL;
-    }
-    st = check_hv(series, n, width_px, err, err_len);
-    if (st != IMOABC_OK) {
-        return st;
-    }
-    len = (size_t)width_px * (size_t)h * 4;
-    rgba = malloc(len);
-    if (rgba == NULL) {
-        imoabc_rnd_err(err, err_len, "out of memory");
-        return IMOABC_ERR_NOMEM;
-    }
-    st = imoabc_render_hv_rgba(series, n, title, width_px, rgba, len, err, err_len);
     if (st == IMOABC_OK) {
         st = imoabc_rnd_png_write(png_path, rgba, width_px, h, err, err_len);
     }
