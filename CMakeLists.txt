@@ -130,11 +130,11 @@ endif()
 
 # ---- programs (bin/ unless the Makefile puts them elsewhere) ----
 # imoabc-plan: mk/plan.mk
-add_executable(imoabc-plan apps/imoabc-plan.c)
+add_executable(imoabc-plan apps/imoabc-plan.c apps/outputs.c)
 target_link_libraries(imoabc-plan PRIVATE imoabc_render imoabc)
 
 # imoabc-render: mk/render.mk (maps, CSV files and LCM logs)
-add_executable(imoabc-render apps/imoabc-render.c)
+add_executable(imoabc-render apps/imoabc-render.c apps/outputs.c)
 target_link_libraries(imoabc-render PRIVATE imoabc_render imoabc_lcm imoabc)
 
 # imoabc-plannerd: mk/lcm.mk

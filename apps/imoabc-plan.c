@@ -25,9 +25,6 @@
 #include "cli.h"
 #include "outputs.h"
 
-/* Longest output name, with room for the temporary suffix. */
-#define OUT_NAME_MAX 4200
-
 /* Exit codes: one per kind of failure, so scripts can tell them apart. */
 enum {
     EXIT_USAGE = 2,      /* bad or missing option, start equals goal */
@@ -785,55 +782,32 @@ static void print_summary(const options_t *o, const world_t *w, const outcome_t 
            out->hit_deadline ? " (deadline reached)" : "");
 }
 
-/* Remove the outputs of a run that failed part way: a half-written CSV
- * would read as a short result, and the files written before it belong to
- * a run that did not finish. */
-static void remove_outputs(char (*written)[OUT_NAME_MAX], int n)
-{
-    int k;
-
-    for (k = 0; k < n; ++k) {
-        (void)remove(written[k]);
-    }
-}
-
-/* The files the options ask for, all or none: each is written under a
- * temporary name beside it, and only when every one is written are they
- * renamed into place, so a failed run leaves the files that were there
- * before as they were. Returns 0 or the exit code, having said why. */
+/* The files the options ask for, all or none (outputs.h): every name is
+ * checked and a temporary made beside each before anything is written;
+ * only when every one is written are they renamed into place, so a failed
+ * run leaves the files that were there before as they were. Returns 0 or
+ * the exit code, having said why. */
 static int write_outputs(const options_t *o, const world_t *w, const outcome_t *out)
 {
-    char tmp[4][OUT_NAME_MAX];
-    const char *final[4];
-    int n = 0;
-    struct {
-        const char *file;
-        int (*write)(const char *, const outcome_t *);
-    } csv[3];
+    static imoabc_out_set_t set;
+    const char *const files[4] = {o->front_csv, o->paths_csv, o->hv_csv, o->png};
+    int (*const write_csv[3])(const char *, const outcome_t *) = {write_front_csv,
+                                                                  write_paths_csv, write_hv_csv};
     int k;
 
-    csv[0].file = o->front_csv;
-    csv[0].write = write_front_csv;
-    csv[1].file = o->paths_csv;
-    csv[1].write = write_paths_csv;
-    csv[2].file = o->hv_csv;
-    csv[2].write = write_hv_csv;
+    if (imoabc_out_begin(&set, files, 4) != 0) {
+        return fail(EXIT_OUTPUT, "%s (no output kept)", set.why);
+    }
     for (k = 0; k < 4; ++k) {
-        const char *file = k < 3 ? csv[k].file : o->png;
-        if (file == NULL) {
+        const char *tmp = imoabc_out_tmp(&set, k);
+        if (tmp == NULL) {
             continue;
         }
-        if (snprintf(tmp[n], sizeof tmp[n], "%s.%ld.part", file, (long)getpid()) >=
-            (int)sizeof tmp[n]) {
-            remove_outputs(tmp, n);
-            return fail(EXIT_OUTPUT, "cannot write %s: name too long (no output kept)", file);
-        }
-        final[n] = file;
         errno = 0;
-        if (k < 3 && !csv[k].write(tmp[n], out)) {
+        if (k < 3 && !write_csv[k](tmp, out)) {
             int why = errno != 0 ? errno : EIO;
-            remove_outputs(tmp, n + 1);
-            return fail(EXIT_OUTPUT, "cannot write %s: %s (no output kept)", file,
+            imoabc_out_abort(&set);
+            return fail(EXIT_OUTPUT, "cannot write %s: %s (no output kept)", files[k],
                         strerror(why));
         }
         if (k == 3) {
@@ -841,26 +815,19 @@ static int write_outputs(const options_t *o, const world_t *w, const outcome_t *
             imoabc_status_t st;
             snprintf(title, sizeof title, "%s - %s, %d Pareto paths", w->info.name,
                      algo_label(o->algo), (int)out->count);
-            st = imoabc_render_plan_png(tmp[n], &w->grid, o->start, o->goal, out->paths,
+            st = imoabc_render_plan_png(tmp, &w->grid, o->start, o->goal, out->paths,
                                         out->count, out->knee, title,
                                         imoabc_map_unit_name(w->info.format), o->png_width,
                                         err, sizeof err);
             if (st != IMOABC_OK) {
-                /* The PNG writer removes its own half-written file. */
-                remove_outputs(tmp, n);
+                imoabc_out_abort(&set);
                 return fail(st == IMOABC_ERR_IO ? EXIT_OUTPUT : EXIT_INTERNAL,
-                            "cannot render %s: %s (no output kept)", file, err);
+                            "cannot render %s: %s (no output kept)", files[k], err);
             }
         }
-        ++n;
     }
-    for (k = 0; k < n; ++k) {
-        if (rename(tmp[k], final[k]) != 0) {
-            int why = errno;
-            remove_outputs(tmp + k, n - k);
-            return fail(EXIT_OUTPUT, "cannot write %s: %s (%d of %d outputs kept)", final[k],
-                        strerror(why), k, n);
-        }
+    if (imoabc_out_commit(&set) != 0) {
+        return fail(EXIT_OUTPUT, "%s", set.why);
     }
     return 0;
 }

@@ -1,7 +1,8 @@
 /*
- * apps/outputs.h - telling whether an output file would overwrite an input:
- * two names may be one file (a link, "./x" and "x", a path through another
- * folder). Header-only (static inline) like cli.h; uses stat(2).
+ * apps/outputs.h - a program's output files: telling whether an output
+ * would overwrite an input (two names may be one file: a link, "./x" and
+ * "x", a path through another folder; static inline, uses stat(2)), and
+ * writing all of them or none (outputs.c).
  */
 #ifndef IMOABC_APPS_OUTPUTS_H
 #define IMOABC_APPS_OUTPUTS_H
@@ -99,5 +100,44 @@ static inline int imoabc_cli_overwrites_map(const char *out, const imoabc_cli_ma
            (imoabc_cli_same_file(out, f->map) ||
             (f->image[0] != '\0' && imoabc_cli_same_file(out, f->image)));
 }
+
+/* ---- all or none (outputs.c) ----
+ *
+ *   imoabc_out_begin   checks every name (absent, or a regular file this
+ *                      user may write, or a symbolic link to one), then
+ *                      makes an empty temporary beside each file;
+ *   write each output into imoabc_out_tmp(set, k);
+ *   imoabc_out_commit  renames them all into place;
+ *   imoabc_out_abort   (on a failed write) removes the temporaries.
+ *
+ * A directory, FIFO, device or socket is refused before anything is
+ * written: a rename would replace it by a regular file. A symbolic link is
+ * written through: the file it names gets the content and the link stays,
+ * as with the shell's '>' (a link to a missing file is refused). */
+#define IMOABC_OUT_MAX 4
+#define IMOABC_OUT_NAME_MAX 4200 /* PATH_MAX and the temporary's suffix */
+
+typedef struct {
+    const char *path;                 /* as given; NULL: no such output */
+    char target[IMOABC_OUT_NAME_MAX]; /* the file replaced: path or its link's target */
+    char tmp[IMOABC_OUT_NAME_MAX];    /* written first, renamed onto target */
+    long mode;                        /* permissions of the file replaced, -1: none */
+    int reserved;                     /* tmp exists and is ours */
+} imoabc_out_file_t;
+
+typedef struct {
+    imoabc_out_file_t file[IMOABC_OUT_MAX];
+    int count;
+    char why[2 * IMOABC_OUT_NAME_MAX + 256]; /* "cannot write FILE: reason" after a failure */
+} imoabc_out_set_t;
+
+/* paths[k] may be NULL (that output was not asked for). 0, or -1 with
+ * s->why, nothing written and no temporary left. */
+int imoabc_out_begin(imoabc_out_set_t *s, const char *const *paths, int n);
+/* Where to write output k (NULL when it was not asked for). */
+const char *imoabc_out_tmp(const imoabc_out_set_t *s, int k);
+/* 0, or -1 with s->why (which says how many were already in place). */
+int imoabc_out_commit(imoabc_out_set_t *s);
+void imoabc_out_abort(imoabc_out_set_t *s);
 
 #endif /* IMOABC_APPS_OUTPUTS_H */

@@ -1,5 +1,7 @@
 /* test_plan_cli.c - imoabc-plan as a user runs it: every exit code, the CSV
  * files it writes, checked against the map by the independent checker. */
+/* mknod: XSI */
+#define _XOPEN_SOURCE 700
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -14,6 +16,7 @@
 #include <dirent.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -409,6 +412,112 @@ static void test_outputs_all_or_none(void **state)
     assert_int_equal(unlink(kept), 0);
 }
 
+/* Outputs are checked, every one, before any is written: a directory, a
+ * FIFO, a device or a symbolic link to one of them is never replaced by a
+ * rename, and a run that names one keeps every other output as it was. A
+ * symbolic link to a regular file is written through: the link stays, the
+ * file it names gets the new content. */
+static void test_outputs_checked_first(void **state)
+{
+    const char *map = IMOABC_TEST_WORK "/cli-spec.map";
+    const char *kept = IMOABC_TEST_WORK "/cli-spec-kept.csv";
+    const char *dir = IMOABC_TEST_WORK "/cli-spec-dir";
+    const char *fifo = IMOABC_TEST_WORK "/cli-spec-fifo";
+    const char *dev = IMOABC_TEST_WORK "/cli-spec-null";
+    const char *target = IMOABC_TEST_WORK "/cli-spec-target.csv";
+    const char *link = IMOABC_TEST_WORK "/cli-spec-link.csv";
+    const char *to_fifo = IMOABC_TEST_WORK "/cli-spec-link-fifo.csv";
+    const char *dangling = IMOABC_TEST_WORK "/cli-spec-dangling.csv";
+    const char *err = IMOABC_TEST_WORK "/cli-spec.err";
+    char now[1024];
+    struct stat st;
+    int rc;
+    (void)state;
+
+    write_text(map, "imoabc-map 1\nsize 500 500\nresolution 10\nstart 20 250\n"
+                    "goal 480 250\nrect 200 100 300 400\n");
+    write_text(kept, "OLD\n");
+    (void)rmdir(dir);
+    assert_int_equal(mkdir(dir, 0755), 0);
+    RUN_ERR(err, "--map", map, "--iters", "3", "--front-csv", kept, "--paths-csv", dir,
+            "--quiet");
+    assert_int_equal(rc, 9);
+    read_text(kept, now, sizeof now);
+    assert_string_equal(now, "OLD\n");
+    read_text(err, now, sizeof now);
+    assert_non_null(strstr(now, "is a directory"));
+    assert_int_equal(rmdir(dir), 0);
+
+    (void)unlink(fifo);
+    assert_int_equal(mkfifo(fifo, 0644), 0);
+    RUN_ERR(err, "--map", map, "--iters", "3", "--front-csv", kept, "--hv-csv", fifo, "--quiet");
+    assert_int_equal(rc, 9);
+    assert_int_equal(lstat(fifo, &st), 0);
+    assert_true(S_ISFIFO(st.st_mode));
+    read_text(kept, now, sizeof now);
+    assert_string_equal(now, "OLD\n");
+    read_text(err, now, sizeof now);
+    assert_non_null(strstr(now, "FIFO"));
+
+    /* A symbolic link to the FIFO is refused too; a link to nothing has no
+     * file to write through. */
+    (void)unlink(to_fifo);
+    assert_int_equal(symlink("cli-spec-fifo", to_fifo), 0);
+    RUN("--map", map, "--iters", "3", "--front-csv", to_fifo, "--quiet");
+    assert_int_equal(rc, 9);
+    assert_int_equal(lstat(to_fifo, &st), 0);
+    assert_true(S_ISLNK(st.st_mode));
+    assert_int_equal(lstat(fifo, &st), 0);
+    assert_true(S_ISFIFO(st.st_mode));
+    (void)unlink(dangling);
+    assert_int_equal(symlink("cli-spec-no-such-file.csv", dangling), 0);
+    RUN("--map", map, "--iters", "3", "--front-csv", dangling, "--quiet");
+    assert_int_equal(rc, 9);
+    assert_int_equal(lstat(dangling, &st), 0);
+    assert_true(S_ISLNK(st.st_mode));
+
+    /* A character device made here (the numbers of /dev/null, so nothing
+     * can come of a write), when this process may make one. */
+    (void)unlink(dev);
+    if (mknod(dev, S_IFCHR | 0600, makedev(1, 3)) == 0) {
+        RUN("--map", map, "--iters", "3", "--front-csv", kept, "--png", dev, "--quiet");
+        assert_int_equal(rc, 9);
+        assert_int_equal(lstat(dev, &st), 0);
+        assert_true(S_ISCHR(st.st_mode));
+        read_text(kept, now, sizeof now);
+        assert_string_equal(now, "OLD\n");
+        assert_int_equal(unlink(dev), 0);
+    }
+
+    write_text(target, "OLD\n");
+    (void)unlink(link);
+    assert_int_equal(symlink("cli-spec-target.csv", link), 0);
+    RUN("--map", map, "--iters", "3", "--front-csv", link, "--quiet");
+    assert_int_equal(rc, 0);
+    assert_int_equal(lstat(link, &st), 0);
+    assert_true(S_ISLNK(st.st_mode));
+    read_text(target, now, sizeof now);
+    assert_true(strncmp(now, "path,length,safety,knee\n", 24) == 0);
+
+    /* A file this user may not write is not replaced (root may). */
+    if (geteuid() != 0) {
+        write_text(kept, "OLD\n");
+        assert_int_equal(chmod(kept, 0444), 0);
+        RUN("--map", map, "--iters", "3", "--front-csv", kept, "--quiet");
+        assert_int_equal(rc, 9);
+        read_text(kept, now, sizeof now);
+        assert_string_equal(now, "OLD\n");
+    }
+    assert_int_equal(unlink(link), 0);
+    assert_int_equal(unlink(target), 0);
+    assert_int_equal(unlink(to_fifo), 0);
+    assert_int_equal(unlink(dangling), 0);
+    assert_int_equal(unlink(fifo), 0);
+    assert_int_equal(unlink(kept), 0);
+    assert_int_equal(unlink(map), 0);
+    assert_int_equal(unlink(err), 0);
+}
+
 /* A serpentine MovingAI map of 40 x 200 cells: walls every fourth row,
  * their gaps on alternate sides, so a path turns at least four times a wall,
  * 200 times in all, beyond the 128 points a path may have. BOA*'s search
@@ -479,6 +588,7 @@ int main(void)
         cmocka_unit_test(test_scen_origin),
         cmocka_unit_test(test_outputs),
         cmocka_unit_test(test_outputs_all_or_none),
+        cmocka_unit_test(test_outputs_checked_first),
         cmocka_unit_test(test_outputs_spare_ros_image),
         cmocka_unit_test(test_boa_path_too_long),
     };
