@@ -714,7 +714,7 @@ static void warn_infeasible_paths(const state_t *s)
     }
 }
 
-static int write_map_png(const options_t *o, state_t *s)
+static int write_map_png(const options_t *o, state_t *s, const char *file)
 {
     imoabc_scene_t sc;
     imoabc_robot_t robot;
@@ -763,7 +763,7 @@ static int write_map_png(const options_t *o, state_t *s)
     }
     sc.title = title_of(o, s, s->n_poses > 0 ? "robot run" : "Pareto set", title, sizeof title);
     sc.units = units_of(o, s);
-    st = imoabc_render_scene_png(o->png, &sc, o->width_px, err, sizeof err);
+    st = imoabc_render_scene_png(file, &sc, o->width_px, err, sizeof err);
     if (st != IMOABC_OK) {
         fprintf(stderr, PROG ": %s: %s\n", o->png, err);
         return -1;
@@ -771,7 +771,7 @@ static int write_map_png(const options_t *o, state_t *s)
     return 0;
 }
 
-static int write_front_png(const options_t *o, state_t *s)
+static int write_front_png(const options_t *o, state_t *s, const char *file)
 {
     imoabc_front_series_t se[IMOABC_RENDER_MAX_SERIES];
     imoabc_objectives_t ideal, nadir;
@@ -809,7 +809,7 @@ static int write_front_png(const options_t *o, state_t *s)
         nadir = s->log_nadir;
         pn = &nadir;
     }
-    if (imoabc_render_front_png(o->front_png, se, o->n_fronts, pi, pn,
+    if (imoabc_render_front_png(file, se, o->n_fronts, pi, pn,
                                 title_of(o, s, "Pareto front", title, sizeof title),
                                 units_of(o, s), o->width_px, err, sizeof err) != IMOABC_OK) {
         fprintf(stderr, PROG ": %s: %s\n", o->front_png, err);
@@ -818,7 +818,7 @@ static int write_front_png(const options_t *o, state_t *s)
     return 0;
 }
 
-static int write_hv_png(const options_t *o, state_t *s)
+static int write_hv_png(const options_t *o, state_t *s, const char *file)
 {
     imoabc_hv_series_t se[IMOABC_RENDER_MAX_SERIES];
     char err[512], title[160];
@@ -836,11 +836,44 @@ static int write_hv_png(const options_t *o, state_t *s)
             return -1;
         }
     }
-    if (imoabc_render_hv_png(o->hv_png, se, o->n_hvs,
+    if (imoabc_render_hv_png(file, se, o->n_hvs,
                              title_of(o, s, "Hv convergence", title, sizeof title), o->width_px,
                              err, sizeof err) != IMOABC_OK) {
         fprintf(stderr, PROG ": %s: %s\n", o->hv_png, err);
         return -1;
+    }
+    return 0;
+}
+
+/* The images, all or none (outputs.h): every name checked and a temporary
+ * made beside each before any is drawn, all renamed into place at the end;
+ * a failure leaves the files that were there as they were. */
+static int write_outputs(const options_t *o, state_t *s)
+{
+    static imoabc_out_set_t set;
+    const char *const files[3] = {o->png, o->front_png, o->hv_png};
+    int rc = 0;
+
+    if (imoabc_out_begin(&set, files, 3) != 0) {
+        fprintf(stderr, PROG ": %s (no image written)\n", set.why);
+        return 1;
+    }
+    if (o->png != NULL && write_map_png(o, s, imoabc_out_tmp(&set, 0)) != 0) {
+        rc = 1;
+    }
+    if (rc == 0 && o->front_png != NULL && write_front_png(o, s, imoabc_out_tmp(&set, 1)) != 0) {
+        rc = 1;
+    }
+    if (rc == 0 && o->hv_png != NULL && write_hv_png(o, s, imoabc_out_tmp(&set, 2)) != 0) {
+        rc = 1;
+    }
+    if (rc != 0) {
+        imoabc_out_abort(&set);
+        return 1;
+    }
+    if (imoabc_out_commit(&set) != 0) {
+        fprintf(stderr, PROG ": %s\n", set.why);
+        return 1;
     }
     return 0;
 }
@@ -869,14 +902,8 @@ int main(int argc, char **argv)
     if (rc == 0 && read_csvs(&o, &s) != 0) {
         rc = 1;
     }
-    if (rc == 0 && o.png != NULL && write_map_png(&o, &s) != 0) {
-        rc = 1;
-    }
-    if (rc == 0 && o.front_png != NULL && write_front_png(&o, &s) != 0) {
-        rc = 1;
-    }
-    if (rc == 0 && o.hv_png != NULL && write_hv_png(&o, &s) != 0) {
-        rc = 1;
+    if (rc == 0) {
+        rc = write_outputs(&o, &s);
     }
     state_free(&s);
     return rc;

@@ -6,6 +6,8 @@
  * Expected colours are the documented constants of render.h, or, for the
  * cost shading, the blend worked out here; never a previous render.
  */
+/* mknod: XSI */
+#define _XOPEN_SOURCE 700
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -23,6 +25,9 @@
 #include "imoabc_pareto_set_t.h"
 #include "imoabc_robot_state_t.h"
 #include <lcm/eventlog.h>
+#include <dirent.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -961,14 +966,41 @@ static void log_event(lcm_eventlog_t *log, const char *channel, const void *data
     assert_int_equal(lcm_eventlog_write_event(log, &ev), 0);
 }
 
-/* Runs the program; returns its exit status (-1 when it did not exit). */
-static int run_render(const char *args)
+/* Runs the program after the shell words prefix ("" for none); returns its
+ * exit status (-1 when it did not exit). */
+static int run_render_prefixed(const char *prefix, const char *args)
 {
     char cmd[4096];
     int st;
-    (void)snprintf(cmd, sizeof cmd, "%s/../bin/imoabc-render %s 2>/dev/null", out_dir, args);
+    (void)snprintf(cmd, sizeof cmd, "%s %s/../bin/imoabc-render %s 2>/dev/null", prefix, out_dir,
+                   args);
     st = system(cmd);
     return (st != -1 && WIFEXITED(st)) ? WEXITSTATUS(st) : -1;
+}
+
+static int run_render(const char *args)
+{
+    return run_render_prefixed("", args);
+}
+
+/* How many files in path's folder have names that start with its name. */
+static int count_files_named(const char *path)
+{
+    char dir[600];
+    const char *slash = strrchr(path, '/');
+    const char *base = slash != NULL ? slash + 1 : path;
+    DIR *d;
+    struct dirent *e;
+    int n = 0;
+    (void)snprintf(dir, sizeof dir, "%.*s", slash != NULL ? (int)(slash - path) : 1,
+                   slash != NULL ? path : ".");
+    d = opendir(dir);
+    assert_non_null(d);
+    while ((e = readdir(d)) != NULL) {
+        n += strncmp(e->d_name, base, strlen(base)) == 0;
+    }
+    closedir(d);
+    return n;
 }
 
 static void write_demo_log(const char *path, int corrupt)
@@ -1106,6 +1138,54 @@ static void test_render_lcm_log(void **state)
     remove(png);
 }
 
+/* A failed run keeps what was there: an image of an earlier run survives a
+ * write that fails (a full disk, here a file size limit), no temporary is
+ * left beside it, and a device node or FIFO named as an output is refused
+ * before anything is written (it used to be written to, then removed on
+ * the error, or to block on the FIFO). */
+static void test_render_outputs_kept(void **state)
+{
+    char front[600], png[600], dev[600], fifo[600], args[2048], now[16];
+    struct stat st;
+    FILE *f;
+    (void)state;
+    data_path(front, sizeof front, "front_ok.csv");
+    out_path(png, sizeof png, "render-old.png");
+    out_path(dev, sizeof dev, "render-full");
+    out_path(fifo, sizeof fifo, "render-fifo");
+    f = fopen(png, "w");
+    assert_non_null(f);
+    assert_true(fputs("OLD\n", f) >= 0);
+    assert_int_equal(fclose(f), 0);
+    /* 8 blocks of 512 bytes: less than the image. */
+    (void)snprintf(args, sizeof args, "--front-csv %s --front-png %s", front, png);
+    assert_int_equal(run_render_prefixed("trap '' XFSZ; ulimit -f 8;", args), 1);
+    f = fopen(png, "r");
+    assert_non_null(f);
+    memset(now, 0, sizeof now);
+    assert_true(fread(now, 1, sizeof now - 1, f) == 4);
+    assert_int_equal(fclose(f), 0);
+    assert_string_equal(now, "OLD\n");
+    assert_int_equal(count_files_named(png), 1);
+    (void)unlink(fifo);
+    assert_int_equal(mkfifo(fifo, 0644), 0);
+    (void)snprintf(args, sizeof args, "--front-csv %s --front-png %s", front, fifo);
+    assert_int_equal(run_render_prefixed("exec timeout 20", args), 1);
+    assert_int_equal(lstat(fifo, &st), 0);
+    assert_true(S_ISFIFO(st.st_mode));
+    assert_int_equal(unlink(fifo), 0);
+    /* A node with /dev/full's numbers, made here, when this process may. */
+    (void)unlink(dev);
+    if (mknod(dev, S_IFCHR | 0600, makedev(1, 7)) == 0) {
+        (void)snprintf(args, sizeof args, "--front-csv %s --front-png %s", front, dev);
+        assert_int_equal(run_render(args), 1);
+        assert_int_equal(lstat(dev, &st), 0);
+        assert_true(S_ISCHR(st.st_mode));
+        assert_int_equal(unlink(dev), 0);
+    }
+    assert_int_equal(unlink(png), 0);
+}
+
 int main(int argc, char **argv)
 {
     const struct CMUnitTest tests[] = {
@@ -1124,6 +1204,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_csv_front),
         cmocka_unit_test(test_csv_paths_and_hv),
         cmocka_unit_test(test_render_lcm_log),
+        cmocka_unit_test(test_render_outputs_kept),
     };
     if (argc > 0 && argv[0] != NULL) {
         const char *slash = strrchr(argv[0], '/');

@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "render/canvas.h"
 
@@ -20,7 +21,20 @@ typedef struct {
     png_structp png;
     png_infop info;
     uint8_t *row;
+    struct stat opened; /* the file written, as opened */
+    int regular;        /* it was a regular file: a failed write may remove it */
 } png_job_t;
+
+/* A half-written image is removed, but only the regular file this call
+ * opened: never a device, a FIFO, or a file that took its name since. */
+static void remove_written(const png_job_t *job, const char *path)
+{
+    struct stat now;
+    if (job->regular && lstat(path, &now) == 0 && S_ISREG(now.st_mode) &&
+        now.st_dev == job->opened.st_dev && now.st_ino == job->opened.st_ino) {
+        (void)remove(path);
+    }
+}
 
 static void png_quiet_warning(png_structp png, png_const_charp msg)
 {
@@ -83,6 +97,7 @@ imoabc_status_t imoabc_rnd_png_write(const char *path, const uint8_t *rgba, int3
         imoabc_rnd_err(err, err_len, "%s: cannot open for writing", path);
         return IMOABC_ERR_IO;
     }
+    job.regular = fstat(fileno(job.fp), &job.opened) == 0 && S_ISREG(job.opened.st_mode);
     job.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, png_quiet_error,
                                       png_quiet_warning);
     if (job.png != NULL) {
@@ -92,7 +107,7 @@ imoabc_status_t imoabc_rnd_png_write(const char *path, const uint8_t *rgba, int3
         png_destroy_write_struct(&job.png, NULL);
         fclose(job.fp);
         free(job.row);
-        (void)remove(path);
+        remove_written(&job, path);
         imoabc_rnd_err(err, err_len, "out of memory in libpng");
         return IMOABC_ERR_NOMEM;
     }
@@ -105,7 +120,7 @@ imoabc_status_t imoabc_rnd_png_write(const char *path, const uint8_t *rgba, int3
     free(job.row);
     if (st != IMOABC_OK) {
         int why = errno != 0 ? errno : EIO;
-        (void)remove(path);
+        remove_written(&job, path);
         imoabc_rnd_err(err, err_len, "%s: write failed: %s", path, strerror(why));
     }
     return st;
