@@ -18,27 +18,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "mapio/file.h"
 #include "outputs.h"
-
-static const char *not_regular(mode_t m)
-{
-    if (S_ISDIR(m)) {
-        return "is a directory";
-    }
-    if (S_ISFIFO(m)) {
-        return "is a FIFO (named pipe)";
-    }
-    if (S_ISCHR(m)) {
-        return "is a character device";
-    }
-    if (S_ISBLK(m)) {
-        return "is a block device";
-    }
-    if (S_ISSOCK(m)) {
-        return "is a socket";
-    }
-    return S_ISREG(m) ? NULL : "is not a regular file";
-}
 
 /* The kernel's rule for links in shared folders (fs.protected_symlinks),
  * which a path resolved by hand would step around: in a sticky folder that
@@ -103,15 +84,15 @@ static int check_one(imoabc_out_file_t *f, char *why, size_t n)
         strcpy(f->target, real);
         free(real);
     }
-    kind = not_regular(st.st_mode);
+    kind = imoabc_file_kind(st.st_mode);
     if (kind != NULL) {
         if (strcmp(f->target, f->path) == 0) {
-            (void)snprintf(why, n, "cannot write %s: it %s; outputs go to regular files only",
+            (void)snprintf(why, n, "cannot write %s: it is %s; outputs go to regular files only",
                            f->path, kind);
         } else {
             (void)snprintf(why, n,
-                           "cannot write %s: it is a symbolic link to %s, which %s; outputs go "
-                           "to regular files only",
+                           "cannot write %s: it is a symbolic link to %s, which is %s; outputs "
+                           "go to regular files only",
                            f->path, f->target, kind);
         }
         return -1;

@@ -19,6 +19,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "imoabc/mapio.h"
 
@@ -1046,6 +1047,114 @@ static void test_ros_real_map(void **state)
 
 /* ---- MovingAI ---------------------------------------------------------- */
 
+/* Anything that is not a regular file is refused when it is opened, with a
+ * reason that says what it is: a FIFO (which used to block the reader until
+ * a writer came), a directory (which read as an empty or malformed file), a
+ * device (/dev/zero streamed zeros for ever), or a symbolic link to one of
+ * them, as the map itself, as a ROS map's image or as a scenario. A link to
+ * a regular file is read as that file. The alarm turns a reader that blocks
+ * into a failed test. Everything is made in a folder of its own, removed at
+ * the end. */
+static void test_not_regular_files(void **state)
+{
+    static const char *const yaml_tail =
+        "resolution: 1.0\norigin: [0.0, 0.0, 0.0]\nnegate: 0\n"
+        "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
+    static const char *const names[] = {"fifo.map", "fifo.pgm", "link.map", "good.map",
+                                        "good-link.map", "fifo-image.yaml", "dir-image.yaml",
+                                        "dev-image.yaml"};
+    char dir[64], p[8][128], yaml[512], fifo_map[128], fifo_pgm[128], dir_map[128],
+        dir_pgm[128], link_map[128], good[128], good_link[128], zero_map[128];
+    const char *const native = "imoabc-map 1\n";
+    char cwd[512], real[700];
+    imoabc_map_info_t info;
+    imoabc_map_error_t err;
+    imoabc_point_t s, g;
+    FILE *fp;
+    size_t i;
+    (void)state;
+
+    (void)snprintf(dir, sizeof dir, "/tmp/imoabc-mapio-XXXXXX");
+    assert_non_null(mkdtemp(dir));
+    for (i = 0; i < 8; i++) {
+        (void)snprintf(p[i], sizeof p[i], "%s/%s", dir, names[i]);
+    }
+    (void)snprintf(fifo_map, sizeof fifo_map, "%s", p[0]);
+    (void)snprintf(fifo_pgm, sizeof fifo_pgm, "%s", p[1]);
+    (void)snprintf(link_map, sizeof link_map, "%s", p[2]);
+    (void)snprintf(good, sizeof good, "%s", p[3]);
+    (void)snprintf(good_link, sizeof good_link, "%s", p[4]);
+    (void)snprintf(dir_map, sizeof dir_map, "%s/dir.map", dir);
+    (void)snprintf(dir_pgm, sizeof dir_pgm, "%s/dir.pgm", dir);
+    (void)snprintf(zero_map, sizeof zero_map, "%s/zero.map", dir);
+    assert_int_equal(mkfifo(fifo_map, 0644), 0);
+    assert_int_equal(mkfifo(fifo_pgm, 0644), 0);
+    assert_int_equal(mkdir(dir_map, 0755), 0);
+    assert_int_equal(mkdir(dir_pgm, 0755), 0);
+    assert_int_equal(symlink("fifo.map", link_map), 0);
+    fp = fopen(good, "w");
+    assert_non_null(fp);
+    assert_true(fputs(native, fp) >= 0);
+    assert_int_equal(fclose(fp), 0);
+    assert_non_null(getcwd(cwd, sizeof cwd));
+    (void)snprintf(real, sizeof real, "%s/%sbasic.map", cwd, DATA);
+    assert_int_equal(symlink(real, good_link), 0);
+    (void)alarm(20);
+
+    assert_int_equal(imoabc_map_probe(fifo_map, &info, &err), IMOABC_ERR_IO);
+    assert_non_null(strstr(err.reason, "FIFO"));
+    assert_non_null(strstr(err.reason, "not a regular file"));
+    assert_int_equal(imoabc_map_probe(dir_map, &info, &err), IMOABC_ERR_IO);
+    assert_non_null(strstr(err.reason, "directory"));
+    assert_int_equal(imoabc_map_probe(link_map, &info, &err), IMOABC_ERR_IO);
+    assert_non_null(strstr(err.reason, "FIFO"));
+    assert_int_equal(symlink("/dev/zero", zero_map), 0);
+    assert_int_equal(imoabc_map_probe(zero_map, &info, &err), IMOABC_ERR_IO);
+    assert_non_null(strstr(err.reason, "a character device, not a regular file"));
+    assert_int_equal(unlink(zero_map), 0);
+    assert_int_equal(imoabc_scen_read(fifo_map, 0, 5, 4, 1.0, &s, &g, &err), IMOABC_ERR_IO);
+    assert_non_null(strstr(err.reason, "FIFO"));
+    assert_int_equal(imoabc_scen_read("/dev/zero", 0, 5, 4, 1.0, &s, &g, &err), IMOABC_ERR_IO);
+    assert_non_null(strstr(err.reason, "character device"));
+    /* A link to a regular file is that file. */
+    memset(&info, 0, sizeof info);
+    assert_int_equal(imoabc_map_probe(good_link, &info, &err), IMOABC_OK);
+    assert_int_equal(info.width, 5);
+
+    (void)snprintf(yaml, sizeof yaml, "image: fifo.pgm\n%s", yaml_tail);
+    fp = fopen(p[5], "w");
+    assert_non_null(fp);
+    assert_true(fputs(yaml, fp) >= 0);
+    assert_int_equal(fclose(fp), 0);
+    assert_int_equal(imoabc_map_probe(p[5], &info, &err), IMOABC_ERR_IO);
+    assert_non_null(strstr(err.reason, "FIFO"));
+    assert_non_null(strstr(err.reason, "not a regular file"));
+    assert_non_null(strstr(err.file, "fifo.pgm"));
+    (void)snprintf(yaml, sizeof yaml, "image: dir.pgm\n%s", yaml_tail);
+    fp = fopen(p[6], "w");
+    assert_non_null(fp);
+    assert_true(fputs(yaml, fp) >= 0);
+    assert_int_equal(fclose(fp), 0);
+    assert_int_equal(imoabc_map_probe(p[6], &info, &err), IMOABC_ERR_IO);
+    assert_non_null(strstr(err.reason, "directory"));
+    assert_null(strstr(err.reason, "PGM"));
+    (void)snprintf(yaml, sizeof yaml, "image: /dev/zero\n%s", yaml_tail);
+    fp = fopen(p[7], "w");
+    assert_non_null(fp);
+    assert_true(fputs(yaml, fp) >= 0);
+    assert_int_equal(fclose(fp), 0);
+    assert_int_equal(imoabc_map_probe(p[7], &info, &err), IMOABC_ERR_IO);
+    assert_non_null(strstr(err.reason, "character device"));
+    (void)alarm(0);
+
+    for (i = 0; i < 8; i++) {
+        assert_int_equal(unlink(p[i]), 0);
+    }
+    assert_int_equal(rmdir(dir_map), 0);
+    assert_int_equal(rmdir(dir_pgm), 0);
+    assert_int_equal(rmdir(dir), 0);
+}
+
 static void test_movingai_map(void **state)
 {
     loaded_t m;
@@ -1385,6 +1494,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_byte_order_mark),
         cmocka_unit_test(test_ros_errors),
         cmocka_unit_test(test_ros_real_map),
+        cmocka_unit_test(test_not_regular_files),
         cmocka_unit_test(test_movingai_map),
         cmocka_unit_test(test_movingai_errors),
         cmocka_unit_test(test_scen),

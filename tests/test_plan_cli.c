@@ -518,6 +518,46 @@ static void test_outputs_checked_first(void **state)
     assert_int_equal(unlink(err), 0);
 }
 
+/* A map that is no regular file is refused at once with a message that
+ * says what it is (a FIFO used to block the program, a directory gave
+ * "read error", a link to /dev/zero streamed zeros); the alarm turns a
+ * blocked run into a failed test. All in a folder made here and removed. */
+static void test_map_not_regular(void **state)
+{
+    char dir[64], fifo[96], sub[96], zero[96], err[96], text[512];
+    int rc;
+    (void)state;
+
+    (void)snprintf(dir, sizeof dir, "/tmp/imoabc-plan-XXXXXX");
+    assert_non_null(mkdtemp(dir));
+    (void)snprintf(fifo, sizeof fifo, "%s/fifo.map", dir);
+    (void)snprintf(sub, sizeof sub, "%s/dir.map", dir);
+    (void)snprintf(zero, sizeof zero, "%s/zero.map", dir);
+    (void)snprintf(err, sizeof err, "%s/plan.err", dir);
+    assert_int_equal(mkfifo(fifo, 0644), 0);
+    assert_int_equal(mkdir(sub, 0755), 0);
+    assert_int_equal(symlink("/dev/zero", zero), 0);
+    (void)alarm(20);
+    RUN_ERR(err, "--map", fifo);
+    assert_int_equal(rc, 3);
+    read_text(err, text, sizeof text);
+    assert_non_null(strstr(text, "a FIFO (named pipe), not a regular file"));
+    RUN_ERR(err, "--map", sub);
+    assert_int_equal(rc, 3);
+    read_text(err, text, sizeof text);
+    assert_non_null(strstr(text, "a directory, not a regular file"));
+    RUN_ERR(err, "--map", zero);
+    assert_int_equal(rc, 3);
+    read_text(err, text, sizeof text);
+    assert_non_null(strstr(text, "a character device, not a regular file"));
+    (void)alarm(0);
+    assert_int_equal(unlink(fifo), 0);
+    assert_int_equal(rmdir(sub), 0);
+    assert_int_equal(unlink(zero), 0);
+    assert_int_equal(unlink(err), 0);
+    assert_int_equal(rmdir(dir), 0);
+}
+
 /* A serpentine MovingAI map of 40 x 200 cells: walls every fourth row,
  * their gaps on alternate sides, so a path turns at least four times a wall,
  * 200 times in all, beyond the 128 points a path may have. BOA*'s search
@@ -589,6 +629,7 @@ int main(void)
         cmocka_unit_test(test_outputs),
         cmocka_unit_test(test_outputs_all_or_none),
         cmocka_unit_test(test_outputs_checked_first),
+        cmocka_unit_test(test_map_not_regular),
         cmocka_unit_test(test_outputs_spare_ros_image),
         cmocka_unit_test(test_boa_path_too_long),
     };

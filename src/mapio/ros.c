@@ -17,6 +17,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "mapio/file.h"
 #include "mapio/mapio_internal.h"
 
 typedef enum { ROS_TRINARY = 0, ROS_SCALE = 1, ROS_RAW = 2 } ros_mode_t;
@@ -377,6 +378,7 @@ typedef struct {
     int32_t plain;   /* 1 for P2 */
     int32_t width, height;
     int32_t maxval;
+    char why[96];     /* why the image could not be opened */
 } pgm_t;
 
 static int is_space(int ch)
@@ -475,9 +477,9 @@ static imoabc_status_t pgm_open(pgm_t *g, const char *path, imoabc_map_error_t *
 
     g->path = path;
     g->line = 1;
-    g->fp = fopen(path, "rb");
+    g->fp = imoabc_file_open_regular(path, g->why, sizeof g->why);
     if (g->fp == NULL) {
-        return IMOABC_ERR_IO; /* the caller words this one */
+        return IMOABC_ERR_IO; /* the caller words this one, with g->why */
     }
     m0 = getc(g->fp);
     m1 = getc(g->fp);
@@ -673,8 +675,8 @@ static imoabc_status_t ros_read(const char *path, const imoabc_map_info_t *info,
     if (st != IMOABC_OK) {
         if (g.fp == NULL && st == IMOABC_ERR_IO) {
             st = imoabc_mapio_fail(err, IMOABC_ERR_IO, img, 0,
-                                   "cannot open the map image named on line %d of the YAML",
-                                   (int)y.seen[Y_IMAGE]);
+                                   "cannot open the map image named on line %d of the YAML: %s",
+                                   (int)y.seen[Y_IMAGE], g.why);
         }
         pgm_close(&g);
         return st;

@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "mapio/file.h"
 #include "mapio/mapio_internal.h"
 
 /* Keep the end of a long path: the file name is what a reader needs. */
@@ -59,14 +60,15 @@ imoabc_status_t imoabc_mapio_fail(imoabc_map_error_t *err, imoabc_status_t statu
 imoabc_status_t imoabc_mapio_open(imoabc_mapio_reader_t *r, const char *path,
                                   imoabc_map_error_t *err)
 {
+    char why[96];
+
     r->path = path;
     r->line = 0;
     r->len = 0;
     r->buf[0] = '\0';
-    r->fp = fopen(path, "rb");
+    r->fp = imoabc_file_open_regular(path, why, sizeof why);
     if (r->fp == NULL) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_IO, path, 0, "cannot open: %s",
-                                 strerror(errno));
+        return imoabc_mapio_fail(err, IMOABC_ERR_IO, path, 0, "cannot open: %s", why);
     }
     return IMOABC_OK;
 }

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "imoabc/render.h"
+#include "mapio/file.h"
 #include "render/canvas.h"
 
 #define LINE_MAX_CHARS 512
@@ -121,6 +122,7 @@ static int parse_double(const char *s, double *out)
 static imoabc_status_t csv_open(csv_t *c, const char *path, const char *header, char *err,
                                 size_t err_len)
 {
+    char why[96];
     int r;
     memset(c, 0, sizeof *c);
     c->path = path;
@@ -128,9 +130,9 @@ static imoabc_status_t csv_open(csv_t *c, const char *path, const char *header, 
         imoabc_rnd_err(err, err_len, "no CSV file name");
         return IMOABC_ERR_INVAL;
     }
-    c->fp = fopen(path, "rb");
+    c->fp = imoabc_file_open_regular(path, why, sizeof why);
     if (c->fp == NULL) {
-        imoabc_rnd_err(err, err_len, "%s: cannot open: %s", path, strerror(errno));
+        imoabc_rnd_err(err, err_len, "%s: cannot open: %s", path, why);
         return IMOABC_ERR_IO;
     }
     r = csv_next(c, err, err_len);
