@@ -134,7 +134,7 @@ add_executable(imoabc-plan apps/imoabc-plan.c apps/outputs.c)
 target_link_libraries(imoabc-plan PRIVATE imoabc_render imoabc)
 
 # imoabc-render: mk/render.mk (maps, CSV files and LCM logs)
-add_executable(imoabc-render apps/imoabc-render.c apps/outputs.c)
+add_executable(imoabc-render apps/imoabc-render.c apps/render-log.c apps/outputs.c)
 target_link_libraries(imoabc-render PRIVATE imoabc_render imoabc_lcm imoabc)
 
 # imoabc-plannerd: mk/lcm.mk

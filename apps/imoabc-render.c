@@ -12,7 +12,6 @@
  * output failed, 2 bad command line. See docs/rendering.md.
  */
 #include <errno.h>
-#include <lcm/eventlog.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -24,64 +23,7 @@
 #include "imoabc/render.h"
 #include "cli.h"
 #include "outputs.h"
-#include "imoabc_occupancy_map_t.h"
-#include "imoabc_pareto_set_t.h"
-#include "imoabc_robot_state_t.h"
-#include "lcm/convert.h"
-#include "lcm/wire.h"
-
-#define PROG "imoabc-render"
-#define MAX_FRONT_POINTS 4096
-#define MAX_PATHS 1024
-#define MAX_HV_VALUES (1L << 20) /* runs x iterations per file, 8 MiB */
-#define MAX_POSES 2000000L
-#define MAX_LOG_EVENTS 100000000L
-
-typedef struct {
-    const char *name;
-    const char *path;
-} named_file_t;
-
-typedef struct {
-    const char *map_path, *paths_csv, *lcm_log;
-    named_file_t fronts[IMOABC_RENDER_MAX_SERIES];
-    int32_t n_fronts;
-    named_file_t hvs[IMOABC_RENDER_MAX_SERIES];
-    int32_t n_hvs;
-    const char *png, *front_png, *hv_png;
-    const char *title;
-    int32_t width_px;
-    int32_t has_ideal, has_nadir;
-    imoabc_objectives_t ideal, nadir;
-    double map_unit_m;          /* 0 = by map format */
-    int32_t has_footprint, no_footprint;
-    double fp_length, fp_width, fp_offset;
-    const char *ch_map, *ch_state, *ch_pareto;
-    int32_t last_set;           /* 1: the log's last Pareto set, 0: its first */
-} options_t;
-
-/* Everything loaded, owned here and freed in state_free. */
-typedef struct {
-    imoabc_grid_t grid;
-    void *grid_buf;
-    int32_t has_grid;
-    imoabc_map_info_t info;
-    int32_t has_info;
-    char map_name[64];
-    int32_t has_start, has_goal, map_has_nadir;
-    imoabc_point_t start, goal;
-    imoabc_objectives_t map_nadir;
-    imoabc_path_t *paths;
-    int32_t n_paths, knee;
-    imoabc_objectives_t *front[IMOABC_RENDER_MAX_SERIES];
-    int32_t front_n[IMOABC_RENDER_MAX_SERIES], front_knee[IMOABC_RENDER_MAX_SERIES];
-    double *hv[IMOABC_RENDER_MAX_SERIES];
-    int32_t hv_runs[IMOABC_RENDER_MAX_SERIES], hv_its[IMOABC_RENDER_MAX_SERIES];
-    imoabc_pose_t *poses;
-    long n_poses, cap_poses;
-    int32_t log_has_set;
-    imoabc_objectives_t log_ideal, log_nadir;
-} state_t;
+#include "render.h"
 
 static void usage(FILE *out)
 {
@@ -429,174 +371,6 @@ static int load_map(const options_t *o, state_t *s)
     return 0;
 }
 
-/* ---- LCM log ---- */
-
-static int log_map(state_t *s, const lcm_eventlog_event_t *ev, const char *path)
-{
-    imoabc_occupancy_map_t m;
-    imoabc_lcm_verdict_t v;
-    size_t n;
-    if (imoabc_occupancy_map_t_decode(ev->data, 0, ev->datalen, &m) < 0) {
-        fprintf(stderr, PROG ": %s: event %lld: map does not decode\n", path,
-                (long long)ev->eventnum);
-        return -1;
-    }
-    if (imoabc_lcm_map_check(&m, IMOABC_MAX_CELLS, &v) != IMOABC_OK) {
-        fprintf(stderr, PROG ": %s: event %lld: bad map: %s\n", path, (long long)ev->eventnum,
-                v.reason);
-        imoabc_occupancy_map_t_decode_cleanup(&m);
-        return -1;
-    }
-    free(s->grid_buf);
-    n = imoabc_grid_size(m.width, m.height);
-    s->grid_buf = n > 0 ? malloc(n) : NULL;
-    if (s->grid_buf == NULL ||
-        imoabc_lcm_map_to_grid(&m, &s->grid, s->grid_buf, n) != IMOABC_OK) {
-        fprintf(stderr, PROG ": %s: event %lld: map of %dx%d cells cannot be built\n", path,
-                (long long)ev->eventnum, (int)m.width, (int)m.height);
-        imoabc_occupancy_map_t_decode_cleanup(&m);
-        s->has_grid = 0;
-        return -1;
-    }
-    s->has_grid = 1;
-    s->map_has_nadir = m.has_nadir;
-    s->map_nadir.length = m.nadir_length;
-    s->map_nadir.safety = m.nadir_safety;
-    (void)snprintf(s->map_name, sizeof s->map_name, "%s", m.name != NULL ? m.name : "");
-    imoabc_occupancy_map_t_decode_cleanup(&m);
-    return 0;
-}
-
-static int log_pareto(state_t *s, const options_t *o, const lcm_eventlog_event_t *ev,
-                      const char *path)
-{
-    imoabc_pareto_set_t m;
-    int32_t i;
-    if (s->log_has_set && !o->last_set) {
-        return 0;
-    }
-    if (imoabc_pareto_set_t_decode(ev->data, 0, ev->datalen, &m) < 0) {
-        fprintf(stderr, PROG ": %s: event %lld: Pareto set does not decode\n", path,
-                (long long)ev->eventnum);
-        return -1;
-    }
-    /* Empty sets (no path found) are not drawn. */
-    if (m.num_paths > 0) {
-        if (m.num_paths > MAX_PATHS) {
-            fprintf(stderr, PROG ": %s: event %lld: %d paths, at most %d\n", path,
-                    (long long)ev->eventnum, (int)m.num_paths, MAX_PATHS);
-            imoabc_pareto_set_t_decode_cleanup(&m);
-            return -1;
-        }
-        for (i = 0; i < m.num_paths; i++) {
-            if (imoabc_lcm_path_from_msg(&m.paths[i], &s->paths[i]) != IMOABC_OK) {
-                fprintf(stderr, PROG ": %s: event %lld: path %d is malformed\n", path,
-                        (long long)ev->eventnum, (int)i);
-                imoabc_pareto_set_t_decode_cleanup(&m);
-                return -1;
-            }
-        }
-        s->n_paths = m.num_paths;
-        s->knee = (m.knee_index >= 0 && m.knee_index < m.num_paths) ? m.knee_index : -1;
-        s->log_has_set = 1;
-        s->log_ideal.length = m.ideal_length;
-        s->log_ideal.safety = m.ideal_safety;
-        s->log_nadir.length = m.nadir_length;
-        s->log_nadir.safety = m.nadir_safety;
-    }
-    imoabc_pareto_set_t_decode_cleanup(&m);
-    return 0;
-}
-
-static int log_state(state_t *s, const lcm_eventlog_event_t *ev, const char *path)
-{
-    imoabc_robot_state_t m;
-    imoabc_lcm_verdict_t v;
-    if (imoabc_robot_state_t_decode(ev->data, 0, ev->datalen, &m) < 0 ||
-        imoabc_lcm_state_check(&m, &v) != IMOABC_OK) {
-        fprintf(stderr, PROG ": %s: event %lld: bad robot state\n", path,
-                (long long)ev->eventnum);
-        return -1;
-    }
-    if (s->n_poses == s->cap_poses) {
-        long cap = s->cap_poses > 0 ? s->cap_poses * 2 : 4096;
-        imoabc_pose_t *p;
-        if (cap > MAX_POSES) {
-            cap = MAX_POSES;
-        }
-        if (s->n_poses >= cap) {
-            fprintf(stderr, PROG ": %s: more than %ld robot states\n", path, MAX_POSES);
-            return -1;
-        }
-        p = realloc(s->poses, sizeof *p * (size_t)cap);
-        if (p == NULL) {
-            fprintf(stderr, PROG ": %s: out of memory for the trajectory\n", path);
-            return -1;
-        }
-        s->poses = p;
-        s->cap_poses = cap;
-    }
-    s->poses[s->n_poses].x = m.x;
-    s->poses[s->n_poses].y = m.y;
-    s->poses[s->n_poses].theta_rad = m.theta;
-    s->n_poses++;
-    return 0;
-}
-
-static int read_log(const options_t *o, state_t *s)
-{
-    lcm_eventlog_t *log = lcm_eventlog_create(o->lcm_log, "r");
-    lcm_eventlog_event_t *ev;
-    long k;
-    int rc = 0;
-    char why[200];
-    if (log == NULL) {
-        fprintf(stderr, PROG ": %s: cannot open LCM log: %s\n", o->lcm_log, strerror(errno));
-        return -1;
-    }
-    for (k = 0; k < MAX_LOG_EVENTS && rc == 0; k++) {
-        imoabc_wire_type_t type;
-        int is_map, is_state, is_pareto;
-        ev = lcm_eventlog_read_next_event(log);
-        if (ev == NULL) {
-            break;
-        }
-        is_map = o->map_path == NULL && strcmp(ev->channel, o->ch_map) == 0;
-        is_state = strcmp(ev->channel, o->ch_state) == 0;
-        is_pareto = strcmp(ev->channel, o->ch_pareto) == 0;
-        if (is_map || is_state || is_pareto) {
-            type = is_map ? IMOABC_WIRE_OCCUPANCY_MAP
-                          : is_state ? IMOABC_WIRE_ROBOT_STATE : IMOABC_WIRE_PARETO_SET;
-            /* Walk the payload before the generated decoder trusts its counts. */
-            if (ev->datalen < 0 ||
-                imoabc_wire_check(type, ev->data, (size_t)ev->datalen, why, sizeof why) !=
-                    IMOABC_OK) {
-                fprintf(stderr, PROG ": %s: event %lld on %s: %s\n", o->lcm_log,
-                        (long long)ev->eventnum, ev->channel, why);
-                rc = -1;
-            } else if (is_map) {
-                rc = log_map(s, ev, o->lcm_log);
-            } else if (is_state) {
-                rc = log_state(s, ev, o->lcm_log);
-            } else {
-                rc = log_pareto(s, o, ev, o->lcm_log);
-            }
-        }
-        lcm_eventlog_free_event(ev);
-    }
-    lcm_eventlog_destroy(log);
-    if (rc == 0 && o->map_path == NULL && !s->has_grid) {
-        fprintf(stderr, PROG ": %s: no map on channel %s (give --map)\n", o->lcm_log, o->ch_map);
-        rc = -1;
-    }
-    if (rc == 0 && s->n_poses == 0 && !s->log_has_set) {
-        fprintf(stderr, PROG ": %s: no robot state on %s and no Pareto set on %s\n", o->lcm_log,
-                o->ch_state, o->ch_pareto);
-        rc = -1;
-    }
-    return rc;
-}
-
 /* ---- CSV inputs ---- */
 
 static int read_csvs(const options_t *o, state_t *s)
@@ -896,7 +670,7 @@ int main(int argc, char **argv)
     if (o.map_path != NULL && load_map(&o, &s) != 0) {
         rc = 1;
     }
-    if (rc == 0 && o.lcm_log != NULL && read_log(&o, &s) != 0) {
+    if (rc == 0 && o.lcm_log != NULL && imoabc_render_read_log(&o, &s) != 0) {
         rc = 1;
     }
     if (rc == 0 && read_csvs(&o, &s) != 0) {

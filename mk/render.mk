@@ -34,12 +34,12 @@ endif
 
 # ---- imoabc-render: reads maps, CSV files and LCM logs (needs the LCM glue) ----
 RENDER_APP     = $(BUILD)/bin/imoabc-render
-RENDER_APP_OBJ = $(BUILD)/apps/imoabc-render.o
+RENDER_APP_OBJ = $(BUILD)/apps/imoabc-render.o $(BUILD)/apps/render-log.o $(BUILD)/apps/outputs.o
 $(RENDER_APP_OBJ): CPPFLAGS += $(LCM_CPPFLAGS)
 $(RENDER_APP_OBJ): | $(LCM_GEN_STAMP)
-$(RENDER_APP): $(RENDER_APP_OBJ) $(BUILD)/apps/outputs.o $(RENDER_LIB) $$(LCM_LIB) $(LIB)
+$(RENDER_APP): $(RENDER_APP_OBJ) $(RENDER_LIB) $$(LCM_LIB) $(LIB)
 	@mkdir -p $(dir $@)
-	$(CC) $(LDFLAGS) $(RENDER_APP_OBJ) $(BUILD)/apps/outputs.o $(RENDER_LIB) $(LCM_LIB) $(LIB) $(RENDER_LIBS) \
+	$(CC) $(LDFLAGS) $(RENDER_APP_OBJ) $(RENDER_LIB) $(LCM_LIB) $(LIB) $(RENDER_LIBS) \
 	    $(LCM_LIBS) -lm -o $@
 PROGRAMS += $(RENDER_APP)
 

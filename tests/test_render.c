@@ -1138,6 +1138,114 @@ static void test_render_lcm_log(void **state)
     remove(png);
 }
 
+/* Appends an event in LCM's log format by hand, with the payload length
+ * it declares (declared, which a damaged log gets wrong) and the bytes it
+ * has (len), after the sync word sync (LCM's, or a damaged one). */
+static void append_raw_event(const char *path, uint32_t sync, const char *channel,
+                             const void *data, uint32_t len, uint32_t declared)
+{
+    uint8_t h[28];
+    uint32_t clen = (uint32_t)strlen(channel), words[7];
+    FILE *f = fopen(path, "ab");
+    int i;
+    assert_non_null(f);
+    words[0] = sync;
+    words[1] = 0;
+    words[2] = 1000; /* event number */
+    words[3] = 0;
+    words[4] = 5000; /* time */
+    words[5] = clen;
+    words[6] = declared;
+    for (i = 0; i < 7; i++) {
+        h[4 * i] = (uint8_t)(words[i] >> 24);
+        h[4 * i + 1] = (uint8_t)(words[i] >> 16);
+        h[4 * i + 2] = (uint8_t)(words[i] >> 8);
+        h[4 * i + 3] = (uint8_t)words[i];
+    }
+    assert_int_equal(fwrite(h, 1, sizeof h, f), sizeof h);
+    assert_int_equal(fwrite(channel, 1, clen, f), clen);
+    assert_int_equal(fwrite(data, 1, len, f), len);
+    assert_int_equal(fclose(f), 0);
+}
+
+/* A damaged log: a last event declaring a 2 GiB payload (it crashed the
+ * program inside liblcm), an event with a bad sync word, garbage between
+ * events. Each is skipped and counted in one warning; the events around
+ * them are drawn (the state after the garbage moves the trajectory's end);
+ * a FIFO as the log is refused at once. In a folder made here, removed. */
+static void test_render_damaged_log(void **state)
+{
+    char dir[64], logp[128], png[128], errf[128], fifo[128], cmd[2048], text[2048];
+    uint8_t buf[512], junk[40];
+    imoabc_robot_state_t rs;
+    int n, st;
+    FILE *f;
+    (void)state;
+
+    (void)snprintf(dir, sizeof dir, "/tmp/imoabc-render-XXXXXX");
+    assert_non_null(mkdtemp(dir));
+    (void)snprintf(logp, sizeof logp, "%s/damaged.lcmlog", dir);
+    (void)snprintf(png, sizeof png, "%s/run.png", dir);
+    (void)snprintf(errf, sizeof errf, "%s/render.err", dir);
+    (void)snprintf(fifo, sizeof fifo, "%s/fifo.lcmlog", dir);
+    write_demo_log(logp, 0);
+    memset(&rs, 0, sizeof rs);
+    rs.x = 170.0;
+    rs.y = 110.0;
+    n = imoabc_robot_state_t_encode(buf, 0, (int)sizeof buf, &rs);
+    assert_true(n > 0);
+    /* A state behind a damaged sync word (skipped), garbage, a good state
+     * (kept), and a last event declaring 2 GiB with 12 bytes. */
+    append_raw_event(logp, 0xEDA1DA00u, "IMOABC_ROBOT_STATE", buf, (uint32_t)n, (uint32_t)n);
+    memset(junk, 0x5a, sizeof junk);
+    f = fopen(logp, "ab");
+    assert_non_null(f);
+    assert_int_equal(fwrite(junk, 1, sizeof junk, f), sizeof junk);
+    assert_int_equal(fclose(f), 0);
+    append_raw_event(logp, 0xEDA1DA01u, "IMOABC_ROBOT_STATE", buf, (uint32_t)n, (uint32_t)n);
+    append_raw_event(logp, 0xEDA1DA01u, "IMOABC_ROBOT_STATE", buf, 12, 0x7fffffffu);
+
+    (void)snprintf(cmd, sizeof cmd, "exec timeout 60 %s/../bin/imoabc-render --lcm-log %s --png %s 2>%s",
+                   out_dir, logp, png, errf);
+    st = system(cmd);
+    assert_true(st != -1 && WIFEXITED(st));
+    assert_int_equal(WEXITSTATUS(st), 0);
+    f = fopen(errf, "r");
+    assert_non_null(f);
+    memset(text, 0, sizeof text);
+    assert_true(fread(text, 1, sizeof text - 1, f) > 0);
+    assert_int_equal(fclose(f), 0);
+    /* Two stretches: the bad sync word with the garbage after it, and the
+     * event cut short; 63 events of the demo and the good state. */
+    assert_non_null(strstr(text, "skipped 2 damaged parts of the log"));
+    assert_non_null(strstr(text, "read the 64 events around them"));
+    {
+        int32_t w = 0, h = 0;
+        uint8_t *rgb = read_png(png, &w, &h);
+        assert_non_null(rgb);
+        free(rgb);
+    }
+
+    assert_int_equal(mkfifo(fifo, 0644), 0);
+    (void)snprintf(cmd, sizeof cmd, "exec timeout 20 %s/../bin/imoabc-render --lcm-log %s --png %s 2>%s",
+                   out_dir, fifo, png, errf);
+    st = system(cmd);
+    assert_true(st != -1 && WIFEXITED(st));
+    assert_int_equal(WEXITSTATUS(st), 1);
+    f = fopen(errf, "r");
+    assert_non_null(f);
+    memset(text, 0, sizeof text);
+    assert_true(fread(text, 1, sizeof text - 1, f) > 0);
+    assert_int_equal(fclose(f), 0);
+    assert_non_null(strstr(text, "FIFO"));
+
+    assert_int_equal(unlink(fifo), 0);
+    assert_int_equal(unlink(logp), 0);
+    assert_int_equal(unlink(png), 0);
+    assert_int_equal(unlink(errf), 0);
+    assert_int_equal(rmdir(dir), 0);
+}
+
 /* A failed run keeps what was there: an image of an earlier run survives a
  * write that fails (a full disk, here a file size limit), no temporary is
  * left beside it, and a device node or FIFO named as an output is refused
@@ -1204,6 +1312,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_csv_front),
         cmocka_unit_test(test_csv_paths_and_hv),
         cmocka_unit_test(test_render_lcm_log),
+        cmocka_unit_test(test_render_damaged_log),
         cmocka_unit_test(test_render_outputs_kept),
     };
     if (argc > 0 && argv[0] != NULL) {

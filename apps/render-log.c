@@ -1,0 +1,200 @@
+/*
+ * apps/render-log.c - imoabc-render's LCM log: the map, the robot states and
+ * a Pareto set of a run, read through src/lcm/logread.h (every length
+ * checked against the file before anything is allocated, one payload in
+ * memory at a time, damaged stretches skipped and counted).
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "imoabc_occupancy_map_t.h"
+#include "imoabc_pareto_set_t.h"
+#include "imoabc_robot_state_t.h"
+#include "lcm/convert.h"
+#include "lcm/logread.h"
+#include "lcm/wire.h"
+#include "render.h"
+
+static int log_map(state_t *s, const imoabc_log_event_t *ev, const uint8_t *data,
+                   const char *path)
+{
+    imoabc_occupancy_map_t m;
+    imoabc_lcm_verdict_t v;
+    size_t n;
+    if (imoabc_occupancy_map_t_decode(data, 0, ev->datalen, &m) < 0) {
+        fprintf(stderr, PROG ": %s: event %lld: map does not decode\n", path,
+                (long long)ev->eventnum);
+        return -1;
+    }
+    if (imoabc_lcm_map_check(&m, IMOABC_MAX_CELLS, &v) != IMOABC_OK) {
+        fprintf(stderr, PROG ": %s: event %lld: bad map: %s\n", path, (long long)ev->eventnum,
+                v.reason);
+        imoabc_occupancy_map_t_decode_cleanup(&m);
+        return -1;
+    }
+    free(s->grid_buf);
+    n = imoabc_grid_size(m.width, m.height);
+    s->grid_buf = n > 0 ? malloc(n) : NULL;
+    if (s->grid_buf == NULL ||
+        imoabc_lcm_map_to_grid(&m, &s->grid, s->grid_buf, n) != IMOABC_OK) {
+        fprintf(stderr, PROG ": %s: event %lld: map of %dx%d cells cannot be built\n", path,
+                (long long)ev->eventnum, (int)m.width, (int)m.height);
+        imoabc_occupancy_map_t_decode_cleanup(&m);
+        s->has_grid = 0;
+        return -1;
+    }
+    s->has_grid = 1;
+    s->map_has_nadir = m.has_nadir;
+    s->map_nadir.length = m.nadir_length;
+    s->map_nadir.safety = m.nadir_safety;
+    (void)snprintf(s->map_name, sizeof s->map_name, "%s", m.name != NULL ? m.name : "");
+    imoabc_occupancy_map_t_decode_cleanup(&m);
+    return 0;
+}
+
+static int log_pareto(state_t *s, const options_t *o, const imoabc_log_event_t *ev,
+                      const uint8_t *data, const char *path)
+{
+    imoabc_pareto_set_t m;
+    int32_t i;
+    if (s->log_has_set && !o->last_set) {
+        return 0;
+    }
+    if (imoabc_pareto_set_t_decode(data, 0, ev->datalen, &m) < 0) {
+        fprintf(stderr, PROG ": %s: event %lld: Pareto set does not decode\n", path,
+                (long long)ev->eventnum);
+        return -1;
+    }
+    /* Empty sets (no path found) are not drawn. */
+    if (m.num_paths > 0) {
+        if (m.num_paths > MAX_PATHS) {
+            fprintf(stderr, PROG ": %s: event %lld: %d paths, at most %d\n", path,
+                    (long long)ev->eventnum, (int)m.num_paths, MAX_PATHS);
+            imoabc_pareto_set_t_decode_cleanup(&m);
+            return -1;
+        }
+        for (i = 0; i < m.num_paths; i++) {
+            if (imoabc_lcm_path_from_msg(&m.paths[i], &s->paths[i]) != IMOABC_OK) {
+                fprintf(stderr, PROG ": %s: event %lld: path %d is malformed\n", path,
+                        (long long)ev->eventnum, (int)i);
+                imoabc_pareto_set_t_decode_cleanup(&m);
+                return -1;
+            }
+        }
+        s->n_paths = m.num_paths;
+        s->knee = (m.knee_index >= 0 && m.knee_index < m.num_paths) ? m.knee_index : -1;
+        s->log_has_set = 1;
+        s->log_ideal.length = m.ideal_length;
+        s->log_ideal.safety = m.ideal_safety;
+        s->log_nadir.length = m.nadir_length;
+        s->log_nadir.safety = m.nadir_safety;
+    }
+    imoabc_pareto_set_t_decode_cleanup(&m);
+    return 0;
+}
+
+static int log_state(state_t *s, const imoabc_log_event_t *ev, const uint8_t *data,
+                     const char *path)
+{
+    imoabc_robot_state_t m;
+    imoabc_lcm_verdict_t v;
+    if (imoabc_robot_state_t_decode(data, 0, ev->datalen, &m) < 0 ||
+        imoabc_lcm_state_check(&m, &v) != IMOABC_OK) {
+        fprintf(stderr, PROG ": %s: event %lld: bad robot state\n", path,
+                (long long)ev->eventnum);
+        return -1;
+    }
+    if (s->n_poses == s->cap_poses) {
+        long cap = s->cap_poses > 0 ? s->cap_poses * 2 : 4096;
+        imoabc_pose_t *p;
+        if (cap > MAX_POSES) {
+            cap = MAX_POSES;
+        }
+        if (s->n_poses >= cap) {
+            fprintf(stderr, PROG ": %s: more than %ld robot states\n", path, MAX_POSES);
+            return -1;
+        }
+        p = realloc(s->poses, sizeof *p * (size_t)cap);
+        if (p == NULL) {
+            fprintf(stderr, PROG ": %s: out of memory for the trajectory\n", path);
+            return -1;
+        }
+        s->poses = p;
+        s->cap_poses = cap;
+    }
+    s->poses[s->n_poses].x = m.x;
+    s->poses[s->n_poses].y = m.y;
+    s->poses[s->n_poses].theta_rad = m.theta;
+    s->n_poses++;
+    return 0;
+}
+
+/* The log through src/lcm/logread.h: every length checked against the
+ * file before anything is allocated, one payload in memory at a time.
+ * Damaged stretches are skipped and reported with their count; a payload
+ * that frames but is not the message of its channel is an error. */
+int imoabc_render_read_log(const options_t *o, state_t *s)
+{
+    static imoabc_log_reader_t log;
+    imoabc_log_event_t ev;
+    const uint8_t *data;
+    long k;
+    int rc = 0, got = 0;
+    char why[200];
+    if (imoabc_log_open(&log, o->lcm_log, LOG_MAX_PAYLOAD, why, sizeof why) != IMOABC_OK) {
+        fprintf(stderr, PROG ": %s: LCM log: %s\n", o->lcm_log, why);
+        return -1;
+    }
+    for (k = 0; k < MAX_LOG_EVENTS && rc == 0; k++) {
+        imoabc_wire_type_t type;
+        int is_map, is_state, is_pareto;
+        got = imoabc_log_next(&log, &ev, why, sizeof why);
+        if (got <= 0) {
+            break;
+        }
+        is_map = o->map_path == NULL && strcmp(ev.channel, o->ch_map) == 0;
+        is_state = strcmp(ev.channel, o->ch_state) == 0;
+        is_pareto = strcmp(ev.channel, o->ch_pareto) == 0;
+        if (!is_map && !is_state && !is_pareto) {
+            continue;
+        }
+        type = is_map ? IMOABC_WIRE_OCCUPANCY_MAP
+                      : is_state ? IMOABC_WIRE_ROBOT_STATE : IMOABC_WIRE_PARETO_SET;
+        /* Walk the payload before the generated decoder trusts its counts. */
+        if (imoabc_log_data(&log, &data, why, sizeof why) != IMOABC_OK ||
+            imoabc_wire_check(type, data, (size_t)ev.datalen, why, sizeof why) != IMOABC_OK) {
+            fprintf(stderr, PROG ": %s: event %lld on %s (byte %lld): %s\n", o->lcm_log,
+                    (long long)ev.eventnum, ev.channel, (long long)ev.offset, why);
+            rc = -1;
+        } else {
+            rc = is_map ? log_map(s, &ev, data, o->lcm_log)
+                        : is_state ? log_state(s, &ev, data, o->lcm_log)
+                                   : log_pareto(s, o, &ev, data, o->lcm_log);
+        }
+    }
+    if (rc == 0 && got < 0) {
+        fprintf(stderr, PROG ": %s: %s\n", o->lcm_log, why);
+        rc = -1;
+    }
+    if (log.skipped > 0) {
+        fprintf(stderr,
+                PROG ": %s: warning: skipped %lld damaged part%s of the log (%lld bytes; the "
+                     "first at byte %lld: %s); read the %lld events around them\n",
+                o->lcm_log, (long long)log.skipped, log.skipped == 1 ? "" : "s",
+                (long long)log.skipped_bytes, (long long)log.first_skip_at, log.first_skip,
+                (long long)log.events);
+    }
+    imoabc_log_close(&log);
+    if (rc == 0 && o->map_path == NULL && !s->has_grid) {
+        fprintf(stderr, PROG ": %s: no map on channel %s (give --map)\n", o->lcm_log, o->ch_map);
+        rc = -1;
+    }
+    if (rc == 0 && s->n_poses == 0 && !s->log_has_set) {
+        fprintf(stderr, PROG ": %s: no robot state on %s and no Pareto set on %s\n", o->lcm_log,
+                o->ch_state, o->ch_pareto);
+        rc = -1;
+    }
+    return rc;
+}
+
