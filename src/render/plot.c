@@ -13,6 +13,7 @@
 
 #include "imoabc/render.h"
 #include "render/canvas.h"
+#include "render/plotkit.h"
 
 #define MAX_TICKS 64
 
@@ -239,9 +240,7 @@ static imoabc_status_t check_front(const imoabc_front_series_t *series, int32_t 
                                    size_t err_len)
 {
     int32_t i, j;
-    if (width_px < IMOABC_RENDER_MIN_WIDTH_PX || width_px > IMOABC_RENDER_MAX_DIM_PX) {
-        imoabc_rnd_err(err, err_len, "image width %d px outside %d..%d", (int)width_px,
-                       IMOABC_RENDER_MIN_WIDTH_PX, IMOABC_RENDER_MAX_DIM_PX);
+    if (imoabc_rnd_check_width(width_px, err, err_len) != IMOABC_OK) {
         return IMOABC_ERR_INVAL;
     }
     if (series == NULL || n < 1) {
@@ -341,13 +340,10 @@ imoabc_status_t imoabc_render_front_frame(const imoabc_front_series_t *series, i
                                           imoabc_plot_frame_t *frame, char *err, size_t err_len)
 {
     frame_t F;
-    imoabc_status_t st = check_front(series, n, ideal, nadir, width_px, err, err_len);
+    imoabc_status_t st = imoabc_rnd_frame_out(
+        check_front(series, n, ideal, nadir, width_px, err, err_len), frame, err, err_len);
     if (st != IMOABC_OK) {
         return st;
-    }
-    if (frame == NULL) {
-        imoabc_rnd_err(err, err_len, "no frame output");
-        return IMOABC_ERR_INVAL;
     }
     /* The frame does not depend on the title's text, only on whether there
      * is one; callers asking for geometry get the titled layout. */
@@ -504,19 +500,12 @@ imoabc_status_t imoabc_render_front_rgba(const imoabc_front_series_t *series, in
         return st;
     }
     front_frame(series, n, ideal, nadir, title, width_px, &F);
-    st = imoabc_rnd_check_pixels(rgba, len, F.pub.width_px, F.pub.height_px, err, err_len);
-    if (st != IMOABC_OK) {
-        return st;
-    }
-    st = imoabc_rnd_canvas_create(&cv, F.pub.width_px, F.pub.height_px, err, err_len);
+    st = imoabc_rnd_open_canvas(F.pub.width_px, F.pub.height_px, rgba, len, &cv, err,
+                                err_len);
     if (st == IMOABC_OK) {
         st = draw_front(cv, &F, series, n, ideal, nadir, title, length_units, err, err_len);
     }
-    if (st == IMOABC_OK) {
-        st = imoabc_rnd_canvas_read(cv, rgba, len, err, err_len);
-    }
-    imoabc_rnd_canvas_destroy(cv);
-    return st;
+    return imoabc_rnd_close_canvas(cv, st, rgba, len, err, err_len);
 }
 
 imoabc_status_t imoabc_render_front_png(const char *png_path, const imoabc_front_series_t *series,
@@ -525,31 +514,17 @@ imoabc_status_t imoabc_render_front_png(const char *png_path, const imoabc_front
                                         const char *length_units, int32_t width_px, char *err,
                                         size_t err_len)
 {
-    int32_t h = (width_px * 3) / 4;
-    size_t len;
+    size_t len = 0;
     uint8_t *rgba;
-    imoabc_status_t st;
-    if (png_path == NULL || png_path[0] == '\0') {
-        imoabc_rnd_err(err, err_len, "no PNG file name");
-        return IMOABC_ERR_INVAL;
-    }
-    st = check_front(series, n, ideal, nadir, width_px, err, err_len);
+    imoabc_status_t st = imoabc_rnd_png_start(
+        png_path, check_front(series, n, ideal, nadir, width_px, err, err_len), width_px, &rgba,
+        &len, err, err_len);
     if (st != IMOABC_OK) {
         return st;
     }
-    len = (size_t)width_px * (size_t)h * 4;
-    rgba = malloc(len);
-    if (rgba == NULL) {
-        imoabc_rnd_err(err, err_len, "out of memory");
-        return IMOABC_ERR_NOMEM;
-    }
     st = imoabc_render_front_rgba(series, n, ideal, nadir, title, length_units, width_px, rgba,
                                   len, err, err_len);
-    if (st == IMOABC_OK) {
-        st = imoabc_rnd_png_write(png_path, rgba, width_px, h, err, err_len);
-    }
-    free(rgba);
-    return st;
+    return imoabc_rnd_png_finish(png_path, rgba, width_px, st, err, err_len);
 }
 
 /* ---------------------------------------------------- hypervolume curves */
@@ -559,9 +534,7 @@ static imoabc_status_t check_hv(const imoabc_hv_series_t *series, int32_t n, int
 {
     int32_t i;
     long k, total;
-    if (width_px < IMOABC_RENDER_MIN_WIDTH_PX || width_px > IMOABC_RENDER_MAX_DIM_PX) {
-        imoabc_rnd_err(err, err_len, "image width %d px outside %d..%d", (int)width_px,
-                       IMOABC_RENDER_MIN_WIDTH_PX, IMOABC_RENDER_MAX_DIM_PX);
+    if (imoabc_rnd_check_width(width_px, err, err_len) != IMOABC_OK) {
         return IMOABC_ERR_INVAL;
     }
     if (series == NULL || n < 1) {
@@ -638,13 +611,10 @@ imoabc_status_t imoabc_render_hv_frame(const imoabc_hv_series_t *series, int32_t
                                        size_t err_len)
 {
     frame_t F;
-    imoabc_status_t st = check_hv(series, n, width_px, err, err_len);
+    imoabc_status_t st =
+        imoabc_rnd_frame_out(check_hv(series, n, width_px, err, err_len), frame, err, err_len);
     if (st != IMOABC_OK) {
         return st;
-    }
-    if (frame == NULL) {
-        imoabc_rnd_err(err, err_len, "no frame output");
-        return IMOABC_ERR_INVAL;
     }
     hv_frame(series, n, "t", width_px, &F);
     *frame = F.pub;
@@ -748,47 +718,25 @@ imoabc_status_t imoabc_render_hv_rgba(const imoabc_hv_series_t *series, int32_t 
         return st;
     }
     hv_frame(series, n, title, width_px, &F);
-    st = imoabc_rnd_check_pixels(rgba, len, F.pub.width_px, F.pub.height_px, err, err_len);
-    if (st != IMOABC_OK) {
-        return st;
-    }
-    st = imoabc_rnd_canvas_create(&cv, F.pub.width_px, F.pub.height_px, err, err_len);
+    st = imoabc_rnd_open_canvas(F.pub.width_px, F.pub.height_px, rgba, len, &cv, err,
+                                err_len);
     if (st == IMOABC_OK) {
         st = draw_hv(cv, &F, series, n, title, err, err_len);
     }
-    if (st == IMOABC_OK) {
-        st = imoabc_rnd_canvas_read(cv, rgba, len, err, err_len);
-    }
-    imoabc_rnd_canvas_destroy(cv);
-    return st;
+    return imoabc_rnd_close_canvas(cv, st, rgba, len, err, err_len);
 }
 
 imoabc_status_t imoabc_render_hv_png(const char *png_path, const imoabc_hv_series_t *series,
                                      int32_t n, const char *title, int32_t width_px, char *err,
                                      size_t err_len)
 {
-    int32_t h = (width_px * 3) / 4;
-    size_t len;
+    size_t len = 0;
     uint8_t *rgba;
-    imoabc_status_t st;
-    if (png_path == NULL || png_path[0] == '\0') {
-        imoabc_rnd_err(err, err_len, "no PNG file name");
-        return IMOABC_ERR_INVAL;
-    }
-    st = check_hv(series, n, width_px, err, err_len);
+    imoabc_status_t st = imoabc_rnd_png_start(
+        png_path, check_hv(series, n, width_px, err, err_len), width_px, &rgba, &len, err, err_len);
     if (st != IMOABC_OK) {
         return st;
     }
-    len = (size_t)width_px * (size_t)h * 4;
-    rgba = malloc(len);
-    if (rgba == NULL) {
-        imoabc_rnd_err(err, err_len, "out of memory");
-        return IMOABC_ERR_NOMEM;
-    }
     st = imoabc_render_hv_rgba(series, n, title, width_px, rgba, len, err, err_len);
-    if (st == IMOABC_OK) {
-        st = imoabc_rnd_png_write(png_path, rgba, width_px, h, err, err_len);
-    }
-    free(rgba);
-    return st;
+    return imoabc_rnd_png_finish(png_path, rgba, width_px, st, err, err_len);
 }

@@ -10,6 +10,7 @@
 
 #include "imoabc/render.h"
 #include "render/canvas.h"
+#include "render/plotkit.h"
 
 /* Legend text is at most this many characters wide (labels are short). */
 #define LEGEND_CHARS 18
@@ -50,9 +51,7 @@ static imoabc_status_t check_scene(const imoabc_scene_t *sc, int32_t width_px, c
         imoabc_rnd_err(err, err_len, "no scene or no map");
         return IMOABC_ERR_INVAL;
     }
-    if (width_px < IMOABC_RENDER_MIN_WIDTH_PX || width_px > IMOABC_RENDER_MAX_DIM_PX) {
-        imoabc_rnd_err(err, err_len, "image width %d px outside %d..%d", (int)width_px,
-                       IMOABC_RENDER_MIN_WIDTH_PX, IMOABC_RENDER_MAX_DIM_PX);
+    if (imoabc_rnd_check_width(width_px, err, err_len) != IMOABC_OK) {
         return IMOABC_ERR_INVAL;
     }
     g = sc->grid;
@@ -665,20 +664,12 @@ imoabc_status_t imoabc_render_scene_rgba(const imoabc_scene_t *scene, int32_t wi
     if (st != IMOABC_OK) {
         return st;
     }
-    st = imoabc_rnd_check_pixels(rgba, len, lay.width_px, lay.height_px, err, err_len);
-    if (st != IMOABC_OK) {
-        return st;
-    }
     compute_layout(scene, width_px, &L);
-    st = imoabc_rnd_canvas_create(&cv, lay.width_px, lay.height_px, err, err_len);
+    st = imoabc_rnd_open_canvas(lay.width_px, lay.height_px, rgba, len, &cv, err, err_len);
     if (st == IMOABC_OK) {
         st = draw_scene(cv, &L, scene, err, err_len);
     }
-    if (st == IMOABC_OK) {
-        st = imoabc_rnd_canvas_read(cv, rgba, len, err, err_len);
-    }
-    imoabc_rnd_canvas_destroy(cv);
-    return st;
+    return imoabc_rnd_close_canvas(cv, st, rgba, len, err, err_len);
 }
 
 imoabc_status_t imoabc_render_scene_png(const char *png_path, const imoabc_scene_t *scene,
