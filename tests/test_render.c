@@ -26,6 +26,7 @@
 #include "imoabc_robot_state_t.h"
 #include <lcm/eventlog.h>
 #include <dirent.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
 #include <sys/wait.h>
@@ -1246,6 +1247,90 @@ static void test_render_damaged_log(void **state)
     assert_int_equal(rmdir(dir), 0);
 }
 
+/* The largest resident set (kB) of the programs that cmd runs: measured in
+ * a child of its own, so that only they count. -1 when cmd failed. */
+static long child_max_rss_kb(const char *cmd)
+{
+    int fds[2], st = 0;
+    long kb = -1;
+    pid_t pid;
+    assert_int_equal(pipe(fds), 0);
+    pid = fork();
+    assert_true(pid >= 0);
+    if (pid == 0) {
+        struct rusage ru;
+        int rc = system(cmd);
+        long v = -1;
+        if (rc != -1 && WIFEXITED(rc) && WEXITSTATUS(rc) == 0 &&
+            getrusage(RUSAGE_CHILDREN, &ru) == 0) {
+            v = (long)ru.ru_maxrss;
+        }
+        (void)write(fds[1], &v, sizeof v);
+        _exit(0);
+    }
+    (void)close(fds[1]);
+    assert_int_equal(read(fds[0], &kb, sizeof kb), (ssize_t)sizeof kb);
+    (void)close(fds[0]);
+    assert_int_equal(waitpid(pid, &st, 0), pid);
+    return kb;
+}
+
+/* n robot states on a line across map1, one LCM event each. */
+static void write_states_log(const char *path, long n)
+{
+    lcm_eventlog_t *log = lcm_eventlog_create(path, "w");
+    imoabc_robot_state_t rs;
+    uint8_t buf[256];
+    long i;
+    int len;
+    assert_non_null(log);
+    for (i = 0; i < n; i++) {
+        memset(&rs, 0, sizeof rs);
+        rs.utime = i;
+        rs.x = 20.0 + 460.0 * (double)i / (double)n;
+        rs.y = 100.0 + 50.0 * (double)((i / 1000) % 2);
+        len = imoabc_robot_state_t_encode(buf, 0, (int)sizeof buf, &rs);
+        assert_true(len > 0);
+        log_event(log, "IMOABC_ROBOT_STATE", buf, len, i);
+    }
+    lcm_eventlog_destroy(log);
+}
+
+/* A long run's log (300 000 states, 31 MB) is drawn in bounded memory: the
+ * GL used to queue every segment and disc of the trajectory until the
+ * image was read, some 190 MB more than a short run; now the resident set
+ * grows by little more than the poses themselves (24 bytes each). */
+static void test_render_long_log_memory(void **state)
+{
+    char dir[64], small[128], big[128], png[128], cmd[1024];
+    long small_kb, big_kb;
+    (void)state;
+
+    (void)snprintf(dir, sizeof dir, "/tmp/imoabc-render-XXXXXX");
+    assert_non_null(mkdtemp(dir));
+    (void)snprintf(small, sizeof small, "%s/short.lcmlog", dir);
+    (void)snprintf(big, sizeof big, "%s/long.lcmlog", dir);
+    (void)snprintf(png, sizeof png, "%s/run.png", dir);
+    write_states_log(small, 1000);
+    write_states_log(big, 300000);
+    (void)snprintf(cmd, sizeof cmd,
+                   "%s/../bin/imoabc-render --map maps/map1.map --lcm-log %s --png %s 2>/dev/null",
+                   out_dir, small, png);
+    small_kb = child_max_rss_kb(cmd);
+    (void)snprintf(cmd, sizeof cmd,
+                   "%s/../bin/imoabc-render --map maps/map1.map --lcm-log %s --png %s 2>/dev/null",
+                   out_dir, big, png);
+    big_kb = child_max_rss_kb(cmd);
+    assert_true(small_kb > 0);
+    assert_true(big_kb > 0);
+    print_message("imoabc-render: 1000 states %ld kB, 300000 states %ld kB\n", small_kb, big_kb);
+    assert_true(big_kb - small_kb < 48L * 1024);
+    assert_int_equal(unlink(small), 0);
+    assert_int_equal(unlink(big), 0);
+    assert_int_equal(unlink(png), 0);
+    assert_int_equal(rmdir(dir), 0);
+}
+
 /* A failed run keeps what was there: an image of an earlier run survives a
  * write that fails (a full disk, here a file size limit), no temporary is
  * left beside it, and a device node or FIFO named as an output is refused
@@ -1313,6 +1398,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_csv_paths_and_hv),
         cmocka_unit_test(test_render_lcm_log),
         cmocka_unit_test(test_render_damaged_log),
+        cmocka_unit_test(test_render_long_log_memory),
         cmocka_unit_test(test_render_outputs_kept),
     };
     if (argc > 0 && argv[0] != NULL) {

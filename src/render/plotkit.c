@@ -1,6 +1,7 @@
 /*
  * render/plotkit.c - the steps every image shares (see plotkit.h).
  */
+#include <GL/gl.h>
 #include <stdlib.h>
 
 #include "render/plotkit.h"
@@ -73,4 +74,10 @@ imoabc_status_t imoabc_rnd_png_finish(const char *png_path, uint8_t *rgba, int32
     }
     free(rgba);
     return st;
+}
+
+void imoabc_rnd_finish(imoabc_rnd_canvas_t *cv)
+{
+    (void)cv;
+    glFinish();
 }

@@ -487,6 +487,9 @@ static void draw_trajectory(imoabc_rnd_canvas_t *cv, const layout_t *L, const im
         to_px(L, sc->grid, sc->poses[i + 1].x, sc->poses[i + 1].y, &bx, &by);
         imoabc_rnd_segment(cv, ax, ay, bx, by, 2.0 * s, ink);
         imoabc_rnd_disc(cv, bx, by, 1.0 * s, ink);
+        if (i % IMOABC_RND_FINISH_EVERY == IMOABC_RND_FINISH_EVERY - 1) {
+            imoabc_rnd_finish(cv); /* memory stays bounded however long the run */
+        }
     }
     if (!(sc->footprint_length > 0.0) || !(sc->footprint_width > 0.0)) {
         return;
