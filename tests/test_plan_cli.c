@@ -558,6 +558,109 @@ static void test_map_not_regular(void **state)
     assert_int_equal(rmdir(dir), 0);
 }
 
+/* Runs the program as a user who is not root (as nobody, 65534, when this
+ * test runs as root, which writes into any folder), stderr to err_path;
+ * its exit code. */
+static int run_unprivileged(const char *const *args, const char *err_path)
+{
+    pid_t pid = fork();
+    int status = 0;
+
+    if (pid == 0) {
+        int fd = open("/dev/null", O_WRONLY);
+        int efd = open(err_path, O_WRONLY | O_CREAT | O_TRUNC, 0666);
+        if (fd < 0 || efd < 0 || dup2(fd, 1) < 0 || dup2(efd, 2) < 0) {
+            _exit(126);
+        }
+        if (geteuid() == 0 && (setgid(65534) != 0 || setuid(65534) != 0)) {
+            _exit(126);
+        }
+        execv(IMOABC_PLAN_BIN, (char *const *)args);
+        _exit(127);
+    }
+    assert_true(pid > 0);
+    assert_int_equal(waitpid(pid, &status, 0), pid);
+    assert_true(WIFEXITED(status));
+    return WEXITSTATUS(status);
+}
+
+/* How many entries a folder holds besides . and .. */
+static int entries(const char *dir)
+{
+    DIR *d = opendir(dir);
+    struct dirent *e;
+    int n = 0;
+    assert_non_null(d);
+    while ((e = readdir(d)) != NULL) {
+        n += strcmp(e->d_name, ".") != 0 && strcmp(e->d_name, "..") != 0;
+    }
+    (void)closedir(d);
+    return n;
+}
+
+/* An output in a folder the user may not write: the run is refused before
+ * anything is replaced, though the file itself may be written (its
+ * temporary cannot be made beside it), the other output in a writable
+ * folder keeps its old content, and no temporary is left anywhere. A new
+ * file in that folder is refused the same way. All in a folder made here. */
+static void test_outputs_read_only_dir(void **state)
+{
+    char dir[64], w[96], ro[96], paths[128], front[128], fresh[128], err[128], now[512];
+    int rc;
+    (void)state;
+
+    (void)snprintf(dir, sizeof dir, "/tmp/imoabc-plan-XXXXXX");
+    assert_non_null(mkdtemp(dir));
+    assert_int_equal(chmod(dir, 0755), 0);
+    (void)snprintf(w, sizeof w, "%s/w", dir);
+    (void)snprintf(ro, sizeof ro, "%s/ro", dir);
+    (void)snprintf(paths, sizeof paths, "%s/paths.csv", w);
+    (void)snprintf(front, sizeof front, "%s/front.csv", ro);
+    (void)snprintf(fresh, sizeof fresh, "%s/new.csv", ro);
+    (void)snprintf(err, sizeof err, "%s/plan.err", dir);
+    assert_int_equal(mkdir(w, 0777), 0);
+    assert_int_equal(chmod(w, 0777), 0);
+    assert_int_equal(mkdir(ro, 0755), 0);
+    write_text(paths, "OLD\n");
+    write_text(front, "OLD\n");
+    assert_int_equal(chmod(paths, 0666), 0);
+    assert_int_equal(chmod(front, 0666), 0);
+    assert_int_equal(chmod(ro, 0555), 0);
+    {
+        const char *a[] = {IMOABC_PLAN_BIN, "--map", "maps/map1.map", "--iters", "3",
+                           "--paths-csv", paths, "--front-csv", front, "--quiet", NULL};
+        rc = run_unprivileged(a, err);
+    }
+    assert_int_equal(rc, 9);
+    read_text(err, now, sizeof now);
+    assert_non_null(strstr(now, front));
+    assert_non_null(strstr(now, "Permission denied"));
+    read_text(paths, now, sizeof now);
+    assert_string_equal(now, "OLD\n");
+    read_text(front, now, sizeof now);
+    assert_string_equal(now, "OLD\n");
+    assert_int_equal(entries(w), 1);
+    assert_int_equal(entries(ro), 1);
+    {
+        const char *a[] = {IMOABC_PLAN_BIN, "--map", "maps/map1.map", "--iters", "3",
+                           "--paths-csv", paths, "--front-csv", fresh, "--quiet", NULL};
+        rc = run_unprivileged(a, err);
+    }
+    assert_int_equal(rc, 9);
+    read_text(paths, now, sizeof now);
+    assert_string_equal(now, "OLD\n");
+    assert_int_equal(entries(w), 1);
+    assert_int_equal(entries(ro), 1);
+
+    assert_int_equal(chmod(ro, 0755), 0);
+    assert_int_equal(unlink(front), 0);
+    assert_int_equal(rmdir(ro), 0);
+    assert_int_equal(unlink(paths), 0);
+    assert_int_equal(rmdir(w), 0);
+    assert_int_equal(unlink(err), 0);
+    assert_int_equal(rmdir(dir), 0);
+}
+
 /* A serpentine MovingAI map of 40 x 200 cells: walls every fourth row,
  * their gaps on alternate sides, so a path turns at least four times a wall,
  * 200 times in all, beyond the 128 points a path may have. BOA*'s search
@@ -630,6 +733,7 @@ int main(void)
         cmocka_unit_test(test_outputs_all_or_none),
         cmocka_unit_test(test_outputs_checked_first),
         cmocka_unit_test(test_map_not_regular),
+        cmocka_unit_test(test_outputs_read_only_dir),
         cmocka_unit_test(test_outputs_spare_ros_image),
         cmocka_unit_test(test_boa_path_too_long),
     };
