@@ -1304,6 +1304,14 @@ static void test_render_long_log_memory(void **state)
 {
     char dir[64], small[128], big[128], png[128], cmd[1024];
     long small_kb, big_kb;
+#if defined(__SANITIZE_ADDRESS__)
+    /* ASan keeps freed blocks in quarantine (256 MB), which the GL's
+     * buffers fill; without it the resident set means what it says. */
+    const char *env = "ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}quarantine_size_mb=0:"
+                      "thread_local_quarantine_size_kb=0\" ";
+#else
+    const char *env = "";
+#endif
     (void)state;
 
     (void)snprintf(dir, sizeof dir, "/tmp/imoabc-render-XXXXXX");
@@ -1314,12 +1322,12 @@ static void test_render_long_log_memory(void **state)
     write_states_log(small, 1000);
     write_states_log(big, 300000);
     (void)snprintf(cmd, sizeof cmd,
-                   "%s/../bin/imoabc-render --map maps/map1.map --lcm-log %s --png %s 2>/dev/null",
-                   out_dir, small, png);
+                   "%s%s/../bin/imoabc-render --map maps/map1.map --lcm-log %s --png %s 2>/dev/null",
+                   env, out_dir, small, png);
     small_kb = child_max_rss_kb(cmd);
     (void)snprintf(cmd, sizeof cmd,
-                   "%s/../bin/imoabc-render --map maps/map1.map --lcm-log %s --png %s 2>/dev/null",
-                   out_dir, big, png);
+                   "%s%s/../bin/imoabc-render --map maps/map1.map --lcm-log %s --png %s 2>/dev/null",
+                   env, out_dir, big, png);
     big_kb = child_max_rss_kb(cmd);
     assert_true(small_kb > 0);
     assert_true(big_kb > 0);
