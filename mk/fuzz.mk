@@ -27,6 +27,8 @@ FUZZ_DEPS_lcm_msgs = $(LCM_LIB)
 FUZZ_LIBS_lcm_msgs = $(LCM_LIBS)
 FUZZ_DEPS_plannerd = $(LCM_LIB) $(BUILD)/tests/support/checker.o
 FUZZ_LIBS_plannerd = $(LCM_LIBS)
+FUZZ_DEPS_lcm_log  = $(LCM_LIB)
+FUZZ_LIBS_lcm_log  = $(LCM_LIBS)
 
 FUZZ_LCM_OBJ = $(BUILD)/fuzz/fuzz_lcm_msgs.o $(BUILD)/fuzz/fuzz_plannerd.o
 $(FUZZ_LCM_OBJ): CPPFLAGS += $(LCM_CPPFLAGS)

@@ -207,6 +207,16 @@ static void test_lengths_checked_against_the_file(void **state)
     assert_int_equal(skipped, 1);
     assert_non_null(strstr(r.first_skip, "channel length of -1"));
 
+    /* A NUL inside a channel name (found by the fuzz target): no LCM name
+     * has one, and "IMOABC_MAP\0x" would pass for the map's channel. */
+    three(&b);
+    b.b[b.at[1] + IMOABC_LOG_HEADER + 3] = 0;
+    save(&b, b.n);
+    n = read_all(nums, &skipped, &r);
+    expect(nums, n, w13, 2);
+    assert_int_equal(skipped, 1);
+    assert_non_null(strstr(r.first_skip, "NUL"));
+
     three(&b);
     save(&b, b.n - 20); /* the logger stopped mid-event */
     n = read_all(nums, &skipped, &r);

@@ -174,7 +174,8 @@ static int frame_at(imoabc_log_reader_t *r, int64_t s, imoabc_log_event_t *ev)
     }
     if ((int64_t)clen + dlen > room) {
         damage(r, s, "an event of %lld bytes with %lld left in the file",
-               (long long)clen + dlen + IMOABC_LOG_HEADER, (long long)(room + IMOABC_LOG_HEADER));
+               (long long)clen + (long long)dlen + IMOABC_LOG_HEADER,
+               (long long)room + IMOABC_LOG_HEADER);
         return 0;
     }
     end = s + IMOABC_LOG_HEADER + clen + dlen;
@@ -202,6 +203,10 @@ static int frame_at(imoabc_log_reader_t *r, int64_t s, imoabc_log_event_t *ev)
         return -1;
     }
     ev->channel[clen] = '\0';
+    if (memchr(ev->channel, '\0', (size_t)clen) != NULL) {
+        damage(r, s, "a channel name with a NUL byte"); /* no LCM name has one */
+        return 0;
+    }
     ev->eventnum = be64(h + 4);
     ev->timestamp = be64(h + 12);
     ev->offset = s;

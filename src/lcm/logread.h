@@ -9,7 +9,8 @@
  * before it allocates anything:
  *
  *   - the sync word 0xEDA1DA01 starts it;
- *   - its channel is 1 to IMOABC_LOG_MAX_CHANNEL bytes, its payload >= 0
+ *   - its channel is 1 to IMOABC_LOG_MAX_CHANNEL bytes with no NUL byte
+ *     (LCM's names are C strings), its payload >= 0
  *     bytes, and both end inside the file;
  *   - the file ends where it ends, or the next sync word starts there; when
  *     neither and another sync word lies inside its extent, its lengths are
