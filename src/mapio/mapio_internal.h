@@ -1,6 +1,7 @@
 /*
  * mapio_internal.h - what the map readers share: a bounded line reader,
- * tokens, strict number parsing and error reporting. Not installed.
+ * tokens, strict number parsing and error reporting, and opening only
+ * regular files (file.h). Not installed.
  */
 #ifndef IMOABC_MAPIO_INTERNAL_H
 #define IMOABC_MAPIO_INTERNAL_H
@@ -9,6 +10,7 @@
 #include <stdio.h>
 
 #include "imoabc/mapio.h"
+#include "mapio/file.h"
 
 /* Longest line any text map may have, newline excluded. A longer line is a
  * PARSE error, never cut. */

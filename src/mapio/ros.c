@@ -17,7 +17,6 @@
 #include <math.h>
 #include <string.h>
 
-#include "mapio/file.h"
 #include "mapio/mapio_internal.h"
 
 typedef enum { ROS_TRINARY = 0, ROS_SCALE = 1, ROS_RAW = 2 } ros_mode_t;
@@ -663,10 +662,9 @@ static imoabc_status_t ros_read(const char *path, const imoabc_map_info_t *info,
     int32_t row, col;
 
     st = yaml_read(path, &y, err);
-    if (st != IMOABC_OK) {
-        return st;
+    if (st == IMOABC_OK) {
+        st = image_path(path, &y, img, sizeof img, err);
     }
-    st = image_path(path, &y, img, sizeof img, err);
     if (st != IMOABC_OK) {
         return st;
     }

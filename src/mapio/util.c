@@ -9,7 +9,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mapio/file.h"
 #include "mapio/mapio_internal.h"
 
 /* Keep the end of a long path: the file name is what a reader needs. */
