@@ -1172,8 +1172,9 @@ static void append_raw_event(const char *path, uint32_t sync, const char *channe
 /* A damaged log: a last event declaring a 2 GiB payload (it crashed the
  * program inside liblcm), an event with a bad sync word, garbage between
  * events. Each is skipped and counted in one warning; the events around
- * them are drawn (the state after the garbage moves the trajectory's end);
- * a FIFO as the log is refused at once. In a folder made here, removed. */
+ * them are drawn (the events read include the good state after the garbage);
+ * a FIFO as the log or as a CSV is refused at once. In a folder made here,
+ * removed. */
 static void test_render_damaged_log(void **state)
 {
     char dir[64], logp[128], png[128], errf[128], fifo[128], cmd[2048], text[2048];
@@ -1239,6 +1240,19 @@ static void test_render_damaged_log(void **state)
     assert_true(fread(text, 1, sizeof text - 1, f) > 0);
     assert_int_equal(fclose(f), 0);
     assert_non_null(strstr(text, "FIFO"));
+    /* The same FIFO as a CSV input. */
+    (void)snprintf(cmd, sizeof cmd,
+                   "exec timeout 20 %s/../bin/imoabc-render --front-csv %s --front-png %s 2>%s",
+                   out_dir, fifo, png, errf);
+    st = system(cmd);
+    assert_true(st != -1 && WIFEXITED(st));
+    assert_int_equal(WEXITSTATUS(st), 1);
+    f = fopen(errf, "r");
+    assert_non_null(f);
+    memset(text, 0, sizeof text);
+    assert_true(fread(text, 1, sizeof text - 1, f) > 0);
+    assert_int_equal(fclose(f), 0);
+    assert_non_null(strstr(text, "a FIFO (named pipe), not a regular file"));
 
     assert_int_equal(unlink(fifo), 0);
     assert_int_equal(unlink(logp), 0);
