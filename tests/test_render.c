@@ -1279,8 +1279,7 @@ static long child_max_rss_kb(const char *cmd)
             getrusage(RUSAGE_CHILDREN, &ru) == 0) {
             v = (long)ru.ru_maxrss;
         }
-        (void)write(fds[1], &v, sizeof v);
-        _exit(0);
+        _exit(write(fds[1], &v, sizeof v) == (ssize_t)sizeof v ? 0 : 1);
     }
     (void)close(fds[1]);
     assert_int_equal(read(fds[0], &kb, sizeof kb), (ssize_t)sizeof kb);
