@@ -8,8 +8,10 @@
 #ifndef IMOABC_APPS_RENDER_APP_H
 #define IMOABC_APPS_RENDER_APP_H
 
+#include <stddef.h>
 #include <stdint.h>
 
+#include "imoabc/config.h"
 #include "imoabc/grid.h"
 #include "imoabc/kinematics.h"
 #include "imoabc/mapio.h"
@@ -21,6 +23,8 @@
 #define MAX_HV_VALUES (1L << 20) /* runs x iterations per file, 8 MiB */
 #define MAX_POSES 2000000L
 #define MAX_LOG_EVENTS 100000000L
+/* The largest payload read: a map of IMOABC_MAX_CELLS cells and its fields. */
+#define LOG_MAX_PAYLOAD ((size_t)IMOABC_MAX_CELLS + ((size_t)1 << 20))
 
 typedef struct {
     const char *name;

@@ -1,5 +1,7 @@
 /* test_plan_cli.c - imoabc-plan as a user runs it: every exit code, the CSV
  * files it writes, checked against the map by the independent checker. */
+/* mknod: XSI */
+#define _XOPEN_SOURCE 700
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -14,6 +16,7 @@
 #include <dirent.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -409,6 +412,255 @@ static void test_outputs_all_or_none(void **state)
     assert_int_equal(unlink(kept), 0);
 }
 
+/* Outputs are checked, every one, before any is written: a directory, a
+ * FIFO, a device or a symbolic link to one of them is never replaced by a
+ * rename, and a run that names one keeps every other output as it was. A
+ * symbolic link to a regular file is written through: the link stays, the
+ * file it names gets the new content. */
+static void test_outputs_checked_first(void **state)
+{
+    const char *map = IMOABC_TEST_WORK "/cli-spec.map";
+    const char *kept = IMOABC_TEST_WORK "/cli-spec-kept.csv";
+    const char *dir = IMOABC_TEST_WORK "/cli-spec-dir";
+    const char *fifo = IMOABC_TEST_WORK "/cli-spec-fifo";
+    const char *dev = IMOABC_TEST_WORK "/cli-spec-null";
+    const char *target = IMOABC_TEST_WORK "/cli-spec-target.csv";
+    const char *link = IMOABC_TEST_WORK "/cli-spec-link.csv";
+    const char *to_fifo = IMOABC_TEST_WORK "/cli-spec-link-fifo.csv";
+    const char *dangling = IMOABC_TEST_WORK "/cli-spec-dangling.csv";
+    const char *err = IMOABC_TEST_WORK "/cli-spec.err";
+    char now[1024];
+    struct stat st;
+    int rc;
+    (void)state;
+
+    write_text(map, "imoabc-map 1\nsize 500 500\nresolution 10\nstart 20 250\n"
+                    "goal 480 250\nrect 200 100 300 400\n");
+    write_text(kept, "OLD\n");
+    (void)rmdir(dir);
+    assert_int_equal(mkdir(dir, 0755), 0);
+    RUN_ERR(err, "--map", map, "--iters", "3", "--front-csv", kept, "--paths-csv", dir,
+            "--quiet");
+    assert_int_equal(rc, 9);
+    read_text(kept, now, sizeof now);
+    assert_string_equal(now, "OLD\n");
+    read_text(err, now, sizeof now);
+    assert_non_null(strstr(now, "is a directory"));
+    assert_int_equal(rmdir(dir), 0);
+
+    (void)unlink(fifo);
+    assert_int_equal(mkfifo(fifo, 0644), 0);
+    RUN_ERR(err, "--map", map, "--iters", "3", "--front-csv", kept, "--hv-csv", fifo, "--quiet");
+    assert_int_equal(rc, 9);
+    assert_int_equal(lstat(fifo, &st), 0);
+    assert_true(S_ISFIFO(st.st_mode));
+    read_text(kept, now, sizeof now);
+    assert_string_equal(now, "OLD\n");
+    read_text(err, now, sizeof now);
+    assert_non_null(strstr(now, "FIFO"));
+
+    /* A symbolic link to the FIFO is refused too; a link to nothing has no
+     * file to write through. */
+    (void)unlink(to_fifo);
+    assert_int_equal(symlink("cli-spec-fifo", to_fifo), 0);
+    RUN("--map", map, "--iters", "3", "--front-csv", to_fifo, "--quiet");
+    assert_int_equal(rc, 9);
+    assert_int_equal(lstat(to_fifo, &st), 0);
+    assert_true(S_ISLNK(st.st_mode));
+    assert_int_equal(lstat(fifo, &st), 0);
+    assert_true(S_ISFIFO(st.st_mode));
+    (void)unlink(dangling);
+    assert_int_equal(symlink("cli-spec-no-such-file.csv", dangling), 0);
+    RUN("--map", map, "--iters", "3", "--front-csv", dangling, "--quiet");
+    assert_int_equal(rc, 9);
+    assert_int_equal(lstat(dangling, &st), 0);
+    assert_true(S_ISLNK(st.st_mode));
+
+    /* A character device made here (the numbers of /dev/null, so nothing
+     * can come of a write), when this process may make one. */
+    (void)unlink(dev);
+    if (mknod(dev, S_IFCHR | 0600, makedev(1, 3)) == 0) {
+        RUN("--map", map, "--iters", "3", "--front-csv", kept, "--png", dev, "--quiet");
+        assert_int_equal(rc, 9);
+        assert_int_equal(lstat(dev, &st), 0);
+        assert_true(S_ISCHR(st.st_mode));
+        read_text(kept, now, sizeof now);
+        assert_string_equal(now, "OLD\n");
+        assert_int_equal(unlink(dev), 0);
+    }
+
+    write_text(target, "OLD\n");
+    (void)unlink(link);
+    assert_int_equal(symlink("cli-spec-target.csv", link), 0);
+    RUN("--map", map, "--iters", "3", "--front-csv", link, "--quiet");
+    assert_int_equal(rc, 0);
+    assert_int_equal(lstat(link, &st), 0);
+    assert_true(S_ISLNK(st.st_mode));
+    read_text(target, now, sizeof now);
+    assert_true(strncmp(now, "path,length,safety,knee\n", 24) == 0);
+
+    /* A file this user may not write is not replaced (root may). */
+    if (geteuid() != 0) {
+        write_text(kept, "OLD\n");
+        assert_int_equal(chmod(kept, 0444), 0);
+        RUN("--map", map, "--iters", "3", "--front-csv", kept, "--quiet");
+        assert_int_equal(rc, 9);
+        read_text(kept, now, sizeof now);
+        assert_string_equal(now, "OLD\n");
+    }
+    assert_int_equal(unlink(link), 0);
+    assert_int_equal(unlink(target), 0);
+    assert_int_equal(unlink(to_fifo), 0);
+    assert_int_equal(unlink(dangling), 0);
+    assert_int_equal(unlink(fifo), 0);
+    assert_int_equal(unlink(kept), 0);
+    assert_int_equal(unlink(map), 0);
+    assert_int_equal(unlink(err), 0);
+}
+
+/* A map that is no regular file is refused at once with a message that
+ * says what it is (a FIFO used to block the program, a directory gave
+ * "read error", a link to /dev/zero streamed zeros); the alarm turns a
+ * blocked run into a failed test. All in a folder made here and removed. */
+static void test_map_not_regular(void **state)
+{
+    char dir[64], fifo[96], sub[96], zero[96], err[96], text[512];
+    int rc;
+    (void)state;
+
+    (void)snprintf(dir, sizeof dir, "/tmp/imoabc-plan-XXXXXX");
+    assert_non_null(mkdtemp(dir));
+    (void)snprintf(fifo, sizeof fifo, "%s/fifo.map", dir);
+    (void)snprintf(sub, sizeof sub, "%s/dir.map", dir);
+    (void)snprintf(zero, sizeof zero, "%s/zero.map", dir);
+    (void)snprintf(err, sizeof err, "%s/plan.err", dir);
+    assert_int_equal(mkfifo(fifo, 0644), 0);
+    assert_int_equal(mkdir(sub, 0755), 0);
+    assert_int_equal(symlink("/dev/zero", zero), 0);
+    (void)alarm(20);
+    RUN_ERR(err, "--map", fifo);
+    assert_int_equal(rc, 3);
+    read_text(err, text, sizeof text);
+    assert_non_null(strstr(text, "a FIFO (named pipe), not a regular file"));
+    RUN_ERR(err, "--map", sub);
+    assert_int_equal(rc, 3);
+    read_text(err, text, sizeof text);
+    assert_non_null(strstr(text, "a directory, not a regular file"));
+    RUN_ERR(err, "--map", zero);
+    assert_int_equal(rc, 3);
+    read_text(err, text, sizeof text);
+    assert_non_null(strstr(text, "a character device, not a regular file"));
+    (void)alarm(0);
+    assert_int_equal(unlink(fifo), 0);
+    assert_int_equal(rmdir(sub), 0);
+    assert_int_equal(unlink(zero), 0);
+    assert_int_equal(unlink(err), 0);
+    assert_int_equal(rmdir(dir), 0);
+}
+
+/* Runs the program as a user who is not root (as nobody, 65534, when this
+ * test runs as root, which writes into any folder), stderr to err_path;
+ * its exit code. */
+static int run_unprivileged(const char *const *args, const char *err_path)
+{
+    pid_t pid = fork();
+    int status = 0;
+
+    if (pid == 0) {
+        int fd = open("/dev/null", O_WRONLY);
+        int efd = open(err_path, O_WRONLY | O_CREAT | O_TRUNC, 0666);
+        if (fd < 0 || efd < 0 || dup2(fd, 1) < 0 || dup2(efd, 2) < 0) {
+            _exit(126);
+        }
+        if (geteuid() == 0 && (setgid(65534) != 0 || setuid(65534) != 0)) {
+            _exit(126);
+        }
+        execv(IMOABC_PLAN_BIN, (char *const *)args);
+        _exit(127);
+    }
+    assert_true(pid > 0);
+    assert_int_equal(waitpid(pid, &status, 0), pid);
+    assert_true(WIFEXITED(status));
+    return WEXITSTATUS(status);
+}
+
+/* How many entries a folder holds besides . and .. */
+static int entries(const char *dir)
+{
+    DIR *d = opendir(dir);
+    struct dirent *e;
+    int n = 0;
+    assert_non_null(d);
+    while ((e = readdir(d)) != NULL) {
+        n += strcmp(e->d_name, ".") != 0 && strcmp(e->d_name, "..") != 0;
+    }
+    (void)closedir(d);
+    return n;
+}
+
+/* An output in a folder the user may not write: the run is refused before
+ * anything is replaced, though the file itself may be written (its
+ * temporary cannot be made beside it), the other output in a writable
+ * folder keeps its old content, and no temporary is left anywhere. A new
+ * file in that folder is refused the same way. All in a folder made here. */
+static void test_outputs_read_only_dir(void **state)
+{
+    char dir[64], w[96], ro[96], paths[128], front[128], fresh[128], err[128], now[512];
+    int rc;
+    (void)state;
+
+    (void)snprintf(dir, sizeof dir, "/tmp/imoabc-plan-XXXXXX");
+    assert_non_null(mkdtemp(dir));
+    assert_int_equal(chmod(dir, 0755), 0);
+    (void)snprintf(w, sizeof w, "%s/w", dir);
+    (void)snprintf(ro, sizeof ro, "%s/ro", dir);
+    (void)snprintf(paths, sizeof paths, "%s/paths.csv", w);
+    (void)snprintf(front, sizeof front, "%s/front.csv", ro);
+    (void)snprintf(fresh, sizeof fresh, "%s/new.csv", ro);
+    (void)snprintf(err, sizeof err, "%s/plan.err", dir);
+    assert_int_equal(mkdir(w, 0777), 0);
+    assert_int_equal(chmod(w, 0777), 0);
+    assert_int_equal(mkdir(ro, 0755), 0);
+    write_text(paths, "OLD\n");
+    write_text(front, "OLD\n");
+    assert_int_equal(chmod(paths, 0666), 0);
+    assert_int_equal(chmod(front, 0666), 0);
+    assert_int_equal(chmod(ro, 0555), 0);
+    {
+        const char *a[] = {IMOABC_PLAN_BIN, "--map", "maps/map1.map", "--iters", "3",
+                           "--paths-csv", paths, "--front-csv", front, "--quiet", NULL};
+        rc = run_unprivileged(a, err);
+    }
+    assert_int_equal(rc, 9);
+    read_text(err, now, sizeof now);
+    assert_non_null(strstr(now, front));
+    assert_non_null(strstr(now, "Permission denied"));
+    read_text(paths, now, sizeof now);
+    assert_string_equal(now, "OLD\n");
+    read_text(front, now, sizeof now);
+    assert_string_equal(now, "OLD\n");
+    assert_int_equal(entries(w), 1);
+    assert_int_equal(entries(ro), 1);
+    {
+        const char *a[] = {IMOABC_PLAN_BIN, "--map", "maps/map1.map", "--iters", "3",
+                           "--paths-csv", paths, "--front-csv", fresh, "--quiet", NULL};
+        rc = run_unprivileged(a, err);
+    }
+    assert_int_equal(rc, 9);
+    read_text(paths, now, sizeof now);
+    assert_string_equal(now, "OLD\n");
+    assert_int_equal(entries(w), 1);
+    assert_int_equal(entries(ro), 1);
+
+    assert_int_equal(chmod(ro, 0755), 0);
+    assert_int_equal(unlink(front), 0);
+    assert_int_equal(rmdir(ro), 0);
+    assert_int_equal(unlink(paths), 0);
+    assert_int_equal(rmdir(w), 0);
+    assert_int_equal(unlink(err), 0);
+    assert_int_equal(rmdir(dir), 0);
+}
+
 /* A serpentine MovingAI map of 40 x 200 cells: walls every fourth row,
  * their gaps on alternate sides, so a path turns at least four times a wall,
  * 200 times in all, beyond the 128 points a path may have. BOA*'s search
@@ -479,6 +731,9 @@ int main(void)
         cmocka_unit_test(test_scen_origin),
         cmocka_unit_test(test_outputs),
         cmocka_unit_test(test_outputs_all_or_none),
+        cmocka_unit_test(test_outputs_checked_first),
+        cmocka_unit_test(test_map_not_regular),
+        cmocka_unit_test(test_outputs_read_only_dir),
         cmocka_unit_test(test_outputs_spare_ros_image),
         cmocka_unit_test(test_boa_path_too_long),
     };
