@@ -135,11 +135,11 @@ endif()
 add_library(imoabc_cli OBJECT apps/cli.c)
 
 # imoabc-plan: mk/plan.mk
-add_executable(imoabc-plan apps/imoabc-plan.c apps/plan_report.c)
+add_executable(imoabc-plan apps/imoabc-plan.c apps/plan_report.c apps/outputs.c)
 target_link_libraries(imoabc-plan PRIVATE imoabc_cli imoabc_render imoabc)
 
 # imoabc-render: mk/render.mk (maps, CSV files and LCM logs)
-add_executable(imoabc-render apps/imoabc-render.c apps/render_input.c)
+add_executable(imoabc-render apps/imoabc-render.c apps/render_input.c apps/outputs.c)
 target_link_libraries(imoabc-render PRIVATE imoabc_cli imoabc_render imoabc_lcm imoabc)
 
 # imoabc-plannerd: mk/lcm.mk

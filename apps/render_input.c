@@ -4,7 +4,6 @@
  * the CSV files, loaded into a state_t with the bounds of render_app.h.
  */
 #include <errno.h>
-#include <lcm/eventlog.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -14,6 +13,7 @@
 #include "imoabc_pareto_set_t.h"
 #include "imoabc_robot_state_t.h"
 #include "lcm/convert.h"
+#include "lcm/logread.h"
 #include "lcm/wire.h"
 
 #include "render_app.h"
@@ -75,12 +75,13 @@ int load_map(const options_t *o, state_t *s)
 
 /* ---- LCM log ---- */
 
-static int log_map(state_t *s, const lcm_eventlog_event_t *ev, const char *path)
+static int log_map(state_t *s, const imoabc_log_event_t *ev, const uint8_t *data,
+                   const char *path)
 {
     imoabc_occupancy_map_t m;
     imoabc_lcm_verdict_t v;
     size_t n;
-    if (imoabc_occupancy_map_t_decode(ev->data, 0, ev->datalen, &m) < 0) {
+    if (imoabc_occupancy_map_t_decode(data, 0, ev->datalen, &m) < 0) {
         fprintf(stderr, PROG ": %s: event %lld: map does not decode\n", path,
                 (long long)ev->eventnum);
         return -1;
@@ -103,7 +104,7 @@ static int log_map(state_t *s, const lcm_eventlog_event_t *ev, const char *path)
         return -1;
     }
     s->has_grid = 1;
-    s->map_has_nadir = m.has_nadir;
+    s->map_has_nadir = m.has_nadir != 0;
     s->map_nadir.length = m.nadir_length;
     s->map_nadir.safety = m.nadir_safety;
     (void)snprintf(s->map_name, sizeof s->map_name, "%s", m.name != NULL ? m.name : "");
@@ -111,15 +112,15 @@ static int log_map(state_t *s, const lcm_eventlog_event_t *ev, const char *path)
     return 0;
 }
 
-static int log_pareto(state_t *s, const options_t *o, const lcm_eventlog_event_t *ev,
-                      const char *path)
+static int log_pareto(state_t *s, const options_t *o, const imoabc_log_event_t *ev,
+                      const uint8_t *data, const char *path)
 {
     imoabc_pareto_set_t m;
     int32_t i;
     if (s->log_has_set && !o->last_set) {
         return 0;
     }
-    if (imoabc_pareto_set_t_decode(ev->data, 0, ev->datalen, &m) < 0) {
+    if (imoabc_pareto_set_t_decode(data, 0, ev->datalen, &m) < 0) {
         fprintf(stderr, PROG ": %s: event %lld: Pareto set does not decode\n", path,
                 (long long)ev->eventnum);
         return -1;
@@ -152,11 +153,12 @@ static int log_pareto(state_t *s, const options_t *o, const lcm_eventlog_event_t
     return 0;
 }
 
-static int log_state(state_t *s, const lcm_eventlog_event_t *ev, const char *path)
+static int log_state(state_t *s, const imoabc_log_event_t *ev, const uint8_t *data,
+                     const char *path)
 {
     imoabc_robot_state_t m;
     imoabc_lcm_verdict_t v;
-    if (imoabc_robot_state_t_decode(ev->data, 0, ev->datalen, &m) < 0 ||
+    if (imoabc_robot_state_t_decode(data, 0, ev->datalen, &m) < 0 ||
         imoabc_lcm_state_check(&m, &v) != IMOABC_OK) {
         fprintf(stderr, PROG ": %s: event %lld: bad robot state\n", path,
                 (long long)ev->eventnum);
@@ -187,48 +189,62 @@ static int log_state(state_t *s, const lcm_eventlog_event_t *ev, const char *pat
     return 0;
 }
 
+/* The log through src/lcm/logread.h: every length checked against the
+ * file before anything is allocated, one payload in memory at a time.
+ * Damaged stretches are skipped and reported with their count; a payload
+ * that frames but is not the message of its channel is an error. */
 int read_log(const options_t *o, state_t *s)
 {
-    lcm_eventlog_t *log = lcm_eventlog_create(o->lcm_log, "r");
-    lcm_eventlog_event_t *ev;
+    static imoabc_log_reader_t log;
+    imoabc_log_event_t ev;
+    const uint8_t *data;
     long k;
-    int rc = 0;
+    int rc = 0, got = 0;
     char why[200];
-    if (log == NULL) {
-        fprintf(stderr, PROG ": %s: cannot open LCM log: %s\n", o->lcm_log, strerror(errno));
+    if (imoabc_log_open(&log, o->lcm_log, LOG_MAX_PAYLOAD, why, sizeof why) != IMOABC_OK) {
+        fprintf(stderr, PROG ": %s: LCM log: %s\n", o->lcm_log, why);
         return -1;
     }
     for (k = 0; k < MAX_LOG_EVENTS && rc == 0; k++) {
         imoabc_wire_type_t type;
         int is_map, is_state, is_pareto;
-        ev = lcm_eventlog_read_next_event(log);
-        if (ev == NULL) {
+        got = imoabc_log_next(&log, &ev, why, sizeof why);
+        if (got <= 0) {
             break;
         }
-        is_map = o->map_path == NULL && strcmp(ev->channel, o->ch_map) == 0;
-        is_state = strcmp(ev->channel, o->ch_state) == 0;
-        is_pareto = strcmp(ev->channel, o->ch_pareto) == 0;
-        if (is_map || is_state || is_pareto) {
-            type = is_map ? IMOABC_WIRE_OCCUPANCY_MAP
-                          : is_state ? IMOABC_WIRE_ROBOT_STATE : IMOABC_WIRE_PARETO_SET;
-            /* Walk the payload before the generated decoder trusts its counts. */
-            if (ev->datalen < 0 ||
-                imoabc_wire_check(type, ev->data, (size_t)ev->datalen, why, sizeof why) !=
-                    IMOABC_OK) {
-                fprintf(stderr, PROG ": %s: event %lld on %s: %s\n", o->lcm_log,
-                        (long long)ev->eventnum, ev->channel, why);
-                rc = -1;
-            } else if (is_map) {
-                rc = log_map(s, ev, o->lcm_log);
-            } else if (is_state) {
-                rc = log_state(s, ev, o->lcm_log);
-            } else {
-                rc = log_pareto(s, o, ev, o->lcm_log);
-            }
+        is_map = o->map_path == NULL && strcmp(ev.channel, o->ch_map) == 0;
+        is_state = strcmp(ev.channel, o->ch_state) == 0;
+        is_pareto = strcmp(ev.channel, o->ch_pareto) == 0;
+        if (!is_map && !is_state && !is_pareto) {
+            continue;
         }
-        lcm_eventlog_free_event(ev);
+        type = is_map ? IMOABC_WIRE_OCCUPANCY_MAP
+                      : is_state ? IMOABC_WIRE_ROBOT_STATE : IMOABC_WIRE_PARETO_SET;
+        /* Walk the payload before the generated decoder trusts its counts. */
+        if (imoabc_log_data(&log, &data, why, sizeof why) != IMOABC_OK ||
+            imoabc_wire_check(type, data, (size_t)ev.datalen, why, sizeof why) != IMOABC_OK) {
+            fprintf(stderr, PROG ": %s: event %lld on %s (byte %lld): %s\n", o->lcm_log,
+                    (long long)ev.eventnum, ev.channel, (long long)ev.offset, why);
+            rc = -1;
+        } else {
+            rc = is_map ? log_map(s, &ev, data, o->lcm_log)
+                        : is_state ? log_state(s, &ev, data, o->lcm_log)
+                                   : log_pareto(s, o, &ev, data, o->lcm_log);
+        }
     }
-    lcm_eventlog_destroy(log);
+    if (rc == 0 && got < 0) {
+        fprintf(stderr, PROG ": %s: %s\n", o->lcm_log, why);
+        rc = -1;
+    }
+    if (log.skipped > 0) {
+        fprintf(stderr,
+                PROG ": %s: warning: skipped %lld damaged part%s of the log (%lld bytes; the "
+                     "first at byte %lld: %s); read the %lld events around them\n",
+                o->lcm_log, (long long)log.skipped, log.skipped == 1 ? "" : "s",
+                (long long)log.skipped_bytes, (long long)log.first_skip_at, log.first_skip,
+                (long long)log.events);
+    }
+    imoabc_log_close(&log);
     if (rc == 0 && o->map_path == NULL && !s->has_grid) {
         fprintf(stderr, PROG ": %s: no map on channel %s (give --map)\n", o->lcm_log, o->ch_map);
         rc = -1;

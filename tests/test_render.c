@@ -6,6 +6,8 @@
  * Expected colours are the documented constants of render.h, or, for the
  * cost shading, the blend worked out here; never a previous render.
  */
+/* mknod: XSI */
+#define _XOPEN_SOURCE 700
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -23,6 +25,10 @@
 #include "imoabc_pareto_set_t.h"
 #include "imoabc_robot_state_t.h"
 #include <lcm/eventlog.h>
+#include <dirent.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -961,14 +967,41 @@ static void log_event(lcm_eventlog_t *log, const char *channel, const void *data
     assert_int_equal(lcm_eventlog_write_event(log, &ev), 0);
 }
 
-/* Runs the program; returns its exit status (-1 when it did not exit). */
-static int run_render(const char *args)
+/* Runs the program after the shell words prefix ("" for none); returns its
+ * exit status (-1 when it did not exit). */
+static int run_render_prefixed(const char *prefix, const char *args)
 {
     char cmd[4096];
     int st;
-    (void)snprintf(cmd, sizeof cmd, "%s/../bin/imoabc-render %s 2>/dev/null", out_dir, args);
+    (void)snprintf(cmd, sizeof cmd, "%s %s/../bin/imoabc-render %s 2>/dev/null", prefix, out_dir,
+                   args);
     st = system(cmd);
     return (st != -1 && WIFEXITED(st)) ? WEXITSTATUS(st) : -1;
+}
+
+static int run_render(const char *args)
+{
+    return run_render_prefixed("", args);
+}
+
+/* How many files in path's folder have names that start with its name. */
+static int count_files_named(const char *path)
+{
+    char dir[600];
+    const char *slash = strrchr(path, '/');
+    const char *base = slash != NULL ? slash + 1 : path;
+    DIR *d;
+    struct dirent *e;
+    int n = 0;
+    (void)snprintf(dir, sizeof dir, "%.*s", slash != NULL ? (int)(slash - path) : 1,
+                   slash != NULL ? path : ".");
+    d = opendir(dir);
+    assert_non_null(d);
+    while ((e = readdir(d)) != NULL) {
+        n += strncmp(e->d_name, base, strlen(base)) == 0;
+    }
+    closedir(d);
+    return n;
 }
 
 static void write_demo_log(const char *path, int corrupt)
@@ -1106,6 +1139,267 @@ static void test_render_lcm_log(void **state)
     remove(png);
 }
 
+/* Appends an event in LCM's log format by hand, with the payload length
+ * it declares (declared, which a damaged log gets wrong) and the bytes it
+ * has (len), after the sync word sync (LCM's, or a damaged one). */
+static void append_raw_event(const char *path, uint32_t sync, const char *channel,
+                             const void *data, uint32_t len, uint32_t declared)
+{
+    uint8_t h[28];
+    uint32_t clen = (uint32_t)strlen(channel), words[7];
+    FILE *f = fopen(path, "ab");
+    int i;
+    assert_non_null(f);
+    words[0] = sync;
+    words[1] = 0;
+    words[2] = 1000; /* event number */
+    words[3] = 0;
+    words[4] = 5000; /* time */
+    words[5] = clen;
+    words[6] = declared;
+    for (i = 0; i < 7; i++) {
+        h[4 * i] = (uint8_t)(words[i] >> 24);
+        h[4 * i + 1] = (uint8_t)(words[i] >> 16);
+        h[4 * i + 2] = (uint8_t)(words[i] >> 8);
+        h[4 * i + 3] = (uint8_t)words[i];
+    }
+    assert_int_equal(fwrite(h, 1, sizeof h, f), sizeof h);
+    assert_int_equal(fwrite(channel, 1, clen, f), clen);
+    assert_int_equal(fwrite(data, 1, len, f), len);
+    assert_int_equal(fclose(f), 0);
+}
+
+/* A damaged log: a last event declaring a 2 GiB payload (it crashed the
+ * program inside liblcm), an event with a bad sync word, garbage between
+ * events. Each is skipped and counted in one warning; the events around
+ * them are drawn (the events read include the good state after the garbage);
+ * a FIFO as the log or as a CSV is refused at once. In a folder made here,
+ * removed. */
+static void test_render_damaged_log(void **state)
+{
+    char dir[64], logp[128], png[128], errf[128], fifo[128], cmd[2048], text[2048];
+    uint8_t buf[512], junk[40];
+    imoabc_robot_state_t rs;
+    int n, st;
+    FILE *f;
+    (void)state;
+
+    (void)snprintf(dir, sizeof dir, "/tmp/imoabc-render-XXXXXX");
+    assert_non_null(mkdtemp(dir));
+    (void)snprintf(logp, sizeof logp, "%s/damaged.lcmlog", dir);
+    (void)snprintf(png, sizeof png, "%s/run.png", dir);
+    (void)snprintf(errf, sizeof errf, "%s/render.err", dir);
+    (void)snprintf(fifo, sizeof fifo, "%s/fifo.lcmlog", dir);
+    write_demo_log(logp, 0);
+    memset(&rs, 0, sizeof rs);
+    rs.x = 170.0;
+    rs.y = 110.0;
+    n = imoabc_robot_state_t_encode(buf, 0, (int)sizeof buf, &rs);
+    assert_true(n > 0);
+    /* A state behind a damaged sync word (skipped), garbage, a good state
+     * (kept), and a last event declaring 2 GiB with 12 bytes. */
+    append_raw_event(logp, 0xEDA1DA00u, "IMOABC_ROBOT_STATE", buf, (uint32_t)n, (uint32_t)n);
+    memset(junk, 0x5a, sizeof junk);
+    f = fopen(logp, "ab");
+    assert_non_null(f);
+    assert_int_equal(fwrite(junk, 1, sizeof junk, f), sizeof junk);
+    assert_int_equal(fclose(f), 0);
+    append_raw_event(logp, 0xEDA1DA01u, "IMOABC_ROBOT_STATE", buf, (uint32_t)n, (uint32_t)n);
+    append_raw_event(logp, 0xEDA1DA01u, "IMOABC_ROBOT_STATE", buf, 12, 0x7fffffffu);
+
+    (void)snprintf(cmd, sizeof cmd, "exec timeout 60 %s/../bin/imoabc-render --lcm-log %s --png %s 2>%s",
+                   out_dir, logp, png, errf);
+    st = system(cmd);
+    assert_true(st != -1 && WIFEXITED(st));
+    assert_int_equal(WEXITSTATUS(st), 0);
+    f = fopen(errf, "r");
+    assert_non_null(f);
+    memset(text, 0, sizeof text);
+    assert_true(fread(text, 1, sizeof text - 1, f) > 0);
+    assert_int_equal(fclose(f), 0);
+    /* Two stretches: the bad sync word with the garbage after it, and the
+     * event cut short; 63 events of the demo and the good state. */
+    assert_non_null(strstr(text, "skipped 2 damaged parts of the log"));
+    assert_non_null(strstr(text, "read the 64 events around them"));
+    {
+        int32_t w = 0, h = 0;
+        uint8_t *rgb = read_png(png, &w, &h);
+        assert_non_null(rgb);
+        free(rgb);
+    }
+
+    assert_int_equal(mkfifo(fifo, 0644), 0);
+    (void)snprintf(cmd, sizeof cmd, "exec timeout 20 %s/../bin/imoabc-render --lcm-log %s --png %s 2>%s",
+                   out_dir, fifo, png, errf);
+    st = system(cmd);
+    assert_true(st != -1 && WIFEXITED(st));
+    assert_int_equal(WEXITSTATUS(st), 1);
+    f = fopen(errf, "r");
+    assert_non_null(f);
+    memset(text, 0, sizeof text);
+    assert_true(fread(text, 1, sizeof text - 1, f) > 0);
+    assert_int_equal(fclose(f), 0);
+    assert_non_null(strstr(text, "FIFO"));
+    /* The same FIFO as a CSV input. */
+    (void)snprintf(cmd, sizeof cmd,
+                   "exec timeout 20 %s/../bin/imoabc-render --front-csv %s --front-png %s 2>%s",
+                   out_dir, fifo, png, errf);
+    st = system(cmd);
+    assert_true(st != -1 && WIFEXITED(st));
+    assert_int_equal(WEXITSTATUS(st), 1);
+    f = fopen(errf, "r");
+    assert_non_null(f);
+    memset(text, 0, sizeof text);
+    assert_true(fread(text, 1, sizeof text - 1, f) > 0);
+    assert_int_equal(fclose(f), 0);
+    assert_non_null(strstr(text, "a FIFO (named pipe), not a regular file"));
+
+    assert_int_equal(unlink(fifo), 0);
+    assert_int_equal(unlink(logp), 0);
+    assert_int_equal(unlink(png), 0);
+    assert_int_equal(unlink(errf), 0);
+    assert_int_equal(rmdir(dir), 0);
+}
+
+/* The largest resident set (kB) of the programs that cmd runs: measured in
+ * a child of its own, so that only they count. -1 when cmd failed. */
+static long child_max_rss_kb(const char *cmd)
+{
+    int fds[2], st = 0;
+    long kb = -1;
+    pid_t pid;
+    assert_int_equal(pipe(fds), 0);
+    pid = fork();
+    assert_true(pid >= 0);
+    if (pid == 0) {
+        struct rusage ru;
+        int rc = system(cmd);
+        long v = -1;
+        if (rc != -1 && WIFEXITED(rc) && WEXITSTATUS(rc) == 0 &&
+            getrusage(RUSAGE_CHILDREN, &ru) == 0) {
+            v = (long)ru.ru_maxrss;
+        }
+        _exit(write(fds[1], &v, sizeof v) == (ssize_t)sizeof v ? 0 : 1);
+    }
+    (void)close(fds[1]);
+    assert_int_equal(read(fds[0], &kb, sizeof kb), (ssize_t)sizeof kb);
+    (void)close(fds[0]);
+    assert_int_equal(waitpid(pid, &st, 0), pid);
+    return kb;
+}
+
+/* n robot states on a line across map1, one LCM event each. */
+static void write_states_log(const char *path, long n)
+{
+    lcm_eventlog_t *log = lcm_eventlog_create(path, "w");
+    imoabc_robot_state_t rs;
+    uint8_t buf[256];
+    long i;
+    int len;
+    assert_non_null(log);
+    for (i = 0; i < n; i++) {
+        memset(&rs, 0, sizeof rs);
+        rs.utime = i;
+        rs.x = 20.0 + 460.0 * (double)i / (double)n;
+        rs.y = 100.0 + 50.0 * (double)((i / 1000) % 2);
+        len = imoabc_robot_state_t_encode(buf, 0, (int)sizeof buf, &rs);
+        assert_true(len > 0);
+        log_event(log, "IMOABC_ROBOT_STATE", buf, len, i);
+    }
+    lcm_eventlog_destroy(log);
+}
+
+/* A long run's log (300 000 states, 31 MB) is drawn in bounded memory: the
+ * GL used to queue every segment and disc of the trajectory until the
+ * image was read, some 190 MB more than a short run; now the resident set
+ * grows by little more than the poses themselves (24 bytes each). */
+static void test_render_long_log_memory(void **state)
+{
+    char dir[64], small[128], big[128], png[128], cmd[1024];
+    long small_kb, big_kb;
+#if defined(__SANITIZE_ADDRESS__)
+    /* ASan keeps freed blocks in quarantine (256 MB), which the GL's
+     * buffers fill; without it the resident set means what it says. */
+    const char *env = "ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}quarantine_size_mb=0:"
+                      "thread_local_quarantine_size_kb=0\" ";
+#else
+    const char *env = "";
+#endif
+    (void)state;
+
+    (void)snprintf(dir, sizeof dir, "/tmp/imoabc-render-XXXXXX");
+    assert_non_null(mkdtemp(dir));
+    (void)snprintf(small, sizeof small, "%s/short.lcmlog", dir);
+    (void)snprintf(big, sizeof big, "%s/long.lcmlog", dir);
+    (void)snprintf(png, sizeof png, "%s/run.png", dir);
+    write_states_log(small, 1000);
+    write_states_log(big, 300000);
+    (void)snprintf(cmd, sizeof cmd,
+                   "%s%s/../bin/imoabc-render --map maps/map1.map --lcm-log %s --png %s 2>/dev/null",
+                   env, out_dir, small, png);
+    small_kb = child_max_rss_kb(cmd);
+    (void)snprintf(cmd, sizeof cmd,
+                   "%s%s/../bin/imoabc-render --map maps/map1.map --lcm-log %s --png %s 2>/dev/null",
+                   env, out_dir, big, png);
+    big_kb = child_max_rss_kb(cmd);
+    assert_true(small_kb > 0);
+    assert_true(big_kb > 0);
+    print_message("imoabc-render: 1000 states %ld kB, 300000 states %ld kB\n", small_kb, big_kb);
+    assert_true(big_kb - small_kb < 48L * 1024);
+    assert_int_equal(unlink(small), 0);
+    assert_int_equal(unlink(big), 0);
+    assert_int_equal(unlink(png), 0);
+    assert_int_equal(rmdir(dir), 0);
+}
+
+/* A failed run keeps what was there: an image of an earlier run survives a
+ * write that fails (a full disk, here a file size limit), no temporary is
+ * left beside it, and a device node or FIFO named as an output is refused
+ * before anything is written (it used to be written to, then removed on
+ * the error, or to block on the FIFO). */
+static void test_render_outputs_kept(void **state)
+{
+    char front[600], png[600], dev[600], fifo[600], args[2048], now[16];
+    struct stat st;
+    FILE *f;
+    (void)state;
+    data_path(front, sizeof front, "front_ok.csv");
+    out_path(png, sizeof png, "render-old.png");
+    out_path(dev, sizeof dev, "render-full");
+    out_path(fifo, sizeof fifo, "render-fifo");
+    f = fopen(png, "w");
+    assert_non_null(f);
+    assert_true(fputs("OLD\n", f) >= 0);
+    assert_int_equal(fclose(f), 0);
+    /* 8 blocks of 512 bytes: less than the image. */
+    (void)snprintf(args, sizeof args, "--front-csv %s --front-png %s", front, png);
+    assert_int_equal(run_render_prefixed("trap '' XFSZ; ulimit -f 8;", args), 1);
+    f = fopen(png, "r");
+    assert_non_null(f);
+    memset(now, 0, sizeof now);
+    assert_true(fread(now, 1, sizeof now - 1, f) == 4);
+    assert_int_equal(fclose(f), 0);
+    assert_string_equal(now, "OLD\n");
+    assert_int_equal(count_files_named(png), 1);
+    (void)unlink(fifo);
+    assert_int_equal(mkfifo(fifo, 0644), 0);
+    (void)snprintf(args, sizeof args, "--front-csv %s --front-png %s", front, fifo);
+    assert_int_equal(run_render_prefixed("exec timeout 20", args), 1);
+    assert_int_equal(lstat(fifo, &st), 0);
+    assert_true(S_ISFIFO(st.st_mode));
+    assert_int_equal(unlink(fifo), 0);
+    /* A node with /dev/full's numbers, made here, when this process may. */
+    (void)unlink(dev);
+    if (mknod(dev, S_IFCHR | 0600, makedev(1, 7)) == 0) {
+        (void)snprintf(args, sizeof args, "--front-csv %s --front-png %s", front, dev);
+        assert_int_equal(run_render(args), 1);
+        assert_int_equal(lstat(dev, &st), 0);
+        assert_true(S_ISCHR(st.st_mode));
+        assert_int_equal(unlink(dev), 0);
+    }
+    assert_int_equal(unlink(png), 0);
+}
+
 int main(int argc, char **argv)
 {
     const struct CMUnitTest tests[] = {
@@ -1124,6 +1418,9 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_csv_front),
         cmocka_unit_test(test_csv_paths_and_hv),
         cmocka_unit_test(test_render_lcm_log),
+        cmocka_unit_test(test_render_damaged_log),
+        cmocka_unit_test(test_render_long_log_memory),
+        cmocka_unit_test(test_render_outputs_kept),
     };
     if (argc > 0 && argv[0] != NULL) {
         const char *slash = strrchr(argv[0], '/');

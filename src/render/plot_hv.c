@@ -10,15 +10,14 @@
 #include "imoabc/render.h"
 #include "render/canvas.h"
 #include "render/plot.h"
+#include "render/plotkit.h"
 
 static imoabc_status_t check_hv(const imoabc_hv_series_t *series, int32_t n, int32_t width_px,
                                 char *err, size_t err_len)
 {
     int32_t i;
     long k, total;
-    if (width_px < IMOABC_RENDER_MIN_WIDTH_PX || width_px > IMOABC_RENDER_MAX_DIM_PX) {
-        imoabc_rnd_err(err, err_len, "image width %d px outside %d..%d", (int)width_px,
-                       IMOABC_RENDER_MIN_WIDTH_PX, IMOABC_RENDER_MAX_DIM_PX);
+    if (imoabc_rnd_check_width(width_px, err, err_len) != IMOABC_OK) {
         return IMOABC_ERR_INVAL;
     }
     if (series == NULL || n < 1) {
@@ -96,13 +95,10 @@ imoabc_status_t imoabc_render_hv_frame(const imoabc_hv_series_t *series, int32_t
                                        size_t err_len)
 {
     frame_t F;
-    imoabc_status_t st = check_hv(series, n, width_px, err, err_len);
+    imoabc_status_t st =
+        imoabc_rnd_frame_out(check_hv(series, n, width_px, err, err_len), frame, err, err_len);
     if (st != IMOABC_OK) {
         return st;
-    }
-    if (frame == NULL) {
-        imoabc_rnd_err(err, err_len, "no frame output");
-        return IMOABC_ERR_INVAL;
     }
     hv_frame(series, n, "t", width_px, &F);
     *frame = F.pub;
@@ -206,47 +202,25 @@ imoabc_status_t imoabc_render_hv_rgba(const imoabc_hv_series_t *series, int32_t 
         return st;
     }
     hv_frame(series, n, title, width_px, &F);
-    st = imoabc_rnd_check_pixels(rgba, len, F.pub.width_px, F.pub.height_px, err, err_len);
-    if (st != IMOABC_OK) {
-        return st;
-    }
-    st = imoabc_rnd_canvas_create(&cv, F.pub.width_px, F.pub.height_px, err, err_len);
+    st = imoabc_rnd_open_canvas(F.pub.width_px, F.pub.height_px, rgba, len, &cv, err,
+                                err_len);
     if (st == IMOABC_OK) {
         st = draw_hv(cv, &F, series, n, title, err, err_len);
     }
-    if (st == IMOABC_OK) {
-        st = imoabc_rnd_canvas_read(cv, rgba, len, err, err_len);
-    }
-    imoabc_rnd_canvas_destroy(cv);
-    return st;
+    return imoabc_rnd_close_canvas(cv, st, rgba, len, err, err_len);
 }
 
 imoabc_status_t imoabc_render_hv_png(const char *png_path, const imoabc_hv_series_t *series,
                                      int32_t n, const char *title, int32_t width_px, char *err,
                                      size_t err_len)
 {
-    int32_t h = (width_px * 3) / 4;
-    size_t len;
+    size_t len = 0;
     uint8_t *rgba;
-    imoabc_status_t st;
-    if (png_path == NULL || png_path[0] == '\0') {
-        imoabc_rnd_err(err, err_len, "no PNG file name");
-        return IMOABC_ERR_INVAL;
-    }
-    st = check_hv(series, n, width_px, err, err_len);
+    imoabc_status_t st = imoabc_rnd_png_start(
+        png_path, check_hv(series, n, width_px, err, err_len), width_px, &rgba, &len, err, err_len);
     if (st != IMOABC_OK) {
         return st;
     }
-    len = (size_t)width_px * (size_t)h * 4;
-    rgba = malloc(len);
-    if (rgba == NULL) {
-        imoabc_rnd_err(err, err_len, "out of memory");
-        return IMOABC_ERR_NOMEM;
-    }
     st = imoabc_render_hv_rgba(series, n, title, width_px, rgba, len, err, err_len);
-    if (st == IMOABC_OK) {
-        st = imoabc_rnd_png_write(png_path, rgba, width_px, h, err, err_len);
-    }
-    free(rgba);
-    return st;
+    return imoabc_rnd_png_finish(png_path, rgba, width_px, st, err, err_len);
 }
