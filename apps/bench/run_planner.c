@@ -1,8 +1,7 @@
 /*
  * apps/bench/run_planner.c - the one place imoabc-bench runs a planner: any
  * algorithm of a job (IMO-ABC and its ablations, NSGA-II, MO-PSO) through
- * one loop, and BOA*'s exact front. When the planners gain a common driver,
- * this file is the one to switch to it.
+ * the planner driver (imoabc/run.h), and BOA*'s exact front.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -10,120 +9,44 @@
 #include "bench.h"
 #include "../cli.h"
 #include "imoabc/boa.h"
-#include "imoabc/mopso.h"
-#include "imoabc/nsga2.h"
+#include "imoabc/run.h"
+#include "imoabc/search.h"
 
-/* One worker runs one job at a time: one state of whichever algorithm.
- * Large, so static (one per worker process). */
-typedef union {
-    imoabc_abc_t abc;
-    imoabc_nsga2_t nsga2;
-    imoabc_mopso_t mopso;
-} state_t;
-
-typedef union {
-    imoabc_abc_config_t abc;
-    imoabc_nsga2_config_t nsga2;
-    imoabc_mopso_config_t mopso;
-} config_t;
-
-/* Which of the unions' members algorithm a uses. */
-typedef enum { KIND_ABC, KIND_NSGA2, KIND_MOPSO } kind_t;
-
-static kind_t kind_of(algo_t a)
+/* The search configuration of job j on map m: its algorithm (IMO-ABC and
+ * its ablations share one), its population, budget and seed, the map's
+ * nadir. */
+static void configure(const map_t *m, const job_t *j, imoabc_search_config_t *c)
 {
-    return a == ALG_NSGA2 ? KIND_NSGA2 : a == ALG_MOPSO ? KIND_MOPSO : KIND_ABC;
-}
-
-/* The configuration of job j on map m; the step cap (one step per initial
- * solution, then one per iteration) into *cap. */
-static void configure(kind_t k, const map_t *m, const job_t *j, config_t *c, int32_t *cap)
-{
-    switch (k) {
-    case KIND_ABC:
-        imoabc_abc_config_default(&c->abc);
-        c->abc.population = j->population;
-        c->abc.limit = j->limit;
-        c->abc.k_min = j->k_min;
-        c->abc.k_max = j->k_max;
-        c->abc.max_iterations = j->iterations;
-        c->abc.seed = j->seed;
-        c->abc.ablation = j->algo == ALG_NH   ? IMOABC_ABLATE_NH
-                          : j->algo == ALG_NV ? IMOABC_ABLATE_NV
-                          : j->algo == ALG_NG ? IMOABC_ABLATE_NG
-                                              : 0u;
-        c->abc.has_nadir = 1;
-        c->abc.nadir = m->nadir;
-        *cap = c->abc.population + c->abc.max_iterations + 2;
+    switch (j->algo) {
+    case ALG_NSGA2:
+        (void)imoabc_search_config_default(c, IMOABC_ALGO_NSGA2);
+        c->u.nsga2.seed = j->seed;
+        c->u.nsga2.max_iterations = j->iterations;
+        c->u.nsga2.has_nadir = 1;
+        c->u.nsga2.nadir = m->nadir;
         break;
-    case KIND_NSGA2:
-        imoabc_nsga2_config_default(&c->nsga2);
-        c->nsga2.seed = j->seed;
-        c->nsga2.max_iterations = j->iterations;
-        c->nsga2.has_nadir = 1;
-        c->nsga2.nadir = m->nadir;
-        *cap = c->nsga2.population + c->nsga2.max_iterations + 2;
+    case ALG_MOPSO:
+        (void)imoabc_search_config_default(c, IMOABC_ALGO_MOPSO);
+        c->u.mopso.seed = j->seed;
+        c->u.mopso.max_iterations = j->iterations;
+        c->u.mopso.has_nadir = 1;
+        c->u.mopso.nadir = m->nadir;
         break;
-    case KIND_MOPSO:
-        imoabc_mopso_config_default(&c->mopso);
-        c->mopso.seed = j->seed;
-        c->mopso.max_iterations = j->iterations;
-        c->mopso.has_nadir = 1;
-        c->mopso.nadir = m->nadir;
-        *cap = c->mopso.population + c->mopso.max_iterations + 2;
+    default:
+        (void)imoabc_search_config_default(c, IMOABC_ALGO_ABC);
+        c->u.abc.population = j->population;
+        c->u.abc.limit = j->limit;
+        c->u.abc.k_min = j->k_min;
+        c->u.abc.k_max = j->k_max;
+        c->u.abc.max_iterations = j->iterations;
+        c->u.abc.seed = j->seed;
+        c->u.abc.ablation = j->algo == ALG_NH   ? IMOABC_ABLATE_NH
+                            : j->algo == ALG_NV ? IMOABC_ABLATE_NV
+                            : j->algo == ALG_NG ? IMOABC_ABLATE_NG
+                                                : 0u;
+        c->u.abc.has_nadir = 1;
+        c->u.abc.nadir = m->nadir;
         break;
-    }
-}
-
-static size_t state_size(kind_t k, const config_t *c)
-{
-    switch (k) {
-    case KIND_NSGA2:
-        return imoabc_nsga2_size(&c->nsga2);
-    case KIND_MOPSO:
-        return imoabc_mopso_size(&c->mopso);
-    default:
-        return imoabc_abc_size(&c->abc);
-    }
-}
-
-static imoabc_status_t state_init(kind_t k, state_t *s, const config_t *c, const map_t *m,
-                                  void *buf, size_t n)
-{
-    const imoabc_grid_t *g = &m->grid;
-    imoabc_point_t start = m->info.start, goal = m->info.goal;
-
-    switch (k) {
-    case KIND_NSGA2:
-        return imoabc_nsga2_init(&s->nsga2, &c->nsga2, g, start, goal, buf, n);
-    case KIND_MOPSO:
-        return imoabc_mopso_init(&s->mopso, &c->mopso, g, start, goal, buf, n);
-    default:
-        return imoabc_abc_init(&s->abc, &c->abc, g, start, goal, buf, n);
-    }
-}
-
-static imoabc_status_t state_step(kind_t k, state_t *s)
-{
-    switch (k) {
-    case KIND_NSGA2:
-        return imoabc_nsga2_step(&s->nsga2);
-    case KIND_MOPSO:
-        return imoabc_mopso_step(&s->mopso);
-    default:
-        return imoabc_abc_step(&s->abc);
-    }
-}
-
-static imoabc_status_t state_result(kind_t k, state_t *s, imoabc_result_t *res)
-{
-    switch (k) {
-    case KIND_NSGA2:
-        return imoabc_nsga2_result(&s->nsga2, res);
-    case KIND_MOPSO:
-        return imoabc_mopso_result(&s->mopso, res);
-    default:
-        return imoabc_abc_result(&s->abc, res);
     }
 }
 
@@ -186,53 +109,46 @@ static int ensure(void **buf, size_t *len, size_t n)
     return 0;
 }
 
-/* Every algorithm is driven alike: init, then steps until the planner is
- * done (or the step cap). With an evaluation budget the run stops at the
- * first step that reaches it; the caller sets the iteration cap to where
- * the budget is expected to run out, since schedules (MO-PSO's inertia and
- * mutation) are paced by the cap. */
+/* Every algorithm is driven alike, by the driver (imoabc/run.h): until
+ * the algorithm is done, or with an evaluation budget until the first step
+ * that reaches it; the caller sets the iteration cap to where the budget
+ * is expected to run out, since schedules (MO-PSO's inertia and mutation)
+ * are paced by the cap. */
 imoabc_status_t bench_run_planner(const map_t *m, const job_t *j, record_t *rec, void **work,
                                   size_t *work_len)
 {
-    static state_t s;
-    config_t c;
+    static imoabc_search_t s; /* large: one per worker process */
+    imoabc_search_config_t c;
+    imoabc_run_budget_t budget;
+    imoabc_run_report_t rep;
     imoabc_result_t res;
     imoabc_status_t st;
-    kind_t k = kind_of(j->algo);
     size_t n;
-    int32_t guard, cap = 0;
     double t0;
 
     if (j->algo < 0 || j->algo >= ALG_COUNT) {
         return IMOABC_ERR_INVAL;
     }
-    configure(k, m, j, &c, &cap);
-    n = state_size(k, &c);
+    configure(m, j, &c);
+    n = imoabc_search_size(&c, m->grid.width, m->grid.height);
     if (n == 0) {
         return IMOABC_ERR_INVAL;
     }
     if (ensure(work, work_len, n) != 0) {
         return IMOABC_ERR_NOMEM;
     }
-    t0 = imoabc_cli_mono_s();
-    st = state_init(k, &s, &c, m, *work, n);
-    for (guard = 0; st == IMOABC_OK && guard < cap; ++guard) {
-        st = state_step(k, &s);
-        if (st == IMOABC_OK && j->eval_budget > 0) {
-            imoabc_status_t q = state_result(k, &s, &res);
-            if (q != IMOABC_OK) {
-                return q;
-            }
-            if (res.evaluations >= j->eval_budget) {
-                break;
-            }
-        }
+    imoabc_run_budget_default(&budget);
+    budget.max_evaluations = j->eval_budget > 0 ? j->eval_budget : 0;
+    t0 = imoabc_cli_mono_s(); /* the time is of init and the steps */
+    st = imoabc_search_init(&s, &c, &m->grid, m->info.start, m->info.goal, *work, n);
+    if (st == IMOABC_OK) {
+        st = imoabc_run(&s, &budget, NULL, NULL, &rep);
     }
     rec->time_s = imoabc_cli_mono_s() - t0;
-    if (st != IMOABC_ERR_DONE && st != IMOABC_OK) {
+    if (st != IMOABC_OK) {
         return st;
     }
-    st = state_result(k, &s, &res);
+    st = imoabc_search_result(&s, &res);
     if (st != IMOABC_OK) {
         return st;
     }

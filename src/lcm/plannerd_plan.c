@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "imoabc/front.h"
+#include "imoabc/run.h"
 #include "lcm/clock.h"
 
 #include "imoabc_planner_status_t.h"
@@ -36,15 +37,16 @@ static size_t pareto_encode_bound(void)
 int imoabc_pd_plan_init(imoabc_pd_plan_t *p, const imoabc_plannerd_options_t *o,
                         imoabc_lcm_hub_t *hub, char *reason, size_t reason_len)
 {
-    imoabc_abc_config_t cfg;
+    imoabc_search_config_t sc;
+    imoabc_abc_config_t *cfg = &sc.u.abc;
     int32_t side;
     size_t grid_bytes, plan_bytes;
 
     memset(p, 0, sizeof *p);
-    imoabc_abc_config_default(&cfg);
-    cfg.population = o->population;
-    cfg.max_iterations = o->max_iterations;
-    if (imoabc_abc_config_check(&cfg) != IMOABC_OK) {
+    (void)imoabc_search_config_default(&sc, IMOABC_ALGO_ABC);
+    cfg->population = o->population;
+    cfg->max_iterations = o->max_iterations;
+    if (imoabc_abc_config_check(cfg) != IMOABC_OK) {
         snprintf(reason, reason_len, "population %d or max iterations %d not accepted",
                  (int)o->population, (int)o->max_iterations);
         return -1;
@@ -56,7 +58,7 @@ int imoabc_pd_plan_init(imoabc_pd_plan_t *p, const imoabc_plannerd_options_t *o,
     /* A square of side^2 >= max_cells cells, plus the line work space of the
      * longest edge a map may have (grid.h sizes grow with both). */
     grid_bytes = imoabc_grid_size(side, side) + imoabc_grid_size(IMOABC_MAX_GRID_DIM, 1);
-    plan_bytes = imoabc_abc_size(&cfg);
+    plan_bytes = imoabc_search_size(&sc, side, side);
     if (grid_bytes == 0 || plan_bytes == 0) {
         snprintf(reason, reason_len, "cannot size the workspace");
         return -1;
@@ -258,29 +260,29 @@ static void refusal_reason(imoabc_pd_plan_t *p, imoabc_status_t s, imoabc_point_
 int32_t imoabc_pd_plan_begin(imoabc_pd_plan_t *p, const imoabc_plan_request_t *r, int replan,
                              imoabc_point_t start, imoabc_point_t goal)
 {
-    imoabc_abc_config_t cfg;
+    imoabc_search_config_t sc;
+    imoabc_abc_config_t *cfg = &sc.u.abc;
     imoabc_status_t s;
     size_t need;
     int32_t i, kept = 0, accepted = 0;
 
-    imoabc_abc_config_default(&cfg);
-    cfg.population = p->population;
-    cfg.max_iterations = r->max_iterations > 0 ? r->max_iterations : p->default_iterations;
-    cfg.seed = r->seed != 0 ? (uint64_t)r->seed : p->default_seed;
-    cfg.has_nadir = p->has_nadir;
-    cfg.nadir = p->nadir;
-    need = imoabc_abc_size(&cfg);
+    (void)imoabc_search_config_default(&sc, IMOABC_ALGO_ABC);
+    cfg->population = p->population;
+    cfg->max_iterations = r->max_iterations > 0 ? r->max_iterations : p->default_iterations;
+    cfg->seed = r->seed != 0 ? (uint64_t)r->seed : p->default_seed;
+    cfg->has_nadir = p->has_nadir;
+    cfg->nadir = p->nadir;
+    need = imoabc_search_size(&sc, p->grid.width, p->grid.height);
     if (need == 0 || need > p->ws_len - p->grid_cap) {
         snprintf(p->why, sizeof p->why, "%s", "budget exceeds the planner workspace");
         return IMOABC_PLANNER_STATUS_T_CODE_SIZE;
     }
-    s = imoabc_abc_init(&p->planner, &cfg, &p->grid, start, goal, p->ws + p->grid_cap,
-                        p->ws_len - p->grid_cap);
+    s = imoabc_search_init(&p->search, &sc, &p->grid, start, goal, p->ws + p->grid_cap,
+                           p->ws_len - p->grid_cap);
     if (s != IMOABC_OK) {
         refusal_reason(p, s, start, goal);
         return status_code_of(s);
     }
-    p->max_steps = cfg.population + cfg.max_iterations + 16;
     if (replan && p->seed_count > 0) {
         /* Trim in place: seeds are the daemon's own copies. */
         for (i = 0; i < p->seed_count; i++) {
@@ -289,7 +291,7 @@ int32_t imoabc_pd_plan_begin(imoabc_pd_plan_t *p, const imoabc_plan_request_t *r
             }
         }
         if (kept > 0) {
-            (void)imoabc_abc_seed(&p->planner, p->seeds, kept, &accepted);
+            (void)imoabc_abc_seed(&p->search.u.abc, p->seeds, kept, &accepted);
         }
     }
     return 0;
@@ -317,47 +319,71 @@ int64_t imoabc_pd_plan_deadline_us(const imoabc_pd_plan_t *p, const imoabc_plan_
 
 /* ------------------------------------------------------------------ run */
 
+static double mono_s(void *unused)
+{
+    (void)unused;
+    return (double)imoabc_lcm_mono_us() * 1e-6;
+}
+
+typedef struct {
+    imoabc_pd_plan_t *p;
+    const imoabc_pd_plan_hooks_t *h;
+} between_steps_t;
+
+/* The driver's callback after every step: the robot is driven, the
+ * progress read-out updated, a heartbeat may go out. Never stops the run. */
+static int32_t between_steps(const imoabc_progress_t *pr, void *user)
+{
+    const between_steps_t *b = (const between_steps_t *)user;
+    int64_t now = imoabc_lcm_mono_us();
+
+    if (b->h->drive != NULL) {
+        b->h->drive(b->h->user, now);
+    }
+    b->p->iterations = pr->iteration;
+    b->p->paths = pr->archive_count;
+    if (b->h->beat != NULL) {
+        b->h->beat(b->h->user, now);
+    }
+    return 0;
+}
+
 /* While a replan runs the robot keeps being driven along the old path on
  * a dead-reckoned pose (h->drive), and heartbeats keep their rate, telling
- * how far the plan has got (h->beat). */
+ * how far the plan has got (h->beat). The driver applies the deadline the
+ * anytime way: it stops when another step like the last would end past
+ * it, so the answer comes before the deadline, not a step after. */
 imoabc_status_t imoabc_pd_plan_run(imoabc_pd_plan_t *p, int64_t deadline_us,
                                    const imoabc_pd_plan_hooks_t *h, int *hit_deadline)
 {
-    imoabc_status_t s = IMOABC_OK;
-    int32_t steps;
+    imoabc_run_budget_t budget;
+    imoabc_run_report_t rep;
+    between_steps_t b;
+    imoabc_status_t s;
 
     *hit_deadline = 0;
+    imoabc_run_budget_default(&budget);
+    if (deadline_us > 0) {
+        int64_t left_us = deadline_us - imoabc_lcm_mono_us();
+        budget.clock = mono_s;
+        budget.deadline_s = left_us > 0 ? (double)left_us * 1e-6 : 0.0;
+    }
+    b.p = p;
+    b.h = h;
     p->planning = 1;
     if (p->loop_hook != NULL) {
         p->loop_hook(p->hook_user, 1);
     }
-    for (steps = 0; steps < p->max_steps; steps++) {
-        int64_t t_step = imoabc_lcm_mono_us(), t_end;
-        s = imoabc_abc_step(&p->planner);
-        if (s != IMOABC_OK) {
-            break;
-        }
-        t_end = imoabc_lcm_mono_us();
-        /* Anytime: stop when another step like this one would end past the
-         * deadline, so the answer comes before it, not a step after. */
-        if (deadline_us > 0 && t_end + (t_end - t_step) >= deadline_us) {
-            *hit_deadline = 1;
-            break;
-        }
-        if (h->drive != NULL) {
-            h->drive(h->user, t_end);
-        }
-        p->iterations = p->planner.progress.iteration;
-        p->paths = p->planner.front.archive.count;
-        if (h->beat != NULL) {
-            h->beat(h->user, t_end);
-        }
-    }
+    s = imoabc_run(&p->search, &budget, between_steps, &b, &rep);
     if (p->loop_hook != NULL) {
         p->loop_hook(p->hook_user, 0);
     }
     p->planning = 0;
-    return s;
+    if (s != IMOABC_OK) {
+        return s;
+    }
+    *hit_deadline = rep.stop == IMOABC_RUN_DEADLINE;
+    return rep.status;
 }
 
 int32_t imoabc_pd_plan_result(imoabc_pd_plan_t *p, imoabc_status_t s)
@@ -366,7 +392,7 @@ int32_t imoabc_pd_plan_result(imoabc_pd_plan_t *p, imoabc_status_t s)
         snprintf(p->why, sizeof p->why, "planner step failed: %s", imoabc_status_str(s));
         return IMOABC_PLANNER_STATUS_T_CODE_INTERNAL;
     }
-    if (imoabc_abc_result(&p->planner, &p->res) != IMOABC_OK) {
+    if (imoabc_search_result(&p->search, &p->res) != IMOABC_OK) {
         snprintf(p->why, sizeof p->why, "%s", "planner result unavailable");
         return IMOABC_PLANNER_STATUS_T_CODE_INTERNAL;
     }

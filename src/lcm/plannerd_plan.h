@@ -30,6 +30,7 @@
 #include "imoabc/abc.h"
 #include "lcm/convert.h"
 #include "lcm/hub.h"
+#include "imoabc/search.h"
 #include "lcm/plannerd.h"
 
 #include "imoabc_occupancy_map_t.h"
@@ -66,8 +67,7 @@ typedef struct {
     int64_t map_id;
     int has_nadir;
     imoabc_objectives_t nadir;
-    imoabc_abc_t planner;
-    int32_t max_steps;               /* bound of the planning loop for the planner's budget */
+    imoabc_search_t search;          /* IMO-ABC, run by the driver (imoabc/run.h) */
     int planning;                    /* inside imoabc_pd_plan_run */
 
     /* ---- seeds for replans: the archive of the last run ---- */
