@@ -30,7 +30,7 @@ set(CMAKE_C_EXTENSIONS OFF)     # -std=c99, not gnu99
 add_compile_options(-Wall -Wextra -Wpedantic -Werror -Wshadow -Wstrict-prototypes
                     -Wmissing-prototypes -Wconversion -Wno-sign-conversion)
 add_compile_definitions(_POSIX_C_SOURCE=200809L)
-include_directories(include src tests)
+include_directories(include src)   # tests/: cmake/imoabc-tests.cmake, for the tests only
 # OPT ?= -O3 -g when no build type is asked for; a build type brings its own.
 # -fno-tree-slp-vectorize as in the Makefile (4-8 % on bench-core).
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -50,10 +50,12 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 # Makefile's file names (libimoabc-render.a, libimoabc-lcm.a); the names with
 # '-' are the programs.
 
-# ---- core library: src/core (libm only) and src/mapio (libc), mk/core.mk ----
-file(GLOB IMOABC_CORE_SRC CONFIGURE_DEPENDS src/core/*.c src/core/*/*.c)
+# ---- core library: src/core and its rooms (libm only), the driver src/run and
+# ---- src/mapio (libc), mk/core.mk ----
+file(GLOB_RECURSE IMOABC_CORE_SRC CONFIGURE_DEPENDS src/core/*.c)
+file(GLOB IMOABC_RUN_SRC CONFIGURE_DEPENDS src/run/*.c)
 file(GLOB IMOABC_MAPIO_SRC CONFIGURE_DEPENDS src/mapio/*.c)
-add_library(imoabc STATIC ${IMOABC_CORE_SRC} ${IMOABC_MAPIO_SRC})
+add_library(imoabc STATIC ${IMOABC_CORE_SRC} ${IMOABC_RUN_SRC} ${IMOABC_MAPIO_SRC})
 target_link_libraries(imoabc PUBLIC m)
 # A project that adds this tree with add_subdirectory gets the headers too.
 target_include_directories(imoabc PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
@@ -129,52 +131,46 @@ if(IMOABC_JAVA_FOUND)
 endif()
 
 # ---- programs (bin/ unless the Makefile puts them elsewhere) ----
+# apps/cli.c: the option table every program parses its command line with.
+add_library(imoabc_cli OBJECT apps/cli.c)
+
 # imoabc-plan: mk/plan.mk
-add_executable(imoabc-plan apps/imoabc-plan.c)
-target_link_libraries(imoabc-plan PRIVATE imoabc_render imoabc)
+add_executable(imoabc-plan apps/imoabc-plan.c apps/plan_report.c apps/outputs.c)
+target_link_libraries(imoabc-plan PRIVATE imoabc_cli imoabc_render imoabc)
 
 # imoabc-render: mk/render.mk (maps, CSV files and LCM logs)
-add_executable(imoabc-render apps/imoabc-render.c)
-target_link_libraries(imoabc-render PRIVATE imoabc_render imoabc_lcm imoabc)
+add_executable(imoabc-render apps/imoabc-render.c apps/render_input.c apps/outputs.c)
+target_link_libraries(imoabc-render PRIVATE imoabc_cli imoabc_render imoabc_lcm imoabc)
 
 # imoabc-plannerd: mk/lcm.mk
 add_executable(imoabc-plannerd apps/imoabc-plannerd.c)
-target_link_libraries(imoabc-plannerd PRIVATE imoabc_lcm imoabc)
+target_link_libraries(imoabc-plannerd PRIVATE imoabc_cli imoabc_lcm imoabc)
 
 # imoabc-sim and imoabc-goal: mk/sim.mk
 foreach(prog imoabc-sim imoabc-goal)
   add_executable(${prog} apps/${prog}.c)
-  target_link_libraries(${prog} PRIVATE imoabc_collision imoabc_lcm imoabc)
+  target_link_libraries(${prog} PRIVATE imoabc_cli imoabc_collision imoabc_lcm imoabc)
 endforeach()
+target_sources(imoabc-goal PRIVATE apps/goal_options.c apps/goal_fit.c)
 
 # bench-core: mk/plan.mk
 add_executable(bench-core tools/bench-core.c)
-target_link_libraries(bench-core PRIVATE imoabc)
+target_link_libraries(bench-core PRIVATE imoabc_cli imoabc)
 
 # boa-calibrate: mk/boa.mk, in tools/
 add_executable(boa-calibrate tools/boa-calibrate.c)
-target_link_libraries(boa-calibrate PRIVATE imoabc)
+target_link_libraries(boa-calibrate PRIVATE imoabc_cli imoabc)
 set_target_properties(boa-calibrate PROPERTIES
                       RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
 
 # imoabc-bench: mk/bench.mk, the paper's experiments, with the statistics and
 # table writers of src/bench (also linked by tests/test_bench.c).
 file(GLOB IMOABC_BENCH_SRC CONFIGURE_DEPENDS src/bench/*.c)
-if(IMOABC_BENCH_SRC)
-  add_library(imoabc_bench OBJECT ${IMOABC_BENCH_SRC})
-endif()
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/apps/imoabc-bench.c" AND TARGET imoabc_bench)
-  add_executable(imoabc-bench apps/imoabc-bench.c)
-  target_link_libraries(imoabc-bench PRIVATE imoabc_bench imoabc_render imoabc)
-  # The baselines are compiled in once their header and source have landed.
-  foreach(baseline nsga2 mopso)
-    if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/include/imoabc/${baseline}.h"
-       AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/core/${baseline}.c")
-      string(TOUPPER ${baseline} upper)
-      target_compile_definitions(imoabc-bench PRIVATE IMOABC_BENCH_HAVE_${upper})
-    endif()
-  endforeach()
-endif()
+add_library(imoabc_bench OBJECT ${IMOABC_BENCH_SRC})
+# The program: apps/bench/main.c and one file per study.
+file(GLOB IMOABC_BENCH_APP_SRC CONFIGURE_DEPENDS apps/bench/*.c)
+add_executable(imoabc-bench ${IMOABC_BENCH_APP_SRC})
+target_link_libraries(imoabc-bench PRIVATE imoabc_cli imoabc_bench imoabc_render imoabc)
 
 # ---- tests (tests/test_*.c, bench-lcm) and fuzz corpus replays ----
 enable_testing()

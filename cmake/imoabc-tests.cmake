@@ -22,6 +22,10 @@ function(imoabc_add_test name)
   endif()
 endfunction()
 
+# The test helpers (tests/support, tests/lcm) are found from tests/; only
+# the tests and the fuzz targets, which are defined from here on, see them.
+include_directories("${CMAKE_SOURCE_DIR}/tests")
+
 add_library(imoabc_checker OBJECT tests/support/checker.c)
 
 # tests/lcm/lcmtest.c: helpers of the LCM tests and of bench-lcm.
@@ -63,7 +67,7 @@ endforeach()
 # Tests whose extras are set here; a fragment configuring any other test by
 # name is reported below, since its objects and libraries would be missing.
 set(IMOABC_CMAKE_TEST_NAMES test_render test_collision test_bench test_badinput test_plan_cli
-    test_app_cli)
+    test_app_cli test_cli)
 
 function(imoabc_test_extras name)
   if(name MATCHES "^test_lcm_")
@@ -78,9 +82,12 @@ function(imoabc_test_extras name)
   elseif(name STREQUAL "test_collision")
     # mk/sim.mk
     target_link_libraries(${name} PRIVATE imoabc_collision)
-  elseif(name STREQUAL "test_bench" AND TARGET imoabc_bench)
-    # mk/bench.mk
+  elseif(name STREQUAL "test_bench")
+    # mk/bench.mk: also runs imoabc-bench (exit codes, one worker against two).
     target_link_libraries(${name} PRIVATE imoabc_bench)
+    add_dependencies(${name} imoabc-bench)
+    target_compile_definitions(${name} PRIVATE
+      "IMOABC_BENCH_BIN=\"$<TARGET_FILE:imoabc-bench>\"")
   elseif(name STREQUAL "test_plan_cli")
     # mk/plan.mk: runs imoabc-plan as a user would.
     add_dependencies(${name} imoabc-plan)
@@ -92,6 +99,9 @@ function(imoabc_test_extras name)
     add_dependencies(${name} imoabc-plannerd imoabc-sim imoabc-goal imoabc-render)
     target_compile_definitions(${name} PRIVATE
       "IMOABC_BIN_DIR=\"${CMAKE_BINARY_DIR}/bin\"")
+  elseif(name STREQUAL "test_cli")
+    # mk/apps.mk: the option table of apps/cli.h.
+    target_link_libraries(${name} PRIVATE imoabc_cli)
   elseif(name STREQUAL "test_badinput")
     # mk/fuzz.mk: the bad-input catalogue links the LCM glue and the CSV readers.
     target_link_libraries(${name} PRIVATE imoabc_lcmtest imoabc_lcm imoabc_render)

@@ -27,6 +27,8 @@ FUZZ_DEPS_lcm_msgs = $(LCM_LIB)
 FUZZ_LIBS_lcm_msgs = $(LCM_LIBS)
 FUZZ_DEPS_plannerd = $(LCM_LIB) $(BUILD)/tests/support/checker.o
 FUZZ_LIBS_plannerd = $(LCM_LIBS)
+FUZZ_DEPS_lcm_log  = $(LCM_LIB)
+FUZZ_LIBS_lcm_log  = $(LCM_LIBS)
 
 FUZZ_LCM_OBJ = $(BUILD)/fuzz/fuzz_lcm_msgs.o $(BUILD)/fuzz/fuzz_plannerd.o
 $(FUZZ_LCM_OBJ): CPPFLAGS += $(LCM_CPPFLAGS)
@@ -67,7 +69,8 @@ fuzz: fuzz-build
 	fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_TIME) $(FUZZ_NAMES)
 
 # ---- static analysis ----
-LINT_SRC = $(sort $(wildcard src/*/*.c src/*/*/*.c) $(wildcard apps/*.c) $(wildcard tools/*.c) \
+LINT_SRC = $(sort $(wildcard src/*/*.c) $(wildcard src/*/*/*.c) $(wildcard apps/*.c) \
+             $(wildcard apps/bench/*.c) $(wildcard tools/*.c) \
              $(wildcard fuzz/*.c) $(wildcard tests/support/*.c) tests/test_badinput.c \
              $(wildcard tests/lcm/load_*.c))
 .PHONY: lint cppcheck clang-tidy core-rules
@@ -79,7 +82,7 @@ cppcheck: $$(LCM_GEN_STAMP)
 LINT_JOBS ?= 2
 clang-tidy: $$(LCM_GEN_STAMP)
 	tools/run-clang-tidy.sh $(LINT_JOBS) $(LINT_SRC) -- \
-	    $(CPPFLAGS) $(LCM_CPPFLAGS) $(RENDER_CFLAGS) $(CCD_CFLAGS) -std=c99
+	    $(CPPFLAGS) -Itests $(LCM_CPPFLAGS) $(RENDER_CFLAGS) $(CCD_CFLAGS) -std=c99
 lint: cppcheck clang-tidy core-rules
 core-rules:
 	tools/check-core-rules.sh

@@ -770,8 +770,8 @@ static imoabc_point_t clear_point(const imoabc_grid_t *g, int from_top, double c
 static int32_t smooth_front(const world_t *w, imoabc_point_t start, imoabc_point_t goal,
                             const double *radii, int nr, int32_t *blends, int32_t *kept)
 {
-    static imoabc_t pl;
-    imoabc_config_t cfg;
+    static imoabc_abc_t pl;
+    imoabc_abc_config_t cfg;
     imoabc_result_t res;
     imoabc_segcache_t cache;
     void *buf;
@@ -779,16 +779,16 @@ static int32_t smooth_front(const world_t *w, imoabc_point_t start, imoabc_point
     int32_t i, checked = 0;
     int ri;
 
-    imoabc_config_default(&cfg);
+    imoabc_abc_config_default(&cfg);
     cfg.seed = 1;
     cfg.has_nadir = w->info.has_nadir;
     cfg.nadir = w->info.nadir;
-    n = imoabc_planner_size(&cfg);
+    n = imoabc_abc_size(&cfg);
     buf = malloc(n);
     assert_non_null(buf);
-    assert_int_equal(imoabc_planner_init(&pl, &cfg, &w->grid, start, goal, buf, n), IMOABC_OK);
-    assert_int_equal(imoabc_planner_run(&pl), IMOABC_OK);
-    assert_int_equal(imoabc_planner_result(&pl, &res), IMOABC_OK);
+    assert_int_equal(imoabc_abc_init(&pl, &cfg, &w->grid, start, goal, buf, n), IMOABC_OK);
+    assert_int_equal(imoabc_abc_run(&pl), IMOABC_OK);
+    assert_int_equal(imoabc_abc_result(&pl, &res), IMOABC_OK);
     assert_true(res.count > 0);
     assert_int_equal(imoabc_segcache_init(&cache, entries, 1u << 12), IMOABC_OK);
     for (ri = 0; ri < nr; ++ri) {
@@ -835,21 +835,15 @@ static void test_pareto_paths_on_maps(void **state)
 }
 
 /* The ROS map (5 cm cells, metres), from ../shared/maps as the other tests
- * find it (or ../../shared/maps from a worktree one level deeper). */
+ * find it. */
 static void test_pareto_paths_on_ros_map(void **state)
 {
-    static const char *const files[] = {"../shared/maps/ros/smoothers_world.yaml",
-                                        "../../shared/maps/ros/smoothers_world.yaml"};
     static const double radii[] = {0.15, 0.4};
     world_t w;
     int32_t blends = 0, kept = 0, n;
-    int i, found = 0;
     (void)state;
 
-    for (i = 0; i < 2 && !found; ++i) {
-        found = load_world(&w, files[i], 0.1);
-    }
-    if (!found) {
+    if (!load_world(&w, "../shared/maps/ros/smoothers_world.yaml", 0.1)) {
         skip(); /* ../shared is absent */
     }
     n = smooth_front(&w, clear_point(&w.grid, 0, 0.5), clear_point(&w.grid, 1, 0.5), radii, 2,

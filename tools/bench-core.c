@@ -20,6 +20,8 @@
 #include "imoabc/imoabc.h"
 #include "imoabc/mapio.h"
 
+#include "../apps/cli.h"
+
 #define MAX_RUNS 200
 #define MAX_PASSES 5
 #define MAX_MAPS 8
@@ -41,7 +43,7 @@ typedef struct {
     const char *path;
     imoabc_map_info_t info;
     imoabc_grid_t grid;
-    imoabc_config_t cfg;
+    imoabc_abc_config_t cfg;
     void *gmem, *pmem;
     size_t pbytes;
     series_t *s;
@@ -129,14 +131,14 @@ static int open_map(const char *path, bench_map_t *m, series_t *s)
         close_map(m);
         return 0;
     }
-    imoabc_config_default(&m->cfg);
+    imoabc_abc_config_default(&m->cfg);
     if (m->info.has_nadir) {
         m->cfg.has_nadir = 1;
         m->cfg.nadir = m->info.nadir;
     }
-    m->pbytes = imoabc_planner_size(&m->cfg);
+    m->pbytes = imoabc_abc_size(&m->cfg);
     m->pmem = malloc(m->pbytes);
-    if (imoabc_workspace_size(&m->cfg, m->info.width, m->info.height, &s->workspace) !=
+    if (imoabc_abc_workspace_size(&m->cfg, m->info.width, m->info.height, &s->workspace) !=
             IMOABC_OK ||
         m->pmem == NULL) {
         close_map(m);
@@ -152,23 +154,23 @@ static int open_map(const char *path, bench_map_t *m, series_t *s)
 /* One timed run of seed on map m; pass 0 also keeps the front's numbers. */
 static int run_once(bench_map_t *m, int seed, int pass)
 {
-    imoabc_t pl;
+    imoabc_abc_t pl;
     imoabc_result_t r;
     double t0, t1;
     series_t *s = m->s;
 
     m->cfg.seed = (uint64_t)seed;
     t0 = now_ms();
-    if (imoabc_planner_init(&pl, &m->cfg, &m->grid, m->info.start, m->info.goal, m->pmem,
-                            m->pbytes) != IMOABC_OK ||
-        imoabc_planner_run(&pl) != IMOABC_OK) {
+    if (imoabc_abc_init(&pl, &m->cfg, &m->grid, m->info.start, m->info.goal, m->pmem,
+                        m->pbytes) != IMOABC_OK ||
+        imoabc_abc_run(&pl) != IMOABC_OK) {
         fprintf(stderr, "bench-core: %s seed %d failed\n", m->path, seed);
         return 0;
     }
     t1 = now_ms();
     s->ms[s->n_ms++] = t1 - t0;
     if (pass == 0) {
-        imoabc_planner_result(&pl, &r);
+        imoabc_abc_result(&pl, &r);
         s->hv[s->n] = r.hypervolume;
         s->kl[s->n] = r.paths[r.knee].obj.length;
         s->ks[s->n] = r.paths[r.knee].obj.safety;
@@ -249,13 +251,6 @@ static void map_row(FILE *out, const char *path, const series_t *s)
     printf("%s: median %.1f ms, Hv %.4f\n", path, med, hm);
 }
 
-static int parse_count(const char *arg, int max)
-{
-    char *e = NULL;
-    long v = strtol(arg, &e, 10);
-    return e == arg || *e != '\0' || v < 1 || v > max ? -1 : (int)v;
-}
-
 /* An indoor map of side n cells at 0.05 units a cell: walls every 100
  * cells, two cells thick, with a door in each wall span, and a block of
  * furniture in every room. */
@@ -329,23 +324,36 @@ int main(int argc, char **argv)
     FILE *out;
     static const double res[4] = {10.0, 5.0, 2.0, 1.0};
 
-    for (i = 1; i < argc; ++i) {
-        if (strcmp(argv[i], "--out") == 0 && i + 1 < argc) {
-            out_path = argv[++i];
-        } else if (strcmp(argv[i], "--runs") == 0 && i + 1 < argc) {
-            runs = parse_count(argv[++i], MAX_RUNS);
-        } else if (strcmp(argv[i], "--passes") == 0 && i + 1 < argc) {
-            passes = parse_count(argv[++i], MAX_PASSES);
-        } else if (strcmp(argv[i], "--work") == 0 && i + 1 < argc) {
-            work = argv[++i];
-        } else if (nmaps < MAX_MAPS) {
-            paths[nmaps++] = argv[i];
+    {
+        imoabc_cli_opt_t opts[] = {
+            {IMOABC_CLI_GROUP("options:")},
+            {IMOABC_CLI_FILE("--out", &out_path, "the Markdown section to write; required")},
+            {IMOABC_CLI_INT("--runs", "N", NULL, 1, MAX_RUNS, &runs, "seeds per map")},
+            {IMOABC_CLI_INT("--passes", "P", NULL, 1, MAX_PASSES, &passes,
+                            "sweeps over the maps")},
+            {IMOABC_CLI_STRING("--work", "DIR", &work, "directory for the scratch files"),
+             .ilo = 1},
+        };
+        const imoabc_cli_t cli = {
+            .prog = "bench-core",
+            .synopsis = "--out FILE [options] MAP...",
+            .about = "Times the core planner on the maps (docs/bench/core.md).\n",
+            IMOABC_CLI_TABLE(opts),
+            .usage_status = 2,
+            .args_metavar = "MAP",
+            .args = paths,
+            .n_args = &nmaps,
+            .max_args = MAX_MAPS,
+        };
+        int code = imoabc_cli_run(&cli, argc, argv);
+        if (code < 0 && (out_path == NULL || nmaps == 0)) {
+            fprintf(stderr, "bench-core: give --out FILE and at least one MAP (see --help)\n");
+            code = 2;
         }
-    }
-    if (out_path == NULL || nmaps == 0 || runs < 1 || passes < 1 || series == NULL) {
-        fprintf(stderr, "usage: bench-core --out FILE [--runs N] [--passes P] [--work DIR] MAP...\n");
-        free(series);
-        return 2;
+        if (code >= 0 || series == NULL) {
+            free(series);
+            return code >= 0 ? code : 2;
+        }
     }
     out = fopen(out_path, "w");
     if (out == NULL) {

@@ -87,13 +87,13 @@ static int smooth_set(const imoabc_grid_t *g, const imoabc_result_t *res, double
 
 static int bench_map(const char *file, int runs, int repeat, FILE *out)
 {
-    static imoabc_t pl;
+    static imoabc_abc_t pl;
     static double plan_ms[MAX_RUNS], set_ms[RADII][MAX_RUNS], ratio[RADII][MAX_RUNS];
     static double rep[MAX_REPEAT];
     imoabc_map_info_t info;
     imoabc_map_error_t err;
     imoabc_grid_t grid;
-    imoabc_config_t cfg;
+    imoabc_abc_config_t cfg;
     long samples[RADII] = {0}, blends[RADII] = {0}, kept[RADII] = {0}, members = 0;
     unsigned char *gbuf;
     void *pbuf;
@@ -106,8 +106,8 @@ static int bench_map(const char *file, int runs, int repeat, FILE *out)
     }
     n = imoabc_grid_size(info.width, info.height);
     gbuf = malloc(n);
-    imoabc_config_default(&cfg);
-    pbuf = malloc(imoabc_planner_size(&cfg));
+    imoabc_abc_config_default(&cfg);
+    pbuf = malloc(imoabc_abc_size(&cfg));
     if (gbuf == NULL || pbuf == NULL ||
         imoabc_grid_init(&grid, info.width, info.height, info.resolution, info.origin_x,
                          info.origin_y, gbuf, n) != IMOABC_OK ||
@@ -125,14 +125,14 @@ static int bench_map(const char *file, int runs, int repeat, FILE *out)
         cfg.has_nadir = info.has_nadir;
         cfg.nadir = info.nadir;
         t0 = now_ms();
-        if (imoabc_planner_init(&pl, &cfg, &grid, info.start, info.goal, pbuf,
-                                imoabc_planner_size(&cfg)) != IMOABC_OK ||
-            imoabc_planner_run(&pl) != IMOABC_OK) {
+        if (imoabc_abc_init(&pl, &cfg, &grid, info.start, info.goal, pbuf,
+                                imoabc_abc_size(&cfg)) != IMOABC_OK ||
+            imoabc_abc_run(&pl) != IMOABC_OK) {
             fprintf(stderr, "bench-smooth: %s: planning failed\n", file);
             return 0;
         }
         plan_ms[s] = now_ms() - t0;
-        if (imoabc_planner_result(&pl, &res) != IMOABC_OK) {
+        if (imoabc_abc_result(&pl, &res) != IMOABC_OK) {
             return 0;
         }
         members += res.count;

@@ -38,6 +38,9 @@
 extern "C" {
 #endif
 
+/* pi, the one definition every module and program uses. */
+#define IMOABC_PI 3.14159265358979323846
+
 /* Accepted cell sizes and origins, map units: wide enough for any map a
  * robot uses (micrometres to kilometres per cell), narrow enough that no
  * length, area or squared distance can overflow. */
@@ -101,6 +104,7 @@ typedef struct {
 
     /* Internals. */
     float *scratch;      /* distance-transform work space */
+    double *lines;       /* the distance transform's per-line work arrays */
     uint16_t *near;      /* IMOABC_NEAR_* bits: which of the cell and its 8
                             neighbours are blocked; traversal needs the exact
                             touch test only where this is not 0 */

@@ -12,7 +12,7 @@
  * feasible; each is offered to the archive, which is what the result
  * returns. docs/baselines.md lists every choice and the tuning.
  *
- * Use (the same shape as planner.h):
+ * Use (the same shape as abc.h):
  *   imoabc_nsga2_config_t cfg; imoabc_nsga2_config_default(&cfg);
  *   size_t n = imoabc_nsga2_size(&cfg);  -- bytes, 0 when cfg is invalid
  *   imoabc_nsga2_init(&ga, &cfg, &grid, start, goal, buf, n);
@@ -36,7 +36,9 @@
 #include "imoabc/archive.h"
 #include "imoabc/grid.h"
 #include "imoabc/path.h"
-#include "imoabc/planner.h"
+#include "imoabc/front.h"
+#include "imoabc/progress.h"
+#include "imoabc/rrt.h"
 #include "imoabc/rng.h"
 #include "imoabc/status.h"
 
@@ -68,7 +70,7 @@ typedef struct {
     double rrt_goal_bias;     /* probability of sampling the goal [0.05] */
     int32_t rrt_max_nodes;    /* tree bound, <= IMOABC_MAX_RRT_NODES [4000] */
 
-    /* ---- normalisation (Hv record), as imoabc_config_t ---- */
+    /* ---- normalisation (Hv record), as imoabc_abc_config_t ---- */
     int32_t has_nadir;        /* 1 when nadir holds a frozen nadir point [0] */
     imoabc_objectives_t nadir; /* without one: 1.1 x the worst of the first population */
 } imoabc_nsga2_config_t;
@@ -79,7 +81,7 @@ typedef struct {
     const imoabc_grid_t *grid;
     imoabc_point_t start, goal;
     imoabc_rng_t rng;
-    imoabc_progress_t progress;
+    imoabc_steps_t progress;
     int32_t filled;           /* initial individuals so far */
     double rrt_step;
 
@@ -116,7 +118,8 @@ imoabc_status_t imoabc_nsga2_init(imoabc_nsga2_t *ga, const imoabc_nsga2_config_
 
 /* One unit of work. OK while more remains, DONE after the last generation,
  * NO_PATH when not one initial path could be built; errors are sticky.
- * INVAL for NULL or an uninitialised state. */
+ * INVAL for NULL, STATE without a successful init (a zeroed state or a
+ * failed init). */
 imoabc_status_t imoabc_nsga2_step(imoabc_nsga2_t *ga);
 
 /* Step until done; OK when the last generation completed. */
@@ -125,9 +128,13 @@ imoabc_status_t imoabc_nsga2_run(imoabc_nsga2_t *ga);
 /* Current phase (IMOABC_PHASE_INIT for NULL). */
 imoabc_phase_t imoabc_nsga2_phase(const imoabc_nsga2_t *ga);
 
+/* Progress read-out (imoabc/progress.h), as imoabc_abc_progress.
+ * Errors: INVAL (NULL), STATE (no successful init). */
+imoabc_status_t imoabc_nsga2_progress(const imoabc_nsga2_t *ga, imoabc_progress_t *p);
+
 /* The archive so far, in the same form as IMO-ABC's result (paths sorted by
  * length, knee, Hv, iterations, evaluations, Hv history); valid until the
- * next step or init. Errors: INVAL. */
+ * next step or init. Errors: INVAL (NULL), STATE (no successful init). */
 imoabc_status_t imoabc_nsga2_result(imoabc_nsga2_t *ga, imoabc_result_t *res);
 
 #ifdef __cplusplus

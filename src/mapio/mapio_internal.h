@@ -1,6 +1,7 @@
 /*
  * mapio_internal.h - what the map readers share: a bounded line reader,
- * tokens, strict number parsing and error reporting. Not installed.
+ * tokens, strict number parsing and error reporting, and opening only
+ * regular files (file.h). Not installed.
  */
 #ifndef IMOABC_MAPIO_INTERNAL_H
 #define IMOABC_MAPIO_INTERNAL_H
@@ -9,6 +10,7 @@
 #include <stdio.h>
 
 #include "imoabc/mapio.h"
+#include "mapio/file.h"
 
 /* Longest line any text map may have, newline excluded. A longer line is a
  * PARSE error, never cut. */
@@ -105,5 +107,15 @@ imoabc_status_t imoabc_mapio_movingai_probe(const char *path, imoabc_map_info_t 
                                             imoabc_map_error_t *err);
 imoabc_status_t imoabc_mapio_movingai_load(const char *path, const imoabc_map_info_t *info,
                                            imoabc_grid_t *grid, imoabc_map_error_t *err);
+
+/* Why the polygon v[0..n) is not a simple convex polygon, or NULL; vertex
+ * receives the 1-based vertex at fault (0 when global), kept the vertices
+ * left after those on straight edges (native_poly.c). */
+const char *imoabc_mapio_polygon_problem(const imoabc_point_t *v, int32_t n, int32_t *vertex,
+                                         imoabc_point_t *kept, int32_t *n_kept);
+
+/* Area of the convex polygon v[0..n) clipped to [x0, x1] x [y0, y1]. */
+double imoabc_mapio_clipped_area(const imoabc_point_t *v, int32_t n, double x0, double y0,
+                                 double x1, double y1);
 
 #endif /* IMOABC_MAPIO_INTERNAL_H */

@@ -1,0 +1,196 @@
+/*
+ * apps/bench/run_planner.c - the one place imoabc-bench runs a planner: any
+ * algorithm of a job (IMO-ABC and its ablations, NSGA-II, MO-PSO) through
+ * the planner driver (imoabc/run.h), and BOA*'s exact front.
+ */
+#include <math.h>
+#include <stdlib.h>
+
+#include "bench.h"
+#include "../cli.h"
+#include "imoabc/boa.h"
+#include "imoabc/run.h"
+#include "imoabc/search.h"
+
+/* The search configuration of job j on map m: its algorithm (IMO-ABC and
+ * its ablations share one), its population, budget and seed, the map's
+ * nadir. */
+static void configure(const map_t *m, const job_t *j, imoabc_search_config_t *c)
+{
+    switch (j->algo) {
+    case ALG_NSGA2:
+        (void)imoabc_search_config_default(c, IMOABC_ALGO_NSGA2);
+        c->u.nsga2.seed = j->seed;
+        c->u.nsga2.max_iterations = j->iterations;
+        c->u.nsga2.has_nadir = 1;
+        c->u.nsga2.nadir = m->nadir;
+        break;
+    case ALG_MOPSO:
+        (void)imoabc_search_config_default(c, IMOABC_ALGO_MOPSO);
+        c->u.mopso.seed = j->seed;
+        c->u.mopso.max_iterations = j->iterations;
+        c->u.mopso.has_nadir = 1;
+        c->u.mopso.nadir = m->nadir;
+        break;
+    default:
+        (void)imoabc_search_config_default(c, IMOABC_ALGO_ABC);
+        c->u.abc.population = j->population;
+        c->u.abc.limit = j->limit;
+        c->u.abc.k_min = j->k_min;
+        c->u.abc.k_max = j->k_max;
+        c->u.abc.max_iterations = j->iterations;
+        c->u.abc.seed = j->seed;
+        c->u.abc.ablation = j->algo == ALG_NH   ? IMOABC_ABLATE_NH
+                            : j->algo == ALG_NV ? IMOABC_ABLATE_NV
+                            : j->algo == ALG_NG ? IMOABC_ABLATE_NG
+                                                : 0u;
+        c->u.abc.has_nadir = 1;
+        c->u.abc.nadir = m->nadir;
+        break;
+    }
+}
+
+/* Fill rec from a finished planner's result. */
+static imoabc_status_t record_result(const map_t *m, const imoabc_result_t *res, record_t *rec)
+{
+    int32_t i;
+    imoabc_status_t st;
+
+    if (res->count > IMOABC_MAX_ARCHIVE) {
+        return IMOABC_ERR_CAPACITY;
+    }
+    rec->count = res->count;
+    for (i = 0; i < res->count; ++i) {
+        rec->front[i] = res->paths[i].obj;
+    }
+    rec->iterations = res->iterations;
+    rec->evaluations = res->evaluations;
+    rec->knee.length = NAN;
+    rec->knee.safety = NAN;
+    if (res->count > 0) {
+        int32_t k;
+        /* Recomputed from the front, against the map's nadir, so every
+         * algorithm's knee is chosen by the same rule. */
+        st = imoabc_knee(rec->front, rec->count, m->ideal, m->nadir, &k);
+        if (st != IMOABC_OK) {
+            return st;
+        }
+        rec->knee = rec->front[k];
+    }
+    st = bench_front_hv(rec->front, rec->count, m->ideal, m->nadir, &rec->hv);
+    if (st != IMOABC_OK) {
+        return st;
+    }
+    rec->hist_count = 0;
+    if (res->hv_history != NULL) {
+        int32_t n = res->iterations + 1;
+        rec->hist_count = n < MAX_HIST ? n : MAX_HIST;
+        for (i = 0; i < rec->hist_count; ++i) {
+            rec->hist[i] = res->hv_history[i];
+        }
+    }
+    return IMOABC_OK;
+}
+
+/* Grow *buf to at least n bytes. */
+static int ensure(void **buf, size_t *len, size_t n)
+{
+    void *p;
+
+    if (n <= *len) {
+        return 0;
+    }
+    p = realloc(*buf, n);
+    if (p == NULL) {
+        return -1;
+    }
+    *buf = p;
+    *len = n;
+    return 0;
+}
+
+/* Every algorithm is driven alike, by the driver (imoabc/run.h): until
+ * the algorithm is done, or with an evaluation budget until the first step
+ * that reaches it; the caller sets the iteration cap to where the budget
+ * is expected to run out, since schedules (MO-PSO's inertia and mutation)
+ * are paced by the cap. */
+imoabc_status_t bench_run_planner(const map_t *m, const job_t *j, record_t *rec, void **work,
+                                  size_t *work_len)
+{
+    static imoabc_search_t s; /* large: one per worker process */
+    imoabc_search_config_t c;
+    imoabc_run_budget_t budget;
+    imoabc_run_report_t rep;
+    imoabc_result_t res;
+    imoabc_status_t st;
+    size_t n;
+    double t0;
+
+    if (j->algo < 0 || j->algo >= ALG_COUNT) {
+        return IMOABC_ERR_INVAL;
+    }
+    configure(m, j, &c);
+    n = imoabc_search_size(&c, m->grid.width, m->grid.height);
+    if (n == 0) {
+        return IMOABC_ERR_INVAL;
+    }
+    if (ensure(work, work_len, n) != 0) {
+        return IMOABC_ERR_NOMEM;
+    }
+    imoabc_run_budget_default(&budget);
+    budget.max_evaluations = j->eval_budget > 0 ? j->eval_budget : 0;
+    t0 = imoabc_cli_mono_s(); /* the time is of init and the steps */
+    st = imoabc_search_init(&s, &c, &m->grid, m->info.start, m->info.goal, *work, n);
+    if (st == IMOABC_OK) {
+        st = imoabc_run(&s, &budget, NULL, NULL, &rep);
+    }
+    rec->time_s = imoabc_cli_mono_s() - t0;
+    if (st != IMOABC_OK) {
+        return st;
+    }
+    st = imoabc_search_result(&s, &res);
+    if (st != IMOABC_OK) {
+        return st;
+    }
+    return record_result(m, &res, rec);
+}
+
+int32_t bench_boa_front(const map_t *m, imoabc_objectives_t *out, int32_t cap)
+{
+    imoabc_boa_config_t bc;
+    imoabc_boa_t *boa = malloc(sizeof *boa);
+    imoabc_boa_stats_t br;
+    imoabc_path_t *paths = NULL;
+    void *buf = NULL;
+    size_t n;
+    int32_t count = -1, i;
+    imoabc_status_t st;
+
+    imoabc_boa_config_default(&bc);
+    n = imoabc_boa_size(&bc, m->grid.width, m->grid.height);
+    buf = n ? malloc(n) : NULL;
+    if (boa == NULL || buf == NULL) {
+        goto out;
+    }
+    st = imoabc_boa_init(boa, &bc, &m->grid, m->info.start, m->info.goal, buf, n);
+    if (st == IMOABC_OK) {
+        st = imoabc_boa_run(boa);
+    }
+    if (st != IMOABC_ERR_DONE || imoabc_boa_stats(boa, &br) != IMOABC_OK) {
+        goto out;
+    }
+    paths = malloc(((size_t)br.solutions + 1) * sizeof *paths);
+    if (paths == NULL ||
+        imoabc_boa_front(boa, paths, br.solutions + 1, &count) != IMOABC_OK || count > cap) {
+        count = -1;
+        goto out;
+    }
+    for (i = 0; i < count; ++i) {
+        out[i] = paths[i].obj;
+    }
+out:
+    free(paths);
+    free(buf);
+    free(boa);
+    return count;
+}
