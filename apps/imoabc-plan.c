@@ -340,15 +340,18 @@ static int plan(const options_t *o, const world_t *w, unsigned char **plan_buf, 
     if (*plan_buf == NULL) {
         return fail(EXIT_CAPACITY, "no memory for %s on %s", imoabc_algo_name(sc.algo), o->map);
     }
-    imoabc_run_budget_default(&budget);
-    if (o->deadline_ms > 0.0) {
-        budget.clock = now_s;
-        budget.deadline_s = o->deadline_ms / 1e3;
-    }
     st = imoabc_search_init(&search, &sc, &w->grid, o->start, o->goal, *plan_buf, bytes);
     if (st == IMOABC_OK) {
+        /* The deadline counts from the start of planning (t0): the task
+         * check and init spend of it, the driver gets what is left. */
+        imoabc_run_budget_default(&budget);
+        if (o->deadline_ms > 0.0) {
+            double left_ms = o->deadline_ms - (now_ms() - t0);
+            budget.clock = now_s;
+            budget.deadline_s = left_ms > 0.0 ? left_ms / 1e3 : 0.0;
+        }
         st = imoabc_run(&search, &budget, NULL, NULL, &rep);
-        out->hit_deadline = rep.stop == IMOABC_RUN_DEADLINE;
+        out->hit_deadline = st == IMOABC_OK && rep.stop == IMOABC_RUN_DEADLINE;
     }
     if (st == IMOABC_OK) {
         st = imoabc_search_result(&search, &res);

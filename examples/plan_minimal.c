@@ -43,11 +43,15 @@ int main(void)
     mem = malloc(grid_bytes + search_bytes);              /* the caller owns all memory */
     if (grid_bytes == 0 || search_bytes == 0 || mem == NULL ||
         imoabc_grid_init(&grid, 30, 20, 10.0, 0.0, 0.0, mem, grid_bytes) != IMOABC_OK) {
+        free(mem);
         return 1;
     }
-    imoabc_grid_add_rect(&grid, 100.0, 40.0, 200.0, 170.0); /* one block, map units */
-    imoabc_inflation_default(&inf);                          /* layers 0.7, 0.4, 0.1 */
-    imoabc_grid_finalize(&grid, &inf);
+    imoabc_inflation_default(&inf); /* layers 0.7, 0.4, 0.1 */
+    if (imoabc_grid_add_rect(&grid, 100.0, 40.0, 200.0, 170.0) != IMOABC_OK || /* map units */
+        imoabc_grid_finalize(&grid, &inf) != IMOABC_OK) {
+        free(mem);
+        return 1;
+    }
 
     imoabc_run_budget_default(&budget); /* the algorithm's own end ... */
     budget.deadline_s = 0.5;            /* ... or half a second, whichever comes first */

@@ -1,7 +1,7 @@
 /*
  * apps/bench/run_planner.c - the one place imoabc-bench runs a planner: any
  * algorithm of a job (IMO-ABC and its ablations, NSGA-II, MO-PSO) through
- * the planner driver (imoabc/run.h), and BOA*'s exact front.
+ * the planner driver (imoabc/run.h), and BOA*'s exact front through it too.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -155,10 +155,14 @@ imoabc_status_t bench_run_planner(const map_t *m, const job_t *j, record_t *rec,
     return record_result(m, &res, rec);
 }
 
+/* BOA*'s exact front, through the driver like every run, then read whole
+ * with imoabc_boa_front (it may hold more paths than a result's archive). */
 int32_t bench_boa_front(const map_t *m, imoabc_objectives_t *out, int32_t cap)
 {
-    imoabc_boa_config_t bc;
-    imoabc_boa_t *boa = malloc(sizeof *boa);
+    imoabc_search_config_t c;
+    imoabc_search_t *s = malloc(sizeof *s);
+    imoabc_run_budget_t budget;
+    imoabc_run_report_t rep;
     imoabc_boa_stats_t br;
     imoabc_path_t *paths = NULL;
     void *buf = NULL;
@@ -166,22 +170,25 @@ int32_t bench_boa_front(const map_t *m, imoabc_objectives_t *out, int32_t cap)
     int32_t count = -1, i;
     imoabc_status_t st;
 
-    imoabc_boa_config_default(&bc);
-    n = imoabc_boa_size(&bc, m->grid.width, m->grid.height);
+    (void)imoabc_search_config_default(&c, IMOABC_ALGO_BOA);
+    n = imoabc_search_size(&c, m->grid.width, m->grid.height);
     buf = n ? malloc(n) : NULL;
-    if (boa == NULL || buf == NULL) {
+    if (s == NULL || buf == NULL) {
         goto out;
     }
-    st = imoabc_boa_init(boa, &bc, &m->grid, m->info.start, m->info.goal, buf, n);
+    imoabc_run_budget_default(&budget);
+    st = imoabc_search_init(s, &c, &m->grid, m->info.start, m->info.goal, buf, n);
     if (st == IMOABC_OK) {
-        st = imoabc_boa_run(boa);
+        st = imoabc_run(s, &budget, NULL, NULL, &rep);
     }
-    if (st != IMOABC_ERR_DONE || imoabc_boa_stats(boa, &br) != IMOABC_OK) {
+    if (st != IMOABC_OK || rep.stop != IMOABC_RUN_DONE ||
+        imoabc_boa_stats(&s->u.boa, &br) != IMOABC_OK) {
         goto out;
     }
     paths = malloc(((size_t)br.solutions + 1) * sizeof *paths);
     if (paths == NULL ||
-        imoabc_boa_front(boa, paths, br.solutions + 1, &count) != IMOABC_OK || count > cap) {
+        imoabc_boa_front(&s->u.boa, paths, br.solutions + 1, &count) != IMOABC_OK ||
+        count > cap) {
         count = -1;
         goto out;
     }
@@ -191,6 +198,6 @@ int32_t bench_boa_front(const map_t *m, imoabc_objectives_t *out, int32_t cap)
 out:
     free(paths);
     free(buf);
-    free(boa);
+    free(s);
     return count;
 }

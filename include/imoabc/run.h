@@ -23,16 +23,18 @@
  *   DEADLINE     another step as long as the last one would end at or past
  *                deadline_s seconds after imoabc_run began (never without a
  *                clock). The first step always runs.
- * So a run that stopped early still has a result: the archive of the steps
- * that ran.
+ * The callback runs after every step that did not fail, the last one
+ * included, before these tests. So a run that stopped early still has a
+ * result: the archive of the steps that ran.
  *
  * For BOA*, iterations stay 0 (max_iterations never applies) and
  * evaluations count expanded labels, its unit of work.
  *
  * Ownership: the driver keeps nothing; the search, budget and report belong
  * to the caller, user is passed through untouched. Errors: INVAL (NULL
- * search or budget, a negative limit or deadline), a step's error (then
- * rep.stop is ERROR), STATE for a search that was not initialised.
+ * search or budget, a negative limit, a negative, infinite or NaN
+ * deadline; then no step runs and rep is left as it was), a step's error
+ * (then rep.stop is ERROR), STATE for a search that was not initialised.
  */
 #ifndef IMOABC_RUN_H
 #define IMOABC_RUN_H
@@ -76,7 +78,10 @@ typedef struct {
     int64_t steps;              /* steps taken */
     double elapsed_s;           /* clock time from start to the end of the last step;
                                    0 without a clock */
-    double last_step_s;         /* clock time of the last step; 0 without a clock */
+    double last_step_s;         /* clock time from the end of the step before (after
+                                   its callback) to the end of the last step: one
+                                   step and one callback, what the next would cost;
+                                   0 without a clock */
     imoabc_progress_t progress; /* after the last step */
 } imoabc_run_report_t;
 

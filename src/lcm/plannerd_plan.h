@@ -3,9 +3,10 @@
  * force (a grid in the workspace), the planner on the rest of it, the
  * seeds of replans, and the Pareto sets it publishes.
  *
- * This module is the daemon's only caller of the planner (its _size,
- * _init, _seed, _step, _result and its progress read-out): a move onto
- * another planner interface touches this file alone.
+ * This module is the daemon's only user of the planner: the search
+ * interface (imoabc/search.h: _size, _init, _result), IMO-ABC's _seed for
+ * replans, and the driver (imoabc/run.h), which steps the search under
+ * the deadline and calls the drive and heartbeat hooks between steps.
  *
  * One plan, in the engine's order: imoabc_pd_plan_begin (configure,
  * initialise, seed a replan), imoabc_pd_plan_run (the planning loop),
@@ -120,10 +121,12 @@ int32_t imoabc_pd_plan_begin(imoabc_pd_plan_t *p, const imoabc_plan_request_t *r
 int64_t imoabc_pd_plan_deadline_us(const imoabc_pd_plan_t *p, const imoabc_plan_request_t *r,
                                    int replan, int64_t recv_us);
 
-/* The planning loop: step until the planner is done, fails, or another
- * step would end past deadline_us (0: none; *hit_deadline is then set),
- * calling h between steps. No heap, no receiving. Returns the last
- * planner status. */
+/* The planning loop, run by the driver: step until the planner is done,
+ * fails, or another step would end past deadline_us (0: no deadline);
+ * *hit_deadline is set when the deadline stopped it. h is called after
+ * every step that succeeded (also the last). No heap, no receiving.
+ * Returns the last planner status (OK when the deadline stopped it,
+ * IMOABC_ERR_DONE when the planner finished, else its error). */
 imoabc_status_t imoabc_pd_plan_run(imoabc_pd_plan_t *p, int64_t deadline_us,
                                    const imoabc_pd_plan_hooks_t *h, int *hit_deadline);
 
