@@ -50,7 +50,9 @@ PROGRAMS += $(GOAL)
 #   make test-integration     every bundled map, goal reached without collision
 .PHONY: lcm-demo test-integration
 LCM_DEMO_ARGS ?=
-lcm-demo: $(SIM) $(GOAL) $(PLANNERD)
+# It builds what the README's next steps use as well: imoabc-render for the
+# log and the types jar for lcm-spy.
+lcm-demo: $(SIM) $(GOAL) $(PLANNERD) $(RENDER_APP) $(LCM_JAR)
 	IMOABC_BIN=$(CURDIR)/$(BUILD)/bin apps/lcm-demo.sh $(LCM_DEMO_ARGS)
 
 # The simulator and the goal client as processes: command hygiene, the
