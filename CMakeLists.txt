@@ -50,12 +50,14 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 # Makefile's file names (libimoabc-render.a, libimoabc-lcm.a); the names with
 # '-' are the programs.
 
-# ---- core library: src/core and its rooms (libm only), the driver src/run and
-# ---- src/mapio (libc), mk/core.mk ----
+# ---- core library: src/core and its rooms (libm only), the driver src/run,
+# ---- src/mapio and src/util (libc), mk/core.mk ----
 file(GLOB_RECURSE IMOABC_CORE_SRC CONFIGURE_DEPENDS src/core/*.c)
 file(GLOB IMOABC_RUN_SRC CONFIGURE_DEPENDS src/run/*.c)
 file(GLOB IMOABC_MAPIO_SRC CONFIGURE_DEPENDS src/mapio/*.c)
-add_library(imoabc STATIC ${IMOABC_CORE_SRC} ${IMOABC_RUN_SRC} ${IMOABC_MAPIO_SRC})
+file(GLOB IMOABC_UTIL_SRC CONFIGURE_DEPENDS src/util/*.c)
+add_library(imoabc STATIC ${IMOABC_CORE_SRC} ${IMOABC_RUN_SRC} ${IMOABC_MAPIO_SRC}
+            ${IMOABC_UTIL_SRC})
 target_link_libraries(imoabc PUBLIC m)
 # A project that adds this tree with add_subdirectory gets the headers too.
 target_include_directories(imoabc PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")

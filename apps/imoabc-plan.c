@@ -258,9 +258,7 @@ static int load_world(options_t *o, world_t *w)
     if (st == IMOABC_OK) {
         st = imoabc_map_load(o->map, &w->info, &w->grid, &merr);
     } else {
-        snprintf(merr.reason, sizeof merr.reason, "%s", imoabc_status_str(st));
-        snprintf(merr.file, sizeof merr.file, "%s", o->map);
-        merr.line = 0;
+        (void)imoabc_error_fail(&merr, st, o->map, 0, "%s", imoabc_status_str(st));
     }
     if (st != IMOABC_OK) {
         imoabc_map_error_format(&merr, msg, (int32_t)sizeof msg);

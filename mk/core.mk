@@ -1,11 +1,13 @@
 # Core library (src/core and its rooms: libm only), the planner driver
-# (src/run: the caller's clock and callback, nothing else) and map I/O
-# (src/mapio: libc only). cortex-m4 builds src/core alone. rwildcard: every file below a folder that matches a pattern.
+# (src/run: the caller's clock and callback, nothing else), map I/O
+# (src/mapio: libc only) and the error detail every module outside the core
+# fills (src/util: imoabc/error.h, libc only). cortex-m4 builds src/core alone. rwildcard: every file below a folder that matches a pattern.
 rwildcard = $(foreach d,$(wildcard $(1:=/*)),$(call rwildcard,$d,$2) $(filter $(subst *,%,$2),$d))
 CORE_SRC  = $(sort $(call rwildcard,src/core,*.c))
 RUN_SRC   = $(wildcard src/run/*.c)
 MAPIO_SRC = $(wildcard src/mapio/*.c)
-LIB_OBJ   = $(patsubst %.c,$(BUILD)/%.o,$(CORE_SRC) $(RUN_SRC) $(MAPIO_SRC))
+UTIL_SRC  = $(wildcard src/util/*.c)
+LIB_OBJ   = $(patsubst %.c,$(BUILD)/%.o,$(CORE_SRC) $(RUN_SRC) $(MAPIO_SRC) $(UTIL_SRC))
 
 $(LIB): $(LIB_OBJ)
 	@mkdir -p $(dir $@)

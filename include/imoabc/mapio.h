@@ -15,7 +15,8 @@
  *   imoabc_map_load(path, &info, &grid, &err) -- fills the cells, finalizes
  *
  * Errors name the file, the line (0 when not line-based) and the reason in
- * err; the status says the kind: IO (cannot open/read), PARSE (malformed),
+ * err (imoabc_map_error_t, the same struct as imoabc_error_t of
+ * imoabc/error.h); the status says the kind: IO (cannot open/read), PARSE (malformed),
  * FORMAT (unknown format), CAPACITY (dimensions beyond the caps), INVAL.
  * err may be NULL when the caller does not want the details. Every format,
  * its checks and how raster maps are interpreted (nav2 thresholds, the
@@ -28,6 +29,7 @@
 
 #include <stdint.h>
 
+#include "imoabc/error.h"
 #include "imoabc/grid.h"
 #include "imoabc/path.h"
 #include "imoabc/status.h"
@@ -48,12 +50,11 @@ typedef enum {
     IMOABC_UNKNOWN_COST = 1     /* unknown is traversable at unknown_cost */
 } imoabc_unknown_policy_t;
 
-typedef struct {
-    char file[256];    /* the file the error is about (for a ROS image problem,
-                          the image); a longer path keeps its end after "..." */
-    int32_t line;      /* 1-based line, 0 when not applicable */
-    char reason[160];  /* what is wrong, in plain words (cut to fit) */
-} imoabc_map_error_t;
+/* A map error's detail: the file it is about (for a ROS image problem, the
+ * image), the 1-based line (0 when not applicable) and the reason. The name
+ * is kept so that existing code compiles; it is the library's one error
+ * shape, imoabc_error_t (imoabc/error.h), and new code may use either. */
+typedef imoabc_error_t imoabc_map_error_t;
 
 typedef struct {
     imoabc_map_format_t format;
@@ -120,7 +121,9 @@ imoabc_status_t imoabc_map_image_path(const char *path, char *out, int32_t out_l
  * file's own, and for anything else. A static string, never NULL. */
 const char *imoabc_map_unit_name(imoabc_map_format_t format);
 
-/* Format an error as "file:line: reason" (or "file: reason") into out. */
+/* Format an error as "file:line: reason" (or "file: reason") into out:
+ * imoabc_error_format (imoabc/error.h), kept for existing callers; out_len
+ * <= 0 writes nothing. */
 void imoabc_map_error_format(const imoabc_map_error_t *err, char *out, int32_t out_len);
 
 #ifdef __cplusplus

@@ -23,7 +23,7 @@ static imoabc_status_t detect_format(const char *path, imoabc_map_format_t *fmt,
         return IMOABC_OK;
     }
     if (!imoabc_mapio_has_suffix(path, ".map")) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_FORMAT, path, 0,
+        return imoabc_error_fail(err, IMOABC_ERR_FORMAT, path, 0,
                                  "unknown map format: the name must end in .map (native or "
                                  "MovingAI), .yaml or .yml (ROS map_server)");
     }
@@ -37,7 +37,7 @@ static imoabc_status_t detect_format(const char *path, imoabc_map_format_t *fmt,
         return (imoabc_status_t)rc;
     }
     if (rc == 0) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_FORMAT, path, 1,
+        return imoabc_error_fail(err, IMOABC_ERR_FORMAT, path, 1,
                                  "empty file: expected 'imoabc-map 1' or 'type octile'");
     }
     if (strncmp(r.buf, "type ", 5) == 0 || strncmp(r.buf, "type\t", 5) == 0) {
@@ -50,11 +50,11 @@ static imoabc_status_t detect_format(const char *path, imoabc_map_format_t *fmt,
             *fmt = IMOABC_MAP_NATIVE;
             return IMOABC_OK;
         }
-        return imoabc_mapio_fail(err, IMOABC_ERR_FORMAT, path, 1,
+        return imoabc_error_fail(err, IMOABC_ERR_FORMAT, path, 1,
                                  "unsupported native map version line; this library reads "
                                  "'imoabc-map 1'");
     }
-    return imoabc_mapio_fail(err, IMOABC_ERR_FORMAT, path, 1,
+    return imoabc_error_fail(err, IMOABC_ERR_FORMAT, path, 1,
                              "first line is neither 'imoabc-map 1' (native) nor "
                              "'type ...' (MovingAI)");
 }
@@ -76,10 +76,10 @@ imoabc_status_t imoabc_map_probe(const char *path, imoabc_map_info_t *info,
     imoabc_status_t st;
 
     if (path == NULL || info == NULL) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_INVAL, path, 0,
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, IMOABC_MAPIO_SHOWN(path), 0,
                                  "probe needs a path and an info struct");
     }
-    imoabc_mapio_err_reset(err, path);
+    imoabc_error_reset(err, path);
 
     /* Probe writes every field, options included (their defaults): it never
      * reads the caller's struct, which may be uninitialised. Options are
@@ -104,7 +104,7 @@ imoabc_status_t imoabc_map_probe(const char *path, imoabc_map_info_t *info,
     case IMOABC_MAP_MOVINGAI:
         return imoabc_mapio_movingai_probe(path, info, err);
     }
-    return imoabc_mapio_fail(err, IMOABC_ERR_FORMAT, path, 0, "unknown map format");
+    return imoabc_error_fail(err, IMOABC_ERR_FORMAT, path, 0, "unknown map format");
 }
 
 imoabc_status_t imoabc_map_load(const char *path, const imoabc_map_info_t *info,
@@ -114,18 +114,18 @@ imoabc_status_t imoabc_map_load(const char *path, const imoabc_map_info_t *info,
     imoabc_status_t st;
 
     if (path == NULL || info == NULL || grid == NULL) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_INVAL, path, 0,
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, IMOABC_MAPIO_SHOWN(path), 0,
                                  "load needs a path, the probed info and a grid");
     }
-    imoabc_mapio_err_reset(err, path);
+    imoabc_error_reset(err, path);
     if (grid->occupancy == NULL || grid->blocked == NULL || grid->width < 1 ||
         grid->height < 1) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_INVAL, path, 0,
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, path, 0,
                                  "grid is not initialised (call imoabc_grid_init first)");
     }
     imoabc_grid_clear(grid);
     if (!options_valid(info)) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_INVAL, path, 0,
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, path, 0,
                                  "unknown_policy must be BLOCKED or COST and unknown_cost "
                                  "a number in [0, 1]");
     }
@@ -134,7 +134,7 @@ imoabc_status_t imoabc_map_load(const char *path, const imoabc_map_info_t *info,
         return st;
     }
     if (fmt != info->format) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_INVAL, path, 0,
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, path, 0,
                                  "info was probed from a map of another format");
     }
     switch (fmt) {
@@ -148,13 +148,13 @@ imoabc_status_t imoabc_map_load(const char *path, const imoabc_map_info_t *info,
         st = imoabc_mapio_movingai_load(path, info, grid, err);
         break;
     default:
-        st = imoabc_mapio_fail(err, IMOABC_ERR_FORMAT, path, 0, "unknown map format");
+        st = imoabc_error_fail(err, IMOABC_ERR_FORMAT, path, 0, "unknown map format");
         break;
     }
     if (st == IMOABC_OK) {
         st = imoabc_grid_finalize(grid, &info->inflation);
         if (st != IMOABC_OK) {
-            (void)imoabc_mapio_fail(err, st, path, 0,
+            (void)imoabc_error_fail(err, st, path, 0,
                                     "the grid rejected the inflation layers (%s)",
                                     imoabc_status_str(st));
         }
@@ -172,10 +172,10 @@ imoabc_status_t imoabc_map_image_path(const char *path, char *out, int32_t out_l
     imoabc_status_t st;
 
     if (path == NULL || out == NULL || out_len < 1) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_INVAL, path, 0,
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, IMOABC_MAPIO_SHOWN(path), 0,
                                  "image path needs a path and room for the answer");
     }
-    imoabc_mapio_err_reset(err, path);
+    imoabc_error_reset(err, path);
     out[0] = '\0';
     st = detect_format(path, &fmt, err);
     if (st != IMOABC_OK || fmt != IMOABC_MAP_ROS) {
@@ -203,29 +203,7 @@ const char *imoabc_map_unit_name(imoabc_map_format_t format)
 
 void imoabc_map_error_format(const imoabc_map_error_t *err, char *out, int32_t out_len)
 {
-    if (out == NULL || out_len <= 0) {
-        return;
-    }
-    if (err == NULL) {
-        out[0] = '\0';
-        return;
-    }
-    if (err->line > 0) {
-        (void)snprintf(out, (size_t)out_len, "%s:%d: %s", err->file, (int)err->line,
-                       err->reason);
-    } else {
-        (void)snprintf(out, (size_t)out_len, "%s: %s", err->file, err->reason);
-    }
-    /* A reason may quote the file: control bytes (an escape sequence, a
-     * carriage return) would act on the user's terminal, so they show as
-     * '?'. Bytes of 0x80 and up stay: they are UTF-8 text. */
-    {
-        int32_t i;
-        for (i = 0; i < out_len && out[i] != '\0'; ++i) {
-            unsigned char c = (unsigned char)out[i];
-            if (c < 0x20u || c == 0x7Fu) {
-                out[i] = '?';
-            }
-        }
+    if (out_len > 0) {
+        imoabc_error_format(err, out, (size_t)out_len);
     }
 }

@@ -1,7 +1,7 @@
 /*
  * mapio_internal.h - what the map readers share: a bounded line reader,
- * tokens, strict number parsing and error reporting, and opening only
- * regular files (file.h). Not installed.
+ * tokens, strict number parsing, and opening only regular files (file.h).
+ * Errors are filled with imoabc_error_fail (imoabc/error.h). Not installed.
  */
 #ifndef IMOABC_MAPIO_INTERNAL_H
 #define IMOABC_MAPIO_INTERNAL_H
@@ -9,6 +9,7 @@
 #include <stdint.h>
 #include <stdio.h>
 
+#include "imoabc/error.h"
 #include "imoabc/mapio.h"
 #include "mapio/file.h"
 
@@ -26,6 +27,10 @@
 /* Longest file path the readers build (the ROS image next to its YAML). */
 #define IMOABC_MAPIO_PATH_MAX 4096
 
+/* The file name an error about path shows: "(null)" for a NULL path, as the
+ * readers have always said (imoabc_error_fail takes NULL as "no file"). */
+#define IMOABC_MAPIO_SHOWN(path) ((path) != NULL ? (path) : "(null)")
+
 typedef struct {
     FILE *fp;
     const char *path;
@@ -39,17 +44,6 @@ typedef struct {
     int32_t stored;                       /* tokens kept in tok[] */
     char *tok[IMOABC_MAPIO_MAX_TOKENS];   /* point into the reader's buffer */
 } imoabc_mapio_tokens_t;
-
-/* Record an error (err may be NULL) and return status. Never fails. */
-imoabc_status_t imoabc_mapio_fail(imoabc_map_error_t *err, imoabc_status_t status,
-                                  const char *path, int32_t line, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 5, 6)))
-#endif
-    ;
-
-/* Clear err to "no error" for path. */
-void imoabc_mapio_err_reset(imoabc_map_error_t *err, const char *path);
 
 /* Open path for binary reading into r. IO error when it cannot be opened. */
 imoabc_status_t imoabc_mapio_open(imoabc_mapio_reader_t *r, const char *path,

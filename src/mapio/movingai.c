@@ -30,15 +30,15 @@ static imoabc_status_t mai_body(imoabc_mapio_reader_t *r, const char *path,
     rc = imoabc_mapio_read_line(r, err);
     if (rc <= 0) {
         return rc < 0 ? (imoabc_status_t)rc
-                      : imoabc_mapio_fail(err, IMOABC_ERR_FORMAT, path, 1, "empty file");
+                      : imoabc_error_fail(err, IMOABC_ERR_FORMAT, path, 1, "empty file");
     }
     imoabc_mapio_tokenize(r->buf, &t);
     if (t.count != 2 || strcmp(t.tok[0], "type") != 0) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, r->line,
+        return imoabc_error_fail(err, IMOABC_ERR_PARSE, path, r->line,
                                  "first line must be 'type octile'");
     }
     if (strcmp(t.tok[1], "octile") != 0) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, r->line,
+        return imoabc_error_fail(err, IMOABC_ERR_PARSE, path, r->line,
                                  "map type '%.40s' is not supported (only octile)", t.tok[1]);
     }
     for (i = 0; i < 8; i++) {
@@ -46,7 +46,7 @@ static imoabc_status_t mai_body(imoabc_mapio_reader_t *r, const char *path,
         rc = imoabc_mapio_read_line(r, err);
         if (rc <= 0) {
             return rc < 0 ? (imoabc_status_t)rc
-                          : imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, r->line,
+                          : imoabc_error_fail(err, IMOABC_ERR_PARSE, path, r->line,
                                               "file ends inside the header (no 'map' line)");
         }
         imoabc_mapio_tokenize(r->buf, &t);
@@ -56,18 +56,18 @@ static imoabc_status_t mai_body(imoabc_mapio_reader_t *r, const char *path,
         if (t.count == 2 && (strcmp(t.tok[0], "height") == 0 || strcmp(t.tok[0], "width") == 0)) {
             int is_h = t.tok[0][0] == 'h';
             if ((is_h ? height_line : width_line) != 0) {
-                return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, r->line,
+                return imoabc_error_fail(err, IMOABC_ERR_PARSE, path, r->line,
                                          "duplicate '%s' line", t.tok[0]);
             }
             if (imoabc_mapio_parse_uint(t.tok[1], 1000000000L, &v) != 0 || v < 1) {
                 if (t.tok[1][strspn(t.tok[1], "0123456789")] == '\0' && t.tok[1][0] != '\0' &&
                     strspn(t.tok[1], "0") < strlen(t.tok[1])) {
                     /* A positive integer, only too large for any grid. */
-                    return imoabc_mapio_fail(err, IMOABC_ERR_CAPACITY, path, r->line,
+                    return imoabc_error_fail(err, IMOABC_ERR_CAPACITY, path, r->line,
                                              "%s %.40s is beyond this build's %d a side",
                                              t.tok[0], t.tok[1], IMOABC_MAX_GRID_DIM);
                 }
-                return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, r->line,
+                return imoabc_error_fail(err, IMOABC_ERR_PARSE, path, r->line,
                                          "%s must be a positive integer, not '%.40s'", t.tok[0],
                                          t.tok[1]);
             }
@@ -80,14 +80,14 @@ static imoabc_status_t mai_body(imoabc_mapio_reader_t *r, const char *path,
             }
             continue;
         }
-        return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, r->line,
+        return imoabc_error_fail(err, IMOABC_ERR_PARSE, path, r->line,
                                  "expected 'height H', 'width W' or 'map'");
     }
     if (i == 8) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, r->line, "header too long");
+        return imoabc_error_fail(err, IMOABC_ERR_PARSE, path, r->line, "header too long");
     }
     if (height_line == 0 || width_line == 0) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, r->line,
+        return imoabc_error_fail(err, IMOABC_ERR_PARSE, path, r->line,
                                  "'map' before the %s line", height_line == 0 ? "height" : "width");
     }
     st = imoabc_mapio_check_dims(width, height, path,
@@ -117,12 +117,12 @@ static imoabc_status_t mai_body(imoabc_mapio_reader_t *r, const char *path,
             return (imoabc_status_t)rc;
         }
         if (rc == 0) {
-            return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, r->line,
+            return imoabc_error_fail(err, IMOABC_ERR_PARSE, path, r->line,
                                      "map ends after %d of %lld rows", (int)row,
                                      (long long)height);
         }
         if (r->len != width) {
-            return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, r->line,
+            return imoabc_error_fail(err, IMOABC_ERR_PARSE, path, r->line,
                                      "row %d has %d characters, expected width %lld", (int)row,
                                      (int)r->len, (long long)width);
         }
@@ -133,7 +133,7 @@ static imoabc_status_t mai_body(imoabc_mapio_reader_t *r, const char *path,
             if (!free_char(r->buf[col])) {
                 st = imoabc_grid_set_cell(grid, col, cy, 1.0f, 1);
                 if (st != IMOABC_OK) {
-                    (void)imoabc_mapio_fail(err, st, path, r->line,
+                    (void)imoabc_error_fail(err, st, path, r->line,
                                             "the grid rejected cell (%d, %d)", (int)col,
                                             (int)cy);
                     return st;
@@ -152,7 +152,7 @@ static imoabc_status_t mai_body(imoabc_mapio_reader_t *r, const char *path,
         }
         imoabc_mapio_tokenize(r->buf, &t);
         if (t.count != 0) {
-            return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, r->line,
+            return imoabc_error_fail(err, IMOABC_ERR_PARSE, path, r->line,
                                      "text after the last of %lld rows", (long long)height);
         }
     }
@@ -241,22 +241,22 @@ static imoabc_status_t scen_entry(char *const *f, int32_t line, const char *path
     for (k = 0; k < 7; k++) {
         const char *s = f[k == 0 ? 0 : k + 1];
         if (imoabc_mapio_parse_uint(s, 1000000000L, &v[k]) != 0) {
-            return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, line,
+            return imoabc_error_fail(err, IMOABC_ERR_PARSE, path, line,
                                      "field %d ('%.40s') must be a non-negative integer",
                                      (int)(k == 0 ? 1 : k + 2), s);
         }
     }
     if (imoabc_mapio_parse_double(f[8], &opt, why, sizeof why) != 0) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, line, "optimal length: %s", why);
+        return imoabc_error_fail(err, IMOABC_ERR_PARSE, path, line, "optimal length: %s", why);
     }
     /* v: bucket, width, height, startx, starty, goalx, goaly */
     if (v[3] >= v[1] || v[5] >= v[1] || v[4] >= v[2] || v[6] >= v[2]) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, line,
+        return imoabc_error_fail(err, IMOABC_ERR_PARSE, path, line,
                                  "start or goal lies outside the scenario's %lld x %lld map",
                                  (long long)v[1], (long long)v[2]);
     }
     if (v[1] != map_width || v[2] != map_height) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_INVAL, path, line,
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, path, line,
                                  "scenario is for a map of %lld x %lld cells, not %d x %d",
                                  (long long)v[1], (long long)v[2], (int)map_width,
                                  (int)map_height);
@@ -285,7 +285,7 @@ static imoabc_status_t scen_body(imoabc_mapio_reader_t *r, const char *path, int
     imoabc_mapio_tokenize(r->buf, &t);
     if (rc == 0 || t.count != 2 || strcmp(t.tok[0], "version") != 0 ||
         (strcmp(t.tok[1], "1") != 0 && strcmp(t.tok[1], "1.0") != 0)) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, 1,
+        return imoabc_error_fail(err, IMOABC_ERR_PARSE, path, 1,
                                  "first line must be 'version 1'");
     }
     for (i = 0; i <= IMOABC_MAPIO_MAX_LINES; i++) { /* the reader stops at the cap */
@@ -297,7 +297,7 @@ static imoabc_status_t scen_body(imoabc_mapio_reader_t *r, const char *path, int
             return (imoabc_status_t)rc;
         }
         if (rc == 0) {
-            return imoabc_mapio_fail(err, IMOABC_ERR_INVAL, path, 0,
+            return imoabc_error_fail(err, IMOABC_ERR_INVAL, path, 0,
                                      "no scenario %d: the file has %d (counted from 0)",
                                      (int)index, (int)(seen + 1));
         }
@@ -316,7 +316,7 @@ static imoabc_status_t scen_body(imoabc_mapio_reader_t *r, const char *path, int
         }
         n = scen_fields(r->buf, f);
         if (n != 9) {
-            return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, r->line,
+            return imoabc_error_fail(err, IMOABC_ERR_PARSE, path, r->line,
                                      "scenario line has %d fields, expected 9 (bucket map "
                                      "width height startx starty goalx goaly optimal)",
                                      (int)n);
@@ -324,7 +324,7 @@ static imoabc_status_t scen_body(imoabc_mapio_reader_t *r, const char *path, int
         return scen_entry(f, r->line, path, map_width, map_height, resolution, start, goal,
                           err);
     }
-    return imoabc_mapio_fail(err, IMOABC_ERR_CAPACITY, path, 0, "too many lines");
+    return imoabc_error_fail(err, IMOABC_ERR_CAPACITY, path, 0, "too many lines");
 }
 
 imoabc_status_t imoabc_scen_read(const char *path, int32_t index, int32_t map_width,
@@ -335,13 +335,13 @@ imoabc_status_t imoabc_scen_read(const char *path, int32_t index, int32_t map_wi
     imoabc_status_t st;
 
     if (path == NULL || start == NULL || goal == NULL) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_INVAL, path, 0,
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, IMOABC_MAPIO_SHOWN(path), 0,
                                  "scen_read needs a path, start and goal");
     }
-    imoabc_mapio_err_reset(err, path);
+    imoabc_error_reset(err, path);
     if (index < 0 || map_width < 1 || map_height < 1 || !(resolution > 0.0) ||
         !isfinite(resolution)) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_INVAL, path, 0,
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, path, 0,
                                  "index must be >= 0, the map's size >= 1 x 1 and resolution a "
                                  "positive number");
     }

@@ -53,7 +53,7 @@ typedef struct {
 
 static imoabc_status_t bad(const native_ctx_t *c, const char *what)
 {
-    return imoabc_mapio_fail(c->err, IMOABC_ERR_PARSE, c->path, c->line, "%s", what);
+    return imoabc_error_fail(c->err, IMOABC_ERR_PARSE, c->path, c->line, "%s", what);
 }
 
 /* Parse tokens tok[0..n) as numbers into out, prefixing errors with kw. */
@@ -65,7 +65,7 @@ static imoabc_status_t numbers(const native_ctx_t *c, const char *kw, char *cons
 
     for (i = 0; i < n; i++) {
         if (imoabc_mapio_parse_double(tok[i], &out[i], why, sizeof why) != 0) {
-            return imoabc_mapio_fail(c->err, IMOABC_ERR_PARSE, c->path, c->line, "%s: %s",
+            return imoabc_error_fail(c->err, IMOABC_ERR_PARSE, c->path, c->line, "%s: %s",
                                      kw, why);
         }
     }
@@ -75,7 +75,7 @@ static imoabc_status_t numbers(const native_ctx_t *c, const char *kw, char *cons
 static imoabc_status_t arg_count(const native_ctx_t *c, const char *kw, int32_t got,
                                  const char *want)
 {
-    return imoabc_mapio_fail(c->err, IMOABC_ERR_PARSE, c->path, c->line,
+    return imoabc_error_fail(c->err, IMOABC_ERR_PARSE, c->path, c->line,
                              "'%s' takes %s, got %d argument%s", kw, want, (int)got,
                              got == 1 ? "" : "s");
 }
@@ -90,7 +90,7 @@ static imoabc_status_t header_line(const native_ctx_t *c, native_hdr_t *h, int32
     int32_t i;
 
     if (h->seen[k] != 0) {
-        return imoabc_mapio_fail(c->err, IMOABC_ERR_PARSE, c->path, c->line,
+        return imoabc_error_fail(c->err, IMOABC_ERR_PARSE, c->path, c->line,
                                  "duplicate '%s' line (first given on line %d)", k_names[k],
                                  (int)h->seen[k]);
     }
@@ -105,7 +105,7 @@ static imoabc_status_t header_line(const native_ctx_t *c, native_hdr_t *h, int32
         for (i = 1; i < t->stored; i++) {
             size_t n = strlen(t->tok[i]);
             if (used + n + (i > 1 ? 1u : 0u) > sizeof h->name - 1 || t->count > t->stored) {
-                return imoabc_mapio_fail(c->err, IMOABC_ERR_PARSE, c->path, c->line,
+                return imoabc_error_fail(c->err, IMOABC_ERR_PARSE, c->path, c->line,
                                          "name longer than %d characters",
                                          (int)(sizeof h->name - 1));
             }
@@ -200,7 +200,7 @@ static imoabc_status_t header_line(const native_ctx_t *c, native_hdr_t *h, int32
             return IMOABC_OK;
         }
         if (nargs > IMOABC_MAX_INFLATION_LAYERS) {
-            return imoabc_mapio_fail(c->err, IMOABC_ERR_CAPACITY, c->path, c->line,
+            return imoabc_error_fail(c->err, IMOABC_ERR_CAPACITY, c->path, c->line,
                                      "inflation: %d layers, this build allows at most %d",
                                      (int)nargs, IMOABC_MAX_INFLATION_LAYERS);
         }
@@ -208,11 +208,11 @@ static imoabc_status_t header_line(const native_ctx_t *c, native_hdr_t *h, int32
             char why[96];
             double x;
             if (imoabc_mapio_parse_double(t->tok[1 + i], &x, why, sizeof why) != 0) {
-                return imoabc_mapio_fail(c->err, IMOABC_ERR_PARSE, c->path, c->line,
+                return imoabc_error_fail(c->err, IMOABC_ERR_PARSE, c->path, c->line,
                                          "inflation: %s", why);
             }
             if (x < 0.0 || x > 1.0) {
-                return imoabc_mapio_fail(c->err, IMOABC_ERR_PARSE, c->path, c->line,
+                return imoabc_error_fail(c->err, IMOABC_ERR_PARSE, c->path, c->line,
                                          "inflation: layer %d value %g is outside [0, 1]",
                                          (int)(i + 1), x);
             }
@@ -250,7 +250,7 @@ static imoabc_status_t obstacle_line(const native_ctx_t *c, const native_hdr_t *
             double ix = fmin(fmax(v[0], v[2]), mx1) - fmax(fmin(v[0], v[2]), mx0);
             double iy = fmin(fmax(v[1], v[3]), my1) - fmax(fmin(v[1], v[3]), my0);
             if (!(ix > 0.0) || !(iy > 0.0)) {
-                return imoabc_mapio_fail(c->err, IMOABC_ERR_PARSE, c->path, c->line,
+                return imoabc_error_fail(c->err, IMOABC_ERR_PARSE, c->path, c->line,
                                          "rect lies entirely outside the map "
                                          "[%g, %g] x [%g, %g]",
                                          mx0, mx1, my0, my1);
@@ -258,7 +258,7 @@ static imoabc_status_t obstacle_line(const native_ctx_t *c, const native_hdr_t *
             if (grid != NULL) {
                 st = imoabc_grid_add_rect(grid, v[0], v[1], v[2], v[3]);
                 if (st != IMOABC_OK) {
-                    return imoabc_mapio_fail(c->err, IMOABC_ERR_PARSE, c->path, c->line,
+                    return imoabc_error_fail(c->err, IMOABC_ERR_PARSE, c->path, c->line,
                                              "the grid rejected the rect (%s)",
                                              imoabc_status_str(st));
                 }
@@ -276,16 +276,16 @@ static imoabc_status_t obstacle_line(const native_ctx_t *c, const native_hdr_t *
         int32_t n = nargs / 2, i, at = 0, n_kept = 0;
 
         if (nargs % 2 != 0) {
-            return imoabc_mapio_fail(c->err, IMOABC_ERR_PARSE, c->path, c->line,
+            return imoabc_error_fail(c->err, IMOABC_ERR_PARSE, c->path, c->line,
                                      "'poly' takes x y pairs, got an odd count (%d) of numbers",
                                      (int)nargs);
         }
         if (n < 3) {
-            return imoabc_mapio_fail(c->err, IMOABC_ERR_PARSE, c->path, c->line,
+            return imoabc_error_fail(c->err, IMOABC_ERR_PARSE, c->path, c->line,
                                      "'poly' needs at least 3 vertices, got %d", (int)n);
         }
         if (n > IMOABC_MAX_POLY_VERTICES) {
-            return imoabc_mapio_fail(c->err, IMOABC_ERR_CAPACITY, c->path, c->line,
+            return imoabc_error_fail(c->err, IMOABC_ERR_CAPACITY, c->path, c->line,
                                      "poly has %d vertices, this build allows at most %d",
                                      (int)n, IMOABC_MAX_POLY_VERTICES);
         }
@@ -300,14 +300,14 @@ static imoabc_status_t obstacle_line(const native_ctx_t *c, const native_hdr_t *
         why = imoabc_mapio_polygon_problem(v, n, &at, kept, &n_kept);
         if (why != NULL) {
             if (at > 0) {
-                return imoabc_mapio_fail(c->err, IMOABC_ERR_PARSE, c->path, c->line,
+                return imoabc_error_fail(c->err, IMOABC_ERR_PARSE, c->path, c->line,
                                          "%s (at vertex %d)", why, (int)at);
             }
             return bad(c, why);
         }
         if (pass == 2) {
             if (!(imoabc_mapio_clipped_area(v, n, mx0, my0, mx1, my1) > 0.0)) {
-                return imoabc_mapio_fail(c->err, IMOABC_ERR_PARSE, c->path, c->line,
+                return imoabc_error_fail(c->err, IMOABC_ERR_PARSE, c->path, c->line,
                                          "poly lies entirely outside the map "
                                          "[%g, %g] x [%g, %g]",
                                          mx0, mx1, my0, my1);
@@ -315,7 +315,7 @@ static imoabc_status_t obstacle_line(const native_ctx_t *c, const native_hdr_t *
             if (grid != NULL) {
                 st = imoabc_grid_add_polygon(grid, kept, n_kept);
                 if (st != IMOABC_OK) {
-                    return imoabc_mapio_fail(
+                    return imoabc_error_fail(
                         c->err, st == IMOABC_ERR_CAPACITY ? st : IMOABC_ERR_PARSE, c->path,
                         c->line, "the grid rejected the polygon (%s)", imoabc_status_str(st));
                 }
@@ -360,12 +360,12 @@ static imoabc_status_t run_pass(const char *path, native_hdr_t *h, int32_t pass,
     if (rc <= 0) {
         imoabc_mapio_close(&r);
         return rc < 0 ? (imoabc_status_t)rc
-                      : imoabc_mapio_fail(err, IMOABC_ERR_FORMAT, path, 1, "empty file");
+                      : imoabc_error_fail(err, IMOABC_ERR_FORMAT, path, 1, "empty file");
     }
     imoabc_mapio_tokenize(r.buf, &t);
     if (t.count != 2 || strcmp(t.tok[0], "imoabc-map") != 0 || strcmp(t.tok[1], "1") != 0) {
         imoabc_mapio_close(&r);
-        return imoabc_mapio_fail(err, IMOABC_ERR_FORMAT, path, 1,
+        return imoabc_error_fail(err, IMOABC_ERR_FORMAT, path, 1,
                                  "first line must be 'imoabc-map 1'");
     }
     st = IMOABC_OK;
@@ -386,7 +386,7 @@ static imoabc_status_t run_pass(const char *path, native_hdr_t *h, int32_t pass,
         } else if ((k = header_keyword(t.tok[0])) >= 0) {
             st = pass == 1 ? header_line(&c, h, k, &t) : IMOABC_OK;
         } else {
-            st = imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, c.line,
+            st = imoabc_error_fail(err, IMOABC_ERR_PARSE, path, c.line,
                                    "unknown keyword '%.40s'", t.tok[0]);
         }
         if (st != IMOABC_OK) {
@@ -411,11 +411,11 @@ static imoabc_status_t finish_header(const char *path, native_hdr_t *h,
     imoabc_status_t st;
 
     if (h->seen[K_SIZE] == 0) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, 0,
+        return imoabc_error_fail(err, IMOABC_ERR_PARSE, path, 0,
                                  "missing 'size W H' line (map units)");
     }
     if (h->seen[K_RESOLUTION] == 0) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, 0,
+        return imoabc_error_fail(err, IMOABC_ERR_PARSE, path, 0,
                                  "missing 'resolution R' line (map units per cell)");
     }
     qw = h->size_w / h->res;
@@ -423,7 +423,7 @@ static imoabc_status_t finish_header(const char *path, native_hdr_t *h,
     /* Compare in double before any conversion: huge sizes must not wrap. */
     if (qw > (double)IMOABC_MAX_GRID_DIM + 0.5 || qh > (double)IMOABC_MAX_GRID_DIM + 0.5 ||
         qw * qh > (double)IMOABC_MAX_CELLS + 0.5) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_CAPACITY, path, h->seen[K_SIZE],
+        return imoabc_error_fail(err, IMOABC_ERR_CAPACITY, path, h->seen[K_SIZE],
                                  "map is %.6g x %.6g cells; this build allows %d a side and "
                                  "%ld in all",
                                  qw, qh, IMOABC_MAX_GRID_DIM, (long)IMOABC_MAX_CELLS);
@@ -432,13 +432,13 @@ static imoabc_status_t finish_header(const char *path, native_hdr_t *h,
     nh = floor(qh + 0.5);
     if (fabs(qw - nw) > NATIVE_CELL_TOL * fmax(1.0, nw) ||
         fabs(qh - nh) > NATIVE_CELL_TOL * fmax(1.0, nh)) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, h->seen[K_SIZE],
+        return imoabc_error_fail(err, IMOABC_ERR_PARSE, path, h->seen[K_SIZE],
                                  "size %g x %g is not a whole number of %g-unit cells "
                                  "(%.6g x %.6g)",
                                  h->size_w, h->size_h, h->res, qw, qh);
     }
     if (nw < 1.0 || nh < 1.0) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, h->seen[K_SIZE],
+        return imoabc_error_fail(err, IMOABC_ERR_PARSE, path, h->seen[K_SIZE],
                                  "size %g x %g is smaller than one %g-unit cell", h->size_w,
                                  h->size_h, h->res);
     }
@@ -450,23 +450,23 @@ static imoabc_status_t finish_header(const char *path, native_hdr_t *h,
     }
     /* What imoabc_grid_init accepts: a map that probes cleanly must load. */
     if (h->res < IMOABC_MIN_RESOLUTION || h->res > IMOABC_MAX_RESOLUTION) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, h->seen[K_RESOLUTION],
+        return imoabc_error_fail(err, IMOABC_ERR_PARSE, path, h->seen[K_RESOLUTION],
                                  "resolution %g is outside [%g, %g] map units", h->res,
                                  IMOABC_MIN_RESOLUTION, IMOABC_MAX_RESOLUTION);
     }
     if (fabs(h->ox) > IMOABC_MAX_ORIGIN || fabs(h->oy) > IMOABC_MAX_ORIGIN) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, h->seen[K_ORIGIN],
+        return imoabc_error_fail(err, IMOABC_ERR_PARSE, path, h->seen[K_ORIGIN],
                                  "origin (%g, %g) is beyond %g map units", h->ox, h->oy,
                                  IMOABC_MAX_ORIGIN);
     }
     if (h->seen[K_START] != 0 && !point_in_map(h, h->start)) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, h->seen[K_START],
+        return imoabc_error_fail(err, IMOABC_ERR_PARSE, path, h->seen[K_START],
                                  "start (%g, %g) lies outside the map [%g, %g] x [%g, %g]",
                                  h->start.x, h->start.y, h->ox, h->ox + h->size_w, h->oy,
                                  h->oy + h->size_h);
     }
     if (h->seen[K_GOAL] != 0 && !point_in_map(h, h->goal)) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, h->seen[K_GOAL],
+        return imoabc_error_fail(err, IMOABC_ERR_PARSE, path, h->seen[K_GOAL],
                                  "goal (%g, %g) lies outside the map [%g, %g] x [%g, %g]",
                                  h->goal.x, h->goal.y, h->ox, h->ox + h->size_w, h->oy,
                                  h->oy + h->size_h);
@@ -474,7 +474,7 @@ static imoabc_status_t finish_header(const char *path, native_hdr_t *h,
     if (h->seen[K_NADIR] != 0 && h->seen[K_START] != 0 && h->seen[K_GOAL] != 0) {
         double ideal = hypot(h->goal.x - h->start.x, h->goal.y - h->start.y);
         if (!imoabc_nadir_usable(h->nadir, ideal)) {
-            return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, h->seen[K_NADIR],
+            return imoabc_error_fail(err, IMOABC_ERR_PARSE, path, h->seen[K_NADIR],
                                      "nadir length %g is not above the ideal length |ST| = %g",
                                      h->nadir.length, ideal);
         }
@@ -483,7 +483,7 @@ static imoabc_status_t finish_header(const char *path, native_hdr_t *h,
         st = imoabc_inflation_from_radius(&h->inf, h->inf_radius, h->inf_decay, h->inf_peak,
                                           h->res);
         if (st != IMOABC_OK) {
-            return imoabc_mapio_fail(
+            return imoabc_error_fail(
                 err, st == IMOABC_ERR_CAPACITY ? st : IMOABC_ERR_PARSE, path,
                 h->seen[K_INFLATION],
                 st == IMOABC_ERR_CAPACITY
@@ -562,7 +562,7 @@ imoabc_status_t imoabc_mapio_native_load(const char *path, const imoabc_map_info
     /* Obstacles are in world units: the grid must sit where the file says. */
     if (!same(grid->resolution, h.res) || !same(grid->origin_x, h.ox) ||
         !same(grid->origin_y, h.oy)) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_INVAL, path, 0,
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, path, 0,
                                  "grid resolution/origin (%g; %g, %g) differ from the map's "
                                  "(%g; %g, %g)",
                                  grid->resolution, grid->origin_x, grid->origin_y, h.res, h.ox,

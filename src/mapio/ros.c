@@ -133,12 +133,12 @@ static imoabc_status_t pgm_open(pgm_t *g, const char *path, imoabc_map_error_t *
     m1 = getc(g->fp);
     if (m0 != 'P' || (m1 != '2' && m1 != '5')) {
         if (m0 == 'P' && m1 >= '1' && m1 <= '7') {
-            return imoabc_mapio_fail(err, IMOABC_ERR_FORMAT, path, 1,
+            return imoabc_error_fail(err, IMOABC_ERR_FORMAT, path, 1,
                                      "netpbm image P%c is not supported: the map image must be "
                                      "a grey PGM (P5 or P2)",
                                      m1);
         }
-        return imoabc_mapio_fail(err, IMOABC_ERR_FORMAT, path, 1,
+        return imoabc_error_fail(err, IMOABC_ERR_FORMAT, path, 1,
                                  "not a PGM image (it must start with P5 or P2)");
     }
     g->plain = (m1 == '2');
@@ -147,27 +147,27 @@ static imoabc_status_t pgm_open(pgm_t *g, const char *path, imoabc_map_error_t *
         int rc = pgm_number(g, &v[i], i == 2 && !g->plain, &why);
         lines[i] = g->num_line;
         if (rc == 1) {
-            return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, g->line,
+            return imoabc_error_fail(err, IMOABC_ERR_PARSE, path, g->line,
                                      "PGM header ends before its %s", what[i]);
         }
         if (rc < 0 && i < 2 && strcmp(why, "number too long") == 0) {
             /* All digits, only too many: a size beyond any capacity. */
-            return imoabc_mapio_fail(err, IMOABC_ERR_CAPACITY, path, lines[i],
+            return imoabc_error_fail(err, IMOABC_ERR_CAPACITY, path, lines[i],
                                      "PGM %s has more than 10 digits; this build allows %d a "
                                      "side",
                                      what[i], IMOABC_MAX_GRID_DIM);
         }
         if (rc < 0) {
-            return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, lines[i],
+            return imoabc_error_fail(err, IMOABC_ERR_PARSE, path, lines[i],
                                      "PGM header %s: %s", what[i], why);
         }
     }
     if (v[2] < 1 || v[2] > 65535) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, lines[2],
+        return imoabc_error_fail(err, IMOABC_ERR_PARSE, path, lines[2],
                                  "PGM maxval %lld is outside 1..65535", (long long)v[2]);
     }
     if (v[0] < 1 || v[1] < 1) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, lines[0],
+        return imoabc_error_fail(err, IMOABC_ERR_PARSE, path, lines[0],
                                  "PGM image is %lld x %lld pixels: it has none", (long long)v[0],
                                  (long long)v[1]);
     }
@@ -199,13 +199,13 @@ static imoabc_status_t pgm_pixel(pgm_t *g, int64_t done, int32_t *out, imoabc_ma
         const char *why = "";
         int rc = pgm_number(g, &v, 0, &why);
         if (rc < 0) {
-            return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, g->path, g->line,
+            return imoabc_error_fail(err, IMOABC_ERR_PARSE, g->path, g->line,
                                      "P2 pixel %lld: %s", (long long)done, why);
         }
         if (rc == 1) {
             /* At the end of the file: cite the line of the last number read,
              * not the line count past the final newline. */
-            return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, g->path, g->num_line,
+            return imoabc_error_fail(err, IMOABC_ERR_PARSE, g->path, g->num_line,
                                      "PGM data truncated: %lld of %lld pixels", (long long)done,
                                      (long long)total);
         }
@@ -217,16 +217,16 @@ static imoabc_status_t pgm_pixel(pgm_t *g, int64_t done, int32_t *out, imoabc_ma
         }
         if (hi == EOF || lo == EOF) {
             if (ferror(g->fp)) {
-                return imoabc_mapio_fail(err, IMOABC_ERR_IO, g->path, 0, "read error");
+                return imoabc_error_fail(err, IMOABC_ERR_IO, g->path, 0, "read error");
             }
-            return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, g->path, 0,
+            return imoabc_error_fail(err, IMOABC_ERR_PARSE, g->path, 0,
                                      "PGM data truncated: %lld of %lld pixels", (long long)done,
                                      (long long)total);
         }
         v = g->maxval > 255 ? ((int64_t)hi << 8) | lo : hi;
     }
     if (v > g->maxval) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, g->path, g->plain ? g->line : 0,
+        return imoabc_error_fail(err, IMOABC_ERR_PARSE, g->path, g->plain ? g->line : 0,
                                  "pixel %lld has value %lld above maxval %d", (long long)done,
                                  (long long)v, (int)g->maxval);
     }
@@ -291,7 +291,7 @@ static imoabc_status_t image_path(const char *yaml_path, const ros_yaml_t *y, ch
     size_t img_len = strlen(y->image);
 
     if (dir_len + img_len + 1 > out_len) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_IO, yaml_path, y->seen[Y_IMAGE],
+        return imoabc_error_fail(err, IMOABC_ERR_IO, yaml_path, y->seen[Y_IMAGE],
                                  "image path longer than %d characters",
                                  (int)(out_len - 1));
     }
@@ -321,7 +321,7 @@ static imoabc_status_t ros_read(const char *path, const imoabc_map_info_t *info,
     st = pgm_open(&g, img, err);
     if (st != IMOABC_OK) {
         if (g.fp == NULL && st == IMOABC_ERR_IO) {
-            st = imoabc_mapio_fail(err, IMOABC_ERR_IO, img, 0,
+            st = imoabc_error_fail(err, IMOABC_ERR_IO, img, 0,
                                    "cannot open the map image named on line %d of the YAML: %s",
                                    (int)y.seen[Y_IMAGE], g.why);
         }
@@ -341,7 +341,7 @@ static imoabc_status_t ros_read(const char *path, const imoabc_map_info_t *info,
             (fabs(grid->resolution - y.resolution) > 1e-12 * y.resolution ||
              fabs(grid->origin_x - y.origin[0]) > 1e-9 * fmax(1.0, fabs(y.origin[0])) ||
              fabs(grid->origin_y - y.origin[1]) > 1e-9 * fmax(1.0, fabs(y.origin[1])))) {
-            st = imoabc_mapio_fail(err, IMOABC_ERR_INVAL, path, 0,
+            st = imoabc_error_fail(err, IMOABC_ERR_INVAL, path, 0,
                                    "grid resolution/origin (%g; %g, %g) differ from the map's "
                                    "(%g; %g, %g)",
                                    grid->resolution, grid->origin_x, grid->origin_y,
@@ -370,7 +370,7 @@ static imoabc_status_t ros_read(const char *path, const imoabc_map_info_t *info,
             if (blocked || occ > 0.0f) {
                 st = imoabc_grid_set_cell(grid, col, cy, occ, blocked);
                 if (st != IMOABC_OK) {
-                    (void)imoabc_mapio_fail(err, st, img, 0, "the grid rejected cell (%d, %d)",
+                    (void)imoabc_error_fail(err, st, img, 0, "the grid rejected cell (%d, %d)",
                                             (int)col, (int)cy);
                     break;
                 }

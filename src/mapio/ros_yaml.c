@@ -23,7 +23,7 @@ typedef struct {
 
 static imoabc_status_t ybad(const yctx_t *c, const char *fmt, const char *a)
 {
-    return imoabc_mapio_fail(c->err, IMOABC_ERR_PARSE, c->path, c->line, fmt, a);
+    return imoabc_error_fail(c->err, IMOABC_ERR_PARSE, c->path, c->line, fmt, a);
 }
 
 static int is_blank(char ch)
@@ -83,7 +83,7 @@ static imoabc_status_t ynumber(const yctx_t *c, const char *key, const char *s, 
 {
     char why[96];
     if (imoabc_mapio_parse_double(s, out, why, sizeof why) != 0) {
-        return imoabc_mapio_fail(c->err, IMOABC_ERR_PARSE, c->path, c->line, "%s: %s", key,
+        return imoabc_error_fail(c->err, IMOABC_ERR_PARSE, c->path, c->line, "%s: %s", key,
                                  why);
     }
     return IMOABC_OK;
@@ -143,7 +143,7 @@ static imoabc_status_t parse_origin(const yctx_t *c, ros_yaml_t *y, char *p)
         return ybad(c, "%s x and y must be within 1e12 metres", "origin");
     }
     if (y->origin[2] != 0.0) {
-        return imoabc_mapio_fail(c->err, IMOABC_ERR_PARSE, c->path, c->line,
+        return imoabc_error_fail(c->err, IMOABC_ERR_PARSE, c->path, c->line,
                                  "origin yaw %g rad: rotated maps are not supported, yaw must "
                                  "be 0",
                                  y->origin[2]);
@@ -168,7 +168,7 @@ static imoabc_status_t yaml_value(const yctx_t *c, ros_yaml_t *y, int32_t k, cha
         return ybad(c, "'%s' must be a single scalar, not a list or mapping", y_names[k]);
     }
     if (cut_scalar(p, &val, &why) != 0) {
-        return imoabc_mapio_fail(c->err, IMOABC_ERR_PARSE, c->path, c->line, "%s: %s",
+        return imoabc_error_fail(c->err, IMOABC_ERR_PARSE, c->path, c->line, "%s: %s",
                                  y_names[k], why);
     }
     switch (k) {
@@ -310,7 +310,7 @@ imoabc_status_t imoabc_ros_yaml_read(const char *path, ros_yaml_t *y, imoabc_map
             continue; /* unknown keys are ignored, as map_server does */
         }
         if (y->seen[k] != 0) {
-            st = imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, c.line,
+            st = imoabc_error_fail(err, IMOABC_ERR_PARSE, path, c.line,
                                    "duplicate key '%s' (first on line %d)", y_names[k],
                                    (int)y->seen[k]);
             break;
@@ -333,12 +333,12 @@ imoabc_status_t imoabc_ros_yaml_read(const char *path, ros_yaml_t *y, imoabc_map
     /* nav2 requires all of these; only mode has a default. */
     for (k = 0; k < Y_COUNT; k++) {
         if (k != Y_MODE && y->seen[k] == 0) {
-            return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, 0, "missing key '%s'",
+            return imoabc_error_fail(err, IMOABC_ERR_PARSE, path, 0, "missing key '%s'",
                                      y_names[k]);
         }
     }
     if (!(y->free_thresh < y->occupied_thresh)) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, y->seen[Y_OCC],
+        return imoabc_error_fail(err, IMOABC_ERR_PARSE, path, y->seen[Y_OCC],
                                  "free_thresh (%g) must be below occupied_thresh (%g)",
                                  y->free_thresh, y->occupied_thresh);
     }

@@ -1,60 +1,15 @@
 /*
- * util.c - the pieces every map reader shares: errors, a bounded line
- * reader, tokens and strict number parsing.
+ * util.c - the pieces every map reader shares: a bounded line reader,
+ * tokens and strict number parsing (errors are filled by imoabc_error_fail,
+ * imoabc/error.h).
  */
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "mapio/mapio_internal.h"
-
-/* Keep the end of a long path: the file name is what a reader needs. */
-static void copy_path(char *dst, size_t dst_len, const char *path)
-{
-    size_t n;
-
-    if (path == NULL) {
-        path = "(null)";
-    }
-    n = strlen(path);
-    if (n < dst_len) {
-        memcpy(dst, path, n + 1);
-        return;
-    }
-    /* "..." plus the last dst_len - 4 characters and the NUL. */
-    memcpy(dst, "...", 3);
-    memcpy(dst + 3, path + (n - (dst_len - 4)), dst_len - 4);
-    dst[dst_len - 1] = '\0';
-}
-
-void imoabc_mapio_err_reset(imoabc_map_error_t *err, const char *path)
-{
-    if (err == NULL) {
-        return;
-    }
-    copy_path(err->file, sizeof err->file, path);
-    err->line = 0;
-    err->reason[0] = '\0';
-}
-
-imoabc_status_t imoabc_mapio_fail(imoabc_map_error_t *err, imoabc_status_t status,
-                                  const char *path, int32_t line, const char *fmt, ...)
-{
-    va_list ap;
-
-    if (err == NULL) {
-        return status;
-    }
-    copy_path(err->file, sizeof err->file, path);
-    err->line = line;
-    va_start(ap, fmt);
-    (void)vsnprintf(err->reason, sizeof err->reason, fmt, ap);
-    va_end(ap);
-    return status;
-}
 
 imoabc_status_t imoabc_mapio_open(imoabc_mapio_reader_t *r, const char *path,
                                   imoabc_map_error_t *err)
@@ -67,7 +22,7 @@ imoabc_status_t imoabc_mapio_open(imoabc_mapio_reader_t *r, const char *path,
     r->buf[0] = '\0';
     r->fp = imoabc_file_open_regular(path, why, sizeof why);
     if (r->fp == NULL) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_IO, path, 0, "cannot open: %s", why);
+        return imoabc_error_fail(err, IMOABC_ERR_IO, path, 0, "cannot open: %s", why);
     }
     return IMOABC_OK;
 }
@@ -98,18 +53,18 @@ int imoabc_mapio_read_line(imoabc_mapio_reader_t *r, imoabc_map_error_t *err)
             break;
         }
         if (c == '\0') {
-            return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, r->path, r->line + 1,
+            return imoabc_error_fail(err, IMOABC_ERR_PARSE, r->path, r->line + 1,
                                      "NUL byte in a text line (binary file?)");
         }
         if (n >= IMOABC_MAPIO_LINE_MAX + 1) {
-            return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, r->path, r->line + 1,
+            return imoabc_error_fail(err, IMOABC_ERR_PARSE, r->path, r->line + 1,
                                      "line longer than %d characters",
                                      IMOABC_MAPIO_LINE_MAX);
         }
         r->buf[n++] = (char)c;
     }
     if (ferror(r->fp)) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_IO, r->path, r->line + 1, "read error");
+        return imoabc_error_fail(err, IMOABC_ERR_IO, r->path, r->line + 1, "read error");
     }
     if (!got) {
         r->len = 0;
@@ -120,11 +75,11 @@ int imoabc_mapio_read_line(imoabc_mapio_reader_t *r, imoabc_map_error_t *err)
         n--;
     }
     if (n > IMOABC_MAPIO_LINE_MAX) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, r->path, r->line + 1,
+        return imoabc_error_fail(err, IMOABC_ERR_PARSE, r->path, r->line + 1,
                                  "line longer than %d characters", IMOABC_MAPIO_LINE_MAX);
     }
     if (r->line >= IMOABC_MAPIO_MAX_LINES) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_CAPACITY, r->path, r->line,
+        return imoabc_error_fail(err, IMOABC_ERR_CAPACITY, r->path, r->line,
                                  "file has more than %ld lines", (long)IMOABC_MAPIO_MAX_LINES);
     }
     r->buf[n] = '\0';
@@ -288,13 +243,13 @@ imoabc_status_t imoabc_mapio_check_dims(int64_t width, int64_t height, const cha
                                         int32_t line, imoabc_map_error_t *err)
 {
     if (width < 1 || height < 1) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_PARSE, path, line,
+        return imoabc_error_fail(err, IMOABC_ERR_PARSE, path, line,
                                  "map has no cells (%lld x %lld)", (long long)width,
                                  (long long)height);
     }
     if (width > IMOABC_MAX_GRID_DIM || height > IMOABC_MAX_GRID_DIM ||
         width * height > (int64_t)IMOABC_MAX_CELLS) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_CAPACITY, path, line,
+        return imoabc_error_fail(err, IMOABC_ERR_CAPACITY, path, line,
                                  "map is %lld x %lld cells; this build allows %d a side "
                                  "and %ld in all",
                                  (long long)width, (long long)height, IMOABC_MAX_GRID_DIM,
@@ -308,7 +263,7 @@ imoabc_status_t imoabc_mapio_check_grid(const imoabc_grid_t *grid, int32_t width
                                         imoabc_map_error_t *err)
 {
     if (grid->width != width || grid->height != height) {
-        return imoabc_mapio_fail(err, IMOABC_ERR_INVAL, path, 0,
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, path, 0,
                                  "grid is %d x %d cells but the map is %d x %d; "
                                  "initialise it with the probed dimensions",
                                  (int)grid->width, (int)grid->height, (int)width, (int)height);
