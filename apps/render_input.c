@@ -88,7 +88,7 @@ static int log_map(state_t *s, const imoabc_log_event_t *ev, const uint8_t *data
     }
     if (imoabc_lcm_map_check(&m, IMOABC_MAX_CELLS, &v) != IMOABC_OK) {
         fprintf(stderr, PROG ": %s: event %lld: bad map: %s\n", path, (long long)ev->eventnum,
-                v.reason);
+                v.err.reason);
         imoabc_occupancy_map_t_decode_cleanup(&m);
         return -1;
     }

@@ -61,7 +61,7 @@ static void check_map(const uint8_t *p, size_t n)
     ROUNDTRIP_STR(imoabc_occupancy_map_t, &m, p, n);
     s = imoabc_lcm_map_check(&m, MAX_CELLS, &v);
     FUZZ_CHECK(s == IMOABC_OK || s == IMOABC_ERR_INVAL);
-    FUZZ_CHECK(memchr(v.reason, '\0', sizeof v.reason) != NULL);
+    FUZZ_CHECK(memchr(v.err.reason, '\0', sizeof v.err.reason) != NULL);
     if (s == IMOABC_OK) {
         size_t cap = imoabc_grid_size(m.width, m.height);
         void *buf = malloc(cap);

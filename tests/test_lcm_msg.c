@@ -224,7 +224,7 @@ static void expect_map_code(const imoabc_occupancy_map_t *m, int64_t cap, int32_
     assert_int_equal(v.code, code);
     assert_int_equal(s, code == 0 ? IMOABC_OK : IMOABC_ERR_INVAL);
     if (code != 0) {
-        assert_true(strlen(v.reason) > 0);
+        assert_true(strlen(v.err.reason) > 0);
     }
 }
 

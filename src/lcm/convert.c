@@ -11,14 +11,13 @@
 static imoabc_status_t reject(imoabc_lcm_verdict_t *v, int32_t code, const char *what)
 {
     v->code = code;
-    snprintf(v->reason, sizeof v->reason, "%s", what);
-    return IMOABC_ERR_INVAL;
+    return imoabc_error_fail(&v->err, IMOABC_ERR_INVAL, NULL, 0, "%s", what);
 }
 
 static imoabc_status_t accept(imoabc_lcm_verdict_t *v)
 {
     v->code = IMOABC_PLANNER_STATUS_T_CODE_OK;
-    v->reason[0] = '\0';
+    imoabc_error_reset(&v->err, NULL);
     return IMOABC_OK;
 }
 
@@ -41,31 +40,30 @@ imoabc_status_t imoabc_lcm_map_check(const imoabc_occupancy_map_t *m, int64_t ma
     }
     if (m->map_id < 0) {
         /* Statuses say map_id -1 for "no map": a map may not look like none. */
-        snprintf(v->reason, sizeof v->reason, "map_id %lld: must be >= 0",
-                 (long long)m->map_id);
         v->code = IMOABC_PLANNER_STATUS_T_CODE_RANGE;
-        return IMOABC_ERR_INVAL;
+        return imoabc_error_fail(&v->err, IMOABC_ERR_INVAL, NULL, 0, "map_id %lld: must be >= 0",
+                                 (long long)m->map_id);
     }
     if (m->width < 1 || m->height < 1) {
-        snprintf(v->reason, sizeof v->reason, "map size %d x %d: both must be >= 1",
-                 (int)m->width, (int)m->height);
         v->code = IMOABC_PLANNER_STATUS_T_CODE_RANGE;
-        return IMOABC_ERR_INVAL;
+        return imoabc_error_fail(&v->err, IMOABC_ERR_INVAL, NULL, 0,
+                                 "map size %d x %d: both must be >= 1", (int)m->width,
+                                 (int)m->height);
     }
     n = (int64_t)m->width * (int64_t)m->height;
     if (m->width > IMOABC_MAX_GRID_DIM || m->height > IMOABC_MAX_GRID_DIM || n > max_cells ||
         n > (int64_t)IMOABC_MAX_CELLS) {
-        snprintf(v->reason, sizeof v->reason,
-                 "map %d x %d exceeds the capacity (%lld cells, edge %d)", (int)m->width,
-                 (int)m->height, (long long)max_cells, (int)IMOABC_MAX_GRID_DIM);
         v->code = IMOABC_PLANNER_STATUS_T_CODE_SIZE;
-        return IMOABC_ERR_INVAL;
+        return imoabc_error_fail(&v->err, IMOABC_ERR_INVAL, NULL, 0,
+                                 "map %d x %d exceeds the capacity (%lld cells, edge %d)",
+                                 (int)m->width, (int)m->height, (long long)max_cells,
+                                 (int)IMOABC_MAX_GRID_DIM);
     }
     if ((int64_t)m->num_cells != n || (m->cells == NULL && n > 0)) {
-        snprintf(v->reason, sizeof v->reason, "num_cells %d != width * height %lld",
-                 (int)m->num_cells, (long long)n);
         v->code = IMOABC_PLANNER_STATUS_T_CODE_SIZE;
-        return IMOABC_ERR_INVAL;
+        return imoabc_error_fail(&v->err, IMOABC_ERR_INVAL, NULL, 0,
+                                 "num_cells %d != width * height %lld", (int)m->num_cells,
+                                 (long long)n);
     }
     if (!isfinite(m->resolution) || !finite2(m->origin_x, m->origin_y)) {
         return reject(v, IMOABC_PLANNER_STATUS_T_CODE_NOT_FINITE,
@@ -79,18 +77,17 @@ imoabc_status_t imoabc_lcm_map_check(const imoabc_occupancy_map_t *m, int64_t ma
     }
     for (i = 0; i < m->num_cells; i++) {
         if (m->cells[i] < -1 || m->cells[i] > 100) {
-            snprintf(v->reason, sizeof v->reason,
-                     "cell %d has code %d; codes are -1, 0..99, 100", (int)i, (int)m->cells[i]);
             v->code = IMOABC_PLANNER_STATUS_T_CODE_RANGE;
-            return IMOABC_ERR_INVAL;
+            return imoabc_error_fail(&v->err, IMOABC_ERR_INVAL, NULL, 0,
+                                     "cell %d has code %d; codes are -1, 0..99, 100", (int)i,
+                                     (int)m->cells[i]);
         }
     }
     if (m->num_layers < 0 || m->num_layers > IMOABC_MAX_INFLATION_LAYERS ||
         (m->layer_cost == NULL && m->num_layers > 0)) {
-        snprintf(v->reason, sizeof v->reason, "num_layers %d outside 0..%d", (int)m->num_layers,
-                 (int)IMOABC_MAX_INFLATION_LAYERS);
         v->code = IMOABC_PLANNER_STATUS_T_CODE_SIZE;
-        return IMOABC_ERR_INVAL;
+        return imoabc_error_fail(&v->err, IMOABC_ERR_INVAL, NULL, 0, "num_layers %d outside 0..%d",
+                                 (int)m->num_layers, (int)IMOABC_MAX_INFLATION_LAYERS);
     }
     for (i = 0; i < m->num_layers; i++) {
         if (!isfinite(m->layer_cost[i])) {
@@ -298,16 +295,15 @@ imoabc_status_t imoabc_lcm_request_check(const imoabc_plan_request_t *r,
         return reject(v, IMOABC_PLANNER_STATUS_T_CODE_RANGE, "follow_index must be >= 0");
     }
     if (r->max_iterations < 0 || r->max_iterations > max_iterations_cap) {
-        snprintf(v->reason, sizeof v->reason, "max_iterations %d outside 0..%d",
-                 (int)r->max_iterations, (int)max_iterations_cap);
         v->code = IMOABC_PLANNER_STATUS_T_CODE_RANGE;
-        return IMOABC_ERR_INVAL;
+        return imoabc_error_fail(&v->err, IMOABC_ERR_INVAL, NULL, 0,
+                                 "max_iterations %d outside 0..%d", (int)r->max_iterations,
+                                 (int)max_iterations_cap);
     }
     if (r->deadline_ms < 0 || r->deadline_ms > IMOABC_LCM_MAX_DEADLINE_MS) {
-        snprintf(v->reason, sizeof v->reason, "deadline_ms %d outside 0..%d",
-                 (int)r->deadline_ms, (int)IMOABC_LCM_MAX_DEADLINE_MS);
         v->code = IMOABC_PLANNER_STATUS_T_CODE_RANGE;
-        return IMOABC_ERR_INVAL;
+        return imoabc_error_fail(&v->err, IMOABC_ERR_INVAL, NULL, 0, "deadline_ms %d outside 0..%d",
+                                 (int)r->deadline_ms, (int)IMOABC_LCM_MAX_DEADLINE_MS);
     }
     return accept(v);
 }

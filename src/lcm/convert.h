@@ -5,7 +5,7 @@
  * Every message is checked before use: counts against arrays, NaN and
  * infinity, ranges, and sizes against the receiver's capacity. A check
  * never allocates; it fills a verdict with a planner_status_t CODE_* and a
- * one-line reason. Conversions write into storage the caller owns, so the
+ * one-line reason (an imoabc_error_t, imoabc/error.h). Conversions write into storage the caller owns, so the
  * daemon can build and encode outgoing messages without the heap.
  *
  * Cell codes of occupancy_map_t (as ROS nav_msgs/OccupancyGrid):
@@ -21,6 +21,7 @@
 #include "imoabc/grid.h"
 #include "imoabc/path.h"
 #include "imoabc/abc.h"
+#include "imoabc/error.h"
 #include "imoabc/status.h"
 
 #include "imoabc_occupancy_map_t.h"
@@ -34,10 +35,13 @@
 /* Largest deadline a request may ask for, ms (ten minutes). */
 #define IMOABC_LCM_MAX_DEADLINE_MS 600000
 
-/* The outcome of a check: code is a planner_status_t CODE_* (0 = accepted). */
+/* The outcome of a check: code is a planner_status_t CODE_* (0 = accepted;
+ * not an imoabc_status_t), err the detail in the library's one error shape
+ * (imoabc/error.h): err.reason says why in one line, file is "" and line 0
+ * (a message is no file). Accepted: err.reason is "". */
 typedef struct {
     int32_t code;
-    char reason[200];
+    imoabc_error_t err;
 } imoabc_lcm_verdict_t;
 
 /* Check a decoded map: 1 <= width, height <= IMOABC_MAX_GRID_DIM,

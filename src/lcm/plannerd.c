@@ -358,7 +358,7 @@ static void on_map(imoabc_plannerd_t *d, const char *ch, const imoabc_occupancy_
     int loaded = imoabc_pd_plan_map(&d->plan, m, &v);
 
     if (loaded < 0) {
-        reject_about(d, ch, v.code, v.reason, d->req.request_id);
+        reject_about(d, ch, v.code, v.err.reason, d->req.request_id);
         return;
     }
     if (loaded == 0) {
@@ -385,7 +385,7 @@ static void on_refused(imoabc_plannerd_t *d, const char *ch, const imoabc_pd_msg
                     : msg->about == IMOABC_PD_ABOUT_NOBODY ? -1
                                                             : d->req.request_id;
 
-    reject_about(d, ch, msg->verdict.code, msg->verdict.reason, about);
+    reject_about(d, ch, msg->verdict.code, msg->verdict.err.reason, about);
     if (msg->about == IMOABC_PD_ABOUT_SENDER) {
         imoabc_pd_plan_publish_empty(&d->plan, &msg->u.request, IMOABC_PARETO_SET_T_STATUS_ERROR,
                                      0);

@@ -52,15 +52,16 @@ static int oversized(const imoabc_pd_intake_t *in, imoabc_pd_msg_kind_t kind, si
         if (len <= (size_t)in->max_cells + 65536u) {
             return 0;
         }
-        snprintf(v->reason, sizeof v->reason, "map payload of %zu bytes exceeds the capacity",
-                 len);
+        (void)imoabc_error_fail(&v->err, IMOABC_ERR_INVAL, NULL, 0,
+                                "map payload of %zu bytes exceeds the capacity", len);
         return 1;
     }
     if (len <= IMOABC_PD_SMALL_MSG_MAX) {
         return 0;
     }
-    snprintf(v->reason, sizeof v->reason, "%s",
-             kind == IMOABC_PD_MSG_REQUEST ? "oversized plan request" : "oversized robot state");
+    (void)imoabc_error_fail(&v->err, IMOABC_ERR_INVAL, NULL, 0, "%s",
+                            kind == IMOABC_PD_MSG_REQUEST ? "oversized plan request"
+                                                          : "oversized robot state");
     return 1;
 }
 
@@ -68,13 +69,13 @@ static int oversized(const imoabc_pd_intake_t *in, imoabc_pd_msg_kind_t kind, si
  * structural check has made safe). 0 when both pass. */
 static int decode(imoabc_pd_msg_kind_t kind, const void *data, size_t len, imoabc_pd_msg_t *msg)
 {
-    char *why = msg->verdict.reason;
+    char *why = msg->verdict.err.reason;
     imoabc_wire_type_t type = kind == IMOABC_PD_MSG_MAP       ? IMOABC_WIRE_OCCUPANCY_MAP
                               : kind == IMOABC_PD_MSG_REQUEST ? IMOABC_WIRE_PLAN_REQUEST
                                                               : IMOABC_WIRE_ROBOT_STATE;
     int n = -1;
 
-    if (imoabc_wire_check(type, data, len, why, sizeof msg->verdict.reason) == IMOABC_OK) {
+    if (imoabc_wire_check(type, data, len, why, sizeof msg->verdict.err.reason) == IMOABC_OK) {
         switch (kind) {
         case IMOABC_PD_MSG_MAP:
             n = imoabc_occupancy_map_t_decode(data, 0, (int)len, &msg->u.map);
@@ -87,7 +88,8 @@ static int decode(imoabc_pd_msg_kind_t kind, const void *data, size_t len, imoab
     }
     if (n < 0) {
         if (why[0] == '\0') {
-            snprintf(why, sizeof msg->verdict.reason, "%s", "the generated decoder refused it");
+            (void)imoabc_error_fail(&msg->verdict.err, IMOABC_ERR_INVAL, NULL, 0, "%s",
+                                    "the generated decoder refused it");
         }
         return -1;
     }
@@ -118,7 +120,7 @@ imoabc_pd_msg_kind_t imoabc_pd_intake_gate(imoabc_pd_intake_t *in, const char *c
     msg->kind = kind;
     msg->holds = IMOABC_PD_MSG_NONE;
     msg->verdict.code = 0;
-    msg->verdict.reason[0] = '\0';
+    imoabc_error_reset(&msg->verdict.err, NULL);
     msg->about = IMOABC_PD_ABOUT_ACTIVE;
     if (kind == IMOABC_PD_MSG_NONE) {
         return kind;

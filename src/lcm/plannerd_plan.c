@@ -136,7 +136,8 @@ int imoabc_pd_plan_map(imoabc_pd_plan_t *p, const imoabc_occupancy_map_t *mp,
     need = imoabc_grid_size(m.width, m.height);
     if (need == 0 || need > p->grid_cap) {
         v->code = IMOABC_PLANNER_STATUS_T_CODE_SIZE;
-        snprintf(v->reason, sizeof v->reason, "%s", "map exceeds the grid workspace");
+        (void)imoabc_error_fail(&v->err, IMOABC_ERR_INVAL, NULL, 0, "%s",
+                                "map exceeds the grid workspace");
         return -1;
     }
     s = imoabc_lcm_map_to_grid_for_robot(&m, p->radius, &p->grid, p->ws, p->grid_cap);
@@ -148,15 +149,16 @@ int imoabc_pd_plan_map(imoabc_pd_plan_t *p, const imoabc_occupancy_map_t *mp,
             p->radius / m.resolution > (double)IMOABC_MAX_INFLATION_LAYERS) {
             /* Too fine a map for the robot's radius in cells (grid.h), or
              * a wrong --map-unit-m: the numbers to fix it. */
-            snprintf(v->reason, sizeof v->reason,
-                     "map %lld not loaded: the robot radius, %g map units, is %.0f cells at its "
-                     "resolution %g, beyond the %d a grid supports (is --map-unit-m right?)",
-                     (long long)m.map_id, p->radius, p->radius / m.resolution, m.resolution,
-                     IMOABC_MAX_INFLATION_LAYERS);
+            (void)imoabc_error_fail(
+                &v->err, s, NULL, 0,
+                "map %lld not loaded: the robot radius, %g map units, is %.0f cells at its "
+                "resolution %g, beyond the %d a grid supports (is --map-unit-m right?)",
+                (long long)m.map_id, p->radius, p->radius / m.resolution, m.resolution,
+                IMOABC_MAX_INFLATION_LAYERS);
         } else {
-            snprintf(v->reason, sizeof v->reason, "map %lld not loaded: %s%s",
-                     (long long)m.map_id, imoabc_status_str(s),
-                     p->have_map ? " (the map in force stays)" : "");
+            (void)imoabc_error_fail(&v->err, s, NULL, 0, "map %lld not loaded: %s%s",
+                                    (long long)m.map_id, imoabc_status_str(s),
+                                    p->have_map ? " (the map in force stays)" : "");
         }
         v->code = status_code_of(s);
         return -1;
