@@ -365,7 +365,8 @@ static int write_map_png(const options_t *o, state_t *s, const char *file)
 {
     imoabc_scene_t sc;
     imoabc_robot_t robot;
-    char err[512], title[160];
+    imoabc_error_t err;
+    char msg[IMOABC_ERROR_TEXT_MAX], title[160];
     double unit_m = o->map_unit_m;
     imoabc_status_t st;
     warn_infeasible_paths(s);
@@ -410,9 +411,9 @@ static int write_map_png(const options_t *o, state_t *s, const char *file)
     }
     sc.title = title_of(o, s, s->n_poses > 0 ? "robot run" : "Pareto set", title, sizeof title);
     sc.units = units_of(o, s);
-    st = imoabc_render_scene_png(file, &sc, o->width_px, err, sizeof err);
+    st = imoabc_render_scene_png(file, &sc, o->width_px, &err);
     if (st != IMOABC_OK) {
-        fprintf(stderr, PROG ": %s: %s\n", o->png, err);
+        fprintf(stderr, PROG ": %s: %s\n", o->png, imoabc_error_format(&err, msg, sizeof msg));
         return -1;
     }
     return 0;
@@ -423,7 +424,8 @@ static int write_front_png(const options_t *o, state_t *s, const char *file)
     imoabc_front_series_t se[IMOABC_RENDER_MAX_SERIES];
     imoabc_objectives_t ideal, nadir;
     const imoabc_objectives_t *pi = NULL, *pn = NULL;
-    char err[512], title[160];
+    imoabc_error_t err;
+    char msg[IMOABC_ERROR_TEXT_MAX], title[160];
     int32_t i;
     for (i = 0; i < o->n_fronts; i++) {
         se[i].name = o->fronts[i].name;
@@ -458,8 +460,9 @@ static int write_front_png(const options_t *o, state_t *s, const char *file)
     }
     if (imoabc_render_front_png(file, se, o->n_fronts, pi, pn,
                                 title_of(o, s, "Pareto front", title, sizeof title),
-                                units_of(o, s), o->width_px, err, sizeof err) != IMOABC_OK) {
-        fprintf(stderr, PROG ": %s: %s\n", o->front_png, err);
+                                units_of(o, s), o->width_px, &err) != IMOABC_OK) {
+        fprintf(stderr, PROG ": %s: %s\n", o->front_png,
+                imoabc_error_format(&err, msg, sizeof msg));
         return -1;
     }
     return 0;
@@ -468,7 +471,8 @@ static int write_front_png(const options_t *o, state_t *s, const char *file)
 static int write_hv_png(const options_t *o, state_t *s, const char *file)
 {
     imoabc_hv_series_t se[IMOABC_RENDER_MAX_SERIES];
-    char err[512], title[160];
+    imoabc_error_t err;
+    char msg[IMOABC_ERROR_TEXT_MAX], title[160];
     int32_t i;
     for (i = 0; i < o->n_hvs; i++) {
         se[i].name = o->hvs[i].name;
@@ -485,8 +489,8 @@ static int write_hv_png(const options_t *o, state_t *s, const char *file)
     }
     if (imoabc_render_hv_png(file, se, o->n_hvs,
                              title_of(o, s, "Hv convergence", title, sizeof title), o->width_px,
-                             err, sizeof err) != IMOABC_OK) {
-        fprintf(stderr, PROG ": %s: %s\n", o->hv_png, err);
+                             &err) != IMOABC_OK) {
+        fprintf(stderr, PROG ": %s: %s\n", o->hv_png, imoabc_error_format(&err, msg, sizeof msg));
         return -1;
     }
     return 0;

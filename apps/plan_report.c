@@ -216,18 +216,20 @@ int write_outputs(const options_t *o, const world_t *w, const outcome_t *out)
                         strerror(why));
         }
         if (k == 3) {
-            char err[256], title[160];
+            imoabc_error_t err;
+            char msg[IMOABC_ERROR_TEXT_MAX], title[160];
             imoabc_status_t st;
             snprintf(title, sizeof title, "%s - %s, %d Pareto paths", w->info.name,
                      algo_label(o->algo), (int)out->count);
             st = imoabc_render_plan_png(tmp, &w->grid, o->start, o->goal, out->paths,
                                         out->count, out->knee, title,
                                         imoabc_map_unit_name(w->info.format), o->png_width,
-                                        err, sizeof err);
+                                        &err);
             if (st != IMOABC_OK) {
                 imoabc_out_abort(&set);
                 return fail(st == IMOABC_ERR_IO ? EXIT_OUTPUT : EXIT_INTERNAL,
-                            "cannot render %s: %s (no output kept)", files[k], err);
+                            "cannot render %s: %s (no output kept)", files[k],
+                            imoabc_error_format(&err, msg, sizeof msg));
             }
         }
     }
@@ -244,7 +246,8 @@ int check_png_size(const options_t *o, const world_t *w)
 {
     imoabc_scene_t sc;
     imoabc_scene_layout_t layout;
-    char err[256];
+    imoabc_error_t err;
+    char msg[IMOABC_ERROR_TEXT_MAX];
 
     if (o->png == NULL) {
         return 0;
@@ -254,8 +257,9 @@ int check_png_size(const options_t *o, const world_t *w)
     sc.has_start = sc.has_goal = 1;
     sc.start = o->start;
     sc.goal = o->goal;
-    if (imoabc_render_scene_layout(&sc, o->png_width, &layout, err, sizeof err) != IMOABC_OK) {
-        return fail(EXIT_USAGE, "--png-width %d: %s", (int)o->png_width, err);
+    if (imoabc_render_scene_layout(&sc, o->png_width, &layout, &err) != IMOABC_OK) {
+        return fail(EXIT_USAGE, "--png-width %d: %s", (int)o->png_width,
+                    imoabc_error_format(&err, msg, sizeof msg));
     }
     return 0;
 }

@@ -261,7 +261,8 @@ int read_log(const options_t *o, state_t *s)
 
 int read_csvs(const options_t *o, state_t *s)
 {
-    char err[512];
+    imoabc_error_t err;
+    char msg[IMOABC_ERROR_TEXT_MAX];
     int32_t i, n = 0;
     imoabc_status_t st;
     for (i = 0; i < o->n_fronts; i++) {
@@ -271,9 +272,9 @@ int read_csvs(const options_t *o, state_t *s)
             return -1;
         }
         st = imoabc_render_read_front_csv(o->fronts[i].path, s->front[i], MAX_FRONT_POINTS,
-                                          &s->front_n[i], &s->front_knee[i], err, sizeof err);
+                                          &s->front_n[i], &s->front_knee[i], &err);
         if (st != IMOABC_OK) {
-            fprintf(stderr, PROG ": %s\n", err);
+            fprintf(stderr, PROG ": %s\n", imoabc_error_format(&err, msg, sizeof msg));
             return -1;
         }
     }
@@ -284,17 +285,16 @@ int read_csvs(const options_t *o, state_t *s)
             return -1;
         }
         st = imoabc_render_read_hv_csv(o->hvs[i].path, s->hv[i], (int32_t)MAX_HV_VALUES,
-                                       &s->hv_runs[i], &s->hv_its[i], err, sizeof err);
+                                       &s->hv_runs[i], &s->hv_its[i], &err);
         if (st != IMOABC_OK) {
-            fprintf(stderr, PROG ": %s\n", err);
+            fprintf(stderr, PROG ": %s\n", imoabc_error_format(&err, msg, sizeof msg));
             return -1;
         }
     }
     if (o->paths_csv != NULL) {
-        st = imoabc_render_read_paths_csv(o->paths_csv, s->paths, MAX_PATHS, &n, err,
-                                          sizeof err);
+        st = imoabc_render_read_paths_csv(o->paths_csv, s->paths, MAX_PATHS, &n, &err);
         if (st != IMOABC_OK) {
-            fprintf(stderr, PROG ": %s\n", err);
+            fprintf(stderr, PROG ": %s\n", imoabc_error_format(&err, msg, sizeof msg));
             return -1;
         }
         s->n_paths = n;

@@ -193,17 +193,19 @@ static void test_csv(void **state)
         imoabc_objectives_t objs[2];
         imoabc_path_t paths[2];
         int32_t count, knee;
-        char path[96], err[256] = "";
+        char path[96], msg[IMOABC_ERROR_TEXT_MAX];
+        imoabc_error_t err;
         imoabc_status_t s;
         snprintf(path, sizeof path, "badinput-%ld-%zu.csv", (long)getpid(), i);
         write_file(path, k[i].text, strlen(k[i].text));
         s = k[i].which == 0
-                ? imoabc_render_read_front_csv(path, objs, 2, &count, &knee, err, sizeof err)
-                : imoabc_render_read_paths_csv(path, paths, 2, &count, err, sizeof err);
-        print_message("  %-42s -> %s (%s)\n", k[i].what, imoabc_status_str(s), err);
+                ? imoabc_render_read_front_csv(path, objs, 2, &count, &knee, &err)
+                : imoabc_render_read_paths_csv(path, paths, 2, &count, &err);
+        (void)imoabc_error_format(&err, msg, sizeof msg);
+        print_message("  %-42s -> %s (%s)\n", k[i].what, imoabc_status_str(s), msg);
         if (s != k[i].expect) fail_msg("%s: expected %s, got %s", k[i].what,
                                        imoabc_status_str(k[i].expect), imoabc_status_str(s));
-        assert_true(strlen(err) > 0);
+        assert_true(strlen(msg) > 0);
         remove(path);
     }
 }

@@ -160,16 +160,24 @@ static int close_rgb(uint32_t a, uint32_t b, int tol)
     return 1;
 }
 
+/* The line a program shows for err (imoabc_error_format): what the
+ * assertions on messages look at. */
+static const char *text(const imoabc_error_t *err)
+{
+    static char buf[IMOABC_ERROR_TEXT_MAX];
+    return imoabc_error_format(err, buf, sizeof buf);
+}
+
 static uint8_t *render_scene(const imoabc_scene_t *sc, int32_t width, imoabc_scene_layout_t *L)
 {
-    char err[256];
+    imoabc_error_t err;
     uint8_t *rgba;
     size_t len;
-    assert_int_equal(imoabc_render_scene_layout(sc, width, L, err, sizeof err), IMOABC_OK);
+    assert_int_equal(imoabc_render_scene_layout(sc, width, L, &err), IMOABC_OK);
     len = (size_t)L->width_px * (size_t)L->height_px * 4;
     rgba = malloc(len);
     assert_non_null(rgba);
-    assert_int_equal(imoabc_render_scene_rgba(sc, width, rgba, len, err, sizeof err), IMOABC_OK);
+    assert_int_equal(imoabc_render_scene_rgba(sc, width, rgba, len, &err), IMOABC_OK);
     return rgba;
 }
 
@@ -426,7 +434,8 @@ static void test_png_roundtrip_and_determinism(void **state)
 {
     imoabc_scene_t sc;
     imoabc_scene_layout_t L;
-    char a[600], b[600], err[256];
+    char a[600], b[600];
+    imoabc_error_t err;
     uint8_t *rgba, *rgb, *fa, *fb;
     int32_t w = 0, h = 0, i;
     long na = 0, nb = 0;
@@ -435,10 +444,10 @@ static void test_png_roundtrip_and_determinism(void **state)
     out_path(a, sizeof a, "render-a.png");
     out_path(b, sizeof b, "render-b.png");
     assert_int_equal(imoabc_render_plan_png(a, &grid, sc.start, sc.goal, paths, 2, 1, "t", NULL, 640,
-                                            err, sizeof err),
+                                            &err),
                      IMOABC_OK);
     assert_int_equal(imoabc_render_plan_png(b, &grid, sc.start, sc.goal, paths, 2, 1, "t", NULL, 640,
-                                            err, sizeof err),
+                                            &err),
                      IMOABC_OK);
     fa = slurp(a, &na);
     fb = slurp(b, &nb);
@@ -474,12 +483,12 @@ static void test_front_pixels(void **state)
     imoabc_objectives_t ideal = {400.0, 0.0}, nadir = {700.0, 40.0};
     imoabc_front_series_t s[2] = {{"IMO-ABC", a, 3, 1}, {"NSGA-II", b, 2, -1}};
     imoabc_plot_frame_t F;
-    char err[256];
+    imoabc_error_t err;
     uint8_t *rgba;
     size_t len;
     double px, py, sx, sy;
     (void)state;
-    assert_int_equal(imoabc_render_front_frame(s, 2, &ideal, &nadir, 1000, &F, err, sizeof err),
+    assert_int_equal(imoabc_render_front_frame(s, 2, &ideal, &nadir, 1000, &F, &err),
                      IMOABC_OK);
     assert_int_equal(F.width_px, 1000);
     assert_int_equal(F.height_px, 750);
@@ -492,7 +501,7 @@ static void test_front_pixels(void **state)
     rgba = malloc(len);
     assert_non_null(rgba);
     assert_int_equal(imoabc_render_front_rgba(s, 2, &ideal, &nadir, "fronts", NULL, 1000, rgba, len,
-                                              err, sizeof err),
+                                              &err),
                      IMOABC_OK);
     sx = (F.box_x1_px - F.box_x0_px) / (F.x_max - F.x_min);
     sy = (F.box_y1_px - F.box_y0_px) / (F.y_max - F.y_min);
@@ -551,7 +560,7 @@ static void test_units_labels(void **state)
     imoabc_front_series_t fs[1] = {{"IMO-ABC", a, 2, 0}};
     imoabc_plot_frame_t F;
     uint8_t *none, *named, *metres;
-    char err[256];
+    imoabc_error_t err;
     size_t len;
     int32_t x0, y0, x1, y1;
     (void)state;
@@ -570,21 +579,19 @@ static void test_units_labels(void **state)
     free(named);
     free(metres);
 
-    assert_int_equal(imoabc_render_front_frame(fs, 1, NULL, NULL, 800, &F, err, sizeof err),
+    assert_int_equal(imoabc_render_front_frame(fs, 1, NULL, NULL, 800, &F, &err),
                      IMOABC_OK);
     len = (size_t)F.width_px * (size_t)F.height_px * 4;
     none = malloc(len);
     named = malloc(len);
     metres = malloc(len);
     assert_true(none != NULL && named != NULL && metres != NULL);
-    assert_int_equal(imoabc_render_front_rgba(fs, 1, NULL, NULL, "f", NULL, 800, none, len, err,
-                                              sizeof err),
+    assert_int_equal(imoabc_render_front_rgba(fs, 1, NULL, NULL, "f", NULL, 800, none, len, &err),
                      IMOABC_OK);
     assert_int_equal(imoabc_render_front_rgba(fs, 1, NULL, NULL, "f", "map units", 800, named,
-                                              len, err, sizeof err),
+                                              len, &err),
                      IMOABC_OK);
-    assert_int_equal(imoabc_render_front_rgba(fs, 1, NULL, NULL, "f", "m", 800, metres, len, err,
-                                              sizeof err),
+    assert_int_equal(imoabc_render_front_rgba(fs, 1, NULL, NULL, "f", "m", 800, metres, len, &err),
                      IMOABC_OK);
     assert_int_equal(diff_box(none, named, F.width_px, F.height_px, &x0, &y0, &x1, &y1), 0);
     assert_true(diff_box(none, metres, F.width_px, F.height_px, &x0, &y0, &x1, &y1) > 0);
@@ -636,7 +643,8 @@ static void test_hv_pixels(void **state)
     double hv[2 * 11];
     imoabc_hv_series_t s = {"IMO-ABC", hv, 2, 11};
     imoabc_plot_frame_t F;
-    char err[256], png[600];
+    char png[600];
+    imoabc_error_t err;
     uint8_t *rgba;
     size_t len;
     int32_t i, w = 0, h = 0;
@@ -647,13 +655,13 @@ static void test_hv_pixels(void **state)
         hv[i] = 0.4;
         hv[11 + i] = 0.6;
     }
-    assert_int_equal(imoabc_render_hv_frame(&s, 1, 1000, &F, err, sizeof err), IMOABC_OK);
+    assert_int_equal(imoabc_render_hv_frame(&s, 1, 1000, &F, &err), IMOABC_OK);
     assert_true(F.x_min <= 0.0 && F.x_max >= 10.0);
     assert_true(F.y_min >= 0.0 && F.y_max <= 1.0);
     len = (size_t)F.width_px * (size_t)F.height_px * 4;
     rgba = malloc(len);
     assert_non_null(rgba);
-    assert_int_equal(imoabc_render_hv_rgba(&s, 1, "hv", 1000, rgba, len, err, sizeof err),
+    assert_int_equal(imoabc_render_hv_rgba(&s, 1, "hv", 1000, rgba, len, &err),
                      IMOABC_OK);
     px = F.box_x0_px + (5.0 - F.x_min) / (F.x_max - F.x_min) * (F.box_x1_px - F.box_x0_px);
     py = F.box_y1_px - (0.5 - F.y_min) / (F.y_max - F.y_min) * (F.box_y1_px - F.box_y0_px);
@@ -672,7 +680,7 @@ static void test_hv_pixels(void **state)
     }
     free(rgba);
     out_path(png, sizeof png, "render-hv.png");
-    assert_int_equal(imoabc_render_hv_png(png, &s, 1, NULL, 500, err, sizeof err), IMOABC_OK);
+    assert_int_equal(imoabc_render_hv_png(png, &s, 1, NULL, 500, &err), IMOABC_OK);
     rgba = read_png(png, &w, &h);
     assert_non_null(rgba);
     assert_int_equal(w, 500);
@@ -690,56 +698,56 @@ static void test_render_errors(void **state)
     imoabc_hv_series_t hs;
     double hv[4] = {0.1, 0.2, 0.3, 1.5};
     uint8_t small[16];
-    char err[256], png[600];
+    char png[600];
+    imoabc_error_t err;
     int32_t i;
     (void)state;
     scene_full(&sc);
     /* Zero, tiny and huge sizes. */
-    assert_int_equal(imoabc_render_scene_layout(&sc, 0, &L, err, sizeof err), IMOABC_ERR_INVAL);
-    assert_non_null(strstr(err, "width"));
-    assert_int_equal(imoabc_render_scene_layout(&sc, 100, &L, err, sizeof err), IMOABC_ERR_INVAL);
-    assert_int_equal(imoabc_render_scene_layout(&sc, IMOABC_RENDER_MAX_DIM_PX + 1, &L, err,
-                                                sizeof err),
+    assert_int_equal(imoabc_render_scene_layout(&sc, 0, &L, &err), IMOABC_ERR_INVAL);
+    assert_non_null(strstr(text(&err), "width"));
+    assert_int_equal(imoabc_render_scene_layout(&sc, 100, &L, &err), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_render_scene_layout(&sc, IMOABC_RENDER_MAX_DIM_PX + 1, &L, &err),
                      IMOABC_ERR_INVAL);
     /* No scene, no grid, empty grid, bad knee, bad path, NaN pose. */
-    assert_int_equal(imoabc_render_scene_layout(NULL, 800, &L, err, sizeof err), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_render_scene_layout(NULL, 800, &L, &err), IMOABC_ERR_INVAL);
     sc.grid = NULL;
-    assert_int_equal(imoabc_render_scene_png("x.png", &sc, 800, err, sizeof err),
+    assert_int_equal(imoabc_render_scene_png("x.png", &sc, 800, &err),
                      IMOABC_ERR_INVAL);
     scene_full(&sc);
     grid.width = 0;
-    assert_int_equal(imoabc_render_scene_layout(&sc, 800, &L, err, sizeof err), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_render_scene_layout(&sc, 800, &L, &err), IMOABC_ERR_INVAL);
     scene_full(&sc);
     sc.knee = 2;
-    assert_int_equal(imoabc_render_scene_layout(&sc, 800, &L, err, sizeof err), IMOABC_ERR_INVAL);
-    assert_non_null(strstr(err, "knee"));
+    assert_int_equal(imoabc_render_scene_layout(&sc, 800, &L, &err), IMOABC_ERR_INVAL);
+    assert_non_null(strstr(text(&err), "knee"));
     scene_full(&sc);
     paths[0].count = 1;
-    assert_int_equal(imoabc_render_scene_layout(&sc, 800, &L, err, sizeof err), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_render_scene_layout(&sc, 800, &L, &err), IMOABC_ERR_INVAL);
     scene_full(&sc);
     paths[1].pt[2].y = NAN;
-    assert_int_equal(imoabc_render_scene_layout(&sc, 800, &L, err, sizeof err), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_render_scene_layout(&sc, 800, &L, &err), IMOABC_ERR_INVAL);
     scene_full(&sc);
     sc.pose_count = 3;
-    assert_int_equal(imoabc_render_scene_layout(&sc, 800, &L, err, sizeof err), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_render_scene_layout(&sc, 800, &L, &err), IMOABC_ERR_INVAL);
     scene_full(&sc);
     sc.footprint_width = -1.0;
-    assert_int_equal(imoabc_render_scene_layout(&sc, 800, &L, err, sizeof err), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_render_scene_layout(&sc, 800, &L, &err), IMOABC_ERR_INVAL);
     scene_full(&sc);
     sc.start.x = INFINITY;
-    assert_int_equal(imoabc_render_scene_layout(&sc, 800, &L, err, sizeof err), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_render_scene_layout(&sc, 800, &L, &err), IMOABC_ERR_INVAL);
     /* Buffer too small. */
     scene_full(&sc);
-    assert_int_equal(imoabc_render_scene_rgba(&sc, 800, small, sizeof small, err, sizeof err),
+    assert_int_equal(imoabc_render_scene_rgba(&sc, 800, small, sizeof small, &err),
                      IMOABC_ERR_NOMEM);
-    assert_int_equal(imoabc_render_scene_rgba(&sc, 800, NULL, (size_t)1 << 30, err, sizeof err),
+    assert_int_equal(imoabc_render_scene_rgba(&sc, 800, NULL, (size_t)1 << 30, &err),
                      IMOABC_ERR_INVAL);
     /* Unwritable PNG: a directory that does not exist. */
     out_path(png, sizeof png, "no-such-dir/x.png");
-    assert_int_equal(imoabc_render_scene_png(png, &sc, 400, err, sizeof err), IMOABC_ERR_IO);
-    assert_non_null(strstr(err, "no-such-dir"));
-    assert_int_equal(imoabc_render_scene_png("", &sc, 400, err, sizeof err), IMOABC_ERR_INVAL);
-    assert_int_equal(imoabc_render_scene_png(NULL, &sc, 400, NULL, 0), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_render_scene_png(png, &sc, 400, &err), IMOABC_ERR_IO);
+    assert_non_null(strstr(text(&err), "no-such-dir"));
+    assert_int_equal(imoabc_render_scene_png("", &sc, 400, &err), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_render_scene_png(NULL, &sc, 400, NULL), IMOABC_ERR_INVAL);
 
     /* Fronts: none, empty, NaN, bad knee, too many, zero size. */
     for (i = 0; i <= IMOABC_RENDER_MAX_SERIES; i++) {
@@ -748,32 +756,32 @@ static void test_render_errors(void **state)
         s[i].count = 2;
         s[i].knee = -1;
     }
-    assert_int_equal(imoabc_render_front_png(png, NULL, 0, NULL, NULL, NULL, NULL, 800, err, sizeof err),
+    assert_int_equal(imoabc_render_front_png(png, NULL, 0, NULL, NULL, NULL, NULL, 800, &err),
                      IMOABC_ERR_INVAL);
     s[0].count = 0;
-    assert_int_equal(imoabc_render_front_png(png, s, 1, NULL, NULL, NULL, NULL, 800, err, sizeof err),
+    assert_int_equal(imoabc_render_front_png(png, s, 1, NULL, NULL, NULL, NULL, 800, &err),
                      IMOABC_ERR_INVAL);
-    assert_non_null(strstr(err, "empty"));
+    assert_non_null(strstr(text(&err), "empty"));
     s[0].count = 2;
     s[0].knee = 2;
-    assert_int_equal(imoabc_render_front_png(png, s, 1, NULL, NULL, NULL, NULL, 800, err, sizeof err),
+    assert_int_equal(imoabc_render_front_png(png, s, 1, NULL, NULL, NULL, NULL, 800, &err),
                      IMOABC_ERR_INVAL);
     s[0].knee = -1;
     s[1].pts = bad;
     s[1].count = 1;
-    assert_int_equal(imoabc_render_front_png(png, s, 2, NULL, NULL, NULL, NULL, 800, err, sizeof err),
+    assert_int_equal(imoabc_render_front_png(png, s, 2, NULL, NULL, NULL, NULL, 800, &err),
                      IMOABC_ERR_INVAL);
     s[1].pts = a;
     s[1].count = 2;
     assert_int_equal(imoabc_render_front_png(png, s, IMOABC_RENDER_MAX_SERIES + 1, NULL, NULL,
-                                             NULL, NULL, 800, err, sizeof err),
+                                             NULL, NULL, 800, &err),
                      IMOABC_ERR_CAPACITY);
-    assert_int_equal(imoabc_render_front_png(png, s, 1, NULL, NULL, NULL, NULL, 0, err, sizeof err),
+    assert_int_equal(imoabc_render_front_png(png, s, 1, NULL, NULL, NULL, NULL, 0, &err),
                      IMOABC_ERR_INVAL);
-    assert_int_equal(imoabc_render_front_png(png, s, 1, bad, NULL, NULL, NULL, 800, err, sizeof err),
+    assert_int_equal(imoabc_render_front_png(png, s, 1, bad, NULL, NULL, NULL, 800, &err),
                      IMOABC_ERR_INVAL);
     assert_int_equal(imoabc_render_front_rgba(s, 1, NULL, NULL, NULL, NULL, 800, small, sizeof small,
-                                              err, sizeof err),
+                                              &err),
                      IMOABC_ERR_NOMEM);
     /* Finite values beyond the plot's range: their axis spans overflowed
      * to NaN. Refused, as are such an ideal or nadir. */
@@ -782,51 +790,45 @@ static void test_render_errors(void **state)
         imoabc_objectives_t far_ideal = {2e15, 0.0};
         imoabc_front_series_t hs1 = {"huge", huge, 2, -1};
         imoabc_plot_frame_t fr;
-        assert_int_equal(imoabc_render_front_frame(&hs1, 1, NULL, NULL, 800, &fr, err,
-                                                   sizeof err),
+        assert_int_equal(imoabc_render_front_frame(&hs1, 1, NULL, NULL, 800, &fr, &err),
                          IMOABC_ERR_INVAL);
-        assert_non_null(strstr(err, "within"));
-        assert_int_equal(imoabc_render_front_frame(s, 1, &far_ideal, NULL, 800, &fr, err,
-                                                   sizeof err),
+        assert_non_null(strstr(text(&err), "within"));
+        assert_int_equal(imoabc_render_front_frame(s, 1, &far_ideal, NULL, 800, &fr, &err),
                          IMOABC_ERR_INVAL);
         huge[0].length = IMOABC_RENDER_MAX_VALUE;
         huge[0].safety = 0.0;
         huge[1].length = -IMOABC_RENDER_MAX_VALUE;
         huge[1].safety = IMOABC_RENDER_MAX_VALUE;
-        assert_int_equal(imoabc_render_front_frame(&hs1, 1, NULL, NULL, 800, &fr, err,
-                                                   sizeof err),
+        assert_int_equal(imoabc_render_front_frame(&hs1, 1, NULL, NULL, 800, &fr, &err),
                          IMOABC_OK);
         assert_true(isfinite(fr.x_min) && isfinite(fr.x_max) && fr.x_max > fr.x_min);
     }
     /* No buffer at all is a bad argument, whatever length comes with it. */
     assert_int_equal(imoabc_render_front_rgba(s, 1, NULL, NULL, NULL, NULL, 800, NULL,
-                                              (size_t)1 << 30, err, sizeof err),
+                                              (size_t)1 << 30, &err),
                      IMOABC_ERR_INVAL);
-    assert_int_equal(imoabc_render_front_png(png, s, 1, NULL, NULL, NULL, NULL, 800, err, sizeof err),
+    assert_int_equal(imoabc_render_front_png(png, s, 1, NULL, NULL, NULL, NULL, 800, &err),
                      IMOABC_ERR_IO);
     /* Hv: out of range, too few iterations, too many series. */
     hs.name = "x";
     hs.hv = hv;
     hs.runs = 2;
     hs.iterations = 2;
-    assert_int_equal(imoabc_render_hv_png(png, &hs, 1, NULL, 800, err, sizeof err),
+    assert_int_equal(imoabc_render_hv_png(png, &hs, 1, NULL, 800, &err),
                      IMOABC_ERR_INVAL);
-    assert_non_null(strstr(err, "outside"));
+    assert_non_null(strstr(text(&err), "outside"));
     hs.runs = 1;
     hs.iterations = 1;
-    assert_int_equal(imoabc_render_hv_png(png, &hs, 1, NULL, 800, err, sizeof err),
+    assert_int_equal(imoabc_render_hv_png(png, &hs, 1, NULL, 800, &err),
                      IMOABC_ERR_INVAL);
     hs.iterations = 3;
-    assert_int_equal(imoabc_render_hv_png(png, &hs, IMOABC_RENDER_MAX_SERIES + 1, NULL, 800, err,
-                                          sizeof err),
+    assert_int_equal(imoabc_render_hv_png(png, &hs, IMOABC_RENDER_MAX_SERIES + 1, NULL, 800, &err),
                      IMOABC_ERR_CAPACITY);
-    assert_int_equal(imoabc_render_hv_rgba(&hs, 1, NULL, 800, small, sizeof small, err,
-                                           sizeof err),
+    assert_int_equal(imoabc_render_hv_rgba(&hs, 1, NULL, 800, small, sizeof small, &err),
                      IMOABC_ERR_NOMEM);
-    assert_int_equal(imoabc_render_hv_rgba(&hs, 1, NULL, 800, NULL, (size_t)1 << 30, err,
-                                           sizeof err),
+    assert_int_equal(imoabc_render_hv_rgba(&hs, 1, NULL, 800, NULL, (size_t)1 << 30, &err),
                      IMOABC_ERR_INVAL);
-    assert_int_equal(imoabc_render_hv_png(png, &hs, 1, NULL, 800, err, sizeof err),
+    assert_int_equal(imoabc_render_hv_png(png, &hs, 1, NULL, 800, &err),
                      IMOABC_ERR_IO);
 }
 
@@ -834,48 +836,48 @@ static void test_csv_front(void **state)
 {
     imoabc_objectives_t o[8];
     int32_t n = -1, k = -2;
-    char p[600], err[256];
+    char p[600];
+    imoabc_error_t err;
     (void)state;
     data_path(p, sizeof p, "front_ok.csv");
-    assert_int_equal(imoabc_render_read_front_csv(p, o, 8, &n, &k, err, sizeof err), IMOABC_OK);
+    assert_int_equal(imoabc_render_read_front_csv(p, o, 8, &n, &k, &err), IMOABC_OK);
     assert_int_equal(n, 3);
     assert_int_equal(k, 1);
     assert_true(o[1].length == 484.78 && o[1].safety == 13.35);
-    assert_int_equal(imoabc_render_read_front_csv(p, o, 2, &n, &k, err, sizeof err),
+    assert_int_equal(imoabc_render_read_front_csv(p, o, 2, &n, &k, &err),
                      IMOABC_ERR_CAPACITY);
-    assert_non_null(strstr(err, "front_ok.csv:4:"));
+    assert_non_null(strstr(text(&err), "front_ok.csv:4:"));
     data_path(p, sizeof p, "front_empty.csv");
-    assert_int_equal(imoabc_render_read_front_csv(p, o, 8, &n, &k, err, sizeof err), IMOABC_OK);
+    assert_int_equal(imoabc_render_read_front_csv(p, o, 8, &n, &k, &err), IMOABC_OK);
     assert_int_equal(n, 0);
     assert_int_equal(k, -1);
     data_path(p, sizeof p, "front_nan.csv");
-    assert_int_equal(imoabc_render_read_front_csv(p, o, 8, &n, &k, err, sizeof err),
+    assert_int_equal(imoabc_render_read_front_csv(p, o, 8, &n, &k, &err),
                      IMOABC_ERR_PARSE);
-    assert_non_null(strstr(err, "front_nan.csv:3:"));
+    assert_non_null(strstr(text(&err), "front_nan.csv:3:"));
     data_path(p, sizeof p, "front_header.csv");
-    assert_int_equal(imoabc_render_read_front_csv(p, o, 8, &n, &k, err, sizeof err),
+    assert_int_equal(imoabc_render_read_front_csv(p, o, 8, &n, &k, &err),
                      IMOABC_ERR_PARSE);
-    assert_non_null(strstr(err, ":1:"));
+    assert_non_null(strstr(text(&err), ":1:"));
     data_path(p, sizeof p, "front_two_knees.csv");
-    assert_int_equal(imoabc_render_read_front_csv(p, o, 8, &n, &k, err, sizeof err),
+    assert_int_equal(imoabc_render_read_front_csv(p, o, 8, &n, &k, &err),
                      IMOABC_ERR_PARSE);
-    assert_non_null(strstr(err, ":3:"));
+    assert_non_null(strstr(text(&err), ":3:"));
     data_path(p, sizeof p, "front_gap.csv");
-    assert_int_equal(imoabc_render_read_front_csv(p, o, 8, &n, &k, err, sizeof err),
+    assert_int_equal(imoabc_render_read_front_csv(p, o, 8, &n, &k, &err),
                      IMOABC_ERR_PARSE);
     data_path(p, sizeof p, "front_fields.csv");
-    assert_int_equal(imoabc_render_read_front_csv(p, o, 8, &n, &k, err, sizeof err),
+    assert_int_equal(imoabc_render_read_front_csv(p, o, 8, &n, &k, &err),
                      IMOABC_ERR_PARSE);
-    assert_non_null(strstr(err, ":3:"));
+    assert_non_null(strstr(text(&err), ":3:"));
     data_path(p, sizeof p, "does-not-exist.csv");
-    assert_int_equal(imoabc_render_read_front_csv(p, o, 8, &n, &k, err, sizeof err),
+    assert_int_equal(imoabc_render_read_front_csv(p, o, 8, &n, &k, &err),
                      IMOABC_ERR_IO);
-    assert_non_null(strstr(err, "does-not-exist.csv"));
-    assert_int_equal(imoabc_render_read_front_csv(p, NULL, 8, &n, &k, err, sizeof err),
+    assert_non_null(strstr(text(&err), "does-not-exist.csv"));
+    assert_int_equal(imoabc_render_read_front_csv(p, NULL, 8, &n, &k, &err),
                      IMOABC_ERR_INVAL);
     /* A directory opens but cannot be read: an I/O error, not a parse error. */
-    assert_int_equal(imoabc_render_read_front_csv("tests/data/render", o, 8, &n, &k, err,
-                                                  sizeof err),
+    assert_int_equal(imoabc_render_read_front_csv("tests/data/render", o, 8, &n, &k, &err),
                      IMOABC_ERR_IO);
 }
 
@@ -884,29 +886,30 @@ static void test_csv_paths_and_hv(void **state)
     static imoabc_path_t ps[4];
     double hv[16];
     int32_t n = 0, runs = 0, its = 0, i;
-    char p[600], err[256];
+    char p[600];
+    imoabc_error_t err;
     FILE *fp;
     (void)state;
     data_path(p, sizeof p, "paths_ok.csv");
-    assert_int_equal(imoabc_render_read_paths_csv(p, ps, 4, &n, err, sizeof err), IMOABC_OK);
+    assert_int_equal(imoabc_render_read_paths_csv(p, ps, 4, &n, &err), IMOABC_OK);
     assert_int_equal(n, 2);
     assert_int_equal(ps[0].count, 3);
     assert_int_equal(ps[1].count, 4);
     assert_true(ps[1].pt[2].x == 190.0 && ps[1].pt[2].y == 110.0);
-    assert_int_equal(imoabc_render_read_paths_csv(p, ps, 1, &n, err, sizeof err),
+    assert_int_equal(imoabc_render_read_paths_csv(p, ps, 1, &n, &err),
                      IMOABC_ERR_CAPACITY);
-    assert_non_null(strstr(err, ":5:"));
+    assert_non_null(strstr(text(&err), ":5:"));
     data_path(p, sizeof p, "paths_order.csv");
-    assert_int_equal(imoabc_render_read_paths_csv(p, ps, 4, &n, err, sizeof err),
+    assert_int_equal(imoabc_render_read_paths_csv(p, ps, 4, &n, &err),
                      IMOABC_ERR_PARSE);
-    assert_non_null(strstr(err, ":3:"));
+    assert_non_null(strstr(text(&err), ":3:"));
     data_path(p, sizeof p, "paths_single.csv");
-    assert_int_equal(imoabc_render_read_paths_csv(p, ps, 4, &n, err, sizeof err),
+    assert_int_equal(imoabc_render_read_paths_csv(p, ps, 4, &n, &err),
                      IMOABC_ERR_PARSE);
     data_path(p, sizeof p, "paths_inf.csv");
-    assert_int_equal(imoabc_render_read_paths_csv(p, ps, 4, &n, err, sizeof err),
+    assert_int_equal(imoabc_render_read_paths_csv(p, ps, 4, &n, &err),
                      IMOABC_ERR_PARSE);
-    assert_non_null(strstr(err, ":3:"));
+    assert_non_null(strstr(text(&err), ":3:"));
     /* One path with more points than a path holds. */
     out_path(p, sizeof p, "render-long.csv");
     fp = fopen(p, "w");
@@ -916,7 +919,7 @@ static void test_csv_paths_and_hv(void **state)
         fprintf(fp, "0,%d,%d,1\n", (int)i, (int)i);
     }
     fclose(fp);
-    assert_int_equal(imoabc_render_read_paths_csv(p, ps, 4, &n, err, sizeof err),
+    assert_int_equal(imoabc_render_read_paths_csv(p, ps, 4, &n, &err),
                      IMOABC_ERR_CAPACITY);
     remove(p);
     /* A first row that does not start path 0 names the one row that would. */
@@ -925,30 +928,30 @@ static void test_csv_paths_and_hv(void **state)
     assert_non_null(fp);
     fprintf(fp, "path,point,x,y\n1,0,5,5\n");
     fclose(fp);
-    assert_int_equal(imoabc_render_read_paths_csv(p, ps, 4, &n, err, sizeof err),
+    assert_int_equal(imoabc_render_read_paths_csv(p, ps, 4, &n, &err),
                      IMOABC_ERR_PARSE);
-    assert_non_null(strstr(err, "(expected path 0 point 0)"));
+    assert_non_null(strstr(text(&err), "(expected path 0 point 0)"));
     remove(p);
-    assert_int_equal(imoabc_render_read_paths_csv(NULL, ps, 4, &n, err, sizeof err),
+    assert_int_equal(imoabc_render_read_paths_csv(NULL, ps, 4, &n, &err),
                      IMOABC_ERR_INVAL);
 
     data_path(p, sizeof p, "hv_ok.csv");
-    assert_int_equal(imoabc_render_read_hv_csv(p, hv, 16, &runs, &its, err, sizeof err),
+    assert_int_equal(imoabc_render_read_hv_csv(p, hv, 16, &runs, &its, &err),
                      IMOABC_OK);
     assert_int_equal(runs, 2);
     assert_int_equal(its, 3);
     assert_true(hv[4] == 0.4);
-    assert_int_equal(imoabc_render_read_hv_csv(p, hv, 5, &runs, &its, err, sizeof err),
+    assert_int_equal(imoabc_render_read_hv_csv(p, hv, 5, &runs, &its, &err),
                      IMOABC_ERR_CAPACITY);
     data_path(p, sizeof p, "hv_ragged.csv");
-    assert_int_equal(imoabc_render_read_hv_csv(p, hv, 16, &runs, &its, err, sizeof err),
+    assert_int_equal(imoabc_render_read_hv_csv(p, hv, 16, &runs, &its, &err),
                      IMOABC_ERR_PARSE);
     data_path(p, sizeof p, "hv_range.csv");
-    assert_int_equal(imoabc_render_read_hv_csv(p, hv, 16, &runs, &its, err, sizeof err),
+    assert_int_equal(imoabc_render_read_hv_csv(p, hv, 16, &runs, &its, &err),
                      IMOABC_ERR_PARSE);
-    assert_non_null(strstr(err, ":3:"));
+    assert_non_null(strstr(text(&err), ":3:"));
     data_path(p, sizeof p, "front_ok.csv");
-    assert_int_equal(imoabc_render_read_hv_csv(p, hv, 16, &runs, &its, err, sizeof err),
+    assert_int_equal(imoabc_render_read_hv_csv(p, hv, 16, &runs, &its, &err),
                      IMOABC_ERR_PARSE);
 }
 
@@ -1102,7 +1105,7 @@ static void test_render_lcm_log(void **state)
     sc.poses = poses;
     sc.pose_count = 61;
     sc.title = "LogMap - robot run";
-    assert_int_equal(imoabc_render_scene_layout(&sc, 800, &L, NULL, 0), IMOABC_OK);
+    assert_int_equal(imoabc_render_scene_layout(&sc, 800, &L, NULL), IMOABC_OK);
     assert_int_equal(w, L.width_px);
     assert_int_equal(h, L.height_px);
     {

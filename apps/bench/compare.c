@@ -155,7 +155,8 @@ static int compare_plots(const bench_t *b, const job_t *jobs, const record_t *re
 
     for (m = 0; m < b->nmaps; ++m) {
         imoabc_front_series_t s[ALG_COUNT];
-        char path[1024], title[128], err[256];
+        char path[1024], title[128], msg[IMOABC_ERROR_TEXT_MAX];
+        imoabc_error_t err;
         int32_t n = 0;
         imoabc_status_t st;
         for (a = 0; a < nalgs; ++a) {
@@ -183,9 +184,10 @@ static int compare_plots(const bench_t *b, const job_t *jobs, const record_t *re
                  (unsigned long long)b->seed_base);
         st = imoabc_render_front_png(path, s, n, &b->maps[m].ideal, &b->maps[m].nadir, title,
                                      imoabc_map_unit_name(b->maps[m].info.format), PNG_WIDTH,
-                                     err, sizeof err);
+                                     &err);
         if (st != IMOABC_OK) {
-            fprintf(stderr, "imoabc-bench: %s: %s\n", path, err);
+            fprintf(stderr, "imoabc-bench: %s: %s\n", path,
+                    imoabc_error_format(&err, msg, sizeof msg));
             return EXIT_OUTPUT;
         }
     }

@@ -131,7 +131,8 @@ static int convergence_map(const convergence_t *c, int32_t m, double *hv)
     imoabc_hv_series_t s[ALG_COUNT];
     double *hvs[ALG_COUNT] = {NULL};
     int32_t a, len = b->iters + 1;
-    char name[96], title[160], path[1024], err[256];
+    char name[96], title[160], path[1024], msg[IMOABC_ERROR_TEXT_MAX];
+    imoabc_error_t err;
     int rc;
 
     if (len > MAX_HIST || len > IMOABC_TABLE_MAX_ROWS) {
@@ -157,9 +158,9 @@ static int convergence_map(const convergence_t *c, int32_t m, double *hv)
             s[a].iterations = len;
         }
         snprintf(path, sizeof path, "%s/%s.png", b->out, name);
-        if (imoabc_render_hv_png(path, s, c->nalgs, title, PNG_WIDTH, err, sizeof err) !=
-            IMOABC_OK) {
-            fprintf(stderr, "imoabc-bench: %s: %s\n", path, err);
+        if (imoabc_render_hv_png(path, s, c->nalgs, title, PNG_WIDTH, &err) != IMOABC_OK) {
+            fprintf(stderr, "imoabc-bench: %s: %s\n", path,
+                    imoabc_error_format(&err, msg, sizeof msg));
             rc = EXIT_OUTPUT;
         }
     }

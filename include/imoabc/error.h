@@ -56,8 +56,9 @@ void imoabc_error_reset(imoabc_error_t *err, const char *file);
  * sequence or carriage return quoted from a file) show as '?'; bytes of
  * 0x80 and up stay, they are UTF-8 text. out receives at most out_len
  * bytes, always terminated (IMOABC_ERROR_TEXT_MAX is always enough); err
- * NULL gives "". Does nothing when out is NULL or out_len is 0. */
-void imoabc_error_format(const imoabc_error_t *err, char *out, size_t out_len);
+ * NULL gives "". Returns out, for use in a printf argument list; when out
+ * is NULL or out_len is 0 nothing is written and "" is returned. */
+const char *imoabc_error_format(const imoabc_error_t *err, char *out, size_t out_len);
 
 #ifdef __cplusplus
 }

@@ -16,12 +16,16 @@
  * opaque. PNGs are 8-bit RGB. The same input gives byte-identical output.
  *
  * Errors: every function returns IMOABC_OK or a negative status and, when
- * err is not NULL, writes a one-line reason into err (err_len bytes,
- * always terminated). INVAL: a NULL or out-of-range argument (zero size, an
- * empty front, a non-finite value); NOMEM: the caller's buffer is too small
- * or an allocation failed; CAPACITY: more series than IMOABC_RENDER_MAX_SERIES;
+ * err is not NULL, fills err (imoabc_error_t of imoabc/error.h, the
+ * caller's memory; left alone on success): err->file is the file the error
+ * is about (the CSV read, the PNG written) or "" when none, err->line the
+ * 1-based CSV line or 0, err->reason one line of plain words;
+ * imoabc_error_format gives the text to show ("file:line: reason").
+ * INVAL: a NULL or out-of-range argument (zero size, an empty front, a
+ * non-finite value); NOMEM: the caller's buffer is too small or an
+ * allocation failed; CAPACITY: more series than IMOABC_RENDER_MAX_SERIES;
  * IO: a file cannot be written or read; PARSE: a CSV file is malformed
- * (the reason names file:line); STATE: OpenGL/OSMesa could not render.
+ * (err names file and line); STATE: OpenGL/OSMesa could not render.
  */
 #ifndef IMOABC_RENDER_H
 #define IMOABC_RENDER_H
@@ -29,6 +33,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "imoabc/error.h"
 #include "imoabc/grid.h"
 #include "imoabc/kinematics.h"
 #include "imoabc/path.h"
@@ -144,18 +149,16 @@ void imoabc_scene_init(imoabc_scene_t *scene, const imoabc_grid_t *grid);
 
 /* Image size and map placement for a scene at width_px. Errors: INVAL. */
 imoabc_status_t imoabc_render_scene_layout(const imoabc_scene_t *scene, int32_t width_px,
-                                           imoabc_scene_layout_t *layout, char *err,
-                                           size_t err_len);
+                                           imoabc_scene_layout_t *layout, imoabc_error_t *err);
 
 /* Render into rgba (len >= 4 * width * height bytes from the layout).
  * Errors: INVAL (a bad scene, rgba NULL), NOMEM (len too small), STATE. */
 imoabc_status_t imoabc_render_scene_rgba(const imoabc_scene_t *scene, int32_t width_px,
-                                         uint8_t *rgba, size_t len, char *err,
-                                         size_t err_len);
+                                         uint8_t *rgba, size_t len, imoabc_error_t *err);
 
 /* Render and write a PNG. Errors: INVAL, NOMEM, STATE, IO. */
 imoabc_status_t imoabc_render_scene_png(const char *png_path, const imoabc_scene_t *scene,
-                                        int32_t width_px, char *err, size_t err_len);
+                                        int32_t width_px, imoabc_error_t *err);
 
 /* The call imoabc-plan makes for --png: a map, start, goal and a Pareto set
  * (count may be 0; knee -1 for none); title and units as in the scene. */
@@ -163,7 +166,7 @@ imoabc_status_t imoabc_render_plan_png(const char *png_path, const imoabc_grid_t
                                        imoabc_point_t start, imoabc_point_t goal,
                                        const imoabc_path_t *paths, int32_t count,
                                        int32_t knee, const char *title, const char *units,
-                                       int32_t width_px, char *err, size_t err_len);
+                                       int32_t width_px, imoabc_error_t *err);
 
 /* ---- front plots (objective space) ---- */
 
@@ -176,8 +179,7 @@ imoabc_status_t imoabc_render_plan_png(const char *png_path, const imoabc_grid_t
 imoabc_status_t imoabc_render_front_frame(const imoabc_front_series_t *series, int32_t n,
                                           const imoabc_objectives_t *ideal,
                                           const imoabc_objectives_t *nadir, int32_t width_px,
-                                          imoabc_plot_frame_t *frame, char *err,
-                                          size_t err_len);
+                                          imoabc_plot_frame_t *frame, imoabc_error_t *err);
 /* length_units names the unit of the length axis, e.g. "m"
  * (imoabc_map_unit_name); NULL: "map units". rgba holds 4 * width * height
  * bytes of the frame: INVAL when NULL, NOMEM when len is shorter. */
@@ -185,13 +187,13 @@ imoabc_status_t imoabc_render_front_rgba(const imoabc_front_series_t *series, in
                                          const imoabc_objectives_t *ideal,
                                          const imoabc_objectives_t *nadir, const char *title,
                                          const char *length_units, int32_t width_px,
-                                         uint8_t *rgba, size_t len, char *err, size_t err_len);
+                                         uint8_t *rgba, size_t len, imoabc_error_t *err);
 imoabc_status_t imoabc_render_front_png(const char *png_path,
                                         const imoabc_front_series_t *series, int32_t n,
                                         const imoabc_objectives_t *ideal,
                                         const imoabc_objectives_t *nadir, const char *title,
-                                        const char *length_units, int32_t width_px, char *err,
-                                        size_t err_len);
+                                        const char *length_units, int32_t width_px,
+                                        imoabc_error_t *err);
 
 /* ---- hypervolume convergence plots ---- */
 
@@ -200,13 +202,13 @@ imoabc_status_t imoabc_render_front_png(const char *png_path,
  * INVAL for Hv values outside [0, 1]. */
 imoabc_status_t imoabc_render_hv_frame(const imoabc_hv_series_t *series, int32_t n,
                                        int32_t width_px, imoabc_plot_frame_t *frame,
-                                       char *err, size_t err_len);
+                                       imoabc_error_t *err);
 imoabc_status_t imoabc_render_hv_rgba(const imoabc_hv_series_t *series, int32_t n,
                                       const char *title, int32_t width_px, uint8_t *rgba,
-                                      size_t len, char *err, size_t err_len);
+                                      size_t len, imoabc_error_t *err);
 imoabc_status_t imoabc_render_hv_png(const char *png_path, const imoabc_hv_series_t *series,
                                      int32_t n, const char *title, int32_t width_px,
-                                     char *err, size_t err_len);
+                                     imoabc_error_t *err);
 
 /* ---- the files imoabc-plan and imoabc-bench write ---- */
 
@@ -214,10 +216,11 @@ imoabc_status_t imoabc_render_hv_png(const char *png_path, const imoabc_hv_serie
  * solution with path = 0, 1, 2, ... in order, finite length and safety, knee
  * 0 or 1 (at most one row 1). Writes count rows into objs (capacity cap) and
  * the knee row into *knee (-1 when none). A header-only file gives count 0.
- * Errors: IO, PARSE (file:line in err), CAPACITY (more than cap rows), INVAL. */
+ * Errors: IO, PARSE (file and line in err), CAPACITY (more than cap rows),
+ * INVAL. */
 imoabc_status_t imoabc_render_read_front_csv(const char *csv_path, imoabc_objectives_t *objs,
                                              int32_t cap, int32_t *count, int32_t *knee,
-                                             char *err, size_t err_len);
+                                             imoabc_error_t *err);
 
 /* Read a paths CSV: header "path,point,x,y", one row per point in world
  * units; path ids 0, 1, 2, ... and point ids 0, 1, 2, ... within a path, in
@@ -225,16 +228,14 @@ imoabc_status_t imoabc_render_read_front_csv(const char *csv_path, imoabc_object
  * CSV carries the objectives). Errors: IO, PARSE, CAPACITY (more than cap
  * paths or more than IMOABC_MAX_PATH_POINTS points in one), INVAL. */
 imoabc_status_t imoabc_render_read_paths_csv(const char *csv_path, imoabc_path_t *paths,
-                                             int32_t cap, int32_t *count, char *err,
-                                             size_t err_len);
+                                             int32_t cap, int32_t *count, imoabc_error_t *err);
 
 /* Read a hypervolume CSV: header "run,iteration,hv", rows with run = 0, 1,
  * ... and iteration = 0, 1, ... within a run, hv in [0, 1], every run of the
  * same length. hv (capacity cap values) receives them run after run.
  * Errors: IO, PARSE, CAPACITY, INVAL. */
 imoabc_status_t imoabc_render_read_hv_csv(const char *csv_path, double *hv, int32_t cap,
-                                          int32_t *runs, int32_t *iterations, char *err,
-                                          size_t err_len);
+                                          int32_t *runs, int32_t *iterations, imoabc_error_t *err);
 
 #ifdef __cplusplus
 }

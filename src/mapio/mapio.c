@@ -204,6 +204,6 @@ const char *imoabc_map_unit_name(imoabc_map_format_t format)
 void imoabc_map_error_format(const imoabc_map_error_t *err, char *out, int32_t out_len)
 {
     if (out_len > 0) {
-        imoabc_error_format(err, out, (size_t)out_len);
+        (void)imoabc_error_format(err, out, (size_t)out_len);
     }
 }

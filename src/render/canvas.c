@@ -13,7 +13,6 @@
 #include <GL/glext.h>
 #include <GL/osmesa.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -32,68 +31,53 @@ struct imoabc_rnd_canvas {
     int32_t msaa;                   /* 1 when drawing into the multisample FBO */
 };
 
-void imoabc_rnd_err(char *err, size_t err_len, const char *fmt, ...)
-{
-    va_list ap;
-    if (err == NULL || err_len == 0) {
-        return;
-    }
-    va_start(ap, fmt);
-    (void)vsnprintf(err, err_len, fmt, ap);
-    va_end(ap);
-}
-
 imoabc_status_t imoabc_rnd_canvas_create(imoabc_rnd_canvas_t **out, int32_t width, int32_t height,
-                                         char *err, size_t err_len)
+                                         imoabc_error_t *err)
 {
     imoabc_rnd_canvas_t *cv;
     GLint max_w = 0, max_h = 0, max_rb = 0, max_samples = 0;
     imoabc_rnd_rgba_t bg = imoabc_rnd_hex(IMOABC_RENDER_RGB_BACKGROUND, 255);
 
     if (out == NULL) {
-        imoabc_rnd_err(err, err_len, "internal: no canvas pointer");
-        return IMOABC_ERR_INVAL;
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0, "internal: no canvas pointer");
     }
     *out = NULL;
     if (width < 1 || height < 1 || width > IMOABC_RENDER_MAX_DIM_PX ||
         height > IMOABC_RENDER_MAX_DIM_PX) {
-        imoabc_rnd_err(err, err_len, "image size %dx%d outside 1..%d", (int)width, (int)height,
-                       IMOABC_RENDER_MAX_DIM_PX);
-        return IMOABC_ERR_INVAL;
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0, "image size %dx%d outside 1..%d",
+                                 (int)width, (int)height, IMOABC_RENDER_MAX_DIM_PX);
     }
     cv = calloc(1, sizeof *cv);
     if (cv == NULL) {
-        imoabc_rnd_err(err, err_len, "out of memory");
-        return IMOABC_ERR_NOMEM;
+        return imoabc_error_fail(err, IMOABC_ERR_NOMEM, NULL, 0, "out of memory");
     }
     cv->width = width;
     cv->height = height;
     cv->buf = calloc((size_t)width * (size_t)height, 4);
     if (cv->buf == NULL) {
         free(cv);
-        imoabc_rnd_err(err, err_len, "out of memory for a %dx%d image", (int)width, (int)height);
-        return IMOABC_ERR_NOMEM;
+        return imoabc_error_fail(err, IMOABC_ERR_NOMEM, NULL, 0, "out of memory for a %dx%d image",
+                                 (int)width, (int)height);
     }
     /* No depth or stencil: images are painted back to front. */
     cv->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);
     if (cv->ctx == NULL) {
         imoabc_rnd_canvas_destroy(cv);
-        imoabc_rnd_err(err, err_len, "OSMesa could not create a GL context");
-        return IMOABC_ERR_STATE;
+        return imoabc_error_fail(err, IMOABC_ERR_STATE, NULL, 0,
+                                 "OSMesa could not create a GL context");
     }
     if (!OSMesaMakeCurrent(cv->ctx, cv->buf, GL_UNSIGNED_BYTE, width, height)) {
         imoabc_rnd_canvas_destroy(cv);
-        imoabc_rnd_err(err, err_len, "OSMesa could not bind a %dx%d buffer", (int)width,
-                       (int)height);
-        return IMOABC_ERR_STATE;
+        return imoabc_error_fail(err, IMOABC_ERR_STATE, NULL, 0,
+                                 "OSMesa could not bind a %dx%d buffer", (int)width, (int)height);
     }
     OSMesaGetIntegerv(OSMESA_MAX_WIDTH, &max_w);
     OSMesaGetIntegerv(OSMESA_MAX_HEIGHT, &max_h);
     if (width > max_w || height > max_h) {
         imoabc_rnd_canvas_destroy(cv);
-        imoabc_rnd_err(err, err_len, "image %dx%d larger than OSMesa allows (%dx%d)", (int)width,
-                       (int)height, (int)max_w, (int)max_h);
-        return IMOABC_ERR_INVAL;
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0,
+                                 "image %dx%d larger than OSMesa allows (%dx%d)", (int)width,
+                                 (int)height, (int)max_w, (int)max_h);
     }
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_rb);
     glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
@@ -138,35 +122,34 @@ imoabc_status_t imoabc_rnd_canvas_create(imoabc_rnd_canvas_t **out, int32_t widt
     glClear(GL_COLOR_BUFFER_BIT);
     if (glGetError() != GL_NO_ERROR) {
         imoabc_rnd_canvas_destroy(cv);
-        imoabc_rnd_err(err, err_len, "OpenGL error while setting up a %dx%d canvas", (int)width,
-                       (int)height);
-        return IMOABC_ERR_STATE;
+        return imoabc_error_fail(err, IMOABC_ERR_STATE, NULL, 0,
+                                 "OpenGL error while setting up a %dx%d canvas", (int)width,
+                                 (int)height);
     }
     *out = cv;
     return IMOABC_OK;
 }
 
 imoabc_status_t imoabc_rnd_check_pixels(const uint8_t *rgba, size_t len, int32_t width,
-                                        int32_t height, char *err, size_t err_len)
+                                        int32_t height, imoabc_error_t *err)
 {
     if (rgba == NULL) {
-        imoabc_rnd_err(err, err_len, "no pixel buffer");
-        return IMOABC_ERR_INVAL;
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0, "no pixel buffer");
     }
     if (len < (size_t)width * (size_t)height * 4) {
-        imoabc_rnd_err(err, err_len, "pixel buffer of %zu bytes too small for %dx%d", len,
-                       (int)width, (int)height);
-        return IMOABC_ERR_NOMEM;
+        return imoabc_error_fail(err, IMOABC_ERR_NOMEM, NULL, 0,
+                                 "pixel buffer of %zu bytes too small for %dx%d", len, (int)width,
+                                 (int)height);
     }
     return IMOABC_OK;
 }
 
 imoabc_status_t imoabc_rnd_canvas_read(imoabc_rnd_canvas_t *cv, uint8_t *rgba, size_t len,
-                                       char *err, size_t err_len)
+                                       imoabc_error_t *err)
 {
     size_t row = (size_t)cv->width * 4;
     int32_t y;
-    imoabc_status_t st = imoabc_rnd_check_pixels(rgba, len, cv->width, cv->height, err, err_len);
+    imoabc_status_t st = imoabc_rnd_check_pixels(rgba, len, cv->width, cv->height, err);
     if (st != IMOABC_OK) {
         return st;
     }
@@ -182,8 +165,7 @@ imoabc_status_t imoabc_rnd_canvas_read(imoabc_rnd_canvas_t *cv, uint8_t *rgba, s
     }
     glFinish();
     if (glGetError() != GL_NO_ERROR) {
-        imoabc_rnd_err(err, err_len, "OpenGL error while rendering");
-        return IMOABC_ERR_STATE;
+        return imoabc_error_fail(err, IMOABC_ERR_STATE, NULL, 0, "OpenGL error while rendering");
     }
     /* OSMesa's buffer starts with the bottom row; images start at the top. */
     for (y = 0; y < cv->height; y++) {
@@ -350,17 +332,16 @@ void imoabc_rnd_band(imoabc_rnd_canvas_t *cv, const double *x, const double *lo,
 }
 
 imoabc_status_t imoabc_rnd_image(imoabc_rnd_canvas_t *cv, const uint8_t *rgb, int32_t w, int32_t h,
-                                 double x0, double y0, double x1, double y1, char *err,
-                                 size_t err_len)
+                                 double x0, double y0, double x1, double y1, imoabc_error_t *err)
 {
     GLuint tex = 0;
     GLint max_tex = 0;
     (void)cv;
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_tex);
     if (w < 1 || h < 1 || w > max_tex || h > max_tex) {
-        imoabc_rnd_err(err, err_len, "map of %dx%d cells exceeds the GL texture limit %d", (int)w,
-                       (int)h, (int)max_tex);
-        return IMOABC_ERR_STATE;
+        return imoabc_error_fail(err, IMOABC_ERR_STATE, NULL, 0,
+                                 "map of %dx%d cells exceeds the GL texture limit %d", (int)w,
+                                 (int)h, (int)max_tex);
     }
     glGenTextures(1, &tex);
     glBindTexture(GL_TEXTURE_2D, tex);
@@ -387,8 +368,8 @@ imoabc_status_t imoabc_rnd_image(imoabc_rnd_canvas_t *cv, const uint8_t *rgb, in
     glDisable(GL_TEXTURE_2D);
     glDeleteTextures(1, &tex);
     if (glGetError() != GL_NO_ERROR) {
-        imoabc_rnd_err(err, err_len, "OpenGL refused a %dx%d map texture", (int)w, (int)h);
-        return IMOABC_ERR_STATE;
+        return imoabc_error_fail(err, IMOABC_ERR_STATE, NULL, 0,
+                                 "OpenGL refused a %dx%d map texture", (int)w, (int)h);
     }
     return IMOABC_OK;
 }

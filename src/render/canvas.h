@@ -12,6 +12,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "imoabc/error.h"
 #include "imoabc/status.h"
 
 /* A colour with alpha, 0..255 each. */
@@ -29,13 +30,10 @@ typedef struct imoabc_rnd_canvas imoabc_rnd_canvas_t;
 #define RND_ADVANCE 6   /* glyph plus one column of space */
 #define RND_LINE 11     /* baseline to baseline */
 
-/* Reason strings: format into err when it is not NULL. */
-void imoabc_rnd_err(char *err, size_t err_len, const char *fmt, ...);
-
 /* A caller's pixel buffer for a width x height RGBA image: INVAL when NULL,
  * NOMEM when shorter than 4 * width * height bytes (err says which). */
 imoabc_status_t imoabc_rnd_check_pixels(const uint8_t *rgba, size_t len, int32_t width,
-                                        int32_t height, char *err, size_t err_len);
+                                        int32_t height, imoabc_error_t *err);
 
 imoabc_rnd_rgba_t imoabc_rnd_hex(uint32_t rgb, uint8_t alpha);
 /* Perceptual ramp used for the trade-off, t in [0, 1]. */
@@ -47,10 +45,10 @@ imoabc_rnd_rgba_t imoabc_rnd_mix(imoabc_rnd_rgba_t a, imoabc_rnd_rgba_t b, doubl
 /* Create a width x height canvas cleared to the background colour.
  * Errors: INVAL (size), NOMEM, STATE (OSMesa/GL failure). */
 imoabc_status_t imoabc_rnd_canvas_create(imoabc_rnd_canvas_t **out, int32_t width, int32_t height,
-                                         char *err, size_t err_len);
+                                         imoabc_error_t *err);
 /* Resolve the samples and copy the image, top row first, into rgba. */
 imoabc_status_t imoabc_rnd_canvas_read(imoabc_rnd_canvas_t *cv, uint8_t *rgba, size_t len,
-                                       char *err, size_t err_len);
+                                       imoabc_error_t *err);
 void imoabc_rnd_canvas_destroy(imoabc_rnd_canvas_t *cv);
 
 /* Restrict drawing to a rectangle (image px), or lift the restriction. */
@@ -79,8 +77,7 @@ void imoabc_rnd_band(imoabc_rnd_canvas_t *cv, const double *x, const double *lo,
 /* An image of w x h texels (RGB, row 0 at the bottom) stretched over a
  * rectangle, nearest-neighbour. Errors: STATE when GL refuses the size. */
 imoabc_status_t imoabc_rnd_image(imoabc_rnd_canvas_t *cv, const uint8_t *rgb, int32_t w, int32_t h,
-                                 double x0, double y0, double x1, double y1, char *err,
-                                 size_t err_len);
+                                 double x0, double y0, double x1, double y1, imoabc_error_t *err);
 
 /* Text at integer scale. (x, y) is the top-left of the text box; rotated
  * text runs upwards (for y-axis labels) with (x, y) its bottom-left. */
@@ -112,6 +109,6 @@ int32_t imoabc_rnd_ticks(double lo, double hi, double step, int32_t max, double 
 
 /* Write rgba (top row first) as 8-bit RGB PNG. Errors: INVAL, IO. */
 imoabc_status_t imoabc_rnd_png_write(const char *path, const uint8_t *rgba, int32_t width,
-                                     int32_t height, char *err, size_t err_len);
+                                     int32_t height, imoabc_error_t *err);
 
 #endif /* IMOABC_RENDER_CANVAS_H */

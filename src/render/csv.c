@@ -30,19 +30,19 @@ typedef struct {
 
 /* Next line split on commas. Returns 1 with a line, 0 at end of file,
  * -1 on error (err filled). Blank lines are errors except at the very end. */
-static int csv_next(csv_t *c, char *err, size_t err_len)
+static int csv_next(csv_t *c, imoabc_error_t *err)
 {
     size_t n;
     char *p;
     if (c->line >= MAX_LINES) {
-        imoabc_rnd_err(err, err_len, "%s:%ld: too many lines", c->path, c->line);
+        (void)imoabc_error_fail(err, IMOABC_ERR_PARSE, c->path, (int32_t)c->line, "too many lines");
         return -1;
     }
     if (fgets(c->buf, (int)sizeof c->buf, c->fp) == NULL) {
         if (ferror(c->fp)) {
             c->io_error = 1;
-            imoabc_rnd_err(err, err_len, "%s:%ld: read error: %s", c->path, c->line + 1,
-                           strerror(errno));
+            (void)imoabc_error_fail(err, IMOABC_ERR_IO, c->path, (int32_t)(c->line + 1),
+                                    "read error: %s", strerror(errno));
             return -1;
         }
         return 0;
@@ -52,15 +52,16 @@ static int csv_next(csv_t *c, char *err, size_t err_len)
     if (n > 0 && c->buf[n - 1] == '\n') {
         c->buf[--n] = '\0';
     } else if (!feof(c->fp)) {
-        imoabc_rnd_err(err, err_len, "%s:%ld: line longer than %d characters", c->path, c->line,
-                       LINE_MAX_CHARS);
+        (void)imoabc_error_fail(err, IMOABC_ERR_PARSE, c->path, (int32_t)c->line,
+                                "line longer than %d characters", LINE_MAX_CHARS);
         return -1;
     }
     if (n > 0 && c->buf[n - 1] == '\r') {
         c->buf[--n] = '\0';
     }
     if (strlen(c->buf) != n) {
-        imoabc_rnd_err(err, err_len, "%s:%ld: NUL byte in line", c->path, c->line);
+        (void)imoabc_error_fail(err, IMOABC_ERR_PARSE, c->path, (int32_t)c->line,
+                                "NUL byte in line");
         return -1;
     }
     if (n == 0) {
@@ -68,7 +69,7 @@ static int csv_next(csv_t *c, char *err, size_t err_len)
         if (ch == EOF) {
             return 0;
         }
-        imoabc_rnd_err(err, err_len, "%s:%ld: empty line", c->path, c->line);
+        (void)imoabc_error_fail(err, IMOABC_ERR_PARSE, c->path, (int32_t)c->line, "empty line");
         return -1;
     }
     c->nfields = 0;
@@ -119,31 +120,28 @@ static int parse_double(const char *s, double *out)
     return 1;
 }
 
-static imoabc_status_t csv_open(csv_t *c, const char *path, const char *header, char *err,
-                                size_t err_len)
+static imoabc_status_t csv_open(csv_t *c, const char *path, const char *header, imoabc_error_t *err)
 {
     char why[96];
     int r;
     memset(c, 0, sizeof *c);
     c->path = path;
     if (path == NULL || path[0] == '\0') {
-        imoabc_rnd_err(err, err_len, "no CSV file name");
-        return IMOABC_ERR_INVAL;
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0, "no CSV file name");
     }
     c->fp = imoabc_file_open_regular(path, why, sizeof why);
     if (c->fp == NULL) {
-        imoabc_rnd_err(err, err_len, "%s: cannot open: %s", path, why);
-        return IMOABC_ERR_IO;
+        return imoabc_error_fail(err, IMOABC_ERR_IO, path, 0, "cannot open: %s", why);
     }
-    r = csv_next(c, err, err_len);
+    r = csv_next(c, err);
     if (r < 0) {
         fclose(c->fp);
         return c->io_error ? IMOABC_ERR_IO : IMOABC_ERR_PARSE;
     }
     if (r == 0) {
         fclose(c->fp);
-        imoabc_rnd_err(err, err_len, "%s:1: empty file, expected header \"%s\"", path, header);
-        return IMOABC_ERR_PARSE;
+        return imoabc_error_fail(err, IMOABC_ERR_PARSE, path, 1,
+                                 "empty file, expected header \"%s\"", header);
     }
     {
         /* Re-join the split header to compare it whole. */
@@ -160,73 +158,69 @@ static imoabc_status_t csv_open(csv_t *c, const char *path, const char *header, 
         }
         if (c->nfields > MAX_FIELDS || strcmp(joined, header) != 0) {
             fclose(c->fp);
-            imoabc_rnd_err(err, err_len, "%s:1: header is not \"%s\"", path, header);
-            return IMOABC_ERR_PARSE;
+            return imoabc_error_fail(err, IMOABC_ERR_PARSE, path, 1, "header is not \"%s\"",
+                                     header);
         }
     }
     return IMOABC_OK;
 }
 
-static imoabc_status_t row_fields(const csv_t *c, int32_t want, char *err, size_t err_len)
+static imoabc_status_t row_fields(const csv_t *c, int32_t want, imoabc_error_t *err)
 {
     if (c->nfields != want) {
-        imoabc_rnd_err(err, err_len, "%s:%ld: expected %d fields", c->path, c->line, (int)want);
-        return IMOABC_ERR_PARSE;
+        return imoabc_error_fail(err, IMOABC_ERR_PARSE, c->path, (int32_t)c->line,
+                                 "expected %d fields", (int)want);
     }
     return IMOABC_OK;
 }
 
 imoabc_status_t imoabc_render_read_front_csv(const char *csv_path, imoabc_objectives_t *objs,
-                                             int32_t cap, int32_t *count, int32_t *knee, char *err,
-                                             size_t err_len)
+                                             int32_t cap, int32_t *count, int32_t *knee,
+                                             imoabc_error_t *err)
 {
     csv_t c;
     imoabc_status_t st;
     int32_t n = 0, k = -1;
     int r;
     if (objs == NULL || count == NULL || knee == NULL || cap < 0) {
-        imoabc_rnd_err(err, err_len, "front CSV: NULL output or negative capacity");
-        return IMOABC_ERR_INVAL;
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0,
+                                 "front CSV: NULL output or negative capacity");
     }
-    st = csv_open(&c, csv_path, "path,length,safety,knee", err, err_len);
+    st = csv_open(&c, csv_path, "path,length,safety,knee", err);
     if (st != IMOABC_OK) {
         return st;
     }
-    while ((r = csv_next(&c, err, err_len)) == 1) {
+    while ((r = csv_next(&c, err)) == 1) {
         long id, kn;
         double len, saf;
-        st = row_fields(&c, 4, err, err_len);
+        st = row_fields(&c, 4, err);
         if (st != IMOABC_OK) {
             break;
         }
         if (!parse_long(c.field[0], &id) || id != (long)n) {
-            imoabc_rnd_err(err, err_len, "%s:%ld: path id \"%s\", expected %d", c.path, c.line,
-                           c.field[0], (int)n);
-            st = IMOABC_ERR_PARSE;
+            st = imoabc_error_fail(err, IMOABC_ERR_PARSE, c.path, (int32_t)c.line,
+                                   "path id \"%s\", expected %d", c.field[0], (int)n);
             break;
         }
         if (!parse_double(c.field[1], &len) || len < 0.0 || !parse_double(c.field[2], &saf) ||
             saf < 0.0) {
-            imoabc_rnd_err(err, err_len, "%s:%ld: length and safety must be finite numbers >= 0",
-                           c.path, c.line);
-            st = IMOABC_ERR_PARSE;
+            st = imoabc_error_fail(err, IMOABC_ERR_PARSE, c.path, (int32_t)c.line,
+                                   "length and safety must be finite numbers >= 0");
             break;
         }
         if (!parse_long(c.field[3], &kn) || (kn != 0 && kn != 1)) {
-            imoabc_rnd_err(err, err_len, "%s:%ld: knee must be 0 or 1", c.path, c.line);
-            st = IMOABC_ERR_PARSE;
+            st = imoabc_error_fail(err, IMOABC_ERR_PARSE, c.path, (int32_t)c.line,
+                                   "knee must be 0 or 1");
             break;
         }
         if (kn == 1 && k >= 0) {
-            imoabc_rnd_err(err, err_len, "%s:%ld: second knee row (first was path %d)", c.path,
-                           c.line, (int)k);
-            st = IMOABC_ERR_PARSE;
+            st = imoabc_error_fail(err, IMOABC_ERR_PARSE, c.path, (int32_t)c.line,
+                                   "second knee row (first was path %d)", (int)k);
             break;
         }
         if (n >= cap) {
-            imoabc_rnd_err(err, err_len, "%s:%ld: more than %d solutions", c.path, c.line,
-                           (int)cap);
-            st = IMOABC_ERR_CAPACITY;
+            st = imoabc_error_fail(err, IMOABC_ERR_CAPACITY, c.path, (int32_t)c.line,
+                                   "more than %d solutions", (int)cap);
             break;
         }
         objs[n].length = len;
@@ -248,50 +242,48 @@ imoabc_status_t imoabc_render_read_front_csv(const char *csv_path, imoabc_object
 }
 
 imoabc_status_t imoabc_render_read_paths_csv(const char *csv_path, imoabc_path_t *paths,
-                                             int32_t cap, int32_t *count, char *err, size_t err_len)
+                                             int32_t cap, int32_t *count, imoabc_error_t *err)
 {
     csv_t c;
     imoabc_status_t st;
     int32_t n = 0; /* paths started */
     int r;
     if (paths == NULL || count == NULL || cap < 0) {
-        imoabc_rnd_err(err, err_len, "paths CSV: NULL output or negative capacity");
-        return IMOABC_ERR_INVAL;
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0,
+                                 "paths CSV: NULL output or negative capacity");
     }
-    st = csv_open(&c, csv_path, "path,point,x,y", err, err_len);
+    st = csv_open(&c, csv_path, "path,point,x,y", err);
     if (st != IMOABC_OK) {
         return st;
     }
-    while ((r = csv_next(&c, err, err_len)) == 1) {
+    while ((r = csv_next(&c, err)) == 1) {
         long id, pt;
         double x, y;
         imoabc_path_t *p;
-        st = row_fields(&c, 4, err, err_len);
+        st = row_fields(&c, 4, err);
         if (st != IMOABC_OK) {
             break;
         }
         if (!parse_long(c.field[0], &id) || !parse_long(c.field[1], &pt)) {
-            imoabc_rnd_err(err, err_len, "%s:%ld: path and point must be integers", c.path, c.line);
-            st = IMOABC_ERR_PARSE;
+            st = imoabc_error_fail(err, IMOABC_ERR_PARSE, c.path, (int32_t)c.line,
+                                   "path and point must be integers");
             break;
         }
         if (!parse_double(c.field[2], &x) || !parse_double(c.field[3], &y)) {
-            imoabc_rnd_err(err, err_len, "%s:%ld: x and y must be finite numbers", c.path, c.line);
-            st = IMOABC_ERR_PARSE;
+            st = imoabc_error_fail(err, IMOABC_ERR_PARSE, c.path, (int32_t)c.line,
+                                   "x and y must be finite numbers");
             break;
         }
         if (id == (long)n && pt == 0) {
             /* A new path; the previous one must have a segment. */
             if (n > 0 && paths[n - 1].count < 2) {
-                imoabc_rnd_err(err, err_len, "%s:%ld: path %d has only one point", c.path, c.line,
-                               (int)n - 1);
-                st = IMOABC_ERR_PARSE;
+                st = imoabc_error_fail(err, IMOABC_ERR_PARSE, c.path, (int32_t)c.line,
+                                       "path %d has only one point", (int)n - 1);
                 break;
             }
             if (n >= cap) {
-                imoabc_rnd_err(err, err_len, "%s:%ld: more than %d paths", c.path, c.line,
-                               (int)cap);
-                st = IMOABC_ERR_CAPACITY;
+                st = imoabc_error_fail(err, IMOABC_ERR_CAPACITY, c.path, (int32_t)c.line,
+                                       "more than %d paths", (int)cap);
                 break;
             }
             memset(&paths[n], 0, sizeof paths[n]);
@@ -299,24 +291,23 @@ imoabc_status_t imoabc_render_read_paths_csv(const char *csv_path, imoabc_path_t
         } else if (n == 0 || id != (long)(n - 1) || pt != (long)paths[n - 1].count) {
             if (n == 0) {
                 /* Before any path the only row that fits starts path 0. */
-                imoabc_rnd_err(err, err_len,
-                               "%s:%ld: path %ld point %ld out of order (expected path 0 point 0)",
-                               c.path, c.line, id, pt);
+                (void)imoabc_error_fail(err, IMOABC_ERR_PARSE, c.path, (int32_t)c.line,
+                                        "path %ld point %ld out of order "
+                                        "(expected path 0 point 0)", id, pt);
             } else {
-                imoabc_rnd_err(err, err_len,
-                               "%s:%ld: path %ld point %ld out of order (expected path %d "
-                               "point %d or path %d point 0)",
-                               c.path, c.line, id, pt, (int)n - 1, (int)paths[n - 1].count,
-                               (int)n);
+                (void)imoabc_error_fail(err, IMOABC_ERR_PARSE, c.path, (int32_t)c.line,
+                                        "path %ld point %ld out of order (expected path %d "
+                                        "point %d or path %d point 0)",
+                                        id, pt, (int)n - 1, (int)paths[n - 1].count, (int)n);
             }
             st = IMOABC_ERR_PARSE;
             break;
         }
         p = &paths[n - 1];
         if (p->count >= IMOABC_MAX_PATH_POINTS) {
-            imoabc_rnd_err(err, err_len, "%s:%ld: path %d has more than %d points", c.path, c.line,
-                           (int)n - 1, IMOABC_MAX_PATH_POINTS);
-            st = IMOABC_ERR_CAPACITY;
+            st = imoabc_error_fail(err, IMOABC_ERR_CAPACITY, c.path, (int32_t)c.line,
+                                   "path %d has more than %d points", (int)n - 1,
+                                   IMOABC_MAX_PATH_POINTS);
             break;
         }
         p->pt[p->count].x = x;
@@ -327,9 +318,8 @@ imoabc_status_t imoabc_render_read_paths_csv(const char *csv_path, imoabc_path_t
         st = c.io_error ? IMOABC_ERR_IO : IMOABC_ERR_PARSE;
     }
     if (st == IMOABC_OK && n > 0 && paths[n - 1].count < 2) {
-        imoabc_rnd_err(err, err_len, "%s:%ld: path %d has only one point", c.path, c.line,
-                       (int)n - 1);
-        st = IMOABC_ERR_PARSE;
+        st = imoabc_error_fail(err, IMOABC_ERR_PARSE, c.path, (int32_t)c.line,
+                               "path %d has only one point", (int)n - 1);
     }
     fclose(c.fp);
     if (st == IMOABC_OK) {
@@ -339,44 +329,42 @@ imoabc_status_t imoabc_render_read_paths_csv(const char *csv_path, imoabc_path_t
 }
 
 imoabc_status_t imoabc_render_read_hv_csv(const char *csv_path, double *hv, int32_t cap,
-                                          int32_t *runs, int32_t *iterations, char *err,
-                                          size_t err_len)
+                                          int32_t *runs, int32_t *iterations, imoabc_error_t *err)
 {
     csv_t c;
     imoabc_status_t st;
     int32_t n = 0, run = -1, it_in_run = 0, per_run = -1;
     int r;
     if (hv == NULL || runs == NULL || iterations == NULL || cap < 0) {
-        imoabc_rnd_err(err, err_len, "Hv CSV: NULL output or negative capacity");
-        return IMOABC_ERR_INVAL;
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0,
+                                 "Hv CSV: NULL output or negative capacity");
     }
-    st = csv_open(&c, csv_path, "run,iteration,hv", err, err_len);
+    st = csv_open(&c, csv_path, "run,iteration,hv", err);
     if (st != IMOABC_OK) {
         return st;
     }
-    while ((r = csv_next(&c, err, err_len)) == 1) {
+    while ((r = csv_next(&c, err)) == 1) {
         long rr, ii;
         double v;
-        st = row_fields(&c, 3, err, err_len);
+        st = row_fields(&c, 3, err);
         if (st != IMOABC_OK) {
             break;
         }
         if (!parse_long(c.field[0], &rr) || !parse_long(c.field[1], &ii)) {
-            imoabc_rnd_err(err, err_len, "%s:%ld: run and iteration must be integers", c.path,
-                           c.line);
-            st = IMOABC_ERR_PARSE;
+            st = imoabc_error_fail(err, IMOABC_ERR_PARSE, c.path, (int32_t)c.line,
+                                   "run and iteration must be integers");
             break;
         }
         if (!parse_double(c.field[2], &v) || v < 0.0 || v > 1.0) {
-            imoabc_rnd_err(err, err_len, "%s:%ld: hv must be a number in [0, 1]", c.path, c.line);
-            st = IMOABC_ERR_PARSE;
+            st = imoabc_error_fail(err, IMOABC_ERR_PARSE, c.path, (int32_t)c.line,
+                                   "hv must be a number in [0, 1]");
             break;
         }
         if (rr == (long)run + 1 && ii == 0) {
             if (run >= 0 && per_run >= 0 && it_in_run != per_run) {
-                imoabc_rnd_err(err, err_len, "%s:%ld: run %d has %d iterations, run 0 has %d",
-                               c.path, c.line, (int)run, (int)it_in_run, (int)per_run);
-                st = IMOABC_ERR_PARSE;
+                st = imoabc_error_fail(err, IMOABC_ERR_PARSE, c.path, (int32_t)c.line,
+                                       "run %d has %d iterations, run 0 has %d", (int)run,
+                                       (int)it_in_run, (int)per_run);
                 break;
             }
             if (run == 0) {
@@ -385,14 +373,13 @@ imoabc_status_t imoabc_render_read_hv_csv(const char *csv_path, double *hv, int3
             run++;
             it_in_run = 0;
         } else if (rr != (long)run || ii != (long)it_in_run) {
-            imoabc_rnd_err(err, err_len, "%s:%ld: run %ld iteration %ld out of order", c.path,
-                           c.line, rr, ii);
-            st = IMOABC_ERR_PARSE;
+            st = imoabc_error_fail(err, IMOABC_ERR_PARSE, c.path, (int32_t)c.line,
+                                   "run %ld iteration %ld out of order", rr, ii);
             break;
         }
         if (n >= cap) {
-            imoabc_rnd_err(err, err_len, "%s:%ld: more than %d values", c.path, c.line, (int)cap);
-            st = IMOABC_ERR_CAPACITY;
+            st = imoabc_error_fail(err, IMOABC_ERR_CAPACITY, c.path, (int32_t)c.line,
+                                   "more than %d values", (int)cap);
             break;
         }
         hv[n++] = v;
@@ -403,14 +390,13 @@ imoabc_status_t imoabc_render_read_hv_csv(const char *csv_path, double *hv, int3
     }
     if (st == IMOABC_OK) {
         if (run < 0) {
-            imoabc_rnd_err(err, err_len, "%s: no rows", c.path);
-            st = IMOABC_ERR_PARSE;
+            st = imoabc_error_fail(err, IMOABC_ERR_PARSE, c.path, 0, "no rows");
         } else if (run == 0) {
             per_run = it_in_run;
         } else if (it_in_run != per_run) {
-            imoabc_rnd_err(err, err_len, "%s:%ld: run %d has %d iterations, run 0 has %d", c.path,
-                           c.line, (int)run, (int)it_in_run, (int)per_run);
-            st = IMOABC_ERR_PARSE;
+            st = imoabc_error_fail(err, IMOABC_ERR_PARSE, c.path, (int32_t)c.line,
+                                   "run %d has %d iterations, run 0 has %d", (int)run,
+                                   (int)it_in_run, (int)per_run);
         }
     }
     fclose(c.fp);

@@ -220,45 +220,43 @@ static int plottable(const imoabc_objectives_t *o)
 
 static imoabc_status_t check_front(const imoabc_front_series_t *series, int32_t n,
                                    const imoabc_objectives_t *ideal,
-                                   const imoabc_objectives_t *nadir, int32_t width_px, char *err,
-                                   size_t err_len)
+                                   const imoabc_objectives_t *nadir, int32_t width_px,
+                                   imoabc_error_t *err)
 {
     int32_t i, j;
-    if (imoabc_rnd_check_width(width_px, err, err_len) != IMOABC_OK) {
+    if (imoabc_rnd_check_width(width_px, err) != IMOABC_OK) {
         return IMOABC_ERR_INVAL;
     }
     if (series == NULL || n < 1) {
-        imoabc_rnd_err(err, err_len, "no front to plot");
-        return IMOABC_ERR_INVAL;
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0, "no front to plot");
     }
     if (n > IMOABC_RENDER_MAX_SERIES) {
-        imoabc_rnd_err(err, err_len, "%d fronts, at most %d per plot", (int)n,
-                       IMOABC_RENDER_MAX_SERIES);
-        return IMOABC_ERR_CAPACITY;
+        return imoabc_error_fail(err, IMOABC_ERR_CAPACITY, NULL, 0,
+                                 "%d fronts, at most %d per plot", (int)n,
+                                 IMOABC_RENDER_MAX_SERIES);
     }
     for (i = 0; i < n; i++) {
         if (series[i].pts == NULL || series[i].count < 1) {
-            imoabc_rnd_err(err, err_len, "front %d (%s) is empty", (int)i,
-                           series[i].name != NULL ? series[i].name : "unnamed");
-            return IMOABC_ERR_INVAL;
+            return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0, "front %d (%s) is empty",
+                                     (int)i, series[i].name != NULL ? series[i].name : "unnamed");
         }
         if (series[i].knee < -1 || series[i].knee >= series[i].count) {
-            imoabc_rnd_err(err, err_len, "front %d: knee %d is not a point index", (int)i,
-                           (int)series[i].knee);
-            return IMOABC_ERR_INVAL;
+            return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0,
+                                     "front %d: knee %d is not a point index", (int)i,
+                                     (int)series[i].knee);
         }
         for (j = 0; j < series[i].count; j++) {
             if (!plottable(&series[i].pts[j])) {
-                imoabc_rnd_err(err, err_len, "front %d point %d is not a finite value within "
-                               "+-%g", (int)i, (int)j, IMOABC_RENDER_MAX_VALUE);
-                return IMOABC_ERR_INVAL;
+                return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0,
+                                         "front %d point %d is not a finite value within +-%g",
+                                         (int)i, (int)j, IMOABC_RENDER_MAX_VALUE);
             }
         }
     }
     if ((ideal != NULL && !plottable(ideal)) || (nadir != NULL && !plottable(nadir))) {
-        imoabc_rnd_err(err, err_len, "ideal or nadir point is not a finite value within +-%g",
-                       IMOABC_RENDER_MAX_VALUE);
-        return IMOABC_ERR_INVAL;
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0,
+                                 "ideal or nadir point is not a finite value within +-%g",
+                                 IMOABC_RENDER_MAX_VALUE);
     }
     return IMOABC_OK;
 }
@@ -321,11 +319,11 @@ static int cmp_length(const void *a, const void *b)
 imoabc_status_t imoabc_render_front_frame(const imoabc_front_series_t *series, int32_t n,
                                           const imoabc_objectives_t *ideal,
                                           const imoabc_objectives_t *nadir, int32_t width_px,
-                                          imoabc_plot_frame_t *frame, char *err, size_t err_len)
+                                          imoabc_plot_frame_t *frame, imoabc_error_t *err)
 {
     frame_t F;
     imoabc_status_t st = imoabc_rnd_frame_out(
-        check_front(series, n, ideal, nadir, width_px, err, err_len), frame, err, err_len);
+        check_front(series, n, ideal, nadir, width_px, err), frame, err);
     if (st != IMOABC_OK) {
         return st;
     }
@@ -340,7 +338,7 @@ static imoabc_status_t draw_front(imoabc_rnd_canvas_t *cv, const frame_t *F,
                                   const imoabc_front_series_t *series, int32_t n,
                                   const imoabc_objectives_t *ideal,
                                   const imoabc_objectives_t *nadir, const char *title,
-                                  const char *length_units, char *err, size_t err_len)
+                                  const char *length_units, imoabc_error_t *err)
 {
     imoabc_rnd_rgba_t ink = imoabc_rnd_hex(0x000000u, 255), grey = imoabc_rnd_hex(0x8C8C8Cu, 255);
     double s = (double)F->s, row = (double)((RND_LINE + 4) * F->s), ex, ey, tw = 0.0, mid;
@@ -355,8 +353,7 @@ static imoabc_status_t draw_front(imoabc_rnd_canvas_t *cv, const frame_t *F,
         imoabc_rnd_rgba_t c = imoabc_rnd_series_colour(i);
         imoabc_objectives_t *sorted = malloc(sizeof *sorted * (size_t)se->count);
         if (sorted == NULL) {
-            imoabc_rnd_err(err, err_len, "out of memory");
-            return IMOABC_ERR_NOMEM;
+            return imoabc_error_fail(err, IMOABC_ERR_NOMEM, NULL, 0, "out of memory");
         }
         memcpy(sorted, se->pts, sizeof *sorted * (size_t)se->count);
         qsort(sorted, (size_t)se->count, sizeof *sorted, cmp_length);
@@ -423,8 +420,7 @@ static imoabc_status_t draw_front(imoabc_rnd_canvas_t *cv, const frame_t *F,
         }
         xs = malloc(sizeof *xs * (size_t)total * 2);
         if (xs == NULL) {
-            imoabc_rnd_err(err, err_len, "out of memory");
-            return IMOABC_ERR_NOMEM;
+            return imoabc_error_fail(err, IMOABC_ERR_NOMEM, NULL, 0, "out of memory");
         }
         ys = xs + total;
         for (i = 0; i < n; i++) {
@@ -477,38 +473,37 @@ imoabc_status_t imoabc_render_front_rgba(const imoabc_front_series_t *series, in
                                          const imoabc_objectives_t *ideal,
                                          const imoabc_objectives_t *nadir, const char *title,
                                          const char *length_units, int32_t width_px,
-                                         uint8_t *rgba, size_t len, char *err, size_t err_len)
+                                         uint8_t *rgba, size_t len, imoabc_error_t *err)
 {
     frame_t F;
     imoabc_rnd_canvas_t *cv = NULL;
-    imoabc_status_t st = check_front(series, n, ideal, nadir, width_px, err, err_len);
+    imoabc_status_t st = check_front(series, n, ideal, nadir, width_px, err);
     if (st != IMOABC_OK) {
         return st;
     }
     front_frame(series, n, ideal, nadir, title, width_px, &F);
-    st = imoabc_rnd_open_canvas(F.pub.width_px, F.pub.height_px, rgba, len, &cv, err,
-                                err_len);
+    st = imoabc_rnd_open_canvas(F.pub.width_px, F.pub.height_px, rgba, len, &cv, err);
     if (st == IMOABC_OK) {
-        st = draw_front(cv, &F, series, n, ideal, nadir, title, length_units, err, err_len);
+        st = draw_front(cv, &F, series, n, ideal, nadir, title, length_units, err);
     }
-    return imoabc_rnd_close_canvas(cv, st, rgba, len, err, err_len);
+    return imoabc_rnd_close_canvas(cv, st, rgba, len, err);
 }
 
 imoabc_status_t imoabc_render_front_png(const char *png_path, const imoabc_front_series_t *series,
                                         int32_t n, const imoabc_objectives_t *ideal,
                                         const imoabc_objectives_t *nadir, const char *title,
-                                        const char *length_units, int32_t width_px, char *err,
-                                        size_t err_len)
+                                        const char *length_units, int32_t width_px,
+                                        imoabc_error_t *err)
 {
     size_t len = 0;
     uint8_t *rgba;
     imoabc_status_t st = imoabc_rnd_png_start(
-        png_path, check_front(series, n, ideal, nadir, width_px, err, err_len), width_px, &rgba,
-        &len, err, err_len);
+        png_path, check_front(series, n, ideal, nadir, width_px, err), width_px, &rgba,
+        &len, err);
     if (st != IMOABC_OK) {
         return st;
     }
     st = imoabc_render_front_rgba(series, n, ideal, nadir, title, length_units, width_px, rgba,
-                                  len, err, err_len);
-    return imoabc_rnd_png_finish(png_path, rgba, width_px, st, err, err_len);
+                                  len, err);
+    return imoabc_rnd_png_finish(png_path, rgba, width_px, st, err);
 }

@@ -13,34 +13,32 @@
 #include "render/plotkit.h"
 
 static imoabc_status_t check_hv(const imoabc_hv_series_t *series, int32_t n, int32_t width_px,
-                                char *err, size_t err_len)
+                                imoabc_error_t *err)
 {
     int32_t i;
     long k, total;
-    if (imoabc_rnd_check_width(width_px, err, err_len) != IMOABC_OK) {
+    if (imoabc_rnd_check_width(width_px, err) != IMOABC_OK) {
         return IMOABC_ERR_INVAL;
     }
     if (series == NULL || n < 1) {
-        imoabc_rnd_err(err, err_len, "no hypervolume series to plot");
-        return IMOABC_ERR_INVAL;
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0, "no hypervolume series to plot");
     }
     if (n > IMOABC_RENDER_MAX_SERIES) {
-        imoabc_rnd_err(err, err_len, "%d series, at most %d per plot", (int)n,
-                       IMOABC_RENDER_MAX_SERIES);
-        return IMOABC_ERR_CAPACITY;
+        return imoabc_error_fail(err, IMOABC_ERR_CAPACITY, NULL, 0,
+                                 "%d series, at most %d per plot", (int)n,
+                                 IMOABC_RENDER_MAX_SERIES);
     }
     for (i = 0; i < n; i++) {
         if (series[i].hv == NULL || series[i].runs < 1 || series[i].iterations < 2) {
-            imoabc_rnd_err(err, err_len, "series %d needs >= 1 run of >= 2 iterations", (int)i);
-            return IMOABC_ERR_INVAL;
+            return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0,
+                                     "series %d needs >= 1 run of >= 2 iterations", (int)i);
         }
         total = (long)series[i].runs * (long)series[i].iterations;
         for (k = 0; k < total; k++) {
             double v = series[i].hv[k];
             if (!(v >= 0.0 && v <= 1.0)) {
-                imoabc_rnd_err(err, err_len, "series %d value %ld: Hv %g outside [0, 1]", (int)i, k,
-                               v);
-                return IMOABC_ERR_INVAL;
+                return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0,
+                                         "series %d value %ld: Hv %g outside [0, 1]", (int)i, k, v);
             }
         }
     }
@@ -91,12 +89,12 @@ static void hv_frame(const imoabc_hv_series_t *series, int32_t n, const char *ti
 }
 
 imoabc_status_t imoabc_render_hv_frame(const imoabc_hv_series_t *series, int32_t n,
-                                       int32_t width_px, imoabc_plot_frame_t *frame, char *err,
-                                       size_t err_len)
+                                       int32_t width_px, imoabc_plot_frame_t *frame,
+                                       imoabc_error_t *err)
 {
     frame_t F;
     imoabc_status_t st =
-        imoabc_rnd_frame_out(check_hv(series, n, width_px, err, err_len), frame, err, err_len);
+        imoabc_rnd_frame_out(check_hv(series, n, width_px, err), frame, err);
     if (st != IMOABC_OK) {
         return st;
     }
@@ -117,7 +115,7 @@ static void hv_label(char *dst, size_t n, const imoabc_hv_series_t *se)
 
 static imoabc_status_t draw_hv(imoabc_rnd_canvas_t *cv, const frame_t *F,
                                const imoabc_hv_series_t *series, int32_t n, const char *title,
-                               char *err, size_t err_len)
+                               imoabc_error_t *err)
 {
     imoabc_rnd_rgba_t ink = imoabc_rnd_hex(0x000000u, 255);
     double s = (double)F->s, row = (double)((RND_LINE + 4) * F->s), ex, ey, tw = 0.0, mid;
@@ -129,8 +127,7 @@ static imoabc_status_t draw_hv(imoabc_rnd_canvas_t *cv, const frame_t *F,
         int32_t m = se->iterations;
         double *x = malloc(sizeof *x * (size_t)m * 3), *lo, *hi;
         if (x == NULL) {
-            imoabc_rnd_err(err, err_len, "out of memory");
-            return IMOABC_ERR_NOMEM;
+            return imoabc_error_fail(err, IMOABC_ERR_NOMEM, NULL, 0, "out of memory");
         }
         lo = x + m;
         hi = lo + m;
@@ -193,34 +190,33 @@ static imoabc_status_t draw_hv(imoabc_rnd_canvas_t *cv, const frame_t *F,
 
 imoabc_status_t imoabc_render_hv_rgba(const imoabc_hv_series_t *series, int32_t n,
                                       const char *title, int32_t width_px, uint8_t *rgba,
-                                      size_t len, char *err, size_t err_len)
+                                      size_t len, imoabc_error_t *err)
 {
     frame_t F;
     imoabc_rnd_canvas_t *cv = NULL;
-    imoabc_status_t st = check_hv(series, n, width_px, err, err_len);
+    imoabc_status_t st = check_hv(series, n, width_px, err);
     if (st != IMOABC_OK) {
         return st;
     }
     hv_frame(series, n, title, width_px, &F);
-    st = imoabc_rnd_open_canvas(F.pub.width_px, F.pub.height_px, rgba, len, &cv, err,
-                                err_len);
+    st = imoabc_rnd_open_canvas(F.pub.width_px, F.pub.height_px, rgba, len, &cv, err);
     if (st == IMOABC_OK) {
-        st = draw_hv(cv, &F, series, n, title, err, err_len);
+        st = draw_hv(cv, &F, series, n, title, err);
     }
-    return imoabc_rnd_close_canvas(cv, st, rgba, len, err, err_len);
+    return imoabc_rnd_close_canvas(cv, st, rgba, len, err);
 }
 
 imoabc_status_t imoabc_render_hv_png(const char *png_path, const imoabc_hv_series_t *series,
-                                     int32_t n, const char *title, int32_t width_px, char *err,
-                                     size_t err_len)
+                                     int32_t n, const char *title, int32_t width_px,
+                                     imoabc_error_t *err)
 {
     size_t len = 0;
     uint8_t *rgba;
     imoabc_status_t st = imoabc_rnd_png_start(
-        png_path, check_hv(series, n, width_px, err, err_len), width_px, &rgba, &len, err, err_len);
+        png_path, check_hv(series, n, width_px, err), width_px, &rgba, &len, err);
     if (st != IMOABC_OK) {
         return st;
     }
-    st = imoabc_render_hv_rgba(series, n, title, width_px, rgba, len, err, err_len);
-    return imoabc_rnd_png_finish(png_path, rgba, width_px, st, err, err_len);
+    st = imoabc_render_hv_rgba(series, n, title, width_px, rgba, len, err);
+    return imoabc_rnd_png_finish(png_path, rgba, width_px, st, err);
 }

@@ -6,53 +6,50 @@
 
 #include "render/plotkit.h"
 
-imoabc_status_t imoabc_rnd_check_width(int32_t width_px, char *err, size_t err_len)
+imoabc_status_t imoabc_rnd_check_width(int32_t width_px, imoabc_error_t *err)
 {
     if (width_px < IMOABC_RENDER_MIN_WIDTH_PX || width_px > IMOABC_RENDER_MAX_DIM_PX) {
-        imoabc_rnd_err(err, err_len, "image width %d px outside %d..%d", (int)width_px,
-                       IMOABC_RENDER_MIN_WIDTH_PX, IMOABC_RENDER_MAX_DIM_PX);
-        return IMOABC_ERR_INVAL;
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0, "image width %d px outside %d..%d",
+                                 (int)width_px, IMOABC_RENDER_MIN_WIDTH_PX,
+                                 IMOABC_RENDER_MAX_DIM_PX);
     }
     return IMOABC_OK;
 }
 
-imoabc_status_t imoabc_rnd_frame_out(imoabc_status_t st, const void *frame, char *err,
-                                     size_t err_len)
+imoabc_status_t imoabc_rnd_frame_out(imoabc_status_t st, const void *frame, imoabc_error_t *err)
 {
     if (st == IMOABC_OK && frame == NULL) {
-        imoabc_rnd_err(err, err_len, "no frame output");
-        return IMOABC_ERR_INVAL;
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0, "no frame output");
     }
     return st;
 }
 
 imoabc_status_t imoabc_rnd_open_canvas(int32_t w, int32_t h, const uint8_t *rgba, size_t len,
-                                       imoabc_rnd_canvas_t **cv, char *err, size_t err_len)
+                                       imoabc_rnd_canvas_t **cv, imoabc_error_t *err)
 {
-    imoabc_status_t st = imoabc_rnd_check_pixels(rgba, len, w, h, err, err_len);
+    imoabc_status_t st = imoabc_rnd_check_pixels(rgba, len, w, h, err);
     if (st != IMOABC_OK) {
         return st;
     }
-    return imoabc_rnd_canvas_create(cv, w, h, err, err_len);
+    return imoabc_rnd_canvas_create(cv, w, h, err);
 }
 
 imoabc_status_t imoabc_rnd_close_canvas(imoabc_rnd_canvas_t *cv, imoabc_status_t st,
-                                        uint8_t *rgba, size_t len, char *err, size_t err_len)
+                                        uint8_t *rgba, size_t len, imoabc_error_t *err)
 {
     if (st == IMOABC_OK) {
-        st = imoabc_rnd_canvas_read(cv, rgba, len, err, err_len);
+        st = imoabc_rnd_canvas_read(cv, rgba, len, err);
     }
     imoabc_rnd_canvas_destroy(cv);
     return st;
 }
 
 imoabc_status_t imoabc_rnd_png_start(const char *png_path, imoabc_status_t st, int32_t width_px,
-                                     uint8_t **rgba, size_t *len, char *err, size_t err_len)
+                                     uint8_t **rgba, size_t *len, imoabc_error_t *err)
 {
     *rgba = NULL;
     if (png_path == NULL || png_path[0] == '\0') {
-        imoabc_rnd_err(err, err_len, "no PNG file name");
-        return IMOABC_ERR_INVAL;
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0, "no PNG file name");
     }
     if (st != IMOABC_OK) {
         return st;
@@ -60,17 +57,16 @@ imoabc_status_t imoabc_rnd_png_start(const char *png_path, imoabc_status_t st, i
     *len = (size_t)width_px * (size_t)((width_px * 3) / 4) * 4;
     *rgba = malloc(*len);
     if (*rgba == NULL) {
-        imoabc_rnd_err(err, err_len, "out of memory");
-        return IMOABC_ERR_NOMEM;
+        return imoabc_error_fail(err, IMOABC_ERR_NOMEM, NULL, 0, "out of memory");
     }
     return IMOABC_OK;
 }
 
 imoabc_status_t imoabc_rnd_png_finish(const char *png_path, uint8_t *rgba, int32_t width_px,
-                                      imoabc_status_t st, char *err, size_t err_len)
+                                      imoabc_status_t st, imoabc_error_t *err)
 {
     if (st == IMOABC_OK) {
-        st = imoabc_rnd_png_write(png_path, rgba, width_px, (width_px * 3) / 4, err, err_len);
+        st = imoabc_rnd_png_write(png_path, rgba, width_px, (width_px * 3) / 4, err);
     }
     free(rgba);
     return st;

@@ -77,25 +77,23 @@ static imoabc_status_t write_rows(png_job_t *job, const uint8_t *rgba, int32_t w
 }
 
 imoabc_status_t imoabc_rnd_png_write(const char *path, const uint8_t *rgba, int32_t width,
-                                     int32_t height, char *err, size_t err_len)
+                                     int32_t height, imoabc_error_t *err)
 {
     png_job_t job;
     imoabc_status_t st;
     if (path == NULL || path[0] == '\0' || rgba == NULL || width < 1 || height < 1) {
-        imoabc_rnd_err(err, err_len, "PNG output: no file name or empty image");
-        return IMOABC_ERR_INVAL;
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0,
+                                 "PNG output: no file name or empty image");
     }
     memset(&job, 0, sizeof job);
     job.row = malloc((size_t)width * 3);
     if (job.row == NULL) {
-        imoabc_rnd_err(err, err_len, "out of memory");
-        return IMOABC_ERR_NOMEM;
+        return imoabc_error_fail(err, IMOABC_ERR_NOMEM, NULL, 0, "out of memory");
     }
     job.fp = fopen(path, "wb");
     if (job.fp == NULL) {
         free(job.row);
-        imoabc_rnd_err(err, err_len, "%s: cannot open for writing", path);
-        return IMOABC_ERR_IO;
+        return imoabc_error_fail(err, IMOABC_ERR_IO, path, 0, "cannot open for writing");
     }
     job.regular = fstat(fileno(job.fp), &job.opened) == 0 && S_ISREG(job.opened.st_mode);
     job.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, png_quiet_error,
@@ -108,8 +106,7 @@ imoabc_status_t imoabc_rnd_png_write(const char *path, const uint8_t *rgba, int3
         fclose(job.fp);
         free(job.row);
         remove_written(&job, path);
-        imoabc_rnd_err(err, err_len, "out of memory in libpng");
-        return IMOABC_ERR_NOMEM;
+        return imoabc_error_fail(err, IMOABC_ERR_NOMEM, NULL, 0, "out of memory in libpng");
     }
     errno = 0;
     st = write_rows(&job, rgba, width, height);
@@ -121,7 +118,7 @@ imoabc_status_t imoabc_rnd_png_write(const char *path, const uint8_t *rgba, int3
     if (st != IMOABC_OK) {
         int why = errno != 0 ? errno : EIO;
         remove_written(&job, path);
-        imoabc_rnd_err(err, err_len, "%s: write failed: %s", path, strerror(why));
+        (void)imoabc_error_fail(err, st, path, 0, "write failed: %s", strerror(why));
     }
     return st;
 }

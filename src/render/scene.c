@@ -29,16 +29,14 @@ static int finite2(double a, double b)
     return isfinite(a) && isfinite(b);
 }
 
-static imoabc_status_t check_scene(const imoabc_scene_t *sc, int32_t width_px, char *err,
-                                   size_t err_len)
+static imoabc_status_t check_scene(const imoabc_scene_t *sc, int32_t width_px, imoabc_error_t *err)
 {
     const imoabc_grid_t *g;
     int32_t i, j;
     if (sc == NULL || sc->grid == NULL) {
-        imoabc_rnd_err(err, err_len, "no scene or no map");
-        return IMOABC_ERR_INVAL;
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0, "no scene or no map");
     }
-    if (imoabc_rnd_check_width(width_px, err, err_len) != IMOABC_OK) {
+    if (imoabc_rnd_check_width(width_px, err) != IMOABC_OK) {
         return IMOABC_ERR_INVAL;
     }
     g = sc->grid;
@@ -46,74 +44,72 @@ static imoabc_status_t check_scene(const imoabc_scene_t *sc, int32_t width_px, c
         g->height > IMOABC_MAX_GRID_DIM || !(g->resolution > 0.0) || !isfinite(g->resolution) ||
         !finite2(g->origin_x, g->origin_y) || g->blocked == NULL ||
         (g->cost == NULL && g->occupancy == NULL)) {
-        imoabc_rnd_err(err, err_len, "map is empty or not initialised (%dx%d cells)", (int)g->width,
-                       (int)g->height);
-        return IMOABC_ERR_INVAL;
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0,
+                                 "map is empty or not initialised (%dx%d cells)", (int)g->width,
+                                 (int)g->height);
     }
     if ((sc->has_start && !finite2(sc->start.x, sc->start.y)) ||
         (sc->has_goal && !finite2(sc->goal.x, sc->goal.y))) {
-        imoabc_rnd_err(err, err_len, "start or goal is not finite");
-        return IMOABC_ERR_INVAL;
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0, "start or goal is not finite");
     }
     if (sc->path_count < 0 || (sc->path_count > 0 && sc->paths == NULL)) {
-        imoabc_rnd_err(err, err_len, "path count %d without paths", (int)sc->path_count);
-        return IMOABC_ERR_INVAL;
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0, "path count %d without paths",
+                                 (int)sc->path_count);
     }
     if (sc->knee < -1 || sc->knee >= sc->path_count) {
-        imoabc_rnd_err(err, err_len, "knee %d is not a path index (0..%d)", (int)sc->knee,
-                       (int)sc->path_count - 1);
-        return IMOABC_ERR_INVAL;
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0,
+                                 "knee %d is not a path index (0..%d)", (int)sc->knee,
+                                 (int)sc->path_count - 1);
     }
     for (i = 0; i < sc->path_count; i++) {
         const imoabc_path_t *p = &sc->paths[i];
         if (p->count < 2 || p->count > IMOABC_MAX_PATH_POINTS) {
-            imoabc_rnd_err(err, err_len, "path %d has %d points (needs 2..%d)", (int)i,
-                           (int)p->count, IMOABC_MAX_PATH_POINTS);
-            return IMOABC_ERR_INVAL;
+            return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0,
+                                     "path %d has %d points (needs 2..%d)", (int)i, (int)p->count,
+                                     IMOABC_MAX_PATH_POINTS);
         }
         for (j = 0; j < p->count; j++) {
             if (!finite2(p->pt[j].x, p->pt[j].y)) {
-                imoabc_rnd_err(err, err_len, "path %d point %d is not finite", (int)i, (int)j);
-                return IMOABC_ERR_INVAL;
+                return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0,
+                                         "path %d point %d is not finite", (int)i, (int)j);
             }
         }
     }
     if (sc->pose_count < 0 || (sc->pose_count > 0 && sc->poses == NULL)) {
-        imoabc_rnd_err(err, err_len, "pose count %d without poses", (int)sc->pose_count);
-        return IMOABC_ERR_INVAL;
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0, "pose count %d without poses",
+                                 (int)sc->pose_count);
     }
     for (i = 0; i < sc->pose_count; i++) {
         if (!finite2(sc->poses[i].x, sc->poses[i].y) || !isfinite(sc->poses[i].theta_rad)) {
-            imoabc_rnd_err(err, err_len, "pose %d is not finite", (int)i);
-            return IMOABC_ERR_INVAL;
+            return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0, "pose %d is not finite",
+                                     (int)i);
         }
     }
     if (!(sc->footprint_length >= 0.0) || !(sc->footprint_width >= 0.0) ||
         !isfinite(sc->footprint_length) || !isfinite(sc->footprint_width) ||
         !isfinite(sc->footprint_offset) || sc->footprint_every < 0) {
-        imoabc_rnd_err(err, err_len, "footprint sizes must be finite and >= 0");
-        return IMOABC_ERR_INVAL;
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0,
+                                 "footprint sizes must be finite and >= 0");
     }
     return IMOABC_OK;
 }
 
 imoabc_status_t imoabc_render_scene_layout(const imoabc_scene_t *scene, int32_t width_px,
-                                           imoabc_scene_layout_t *layout, char *err, size_t err_len)
+                                           imoabc_scene_layout_t *layout, imoabc_error_t *err)
 {
     layout_t L;
-    imoabc_status_t st = check_scene(scene, width_px, err, err_len);
+    imoabc_status_t st = check_scene(scene, width_px, err);
     if (st != IMOABC_OK) {
         return st;
     }
     if (layout == NULL) {
-        imoabc_rnd_err(err, err_len, "no layout output");
-        return IMOABC_ERR_INVAL;
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0, "no layout output");
     }
     imoabc_scene_compute_layout(scene, width_px, &L);
     if (L.pub.height_px > IMOABC_RENDER_MAX_DIM_PX) {
-        imoabc_rnd_err(err, err_len, "image would be %d px tall (max %d)", (int)L.pub.height_px,
-                       IMOABC_RENDER_MAX_DIM_PX);
-        return IMOABC_ERR_INVAL;
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0,
+                                 "image would be %d px tall (max %d)", (int)L.pub.height_px,
+                                 IMOABC_RENDER_MAX_DIM_PX);
     }
     *layout = L.pub;
     return IMOABC_OK;
@@ -148,15 +144,15 @@ static imoabc_rnd_rgba_t cell_colour(const imoabc_grid_t *g, int32_t idx)
 }
 
 static imoabc_status_t draw_map(imoabc_rnd_canvas_t *cv, const layout_t *L, const imoabc_grid_t *g,
-                                char *err, size_t err_len)
+                                imoabc_error_t *err)
 {
     size_t n = (size_t)g->width * (size_t)g->height;
     uint8_t *rgb = malloc(n * 3);
     size_t i;
     imoabc_status_t st;
     if (rgb == NULL) {
-        imoabc_rnd_err(err, err_len, "out of memory for the map texture");
-        return IMOABC_ERR_NOMEM;
+        return imoabc_error_fail(err, IMOABC_ERR_NOMEM, NULL, 0,
+                                 "out of memory for the map texture");
     }
     for (i = 0; i < n; i++) {
         imoabc_rnd_rgba_t c = cell_colour(g, (int32_t)i);
@@ -165,7 +161,7 @@ static imoabc_status_t draw_map(imoabc_rnd_canvas_t *cv, const layout_t *L, cons
         rgb[3 * i + 2] = c.b;
     }
     st = imoabc_rnd_image(cv, rgb, g->width, g->height, L->pub.map_x0_px, L->pub.map_y0_px,
-                          L->pub.map_x0_px + L->map_w, L->pub.map_y0_px + L->map_h, err, err_len);
+                          L->pub.map_x0_px + L->map_w, L->pub.map_y0_px + L->map_h, err);
     free(rgb);
     return st;
 }
@@ -241,8 +237,7 @@ static double rank_t(int32_t rank, int32_t n)
 }
 
 static imoabc_status_t draw_paths(imoabc_rnd_canvas_t *cv, const layout_t *L,
-                                  const imoabc_scene_t *sc, double *knee_t, char *err,
-                                  size_t err_len)
+                                  const imoabc_scene_t *sc, double *knee_t, imoabc_error_t *err)
 {
     double xy[2 * IMOABC_MAX_PATH_POINTS];
     double *len;
@@ -258,8 +253,7 @@ static imoabc_status_t draw_paths(imoabc_rnd_canvas_t *cv, const layout_t *L,
     if (len == NULL || order == NULL) {
         free(len);
         free(order);
-        imoabc_rnd_err(err, err_len, "out of memory");
-        return IMOABC_ERR_NOMEM;
+        return imoabc_error_fail(err, IMOABC_ERR_NOMEM, NULL, 0, "out of memory");
     }
     for (i = 0; i < n; i++) {
         len[i] = polyline_length(&sc->paths[i]);
@@ -464,9 +458,9 @@ static void draw_legend(imoabc_rnd_canvas_t *cv, const layout_t *L, const imoabc
 }
 
 static imoabc_status_t draw_scene(imoabc_rnd_canvas_t *cv, const layout_t *L,
-                                  const imoabc_scene_t *sc, char *err, size_t err_len)
+                                  const imoabc_scene_t *sc, imoabc_error_t *err)
 {
-    imoabc_status_t st = draw_map(cv, L, sc->grid, err, err_len);
+    imoabc_status_t st = draw_map(cv, L, sc->grid, err);
     double s = (double)L->s, px, py, knee_t = 0.0;
     if (st != IMOABC_OK) {
         return st;
@@ -476,7 +470,7 @@ static imoabc_status_t draw_scene(imoabc_rnd_canvas_t *cv, const layout_t *L,
      * it); the markers may overhang its edge. */
     imoabc_rnd_clip(cv, L->pub.map_x0_px, L->pub.map_y0_px, L->pub.map_x0_px + L->map_w,
                     L->pub.map_y0_px + L->map_h);
-    st = draw_paths(cv, L, sc, &knee_t, err, err_len);
+    st = draw_paths(cv, L, sc, &knee_t, err);
     if (st == IMOABC_OK) {
         draw_trajectory(cv, L, sc);
     }
@@ -502,48 +496,51 @@ static imoabc_status_t draw_scene(imoabc_rnd_canvas_t *cv, const layout_t *L,
 }
 
 imoabc_status_t imoabc_render_scene_rgba(const imoabc_scene_t *scene, int32_t width_px,
-                                         uint8_t *rgba, size_t len, char *err, size_t err_len)
+                                         uint8_t *rgba, size_t len, imoabc_error_t *err)
 {
     imoabc_scene_layout_t lay;
     layout_t L;
     imoabc_rnd_canvas_t *cv = NULL;
-    imoabc_status_t st = imoabc_render_scene_layout(scene, width_px, &lay, err, err_len);
+    imoabc_status_t st;
+    /* Zeroed: the compiler cannot see that a failed layout returns non-OK. */
+    memset(&lay, 0, sizeof lay);
+    st = imoabc_render_scene_layout(scene, width_px, &lay, err);
     if (st != IMOABC_OK) {
         return st;
     }
     imoabc_scene_compute_layout(scene, width_px, &L);
-    st = imoabc_rnd_open_canvas(lay.width_px, lay.height_px, rgba, len, &cv, err, err_len);
+    st = imoabc_rnd_open_canvas(lay.width_px, lay.height_px, rgba, len, &cv, err);
     if (st == IMOABC_OK) {
-        st = draw_scene(cv, &L, scene, err, err_len);
+        st = draw_scene(cv, &L, scene, err);
     }
-    return imoabc_rnd_close_canvas(cv, st, rgba, len, err, err_len);
+    return imoabc_rnd_close_canvas(cv, st, rgba, len, err);
 }
 
 imoabc_status_t imoabc_render_scene_png(const char *png_path, const imoabc_scene_t *scene,
-                                        int32_t width_px, char *err, size_t err_len)
+                                        int32_t width_px, imoabc_error_t *err)
 {
     imoabc_scene_layout_t lay;
     uint8_t *rgba;
     size_t len;
     imoabc_status_t st;
     if (png_path == NULL || png_path[0] == '\0') {
-        imoabc_rnd_err(err, err_len, "no PNG file name");
-        return IMOABC_ERR_INVAL;
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0, "no PNG file name");
     }
-    st = imoabc_render_scene_layout(scene, width_px, &lay, err, err_len);
+    memset(&lay, 0, sizeof lay); /* as in imoabc_render_scene_rgba */
+    st = imoabc_render_scene_layout(scene, width_px, &lay, err);
     if (st != IMOABC_OK) {
         return st;
     }
     len = (size_t)lay.width_px * (size_t)lay.height_px * 4;
     rgba = malloc(len);
     if (rgba == NULL) {
-        imoabc_rnd_err(err, err_len, "out of memory for a %dx%d image", (int)lay.width_px,
-                       (int)lay.height_px);
-        return IMOABC_ERR_NOMEM;
+        return imoabc_error_fail(err, IMOABC_ERR_NOMEM, NULL, 0,
+                                 "out of memory for a %dx%d image", (int)lay.width_px,
+                                 (int)lay.height_px);
     }
-    st = imoabc_render_scene_rgba(scene, width_px, rgba, len, err, err_len);
+    st = imoabc_render_scene_rgba(scene, width_px, rgba, len, err);
     if (st == IMOABC_OK) {
-        st = imoabc_rnd_png_write(png_path, rgba, lay.width_px, lay.height_px, err, err_len);
+        st = imoabc_rnd_png_write(png_path, rgba, lay.width_px, lay.height_px, err);
     }
     free(rgba);
     return st;
@@ -553,7 +550,7 @@ imoabc_status_t imoabc_render_plan_png(const char *png_path, const imoabc_grid_t
                                        imoabc_point_t start, imoabc_point_t goal,
                                        const imoabc_path_t *paths, int32_t count, int32_t knee,
                                        const char *title, const char *units, int32_t width_px,
-                                       char *err, size_t err_len)
+                                       imoabc_error_t *err)
 {
     imoabc_scene_t sc;
     imoabc_scene_init(&sc, grid);
@@ -566,5 +563,5 @@ imoabc_status_t imoabc_render_plan_png(const char *png_path, const imoabc_grid_t
     sc.knee = knee;
     sc.title = title;
     sc.units = units;
-    return imoabc_render_scene_png(png_path, &sc, width_px, err, err_len);
+    return imoabc_render_scene_png(png_path, &sc, width_px, err);
 }

@@ -54,16 +54,16 @@ imoabc_status_t imoabc_error_fail(imoabc_error_t *err, imoabc_status_t status,
     return status;
 }
 
-void imoabc_error_format(const imoabc_error_t *err, char *out, size_t out_len)
+const char *imoabc_error_format(const imoabc_error_t *err, char *out, size_t out_len)
 {
     size_t i;
 
     if (out == NULL || out_len == 0) {
-        return;
+        return "";
     }
     if (err == NULL) {
         out[0] = '\0';
-        return;
+        return out;
     }
     if (err->file[0] == '\0') {
         (void)snprintf(out, out_len, "%s", err->reason);
@@ -81,4 +81,5 @@ void imoabc_error_format(const imoabc_error_t *err, char *out, size_t out_len)
             out[i] = '?';
         }
     }
+    return out;
 }
