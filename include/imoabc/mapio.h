@@ -16,11 +16,12 @@
  *
  * Errors name the file, the line (0 when not line-based) and the reason in
  * err (imoabc_map_error_t, the same struct as imoabc_error_t of
- * imoabc/error.h); the status says the kind: IO (cannot open/read), PARSE (malformed),
- * FORMAT (unknown format), CAPACITY (dimensions beyond the caps), INVAL.
- * err may be NULL when the caller does not want the details. Every format,
- * its checks and how raster maps are interpreted (nav2 thresholds, the
- * vertical flip) are described in docs/map-format.md.
+ * imoabc/error.h); the status says the kind: IO (cannot open/read), PARSE
+ * (malformed), FORMAT (unknown format), CAPACITY (dimensions beyond the
+ * caps), INVAL. err may be NULL when the caller does not want the details;
+ * after a success it names the file with line 0 and an empty reason. Every
+ * format, its checks and how raster maps are interpreted (nav2 thresholds,
+ * the vertical flip) are described in docs/map-format.md.
  *
  * The readers use stdio and a few kilobytes of stack, never the heap.
  */
