@@ -44,3 +44,5 @@ DEBIAN_PACKAGES += gcc-arm-none-eabi libnewlib-arm-none-eabi
 TEST_LDFLAGS_test_planner = -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc -Wl,--wrap=free
 # The smoother's test counts heap calls while it smooths the planners' paths.
 TEST_LDFLAGS_test_smooth = -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc
+# ... and the set's test while it smooths and filters the planners' fronts.
+TEST_LDFLAGS_test_smooth_set = -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc

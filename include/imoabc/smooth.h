@@ -153,6 +153,69 @@ imoabc_status_t imoabc_smooth_radius_for_robot(const imoabc_robot_t *robot, doub
                                                double max_turn_rate_rad_s, double map_unit_m,
                                                double *radius);
 
+/* ---- a Pareto set on its curves (docs/smoothing.md, "Objectives on the
+ * curves") ----
+ *
+ * Every path of a set is smoothed with one config, its length and safety
+ * are those of its curve as sampled (imoabc_curve_t.obj, the objective code
+ * of the planners), and the set is filtered again: a member is dropped when
+ * another member's curve dominates its curve (imoabc_dominates), or when an
+ * earlier member's curve has exactly its objectives. The members left are
+ * ordered by curve length, then safety, then index, so that their lengths
+ * rise strictly and their safeties fall strictly, as in a planner's result.
+ * With R = 0 the curves are the polylines and a planner's result comes
+ * back as it was: every member, in order, with its objectives bit for bit.
+ *
+ * Memory: the caller owns every array; the curves share one pool of
+ * samples, laid out one after the other in the order of the paths. */
+typedef struct {
+    /* Caller storage (imoabc_curve_set_init). */
+    imoabc_curve_t *curve;     /* capacity curves: curve[i] is paths[i]'s */
+    int32_t *order;            /* capacity entries: order[0..kept) the members left,
+                                  as indices into paths (and curve) */
+    imoabc_objectives_t *obj;  /* capacity entries: obj[k] = curve[order[k]].obj */
+    int32_t capacity;          /* entries of curve, order and obj */
+    imoabc_sample_t *pool;     /* pool_samples samples, shared by the curves */
+    int64_t pool_samples;
+
+    /* Results of imoabc_smooth_set. */
+    int32_t count;             /* paths smoothed; after an error, the index of the
+                                  path that failed */
+    int32_t kept;              /* members left after the filter */
+    int64_t used;              /* samples of the pool in use */
+    int32_t blends, shrunk, corners_kept; /* summed over the members left */
+} imoabc_curve_set_t;
+
+/* Lay a set over caller storage: capacity (>= 1) curves, order and obj
+ * entries, and a pool of pool_samples (>= 2) samples. Errors: INVAL. */
+imoabc_status_t imoabc_curve_set_init(imoabc_curve_set_t *set, imoabc_curve_t *curves,
+                                      int32_t *order, imoabc_objectives_t *obj,
+                                      int32_t capacity, imoabc_sample_t *pool,
+                                      int64_t pool_samples);
+
+/* Samples a pool needs for imoabc_smooth_set of these paths: the sum of
+ * imoabc_smooth_bound over them. Errors: INVAL as imoabc_smooth_path. */
+imoabc_status_t imoabc_smooth_set_bound(const imoabc_grid_t *grid,
+                                        const imoabc_smooth_config_t *cfg,
+                                        const imoabc_path_t *paths, int32_t count,
+                                        int64_t *samples);
+
+/* Smooth paths[0..count) into set (imoabc_smooth_path, with cache as
+ * there), then filter and order them as above. Errors: INVAL (NULL, count
+ * < 1, set not laid out), CAPACITY (count beyond set->capacity, or the pool
+ * too small: imoabc_smooth_set_bound gives a size that does), the errors
+ * of imoabc_smooth_path (COLLISION: a path collides). After an error
+ * set->kept is 0 and set->count says which path failed. */
+imoabc_status_t imoabc_smooth_set(const imoabc_grid_t *grid, const imoabc_smooth_config_t *cfg,
+                                  const imoabc_path_t *paths, int32_t count,
+                                  imoabc_segcache_t *cache, imoabc_curve_set_t *set);
+
+/* The filter alone, on n objectives: order[0..*kept) receives the indices
+ * of the members left, ordered as above. Needs no grid. Errors: INVAL
+ * (NULL, n < 0, a non-finite objective). */
+imoabc_status_t imoabc_pareto_filter(const imoabc_objectives_t *obj, int32_t n, int32_t *order,
+                                     int32_t *kept);
+
 #ifdef __cplusplus
 }
 #endif
