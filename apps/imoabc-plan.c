@@ -4,8 +4,10 @@
  * Thin: parses options, loads the map with mapio, runs the chosen search
  * (IMO-ABC, the NSGA-II or MO-PSO baseline, or BOA* for the exact grid
  * front) through the driver (imoabc/run.h) under an iteration budget and an
- * optional wall-clock deadline, then prints a summary and writes the
- * requested CSV and PNG files (apps/plan_report.c).
+ * optional wall-clock deadline, optionally smooths the Pareto set into
+ * curves of a minimum turning radius and filters it again on them
+ * (apps/plan_curves.c), then prints a summary and writes the requested CSV
+ * and PNG files (apps/plan_report.c).
  */
 #include <math.h>
 #include <stdio.h>
@@ -82,11 +84,18 @@ static int parse_args(int argc, char **argv, options_t *o)
             {IMOABC_CLI_FLAG("--inverse-at", &inverse_at,
                              "eq. 3.2 inverted (more solutions to the better method)")},
             {IMOABC_CLI_ROBOT_RADIUS(&o->robot_radius)},
+            {IMOABC_CLI_DOUBLE("--min-turn-radius", "R", "map units", 0.0, 1e9,
+                               &o->min_turn_radius,
+                               "smooth every Pareto path into straight pieces and arcs of "
+                               "radius >= R, evaluate length and safety on the curves and keep "
+                               "the non-dominated ones (docs/smoothing.md); 0 = polylines")},
             {IMOABC_CLI_GROUP("output:")},
             {IMOABC_CLI_FILE("--front-csv", &o->front_csv,
                              "one row per solution: path,length,safety,knee")},
             {IMOABC_CLI_FILE("--paths-csv", &o->paths_csv,
-                             "one row per point: path,point,x,y (map units)")},
+                             "one row per point: path,point,x,y (map units); with "
+                             "--min-turn-radius one per curve sample, adding "
+                             "heading_rad,curvature,s,kept")},
             {IMOABC_CLI_FILE("--hv-csv", &o->hv_csv,
                              "Hv after each iteration: run,iteration,hv (not for boa)")},
             {IMOABC_CLI_FILE("--png", &o->png, "render the map and the Pareto set to a PNG")},
@@ -376,6 +385,8 @@ static int plan(const options_t *o, const world_t *w, unsigned char **plan_buf, 
     out->evaluations = res.evaluations;
     /* BOA* has no iterations: no Hv record to write. */
     out->hv_history = sc.algo == IMOABC_ALGO_BOA ? NULL : res.hv_history;
+    out->ideal = res.ideal;
+    out->nadir = res.nadir;
     out->wall_ms = now_ms() - t0;
     return 0;
 }
@@ -385,6 +396,7 @@ int main(int argc, char **argv)
     options_t o;
     world_t w;
     outcome_t out;
+    curve_mem_t curves;
     unsigned char *plan_buf = NULL;
     int code = parse_args(argc, argv, &o);
 
@@ -393,6 +405,7 @@ int main(int argc, char **argv)
     }
     memset(&w, 0, sizeof w);
     memset(&out, 0, sizeof out);
+    memset(&curves, 0, sizeof curves);
     code = load_world(&o, &w);
     if (code == 0) {
         code = check_png_size(&o, &w);
@@ -401,11 +414,15 @@ int main(int argc, char **argv)
         code = plan(&o, &w, &plan_buf, &out);
     }
     if (code == 0) {
+        code = plan_curves(&o, &w, &curves, &out);
+    }
+    if (code == 0) {
         if (!o.quiet) {
             print_summary(&o, &w, &out);
         }
         code = write_outputs(&o, &w, &out);
     }
+    plan_curves_free(&curves);
     free(plan_buf);
     free(w.buf);
     return code;

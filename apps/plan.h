@@ -12,6 +12,7 @@
 #include "imoabc/imoabc.h"
 #include "imoabc/mapio.h"
 #include "imoabc/search.h"
+#include "imoabc/smooth.h"
 
 /* Exit codes: one per kind of failure, so scripts can tell them apart. */
 enum {
@@ -30,6 +31,7 @@ typedef struct {
     const char *map, *scen, *front_csv, *paths_csv, *hv_csv, *png, *algo;
     int has_start, has_goal, scen_index, has_scen_index, png_width, quiet;
     double robot_radius;
+    double min_turn_radius; /* --min-turn-radius: 0 = the polylines */
     imoabc_point_t start, goal;
     double deadline_ms;
     imoabc_abc_config_t cfg;
@@ -43,7 +45,27 @@ typedef struct {
     int64_t evaluations;
     double hv, wall_ms;
     int hit_deadline;
+    imoabc_objectives_t ideal, nadir; /* the planner's normalisation */
+    /* With --min-turn-radius R > 0 (apps/plan_curves.c): paths are the
+     * members left after the curves were filtered, each with its curve's
+     * objectives, curves[i] what the robot drives for paths[i]; knee and hv
+     * are the curves'. NULL: the polylines as planned. */
+    const imoabc_curve_t *curves;
+    int32_t planned;                /* members before smoothing */
+    int32_t blends, shrunk, corners_kept; /* over the members left */
+    int64_t samples;                /* samples of the members left */
+    double polyline_hv, smooth_ms;
 } outcome_t;
+
+/* What plan_curves allocates; plan_curves_free releases it. */
+typedef struct {
+    imoabc_sample_t *pool;
+    imoabc_curve_t *curve, *drawn;
+    int32_t *order;
+    imoabc_objectives_t *obj;
+    imoabc_path_t *paths;
+    imoabc_seg_entry_t *entries;
+} curve_mem_t;
 
 /* The map, the task and the grid a run plans on; buf holds the grid. */
 typedef struct {
@@ -72,6 +94,20 @@ void say_plan_failure(const options_t *o, const world_t *w, imoabc_status_t st,
 /* A --png image this map cannot have, told before planning. Returns 0 or
  * the exit code, having said why. */
 int check_png_size(const options_t *o, const world_t *w);
+
+/* --min-turn-radius R > 0: smooth out's Pareto set on w's grid, evaluate
+ * it on the curves and filter it again (imoabc_smooth_set); out then
+ * describes the curves (see outcome_t). Nothing happens for R = 0. Returns
+ * 0 or the exit code, having said why (apps/plan_curves.c). */
+int plan_curves(const options_t *o, const world_t *w, curve_mem_t *mem, outcome_t *out);
+void plan_curves_free(curve_mem_t *mem);
+
+/* The summary lines of the curves, when there are any. */
+void print_curves_summary(const options_t *o, const outcome_t *out);
+
+/* Write the curves as samples: path,point,x,y,heading_rad,curvature,s,kept.
+ * 1 on success, 0 with errno. */
+int write_curves_csv(const char *file, const outcome_t *r);
 
 /* The summary on stdout. */
 void print_summary(const options_t *o, const world_t *w, const outcome_t *out);

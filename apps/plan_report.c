@@ -122,8 +122,12 @@ static int write_front_csv(const char *file, const outcome_t *r)
 
 static int write_paths_csv(const char *file, const outcome_t *r)
 {
-    FILE *f = fopen(file, "w");
+    FILE *f;
     int32_t i, k;
+    if (r->curves != NULL) {
+        return write_curves_csv(file, r);
+    }
+    f = fopen(file, "w");
     if (f == NULL) {
         return 0;
     }
@@ -175,7 +179,7 @@ void print_summary(const options_t *o, const world_t *w, const outcome_t *out)
         printf("safest      length %.2f  safety %.2f\n", out->paths[out->count - 1].obj.length,
                out->paths[out->count - 1].obj.safety);
     }
-    printf("Hv          %.4f%s\n", out->hv,
+    printf("Hv          %.4f%s%s\n", out->hv, out->curves != NULL ? " (of the curves)" : "",
            o->cfg.has_nadir ? "" : " (nadir frozen from this run)");
     if (strcmp(o->algo, "boa") == 0) {
         printf("expansions  %lld\n", (long long)out->evaluations);
@@ -185,6 +189,7 @@ void print_summary(const options_t *o, const world_t *w, const outcome_t *out)
     }
     printf("wall time   %.2f ms%s\n", out->wall_ms,
            out->hit_deadline ? " (deadline reached)" : "");
+    print_curves_summary(o, out);
 }
 
 /* The files the options ask for, all or none (outputs.h): every name is
@@ -217,13 +222,26 @@ int write_outputs(const options_t *o, const world_t *w, const outcome_t *out)
         }
         if (k == 3) {
             char err[256], title[160];
+            imoabc_scene_t sc;
             imoabc_status_t st;
-            snprintf(title, sizeof title, "%s - %s, %d Pareto paths", w->info.name,
-                     algo_label(o->algo), (int)out->count);
-            st = imoabc_render_plan_png(tmp, &w->grid, o->start, o->goal, out->paths,
-                                        out->count, out->knee, title,
-                                        imoabc_map_unit_name(w->info.format), o->png_width,
-                                        err, sizeof err);
+            if (out->curves != NULL) {
+                snprintf(title, sizeof title, "%s - %s, %d Pareto curves, R %g", w->info.name,
+                         algo_label(o->algo), (int)out->count, o->min_turn_radius);
+            } else {
+                snprintf(title, sizeof title, "%s - %s, %d Pareto paths", w->info.name,
+                         algo_label(o->algo), (int)out->count);
+            }
+            imoabc_scene_init(&sc, &w->grid);
+            sc.has_start = sc.has_goal = 1;
+            sc.start = o->start;
+            sc.goal = o->goal;
+            sc.paths = out->paths;
+            sc.path_count = out->count;
+            sc.knee = out->knee;
+            sc.curves = out->curves;
+            sc.title = title;
+            sc.units = imoabc_map_unit_name(w->info.format);
+            st = imoabc_render_scene_png(tmp, &sc, o->png_width, err, sizeof err);
             if (st != IMOABC_OK) {
                 imoabc_out_abort(&set);
                 return fail(st == IMOABC_ERR_IO ? EXIT_OUTPUT : EXIT_INTERNAL,

@@ -1,6 +1,7 @@
 # imoabc-plan: the command-line planner (map I/O, core, BOA*, renderer).
 PLAN     = $(BUILD)/bin/imoabc-plan
-PLAN_OBJ = $(BUILD)/apps/imoabc-plan.o $(BUILD)/apps/plan_report.o $(BUILD)/apps/outputs.o
+PLAN_OBJ = $(BUILD)/apps/imoabc-plan.o $(BUILD)/apps/plan_report.o $(BUILD)/apps/plan_curves.o \
+           $(BUILD)/apps/outputs.o
 $(PLAN): $(PLAN_OBJ) $(CLI_OBJ) $$(RENDER_LIB) $(LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(LDFLAGS) $(PLAN_OBJ) $(CLI_OBJ) $(RENDER_LIB) $(LIB) $(RENDER_LIBS) -lm -o $@

@@ -124,6 +124,14 @@ void imoabc_front_set_nadir_from_worst(imoabc_front_t *f, double worst_length,
  * value stays in [0, 1]. */
 double imoabc_front_hv(imoabc_front_t *f);
 
+/* The same Hv for any n points (a front re-evaluated elsewhere, such as on
+ * its smoothed curves): normalised against ideal and nadir, values a few
+ * ulps below the ideal counted as 0. work holds 2 n points; objs is left
+ * as it is. 0 for n < 1, NULL, or a nadir that cannot normalise. */
+double imoabc_front_hv_points(const imoabc_objectives_t *objs, int32_t n,
+                              imoabc_objectives_t ideal, imoabc_objectives_t nadir,
+                              imoabc_objectives_t *work);
+
 /* hv_history[iteration] = the archive's Hv now (iteration <= max_iterations). */
 void imoabc_front_record(imoabc_front_t *f, int32_t iteration);
 

@@ -32,6 +32,7 @@
 #include "imoabc/grid.h"
 #include "imoabc/kinematics.h"
 #include "imoabc/path.h"
+#include "imoabc/smooth.h"
 #include "imoabc/status.h"
 
 #ifdef __cplusplus
@@ -86,6 +87,11 @@ typedef struct {
     const imoabc_path_t *paths;
     int32_t path_count;
     int32_t knee;
+    /* The curves the robot drives (imoabc/smooth.h), NULL or path_count of
+     * them: curves[i] is drawn for paths[i] (its samples, with a small
+     * outlined square at each kept corner, where the robot stops to turn)
+     * and ranked by its own length; paths[i].obj still gives the legend. */
+    const imoabc_curve_t *curves;
 
     /* A robot trajectory (imoabc_pose_t of kinematics.h: world units, heading
      * in radians from +x): poses[0..pose_count) drawn as a line, with the

@@ -78,6 +78,9 @@ static imoabc_status_t check_scene(const imoabc_scene_t *sc, int32_t width_px, c
             }
         }
     }
+    if (imoabc_scene_check_curves(sc, err, err_len) != IMOABC_OK) {
+        return IMOABC_ERR_INVAL;
+    }
     if (sc->pose_count < 0 || (sc->pose_count > 0 && sc->poses == NULL)) {
         imoabc_rnd_err(err, err_len, "pose count %d without poses", (int)sc->pose_count);
         return IMOABC_ERR_INVAL;
@@ -117,14 +120,6 @@ imoabc_status_t imoabc_render_scene_layout(const imoabc_scene_t *scene, int32_t 
     }
     *layout = L.pub;
     return IMOABC_OK;
-}
-
-static void to_px(const layout_t *L, const imoabc_grid_t *g, double x, double y, double *px,
-                  double *py)
-{
-    double wh = (double)g->height * g->resolution;
-    *px = L->pub.map_x0_px + (x - g->origin_x) * L->pub.px_per_unit;
-    *py = L->pub.map_y0_px + (g->origin_y + wh - y) * L->pub.px_per_unit;
 }
 
 static imoabc_rnd_rgba_t cell_colour(const imoabc_grid_t *g, int32_t idx)
@@ -183,7 +178,7 @@ static void draw_axes(imoabc_rnd_canvas_t *cv, const layout_t *L, const imoabc_g
     n = imoabc_rnd_ticks(g->origin_x, g->origin_x + ww, L->x_step, MAX_TICKS, &k0);
     for (k = 0; k < n; k++) {
         v = (k0 + (double)k) * L->x_step;
-        to_px(L, g, v, g->origin_y, &px, &py);
+        imoabc_scene_to_px(L, g, v, g->origin_y, &px, &py);
         imoabc_rnd_rect(cv, px - s * 0.5, y1 + s, px + s * 0.5, y1 + 5 * s, ink);
         (void)snprintf(buf, sizeof buf, "%.*f", (int)L->x_dec, v);
         imoabc_rnd_text(cv, px - imoabc_rnd_text_width(buf, L->s) * 0.5, y1 + 7 * s, buf, L->s,
@@ -192,100 +187,12 @@ static void draw_axes(imoabc_rnd_canvas_t *cv, const layout_t *L, const imoabc_g
     n = imoabc_rnd_ticks(g->origin_y, g->origin_y + wh, L->y_step, MAX_TICKS, &k0);
     for (k = 0; k < n; k++) {
         v = (k0 + (double)k) * L->y_step;
-        to_px(L, g, g->origin_x, v, &px, &py);
+        imoabc_scene_to_px(L, g, g->origin_x, v, &px, &py);
         imoabc_rnd_rect(cv, x0 - 5 * s, py - s * 0.5, x0 - s, py + s * 0.5, ink);
         (void)snprintf(buf, sizeof buf, "%.*f", (int)L->y_dec, v);
         imoabc_rnd_text(cv, x0 - 7 * s - imoabc_rnd_text_width(buf, L->s),
                         py - RND_GLYPH_CAP * s * 0.5, buf, L->s, ink);
     }
-}
-
-static double polyline_length(const imoabc_path_t *p)
-{
-    double len = 0.0;
-    int32_t i;
-    for (i = 0; i + 1 < p->count; i++) {
-        len += hypot(p->pt[i + 1].x - p->pt[i].x, p->pt[i + 1].y - p->pt[i].y);
-    }
-    return len;
-}
-
-static void path_xy(const layout_t *L, const imoabc_grid_t *g, const imoabc_path_t *p, double *xy)
-{
-    int32_t i;
-    for (i = 0; i < p->count; i++) {
-        to_px(L, g, p->pt[i].x, p->pt[i].y, &xy[2 * i], &xy[2 * i + 1]);
-    }
-}
-
-/* Rank of every path by polyline length (ties by index): rank 0 is the
- * shortest. Colour position t = rank / (n - 1). Quadratic, but a Pareto set
- * is a few hundred paths at most. order[rank] is the inverse. */
-static void rank_paths(const imoabc_scene_t *sc, const double *len, int32_t *order)
-{
-    int32_t i, j;
-    for (i = 0; i < sc->path_count; i++) {
-        int32_t rank = 0;
-        for (j = 0; j < sc->path_count; j++) {
-            if (len[j] < len[i] || (j < i && len[j] == len[i])) {
-                rank++;
-            }
-        }
-        order[rank] = i;
-    }
-}
-
-static double rank_t(int32_t rank, int32_t n)
-{
-    return n > 1 ? (double)rank / (double)(n - 1) : 0.0;
-}
-
-static imoabc_status_t draw_paths(imoabc_rnd_canvas_t *cv, const layout_t *L,
-                                  const imoabc_scene_t *sc, double *knee_t, char *err,
-                                  size_t err_len)
-{
-    double xy[2 * IMOABC_MAX_PATH_POINTS];
-    double *len;
-    int32_t *order;
-    double s = (double)L->s;
-    int32_t i, n = sc->path_count;
-    *knee_t = 0.0;
-    if (n == 0) {
-        return IMOABC_OK;
-    }
-    len = malloc(sizeof *len * (size_t)n);
-    order = malloc(sizeof *order * (size_t)n);
-    if (len == NULL || order == NULL) {
-        free(len);
-        free(order);
-        imoabc_rnd_err(err, err_len, "out of memory");
-        return IMOABC_ERR_NOMEM;
-    }
-    for (i = 0; i < n; i++) {
-        len[i] = polyline_length(&sc->paths[i]);
-    }
-    rank_paths(sc, len, order);
-    /* Safest first, so that the short paths (which hug obstacles and are
-     * hardest to see) end up on top. */
-    for (i = n - 1; i >= 0; i--) {
-        int32_t idx = order[i];
-        if (idx == sc->knee) {
-            *knee_t = rank_t(i, n);
-            continue;
-        }
-        path_xy(L, sc->grid, &sc->paths[idx], xy);
-        imoabc_rnd_polyline(cv, xy, sc->paths[idx].count, 1.5 * s, imoabc_rnd_ramp(rank_t(i, n)));
-    }
-    if (sc->knee >= 0) {
-        const imoabc_path_t *k = &sc->paths[sc->knee];
-        path_xy(L, sc->grid, k, xy);
-        imoabc_rnd_polyline(cv, xy, k->count, 5.0 * s,
-                            imoabc_rnd_hex(IMOABC_RENDER_RGB_OUTLINE, 255));
-        imoabc_rnd_polyline(cv, xy, k->count, 3.0 * s, imoabc_rnd_ramp(*knee_t));
-    }
-    free(len);
-    free(order);
-    return IMOABC_OK;
 }
 
 static void footprint(imoabc_rnd_canvas_t *cv, const layout_t *L, const imoabc_scene_t *sc,
@@ -300,7 +207,7 @@ static void footprint(imoabc_rnd_canvas_t *cv, const layout_t *L, const imoabc_s
     imoabc_rnd_rgba_t ink = imoabc_rnd_hex(IMOABC_RENDER_RGB_ROBOT, 255);
     for (k = 0; k < 4; k++) {
         double lx = corner[k][0] * hl, ly = corner[k][1] * hw;
-        to_px(L, sc->grid, cx + lx * c - ly * sn, cy + lx * sn + ly * c, &xy[2 * k],
+        imoabc_scene_to_px(L, sc->grid, cx + lx * c - ly * sn, cy + lx * sn + ly * c, &xy[2 * k],
               &xy[2 * k + 1]);
     }
     imoabc_rnd_convex(cv, xy, 4, imoabc_rnd_hex(IMOABC_RENDER_RGB_ROBOT, 48));
@@ -312,8 +219,8 @@ static void footprint(imoabc_rnd_canvas_t *cv, const layout_t *L, const imoabc_s
     /* A tick towards the heading shows which way the robot faces. */
     {
         double ax, ay, bx, by;
-        to_px(L, sc->grid, cx, cy, &ax, &ay);
-        to_px(L, sc->grid, cx + hl * c, cy + hl * sn, &bx, &by);
+        imoabc_scene_to_px(L, sc->grid, cx, cy, &ax, &ay);
+        imoabc_scene_to_px(L, sc->grid, cx + hl * c, cy + hl * sn, &bx, &by);
         imoabc_rnd_segment(cv, ax, ay, bx, by, s, ink);
     }
 }
@@ -327,8 +234,8 @@ static void draw_trajectory(imoabc_rnd_canvas_t *cv, const layout_t *L, const im
         return;
     }
     for (i = 0; i + 1 < sc->pose_count; i++) {
-        to_px(L, sc->grid, sc->poses[i].x, sc->poses[i].y, &ax, &ay);
-        to_px(L, sc->grid, sc->poses[i + 1].x, sc->poses[i + 1].y, &bx, &by);
+        imoabc_scene_to_px(L, sc->grid, sc->poses[i].x, sc->poses[i].y, &ax, &ay);
+        imoabc_scene_to_px(L, sc->grid, sc->poses[i + 1].x, sc->poses[i + 1].y, &bx, &by);
         imoabc_rnd_segment(cv, ax, ay, bx, by, 2.0 * s, ink);
         imoabc_rnd_disc(cv, bx, by, 1.0 * s, ink);
         if (i % IMOABC_RND_FINISH_EVERY == IMOABC_RND_FINISH_EVERY - 1) {
@@ -476,7 +383,7 @@ static imoabc_status_t draw_scene(imoabc_rnd_canvas_t *cv, const layout_t *L,
      * it); the markers may overhang its edge. */
     imoabc_rnd_clip(cv, L->pub.map_x0_px, L->pub.map_y0_px, L->pub.map_x0_px + L->map_w,
                     L->pub.map_y0_px + L->map_h);
-    st = draw_paths(cv, L, sc, &knee_t, err, err_len);
+    st = imoabc_scene_draw_paths(cv, L, sc, &knee_t, err, err_len);
     if (st == IMOABC_OK) {
         draw_trajectory(cv, L, sc);
     }
@@ -485,11 +392,11 @@ static imoabc_status_t draw_scene(imoabc_rnd_canvas_t *cv, const layout_t *L,
         return st;
     }
     if (sc->has_start) {
-        to_px(L, sc->grid, sc->start.x, sc->start.y, &px, &py);
+        imoabc_scene_to_px(L, sc->grid, sc->start.x, sc->start.y, &px, &py);
         start_marker(cv, px, py, s);
     }
     if (sc->has_goal) {
-        to_px(L, sc->grid, sc->goal.x, sc->goal.y, &px, &py);
+        imoabc_scene_to_px(L, sc->grid, sc->goal.x, sc->goal.y, &px, &py);
         goal_marker(cv, px, py, s);
     }
     draw_legend(cv, L, sc, knee_t);

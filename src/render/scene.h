@@ -7,7 +7,10 @@
 
 #include <stdint.h>
 
+#include <stddef.h>
+
 #include "imoabc/render.h"
+#include "render/canvas.h"
 
 /* Legend text is at most this many characters wide (labels are short). */
 #define LEGEND_CHARS 18
@@ -24,10 +27,29 @@ typedef struct {
     int32_t x_dec, y_dec;
 } layout_t;
 
+/* World point (x, y) -> image pixel (*px, *py) in layout L. */
+static inline void imoabc_scene_to_px(const layout_t *L, const imoabc_grid_t *g, double x,
+                                      double y, double *px, double *py)
+{
+    double wh = (double)g->height * g->resolution;
+    *px = L->pub.map_x0_px + (x - g->origin_x) * L->pub.px_per_unit;
+    *py = L->pub.map_y0_px + (g->origin_y + wh - y) * L->pub.px_per_unit;
+}
+
 /* 1 when the grid has cells only a robot of its radius cannot enter. */
 int32_t imoabc_scene_has_robot_cells(const imoabc_grid_t *g);
 
 /* The layout of scene sc at width_px (checked by the caller). */
 void imoabc_scene_compute_layout(const imoabc_scene_t *sc, int32_t width_px, layout_t *L);
+
+/* The Pareto set of sc (its curves, when it has them), safest first, the
+ * knee last and outlined; *knee_t is the knee's place on the colour ramp
+ * (scene_paths.c). Errors: NOMEM. */
+imoabc_status_t imoabc_scene_draw_paths(imoabc_rnd_canvas_t *cv, const layout_t *L,
+                                        const imoabc_scene_t *sc, double *knee_t, char *err,
+                                        size_t err_len);
+
+/* INVAL, with the reason, for curves that cannot be drawn (scene_paths.c). */
+imoabc_status_t imoabc_scene_check_curves(const imoabc_scene_t *sc, char *err, size_t err_len);
 
 #endif /* IMOABC_RENDER_SCENE_H */

@@ -220,6 +220,21 @@ double imoabc_hv_normalised(imoabc_objectives_t *objs, int32_t n, imoabc_objecti
     return hv;
 }
 
+double imoabc_front_hv_points(const imoabc_objectives_t *objs, int32_t n,
+                              imoabc_objectives_t ideal, imoabc_objectives_t nadir,
+                              imoabc_objectives_t *work)
+{
+    int32_t i;
+
+    if (objs == NULL || work == NULL || n < 1) {
+        return 0.0;
+    }
+    for (i = 0; i < n; ++i) {
+        work[i] = objs[i];
+    }
+    return imoabc_hv_normalised(work, n, ideal, nadir, work + n);
+}
+
 double imoabc_front_hv(imoabc_front_t *f)
 {
     int32_t i, n = f->archive.count;
