@@ -23,3 +23,8 @@ bench-core: $(BENCH_CORE)
 $(BUILD)/tests/test_plan_cli.o: CPPFLAGS += -DIMOABC_PLAN_BIN='"$(PLAN)"' \
     -DIMOABC_TEST_WORK='"$(BUILD)/tests"'
 $(BUILD)/tests/test_plan_cli: | $(PLAN)
+
+# tests/test_plan_curves.c runs it with --min-turn-radius and checks the curves.
+$(BUILD)/tests/test_plan_curves.o: CPPFLAGS += -DIMOABC_PLAN_BIN='"$(PLAN)"' \
+    -DIMOABC_TEST_WORK='"$(BUILD)/tests"'
+$(BUILD)/tests/test_plan_curves: | $(PLAN)
