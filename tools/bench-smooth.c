@@ -4,12 +4,13 @@
  *
  * For each map and seed 1..--runs: IMO-ABC with the paper's parameters is
  * timed around init + run (as bench-core times it); then every member of the
- * front is smoothed (imoabc_smooth_path with a fresh segment cache per set,
- * the cache's clearing included), the whole set --repeat times, and the
- * set's time is the median of those. Reported per map and radius: the
- * median over seeds of the planning time, of the set's smoothing time and of
- * their ratio, with the samples written and the blends and kept corners per
- * set. Writes a Markdown section to --out (stdout without it).
+ * front is smoothed, evaluated on its curve and the set filtered again
+ * (imoabc_smooth_set with a fresh segment cache per set, the cache's
+ * clearing included), the whole set --repeat times, and the set's time is
+ * the median of those. Reported per map and radius: the median over seeds
+ * of the planning time, of the set's smoothing time and of their ratio,
+ * with the members left after the filter, the samples written and the
+ * blends and kept corners per set. Writes a Markdown section to --out (stdout without it).
  *
  *   bench-smooth [--runs N] [--repeat K] [--out FILE] MAP...
  */
@@ -31,6 +32,9 @@ static const double radii[] = {10.0, 25.0};
 
 static imoabc_sample_t g_samples[CAPACITY];
 static imoabc_seg_entry_t g_entries[CACHE_ENTRIES];
+static imoabc_curve_t g_curves[IMOABC_MAX_ARCHIVE];
+static int32_t g_order[IMOABC_MAX_ARCHIVE];
+static imoabc_objectives_t g_obj[IMOABC_MAX_ARCHIVE];
 
 static double now_ms(void)
 {
@@ -59,29 +63,32 @@ static double median(double *v, int n)
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-/* Smooth every member of res at radius R; 0 on any error. */
+/* Smooth res at radius R as the programs do (imoabc_smooth_set: every
+ * member smoothed, evaluated on its curve, the set filtered again); the
+ * samples, blends and kept corners of all members and the members left are
+ * added up. 0 on any error. */
 static int smooth_set(const imoabc_grid_t *g, const imoabc_result_t *res, double R,
-                      long *samples, long *blends, long *kept)
+                      long *samples, long *blends, long *kept, long *left)
 {
     imoabc_segcache_t cache;
     imoabc_smooth_config_t cfg;
-    imoabc_curve_t c;
+    imoabc_curve_set_t set;
     int32_t i;
 
     imoabc_smooth_config_default(&cfg);
     cfg.min_radius = R;
     if (imoabc_segcache_init(&cache, g_entries, CACHE_ENTRIES) != IMOABC_OK ||
-        imoabc_curve_init(&c, g_samples, CAPACITY) != IMOABC_OK) {
+        imoabc_curve_set_init(&set, g_curves, g_order, g_obj, IMOABC_MAX_ARCHIVE, g_samples,
+                              CAPACITY) != IMOABC_OK ||
+        imoabc_smooth_set(g, &cfg, res->paths, res->count, &cache, &set) != IMOABC_OK) {
         return 0;
     }
-    for (i = 0; i < res->count; ++i) {
-        if (imoabc_smooth_path(g, &cfg, &res->paths[i], &cache, &c) != IMOABC_OK) {
-            return 0;
-        }
-        *samples += c.count;
-        *blends += c.blends;
-        *kept += c.kept;
+    for (i = 0; i < set.count; ++i) {
+        *blends += g_curves[i].blends;
+        *kept += g_curves[i].kept;
     }
+    *samples += (long)set.used;
+    *left += set.kept;
     return 1;
 }
 
@@ -94,7 +101,8 @@ static int bench_map(const char *file, int runs, int repeat, FILE *out)
     imoabc_map_error_t err;
     imoabc_grid_t grid;
     imoabc_abc_config_t cfg;
-    long samples[RADII] = {0}, blends[RADII] = {0}, kept[RADII] = {0}, members = 0;
+    long samples[RADII] = {0}, blends[RADII] = {0}, kept[RADII] = {0}, left[RADII] = {0};
+    long members = 0;
     unsigned char *gbuf;
     void *pbuf;
     size_t n;
@@ -138,9 +146,9 @@ static int bench_map(const char *file, int runs, int repeat, FILE *out)
         members += res.count;
         for (r = 0; r < RADII; ++r) {
             for (k = 0; k < repeat; ++k) {
-                long a = 0, b = 0, c = 0;
+                long a = 0, b = 0, c = 0, d = 0;
                 t0 = now_ms();
-                if (!smooth_set(&grid, &res, radii[r], &a, &b, &c)) {
+                if (!smooth_set(&grid, &res, radii[r], &a, &b, &c, &d)) {
                     fprintf(stderr, "bench-smooth: %s: smoothing failed\n", file);
                     return 0;
                 }
@@ -149,6 +157,7 @@ static int bench_map(const char *file, int runs, int repeat, FILE *out)
                     samples[r] += a;
                     blends[r] += b;
                     kept[r] += c;
+                    left[r] += d;
                 }
             }
             set_ms[r][s] = median(rep, repeat);
@@ -157,10 +166,10 @@ static int bench_map(const char *file, int runs, int repeat, FILE *out)
     }
     for (r = 0; r < RADII; ++r) {
         double p = median(plan_ms, runs);
-        fprintf(out, "| %s | %.0f | %.1f | %.2f | %.3f | %.1f %% | %.0f | %.1f | %.1f |\n",
-                info.name, radii[r], (double)members / runs, p, median(set_ms[r], runs),
-                100.0 * median(ratio[r], runs), (double)samples[r] / runs,
-                (double)blends[r] / runs, (double)kept[r] / runs);
+        fprintf(out, "| %s | %.0f | %.1f | %.1f | %.2f | %.3f | %.1f %% | %.0f | %.1f | %.1f |\n",
+                info.name, radii[r], (double)members / runs, (double)left[r] / runs, p,
+                median(set_ms[r], runs), 100.0 * median(ratio[r], runs),
+                (double)samples[r] / runs, (double)blends[r] / runs, (double)kept[r] / runs);
     }
     free(gbuf);
     free(pbuf);
@@ -199,12 +208,14 @@ int main(int argc, char **argv)
         return 1;
     }
     fprintf(out, "## Smoothing (bench-smooth)\n\n");
-    fprintf(out, "IMO-ABC, paper parameters, seeds 1..%d; each Pareto set smoothed %d times "
-                 "(median), default smoothing config but R. Medians over seeds.\n\n",
+    fprintf(out, "IMO-ABC, paper parameters, seeds 1..%d; each Pareto set smoothed, evaluated "
+                 "on its curves and filtered again (imoabc_smooth_set) %d times (median), "
+                 "default smoothing config but R. Medians over seeds; members, left (after "
+                 "the filter), samples, blends and kept corners are means per set.\n\n",
             runs, repeat);
-    fprintf(out, "| map | R | members | plan ms | smooth ms / set | smooth / plan | samples "
-                 "/ set | blends / set | kept / set |\n");
-    fprintf(out, "|---|---|---|---|---|---|---|---|---|\n");
+    fprintf(out, "| map | R | members | left | plan ms | smooth ms / set | smooth / plan | "
+                 "samples / set | blends / set | kept / set |\n");
+    fprintf(out, "|---|---|---|---|---|---|---|---|---|---|\n");
     for (; i < argc; ++i) {
         ok = bench_map(argv[i], runs, repeat, out) && ok;
     }
