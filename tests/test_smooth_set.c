@@ -28,6 +28,7 @@
 #include "imoabc/smooth.h"
 
 #include "support/heapcount.h"
+#include "support/point.h"
 
 #define PI 3.14159265358979323846
 #define POOL 400000
@@ -118,17 +119,16 @@ static void test_filter_brute_force(void **state)
 
 /* ---- a hand-worked set -------------------------------------------------- */
 
-static imoabc_path_t make_path(const double *xy, int n)
+/* The three-point path a -> v -> b. */
+static imoabc_path_t corner_path(imoabc_point_t a, imoabc_point_t v, imoabc_point_t b)
 {
     imoabc_path_t p;
-    int i;
 
     memset(&p, 0, sizeof p);
-    p.count = n;
-    for (i = 0; i < n; ++i) {
-        p.pt[i].x = xy[2 * i];
-        p.pt[i].y = xy[2 * i + 1];
-    }
+    p.count = 3;
+    p.pt[0] = a;
+    p.pt[1] = v;
+    p.pt[2] = b;
     return p;
 }
 
@@ -147,8 +147,6 @@ static imoabc_path_t make_path(const double *xy, int n)
  * still costs 0: it dominates B, which keeps its corner and its 390.13. */
 static void test_hand_worked_set(void **state)
 {
-    static const double xy_b[] = {100, 100, 105, 295, 300, 300};
-    static const double xy_a[] = {100, 100, 300, 100, 300, 300};
     imoabc_path_t paths[2];
     imoabc_grid_t g;
     imoabc_inflation_t inf;
@@ -163,8 +161,8 @@ static void test_hand_worked_set(void **state)
     assert_int_equal(imoabc_grid_add_rect(&g, 110, 280, 120, 290), IMOABC_OK);
     imoabc_inflation_default(&inf);
     assert_int_equal(imoabc_grid_finalize(&g, &inf), IMOABC_OK);
-    paths[0] = make_path(xy_b, 3);
-    paths[1] = make_path(xy_a, 3);
+    paths[0] = corner_path(P(100, 100), P(105, 295), P(300, 300));
+    paths[1] = corner_path(P(100, 100), P(300, 100), P(300, 300));
     assert_int_equal(imoabc_path_evaluate(&g, &paths[0]), IMOABC_OK);
     assert_int_equal(imoabc_path_evaluate(&g, &paths[1]), IMOABC_OK);
     near(paths[0].obj.length, len_b, 1e-9);
