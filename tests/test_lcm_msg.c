@@ -529,6 +529,81 @@ static void test_pareto_fill_and_choose(void **state)
     assert_int_equal(imoabc_lcm_choose_path(&res, IMOABC_PLAN_REQUEST_T_FOLLOW_KNEE, 0), -1);
 }
 
+/* Curves in a Pareto set: path i gets curve i's samples (x, y, heading,
+ * curvature, kept), through the wire and back; too small a buffer leaves
+ * every path without samples; the wire check follows the sample arrays. */
+static void test_pareto_curves(void **state)
+{
+    imoabc_path_t p[3];
+    imoabc_result_t res;
+    imoabc_pareto_set_t out, *dec;
+    imoabc_pareto_path_t pp[3];
+    imoabc_curve_t c[3];
+    imoabc_sample_t smp[3][4];
+    double xy[18], buf[4 * 9];
+    int8_t kept[9];
+    unsigned char enc[4096];
+    int n, i, k;
+    (void)state;
+
+    three_paths(p, &res);
+    memset(&out, 0, sizeof out);
+    memset(smp, 0, sizeof smp);
+    assert_int_equal(imoabc_lcm_pareto_fill(&res, &out, pp, 3, xy, 18), IMOABC_OK);
+    assert_int_equal(out.paths[0].num_samples, 0); /* none unless given */
+    for (i = 0; i < 3; i++) {
+        assert_int_equal(imoabc_curve_init(&c[i], smp[i], 4), IMOABC_OK);
+        c[i].count = 2 + (i == 2 ? 1 : 0); /* 2, 2, 3 samples: 7 in all */
+        for (k = 0; k < c[i].count; k++) {
+            smp[i][k].x = 10.0 * i + k;
+            smp[i][k].y = -1.0 * k;
+            smp[i][k].heading_rad = 0.25 * k;
+            smp[i][k].curvature = k == 0 ? 0.1 : 0.0;
+            smp[i][k].flags = k == 1 ? IMOABC_SAMPLE_KEPT : 0u;
+        }
+    }
+    assert_int_equal(imoabc_lcm_pareto_curves(&out, c, buf, 4 * 6, kept, 9), IMOABC_ERR_CAPACITY);
+    assert_int_equal(out.paths[0].num_samples, 0);
+    assert_int_equal(imoabc_lcm_pareto_curves(&out, c, buf, 4 * 9, kept, 6), IMOABC_ERR_CAPACITY);
+    assert_int_equal(imoabc_lcm_pareto_curves(NULL, c, buf, 4 * 9, kept, 9), IMOABC_ERR_INVAL);
+    c[1].count = 1;
+    assert_int_equal(imoabc_lcm_pareto_curves(&out, c, buf, 4 * 9, kept, 9), IMOABC_ERR_INVAL);
+    c[1].count = 2;
+    assert_int_equal(imoabc_lcm_pareto_curves(&out, c, buf, 4 * 9, kept, 9), IMOABC_OK);
+    assert_int_equal(out.paths[2].num_samples, 3);
+
+    n = imoabc_pareto_set_t_encode(enc, 0, sizeof enc, &out);
+    assert_true(n > 0);
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PARETO_SET, enc, (size_t)n, NULL, 0),
+                     IMOABC_OK);
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PARETO_SET, enc, (size_t)n - 1, NULL, 0),
+                     IMOABC_ERR_PARSE);
+    dec = calloc(1, sizeof *dec);
+    assert_non_null(dec);
+    assert_int_equal(imoabc_pareto_set_t_decode(enc, 0, n, dec), n);
+    for (i = 0; i < 3; i++) {
+        const imoabc_pareto_path_t *q = &dec->paths[i];
+        assert_int_equal(q->num_samples, c[i].count);
+        assert_int_equal(q->num_points, p[i].count); /* the polyline stays */
+        for (k = 0; k < q->num_samples; k++) {
+            assert_true(q->sample_x[k] == smp[i][k].x && q->sample_y[k] == smp[i][k].y);
+            assert_true(q->heading[k] == smp[i][k].heading_rad);
+            assert_true(q->curvature[k] == smp[i][k].curvature);
+            assert_int_equal(q->kept[k], k == 1 ? 1 : 0);
+        }
+    }
+    imoabc_pareto_set_t_decode_cleanup(dec);
+    free(dec);
+    /* The first path's num_samples (after hash 8, header 26, num_paths 4,
+     * num_points 4, 2 points 32, length and safety 16) beyond the payload. */
+    put_i32(enc, 90, 100000);
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PARETO_SET, enc, (size_t)n, NULL, 0),
+                     IMOABC_ERR_PARSE);
+    put_i32(enc, 90, -1);
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PARETO_SET, enc, (size_t)n, NULL, 0),
+                     IMOABC_ERR_PARSE);
+}
+
 /* The id of a map follows what the planner reads of it: the same map
  * under another utime, name or map_id keeps its id; one cell, the
  * resolution, the origin, a layer or the nadir changed gives another. */
@@ -578,6 +653,7 @@ int main(void)
         cmocka_unit_test(test_map_round_trip),
         cmocka_unit_test(test_request_and_state_check),
         cmocka_unit_test(test_pareto_fill_and_choose),
+        cmocka_unit_test(test_pareto_curves),
     };
     return cmocka_run_group_tests_name("lcm_msg", tests, NULL, NULL);
 }

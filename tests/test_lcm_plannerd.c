@@ -185,6 +185,83 @@ static void test_request_to_pareto_set(void **state)
     fx_free(f);
 }
 
+/* With --min-turn-radius R the set carries curves, checked here without the
+ * library: each runs from start to goal, every three samples turn no
+ * tighter than R except around a kept corner, no chord on an arc is longer
+ * than R / 2, every gap is free by the dense checker, the path's length is
+ * the sum of its sample gaps; the set is sorted and non-dominated, its knee
+ * and follow index are members. */
+static void test_curves_in_pareto_set(void **state)
+{
+    const double R = 10.0;
+    imoabc_plannerd_options_t o;
+    imoabc_plan_request_t r;
+    const imoabc_pareto_set_t *s;
+    fx_t *f;
+    int32_t i, j, k, blends = 0;
+    (void)state;
+
+    fx_options(&o);
+    o.min_turn_radius = R;
+    f = fx_new(&o);
+    pub_map(f, &f->g, 11);
+    lt_request_default(&r, 43);
+    pub_req(f, &r);
+    wait_sets(f, 1);
+    s = f->col.last_set;
+    assert_int_equal(s->status, IMOABC_PARETO_SET_T_STATUS_DONE);
+    assert_true(s->num_paths >= 1);
+    assert_true(s->knee_index >= 0 && s->knee_index < s->num_paths);
+    for (i = 0; i < s->num_paths; i++) {
+        const imoabc_pareto_path_t *p = &s->paths[i];
+        double len = 0.0;
+        int32_t n = p->num_samples;
+        assert_true(n >= 2);
+        assert_true(p->sample_x[0] == 20.0 && p->sample_y[0] == 250.0);
+        assert_true(p->sample_x[n - 1] == 480.0 && p->sample_y[n - 1] == 250.0);
+        assert_true(p->num_points >= 2); /* the polyline it was smoothed from */
+        for (k = 0; k + 1 < n; k++) {
+            imoabc_point_t a = {p->sample_x[k], p->sample_y[k]};
+            imoabc_point_t b = {p->sample_x[k + 1], p->sample_y[k + 1]};
+            double gap = hypot(b.x - a.x, b.y - a.y);
+            assert_true(checker_segment_free(&f->g.grid, a, b));
+            assert_true(fabs(p->curvature[k]) <= (1.0 + 1e-9) / R);
+            if (p->curvature[k] != 0.0) {
+                assert_true(gap <= 0.5 * R * (1.0 + 1e-9));
+                blends++;
+            }
+            len += gap;
+        }
+        for (k = 1; k + 1 < n; k++) {
+            double ax = p->sample_x[k - 1], ay = p->sample_y[k - 1];
+            double bx = p->sample_x[k], by = p->sample_y[k];
+            double cx = p->sample_x[k + 1], cy = p->sample_y[k + 1];
+            double cross = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+            double rr = cross == 0.0 ? HUGE_VAL
+                                     : hypot(bx - ax, by - ay) * hypot(cx - bx, cy - by) *
+                                           hypot(ax - cx, ay - cy) / (2.0 * fabs(cross));
+            assert_true(p->kept[k] == 0 || p->kept[k] == 1);
+            assert_true(p->kept[k] == 1 || rr >= R * (1.0 - 1e-9));
+        }
+        assert_true(fabs(len - p->length) <= 1e-9 * len);
+        if (i > 0) {
+            assert_true(s->paths[i - 1].length < p->length);
+        }
+        for (j = 0; j < s->num_paths; j++) {
+            const imoabc_pareto_path_t *q = &s->paths[j];
+            assert_false(j != i && q->length <= p->length && q->safety <= p->safety &&
+                         (q->length < p->length || q->safety < p->safety));
+        }
+    }
+    assert_true(blends > 0);
+    fx_free(f);
+
+    /* The option is checked. */
+    fx_options(&o);
+    o.min_turn_radius = -1.0;
+    assert_null(imoabc_plannerd_create(&o, NULL, 0));
+}
+
 /* Send one request, expect an empty set with set_status and a rejection. */
 /* The rejection is a status about r's own request id, even for the
  * daemon's first request (its sender matches answers by that id). */
@@ -968,6 +1045,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_request_to_pareto_set),
+        cmocka_unit_test(test_curves_in_pareto_set),
         cmocka_unit_test(test_rejections),
         cmocka_unit_test(test_unloadable_map_keeps_map),
         cmocka_unit_test(test_rejection_log_summary),

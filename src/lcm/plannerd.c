@@ -339,10 +339,10 @@ static void run_plan(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, int64
         return;
     }
     imoabc_pd_log(&d->log, 0,
-                  "request %lld%s: %d paths, knee %d, Hv %.4f, %d iterations, %.1f ms%s",
+                  "request %lld%s: %d paths, knee %d, Hv %.4f, %d iterations, %.1f ms%s%s",
                   (long long)r->request_id, replan ? " (replan)" : "", (int)res->count,
                   (int)res->knee, res->hypervolume, (int)res->iterations, wall_ms,
-                  hit_deadline ? ", deadline" : "");
+                  hit_deadline ? ", deadline" : "", imoabc_pd_plan_curve_note(&d->plan));
     follow_or_settle(d, follow);
     publish_status(d, IMOABC_PLANNER_STATUS_T_EVENT_PLAN_DONE, 0, d->o.ch_request,
                    hit_deadline ? "planned (deadline)" : "planned");

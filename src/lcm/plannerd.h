@@ -76,6 +76,12 @@ typedef struct {
      * P that holds the body box (it turns on the spot about P) [-1]. 0 plans
      * for a point, as the paper does. */
     double robot_radius;
+    /* Smallest turning radius of the curves, map units: with R > 0 the
+     * Pareto set is smoothed, evaluated and filtered again on its curves
+     * (imoabc_smooth_set) and each path of the message carries its curve;
+     * the robot still follows the polyline (issue 20, item 4). 0: the set
+     * goes out as polylines, as planned [0]. */
+    double min_turn_radius;
     imoabc_tracker_config_t tracker;
     /* A robot farther than this from the path ahead (metres: pushed, or a
      * pose that jumped across a gap in its state) is stopped and replanned

@@ -46,8 +46,10 @@ int imoabc_plannerd_options_check(const imoabc_plannerd_options_t *o, char *reas
     if (!(o->control_rate_hz >= 1.0 && o->control_rate_hz <= 1000.0) ||
         !(o->status_rate_hz > 0.0 && o->status_rate_hz <= 100.0) ||
         !(o->state_timeout_s > 0.0 && o->state_timeout_s <= 60.0) ||
-        !(o->max_off_path_m >= 0.0 && o->max_off_path_m <= 1e6)) {
-        snprintf(reason, reason_len, "rates, state timeout or off-path distance out of range");
+        !(o->max_off_path_m >= 0.0 && o->max_off_path_m <= 1e6) ||
+        !(o->min_turn_radius >= 0.0 && o->min_turn_radius <= 1e9)) {
+        snprintf(reason, reason_len,
+                 "rates, state timeout, off-path distance or turning radius out of range");
         return -1;
     }
     if (o->default_iterations < 1 || o->max_iterations < o->default_iterations ||

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "imoabc/front.h"
+#include "imoabc/metrics.h"
 #include "imoabc/run.h"
 #include "lcm/clock.h"
 
@@ -26,12 +27,39 @@ double imoabc_pd_plan_radius(const imoabc_plannerd_options_t *o)
            o->tracker.map_unit_m;
 }
 
-static size_t pareto_encode_bound(void)
+static size_t pareto_encode_bound(int curves)
 {
-    /* hash, header, count, per path (count, x, y, length, safety), trailer */
+    /* hash, header, count, per path (count, x, y, length, safety, sample
+     * count), the samples (x, y, heading, curvature, kept), trailer */
     return 8u + 26u + 4u +
-           (size_t)IMOABC_MAX_ARCHIVE * (4u + 16u * (size_t)IMOABC_MAX_PATH_POINTS + 16u) +
-           76u + 1024u;
+           (size_t)IMOABC_MAX_ARCHIVE * (4u + 16u * (size_t)IMOABC_MAX_PATH_POINTS + 16u + 4u) +
+           (curves ? 33u * (size_t)IMOABC_PD_CURVE_SAMPLES : 0u) + 76u + 1024u;
+}
+
+/* The curves' buffers, for a daemon that smooths. 0, or -1 out of memory. */
+static int curves_init(imoabc_pd_plan_t *p, double min_turn_radius)
+{
+    const size_t n = (size_t)IMOABC_MAX_ARCHIVE, m = (size_t)IMOABC_PD_CURVE_SAMPLES;
+
+    p->min_turn_radius = min_turn_radius;
+    if (min_turn_radius <= 0.0) {
+        return 0;
+    }
+    p->curves = (imoabc_curve_t *)malloc(n * sizeof *p->curves);
+    p->sent_curves = (imoabc_curve_t *)malloc(n * sizeof *p->sent_curves);
+    p->curve_order = (int32_t *)malloc(n * sizeof *p->curve_order);
+    p->curve_obj = (imoabc_objectives_t *)malloc(3u * n * sizeof *p->curve_obj);
+    p->curve_paths = (imoabc_path_t *)malloc(n * sizeof *p->curve_paths);
+    p->pool = (imoabc_sample_t *)malloc(m * sizeof *p->pool);
+    p->curve_cache =
+        (imoabc_seg_entry_t *)malloc((size_t)IMOABC_SEG_CACHE_ENTRIES * sizeof *p->curve_cache);
+    p->out_samples = (double *)malloc(4u * m * sizeof *p->out_samples);
+    p->out_kept = (int8_t *)malloc(m * sizeof *p->out_kept);
+    return p->curves != NULL && p->sent_curves != NULL && p->curve_order != NULL &&
+                   p->curve_obj != NULL && p->curve_paths != NULL && p->pool != NULL &&
+                   p->curve_cache != NULL && p->out_samples != NULL && p->out_kept != NULL
+               ? 0
+               : -1;
 }
 
 int imoabc_pd_plan_init(imoabc_pd_plan_t *p, const imoabc_plannerd_options_t *o,
@@ -82,10 +110,10 @@ int imoabc_pd_plan_init(imoabc_pd_plan_t *p, const imoabc_plannerd_options_t *o,
         (imoabc_pareto_path_t *)calloc((size_t)IMOABC_MAX_ARCHIVE, sizeof *p->out_paths);
     p->out_xy_cap = 2u * (size_t)IMOABC_MAX_ARCHIVE * (size_t)IMOABC_MAX_PATH_POINTS;
     p->out_xy = (double *)malloc(p->out_xy_cap * sizeof *p->out_xy);
-    p->enc_cap = pareto_encode_bound();
+    p->enc_cap = pareto_encode_bound(o->min_turn_radius > 0.0);
     p->enc = (unsigned char *)malloc(p->enc_cap);
     if (p->ws == NULL || p->seeds == NULL || p->out_paths == NULL || p->out_xy == NULL ||
-        p->enc == NULL) {
+        p->enc == NULL || curves_init(p, o->min_turn_radius) != 0) {
         snprintf(reason, reason_len, "out of memory for a %zu-byte workspace", p->ws_len);
         return -1;
     }
@@ -99,6 +127,23 @@ void imoabc_pd_plan_free(imoabc_pd_plan_t *p)
     free(p->out_paths);
     free(p->out_xy);
     free(p->enc);
+    free(p->curves);
+    free(p->sent_curves);
+    free(p->curve_order);
+    free(p->curve_obj);
+    free(p->curve_paths);
+    free(p->pool);
+    free(p->curve_cache);
+    free(p->out_samples);
+    free(p->out_kept);
+    p->curves = p->sent_curves = NULL;
+    p->curve_order = NULL;
+    p->curve_obj = NULL;
+    p->curve_paths = NULL;
+    p->pool = NULL;
+    p->curve_cache = NULL;
+    p->out_samples = NULL;
+    p->out_kept = NULL;
     p->ws = NULL;
     p->seeds = NULL;
     p->out_paths = NULL;
@@ -386,6 +431,47 @@ imoabc_status_t imoabc_pd_plan_run(imoabc_pd_plan_t *p, int64_t deadline_us,
     return rep.status;
 }
 
+/* p->res smoothed, evaluated and filtered on its curves; on a failure
+ * (more samples than the pool holds) p->res stays the polylines and
+ * p->curve_status says why. */
+static void smooth_result(imoabc_pd_plan_t *p)
+{
+    imoabc_smooth_config_t cfg;
+    imoabc_curve_set_t set;
+    imoabc_segcache_t cache;
+    imoabc_status_t st;
+    int32_t k;
+
+    imoabc_smooth_config_default(&cfg);
+    cfg.min_radius = p->min_turn_radius;
+    p->planned = p->res.count;
+    st = imoabc_segcache_init(&cache, p->curve_cache, IMOABC_SEG_CACHE_ENTRIES);
+    if (st == IMOABC_OK) {
+        st = imoabc_curve_set_init(&set, p->curves, p->curve_order, p->curve_obj,
+                                   IMOABC_MAX_ARCHIVE, p->pool, IMOABC_PD_CURVE_SAMPLES);
+    }
+    if (st == IMOABC_OK) {
+        st = imoabc_smooth_set(&p->grid, &cfg, p->res.paths, p->res.count, &cache, &set);
+    }
+    p->curve_status = st;
+    if (st != IMOABC_OK) {
+        return;
+    }
+    for (k = 0; k < set.kept; ++k) {
+        imoabc_path_copy(&p->curve_paths[k], &p->res.paths[set.order[k]]);
+        p->curve_paths[k].obj = set.obj[k];
+        p->sent_curves[k] = set.curve[set.order[k]];
+    }
+    p->res.paths = p->curve_paths;
+    p->res.count = set.kept;
+    if (imoabc_knee(set.obj, set.kept, p->res.ideal, p->res.nadir, &p->res.knee) != IMOABC_OK) {
+        p->res.knee = 0;
+    }
+    p->res.hypervolume = imoabc_front_hv_points(set.obj, set.kept, p->res.ideal, p->res.nadir,
+                                                p->curve_obj + IMOABC_MAX_ARCHIVE);
+    p->curves_sent = 1;
+}
+
 int32_t imoabc_pd_plan_result(imoabc_pd_plan_t *p, imoabc_status_t s)
 {
     if (s != IMOABC_OK && s != IMOABC_ERR_DONE && s != IMOABC_ERR_NO_PATH) {
@@ -396,19 +482,44 @@ int32_t imoabc_pd_plan_result(imoabc_pd_plan_t *p, imoabc_status_t s)
         snprintf(p->why, sizeof p->why, "%s", "planner result unavailable");
         return IMOABC_PLANNER_STATUS_T_CODE_INTERNAL;
     }
+    /* The planner's archive seeds the next replan, whatever the curves. */
+    if (p->res.count > 0) {
+        memcpy(p->seeds, p->res.paths, (size_t)p->res.count * sizeof *p->seeds);
+        p->seed_count = p->res.count;
+    }
+    p->curves_sent = 0;
+    p->curve_status = IMOABC_OK;
+    p->planned = p->res.count;
+    if (p->min_turn_radius > 0.0 && p->res.count > 0) {
+        smooth_result(p);
+    }
     memset(&p->set, 0, sizeof p->set);
     if (imoabc_lcm_pareto_fill(&p->res, &p->set, p->out_paths, IMOABC_MAX_ARCHIVE, p->out_xy,
-                               p->out_xy_cap) != IMOABC_OK) {
+                               p->out_xy_cap) != IMOABC_OK ||
+        (p->curves_sent &&
+         imoabc_lcm_pareto_curves(&p->set, p->sent_curves, p->out_samples,
+                                  4u * (size_t)IMOABC_PD_CURVE_SAMPLES, p->out_kept,
+                                  (size_t)IMOABC_PD_CURVE_SAMPLES) != IMOABC_OK)) {
         snprintf(p->why, sizeof p->why, "%s", "result does not fit the message");
         return IMOABC_PLANNER_STATUS_T_CODE_INTERNAL;
     }
     p->iterations = p->res.iterations;
     p->paths = p->res.count;
-    if (p->res.count > 0) {
-        memcpy(p->seeds, p->res.paths, (size_t)p->res.count * sizeof *p->seeds);
-        p->seed_count = p->res.count;
-    }
     return 0;
+}
+
+const char *imoabc_pd_plan_curve_note(imoabc_pd_plan_t *p)
+{
+    if (p->min_turn_radius <= 0.0 || p->planned == 0) {
+        p->curve_note[0] = '\0';
+    } else if (p->curves_sent) {
+        snprintf(p->curve_note, sizeof p->curve_note, ", curves R %g: %d of %d non-dominated",
+                 p->min_turn_radius, (int)p->res.count, (int)p->planned);
+    } else {
+        snprintf(p->curve_note, sizeof p->curve_note, ", polylines sent: smoothing failed (%s)",
+                 imoabc_status_str(p->curve_status));
+    }
+    return p->curve_note;
 }
 
 /* -------------------------------------------------------------- publish */

@@ -31,6 +31,7 @@
 #include "lcm/convert.h"
 #include "lcm/hub.h"
 #include "imoabc/search.h"
+#include "imoabc/smooth.h"
 #include "lcm/plannerd.h"
 
 #include "imoabc_occupancy_map_t.h"
@@ -86,7 +87,31 @@ typedef struct {
     unsigned char *enc;
     size_t enc_cap;
     char why[256];                   /* the reason of the last refusal */
+
+    /* ---- curves (min_turn_radius > 0; allocated at init, else NULL) ---- */
+    double min_turn_radius;          /* R, map units; 0: polylines only */
+    imoabc_curve_t *curves;          /* IMOABC_MAX_ARCHIVE: one per planned member */
+    imoabc_curve_t *sent_curves;     /* IMOABC_MAX_ARCHIVE: res.paths[i]'s curve */
+    int32_t *curve_order;            /* IMOABC_MAX_ARCHIVE */
+    imoabc_objectives_t *curve_obj;  /* 3 IMOABC_MAX_ARCHIVE: the filter's, then Hv's */
+    imoabc_path_t *curve_paths;      /* IMOABC_MAX_ARCHIVE: the members left */
+    imoabc_sample_t *pool;           /* IMOABC_PD_CURVE_SAMPLES, shared by the curves */
+    imoabc_seg_entry_t *curve_cache; /* IMOABC_SEG_CACHE_ENTRIES */
+    double *out_samples;             /* 4 IMOABC_PD_CURVE_SAMPLES: the message's */
+    int8_t *out_kept;                /* IMOABC_PD_CURVE_SAMPLES */
+    int curves_sent;                 /* the last result went out with curves */
+    imoabc_status_t curve_status;    /* why not, when it did not (OK otherwise) */
+    int32_t planned;                 /* members before the filter */
+    char curve_note[128];            /* imoabc_pd_plan_curve_note's */
 } imoabc_pd_plan_t;
+
+/* Samples the curves of one Pareto set may take together in the daemon
+ * (about 48 bytes each in the pool, 33 in the message); a set that needs
+ * more goes out as polylines, and the log says so. The planners' fronts on
+ * the bundled maps take at most a few tens of thousands at R = 10. */
+#ifndef IMOABC_PD_CURVE_SAMPLES
+#define IMOABC_PD_CURVE_SAMPLES 131072
+#endif
 
 /* The radius paths keep from obstacles for these options, map units. */
 double imoabc_pd_plan_radius(const imoabc_plannerd_options_t *o);
@@ -128,9 +153,17 @@ imoabc_status_t imoabc_pd_plan_run(imoabc_pd_plan_t *p, int64_t deadline_us,
                                    const imoabc_pd_plan_hooks_t *h, int *hit_deadline);
 
 /* After the loop ended with s: the result in p->res and in the outgoing
- * message, its paths the seeds of the next replan. 0, else CODE_INTERNAL
- * with p->why. */
+ * message, its paths the seeds of the next replan. With min_turn_radius >
+ * 0, p->res is then the set filtered on its curves (imoabc_smooth_set: the
+ * members left, with their curves' objectives, knee and Hv) and each path
+ * of the message carries its curve; the seeds stay the planner's. 0, else
+ * CODE_INTERNAL with p->why. */
 int32_t imoabc_pd_plan_result(imoabc_pd_plan_t *p, imoabc_status_t s);
+
+/* What the last result did with curves, for the log line: "" without
+ * smoothing, else ", curves R r: k of n non-dominated" or why the
+ * polylines went out instead. Points into p. */
+const char *imoabc_pd_plan_curve_note(imoabc_pd_plan_t *p);
 
 /* Publish the result as r's Pareto set with status and follow_index
  * follow; wall_time_ms (returned) counts from recv_us. */
