@@ -529,15 +529,16 @@ static void test_pareto_fill_and_choose(void **state)
     assert_int_equal(imoabc_lcm_choose_path(&res, IMOABC_PLAN_REQUEST_T_FOLLOW_KNEE, 0), -1);
 }
 
-/* Curves in a Pareto set: path i gets curve i's samples (x, y, heading,
+/* Curves in a Pareto set: curve i gets curve i's samples (x, y, heading,
  * curvature, kept), through the wire and back; too small a buffer leaves
- * every path without samples; the wire check follows the sample arrays. */
+ * the set without curves; the wire check follows the curves. */
 static void test_pareto_curves(void **state)
 {
     imoabc_path_t p[3];
     imoabc_result_t res;
     imoabc_pareto_set_t out, *dec;
     imoabc_pareto_path_t pp[3];
+    imoabc_pareto_curve_t pc[3];
     imoabc_curve_t c[3];
     imoabc_sample_t smp[3][4];
     double xy[18], buf[4 * 9];
@@ -550,7 +551,7 @@ static void test_pareto_curves(void **state)
     memset(&out, 0, sizeof out);
     memset(smp, 0, sizeof smp);
     assert_int_equal(imoabc_lcm_pareto_fill(&res, &out, pp, 3, xy, 18), IMOABC_OK);
-    assert_int_equal(out.paths[0].num_samples, 0); /* none unless given */
+    assert_int_equal(out.num_curves, 0); /* none unless given */
     for (i = 0; i < 3; i++) {
         assert_int_equal(imoabc_curve_init(&c[i], smp[i], 4), IMOABC_OK);
         c[i].count = 2 + (i == 2 ? 1 : 0); /* 2, 2, 3 samples: 7 in all */
@@ -562,15 +563,20 @@ static void test_pareto_curves(void **state)
             smp[i][k].flags = k == 1 ? IMOABC_SAMPLE_KEPT : 0u;
         }
     }
-    assert_int_equal(imoabc_lcm_pareto_curves(&out, c, buf, 4 * 6, kept, 9), IMOABC_ERR_CAPACITY);
-    assert_int_equal(out.paths[0].num_samples, 0);
-    assert_int_equal(imoabc_lcm_pareto_curves(&out, c, buf, 4 * 9, kept, 6), IMOABC_ERR_CAPACITY);
-    assert_int_equal(imoabc_lcm_pareto_curves(NULL, c, buf, 4 * 9, kept, 9), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_lcm_pareto_curves(&out, c, pc, buf, 4 * 6, kept, 9),
+                     IMOABC_ERR_CAPACITY);
+    assert_int_equal(out.num_curves, 0);
+    assert_int_equal(imoabc_lcm_pareto_curves(&out, c, pc, buf, 4 * 9, kept, 6),
+                     IMOABC_ERR_CAPACITY);
+    assert_int_equal(imoabc_lcm_pareto_curves(NULL, c, pc, buf, 4 * 9, kept, 9),
+                     IMOABC_ERR_INVAL);
     c[1].count = 1;
-    assert_int_equal(imoabc_lcm_pareto_curves(&out, c, buf, 4 * 9, kept, 9), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_lcm_pareto_curves(&out, c, pc, buf, 4 * 9, kept, 9),
+                     IMOABC_ERR_INVAL);
     c[1].count = 2;
-    assert_int_equal(imoabc_lcm_pareto_curves(&out, c, buf, 4 * 9, kept, 9), IMOABC_OK);
-    assert_int_equal(out.paths[2].num_samples, 3);
+    assert_int_equal(imoabc_lcm_pareto_curves(&out, c, pc, buf, 4 * 9, kept, 9), IMOABC_OK);
+    assert_int_equal(out.num_curves, 3);
+    assert_int_equal(out.curves[2].num_samples, 3);
 
     n = imoabc_pareto_set_t_encode(enc, 0, sizeof enc, &out);
     assert_true(n > 0);
@@ -581,12 +587,13 @@ static void test_pareto_curves(void **state)
     dec = calloc(1, sizeof *dec);
     assert_non_null(dec);
     assert_int_equal(imoabc_pareto_set_t_decode(enc, 0, n, dec), n);
+    assert_int_equal(dec->num_curves, 3);
     for (i = 0; i < 3; i++) {
-        const imoabc_pareto_path_t *q = &dec->paths[i];
+        const imoabc_pareto_curve_t *q = &dec->curves[i];
         assert_int_equal(q->num_samples, c[i].count);
-        assert_int_equal(q->num_points, p[i].count); /* the polyline stays */
+        assert_int_equal(dec->paths[i].num_points, p[i].count); /* the polylines stay */
         for (k = 0; k < q->num_samples; k++) {
-            assert_true(q->sample_x[k] == smp[i][k].x && q->sample_y[k] == smp[i][k].y);
+            assert_true(q->x[k] == smp[i][k].x && q->y[k] == smp[i][k].y);
             assert_true(q->heading[k] == smp[i][k].heading_rad);
             assert_true(q->curvature[k] == smp[i][k].curvature);
             assert_int_equal(q->kept[k], k == 1 ? 1 : 0);
@@ -594,12 +601,19 @@ static void test_pareto_curves(void **state)
     }
     imoabc_pareto_set_t_decode_cleanup(dec);
     free(dec);
-    /* The first path's num_samples (after hash 8, header 26, num_paths 4,
-     * num_points 4, 2 points 32, length and safety 16) beyond the payload. */
-    put_i32(enc, 90, 100000);
+    /* The first curve's num_samples: the last curve is 4 + 3 * 33 bytes,
+     * the one before 4 + 2 * 33, the first before them. */
+    k = n - (4 + 3 * 33) - 2 * (4 + 2 * 33);
+    put_i32(enc, (size_t)k, 100000);
     assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PARETO_SET, enc, (size_t)n, NULL, 0),
                      IMOABC_ERR_PARSE);
-    put_i32(enc, 90, -1);
+    put_i32(enc, (size_t)k, -1);
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PARETO_SET, enc, (size_t)n, NULL, 0),
+                     IMOABC_ERR_PARSE);
+    put_i32(enc, (size_t)k, 2);
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PARETO_SET, enc, (size_t)n, NULL, 0),
+                     IMOABC_OK);
+    put_i32(enc, (size_t)(k - 4), -1); /* num_curves */
     assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PARETO_SET, enc, (size_t)n, NULL, 0),
                      IMOABC_ERR_PARSE);
 }

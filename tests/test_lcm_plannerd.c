@@ -171,6 +171,7 @@ static void test_request_to_pareto_set(void **state)
     assert_int_equal(f->col.last_set->iterations, 20);
     assert_int_equal(f->col.last_set->follow_index, -1);
     assert_int_equal(f->col.last_set->replan, 0);
+    assert_int_equal(f->col.last_set->num_curves, 0); /* no --min-turn-radius */
     assert_true(f->col.last_set->hypervolume >= 0.0 && f->col.last_set->hypervolume <= 1.0);
     check_set(f->col.last_set, &f->g.grid, 20.0, 250.0, 480.0, 250.0);
     assert_int_equal(f->col.map_accepted, 1);
@@ -212,36 +213,38 @@ static void test_curves_in_pareto_set(void **state)
     assert_int_equal(s->status, IMOABC_PARETO_SET_T_STATUS_DONE);
     assert_true(s->num_paths >= 1);
     assert_true(s->knee_index >= 0 && s->knee_index < s->num_paths);
+    assert_int_equal(s->num_curves, s->num_paths);
     for (i = 0; i < s->num_paths; i++) {
         const imoabc_pareto_path_t *p = &s->paths[i];
+        const imoabc_pareto_curve_t *c = &s->curves[i];
         double len = 0.0;
-        int32_t n = p->num_samples;
+        int32_t n = c->num_samples;
         assert_true(n >= 2);
-        assert_true(p->sample_x[0] == 20.0 && p->sample_y[0] == 250.0);
-        assert_true(p->sample_x[n - 1] == 480.0 && p->sample_y[n - 1] == 250.0);
+        assert_true(c->x[0] == 20.0 && c->y[0] == 250.0);
+        assert_true(c->x[n - 1] == 480.0 && c->y[n - 1] == 250.0);
         assert_true(p->num_points >= 2); /* the polyline it was smoothed from */
         for (k = 0; k + 1 < n; k++) {
-            imoabc_point_t a = {p->sample_x[k], p->sample_y[k]};
-            imoabc_point_t b = {p->sample_x[k + 1], p->sample_y[k + 1]};
+            imoabc_point_t a = {c->x[k], c->y[k]};
+            imoabc_point_t b = {c->x[k + 1], c->y[k + 1]};
             double gap = hypot(b.x - a.x, b.y - a.y);
             assert_true(checker_segment_free(&f->g.grid, a, b));
-            assert_true(fabs(p->curvature[k]) <= (1.0 + 1e-9) / R);
-            if (p->curvature[k] != 0.0) {
+            assert_true(fabs(c->curvature[k]) <= (1.0 + 1e-9) / R);
+            if (c->curvature[k] != 0.0) {
                 assert_true(gap <= 0.5 * R * (1.0 + 1e-9));
                 blends++;
             }
             len += gap;
         }
         for (k = 1; k + 1 < n; k++) {
-            double ax = p->sample_x[k - 1], ay = p->sample_y[k - 1];
-            double bx = p->sample_x[k], by = p->sample_y[k];
-            double cx = p->sample_x[k + 1], cy = p->sample_y[k + 1];
+            double ax = c->x[k - 1], ay = c->y[k - 1];
+            double bx = c->x[k], by = c->y[k];
+            double cx = c->x[k + 1], cy = c->y[k + 1];
             double cross = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
             double rr = cross == 0.0 ? HUGE_VAL
                                      : hypot(bx - ax, by - ay) * hypot(cx - bx, cy - by) *
                                            hypot(ax - cx, ay - cy) / (2.0 * fabs(cross));
-            assert_true(p->kept[k] == 0 || p->kept[k] == 1);
-            assert_true(p->kept[k] == 1 || rr >= R * (1.0 - 1e-9));
+            assert_true(c->kept[k] == 0 || c->kept[k] == 1);
+            assert_true(c->kept[k] == 1 || rr >= R * (1.0 - 1e-9));
         }
         assert_true(fabs(len - p->length) <= 1e-9 * len);
         if (i > 0) {

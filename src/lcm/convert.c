@@ -361,10 +361,6 @@ imoabc_status_t imoabc_lcm_pareto_fill(const imoabc_result_t *res, imoabc_pareto
         used += (size_t)p->count * 2u;
         paths[i].length = p->obj.length;
         paths[i].safety = p->obj.safety;
-        paths[i].num_samples = 0;
-        paths[i].sample_x = paths[i].sample_y = NULL;
-        paths[i].heading = paths[i].curvature = NULL;
-        paths[i].kept = NULL;
     }
     out->num_paths = res->count;
     out->paths = paths;
@@ -376,60 +372,55 @@ imoabc_status_t imoabc_lcm_pareto_fill(const imoabc_result_t *res, imoabc_pareto
     out->nadir_safety = res->nadir.safety;
     out->iterations = res->iterations;
     out->evaluations = res->evaluations;
+    out->num_curves = 0;
+    out->curves = NULL;
     return IMOABC_OK;
 }
 
-/* Path p without its curve. */
-static void drop_curve(imoabc_pareto_path_t *p)
-{
-    p->num_samples = 0;
-    p->sample_x = p->sample_y = p->heading = p->curvature = NULL;
-    p->kept = NULL;
-}
-
 imoabc_status_t imoabc_lcm_pareto_curves(imoabc_pareto_set_t *out, const imoabc_curve_t *curves,
-                                         double *buf, size_t buf_cap, int8_t *kept,
-                                         size_t kept_cap)
+                                         imoabc_pareto_curve_t *out_curves, double *buf,
+                                         size_t buf_cap, int8_t *kept, size_t kept_cap)
 {
     size_t used = 0;
     int32_t i, k;
 
-    if (out == NULL || curves == NULL || buf == NULL || kept == NULL || out->num_paths < 0 ||
-        (out->num_paths > 0 && out->paths == NULL)) {
+    if (out == NULL || curves == NULL || out_curves == NULL || buf == NULL || kept == NULL ||
+        out->num_paths < 0) {
         return IMOABC_ERR_INVAL;
     }
+    out->num_curves = 0;
+    out->curves = NULL;
     for (i = 0; i < out->num_paths; i++) {
         if (curves[i].count < 2 || curves[i].sample == NULL) {
             return IMOABC_ERR_INVAL;
         }
     }
     for (i = 0; i < out->num_paths; i++) {
-        imoabc_pareto_path_t *p = &out->paths[i];
+        imoabc_pareto_curve_t *p = &out_curves[i];
         const imoabc_curve_t *c = &curves[i];
         size_t n = (size_t)c->count;
         /* used <= kept_cap and 4 used <= buf_cap hold: no difference wraps. */
         if (n > kept_cap - used || 4u * n > buf_cap - 4u * used) {
-            for (k = 0; k < out->num_paths; k++) {
-                drop_curve(&out->paths[k]);
-            }
             return IMOABC_ERR_CAPACITY;
         }
         p->num_samples = c->count;
-        p->sample_x = buf + 4u * used;
-        p->sample_y = p->sample_x + n;
-        p->heading = p->sample_y + n;
+        p->x = buf + 4u * used;
+        p->y = p->x + n;
+        p->heading = p->y + n;
         p->curvature = p->heading + n;
         p->kept = kept + used;
         for (k = 0; k < c->count; k++) {
             const imoabc_sample_t *q = &c->sample[k];
-            p->sample_x[k] = q->x;
-            p->sample_y[k] = q->y;
+            p->x[k] = q->x;
+            p->y[k] = q->y;
             p->heading[k] = q->heading_rad;
             p->curvature[k] = q->curvature;
             p->kept[k] = (int8_t)((q->flags & IMOABC_SAMPLE_KEPT) != 0u ? 1 : 0);
         }
         used += n;
     }
+    out->num_curves = out->num_paths;
+    out->curves = out_curves;
     return IMOABC_OK;
 }
 

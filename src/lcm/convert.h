@@ -99,15 +99,15 @@ imoabc_status_t imoabc_lcm_pareto_fill(const imoabc_result_t *res, imoabc_pareto
                                        imoabc_pareto_path_t *paths, int32_t paths_cap,
                                        double *xy, size_t xy_cap);
 
-/* Give the paths of a filled Pareto set (imoabc_lcm_pareto_fill) their
- * curves: path i gets curves[i]'s samples (out->num_paths curves). buf
- * holds buf_cap doubles (4 per sample of every curve: x, y, heading,
- * curvature), kept kept_cap bytes (1 per sample). Without this call every
- * path has 0 samples. Errors: INVAL (NULL, a curve of fewer than 2
- * samples), CAPACITY (buf or kept too short; no path then has samples). */
+/* Give a filled Pareto set (imoabc_lcm_pareto_fill) its curves: curve i
+ * of the message (out_curves, out->num_paths entries) gets curves[i]'s
+ * samples. buf holds buf_cap doubles (4 per sample of every curve: x, y,
+ * heading, curvature), kept kept_cap bytes (1 per sample). Without this
+ * call the set has no curves. Errors: INVAL (NULL, a curve of fewer than 2
+ * samples), CAPACITY (buf or kept too short; the set then has no curves). */
 imoabc_status_t imoabc_lcm_pareto_curves(imoabc_pareto_set_t *out, const imoabc_curve_t *curves,
-                                         double *buf, size_t buf_cap, int8_t *kept,
-                                         size_t kept_cap);
+                                         imoabc_pareto_curve_t *out_curves, double *buf,
+                                         size_t buf_cap, int8_t *kept, size_t kept_cap);
 
 /* Convert one Pareto path back into a core path (objectives copied, not
  * recomputed). Errors: INVAL (NULL, fewer than 2 points, non-finite),

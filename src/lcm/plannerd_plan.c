@@ -29,11 +29,13 @@ double imoabc_pd_plan_radius(const imoabc_plannerd_options_t *o)
 
 static size_t pareto_encode_bound(int curves)
 {
-    /* hash, header, count, per path (count, x, y, length, safety, sample
-     * count), the samples (x, y, heading, curvature, kept), trailer */
+    /* hash, header, count, per path (count, x, y, length, safety), trailer,
+     * the curves' count and per curve its count and samples (x, y, heading,
+     * curvature, kept) */
     return 8u + 26u + 4u +
-           (size_t)IMOABC_MAX_ARCHIVE * (4u + 16u * (size_t)IMOABC_MAX_PATH_POINTS + 16u + 4u) +
-           (curves ? 33u * (size_t)IMOABC_PD_CURVE_SAMPLES : 0u) + 76u + 1024u;
+           (size_t)IMOABC_MAX_ARCHIVE * (4u + 16u * (size_t)IMOABC_MAX_PATH_POINTS + 16u) +
+           (curves ? 4u + (size_t)IMOABC_MAX_ARCHIVE * 4u + 33u * (size_t)IMOABC_PD_CURVE_SAMPLES
+            : 4u) + 76u + 1024u;
 }
 
 /* The curves' buffers, for a daemon that smooths. 0, or -1 out of memory. */
@@ -55,9 +57,11 @@ static int curves_init(imoabc_pd_plan_t *p, double min_turn_radius)
         (imoabc_seg_entry_t *)malloc((size_t)IMOABC_SEG_CACHE_ENTRIES * sizeof *p->curve_cache);
     p->out_samples = (double *)malloc(4u * m * sizeof *p->out_samples);
     p->out_kept = (int8_t *)malloc(m * sizeof *p->out_kept);
+    p->out_curves = (imoabc_pareto_curve_t *)malloc(n * sizeof *p->out_curves);
     return p->curves != NULL && p->sent_curves != NULL && p->curve_order != NULL &&
                    p->curve_obj != NULL && p->curve_paths != NULL && p->pool != NULL &&
-                   p->curve_cache != NULL && p->out_samples != NULL && p->out_kept != NULL
+                   p->curve_cache != NULL && p->out_samples != NULL && p->out_kept != NULL &&
+                   p->out_curves != NULL
                ? 0
                : -1;
 }
@@ -136,6 +140,8 @@ void imoabc_pd_plan_free(imoabc_pd_plan_t *p)
     free(p->curve_cache);
     free(p->out_samples);
     free(p->out_kept);
+    free(p->out_curves);
+    p->out_curves = NULL;
     p->curves = p->sent_curves = NULL;
     p->curve_order = NULL;
     p->curve_obj = NULL;
@@ -497,7 +503,7 @@ int32_t imoabc_pd_plan_result(imoabc_pd_plan_t *p, imoabc_status_t s)
     if (imoabc_lcm_pareto_fill(&p->res, &p->set, p->out_paths, IMOABC_MAX_ARCHIVE, p->out_xy,
                                p->out_xy_cap) != IMOABC_OK ||
         (p->curves_sent &&
-         imoabc_lcm_pareto_curves(&p->set, p->sent_curves, p->out_samples,
+         imoabc_lcm_pareto_curves(&p->set, p->sent_curves, p->out_curves, p->out_samples,
                                   4u * (size_t)IMOABC_PD_CURVE_SAMPLES, p->out_kept,
                                   (size_t)IMOABC_PD_CURVE_SAMPLES) != IMOABC_OK)) {
         snprintf(p->why, sizeof p->why, "%s", "result does not fit the message");

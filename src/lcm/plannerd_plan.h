@@ -98,6 +98,7 @@ typedef struct {
     imoabc_sample_t *pool;           /* IMOABC_PD_CURVE_SAMPLES, shared by the curves */
     imoabc_seg_entry_t *curve_cache; /* IMOABC_SEG_CACHE_ENTRIES */
     double *out_samples;             /* 4 IMOABC_PD_CURVE_SAMPLES: the message's */
+    imoabc_pareto_curve_t *out_curves; /* IMOABC_MAX_ARCHIVE: the message's */
     int8_t *out_kept;                /* IMOABC_PD_CURVE_SAMPLES */
     int curves_sent;                 /* the last result went out with curves */
     imoabc_status_t curve_status;    /* why not, when it did not (OK otherwise) */

@@ -152,8 +152,8 @@ static void walk_pareto(cursor_t *c)
     if (c->ok && n < 0) {
         fail(c, "negative num_paths");
     }
-    /* Each path needs at least 4 + 16 + 4 bytes: a count bounds the loop. */
-    if (c->ok && (size_t)n > (c->len - c->pos) / 24) {
+    /* Each path needs at least 4 + 16 bytes: a count bounds the loop. */
+    if (c->ok && (size_t)n > (c->len - c->pos) / 20) {
         fail(c, "num_paths longer than the payload");
     }
     for (i = 0; c->ok && i < n; i++) {
@@ -162,10 +162,17 @@ static void walk_pareto(cursor_t *c)
             fail(c, "bad num_points");
         }
         skip(c, (size_t)m * 16 + 16, "truncated path");
-        /* The curve: x, y, heading, curvature (doubles), kept (int8). */
-        (void)read_array(c, 4 * 8 + 1, "bad num_samples");
     }
     skip(c, 4 + 4 + 8 * 5 + 4 + 8 + 8, "truncated trailer");
+    /* The curves: each a count, then x, y, heading, curvature (doubles) and
+     * kept (int8) per sample; each needs at least its 4-byte count. */
+    n = read_i32(c);
+    if (c->ok && (n < 0 || (size_t)n > (c->len - c->pos) / 4)) {
+        fail(c, "bad num_curves");
+    }
+    for (i = 0; c->ok && i < n; i++) {
+        (void)read_array(c, 4 * 8 + 1, "bad num_samples");
+    }
 }
 
 static void walk_wheels(cursor_t *c)
