@@ -1,6 +1,7 @@
 # imoabc-plan: the command-line planner (map I/O, core, BOA*, renderer).
 PLAN     = $(BUILD)/bin/imoabc-plan
-PLAN_OBJ = $(BUILD)/apps/imoabc-plan.o $(BUILD)/apps/plan_report.o $(BUILD)/apps/outputs.o
+PLAN_OBJ = $(BUILD)/apps/imoabc-plan.o $(BUILD)/apps/plan_report.o $(BUILD)/apps/plan_curves.o \
+           $(BUILD)/apps/outputs.o
 $(PLAN): $(PLAN_OBJ) $(CLI_OBJ) $$(RENDER_LIB) $(LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(LDFLAGS) $(PLAN_OBJ) $(CLI_OBJ) $(RENDER_LIB) $(LIB) $(RENDER_LIBS) -lm -o $@
@@ -22,3 +23,8 @@ bench-core: $(BENCH_CORE)
 $(BUILD)/tests/test_plan_cli.o: CPPFLAGS += -DIMOABC_PLAN_BIN='"$(PLAN)"' \
     -DIMOABC_TEST_WORK='"$(BUILD)/tests"'
 $(BUILD)/tests/test_plan_cli: | $(PLAN)
+
+# tests/test_plan_curves.c runs it with --min-turn-radius and checks the curves.
+$(BUILD)/tests/test_plan_curves.o: CPPFLAGS += -DIMOABC_PLAN_BIN='"$(PLAN)"' \
+    -DIMOABC_TEST_WORK='"$(BUILD)/tests"'
+$(BUILD)/tests/test_plan_curves: | $(PLAN)

@@ -164,6 +164,15 @@ static void walk_pareto(cursor_t *c)
         skip(c, (size_t)m * 16 + 16, "truncated path");
     }
     skip(c, 4 + 4 + 8 * 5 + 4 + 8 + 8, "truncated trailer");
+    /* The curves: each a count, then x, y, heading, curvature (doubles) and
+     * kept (int8) per sample; each needs at least its 4-byte count. */
+    n = read_i32(c);
+    if (c->ok && (n < 0 || (size_t)n > (c->len - c->pos) / 4)) {
+        fail(c, "bad num_curves");
+    }
+    for (i = 0; c->ok && i < n; i++) {
+        (void)read_array(c, 4 * 8 + 1, "bad num_samples");
+    }
 }
 
 static void walk_wheels(cursor_t *c)
