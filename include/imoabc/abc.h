@@ -45,6 +45,17 @@ extern "C" {
 #define IMOABC_ABLATE_NV 0x2u /* no variable-neighbourhood local search */
 #define IMOABC_ABLATE_NG 0x4u /* no global search: the scout draws a random path */
 
+/* Improvements beyond the paper (docs/improved.md), each a switch of its own
+ * so that its effect is measured alone. improve = 0 is the paper's
+ * algorithm, bit for bit. */
+#define IMOABC_IMPROVE_ONLOOKER 0x1u /* the onlooker's candidate replaces only the
+                                        source it was built from; nothing is overwritten */
+#define IMOABC_IMPROVE_ARCHIVE 0x2u  /* a candidate that joins the archive is kept; the
+                                        employed bee may cross with an archive member */
+#define IMOABC_IMPROVE_VARLEN 0x4u   /* after the local search, waypoint insertion
+                                        or deletion, then a safe string-pull */
+#define IMOABC_IMPROVE_ALL 0x7u
+
 typedef struct {
     /* ---- user parameters (paper defaults in brackets) ---- */
     int32_t population;     /* Ps, food sources [100] */
@@ -66,6 +77,14 @@ typedef struct {
     int32_t seg_tries;      /* samples per line before backtracking [30] */
     int32_t vns_tries;      /* resamples of one point in its neighbourhood [8] */
     double shorten_prob;    /* VNS step 4: probability of path-shortening [0.5] */
+
+    /* ---- improvements beyond the paper (docs/improved.md) ---- */
+    uint32_t improve;       /* IMOABC_IMPROVE_* bits [0] */
+    double cross_archive;   /* ARCHIVE: probability that the employed bee crosses
+                               with a random archive member, not source i + 1 [0.5] */
+    double insert_prob;     /* VARLEN: probability of inserting a waypoint [0.2] */
+    double delete_prob;     /* VARLEN: probability of deleting one; the two
+                               together at most 1 [0.1] */
 
     /* ---- normalisation (eq. 3.1 fitness and the Hv record) ---- */
     int32_t has_nadir;      /* 1 when nadir holds a frozen nadir point [0] */

@@ -57,6 +57,7 @@ typedef struct {
     int32_t max_iterations;
     imoabc_objectives_t ideal, nadir;  /* normalisation */
     int64_t evaluations;               /* objective evaluations counted */
+    int32_t last_inserted;             /* 1 when the last offer joined the archive */
 } imoabc_front_t;
 
 /* The checks every planner's init makes of its task, in this order: STATE

@@ -94,3 +94,23 @@ int32_t imoabc_op_cross(const imoabc_ops_t *ops, const imoabc_path_t *a,
     }
     return 0;
 }
+
+int32_t imoabc_op_cross_resummed(const imoabc_ops_t *ops, const imoabc_path_t *a,
+                                 const imoabc_path_t *b, imoabc_path_t *child,
+                                 imoabc_seg_summary_t *cs)
+{
+    int32_t k;
+
+    if (!imoabc_op_cross(ops, a, NULL, b, NULL, child, NULL)) {
+        return 0;
+    }
+    /* Every segment was a parent's or tested by the crossing through the
+     * cache, so these are look-ups. */
+    for (k = 0; k + 1 < child->count; ++k) {
+        if (!imoabc_segment_summary(ops->grid, child->pt[k], child->pt[k + 1], ops->cache,
+                                    &cs[k])) {
+            return 0; /* not reached: crossing keeps paths feasible */
+        }
+    }
+    return 1;
+}

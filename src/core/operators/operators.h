@@ -147,6 +147,14 @@ int32_t imoabc_op_cross(const imoabc_ops_t *ops, const imoabc_path_t *a,
                         const imoabc_seg_summary_t *bs, imoabc_path_t *child,
                         imoabc_seg_summary_t *cs);
 
+/* Path-crossing of a with b where b has no summaries (an archive member,
+ * IMOABC_IMPROVE_ARCHIVE): the child's summaries are then looked up through
+ * ops->cache (the crossing tested its new joint there). Returns 1 when a
+ * child was made, as imoabc_op_cross. */
+int32_t imoabc_op_cross_resummed(const imoabc_ops_t *ops, const imoabc_path_t *a,
+                                 const imoabc_path_t *b, imoabc_path_t *child,
+                                 imoabc_seg_summary_t *cs);
+
 /* Variable-neighbourhood local search (paper 3.5): each interior point is
  * chosen with probability k_l (at least one), moved to a random point within
  * its clearance radius when both adjacent segments stay free (up to tries
@@ -159,5 +167,27 @@ int32_t imoabc_op_vns(const imoabc_ops_t *ops, imoabc_path_t *path, imoabc_seg_s
  * point moved within `radius` map units. Returns 1 when it moved. */
 int32_t imoabc_op_fixed_move(const imoabc_ops_t *ops, imoabc_path_t *path,
                              imoabc_seg_summary_t *sums, double radius, int32_t tries);
+
+/* ---- variable length (IMOABC_IMPROVE_VARLEN, varlen.c); summaries required ---- */
+
+/* Insert a waypoint: a segment drawn with probability in proportion to its
+ * length is split at a random point m of its middle half, and the new point
+ * is drawn in the disc of m's clearance radius (the neighbourhood of 3.5)
+ * until both new segments are free (up to tries draws). Returns 1 when a
+ * point was inserted. */
+int32_t imoabc_op_insert(const imoabc_ops_t *ops, imoabc_path_t *path, imoabc_seg_summary_t *sums,
+                         int32_t tries);
+
+/* Delete a random interior waypoint when its two neighbours see each other.
+ * Returns 1 when a point was deleted. */
+int32_t imoabc_op_delete(const imoabc_ops_t *ops, imoabc_path_t *path, imoabc_seg_summary_t *sums);
+
+/* Safe string-pull: one sweep from the start; a waypoint is removed when its
+ * neighbours see each other and the path's safety does not grow by it.
+ * Removing a point never lengthens a path (the triangle inequality), so each
+ * path weakly dominates the one before: no length is bought with safety, as
+ * the blind shortening of 3.3 may. Returns the number of points removed. */
+int32_t imoabc_op_string_pull(const imoabc_ops_t *ops, imoabc_path_t *path,
+                              imoabc_seg_summary_t *sums);
 
 #endif

@@ -124,6 +124,7 @@ imoabc_status_t imoabc_front_setup(imoabc_front_t *f, int32_t archive_capacity,
         f->nadir = *nadir;
     }
     f->evaluations = 0;
+    f->last_inserted = 0;
     return IMOABC_OK;
 }
 
@@ -152,10 +153,13 @@ imoabc_status_t imoabc_front_init(imoabc_front_t *f, int32_t archive_capacity,
 
 imoabc_status_t imoabc_front_offer(imoabc_front_t *f, const imoabc_path_t *path)
 {
-    int32_t inserted;
+    int32_t inserted = 0;
+    imoabc_status_t st;
 
     f->sorted_valid = 0;
-    return imoabc_archive_offer(&f->archive, path, &inserted);
+    st = imoabc_archive_offer(&f->archive, path, &inserted);
+    f->last_inserted = st == IMOABC_OK && inserted;
+    return st;
 }
 
 imoabc_status_t imoabc_front_evaluate(imoabc_front_t *f, const imoabc_grid_t *grid,

@@ -23,7 +23,12 @@ static void greedy_select(imoabc_abc_t *pl, int32_t i, const imoabc_path_t *c,
 {
     imoabc_abc_source_t *s = &pl->pop[i];
 
-    if (imoabc_dominates(&c->obj, &s->path.obj)) {
+    /* ARCHIVE: a candidate that has just joined the archive (it was offered
+     * when evaluated) is a new trade-off, kept although it does not beat
+     * its own source, unless the source dominates it. */
+    if (imoabc_dominates(&c->obj, &s->path.obj) ||
+        ((pl->cfg.improve & IMOABC_IMPROVE_ARCHIVE) && pl->front.last_inserted &&
+         !imoabc_dominates(&s->path.obj, &c->obj))) {
         copy_summed(&s->path, pop_sums(pl, i), c, c_sums);
         s->updated = 1;
     }
@@ -58,6 +63,16 @@ static void neighbour(imoabc_abc_t *pl, imoabc_path_t *c, imoabc_seg_summary_t *
                                         (double)pl->cfg.max_iterations;
         (void)imoabc_op_vns(&o, c, c_sums, kl, pl->cfg.vns_tries, pl->cfg.shorten_prob);
     }
+    if (pl->cfg.improve & IMOABC_IMPROVE_VARLEN) {
+        /* A waypoint more or one fewer, then the safe string-pull. */
+        double u = imoabc_rng_uniform(&pl->rng);
+        if (u < pl->cfg.insert_prob) {
+            (void)imoabc_op_insert(&o, c, c_sums, pl->cfg.vns_tries);
+        } else if (u < pl->cfg.insert_prob + pl->cfg.delete_prob) {
+            (void)imoabc_op_delete(&o, c, c_sums);
+        }
+        (void)imoabc_op_string_pull(&o, c, c_sums);
+    }
 }
 
 /* The local search of candidate c for source i, its evaluation and the
@@ -85,9 +100,20 @@ static imoabc_status_t employed_stage(imoabc_abc_t *pl)
         imoabc_seg_summary_t *cs = work_sums(pl, 0);
         int32_t j = (i + 1) % n;
         imoabc_status_t st;
-        /* Path-crossing with the adjacent source, then the local search. */
-        if (!imoabc_op_cross(&o, &pl->pop[i].path, pop_sums(pl, i), &pl->pop[j].path,
-                             pop_sums(pl, j), c, cs)) {
+        int32_t crossed;
+        /* Path-crossing with the adjacent source (ARCHIVE: at times with a
+         * random archive member), then the local search. */
+        if ((pl->cfg.improve & IMOABC_IMPROVE_ARCHIVE) && pl->front.archive.count > 0 &&
+            imoabc_rng_uniform(&pl->rng) < pl->cfg.cross_archive) {
+            const imoabc_archive_t *ar = &pl->front.archive;
+            crossed = imoabc_op_cross_resummed(
+                &o, &pl->pop[i].path, &ar->slots[imoabc_rng_below(&pl->rng, (uint32_t)ar->count)],
+                c, cs);
+        } else {
+            crossed = imoabc_op_cross(&o, &pl->pop[i].path, pop_sums(pl, i), &pl->pop[j].path,
+                                      pop_sums(pl, j), c, cs);
+        }
+        if (!crossed) {
             copy_summed(c, cs, &pl->pop[i].path, pop_sums(pl, i));
         }
         st = search_and_select(pl, i, c, cs);
@@ -107,14 +133,20 @@ static imoabc_status_t onlooker_stage(imoabc_abc_t *pl)
         imoabc_seg_summary_t *cs = work_sums(pl, 0);
         imoabc_status_t st;
         int32_t k = (int32_t)imoabc_rng_below(&pl->rng, (uint32_t)(n - 1));
+        int32_t s = i;
         k = k >= i ? k + 1 : k; /* a solution other than i */
         if (imoabc_dominates(&pl->pop[k].path.obj, &pl->pop[i].path.obj)) {
-            /* Step 16: the better of i and k becomes the current solution i. */
-            copy_summed(&pl->pop[i].path, pop_sums(pl, i), &pl->pop[k].path, pop_sums(pl, k));
-            pl->pop[i].updated = 1;
+            if (pl->cfg.improve & IMOABC_IMPROVE_ONLOOKER) {
+                s = k; /* the better source gets the trial; i stays as it is */
+            } else {
+                /* Step 16: the better of i and k becomes the current solution i. */
+                copy_summed(&pl->pop[i].path, pop_sums(pl, i), &pl->pop[k].path,
+                            pop_sums(pl, k));
+                pl->pop[i].updated = 1;
+            }
         }
-        copy_summed(c, cs, &pl->pop[i].path, pop_sums(pl, i));
-        st = search_and_select(pl, i, c, cs);
+        copy_summed(c, cs, &pl->pop[s].path, pop_sums(pl, s));
+        st = search_and_select(pl, s, c, cs);
         if (st != IMOABC_OK) {
             return st;
         }
