@@ -4,7 +4,8 @@
  * helpers that run jobs and write tables.
  *
  * main.c reads the command line and runs studies from bench_studies[];
- * each study (ablation.c, compare.c, convergence.c, taguchi.c, nadir.c)
+ * each study (ablation.c, compare.c, convergence.c, taguchi.c, nadir.c,
+ * improve.c)
  * makes its jobs, runs them with bench_run_all (jobs.c, worker processes)
  * and writes its tables (results.c). Every planner run goes through
  * bench_run_planner and bench_boa_front (run_planner.c), the one place that
@@ -39,6 +40,10 @@ typedef enum {
     ALG_NG,
     ALG_NSGA2,
     ALG_MOPSO,
+    ALG_ONLOOKER, /* IMO-ABC with one improvement switch each (docs/improved.md) */
+    ALG_ARCHIVE,
+    ALG_VARLEN,
+    ALG_IMPROVED, /* IMO-ABC with every improvement switch */
     ALG_COUNT
 } algo_t;
 
@@ -98,6 +103,7 @@ int bench_study_compare(const bench_t *b);
 int bench_study_convergence(const bench_t *b);
 int bench_study_taguchi(const bench_t *b);
 int bench_study_nadir(const bench_t *b);
+int bench_study_improve(const bench_t *b);
 
 /* run_planner.c: run job j on map m into rec (front, knee, Hv, history,
  * time); *work / *work_len is the worker's buffer, grown as needed. */
@@ -130,6 +136,10 @@ int32_t bench_collect(const job_t *jobs, const record_t *recs, int32_t njobs, al
 const record_t *bench_find_record(const job_t *jobs, const record_t *recs, int32_t njobs,
                                   algo_t a, int32_t m, int32_t run);
 double bench_mean_of(const double *x, int32_t n);
+/* Mean set coverage SC(a, bb) on map m over runs 0..runs-1, paired by
+ * seed; NaN when a run is missing. */
+double bench_mean_sc(const job_t *jobs, const record_t *recs, int32_t njobs, algo_t a,
+                     algo_t bb, int32_t m, int32_t runs);
 /* The cell text "mean ± sd". */
 void bench_fmt_pm(char *buf, size_t len, double mean, double sd, int decimals);
 /* t as --out/name.md and .csv; -1 (reported) when they cannot be written. */

@@ -17,26 +17,6 @@
 #include "bench/stats.h"
 #include "imoabc/render.h"
 
-static double mean_sc(const job_t *jobs, const record_t *recs, int32_t njobs, algo_t a,
-                      algo_t bb, int32_t m, int32_t runs)
-{
-    double sum = 0.0;
-    int32_t r, n = 0;
-
-    for (r = 0; r < runs; ++r) {
-        const record_t *ra = bench_find_record(jobs, recs, njobs, a, m, r);
-        const record_t *rb = bench_find_record(jobs, recs, njobs, bb, m, r);
-        double sc;
-        if (ra == NULL || rb == NULL ||
-            imoabc_set_coverage(ra->front, ra->count, rb->front, rb->count, &sc) != IMOABC_OK) {
-            return NAN;
-        }
-        sum += sc;
-        n++;
-    }
-    return n > 0 ? sum / (double)n : NAN;
-}
-
 static int compare_tables(const bench_t *b, const job_t *jobs, const record_t *recs,
                           int32_t njobs, const algo_t *algs, int32_t nalgs, const char *tag,
                           const char *protocol)
@@ -125,8 +105,8 @@ static int compare_tables(const bench_t *b, const job_t *jobs, const record_t *r
             imoabc_table_add_row(&t, &row);
             imoabc_table_text(&t, row, 0, b->maps[m].info.name);
             for (a = 1; a < nalgs; ++a) {
-                double s1 = mean_sc(jobs, recs, njobs, ALG_IMOABC, algs[a], m, b->runs);
-                double s2 = mean_sc(jobs, recs, njobs, algs[a], ALG_IMOABC, m, b->runs);
+                double s1 = bench_mean_sc(jobs, recs, njobs, ALG_IMOABC, algs[a], m, b->runs);
+                double s2 = bench_mean_sc(jobs, recs, njobs, algs[a], ALG_IMOABC, m, b->runs);
                 imoabc_table_num(&t, row, 2 * a - 1, s1, 4);
                 imoabc_table_num(&t, row, 2 * a, s2, 4);
                 sum[2 * a - 1] += s1;

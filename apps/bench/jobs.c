@@ -21,8 +21,10 @@
 #include "bench.h"
 #include "../cli.h"
 
-const char *const algo_name[ALG_COUNT] = {"IMO-ABC",    "IMO-ABC-NH", "IMO-ABC-NV",
-                                          "IMO-ABC-NG", "NSGA-II",    "MO-PSO"};
+const char *const algo_name[ALG_COUNT] = {
+    "IMO-ABC",          "IMO-ABC-NH",      "IMO-ABC-NV",     "IMO-ABC-NG",
+    "NSGA-II",          "MO-PSO",          "IMO-ABC+onlooker", "IMO-ABC+archive",
+    "IMO-ABC+varlen",   "IMO-ABC+all"};
 
 int32_t bench_compared(algo_t *algs)
 {

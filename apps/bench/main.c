@@ -17,6 +17,9 @@
  *   taguchi      the L16(4^3) study of Ps, Lm and [Kmin, Kmax] (Tables 4-5)
  *   nadir        the nadir point derived from the union of all final fronts
  *                against the frozen one in each map file
+ *   improve      the improvement switches of IMO-ABC, each alone and all
+ *                together, against the paper's IMO-ABC, NSGA-II and MO-PSO at
+ *                equal evaluations (docs/improved.md)
  *   all          every study above, in that order
  * MAP... defaults to maps/map1.map .. maps/map4.map (run from the repository
  * root). Each study writes Markdown and CSV (and PNG plots) into --out
@@ -47,7 +50,7 @@
 static const bench_study_t studies[] = {
     {"ablation", bench_study_ablation},       {"compare", bench_study_compare},
     {"convergence", bench_study_convergence}, {"taguchi", bench_study_taguchi},
-    {"nadir", bench_study_nadir},
+    {"nadir", bench_study_nadir},         {"improve", bench_study_improve},
 };
 #define NSTUDIES ((int32_t)(sizeof studies / sizeof studies[0]))
 
@@ -126,6 +129,8 @@ static const char bench_about[] =
     "  convergence   Hv per iteration; final Hv as a ratio of BOA*'s\n"
     "  taguchi       L16(4^3) study of Ps, Lm, [Kmin, Kmax]\n"
     "  nadir         nadir derived from all final fronts against the frozen one\n"
+    "  improve       IMO-ABC's improvement switches, alone and together, against\n"
+    "                the paper's IMO-ABC, NSGA-II and MO-PSO at equal evaluations\n"
     "  all           every study\n";
 
 static const char bench_epilog[] =

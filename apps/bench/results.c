@@ -147,3 +147,23 @@ int bench_write_runs_csv(const bench_t *b, const char *name, const job_t *jobs,
     }
     return 0;
 }
+
+double bench_mean_sc(const job_t *jobs, const record_t *recs, int32_t njobs, algo_t a,
+                     algo_t bb, int32_t m, int32_t runs)
+{
+    double sum = 0.0;
+    int32_t r, n = 0;
+
+    for (r = 0; r < runs; ++r) {
+        const record_t *ra = bench_find_record(jobs, recs, njobs, a, m, r);
+        const record_t *rb = bench_find_record(jobs, recs, njobs, bb, m, r);
+        double sc;
+        if (ra == NULL || rb == NULL ||
+            imoabc_set_coverage(ra->front, ra->count, rb->front, rb->count, &sc) != IMOABC_OK) {
+            return NAN;
+        }
+        sum += sc;
+        n++;
+    }
+    return n > 0 ? sum / (double)n : NAN;
+}

@@ -12,8 +12,8 @@
 #include "imoabc/run.h"
 #include "imoabc/search.h"
 
-/* The search configuration of job j on map m: its algorithm (IMO-ABC and
- * its ablations share one), its population, budget and seed, the map's
+/* The search configuration of job j on map m: its algorithm (IMO-ABC, its
+ * ablations and its improvement switches share one), its population, budget and seed, the map's
  * nadir. */
 static void configure(const map_t *m, const job_t *j, imoabc_search_config_t *c)
 {
@@ -44,6 +44,11 @@ static void configure(const map_t *m, const job_t *j, imoabc_search_config_t *c)
                             : j->algo == ALG_NV ? IMOABC_ABLATE_NV
                             : j->algo == ALG_NG ? IMOABC_ABLATE_NG
                                                 : 0u;
+        c->u.abc.improve = j->algo == ALG_ONLOOKER   ? IMOABC_IMPROVE_ONLOOKER
+                           : j->algo == ALG_ARCHIVE  ? IMOABC_IMPROVE_ARCHIVE
+                           : j->algo == ALG_VARLEN   ? IMOABC_IMPROVE_VARLEN
+                           : j->algo == ALG_IMPROVED ? IMOABC_IMPROVE_ALL
+                                                     : 0u;
         c->u.abc.has_nadir = 1;
         c->u.abc.nadir = m->nadir;
         break;
