@@ -3,8 +3,8 @@
  *
  * Thin: parses options, loads the map with mapio, runs the chosen search
  * (IMO-ABC, the NSGA-II or MO-PSO baseline, or BOA* for the exact grid
- * front) through the driver (imoabc/run.h) under an iteration budget and an
- * optional wall-clock deadline, then prints a summary and writes the
+ * front) through the driver (imoabc/run.h) under an iteration budget, an
+ * optional evaluation budget and an optional wall-clock deadline, then prints a summary and writes the
  * requested CSV and PNG files (apps/plan_report.c).
  */
 #include <math.h>
@@ -76,6 +76,11 @@ static int parse_args(int argc, char **argv, options_t *o)
                                     "stop before MS of planning pass and keep the best so far "
                                     "(the first step, which finds a first path, always runs); "
                                     "0 = none")},
+            {IMOABC_CLI_INT("--max-evals", "N", NULL, 0, INT64_MAX, &o->max_evals,
+                            "stop after the step that reaches N objective evaluations "
+                            "(imoabc, nsga2, mopso; a step is never cut, so a run ends "
+                            "within one step of N; with --iters high enough the budget "
+                            "ends it); 0 = none")},
             {IMOABC_CLI_FLAG("--nh", &nh, "ablation: no hybrid initialisation")},
             {IMOABC_CLI_FLAG("--nv", &nv, "ablation: no VNS")},
             {IMOABC_CLI_FLAG("--ng", &ng, "ablation: no global search")},
@@ -148,6 +153,9 @@ static int parse_args(int argc, char **argv, options_t *o)
                 }
             }
         }
+    }
+    if (o->max_evals > 0 && strcmp(o->algo, "boa") == 0) {
+        return fail(EXIT_USAGE, "--max-evals: boa is no iterative search (its front is exact)");
     }
     if (o->hv_csv != NULL && strcmp(o->algo, "boa") == 0) {
         return fail(EXIT_USAGE, "--hv-csv: boa records no Hv history (it is no iterative search)");
@@ -350,8 +358,10 @@ static int plan(const options_t *o, const world_t *w, unsigned char **plan_buf, 
             budget.clock = now_s;
             budget.deadline_s = left_ms > 0.0 ? left_ms / 1e3 : 0.0;
         }
+        budget.max_evaluations = o->max_evals;
         st = imoabc_run(&search, &budget, NULL, NULL, &rep);
         out->hit_deadline = st == IMOABC_OK && rep.stop == IMOABC_RUN_DEADLINE;
+        out->hit_evals = st == IMOABC_OK && rep.stop == IMOABC_RUN_EVALUATIONS;
     }
     if (st == IMOABC_OK) {
         st = imoabc_search_result(&search, &res);

@@ -32,6 +32,7 @@ typedef struct {
     double robot_radius;
     imoabc_point_t start, goal;
     double deadline_ms;
+    int64_t max_evals; /* --max-evals, 0 = none */
     imoabc_abc_config_t cfg;
 } options_t;
 
@@ -43,6 +44,7 @@ typedef struct {
     int64_t evaluations;
     double hv, wall_ms;
     int hit_deadline;
+    int hit_evals; /* the run ended at the --max-evals budget */
 } outcome_t;
 
 /* The map, the task and the grid a run plans on; buf holds the grid. */

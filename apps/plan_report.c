@@ -180,8 +180,8 @@ void print_summary(const options_t *o, const world_t *w, const outcome_t *out)
     if (strcmp(o->algo, "boa") == 0) {
         printf("expansions  %lld\n", (long long)out->evaluations);
     } else {
-        printf("iterations  %d\nevaluations %lld\n", (int)out->iterations,
-               (long long)out->evaluations);
+        printf("iterations  %d\nevaluations %lld%s\n", (int)out->iterations,
+               (long long)out->evaluations, out->hit_evals ? " (--max-evals reached)" : "");
     }
     printf("wall time   %.2f ms%s\n", out->wall_ms,
            out->hit_deadline ? " (deadline reached)" : "");

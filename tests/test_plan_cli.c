@@ -723,6 +723,40 @@ static void test_outputs_spare_ros_image(void **state)
     assert_int_equal(unlink(pgm), 0);
 }
 
+/* --max-evals ends an iterative run at the evaluation budget, long before
+ * its --iters; BOA* (no iterative search) refuses it. */
+static void test_max_evals(void **state)
+{
+    static const char *const algo[3] = {"imoabc", "nsga2", "mopso"};
+    char hv[512], err[512], text[1024], line[256];
+    int rc, a;
+    (void)state;
+    snprintf(hv, sizeof hv, "%s/cli-max-evals-hv.csv", IMOABC_TEST_WORK);
+    snprintf(err, sizeof err, "%s/cli-max-evals.err", IMOABC_TEST_WORK);
+    for (a = 0; a < 3; ++a) {
+        int rows = 0;
+        FILE *f;
+        RUN("--map", "maps/map4.map", "--algo", algo[a], "--iters", "1000", "--max-evals",
+            "3000", "--hv-csv", hv, "--quiet");
+        assert_int_equal(rc, 0);
+        f = fopen(hv, "r");
+        assert_non_null(f);
+        while (fgets(line, sizeof line, f) != NULL) {
+            ++rows;
+        }
+        fclose(f);
+        /* A header, the initial Hv and one row an iteration: 3000
+         * evaluations are at most 30 iterations of 100 or more each. */
+        assert_true(rows >= 3 && rows <= 32);
+    }
+    RUN_ERR(err, "--map", "maps/map4.map", "--algo", "boa", "--max-evals", "100");
+    assert_int_equal(rc, 2);
+    read_text(err, text, sizeof text);
+    assert_non_null(strstr(text, "--max-evals"));
+    RUN("--map", "maps/map4.map", "--max-evals", "-1");
+    assert_int_equal(rc, 2);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -736,6 +770,7 @@ int main(void)
         cmocka_unit_test(test_outputs_read_only_dir),
         cmocka_unit_test(test_outputs_spare_ros_image),
         cmocka_unit_test(test_boa_path_too_long),
+        cmocka_unit_test(test_max_evals),
     };
     struct stat st;
     if (stat(IMOABC_PLAN_BIN, &st) != 0) {
