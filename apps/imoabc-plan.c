@@ -33,7 +33,7 @@ static const char *const algos[] = {"imoabc", "boa", "nsga2", "mopso", NULL};
 static int parse_args(int argc, char **argv, options_t *o)
 {
     imoabc_point_t k_range;
-    int nh = 0, nv = 0, ng = 0, inverse_at = 0, code;
+    int nh = 0, nv = 0, ng = 0, inverse_at = 0, paper = 0, code;
 
     memset(o, 0, sizeof *o);
     imoabc_abc_config_default(&o->cfg);
@@ -81,6 +81,9 @@ static int parse_args(int argc, char **argv, options_t *o)
                             "(imoabc, nsga2, mopso; a step is never cut, so a run ends "
                             "within one step of N; with --iters high enough the budget "
                             "ends it); 0 = none")},
+            {IMOABC_CLI_FLAG("--paper", &paper,
+                             "imoabc: the paper's algorithm exactly, without the improvements "
+                             "that are on by default (docs/improved.md)")},
             {IMOABC_CLI_FLAG("--nh", &nh, "ablation: no hybrid initialisation")},
             {IMOABC_CLI_FLAG("--nv", &nv, "ablation: no VNS")},
             {IMOABC_CLI_FLAG("--ng", &ng, "ablation: no global search")},
@@ -123,6 +126,7 @@ static int parse_args(int argc, char **argv, options_t *o)
     o->cfg.ablation |= (nh ? IMOABC_ABLATE_NH : 0u) | (nv ? IMOABC_ABLATE_NV : 0u) |
                        (ng ? IMOABC_ABLATE_NG : 0u);
     o->cfg.at_inverse = inverse_at;
+    o->cfg.paper = paper;
     if (o->map == NULL) {
         return fail(EXIT_USAGE, "--map FILE is required (see --help)");
     }

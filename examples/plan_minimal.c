@@ -38,7 +38,7 @@ int main(void)
     unsigned char *mem;
     int32_t i;
 
-    imoabc_search_config_default(&cfg, IMOABC_ALGO_ABC); /* the paper's Ps 100, Lm 15, 100 it. */
+    imoabc_search_config_default(&cfg, IMOABC_ALGO_ABC); /* Ps 100, Lm 15, 100 it., improved */
     search_bytes = imoabc_search_size(&cfg, 30, 20);
     mem = malloc(grid_bytes + search_bytes);              /* the caller owns all memory */
     if (grid_bytes == 0 || search_bytes == 0 || mem == NULL ||

@@ -290,10 +290,13 @@ static void test_abc_size_is_what_init_carves(void **state)
     for (d = 0; d < NDIMS; ++d) {
         imoabc_grid_t g;
         unsigned char *gb = empty_grid(&g, dims[d].w, dims[d].h);
-        for (k = 0; k < 3; ++k) {
+        for (k = 0; k < 6; ++k) {
             imoabc_abc_config_default(&c.cfg);
-            vary(k, &c.cfg.population, &c.cfg.archive_capacity, &c.cfg.max_iterations,
+            vary(k % 3, &c.cfg.population, &c.cfg.archive_capacity, &c.cfg.max_iterations,
                  &c.cfg.rrt_max_nodes);
+            /* The improvements (the default) take no memory of their own:
+             * the paper's algorithm carves the same. */
+            c.cfg.paper = k >= 3;
             c.g = &g;
             contract(&c, imoabc_abc_size(&c.cfg), abc_init, abc_end);
         }

@@ -3,7 +3,7 @@
  * fixed seeds, bit for bit as they were recorded in tests/data/fronts.txt.
  *
  * A refactor must not change what the planners find: this test runs
- * IMO-ABC (the paper's algorithm and its ablations), NSGA-II, MO-PSO and
+ * IMO-ABC (the paper's algorithm, cfg.paper = 1, and its ablations), NSGA-II, MO-PSO and
  * BOA* on maps/map1-4.map, for a point robot and for a robot radius of 4.6
  * units (which takes the exact cell walk instead of the fast one), and
  * compares a digest of each result with the recorded one: the members'
@@ -143,6 +143,7 @@ static uint64_t run_imoabc(const world_t *w, uint64_t seed, uint32_t ablation)
     uint64_t h;
 
     imoabc_abc_config_default(&cfg);
+    cfg.paper = 1; /* the record is of the paper's algorithm; the default is improved */
     cfg.seed = seed;
     cfg.ablation = ablation;
     cfg.has_nadir = w->info.has_nadir;

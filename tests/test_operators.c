@@ -277,6 +277,89 @@ static void test_cross_with_repeated_point(void **state)
     assert_true(crossed == 40);
 }
 
+/* Insertion, deletion and the safe string-pull (IMOABC_IMPROVE_VARLEN),
+ * many rounds on one path: the path stays free, its summaries right, its
+ * ends fixed; an insertion adds one point and a deletion removes one; the
+ * string-pull never makes a path longer or less safe. */
+static void test_varlen_operators(void **state)
+{
+    imoabc_grid_t g = blocks_world();
+    imoabc_rng_t rng;
+    imoabc_segcache_t cache;
+    imoabc_ops_t o;
+    imoabc_path_t p;
+    static sums_t sums;
+    int32_t round, inserted = 0, deleted = 0, pulled = 0;
+
+    (void)state;
+    o = seeded_ops(&g, &rng, &cache, 23u);
+    rrt_path(&o, &p, sums);
+    for (round = 0; round < 600; ++round) {
+        int32_t kind = round % 3, before = p.count, r;
+        imoabc_path_t old = p;
+        assert_int_equal(imoabc_path_evaluate(&g, &old), IMOABC_OK);
+        if (kind == 0) {
+            r = imoabc_op_insert(&o, &p, sums, 8);
+            assert_int_equal(p.count, before + r);
+            inserted += r;
+        } else if (kind == 1) {
+            r = imoabc_op_delete(&o, &p, sums);
+            assert_int_equal(p.count, before - r);
+            deleted += r;
+        } else {
+            imoabc_path_t now;
+            r = imoabc_op_string_pull(&o, &p, sums);
+            assert_int_equal(p.count, before - r);
+            now = p;
+            assert_int_equal(imoabc_path_evaluate(&g, &now), IMOABC_OK);
+            assert_true(now.obj.safety <= old.obj.safety);
+            assert_true(now.obj.length <= old.obj.length * (1.0 + 1e-12));
+            pulled += r;
+        }
+        assert_true(p.pt[0].x == o.start.x && p.pt[0].y == o.start.y);
+        assert_true(p.pt[p.count - 1].x == o.goal.x && p.pt[p.count - 1].y == o.goal.y);
+        assert_summaries_match(&g, &p, sums);
+        if (round % 60 == 59) {
+            rrt_path(&o, &p, sums);
+        }
+    }
+    assert_true(inserted > 50);
+    assert_true(deleted > 20);
+    assert_true(pulled > 5);
+}
+
+/* Crossing with a partner without summaries (an archive member): the same
+ * child as the crossing without any, its summaries looked up afterwards. */
+static void test_cross_resummed(void **state)
+{
+    imoabc_grid_t g = blocks_world();
+    imoabc_rng_t rng, twin;
+    imoabc_segcache_t cache;
+    imoabc_ops_t o, t;
+    imoabc_path_t a, b, child, twin_child;
+    static sums_t as, bs, cs;
+    int32_t round, crossed = 0;
+
+    (void)state;
+    o = seeded_ops(&g, &rng, &cache, 29u);
+    for (round = 0; round < 60; ++round) {
+        int32_t x, y;
+        rrt_path(&o, &a, as);
+        rrt_path(&o, &b, bs);
+        twin = rng;
+        t = ops_on(&g, &twin, &cache);
+        x = imoabc_op_cross_resummed(&o, &a, &b, &child, cs);
+        y = imoabc_op_cross(&t, &a, NULL, &b, NULL, &twin_child, NULL);
+        assert_int_equal(x, y);
+        if (x) {
+            ++crossed;
+            assert_same_path(&child, &twin_child);
+            assert_summaries_match(&g, &child, cs);
+        }
+    }
+    assert_true(crossed > 30);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -285,6 +368,8 @@ int main(void)
         cmocka_unit_test(test_local_operators_keep_summaries),
         cmocka_unit_test(test_cross_keeps_summaries),
         cmocka_unit_test(test_cross_with_repeated_point),
+        cmocka_unit_test(test_varlen_operators),
+        cmocka_unit_test(test_cross_resummed),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

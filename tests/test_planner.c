@@ -117,28 +117,81 @@ static void test_deterministic(void **state)
     }
 }
 
+/* The improvement settings the tests run: the default (all), the paper's
+ * algorithm, each switch alone. */
+#define IMPROVE_MODES 5
+static void improve_mode(imoabc_abc_config_t *c, int32_t k)
+{
+    static const uint32_t bits[IMPROVE_MODES] = {IMOABC_IMPROVE_ALL, IMOABC_IMPROVE_ALL,
+                                                 IMOABC_IMPROVE_ONLOOKER, IMOABC_IMPROVE_ARCHIVE,
+                                                 IMOABC_IMPROVE_VARLEN};
+    c->improve = bits[k];
+    c->paper = k == 1;
+}
+
 static void test_ablations(void **state)
 {
     imoabc_grid_t g = two_routes();
     uint32_t modes[4] = {0u, IMOABC_ABLATE_NH, IMOABC_ABLATE_NV, IMOABC_ABLATE_NG};
-    int m;
+    int m, k;
     (void)state;
-    for (m = 0; m < 4; ++m) {
-        imoabc_abc_config_t cfg = small_config(21);
-        imoabc_abc_t pl;
-        imoabc_result_t r;
-        cfg.ablation = modes[m];
-        cfg.at_inverse = m == 3;
-        run(&pl, &cfg, &g, P(20, 100), P(280, 100), &r);
-        check_front(&g, &r, P(20, 100), P(280, 100));
+    for (k = 0; k < IMPROVE_MODES; ++k) {
+        for (m = 0; m < 4; ++m) {
+            imoabc_abc_config_t cfg = small_config(21);
+            imoabc_abc_t pl;
+            imoabc_result_t r;
+            cfg.ablation = modes[m];
+            cfg.at_inverse = m == 3;
+            improve_mode(&cfg, k);
+            run(&pl, &cfg, &g, P(20, 100), P(280, 100), &r);
+            check_front(&g, &r, P(20, 100), P(280, 100));
+        }
     }
+}
+
+/* paper = 1 is the paper's algorithm whatever improve holds, and so is
+ * improve = 0: the same front, bit for bit. */
+static void test_paper_switch(void **state)
+{
+    imoabc_grid_t g = two_routes();
+    imoabc_abc_config_t a = small_config(41), b = small_config(41);
+    imoabc_abc_t pl;
+    imoabc_result_t r;
+    imoabc_objectives_t first[IMOABC_MAX_ARCHIVE];
+    int32_t n, i;
+    (void)state;
+    assert_int_equal(a.improve, IMOABC_IMPROVE_ALL); /* the default */
+    assert_int_equal(a.paper, 0);
+    a.paper = 1;
+    b.improve = 0u;
+    run(&pl, &a, &g, P(20, 100), P(280, 100), &r);
+    n = r.count;
+    for (i = 0; i < n; ++i) {
+        first[i] = r.paths[i].obj;
+    }
+    run(&pl, &b, &g, P(20, 100), P(280, 100), &r);
+    assert_int_equal(r.count, n);
+    for (i = 0; i < n; ++i) {
+        assert_true(first[i].length == r.paths[i].obj.length);
+        assert_true(first[i].safety == r.paths[i].obj.safety);
+    }
+    a.paper = 2;
+    assert_int_equal(imoabc_abc_config_check(&a), IMOABC_ERR_INVAL);
+    a.paper = 0;
+    a.improve = IMOABC_IMPROVE_ALL + 1u;
+    assert_int_equal(imoabc_abc_config_check(&a), IMOABC_ERR_INVAL);
+    a.improve = IMOABC_IMPROVE_ALL;
+    a.insert_prob = 0.7;
+    a.delete_prob = 0.4;
+    assert_int_equal(imoabc_abc_config_check(&a), IMOABC_ERR_INVAL);
 }
 
 /* Candidates are evaluated from the segment summaries their operators
  * keep. After every step, each source's objectives must equal a full
  * evaluation of its points, and each kept summary a fresh trace of its
- * segment: a summary gone stale would show here. All ablations, and a
- * seeded start (whose seed path has a repeated point). */
+ * segment: a summary gone stale would show here. All ablations with every
+ * improvement setting, and a seeded start (whose seed path has a repeated
+ * point). */
 static void test_sources_match_their_points(void **state)
 {
     imoabc_grid_t g = two_routes();
@@ -152,12 +205,13 @@ static void test_sources_match_their_points(void **state)
     seed.pt[2] = P(60, 185);
     seed.pt[3] = P(240, 185);
     seed.pt[4] = P(280, 100);
-    for (m = 0; m < 4; ++m) {
+    for (m = 0; m < 4 * IMPROVE_MODES; ++m) {
         imoabc_abc_config_t cfg = small_config(31 + (uint64_t)m);
         imoabc_abc_t pl;
         imoabc_status_t st = IMOABC_OK;
         int32_t accepted;
-        cfg.ablation = modes[m];
+        cfg.ablation = modes[m % 4];
+        improve_mode(&cfg, m / 4);
         cfg.limit = 3; /* scouts early and often */
         assert_int_equal(imoabc_abc_init(&pl, &cfg, &g, P(20, 100), P(280, 100), planbuf,
                                          sizeof planbuf),
@@ -188,7 +242,7 @@ static void test_sources_match_their_points(void **state)
         }
         assert_int_equal(st, IMOABC_ERR_DONE);
     }
-    assert_true(steps > 4 * 30);
+    assert_true(steps > 4 * IMPROVE_MODES * 30);
 }
 
 /* Stop early, as a deadline would: the archive so far is a valid result,
@@ -506,6 +560,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_two_routes_front), cmocka_unit_test(test_open_field),
         cmocka_unit_test(test_deterministic),    cmocka_unit_test(test_ablations),
+        cmocka_unit_test(test_paper_switch),
         cmocka_unit_test(test_anytime),          cmocka_unit_test(test_seed),
         cmocka_unit_test(test_seed_calls),       cmocka_unit_test(test_failed_init_drops_run),
         cmocka_unit_test(test_no_heap_in_step),  cmocka_unit_test(test_robot_radius),

@@ -132,6 +132,7 @@ static int open_map(const char *path, bench_map_t *m, series_t *s)
         return 0;
     }
     imoabc_abc_config_default(&m->cfg);
+    m->cfg.paper = 1; /* docs/benchmarks.md times the paper's algorithm */
     if (m->info.has_nadir) {
         m->cfg.has_nadir = 1;
         m->cfg.nadir = m->info.nadir;

@@ -107,6 +107,7 @@ static int bench_map(const char *file, int runs, int repeat, FILE *out)
     n = imoabc_grid_size(info.width, info.height);
     gbuf = malloc(n);
     imoabc_abc_config_default(&cfg);
+    cfg.paper = 1; /* docs/smoothing.md smooths the paper's fronts */
     pbuf = malloc(imoabc_abc_size(&cfg));
     if (gbuf == NULL || pbuf == NULL ||
         imoabc_grid_init(&grid, info.width, info.height, info.resolution, info.origin_x,

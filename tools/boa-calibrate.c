@@ -292,6 +292,7 @@ static void run_imoabc(const imoabc_grid_t *grid, const imoabc_map_info_t *info,
     imoabc_abc_t *pl = malloc(sizeof *pl);
 
     imoabc_abc_config_default(&cfg);
+    cfg.paper = 1; /* the paper's algorithm, as Table 9 */
     cfg.has_nadir = info->has_nadir;
     cfg.nadir = info->nadir;
     len = imoabc_abc_size(&cfg);

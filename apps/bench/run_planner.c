@@ -44,6 +44,9 @@ static void configure(const map_t *m, const job_t *j, imoabc_search_config_t *c)
                             : j->algo == ALG_NV ? IMOABC_ABLATE_NV
                             : j->algo == ALG_NG ? IMOABC_ABLATE_NG
                                                 : 0u;
+        /* The paper's algorithm (the studies of its tables) unless a job
+         * names improvement switches. */
+        c->u.abc.paper = 0;
         c->u.abc.improve = j->algo == ALG_ONLOOKER   ? IMOABC_IMPROVE_ONLOOKER
                            : j->algo == ALG_ARCHIVE  ? IMOABC_IMPROVE_ARCHIVE
                            : j->algo == ALG_VARLEN   ? IMOABC_IMPROVE_VARLEN

@@ -46,8 +46,8 @@ extern "C" {
 #define IMOABC_ABLATE_NG 0x4u /* no global search: the scout draws a random path */
 
 /* Improvements beyond the paper (docs/improved.md), each a switch of its own
- * so that its effect is measured alone. improve = 0 is the paper's
- * algorithm, bit for bit. */
+ * so that its effect is measured alone. All are on by default; paper = 1 (or
+ * improve = 0) is the paper's algorithm, bit for bit. */
 #define IMOABC_IMPROVE_ONLOOKER 0x1u /* the onlooker's candidate replaces only the
                                         source it was built from; nothing is overwritten */
 #define IMOABC_IMPROVE_ARCHIVE 0x2u  /* a candidate that joins the archive is kept; the
@@ -79,7 +79,9 @@ typedef struct {
     double shorten_prob;    /* VNS step 4: probability of path-shortening [0.5] */
 
     /* ---- improvements beyond the paper (docs/improved.md) ---- */
-    uint32_t improve;       /* IMOABC_IMPROVE_* bits [0] */
+    int32_t paper;          /* 1: the paper's Algorithm 1 exactly, improve ignored [0] */
+    uint32_t improve;       /* IMOABC_IMPROVE_* bits, used when paper is 0
+                               [IMOABC_IMPROVE_ALL] */
     double cross_archive;   /* ARCHIVE: probability that the employed bee crosses
                                with a random archive member, not source i + 1 [0.5] */
     double insert_prob;     /* VARLEN: probability of inserting a waypoint [0.2] */
@@ -129,7 +131,8 @@ typedef struct {
     imoabc_front_t front;    /* archive, segment cache, normalisation, Hv record */
 } imoabc_abc_t;
 
-/* Paper defaults. */
+/* The paper's tuned parameters (Ps 100, Lm 15, [0.1, 0.5], Imax 100) with
+ * every improvement switch on. Set paper = 1 for the paper's algorithm. */
 void imoabc_abc_config_default(imoabc_abc_config_t *cfg);
 
 /* Check a configuration. Errors: INVAL (out of range), CAPACITY (beyond a

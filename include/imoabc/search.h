@@ -48,7 +48,7 @@ extern "C" {
 #endif
 
 typedef enum {
-    IMOABC_ALGO_ABC = 0,   /* IMO-ABC, the paper's algorithm (abc.h) */
+    IMOABC_ALGO_ABC = 0,   /* IMO-ABC (abc.h): improved by default, the paper's with paper = 1 */
     IMOABC_ALGO_NSGA2 = 1, /* NSGA-II baseline (nsga2.h) */
     IMOABC_ALGO_MOPSO = 2, /* MO-PSO baseline (mopso.h) */
     IMOABC_ALGO_BOA = 3    /* BOA*, the exact reference (boa.h) */

@@ -38,7 +38,8 @@ void imoabc_abc_config_default(imoabc_abc_config_t *cfg)
     cfg->seg_tries = 30;
     cfg->vns_tries = 8;
     cfg->shorten_prob = 0.5;
-    cfg->improve = 0u;
+    cfg->paper = 0;
+    cfg->improve = IMOABC_IMPROVE_ALL;
     cfg->cross_archive = 0.5;
     cfg->insert_prob = 0.2;
     cfg->delete_prob = 0.1;
@@ -56,7 +57,7 @@ imoabc_status_t imoabc_abc_config_check(const imoabc_abc_config_t *cfg)
         !isfinite(cfg->rrt_step) || !imoabc_prob_ok(cfg->rrt_goal_bias) ||
         !imoabc_prob_ok(cfg->shorten_prob) || !imoabc_prob_ok(cfg->k_min) || !imoabc_prob_ok(cfg->k_max) ||
         cfg->k_min > cfg->k_max || (cfg->ablation & ~7u) != 0u ||
-        (cfg->improve & ~IMOABC_IMPROVE_ALL) != 0u || !imoabc_prob_ok(cfg->cross_archive) ||
+        cfg->paper < 0 || cfg->paper > 1 || (cfg->improve & ~IMOABC_IMPROVE_ALL) != 0u || !imoabc_prob_ok(cfg->cross_archive) ||
         !imoabc_prob_ok(cfg->insert_prob) || !imoabc_prob_ok(cfg->delete_prob) ||
         !(cfg->insert_prob + cfg->delete_prob <= 1.0)) {
         return IMOABC_ERR_INVAL;
@@ -230,6 +231,9 @@ imoabc_status_t imoabc_abc_init(imoabc_abc_t *pl, const imoabc_abc_config_t *cfg
         return IMOABC_ERR_NOMEM;
     }
     pl->cfg = *cfg;
+    if (cfg->paper) {
+        pl->cfg.improve = 0u; /* the search reads only pl->cfg.improve */
+    }
     pl->start = start;
     pl->goal = goal;
     imoabc_rng_seed(&pl->rng, cfg->seed, 0x1b8ffa35u);
