@@ -4,7 +4,7 @@
 #
 #   make experiments                every study, tables into docs/experiments/
 #   make experiments-ablation       one study (also -compare, -convergence,
-#                                   -taguchi, -nadir)
+#                                   -taguchi, -nadir, -improve)
 #   EXP_RUNS=30 EXP_JOBS=2          runs per algorithm and map, worker processes
 BENCH_SRC     = $(wildcard src/bench/*.c)
 BENCH_OBJ     = $(patsubst %.c,$(BUILD)/%.o,$(BENCH_SRC))
@@ -24,7 +24,7 @@ TEST_OBJS_test_bench = $(BENCH_OBJ)
 EXP_RUNS ?= 30
 EXP_JOBS ?= 2
 EXP_OUT  ?= docs/experiments
-EXP_STUDIES = ablation compare convergence taguchi nadir
+EXP_STUDIES = ablation compare convergence taguchi nadir improve
 .PHONY: experiments $(addprefix experiments-,$(EXP_STUDIES))
 experiments: $(BENCH_APP)
 	$(BENCH_APP) all --runs $(EXP_RUNS) --jobs $(EXP_JOBS) --out $(EXP_OUT)

@@ -203,8 +203,11 @@ static void test_local_operators_keep_summaries(void **state)
     assert_true(shortened > 20);
 }
 
-/* Crossing: the child's summaries are its parents' plus the joint's. */
-static void test_cross_keeps_summaries(void **state)
+/* Rounds of crossing two fresh RRT paths, against a twin crossing without
+ * summaries: the same child, and its summaries right. resummed: the
+ * crossing with a partner without summaries (an archive member), whose
+ * child's summaries are looked up afterwards. */
+static void cross_rounds(uint64_t seed, int resummed)
 {
     imoabc_grid_t g = blocks_world();
     imoabc_rng_t rng, twin;
@@ -214,15 +217,15 @@ static void test_cross_keeps_summaries(void **state)
     static sums_t as, bs, cs;
     int32_t round, crossed = 0;
 
-    (void)state;
-    o = seeded_ops(&g, &rng, &cache, 11u);
+    o = seeded_ops(&g, &rng, &cache, seed);
     for (round = 0; round < 60; ++round) {
         int32_t x, y;
         rrt_path(&o, &a, as);
         rrt_path(&o, &b, bs);
         twin = rng;
         t = ops_on(&g, &twin, &cache);
-        x = imoabc_op_cross(&o, &a, as, &b, bs, &child, cs);
+        x = resummed ? imoabc_op_cross_resummed(&o, &a, &b, &child, cs)
+                     : imoabc_op_cross(&o, &a, as, &b, bs, &child, cs);
         y = imoabc_op_cross(&t, &a, NULL, &b, NULL, &twin_child, NULL);
         assert_int_equal(x, y);
         if (x) {
@@ -232,6 +235,13 @@ static void test_cross_keeps_summaries(void **state)
         }
     }
     assert_true(crossed > 30);
+}
+
+/* Crossing: the child's summaries are its parents' plus the joint's. */
+static void test_cross_keeps_summaries(void **state)
+{
+    (void)state;
+    cross_rounds(11u, 0);
 }
 
 /* A parent with a repeated point (a seeded path may have one) loses it in
@@ -328,36 +338,11 @@ static void test_varlen_operators(void **state)
     assert_true(pulled > 5);
 }
 
-/* Crossing with a partner without summaries (an archive member): the same
- * child as the crossing without any, its summaries looked up afterwards. */
+/* Crossing with a partner without summaries (an archive member). */
 static void test_cross_resummed(void **state)
 {
-    imoabc_grid_t g = blocks_world();
-    imoabc_rng_t rng, twin;
-    imoabc_segcache_t cache;
-    imoabc_ops_t o, t;
-    imoabc_path_t a, b, child, twin_child;
-    static sums_t as, bs, cs;
-    int32_t round, crossed = 0;
-
     (void)state;
-    o = seeded_ops(&g, &rng, &cache, 29u);
-    for (round = 0; round < 60; ++round) {
-        int32_t x, y;
-        rrt_path(&o, &a, as);
-        rrt_path(&o, &b, bs);
-        twin = rng;
-        t = ops_on(&g, &twin, &cache);
-        x = imoabc_op_cross_resummed(&o, &a, &b, &child, cs);
-        y = imoabc_op_cross(&t, &a, NULL, &b, NULL, &twin_child, NULL);
-        assert_int_equal(x, y);
-        if (x) {
-            ++crossed;
-            assert_same_path(&child, &twin_child);
-            assert_summaries_match(&g, &child, cs);
-        }
-    }
-    assert_true(crossed > 30);
+    cross_rounds(29u, 1);
 }
 
 int main(void)

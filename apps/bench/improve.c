@@ -59,6 +59,22 @@ static int pilot_caps(const bench_t *b, int32_t caps[][MAX_MAPS])
     return 0;
 }
 
+/* A p-value in cell: 4 decimals, or two digits with an exponent below 0.001
+ * (where 4 decimals would show 0.0000). */
+static void p_cell(imoabc_table_t *t, int32_t row, int32_t col, double p)
+{
+    char cell[IMOABC_TABLE_CELL];
+
+    if (isnan(p)) {
+        imoabc_table_text(t, row, col, "n/a");
+    } else if (p < 0.001) {
+        snprintf(cell, sizeof cell, "%.1e", p);
+        imoabc_table_text(t, row, col, cell);
+    } else {
+        imoabc_table_num(t, row, col, p, 4);
+    }
+}
+
 /* Two-sided rank-sum p of algorithm x against y on map m; NaN on failure. */
 static double hv_p(const job_t *jobs, const record_t *recs, int32_t njobs, algo_t x, algo_t y,
                    int32_t m)
@@ -120,8 +136,8 @@ static int hv_table(const bench_t *b, const job_t *jobs, const record_t *recs, i
             imoabc_table_num(&t, row, 4, mu[2], 1);
             imoabc_table_num(&t, row, 5, n > 0 ? fsz / n : NAN, 1);
             imoabc_table_num(&t, row, 6, mu[0] - paper, 4);
-            imoabc_table_num(&t, row, 7, hv_p(jobs, recs, njobs, algs[a], ALG_IMOABC, m), 4);
-            imoabc_table_num(&t, row, 8, hv_p(jobs, recs, njobs, algs[a], ALG_IMPROVED, m), 4);
+            p_cell(&t, row, 7, hv_p(jobs, recs, njobs, algs[a], ALG_IMOABC, m));
+            p_cell(&t, row, 8, hv_p(jobs, recs, njobs, algs[a], ALG_IMPROVED, m));
         }
     }
     snprintf(title, sizeof title,
