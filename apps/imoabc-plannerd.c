@@ -49,6 +49,7 @@ static int parse_options(int argc, char **argv, imoabc_plannerd_options_t *o, co
                          int *quiet)
 {
     double deadline_ms = o->default_deadline_ms;
+    int paper = o->paper != 0, code;
     imoabc_cli_opt_t opts[] = {
         {IMOABC_CLI_GROUP("LCM:")},
         {IMOABC_CLI_LCM_URL(url)},
@@ -63,6 +64,9 @@ static int parse_options(int argc, char **argv, imoabc_plannerd_options_t *o, co
                         "largest map accepted")},
         {IMOABC_CLI_INT("--population", "N", NULL, 4, IMOABC_MAX_POPULATION, &o->population,
                         "population size Ps")},
+        {IMOABC_CLI_FLAG("--paper", &paper,
+                         "the paper's IMO-ABC exactly, without the improvements that are on "
+                         "by default (docs/improved.md)")},
         {IMOABC_CLI_INT("--iterations", "N", NULL, 1, IMOABC_MAX_ITERATIONS,
                         &o->default_iterations, "Imax when a request says 0")},
         {IMOABC_CLI_INT("--max-iterations", "N", NULL, 1, IMOABC_MAX_ITERATIONS,
@@ -107,9 +111,9 @@ static int parse_options(int argc, char **argv, imoabc_plannerd_options_t *o, co
         IMOABC_CLI_TABLE(opts),
         .usage_status = 2,
     };
-    int code = imoabc_cli_run(&cli, argc, argv);
-
+    code = imoabc_cli_run(&cli, argc, argv);
     o->default_deadline_ms = (int32_t)ceil(deadline_ms);
+    o->paper = paper;
     return code;
 }
 

@@ -964,10 +964,42 @@ static void test_create_rejects_bad_options(void **state)
     imoabc_plannerd_destroy(NULL);
 }
 
+/* --paper (options.paper) reaches the planner: the paper's IMO-ABC gives
+ * a valid set, and not the one of the improved default for the same
+ * request and seed. */
+static void test_paper_option(void **state)
+{
+    double hv[2];
+    int64_t evals[2];
+    int32_t n[2], paper;
+    (void)state;
+
+    for (paper = 0; paper < 2; ++paper) {
+        imoabc_plannerd_options_t o;
+        imoabc_plan_request_t r;
+        fx_t *f;
+        fx_options(&o);
+        o.paper = paper;
+        f = fx_new(&o);
+        pub_map(f, &f->g, 11);
+        lt_request_default(&r, 42);
+        pub_req(f, &r);
+        wait_sets(f, 1);
+        assert_int_equal(f->col.last_set->status, IMOABC_PARETO_SET_T_STATUS_DONE);
+        check_set(f->col.last_set, &f->g.grid, 20.0, 250.0, 480.0, 250.0);
+        hv[paper] = f->col.last_set->hypervolume;
+        evals[paper] = f->col.last_set->evaluations;
+        n[paper] = f->col.last_set->num_paths;
+        fx_free(f);
+    }
+    assert_true(hv[0] != hv[1] || evals[0] != evals[1] || n[0] != n[1]);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_request_to_pareto_set),
+        cmocka_unit_test(test_paper_option),
         cmocka_unit_test(test_rejections),
         cmocka_unit_test(test_unloadable_map_keeps_map),
         cmocka_unit_test(test_rejection_log_summary),

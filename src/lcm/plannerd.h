@@ -55,6 +55,8 @@ typedef struct {
     /* ---- capacity and planning budget ---- */
     int64_t max_cells;          /* largest map accepted, cells [4194304] */
     int32_t population;         /* Ps [100] */
+    int32_t paper;              /* 1: the paper's IMO-ABC, without the improvement
+                                   switches of docs/improved.md [0] */
     int32_t default_iterations; /* Imax when a request says 0 [100] */
     int32_t max_iterations;     /* largest Imax a request may ask for [1000] */
     int32_t default_deadline_ms;/* deadline when a request says 0; 0 = none [0] */

@@ -17,6 +17,7 @@ void imoabc_plannerd_options_default(imoabc_plannerd_options_t *o)
     o->ch_status = IMOABC_PLANNERD_CH_STATUS;
     o->max_cells = 4194304;
     o->population = 100;
+    o->paper = 0;
     o->default_iterations = 100;
     o->max_iterations = 1000;
     o->default_deadline_ms = 0;

@@ -45,6 +45,7 @@ int imoabc_pd_plan_init(imoabc_pd_plan_t *p, const imoabc_plannerd_options_t *o,
     memset(p, 0, sizeof *p);
     (void)imoabc_search_config_default(&sc, IMOABC_ALGO_ABC);
     cfg->population = o->population;
+    cfg->paper = o->paper != 0;
     cfg->max_iterations = o->max_iterations;
     if (imoabc_abc_config_check(cfg) != IMOABC_OK) {
         snprintf(reason, reason_len, "population %d or max iterations %d not accepted",
@@ -66,6 +67,7 @@ int imoabc_pd_plan_init(imoabc_pd_plan_t *p, const imoabc_plannerd_options_t *o,
     p->hub = hub;
     p->ch_pareto = o->ch_pareto;
     p->population = o->population;
+    p->paper = o->paper != 0;
     p->default_iterations = o->default_iterations;
     p->default_seed = o->default_seed;
     p->default_deadline_ms = o->default_deadline_ms;
@@ -268,6 +270,7 @@ int32_t imoabc_pd_plan_begin(imoabc_pd_plan_t *p, const imoabc_plan_request_t *r
 
     (void)imoabc_search_config_default(&sc, IMOABC_ALGO_ABC);
     cfg->population = p->population;
+    cfg->paper = p->paper;
     cfg->max_iterations = r->max_iterations > 0 ? r->max_iterations : p->default_iterations;
     cfg->seed = r->seed != 0 ? (uint64_t)r->seed : p->default_seed;
     cfg->has_nadir = p->has_nadir;

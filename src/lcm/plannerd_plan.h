@@ -52,6 +52,7 @@ typedef struct {
     imoabc_lcm_hub_t *hub;           /* Pareto sets go out through it ... */
     const char *ch_pareto;           /* ... on this channel */
     int32_t population;
+    int32_t paper;                   /* the paper's IMO-ABC (options.paper) */
     int32_t default_iterations;
     uint64_t default_seed;
     int32_t default_deadline_ms, replan_deadline_ms;
