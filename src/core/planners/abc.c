@@ -219,8 +219,11 @@ imoabc_status_t imoabc_abc_init(imoabc_abc_t *pl, const imoabc_abc_config_t *cfg
     /* Not initialised until this call succeeds: a failed re-init must not
      * leave the old run steppable over memory the caller may free. */
     pl->grid = NULL;
-    st = imoabc_init_check(cfg != NULL ? imoabc_abc_config_check(cfg) : IMOABC_ERR_INVAL, grid,
-                           buf, start, goal, cfg != NULL && cfg->has_nadir ? &cfg->nadir : NULL);
+    if (cfg == NULL) {
+        return IMOABC_ERR_INVAL; /* as imoabc_init_check would say; explicit for the analyzer */
+    }
+    st = imoabc_init_check(imoabc_abc_config_check(cfg), grid, buf, start, goal,
+                           cfg->has_nadir ? &cfg->nadir : NULL);
     if (st != IMOABC_OK) {
         return st;
     }
