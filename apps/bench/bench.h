@@ -44,6 +44,9 @@ typedef enum {
     ALG_ARCHIVE,
     ALG_VARLEN,
     ALG_IMPROVED, /* IMO-ABC with every improvement switch */
+    ALG_NO_ONLOOKER, /* every switch but one */
+    ALG_NO_ARCHIVE,
+    ALG_NO_VARLEN,
     ALG_COUNT
 } algo_t;
 

@@ -51,7 +51,12 @@ static void configure(const map_t *m, const job_t *j, imoabc_search_config_t *c)
                            : j->algo == ALG_ARCHIVE  ? IMOABC_IMPROVE_ARCHIVE
                            : j->algo == ALG_VARLEN   ? IMOABC_IMPROVE_VARLEN
                            : j->algo == ALG_IMPROVED ? IMOABC_IMPROVE_ALL
-                                                     : 0u;
+                           : j->algo == ALG_NO_ONLOOKER
+                               ? IMOABC_IMPROVE_ALL & ~IMOABC_IMPROVE_ONLOOKER
+                           : j->algo == ALG_NO_ARCHIVE
+                               ? IMOABC_IMPROVE_ALL & ~IMOABC_IMPROVE_ARCHIVE
+                           : j->algo == ALG_NO_VARLEN ? IMOABC_IMPROVE_ALL & ~IMOABC_IMPROVE_VARLEN
+                                                      : 0u;
         c->u.abc.has_nadir = 1;
         c->u.abc.nadir = m->nadir;
         break;
