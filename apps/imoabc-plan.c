@@ -4,8 +4,10 @@
  * Thin: parses options, loads the map with mapio, runs the chosen search
  * (IMO-ABC, the NSGA-II or MO-PSO baseline, or BOA* for the exact grid
  * front) through the driver (imoabc/run.h) under an iteration budget, an
- * optional evaluation budget and an optional wall-clock deadline, then prints a summary and writes the
- * requested CSV and PNG files (apps/plan_report.c).
+ * optional evaluation budget (--max-evals) and an optional wall-clock
+ * deadline, then prints a summary and writes the requested CSV and PNG
+ * files (apps/plan_report.c). IMO-ABC runs with the improvement switches
+ * of docs/improved.md unless --paper.
  */
 #include <math.h>
 #include <stdio.h>

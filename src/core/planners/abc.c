@@ -56,10 +56,10 @@ imoabc_status_t imoabc_abc_config_check(const imoabc_abc_config_t *cfg)
         cfg->seg_tries < 1 || cfg->vns_tries < 1 || !(cfg->rrt_step >= 0.0) ||
         !isfinite(cfg->rrt_step) || !imoabc_prob_ok(cfg->rrt_goal_bias) ||
         !imoabc_prob_ok(cfg->shorten_prob) || !imoabc_prob_ok(cfg->k_min) || !imoabc_prob_ok(cfg->k_max) ||
-        cfg->k_min > cfg->k_max || (cfg->ablation & ~7u) != 0u ||
-        cfg->paper < 0 || cfg->paper > 1 || (cfg->improve & ~IMOABC_IMPROVE_ALL) != 0u || !imoabc_prob_ok(cfg->cross_archive) ||
-        !imoabc_prob_ok(cfg->insert_prob) || !imoabc_prob_ok(cfg->delete_prob) ||
-        !(cfg->insert_prob + cfg->delete_prob <= 1.0)) {
+        cfg->k_min > cfg->k_max || (cfg->ablation & ~7u) != 0u || cfg->paper < 0 ||
+        cfg->paper > 1 || (cfg->improve & ~IMOABC_IMPROVE_ALL) != 0u ||
+        !imoabc_prob_ok(cfg->cross_archive) || !imoabc_prob_ok(cfg->insert_prob) ||
+        !imoabc_prob_ok(cfg->delete_prob) || !(cfg->insert_prob + cfg->delete_prob <= 1.0)) {
         return IMOABC_ERR_INVAL;
     }
     if (!imoabc_nadir_config_ok(cfg->has_nadir, cfg->nadir)) {

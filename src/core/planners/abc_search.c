@@ -3,6 +3,9 @@
  * 5-16): the employed stage (neighbourhood search and greedy selection),
  * the onlooker stage (crossing with a chosen source), the counters of
  * non-updating iterations and the scout stage (global search, eq. 3.4).
+ * The improvement switches (cfg.improve, docs/improved.md) act in
+ * neighbour, greedy_select, employed_stage and onlooker_stage; with
+ * improve = 0 every draw and every choice is the paper's.
  */
 #include "imoabc/abc.h"
 
