@@ -3,11 +3,13 @@
  *
  * Thin: parses options, loads the map with mapio, runs the chosen search
  * (IMO-ABC, the NSGA-II or MO-PSO baseline, or BOA* for the exact grid
- * front) through the driver (imoabc/run.h) under an iteration budget and an
- * optional wall-clock deadline, optionally smooths the Pareto set into
- * curves of a minimum turning radius and filters it again on them
- * (apps/plan_curves.c), then prints a summary and writes the requested CSV
- * and PNG files (apps/plan_report.c).
+ * front) through the driver (imoabc/run.h) under an iteration budget, an
+ * optional evaluation budget (--max-evals) and an optional wall-clock
+ * deadline, optionally smooths the Pareto set into curves of a minimum
+ * turning radius and filters it again on them (apps/plan_curves.c), then
+ * prints a summary and writes the requested CSV and PNG files
+ * (apps/plan_report.c). IMO-ABC runs with the improvement switches of
+ * docs/improved.md unless --paper.
  */
 #include <math.h>
 #include <stdio.h>
@@ -35,7 +37,7 @@ static const char *const algos[] = {"imoabc", "boa", "nsga2", "mopso", NULL};
 static int parse_args(int argc, char **argv, options_t *o)
 {
     imoabc_point_t k_range;
-    int nh = 0, nv = 0, ng = 0, inverse_at = 0, code;
+    int nh = 0, nv = 0, ng = 0, inverse_at = 0, paper = 0, code;
 
     memset(o, 0, sizeof *o);
     imoabc_abc_config_default(&o->cfg);
@@ -78,6 +80,14 @@ static int parse_args(int argc, char **argv, options_t *o)
                                     "stop before MS of planning pass and keep the best so far "
                                     "(the first step, which finds a first path, always runs); "
                                     "0 = none")},
+            {IMOABC_CLI_INT("--max-evals", "N", NULL, 0, INT64_MAX, &o->max_evals,
+                            "stop after the step that reaches N objective evaluations "
+                            "(imoabc, nsga2, mopso; a step is never cut, so a run ends "
+                            "within one step of N; with --iters high enough the budget "
+                            "ends it); 0 = none")},
+            {IMOABC_CLI_FLAG("--paper", &paper,
+                             "imoabc: the paper's algorithm exactly, without the improvements "
+                             "that are on by default (docs/improved.md)")},
             {IMOABC_CLI_FLAG("--nh", &nh, "ablation: no hybrid initialisation")},
             {IMOABC_CLI_FLAG("--nv", &nv, "ablation: no VNS")},
             {IMOABC_CLI_FLAG("--ng", &ng, "ablation: no global search")},
@@ -127,6 +137,7 @@ static int parse_args(int argc, char **argv, options_t *o)
     o->cfg.ablation |= (nh ? IMOABC_ABLATE_NH : 0u) | (nv ? IMOABC_ABLATE_NV : 0u) |
                        (ng ? IMOABC_ABLATE_NG : 0u);
     o->cfg.at_inverse = inverse_at;
+    o->cfg.paper = paper;
     if (o->map == NULL) {
         return fail(EXIT_USAGE, "--map FILE is required (see --help)");
     }
@@ -157,6 +168,9 @@ static int parse_args(int argc, char **argv, options_t *o)
                 }
             }
         }
+    }
+    if (o->max_evals > 0 && strcmp(o->algo, "boa") == 0) {
+        return fail(EXIT_USAGE, "--max-evals: boa is no iterative search (its front is exact)");
     }
     if (o->hv_csv != NULL && strcmp(o->algo, "boa") == 0) {
         return fail(EXIT_USAGE, "--hv-csv: boa records no Hv history (it is no iterative search)");
@@ -357,8 +371,10 @@ static int plan(const options_t *o, const world_t *w, unsigned char **plan_buf, 
             budget.clock = now_s;
             budget.deadline_s = left_ms > 0.0 ? left_ms / 1e3 : 0.0;
         }
+        budget.max_evaluations = o->max_evals;
         st = imoabc_run(&search, &budget, NULL, NULL, &rep);
         out->hit_deadline = st == IMOABC_OK && rep.stop == IMOABC_RUN_DEADLINE;
+        out->hit_evals = st == IMOABC_OK && rep.stop == IMOABC_RUN_EVALUATIONS;
     }
     if (st == IMOABC_OK) {
         st = imoabc_search_result(&search, &res);

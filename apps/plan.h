@@ -34,6 +34,7 @@ typedef struct {
     double min_turn_radius; /* --min-turn-radius: 0 = the polylines */
     imoabc_point_t start, goal;
     double deadline_ms;
+    int64_t max_evals; /* --max-evals, 0 = none */
     imoabc_abc_config_t cfg;
 } options_t;
 
@@ -55,6 +56,7 @@ typedef struct {
     int32_t blends, shrunk, corners_kept; /* over the members left */
     int64_t samples;                /* samples of the members left */
     double polyline_hv, smooth_ms;
+    int hit_evals; /* the run ended at the --max-evals budget */
 } outcome_t;
 
 /* What plan_curves allocates; plan_curves_free releases it. */
