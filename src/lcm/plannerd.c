@@ -498,6 +498,7 @@ void imoabc_plannerd_note_reconnect(imoabc_plannerd_t *d, int32_t attempt)
         return;
     }
     snprintf(why, sizeof why, "LCM connection recreated (attempt %d)", (int)attempt);
+    imoabc_pd_follow_link_gap(&d->follow, imoabc_lcm_mono_us());
     imoabc_pd_log(&d->log, 0, "%s", why);
     publish_status(d, IMOABC_PLANNER_STATUS_T_EVENT_RECONNECTED, 0, "", why);
 }

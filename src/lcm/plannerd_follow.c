@@ -48,14 +48,56 @@ static void publish_wheels(imoabc_pd_follow_t *f, double w1, double w2, int64_t 
     imoabc_lcm_hub_publish(f->hub, f->ch_wheels, buf, n);
     f->cmd_w1 = w1;
     f->cmd_w2 = w2;
+    f->sent_us = imoabc_lcm_mono_us();
     f->wheel_msgs++;
+}
+
+/* The command in force becomes c1, c2 (rad/s), for the tracker too. */
+static void set_command(imoabc_pd_follow_t *f, double c1, double c2)
+{
+    f->cmd_w1 = c1;
+    f->cmd_w2 = c2;
+    (void)imoabc_tracker_set_command(&f->tracker, c1, c2);
 }
 
 void imoabc_pd_follow_state(imoabc_pd_follow_t *f, const imoabc_robot_state_t *rs, int64_t now)
 {
+    /* After a gap in the state the robot's wheels are what it says, not
+     * what was last sent (it may have stopped, or not heard us). */
+    if (!f->have_state || f->gap_us != 0 || now - f->rs_us > f->state_timeout_us) {
+        f->resync = 1;
+    }
     f->rs = *rs;
     f->have_state = 1;
     f->rs_us = now;
+    f->gap_us = 0; /* received after the gap: fresh */
+}
+
+void imoabc_pd_follow_link_gap(imoabc_pd_follow_t *f, int64_t now)
+{
+    set_command(f, 0.0, 0.0);
+    f->gap_us = now > 0 ? now : 1;
+    f->resync = 1;
+    f->sent_us = 0;
+}
+
+/* The command in force from the wheels the latest state measures (its v
+ * in map units/s and w), within the wheel speed limit; zero when they do
+ * not give a finite command. */
+static void resync_from_state(imoabc_pd_follow_t *f)
+{
+    double w1 = 0.0, w2 = 0.0;
+
+    if (imoabc_kinematics_inverse(&f->robot, f->rs.v * f->cfg.map_unit_m, f->rs.w, &w1, &w2) !=
+            IMOABC_OK ||
+        imoabc_kinematics_limit(&f->robot, w1, w2, w1, w2, f->cfg.dt_s, &w1, &w2, NULL) !=
+            IMOABC_OK ||
+        !isfinite(w1) || !isfinite(w2)) {
+        w1 = 0.0;
+        w2 = 0.0;
+    }
+    set_command(f, w1, w2);
+    f->resync = 0;
 }
 
 /* The state is at most state_timeout_us old, so the guess stays short. */
@@ -64,7 +106,7 @@ int imoabc_pd_follow_pose(imoabc_pd_follow_t *f, int64_t now, imoabc_pose_t *pos
     double v_m_s, w_rad_s, dt;
     imoabc_pose_t base;
 
-    if (!f->have_state || now - f->rs_us > f->state_timeout_us) {
+    if (!f->have_state || f->gap_us != 0 || now - f->rs_us > f->state_timeout_us) {
         return 0;
     }
     if (f->dr_us < f->rs_us) { /* a fresh state replaces the dead reckoning */
@@ -116,6 +158,13 @@ static int brake_step(imoabc_pd_follow_t *f, int64_t request_id)
     return w1 == 0.0 && w2 == 0.0;
 }
 
+/* Driving has ended: no command is due any more. */
+static void not_driving(imoabc_pd_follow_t *f)
+{
+    f->braking = 0;
+    f->sent_us = 0;
+}
+
 int imoabc_pd_follow_path(imoabc_pd_follow_t *f, const imoabc_path_t *path, int64_t now)
 {
     if (imoabc_tracker_set_path(&f->tracker, path) != IMOABC_OK) {
@@ -136,6 +185,9 @@ void imoabc_pd_follow_stop(imoabc_pd_follow_t *f)
     f->holding = 0;
     (void)imoabc_tracker_clear(&f->tracker);
     f->braking = f->cmd_w1 != 0.0 || f->cmd_w2 != 0.0;
+    if (!f->braking) {
+        not_driving(f);
+    }
 }
 
 void imoabc_pd_follow_halt(imoabc_pd_follow_t *f, int64_t request_id)
@@ -143,7 +195,7 @@ void imoabc_pd_follow_halt(imoabc_pd_follow_t *f, int64_t request_id)
     publish_wheels(f, 0.0, 0.0, request_id);
     imoabc_pd_follow_stop(f);
     (void)imoabc_tracker_set_command(&f->tracker, 0.0, 0.0);
-    f->braking = 0;
+    not_driving(f);
 }
 
 imoabc_pd_tick_t imoabc_pd_follow_tick(imoabc_pd_follow_t *f, int64_t now, int64_t request_id,
@@ -160,8 +212,18 @@ imoabc_pd_tick_t imoabc_pd_follow_tick(imoabc_pd_follow_t *f, int64_t now, int64
     if (f->next_control_us <= now) {
         f->next_control_us = now + f->period_us;
     }
+    /* No command went out for a state timeout while driving: the robot
+     * may have stopped on its own wheel timeout. */
+    if (f->sent_us != 0 && now - f->sent_us > f->state_timeout_us) {
+        imoabc_pd_follow_link_gap(f, now);
+    }
+    if (f->resync && f->have_state && f->gap_us == 0 && now - f->rs_us <= f->state_timeout_us) {
+        resync_from_state(f);
+    }
     if (!f->following) {
-        f->braking = !brake_step(f, request_id);
+        if (brake_step(f, request_id)) {
+            not_driving(f);
+        }
         return IMOABC_PD_TICK_NONE;
     }
     if (f->have_state && f->rs.collision) {
@@ -194,6 +256,7 @@ imoabc_pd_tick_t imoabc_pd_follow_tick(imoabc_pd_follow_t *f, int64_t now, int64
     publish_wheels(f, out.w1_rad_s, out.w2_rad_s, request_id);
     if (out.goal_reached && fabs(out.w1_rad_s) < 1e-9 && fabs(out.w2_rad_s) < 1e-9) {
         f->following = 0;
+        not_driving(f);
         return IMOABC_PD_TICK_GOAL;
     }
     return IMOABC_PD_TICK_NONE;

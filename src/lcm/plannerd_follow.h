@@ -7,6 +7,10 @@
  * limits: a stop brakes over as many control ticks as the limits need,
  * both wheels by one fraction (imoabc_kinematics_limit), so that the robot
  * slows along its arc. Only a collision and shutting down stop at once.
+ * The limits count from what the robot does: from the last command while
+ * commands and states flow, and after a gap in either (a stale state, a
+ * recreated link, no command sent for a state timeout) from the wheels the
+ * robot's next state measures, zero until that state comes (issue 23).
  *
  * A control tick (imoabc_pd_follow_tick) drives and reports what the rest
  * of the daemon must know about (a collision, holding for want of a state,
@@ -59,7 +63,15 @@ typedef struct {
     int following;
     int holding;                     /* following, but held still for want of a fresh state */
     int braking;                     /* not following, the command not yet down to zero */
-    double cmd_w1, cmd_w2;           /* last command published, rad/s */
+    double cmd_w1, cmd_w2;           /* the command in force, rad/s: the last one
+                                        published, or after a gap the robot's
+                                        measured wheels (zero until it reports) */
+    int64_t sent_us;                 /* when the last command went out while
+                                        driving; 0 when not driving */
+    int64_t gap_us;                  /* a gap in the link was found then: states
+                                        received before it are stale; 0 none */
+    int resync;                      /* the next command starts from the robot's
+                                        measured wheels, not from the last sent */
     imoabc_pose_t dr_pose;           /* dead-reckoned pose (map units) */
     int64_t dr_us;                   /* and when */
     double last_dist;                /* to the goal along the path, map units; -1 unknown */
@@ -79,6 +91,15 @@ void imoabc_pd_follow_state(imoabc_pd_follow_t *f, const imoabc_robot_state_t *r
 /* Pose of P at now: the last robot state advanced by the command in force.
  * 0 when there is no fresh state. */
 int imoabc_pd_follow_pose(imoabc_pd_follow_t *f, int64_t now, imoabc_pose_t *pose);
+
+/* A gap in the link at now (the LCM connection recreated): the commands
+ * sent meanwhile may never have reached the robot, whose own wheel timeout
+ * may have stopped it. The command in force becomes zero, nothing but zero
+ * goes out until a state received after now, and the command then starts
+ * from the wheels that state measures. A control tick finds the same gap
+ * by itself when no command went out for longer than the state timeout
+ * while driving (the daemon not spinning: hub outage, a stall). */
+void imoabc_pd_follow_link_gap(imoabc_pd_follow_t *f, int64_t now);
 
 /* Whether a replan can start from where the robot is: yes with a fresh
  * state, and with none ever received (it plans from the request's start);
