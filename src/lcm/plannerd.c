@@ -2,10 +2,10 @@
  * what follows from each message and tick - the goal in force, the
  * statuses, the requests waiting. The jobs it drives are modules of their
  * own: the hub link (hub.c), the receive gate (plannerd_intake.c),
- * planning (plannerd_plan.c), following and braking (plannerd_follow.c). */
+ * planning (plannerd_plan.c), following and braking (plannerd_follow.c);
+ * its state is plannerd_engine.h, creating and stopping it plannerd_life.c. */
 #include "lcm/plannerd.h"
 
-#include <stdlib.h>
 #include <string.h>
 
 #include "lcm/clock.h"
@@ -13,6 +13,7 @@
 #include "lcm/hub.h"
 #include "lcm/plannerd_follow.h"
 #include "lcm/plannerd_intake.h"
+#include "lcm/plannerd_engine.h"
 #include "lcm/plannerd_plan.h"
 
 #include "imoabc_occupancy_map_t.h"
@@ -22,38 +23,6 @@
 /* Messages handled per service pass at most (bounds the loop while a
  * flood is queued). */
 #define HANDLE_BURST 256
-
-/* An encoded planner_status_t: its strings are bounded by chan and reason. */
-#define STATUS_ENC_MAX 1024
-
-struct imoabc_plannerd {
-    imoabc_plannerd_options_t o;
-    imoabc_lcm_hub_t hub;
-    imoabc_pd_intake_t in;
-    imoabc_pd_log_t log;
-    imoabc_pd_plan_t plan;
-    imoabc_pd_follow_t follow;
-
-    /* Requests. */
-    imoabc_plan_request_t pend;  /* latest valid request not yet planned */
-    int pend_valid;
-    int64_t pend_recv_us;
-    imoabc_plan_request_t req;   /* active goal */
-    int goal_active;
-    int replan_due;              /* a new map, or the robot off its path, while the
-                                    goal was active */
-    const char *replan_why;      /* the REPLAN event's text (a static string) */
-    const char *replan_about;    /* and the channel it is about */
-
-    int8_t state;                /* planner_status_t STATE_* */
-    int64_t plans, replans;      /* planning runs completed, of which replans */
-    int64_t next_status_us;
-
-    /* The outgoing status. */
-    char reason[256];
-    char chan[64];
-    unsigned char enc[STATUS_ENC_MAX];
-};
 
 /* ------------------------------------------------------------ statuses */
 
@@ -416,81 +385,6 @@ void imoabc_plannerd_inject(imoabc_plannerd_t *d, const char *channel, const voi
     imoabc_pd_msg_release(&msg);
 }
 
-static void raw_handler(void *user, const char *channel, const void *data, size_t len)
-{
-    imoabc_plannerd_inject((imoabc_plannerd_t *)user, channel, data, len);
-}
-
-/* ------------------------------------------------------------ lifecycle */
-
-imoabc_plannerd_t *imoabc_plannerd_create(const imoabc_plannerd_options_t *o, char *reason,
-                                          size_t reason_len)
-{
-    imoabc_plannerd_t *d;
-    char dummy[8];
-
-    if (reason == NULL) {
-        reason = dummy;
-        reason_len = sizeof dummy;
-    }
-    if (imoabc_plannerd_options_check(o, reason, reason_len) != 0) {
-        return NULL;
-    }
-    d = (imoabc_plannerd_t *)calloc(1, sizeof *d);
-    if (d == NULL) {
-        snprintf(reason, reason_len, "out of memory");
-        return NULL;
-    }
-    d->o = *o;
-    d->o.tracker.dt_s = 1.0 / o->control_rate_hz;
-    imoabc_lcm_hub_init(&d->hub, raw_handler, d);
-    imoabc_pd_intake_init(&d->in, &d->o);
-    imoabc_pd_log_init(&d->log, d->o.log);
-    if (imoabc_pd_plan_init(&d->plan, &d->o, &d->hub, reason, reason_len) != 0) {
-        imoabc_plannerd_destroy(d);
-        return NULL;
-    }
-    if (imoabc_pd_follow_init(&d->follow, &d->o, &d->hub, reason, reason_len) != 0) {
-        imoabc_plannerd_destroy(d);
-        return NULL;
-    }
-    d->req.request_id = -1;
-    d->state = IMOABC_PLANNER_STATUS_T_STATE_IDLE;
-    d->next_status_us = imoabc_lcm_mono_us();
-    return d;
-}
-
-void imoabc_plannerd_destroy(imoabc_plannerd_t *d)
-{
-    if (d == NULL) {
-        return;
-    }
-    imoabc_pd_plan_free(&d->plan);
-    free(d);
-}
-
-int imoabc_plannerd_attach(imoabc_plannerd_t *d, lcm_t *lc)
-{
-    /* Maps are big: keep few queued; only the latest robot state matters. */
-    const imoabc_lcm_hub_sub_t subs[3] = {
-        {d != NULL ? d->o.ch_map : NULL, 2},
-        {d != NULL ? d->o.ch_request : NULL, 0},
-        {d != NULL ? d->o.ch_state : NULL, 1},
-    };
-
-    if (d == NULL || lc == NULL) {
-        return -1;
-    }
-    return imoabc_lcm_hub_attach(&d->hub, lc, subs, 3);
-}
-
-void imoabc_plannerd_detach(imoabc_plannerd_t *d)
-{
-    if (d != NULL) {
-        imoabc_lcm_hub_detach(&d->hub);
-    }
-}
-
 void imoabc_plannerd_note_reconnect(imoabc_plannerd_t *d, int32_t attempt)
 {
     char why[64];
@@ -564,37 +458,4 @@ int imoabc_plannerd_spin(imoabc_plannerd_t *d, int timeout_ms)
     }
     do_work(d);
     return d->hub.broken ? -1 : 0;
-}
-
-int imoabc_plannerd_stop_robot(imoabc_plannerd_t *d)
-{
-    int drove;
-
-    if (d == NULL) {
-        return 0;
-    }
-    drove = imoabc_pd_follow_driving(&d->follow);
-    if (drove) {
-        /* no time left to brake: the robot stops on its own limits */
-        imoabc_pd_follow_halt(&d->follow, d->req.request_id);
-        imoabc_pd_log(&d->log, 0, "shutting down: robot commanded to stop");
-    }
-    d->goal_active = 0;
-    d->pend_valid = 0; /* nothing new starts while going */
-    d->replan_due = 0;
-    return drove;
-}
-
-void imoabc_plannerd_stats(const imoabc_plannerd_t *d, imoabc_plannerd_stats_t *s)
-{
-    if (d != NULL && s != NULL) {
-        memset(s, 0, sizeof *s);
-        s->handled = d->in.handled;
-        s->rejected = d->in.rejected;
-        s->plans = d->plans;
-        s->replans = d->replans;
-        s->wheel_msgs = d->follow.wheel_msgs;
-        s->publish_errors = d->hub.publish_errors;
-        s->state = d->state;
-    }
 }
