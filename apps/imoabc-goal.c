@@ -130,6 +130,14 @@ static void on_status(const lcm_recv_buf_t *rbuf, const char *channel,
     if (!g->sent || g->done || m->request_id != g->o.request_id) {
         return;
     }
+    /* A newer request came before ours was planned: ours never will be. */
+    if (m->event == IMOABC_PLANNER_STATUS_T_EVENT_REJECTED &&
+        m->code == IMOABC_PLANNER_STATUS_T_CODE_SUPERSEDED) {
+        g->done = 1;
+        g->result = 5;
+        say(g, "SUPERSEDED: %s", m->reason != NULL ? m->reason : "");
+        return;
+    }
     if (m->state == IMOABC_PLANNER_STATUS_T_STATE_GOAL_REACHED && (g->phase == 1 || !g->o.fit)) {
         g->done = 1;
         g->result = 0;

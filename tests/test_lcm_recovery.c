@@ -320,12 +320,160 @@ static void test_state_gap_restarts_from_measured(void **state)
     fx_free(f);
 }
 
+/* ---- defect 2: superseded requests ---- */
+
+/* Every Pareto set, in the order published. */
+#define SETS_MAX 2048
+typedef struct {
+    int count;
+    int64_t id[SETS_MAX];
+    int8_t status[SETS_MAX];
+    int32_t paths[SETS_MAX];
+} set_log_t;
+
+static void on_set(const lcm_recv_buf_t *rb, const char *ch, const imoabc_pareto_set_t *m,
+                   void *user)
+{
+    set_log_t *l = user;
+    (void)rb;
+    (void)ch;
+    if (l->count < SETS_MAX) {
+        l->id[l->count] = m->request_id;
+        l->status[l->count] = m->status;
+        l->paths[l->count] = m->num_paths;
+    }
+    l->count++;
+}
+
+/* n valid requests queued (ids 100 .. 100 + n - 1), then a fresh one (id
+ * 5000), by memq (injected: by imoabc_plannerd_inject, as a replay does).
+ * Each of the n gets one empty set and a status CODE_SUPERSEDED by its own
+ * id, none of them is planned, and the first and only plan is the fresh
+ * request's. Before, the daemon planned every queued request in full,
+ * oldest first (by injection it dropped all but the last unanswered). */
+static void expect_superseded(int n, int injected)
+{
+    imoabc_plannerd_options_t o;
+    imoabc_plannerd_stats_t st;
+    imoabc_plan_request_t r;
+    imoabc_pareto_set_t_subscription_t *sub;
+    set_log_t *log = calloc(1, sizeof *log);
+    fx_t *f;
+    int len, i, k, planned = -1;
+
+    assert_non_null(log);
+    fx_options(&o);
+    o.status_rate_hz = 0.1; /* no heartbeat among the answers */
+    f = fx_new(&o);
+    sub = imoabc_pareto_set_t_subscribe(f->lc, "IMOABC_PARETO_SET", on_set, log);
+    pub(f, "IMOABC_MAP", lt_encode_map(&f->g, 1, &len), &len);
+    assert_true(imoabc_plannerd_spin(f->d, 0) >= 0);
+    for (i = 0; i <= n; i++) {
+        void *b;
+        lt_request_default(&r, i < n ? 100 + i : 5000);
+        r.goal_y = 250.0 + (double)(i % 7); /* a goal of their own */
+        b = lt_encode_request(&r, &len);
+        assert_non_null(b);
+        if (injected) {
+            imoabc_plannerd_inject(f->d, "IMOABC_PLAN_REQUEST", b, (size_t)len);
+            free(b);
+        } else {
+            pub(f, "IMOABC_PLAN_REQUEST", b, &len);
+        }
+    }
+    for (k = 0; k < 2000 && log->count < n + 1; k++) {
+        assert_true(imoabc_plannerd_spin(f->d, 2) >= 0);
+    }
+    while (lcm_handle_timeout(f->lc, 0) > 0) {
+    }
+    imoabc_plannerd_stats(f->d, &st);
+    if (log->count != n + 1 || st.plans != 1) {
+        fail_msg("%s %d requests and a fresh one: %d sets, %lld plans (want %d sets, 1 plan)",
+                 injected ? "injected" : "queued", n, log->count, (long long)st.plans, n + 1);
+    }
+    for (i = 0; i < log->count; i++) {
+        if (log->paths[i] > 0) {
+            assert_int_equal(planned, -1);
+            planned = i;
+            assert_int_equal(log->id[i], 5000);
+            assert_int_equal(log->status[i], IMOABC_PARETO_SET_T_STATUS_DONE);
+        } else {
+            assert_true(log->id[i] >= 100 && log->id[i] < 100 + n);
+            assert_int_equal(log->status[i], IMOABC_PARETO_SET_T_STATUS_ERROR);
+        }
+    }
+    assert_true(planned >= 0);
+    assert_int_equal(f->col.rejected_by_code[IMOABC_PLANNER_STATUS_T_CODE_SUPERSEDED], n);
+    assert_int_equal(st.superseded, n);
+    print_message("%s %d requests, then a fresh one: %d answered as superseded, %lld plan "
+                  "(the fresh request's)\n", injected ? "injected" : "queued", n,
+                  f->col.rejected_by_code[IMOABC_PLANNER_STATUS_T_CODE_SUPERSEDED],
+                  (long long)st.plans);
+    imoabc_pareto_set_t_unsubscribe(f->lc, sub);
+    fx_free(f);
+    free(log);
+}
+
+static void test_superseded_requests_not_planned(void **state)
+{
+    (void)state;
+    expect_superseded(20, 0);
+    expect_superseded(20, 1);
+}
+
+/* More than one drain burst (256 messages) queued: still one plan. */
+static void test_flood_beyond_one_burst(void **state)
+{
+    (void)state;
+    expect_superseded(600, 1);
+    expect_superseded(600, 0);
+}
+
+/* A client that sends its request again (the same id) is answered once,
+ * by the plan: a resend replaces the queued copy without a word. */
+static void test_resend_answered_once(void **state)
+{
+    imoabc_plannerd_options_t o;
+    imoabc_plannerd_stats_t st;
+    imoabc_plan_request_t r;
+    fx_t *f;
+    int len, k;
+    (void)state;
+
+    fx_options(&o);
+    f = fx_new(&o);
+    pub(f, "IMOABC_MAP", lt_encode_map(&f->g, 1, &len), &len);
+    assert_true(imoabc_plannerd_spin(f->d, 0) >= 0);
+    lt_request_default(&r, 9);
+    for (k = 0; k < 3; k++) {
+        void *b = lt_encode_request(&r, &len);
+        imoabc_plannerd_inject(f->d, "IMOABC_PLAN_REQUEST", b, (size_t)len);
+        free(b);
+    }
+    for (k = 0; k < 200 && f->col.pareto_count < 1; k++) {
+        assert_true(imoabc_plannerd_spin(f->d, 2) >= 0);
+    }
+    for (k = 0; k < 20; k++) {
+        assert_true(imoabc_plannerd_spin(f->d, 2) >= 0);
+    }
+    imoabc_plannerd_stats(f->d, &st);
+    assert_int_equal(f->col.pareto_count, 1);
+    assert_int_equal(st.plans, 1);
+    assert_int_equal(st.superseded, 0);
+    assert_int_equal(f->col.last_set->request_id, 9);
+    assert_true(f->col.last_set->num_paths > 0);
+    fx_free(f);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_hub_outage_restarts_from_rest),
         cmocka_unit_test(test_command_gap_restarts_from_rest),
         cmocka_unit_test(test_state_gap_restarts_from_measured),
+        cmocka_unit_test(test_superseded_requests_not_planned),
+        cmocka_unit_test(test_flood_beyond_one_burst),
+        cmocka_unit_test(test_resend_answered_once),
     };
     return cmocka_run_group_tests_name("lcm_recovery", tests, NULL, NULL);
 }

@@ -20,9 +20,13 @@
 #include "imoabc_pareto_set_t.h"
 #include "imoabc_planner_status_t.h"
 
-/* Messages handled per service pass at most (bounds the loop while a
- * flood is queued). */
+/* A service pass drains what is queued before it plans, so that a request
+ * replaced by a newer one is answered as superseded and never planned: at
+ * most DRAIN_MAX messages (a flood that never pauses still has its newest
+ * request planned after each DRAIN_MAX), with the due control tick and
+ * heartbeat after every HANDLE_BURST of them. */
 #define HANDLE_BURST 256
+#define DRAIN_MAX 65536
 
 /* ------------------------------------------------------------ statuses */
 
@@ -361,6 +365,26 @@ static void on_refused(imoabc_plannerd_t *d, const char *ch, const imoabc_pd_msg
     }
 }
 
+/* A request that passed the gate waits for the next service pass; one
+ * waiting already is answered as superseded (its own id, its one empty
+ * set), unplanned: only the newest matters. The same id sent again
+ * replaces its copy without a word: it is still answered once. */
+static void on_request(imoabc_plannerd_t *d, const imoabc_plan_request_t *r)
+{
+    if (d->pend_valid && d->pend.request_id != r->request_id) {
+        char why[96];
+        snprintf(why, sizeof why, "superseded by request %lld before it was planned",
+                 (long long)r->request_id);
+        d->superseded++;
+        reject_about(d, d->o.ch_request, IMOABC_PLANNER_STATUS_T_CODE_SUPERSEDED, why,
+                     d->pend.request_id);
+        imoabc_pd_plan_publish_empty(&d->plan, &d->pend, IMOABC_PARETO_SET_T_STATUS_ERROR, 0);
+    }
+    d->pend = *r;
+    d->pend_valid = 1;
+    d->pend_recv_us = imoabc_lcm_mono_us();
+}
+
 void imoabc_plannerd_inject(imoabc_plannerd_t *d, const char *channel, const void *data,
                             size_t len)
 {
@@ -371,11 +395,7 @@ void imoabc_plannerd_inject(imoabc_plannerd_t *d, const char *channel, const voi
     }
     switch (imoabc_pd_intake_gate(&d->in, channel, data, len, &msg)) {
     case IMOABC_PD_MSG_MAP: on_map(d, channel, &msg.u.map); break;
-    case IMOABC_PD_MSG_REQUEST:
-        d->pend = msg.u.request;
-        d->pend_valid = 1;
-        d->pend_recv_us = imoabc_lcm_mono_us();
-        break;
+    case IMOABC_PD_MSG_REQUEST: on_request(d, &msg.u.request); break;
     case IMOABC_PD_MSG_STATE:
         imoabc_pd_follow_state(&d->follow, &msg.u.state, imoabc_lcm_mono_us());
         break;
@@ -447,9 +467,12 @@ int imoabc_plannerd_spin(imoabc_plannerd_t *d, int timeout_ms)
             wait_ms = timeout_ms;
         }
         rc = imoabc_lcm_hub_handle(&d->hub, wait_ms);
-        /* Drain what is queued, bounded, so work is not starved by a flood
-         * and a burst does not wait a whole period per message. */
-        for (i = 0; rc > 0 && i < HANDLE_BURST && !d->pend_valid; i++) {
+        for (i = 1; rc > 0 && i < DRAIN_MAX; i++) {
+            if (i % HANDLE_BURST == 0) {
+                now = imoabc_lcm_mono_us();
+                control_tick(d, now);
+                heartbeat_tick(d, now);
+            }
             rc = imoabc_lcm_hub_handle(&d->hub, 0);
         }
         if (rc < 0) {

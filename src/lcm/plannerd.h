@@ -148,6 +148,7 @@ typedef struct {
     int64_t rejected;     /* messages rejected (any reason) */
     int64_t plans;        /* planning runs completed */
     int64_t replans;      /* of which replans (a new map, the robot off its path) */
+    int64_t superseded;   /* requests answered as superseded, never planned */
     int64_t wheel_msgs;   /* wheel speed messages published */
     int64_t publish_errors;
     int8_t state;         /* planner_status_t STATE_* */

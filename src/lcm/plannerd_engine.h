@@ -42,6 +42,7 @@ struct imoabc_plannerd {
 
     int8_t state;                /* planner_status_t STATE_* */
     int64_t plans, replans;      /* planning runs completed, of which replans */
+    int64_t superseded;          /* requests a newer one replaced before they were planned */
     int64_t next_status_us;
 
     /* The outgoing status. */

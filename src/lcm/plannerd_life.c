@@ -111,6 +111,7 @@ void imoabc_plannerd_stats(const imoabc_plannerd_t *d, imoabc_plannerd_stats_t *
         s->rejected = d->in.rejected;
         s->plans = d->plans;
         s->replans = d->replans;
+        s->superseded = d->superseded;
         s->wheel_msgs = d->follow.wheel_msgs;
         s->publish_errors = d->hub.publish_errors;
         s->state = d->state;

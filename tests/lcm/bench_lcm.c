@@ -3,7 +3,9 @@
 /*
  * bench_lcm.c - benchmark of imoabc-plannerd over tcpq on loopback (make
  * bench-lcm): latency from a plan request to the Pareto set message, and
- * the daemon's resident memory across many requests.
+ * the daemon's resident memory across many requests, and the answer time
+ * of a request sent after a flood of valid requests (issue 23: every
+ * queued request was planned in full before it).
  *
  * It starts a hub (lcm.lcm.TCPService) and the daemon as processes on a free
  * port of 127.0.0.1, publishes the map once, then sends requests one at a
@@ -12,7 +14,7 @@
  *
  * usage: bench-lcm --plannerd PATH --map FILE --out FILE
  *                  [--latency-requests N] [--memory-requests N]
- *                  [--memory-iterations N]
+ *                  [--memory-iterations N] [--flood-requests N] [--flood-rate HZ]
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -33,6 +35,8 @@
 
 typedef struct {
     int64_t want;
+    int64_t sets;     /* every set received */
+    int64_t nonempty; /* of which with paths */
     int got;
     int paths;
     int iterations;
@@ -45,6 +49,8 @@ static void on_set(const lcm_recv_buf_t *rb, const char *ch, const imoabc_pareto
     waiter_t *w = user;
     (void)rb;
     (void)ch;
+    w->sets++;
+    w->nonempty += m->num_paths > 0;
     if (m->request_id == w->want) {
         w->got = 1;
         w->paths = m->num_paths;
@@ -133,6 +139,9 @@ int main(int argc, char **argv)
     const char *plannerd = NULL, *map_path = NULL, *out_path = NULL;
     const char *jar = getenv("LCM_JAR") != NULL ? getenv("LCM_JAR") : "/usr/share/java/lcm.jar";
     int n_lat = 200, n_mem = 1000, mem_iters = 0, i, lmap = 0, port, failures = 0;
+    int n_flood = 5000;
+    double flood_hz = 1000.0, flood_ms = -1.0, flood_send_s = 0.0;
+    int64_t flood_sets = 0, flood_planned = 0;
     imoabc_map_info_t info;
     imoabc_map_error_t err;
     imoabc_grid_t grid;
@@ -167,13 +176,17 @@ int main(int argc, char **argv)
             n_mem = atoi(argv[i + 1]);
         } else if (strcmp(argv[i], "--memory-iterations") == 0) {
             mem_iters = atoi(argv[i + 1]);
+        } else if (strcmp(argv[i], "--flood-requests") == 0) {
+            n_flood = atoi(argv[i + 1]);
+        } else if (strcmp(argv[i], "--flood-rate") == 0) {
+            flood_hz = atof(argv[i + 1]);
         }
     }
     if (plannerd == NULL || map_path == NULL || out_path == NULL || n_lat < 1 ||
-        n_mem < n_lat || mem_iters < 0) {
+        n_mem < n_lat || mem_iters < 0 || n_flood < 0 || !(flood_hz > 0.0)) {
         fprintf(stderr, "usage: bench-lcm --plannerd PATH --map FILE --out FILE "
                         "[--latency-requests N] [--memory-requests N] "
-                        "[--memory-iterations N]\n");
+                        "[--memory-iterations N] [--flood-requests N] [--flood-rate HZ]\n");
         return 2;
     }
 
@@ -294,6 +307,37 @@ int main(int argc, char **argv)
         }
     }
     rss_end = lt_rss_kb(daemon);
+    /* The flood: n_flood valid requests at flood_hz, answers not awaited
+     * (but read, so that the socket drains), then one fresh request, timed
+     * as above. The daemon's default budget, as for the latency. */
+    r.max_iterations = 0;
+    if (n_flood > 0) {
+        int64_t t0 = lt_now_us(), sets0 = w.sets, planned0 = w.nonempty;
+        unsigned char buf[256];
+        w.want = -2;
+        for (i = 0; i < n_flood; i++) {
+            int64_t due = t0 + (int64_t)((double)i * 1e6 / flood_hz);
+            int n;
+            r.request_id = 100000 + i;
+            r.seed = 1 + i;
+            n = imoabc_plan_request_t_encode(buf, 0, sizeof buf, &r);
+            while (lt_now_us() < due) {
+                if (lcm_handle_timeout(lc, 0) == 0) {
+                    struct timespec ts = {0, 100000};
+                    nanosleep(&ts, NULL);
+                }
+            }
+            lcm_publish(lc, "IMOABC_PLAN_REQUEST", buf, (unsigned)n);
+        }
+        flood_send_s = (double)(lt_now_us() - t0) * 1e-6;
+        r.request_id = 100000 + n_flood;
+        flood_ms = one_request(lc, &w, &r, map, lmap);
+        if (flood_ms < 0) {
+            failures++;
+        }
+        flood_sets = w.sets - sets0;
+        flood_planned = w.nonempty - planned0;
+    }
     lcm_destroy(lc);
     lt_stop(daemon);
     lt_stop(hub);
@@ -342,11 +386,23 @@ int main(int argc, char **argv)
     if (mem_iters > 0) {
         fprintf(out, "(--memory-iterations %d.)\n", mem_iters);
     }
+    if (n_flood > 0) {
+        fprintf(out,
+                "\n### After a flood: the answer to a fresh request\n\n"
+                "%d valid requests sent at %g Hz (in %.1f s, answers not awaited), then one\n"
+                "more, timed from its publish to its Pareto set. Requests queued behind a newer\n"
+                "one are answered as superseded (an empty set), never planned.\n\n"
+                "| flood requests | rate Hz | fresh request answered after ms | sets received | "
+                "of which planned |\n|---:|---:|---:|---:|---:|\n"
+                "| %d | %g | %.1f | %lld | %lld |\n",
+                n_flood, flood_hz, flood_send_s, n_flood, flood_hz, flood_ms,
+                (long long)flood_sets, (long long)flood_planned);
+    }
     fclose(out);
     printf("bench-lcm: median %.1f ms, p99 %.1f ms over %d requests; RSS %ld -> %ld -> %ld kB; "
-           "written to %s\n",
+           "after a flood of %d: %.1f ms (%lld sets, %lld planned); written to %s\n",
            pct(lat, n_lat, 50.0), pct(lat, n_lat, 99.0), n_lat, rss_first, rss_lat, rss_end,
-           out_path);
+           n_flood, flood_ms, (long long)flood_sets, (long long)flood_planned, out_path);
     free(lat);
     free(map);
     free(cells);
