@@ -196,7 +196,8 @@ static int parse_args(int argc, char **argv, sim_opts_t *o)
                                "start pose of P, map units and rad"),
              .dflt = "the map's start, heading towards its goal", .given = &o->has_start},
             {IMOABC_CLI_DOUBLE("--wheel-timeout", "S", "s", 0.0, 1e6, &o->wheel_timeout_s,
-                               "stop without commands for S seconds")},
+                               "command watchdog: wheels to zero (braked at the motors' "
+                               "limit) when no command came for S seconds")},
             {IMOABC_CLI_DOUBLE("--max-time", "S", "s", 0.0, 1e9, &o->max_time_s,
                                "exit after S seconds, 0 = never")},
             {IMOABC_CLI_GROUP("robot:")},

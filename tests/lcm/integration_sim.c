@@ -18,7 +18,9 @@
  * crashes nor acts on them, and ends at its timeout (status 4). With the
  * daemon too: a goal whose robot another client's goal takes over says so
  * and exits 5 (superseded) at once, and the other goal is reached.
- * Skips when Java or lcm.jar is missing.
+ * The simulator's command watchdog (--wheel-timeout): at rest within the
+ * watchdog time and the braking after commands stop, and across a hub
+ * outage. Skips when Java or lcm.jar is missing.
  */
 #include <stdarg.h>
 #include <stddef.h>
@@ -384,6 +386,150 @@ static void test_sim_process(void **state)
     status = stop(simp, SIGTERM);
     assert_true(WIFEXITED(status));
     assert_int_equal(WEXITSTATUS(status), 2);
+    stop(hub, SIGTERM);
+}
+
+/* The hub again on url's port (after the test killed it), its output in a
+ * fresh hub_log; -1 when it does not listen within 10 s. */
+static pid_t restart_hub(const char *url, const char *hub_log)
+{
+    const char *colon = strrchr(url, ':');
+    char port_s[16];
+    char *hub_argv[6];
+    pid_t hub;
+    int i, status;
+
+    assert_non_null(colon);
+    snprintf(port_s, sizeof port_s, "%s", colon + 1);
+    (void)unlink(hub_log);
+    hub_argv[0] = "java"; hub_argv[1] = "-cp"; hub_argv[2] = LCM_JAR;
+    hub_argv[3] = "lcm.lcm.TCPService"; hub_argv[4] = port_s; hub_argv[5] = NULL;
+    hub = spawn(hub_argv, hub_log);
+    assert_true(hub > 0);
+    for (i = 0; i < 100; ++i) {
+        if (file_has(hub_log, "clients") && port_open(atoi(port_s))) {
+            return hub;
+        }
+        if (file_has(hub_log, "Exception") || reaped(hub, &status)) {
+            break;
+        }
+        sleep_s(0.1);
+    }
+    stop(hub, SIGTERM);
+    return -1;
+}
+
+/* Wheel commands (w, w) at 20 Hz for secs seconds while handling state;
+ * returns when the last one went out. */
+static double drive_straight(lcm_t *lc, double w, double secs)
+{
+    double t0 = mono_s(), next = t0, last = t0;
+
+    while (mono_s() - t0 < secs) {
+        if (mono_s() >= next) {
+            imoabc_wheel_speeds_t m;
+            memset(&m, 0, sizeof m);
+            m.w1 = w;
+            m.w2 = w;
+            imoabc_wheel_speeds_t_publish(lc, "IMOABC_WHEEL_SPEEDS", &m);
+            last = mono_s();
+            next += 0.05;
+        }
+        lcm_handle_timeout(lc, 5);
+    }
+    return last;
+}
+
+/* The simulator's command watchdog (--wheel-timeout S): wheels commanded
+ * to zero when no command came for S seconds, then braked at the motors'
+ * acceleration (60 rad/s^2 by default).
+ *   1. commands stop: the robot still moves at S / 2 and is at rest by
+ *      S + its braking time (10 rad/s: 0.17 s) + 0.25 s for scheduling;
+ *   2. the hub killed while the robot drives and restarted 1 s later: the
+ *      robot heard nothing meanwhile, so it stopped by its watchdog; when
+ *      its states come again it is at rest, having gone no farther than
+ *      the distance of S and the braking (at 15 units/s: 8.5 units; 30
+ *      and more without a watchdog over the 2 s the outage lasts). */
+static void test_sim_watchdog(void **state)
+{
+    const double timeout = 0.4, w = 10.0, speed = 15.0; /* R w = 0.15 m/s = 15 units/s */
+    const double brake = w / 60.0;
+    char url[64], sim[700], hub_log[600], sim_log[600];
+    char *sim_argv[12];
+    pid_t hub, simp;
+    lcm_t *lc;
+    seen_t seen;
+    imoabc_robot_state_t_subscription_t *sub;
+    double t_last, t_stop = -1.0, x_kill, moving_mid = -1.0;
+    int i;
+
+    (void)state;
+    skip_without_hub();
+    snprintf(hub_log, sizeof hub_log, "%s/integration_watchdog.hub.log", g_dir);
+    snprintf(sim_log, sizeof sim_log, "%s/integration_watchdog.sim.log", g_dir);
+    snprintf(sim, sizeof sim, "%s/../bin/imoabc-sim", g_dir);
+    assert_int_equal(access(sim, X_OK), 0);
+    write_map();
+    hub = start_hub(url, sizeof url, hub_log);
+    sim_argv[0] = sim; sim_argv[1] = "--map"; sim_argv[2] = g_map;
+    sim_argv[3] = "--lcm-url"; sim_argv[4] = url; sim_argv[5] = "--wheel-timeout";
+    sim_argv[6] = "0.4"; sim_argv[7] = "--rate-hz"; sim_argv[8] = "100"; sim_argv[9] = NULL;
+    simp = spawn(sim_argv, sim_log);
+    assert_true(simp > 0);
+
+    memset(&seen, 0, sizeof seen);
+    lc = lcm_create(url);
+    assert_non_null(lc);
+    sub = imoabc_robot_state_t_subscribe(lc, "IMOABC_ROBOT_STATE", on_state, &seen);
+    for (i = 0; i < 100 && !seen.have; ++i) {
+        lcm_handle_timeout(lc, 50);
+    }
+    assert_true(seen.have);
+
+    /* 1. Commands stop. */
+    t_last = drive_straight(lc, w, 1.0);
+    assert_true(seen.last.v > 0.5 * speed);
+    while (mono_s() - t_last < 2.0 && t_stop < 0.0) {
+        lcm_handle_timeout(lc, 5);
+        if (moving_mid < 0.0 && mono_s() - t_last >= 0.5 * timeout) {
+            moving_mid = seen.last.v;
+        }
+        if (seen.last.v == 0.0 && seen.last.w == 0.0) {
+            t_stop = mono_s() - t_last;
+        }
+    }
+    print_message("watchdog %.2f s: at rest %.3f s after the last command (braking %.3f s)\n",
+                  timeout, t_stop, brake);
+    assert_true(moving_mid > 0.0);
+    assert_true(t_stop > 0.0);
+    assert_true(t_stop <= timeout + brake + 0.25);
+
+    /* 2. Across a hub outage. */
+    (void)drive_straight(lc, w, 1.0);
+    x_kill = seen.last.x;
+    assert_true(seen.last.v > 0.5 * speed);
+    imoabc_robot_state_t_unsubscribe(lc, sub);
+    lcm_destroy(lc);
+    stop(hub, SIGKILL);
+    sleep_s(1.0);
+    hub = restart_hub(url, hub_log);
+    assert_true(hub > 0);
+    lc = lcm_create(url);
+    assert_non_null(lc);
+    seen.have = 0;
+    sub = imoabc_robot_state_t_subscribe(lc, "IMOABC_ROBOT_STATE", on_state, &seen);
+    for (i = 0; i < 200 && !seen.have; ++i) {
+        lcm_handle_timeout(lc, 20);
+    }
+    assert_true(seen.have);
+    print_message("hub outage: the robot at rest %.2f units beyond where it was at the kill "
+                  "(v %.3f)\n", seen.last.x - x_kill, seen.last.v);
+    assert_true(seen.last.v == 0.0);
+    assert_true(seen.last.x - x_kill <= speed * (timeout + brake) + 2.0);
+
+    imoabc_robot_state_t_unsubscribe(lc, sub);
+    lcm_destroy(lc);
+    stop(simp, SIGTERM);
     stop(hub, SIGTERM);
 }
 
@@ -967,6 +1113,7 @@ int main(int argc, char **argv)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test_teardown(test_sim_process, stop_leftovers),
+        cmocka_unit_test_teardown(test_sim_watchdog, stop_leftovers),
         cmocka_unit_test_teardown(test_goal_skips_malformed, stop_leftovers),
         cmocka_unit_test_teardown(test_goal_superseded, stop_leftovers),
         cmocka_unit_test_teardown(test_goal_follow_request_keeps_start, stop_leftovers),
