@@ -137,6 +137,62 @@ static void test_daemon_survives_hub_restart(void **state)
     lt_stop(hub);
 }
 
+/* One message may not grow the daemon (issue 23, defect 3): payloads of
+ * 64 MiB on the map channel and 16 MiB on the request channel, far beyond
+ * what --max-cells 10000 accepts, are refused with CODE_SIZE and the
+ * daemon's resident set stays within 8 MiB of what it was. liblcm's tcpq
+ * receive took each whole payload into a buffer it keeps (RSS up by the
+ * largest payload, for good) before the daemon could look at its size. */
+static void test_oversized_payload_bounded(void)
+{
+    char url[64];
+    const unsigned big_map = 64u << 20, big_req = 16u << 20;
+    int port, i;
+    pid_t hub, daemon;
+    long rss0, rss1;
+    lcm_t *lc;
+    lt_collector_t col;
+    void *junk;
+
+    port = lt_free_port();
+    assert_true(port > 0);
+    snprintf(url, sizeof url, "tcpq://127.0.0.1:%d", port);
+    hub = start_hub(port);
+    {
+        char *argv[] = {g_plannerd, (char *)"--lcm-url", url, (char *)"--population",
+                        (char *)"20", (char *)"--iterations", (char *)"10", (char *)"--max-cells",
+                        (char *)"10000", NULL};
+        daemon = lt_spawn(argv, g_logfile);
+        assert_true(daemon > 0);
+    }
+    assert_true(ask(url, 1, 1, 20000));
+    rss0 = lt_rss_kb(daemon);
+    lc = lcm_create(url);
+    assert_non_null(lc);
+    memset(&col, 0, sizeof col);
+    lt_collector_subscribe(&col, lc);
+    junk = calloc(1, big_map);
+    assert_non_null(junk);
+    assert_int_equal(lcm_publish(lc, "IMOABC_MAP", junk, big_map), 0);
+    assert_int_equal(lcm_publish(lc, "IMOABC_PLAN_REQUEST", junk, big_req), 0);
+    free(junk);
+    for (i = 0; i < 600 && col.rejected_by_code[IMOABC_PLANNER_STATUS_T_CODE_SIZE] < 2; i++) {
+        assert_true(lcm_handle_timeout(lc, 50) >= 0);
+    }
+    assert_int_equal(col.rejected_by_code[IMOABC_PLANNER_STATUS_T_CODE_SIZE], 2);
+    lt_collector_free(&col);
+    lcm_destroy(lc);
+    assert_true(ask(url, 2, 0, 20000)); /* and it goes on */
+    rss1 = lt_rss_kb(daemon);
+    fprintf(stderr, "oversized payloads: daemon RSS %ld kB before, %ld kB after\n", rss0, rss1);
+    lt_stop(daemon);
+    lt_stop(hub);
+    assert_true(rss0 > 0 && rss1 > 0);
+    if (rss1 - rss0 > 8 * 1024) {
+        fail_msg("daemon RSS grew from %ld to %ld kB on payloads it refused", rss0, rss1);
+    }
+}
+
 /* Run the daemon with args; return its exit status (or -1). */
 static int run_status(char *const argv[])
 {
@@ -200,6 +256,7 @@ static void test_skip_or_run(void **state)
         skip();
     }
     test_daemon_survives_hub_restart(state);
+    test_oversized_payload_bounded();
 }
 
 int main(int argc, char **argv)

@@ -417,6 +417,16 @@ void imoabc_plannerd_note_reconnect(imoabc_plannerd_t *d, int32_t attempt)
     publish_status(d, IMOABC_PLANNER_STATUS_T_EVENT_RECONNECTED, 0, "", why);
 }
 
+void imoabc_pd_engine_oversized(imoabc_plannerd_t *d, const char *channel, size_t len)
+{
+    imoabc_pd_msg_t msg;
+
+    if (imoabc_pd_intake_gate(&d->in, channel, NULL, len, &msg) == IMOABC_PD_MSG_REFUSED) {
+        on_refused(d, channel, &msg);
+    }
+    imoabc_pd_msg_release(&msg);
+}
+
 /* ------------------------------------------------------------ top loop */
 
 /* Due work: the latest request, else a due replan (once the robot's place

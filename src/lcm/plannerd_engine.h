@@ -51,4 +51,8 @@ struct imoabc_plannerd {
     unsigned char enc[IMOABC_PD_STATUS_ENC_MAX];
 };
 
+/* A payload the hub link refused unread for its size (hub.h): counted,
+ * logged and answered as the gate answers one it has read (CODE_SIZE). */
+void imoabc_pd_engine_oversized(imoabc_plannerd_t *d, const char *channel, size_t len);
+
 #endif /* IMOABC_LCM_PLANNERD_ENGINE_H */

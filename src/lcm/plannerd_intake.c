@@ -43,21 +43,23 @@ static imoabc_pd_msg_kind_t refuse(imoabc_pd_msg_t *msg, int32_t code, imoabc_pd
     return msg->kind;
 }
 
+size_t imoabc_pd_intake_max_len(const imoabc_pd_intake_t *in, imoabc_pd_msg_kind_t kind)
+{
+    /* A map: 1 byte per cell plus generous room for the header and layers. */
+    return kind == IMOABC_PD_MSG_MAP ? (size_t)in->max_cells + 65536u : IMOABC_PD_SMALL_MSG_MAX;
+}
+
 /* Gate 1: the channel's size bound, before a byte is parsed. */
 static int oversized(const imoabc_pd_intake_t *in, imoabc_pd_msg_kind_t kind, size_t len,
                      imoabc_lcm_verdict_t *v)
 {
+    if (len <= imoabc_pd_intake_max_len(in, kind)) {
+        return 0;
+    }
     if (kind == IMOABC_PD_MSG_MAP) {
-        /* 1 byte per cell plus generous room for the header and layers. */
-        if (len <= (size_t)in->max_cells + 65536u) {
-            return 0;
-        }
         snprintf(v->reason, sizeof v->reason, "map payload of %zu bytes exceeds the capacity",
                  len);
         return 1;
-    }
-    if (len <= IMOABC_PD_SMALL_MSG_MAX) {
-        return 0;
     }
     snprintf(v->reason, sizeof v->reason, "%s",
              kind == IMOABC_PD_MSG_REQUEST ? "oversized plan request" : "oversized robot state");
@@ -126,6 +128,10 @@ imoabc_pd_msg_kind_t imoabc_pd_intake_gate(imoabc_pd_intake_t *in, const char *c
     in->handled++;
     if (oversized(in, kind, len, &msg->verdict)) {
         return refuse(msg, IMOABC_PLANNER_STATUS_T_CODE_SIZE, unreadable);
+    }
+    if (data == NULL && len > 0) { /* only its length came: nothing to decode */
+        snprintf(msg->verdict.reason, sizeof msg->verdict.reason, "%s", "payload not read");
+        return refuse(msg, IMOABC_PLANNER_STATUS_T_CODE_DECODE, unreadable);
     }
     if (decode(kind, data, len, msg) != 0) {
         return refuse(msg, IMOABC_PLANNER_STATUS_T_CODE_DECODE, unreadable);

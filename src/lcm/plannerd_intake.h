@@ -4,7 +4,9 @@
  * Every payload on every channel the daemon serves goes through one gate
  * before anything else sees it, in this order:
  *   1. size: against the channel's bound (a map: --max-cells + 64 KiB; a
- *      request or a robot state, fixed-size types: 4096 bytes);
+ *      request or a robot state, fixed-size types: 4096 bytes); over tcpq
+ *      the hub link applies the same bound before liblcm reads the payload
+ *      and passes only its length here (data NULL);
  *   2. structure (wire.h): fingerprint, counts, strings, no trailing bytes;
  *   3. the generated decoder;
  *   4. semantics (convert.h): counts against dimensions and capacity, NaN
@@ -97,6 +99,11 @@ void imoabc_pd_intake_init(imoabc_pd_intake_t *in, const imoabc_plannerd_options
  * once the message has been used, whatever the kind. */
 imoabc_pd_msg_kind_t imoabc_pd_intake_gate(imoabc_pd_intake_t *in, const char *channel,
                                            const void *data, size_t len, imoabc_pd_msg_t *msg);
+
+/* The largest payload the gate takes on a channel of kind (MAP, REQUEST or
+ * STATE), bytes: the size check of gate 1, which the hub link applies over
+ * tcpq before liblcm reads the payload (hub.h). */
+size_t imoabc_pd_intake_max_len(const imoabc_pd_intake_t *in, imoabc_pd_msg_kind_t kind);
 
 /* Count one refusal: the gate's, once the engine has answered it, or one
  * of the engine's own (a request it cannot plan). */

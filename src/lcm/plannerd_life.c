@@ -16,6 +16,11 @@ static void raw_handler(void *user, const char *channel, const void *data, size_
     imoabc_plannerd_inject((imoabc_plannerd_t *)user, channel, data, len);
 }
 
+static void oversized_handler(void *user, const char *channel, size_t len)
+{
+    imoabc_pd_engine_oversized((imoabc_plannerd_t *)user, channel, len);
+}
+
 imoabc_plannerd_t *imoabc_plannerd_create(const imoabc_plannerd_options_t *o, char *reason,
                                           size_t reason_len)
 {
@@ -37,8 +42,17 @@ imoabc_plannerd_t *imoabc_plannerd_create(const imoabc_plannerd_options_t *o, ch
     d->o = *o;
     d->o.tracker.dt_s = 1.0 / o->control_rate_hz;
     imoabc_lcm_hub_init(&d->hub, raw_handler, d);
+    imoabc_lcm_hub_on_oversized(&d->hub, oversized_handler);
     imoabc_pd_intake_init(&d->in, &d->o);
     imoabc_pd_log_init(&d->log, d->o.log);
+    /* Over tcpq the link reads messages itself, none beyond the gate's
+     * bound (a map's, the largest), so one cannot grow the daemon. */
+    if (imoabc_lcm_hub_reserve(&d->hub, imoabc_pd_intake_max_len(&d->in, IMOABC_PD_MSG_MAP)) !=
+        0) {
+        snprintf(reason, reason_len, "out of memory for the receive buffer");
+        imoabc_plannerd_destroy(d);
+        return NULL;
+    }
     if (imoabc_pd_plan_init(&d->plan, &d->o, &d->hub, reason, reason_len) != 0) {
         imoabc_plannerd_destroy(d);
         return NULL;
@@ -59,21 +73,28 @@ void imoabc_plannerd_destroy(imoabc_plannerd_t *d)
         return;
     }
     imoabc_pd_plan_free(&d->plan);
+    imoabc_lcm_hub_free(&d->hub);
     free(d);
 }
 
 int imoabc_plannerd_attach(imoabc_plannerd_t *d, lcm_t *lc)
 {
-    /* Maps are big: keep few queued; only the latest robot state matters. */
-    const imoabc_lcm_hub_sub_t subs[3] = {
-        {d != NULL ? d->o.ch_map : NULL, 2},
-        {d != NULL ? d->o.ch_request : NULL, 0},
-        {d != NULL ? d->o.ch_state : NULL, 1},
-    };
+    imoabc_lcm_hub_sub_t subs[3];
 
     if (d == NULL || lc == NULL) {
         return -1;
     }
+    /* Maps are big: keep few queued; only the latest robot state matters.
+     * Over tcpq no payload beyond the gate's size bound is stored. */
+    subs[0].channel = d->o.ch_map;
+    subs[0].queue_capacity = 2;
+    subs[0].max_payload = imoabc_pd_intake_max_len(&d->in, IMOABC_PD_MSG_MAP);
+    subs[1].channel = d->o.ch_request;
+    subs[1].queue_capacity = 0;
+    subs[1].max_payload = imoabc_pd_intake_max_len(&d->in, IMOABC_PD_MSG_REQUEST);
+    subs[2].channel = d->o.ch_state;
+    subs[2].queue_capacity = 1;
+    subs[2].max_payload = imoabc_pd_intake_max_len(&d->in, IMOABC_PD_MSG_STATE);
     return imoabc_lcm_hub_attach(&d->hub, lc, subs, 3);
 }
 
