@@ -177,6 +177,15 @@ static void run_for(fx_t *f, int ms)
     }
 }
 
+/* Forget the commands seen so far, after those still queued have come
+ * in (so that one sent before is not taken for one sent after). */
+static void wl_clear(fx_t *f)
+{
+    while (lcm_handle_timeout(f->lc, 0) > 0) {
+    }
+    memset(&f->wl, 0, sizeof f->wl);
+}
+
 /* A robot driving along request 77's knee path, its wheels well above one
  * tick's change (so that a command from before a gap would show). */
 static fx_t *fx_driving(imoabc_plannerd_options_t *o)
@@ -212,14 +221,14 @@ static fx_t *fx_driving(imoabc_plannerd_options_t *o)
  * and it drives on. */
 static void expect_restart_from_rest(fx_t *f, const char *what)
 {
-    memset(&f->wl, 0, sizeof f->wl);
+    wl_clear(f);
     f->robot_reports = 0;
     run_for(f, 300);
     if (f->wl.nonzero > 0) {
         fail_msg("%s: %d nonzero commands before a fresh state, the first (%g, %g)", what,
                  f->wl.nonzero, f->wl.first_w1, f->wl.first_w2);
     }
-    memset(&f->wl, 0, sizeof f->wl);
+    wl_clear(f);
     f->robot_reports = 1;
     run_for(f, 800);
     assert_true(f->wl.count > 0);
@@ -299,7 +308,7 @@ static void test_state_gap_restarts_from_measured(void **state)
     run_for(f, 500);
     m1 = f->bot.w1;
     m2 = f->bot.w2;
-    memset(&f->wl, 0, sizeof f->wl);
+    wl_clear(f);
     f->robot_obeys = 1;
     f->robot_reports = 1;
     f->next_state_us = 0; /* it reports before the daemon's next tick */
