@@ -15,8 +15,9 @@
  *
  * Memory: imoabc_plannerd_create allocates everything once: the planning
  * workspace (a grid for the largest accepted map and one planner), the
- * outgoing message storage and encode buffers, and the seed paths for
- * replans. After that the daemon's own code allocates nothing; the planning
+ * outgoing message storage and encode buffers, the seed paths for
+ * replans, and the tcpq receive buffer (the largest accepted payload: a
+ * larger one is dropped unread, hub.h). After that the daemon's own code allocates nothing; the planning
  * loop (planner steps, clock checks, tracker steps on a dead-reckoned pose,
  * encoding) makes no heap call. LCM itself allocates when it decodes a
  * received message (outside the planning loop, which receives nothing) and
