@@ -15,8 +15,9 @@
  *
  * Memory: imoabc_plannerd_create allocates everything once: the planning
  * workspace (a grid for the largest accepted map and one planner), the
- * outgoing message storage and encode buffers, and the seed paths for
- * replans. After that the daemon's own code allocates nothing; the planning
+ * outgoing message storage and encode buffers, the seed paths for
+ * replans, and the tcpq receive buffer (the largest accepted payload: a
+ * larger one is dropped unread, hub.h). After that the daemon's own code allocates nothing; the planning
  * loop (planner steps, clock checks, tracker steps on a dead-reckoned pose,
  * encoding) makes no heap call. LCM itself allocates when it decodes a
  * received message (outside the planning loop, which receives nothing) and
@@ -156,6 +157,7 @@ typedef struct {
     int64_t rejected;     /* messages rejected (any reason) */
     int64_t plans;        /* planning runs completed */
     int64_t replans;      /* of which replans (a new map, the robot off its path) */
+    int64_t superseded;   /* requests answered as superseded, never planned */
     int64_t wheel_msgs;   /* wheel speed messages published */
     int64_t publish_errors;
     int8_t state;         /* planner_status_t STATE_* */
