@@ -351,7 +351,7 @@ int main(int argc, char **argv)
             fprintf(stderr, "bench-core: give --out FILE and at least one MAP (see --help)\n");
             code = 2;
         }
-        if (code >= 0 || series == NULL) {
+        if (code >= 0 || series == NULL || out_path == NULL) {
             free(series);
             return code >= 0 ? code : 2;
         }

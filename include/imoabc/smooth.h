@@ -86,17 +86,17 @@ typedef struct {
 /* A smoothed path: samples in caller storage, and what smoothing did. */
 typedef struct {
     imoabc_sample_t *sample;  /* capacity elements, owned by the caller */
+    imoabc_objectives_t obj;  /* length and safety of the sample polyline */
+    double min_radius_used;   /* smallest blend radius, map units; 0 with no blend */
     int32_t capacity;
     int32_t count;            /* samples written; 0 before smoothing or after an error */
     int32_t needed;           /* samples the curve takes: count after success; after
                                  IMOABC_ERR_CAPACITY the capacity that would do
                                  (INT32_MAX: more than an int32_t counts) */
-    imoabc_objectives_t obj;  /* length and safety of the sample polyline */
     int32_t blends;           /* corners replaced by arcs */
     int32_t shrunk;           /* blends given a smaller radius than the largest allowed,
                                  to clear an obstacle */
     int32_t kept;             /* corners kept (flagged IMOABC_SAMPLE_KEPT) */
-    double min_radius_used;   /* smallest blend radius, map units; 0 with no blend */
 } imoabc_curve_t;
 
 typedef struct {

@@ -441,7 +441,7 @@ imoabc_status_t imoabc_render_scene_png(const char *png_path, const imoabc_scene
         return st;
     }
     len = (size_t)lay.width_px * (size_t)lay.height_px * 4;
-    rgba = malloc(len);
+    rgba = len > 0 ? malloc(len) : NULL; /* a layout that succeeded is never empty */
     if (rgba == NULL) {
         return imoabc_error_fail(err, IMOABC_ERR_NOMEM, NULL, 0,
                                  "out of memory for a %dx%d image", (int)lay.width_px,

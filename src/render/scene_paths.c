@@ -125,7 +125,7 @@ imoabc_status_t imoabc_scene_draw_paths(imoabc_rnd_canvas_t *cv, const layout_t 
         most = shape_count(sc, i) > most ? shape_count(sc, i) : most;
     }
     len = malloc(sizeof *len * (size_t)n);
-    order = malloc(sizeof *order * (size_t)n);
+    order = calloc((size_t)n, sizeof *order); /* zeroed: every slot set */
     xy = malloc(sizeof *xy * 2 * (size_t)most);
     if (len == NULL || order == NULL || xy == NULL) {
         free(len);

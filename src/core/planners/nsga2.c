@@ -52,8 +52,11 @@ imoabc_status_t imoabc_nsga2_init(imoabc_nsga2_t *ga, const imoabc_nsga2_config_
         return IMOABC_ERR_INVAL;
     }
     ga->grid = NULL; /* a failed init leaves a state that step refuses */
-    st = imoabc_init_check(cfg != NULL ? imoabc_nsga2_config_check(cfg) : IMOABC_ERR_INVAL, grid,
-                           buf, start, goal, cfg != NULL && cfg->has_nadir ? &cfg->nadir : NULL);
+    if (cfg == NULL) {
+        return IMOABC_ERR_INVAL; /* as imoabc_init_check would say; explicit for the analyzer */
+    }
+    st = imoabc_init_check(imoabc_nsga2_config_check(cfg), grid, buf, start, goal,
+                           cfg->has_nadir ? &cfg->nadir : NULL);
     if (st != IMOABC_OK) {
         return st;
     }

@@ -238,7 +238,7 @@ static void edt_1d(const double *f, int32_t n, double *d, int32_t *v, double *z)
     z[0] = -EDT_INF;
     z[1] = EDT_INF;
     for (q = 1; q < n; ++q) {
-        double s;
+        double s = 0.0; /* set by the loop below, which runs at least once */
         int32_t guard;
         /* The envelope loses at most k parabolas here; k < n bounds it. */
         for (guard = 0; guard <= n; ++guard) {
