@@ -226,6 +226,56 @@ static void test_inflation_layers(void **state)
     close_to(g.cost[0], 0.9, 1e-6);
 }
 
+/* imoabc_inflation_span, worked by hand: n = ceil(D / r) layers, layer k
+ * 1 - 0.9 k / n. */
+static void test_inflation_span(void **state)
+{
+    imoabc_inflation_t inf, def;
+    static const double ten[10] = {0.91, 0.82, 0.73, 0.64, 0.55, 0.46, 0.37, 0.28, 0.19, 0.10};
+    static const double six[6] = {0.85, 0.70, 0.55, 0.40, 0.25, 0.10};
+    int k;
+    (void)state;
+    imoabc_inflation_default(&def);
+    /* Three cells, whichever way the quotient rounds (0.15 / 0.05 is
+     * 2.9999999999999996 in double): the paper's layers, bit for bit. */
+    assert_int_equal(imoabc_inflation_span(&inf, 30.0, 10.0), IMOABC_OK);
+    assert_memory_equal(&inf, &def, sizeof inf);
+    assert_int_equal(imoabc_inflation_span(&inf, 0.15, 0.05), IMOABC_OK);
+    assert_memory_equal(&inf, &def, sizeof inf);
+    /* Part of a cell counts as a layer: 0.12 m at 5 cm is 3 layers too. */
+    assert_int_equal(imoabc_inflation_span(&inf, 0.12, 0.05), IMOABC_OK);
+    assert_memory_equal(&inf, &def, sizeof inf);
+    assert_int_equal(imoabc_inflation_span(&inf, 0.5, 0.05), IMOABC_OK);
+    assert_int_equal(inf.count, 10);
+    for (k = 0; k < 10; ++k) {
+        close_to(inf.layer_cost[k], ten[k], 1e-7);
+    }
+    assert_true(inf.layer_cost[10] == 0.0f);
+    assert_int_equal(imoabc_inflation_span(&inf, 0.3, 0.05), IMOABC_OK);
+    assert_int_equal(inf.count, 6);
+    for (k = 0; k < 6; ++k) {
+        close_to(inf.layer_cost[k], six[k], 1e-7);
+    }
+    /* One cell or less: one layer, the outermost value. */
+    assert_int_equal(imoabc_inflation_span(&inf, 0.01, 0.05), IMOABC_OK);
+    assert_int_equal(inf.count, 1);
+    close_to(inf.layer_cost[0], 0.1, 1e-7);
+    assert_int_equal(imoabc_inflation_span(&inf, 0.0, 0.05), IMOABC_OK);
+    assert_int_equal(inf.count, 0);
+    /* 64 layers fit, 65 do not; bad values leave inf untouched. */
+    assert_int_equal(imoabc_inflation_span(&inf, 64 * 0.05, 0.05), IMOABC_OK);
+    assert_int_equal(inf.count, IMOABC_MAX_INFLATION_LAYERS);
+    close_to(inf.layer_cost[63], 0.1, 1e-7);
+    inf = def;
+    assert_int_equal(imoabc_inflation_span(&inf, 65 * 0.05, 0.05), IMOABC_ERR_CAPACITY);
+    assert_int_equal(imoabc_inflation_span(&inf, -0.1, 0.05), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_inflation_span(&inf, NAN, 0.05), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_inflation_span(&inf, INFINITY, 0.05), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_inflation_span(&inf, 0.5, 0.0), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_inflation_span(NULL, 0.5, 0.05), IMOABC_ERR_INVAL);
+    assert_memory_equal(&inf, &def, sizeof inf);
+}
+
 static void test_inflation_radius(void **state)
 {
     imoabc_inflation_t inf;
@@ -671,7 +721,8 @@ int main(void)
         cmocka_unit_test(test_polygon_coverage), cmocka_unit_test(test_polygon_brute_force),
         cmocka_unit_test(test_polygon_full_clip),
         cmocka_unit_test(test_polygon_errors),   cmocka_unit_test(test_inflation_layers),
-        cmocka_unit_test(test_inflation_radius), cmocka_unit_test(test_edt_brute_force),
+        cmocka_unit_test(test_inflation_radius), cmocka_unit_test(test_inflation_span),
+        cmocka_unit_test(test_edt_brute_force),
         cmocka_unit_test(test_edt_empty_map),    cmocka_unit_test(test_components),
         cmocka_unit_test(test_components_brute_force),
         cmocka_unit_test(test_point_queries),

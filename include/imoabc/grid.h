@@ -130,6 +130,19 @@ imoabc_status_t imoabc_inflation_from_radius(imoabc_inflation_t *inf, double rad
                                              double decay, double peak,
                                              double resolution);
 
+/* The paper's three layers stretched over a distance, the rule of
+ * --inflation-radius (docs/model.md, "Inflation layers and cost"): span D
+ * (map units, >= 0) at this resolution gives n = ceil(D / resolution)
+ * layers (a hair of 1e-9 cell below a whole number counts as it), and the
+ * layer at Chebyshev distance k cells (1..n) the value 1 - 0.9 k / n: the
+ * line through the paper's 0.7, 0.4, 0.1 at a third, two thirds and all of
+ * the span, so that the outermost layer is always 0.1 and D = 3 cells is
+ * imoabc_inflation_default bit for bit. D = 0 gives no layers. Errors:
+ * INVAL (NULL, non-finite or negative D, resolution not > 0), CAPACITY
+ * (more than IMOABC_MAX_INFLATION_LAYERS layers). inf is untouched on
+ * error. */
+imoabc_status_t imoabc_inflation_span(imoabc_inflation_t *inf, double span, double resolution);
+
 /* Bytes a w x h grid needs; 0 when the dimensions are invalid or exceed the
  * compile-time capacities. */
 size_t imoabc_grid_size(int32_t width, int32_t height);

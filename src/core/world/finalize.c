@@ -74,6 +74,33 @@ imoabc_status_t imoabc_inflation_from_radius(imoabc_inflation_t *inf, double rad
     return IMOABC_OK;
 }
 
+imoabc_status_t imoabc_inflation_span(imoabc_inflation_t *inf, double span, double resolution)
+{
+    double layers;
+    int32_t i, n;
+
+    if (inf == NULL || !isfinite(span) || !isfinite(resolution) || span < 0.0 ||
+        !(resolution > 0.0)) {
+        return IMOABC_ERR_INVAL;
+    }
+    layers = ceil(span / resolution - 1e-9);
+    if (layers > (double)IMOABC_MAX_INFLATION_LAYERS) {
+        return IMOABC_ERR_CAPACITY;
+    }
+    n = layers > 0.0 ? (int32_t)layers : 0;
+    for (i = 0; i < IMOABC_MAX_INFLATION_LAYERS; ++i) {
+        inf->layer_cost[i] = 0.0f;
+    }
+    /* (10n - 9k) / 10n: whole numbers, one rounding, so that n = 3 gives
+     * the floats 0.7f, 0.4f, 0.1f of the default exactly. */
+    for (i = 0; i < n; ++i) {
+        inf->layer_cost[i] =
+            (float)((double)(10 * n - 9 * (i + 1)) / (double)(10 * n));
+    }
+    inf->count = n;
+    return IMOABC_OK;
+}
+
 /* Chebyshev distance (cells) to the nearest blocked cell, into dist, by the
  * two-pass chamfer with unit weights on all eight neighbours, which is
  * exact for the L-infinity metric. Values saturate at cap. */
