@@ -94,6 +94,14 @@ static int parse_args(int argc, char **argv, options_t *o)
             {IMOABC_CLI_FLAG("--inverse-at", &inverse_at,
                              "eq. 3.2 inverted (more solutions to the better method)")},
             {IMOABC_CLI_ROBOT_RADIUS(&o->robot_radius)},
+            {IMOABC_CLI_DOUBLE("--inflation-radius", "D", "map units", 0.0, 1e9,
+                               &o->inflation_radius,
+                               "spread the paper's three safety layers 0.7, 0.4, 0.1 over D: "
+                               "ceil(D / resolution) layers, layer k of n costing "
+                               "1 - 0.9 k / n (docs/model.md); 0 = no layers"),
+             .dflt = "the map's layers; on a ROS map with --robot-radius R, 2 R when "
+                     "that is above 3 cells",
+             .given = &o->has_inflation_radius},
             {IMOABC_CLI_DOUBLE("--min-turn-radius", "R", "map units", 0.0, 1e9,
                                &o->min_turn_radius,
                                "smooth every Pareto path into straight pieces and arcs of "
@@ -240,8 +248,46 @@ static void search_config(const options_t *o, imoabc_search_config_t *sc)
     }
 }
 
+/* The safety layers the map is finalized with (docs/model.md): --inflation-
+ * radius D spreads the paper's three over D (imoabc_inflation_span), in
+ * place of the map's own; without it a ROS map (metres) for a robot of
+ * radius R > 0 gets D = 2 R beyond the robot's clearance, when that is more
+ * than the three cells of the paper's layers, and at most the layers this
+ * build allows. Every other map keeps its own layers. Returns 0 or the exit
+ * code, having said why. */
+static int settle_inflation(const options_t *o, world_t *w)
+{
+    double res = w->info.resolution, span;
+    imoabc_status_t st;
+
+    if (o->has_inflation_radius) {
+        span = o->inflation_radius;
+        w->inflation_from = "--inflation-radius";
+    } else if (w->info.format == IMOABC_MAP_ROS && 2.0 * o->robot_radius > 3.0 * res) {
+        span = 2.0 * o->robot_radius;
+        if (span > (double)IMOABC_MAX_INFLATION_LAYERS * res) {
+            span = (double)IMOABC_MAX_INFLATION_LAYERS * res;
+        }
+        w->inflation_from = "2 x --robot-radius";
+    } else {
+        return 0;
+    }
+    st = imoabc_inflation_span(&w->info.inflation, span, res);
+    if (st == IMOABC_ERR_CAPACITY) {
+        return fail(EXIT_CAPACITY,
+                    "--inflation-radius %g is %.0f cells at the map's resolution %g, beyond "
+                    "the %d safety layers this build allows (IMOABC_MAX_INFLATION_LAYERS)",
+                    span, ceil(span / res - 1e-9), res, (int)IMOABC_MAX_INFLATION_LAYERS);
+    }
+    if (st != IMOABC_OK) {
+        return fail(EXIT_USAGE, "--inflation-radius %g is invalid", span);
+    }
+    w->inflation_span = span;
+    return 0;
+}
+
 /* Load the map into w (w->buf to be freed by the caller, also on failure),
- * apply --robot-radius, and settle the task: start and goal from the
+ * apply --robot-radius and --inflation-radius, and settle the task: start and goal from the
  * options, else the scenario, else the map; the map's nadir. Returns 0 or
  * the exit code, having said why. */
 static int load_world(options_t *o, world_t *w)
@@ -250,11 +296,16 @@ static int load_world(options_t *o, world_t *w)
     imoabc_status_t st;
     size_t grid_bytes;
     char msg[512];
+    int code;
 
     st = imoabc_map_probe(o->map, &w->info, &merr);
     if (st != IMOABC_OK) {
         imoabc_map_error_format(&merr, msg, (int32_t)sizeof msg);
         return fail(exit_for_map(st), "%s", msg);
+    }
+    code = settle_inflation(o, w);
+    if (code != 0) {
+        return code;
     }
     grid_bytes = imoabc_grid_size(w->info.width, w->info.height);
     if (grid_bytes == 0) {

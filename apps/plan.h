@@ -31,6 +31,8 @@ typedef struct {
     const char *map, *scen, *front_csv, *paths_csv, *hv_csv, *png, *algo;
     int has_start, has_goal, scen_index, has_scen_index, png_width, quiet;
     double robot_radius;
+    double inflation_radius; /* --inflation-radius, when has_inflation_radius */
+    int has_inflation_radius;
     double min_turn_radius; /* --min-turn-radius: 0 = the polylines */
     imoabc_point_t start, goal;
     double deadline_ms;
@@ -69,9 +71,14 @@ typedef struct {
     imoabc_seg_entry_t *entries;
 } curve_mem_t;
 
-/* The map, the task and the grid a run plans on; buf holds the grid. */
+/* The map, the task and the grid a run plans on; buf holds the grid.
+ * inflation_from names what spread the safety layers over inflation_span
+ * map units (--inflation-radius, or the robot radius on a ROS map); NULL:
+ * the map's own layers. */
 typedef struct {
     imoabc_map_info_t info;
+    const char *inflation_from;
+    double inflation_span;
     imoabc_grid_t grid;
     unsigned char *buf;
 } world_t;

@@ -170,6 +170,10 @@ void print_summary(const options_t *o, const world_t *w, const outcome_t *out)
     }
     printf("task        (%.15g, %.15g) -> (%.15g, %.15g), algorithm %s\n", o->start.x, o->start.y,
            o->goal.x, o->goal.y, algo_label(o->algo));
+    if (w->inflation_from != NULL) {
+        printf("safety      %d layers over %g %s (%s)\n", (int)w->info.inflation.count,
+               w->inflation_span, imoabc_map_unit_name(w->info.format), w->inflation_from);
+    }
     printf("solutions   %d\n", (int)out->count);
     if (out->count > 0) {
         printf("shortest    length %.2f  safety %.2f\n", out->paths[0].obj.length,
