@@ -67,7 +67,7 @@ endforeach()
 # Tests whose extras are set here; a fragment configuring any other test by
 # name is reported below, since its objects and libraries would be missing.
 set(IMOABC_CMAKE_TEST_NAMES test_render test_collision test_bench test_badinput test_plan_cli
-    test_plan_curves test_app_cli test_cli)
+    test_plan_curves test_plan_inflation test_app_cli test_cli)
 
 function(imoabc_test_extras name)
   if(name MATCHES "^test_lcm_")
@@ -88,9 +88,10 @@ function(imoabc_test_extras name)
     add_dependencies(${name} imoabc-bench)
     target_compile_definitions(${name} PRIVATE
       "IMOABC_BENCH_BIN=\"$<TARGET_FILE:imoabc-bench>\"")
-  elseif(name STREQUAL "test_plan_cli" OR name STREQUAL "test_plan_curves")
+  elseif(name STREQUAL "test_plan_cli" OR name STREQUAL "test_plan_curves" OR
+         name STREQUAL "test_plan_inflation")
     # mk/plan.mk: runs imoabc-plan as a user would (test_plan_curves with
-    # --min-turn-radius).
+    # --min-turn-radius, test_plan_inflation with --inflation-radius).
     add_dependencies(${name} imoabc-plan)
     target_compile_definitions(${name} PRIVATE
       "IMOABC_PLAN_BIN=\"$<TARGET_FILE:imoabc-plan>\""

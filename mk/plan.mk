@@ -28,3 +28,8 @@ $(BUILD)/tests/test_plan_cli: | $(PLAN)
 $(BUILD)/tests/test_plan_curves.o: CPPFLAGS += -DIMOABC_PLAN_BIN='"$(PLAN)"' \
     -DIMOABC_TEST_WORK='"$(BUILD)/tests"'
 $(BUILD)/tests/test_plan_curves: | $(PLAN)
+
+# tests/test_plan_inflation.c runs it with --inflation-radius.
+$(BUILD)/tests/test_plan_inflation.o: CPPFLAGS += -DIMOABC_PLAN_BIN='"$(PLAN)"' \
+    -DIMOABC_TEST_WORK='"$(BUILD)/tests"'
+$(BUILD)/tests/test_plan_inflation: | $(PLAN)
