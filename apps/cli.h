@@ -238,6 +238,13 @@ typedef struct {
     IMOABC_CLI_DOUBLE("--robot-radius", "R", "map units", 0.0, 1e9, d,                            \
                       "clearance every path keeps from obstacles and from the map's edge; "      \
                       "0 plans for a point")
+/* The safety layers over a distance (imoabc_inflation_span); each program
+ * says its default with .dflt. */
+#define IMOABC_CLI_INFLATION_RADIUS(d)                                                             \
+    IMOABC_CLI_DOUBLE("--inflation-radius", "D", "map units", 0.0, 1e9, d,                        \
+                      "spread the paper's three safety layers 0.7, 0.4, 0.1 over D beyond "     \
+                      "the robot's clearance: ceil(D / resolution) layers, layer k of n "       \
+                      "costing 1 - 0.9 k / n (docs/model.md); 0 = no layers")
 #define IMOABC_CLI_DEADLINE_MS(d, hl)                                                              \
     IMOABC_CLI_DOUBLE("--deadline-ms", "MS", "ms", 0.0, (double)IMOABC_CLI_MAX_DEADLINE_MS, d, hl)
 #define IMOABC_CLI_MAP_UNIT_M(d)                                                                   \

@@ -94,11 +94,7 @@ static int parse_args(int argc, char **argv, options_t *o)
             {IMOABC_CLI_FLAG("--inverse-at", &inverse_at,
                              "eq. 3.2 inverted (more solutions to the better method)")},
             {IMOABC_CLI_ROBOT_RADIUS(&o->robot_radius)},
-            {IMOABC_CLI_DOUBLE("--inflation-radius", "D", "map units", 0.0, 1e9,
-                               &o->inflation_radius,
-                               "spread the paper's three safety layers 0.7, 0.4, 0.1 over D: "
-                               "ceil(D / resolution) layers, layer k of n costing "
-                               "1 - 0.9 k / n (docs/model.md); 0 = no layers"),
+            {IMOABC_CLI_INFLATION_RADIUS(&o->inflation_radius),
              .dflt = "the map's layers; on a ROS map with --robot-radius R, 2 R when "
                      "that is above 3 cells",
              .given = &o->has_inflation_radius},

@@ -90,6 +90,8 @@ static int parse_options(int argc, char **argv, imoabc_plannerd_options_t *o, co
         IMOABC_CLI_ROBOT_BODY(&o->robot),
         {IMOABC_CLI_ROBOT_RADIUS(&o->robot_radius),
          .dflt = "the circle about P that holds the body"},
+        {IMOABC_CLI_INFLATION_RADIUS(&o->inflation_radius),
+         .dflt = "the map message's layers"},
         {IMOABC_CLI_DOUBLE("--min-turn-radius", "R", "map units", 0.0, 1e9, &o->min_turn_radius,
                            "smooth the Pareto set into arcs of radius >= R, evaluate and filter "
                            "it on the curves and send them in the set (docs/smoothing.md); "

@@ -203,6 +203,29 @@ static void test_bad_value(void **state)
     }
 }
 
+/* imoabc-plannerd --inflation-radius: a negative, NaN or huge value is a
+ * usage error naming the option and its range; --help documents it. */
+static void test_plannerd_inflation_radius(void **state)
+{
+    static const char *const bad[] = {"-1", "nan", "1e10", "0.5m"};
+    const char *help[] = {"--help", NULL};
+    size_t k;
+    outcome_t r;
+    (void)state;
+    run("imoabc-plannerd", help, &r);
+    assert_int_equal(r.status, 0);
+    assert_non_null(strstr(r.out, "--inflation-radius D"));
+    for (k = 0; k < sizeof bad / sizeof bad[0]; ++k) {
+        const char *args[] = {"--inflation-radius", bad[k], NULL};
+        char quoted[32];
+        run("imoabc-plannerd", args, &r);
+        assert_int_equal(r.status, 2);
+        snprintf(quoted, sizeof quoted, "--inflation-radius '%s'", bad[k]);
+        assert_one_line(&r, quoted);
+        assert_one_line(&r, "map units");
+    }
+}
+
 /* imoabc-render: a series argument NAME= with no file is a usage error. */
 static void test_render_series_without_file(void **state)
 {
@@ -322,6 +345,7 @@ int main(void)
         cmocka_unit_test(test_unknown_option),
         cmocka_unit_test(test_missing_value),
         cmocka_unit_test(test_bad_value),
+        cmocka_unit_test(test_plannerd_inflation_radius),
         cmocka_unit_test(test_render_series_without_file),
         cmocka_unit_test(test_render_warns_on_infeasible_paths),
         cmocka_unit_test(test_render_spares_inputs),

@@ -1038,6 +1038,12 @@ static void test_create_rejects_bad_options(void **state)
     fx_options(&o);
     o.robot.track_width_m = -1.0;
     assert_null(imoabc_plannerd_create(&o, why, sizeof why));
+    fx_options(&o);
+    o.inflation_radius = NAN;
+    assert_null(imoabc_plannerd_create(&o, why, sizeof why));
+    assert_non_null(strstr(why, "inflation radius"));
+    o.inflation_radius = 2e9;
+    assert_null(imoabc_plannerd_create(&o, why, sizeof why));
     assert_null(imoabc_plannerd_create(NULL, NULL, 0));
     assert_int_equal(imoabc_plannerd_spin(NULL, 0), -1);
     assert_int_equal(imoabc_plannerd_attach(NULL, NULL), -1);
@@ -1075,12 +1081,87 @@ static void test_paper_option(void **state)
     assert_true(hv[0] != hv[1] || evals[0] != evals[1] || n[0] != n[1]);
 }
 
+/* --inflation-radius (options.inflation_radius) reaches the grid the
+ * daemon plans on: 30 units on the map's 10-unit cells is the message's own
+ * three layers (the same set, bit for bit); 100 units gives a set whose
+ * every safety is its path's on a grid built here with ten layers spread
+ * over 100 units; 700 units (70 layers) is refused with the numbers. */
+static void test_inflation_option(void **state)
+{
+    static const double spans[3] = {-1.0, 30.0, 100.0};
+    double length[3], safety[3];
+    int32_t n[3];
+    int k, i, len;
+    imoabc_plannerd_options_t o;
+    imoabc_plan_request_t r;
+    fx_t *f;
+    (void)state;
+
+    for (k = 0; k < 3; ++k) {
+        const imoabc_pareto_set_t *s;
+        fx_options(&o);
+        o.robot_radius = 0.0;
+        o.inflation_radius = spans[k];
+        f = fx_new(&o);
+        pub_map(f, &f->g, 11);
+        lt_request_default(&r, 42);
+        pub_req(f, &r);
+        wait_sets(f, 1);
+        s = f->col.last_set;
+        assert_int_equal(s->status, IMOABC_PARETO_SET_T_STATUS_DONE);
+        check_set(s, &f->g.grid, 20.0, 250.0, 480.0, 250.0);
+        n[k] = s->num_paths;
+        length[k] = safety[k] = 0.0;
+        for (i = 0; i < s->num_paths; ++i) {
+            length[k] += s->paths[i].length;
+            safety[k] += s->paths[i].safety;
+        }
+        if (k == 2) {
+            imoabc_occupancy_map_t m;
+            imoabc_grid_t g;
+            void *enc = lt_encode_map(&f->g, 11, &len), *buf;
+            assert_true(imoabc_occupancy_map_t_decode(enc, 0, len, &m) >= 0);
+            buf = malloc(imoabc_grid_size(m.width, m.height));
+            assert_non_null(buf);
+            assert_int_equal(imoabc_lcm_map_to_grid_inflated(&m, 0.0, 100.0, &g, buf,
+                                                             imoabc_grid_size(m.width, m.height)),
+                             IMOABC_OK);
+            for (i = 0; i < s->num_paths; ++i) {
+                imoabc_path_t path;
+                assert_int_equal(imoabc_lcm_path_from_msg(&s->paths[i], &path), IMOABC_OK);
+                assert_int_equal(imoabc_path_evaluate(&g, &path), IMOABC_OK);
+                assert_true(path.obj.safety == s->paths[i].safety);
+            }
+            imoabc_occupancy_map_t_decode_cleanup(&m);
+            free(buf);
+            free(enc);
+        }
+        fx_free(f);
+    }
+    assert_int_equal(n[0], n[1]);
+    assert_true(length[0] == length[1] && safety[0] == safety[1]);
+    assert_true(safety[2] != safety[0]);
+
+    fx_options(&o);
+    o.inflation_radius = 700.0;
+    f = fx_new(&o);
+    {
+        void *enc = lt_encode_map(&f->g, 12, &len);
+        expect_rejected(f, "IMOABC_MAP", enc, &len, IMOABC_PLANNER_STATUS_T_CODE_SIZE);
+    }
+    assert_non_null(strstr(f->col.last_reject_reason,
+                           "map 12 not loaded: --inflation-radius 700 is 70 cells at its "
+                           "resolution 10, beyond the 64 layers"));
+    fx_free(f);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_request_to_pareto_set),
         cmocka_unit_test(test_curves_in_pareto_set),
         cmocka_unit_test(test_paper_option),
+        cmocka_unit_test(test_inflation_option),
         cmocka_unit_test(test_rejections),
         cmocka_unit_test(test_unloadable_map_keeps_map),
         cmocka_unit_test(test_rejection_log_summary),

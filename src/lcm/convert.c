@@ -127,6 +127,13 @@ imoabc_status_t imoabc_lcm_map_to_grid_for_robot(const imoabc_occupancy_map_t *m
                                                  double robot_radius, imoabc_grid_t *grid,
                                                  void *buf, size_t len)
 {
+    return imoabc_lcm_map_to_grid_inflated(m, robot_radius, -1.0, grid, buf, len);
+}
+
+imoabc_status_t imoabc_lcm_map_to_grid_inflated(const imoabc_occupancy_map_t *m,
+                                                double robot_radius, double inflation_radius,
+                                                imoabc_grid_t *grid, void *buf, size_t len)
+{
     imoabc_inflation_t inf;
     imoabc_status_t st;
     int32_t cx, cy, i;
@@ -146,6 +153,19 @@ imoabc_status_t imoabc_lcm_map_to_grid_for_robot(const imoabc_occupancy_map_t *m
     }
     if (robot_radius / m->resolution > (double)IMOABC_MAX_INFLATION_LAYERS) {
         return IMOABC_ERR_CAPACITY;
+    }
+    if (inflation_radius >= 0.0) {
+        st = imoabc_inflation_span(&inf, inflation_radius, m->resolution);
+        if (st != IMOABC_OK) {
+            return st;
+        }
+    } else if (!(inflation_radius < 0.0)) {
+        return IMOABC_ERR_INVAL; /* NaN */
+    } else {
+        inf.count = m->num_layers;
+        for (i = 0; i < IMOABC_MAX_INFLATION_LAYERS; i++) {
+            inf.layer_cost[i] = i < m->num_layers ? m->layer_cost[i] : 0.0f;
+        }
     }
     st = imoabc_grid_init(grid, m->width, m->height, m->resolution, m->origin_x, m->origin_y,
                           buf, len);
@@ -171,10 +191,6 @@ imoabc_status_t imoabc_lcm_map_to_grid_for_robot(const imoabc_occupancy_map_t *m
                 return st;
             }
         }
-    }
-    inf.count = m->num_layers;
-    for (i = 0; i < IMOABC_MAX_INFLATION_LAYERS; i++) {
-        inf.layer_cost[i] = i < m->num_layers ? m->layer_cost[i] : 0.0f;
     }
     st = imoabc_grid_set_robot_radius(grid, robot_radius);
     if (st != IMOABC_OK) {

@@ -66,6 +66,15 @@ imoabc_status_t imoabc_lcm_map_to_grid_for_robot(const imoabc_occupancy_map_t *m
                                                  double robot_radius, imoabc_grid_t *grid,
                                                  void *buf, size_t len);
 
+/* The same, with the safety layers spread over inflation_radius (map
+ * units, imoabc_inflation_span at the message's resolution) in place of
+ * the message's own; a negative inflation_radius keeps the message's.
+ * Errors as above; CAPACITY also when the span needs more layers than a
+ * grid supports (checked before the grid is touched). */
+imoabc_status_t imoabc_lcm_map_to_grid_inflated(const imoabc_occupancy_map_t *m,
+                                                double robot_radius, double inflation_radius,
+                                                imoabc_grid_t *grid, void *buf, size_t len);
+
 /* Fill a map message from a finalized grid and the inflation it was
  * finalized with: blocked cells 100, others round(100 * occupancy) capped
  * at 99. cells holds cells_cap bytes, layers IMOABC_MAX_INFLATION_LAYERS

@@ -78,6 +78,11 @@ typedef struct {
      * P that holds the body box (it turns on the spot about P) [-1]. 0 plans
      * for a point, as the paper does. */
     double robot_radius;
+    /* The safety layers, map units: D >= 0 spreads the paper's three over D
+     * beyond the robot's clearance (imoabc_inflation_span, at each map's
+     * resolution) in place of the map message's layers; 0 = none. Negative:
+     * the message's layers, as its sender chose them [-1]. */
+    double inflation_radius;
     /* Smallest turning radius of the curves, map units: with R > 0 the
      * Pareto set is smoothed, evaluated and filtered again on its curves
      * (imoabc_smooth_set) and each path of the message carries its curve;

@@ -28,6 +28,7 @@ void imoabc_plannerd_options_default(imoabc_plannerd_options_t *o)
     o->state_timeout_s = 0.5;
     imoabc_robot_default(&o->robot);
     o->robot_radius = -1.0;
+    o->inflation_radius = -1.0;
     imoabc_tracker_config_default(&o->tracker);
     o->max_off_path_m = 0.1;
     o->log = stderr;
@@ -48,9 +49,10 @@ int imoabc_plannerd_options_check(const imoabc_plannerd_options_t *o, char *reas
         !(o->status_rate_hz > 0.0 && o->status_rate_hz <= 100.0) ||
         !(o->state_timeout_s > 0.0 && o->state_timeout_s <= 60.0) ||
         !(o->max_off_path_m >= 0.0 && o->max_off_path_m <= 1e6) ||
-        !(o->min_turn_radius >= 0.0 && o->min_turn_radius <= 1e9)) {
-        snprintf(reason, reason_len,
-                 "rates, state timeout, off-path distance or turning radius out of range");
+        !(o->min_turn_radius >= 0.0 && o->min_turn_radius <= 1e9) ||
+        !(o->inflation_radius <= 1e9)) {
+        snprintf(reason, reason_len, "rates, state timeout, off-path distance, turning or "
+                                     "inflation radius out of range");
         return -1;
     }
     if (o->default_iterations < 1 || o->max_iterations < o->default_iterations ||

@@ -105,6 +105,7 @@ int imoabc_pd_plan_init(imoabc_pd_plan_t *p, const imoabc_plannerd_options_t *o,
     p->default_deadline_ms = o->default_deadline_ms;
     p->replan_deadline_ms = o->replan_deadline_ms;
     p->radius = imoabc_pd_plan_radius(o);
+    p->inflation = o->inflation_radius;
     p->loop_hook = o->plan_loop_hook;
     p->hook_user = o->hook_user;
     p->map_id = -1;
@@ -193,7 +194,8 @@ int imoabc_pd_plan_map(imoabc_pd_plan_t *p, const imoabc_occupancy_map_t *mp,
                                 "map exceeds the grid workspace");
         return -1;
     }
-    s = imoabc_lcm_map_to_grid_for_robot(&m, p->radius, &p->grid, p->ws, p->grid_cap);
+    s = imoabc_lcm_map_to_grid_inflated(&m, p->radius, p->inflation, &p->grid, p->ws,
+                                        p->grid_cap);
     if (s != IMOABC_OK) {
         /* The conversion checks before it writes: a grid still finalized
          * is the map in force, untouched. */
@@ -208,6 +210,14 @@ int imoabc_pd_plan_map(imoabc_pd_plan_t *p, const imoabc_occupancy_map_t *mp,
                 "resolution %g, beyond the %d a grid supports (is --map-unit-m right?)",
                 (long long)m.map_id, p->radius, p->radius / m.resolution, m.resolution,
                 IMOABC_MAX_INFLATION_LAYERS);
+        } else if (s == IMOABC_ERR_CAPACITY && p->inflation / m.resolution >
+                                                   (double)IMOABC_MAX_INFLATION_LAYERS) {
+            (void)imoabc_error_fail(&v->err, s, NULL, 0,
+                                    "map %lld not loaded: --inflation-radius %g is %.0f cells "
+                                    "at its resolution %g, beyond the %d layers a grid supports",
+                                    (long long)m.map_id, p->inflation,
+                                    ceil(p->inflation / m.resolution - 1e-9), m.resolution,
+                                    IMOABC_MAX_INFLATION_LAYERS);
         } else {
             (void)imoabc_error_fail(&v->err, s, NULL, 0, "map %lld not loaded: %s%s",
                                     (long long)m.map_id, imoabc_status_str(s),

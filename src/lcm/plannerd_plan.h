@@ -58,6 +58,7 @@ typedef struct {
     uint64_t default_seed;
     int32_t default_deadline_ms, replan_deadline_ms;
     double radius;                   /* kept from obstacles, map units (planning_radius) */
+    double inflation;                /* options' inflation_radius; < 0: the map's layers */
     void (*loop_hook)(void *user, int entering);
     void *hook_user;
 
