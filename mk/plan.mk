@@ -33,3 +33,11 @@ $(BUILD)/tests/test_plan_curves: | $(PLAN)
 $(BUILD)/tests/test_plan_inflation.o: CPPFLAGS += -DIMOABC_PLAN_BIN='"$(PLAN)"' \
     -DIMOABC_TEST_WORK='"$(BUILD)/tests"'
 $(BUILD)/tests/test_plan_inflation: | $(PLAN)
+
+# ---- make bench-inflation: docs/bench/inflation.md (docs/model.md) ----
+INFLATION_MAP ?= ../shared/maps/ros/smoothers_world.yaml
+BENCH_TARGETS += bench-inflation
+.PHONY: bench-inflation
+bench-inflation: $(PLAN)
+	@mkdir -p docs/bench
+	sh tools/bench-inflation.sh $(PLAN) $(INFLATION_MAP) docs/bench/inflation.md 10
