@@ -276,6 +276,22 @@ static void test_map_check(void **state)
     expect_map_code(&m, 6, IMOABC_PLANNER_STATUS_T_CODE_NOT_FINITE);
     lay[1] = 1.5f;
     expect_map_code(&m, 6, IMOABC_PLANNER_STATUS_T_CODE_RANGE);
+    /* inflation_radius: finite, >= 0, not with layers, at most 64 layers
+     * (640 units at 10 a cell). */
+    small_map(&m);
+    m.inflation_radius = 640.0;
+    expect_map_code(&m, 6, IMOABC_PLANNER_STATUS_T_CODE_OK);
+    m.inflation_radius = 640.5;
+    expect_map_code(&m, 6, IMOABC_PLANNER_STATUS_T_CODE_SIZE);
+    m.inflation_radius = NAN;
+    expect_map_code(&m, 6, IMOABC_PLANNER_STATUS_T_CODE_NOT_FINITE);
+    m.inflation_radius = INFINITY;
+    expect_map_code(&m, 6, IMOABC_PLANNER_STATUS_T_CODE_NOT_FINITE);
+    m.inflation_radius = -1.0;
+    expect_map_code(&m, 6, IMOABC_PLANNER_STATUS_T_CODE_RANGE);
+    m.inflation_radius = 20.0;
+    m.num_layers = 1;
+    expect_map_code(&m, 6, IMOABC_PLANNER_STATUS_T_CODE_RANGE);
     small_map(&m);
     m.has_nadir = 2;
     expect_map_code(&m, 6, IMOABC_PLANNER_STATUS_T_CODE_RANGE);
@@ -326,6 +342,28 @@ static void test_map_to_grid_hand_worked(void **state)
     assert_int_equal(imoabc_lcm_map_to_grid(&m, &g, buf, n), IMOABC_OK);
     assert_float_equal(g.cost[1], 0.7f, 1e-6f);
     assert_float_equal(g.cost[5], 0.7f, 1e-6f);
+
+    /* The layers in map units: 20 at 10 a cell is 2 layers, 0.55 and 0.1.
+     * (1,0) is next to the blocked cells: max(0.5, 0.55); (0,0) too. */
+    m.num_layers = 0;
+    m.inflation_radius = 20.0;
+    assert_int_equal(imoabc_lcm_map_to_grid(&m, &g, buf, n), IMOABC_OK);
+    assert_float_equal(g.cost[0], 0.55f, 1e-6f);
+    assert_float_equal(g.cost[1], 0.55f, 1e-6f);
+    assert_float_equal(g.cost[5], 0.55f, 1e-6f);
+    /* The receiver's own radius wins over the message's: 10 is 1 layer, 0.1. */
+    assert_int_equal(imoabc_lcm_map_to_grid_inflated(&m, 0.0, 10.0, &g, buf, n), IMOABC_OK);
+    assert_float_equal(g.cost[0], 0.1f, 1e-6f);
+    assert_float_equal(g.cost[1], 0.5f, 1e-6f);
+    /* Too many layers: refused before the grid is touched (it stays as is). */
+    assert_int_equal(imoabc_lcm_map_to_grid_inflated(&m, 0.0, 650.0, &g, buf, n),
+                     IMOABC_ERR_CAPACITY);
+    assert_true(g.finalized == 1);
+    assert_float_equal(g.cost[0], 0.1f, 1e-6f);
+    assert_int_equal(imoabc_lcm_map_to_grid_inflated(&m, 0.0, NAN, &g, buf, n),
+                     IMOABC_ERR_INVAL);
+    m.inflation_radius = 0.0;
+    m.num_layers = 1;
 
     assert_int_equal(imoabc_lcm_map_to_grid(&m, &g, buf, n - 1), IMOABC_ERR_NOMEM);
     m.num_layers = IMOABC_MAX_INFLATION_LAYERS + 1;
@@ -647,6 +685,9 @@ static void test_map_id_of(void **state)
     assert_true(imoabc_lcm_map_id_of(&b) != id);
     small_map(&b);
     b.num_layers = 1;
+    assert_true(imoabc_lcm_map_id_of(&b) != id);
+    small_map(&b);
+    b.inflation_radius = 20.0;
     assert_true(imoabc_lcm_map_id_of(&b) != id);
     small_map(&b);
     b.has_nadir = 1;

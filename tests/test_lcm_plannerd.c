@@ -1081,29 +1081,54 @@ static void test_paper_option(void **state)
     assert_true(hv[0] != hv[1] || evals[0] != evals[1] || n[0] != n[1]);
 }
 
+/* The map of the fixture with its layers given as inflation_radius
+ * (map units) instead of layer_cost. */
+static void pub_map_radius(fx_t *f, int64_t id, double radius)
+{
+    imoabc_occupancy_map_t m;
+    void *enc, *out;
+    int len, len2;
+    enc = lt_encode_map(&f->g, id, &len);
+    assert_true(imoabc_occupancy_map_t_decode(enc, 0, len, &m) >= 0);
+    m.num_layers = 0;
+    m.inflation_radius = radius;
+    len2 = imoabc_occupancy_map_t_encoded_size(&m);
+    out = malloc((size_t)len2);
+    assert_non_null(out);
+    assert_int_equal(imoabc_occupancy_map_t_encode(out, 0, len2, &m), len2);
+    imoabc_occupancy_map_t_decode_cleanup(&m);
+    free(enc);
+    pub(f, "IMOABC_MAP", out, &len2);
+}
+
 /* --inflation-radius (options.inflation_radius) reaches the grid the
  * daemon plans on: 30 units on the map's 10-unit cells is the message's own
  * three layers (the same set, bit for bit); 100 units gives a set whose
  * every safety is its path's on a grid built here with ten layers spread
- * over 100 units; 700 units (70 layers) is refused with the numbers. */
+ * over 100 units, and a message that says inflation_radius 100 itself gives
+ * that set again; 700 units (70 layers) is refused with the numbers. */
 static void test_inflation_option(void **state)
 {
-    static const double spans[3] = {-1.0, 30.0, 100.0};
-    double length[3], safety[3];
-    int32_t n[3];
+    static const double spans[4] = {-1.0, 30.0, 100.0, -1.0};
+    double length[4], safety[4];
+    int32_t n[4];
     int k, i, len;
     imoabc_plannerd_options_t o;
     imoabc_plan_request_t r;
     fx_t *f;
     (void)state;
 
-    for (k = 0; k < 3; ++k) {
+    for (k = 0; k < 4; ++k) {
         const imoabc_pareto_set_t *s;
         fx_options(&o);
         o.robot_radius = 0.0;
         o.inflation_radius = spans[k];
         f = fx_new(&o);
-        pub_map(f, &f->g, 11);
+        if (k == 3) {
+            pub_map_radius(f, 11, 100.0);
+        } else {
+            pub_map(f, &f->g, 11);
+        }
         lt_request_default(&r, 42);
         pub_req(f, &r);
         wait_sets(f, 1);
@@ -1141,6 +1166,8 @@ static void test_inflation_option(void **state)
     assert_int_equal(n[0], n[1]);
     assert_true(length[0] == length[1] && safety[0] == safety[1]);
     assert_true(safety[2] != safety[0]);
+    assert_int_equal(n[3], n[2]);
+    assert_true(length[3] == length[2] && safety[3] == safety[2]);
 
     fx_options(&o);
     o.inflation_radius = 700.0;

@@ -99,6 +99,23 @@ imoabc_status_t imoabc_lcm_map_check(const imoabc_occupancy_map_t *m, int64_t ma
                           "inflation layer costs must be in [0, 1]");
         }
     }
+    if (!isfinite(m->inflation_radius)) {
+        return reject(v, IMOABC_PLANNER_STATUS_T_CODE_NOT_FINITE,
+                      "inflation_radius is not finite");
+    }
+    if (m->inflation_radius < 0.0 || (m->inflation_radius > 0.0 && m->num_layers != 0)) {
+        return reject(v, IMOABC_PLANNER_STATUS_T_CODE_RANGE,
+                      "inflation_radius must be >= 0, and 0 when layer_cost is given");
+    }
+    if (ceil(m->inflation_radius / m->resolution - 1e-9) > (double)IMOABC_MAX_INFLATION_LAYERS) {
+        v->code = IMOABC_PLANNER_STATUS_T_CODE_SIZE;
+        return imoabc_error_fail(&v->err, IMOABC_ERR_INVAL, NULL, 0,
+                                 "inflation_radius %g is %.0f cells at resolution %g, beyond "
+                                 "the %d layers a grid supports",
+                                 m->inflation_radius,
+                                 ceil(m->inflation_radius / m->resolution - 1e-9),
+                                 m->resolution, (int)IMOABC_MAX_INFLATION_LAYERS);
+    }
     if (m->has_nadir != 0 && m->has_nadir != 1) {
         return reject(v, IMOABC_PLANNER_STATUS_T_CODE_RANGE, "has_nadir must be 0 or 1");
     }
@@ -153,6 +170,9 @@ imoabc_status_t imoabc_lcm_map_to_grid_inflated(const imoabc_occupancy_map_t *m,
     }
     if (robot_radius / m->resolution > (double)IMOABC_MAX_INFLATION_LAYERS) {
         return IMOABC_ERR_CAPACITY;
+    }
+    if (inflation_radius < 0.0 && m->inflation_radius > 0.0) {
+        inflation_radius = m->inflation_radius; /* the message's own, in map units */
     }
     if (inflation_radius >= 0.0) {
         st = imoabc_inflation_span(&inf, inflation_radius, m->resolution);
@@ -228,6 +248,9 @@ int64_t imoabc_lcm_map_id_of(const imoabc_occupancy_map_t *m)
     if (m->num_layers > 0 && m->layer_cost != NULL) {
         h = fnv1a(h, m->layer_cost, (size_t)m->num_layers * sizeof *m->layer_cost);
     }
+    if (m->inflation_radius > 0.0) {
+        h = fnv1a(h, &m->inflation_radius, sizeof m->inflation_radius);
+    }
     if (m->has_nadir == 1) {
         nadir[0] = m->nadir_length;
         nadir[1] = m->nadir_safety;
@@ -279,6 +302,7 @@ imoabc_status_t imoabc_lcm_map_from_grid(const imoabc_grid_t *grid,
     out->cells = cells;
     out->num_layers = inf->count;
     out->layer_cost = layers;
+    out->inflation_radius = 0.0; /* the layers as given */
     out->has_nadir = 0;
     out->name = (char *)(name != NULL ? name : ""); /* the encoder only reads it */
     return IMOABC_OK;

@@ -48,7 +48,9 @@ typedef struct {
 /* Check a decoded map: 1 <= width, height <= IMOABC_MAX_GRID_DIM,
  * width * height <= max_cells (SIZE otherwise), num_cells == width * height,
  * finite resolution > 0 and origin, cell codes in -1..100, 0..
- * IMOABC_MAX_INFLATION_LAYERS layers each in [0, 1], a finite nadir when
+ * IMOABC_MAX_INFLATION_LAYERS layers each in [0, 1], a finite inflation_radius
+ * >= 0 that is 0 when layers are given and needs at most
+ * IMOABC_MAX_INFLATION_LAYERS layers at the resolution, a finite nadir when
  * has_nadir is 1. Returns OK when the map is acceptable, INVAL otherwise
  * (v says why); INVAL also for NULL arguments. */
 imoabc_status_t imoabc_lcm_map_check(const imoabc_occupancy_map_t *m, int64_t max_cells,
@@ -68,7 +70,9 @@ imoabc_status_t imoabc_lcm_map_to_grid_for_robot(const imoabc_occupancy_map_t *m
 
 /* The same, with the safety layers spread over inflation_radius (map
  * units, imoabc_inflation_span at the message's resolution) in place of
- * the message's own; a negative inflation_radius keeps the message's.
+ * the message's own; a negative inflation_radius keeps the message's:
+ * its layer_cost, or its own inflation_radius when that is > 0 (as every
+ * conversion here does).
  * Errors as above; CAPACITY also when the span needs more layers than a
  * grid supports (checked before the grid is touched). */
 imoabc_status_t imoabc_lcm_map_to_grid_inflated(const imoabc_occupancy_map_t *m,
@@ -87,7 +91,7 @@ imoabc_status_t imoabc_lcm_map_from_grid(const imoabc_grid_t *grid,
                                          size_t cells_cap, float *layers);
 
 /* An id for map m made from what the planner reads of it: size,
- * resolution, origin, cells, inflation layers and nadir (not utime, name or
+ * resolution, origin, cells, inflation layers or radius and nadir (not utime, name or
  * map_id). Two messages of the same map get the same id, a different map
  * (almost surely) another: a publisher that restarts with another map is
  * then not taken for a repeat of the old one. In [0, 2^62). */

@@ -131,6 +131,7 @@ static void walk_map(cursor_t *c)
         fail(c, "a map without cells");
     }
     (void)read_array(c, 4, "negative num_layers");
+    skip(c, 8, "truncated inflation_radius");
     skip(c, 1 + 8 + 8, "truncated nadir");
     read_string(c);
 }
