@@ -404,6 +404,7 @@ static int plan(const options_t *o, const world_t *w, unsigned char **plan_buf, 
     }
     search_config(o, &sc);
     bytes = imoabc_search_size(&sc, w->info.width, w->info.height);
+    out->workspace_bytes = bytes;
     *plan_buf = bytes ? malloc(bytes) : NULL;
     if (*plan_buf == NULL) {
         return fail(EXIT_CAPACITY, "no memory for %s on %s", imoabc_algo_name(sc.algo), o->map);

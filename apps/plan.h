@@ -59,6 +59,7 @@ typedef struct {
     int64_t samples;                /* samples of the members left */
     double polyline_hv, smooth_ms;
     int hit_evals; /* the run ended at the --max-evals budget */
+    size_t workspace_bytes; /* the search's buffer (imoabc_search_size) */
 } outcome_t;
 
 /* What plan_curves allocates; plan_curves_free releases it. */

@@ -193,6 +193,9 @@ void print_summary(const options_t *o, const world_t *w, const outcome_t *out)
     }
     printf("wall time   %.2f ms%s\n", out->wall_ms,
            out->hit_deadline ? " (deadline reached)" : "");
+    /* What the library was given to plan in: the caller-owned buffers. */
+    printf("memory      workspace %zu bytes, grid %zu bytes\n", out->workspace_bytes,
+           imoabc_grid_size(w->info.width, w->info.height));
     print_curves_summary(o, out);
 }
 
