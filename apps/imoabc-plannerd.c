@@ -211,7 +211,8 @@ int main(int argc, char **argv)
     imoabc_plannerd_options_t o;
     imoabc_plannerd_t *d;
     const char *url = getenv("LCM_DEFAULT_URL");
-    char reason[160];
+    imoabc_error_t err;
+    char msg[IMOABC_ERROR_TEXT_MAX];
     int quiet = 0, code;
 
     imoabc_plannerd_options_default(&o);
@@ -222,9 +223,9 @@ int main(int argc, char **argv)
     if (quiet) {
         o.log = NULL;
     }
-    d = imoabc_plannerd_create(&o, reason, sizeof reason);
+    d = imoabc_plannerd_create(&o, &err);
     if (d == NULL) {
-        fprintf(stderr, "imoabc-plannerd: %s\n", reason);
+        fprintf(stderr, "imoabc-plannerd: %s\n", imoabc_error_format(&err, msg, sizeof msg));
         return 1;
     }
     install_signals();

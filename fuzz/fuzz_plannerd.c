@@ -125,7 +125,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     o.default_deadline_ms = 50;
     o.replan_deadline_ms = 50;
     w.max_wheel = o.robot.max_wheel_speed_rad_s;
-    d = imoabc_plannerd_create(&o, NULL, 0);
+    d = imoabc_plannerd_create(&o, NULL);
     FUZZ_CHECK(d != NULL);
     FUZZ_CHECK(imoabc_plannerd_attach(d, lc) == 0);
     s1 = lcm_subscribe(lc, IMOABC_PLANNERD_CH_PARETO, on_set, &w);

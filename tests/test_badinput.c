@@ -420,7 +420,7 @@ static void test_messages(void **state)
     o.max_cells = 4096;
     dm.lc = lcm_create("memq://");
     assert_non_null(dm.lc);
-    dm.d = imoabc_plannerd_create(&o, NULL, 0);
+    dm.d = imoabc_plannerd_create(&o, NULL);
     assert_non_null(dm.d);
     assert_int_equal(imoabc_plannerd_attach(dm.d, dm.lc), 0);
     lt_collector_subscribe(&dm.col, dm.lc);

@@ -198,7 +198,7 @@ static void test_flood_over_memq(void **state)
     valid_make(&v);
     lc = lcm_create("memq://");
     assert_non_null(lc);
-    d = imoabc_plannerd_create(&o, NULL, 0);
+    d = imoabc_plannerd_create(&o, NULL);
     assert_non_null(d);
     assert_int_equal(imoabc_plannerd_attach(d, lc), 0);
     memset(&col, 0, sizeof col);
@@ -246,7 +246,7 @@ static void test_flood_injected(void **state)
 
     options(&o);
     valid_make(&v);
-    d = imoabc_plannerd_create(&o, NULL, 0);
+    d = imoabc_plannerd_create(&o, NULL);
     assert_non_null(d);
     imoabc_rng_seed(&rng, 77u, 3u);
     for (k = 0; k < 4 * PER_CHANNEL; k++) {

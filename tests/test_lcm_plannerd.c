@@ -60,11 +60,11 @@ static void fx_options(imoabc_plannerd_options_t *o)
 static fx_t *fx_new(const imoabc_plannerd_options_t *o)
 {
     fx_t *f = calloc(1, sizeof *f);
-    char why[160];
+    imoabc_error_t why;
     assert_non_null(f);
     f->lc = lcm_create("memq://");
     assert_non_null(f->lc);
-    f->d = imoabc_plannerd_create(o, why, sizeof why);
+    f->d = imoabc_plannerd_create(o, &why);
     assert_non_null(f->d);
     assert_int_equal(imoabc_plannerd_attach(f->d, f->lc), 0);
     lt_collector_subscribe(&f->col, f->lc);
@@ -262,7 +262,7 @@ static void test_curves_in_pareto_set(void **state)
     /* The option is checked. */
     fx_options(&o);
     o.min_turn_radius = -1.0;
-    assert_null(imoabc_plannerd_create(&o, NULL, 0));
+    assert_null(imoabc_plannerd_create(&o, NULL));
 }
 
 /* Send one request, expect an empty set with set_status and a rejection. */
@@ -974,7 +974,7 @@ static void test_no_heap_in_planning_loop(void **state)
 
     fx_options(&o);
     o.plan_loop_hook = count_hook;
-    d = imoabc_plannerd_create(&o, NULL, 0);
+    d = imoabc_plannerd_create(&o, NULL);
     assert_non_null(d);
     assert_int_equal(lt_grid_make(&g, 0), 0);
     assert_int_equal(lt_grid_make(&g1, 1), 0);
@@ -1019,26 +1019,26 @@ static void test_no_heap_in_planning_loop(void **state)
 static void test_create_rejects_bad_options(void **state)
 {
     imoabc_plannerd_options_t o;
-    char why[160];
+    imoabc_error_t why;
     (void)state;
 
     fx_options(&o);
     o.max_cells = 0;
-    assert_null(imoabc_plannerd_create(&o, why, sizeof why));
-    assert_true(strlen(why) > 0);
+    assert_null(imoabc_plannerd_create(&o, &why));
+    assert_true(strlen(why.reason) > 0);
     fx_options(&o);
     o.control_rate_hz = 0.0;
-    assert_null(imoabc_plannerd_create(&o, why, sizeof why));
+    assert_null(imoabc_plannerd_create(&o, &why));
     fx_options(&o);
     o.population = 1;
-    assert_null(imoabc_plannerd_create(&o, why, sizeof why));
+    assert_null(imoabc_plannerd_create(&o, &why));
     fx_options(&o);
     o.ch_map = NULL;
-    assert_null(imoabc_plannerd_create(&o, why, sizeof why));
+    assert_null(imoabc_plannerd_create(&o, &why));
     fx_options(&o);
     o.robot.track_width_m = -1.0;
-    assert_null(imoabc_plannerd_create(&o, why, sizeof why));
-    assert_null(imoabc_plannerd_create(NULL, NULL, 0));
+    assert_null(imoabc_plannerd_create(&o, &why));
+    assert_null(imoabc_plannerd_create(NULL, NULL));
     assert_int_equal(imoabc_plannerd_spin(NULL, 0), -1);
     assert_int_equal(imoabc_plannerd_attach(NULL, NULL), -1);
     imoabc_plannerd_destroy(NULL);

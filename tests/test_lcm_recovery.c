@@ -109,9 +109,9 @@ static void fx_unlink(fx_t *f)
 static fx_t *fx_new(const imoabc_plannerd_options_t *o)
 {
     fx_t *f = calloc(1, sizeof *f);
-    char why[160];
+    imoabc_error_t why;
     assert_non_null(f);
-    f->d = imoabc_plannerd_create(o, why, sizeof why);
+    f->d = imoabc_plannerd_create(o, &why);
     assert_non_null(f->d);
     fx_link(f);
     assert_int_equal(lt_grid_make(&f->g, 0), 0);

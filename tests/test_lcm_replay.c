@@ -50,7 +50,7 @@ static void replayer_new(replayer_t *r)
     options(&o);
     r->out = lcm_create("memq://");
     assert_non_null(r->out);
-    r->d = imoabc_plannerd_create(&o, NULL, 0);
+    r->d = imoabc_plannerd_create(&o, NULL);
     assert_non_null(r->d);
     assert_int_equal(imoabc_plannerd_attach(r->d, r->out), 0);
     lt_collector_subscribe(&r->col, r->out);

@@ -36,6 +36,7 @@
 
 #include "imoabc/kinematics.h"
 #include "imoabc/abc.h"
+#include "imoabc/error.h"
 #include "imoabc/tracker.h"
 
 #include "imoabc_plan_request_t.h"
@@ -106,16 +107,18 @@ typedef struct imoabc_plannerd imoabc_plannerd_t;
 void imoabc_plannerd_options_default(imoabc_plannerd_options_t *o);
 
 /* The checks imoabc_plannerd_create makes before it allocates: channels,
- * capacity, rates, iterations and deadlines. 0, or -1 with reason. The
- * population and the robot are checked by the planner and the tracker,
- * in imoabc_plannerd_create. */
-int imoabc_plannerd_options_check(const imoabc_plannerd_options_t *o, char *reason,
-                                  size_t reason_len);
+ * capacity, rates, iterations and deadlines. 0, or -1 with err (may be
+ * NULL; imoabc/error.h) saying why: the options are no file, so its file
+ * is "" and its line 0, and imoabc_error_format gives the reason alone.
+ * The population and the robot are checked by the planner and the
+ * tracker, in imoabc_plannerd_create. */
+int imoabc_plannerd_options_check(const imoabc_plannerd_options_t *o, imoabc_error_t *err);
 
 /* Allocate and prepare a daemon (no LCM yet). Returns NULL when the options
- * are invalid or memory is short; reason (may be NULL) says why. */
-imoabc_plannerd_t *imoabc_plannerd_create(const imoabc_plannerd_options_t *o, char *reason,
-                                          size_t reason_len);
+ * are invalid or memory is short, with err (may be NULL) saying why as
+ * imoabc_plannerd_options_check does; err is left alone on success. */
+imoabc_plannerd_t *imoabc_plannerd_create(const imoabc_plannerd_options_t *o,
+                                          imoabc_error_t *err);
 
 /* Free a daemon (detach first). NULL is fine. */
 void imoabc_plannerd_destroy(imoabc_plannerd_t *d);

@@ -10,7 +10,7 @@
 #include "imoabc_wheel_speeds_t.h"
 
 int imoabc_pd_follow_init(imoabc_pd_follow_t *f, const imoabc_plannerd_options_t *o,
-                          imoabc_lcm_hub_t *hub, char *reason, size_t reason_len)
+                          imoabc_lcm_hub_t *hub, imoabc_error_t *err)
 {
     memset(f, 0, sizeof *f);
     f->hub = hub;
@@ -25,11 +25,12 @@ int imoabc_pd_follow_init(imoabc_pd_follow_t *f, const imoabc_plannerd_options_t
         return 0;
     }
     if (f->cfg.max_speed_m_s > 0.0 && f->cfg.min_speed_m_s > f->cfg.max_speed_m_s) {
-        snprintf(reason, reason_len,
-                 "--max-speed %g m/s is below the final approach's creep speed, %g m/s",
-                 f->cfg.max_speed_m_s, f->cfg.min_speed_m_s);
+        (void)imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0,
+                                "--max-speed %g m/s is below the final approach's creep speed, %g m/s",
+                                f->cfg.max_speed_m_s, f->cfg.min_speed_m_s);
     } else {
-        snprintf(reason, reason_len, "robot or tracker parameters not accepted");
+        (void)imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0,
+                                "robot or tracker parameters not accepted");
     }
     return -1;
 }

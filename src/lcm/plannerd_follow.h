@@ -80,10 +80,10 @@ typedef struct {
 } imoabc_pd_follow_t;
 
 /* From the daemon's options (o->tracker.dt_s already the control period).
- * 0, or -1 with reason when the tracker refuses the robot or its
- * parameters. */
+ * 0, or -1 with err (may be NULL; no file, line 0) saying why when the
+ * tracker refuses the robot or its parameters. */
 int imoabc_pd_follow_init(imoabc_pd_follow_t *f, const imoabc_plannerd_options_t *o,
-                          imoabc_lcm_hub_t *hub, char *reason, size_t reason_len);
+                          imoabc_lcm_hub_t *hub, imoabc_error_t *err);
 
 /* A robot state that passed the intake gate, received at now. */
 void imoabc_pd_follow_state(imoabc_pd_follow_t *f, const imoabc_robot_state_t *rs, int64_t now);

@@ -21,22 +21,17 @@ static void oversized_handler(void *user, const char *channel, size_t len)
     imoabc_pd_engine_oversized((imoabc_plannerd_t *)user, channel, len);
 }
 
-imoabc_plannerd_t *imoabc_plannerd_create(const imoabc_plannerd_options_t *o, char *reason,
-                                          size_t reason_len)
+imoabc_plannerd_t *imoabc_plannerd_create(const imoabc_plannerd_options_t *o,
+                                          imoabc_error_t *err)
 {
     imoabc_plannerd_t *d;
-    char dummy[8];
 
-    if (reason == NULL) {
-        reason = dummy;
-        reason_len = sizeof dummy;
-    }
-    if (imoabc_plannerd_options_check(o, reason, reason_len) != 0) {
+    if (imoabc_plannerd_options_check(o, err) != 0) {
         return NULL;
     }
     d = (imoabc_plannerd_t *)calloc(1, sizeof *d);
     if (d == NULL) {
-        snprintf(reason, reason_len, "out of memory");
+        (void)imoabc_error_fail(err, IMOABC_ERR_NOMEM, NULL, 0, "out of memory");
         return NULL;
     }
     d->o = *o;
@@ -49,15 +44,16 @@ imoabc_plannerd_t *imoabc_plannerd_create(const imoabc_plannerd_options_t *o, ch
      * bound (a map's, the largest), so one cannot grow the daemon. */
     if (imoabc_lcm_hub_reserve(&d->hub, imoabc_pd_intake_max_len(&d->in, IMOABC_PD_MSG_MAP)) !=
         0) {
-        snprintf(reason, reason_len, "out of memory for the receive buffer");
+        (void)imoabc_error_fail(err, IMOABC_ERR_NOMEM, NULL, 0,
+                                "out of memory for the receive buffer");
         imoabc_plannerd_destroy(d);
         return NULL;
     }
-    if (imoabc_pd_plan_init(&d->plan, &d->o, &d->hub, reason, reason_len) != 0) {
+    if (imoabc_pd_plan_init(&d->plan, &d->o, &d->hub, err) != 0) {
         imoabc_plannerd_destroy(d);
         return NULL;
     }
-    if (imoabc_pd_follow_init(&d->follow, &d->o, &d->hub, reason, reason_len) != 0) {
+    if (imoabc_pd_follow_init(&d->follow, &d->o, &d->hub, err) != 0) {
         imoabc_plannerd_destroy(d);
         return NULL;
     }

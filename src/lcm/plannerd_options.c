@@ -33,15 +33,17 @@ void imoabc_plannerd_options_default(imoabc_plannerd_options_t *o)
     o->log = stderr;
 }
 
-int imoabc_plannerd_options_check(const imoabc_plannerd_options_t *o, char *reason, size_t reason_len)
+int imoabc_plannerd_options_check(const imoabc_plannerd_options_t *o, imoabc_error_t *err)
 {
     if (o == NULL || o->ch_map == NULL || o->ch_request == NULL || o->ch_state == NULL ||
         o->ch_pareto == NULL || o->ch_wheels == NULL || o->ch_status == NULL) {
-        snprintf(reason, reason_len, "missing options or channel names");
+        (void)imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0,
+                                "missing options or channel names");
         return -1;
     }
     if (o->max_cells < 1 || o->max_cells > (int64_t)IMOABC_MAX_CELLS) {
-        snprintf(reason, reason_len, "max cells must be in 1..%lld", (long long)IMOABC_MAX_CELLS);
+        (void)imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0, "max cells must be in 1..%lld",
+                                (long long)IMOABC_MAX_CELLS);
         return -1;
     }
     if (!(o->control_rate_hz >= 1.0 && o->control_rate_hz <= 1000.0) ||
@@ -49,14 +51,15 @@ int imoabc_plannerd_options_check(const imoabc_plannerd_options_t *o, char *reas
         !(o->state_timeout_s > 0.0 && o->state_timeout_s <= 60.0) ||
         !(o->max_off_path_m >= 0.0 && o->max_off_path_m <= 1e6) ||
         !(o->min_turn_radius >= 0.0 && o->min_turn_radius <= 1e9)) {
-        snprintf(reason, reason_len,
-                 "rates, state timeout, off-path distance or turning radius out of range");
+        (void)imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0,
+                                "rates, state timeout, off-path distance or turning radius out of range");
         return -1;
     }
     if (o->default_iterations < 1 || o->max_iterations < o->default_iterations ||
         o->default_deadline_ms < 0 || o->default_deadline_ms > IMOABC_LCM_MAX_DEADLINE_MS ||
         o->replan_deadline_ms < 0 || o->replan_deadline_ms > IMOABC_LCM_MAX_DEADLINE_MS) {
-        snprintf(reason, reason_len, "iteration or deadline options out of range");
+        (void)imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0,
+                                "iteration or deadline options out of range");
         return -1;
     }
     return 0;

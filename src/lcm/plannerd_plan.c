@@ -67,7 +67,7 @@ static int curves_init(imoabc_pd_plan_t *p, double min_turn_radius)
 }
 
 int imoabc_pd_plan_init(imoabc_pd_plan_t *p, const imoabc_plannerd_options_t *o,
-                        imoabc_lcm_hub_t *hub, char *reason, size_t reason_len)
+                        imoabc_lcm_hub_t *hub, imoabc_error_t *err)
 {
     imoabc_search_config_t sc;
     imoabc_abc_config_t *cfg = &sc.u.abc;
@@ -80,8 +80,9 @@ int imoabc_pd_plan_init(imoabc_pd_plan_t *p, const imoabc_plannerd_options_t *o,
     cfg->paper = o->paper != 0;
     cfg->max_iterations = o->max_iterations;
     if (imoabc_abc_config_check(cfg) != IMOABC_OK) {
-        snprintf(reason, reason_len, "population %d or max iterations %d not accepted",
-                 (int)o->population, (int)o->max_iterations);
+        (void)imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0,
+                                "population %d or max iterations %d not accepted",
+                                (int)o->population, (int)o->max_iterations);
         return -1;
     }
     side = (int32_t)ceil(sqrt((double)o->max_cells));
@@ -93,7 +94,7 @@ int imoabc_pd_plan_init(imoabc_pd_plan_t *p, const imoabc_plannerd_options_t *o,
     grid_bytes = imoabc_grid_size(side, side) + imoabc_grid_size(IMOABC_MAX_GRID_DIM, 1);
     plan_bytes = imoabc_search_size(&sc, side, side);
     if (grid_bytes == 0 || plan_bytes == 0) {
-        snprintf(reason, reason_len, "cannot size the workspace");
+        (void)imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0, "cannot size the workspace");
         return -1;
     }
     p->hub = hub;
@@ -120,7 +121,8 @@ int imoabc_pd_plan_init(imoabc_pd_plan_t *p, const imoabc_plannerd_options_t *o,
     p->enc = (unsigned char *)malloc(p->enc_cap);
     if (p->ws == NULL || p->seeds == NULL || p->out_paths == NULL || p->out_xy == NULL ||
         p->enc == NULL || curves_init(p, o->min_turn_radius) != 0) {
-        snprintf(reason, reason_len, "out of memory for a %zu-byte workspace", p->ws_len);
+        (void)imoabc_error_fail(err, IMOABC_ERR_NOMEM, NULL, 0,
+                                "out of memory for a %zu-byte workspace", p->ws_len);
         return -1;
     }
     return 0;

@@ -119,10 +119,11 @@ typedef struct {
 /* The radius paths keep from obstacles for these options, map units. */
 double imoabc_pd_plan_radius(const imoabc_plannerd_options_t *o);
 
-/* Check the planner's options and allocate. 0, or -1 with reason (then
- * imoabc_pd_plan_free what is there). */
+/* Check the planner's options and allocate. 0, or -1 with err (may be
+ * NULL; no file, line 0) saying why (then imoabc_pd_plan_free what is
+ * there). */
 int imoabc_pd_plan_init(imoabc_pd_plan_t *p, const imoabc_plannerd_options_t *o,
-                        imoabc_lcm_hub_t *hub, char *reason, size_t reason_len);
+                        imoabc_lcm_hub_t *hub, imoabc_error_t *err);
 
 /* Free what init allocated; the struct may then be zeroed or dropped. */
 void imoabc_pd_plan_free(imoabc_pd_plan_t *p);

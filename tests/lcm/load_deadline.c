@@ -128,7 +128,7 @@ int main(int argc, char **argv)
     opt.log = NULL;
     opt.max_iterations = 10000;
     lc = lcm_create("memq://");
-    d = imoabc_plannerd_create(&opt, NULL, 0);
+    d = imoabc_plannerd_create(&opt, NULL);
     if (over == NULL || lc == NULL || d == NULL || imoabc_plannerd_attach(d, lc) != 0) {
         fprintf(stderr, "load_deadline: cannot set up the daemon on memq://\n");
         free(over);
