@@ -122,15 +122,15 @@ imoabc_status_t imoabc_log_open(imoabc_log_reader_t *r, const char *path, size_t
                                 char *why, size_t why_len)
 {
     struct stat st;
-    char reason[96];
+    imoabc_error_t reason;
 
     memset(r, 0, sizeof *r);
     r->data_at = -1;
     r->first_skip_at = -1;
     r->max_data = max_data;
-    r->fp = imoabc_file_open_regular(path, reason, sizeof reason);
+    r->fp = imoabc_file_open_regular(path, &reason);
     if (r->fp == NULL) {
-        say(why, why_len, "cannot open: %s", reason);
+        say(why, why_len, "cannot open: %s", reason.reason);
         return IMOABC_ERR_IO;
     }
     if (fstat(fileno(r->fp), &st) != 0) {

@@ -33,61 +33,54 @@ const char *imoabc_file_kind(mode_t mode)
     return "not a regular file";
 }
 
-static FILE *refuse(int fd, mode_t mode, char *why, size_t why_len)
+static FILE *refuse(int fd, mode_t mode, const char *path, imoabc_error_t *err)
 {
     const char *kind = imoabc_file_kind(mode);
-    if (why_len > 0) {
-        (void)snprintf(why, why_len, "%s%s", kind,
-                       strcmp(kind, "not a regular file") == 0 ? "" : ", not a regular file");
-    }
+    (void)imoabc_error_fail(err, IMOABC_ERR_IO, path, 0, "%s%s", kind,
+                            strcmp(kind, "not a regular file") == 0 ? "" : ", not a regular file");
     if (fd >= 0) {
         (void)close(fd);
     }
     return NULL;
 }
 
-static FILE *failed(int fd, int err, char *why, size_t why_len)
+static FILE *failed(int fd, int errnum, const char *path, imoabc_error_t *err)
 {
-    if (why_len > 0) {
-        (void)snprintf(why, why_len, "%s", strerror(err));
-    }
+    (void)imoabc_error_fail(err, IMOABC_ERR_IO, path, 0, "%s", strerror(errnum));
     if (fd >= 0) {
         (void)close(fd);
     }
     return NULL;
 }
 
-FILE *imoabc_file_open_regular(const char *path, char *why, size_t why_len)
+FILE *imoabc_file_open_regular(const char *path, imoabc_error_t *err)
 {
     struct stat st;
     FILE *fp;
     int fd, flags;
 
-    if (why_len > 0) {
-        why[0] = '\0';
-    }
     /* A look at the name first, so that a device is not even opened (some
      * act on open); the descriptor's own type below is what counts. */
     if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
-        return refuse(-1, st.st_mode, why, why_len);
+        return refuse(-1, st.st_mode, path, err);
     }
     fd = open(path, O_RDONLY | O_NONBLOCK | O_NOCTTY);
     if (fd < 0) {
-        return failed(-1, errno, why, why_len);
+        return failed(-1, errno, path, err);
     }
     if (fstat(fd, &st) != 0) {
-        return failed(fd, errno, why, why_len);
+        return failed(fd, errno, path, err);
     }
     if (!S_ISREG(st.st_mode)) {
-        return refuse(fd, st.st_mode, why, why_len);
+        return refuse(fd, st.st_mode, path, err);
     }
     flags = fcntl(fd, F_GETFL);
     if (flags < 0 || fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) != 0) {
-        return failed(fd, errno, why, why_len);
+        return failed(fd, errno, path, err);
     }
     fp = fdopen(fd, "rb");
     if (fp == NULL) {
-        return failed(fd, errno, why, why_len);
+        return failed(fd, errno, path, err);
     }
     return fp;
 }

@@ -26,7 +26,7 @@ typedef struct {
     int32_t plain;   /* 1 for P2 */
     int32_t width, height;
     int32_t maxval;
-    char why[96];     /* why the image could not be opened */
+    imoabc_error_t open_err; /* why the image could not be opened */
 } pgm_t;
 
 static int is_space(int ch)
@@ -125,9 +125,9 @@ static imoabc_status_t pgm_open(pgm_t *g, const char *path, imoabc_map_error_t *
 
     g->path = path;
     g->line = 1;
-    g->fp = imoabc_file_open_regular(path, g->why, sizeof g->why);
+    g->fp = imoabc_file_open_regular(path, &g->open_err);
     if (g->fp == NULL) {
-        return IMOABC_ERR_IO; /* the caller words this one, with g->why */
+        return IMOABC_ERR_IO; /* the caller words this one, with g->open_err */
     }
     m0 = getc(g->fp);
     m1 = getc(g->fp);
@@ -323,7 +323,7 @@ static imoabc_status_t ros_read(const char *path, const imoabc_map_info_t *info,
         if (g.fp == NULL && st == IMOABC_ERR_IO) {
             st = imoabc_error_fail(err, IMOABC_ERR_IO, img, 0,
                                    "cannot open the map image named on line %d of the YAML: %s",
-                                   (int)y.seen[Y_IMAGE], g.why);
+                                   (int)y.seen[Y_IMAGE], g.open_err.reason);
         }
         pgm_close(&g);
         return st;

@@ -14,15 +14,15 @@
 imoabc_status_t imoabc_mapio_open(imoabc_mapio_reader_t *r, const char *path,
                                   imoabc_map_error_t *err)
 {
-    char why[96];
+    imoabc_error_t why;
 
     r->path = path;
     r->line = 0;
     r->len = 0;
     r->buf[0] = '\0';
-    r->fp = imoabc_file_open_regular(path, why, sizeof why);
+    r->fp = imoabc_file_open_regular(path, &why);
     if (r->fp == NULL) {
-        return imoabc_error_fail(err, IMOABC_ERR_IO, path, 0, "cannot open: %s", why);
+        return imoabc_error_fail(err, IMOABC_ERR_IO, path, 0, "cannot open: %s", why.reason);
     }
     return IMOABC_OK;
 }

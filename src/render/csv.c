@@ -122,16 +122,16 @@ static int parse_double(const char *s, double *out)
 
 static imoabc_status_t csv_open(csv_t *c, const char *path, const char *header, imoabc_error_t *err)
 {
-    char why[96];
+    imoabc_error_t why;
     int r;
     memset(c, 0, sizeof *c);
     c->path = path;
     if (path == NULL || path[0] == '\0') {
         return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0, "no CSV file name");
     }
-    c->fp = imoabc_file_open_regular(path, why, sizeof why);
+    c->fp = imoabc_file_open_regular(path, &why);
     if (c->fp == NULL) {
-        return imoabc_error_fail(err, IMOABC_ERR_IO, path, 0, "cannot open: %s", why);
+        return imoabc_error_fail(err, IMOABC_ERR_IO, path, 0, "cannot open: %s", why.reason);
     }
     r = csv_next(c, err);
     if (r < 0) {
