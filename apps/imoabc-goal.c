@@ -238,14 +238,14 @@ static void on_pareto(const lcm_recv_buf_t *rbuf, const char *channel,
 static int well_formed(goal_t *g, imoabc_wire_type_t type, const lcm_recv_buf_t *rbuf,
                        const char *channel)
 {
-    char why[160];
+    imoabc_error_t why;
 
-    if (imoabc_wire_check(type, rbuf->data, (size_t)rbuf->data_size, why, sizeof why) ==
-        IMOABC_OK) {
+    if (imoabc_wire_check(type, rbuf->data, (size_t)rbuf->data_size, &why) == IMOABC_OK) {
         return 1;
     }
     if (g->malformed++ < 3) { /* a flood must not drown the log */
-        say(g, "ignored a malformed %s on %s: %s", imoabc_wire_type_name(type), channel, why);
+        say(g, "ignored a malformed %s on %s: %s", imoabc_wire_type_name(type), channel,
+            why.reason);
     }
     return 0;
 }

@@ -200,15 +200,16 @@ int read_log(const options_t *o, state_t *s)
     const uint8_t *data;
     long k;
     int rc = 0, got = 0;
-    char why[200];
-    if (imoabc_log_open(&log, o->lcm_log, LOG_MAX_PAYLOAD, why, sizeof why) != IMOABC_OK) {
-        fprintf(stderr, PROG ": %s: LCM log: %s\n", o->lcm_log, why);
+    imoabc_error_t err;
+    char msg[IMOABC_ERROR_TEXT_MAX];
+    if (imoabc_log_open(&log, o->lcm_log, LOG_MAX_PAYLOAD, &err) != IMOABC_OK) {
+        fprintf(stderr, PROG ": %s\n", imoabc_error_format(&err, msg, sizeof msg));
         return -1;
     }
     for (k = 0; k < MAX_LOG_EVENTS && rc == 0; k++) {
         imoabc_wire_type_t type;
         int is_map, is_state, is_pareto;
-        got = imoabc_log_next(&log, &ev, why, sizeof why);
+        got = imoabc_log_next(&log, &ev, &err);
         if (got <= 0) {
             break;
         }
@@ -221,10 +222,11 @@ int read_log(const options_t *o, state_t *s)
         type = is_map ? IMOABC_WIRE_OCCUPANCY_MAP
                       : is_state ? IMOABC_WIRE_ROBOT_STATE : IMOABC_WIRE_PARETO_SET;
         /* Walk the payload before the generated decoder trusts its counts. */
-        if (imoabc_log_data(&log, &data, why, sizeof why) != IMOABC_OK ||
-            imoabc_wire_check(type, data, (size_t)ev.datalen, why, sizeof why) != IMOABC_OK) {
+        /* The event's own place comes between file and reason. */
+        if (imoabc_log_data(&log, &data, &err) != IMOABC_OK ||
+            imoabc_wire_check(type, data, (size_t)ev.datalen, &err) != IMOABC_OK) {
             fprintf(stderr, PROG ": %s: event %lld on %s (byte %lld): %s\n", o->lcm_log,
-                    (long long)ev.eventnum, ev.channel, (long long)ev.offset, why);
+                    (long long)ev.eventnum, ev.channel, (long long)ev.offset, err.reason);
             rc = -1;
         } else {
             rc = is_map ? log_map(s, &ev, data, o->lcm_log)
@@ -233,7 +235,7 @@ int read_log(const options_t *o, state_t *s)
         }
     }
     if (rc == 0 && got < 0) {
-        fprintf(stderr, PROG ": %s: %s\n", o->lcm_log, why);
+        fprintf(stderr, PROG ": %s\n", imoabc_error_format(&err, msg, sizeof msg));
         rc = -1;
     }
     if (log.skipped > 0) {

@@ -18,16 +18,17 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     imoabc_log_reader_t r;
     imoabc_log_event_t ev;
     const uint8_t *payload;
-    char path[128], why[200];
+    char path[128];
+    imoabc_error_t err;
     int64_t end = 0, framed = 0, rounds = 0;
     imoabc_status_t st;
     int got;
 
     if (fuzz_write_file("in.lcmlog", data, size, path, sizeof path) != 0) return 0;
-    st = imoabc_log_open(&r, path, 4096, why, sizeof why);
+    st = imoabc_log_open(&r, path, 4096, &err);
     FUZZ_CHECK(st == IMOABC_OK);
     FUZZ_CHECK(r.size == (int64_t)size);
-    while ((got = imoabc_log_next(&r, &ev, why, sizeof why)) == 1) {
+    while ((got = imoabc_log_next(&r, &ev, &err)) == 1) {
         int64_t len = IMOABC_LOG_HEADER + (int64_t)strlen(ev.channel) + ev.datalen;
         FUZZ_CHECK(++rounds <= (int64_t)size);
         FUZZ_CHECK(ev.offset >= end);
@@ -36,7 +37,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         FUZZ_CHECK(memcmp(data + ev.offset, "\xED\xA1\xDA\x01", 4) == 0);
         end = ev.offset + len;
         framed += len;
-        st = imoabc_log_data(&r, &payload, why, sizeof why);
+        st = imoabc_log_data(&r, &payload, &err);
         FUZZ_CHECK(st == IMOABC_OK || st == IMOABC_ERR_CAPACITY);
         if (st == IMOABC_OK) {
             FUZZ_CHECK(ev.datalen == 0 ||

@@ -124,16 +124,16 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     imoabc_wire_type_t t;
     imoabc_lcm_verdict_t v;
     imoabc_status_t s;
-    char reason[96];
+    imoabc_error_t err;
     const uint8_t *p = data + 1;
     size_t n;
 
     if (size < 1) return 0;
     t = (imoabc_wire_type_t)(data[0] % (IMOABC_WIRE_COUNT + 1)); /* one unknown type too */
     n = size - 1;
-    s = imoabc_wire_check(t, p, n, reason, sizeof reason);
+    s = imoabc_wire_check(t, p, n, &err);
     FUZZ_CHECK(s == IMOABC_OK || s == IMOABC_ERR_PARSE || s == IMOABC_ERR_INVAL);
-    FUZZ_CHECK(memchr(reason, '\0', sizeof reason) != NULL);
+    FUZZ_CHECK(memchr(err.reason, '\0', sizeof err.reason) != NULL);
     if (t == IMOABC_WIRE_COUNT) FUZZ_CHECK(s == IMOABC_ERR_INVAL);
     if (s != IMOABC_OK) return 0;
     switch (t) {

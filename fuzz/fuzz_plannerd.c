@@ -51,7 +51,7 @@ static void on_set(const lcm_recv_buf_t *rbuf, const char *ch, void *user)
     int32_t i;
     (void)ch;
     /* What the daemon sends must itself be well formed. */
-    FUZZ_CHECK(imoabc_wire_check(IMOABC_WIRE_PARETO_SET, rbuf->data, rbuf->data_size, NULL, 0) ==
+    FUZZ_CHECK(imoabc_wire_check(IMOABC_WIRE_PARETO_SET, rbuf->data, rbuf->data_size, NULL) ==
                IMOABC_OK);
     FUZZ_CHECK(imoabc_pareto_set_t_decode(rbuf->data, 0, (int)rbuf->data_size, &s) >= 0);
     FUZZ_CHECK(s.status >= IMOABC_PARETO_SET_T_STATUS_DONE &&
@@ -87,7 +87,7 @@ static void adopt_map(watch_t *w, const uint8_t *p, size_t n)
 {
     imoabc_occupancy_map_t m;
     imoabc_lcm_verdict_t v;
-    if (imoabc_wire_check(IMOABC_WIRE_OCCUPANCY_MAP, p, n, NULL, 0) != IMOABC_OK) return;
+    if (imoabc_wire_check(IMOABC_WIRE_OCCUPANCY_MAP, p, n, NULL) != IMOABC_OK) return;
     if (imoabc_occupancy_map_t_decode(p, 0, (int)n, &m) < 0) return;
     if (imoabc_lcm_map_check(&m, MAX_CELLS, &v) == IMOABC_OK && !(w->have && m.map_id == w->map_id)) {
         w->have = imoabc_lcm_map_to_grid(&m, &w->grid, w->buf, w->cap) == IMOABC_OK;

@@ -89,14 +89,14 @@ static int read_all(int64_t *nums, int64_t *skipped, imoabc_log_reader_t *out)
     imoabc_log_reader_t r;
     imoabc_log_event_t ev;
     const uint8_t *data;
-    char why[200];
+    imoabc_error_t err;
     int n = 0, got, i;
 
-    assert_int_equal(imoabc_log_open(&r, g_path, 4096, why, sizeof why), IMOABC_OK);
-    while ((got = imoabc_log_next(&r, &ev, why, sizeof why)) == 1) {
+    assert_int_equal(imoabc_log_open(&r, g_path, 4096, &err), IMOABC_OK);
+    while ((got = imoabc_log_next(&r, &ev, &err)) == 1) {
         assert_true(n < 16);
         nums[n++] = ev.eventnum;
-        assert_int_equal(imoabc_log_data(&r, &data, why, sizeof why), IMOABC_OK);
+        assert_int_equal(imoabc_log_data(&r, &data, &err), IMOABC_OK);
         for (i = 0; i < ev.datalen; i++) {
             assert_int_equal(data[i], (uint8_t)ev.eventnum);
         }
@@ -138,7 +138,7 @@ static void test_reads_liblcm_logs(void **state)
     imoabc_log_event_t ev;
     const uint8_t *data;
     uint8_t payload[100];
-    char why[200];
+    imoabc_error_t err;
     int k;
     (void)state;
 
@@ -154,16 +154,16 @@ static void test_reads_liblcm_logs(void **state)
         assert_int_equal(lcm_eventlog_write_event(log, &e), 0);
     }
     lcm_eventlog_destroy(log);
-    assert_int_equal(imoabc_log_open(&r, g_path, 4096, why, sizeof why), IMOABC_OK);
+    assert_int_equal(imoabc_log_open(&r, g_path, 4096, &err), IMOABC_OK);
     for (k = 0; k < 5; k++) {
-        assert_int_equal(imoabc_log_next(&r, &ev, why, sizeof why), 1);
+        assert_int_equal(imoabc_log_next(&r, &ev, &err), 1);
         assert_string_equal(ev.channel, "CHAN");
         assert_int_equal(ev.timestamp, 100 + k);
         assert_int_equal(ev.datalen, 20 * k);
-        assert_int_equal(imoabc_log_data(&r, &data, why, sizeof why), IMOABC_OK);
+        assert_int_equal(imoabc_log_data(&r, &data, &err), IMOABC_OK);
         assert_true(ev.datalen == 0 || data[ev.datalen - 1] == k);
     }
-    assert_int_equal(imoabc_log_next(&r, &ev, why, sizeof why), 0);
+    assert_int_equal(imoabc_log_next(&r, &ev, &err), 0);
     assert_int_equal(r.skipped, 0);
     assert_int_equal(r.skipped_bytes, 0);
     imoabc_log_close(&r);
@@ -281,13 +281,13 @@ static void test_damage_skipped_good_events_kept(void **state)
     save(&b, b.n);
     {
         imoabc_log_event_t ev;
-        char why[200];
-        assert_int_equal(imoabc_log_open(&r, g_path, 4096, why, sizeof why), IMOABC_OK);
-        assert_int_equal(imoabc_log_next(&r, &ev, why, sizeof why), 1);
+        imoabc_error_t err;
+        assert_int_equal(imoabc_log_open(&r, g_path, 4096, &err), IMOABC_OK);
+        assert_int_equal(imoabc_log_next(&r, &ev, &err), 1);
         assert_int_equal(ev.eventnum, 1);
-        assert_int_equal(imoabc_log_next(&r, &ev, why, sizeof why), 1);
+        assert_int_equal(imoabc_log_next(&r, &ev, &err), 1);
         assert_int_equal(ev.eventnum, 2);
-        assert_int_equal(imoabc_log_next(&r, &ev, why, sizeof why), 0);
+        assert_int_equal(imoabc_log_next(&r, &ev, &err), 0);
         assert_int_equal(r.skipped, 0);
         imoabc_log_close(&r);
     }
@@ -298,11 +298,11 @@ static void test_damage_skipped_good_events_kept(void **state)
     save(&b, b.n);
     {
         imoabc_log_event_t ev;
-        char why[200];
-        assert_int_equal(imoabc_log_open(&r, g_path, 4096, why, sizeof why), IMOABC_OK);
-        assert_int_equal(imoabc_log_next(&r, &ev, why, sizeof why), 1);
+        imoabc_error_t err;
+        assert_int_equal(imoabc_log_open(&r, g_path, 4096, &err), IMOABC_OK);
+        assert_int_equal(imoabc_log_next(&r, &ev, &err), 1);
         assert_int_equal(ev.eventnum, 1);
-        assert_int_equal(imoabc_log_next(&r, &ev, why, sizeof why), 0);
+        assert_int_equal(imoabc_log_next(&r, &ev, &err), 0);
         assert_int_equal(r.skipped, 1);
         assert_int_equal(r.skipped_bytes, 30);
         imoabc_log_close(&r);
@@ -350,34 +350,36 @@ static void test_refusals(void **state)
     imoabc_log_reader_t r;
     imoabc_log_event_t ev;
     const uint8_t *data;
-    char why[200], fifo[128];
+    char fifo[128];
+    imoabc_error_t err;
     (void)state;
 
     (void)snprintf(fifo, sizeof fifo, "%s/fifo.lcmlog", g_dir);
     assert_int_equal(mkfifo(fifo, 0644), 0);
     (void)alarm(20);
-    assert_int_equal(imoabc_log_open(&r, fifo, 4096, why, sizeof why), IMOABC_ERR_IO);
-    assert_non_null(strstr(why, "FIFO"));
+    assert_int_equal(imoabc_log_open(&r, fifo, 4096, &err), IMOABC_ERR_IO);
+    assert_non_null(strstr(err.reason, "FIFO"));
+    assert_string_equal(err.file, fifo); /* the reader names its file */
     (void)alarm(0);
     assert_int_equal(unlink(fifo), 0);
-    assert_int_equal(imoabc_log_open(&r, g_dir, 4096, why, sizeof why), IMOABC_ERR_IO);
-    assert_non_null(strstr(why, "directory"));
-    assert_int_equal(imoabc_log_open(&r, "/dev/zero", 4096, why, sizeof why), IMOABC_ERR_IO);
-    assert_non_null(strstr(why, "character device"));
+    assert_int_equal(imoabc_log_open(&r, g_dir, 4096, &err), IMOABC_ERR_IO);
+    assert_non_null(strstr(err.reason, "directory"));
+    assert_int_equal(imoabc_log_open(&r, "/dev/zero", 4096, &err), IMOABC_ERR_IO);
+    assert_non_null(strstr(err.reason, "character device"));
 
     memset(&b, 0, sizeof b);
     event(&b, 1, "BIG", 5000, 1);
     save(&b, b.n);
-    assert_int_equal(imoabc_log_open(&r, g_path, 4096, why, sizeof why), IMOABC_OK);
-    assert_int_equal(imoabc_log_next(&r, &ev, why, sizeof why), 1);
-    assert_int_equal(imoabc_log_data(&r, &data, why, sizeof why), IMOABC_ERR_CAPACITY);
+    assert_int_equal(imoabc_log_open(&r, g_path, 4096, &err), IMOABC_OK);
+    assert_int_equal(imoabc_log_next(&r, &ev, &err), 1);
+    assert_int_equal(imoabc_log_data(&r, &data, &err), IMOABC_ERR_CAPACITY);
     assert_null(data);
-    assert_int_equal(imoabc_log_next(&r, &ev, why, sizeof why), 0);
+    assert_int_equal(imoabc_log_next(&r, &ev, &err), 0);
     imoabc_log_close(&r);
 
     save(&b, 0);
-    assert_int_equal(imoabc_log_open(&r, g_path, 4096, why, sizeof why), IMOABC_OK);
-    assert_int_equal(imoabc_log_next(&r, &ev, why, sizeof why), 0);
+    assert_int_equal(imoabc_log_open(&r, g_path, 4096, &err), IMOABC_OK);
+    assert_int_equal(imoabc_log_next(&r, &ev, &err), 0);
     assert_int_equal(r.skipped, 0);
     imoabc_log_close(&r);
 }

@@ -69,25 +69,22 @@ static void test_wire_accepts_valid_and_every_prefix_fails(void **state)
     imoabc_occupancy_map_t m;
     int len, k;
     unsigned char *b;
-    char why[128];
+    imoabc_error_t why;
     (void)state;
 
     small_map(&m);
     b = encode_map(&m, &len);
-    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_OCCUPANCY_MAP, b, (size_t)len, why,
-                                       sizeof why),
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_OCCUPANCY_MAP, b, (size_t)len, &why),
                      IMOABC_OK);
-    assert_string_equal(why, "");
+    assert_string_equal(why.reason, "");
     for (k = 0; k < len; k++) {
-        assert_int_equal(imoabc_wire_check(IMOABC_WIRE_OCCUPANCY_MAP, b, (size_t)k, why,
-                                           sizeof why),
+        assert_int_equal(imoabc_wire_check(IMOABC_WIRE_OCCUPANCY_MAP, b, (size_t)k, &why),
                          IMOABC_ERR_PARSE);
     }
     /* The same bytes are not another type (fingerprint). */
-    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PLAN_REQUEST, b, (size_t)len, why,
-                                       sizeof why),
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PLAN_REQUEST, b, (size_t)len, &why),
                      IMOABC_ERR_PARSE);
-    assert_non_null(strstr(why, "fingerprint"));
+    assert_non_null(strstr(why.reason, "fingerprint"));
     free(b);
 }
 
@@ -96,21 +93,19 @@ static void test_wire_rejects_bad_counts_and_strings(void **state)
     imoabc_occupancy_map_t m;
     int len;
     unsigned char *b, *c;
-    char why[128];
+    imoabc_error_t why;
     (void)state;
 
     small_map(&m);
     b = encode_map(&m, &len);
     /* Negative count: the generated decoder would memcpy a wrapped size. */
     put_i32(b, MAP_NUM_CELLS_OFF, -5);
-    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_OCCUPANCY_MAP, b, (size_t)len, why,
-                                       sizeof why),
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_OCCUPANCY_MAP, b, (size_t)len, &why),
                      IMOABC_ERR_PARSE);
-    assert_non_null(strstr(why, "negative"));
+    assert_non_null(strstr(why.reason, "negative"));
     /* A count longer than the payload. */
     put_i32(b, MAP_NUM_CELLS_OFF, 1 << 30);
-    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_OCCUPANCY_MAP, b, (size_t)len, why,
-                                       sizeof why),
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_OCCUPANCY_MAP, b, (size_t)len, &why),
                      IMOABC_ERR_PARSE);
     put_i32(b, MAP_NUM_CELLS_OFF, 6);
     /* No cells at all: the six cell bytes cut out, num_cells 0. The decoder
@@ -121,21 +116,18 @@ static void test_wire_rejects_bad_counts_and_strings(void **state)
     memcpy(c + MAP_NUM_CELLS_OFF + 4, b + MAP_NUM_CELLS_OFF + 4 + 6,
            (size_t)len - (MAP_NUM_CELLS_OFF + 4 + 6));
     put_i32(c, MAP_NUM_CELLS_OFF, 0);
-    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_OCCUPANCY_MAP, c, (size_t)len - 6, why,
-                                       sizeof why),
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_OCCUPANCY_MAP, c, (size_t)len - 6, &why),
                      IMOABC_ERR_PARSE);
-    assert_non_null(strstr(why, "without cells"));
+    assert_non_null(strstr(why.reason, "without cells"));
     free(c);
     /* The name is the last field: "small" = length 6 then 6 bytes. Drop its NUL. */
     b[len - 1] = 'x';
-    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_OCCUPANCY_MAP, b, (size_t)len, why,
-                                       sizeof why),
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_OCCUPANCY_MAP, b, (size_t)len, &why),
                      IMOABC_ERR_PARSE);
-    assert_non_null(strstr(why, "NUL"));
+    assert_non_null(strstr(why.reason, "NUL"));
     b[len - 1] = 0;
     put_i32(b, (size_t)len - 10, 0); /* string length 0 */
-    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_OCCUPANCY_MAP, b, (size_t)len, why,
-                                       sizeof why),
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_OCCUPANCY_MAP, b, (size_t)len, &why),
                      IMOABC_ERR_PARSE);
     put_i32(b, (size_t)len - 10, 6);
     /* A trailing byte. */
@@ -143,11 +135,10 @@ static void test_wire_rejects_bad_counts_and_strings(void **state)
     assert_non_null(c);
     memcpy(c, b, (size_t)len);
     c[len] = 0;
-    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_OCCUPANCY_MAP, c, (size_t)len + 1, why,
-                                       sizeof why),
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_OCCUPANCY_MAP, c, (size_t)len + 1, &why),
                      IMOABC_ERR_PARSE);
-    assert_non_null(strstr(why, "trailing"));
-    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_OCCUPANCY_MAP, b, (size_t)len, NULL, 0),
+    assert_non_null(strstr(why.reason, "trailing"));
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_OCCUPANCY_MAP, b, (size_t)len, NULL),
                      IMOABC_OK);
     free(c);
     free(b);
@@ -168,23 +159,23 @@ static void test_wire_every_type_and_bad_args(void **state)
 
     lt_request_default(&r, 1);
     n = imoabc_plan_request_t_encode(buf, 0, sizeof buf, &r);
-    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PLAN_REQUEST, buf, (size_t)n, NULL, 0),
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PLAN_REQUEST, buf, (size_t)n, NULL),
                      IMOABC_OK);
     memset(&s, 0, sizeof s);
     n = imoabc_robot_state_t_encode(buf, 0, sizeof buf, &s);
-    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_ROBOT_STATE, buf, (size_t)n, NULL, 0),
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_ROBOT_STATE, buf, (size_t)n, NULL),
                      IMOABC_OK);
-    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_ROBOT_STATE, buf, (size_t)n - 1, NULL, 0),
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_ROBOT_STATE, buf, (size_t)n - 1, NULL),
                      IMOABC_ERR_PARSE);
     memset(&w, 0, sizeof w);
     n = imoabc_wheel_speeds_t_encode(buf, 0, sizeof buf, &w);
-    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_WHEEL_SPEEDS, buf, (size_t)n, NULL, 0),
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_WHEEL_SPEEDS, buf, (size_t)n, NULL),
                      IMOABC_OK);
     memset(&st, 0, sizeof st);
     st.channel = (char *)"X";
     st.reason = (char *)"";
     n = imoabc_planner_status_t_encode(buf, 0, sizeof buf, &st);
-    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PLANNER_STATUS, buf, (size_t)n, NULL, 0),
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PLANNER_STATUS, buf, (size_t)n, NULL),
                      IMOABC_OK);
     memset(&ps, 0, sizeof ps);
     memset(pp, 0, sizeof pp);
@@ -198,20 +189,20 @@ static void test_wire_every_type_and_bad_args(void **state)
     ps.paths = pp;
     n = imoabc_pareto_set_t_encode(buf, 0, sizeof buf, &ps);
     assert_true(n > 0);
-    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PARETO_SET, buf, (size_t)n, NULL, 0),
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PARETO_SET, buf, (size_t)n, NULL),
                      IMOABC_OK);
     /* num_points of the first path (after hash 8, header 26, num_paths 4) negative. */
     put_i32(buf, 38, -1);
-    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PARETO_SET, buf, (size_t)n, NULL, 0),
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PARETO_SET, buf, (size_t)n, NULL),
                      IMOABC_ERR_PARSE);
     put_i32(buf, 34, -1); /* num_paths */
-    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PARETO_SET, buf, (size_t)n, NULL, 0),
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PARETO_SET, buf, (size_t)n, NULL),
                      IMOABC_ERR_PARSE);
 
-    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PLAN_REQUEST, NULL, 4, NULL, 0),
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PLAN_REQUEST, NULL, 4, NULL),
                      IMOABC_ERR_INVAL);
-    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_COUNT, buf, 4, NULL, 0), IMOABC_ERR_INVAL);
-    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PLAN_REQUEST, NULL, 0, NULL, 0),
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_COUNT, buf, 4, NULL), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PLAN_REQUEST, NULL, 0, NULL),
                      IMOABC_ERR_PARSE);
     assert_string_equal(imoabc_wire_type_name(IMOABC_WIRE_PARETO_SET), "imoabc.pareto_set_t");
     assert_string_equal(imoabc_wire_type_name(IMOABC_WIRE_COUNT), "unknown type");
@@ -580,9 +571,9 @@ static void test_pareto_curves(void **state)
 
     n = imoabc_pareto_set_t_encode(enc, 0, sizeof enc, &out);
     assert_true(n > 0);
-    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PARETO_SET, enc, (size_t)n, NULL, 0),
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PARETO_SET, enc, (size_t)n, NULL),
                      IMOABC_OK);
-    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PARETO_SET, enc, (size_t)n - 1, NULL, 0),
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PARETO_SET, enc, (size_t)n - 1, NULL),
                      IMOABC_ERR_PARSE);
     dec = calloc(1, sizeof *dec);
     assert_non_null(dec);
@@ -605,16 +596,16 @@ static void test_pareto_curves(void **state)
      * the one before 4 + 2 * 33, the first before them. */
     k = n - (4 + 3 * 33) - 2 * (4 + 2 * 33);
     put_i32(enc, (size_t)k, 100000);
-    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PARETO_SET, enc, (size_t)n, NULL, 0),
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PARETO_SET, enc, (size_t)n, NULL),
                      IMOABC_ERR_PARSE);
     put_i32(enc, (size_t)k, -1);
-    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PARETO_SET, enc, (size_t)n, NULL, 0),
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PARETO_SET, enc, (size_t)n, NULL),
                      IMOABC_ERR_PARSE);
     put_i32(enc, (size_t)k, 2);
-    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PARETO_SET, enc, (size_t)n, NULL, 0),
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PARETO_SET, enc, (size_t)n, NULL),
                      IMOABC_OK);
     put_i32(enc, (size_t)(k - 4), -1); /* num_curves */
-    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PARETO_SET, enc, (size_t)n, NULL, 0),
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PARETO_SET, enc, (size_t)n, NULL),
                      IMOABC_ERR_PARSE);
 }
 

@@ -16,17 +16,6 @@
 #include "lcm/logread.h"
 #include "mapio/file.h"
 
-static void say(char *why, size_t why_len, const char *fmt, ...)
-{
-    va_list ap;
-    if (why == NULL || why_len == 0) {
-        return;
-    }
-    va_start(ap, fmt);
-    (void)vsnprintf(why, why_len, fmt, ap);
-    va_end(ap);
-}
-
 static uint32_t be32(const uint8_t *p)
 {
     return (uint32_t)p[0] << 24 | (uint32_t)p[1] << 16 | (uint32_t)p[2] << 8 | (uint32_t)p[3];
@@ -119,22 +108,24 @@ static void damage(imoabc_log_reader_t *r, int64_t at, const char *fmt, ...)
 }
 
 imoabc_status_t imoabc_log_open(imoabc_log_reader_t *r, const char *path, size_t max_data,
-                                char *why, size_t why_len)
+                                imoabc_error_t *err)
 {
     struct stat st;
-    imoabc_error_t reason;
+    imoabc_error_t why;
 
     memset(r, 0, sizeof *r);
+    r->path = path;
     r->data_at = -1;
     r->first_skip_at = -1;
     r->max_data = max_data;
-    r->fp = imoabc_file_open_regular(path, &reason);
+    r->fp = imoabc_file_open_regular(path, &why);
     if (r->fp == NULL) {
-        say(why, why_len, "cannot open: %s", reason.reason);
-        return IMOABC_ERR_IO;
+        return imoabc_error_fail(err, IMOABC_ERR_IO, path, 0, "LCM log: cannot open: %s",
+                                 why.reason);
     }
     if (fstat(fileno(r->fp), &st) != 0) {
-        say(why, why_len, "cannot read: %s", strerror(errno));
+        (void)imoabc_error_fail(err, IMOABC_ERR_IO, path, 0, "LCM log: cannot read: %s",
+                                strerror(errno));
         imoabc_log_close(r);
         return IMOABC_ERR_IO;
     }
@@ -217,14 +208,14 @@ static int frame_at(imoabc_log_reader_t *r, int64_t s, imoabc_log_event_t *ev)
     return 1;
 }
 
-int imoabc_log_next(imoabc_log_reader_t *r, imoabc_log_event_t *ev, char *why, size_t why_len)
+int imoabc_log_next(imoabc_log_reader_t *r, imoabc_log_event_t *ev, imoabc_error_t *err)
 {
     int64_t s;
     int rc;
 
     r->data_at = -1;
     if (r->fp == NULL) {
-        say(why, why_len, "log not open");
+        (void)imoabc_error_fail(err, IMOABC_ERR_STATE, r->path, 0, "log not open");
         return -1;
     }
     /* Each round moves r->pos on by at least one byte: at most size rounds. */
@@ -257,39 +248,39 @@ int imoabc_log_next(imoabc_log_reader_t *r, imoabc_log_event_t *ev, char *why, s
     if (r->pos >= r->size) {
         return 0;
     }
-    say(why, why_len, "read error at byte %lld: %s", (long long)r->pos,
-        ferror(r->fp) ? strerror(errno) : "the file is shorter than it was");
+    (void)imoabc_error_fail(err, IMOABC_ERR_IO, r->path, 0, "read error at byte %lld: %s",
+                            (long long)r->pos,
+                            ferror(r->fp) ? strerror(errno) : "the file is shorter than it was");
     return -1;
 }
 
-imoabc_status_t imoabc_log_data(imoabc_log_reader_t *r, const uint8_t **data, char *why,
-                                size_t why_len)
+imoabc_status_t imoabc_log_data(imoabc_log_reader_t *r, const uint8_t **data,
+                                imoabc_error_t *err)
 {
     size_t n;
 
     *data = NULL;
     if (r->fp == NULL || r->data_at < 0) {
-        say(why, why_len, "no event read");
-        return IMOABC_ERR_STATE;
+        return imoabc_error_fail(err, IMOABC_ERR_STATE, r->path, 0, "no event read");
     }
     n = (size_t)r->data_len;
     if (n > r->max_data) {
-        say(why, why_len, "a payload of %lld bytes, over the %lld this reader takes",
-            (long long)n, (long long)r->max_data);
-        return IMOABC_ERR_CAPACITY;
+        return imoabc_error_fail(err, IMOABC_ERR_CAPACITY, r->path, 0,
+                                 "a payload of %lld bytes, over the %lld this reader takes",
+                                 (long long)n, (long long)r->max_data);
     }
     if (n + 1 > r->data_cap) {
         uint8_t *p = realloc(r->data, n + 1);
         if (p == NULL) {
-            say(why, why_len, "out of memory for a payload of %lld bytes", (long long)n);
-            return IMOABC_ERR_NOMEM;
+            return imoabc_error_fail(err, IMOABC_ERR_NOMEM, r->path, 0,
+                                     "out of memory for a payload of %lld bytes", (long long)n);
         }
         r->data = p;
         r->data_cap = n + 1;
     }
     if (seek_to(r, r->data_at) != 0 || fread(r->data, 1, n, r->fp) != n) {
-        say(why, why_len, "read error in the payload at byte %lld", (long long)r->data_at);
-        return IMOABC_ERR_IO;
+        return imoabc_error_fail(err, IMOABC_ERR_IO, r->path, 0,
+                                 "read error in the payload at byte %lld", (long long)r->data_at);
     }
     *data = r->data;
     return IMOABC_OK;
@@ -302,6 +293,7 @@ void imoabc_log_close(imoabc_log_reader_t *r)
     }
     free(r->data);
     r->fp = NULL;
+    r->path = NULL;
     r->data = NULL;
     r->data_cap = 0;
     r->data_at = -1;

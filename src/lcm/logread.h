@@ -31,6 +31,7 @@
 #include <stdint.h>
 #include <stdio.h>
 
+#include "imoabc/error.h"
 #include "imoabc/status.h"
 
 #define IMOABC_LOG_SYNC 0xEDA1DA01u
@@ -48,6 +49,7 @@ typedef struct {
 
 typedef struct {
     FILE *fp;
+    const char *path;  /* as given to imoabc_log_open: it names the file in errors */
     int64_t size;      /* of the file, when opened */
     int64_t pos;       /* where the next search starts */
     int64_t data_at;   /* offset of the last event's payload, -1: none */
@@ -62,22 +64,31 @@ typedef struct {
     char first_skip[128];   /* its reason */
 } imoabc_log_reader_t;
 
-/* Open path (a regular file) for reading. On failure the reader holds no
- * resource and why says what went wrong (IO: cannot be opened, not a
- * regular file). max_data: the largest payload imoabc_log_data reads. */
+/* Errors: every call below that fails fills err (imoabc/error.h; may be
+ * NULL) about the log's path, line 0 (the file is binary: a byte offset,
+ * when there is one, is in the reason), and leaves it alone when it
+ * succeeds. */
+
+/* Open path (a regular file) for reading. path is kept, not copied: it
+ * must stay valid until imoabc_log_close. On failure the reader holds no
+ * resource and err says what went wrong (IO: cannot be opened, not a
+ * regular file), its reason starting "LCM log: " ("LCM log: cannot open:
+ * a FIFO (named pipe), not a regular file"). max_data: the largest payload
+ * imoabc_log_data reads. */
 imoabc_status_t imoabc_log_open(imoabc_log_reader_t *r, const char *path, size_t max_data,
-                                char *why, size_t why_len);
+                                imoabc_error_t *err);
 
 /* The next well-framed event: 1 with ev filled, 0 at the end of the file,
- * -1 on a read error (why says so). Damaged bytes before it are skipped
+ * -1 on a read error (err says so). Damaged bytes before it are skipped
  * and counted in r->skipped. */
-int imoabc_log_next(imoabc_log_reader_t *r, imoabc_log_event_t *ev, char *why, size_t why_len);
+int imoabc_log_next(imoabc_log_reader_t *r, imoabc_log_event_t *ev, imoabc_error_t *err);
 
 /* The payload of the event imoabc_log_next returned last: OK with *data
  * (r's buffer, valid until the next call) and its length ev->datalen;
- * CAPACITY when it is over max_data (nothing read), NOMEM, IO. */
-imoabc_status_t imoabc_log_data(imoabc_log_reader_t *r, const uint8_t **data, char *why,
-                                size_t why_len);
+ * CAPACITY when it is over max_data (nothing read), NOMEM, IO; STATE when
+ * no event was read. */
+imoabc_status_t imoabc_log_data(imoabc_log_reader_t *r, const uint8_t **data,
+                                imoabc_error_t *err);
 
 void imoabc_log_close(imoabc_log_reader_t *r);
 

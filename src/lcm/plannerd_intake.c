@@ -77,7 +77,7 @@ static int decode(imoabc_pd_msg_kind_t kind, const void *data, size_t len, imoab
                                                               : IMOABC_WIRE_ROBOT_STATE;
     int n = -1;
 
-    if (imoabc_wire_check(type, data, len, why, sizeof msg->verdict.err.reason) == IMOABC_OK) {
+    if (imoabc_wire_check(type, data, len, &msg->verdict.err) == IMOABC_OK) {
         switch (kind) {
         case IMOABC_PD_MSG_MAP:
             n = imoabc_occupancy_map_t_decode(data, 0, (int)len, &msg->u.map);

@@ -197,12 +197,10 @@ static void walk_status(cursor_t *c)
 }
 
 imoabc_status_t imoabc_wire_check(imoabc_wire_type_t type, const void *data, size_t len,
-                                  char *reason, size_t reason_len)
+                                  imoabc_error_t *err)
 {
     cursor_t c;
-    if (reason != NULL && reason_len > 0) {
-        reason[0] = '\0';
-    }
+    imoabc_error_reset(err, NULL);
     if ((data == NULL && len > 0) || (int)type < 0 || type >= IMOABC_WIRE_COUNT) {
         return IMOABC_ERR_INVAL;
     }
@@ -224,11 +222,8 @@ imoabc_status_t imoabc_wire_check(imoabc_wire_type_t type, const void *data, siz
         fail(&c, "trailing bytes");
     }
     if (!c.ok) {
-        if (reason != NULL && reason_len > 0) {
-            snprintf(reason, reason_len, "%s: %s (%zu bytes)", imoabc_wire_type_name(type),
-                     c.why, len);
-        }
-        return IMOABC_ERR_PARSE;
+        return imoabc_error_fail(err, IMOABC_ERR_PARSE, NULL, 0, "%s: %s (%zu bytes)",
+                                 imoabc_wire_type_name(type), c.why, len);
     }
     return IMOABC_OK;
 }

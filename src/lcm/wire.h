@@ -16,6 +16,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "imoabc/error.h"
 #include "imoabc/status.h"
 
 /* Which message type a payload should hold. */
@@ -29,13 +30,15 @@ typedef enum {
     IMOABC_WIRE_COUNT = 6
 } imoabc_wire_type_t;
 
-/* Check that data (len bytes) is a well-formed encoding of type. On failure
- * writes a one-line reason (at most reason_len bytes, NUL-terminated; may be
- * NULL). Errors: INVAL (NULL data with len > 0, unknown type), PARSE (wrong
- * fingerprint, truncated, negative count, a map without cells, bad string,
- * trailing bytes). */
+/* Check that data (len bytes) is a well-formed encoding of type. err (may
+ * be NULL) is reset first, about no file, so on success its reason is "";
+ * on PARSE its reason says what is wrong in one line ("imoabc.plan_request_t:
+ * wrong fingerprint (64 bytes)"); a payload is no file, so file stays ""
+ * and line 0. Errors: INVAL (NULL data with len > 0, unknown type: reason
+ * left ""), PARSE (wrong fingerprint, truncated, negative count, a map
+ * without cells, bad string, trailing bytes). */
 imoabc_status_t imoabc_wire_check(imoabc_wire_type_t type, const void *data, size_t len,
-                                  char *reason, size_t reason_len);
+                                  imoabc_error_t *err);
 
 /* Name of the LCM type, e.g. "imoabc.occupancy_map_t". Never NULL. */
 const char *imoabc_wire_type_name(imoabc_wire_type_t type);
