@@ -2,10 +2,12 @@
  * imoabc/error.h - the one shape of error detail: which file, which line,
  * and why, in plain words.
  *
- * Map I/O (imoabc/mapio.h: imoabc_map_error_t is this type), rendering
- * (imoabc/render.h) and the LCM daemon's message checks all report detail
- * in an imoabc_error_t next to the imoabc_status_t they return; the status
- * says the kind of error, the struct says where and why. Every function
+ * Map I/O (imoabc/mapio.h: imoabc_map_error_t is this type, and the
+ * regular-file open under every reader), rendering (imoabc/render.h) and
+ * the LCM side (the payload and message checks, the log reader, the
+ * daemon's options and create) all report detail in an imoabc_error_t
+ * next to the status or result they return; the status says the kind of
+ * error, the struct says where and why. Every function
  * that takes an imoabc_error_t * accepts NULL when the caller does not want
  * the detail, and leaves the struct alone when it succeeds unless its
  * header says otherwise.
