@@ -51,7 +51,7 @@ static void on_set(const lcm_recv_buf_t *rbuf, const char *ch, void *user)
     int32_t i;
     (void)ch;
     /* What the daemon sends must itself be well formed. */
-    FUZZ_CHECK(imoabc_wire_check(IMOABC_WIRE_PARETO_SET, rbuf->data, rbuf->data_size, NULL, 0) ==
+    FUZZ_CHECK(imoabc_wire_check(IMOABC_WIRE_PARETO_SET, rbuf->data, rbuf->data_size, NULL) ==
                IMOABC_OK);
     FUZZ_CHECK(imoabc_pareto_set_t_decode(rbuf->data, 0, (int)rbuf->data_size, &s) >= 0);
     FUZZ_CHECK(s.status >= IMOABC_PARETO_SET_T_STATUS_DONE &&
@@ -87,7 +87,7 @@ static void adopt_map(watch_t *w, const uint8_t *p, size_t n)
 {
     imoabc_occupancy_map_t m;
     imoabc_lcm_verdict_t v;
-    if (imoabc_wire_check(IMOABC_WIRE_OCCUPANCY_MAP, p, n, NULL, 0) != IMOABC_OK) return;
+    if (imoabc_wire_check(IMOABC_WIRE_OCCUPANCY_MAP, p, n, NULL) != IMOABC_OK) return;
     if (imoabc_occupancy_map_t_decode(p, 0, (int)n, &m) < 0) return;
     if (imoabc_lcm_map_check(&m, MAX_CELLS, &v) == IMOABC_OK && !(w->have && m.map_id == w->map_id)) {
         w->have = imoabc_lcm_map_to_grid(&m, &w->grid, w->buf, w->cap) == IMOABC_OK;
@@ -125,7 +125,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     o.default_deadline_ms = 50;
     o.replan_deadline_ms = 50;
     w.max_wheel = o.robot.max_wheel_speed_rad_s;
-    d = imoabc_plannerd_create(&o, NULL, 0);
+    d = imoabc_plannerd_create(&o, NULL);
     FUZZ_CHECK(d != NULL);
     FUZZ_CHECK(imoabc_plannerd_attach(d, lc) == 0);
     s1 = lcm_subscribe(lc, IMOABC_PLANNERD_CH_PARETO, on_set, &w);
