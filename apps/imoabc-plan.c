@@ -476,6 +476,9 @@ int main(int argc, char **argv)
         code = check_png_size(&o, &w);
     }
     if (code == 0) {
+        code = check_outputs(&o);
+    }
+    if (code == 0) {
         code = plan(&o, &w, &plan_buf, &out);
     }
     if (code == 0) {

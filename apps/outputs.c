@@ -7,11 +7,14 @@
  * name is, so it is only ever done onto a regular file (or where there is
  * nothing yet): a directory, a FIFO, a device or a socket is refused, and a
  * symbolic link is written through (its target is replaced, the link stays).
+ * While temporaries exist, SIGINT, SIGTERM and SIGHUP remove them before the
+ * program ends as the signal says: an interrupted run leaves nothing.
  */
 /* realpath, S_ISVTX: XSI */
 #define _XOPEN_SOURCE 700
 #include <errno.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -130,6 +133,64 @@ static int reserve_one(imoabc_out_file_t *f, char *why, size_t n)
     return 0;
 }
 
+/* The set whose temporaries exist, for the signal handler; one at a time. */
+static imoabc_out_set_t *volatile pending;
+static const int guarded[3] = {SIGINT, SIGTERM, SIGHUP};
+static struct sigaction before[3];
+static int installed[3];
+
+/* Remove the temporaries (unlink is async-signal-safe), then end as the
+ * signal would have ended the program. */
+static void on_signal(int sig)
+{
+    imoabc_out_set_t *s = pending;
+    struct sigaction dfl;
+    int k;
+
+    if (s != NULL) {
+        for (k = 0; k < s->count; ++k) {
+            if (s->file[k].reserved) {
+                (void)unlink(s->file[k].tmp);
+            }
+        }
+    }
+    memset(&dfl, 0, sizeof dfl);
+    dfl.sa_handler = SIG_DFL;
+    (void)sigemptyset(&dfl.sa_mask);
+    (void)sigaction(sig, &dfl, NULL);
+    (void)raise(sig);
+}
+
+static void guard(imoabc_out_set_t *s)
+{
+    struct sigaction sa;
+    int i;
+
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    (void)sigemptyset(&sa.sa_mask);
+    pending = s;
+    for (i = 0; i < 3; ++i) {
+        /* A signal the caller ignores (nohup) stays ignored. */
+        installed[i] = sigaction(guarded[i], NULL, &before[i]) == 0 &&
+                       before[i].sa_handler != SIG_IGN &&
+                       sigaction(guarded[i], &sa, NULL) == 0;
+    }
+}
+
+static void unguard(void)
+{
+    int i;
+
+    for (i = 0; i < 3; ++i) {
+        if (installed[i]) {
+            (void)sigaction(guarded[i], &before[i], NULL);
+            installed[i] = 0;
+        }
+    }
+    pending = NULL;
+}
+
 int imoabc_out_begin(imoabc_out_set_t *s, const char *const *paths, int n)
 {
     int k;
@@ -146,12 +207,25 @@ int imoabc_out_begin(imoabc_out_set_t *s, const char *const *paths, int n)
             return -1;
         }
     }
+    guard(s);
     for (k = 0; k < n; ++k) {
         if (paths[k] != NULL && reserve_one(&s->file[k], s->why, sizeof s->why) != 0) {
             imoabc_out_abort(s);
             return -1;
         }
     }
+    return 0;
+}
+
+int imoabc_out_check(const char *const *paths, int n, char *why, size_t why_len)
+{
+    static imoabc_out_set_t probe; /* large: not on the stack */
+
+    if (imoabc_out_begin(&probe, paths, n) != 0) {
+        (void)snprintf(why, why_len, "%s", probe.why);
+        return -1;
+    }
+    imoabc_out_abort(&probe);
     return 0;
 }
 
@@ -181,6 +255,7 @@ int imoabc_out_commit(imoabc_out_set_t *s)
         f->reserved = 0;
         ++done;
     }
+    unguard();
     return 0;
 }
 
@@ -194,4 +269,5 @@ void imoabc_out_abort(imoabc_out_set_t *s)
             s->file[k].reserved = 0;
         }
     }
+    unguard();
 }

@@ -109,6 +109,7 @@ static inline int imoabc_cli_overwrites_map(const char *out, const imoabc_cli_ma
  *   write each output into imoabc_out_tmp(set, k);
  *   imoabc_out_commit  renames them all into place;
  *   imoabc_out_abort   (on a failed write) removes the temporaries.
+ * While temporaries exist, SIGINT, SIGTERM and SIGHUP remove them first.
  *
  * A directory, FIFO, device or socket is refused before anything is
  * written: a rename would replace it by a regular file. A symbolic link is
@@ -139,5 +140,10 @@ const char *imoabc_out_tmp(const imoabc_out_set_t *s, int k);
 /* 0, or -1 with s->why (which says how many were already in place). */
 int imoabc_out_commit(imoabc_out_set_t *s);
 void imoabc_out_abort(imoabc_out_set_t *s);
+
+/* Before the work that makes the outputs: would imoabc_out_begin succeed
+ * for paths? Tries it (every check, every temporary made) and undoes it.
+ * 0, or -1 with the reason in why. Nothing is left behind either way. */
+int imoabc_out_check(const char *const *paths, int n, char *why, size_t why_len);
 
 #endif /* IMOABC_APPS_OUTPUTS_H */

@@ -122,6 +122,9 @@ int write_curves_csv(const char *file, const outcome_t *r);
 /* The summary on stdout. */
 void print_summary(const options_t *o, const world_t *w, const outcome_t *out);
 
+/* Every output name checked before planning; 0 or the exit code, said. */
+int check_outputs(const options_t *o);
+
 /* The files the options ask for, all or none. Returns 0 or the exit code,
  * having said why. */
 int write_outputs(const options_t *o, const world_t *w, const outcome_t *out);

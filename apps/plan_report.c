@@ -193,10 +193,23 @@ void print_summary(const options_t *o, const world_t *w, const outcome_t *out)
     }
     printf("wall time   %.2f ms%s\n", out->wall_ms,
            out->hit_deadline ? " (deadline reached)" : "");
+    print_curves_summary(o, out);
     /* What the library was given to plan in: the caller-owned buffers. */
     printf("memory      workspace %zu bytes, grid %zu bytes\n", out->workspace_bytes,
            imoabc_grid_size(w->info.width, w->info.height));
-    print_curves_summary(o, out);
+}
+
+/* Every output the options name, checked before planning (outputs.h): a
+ * name that cannot be written is said at once, not after the work. */
+int check_outputs(const options_t *o)
+{
+    const char *const files[4] = {o->front_csv, o->paths_csv, o->hv_csv, o->png};
+    char why[sizeof ((imoabc_out_set_t *)0)->why];
+
+    if (imoabc_out_check(files, 4, why, sizeof why) != 0) {
+        return fail(EXIT_OUTPUT, "%s (no output kept)", why);
+    }
+    return 0;
 }
 
 /* The files the options ask for, all or none (outputs.h): every name is

@@ -14,6 +14,7 @@
 #include <string.h>
 #include <signal.h>
 #include <dirent.h>
+#include <time.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
@@ -550,6 +551,12 @@ static void test_map_not_regular(void **state)
     assert_int_equal(rc, 3);
     read_text(err, text, sizeof text);
     assert_non_null(strstr(text, "a character device, not a regular file"));
+    /* Whatever its name: a folder without the .map ending is a folder too,
+     * not a map of an unknown format. */
+    RUN_ERR(err, "--map", dir);
+    assert_int_equal(rc, 3);
+    read_text(err, text, sizeof text);
+    assert_non_null(strstr(text, "a directory, not a regular file"));
     (void)alarm(0);
     assert_int_equal(unlink(fifo), 0);
     assert_int_equal(rmdir(sub), 0);
@@ -757,6 +764,108 @@ static void test_max_evals(void **state)
     assert_int_equal(rc, 2);
 }
 
+/* A name that cannot be written is refused before the plan is made: no
+ * summary on stdout (the work was not done), exit 9, no file left. */
+static void test_outputs_refused_before_planning(void **state)
+{
+    const char *dir = IMOABC_TEST_WORK "/cli-early";
+    const char *png = IMOABC_TEST_WORK "/cli-early/d.png";
+    const char *out = IMOABC_TEST_WORK "/cli-early.out";
+    char text[256];
+    pid_t pid;
+    int status = 0;
+    (void)state;
+
+    (void)rmdir(png);
+    (void)rmdir(dir);
+    assert_int_equal(mkdir(dir, 0755), 0);
+    assert_int_equal(mkdir(png, 0755), 0);
+    pid = fork();
+    if (pid == 0) {
+        int fd = open(out, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        int nul = open("/dev/null", O_WRONLY);
+        if (fd >= 0 && nul >= 0) {
+            dup2(fd, 1);
+            dup2(nul, 2);
+        }
+        execl(IMOABC_PLAN_BIN, IMOABC_PLAN_BIN, "--map", "maps/map1.map", "--iters", "3000",
+              "--png", png, (char *)NULL);
+        _exit(127);
+    }
+    assert_true(pid > 0);
+    assert_int_equal(waitpid(pid, &status, 0), pid);
+    assert_true(WIFEXITED(status));
+    assert_int_equal(WEXITSTATUS(status), 9);
+    read_text(out, text, sizeof text);
+    assert_string_equal(text, ""); /* no summary: it never planned */
+    assert_int_equal(entries(png), 0);
+    assert_int_equal(rmdir(png), 0);
+    assert_int_equal(entries(dir), 0);
+    assert_int_equal(rmdir(dir), 0);
+}
+
+/* A run ended by SIGTERM (or SIGINT, SIGHUP) while its outputs are being
+ * written leaves nothing: the temporaries go, the signal still ends it. A
+ * PNG of the widest size takes long enough to catch the temporaries. */
+static void test_outputs_signal_leaves_nothing(void **state)
+{
+    const char *dir = IMOABC_TEST_WORK "/cli-signal";
+    const char *png = IMOABC_TEST_WORK "/cli-signal/a.png";
+    const char *csv = IMOABC_TEST_WORK "/cli-signal/f.csv";
+    pid_t pid;
+    int status = 0, waited, seen = 0;
+    (void)state;
+
+    (void)unlink(png);
+    (void)unlink(csv);
+    (void)rmdir(dir);
+    assert_int_equal(mkdir(dir, 0755), 0);
+    pid = fork();
+    if (pid == 0) {
+        int nul = open("/dev/null", O_WRONLY);
+        if (nul >= 0) {
+            dup2(nul, 1);
+            dup2(nul, 2);
+        }
+        signal(SIGTERM, SIG_DFL);
+        execl(IMOABC_PLAN_BIN, IMOABC_PLAN_BIN, "--map", "maps/map1.map", "--iters", "5",
+              "--png", png, "--png-width", "8192", "--front-csv", csv, "--quiet",
+              (char *)NULL);
+        _exit(127);
+    }
+    assert_true(pid > 0);
+    /* Up to 60 s for the temporaries to appear (a busy machine). */
+    for (waited = 0; waited < 6000 && !seen; ++waited) {
+        DIR *d = opendir(dir);
+        struct dirent *e;
+        assert_non_null(d);
+        while ((e = readdir(d)) != NULL) {
+            seen |= strstr(e->d_name, ".part") != NULL;
+        }
+        (void)closedir(d);
+        if (!seen) {
+            assert_int_equal(waitpid(pid, &status, WNOHANG), 0); /* still running */
+            struct timespec ten_ms = {0, 10000000L};
+            (void)nanosleep(&ten_ms, NULL);
+        }
+    }
+    assert_true(seen);
+    assert_int_equal(kill(pid, SIGTERM), 0);
+    assert_int_equal(waitpid(pid, &status, 0), pid);
+    if (WIFEXITED(status)) {
+        /* It finished between the look and the signal: all written. */
+        assert_int_equal(WEXITSTATUS(status), 0);
+        assert_int_equal(entries(dir), 2);
+        assert_int_equal(unlink(png), 0);
+        assert_int_equal(unlink(csv), 0);
+    } else {
+        assert_true(WIFSIGNALED(status));
+        assert_int_equal(WTERMSIG(status), SIGTERM);
+        assert_int_equal(entries(dir), 0); /* no temporary, no output */
+    }
+    assert_int_equal(rmdir(dir), 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -771,6 +880,8 @@ int main(void)
         cmocka_unit_test(test_outputs_spare_ros_image),
         cmocka_unit_test(test_boa_path_too_long),
         cmocka_unit_test(test_max_evals),
+        cmocka_unit_test(test_outputs_refused_before_planning),
+        cmocka_unit_test(test_outputs_signal_leaves_nothing),
     };
     struct stat st;
     if (stat(IMOABC_PLAN_BIN, &st) != 0) {

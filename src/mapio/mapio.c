@@ -22,14 +22,15 @@ static imoabc_status_t detect_format(const char *path, imoabc_map_format_t *fmt,
         *fmt = IMOABC_MAP_ROS;
         return IMOABC_OK;
     }
+    st = imoabc_mapio_open(&r, path, err); /* missing, a folder, a FIFO: that first */
+    if (st != IMOABC_OK) {
+        return st;
+    }
     if (!imoabc_mapio_has_suffix(path, ".map")) {
+        imoabc_mapio_close(&r);
         return imoabc_error_fail(err, IMOABC_ERR_FORMAT, path, 0,
                                  "unknown map format: the name must end in .map (native or "
                                  "MovingAI), .yaml or .yml (ROS map_server)");
-    }
-    st = imoabc_mapio_open(&r, path, err);
-    if (st != IMOABC_OK) {
-        return st;
     }
     rc = imoabc_mapio_read_line(&r, err);
     imoabc_mapio_close(&r);
