@@ -1,7 +1,9 @@
 #!/bin/bash
-# lcm-demo.sh - the whole system in one command, over LCM on loopback only.
+# lcm-demo.sh - the whole system in one command; every client talks to the
+# hub over loopback.
 #
-# Starts an LCM tcpq hub on a free 127.0.0.1 port, lcm-logger, the robot
+# Starts an LCM tcpq hub on a free port (LCM's hub has no bind address: it
+# listens on every interface; see docs/lcm.md), lcm-logger, the robot
 # simulator on a map, the planner daemon, then sends the map's goal with
 # imoabc-goal and waits until the robot reaches it (or collides, or the
 # planner fails, or the timeout passes). Every process it started is stopped
