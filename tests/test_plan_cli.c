@@ -24,6 +24,7 @@
 #include "imoabc/imoabc.h"
 #include "imoabc/mapio.h"
 #include "support/checker.h"
+#include "support/runprog.h"
 #include "support/textfile.h"
 
 #ifndef IMOABC_PLAN_BIN
@@ -33,42 +34,9 @@
 #define IMOABC_TEST_WORK "build/tests"
 #endif
 
-/* Run the program with args (NULL-terminated), stdout to /dev/null and
- * stderr to err_path (/dev/null when NULL), its files limited to
- * max_file_bytes when that is not 0 (a full disk, in effect: a write past
- * it fails); its exit code. */
-static int run_limited(const char *const *args, const char *err_path, long max_file_bytes)
-{
-    pid_t pid = fork();
-    int status = 0;
-
-    if (pid == 0) {
-        int fd = open("/dev/null", O_WRONLY);
-        int efd = err_path != NULL ? open(err_path, O_WRONLY | O_CREAT | O_TRUNC, 0644) : fd;
-        if (fd >= 0 && efd >= 0) {
-            dup2(fd, 1);
-            dup2(efd, 2);
-        }
-        if (max_file_bytes > 0) {
-            struct rlimit lim;
-            lim.rlim_cur = lim.rlim_max = (rlim_t)max_file_bytes;
-            signal(SIGXFSZ, SIG_IGN); /* a failed write, not a killed process */
-            if (setrlimit(RLIMIT_FSIZE, &lim) != 0) {
-                _exit(126);
-            }
-        }
-        execv(IMOABC_PLAN_BIN, (char *const *)args);
-        _exit(127);
-    }
-    assert_true(pid > 0);
-    assert_int_equal(waitpid(pid, &status, 0), pid);
-    assert_true(WIFEXITED(status));
-    return WEXITSTATUS(status);
-}
-
 static int run_to(const char *const *args, const char *err_path)
 {
-    return run_limited(args, err_path, 0);
+    return run_program(args, NULL, err_path, 0);
 }
 
 static int run(const char *const *args)
@@ -382,7 +350,7 @@ static void test_outputs_all_or_none(void **state)
         /* The front fits in 4 KiB, the paths do not. */
         const char *a[] = {IMOABC_PLAN_BIN, "--map", map, "--front-csv", kept, "--paths-csv",
                            big, "--quiet", NULL};
-        assert_int_equal(run_limited(a, NULL, 4096), 9);
+        assert_int_equal(run_program(a, NULL, NULL, 4096), 9);
     }
     assert_int_equal(access(kept, F_OK), -1);
     assert_int_equal(access(big, F_OK), -1);
@@ -772,30 +740,17 @@ static void test_outputs_refused_before_planning(void **state)
     const char *png = IMOABC_TEST_WORK "/cli-early/d.png";
     const char *out = IMOABC_TEST_WORK "/cli-early.out";
     char text[256];
-    pid_t pid;
-    int status = 0;
     (void)state;
 
     (void)rmdir(png);
     (void)rmdir(dir);
     assert_int_equal(mkdir(dir, 0755), 0);
     assert_int_equal(mkdir(png, 0755), 0);
-    pid = fork();
-    if (pid == 0) {
-        int fd = open(out, O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        int nul = open("/dev/null", O_WRONLY);
-        if (fd >= 0 && nul >= 0) {
-            dup2(fd, 1);
-            dup2(nul, 2);
-        }
-        execl(IMOABC_PLAN_BIN, IMOABC_PLAN_BIN, "--map", "maps/map1.map", "--iters", "3000",
-              "--png", png, (char *)NULL);
-        _exit(127);
+    {
+        const char *a_[] = {IMOABC_PLAN_BIN, "--map", "maps/map1.map", "--iters", "3000",
+                            "--png", png, NULL};
+        assert_int_equal(run_program(a_, out, NULL, 0), 9);
     }
-    assert_true(pid > 0);
-    assert_int_equal(waitpid(pid, &status, 0), pid);
-    assert_true(WIFEXITED(status));
-    assert_int_equal(WEXITSTATUS(status), 9);
     read_text(out, text, sizeof text);
     assert_string_equal(text, ""); /* no summary: it never planned */
     assert_int_equal(entries(png), 0);

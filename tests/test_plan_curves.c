@@ -29,6 +29,7 @@
 #include "imoabc/imoabc.h"
 #include "imoabc/mapio.h"
 #include "support/checker.h"
+#include "support/runprog.h"
 #include "support/textfile.h"
 
 #ifndef IMOABC_PLAN_BIN
@@ -42,27 +43,10 @@
 #define CURVE_TOL 1e-9
 #define MAX_FRONT IMOABC_MAX_ARCHIVE
 
-/* Run the program with args (NULL-terminated), stdout to out_path (or
- * /dev/null), stderr to /dev/null; its exit code. */
+/* Run the program with args, stdout to out_path (or /dev/null). */
 static int run_out(const char *const *args, const char *out_path)
 {
-    pid_t pid = fork();
-    int status = 0;
-
-    if (pid == 0) {
-        int fd = open("/dev/null", O_WRONLY);
-        int ofd = out_path != NULL ? open(out_path, O_WRONLY | O_CREAT | O_TRUNC, 0644) : fd;
-        if (fd >= 0 && ofd >= 0) {
-            dup2(ofd, 1);
-            dup2(fd, 2);
-        }
-        execv(IMOABC_PLAN_BIN, (char *const *)args);
-        _exit(127);
-    }
-    assert_true(pid > 0);
-    assert_int_equal(waitpid(pid, &status, 0), pid);
-    assert_true(WIFEXITED(status));
-    return WEXITSTATUS(status);
+    return run_program(args, out_path, NULL, 0);
 }
 
 #define RUN_OUT(out, ...)                                          \

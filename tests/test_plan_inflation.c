@@ -22,6 +22,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "support/runprog.h"
 #include "support/textfile.h"
 
 #ifndef IMOABC_PLAN_BIN
@@ -35,27 +36,10 @@
 #define OUT W "inflation.out"
 #define ERR W "inflation.err"
 
-/* Run the program with args (NULL-terminated), stdout to OUT and stderr to
- * ERR; its exit code. */
+/* Run the program with args, stdout to OUT and stderr to ERR. */
 static int run_args(const char *const *args)
 {
-    pid_t pid = fork();
-    int status = 0;
-
-    if (pid == 0) {
-        int o = open(OUT, O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        int e = open(ERR, O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        if (o >= 0 && e >= 0) {
-            dup2(o, 1);
-            dup2(e, 2);
-        }
-        execv(IMOABC_PLAN_BIN, (char *const *)args);
-        _exit(127);
-    }
-    assert_true(pid > 0);
-    assert_int_equal(waitpid(pid, &status, 0), pid);
-    assert_true(WIFEXITED(status));
-    return WEXITSTATUS(status);
+    return run_program(args, OUT, ERR, 0);
 }
 
 #define RUN(...)                                                 \

@@ -19,6 +19,7 @@
 #include <string.h>
 
 #include "imoabc/run.h"
+#include "support/searchcfg.h"
 #include "support/worlds.h"
 
 static unsigned char buf_a[1 << 23], buf_b[1 << 23];
@@ -46,26 +47,9 @@ static double fake_now(void *user)
 
 static void config(imoabc_search_config_t *cfg, imoabc_algo_t algo)
 {
-    assert_int_equal(imoabc_search_config_default(cfg, algo), IMOABC_OK);
-    switch (algo) {
-    case IMOABC_ALGO_ABC:
-        cfg->u.abc.population = 20;
-        cfg->u.abc.max_iterations = 10;
-        break;
-    case IMOABC_ALGO_NSGA2:
-        cfg->u.nsga2.population = 20;
-        cfg->u.nsga2.max_iterations = 10;
-        break;
-    case IMOABC_ALGO_MOPSO:
-        cfg->u.mopso.population = 20;
-        cfg->u.mopso.max_iterations = 10;
-        break;
-    case IMOABC_ALGO_BOA:
-        cfg->u.boa.max_nodes = 50000;
-        cfg->u.boa.max_open = 50000;
-        cfg->u.boa.max_solutions = 256;
-        cfg->u.boa.expansions_per_step = 16;
-        break;
+    small_search_config(cfg, algo);
+    if (algo == IMOABC_ALGO_BOA) {
+        cfg->u.boa.expansions_per_step = 16; /* many steps: the budgets have room to act */
     }
 }
 

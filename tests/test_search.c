@@ -16,6 +16,7 @@
 #include <string.h>
 
 #include "imoabc/search.h"
+#include "support/searchcfg.h"
 #include "support/worlds.h"
 
 static unsigned char buf_a[1 << 23], buf_b[1 << 23];
@@ -24,26 +25,7 @@ static imoabc_search_t sa, sb; /* large: static, not on the stack */
 /* Small budgets, so the test stays quick; BOA* with small pools. */
 static void config(imoabc_search_config_t *cfg, imoabc_algo_t algo)
 {
-    assert_int_equal(imoabc_search_config_default(cfg, algo), IMOABC_OK);
-    switch (algo) {
-    case IMOABC_ALGO_ABC:
-        cfg->u.abc.population = 20;
-        cfg->u.abc.max_iterations = 10;
-        break;
-    case IMOABC_ALGO_NSGA2:
-        cfg->u.nsga2.population = 20;
-        cfg->u.nsga2.max_iterations = 10;
-        break;
-    case IMOABC_ALGO_MOPSO:
-        cfg->u.mopso.population = 20;
-        cfg->u.mopso.max_iterations = 10;
-        break;
-    case IMOABC_ALGO_BOA:
-        cfg->u.boa.max_nodes = 50000;
-        cfg->u.boa.max_open = 50000;
-        cfg->u.boa.max_solutions = 256;
-        break;
-    }
+    small_search_config(cfg, algo);
 }
 
 static void same_result(const imoabc_result_t *a, const imoabc_result_t *b)
