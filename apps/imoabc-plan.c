@@ -38,6 +38,9 @@ static int parse_args(int argc, char **argv, options_t *o)
 {
     imoabc_point_t k_range;
     int nh = 0, nv = 0, ng = 0, inverse_at = 0, paper = 0, code;
+    /* Which options were given: those that only some algorithms read. */
+    int32_t given_limit = 0, given_k = 0, given_pop = 0, given_iters = 0, given_archive = 0,
+            given_seed = 0;
 
     memset(o, 0, sizeof *o);
     imoabc_abc_config_default(&o->cfg);
@@ -66,16 +69,21 @@ static int parse_args(int argc, char **argv, options_t *o)
                                "the baselines (docs/baselines.md), which use --pop, --iters, "
                                "--archive and --seed")},
             {IMOABC_CLI_INT("--pop", "N", NULL, 4, IMOABC_MAX_POPULATION, &o->cfg.population,
-                            "population size Ps")},
+                            "population size Ps"),
+             .given = &given_pop},
             {IMOABC_CLI_INT("--iters", "N", NULL, 1, IMOABC_MAX_ITERATIONS,
-                            &o->cfg.max_iterations, "iterations Imax")},
+                            &o->cfg.max_iterations, "iterations Imax"),
+             .given = &given_iters},
             {IMOABC_CLI_INT("--limit", "N", NULL, 1, 1000000, &o->cfg.limit,
-                            "trials before a scout, Lm")},
+                            "trials before a scout, Lm"),
+             .given = &given_limit},
             {IMOABC_CLI_POINT("--k-range", "MIN,MAX", NULL, 0.0, 1.0, &k_range,
-                              "VNS proportion interval [Kmin, Kmax], MIN <= MAX")},
+                              "VNS proportion interval [Kmin, Kmax], MIN <= MAX"),
+             .given = &given_k},
             {IMOABC_CLI_INT("--archive", "N", NULL, 2, IMOABC_MAX_ARCHIVE,
-                            &o->cfg.archive_capacity, "bound of the non-dominated archive")},
-            {IMOABC_CLI_SEED(&o->cfg.seed, "PRNG seed")},
+                            &o->cfg.archive_capacity, "bound of the non-dominated archive"),
+             .given = &given_archive},
+            {IMOABC_CLI_SEED(&o->cfg.seed, "PRNG seed"), .given = &given_seed},
             {IMOABC_CLI_DEADLINE_MS(&o->deadline_ms,
                                     "stop before MS of planning pass and keep the best so far "
                                     "(the first step, which finds a first path, always runs); "
@@ -170,6 +178,28 @@ static int parse_args(int argc, char **argv, options_t *o)
                     return fail(EXIT_USAGE, "%s and %s name the same file, %s", names[j],
                                 names[k], outs[k]);
                 }
+            }
+        }
+    }
+    {
+        /* An option the chosen algorithm does not read is a usage error, not
+         * a silent no-op: the run would not be the one asked for. */
+        static const char *const abc_only[7] = {"--paper", "--nh", "--nv", "--ng",
+                                                "--inverse-at", "--limit", "--k-range"};
+        static const char *const not_boa[4] = {"--pop", "--iters", "--archive", "--seed"};
+        const int abc_given[7] = {paper, nh, nv, ng, inverse_at, given_limit != 0, given_k != 0};
+        const int boa_given[4] = {given_pop != 0, given_iters != 0, given_archive != 0,
+                                  given_seed != 0};
+        int k;
+        for (k = 0; k < 7 && strcmp(o->algo, "imoabc") != 0; ++k) {
+            if (abc_given[k]) {
+                return fail(EXIT_USAGE, "%s is an option of IMO-ABC, not of --algo %s",
+                            abc_only[k], o->algo);
+            }
+        }
+        for (k = 0; k < 4 && strcmp(o->algo, "boa") == 0; ++k) {
+            if (boa_given[k]) {
+                return fail(EXIT_USAGE, "%s: boa has none (its front is exact)", not_boa[k]);
             }
         }
     }

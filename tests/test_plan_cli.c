@@ -94,6 +94,19 @@ static void test_exit_codes(void **state)
     assert_int_equal(rc, 2);
     RUN("--map", "maps/map1.map", "--start", "0x14,250"); /* decimal only, as in map files */
     assert_int_equal(rc, 2);
+    /* An option the chosen algorithm does not read is refused, not ignored. */
+    RUN_ERR(err, "--map", "maps/map1.map", "--algo", "nsga2", "--paper");
+    assert_int_equal(rc, 2);
+    read_text(err, text, sizeof text);
+    assert_non_null(strstr(text, "--paper is an option of IMO-ABC, not of --algo nsga2"));
+    RUN("--map", "maps/map1.map", "--algo", "mopso", "--k-range", "0.2,0.3");
+    assert_int_equal(rc, 2);
+    RUN("--map", "maps/map1.map", "--algo", "boa", "--nh");
+    assert_int_equal(rc, 2);
+    RUN_ERR(err, "--map", "maps/map1.map", "--algo", "boa", "--seed", "3");
+    assert_int_equal(rc, 2);
+    read_text(err, text, sizeof text);
+    assert_non_null(strstr(text, "--seed: boa has none"));
     /* Output options that cannot be served are usage errors, found before
      * planning: nothing is written. */
     {
