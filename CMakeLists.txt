@@ -69,9 +69,11 @@ add_library(imoabc_render STATIC ${IMOABC_RENDER_SRC})
 set_target_properties(imoabc_render PROPERTIES OUTPUT_NAME imoabc-render
                       NO_SYSTEM_FROM_IMPORTED ON)
 # PRIVATE: the pkg-config flags reach src/render only (CFLAGS_src_render_);
-# the libraries still follow the archive onto every link line.
+# the libraries still follow the archive onto every link line. OSMesa gives
+# its headers only: src/render/gl.c loads the library at the first canvas.
+target_include_directories(imoabc_render PRIVATE ${IMOABC_OSMESA_INCLUDE_DIRS})
 target_link_libraries(imoabc_render PUBLIC imoabc
-                      PRIVATE PkgConfig::IMOABC_OSMESA PkgConfig::IMOABC_PNG)
+                      PRIVATE PkgConfig::IMOABC_PNG ${CMAKE_DL_LIBS})
 
 # ---- collision: the one user of libccd, mk/sim.mk (objects, not an archive) ----
 file(GLOB IMOABC_COLLISION_SRC CONFIGURE_DEPENDS src/collision/*.c)

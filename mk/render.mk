@@ -9,7 +9,9 @@ RENDER_SRC    = $(wildcard src/render/*.c)
 RENDER_OBJ    = $(patsubst %.c,$(BUILD)/%.o,$(RENDER_SRC))
 RENDER_LIB    = $(BUILD)/libimoabc-render.a
 RENDER_CFLAGS := $(shell pkg-config --cflags osmesa libpng 2>/dev/null)
-RENDER_LIBS   := $(shell pkg-config --libs osmesa libpng 2>/dev/null || echo -lOSMesa -lpng16) -lm
+# OSMesa is not linked: src/render/gl.c loads it at the first canvas, so a
+# program that draws nothing starts without Mesa and LLVM (render/gl.h).
+RENDER_LIBS   := $(shell pkg-config --libs libpng 2>/dev/null || echo -lpng16) -ldl -lm
 CFLAGS_src_render_ = $(RENDER_CFLAGS)
 
 $(RENDER_LIB): $(RENDER_OBJ)

@@ -745,6 +745,42 @@ static void test_max_evals(void **state)
     assert_int_equal(rc, 2);
 }
 
+/* OSMesa is loaded only to draw (src/render/gl.h): with the library
+ * missing, a plan without --png works as ever; one with --png fails with
+ * exit 10 and a message naming the library, and writes none of its
+ * outputs. */
+static void test_png_without_osmesa(void **state)
+{
+    char front[512], png[512], err[512], missing[512], text[2048];
+    struct stat st;
+    int rc;
+    (void)state;
+    snprintf(front, sizeof front, "%s/cli-no-osmesa-front.csv", IMOABC_TEST_WORK);
+    snprintf(png, sizeof png, "%s/cli-no-osmesa.png", IMOABC_TEST_WORK);
+    snprintf(err, sizeof err, "%s/cli-no-osmesa.err", IMOABC_TEST_WORK);
+    snprintf(missing, sizeof missing, "%s/no-such-libOSMesa.so.8", IMOABC_TEST_WORK);
+    (void)remove(front);
+    (void)remove(png);
+    assert_int_equal(setenv("IMOABC_OSMESA_LIBRARY", missing, 1), 0);
+
+    RUN("--map", "maps/map1.map", "--iters", "2", "--front-csv", front, "--quiet");
+    assert_int_equal(rc, 0);
+    read_text(front, text, sizeof text);
+    assert_int_equal(strncmp(text, "path,length,safety,knee\n", 24), 0);
+    assert_int_equal(remove(front), 0);
+
+    RUN_ERR(err, "--map", "maps/map1.map", "--iters", "2", "--front-csv", front, "--png", png,
+            "--quiet");
+    assert_int_equal(rc, 10);
+    read_text(err, text, sizeof text);
+    assert_non_null(strstr(text, "OSMesa"));
+    assert_non_null(strstr(text, "no-such-libOSMesa.so.8"));
+    assert_int_equal(stat(front, &st), -1);
+    assert_int_equal(stat(png, &st), -1);
+
+    assert_int_equal(unsetenv("IMOABC_OSMESA_LIBRARY"), 0);
+}
+
 /* A name that cannot be written is refused before the plan is made: no
  * summary on stdout (the work was not done), exit 9, no file left. */
 static void test_outputs_refused_before_planning(void **state)
@@ -848,6 +884,7 @@ int main(void)
         cmocka_unit_test(test_outputs_spare_ros_image),
         cmocka_unit_test(test_boa_path_too_long),
         cmocka_unit_test(test_max_evals),
+        cmocka_unit_test(test_png_without_osmesa),
         cmocka_unit_test(test_outputs_refused_before_planning),
         cmocka_unit_test(test_outputs_signal_leaves_nothing),
     };

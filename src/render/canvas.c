@@ -7,11 +7,11 @@
  * run to run (llvmpipe is deterministic). Geometry is sent with the
  * compatibility profile's immediate mode: images have at most a few
  * thousand primitives, and it keeps the module free of shader code.
+ * Every GL call goes through the table render/gl.h loads from libOSMesa at
+ * the first canvas, so a program that draws nothing never loads Mesa.
  */
-#define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
 #include <GL/glext.h>
-#include <GL/osmesa.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -19,11 +19,13 @@
 
 #include "imoabc/render.h"
 #include "render/canvas.h"
+#include "render/gl.h"
 
 #define MSAA_SAMPLES 4
 
 struct imoabc_rnd_canvas {
     int32_t width, height;
+    const imoabc_rnd_gl_t *gl; /* libOSMesa, loaded at the first canvas */
     OSMesaContext ctx;
     uint8_t *buf;                   /* OSMesa colour buffer, width * height * 4, bottom row first */
     GLuint fbo, colour_rb;          /* multisample target */
@@ -35,6 +37,7 @@ imoabc_status_t imoabc_rnd_canvas_create(imoabc_rnd_canvas_t **out, int32_t widt
                                          imoabc_error_t *err)
 {
     imoabc_rnd_canvas_t *cv;
+    const imoabc_rnd_gl_t *gl;
     GLint max_w = 0, max_h = 0, max_rb = 0, max_samples = 0;
     imoabc_rnd_rgba_t bg = imoabc_rnd_hex(IMOABC_RENDER_RGB_BACKGROUND, 255);
 
@@ -47,10 +50,15 @@ imoabc_status_t imoabc_rnd_canvas_create(imoabc_rnd_canvas_t **out, int32_t widt
         return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0, "image size %dx%d outside 1..%d",
                                  (int)width, (int)height, IMOABC_RENDER_MAX_DIM_PX);
     }
+    gl = imoabc_rnd_gl(err);
+    if (gl == NULL) {
+        return IMOABC_ERR_STATE;
+    }
     cv = calloc(1, sizeof *cv);
     if (cv == NULL) {
         return imoabc_error_fail(err, IMOABC_ERR_NOMEM, NULL, 0, "out of memory");
     }
+    cv->gl = gl;
     cv->width = width;
     cv->height = height;
     cv->buf = calloc((size_t)width * (size_t)height, 4);
@@ -60,67 +68,67 @@ imoabc_status_t imoabc_rnd_canvas_create(imoabc_rnd_canvas_t **out, int32_t widt
                                  (int)width, (int)height);
     }
     /* No depth or stencil: images are painted back to front. */
-    cv->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);
+    cv->ctx = cv->gl->OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);
     if (cv->ctx == NULL) {
         imoabc_rnd_canvas_destroy(cv);
         return imoabc_error_fail(err, IMOABC_ERR_STATE, NULL, 0,
                                  "OSMesa could not create a GL context");
     }
-    if (!OSMesaMakeCurrent(cv->ctx, cv->buf, GL_UNSIGNED_BYTE, width, height)) {
+    if (!cv->gl->OSMesaMakeCurrent(cv->ctx, cv->buf, GL_UNSIGNED_BYTE, width, height)) {
         imoabc_rnd_canvas_destroy(cv);
         return imoabc_error_fail(err, IMOABC_ERR_STATE, NULL, 0,
                                  "OSMesa could not bind a %dx%d buffer", (int)width, (int)height);
     }
-    OSMesaGetIntegerv(OSMESA_MAX_WIDTH, &max_w);
-    OSMesaGetIntegerv(OSMESA_MAX_HEIGHT, &max_h);
+    cv->gl->OSMesaGetIntegerv(OSMESA_MAX_WIDTH, &max_w);
+    cv->gl->OSMesaGetIntegerv(OSMESA_MAX_HEIGHT, &max_h);
     if (width > max_w || height > max_h) {
         imoabc_rnd_canvas_destroy(cv);
         return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0,
                                  "image %dx%d larger than OSMesa allows (%dx%d)", (int)width,
                                  (int)height, (int)max_w, (int)max_h);
     }
-    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_rb);
-    glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+    cv->gl->glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_rb);
+    cv->gl->glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
     if (max_samples >= MSAA_SAMPLES && width <= max_rb && height <= max_rb) {
-        glGenRenderbuffers(1, &cv->colour_rb);
-        glBindRenderbuffer(GL_RENDERBUFFER, cv->colour_rb);
-        glRenderbufferStorageMultisample(GL_RENDERBUFFER, MSAA_SAMPLES, GL_RGBA8, width, height);
-        glGenFramebuffers(1, &cv->fbo);
-        glBindFramebuffer(GL_FRAMEBUFFER, cv->fbo);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+        cv->gl->glGenRenderbuffers(1, &cv->colour_rb);
+        cv->gl->glBindRenderbuffer(GL_RENDERBUFFER, cv->colour_rb);
+        cv->gl->glRenderbufferStorageMultisample(GL_RENDERBUFFER, MSAA_SAMPLES, GL_RGBA8, width, height);
+        cv->gl->glGenFramebuffers(1, &cv->fbo);
+        cv->gl->glBindFramebuffer(GL_FRAMEBUFFER, cv->fbo);
+        cv->gl->glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
                                   cv->colour_rb);
-        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE) {
+        if (cv->gl->glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE) {
             cv->msaa = 1;
         }
         /* Resolving straight into OSMesa's own framebuffer left it
          * untouched here, so the samples resolve into an FBO of ours and
          * are read back with glReadPixels. */
-        glGenRenderbuffers(1, &cv->resolve_rb);
-        glBindRenderbuffer(GL_RENDERBUFFER, cv->resolve_rb);
-        glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-        glGenFramebuffers(1, &cv->resolve_fbo);
-        glBindFramebuffer(GL_FRAMEBUFFER, cv->resolve_fbo);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+        cv->gl->glGenRenderbuffers(1, &cv->resolve_rb);
+        cv->gl->glBindRenderbuffer(GL_RENDERBUFFER, cv->resolve_rb);
+        cv->gl->glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+        cv->gl->glGenFramebuffers(1, &cv->resolve_fbo);
+        cv->gl->glBindFramebuffer(GL_FRAMEBUFFER, cv->resolve_fbo);
+        cv->gl->glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
                                   cv->resolve_rb);
-        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+        if (cv->gl->glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
             cv->msaa = 0;
         }
         /* Without multisampling, draw straight into the OSMesa buffer. */
-        glBindFramebuffer(GL_FRAMEBUFFER, cv->msaa ? cv->fbo : 0);
+        cv->gl->glBindFramebuffer(GL_FRAMEBUFFER, cv->msaa ? cv->fbo : 0);
     }
-    glViewport(0, 0, width, height);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0.0, (double)width, (double)height, 0.0, -1.0, 1.0);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_CULL_FACE);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    glClearColor((float)bg.r / 255.0f, (float)bg.g / 255.0f, (float)bg.b / 255.0f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
-    if (glGetError() != GL_NO_ERROR) {
+    cv->gl->glViewport(0, 0, width, height);
+    cv->gl->glMatrixMode(GL_PROJECTION);
+    cv->gl->glLoadIdentity();
+    cv->gl->glOrtho(0.0, (double)width, (double)height, 0.0, -1.0, 1.0);
+    cv->gl->glMatrixMode(GL_MODELVIEW);
+    cv->gl->glLoadIdentity();
+    cv->gl->glDisable(GL_DEPTH_TEST);
+    cv->gl->glDisable(GL_CULL_FACE);
+    cv->gl->glEnable(GL_BLEND);
+    cv->gl->glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    cv->gl->glClearColor((float)bg.r / 255.0f, (float)bg.g / 255.0f, (float)bg.b / 255.0f, 1.0f);
+    cv->gl->glClear(GL_COLOR_BUFFER_BIT);
+    if (cv->gl->glGetError() != GL_NO_ERROR) {
         imoabc_rnd_canvas_destroy(cv);
         return imoabc_error_fail(err, IMOABC_ERR_STATE, NULL, 0,
                                  "OpenGL error while setting up a %dx%d canvas", (int)width,
@@ -154,17 +162,17 @@ imoabc_status_t imoabc_rnd_canvas_read(imoabc_rnd_canvas_t *cv, uint8_t *rgba, s
         return st;
     }
     if (cv->msaa) {
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, cv->fbo);
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, cv->resolve_fbo);
-        glBlitFramebuffer(0, 0, cv->width, cv->height, 0, 0, cv->width, cv->height,
+        cv->gl->glBindFramebuffer(GL_READ_FRAMEBUFFER, cv->fbo);
+        cv->gl->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, cv->resolve_fbo);
+        cv->gl->glBlitFramebuffer(0, 0, cv->width, cv->height, 0, 0, cv->width, cv->height,
                           GL_COLOR_BUFFER_BIT, GL_NEAREST);
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, cv->resolve_fbo);
-        glPixelStorei(GL_PACK_ALIGNMENT, 1);
-        glReadPixels(0, 0, cv->width, cv->height, GL_RGBA, GL_UNSIGNED_BYTE, cv->buf);
-        glBindFramebuffer(GL_FRAMEBUFFER, cv->fbo);
+        cv->gl->glBindFramebuffer(GL_READ_FRAMEBUFFER, cv->resolve_fbo);
+        cv->gl->glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        cv->gl->glReadPixels(0, 0, cv->width, cv->height, GL_RGBA, GL_UNSIGNED_BYTE, cv->buf);
+        cv->gl->glBindFramebuffer(GL_FRAMEBUFFER, cv->fbo);
     }
-    glFinish();
-    if (glGetError() != GL_NO_ERROR) {
+    cv->gl->glFinish();
+    if (cv->gl->glGetError() != GL_NO_ERROR) {
         return imoabc_error_fail(err, IMOABC_ERR_STATE, NULL, 0, "OpenGL error while rendering");
     }
     /* OSMesa's buffer starts with the bottom row; images start at the top. */
@@ -187,19 +195,19 @@ void imoabc_rnd_canvas_destroy(imoabc_rnd_canvas_t *cv)
     }
     if (cv->ctx != NULL) {
         if (cv->fbo != 0) {
-            glBindFramebuffer(GL_FRAMEBUFFER, 0);
-            glDeleteFramebuffers(1, &cv->fbo);
+            cv->gl->glBindFramebuffer(GL_FRAMEBUFFER, 0);
+            cv->gl->glDeleteFramebuffers(1, &cv->fbo);
         }
         if (cv->resolve_fbo != 0) {
-            glDeleteFramebuffers(1, &cv->resolve_fbo);
+            cv->gl->glDeleteFramebuffers(1, &cv->resolve_fbo);
         }
         if (cv->colour_rb != 0) {
-            glDeleteRenderbuffers(1, &cv->colour_rb);
+            cv->gl->glDeleteRenderbuffers(1, &cv->colour_rb);
         }
         if (cv->resolve_rb != 0) {
-            glDeleteRenderbuffers(1, &cv->resolve_rb);
+            cv->gl->glDeleteRenderbuffers(1, &cv->resolve_rb);
         }
-        OSMesaDestroyContext(cv->ctx);
+        cv->gl->OSMesaDestroyContext(cv->ctx);
     }
     free(cv->buf);
     free(cv);
@@ -210,32 +218,30 @@ void imoabc_rnd_clip(imoabc_rnd_canvas_t *cv, double x0, double y0, double x1, d
     /* GL's scissor box counts rows from the bottom. */
     GLint ix0 = (GLint)floor(x0), ix1 = (GLint)ceil(x1);
     GLint iy0 = (GLint)floor((double)cv->height - y1), iy1 = (GLint)ceil((double)cv->height - y0);
-    glScissor(ix0, iy0, ix1 - ix0, iy1 - iy0);
-    glEnable(GL_SCISSOR_TEST);
+    cv->gl->glScissor(ix0, iy0, ix1 - ix0, iy1 - iy0);
+    cv->gl->glEnable(GL_SCISSOR_TEST);
 }
 
 void imoabc_rnd_unclip(imoabc_rnd_canvas_t *cv)
 {
-    (void)cv;
-    glDisable(GL_SCISSOR_TEST);
+    cv->gl->glDisable(GL_SCISSOR_TEST);
 }
 
-static void colour(imoabc_rnd_rgba_t c)
+static void colour(const imoabc_rnd_canvas_t *cv, imoabc_rnd_rgba_t c)
 {
-    glColor4ub(c.r, c.g, c.b, c.a);
+    cv->gl->glColor4ub(c.r, c.g, c.b, c.a);
 }
 
 void imoabc_rnd_rect(imoabc_rnd_canvas_t *cv, double x0, double y0, double x1, double y1,
                      imoabc_rnd_rgba_t c)
 {
-    (void)cv;
-    colour(c);
-    glBegin(GL_TRIANGLE_STRIP);
-    glVertex2d(x0, y0);
-    glVertex2d(x1, y0);
-    glVertex2d(x0, y1);
-    glVertex2d(x1, y1);
-    glEnd();
+    colour(cv, c);
+    cv->gl->glBegin(GL_TRIANGLE_STRIP);
+    cv->gl->glVertex2d(x0, y0);
+    cv->gl->glVertex2d(x1, y0);
+    cv->gl->glVertex2d(x0, y1);
+    cv->gl->glVertex2d(x1, y1);
+    cv->gl->glEnd();
 }
 
 void imoabc_rnd_rect_outline(imoabc_rnd_canvas_t *cv, double x0, double y0, double x1, double y1,
@@ -252,36 +258,34 @@ void imoabc_rnd_disc(imoabc_rnd_canvas_t *cv, double cx, double cy, double r, im
     /* Enough sides that the polygon's error stays under a tenth of a pixel. */
     int32_t sides = (int32_t)ceil(IMOABC_PI / acos(1.0 - fmin(0.1 / fmax(r, 0.1), 1.0)));
     int32_t i;
-    (void)cv;
     if (sides < 8) {
         sides = 8;
     }
     if (sides > 256) {
         sides = 256;
     }
-    colour(c);
-    glBegin(GL_TRIANGLE_FAN);
-    glVertex2d(cx, cy);
+    colour(cv, c);
+    cv->gl->glBegin(GL_TRIANGLE_FAN);
+    cv->gl->glVertex2d(cx, cy);
     for (i = 0; i <= sides; i++) {
         double a = 2.0 * IMOABC_PI * (double)i / (double)sides;
-        glVertex2d(cx + r * cos(a), cy + r * sin(a));
+        cv->gl->glVertex2d(cx + r * cos(a), cy + r * sin(a));
     }
-    glEnd();
+    cv->gl->glEnd();
 }
 
 void imoabc_rnd_convex(imoabc_rnd_canvas_t *cv, const double *xy, int32_t n, imoabc_rnd_rgba_t c)
 {
     int32_t i;
-    (void)cv;
     if (n < 3 || n > 64) {
         return;
     }
-    colour(c);
-    glBegin(GL_TRIANGLE_FAN);
+    colour(cv, c);
+    cv->gl->glBegin(GL_TRIANGLE_FAN);
     for (i = 0; i < n; i++) {
-        glVertex2d(xy[2 * i], xy[2 * i + 1]);
+        cv->gl->glVertex2d(xy[2 * i], xy[2 * i + 1]);
     }
-    glEnd();
+    cv->gl->glEnd();
 }
 
 void imoabc_rnd_segment(imoabc_rnd_canvas_t *cv, double x0, double y0, double x1, double y1,
@@ -290,19 +294,18 @@ void imoabc_rnd_segment(imoabc_rnd_canvas_t *cv, double x0, double y0, double x1
     double dx = x1 - x0, dy = y1 - y0;
     double len = sqrt(dx * dx + dy * dy);
     double nx, ny;
-    (void)cv;
     if (!(len > 0.0)) {
         return;
     }
     nx = -dy / len * width * 0.5;
     ny = dx / len * width * 0.5;
-    colour(c);
-    glBegin(GL_TRIANGLE_STRIP);
-    glVertex2d(x0 + nx, y0 + ny);
-    glVertex2d(x0 - nx, y0 - ny);
-    glVertex2d(x1 + nx, y1 + ny);
-    glVertex2d(x1 - nx, y1 - ny);
-    glEnd();
+    colour(cv, c);
+    cv->gl->glBegin(GL_TRIANGLE_STRIP);
+    cv->gl->glVertex2d(x0 + nx, y0 + ny);
+    cv->gl->glVertex2d(x0 - nx, y0 - ny);
+    cv->gl->glVertex2d(x1 + nx, y1 + ny);
+    cv->gl->glVertex2d(x1 - nx, y1 - ny);
+    cv->gl->glEnd();
 }
 
 void imoabc_rnd_polyline(imoabc_rnd_canvas_t *cv, const double *xy, int32_t n, double width,
@@ -321,14 +324,13 @@ void imoabc_rnd_band(imoabc_rnd_canvas_t *cv, const double *x, const double *lo,
                      int32_t n, imoabc_rnd_rgba_t c)
 {
     int32_t i;
-    (void)cv;
-    colour(c);
-    glBegin(GL_TRIANGLE_STRIP);
+    colour(cv, c);
+    cv->gl->glBegin(GL_TRIANGLE_STRIP);
     for (i = 0; i < n; i++) {
-        glVertex2d(x[i], lo[i]);
-        glVertex2d(x[i], hi[i]);
+        cv->gl->glVertex2d(x[i], lo[i]);
+        cv->gl->glVertex2d(x[i], hi[i]);
     }
-    glEnd();
+    cv->gl->glEnd();
 }
 
 imoabc_status_t imoabc_rnd_image(imoabc_rnd_canvas_t *cv, const uint8_t *rgb, int32_t w, int32_t h,
@@ -336,38 +338,37 @@ imoabc_status_t imoabc_rnd_image(imoabc_rnd_canvas_t *cv, const uint8_t *rgb, in
 {
     GLuint tex = 0;
     GLint max_tex = 0;
-    (void)cv;
-    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_tex);
+    cv->gl->glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_tex);
     if (w < 1 || h < 1 || w > max_tex || h > max_tex) {
         return imoabc_error_fail(err, IMOABC_ERR_STATE, NULL, 0,
                                  "map of %dx%d cells exceeds the GL texture limit %d", (int)w,
                                  (int)h, (int)max_tex);
     }
-    glGenTextures(1, &tex);
-    glBindTexture(GL_TEXTURE_2D, tex);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, w, h, 0, GL_RGB, GL_UNSIGNED_BYTE, rgb);
-    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
-    glEnable(GL_TEXTURE_2D);
-    glColor4ub(255, 255, 255, 255);
+    cv->gl->glGenTextures(1, &tex);
+    cv->gl->glBindTexture(GL_TEXTURE_2D, tex);
+    cv->gl->glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    cv->gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    cv->gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    cv->gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    cv->gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    cv->gl->glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, w, h, 0, GL_RGB, GL_UNSIGNED_BYTE, rgb);
+    cv->gl->glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    cv->gl->glEnable(GL_TEXTURE_2D);
+    cv->gl->glColor4ub(255, 255, 255, 255);
     /* Texel row 0 is the map's bottom row: it goes to the image's y1. */
-    glBegin(GL_TRIANGLE_STRIP);
-    glTexCoord2d(0.0, 1.0);
-    glVertex2d(x0, y0);
-    glTexCoord2d(1.0, 1.0);
-    glVertex2d(x1, y0);
-    glTexCoord2d(0.0, 0.0);
-    glVertex2d(x0, y1);
-    glTexCoord2d(1.0, 0.0);
-    glVertex2d(x1, y1);
-    glEnd();
-    glDisable(GL_TEXTURE_2D);
-    glDeleteTextures(1, &tex);
-    if (glGetError() != GL_NO_ERROR) {
+    cv->gl->glBegin(GL_TRIANGLE_STRIP);
+    cv->gl->glTexCoord2d(0.0, 1.0);
+    cv->gl->glVertex2d(x0, y0);
+    cv->gl->glTexCoord2d(1.0, 1.0);
+    cv->gl->glVertex2d(x1, y0);
+    cv->gl->glTexCoord2d(0.0, 0.0);
+    cv->gl->glVertex2d(x0, y1);
+    cv->gl->glTexCoord2d(1.0, 0.0);
+    cv->gl->glVertex2d(x1, y1);
+    cv->gl->glEnd();
+    cv->gl->glDisable(GL_TEXTURE_2D);
+    cv->gl->glDeleteTextures(1, &tex);
+    if (cv->gl->glGetError() != GL_NO_ERROR) {
         return imoabc_error_fail(err, IMOABC_ERR_STATE, NULL, 0,
                                  "OpenGL refused a %dx%d map texture", (int)w, (int)h);
     }
@@ -376,13 +377,13 @@ imoabc_status_t imoabc_rnd_image(imoabc_rnd_canvas_t *cv, const uint8_t *rgb, in
 
 /* Each ink pixel of a glyph becomes one square; with integer positions and
  * scale the squares cover whole pixels, so text stays crisp under MSAA. */
-static void text_impl(double x, double y, const char *s, int32_t scale, imoabc_rnd_rgba_t c,
+static void text_impl(const imoabc_rnd_canvas_t *cv, double x, double y, const char *s, int32_t scale, imoabc_rnd_rgba_t c,
                       int32_t up)
 {
     int32_t i, row, col;
     double ox = floor(x + 0.5), oy = floor(y + 0.5), sc = (double)scale;
-    colour(c);
-    glBegin(GL_QUADS);
+    colour(cv, c);
+    cv->gl->glBegin(GL_QUADS);
     for (i = 0; i < IMOABC_RENDER_MAX_LABEL && s[i] != '\0'; i++) {
         const char *const *rows = imoabc_rnd_glyph(s[i]);
         for (row = 0; row < RND_GLYPH_H; row++) {
@@ -396,37 +397,35 @@ static void text_impl(double x, double y, const char *s, int32_t scale, imoabc_r
                 }
                 if (up) {
                     /* Rotated 90 degrees counter-clockwise around (ox, oy). */
-                    glVertex2d(ox + v, oy - u);
-                    glVertex2d(ox + v + sc, oy - u);
-                    glVertex2d(ox + v + sc, oy - u - sc);
-                    glVertex2d(ox + v, oy - u - sc);
+                    cv->gl->glVertex2d(ox + v, oy - u);
+                    cv->gl->glVertex2d(ox + v + sc, oy - u);
+                    cv->gl->glVertex2d(ox + v + sc, oy - u - sc);
+                    cv->gl->glVertex2d(ox + v, oy - u - sc);
                 } else {
-                    glVertex2d(ox + u, oy + v);
-                    glVertex2d(ox + u + sc, oy + v);
-                    glVertex2d(ox + u + sc, oy + v + sc);
-                    glVertex2d(ox + u, oy + v + sc);
+                    cv->gl->glVertex2d(ox + u, oy + v);
+                    cv->gl->glVertex2d(ox + u + sc, oy + v);
+                    cv->gl->glVertex2d(ox + u + sc, oy + v + sc);
+                    cv->gl->glVertex2d(ox + u, oy + v + sc);
                 }
             }
         }
     }
-    glEnd();
+    cv->gl->glEnd();
 }
 
 void imoabc_rnd_text(imoabc_rnd_canvas_t *cv, double x, double y, const char *s, int32_t scale,
                      imoabc_rnd_rgba_t c)
 {
-    (void)cv;
     if (s != NULL) {
-        text_impl(x, y, s, scale, c, 0);
+        text_impl(cv, x, y, s, scale, c, 0);
     }
 }
 
 void imoabc_rnd_text_up(imoabc_rnd_canvas_t *cv, double x, double y, const char *s, int32_t scale,
                         imoabc_rnd_rgba_t c)
 {
-    (void)cv;
     if (s != NULL) {
-        text_impl(x, y, s, scale, c, 1);
+        text_impl(cv, x, y, s, scale, c, 1);
     }
 }
 
@@ -468,4 +467,9 @@ double imoabc_rnd_text_width(const char *s, int32_t scale)
         return 0.0;
     }
     return (double)((int32_t)n * RND_ADVANCE - 1) * (double)scale;
+}
+
+void imoabc_rnd_finish(imoabc_rnd_canvas_t *cv)
+{
+    cv->gl->glFinish();
 }

@@ -50,6 +50,12 @@ imoabc_status_t imoabc_rnd_canvas_create(imoabc_rnd_canvas_t **out, int32_t widt
 imoabc_status_t imoabc_rnd_canvas_read(imoabc_rnd_canvas_t *cv, uint8_t *rgba, size_t len,
                                        imoabc_error_t *err);
 void imoabc_rnd_canvas_destroy(imoabc_rnd_canvas_t *cv);
+/* Waits until the GL has drawn what it was given. Mesa queues every
+ * primitive of a long drawing until then (a trajectory of 300 000 poses
+ * held some 190 MB); a drawing of many primitives calls this every
+ * IMOABC_RND_FINISH_EVERY of them, so memory stays bounded. */
+#define IMOABC_RND_FINISH_EVERY 1024
+void imoabc_rnd_finish(imoabc_rnd_canvas_t *cv);
 
 /* Restrict drawing to a rectangle (image px), or lift the restriction. */
 void imoabc_rnd_clip(imoabc_rnd_canvas_t *cv, double x0, double y0, double x1, double y1);

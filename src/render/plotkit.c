@@ -1,7 +1,6 @@
 /*
  * render/plotkit.c - the steps every image shares (see plotkit.h).
  */
-#include <GL/gl.h>
 #include <stdlib.h>
 
 #include "render/plotkit.h"
@@ -70,10 +69,4 @@ imoabc_status_t imoabc_rnd_png_finish(const char *png_path, uint8_t *rgba, int32
     }
     free(rgba);
     return st;
-}
-
-void imoabc_rnd_finish(imoabc_rnd_canvas_t *cv)
-{
-    (void)cv;
-    glFinish();
 }

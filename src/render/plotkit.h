@@ -35,11 +35,4 @@ imoabc_status_t imoabc_rnd_png_start(const char *png_path, imoabc_status_t st, i
 imoabc_status_t imoabc_rnd_png_finish(const char *png_path, uint8_t *rgba, int32_t width_px,
                                       imoabc_status_t st, imoabc_error_t *err);
 
-/* Waits until the GL has drawn what it was given. Mesa queues every
- * primitive of a long drawing until then (a trajectory of 300 000 poses
- * held some 190 MB); a drawing of many primitives calls this every
- * IMOABC_RND_FINISH_EVERY of them, so memory stays bounded. */
-#define IMOABC_RND_FINISH_EVERY 1024
-void imoabc_rnd_finish(imoabc_rnd_canvas_t *cv);
-
 #endif /* IMOABC_RENDER_PLOTKIT_H */
