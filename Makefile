@@ -39,6 +39,10 @@ LIB        = $(BUILD)/libimoabc.a
 PROGRAMS   =
 TESTS      =
 BENCH_TARGETS =
+# Where a benchmark writes its table. Run alone (make bench-lcm), under
+# build/, so trying one never rewrites the tracked tables; make bench, or
+# BENCH_DIR=docs/bench, updates docs/bench.
+BENCH_DIR ?= $(BUILD)/bench
 DEBIAN_PACKAGES = build-essential pkg-config libcmocka-dev
 
 .PHONY: all lib programs tests test deps clean bench bench-doc
@@ -61,10 +65,11 @@ test: tests
 	if [ $$fail -ne 0 ]; then echo "some tests FAILED"; exit 1; fi; \
 	echo "all test binaries passed"
 
-# Every module's benchmark writes docs/bench/<name>.md; docs/benchmarks.md
-# is their concatenation, so numbers in one file were measured in one run.
+# Every module's benchmark writes $(BENCH_DIR)/<name>.md; docs/benchmarks.md
+# is the concatenation of docs/bench, so numbers in one file were measured
+# in one run.
 bench:
-	@$(MAKE) --no-print-directory $(BENCH_TARGETS)
+	@$(MAKE) --no-print-directory BENCH_DIR=docs/bench $(BENCH_TARGETS)
 	@$(MAKE) --no-print-directory bench-doc
 
 # docs/benchmarks.md from the sections the benchmarks wrote.

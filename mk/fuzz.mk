@@ -136,13 +136,13 @@ BENCH_TARGETS += bench-deadline
 bench-deadline: $(DEADLINE_BENCH)
 	$(DEADLINE_BENCH) --runs $(DEADLINE_RUNS) --out $(BUILD)/deadline.md $(sort $(wildcard maps/*.map)) \
 	    || echo "bench-deadline: some request overran deadline + 1 ms (see the table)"
-	@mkdir -p docs/bench
+	@mkdir -p $(BENCH_DIR)
 	@{ echo "## Deadlines (make bench-deadline)"; echo; \
 	   echo "Plan requests with a deadline and an iteration budget far beyond it, handed to the"; \
 	   echo "daemon's engine in-process; overrun = time to the published answer - deadline"; \
 	   echo "(negative: early). The daemon stops before a step that would end past the"; \
 	   echo "deadline. $(DEADLINE_RUNS) runs per map and deadline; docs/reliability.md explains."; \
-	   echo; cat $(BUILD)/deadline.md; } > docs/bench/deadline.md
+	   echo; cat $(BUILD)/deadline.md; } > $(BENCH_DIR)/deadline.md
 	@cat $(BUILD)/deadline.md
 
 # The test binaries, one a line (tools/ci-hardening.sh runs them under valgrind).

@@ -89,7 +89,7 @@ TEST_LDFLAGS_test_lcm_plannerd = -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=
 # Tests that start the daemon as a process need it built first.
 $(BUILD)/tests/test_lcm_hub: | $(PLANNERD)
 
-# ---- benchmark: make bench-lcm writes docs/bench/lcm.md ----
+# ---- benchmark: make bench-lcm writes $(BENCH_DIR)/lcm.md ----
 LCM_BENCH     = $(BUILD)/tests/lcm/bench-lcm
 LCM_BENCH_OBJ = $(BUILD)/tests/lcm/bench_lcm.o
 LCM_BENCH_MAP ?= maps/map1.map
@@ -101,8 +101,8 @@ $(LCM_BENCH): $(LCM_BENCH_OBJ) $(BUILD)/tests/lcm/lcmtest.o $(LCM_LIB) $(LIB)
 BENCH_TARGETS += bench-lcm
 .PHONY: bench-lcm
 bench-lcm: $(LCM_BENCH) $(PLANNERD)
-	@mkdir -p docs/bench
-	$(LCM_BENCH) --plannerd $(PLANNERD) --map $(LCM_BENCH_MAP) --out docs/bench/lcm.md $(LCM_BENCH_ARGS)
+	@mkdir -p $(BENCH_DIR)
+	$(LCM_BENCH) --plannerd $(PLANNERD) --map $(LCM_BENCH_MAP) --out $(BENCH_DIR)/lcm.md $(LCM_BENCH_ARGS)
 
 # ---- lcm-spy decoding check under Xvfb (screenshots in $(BUILD)/spy-check) ----
 .PHONY: spy-check

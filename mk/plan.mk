@@ -7,7 +7,7 @@ $(PLAN): $(PLAN_OBJ) $(CLI_OBJ) $$(RENDER_LIB) $(LIB)
 	$(CC) $(LDFLAGS) $(PLAN_OBJ) $(CLI_OBJ) $(RENDER_LIB) $(LIB) $(RENDER_LIBS) -lm -o $@
 PROGRAMS += $(PLAN)
 
-# ---- make bench-core: docs/bench/core.md ----
+# ---- make bench-core: $(BENCH_DIR)/core.md ----
 BENCH_CORE     = $(BUILD)/bin/bench-core
 BENCH_CORE_OBJ = $(BUILD)/tools/bench-core.o
 $(BENCH_CORE): $(BENCH_CORE_OBJ) $(CLI_OBJ) $(LIB)
@@ -16,8 +16,8 @@ $(BENCH_CORE): $(BENCH_CORE_OBJ) $(CLI_OBJ) $(LIB)
 BENCH_TARGETS += bench-core
 .PHONY: bench-core
 bench-core: $(BENCH_CORE)
-	@mkdir -p docs/bench
-	$(BENCH_CORE) --out docs/bench/core.md --work $(BUILD) $(sort $(wildcard maps/*.map))
+	@mkdir -p $(BENCH_DIR)
+	$(BENCH_CORE) --out $(BENCH_DIR)/core.md --work $(BUILD) $(sort $(wildcard maps/*.map))
 
 # tests/test_plan_cli.c runs the program as a user would.
 $(BUILD)/tests/test_plan_cli.o: CPPFLAGS += -DIMOABC_PLAN_BIN='"$(PLAN)"' \
@@ -34,10 +34,10 @@ $(BUILD)/tests/test_plan_inflation.o: CPPFLAGS += -DIMOABC_PLAN_BIN='"$(PLAN)"' 
     -DIMOABC_TEST_WORK='"$(BUILD)/tests"'
 $(BUILD)/tests/test_plan_inflation: | $(PLAN)
 
-# ---- make bench-inflation: docs/bench/inflation.md (docs/model.md) ----
+# ---- make bench-inflation: $(BENCH_DIR)/inflation.md (docs/model.md) ----
 INFLATION_MAP ?= ../shared/maps/ros/smoothers_world.yaml
 BENCH_TARGETS += bench-inflation
 .PHONY: bench-inflation
 bench-inflation: $(PLAN)
-	@mkdir -p docs/bench
-	sh tools/bench-inflation.sh $(PLAN) $(INFLATION_MAP) docs/bench/inflation.md 10
+	@mkdir -p $(BENCH_DIR)
+	sh tools/bench-inflation.sh $(PLAN) $(INFLATION_MAP) $(BENCH_DIR)/inflation.md 10

@@ -1,4 +1,4 @@
-# ---- make bench-smooth: docs/bench/smooth.md (docs/smoothing.md) ----
+# ---- make bench-smooth: $(BENCH_DIR)/smooth.md (docs/smoothing.md) ----
 # What smoothing a Pareto set costs next to planning it, on the bundled maps.
 BENCH_SMOOTH     = $(BUILD)/bin/bench-smooth
 BENCH_SMOOTH_OBJ = $(BUILD)/tools/bench-smooth.o
@@ -9,5 +9,5 @@ BENCH_TARGETS += bench-smooth
 SMOOTH_RUNS ?= 30
 .PHONY: bench-smooth
 bench-smooth: $(BENCH_SMOOTH)
-	@mkdir -p docs/bench
-	$(BENCH_SMOOTH) --runs $(SMOOTH_RUNS) --out docs/bench/smooth.md $(sort $(wildcard maps/*.map))
+	@mkdir -p $(BENCH_DIR)
+	$(BENCH_SMOOTH) --runs $(SMOOTH_RUNS) --out $(BENCH_DIR)/smooth.md $(sort $(wildcard maps/*.map))
