@@ -15,6 +15,10 @@
  * usage: bench-lcm --plannerd PATH --map FILE --out FILE
  *                  [--latency-requests N] [--memory-requests N]
  *                  [--memory-iterations N] [--flood-requests N] [--flood-rate HZ]
+ *                  [--large-side N]
+ *
+ * --large-side N (200..2000, default 1000, 0 = none) adds a map of N x N
+ * cells: the time the daemon takes to accept it and to plan on it.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -57,6 +61,73 @@ static void on_set(const lcm_recv_buf_t *rb, const char *ch, const imoabc_pareto
         w->iterations = m->iterations;
         w->daemon_ms = m->wall_time_ms;
     }
+}
+
+/* The daemon's verdict on a map: accepted, or rejected with its reason. */
+typedef struct {
+    int accepted, rejected;
+    char reason[160];
+} map_watch_t;
+
+static void on_status(const lcm_recv_buf_t *rb, const char *ch, const imoabc_planner_status_t *m,
+                      void *user)
+{
+    map_watch_t *mw = user;
+    (void)rb;
+    (void)ch;
+    if (m->event == IMOABC_PLANNER_STATUS_T_EVENT_MAP_ACCEPTED) {
+        mw->accepted++;
+    } else if (m->event == IMOABC_PLANNER_STATUS_T_EVENT_REJECTED &&
+               strcmp(m->channel, "IMOABC_MAP") == 0) {
+        mw->rejected++;
+        snprintf(mw->reason, sizeof mw->reason, "%s", m->reason);
+    }
+}
+
+/* A building of side x side cells at 5 cm, as a robot's map server would
+ * send it, in the daemon's map units (its --map-unit-m, 1 cm by default,
+ * as the bundled maps are), so one cell is 5 units: outer walls, inner walls two cells thick every 100 cells with a
+ * door of 16 cells in each room's wall, and a piece of furniture (a 10 x 6
+ * cell block) in each room. The message's cells array is filled (0 free,
+ * 100 blocked); the caller frees the returned encoding. */
+static void *large_map(int side, int *len)
+{
+    imoabc_occupancy_map_t mm;
+    int8_t *cells = malloc((size_t)side * (size_t)side);
+    void *buf;
+    int x, y;
+
+    if (cells == NULL) {
+        return NULL;
+    }
+    for (y = 0; y < side; y++) {
+        for (x = 0; x < side; x++) {
+            int wall = x % 100 < 2 || y % 100 < 2 || x >= side - 2 || y >= side - 2;
+            int door = (x % 100 < 2 && y % 100 >= 42 && y % 100 < 58) ||
+                       (y % 100 < 2 && x % 100 >= 42 && x % 100 < 58);
+            int edge = x < 2 || y < 2 || x >= side - 2 || y >= side - 2;
+            int furniture = x % 100 >= 20 && x % 100 < 30 && y % 100 >= 70 && y % 100 < 76;
+            cells[(size_t)y * (size_t)side + (size_t)x] =
+                (int8_t)(((wall && (!door || edge)) || furniture) ? 100 : 0);
+        }
+    }
+    memset(&mm, 0, sizeof mm);
+    mm.map_id = 1000;
+    mm.width = side;
+    mm.height = side;
+    mm.resolution = 5.0;
+    mm.num_cells = side * side;
+    mm.cells = cells;
+    mm.inflation_radius = 50.0; /* 0.5 m: ten cells of safety layers */
+    mm.name = (char *)"bench-lcm building";
+    *len = imoabc_occupancy_map_t_encoded_size(&mm);
+    buf = malloc((size_t)*len);
+    if (buf != NULL && imoabc_occupancy_map_t_encode(buf, 0, *len, &mm) != *len) {
+        free(buf);
+        buf = NULL;
+    }
+    free(cells);
+    return buf;
 }
 
 static int cmp_double(const void *a, const void *b)
@@ -139,7 +210,10 @@ int main(int argc, char **argv)
     const char *plannerd = NULL, *map_path = NULL, *out_path = NULL;
     const char *jar = getenv("LCM_JAR") != NULL ? getenv("LCM_JAR") : "/usr/share/java/lcm.jar";
     int n_lat = 200, n_mem = 1000, mem_iters = 0, i, lmap = 0, port, failures = 0;
-    int n_flood = 5000;
+    int n_flood = 5000, large_side = 1000, large_len = 0;
+    double large_accept_ms = -1.0, large_plan_ms = -1.0;
+    int large_paths = 0;
+    map_watch_t mw;
     double flood_hz = 1000.0, flood_ms = -1.0, flood_send_s = 0.0;
     int64_t flood_sets = 0, flood_planned = 0;
     imoabc_map_info_t info;
@@ -180,13 +254,17 @@ int main(int argc, char **argv)
             n_flood = atoi(argv[i + 1]);
         } else if (strcmp(argv[i], "--flood-rate") == 0) {
             flood_hz = atof(argv[i + 1]);
+        } else if (strcmp(argv[i], "--large-side") == 0) {
+            large_side = atoi(argv[i + 1]);
         }
     }
     if (plannerd == NULL || map_path == NULL || out_path == NULL || n_lat < 1 ||
-        n_mem < n_lat || mem_iters < 0 || n_flood < 0 || !(flood_hz > 0.0)) {
+        n_mem < n_lat || mem_iters < 0 || n_flood < 0 || !(flood_hz > 0.0) ||
+        (large_side != 0 && (large_side < 200 || large_side > 2000))) {
         fprintf(stderr, "usage: bench-lcm --plannerd PATH --map FILE --out FILE "
                         "[--latency-requests N] [--memory-requests N] "
-                        "[--memory-iterations N] [--flood-requests N] [--flood-rate HZ]\n");
+                        "[--memory-iterations N] [--flood-requests N] [--flood-rate HZ] "
+                        "[--large-side N (200..2000, 0 = none)]\n");
         return 2;
     }
 
@@ -251,7 +329,9 @@ int main(int argc, char **argv)
         (void)setsockopt(lcm_get_fileno(lc), IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
     }
     memset(&w, 0, sizeof w);
+    memset(&mw, 0, sizeof mw);
     imoabc_pareto_set_t_subscribe(lc, "IMOABC_PARETO_SET", on_set, &w);
+    imoabc_planner_status_t_subscribe(lc, "IMOABC_PLANNER_STATUS", on_status, &mw);
     lt_sleep_ms(500); /* let the daemon connect and subscribe */
     lcm_publish(lc, "IMOABC_MAP", map, (unsigned)lmap);
 
@@ -338,6 +418,45 @@ int main(int argc, char **argv)
         flood_sets = w.sets - sets0;
         flood_planned = w.nonempty - planned0;
     }
+    /* A large map: from its publish to the daemon's MAP_ACCEPTED (decode,
+     * checks, grid and its layers), then one request on it, timed as
+     * above, from a room near one corner to a room near the other. */
+    if (large_side > 0) {
+        void *big = large_map(large_side, &large_len);
+        int64_t t0, end;
+        if (big == NULL) {
+            fprintf(stderr, "bench-lcm: out of memory for the %d x %d map\n", large_side,
+                    large_side);
+            failures++;
+        } else {
+            int accepted0 = mw.accepted;
+            t0 = lt_now_us();
+            end = t0 + 60000000;
+            lcm_publish(lc, "IMOABC_MAP", big, (unsigned)large_len);
+            while (mw.accepted == accepted0 && mw.rejected == 0 && lt_now_us() < end) {
+                if (lcm_handle_timeout(lc, 20) < 0) {
+                    break;
+                }
+            }
+            if (mw.accepted > accepted0) {
+                large_accept_ms = (double)(lt_now_us() - t0) / 1000.0;
+                r.request_id = 200000;
+                r.seed = 1;
+                r.start_x = 250.0;
+                r.start_y = 250.0;
+                r.goal_x = (double)large_side * 5.0 - 250.0;
+                r.goal_y = (double)large_side * 5.0 - 250.0;
+                large_plan_ms = one_request(lc, &w, &r, big, large_len);
+                large_paths = w.paths;
+            }
+            if (large_plan_ms < 0) {
+                fprintf(stderr, "bench-lcm: the %d x %d map: %s\n", large_side, large_side,
+                        mw.rejected ? mw.reason : "no answer");
+                failures++;
+            }
+            free(big);
+        }
+    }
     lcm_destroy(lc);
     lt_stop(daemon);
     lt_stop(hub);
@@ -397,6 +516,22 @@ int main(int argc, char **argv)
                 "| %d | %g | %.1f | %lld | %lld |\n",
                 n_flood, flood_hz, flood_send_s, n_flood, flood_hz, flood_ms,
                 (long long)flood_sets, (long long)flood_planned);
+    }
+    if (large_side > 0) {
+        fprintf(out,
+                "\n### A large map: accept and plan\n\n"
+                "A building of %d x %d cells at 5 cm (%g m square: walls every 5 m with a\n"
+                "door in each, a piece of furniture in each room, safety layers over 0.5 m),\n"
+                "%d bytes as a message. Accept: from its publish to the daemon's\n"
+                "`EVENT_MAP_ACCEPTED` (decode, checks, the grid with its layers for the\n"
+                "robot). Plan: a request from (2.5 m, 2.5 m) to the opposite corner's room,\n"
+                "publish to Pareto set, the daemon's default budget.\n\n"
+                "| cells | message bytes | accept ms | plan ms | accept + plan ms | paths |\n"
+                "|---:|---:|---:|---:|---:|---:|\n"
+                "| %d x %d | %d | %.1f | %.1f | %.1f | %d |\n",
+                large_side, large_side, (double)large_side * 0.05, large_len, large_side,
+                large_side, large_len, large_accept_ms, large_plan_ms,
+                large_accept_ms + large_plan_ms, large_paths);
     }
     fclose(out);
     printf("bench-lcm: median %.1f ms, p99 %.1f ms over %d requests; RSS %ld -> %ld -> %ld kB; "
