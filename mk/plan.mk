@@ -41,3 +41,17 @@ BENCH_TARGETS += bench-inflation
 bench-inflation: $(PLAN)
 	@mkdir -p $(BENCH_DIR)
 	sh tools/bench-inflation.sh $(PLAN) $(INFLATION_MAP) $(BENCH_DIR)/inflation.md 10
+
+# ---- make bench-scale: $(BENCH_DIR)/scale.md (time and memory against map size) ----
+BENCH_SCALE     = $(BUILD)/bin/bench-scale
+BENCH_SCALE_OBJ = $(BUILD)/tools/bench-scale.o
+SCALE_RUNS ?= 5
+$(BENCH_SCALE): $(BENCH_SCALE_OBJ) $(LIB)
+	@mkdir -p $(dir $@)
+	$(CC) $(LDFLAGS) $^ -lm -o $@
+PROGRAMS += $(BENCH_SCALE)
+BENCH_TARGETS += bench-scale
+.PHONY: bench-scale
+bench-scale: $(BENCH_SCALE)
+	@mkdir -p $(BENCH_DIR)
+	$(BENCH_SCALE) --out $(BENCH_DIR)/scale.md --work $(BUILD) --runs $(SCALE_RUNS)
