@@ -21,9 +21,13 @@
  * the second set equals the first; the followed path is checked again all
  * the same.
  *
- * Exit status: 0 goal reached, 2 collision, 3 planner failure, 4 timeout,
- * 5 superseded (the daemon took up another client's request),
- * 1 usage or LCM error. The demo (apps/lcm-demo.sh) and the integration
+ * A lost LCM connection (the tcpq hub restarted) is made again, twice a
+ * second, until the timeout; a request not answered yet is sent again.
+ *
+ * Exit status: 0 goal reached, 2 collision, 3 planner failure, 4 timeout
+ * (also when the connection, once lost, never came back), 5 superseded
+ * (the daemon took up another client's request), 1 usage error or no LCM
+ * connection at start. The demo (apps/lcm-demo.sh) and the integration
  * test rely on it.
  */
 #include <errno.h>
@@ -350,14 +354,50 @@ static int send_stop(goal_t *g, lcm_t *lc)
     return imoabc_plan_request_t_publish(lc, g->o.ch_request, &r);
 }
 
+/* The connection to the bus and the three subscriptions on it. */
+typedef struct {
+    lcm_t *lc;
+    lcm_subscription_t *state, *status, *pareto;
+} goal_link_t;
+
+static void link_close(goal_link_t *k)
+{
+    if (k->lc != NULL) {
+        if (k->state != NULL) lcm_unsubscribe(k->lc, k->state);
+        if (k->status != NULL) lcm_unsubscribe(k->lc, k->status);
+        if (k->pareto != NULL) lcm_unsubscribe(k->lc, k->pareto);
+        lcm_destroy(k->lc);
+    }
+    memset(k, 0, sizeof *k);
+}
+
+/* Connect and subscribe: 0, or -1 with nothing left open. With tcpq and no
+ * hub, lcm_create succeeds but the fileno is -1: that counts as a failure. */
+static int link_open(goal_link_t *k, goal_t *g)
+{
+    memset(k, 0, sizeof *k);
+    k->lc = lcm_create(g->o.url);
+    if (k->lc == NULL || lcm_get_fileno(k->lc) < 0) {
+        link_close(k);
+        return -1;
+    }
+    k->state = lcm_subscribe(k->lc, g->o.ch_state, on_state_raw, g);
+    k->status = lcm_subscribe(k->lc, g->o.ch_status, on_status_raw, g);
+    k->pareto = lcm_subscribe(k->lc, g->o.ch_pareto, on_pareto_raw, g);
+    if (k->state == NULL || k->status == NULL || k->pareto == NULL) {
+        link_close(k);
+        return -1;
+    }
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     goal_t g;
-    lcm_t *lc;
+    goal_link_t k;
     struct sigaction sa;
-    double t0, dist;
-    int resends = 0;
-    lcm_subscription_t *sub_state, *sub_status, *sub_pareto;
+    double t0, dist, next_retry = 0.0;
+    int resends = 0, lost = 0, lost_resends = 0;
 
     memset(&g, 0, sizeof g);
     {
@@ -376,52 +416,82 @@ int main(int argc, char **argv)
     sigemptyset(&sa.sa_mask);
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
+    /* SIGPIPE: writing to a hub that died is a lost connection, not the end. */
+    sa.sa_handler = SIG_IGN;
+    sigaction(SIGPIPE, &sa, NULL);
 
-    lc = lcm_create(g.o.url);
-    if (lc == NULL || lcm_get_fileno(lc) < 0) {
+    if (link_open(&k, &g) != 0) {
         fprintf(stderr, "imoabc-goal: cannot connect LCM %s\n",
                 g.o.url != NULL ? g.o.url : "(default)");
-        if (lc != NULL) {
-            lcm_destroy(lc);
-        }
+        free(g.grid_buf);
         return 1;
-    }
-    sub_state = lcm_subscribe(lc, g.o.ch_state, on_state_raw, &g);
-    sub_status = lcm_subscribe(lc, g.o.ch_status, on_status_raw, &g);
-    sub_pareto = lcm_subscribe(lc, g.o.ch_pareto, on_pareto_raw, &g);
-    if (sub_state == NULL || sub_status == NULL || sub_pareto == NULL) {
-        fprintf(stderr, "imoabc-goal: cannot subscribe\n");
-        g.done = 1;
-        g.result = 1;
     }
 
     t0 = imoabc_cli_mono_s();
-    if (!g.done) {
-        g.result = 4;
-    }
+    g.result = 4;
     while (!g_stop && !g.done) {
         double now = imoabc_cli_mono_s();
 
         if (now - t0 > g.o.timeout_s) {
             say(&g, "FAILED: timeout after %.0f s (%s)", g.o.timeout_s,
-                !g.have_state ? "no robot state seen"
+                k.lc == NULL  ? "the LCM connection was lost and not made again"
+                : !g.have_state ? "no robot state seen"
                 : !g.have_map ? "the planner never reported a map"
                 : !g.acked    ? "the planner never answered"
                               : "the goal was not reached");
             break;
         }
+        /* A tcpq client never reconnects by itself (the hub restarted, say):
+         * make the connection again, twice a second, until the timeout. The
+         * daemon keeps the goal across the gap, so watching goes on; a
+         * request not answered yet may have been lost with the hub, so it
+         * is sent again under its id (a newer copy replaces a queued one). */
+        if (k.lc == NULL) {
+            if (now < next_retry) {
+                struct timespec ts = {0, 50000000L};
+                nanosleep(&ts, NULL);
+                continue;
+            }
+            next_retry = now + 0.5;
+            if (link_open(&k, &g) != 0) {
+                continue;
+            }
+            say(&g, "LCM connection made again (%d lost so far)", lost);
+            lost_resends = 0;
+            if (g.sent && !g.acked && !g.done) {
+                g.sent_t = now - 1.0; /* send it again now, below */
+            }
+        }
+        /* Unanswered after a reconnect: again each second (the daemon may
+         * make its own connection later than we did, and a request
+         * published before it did is lost), at most 10 times; the daemon
+         * answers a resend under a known id once. */
+        if (lost > 0 && g.sent && !g.acked && !g.done && !g.need_follow &&
+            now - g.sent_t >= 1.0 && lost_resends < 10) {
+            ++lost_resends;
+            if (send_request(&g, k.lc) != 0) {
+                ++lost;
+                link_close(&k);
+                continue;
+            }
+            say(&g, "request %lld sent again (no answer since the connection was lost)",
+                (long long)g.o.request_id);
+        }
         /* Send once the robot has reported (the request starts from it) and
          * the daemon has a map. */
         if (g.have_state && g.have_map &&
             (!g.sent || (g.no_map && now - g.sent_t > 0.5 && resends < 100))) {
+            int first = !g.sent;
             if (g.sent) {
                 ++resends;
             }
-            if (send_request(&g, lc) != 0) {
-                fprintf(stderr, "imoabc-goal: publishing the request failed\n");
-                break;
+            if (send_request(&g, k.lc) != 0) {
+                ++lost;
+                say(&g, "publishing the request failed: LCM connection lost, reconnecting");
+                link_close(&k);
+                continue;
             }
-            if (resends == 0) {
+            if (first) {
                 say(&g, "request %lld: from the robot at (%.2f, %.2f) to (%.2f, %.2f)",
                     (long long)g.o.request_id, g.rs.x, g.rs.y, g.o.goal_x, g.o.goal_y);
             }
@@ -432,27 +502,33 @@ int main(int argc, char **argv)
             g.phase = 1;
             g.o.request_id += 1;
             g.acked = 0;
-            if (send_request(&g, lc) != 0) {
-                fprintf(stderr, "imoabc-goal: publishing the request failed\n");
-                break;
-            }
             say(&g, "request %lld: follow path #%d", (long long)g.o.request_id, (int)g.chosen);
+            if (send_request(&g, k.lc) != 0) {
+                ++lost;
+                say(&g, "publishing the request failed: LCM connection lost, reconnecting");
+                link_close(&k);
+                continue;
+            }
         }
-        if (lcm_get_fileno(lc) < 0 || lcm_handle_timeout(lc, 100) < 0) {
-            fprintf(stderr, "imoabc-goal: LCM connection lost\n");
-            g.result = 1;
-            break;
+        if (lcm_get_fileno(k.lc) < 0 || lcm_handle_timeout(k.lc, 100) < 0) {
+            ++lost;
+            say(&g, "LCM connection lost: reconnecting");
+            link_close(&k);
+            next_retry = imoabc_cli_mono_s() + 0.1;
         }
     }
-    if (g.need_stop) {
-        int k;
-        if (send_stop(&g, lc) != 0) {
+    if (g.need_stop && k.lc != NULL) {
+        int n;
+        if (send_stop(&g, k.lc) != 0) {
             fprintf(stderr, "imoabc-goal: publishing the stop request failed\n");
         }
         /* Keep the connection a moment: closed at once, the request may
          * never leave it. */
-        for (k = 0; k < 5 && lcm_get_fileno(lc) >= 0 && lcm_handle_timeout(lc, 100) >= 0; ++k) {
+        for (n = 0; n < 5 && lcm_get_fileno(k.lc) >= 0 && lcm_handle_timeout(k.lc, 100) >= 0;
+             ++n) {
         }
+    } else if (g.need_stop) {
+        fprintf(stderr, "imoabc-goal: no LCM connection to send the stop request on\n");
     }
     dist = hypot(g.rs.x - g.o.goal_x, g.rs.y - g.o.goal_y);
     if (g.done && g.result == 0) {
@@ -466,10 +542,7 @@ int main(int argc, char **argv)
                 dist, g.driven);
         }
     }
-    if (sub_state != NULL) lcm_unsubscribe(lc, sub_state);
-    if (sub_status != NULL) lcm_unsubscribe(lc, sub_status);
-    if (sub_pareto != NULL) lcm_unsubscribe(lc, sub_pareto);
-    lcm_destroy(lc);
+    link_close(&k);
     free(g.grid_buf);
     return g.result;
 }

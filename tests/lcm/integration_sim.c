@@ -900,6 +900,63 @@ static void test_goal_checks_ros_units(void **state)
     assert_true(file_has(goal_log, "0.45 units from it"));
 }
 
+/* The hub killed and restarted while imoabc-goal waits for its answer: it
+ * used to print "LCM connection lost" and exit 1 at once, though the
+ * daemon and the simulator make their connections again and the robot
+ * goes on. It now connects again, sends its request again (it was not
+ * answered, so it may have been lost with the hub) and ends with the
+ * goal reached. The test plays the daemon. */
+static void test_goal_survives_hub_restart(void **state)
+{
+    char url[64], hub_log[600], goal_log[600];
+    const char *args[5];
+    stand_in_t si;
+    pid_t hub;
+    int status = -1, done, i;
+
+    (void)state;
+    skip_without_hub();
+    snprintf(hub_log, sizeof hub_log, "%s/integration_hubgone.hub.log", g_dir);
+    snprintf(goal_log, sizeof goal_log, "%s/integration_hubgone.log", g_dir);
+    hub = start_hub(url, sizeof url, hub_log);
+    args[0] = "--goal"; args[1] = "400,250"; args[2] = "--timeout"; args[3] = "20";
+    args[4] = NULL;
+    stand_in_start(&si, url, args, goal_log);
+    stand_in_until_requests(&si, 1);
+    assert_int_equal(si.heard.n, 1);
+    /* The hub goes before any answer, and comes back 0.7 s later. */
+    stand_in_close(&si);
+    stop(hub, SIGKILL);
+    sleep_s(0.7);
+    hub = restart_hub(url, hub_log);
+    assert_true(hub > 0);
+    assert_false(reaped(si.goal, &status)); /* still running */
+    si.lc = lcm_create(url);
+    assert_non_null(si.lc);
+    si.sub = imoabc_plan_request_t_subscribe(si.lc, "IMOABC_PLAN_REQUEST", on_request,
+                                             &si.heard);
+    assert_non_null(si.sub);
+    /* The request again, under its id. */
+    for (i = 0; i < 80 && si.heard.n < 2 && !reaped(si.goal, &status); ++i) {
+        (void)lcm_handle_timeout(si.lc, 50);
+    }
+    assert_int_equal(si.heard.n, 2);
+    assert_true(si.heard.req[1].request_id == si.heard.req[0].request_id);
+    /* Reached: the robot there first, then the daemon's word. */
+    si.rs.x = 400.0;
+    for (i = 0; i < 5; ++i) {
+        assert_int_equal(imoabc_robot_state_t_publish(si.lc, "IMOABC_ROBOT_STATE", &si.rs), 0);
+        sleep_s(0.05);
+    }
+    si.st.request_id = si.heard.req[1].request_id;
+    si.st.state = IMOABC_PLANNER_STATUS_T_STATE_GOAL_REACHED;
+    si.st.event = IMOABC_PLANNER_STATUS_T_EVENT_GOAL_REACHED;
+    done = goal_ends_within(&si, 50, &status);
+    stand_in_expect_exit(&si, hub, done, status, 0);
+    assert_true(file_has(goal_log, "connection made again"));
+    assert_true(file_has(goal_log, "REACHED"));
+}
+
 /* Write a big-endian int32 into an encoded message. */
 static void put_be32(uint8_t *at, uint32_t v)
 {
@@ -1122,6 +1179,7 @@ int main(int argc, char **argv)
         cmocka_unit_test_teardown(test_plannerd_backs_off_a_lost_log, stop_leftovers),
         cmocka_unit_test_teardown(test_goal_stops_unfit_follow, stop_leftovers),
         cmocka_unit_test_teardown(test_goal_checks_ros_units, stop_leftovers),
+        cmocka_unit_test_teardown(test_goal_survives_hub_restart, stop_leftovers),
     };
     const char *slash;
     size_t n;
