@@ -75,3 +75,18 @@ test-integration: $(SIM) $(GOAL) $(PLANNERD) $(IT_SIM)
 # command lines (imoabc-plan has test_plan_cli).
 $(BUILD)/tests/test_app_cli.o: CPPFLAGS += -DIMOABC_BIN_DIR='"$(BUILD)/bin"'
 $(BUILD)/tests/test_app_cli: | $$(PLANNERD) $$(SIM) $$(GOAL) $$(RENDER_APP)
+
+# ---- the whole system under injected faults (tests/lcm/faults.c) ----
+#   make test-faults    hub and daemon killed mid-path, a request flood,
+#                       oversized payloads; figures in $(BUILD)/faults.md
+FAULTS_TEST     = $(BUILD)/tests/lcm/faults
+FAULTS_TEST_OBJ = $(BUILD)/tests/lcm/faults.o
+$(FAULTS_TEST_OBJ): CPPFLAGS += $(LCM_CPPFLAGS)
+$(FAULTS_TEST_OBJ): | $$(LCM_GEN_STAMP)
+$(FAULTS_TEST): $(FAULTS_TEST_OBJ) $(BUILD)/tests/lcm/lcmtest.o $$(LCM_LIB) $(LIB)
+	$(CC) $(LDFLAGS) $^ $(LCM_LIBS) -lm -o $@
+PROGRAMS += $(FAULTS_TEST)
+.PHONY: test-faults
+test-faults: $(FAULTS_TEST) $(SIM) $(GOAL) $$(PLANNERD)
+	$(FAULTS_TEST) --bin $(BUILD)/bin --work $(BUILD)/faults --out $(BUILD)/faults.md
+	@cat $(BUILD)/faults.md
