@@ -72,7 +72,7 @@ fuzz: fuzz-build
 LINT_SRC = $(sort $(wildcard src/*/*.c) $(wildcard src/*/*/*.c) $(wildcard apps/*.c) \
              $(wildcard apps/bench/*.c) $(wildcard tools/*.c) \
              $(wildcard fuzz/*.c) $(wildcard tests/support/*.c) tests/test_badinput.c \
-             $(wildcard tests/lcm/load_*.c))
+             $(wildcard tests/lcm/load_*.c) tests/lcm/faults.c)
 .PHONY: lint cppcheck clang-tidy core-rules
 cppcheck: $$(LCM_GEN_STAMP)
 	cppcheck --quiet --error-exitcode=1 --std=c99 --enable=warning,performance,portability \

@@ -87,6 +87,9 @@ $(FAULTS_TEST): $(FAULTS_TEST_OBJ) $(BUILD)/tests/lcm/lcmtest.o $$(LCM_LIB) $(LI
 	$(CC) $(LDFLAGS) $^ $(LCM_LIBS) -lm -o $@
 PROGRAMS += $(FAULTS_TEST)
 .PHONY: test-faults
+# Exit 77 of the test (no Java or lcm.jar) is reported as a skip, not a failure.
 test-faults: $(FAULTS_TEST) $(SIM) $(GOAL) $$(PLANNERD)
-	$(FAULTS_TEST) --bin $(BUILD)/bin --work $(BUILD)/faults --out $(BUILD)/faults.md
-	@cat $(BUILD)/faults.md
+	@rm -f $(BUILD)/faults.md; \
+	$(FAULTS_TEST) --bin $(BUILD)/bin --work $(BUILD)/faults --out $(BUILD)/faults.md; rc=$$?; \
+	if [ $$rc -eq 77 ]; then echo "test-faults: SKIPPED (no Java or lcm.jar)"; exit 0; fi; \
+	[ -f $(BUILD)/faults.md ] && cat $(BUILD)/faults.md; exit $$rc

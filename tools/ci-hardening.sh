@@ -12,13 +12,16 @@
 #             documented OSMesa suppression)
 #   fuzz      every libFuzzer target for FUZZ_TIME seconds (default 20)
 #   load      the daemon under load and faults (tests/lcm/load_plannerd)
+#   faults    hub, daemon, simulator and goal client under injected faults
+#             (tests/lcm/faults: hub and daemon killed mid-path, a request
+#             flood, oversized payloads); a skip (no Java) counts as passed
 #   deadline  the deadline distribution (reported; timing is not a CI gate)
 # Exit status: 0 when every step passed, 1 otherwise (all steps still run).
 # Needs the packages of make deps. JOBS (default 2) parallel make jobs.
 set -u
 JOBS=${JOBS:-2}
 FUZZ_TIME=${FUZZ_TIME:-20}
-steps=${*:-rules lint san valgrind fuzz load deadline}
+steps=${*:-rules lint san valgrind fuzz load faults deadline}
 failed=""
 t_all=$(date +%s)
 
@@ -57,6 +60,7 @@ for s in $steps; do
     valgrind) step valgrind run_valgrind ;;
     fuzz)     step fuzz make fuzz FUZZ_TIME="$FUZZ_TIME" ;;
     load)     step load make load-test ;;
+    faults)   step faults make test-faults ;;
     deadline) step deadline sh -c "make bench-deadline DEADLINE_RUNS=10 || { echo 'deadline: beyond the bound (reported, not a gate)'; true; }" ;;
     *) echo "ci-hardening: unknown step $s"; failed="$failed $s" ;;
     esac

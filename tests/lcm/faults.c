@@ -297,7 +297,7 @@ static void on_state(const lcm_recv_buf_t *rb, const char *ch, const imoabc_robo
         s->theta = m->theta;
         s->v = m->v;
         s->w = m->w;
-        s->collision = m->collision;
+        s->collision = m->collision != 0;
     }
 }
 
@@ -712,6 +712,17 @@ static void case_hub(sys_t *y, const imoabc_robot_t *rb, figures_t *f)
     }
     s0 = g_rec.nst;
     f->goal1_rc = wait_goal(y, goal, 40000);
+    /* Whatever the goal client says, the daemon drives on: watch its
+     * commands until the robot stands at the goal (20 s at most). */
+    {
+        int64_t end = lt_now_us() + 20000000;
+        const state_t *s = last_state();
+        while (lt_now_us() < end &&
+               !(s != NULL && dist_to(s, 260.0, 150.0) <= 3.0 && s->v == 0.0 && s->w == 0.0)) {
+            spin(y->url, 50);
+            s = last_state();
+        }
+    }
     spin(y->url, 300);
     f->goal1_dist = dist_to(last_state(), 260.0, 150.0);
     check_wheels(rb, c0, g_rec.ncmd, t_back, &f->w1);
