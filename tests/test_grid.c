@@ -379,6 +379,36 @@ static void test_components(void **state)
  * 1, 2, ... in the order of each region's first cell, row by row. U-bends
  * and spirals, where two runs of a row join only further down, are common
  * at this density. */
+/* 4-connected labels of the free cells by flood fill, numbered in the
+ * order of their first cell (-1 blocked); returns the count. */
+static int flood_labels(const imoabc_grid_t *g, int32_t *want, int32_t *stack)
+{
+    int w = g->width, h = g->height, i, label = 0;
+    for (i = 0; i < w * h; ++i) {
+        want[i] = g->blocked[i] ? -1 : 0;
+    }
+    for (i = 0; i < w * h; ++i) {
+        int top = 0;
+        if (want[i] != 0) {
+            continue;
+        }
+        want[i] = ++label;
+        stack[top++] = i;
+        while (top > 0) {
+            int c = stack[--top], k;
+            int nb[4] = {c % w > 0 ? c - 1 : -1, c % w < w - 1 ? c + 1 : -1,
+                         c >= w ? c - w : -1, c + w < w * h ? c + w : -1};
+            for (k = 0; k < 4; ++k) {
+                if (nb[k] >= 0 && want[nb[k]] == 0) {
+                    want[nb[k]] = label;
+                    stack[top++] = nb[k];
+                }
+            }
+        }
+    }
+    return label;
+}
+
 static void test_components_brute_force(void **state)
 {
     static int32_t want[40 * 30], stack[40 * 30];
@@ -392,36 +422,101 @@ static void test_components_brute_force(void **state)
     for (trial = 0; trial < 20; ++trial) {
         int w = 5 + (int)imoabc_rng_below(&rng, 36), h = 1 + (int)imoabc_rng_below(&rng, 30);
         imoabc_grid_t g = make(w, h, 1.0);
-        int i, label = 0;
+        int i, label;
         for (i = 0; i < w * h; ++i) {
             if (imoabc_rng_uniform(&rng) < 0.4) {
                 assert_int_equal(imoabc_grid_set_cell(&g, i % w, i / w, 1.0f, 1), IMOABC_OK);
             }
         }
         assert_int_equal(imoabc_grid_finalize(&g, &inf), IMOABC_OK);
+        label = flood_labels(&g, want, stack);
+        assert_int_equal(g.component_count, label);
         for (i = 0; i < w * h; ++i) {
-            want[i] = g.blocked[i] ? -1 : 0;
+            assert_int_equal(g.component[i], want[i]);
         }
+    }
+}
+
+/* Every layer finalize derives cell by cell, against brute force on
+ * random grids of every shape, thin ones (a row, a column, 2 x 2) among
+ * them, for a point and for a robot of one and a half cells: the
+ * neighbour masks from the final blocked layer (outside the map blocks
+ * only a robot with a size), the cost (a blocked cell 1, a free one the
+ * larger of its occupancy and the layer of its Chebyshev distance to the
+ * nearest blocked map cell, for a point), and the components. */
+static void test_layers_brute_force(void **state)
+{
+    static const int shapes[6][2] = {{1, 1}, {1, 17}, {23, 1}, {2, 2}, {3, 40}, {0, 0}};
+    static int32_t want[48 * 48], stack[48 * 48];
+    static const int dx[9] = {0, -1, 1, 0, 0, -1, 1, -1, 1};
+    static const int dy[9] = {0, 0, 0, -1, 1, -1, -1, 1, 1};
+    static const uint16_t bit[9] = {IMOABC_NEAR_SELF, IMOABC_NEAR_W,  IMOABC_NEAR_E,
+                                    IMOABC_NEAR_S,    IMOABC_NEAR_N,  IMOABC_NEAR_SW,
+                                    IMOABC_NEAR_SE,   IMOABC_NEAR_NW, IMOABC_NEAR_NE};
+    static uint8_t map_blocked[48 * 48];
+    static float map_occ[48 * 48];
+    imoabc_inflation_t inf;
+    imoabc_rng_t rng;
+    int trial;
+    (void)state;
+
+    imoabc_inflation_default(&inf);
+    imoabc_rng_seed(&rng, 77, 5);
+    for (trial = 0; trial < 60; ++trial) {
+        int w = shapes[trial % 6][0], h = shapes[trial % 6][1], i, x, y, k;
+        double radius = trial % 2 ? 1.5 : 0.0;
+        double density = 0.05 + 0.4 * imoabc_rng_uniform(&rng);
+        imoabc_grid_t g;
+        if (w == 0) {
+            w = 1 + (int)imoabc_rng_below(&rng, 48);
+            h = 1 + (int)imoabc_rng_below(&rng, 48);
+        }
+        g = make(w, h, 1.0);
         for (i = 0; i < w * h; ++i) {
-            int top = 0;
-            if (want[i] != 0) {
-                continue;
+            double u = imoabc_rng_uniform(&rng);
+            map_blocked[i] = u < density;
+            map_occ[i] = map_blocked[i] ? 1.0f : (u < 2 * density ? 0.25f : 0.0f);
+            if (map_occ[i] > 0.0f) {
+                assert_int_equal(imoabc_grid_set_cell(&g, i % w, i / w, map_occ[i],
+                                                      map_blocked[i]),
+                                 IMOABC_OK);
             }
-            want[i] = ++label;
-            stack[top++] = i;
-            while (top > 0) {
-                int c = stack[--top], k;
-                int nb[4] = {c % w > 0 ? c - 1 : -1, c % w < w - 1 ? c + 1 : -1,
-                             c >= w ? c - w : -1, c + w < w * h ? c + w : -1};
-                for (k = 0; k < 4; ++k) {
-                    if (nb[k] >= 0 && want[nb[k]] == 0) {
-                        want[nb[k]] = label;
-                        stack[top++] = nb[k];
+        }
+        assert_int_equal(imoabc_grid_set_robot_radius(&g, radius), IMOABC_OK);
+        assert_int_equal(imoabc_grid_finalize(&g, &inf), IMOABC_OK);
+        for (y = 0; y < h; ++y) {
+            for (x = 0; x < w; ++x) {
+                uint16_t m = 0u;
+                for (k = 0; k < 9; ++k) {
+                    int nx = x + dx[k], ny = y + dy[k];
+                    int in = nx >= 0 && ny >= 0 && nx < w && ny < h;
+                    if (in ? g.blocked[ny * w + nx] != 0u : radius > 0.0) {
+                        m = (uint16_t)(m | bit[k]);
                     }
                 }
+                assert_int_equal(g.near[y * w + x], m);
             }
         }
-        assert_int_equal(g.component_count, label);
+        if (radius == 0.0) {
+            for (i = 0; i < w * h; ++i) {
+                double c = map_occ[i];
+                int d = 1 << 20, j;
+                for (j = 0; j < w * h; ++j) {
+                    int ddx = abs(j % w - i % w), ddy = abs(j / w - i / w);
+                    int cd = ddx > ddy ? ddx : ddy;
+                    if (map_blocked[j] && cd < d) {
+                        d = cd;
+                    }
+                }
+                if (map_blocked[i]) {
+                    c = 1.0;
+                } else if (d >= 1 && d <= inf.count && inf.layer_cost[d - 1] > c) {
+                    c = inf.layer_cost[d - 1];
+                }
+                close_to(g.cost[i], c, 1e-6);
+            }
+        }
+        assert_int_equal(g.component_count, flood_labels(&g, want, stack));
         for (i = 0; i < w * h; ++i) {
             assert_int_equal(g.component[i], want[i]);
         }
@@ -725,6 +820,7 @@ int main(void)
         cmocka_unit_test(test_edt_brute_force),
         cmocka_unit_test(test_edt_empty_map),    cmocka_unit_test(test_components),
         cmocka_unit_test(test_components_brute_force),
+        cmocka_unit_test(test_layers_brute_force),
         cmocka_unit_test(test_point_queries),
         cmocka_unit_test(test_edges_on_map),
         cmocka_unit_test(test_point_free_is_a_disc),    cmocka_unit_test(test_robot_radius),

@@ -111,46 +111,105 @@ static float min_dist(float a, float b)
     return b < a ? b : a;
 }
 
+/* The forward pass's value at cell (x, y) from its row above (y - 1) and
+ * the cell on its left, each looked at only when it is on the map. */
+static float cheb_forward_edge(const imoabc_grid_t *g, const float *dist, float cap, int32_t x,
+                               int32_t y)
+{
+    int32_t w = g->width;
+    size_t i = (size_t)y * (size_t)w + (size_t)x;
+    float d = g->blocked[i] ? 0.0f : cap;
+    if (y > 0) {
+        d = min_dist(d, dist[i - (size_t)w] + 1.0f);
+        if (x > 0) {
+            d = min_dist(d, dist[i - (size_t)w - 1u] + 1.0f);
+        }
+        if (x + 1 < w) {
+            d = min_dist(d, dist[i - (size_t)w + 1u] + 1.0f);
+        }
+    }
+    if (x > 0) {
+        d = min_dist(d, dist[i - 1u] + 1.0f);
+    }
+    return d;
+}
+
+/* The backward pass's value at (x, y) from the row below (y + 1) and the
+ * cell on its right. */
+static float cheb_backward_edge(const imoabc_grid_t *g, const float *dist, int32_t x, int32_t y)
+{
+    int32_t w = g->width, h = g->height;
+    size_t i = (size_t)y * (size_t)w + (size_t)x;
+    float d = dist[i];
+    if (y + 1 < h) {
+        d = min_dist(d, dist[i + (size_t)w] + 1.0f);
+        if (x > 0) {
+            d = min_dist(d, dist[i + (size_t)w - 1u] + 1.0f);
+        }
+        if (x + 1 < w) {
+            d = min_dist(d, dist[i + (size_t)w + 1u] + 1.0f);
+        }
+    }
+    if (x + 1 < w) {
+        d = min_dist(d, dist[i + 1u] + 1.0f);
+    }
+    return d;
+}
+
+/* Every value is a whole number of cells up to cap, so the sums are exact
+ * and the minima do not depend on the order they are taken in: the edge
+ * cells go through the checked functions above, the inside of each row
+ * (all eight neighbours on the map) through a loop without the checks,
+ * which is most of a large map's time here. */
 static void chebyshev(const imoabc_grid_t *g, float *dist, float cap)
 {
     int32_t w = g->width, h = g->height, x, y;
 
     for (y = 0; y < h; ++y) {
-        for (x = 0; x < w; ++x) {
-            size_t i = (size_t)y * (size_t)w + (size_t)x;
-            float d = g->blocked[i] ? 0.0f : cap;
-            if (y > 0) {
-                d = min_dist(d, dist[i - (size_t)w] + 1.0f);
-                if (x > 0) {
-                    d = min_dist(d, dist[i - (size_t)w - 1u] + 1.0f);
-                }
-                if (x + 1 < w) {
-                    d = min_dist(d, dist[i - (size_t)w + 1u] + 1.0f);
-                }
+        float *row = dist + (size_t)y * (size_t)w;
+        dist[(size_t)y * (size_t)w] = cheb_forward_edge(g, dist, cap, 0, y);
+        if (y == 0) {
+            for (x = 1; x < w; ++x) {
+                row[x] = cheb_forward_edge(g, dist, cap, x, 0);
             }
-            if (x > 0) {
-                d = min_dist(d, dist[i - 1u] + 1.0f);
+            continue;
+        }
+        {
+            const float *up = row - w;
+            const uint8_t *b = g->blocked + (size_t)y * (size_t)w;
+            for (x = 1; x + 1 < w; ++x) {
+                float d = b[x] ? 0.0f : cap;
+                d = min_dist(d, up[x] + 1.0f);
+                d = min_dist(d, up[x - 1] + 1.0f);
+                d = min_dist(d, up[x + 1] + 1.0f);
+                row[x] = min_dist(d, row[x - 1] + 1.0f);
             }
-            dist[i] = d;
+        }
+        if (w > 1) {
+            row[w - 1] = cheb_forward_edge(g, dist, cap, w - 1, y);
         }
     }
     for (y = h - 1; y >= 0; --y) {
-        for (x = w - 1; x >= 0; --x) {
-            size_t i = (size_t)y * (size_t)w + (size_t)x;
-            float d = dist[i];
-            if (y + 1 < h) {
-                d = min_dist(d, dist[i + (size_t)w] + 1.0f);
-                if (x > 0) {
-                    d = min_dist(d, dist[i + (size_t)w - 1u] + 1.0f);
-                }
-                if (x + 1 < w) {
-                    d = min_dist(d, dist[i + (size_t)w + 1u] + 1.0f);
-                }
+        float *row = dist + (size_t)y * (size_t)w;
+        row[w - 1] = cheb_backward_edge(g, dist, w - 1, y);
+        if (y == h - 1) {
+            for (x = w - 2; x >= 0; --x) {
+                row[x] = cheb_backward_edge(g, dist, x, y);
             }
-            if (x + 1 < w) {
-                d = min_dist(d, dist[i + 1u] + 1.0f);
+            continue;
+        }
+        {
+            const float *down = row + w;
+            for (x = w - 2; x >= 1; --x) {
+                float d = row[x];
+                d = min_dist(d, down[x] + 1.0f);
+                d = min_dist(d, down[x - 1] + 1.0f);
+                d = min_dist(d, down[x + 1] + 1.0f);
+                row[x] = min_dist(d, row[x + 1] + 1.0f);
             }
-            dist[i] = d;
+        }
+        if (w > 1) {
+            row[0] = cheb_backward_edge(g, dist, 0, y);
         }
     }
 }
@@ -158,29 +217,64 @@ static void chebyshev(const imoabc_grid_t *g, float *dist, float cap)
 /* Per cell, which of itself and its eight neighbours are blocked
  * (IMOABC_NEAR_* bits): traversal tests only the sides a segment gets near,
  * and skips a cell whose mask is 0 without looking further. */
-static void near_masks(imoabc_grid_t *g)
+static uint16_t near_mask_at(const imoabc_grid_t *g, int32_t x, int32_t y, int32_t outside_blocks)
 {
     static const int32_t dx[9] = {0, -1, 1, 0, 0, -1, 1, -1, 1};
     static const int32_t dy[9] = {0, 0, 0, -1, 1, -1, -1, 1, 1};
     static const uint16_t bit[9] = {IMOABC_NEAR_SELF, IMOABC_NEAR_W,  IMOABC_NEAR_E,
                                     IMOABC_NEAR_S,    IMOABC_NEAR_N,  IMOABC_NEAR_SW,
                                     IMOABC_NEAR_SE,   IMOABC_NEAR_NW, IMOABC_NEAR_NE};
+    uint16_t m = 0u;
+    int32_t k;
+
+    for (k = 0; k < 9; ++k) {
+        int32_t nx = x + dx[k], ny = y + dy[k];
+        int32_t inside = nx >= 0 && ny >= 0 && nx < g->width && ny < g->height;
+        if (inside ? g->blocked[ny * g->width + nx] != 0u : outside_blocks) {
+            m = (uint16_t)(m | bit[k]);
+        }
+    }
+    return m;
+}
+
+/* The bit when the cell value v is blocked (not 0), else 0, without a
+ * branch. */
+static uint16_t near_bit(uint8_t v, uint16_t bit)
+{
+    return (uint16_t)(bit & (uint16_t)(0u - (uint16_t)(v != 0u)));
+}
+
+static void near_masks(imoabc_grid_t *g)
+{
     /* For a robot of some size the outside of the map is a wall (the
      * robot's body must stay on the map); for a point it is not. */
     int32_t outside_blocks = g->robot_radius > 0.0;
-    int32_t x, y, k;
+    int32_t w = g->width, h = g->height, x, y;
 
-    for (y = 0; y < g->height; ++y) {
-        for (x = 0; x < g->width; ++x) {
-            uint16_t m = 0u;
-            for (k = 0; k < 9; ++k) {
-                int32_t nx = x + dx[k], ny = y + dy[k];
-                int32_t inside = nx >= 0 && ny >= 0 && nx < g->width && ny < g->height;
-                if (inside ? g->blocked[ny * g->width + nx] != 0u : outside_blocks) {
-                    m = (uint16_t)(m | bit[k]);
-                }
+    for (y = 0; y < h; ++y) {
+        uint16_t *out = g->near + (size_t)y * (size_t)w;
+        const uint8_t *row = g->blocked + (size_t)y * (size_t)w;
+        out[0] = near_mask_at(g, 0, y, outside_blocks);
+        if (y == 0 || y == h - 1) {
+            for (x = 1; x < w; ++x) {
+                out[x] = near_mask_at(g, x, y, outside_blocks);
             }
-            g->near[y * g->width + x] = m;
+            continue;
+        }
+        /* Inside: all eight neighbours are on the map. */
+        for (x = 1; x + 1 < w; ++x) {
+            const uint8_t *s = row - w, *n = row + w;
+            out[x] = (uint16_t)(near_bit(row[x], IMOABC_NEAR_SELF) |
+                                near_bit(row[x - 1], IMOABC_NEAR_W) |
+                                near_bit(row[x + 1], IMOABC_NEAR_E) |
+                                near_bit(s[x], IMOABC_NEAR_S) | near_bit(n[x], IMOABC_NEAR_N) |
+                                near_bit(s[x - 1], IMOABC_NEAR_SW) |
+                                near_bit(s[x + 1], IMOABC_NEAR_SE) |
+                                near_bit(n[x - 1], IMOABC_NEAR_NW) |
+                                near_bit(n[x + 1], IMOABC_NEAR_NE));
+        }
+        if (w > 1) {
+            out[w - 1] = near_mask_at(g, w - 1, y, outside_blocks);
         }
     }
 }
@@ -214,26 +308,40 @@ static void set_join(int32_t *parent, int32_t a, int32_t b)
 /* Label the 4-connected components of free cells. A feasible segment
  * visits a chain of free cells that share edges, so two points in
  * different components can never be joined: this is the planner's fast
- * "no path exists" test. Two passes in memory order (union-find over the
- * left and lower neighbours, the sets in the scratch layer; then labels):
- * a breadth-first fill jumped between rows and missed the cache on large
- * maps. Components are numbered 1, 2, ... in the order of their first
- * cell, row by row, as a fill seeded row by row numbers them. */
+ * "no path exists" test. Two passes in memory order (union-find in the
+ * scratch layer; then labels): a breadth-first fill jumped between rows and
+ * missed the cache on large maps. The first pass works on runs, the
+ * stretches of free cells in a row: every cell of a run points at its first
+ * cell, and a run is joined with each run of the row below that it
+ * touches, so the finds are per run, not per cell. Components are numbered
+ * 1, 2, ... in the order of their first cell, row by row, as a fill seeded
+ * row by row numbers them; that depends only on which cells are
+ * connected, not on how the sets were joined. */
 static void label_components(imoabc_grid_t *g)
 {
     int32_t *parent = (int32_t *)(void *)g->scratch;
-    int32_t w = g->width, n = g->width * g->height, i, label = 0;
+    int32_t w = g->width, h = g->height, n = g->width * g->height, i, x, y, label = 0;
 
-    for (i = 0; i < n; ++i) {
-        parent[i] = i;
-        if (g->blocked[i]) {
-            continue;
-        }
-        if (i % w > 0 && !g->blocked[i - 1]) {
-            set_join(parent, i, i - 1);
-        }
-        if (i >= w && !g->blocked[i - w]) {
-            set_join(parent, i, i - w);
+    for (y = 0; y < h; ++y) {
+        const uint8_t *b = g->blocked + (size_t)y * (size_t)w;
+        int32_t base = y * w, run = -1; /* first cell of the current run */
+        for (x = 0; x < w; ++x) {
+            i = base + x;
+            if (b[x]) {
+                parent[i] = i;
+                run = -1;
+                continue;
+            }
+            if (run < 0) {
+                run = i;
+            }
+            parent[i] = run;
+            /* The cell below joins the run once per run of the row below
+             * that it touches: at the run's first cell, or where a run
+             * below starts under it. */
+            if (y > 0 && !b[x - w] && (i == run || b[x - w - 1])) {
+                set_join(parent, run, i - w);
+            }
         }
     }
     for (i = 0; i < n; ++i) {
