@@ -234,6 +234,54 @@ static imoabc_status_t pgm_pixel(pgm_t *g, int64_t done, int32_t *out, imoabc_ma
     return IMOABC_OK;
 }
 
+/* A row of pixels into px[0 .. width), width <= IMOABC_MAX_GRID_DIM: a P5 row in one read (a pixel at a
+ * time through getc was a fifth of loading a large map), a P2 row a number
+ * at a time; PARSE/IO as pgm_pixel, with the same counts and values. */
+static imoabc_status_t pgm_row(pgm_t *g, int32_t row, int32_t *px, imoabc_map_error_t *err)
+{
+    unsigned char buf[2 * IMOABC_MAX_GRID_DIM];
+    int64_t done = (int64_t)row * g->width;
+    size_t bpp = g->maxval > 255 ? 2u : 1u, want = (size_t)g->width * bpp, got;
+    int32_t col;
+
+    if (g->width > IMOABC_MAX_GRID_DIM) {
+        /* pgm_open's imoabc_mapio_check_dims refused it already. */
+        return imoabc_error_fail(err, IMOABC_ERR_CAPACITY, g->path, 0,
+                                 "PGM row of %d pixels; this build allows %d", (int)g->width,
+                                 IMOABC_MAX_GRID_DIM);
+    }
+    if (g->plain) {
+        for (col = 0; col < g->width; col++) {
+            imoabc_status_t st = pgm_pixel(g, done + col, &px[col], err);
+            if (st != IMOABC_OK) {
+                return st;
+            }
+        }
+        return IMOABC_OK;
+    }
+    got = fread(buf, 1, want, g->fp);
+    if (got < want) {
+        if (ferror(g->fp)) {
+            return imoabc_error_fail(err, IMOABC_ERR_IO, g->path, 0, "read error");
+        }
+        return imoabc_error_fail(err, IMOABC_ERR_PARSE, g->path, 0,
+                                 "PGM data truncated: %lld of %lld pixels",
+                                 (long long)(done + (int64_t)(got / bpp)),
+                                 (long long)((int64_t)g->width * g->height));
+    }
+    for (col = 0; col < g->width; col++) {
+        int32_t v = bpp == 2u ? ((int32_t)buf[2 * col] << 8) | (int32_t)buf[2 * col + 1]
+                              : (int32_t)buf[col];
+        if (v > g->maxval) {
+            return imoabc_error_fail(err, IMOABC_ERR_PARSE, g->path, 0,
+                                     "pixel %lld has value %lld above maxval %d",
+                                     (long long)(done + col), (long long)v, (int)g->maxval);
+        }
+        px[col] = v;
+    }
+    return IMOABC_OK;
+}
+
 /* What one pixel means: blocked, or traversable with an occupancy. */
 static void classify(const ros_yaml_t *y, const imoabc_map_info_t *info, int32_t pixel,
                      int32_t maxval, int32_t *blocked, float *occ_out)
@@ -307,6 +355,11 @@ static imoabc_status_t ros_read(const char *path, const imoabc_map_info_t *info,
     ros_yaml_t y;
     pgm_t g;
     char img[IMOABC_MAPIO_PATH_MAX];
+    int32_t pixels[IMOABC_MAX_GRID_DIM]; /* one row (pgm_open checked the width) */
+    struct {
+        int32_t blocked;
+        float occ;
+    } meaning[256];
     imoabc_status_t st;
     int32_t row, col;
 
@@ -352,21 +405,31 @@ static imoabc_status_t ros_read(const char *path, const imoabc_map_info_t *info,
             return st;
         }
     }
+    /* What each of the 8-bit values means, worked out once (the same
+     * function, so the same answers). */
+    if (grid != NULL && g.maxval <= 255) {
+        int32_t v;
+        for (v = 0; v <= g.maxval; v++) {
+            classify(&y, info, v, g.maxval, &meaning[v].blocked, &meaning[v].occ);
+        }
+    }
     /* Read every pixel even when probing, so that a truncated or corrupt
      * image is found before the caller allocates for it. */
     for (row = 0; row < g.height && st == IMOABC_OK; row++) {
         int32_t cy = g.height - 1 - row; /* PGM row 0 is the top */
+        st = pgm_row(&g, row, pixels, err);
+        if (st != IMOABC_OK || grid == NULL) {
+            continue;
+        }
         for (col = 0; col < g.width; col++) {
-            int32_t pixel = 0, blocked = 0;
+            int32_t pixel = pixels[col], blocked = 0;
             float occ = 0.0f;
-            st = pgm_pixel(&g, (int64_t)row * g.width + col, &pixel, err);
-            if (st != IMOABC_OK) {
-                break;
+            if (g.maxval <= 255) {
+                blocked = meaning[pixel].blocked;
+                occ = meaning[pixel].occ;
+            } else {
+                classify(&y, info, pixel, g.maxval, &blocked, &occ);
             }
-            if (grid == NULL) {
-                continue;
-            }
-            classify(&y, info, pixel, g.maxval, &blocked, &occ);
             if (blocked || occ > 0.0f) {
                 st = imoabc_grid_set_cell(grid, col, cy, occ, blocked);
                 if (st != IMOABC_OK) {
