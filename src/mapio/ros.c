@@ -266,8 +266,8 @@ static imoabc_status_t pgm_row(pgm_t *g, int32_t row, int32_t *px, imoabc_map_er
         }
         return imoabc_error_fail(err, IMOABC_ERR_PARSE, g->path, 0,
                                  "PGM data truncated: %lld of %lld pixels",
-                                 (long long)(done + (int64_t)(got / bpp)),
-                                 (long long)((int64_t)g->width * g->height));
+                                 (long long)done + (long long)(got / bpp),
+                                 (long long)g->width * (long long)g->height);
     }
     for (col = 0; col < g->width; col++) {
         int32_t v = bpp == 2u ? ((int32_t)buf[2 * col] << 8) | (int32_t)buf[2 * col + 1]
@@ -275,7 +275,8 @@ static imoabc_status_t pgm_row(pgm_t *g, int32_t row, int32_t *px, imoabc_map_er
         if (v > g->maxval) {
             return imoabc_error_fail(err, IMOABC_ERR_PARSE, g->path, 0,
                                      "pixel %lld has value %lld above maxval %d",
-                                     (long long)(done + col), (long long)v, (int)g->maxval);
+                                     (long long)done + (long long)col, (long long)v,
+                                     (int)g->maxval);
         }
         px[col] = v;
     }
