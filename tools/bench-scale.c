@@ -7,11 +7,12 @@
  * written as a ROS map_server map (YAML + 8-bit PGM), as a user's map comes.
  * The task is the same at every size, from the first room to the last, so
  * what grows is the number of cells, not the problem. Per size:
- *   - load: imoabc_map_probe + imoabc_map_load of the file (YAML, PGM,
- *     occupancy into the grid);
- *   - finalize: imoabc_grid_finalize with the paper's three safety layers
- *     stretched over 0.3 m (imoabc_inflation_span), for a robot of radius 0
- *     and of 0.2 m;
+ *   - load: imoabc_map_probe, imoabc_grid_init and imoabc_map_load of the
+ *     file (YAML, PGM, occupancy into the grid, and the finalize load does),
+ *     what a program pays before it plans;
+ *   - finalize: imoabc_grid_finalize alone, with the paper's three safety
+ *     layers stretched over 0.3 m (imoabc_inflation_span), for a robot of
+ *     radius 0 and of 0.2 m;
  *   - plan: IMO-ABC as the default (improved) and as the paper's, Ps 100,
  *     100 iterations, seeds 1..runs; the default also with the robot radius;
  *   - BOA*: one run to its end or BOA_DEADLINE_S (status, time, paths).
@@ -145,14 +146,16 @@ static int write_map(const char *dir, int side, char *yaml, size_t len)
     return fclose(f) == 0;
 }
 
-/* Load the file into a fresh grid (timed), finalize with the robot radius
- * (timed); the caller frees *mem. */
+/* Load the file into a fresh grid for a robot of radius (map units), as
+ * a program does: imoabc_map_load reads the cells and finalizes (timed
+ * together, *load_ms); then the finalize alone is timed once more on the
+ * same grid (*fin_ms), so the reading is the difference. The caller frees
+ * *mem. */
 static int load_grid(const char *yaml, double radius, imoabc_grid_t *g, void **mem,
                      double *load_ms, double *fin_ms)
 {
     imoabc_map_info_t info;
     imoabc_map_error_t err;
-    imoabc_inflation_t inf;
     double t0 = now_ms();
     size_t n;
 
@@ -164,18 +167,16 @@ static int load_grid(const char *yaml, double radius, imoabc_grid_t *g, void **m
     n = imoabc_grid_size(info.width, info.height);
     *mem = malloc(n);
     if (*mem == NULL ||
+        imoabc_inflation_span(&info.inflation, INFLATION_M, info.resolution) != IMOABC_OK ||
         imoabc_grid_init(g, info.width, info.height, info.resolution, info.origin_x,
                          info.origin_y, *mem, n) != IMOABC_OK ||
+        imoabc_grid_set_robot_radius(g, radius) != IMOABC_OK ||
         imoabc_map_load(yaml, &info, g, &err) != IMOABC_OK) {
         return 0;
     }
     *load_ms = now_ms() - t0;
-    if (imoabc_inflation_span(&inf, INFLATION_M, info.resolution) != IMOABC_OK ||
-        imoabc_grid_set_robot_radius(g, radius) != IMOABC_OK) {
-        return 0;
-    }
     t0 = now_ms();
-    if (imoabc_grid_finalize(g, &inf) != IMOABC_OK) {
+    if (imoabc_grid_finalize(g, &info.inflation) != IMOABC_OK) {
         return 0;
     }
     *fin_ms = now_ms() - t0;
@@ -384,13 +385,15 @@ int main(int argc, char **argv)
             "## Scaling with map size (make bench-scale)\n\n"
             "One building (20 m square, 5 x 5 rooms with doors, furniture, 10 cm walls) as a ROS\n"
             "map at every size, the same task from the first room to the last (1, 1) to\n"
-            "(19, 19) m, so only the cell count grows. Load: the YAML and PGM into the grid;\n"
-            "finalize: layers over %.1f m, robot radius 0 (and %.1f m); plan: IMO-ABC Ps 100,\n"
+            "(19, 19) m, so only the cell count grows. Load: probe, grid and imoabc_map_load\n"
+            "(the YAML and PGM into the grid, and its finalize), what a program pays before\n"
+            "it plans; finalize: that finalize alone, layers over %.1f m, robot radius 0 (and\n"
+            "%.1f m); plan: IMO-ABC Ps 100,\n"
             "100 iterations, median of %d seeds, the default (improved), the paper's, and the\n"
             "default with the %.1f m robot; BOA*: one run to its end or %s. Bytes from the size\n"
             "functions: grid (imoabc_grid_size), IMO-ABC's workspace (imoabc_search_size),\n"
             "BOA*'s.\n\n"
-            "| side | cells | m a cell | load ms | finalize ms | finalize r ms | plan ms | "
+            "| side | cells | m a cell | load ms | of which finalize ms | finalize r ms | plan ms | "
             "paper ms | plan r ms | r / 0 | BOA* ms | BOA* | grid bytes | bytes a cell | "
             "IMO-ABC bytes | BOA* bytes |\n"
             "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|\n",
