@@ -157,10 +157,19 @@ foreach(prog imoabc-sim imoabc-goal)
   target_link_libraries(${prog} PRIVATE imoabc_cli imoabc_collision imoabc_lcm imoabc)
 endforeach()
 target_sources(imoabc-goal PRIVATE apps/goal_options.c apps/goal_fit.c)
+target_sources(imoabc-sim PRIVATE apps/map_file.c)
+
+# imoabc-map-server: mk/sim.mk
+add_executable(imoabc-map-server apps/imoabc-map-server.c apps/map_file.c)
+target_link_libraries(imoabc-map-server PRIVATE imoabc_cli imoabc_lcm imoabc)
 
 # bench-core: mk/plan.mk
 add_executable(bench-core tools/bench-core.c)
 target_link_libraries(bench-core PRIVATE imoabc_cli imoabc)
+
+# bench-scale: mk/plan.mk
+add_executable(bench-scale tools/bench-scale.c)
+target_link_libraries(bench-scale PRIVATE imoabc)
 
 # boa-calibrate: mk/boa.mk, in tools/
 add_executable(boa-calibrate tools/boa-calibrate.c)

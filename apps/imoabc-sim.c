@@ -33,6 +33,7 @@
 #include "imoabc/kinematics.h"
 #include "imoabc/mapio.h"
 #include "cli.h"
+#include "map_file.h"
 
 #include "lcm/convert.h"
 #include "lcm/tcp.h"
@@ -74,12 +75,7 @@ typedef struct {
     lcm_t *lc;
     int tcp; /* lc runs over tcpq (lcm/tcp.h) */
     imoabc_wheel_speeds_t_subscription_t *sub;
-    imoabc_grid_t grid;
-    void *grid_buf;
-    imoabc_map_info_t info;
-    imoabc_occupancy_map_t map_msg;
-    int8_t *cells;
-    float layers[IMOABC_MAX_INFLATION_LAYERS];
+    imoabc_app_map_t map; /* the file, its grid and its message */
     imoabc_collision_config_t ccfg;
 
     imoabc_pose_t pose;            /* P, map units */
@@ -220,72 +216,16 @@ static int parse_args(int argc, char **argv, sim_opts_t *o)
     return code >= 0 ? code : check_opts(o);
 }
 
-static int load_map(sim_t *s)
-{
-    imoabc_map_error_t err;
-    char msg[512];
-    size_t n;
-    imoabc_status_t st;
-
-    memset(&s->info, 0, sizeof s->info);
-    st = imoabc_map_probe(s->o.map_path, &s->info, &err);
-    if (st == IMOABC_OK) {
-        n = imoabc_grid_size(s->info.width, s->info.height);
-        if (n == 0) {
-            fprintf(stderr, "imoabc-sim: %s: map of %d x %d cells exceeds the capacity\n",
-                    s->o.map_path, (int)s->info.width, (int)s->info.height);
-            return -1;
-        }
-        s->grid_buf = malloc(n);
-        s->cells = malloc((size_t)s->info.width * (size_t)s->info.height);
-        if (s->grid_buf == NULL || s->cells == NULL) {
-            fprintf(stderr, "imoabc-sim: out of memory for the map\n");
-            return -1;
-        }
-        st = imoabc_grid_init(&s->grid, s->info.width, s->info.height, s->info.resolution,
-                              s->info.origin_x, s->info.origin_y, s->grid_buf, n);
-        if (st != IMOABC_OK) {
-            fprintf(stderr, "imoabc-sim: %s: %s\n", s->o.map_path, imoabc_status_str(st));
-            return -1;
-        }
-        st = imoabc_map_load(s->o.map_path, &s->info, &s->grid, &err);
-    }
-    if (st != IMOABC_OK) {
-        imoabc_map_error_format(&err, msg, (int32_t)sizeof msg);
-        fprintf(stderr, "imoabc-sim: %s (%s)\n", msg, imoabc_status_str(st));
-        return -1;
-    }
-    st = imoabc_lcm_map_from_grid(&s->grid, &s->info.inflation, imoabc_cli_utime_now(), 1, s->info.name,
-                                  &s->map_msg, s->cells,
-                                  (size_t)s->info.width * (size_t)s->info.height, s->layers);
-    if (st != IMOABC_OK) {
-        fprintf(stderr, "imoabc-sim: cannot build the map message: %s\n",
-                imoabc_status_str(st));
-        return -1;
-    }
-    /* The map file's frozen nadir travels with the map, so that the daemon
-     * normalises (Hv, knee) as imoabc-plan does on the same file. */
-    if (s->info.has_nadir) {
-        s->map_msg.has_nadir = 1;
-        s->map_msg.nadir_length = s->info.nadir.length;
-        s->map_msg.nadir_safety = s->info.nadir.safety;
-    }
-    /* The id follows the contents: restarted with another map, the
-     * simulator must not look like a repeat of the map in force. */
-    s->map_msg.map_id = imoabc_lcm_map_id_of(&s->map_msg);
-    return 0;
-}
-
 /* The start pose: the option, else the map's start heading to its goal. */
 static int choose_start(sim_t *s)
 {
     if (s->o.has_start) {
         s->pose = s->o.start;
-    } else if (s->info.has_start) {
-        s->pose.x = s->info.start.x;
-        s->pose.y = s->info.start.y;
-        s->pose.theta_rad = s->info.has_goal ? atan2(s->info.goal.y - s->info.start.y,
-                                                     s->info.goal.x - s->info.start.x)
+    } else if (s->map.info.has_start) {
+        s->pose.x = s->map.info.start.x;
+        s->pose.y = s->map.info.start.y;
+        s->pose.theta_rad = s->map.info.has_goal ? atan2(s->map.info.goal.y - s->map.info.start.y,
+                                                     s->map.info.goal.x - s->map.info.start.x)
                                              : 0.0;
     } else {
         fprintf(stderr, "imoabc-sim: %s has no start; give --start X,Y[,THETA]\n",
@@ -301,7 +241,7 @@ static double scale_of(const sim_t *s)
         return s->o.map_unit_m;
     }
     /* ROS maps are in metres; the paper's maps (native) in centimetres. */
-    return s->info.format == IMOABC_MAP_ROS ? 1.0 : 0.01;
+    return s->map.info.format == IMOABC_MAP_ROS ? 1.0 : 0.01;
 }
 
 static void on_wheels(const lcm_recv_buf_t *rbuf, const char *channel,
@@ -371,8 +311,8 @@ static void disconnect_lcm(sim_t *s)
 
 static int publish_map(sim_t *s)
 {
-    s->map_msg.utime = imoabc_cli_utime_now();
-    return imoabc_occupancy_map_t_publish(s->lc, s->o.ch_map, &s->map_msg);
+    s->map.msg.utime = imoabc_cli_utime_now();
+    return imoabc_occupancy_map_t_publish(s->lc, s->o.ch_map, &s->map.msg);
 }
 
 static int publish_state(sim_t *s, double v_mu_s, double w)
@@ -395,7 +335,7 @@ static int footprint_hits(sim_t *s, double scale, imoabc_collision_result_t *r)
     imoabc_box_t body;
 
     if (imoabc_collision_footprint(&s->o.robot, &s->pose, scale, &body) != IMOABC_OK ||
-        imoabc_collision_check(&s->grid, &body, &s->ccfg, r) != IMOABC_OK) {
+        imoabc_collision_check(&s->map.grid, &body, &s->ccfg, r) != IMOABC_OK) {
         /* A body we cannot check is treated as touching: stop rather than
          * drive blind. */
         r->collides = 1;
@@ -465,8 +405,8 @@ static int run(sim_t *s)
         return -1;
     }
     logf_(s, "map %s (%s): %d x %d cells of %g units, 1 unit = %g m; P starts at "
-             "(%.2f, %.2f, %.3f rad)", s->o.map_path, s->info.name, (int)s->info.width,
-          (int)s->info.height, s->info.resolution, scale, s->pose.x, s->pose.y,
+             "(%.2f, %.2f, %.3f rad)", s->o.map_path, s->map.info.name, (int)s->map.info.width,
+          (int)s->map.info.height, s->map.info.resolution, scale, s->pose.x, s->pose.y,
           s->pose.theta_rad);
     if (connect_lcm(s) != 0) {
         fprintf(stderr, "imoabc-sim: cannot create LCM for %s\n",
@@ -563,13 +503,13 @@ int main(int argc, char **argv)
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
     imoabc_collision_config_default(&s->ccfg);
-    if (load_map(s) == 0 && choose_start(s) == 0) {
+    if (imoabc_app_map_load(&s->map, "imoabc-sim", s->o.map_path, -1.0) == 0 &&
+        choose_start(s) == 0) {
         int r = run(s);
         rc = r < 0 ? 1 : r;
     }
     disconnect_lcm(s);
-    free(s->grid_buf);
-    free(s->cells);
+    imoabc_app_map_free(&s->map);
     free(s);
     return rc;
 }

@@ -27,7 +27,7 @@ TEST_LIBS_test_collision = $(CCD_LIBS)
 
 # ---- the simulator ----
 SIM     = $(BUILD)/bin/imoabc-sim
-SIM_OBJ = $(BUILD)/apps/imoabc-sim.o
+SIM_OBJ = $(BUILD)/apps/imoabc-sim.o $(BUILD)/apps/map_file.o
 $(SIM_OBJ): CPPFLAGS += $(LCM_CPPFLAGS)
 $(SIM_OBJ): | $(LCM_GEN_STAMP)
 $(SIM): $(SIM_OBJ) $(CLI_OBJ) $(COLLISION_OBJ) $(LCM_LIB) $(LIB)
@@ -93,3 +93,13 @@ test-faults: $(FAULTS_TEST) $(SIM) $(GOAL) $$(PLANNERD)
 	$(FAULTS_TEST) --bin $(BUILD)/bin --work $(BUILD)/faults --out $(BUILD)/faults.md; rc=$$?; \
 	if [ $$rc -eq 77 ]; then echo "test-faults: SKIPPED (no Java or lcm.jar)"; exit 0; fi; \
 	[ -f $(BUILD)/faults.md ] && cat $(BUILD)/faults.md; exit $$rc
+
+# ---- the map server: a map file on the map channel, like ROS's map_server ----
+MAP_SERVER     = $(BUILD)/bin/imoabc-map-server
+MAP_SERVER_OBJ = $(BUILD)/apps/imoabc-map-server.o $(BUILD)/apps/map_file.o
+$(MAP_SERVER_OBJ): CPPFLAGS += $(LCM_CPPFLAGS)
+$(MAP_SERVER_OBJ): | $(LCM_GEN_STAMP)
+$(MAP_SERVER): $(MAP_SERVER_OBJ) $(CLI_OBJ) $(LCM_LIB) $(LIB)
+	@mkdir -p $(dir $@)
+	$(CC) $(LDFLAGS) $(MAP_SERVER_OBJ) $(CLI_OBJ) $(LCM_LIB) $(LIB) $(LCM_LIBS) -lm -o $@
+PROGRAMS += $(MAP_SERVER)

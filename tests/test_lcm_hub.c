@@ -33,14 +33,8 @@ static const char *g_jar = "/usr/share/java/lcm.jar";
 
 static pid_t start_hub(int port)
 {
-    char p[16];
-    char *argv[] = {(char *)"java", (char *)"-cp", (char *)g_jar,
-                    (char *)"lcm.lcm.TCPService", p, NULL};
-    pid_t pid;
-    snprintf(p, sizeof p, "%d", port);
-    pid = lt_spawn(argv, g_logfile);
+    pid_t pid = lt_start_hub(g_jar, port, g_logfile);
     assert_true(pid > 0);
-    assert_int_equal(lt_wait_port(port, 20000), 0);
     return pid;
 }
 
@@ -228,30 +222,9 @@ static void test_command_line(void **state)
     assert_int_equal(run_status(combo), 1);
 }
 
-static int have_java(void)
-{
-    struct stat sb;
-    const char *path = getenv("PATH");
-    char buf[4096];
-    const char *p = path;
-    if (stat(g_jar, &sb) != 0) {
-        return 0;
-    }
-    while (p != NULL && *p != '\0') {
-        const char *colon = strchr(p, ':');
-        size_t n = colon != NULL ? (size_t)(colon - p) : strlen(p);
-        snprintf(buf, sizeof buf, "%.*s/java", (int)n, p);
-        if (access(buf, X_OK) == 0) {
-            return 1;
-        }
-        p = colon != NULL ? colon + 1 : NULL;
-    }
-    return 0;
-}
-
 static void test_skip_or_run(void **state)
 {
-    if (!have_java()) {
+    if (!lt_have_java(g_jar)) {
         fprintf(stderr, "java or %s missing: skipped\n", g_jar);
         skip();
     }

@@ -334,3 +334,39 @@ long lt_rss_kb(pid_t pid)
     fclose(f);
     return kb;
 }
+
+int lt_have_java(const char *jar)
+{
+    const char *path = getenv("PATH"), *p;
+    char buf[4096];
+
+    if (jar == NULL || access(jar, R_OK) != 0) {
+        return 0;
+    }
+    for (p = path; p != NULL && *p != '\0';) {
+        const char *colon = strchr(p, ':');
+        size_t n = colon != NULL ? (size_t)(colon - p) : strlen(p);
+        snprintf(buf, sizeof buf, "%.*s/java", (int)n, p);
+        if (access(buf, X_OK) == 0) {
+            return 1;
+        }
+        p = colon != NULL ? colon + 1 : NULL;
+    }
+    return 0;
+}
+
+pid_t lt_start_hub(const char *jar, int port, const char *log_path)
+{
+    char p[16];
+    char *argv[] = {(char *)"java", (char *)"-cp", (char *)jar, (char *)"lcm.lcm.TCPService", p,
+                    NULL};
+    pid_t pid;
+
+    snprintf(p, sizeof p, "%d", port);
+    pid = lt_spawn(argv, log_path);
+    if (pid > 0 && lt_wait_port(port, 20000) != 0) {
+        lt_stop(pid);
+        pid = -1;
+    }
+    return pid;
+}

@@ -108,4 +108,13 @@ void lt_sleep_ms(int ms);
 /* Resident set size of a process, kB (from /proc), -1 on error. */
 long lt_rss_kb(pid_t pid);
 
+/* 1 when jar exists and java is on PATH: what the tcpq hub needs. */
+int lt_have_java(const char *jar);
+
+/* The LCM hub (lcm.lcm.TCPService from jar) on port; it binds every
+ * interface, the tests talk to it on 127.0.0.1 only. Its output is
+ * appended to log_path (NULL: none). Returns its PID once it accepts
+ * connections (within 20 s), else -1 with the hub stopped. */
+pid_t lt_start_hub(const char *jar, int port, const char *log_path);
+
 #endif

@@ -1,0 +1,284 @@
+/*
+ * test_lcm_map_server.c - imoabc-map-server as a process on tcpq:// over
+ * loopback: the map it publishes against cells worked out by hand, again
+ * when asked, a new map when the file changes, the map in force kept when
+ * the file turns bad, SIGHUP, a hub restart, and its exit codes. Every
+ * process it starts it stops, by PID. The LCM part skips when Java or
+ * lcm.jar is missing.
+ */
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <stdint.h>
+#include <cmocka.h>
+
+#include <lcm/lcm.h>
+
+#include "imoabc_occupancy_map_t.h"
+#include "lcm/lcmtest.h"
+
+static char g_dir[2048], g_server[4096], g_log[4096], g_map[4096];
+static const char *g_jar = "/usr/share/java/lcm.jar";
+/* What test_serving started, stopped by the teardown also when an
+ * assertion ends the test early. */
+static pid_t g_hub = -1, g_srv = -1;
+
+/* The last map received, copied out of LCM's buffer. */
+typedef struct {
+    int count;
+    int64_t map_id;
+    int32_t width, height, num_layers;
+    double resolution;
+    int8_t cells[64];
+} got_t;
+
+static void on_map(const lcm_recv_buf_t *rb, const char *ch, const imoabc_occupancy_map_t *m,
+                   void *user)
+{
+    got_t *g = user;
+    (void)rb;
+    (void)ch;
+    g->count++;
+    g->map_id = m->map_id;
+    g->width = m->width;
+    g->height = m->height;
+    g->num_layers = m->num_layers;
+    g->resolution = m->resolution;
+    memset(g->cells, 0x7f, sizeof g->cells);
+    if (m->num_cells <= (int32_t)sizeof g->cells) {
+        memcpy(g->cells, m->cells, (size_t)m->num_cells);
+    }
+}
+
+/* A 4 x 3 native map of 1-unit cells, blocked where obstacle says: a
+ * rectangle over whole cells, so its cells are 100 there and 0 elsewhere. */
+static void write_map(const char *path, int x0, int y0, int x1, int y1)
+{
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fprintf(f, "imoabc-map 1\nname hand\nsize 4 3\nresolution 1\ninflation none\n"
+               "rect %d %d %d %d\n",
+            x0, y0, x1, y1);
+    assert_int_equal(fclose(f), 0);
+}
+
+/* Cells of that map, row 0 (the bottom) first. */
+static void expect_cells(int8_t *want, int x0, int y0, int x1, int y1)
+{
+    int x, y;
+    for (y = 0; y < 3; y++) {
+        for (x = 0; x < 4; x++) {
+            want[y * 4 + x] = (int8_t)(x >= x0 && x < x1 && y >= y0 && y < y1 ? 100 : 0);
+        }
+    }
+}
+
+/* Handle until n maps have arrived in all, or timeout_ms. */
+static int wait_maps(lcm_t *lc, got_t *g, int n, int timeout_ms)
+{
+    int64_t end = lt_now_us() + (int64_t)timeout_ms * 1000;
+    while (g->count < n && lt_now_us() < end) {
+        if (lcm_get_fileno(lc) < 0 || lcm_handle_timeout(lc, 20) < 0) {
+            return 0;
+        }
+    }
+    return g->count >= n;
+}
+
+static int run_status(char *const argv[])
+{
+    int status;
+    pid_t pid = lt_spawn(argv, g_log);
+    if (pid <= 0 || waitpid(pid, &status, 0) != pid || !WIFEXITED(status)) {
+        return -1;
+    }
+    return WEXITSTATUS(status);
+}
+
+/* What a user gets wrong at start: status and no server. */
+static void test_command_line(void **state)
+{
+    char bad[4096], missing[4096];
+    char *help[] = {g_server, (char *)"--help", NULL};
+    char *no_map[] = {g_server, NULL};
+    char *unknown[] = {g_server, (char *)"--bogus", NULL};
+    char *rate[] = {g_server, (char *)"--map", g_map, (char *)"--rate-hz", (char *)"-1", NULL};
+    char *absent[] = {g_server, (char *)"--map", missing, (char *)"--lcm-url", (char *)"memq://",
+                      NULL};
+    char *malformed[] = {g_server, (char *)"--map", bad, (char *)"--lcm-url", (char *)"memq://",
+                         NULL};
+    char *once[] = {g_server, (char *)"--map", g_map, (char *)"--lcm-url", (char *)"memq://",
+                    (char *)"--once", (char *)"--quiet", NULL};
+    FILE *f;
+    (void)state;
+    snprintf(missing, sizeof missing, "%s/no-such.map", g_dir);
+    snprintf(bad, sizeof bad, "%s/bad.map", g_dir);
+    f = fopen(bad, "w");
+    assert_non_null(f);
+    fputs("imoabc-map 1\nsize 4 3\nresolution nope\n", f);
+    assert_int_equal(fclose(f), 0);
+    write_map(g_map, 1, 1, 2, 2);
+
+    assert_int_equal(run_status(help), 0);
+    assert_int_equal(run_status(no_map), 2);
+    assert_int_equal(run_status(unknown), 2);
+    assert_int_equal(run_status(rate), 2);
+    assert_int_equal(run_status(absent), 3);
+    assert_int_equal(run_status(malformed), 4);
+    /* memq is in-process: --once publishes to nobody and ends, status 0. */
+    assert_int_equal(run_status(once), 0);
+    assert_int_equal(unlink(bad), 0);
+}
+
+static void test_serving(void)
+{
+    char url[64];
+    int port, status;
+    lcm_t *lc;
+    got_t got;
+    int8_t want[12];
+    int64_t first_id, second_id;
+
+    port = lt_free_port();
+    assert_true(port > 0);
+    snprintf(url, sizeof url, "tcpq://127.0.0.1:%d", port);
+    write_map(g_map, 1, 1, 2, 2);
+    g_hub = lt_start_hub(g_jar, port, g_log);
+    assert_true(g_hub > 0);
+    lc = lcm_create(url);
+    assert_non_null(lc);
+    memset(&got, 0, sizeof got);
+    imoabc_occupancy_map_t_subscribe(lc, "IMOABC_MAP", on_map, &got);
+    lt_sleep_ms(200); /* subscribed at the hub before the first publish */
+    {
+        char *argv[] = {g_server, (char *)"--map", g_map, (char *)"--lcm-url", url,
+                        (char *)"--rate-hz", (char *)"0", (char *)"--watch-s", (char *)"0.1",
+                        NULL};
+        g_srv = lt_spawn(argv, g_log);
+        assert_true(g_srv > 0);
+    }
+
+    /* At start: the file's cells, as worked out by hand. */
+    assert_true(wait_maps(lc, &got, 1, 10000));
+    expect_cells(want, 1, 1, 2, 2);
+    assert_int_equal(got.width, 4);
+    assert_int_equal(got.height, 3);
+    assert_true(got.resolution == 1.0);
+    assert_int_equal(got.num_layers, 0);
+    assert_memory_equal(got.cells, want, 12);
+    first_id = got.map_id;
+    assert_true(first_id != 0);
+
+    /* Asked: the same map again (same id: nothing to replan). */
+    assert_int_equal(lcm_publish(lc, "IMOABC_MAP_REQUEST", "", 0), 0);
+    assert_true(wait_maps(lc, &got, 2, 5000));
+    assert_int_equal(got.map_id, first_id);
+    /* No periodic publishing with --rate-hz 0. */
+    assert_false(wait_maps(lc, &got, 3, 1200));
+
+    /* The file changes: the new map, with another id. */
+    write_map(g_map, 0, 0, 4, 1);
+    assert_true(wait_maps(lc, &got, 3, 5000));
+    expect_cells(want, 0, 0, 4, 1);
+    assert_memory_equal(got.cells, want, 12);
+    second_id = got.map_id;
+    assert_true(second_id != first_id);
+
+    /* The file turns bad: nothing is published, the server lives on and
+     * still answers with the map in force. */
+    {
+        FILE *f = fopen(g_map, "w");
+        assert_non_null(f);
+        fputs("imoabc-map 1\nsize 4 3\nresolution 1\nrect 0 0 9\n", f);
+        assert_int_equal(fclose(f), 0);
+    }
+    assert_false(wait_maps(lc, &got, 4, 1200));
+    assert_int_equal(waitpid(g_srv, &status, WNOHANG), 0);
+    assert_int_equal(lcm_publish(lc, "IMOABC_MAP_REQUEST", "", 0), 0);
+    assert_true(wait_maps(lc, &got, 4, 5000));
+    assert_int_equal(got.map_id, second_id);
+    assert_memory_equal(got.cells, want, 12);
+
+    /* Repaired, and SIGHUP: read again and published. */
+    write_map(g_map, 3, 0, 4, 3);
+    kill(g_srv, SIGHUP);
+    assert_true(wait_maps(lc, &got, 5, 5000));
+    expect_cells(want, 3, 0, 4, 3);
+    assert_memory_equal(got.cells, want, 12);
+
+    /* The hub restarts: the server reconnects and publishes on its own. */
+    lcm_destroy(lc);
+    lt_stop(g_hub);
+    g_hub = -1;
+    lt_sleep_ms(300);
+    assert_int_equal(waitpid(g_srv, &status, WNOHANG), 0);
+    g_hub = lt_start_hub(g_jar, port, g_log);
+    assert_true(g_hub > 0);
+    lc = lcm_create(url);
+    assert_non_null(lc);
+    got.count = 0;
+    imoabc_occupancy_map_t_subscribe(lc, "IMOABC_MAP", on_map, &got);
+    assert_true(wait_maps(lc, &got, 1, 10000));
+    assert_memory_equal(got.cells, want, 12);
+
+    /* SIGTERM: a clean stop. */
+    kill(g_srv, SIGTERM);
+    assert_int_equal(waitpid(g_srv, &status, 0), g_srv);
+    g_srv = -1;
+    assert_true(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+    lcm_destroy(lc);
+}
+
+static int stop_started(void **state)
+{
+    (void)state;
+    lt_stop(g_srv);
+    lt_stop(g_hub);
+    g_srv = g_hub = -1;
+    return 0;
+}
+
+static void test_skip_or_run(void **state)
+{
+    (void)state;
+    if (!lt_have_java(g_jar)) {
+        fprintf(stderr, "java or %s missing: skipped\n", g_jar);
+        skip();
+    }
+    test_serving();
+}
+
+int main(int argc, char **argv)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_command_line),
+        cmocka_unit_test_teardown(test_skip_or_run, stop_started),
+    };
+    char *slash;
+    (void)argc;
+    if (getenv("LCM_JAR") != NULL) {
+        g_jar = getenv("LCM_JAR");
+    }
+    signal(SIGPIPE, SIG_IGN);
+    snprintf(g_dir, sizeof g_dir, "%s", argv[0]);
+    slash = strrchr(g_dir, '/');
+    if (slash != NULL) {
+        *slash = '\0';
+    } else {
+        snprintf(g_dir, sizeof g_dir, ".");
+    }
+    /* build/tests/test_lcm_map_server -> build/bin/imoabc-map-server */
+    snprintf(g_server, sizeof g_server, "%s/../bin/imoabc-map-server", g_dir);
+    snprintf(g_log, sizeof g_log, "%s/test_lcm_map_server.log", g_dir);
+    snprintf(g_map, sizeof g_map, "%s/map-server.map", g_dir);
+    remove(g_log);
+    return cmocka_run_group_tests_name("lcm_map_server", tests, NULL, NULL);
+}
