@@ -27,6 +27,13 @@
 #define IMOABC_MAX_PATH_POINTS 128
 #endif
 
+/* Samples of one curve the tracker follows (imoabc_tracker_set_curve), start
+ * and goal included; about 49 bytes each in imoabc_tracker_t. A smoothed
+ * Pareto member of the bundled maps takes a few hundred at the daemon's R. */
+#ifndef IMOABC_TRACKER_MAX_SAMPLES
+#define IMOABC_TRACKER_MAX_SAMPLES 4096
+#endif
+
 /* Food sources (population size Ps). */
 #ifndef IMOABC_MAX_POPULATION
 #define IMOABC_MAX_POPULATION 256

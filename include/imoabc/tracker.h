@@ -28,6 +28,31 @@
  *      segment, the tracker commands zero (still rate limited) and reports
  *      goal_reached until a new path is set.
  *
+ * Curves (imoabc_tracker_set_curve): the robot follows a sampled curve,
+ * the samples of imoabc_smooth_path (straight pieces and circular arcs,
+ * kept corners flagged IMOABC_SAMPLE_KEPT), without stopping except at a
+ * kept corner and at the goal. Once per period:
+ *   1. progress: P is projected onto the current piece (the chord, or the
+ *      arc of the piece's curvature through its two samples); pieces P has
+ *      passed are left behind, but a stop sample (kept, or the goal) is
+ *      passed only once P is within goal_tolerance of it along the curve.
+ *   2. errors: e_y, the signed distance of P from the piece (positive to
+ *      its left), and e_th = theta - theta_r, theta_r the curve's tangent at
+ *      the projection.
+ *   3. steering: curvature k = k_r cos(e_th) / (1 - k_r e_y) (feed-forward,
+ *      the denominator at least 1/2) - e_y / L^2 - 2 sin(e_th) / L
+ *      (feedback, at most 2 / L, L = track_length_m: critically damped in
+ *      distance, the error decays over a few L), w = k v. |e_th| >
+ *      turn_in_place_rad starts a turn in place, as does a kept corner
+ *      reached; it ends when |e_th| < turn_exit_rad.
+ *   4. speed: each piece has the speed the wheels and the turn rate allow
+ *      on its curvature, v_k = min(v_cap, R w_max / (1 + l |k| / 2),
+ *      max_turn_rate / |k|); a backward pass over the samples lowers each
+ *      so that the robot can slow with decel_m_s2 to the next piece's, and
+ *      to 0 at a stop sample: v <= sqrt(v_next^2 + 2 a s), s the distance
+ *      to the piece's end, never below min_speed_m_s before a stop.
+ *   5. limits and goal as for polylines (imoabc_kinematics_limit).
+ *
  * Units: the path and the pose are in map units, like every world position
  * in imoabc; map_unit_m (metres per map unit) converts them to the robot
  * model's SI units. Speeds and tolerances in the config are SI.
@@ -43,6 +68,7 @@
 #include "imoabc/config.h"
 #include "imoabc/kinematics.h"
 #include "imoabc/path.h"
+#include "imoabc/smooth.h"
 #include "imoabc/status.h"
 
 #ifdef __cplusplus
@@ -71,6 +97,9 @@ typedef struct {
                                  most a non-zero max_speed_m_s [0.02] */
     double decel_m_s2;        /* planned deceleration; 0 means half of what the
                                  wheels can do, R * max_wheel_accel / 2 [0] */
+    double track_length_m;    /* curves: L, the distance over which the feedback
+                                 brings cross-track and heading errors back,
+                                 > 0 [0.1] */
 } imoabc_tracker_config_t;
 
 /* One control step's result. */
@@ -82,18 +111,34 @@ typedef struct {
     int32_t goal_reached;       /* 1 once P came within goal_tolerance of the goal */
     int32_t turning_in_place;   /* 1 during a turn in place */
     int32_t limited;            /* 1 when a speed or acceleration limit acted */
-    int32_t segment;            /* index of the segment being followed (0-based) */
+    int32_t segment;            /* index of the segment being followed (0-based);
+                                   on a curve, of the piece from sample segment
+                                   to segment + 1 of the curve as stored (repeated
+                                   samples dropped) */
     double heading_error_rad;   /* alpha, signed, to the carrot */
     double cross_track_m;       /* signed distance of P from the current segment,
-                                   positive to the segment's left */
+                                   positive to the segment's left, metres; on a
+                                   curve, from the piece (chord or arc) */
     double off_path_m;          /* distance of P from the nearest point of the path
                                    ahead (the current segment and the rest),
                                    metres; 0 without a path. A robot moved far
                                    from it (pushed, or a pose jump after a gap)
                                    wants a new path, not this one */
     double distance_to_goal_m;  /* along the remaining path, metres */
-    imoabc_point_t carrot;      /* the pursued point, map units */
+    imoabc_point_t carrot;      /* the pursued point, map units; on a curve, the
+                                   projection of P (the reference point) */
 } imoabc_tracker_output_t;
+
+/* One piece of a curve as the tracker keeps it (metres): from this sample
+ * to the next, of curvature k_1_m (1/m, 0 straight) and length len_m (the
+ * arc's). Internal. */
+typedef struct {
+    double x, y;                /* the sample, metres */
+    double k_1_m;               /* curvature of the piece that starts here */
+    double len_m;               /* length of that piece along the curve */
+    double s_m;                 /* distance from the start along the curve */
+    double v_max_m_s;           /* speed allowed on arrival here (speed profile) */
+} imoabc_tracker_piece_t;
 
 /* Tracker state; the fields are internal. */
 typedef struct {
@@ -107,6 +152,10 @@ typedef struct {
     int32_t reached;
     double w1_rad_s, w2_rad_s;                   /* the command in force */
     int32_t initialized;
+    /* A curve (imoabc_tracker_set_curve); ccount 0 when following a path. */
+    int32_t ccount;                                       /* samples */
+    imoabc_tracker_piece_t piece[IMOABC_TRACKER_MAX_SAMPLES];
+    uint8_t cstop[IMOABC_TRACKER_MAX_SAMPLES];            /* 1: kept corner or goal */
 } imoabc_tracker_t;
 
 /* Fill cfg with the defaults above. */
@@ -127,6 +176,22 @@ imoabc_status_t imoabc_tracker_init(imoabc_tracker_t *tr, const imoabc_tracker_c
  * metres, count < 2 or beyond IMOABC_MAX_PATH_POINTS, all points equal),
  * STATE (not initialised); a path refused leaves the one in force. */
 imoabc_status_t imoabc_tracker_set_path(imoabc_tracker_t *tr, const imoabc_path_t *path);
+
+/* Follow a sampled curve (map units, start first): the samples of
+ * imoabc_smooth_path, or any that obey its rules. Read are x, y, curvature
+ * (of the piece to the next sample, 1 / map unit, positive left) and flags
+ * (IMOABC_SAMPLE_KEPT: stop and turn in place there); heading_rad and s
+ * are derived again from them (an arc is the one of its curvature through
+ * its two samples, the shorter one). Samples closer than 1e-9 m to their
+ * predecessor are dropped (their KEPT flag passes to it). The current
+ * wheel command is kept, as by set_path. Capacity: IMOABC_TRACKER_MAX_SAMPLES
+ * samples. Errors: INVAL (NULL, non-finite value, count < 2, fewer than two
+ * distinct samples, a piece whose curvature no circle through its two
+ * samples has: |k| chord > 2), CAPACITY (count beyond
+ * IMOABC_TRACKER_MAX_SAMPLES), STATE (not initialised); a curve refused
+ * leaves the path or curve in force. */
+imoabc_status_t imoabc_tracker_set_curve(imoabc_tracker_t *tr, const imoabc_sample_t *sample,
+                                         int32_t count);
 
 /* Drop the path and command zero from now on (rate limited). */
 imoabc_status_t imoabc_tracker_clear(imoabc_tracker_t *tr);

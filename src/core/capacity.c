@@ -29,6 +29,10 @@ IMOABC_STATIC_ASSERT(edt_exact_in_float, ((long)IMOABC_MAX_GRID_DIM - 1L) *
 IMOABC_STATIC_ASSERT(seg_lines_fit_path, IMOABC_MAX_SEG_LINES + 2 <= IMOABC_MAX_PATH_POINTS);
 /* Paths need a start, an interior point and a goal to be crossed. */
 IMOABC_STATIC_ASSERT(path_points, IMOABC_MAX_PATH_POINTS >= 3);
+/* The tracker follows any path as a curve (start, goal) and counts its
+ * samples in int32. */
+IMOABC_STATIC_ASSERT(tracker_samples, IMOABC_TRACKER_MAX_SAMPLES >= 2 &&
+                                          IMOABC_TRACKER_MAX_SAMPLES < 16777216L);
 /* The archive keeps both extremes when it prunes. */
 IMOABC_STATIC_ASSERT(archive_capacity, IMOABC_MAX_ARCHIVE >= 2);
 /* Crossing needs a partner: Ps >= 4 is the smallest accepted population. */
