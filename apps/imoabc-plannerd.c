@@ -48,7 +48,7 @@ typedef char deadline_bound_is_the_protocols
 static int parse_options(int argc, char **argv, imoabc_plannerd_options_t *o, const char **url,
                          int *quiet)
 {
-    double deadline_ms = o->default_deadline_ms;
+    double deadline_ms = o->default_deadline_ms, turn_radius = -1.0;
     int paper = o->paper != 0, code;
     imoabc_cli_opt_t opts[] = {
         {IMOABC_CLI_GROUP("LCM:")},
@@ -92,10 +92,13 @@ static int parse_options(int argc, char **argv, imoabc_plannerd_options_t *o, co
          .dflt = "the circle about P that holds the body"},
         {IMOABC_CLI_INFLATION_RADIUS(&o->inflation_radius),
          .dflt = "the map message's layers"},
-        {IMOABC_CLI_DOUBLE("--min-turn-radius", "R", "map units", 0.0, 1e9, &o->min_turn_radius,
+        {IMOABC_CLI_DOUBLE("--min-turn-radius", "R", "map units", 0.0, 1e9, &turn_radius,
                            "smooth the Pareto set into arcs of radius >= R, evaluate and filter "
-                           "it on the curves and send them in the set (docs/smoothing.md); "
-                           "0 = polylines")},
+                           "it on the curves, send them in the set and follow the chosen curve "
+                           "(docs/smoothing.md); 0 = polylines, followed with a stop at every "
+                           "sharp corner"),
+         .dflt = "the robot's: at --max-speed within the wheel and turn-rate limits "
+                 "(0.1 m: 10 units at 1 cm)"},
         {IMOABC_CLI_GROUP("following:")},
         {IMOABC_CLI_DOUBLE("--max-speed", "V", "m/s", 0.0, 1e6, &o->tracker.max_speed_m_s,
                            "cap on the forward speed; 0 = the wheel limit")},
@@ -120,6 +123,10 @@ static int parse_options(int argc, char **argv, imoabc_plannerd_options_t *o, co
     code = imoabc_cli_run(&cli, argc, argv);
     o->default_deadline_ms = (int32_t)ceil(deadline_ms);
     o->paper = paper;
+    if (turn_radius >= 0.0) {
+        o->min_turn_radius = turn_radius;
+        o->turn_radius_from_robot = 0;
+    }
     return code;
 }
 

@@ -55,6 +55,9 @@ static void fx_options(imoabc_plannerd_options_t *o)
     o->robot.max_wheel_accel_rad_s2 = 1000.0;
     o->control_rate_hz = 50.0;
     o->tracker.max_speed_m_s = 0.0; /* the wheel limit */
+    /* Polylines, as planned: these tests check the planner's sets and the
+     * polyline tracker; test_default_follows_curve runs the default. */
+    o->turn_radius_from_robot = 0;
 }
 
 static fx_t *fx_new(const imoabc_plannerd_options_t *o)
@@ -871,6 +874,97 @@ static void test_stop_robot_on_shutdown(void **state)
 }
 
 /* Closed loop: a stand-in robot driven by the published wheel speeds. */
+/* The default daemon smooths with R from the robot and follows the knee's
+ * curve: the quick robot of fx_options cruises at two thirds of its 1.8 m/s
+ * wheel limit, 1.2 m/s, where the turn rate bound (3 rad/s) needs r >= 0.4
+ * m and the outer wheel r >= l v / (2 (1.8 - v)) = 0.045 m: R = 40 units.
+ * Every curve keeps |curvature| <= 1 / R; the robot reaches the goal in
+ * free space and stops on the way at most once per kept corner of the
+ * curve it follows. */
+static void test_default_follows_curve(void **state)
+{
+    const double R = 0.4 / 0.01;
+    imoabc_plannerd_options_t o;
+    imoabc_plan_request_t r;
+    imoabc_robot_state_t s;
+    lt_robot_t bot;
+    fx_t *f;
+    int len, last_wheels = 0, steps, moving = 0, stops = 0, kept = 0;
+    int32_t i, k, follow;
+    int64_t t_prev, t_end, next_state_us = 0;
+    (void)state;
+
+    fx_options(&o);
+    o.turn_radius_from_robot = 1; /* the default */
+    f = fx_new(&o);
+    pub_map(f, &f->g, 1);
+    lt_robot_init(&bot, 20.0, 250.0, 0.0);
+    lt_robot_state(&bot, &s);
+    pub(f, "IMOABC_ROBOT_STATE", lt_encode_state(&s, &len), &len);
+    lt_request_default(&r, 78);
+    r.start_from_robot = 1;
+    r.follow = IMOABC_PLAN_REQUEST_T_FOLLOW_KNEE;
+    pub_req(f, &r);
+
+    t_prev = lt_now_us();
+    t_end = t_prev + 25000000;
+    for (steps = 0; f->col.goal_reached == 0 && lt_now_us() < t_end && steps < 5000000;
+         steps++) {
+        int64_t now;
+        assert_true(imoabc_plannerd_spin(f->d, 2) >= 0);
+        if (f->col.wheels_count != last_wheels) {
+            double v;
+            last_wheels = f->col.wheels_count;
+            bot.w1 = f->col.last_wheels.w1;
+            bot.w2 = f->col.last_wheels.w2;
+            v = 0.5 * o.robot.wheel_radius_m * (bot.w1 + bot.w2);
+            if (v > 0.2) {
+                moving = 1;
+            } else if (moving && fabs(v) < 1e-3 &&
+                       hypot(bot.pose.x - 480.0, bot.pose.y - 250.0) > 5.0) {
+                stops++;
+                moving = 0;
+            }
+        }
+        now = lt_now_us();
+        lt_robot_step(&bot, (double)(now - t_prev) * 1e-6);
+        t_prev = now;
+        {
+            imoabc_point_t p = {bot.pose.x, bot.pose.y};
+            assert_true(imoabc_grid_point_free(&f->g.grid, p));
+        }
+        if (now >= next_state_us) {
+            next_state_us = now + 10000;
+            lt_robot_state(&bot, &s);
+            pub(f, "IMOABC_ROBOT_STATE", lt_encode_state(&s, &len), &len);
+        }
+    }
+    assert_int_equal(f->col.goal_reached, 1);
+    assert_int_equal(f->col.pareto_count, 1);
+    assert_true(f->col.last_set->num_paths >= 1);
+    assert_int_equal(f->col.last_set->num_curves, f->col.last_set->num_paths);
+    for (i = 0; i < f->col.last_set->num_curves; i++) {
+        const imoabc_pareto_curve_t *c = &f->col.last_set->curves[i];
+        for (k = 0; k < c->num_samples; k++) {
+            assert_true(fabs(c->curvature[k]) <= (1.0 + 1e-9) / R);
+        }
+    }
+    follow = f->col.last_set->follow_index;
+    assert_int_equal(follow, f->col.last_set->knee_index);
+    for (k = 1; k + 1 < f->col.last_set->curves[follow].num_samples; k++) {
+        kept += f->col.last_set->curves[follow].kept[k];
+    }
+    assert_true(stops <= kept);
+    assert_true(hypot(bot.pose.x - 480.0, bot.pose.y - 250.0) < 5.0);
+    fx_free(f);
+
+    /* --min-turn-radius 0 (turn_radius_from_robot 0): polylines. */
+    fx_options(&o);
+    f = fx_planned_once(&o, &r);
+    assert_int_equal(f->col.last_set->num_curves, 0);
+    fx_free(f);
+}
+
 static void test_follow_replan_and_reach_goal(void **state)
 {
     imoabc_plannerd_options_t o;
@@ -1201,6 +1295,7 @@ int main(void)
         cmocka_unit_test(test_one_replan_while_off_path),
         cmocka_unit_test(test_stops_keep_the_acceleration_limit),
         cmocka_unit_test(test_follow_replan_and_reach_goal),
+        cmocka_unit_test(test_default_follows_curve),
         cmocka_unit_test(test_no_heap_in_planning_loop),
         cmocka_unit_test(test_create_rejects_bad_options),
     };

@@ -216,8 +216,24 @@ static void plan_beat(void *user, int64_t now)
  * none), or stop the robot and settle. */
 static void follow_or_settle(imoabc_plannerd_t *d, int32_t follow)
 {
-    if (follow >= 0 &&
-        imoabc_pd_follow_path(&d->follow, &d->plan.res.paths[follow], imoabc_lcm_mono_us())) {
+    int ok = 0;
+
+    if (follow >= 0 && d->plan.curves_sent) {
+        /* The member's curve, what the robot drives without stopping but
+         * at kept corners; its polyline if the tracker cannot hold it. */
+        ok = imoabc_pd_follow_curve(&d->follow, &d->plan.sent_curves[follow],
+                                    &d->plan.res.paths[follow], imoabc_lcm_mono_us());
+        if (ok == 2) {
+            imoabc_pd_log(&d->log, 0,
+                          "path %d: its curve has %d samples, more than the tracker holds "
+                          "(%d); following its polyline",
+                          (int)follow, (int)d->plan.sent_curves[follow].count,
+                          (int)IMOABC_TRACKER_MAX_SAMPLES);
+        }
+    } else if (follow >= 0) {
+        ok = imoabc_pd_follow_path(&d->follow, &d->plan.res.paths[follow], imoabc_lcm_mono_us());
+    }
+    if (ok) {
         d->state = IMOABC_PLANNER_STATUS_T_STATE_FOLLOWING;
         return;
     }

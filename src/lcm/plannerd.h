@@ -87,10 +87,17 @@ typedef struct {
     double inflation_radius;
     /* Smallest turning radius of the curves, map units: with R > 0 the
      * Pareto set is smoothed, evaluated and filtered again on its curves
-     * (imoabc_smooth_set) and each path of the message carries its curve;
-     * the robot still follows the polyline (issue 20, item 4). 0: the set
-     * goes out as polylines, as planned [0]. */
+     * (imoabc_smooth_set), each path of the message carries its curve, and
+     * the robot follows the chosen member's curve (imoabc_tracker_set_curve).
+     * 0: R from the robot when turn_radius_from_robot is 1, else the set
+     * goes out as polylines, as planned, and the robot follows the
+     * polyline [0]. In both planning modes (paper too): smoothing comes
+     * after the search and does not change it. */
     double min_turn_radius;
+    /* With min_turn_radius 0: 1 derives R from the robot and the tracker
+     * (imoabc_pd_plan_turn_radius), 0 means polylines [1]. imoabc-plannerd
+     * sets 0 when --min-turn-radius is given. */
+    int32_t turn_radius_from_robot;
     imoabc_tracker_config_t tracker;
     /* A robot farther than this from the path ahead (metres: pushed, or a
      * pose that jumped across a gap in its state) is stopped and replanned

@@ -180,6 +180,21 @@ int imoabc_pd_follow_path(imoabc_pd_follow_t *f, const imoabc_path_t *path, int6
     return 1;
 }
 
+int imoabc_pd_follow_curve(imoabc_pd_follow_t *f, const imoabc_curve_t *curve,
+                           const imoabc_path_t *path, int64_t now)
+{
+    if (imoabc_tracker_set_curve(&f->tracker, curve->sample, curve->count) != IMOABC_OK) {
+        return imoabc_pd_follow_path(f, path, now) ? 2 : 0;
+    }
+    if (!f->following && !f->braking) {
+        f->next_control_us = now;
+    }
+    f->following = 1;
+    f->braking = 0;
+    f->last_dist = -1.0;
+    return 1;
+}
+
 void imoabc_pd_follow_stop(imoabc_pd_follow_t *f)
 {
     f->following = 0;

@@ -110,6 +110,13 @@ int imoabc_pd_follow_pose_known(imoabc_pd_follow_t *f, int64_t now);
  * the tracker refuses the path (nothing changes then). */
 int imoabc_pd_follow_path(imoabc_pd_follow_t *f, const imoabc_path_t *path, int64_t now);
 
+/* Follow curve (the smoothed member) from now on, as follow_path does. 1
+ * when the tracker follows the curve; 2 when it refused it (a curve beyond
+ * IMOABC_TRACKER_MAX_SAMPLES samples) and follows path, the member's
+ * polyline, instead; 0 when it refuses both (nothing changes then). */
+int imoabc_pd_follow_curve(imoabc_pd_follow_t *f, const imoabc_curve_t *curve,
+                           const imoabc_path_t *path, int64_t now);
+
 /* Stop following: the path goes, the robot brakes to a stop over the next
  * control ticks. */
 void imoabc_pd_follow_stop(imoabc_pd_follow_t *f);

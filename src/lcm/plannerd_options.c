@@ -29,6 +29,7 @@ void imoabc_plannerd_options_default(imoabc_plannerd_options_t *o)
     imoabc_robot_default(&o->robot);
     o->robot_radius = -1.0;
     o->inflation_radius = -1.0;
+    o->turn_radius_from_robot = 1;
     imoabc_tracker_config_default(&o->tracker);
     o->max_off_path_m = 0.1;
     o->log = stderr;
@@ -52,6 +53,7 @@ int imoabc_plannerd_options_check(const imoabc_plannerd_options_t *o, imoabc_err
         !(o->state_timeout_s > 0.0 && o->state_timeout_s <= 60.0) ||
         !(o->max_off_path_m >= 0.0 && o->max_off_path_m <= 1e6) ||
         !(o->min_turn_radius >= 0.0 && o->min_turn_radius <= 1e9) ||
+        (o->turn_radius_from_robot != 0 && o->turn_radius_from_robot != 1) ||
         !(o->inflation_radius <= 1e9)) {
         (void)imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0,
                                 "rates, state timeout, off-path distance, turning or "

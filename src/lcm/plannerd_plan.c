@@ -27,6 +27,25 @@ double imoabc_pd_plan_radius(const imoabc_plannerd_options_t *o)
            o->tracker.map_unit_m;
 }
 
+double imoabc_pd_plan_turn_radius(const imoabc_plannerd_options_t *o)
+{
+    double v_wheels = o->robot.wheel_radius_m * o->robot.max_wheel_speed_rad_s, v, r = 0.0;
+
+    if (o->min_turn_radius > 0.0 || !o->turn_radius_from_robot) {
+        return o->min_turn_radius;
+    }
+    v = o->tracker.max_speed_m_s;
+    if (!(v > 0.0 && v < v_wheels)) {
+        v = v_wheels * (2.0 / 3.0);
+    }
+    if (imoabc_smooth_radius_for_robot(&o->robot, v, o->tracker.max_turn_rate_rad_s,
+                                       o->tracker.map_unit_m, &r) != IMOABC_OK ||
+        !(r > 0.0 && r <= 1e9)) {
+        return -1.0;
+    }
+    return r;
+}
+
 static size_t pareto_encode_bound(int curves)
 {
     /* hash, header, count, per path (count, x, y, length, safety), trailer,
@@ -73,8 +92,15 @@ int imoabc_pd_plan_init(imoabc_pd_plan_t *p, const imoabc_plannerd_options_t *o,
     imoabc_abc_config_t *cfg = &sc.u.abc;
     int32_t side;
     size_t grid_bytes, plan_bytes;
+    const double turn_radius = imoabc_pd_plan_turn_radius(o);
 
     memset(p, 0, sizeof *p);
+    if (turn_radius < 0.0) {
+        (void)imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0,
+                                "no turning radius can be derived from the robot's "
+                                "parameters; give --min-turn-radius");
+        return -1;
+    }
     (void)imoabc_search_config_default(&sc, IMOABC_ALGO_ABC);
     cfg->population = o->population;
     cfg->paper = o->paper != 0;
@@ -118,10 +144,10 @@ int imoabc_pd_plan_init(imoabc_pd_plan_t *p, const imoabc_plannerd_options_t *o,
         (imoabc_pareto_path_t *)calloc((size_t)IMOABC_MAX_ARCHIVE, sizeof *p->out_paths);
     p->out_xy_cap = 2u * (size_t)IMOABC_MAX_ARCHIVE * (size_t)IMOABC_MAX_PATH_POINTS;
     p->out_xy = (double *)malloc(p->out_xy_cap * sizeof *p->out_xy);
-    p->enc_cap = pareto_encode_bound(o->min_turn_radius > 0.0);
+    p->enc_cap = pareto_encode_bound(turn_radius > 0.0);
     p->enc = (unsigned char *)malloc(p->enc_cap);
     if (p->ws == NULL || p->seeds == NULL || p->out_paths == NULL || p->out_xy == NULL ||
-        p->enc == NULL || curves_init(p, o->min_turn_radius) != 0) {
+        p->enc == NULL || curves_init(p, turn_radius) != 0) {
         (void)imoabc_error_fail(err, IMOABC_ERR_NOMEM, NULL, 0,
                                 "out of memory for a %zu-byte workspace", p->ws_len);
         return -1;

@@ -117,6 +117,16 @@ typedef struct {
 #define IMOABC_PD_CURVE_SAMPLES 131072
 #endif
 
+/* The smallest turning radius of the curves for these options, map units:
+ * min_turn_radius when > 0; else, with turn_radius_from_robot, the radius
+ * the robot drives at its cruise speed without slowing
+ * (imoabc_smooth_radius_for_robot at the tracker's max_speed_m_s, or two
+ * thirds of the wheel limit when that is 0 or beyond it, and the tracker's
+ * max_turn_rate_rad_s: 10 units for the default robot at 1 cm a unit, 0.1
+ * on a map in metres); else 0 (polylines). -1 when it cannot be derived
+ * (a robot the check refuses). */
+double imoabc_pd_plan_turn_radius(const imoabc_plannerd_options_t *o);
+
 /* The radius paths keep from obstacles for these options, map units. */
 double imoabc_pd_plan_radius(const imoabc_plannerd_options_t *o);
 
