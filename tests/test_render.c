@@ -689,6 +689,62 @@ static void test_hv_pixels(void **state)
     remove(png);
 }
 
+/* Line panels: two stacked, the PNG twice as tall as a panel; a
+ * horizontal line at y = 2 over x in [0, 10] is drawn in the first series'
+ * colour in the middle of the first panel's box; every error. */
+static void test_lines_pixels(void **state)
+{
+    static const double x[3] = {0.0, 5.0, 10.0}, y[3] = {2.0, 2.0, 2.0};
+    static const double y2[3] = {0.0, 1.0, 3.0};
+    imoabc_line_series_t a[2] = {{"flat", x, y, 3}, {"rising", x, y2, 3}};
+    imoabc_line_series_t b[1] = {{"other", x, y2, 3}};
+    imoabc_line_panel_t p[2] = {{"lines", "t (s)", "w (rad/s)", a, 2},
+                                {NULL, "t (s)", "e (mm)", b, 1}};
+    imoabc_error_t err;
+    char png[600];
+    uint8_t *rgba;
+    size_t len = imoabc_render_lines_bytes(2, 800);
+    int32_t w = 0, h = 0, row, found = 0;
+    double bad = NAN;
+    (void)state;
+    assert_int_equal(len, (size_t)800 * 600 * 2 * 4);
+    rgba = malloc(len);
+    assert_non_null(rgba);
+    assert_int_equal(imoabc_render_lines_rgba(p, 2, 800, rgba, len, &err), IMOABC_OK);
+    /* In the middle column of the first panel the flat line's blue is
+     * found (the rising one, orange, crosses there too). */
+    for (row = 0; row < 600; row++) {
+        uint32_t c = pixel(rgba, 800, 400, row);
+        /* blue well above red: the line (anti-aliased), not grey or white */
+        found |= (int32_t)(c & 0xFFu) - (int32_t)(c >> 16) > 80;
+    }
+    assert_true(found);
+    assert_int_equal(imoabc_render_lines_rgba(p, 2, 800, rgba, len - 1, &err), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_render_lines_rgba(p, 0, 800, rgba, len, &err), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_render_lines_rgba(NULL, 1, 800, rgba, len, &err), IMOABC_ERR_INVAL);
+    a[0].count = 1;
+    assert_int_equal(imoabc_render_lines_rgba(p, 1, 800, rgba, len, &err), IMOABC_ERR_INVAL);
+    a[0].count = 3;
+    a[0].y = &bad;
+    a[0].count = 1;
+    assert_int_equal(imoabc_render_lines_rgba(p, 1, 800, rgba, len, &err), IMOABC_ERR_INVAL);
+    a[0].y = y;
+    a[0].count = 3;
+    p[0].n_series = IMOABC_RENDER_MAX_SERIES + 1;
+    assert_int_equal(imoabc_render_lines_rgba(p, 1, 800, rgba, len, &err), IMOABC_ERR_CAPACITY);
+    p[0].n_series = 2;
+    assert_int_equal(imoabc_render_lines_bytes(0, 800), 0);
+    free(rgba);
+    out_path(png, sizeof png, "render-lines.png");
+    assert_int_equal(imoabc_render_lines_png(png, p, 2, 600, &err), IMOABC_OK);
+    rgba = read_png(png, &w, &h);
+    assert_non_null(rgba);
+    assert_int_equal(w, 600);
+    assert_int_equal(h, 900);
+    free(rgba);
+    remove(png);
+}
+
 static void test_render_errors(void **state)
 {
     imoabc_scene_t sc;
@@ -1417,6 +1473,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_units_labels),
         cmocka_unit_test(test_robot_cells_legend),
         cmocka_unit_test(test_hv_pixels),
+        cmocka_unit_test(test_lines_pixels),
         cmocka_unit_test(test_render_errors),
         cmocka_unit_test(test_csv_front),
         cmocka_unit_test(test_csv_paths_and_hv),

@@ -216,6 +216,40 @@ imoabc_status_t imoabc_render_hv_png(const char *png_path, const imoabc_hv_serie
                                      int32_t n, const char *title, int32_t width_px,
                                      imoabc_error_t *err);
 
+/* ---- time series: panels of lines over a shared x axis ---- */
+
+/* Panels stacked in one image (each 3/4 as tall as the image is wide). */
+#define IMOABC_RENDER_MAX_PANELS 4
+
+/* One line: count points (x[i], y[i]), drawn in order. */
+typedef struct {
+    const char *name;   /* legend label */
+    const double *x, *y;
+    int32_t count;      /* >= 2 */
+} imoabc_line_series_t;
+
+/* One panel: its series and titles; the x range is that of every panel. */
+typedef struct {
+    const char *title;  /* may be NULL */
+    const char *x_title, *y_title;
+    const imoabc_line_series_t *series;
+    int32_t n_series;   /* 1 .. IMOABC_RENDER_MAX_SERIES */
+} imoabc_line_panel_t;
+
+/* Bytes of the RGBA image of n_panels panels width_px wide, 0 for bad
+ * arguments. */
+size_t imoabc_render_lines_bytes(int32_t n_panels, int32_t width_px);
+
+/* Draw n panels (1 .. IMOABC_RENDER_MAX_PANELS) top to bottom into rgba
+ * (len >= imoabc_render_lines_bytes(n, width_px)), or into a PNG. Errors:
+ * INVAL (no series, fewer than 2 points, a non-finite value, a bad width
+ * or buffer), CAPACITY (too many series), NOMEM, IO. */
+imoabc_status_t imoabc_render_lines_rgba(const imoabc_line_panel_t *panels, int32_t n,
+                                         int32_t width_px, uint8_t *rgba, size_t len,
+                                         imoabc_error_t *err);
+imoabc_status_t imoabc_render_lines_png(const char *png_path, const imoabc_line_panel_t *panels,
+                                        int32_t n, int32_t width_px, imoabc_error_t *err);
+
 /* ---- the files imoabc-plan and imoabc-bench write ---- */
 
 /* Read a front CSV: header "path,length,safety,knee", then one row per
