@@ -461,6 +461,43 @@ static void test_random_curves_limits(void **state)
     }
 }
 
+/* The feed-forward looks preview_time_s * v ahead: 1 cm before a left arc
+ * of 20 units at 0.3 m/s (1.5 cm of preview) the robot on the line already
+ * turns left, by the arc's curvature; without preview it goes straight. It
+ * never looks past a kept corner: the same arc after a kept sample gives
+ * no turn. */
+static void test_preview(void **state)
+{
+    imoabc_pose_t pose = {99.0, 0.0, 0.0};
+    imoabc_tracker_output_t out;
+    double v = 0.3, w1 = v / 0.015;
+    int kept;
+
+    (void)state;
+    for (kept = 0; kept <= 2; ++kept) {
+        setup_default();
+        if (kept == 1) {
+            fx.cfg.preview_time_s = 0.0;
+            assert_int_equal(imoabc_tracker_init(&fx.tr, &fx.cfg, &fx.robot), IMOABC_OK);
+        }
+        add(0.0, 0.0, 0.0, 0u);
+        add(100.0, 0.0, 1.0 / 20.0, kept == 2 ? IMOABC_SAMPLE_KEPT : 0u);
+        add(120.0, 20.0, 0.0, 0u);
+        add(120.0, 100.0, 0.0, 0u);
+        assert_int_equal(imoabc_tracker_set_curve(&fx.tr, fx.s, fx.n), IMOABC_OK);
+        assert_int_equal(imoabc_tracker_set_command(&fx.tr, w1, w1), IMOABC_OK);
+        assert_int_equal(imoabc_tracker_update(&fx.tr, &pose, &out), IMOABC_OK);
+        assert_int_equal(out.segment, 0);
+        if (kept == 0) {
+            /* k = 1 / 0.2 m: w = 5 v, the wheels (v -+ w l / 2) / R. */
+            assert_true(out.w1_rad_s > out.w2_rad_s);
+            assert_near(out.w_rad_s / out.v_m_s, 5.0, 1e-9);
+        } else {
+            assert_near(out.w1_rad_s, out.w2_rad_s, 1e-12);
+        }
+    }
+}
+
 /* Errors, capacity, and a refused curve leaving the one in force. */
 static void test_errors(void **state)
 {
@@ -535,6 +572,7 @@ int main(void)
         cmocka_unit_test(test_cross_track_feedback),
         cmocka_unit_test(test_smoothed_curve),
         cmocka_unit_test(test_random_curves_limits),
+        cmocka_unit_test(test_preview),
         cmocka_unit_test(test_errors),
     };
 

@@ -39,8 +39,9 @@
  *   2. errors: e_y, the signed distance of P from the piece (positive to
  *      its left), and e_th = theta - theta_r, theta_r the curve's tangent at
  *      the projection.
- *   3. steering: curvature k = k_r cos(e_th) / (1 - k_r e_y) (feed-forward,
- *      the denominator at least 1/2) - e_y / L^2 - 2 sin(e_th) / L
+ *   3. steering: curvature k = k_p cos(e_th) / (1 - k_r e_y) (feed-forward,
+ *      k_p the curve's curvature preview_time_s * v ahead, never past a
+ *      stop, k_r the curvature at P, the denominator at least 1/2) - e_y / L^2 - 2 sin(e_th) / L
  *      (feedback, at most 2 / L, L = track_length_m: critically damped in
  *      distance, the error decays over a few L), w = k v. |e_th| >
  *      turn_in_place_rad starts a turn in place, as does a kept corner
@@ -100,6 +101,10 @@ typedef struct {
     double track_length_m;    /* curves: L, the distance over which the feedback
                                  brings cross-track and heading errors back,
                                  > 0 [0.1] */
+    double preview_time_s;    /* curves: the curvature fed forward is the curve's
+                                 v * this ahead of P (never past a stop), for
+                                 the time the wheels' acceleration and the link
+                                 take to follow a change, >= 0 [0.05] */
 } imoabc_tracker_config_t;
 
 /* One control step's result. */

@@ -25,6 +25,7 @@ void imoabc_tracker_config_default(imoabc_tracker_config_t *cfg)
     cfg->min_speed_m_s = 0.02;
     cfg->decel_m_s2 = 0.0;
     cfg->track_length_m = 0.1;
+    cfg->preview_time_s = 0.05;
 }
 
 static int pos_finite(double x)
@@ -47,7 +48,7 @@ imoabc_status_t imoabc_tracker_config_check(const imoabc_tracker_config_t *cfg)
         !pos_finite(cfg->turn_gain_1_s) || !pos_finite(cfg->max_turn_rate_rad_s) ||
         !nonneg_finite(cfg->lookahead_time_s) || !nonneg_finite(cfg->max_speed_m_s) ||
         !nonneg_finite(cfg->min_speed_m_s) || !nonneg_finite(cfg->decel_m_s2) ||
-        !pos_finite(cfg->track_length_m)) {
+        !pos_finite(cfg->track_length_m) || !nonneg_finite(cfg->preview_time_s)) {
         return IMOABC_ERR_INVAL;
     }
     if (!nonneg_finite(cfg->corner_angle_rad) || cfg->corner_angle_rad > IMOABC_PI) {
@@ -590,6 +591,24 @@ static void cap_turn_rate(const imoabc_tracker_config_t *c, tr_want_t *m)
     }
 }
 
+/* Curvature of the curve d metres beyond along on piece i, never looking
+ * past the next stop sample (the robot stops there). Bounded by the
+ * samples. */
+static double curve_k_ahead(const imoabc_tracker_t *tr, int32_t i, double along, double d)
+{
+    double left = fmax(along, 0.0) + d;
+    int32_t j = i, k;
+
+    for (k = 0; k < tr->ccount && j + 2 < tr->ccount; ++k) {
+        if (left <= tr->piece[j].len_m || tr->cstop[j + 1]) {
+            break;
+        }
+        left -= tr->piece[j].len_m;
+        ++j;
+    }
+    return tr->piece[j].k_1_m;
+}
+
 /* Steps 1-4 on a curve. */
 static void curve_want(imoabc_tracker_t *tr, const imoabc_pose_t *pose, imoabc_point_t p,
                        tr_want_t *m)
@@ -627,11 +646,12 @@ static void curve_want(imoabc_tracker_t *tr, const imoabc_pose_t *pose, imoabc_p
     m->v = fmin(speed_on(tr, q.k_1_m, v_cap), sqrt(u * u + 2.0 * decel_of(tr) * fmax(rest, 0.0)));
     m->v = fmax(m->v, fmin(c->min_speed_m_s, v_cap));
     m->v *= fmax(cos(m->alpha), 0.1);
-    /* Curvature: the curve's, corrected for the offset, plus feedback on
-     * the cross-track and heading errors (e_th = -alpha). */
+    /* Curvature: the curve's a little ahead (the wheels and the link take
+     * that long to follow a change), corrected for the offset, plus
+     * feedback on the cross-track and heading errors (e_th = -alpha). */
     den = fmax(1.0 - q.k_1_m * q.cross_m, 0.5);
     fb = clampd(-q.cross_m / (L * L) + 2.0 * sin(m->alpha) / L, -2.0 / L, 2.0 / L);
-    k = q.k_1_m * cos(m->alpha) / den + fb;
+    k = curve_k_ahead(tr, i, q.along_m, m->v * c->preview_time_s) * cos(m->alpha) / den + fb;
     m->w = k * m->v;
     cap_turn_rate(c, m);
 }
