@@ -321,8 +321,23 @@ static int write_outputs(const opts_t *o, double t0, double t1, const imoabc_rob
     return rc;
 }
 
+/* A number that is all of s, finite; 0 when it is not one. */
+static int number(const char *s, double *out)
+{
+    char *end;
+    double v = strtod(s, &end);
+
+    if (end == s || *end != '\0' || !isfinite(v)) {
+        return 0;
+    }
+    *out = v;
+    return 1;
+}
+
 static int parse(int argc, char **argv, opts_t *o)
 {
+    double width = 900.0;
+
     int i;
 
     memset(o, 0, sizeof *o);
@@ -344,11 +359,18 @@ static int parse(int argc, char **argv, opts_t *o)
         } else if (strcmp(a, "--title") == 0) {
             o->title = v;
         } else if (strcmp(a, "--map-unit-m") == 0) {
-            o->map_unit_m = atof(v);
+            if (!number(v, &o->map_unit_m)) {
+                return -1;
+            }
         } else if (strcmp(a, "--control-hz") == 0) {
-            o->control_hz = atof(v);
+            if (!number(v, &o->control_hz)) {
+                return -1;
+            }
         } else if (strcmp(a, "--width") == 0) {
-            o->width = atoi(v);
+            if (!number(v, &width) || width < 100.0 || width > 8000.0) {
+                return -1;
+            }
+            o->width = (int)width;
         } else {
             return -1;
         }

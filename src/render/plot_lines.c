@@ -195,6 +195,9 @@ imoabc_status_t imoabc_render_lines_png(const char *png_path, const imoabc_line_
         return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0, "no PNG path");
     }
     len = imoabc_render_lines_bytes(n, width_px);
+    if (len == 0) {
+        return imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0, "no image to draw");
+    }
     rgba = (uint8_t *)malloc(len);
     if (rgba == NULL) {
         return imoabc_error_fail(err, IMOABC_ERR_NOMEM, NULL, 0, "out of memory");
