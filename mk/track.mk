@@ -18,3 +18,4 @@ bench-track: $(TRACK_REPORT) $(SIM) $(GOAL) $(PLANNERD)
 	@mkdir -p docs/bench
 	IMOABC_BIN=$(CURDIR)/$(BUILD)/bin TRACK_RUNS=$(TRACK_RUNS) \
 	    tools/bench-tracking.sh --out docs/bench/tracking.md --work $(BUILD)/bench-track
+BENCH_TARGETS += bench-track

@@ -17,6 +17,9 @@
  *               (straight pieces and arcs of the samples' curvature), else
  *               its polyline. Measured here from the poses, not taken from
  *               the tracker.
+ *   driven_m    the distance P travelled, and path_m the length of the
+ *               path it was told to follow last (curve or polyline);
+ *   kept        that curve's kept corners (0 for a polyline).
  * One line "key=value ..." on stdout. --csv writes the time series (t_s,
  * w1, w2 from the robot state's v and w, v_m_s, xte_mm); --png draws w1
  * and w2 and the cross-track error against time.
@@ -65,6 +68,7 @@ static struct {
     long n_wh, cap_wh;
     double px[MAX_PATH_PTS], py[MAX_PATH_PTS], pk[MAX_PATH_PTS]; /* pk: curvature */
     int32_t n_path;
+    int32_t n_kept; /* kept corners of the followed curve (0 for a polyline) */
     double t_goal;
     double t_first; /* the log's first event, for relative times */
 } g;
@@ -144,13 +148,16 @@ static void on_set(const imoabc_pareto_set_t *m)
     }
     if (m->num_curves == m->num_paths && m->curves[f].num_samples <= MAX_PATH_PTS) {
         g.n_path = m->curves[f].num_samples;
+        g.n_kept = 0;
         for (i = 0; i < g.n_path; ++i) {
+            g.n_kept += i > 0 && i + 1 < g.n_path && m->curves[f].kept[i] != 0;
             g.px[i] = m->curves[f].x[i];
             g.py[i] = m->curves[f].y[i];
             g.pk[i] = m->curves[f].curvature[i];
         }
     } else if (m->paths[f].num_points <= MAX_PATH_PTS) {
         g.n_path = m->paths[f].num_points;
+        g.n_kept = 0;
         for (i = 0; i < g.n_path; ++i) {
             g.px[i] = m->paths[f].x[i];
             g.py[i] = m->paths[f].y[i];
@@ -386,6 +393,7 @@ int main(int argc, char **argv)
     double t0 = -1.0, t1, gx, gy, *acc, *xte;
     long i, na = 0, nx = 0;
     int stops = 0, moving = 0;
+    double driven = 0.0, path_len = 0.0;
 
     if (parse(argc, argv, &o) != 0) {
         fprintf(stderr, "usage: track-report --lcm-log FILE [--map-unit-m M] [--control-hz HZ] "
@@ -431,12 +439,19 @@ int main(int argc, char **argv)
         if (isfinite(r->xte)) {
             xte[nx++] = r->xte * 1000.0;
         }
+        if (i > 0 && g.st[i - 1].t_s >= t0) {
+            driven += hypot(r->x - g.st[i - 1].x, r->y - g.st[i - 1].y) * o.map_unit_m;
+        }
         if (v > 0.05) {
             moving = 1;
         } else if (moving && v < 0.005 && hypot(r->x - gx, r->y - gy) * o.map_unit_m > 0.05) {
             stops++;
             moving = 0;
         }
+    }
+    for (i = 0; i + 1 < g.n_path; ++i) {
+        double c = hypot(g.px[i + 1] - g.px[i], g.py[i + 1] - g.py[i]), h = 0.5 * c * fabs(g.pk[i]);
+        path_len += (g.pk[i] != 0.0 && h <= 1.0 ? 2.0 * asin(h) / fabs(g.pk[i]) : c) * o.map_unit_m;
     }
     {
         double sum = 0.0, peak = 0.0, xmax = 0.0;
@@ -448,9 +463,10 @@ int main(int argc, char **argv)
             xmax = fmax(xmax, xte[i]);
         }
         printf("reached=%d time_s=%.2f stops=%d acc_peak=%.1f acc_p95=%.1f xte_mean=%.2f "
-               "xte_p95=%.2f xte_max=%.2f path_points=%d\n",
+               "xte_p95=%.2f xte_max=%.2f path_points=%d driven_m=%.3f path_m=%.3f kept=%d\n",
                g.t_goal >= 0.0, t1 - t0, stops, peak, quantile(acc, na, 0.95),
-               nx > 0 ? sum / (double)nx : NAN, quantile(xte, nx, 0.95), xmax, (int)g.n_path);
+               nx > 0 ? sum / (double)nx : NAN, quantile(xte, nx, 0.95), xmax, (int)g.n_path,
+               driven, path_len, (int)g.n_kept);
     }
     free(acc);
     if (write_outputs(&o, t0, t1, &rb) != 0) {
