@@ -20,6 +20,7 @@
 #include "lcm/convert.h"
 #include "lcm/lcmtest.h"
 #include "lcm/plannerd.h"
+#include "lcm/plannerd_follow.h"
 #include "support/checker.h"
 
 #include "support/heapcount.h"
@@ -965,6 +966,48 @@ static void test_default_follows_curve(void **state)
     fx_free(f);
 }
 
+/* The daemon's following takes a curve the tracker holds as a curve (1),
+ * one beyond IMOABC_TRACKER_MAX_SAMPLES as the member's polyline instead
+ * (2), and refuses both when neither is valid (0), the path in force
+ * staying. */
+static void test_follow_curve_capacity(void **state)
+{
+    static imoabc_pd_follow_t f;
+    static imoabc_sample_t samples[IMOABC_TRACKER_MAX_SAMPLES + 1];
+    imoabc_plannerd_options_t o;
+    imoabc_curve_t curve;
+    imoabc_path_t path;
+    int32_t i;
+    (void)state;
+
+    fx_options(&o);
+    assert_int_equal(imoabc_pd_follow_init(&f, &o, NULL, NULL), 0);
+    memset(samples, 0, sizeof samples);
+    for (i = 0; i <= IMOABC_TRACKER_MAX_SAMPLES; i++) {
+        samples[i].x = 20.0 + 0.1 * (double)i;
+        samples[i].y = 250.0;
+    }
+    memset(&path, 0, sizeof path);
+    path.count = 2;
+    path.pt[0].x = 20.0;
+    path.pt[0].y = 250.0;
+    path.pt[1].x = 480.0;
+    path.pt[1].y = 250.0;
+    assert_int_equal(imoabc_curve_init(&curve, samples, IMOABC_TRACKER_MAX_SAMPLES + 1),
+                     IMOABC_OK);
+    curve.count = 10;
+    assert_int_equal(imoabc_pd_follow_curve(&f, &curve, &path, 1), 1);
+    assert_int_equal(f.tracker.ccount, 10);
+    assert_true(imoabc_pd_follow_driving(&f));
+    curve.count = IMOABC_TRACKER_MAX_SAMPLES + 1;
+    assert_int_equal(imoabc_pd_follow_curve(&f, &curve, &path, 2), 2);
+    assert_int_equal(f.tracker.ccount, 0);
+    assert_int_equal(f.tracker.count, 2);
+    path.count = 1;
+    assert_int_equal(imoabc_pd_follow_curve(&f, &curve, &path, 3), 0);
+    assert_int_equal(f.tracker.count, 2); /* the polyline in force stays */
+}
+
 static void test_follow_replan_and_reach_goal(void **state)
 {
     imoabc_plannerd_options_t o;
@@ -1296,6 +1339,7 @@ int main(void)
         cmocka_unit_test(test_stops_keep_the_acceleration_limit),
         cmocka_unit_test(test_follow_replan_and_reach_goal),
         cmocka_unit_test(test_default_follows_curve),
+        cmocka_unit_test(test_follow_curve_capacity),
         cmocka_unit_test(test_no_heap_in_planning_loop),
         cmocka_unit_test(test_create_rejects_bad_options),
     };
