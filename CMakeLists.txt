@@ -156,6 +156,10 @@ foreach(prog imoabc-sim imoabc-goal)
 endforeach()
 target_sources(imoabc-goal PRIVATE apps/goal_options.c apps/goal_fit.c)
 
+# track-report: mk/track.mk (make bench-track measures the LCM demo's logs with it)
+add_executable(track-report tools/track-report.c)
+target_link_libraries(track-report PRIVATE imoabc_render imoabc_lcm imoabc)
+
 # bench-core: mk/plan.mk
 add_executable(bench-core tools/bench-core.c)
 target_link_libraries(bench-core PRIVATE imoabc_cli imoabc)
