@@ -23,6 +23,8 @@
 #   --start X,Y[,TH]  start pose (for maps without one, e.g. ROS maps)
 #   --goal X,Y     goal [the map's]
 #   For a ROS map (metres), also pass -- --map-unit-m 1 to the daemon.
+#   The daemon drives the smoothed curve of its choice by default; -- --min-turn-radius 0
+#   gives polylines, with a stop and a turn in place at every sharp corner.
 #
 # Environment: IMOABC_BIN (programs) [build/bin], LCM_JAR [/usr/share/java/lcm.jar],
 # IMOABC_TYPES_JAR (lcm-spy types) [build/imoabc-types.jar].
@@ -58,7 +60,7 @@ while [ $# -gt 0 ]; do
         --start) SIM_ARGS="$SIM_ARGS --start $2"; shift 2 ;;
         --goal) GOAL_ARGS="--goal $2"; shift 2 ;;
         --) shift; break ;;
-        -h|--help) sed -n '2,26p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+        -h|--help) sed -n '2,28p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
         *) die "unknown option $1 (see --help)" ;;
     esac
 done
