@@ -43,6 +43,9 @@ typedef struct {
     lt_grid_t g;
 } fx_t;
 
+/* 1 while a following test runs again with the daemon's default curves. */
+static int g_curves;
+
 static void fx_options(imoabc_plannerd_options_t *o)
 {
     imoabc_plannerd_options_default(o);
@@ -57,8 +60,9 @@ static void fx_options(imoabc_plannerd_options_t *o)
     o->control_rate_hz = 50.0;
     o->tracker.max_speed_m_s = 0.0; /* the wheel limit */
     /* Polylines, as planned: these tests check the planner's sets and the
-     * polyline tracker; test_default_follows_curve runs the default. */
-    o->turn_radius_from_robot = 0;
+     * polyline tracker; test_default_follows_curve runs the default, and
+     * the following tests run again with it (g_curves, run_with_curves). */
+    o->turn_radius_from_robot = g_curves;
 }
 
 static fx_t *fx_new(const imoabc_plannerd_options_t *o)
@@ -966,6 +970,22 @@ static void test_default_follows_curve(void **state)
     fx_free(f);
 }
 
+/* A following test again with the daemon's default: curves from the robot. */
+static void run_with_curves(void (*test)(void **), void **state)
+{
+    g_curves = 1;
+    test(state);
+    g_curves = 0;
+}
+
+/* Back to polylines also after a failed run (cmocka leaves by longjmp). */
+static int polylines_again(void **state)
+{
+    (void)state;
+    g_curves = 0;
+    return 0;
+}
+
 /* The daemon's following takes a curve the tracker holds as a curve (1),
  * one beyond IMOABC_TRACKER_MAX_SAMPLES as the member's polyline instead
  * (2), and refuses both when neither is valid (0), the path in force
@@ -1319,6 +1339,27 @@ static void test_inflation_option(void **state)
     fx_free(f);
 }
 
+/* The following tests with curves: the same rules hold for a curve. */
+static void test_off_path_replans_curves(void **state)
+{
+    run_with_curves(test_off_path_replans, state);
+}
+
+static void test_one_replan_while_off_path_curves(void **state)
+{
+    run_with_curves(test_one_replan_while_off_path, state);
+}
+
+static void test_stops_keep_the_acceleration_limit_curves(void **state)
+{
+    run_with_curves(test_stops_keep_the_acceleration_limit, state);
+}
+
+static void test_follow_replan_and_reach_goal_curves(void **state)
+{
+    run_with_curves(test_follow_replan_and_reach_goal, state);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1340,6 +1381,11 @@ int main(void)
         cmocka_unit_test(test_follow_replan_and_reach_goal),
         cmocka_unit_test(test_default_follows_curve),
         cmocka_unit_test(test_follow_curve_capacity),
+        cmocka_unit_test_teardown(test_off_path_replans_curves, polylines_again),
+        cmocka_unit_test_teardown(test_one_replan_while_off_path_curves, polylines_again),
+        cmocka_unit_test_teardown(test_stops_keep_the_acceleration_limit_curves,
+                                  polylines_again),
+        cmocka_unit_test_teardown(test_follow_replan_and_reach_goal_curves, polylines_again),
         cmocka_unit_test(test_no_heap_in_planning_loop),
         cmocka_unit_test(test_create_rejects_bad_options),
     };
