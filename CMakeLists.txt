@@ -163,6 +163,10 @@ target_sources(imoabc-sim PRIVATE apps/map_file.c)
 add_executable(imoabc-map-server apps/imoabc-map-server.c apps/map_file.c)
 target_link_libraries(imoabc-map-server PRIVATE imoabc_cli imoabc_lcm imoabc)
 
+# track-report: mk/track.mk (make bench-track measures the LCM demo's logs with it)
+add_executable(track-report tools/track-report.c)
+target_link_libraries(track-report PRIVATE imoabc_render imoabc_lcm imoabc)
+
 # bench-core: mk/plan.mk
 add_executable(bench-core tools/bench-core.c)
 target_link_libraries(bench-core PRIVATE imoabc_cli imoabc)
