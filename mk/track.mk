@@ -17,5 +17,6 @@ TRACK_RUNS ?= 3
 bench-track: $(TRACK_REPORT) $(SIM) $(GOAL) $(PLANNERD)
 	@mkdir -p $(BENCH_DIR)
 	IMOABC_BIN=$(CURDIR)/$(BUILD)/bin TRACK_RUNS=$(TRACK_RUNS) \
-	    tools/bench-tracking.sh --out $(BENCH_DIR)/tracking.md --work $(BUILD)/bench-track
+	    tools/bench-tracking.sh --out $(BENCH_DIR)/tracking.md --plots $(BENCH_DIR) \
+	    --work $(BUILD)/bench-track
 BENCH_TARGETS += bench-track
