@@ -39,6 +39,10 @@ typedef struct {
 typedef struct {
     goal_opts_t o;
     int have_state, have_map, sent, acked, done, result, no_map;
+    /* While the daemon holds no map: how often it refused one, and why
+     * the last time (a map it cannot use never arrives otherwise). */
+    int map_refusals;
+    char map_refused[256];
     imoabc_robot_state_t rs;
     double sent_t, driven, max_cross;
     double start_x, start_y, start_theta; /* the first request's start */

@@ -114,6 +114,24 @@ static void on_status(const lcm_recv_buf_t *rbuf, const char *channel,
     if (m->map_id >= 0) {
         g->have_map = 1; /* the daemon holds a map: a request can be served */
     }
+    /* The daemon refused a map and holds none: nothing will be planned
+     * until a map it can use arrives. Said at once, with the daemon's
+     * reason, once it has refused twice (the sender republishes; a map
+     * replaced by a good one in between is no failure). */
+    if (!g->have_map && !g->done && m->event == IMOABC_PLANNER_STATUS_T_EVENT_REJECTED &&
+        m->channel != NULL && strcmp(m->channel, g->o.ch_request) != 0 &&
+        strcmp(m->channel, g->o.ch_state) != 0) {
+        g->map_refusals++;
+        (void)snprintf(g->map_refused, sizeof g->map_refused, "%s",
+                       m->reason != NULL ? m->reason : "");
+        if (g->map_refusals >= 2) {
+            g->done = 1;
+            g->result = 3;
+            say(g, "FAILED: the planner refused the map on %s: %s (code %d)", m->channel,
+                g->map_refused, (int)m->code);
+            return;
+        }
+    }
     /* A request rejected for want of a map may not carry its id yet. */
     if (g->sent && !g->done && m->event == IMOABC_PLANNER_STATUS_T_EVENT_REJECTED &&
         m->code == IMOABC_PLANNER_STATUS_T_CODE_NO_MAP &&
@@ -436,6 +454,7 @@ int main(int argc, char **argv)
             say(&g, "FAILED: timeout after %.0f s (%s)", g.o.timeout_s,
                 k.lc == NULL  ? "the LCM connection was lost and not made again"
                 : !g.have_state ? "no robot state seen"
+                : !g.have_map && g.map_refusals > 0 ? g.map_refused
                 : !g.have_map ? "the planner never reported a map"
                 : !g.acked    ? "the planner never answered"
                               : "the goal was not reached");

@@ -22,7 +22,8 @@
 #   --sim-arg A    pass A to imoabc-sim (repeatable)
 #   --start X,Y[,TH]  start pose (for maps without one, e.g. ROS maps)
 #   --goal X,Y     goal [the map's]
-#   For a ROS map (metres), also pass -- --map-unit-m 1 to the daemon.
+#   A ROS map (.yaml) is in metres: the daemon then gets --map-unit-m 1 unless
+#   the options after -- give another.
 #   The daemon drives the smoothed curve of its choice by default; -- --min-turn-radius 0
 #   gives polylines, with a stop and a turn in place at every sharp corner.
 #
@@ -48,7 +49,12 @@ GOAL_ARGS=""
 say() { [ "$QUIET" -eq 1 ] || echo "lcm-demo: $*"; }
 die() { echo "lcm-demo: $*" >&2; exit 1; }
 
+# Options that take a value must have one.
+need() { [ $# -ge 2 ] || die "$1 needs a value (see --help)"; }
 while [ $# -gt 0 ]; do
+    case "$1" in
+        --map|--out|--timeout|--port|--sim-arg|--start|--goal) need "$@" ;;
+    esac
     case "$1" in
         --map) MAP=$2; shift 2 ;;
         --out) OUT=$2; shift 2 ;;
@@ -64,6 +70,9 @@ while [ $# -gt 0 ]; do
         *) die "unknown option $1 (see --help)" ;;
     esac
 done
+
+case "$TIMEOUT" in ''|*[!0-9.]*|*.*.*) die "--timeout '$TIMEOUT': want seconds, a number > 0" ;; esac
+[ -z "$PORT" ] || case "$PORT" in *[!0-9]*) die "--port '$PORT': want a port number" ;; esac
 
 if [ -z "$MAP" ]; then
     if [ -f "$ROOT/maps/map1.map" ]; then
@@ -159,7 +168,16 @@ started $! INT
 # (its default), so a daemon restarted mid-run still gets it; the daemon
 # ignores a repeat of the map in force (same map_id), so this never
 # restarts a run.
-"$BIN/imoabc-plannerd" --lcm-url "$URL" "$@" >"$OUT/plannerd.log" 2>&1 &
+# A ROS map says its resolution in metres, so its unit is the metre; the
+# simulator and the goal client take that from the file, the daemon only
+# hears of the map on LCM, so it is told (unless the caller said otherwise).
+UNIT_ARGS=""
+case "$MAP" in
+    *.yaml|*.yml)
+        case " $* " in *" --map-unit-m"*) ;; *) UNIT_ARGS="--map-unit-m 1" ;; esac ;;
+esac
+# shellcheck disable=SC2086
+"$BIN/imoabc-plannerd" --lcm-url "$URL" $UNIT_ARGS "$@" >"$OUT/plannerd.log" 2>&1 &
 started $! TERM
 n=0
 while ! grep -q 'started' "$OUT/plannerd.log" 2>/dev/null; do

@@ -825,6 +825,39 @@ static void test_goal_no_path_fails_at_once(void **state)
     assert_true(file_has(goal_log, "found no path"));
 }
 
+/* A daemon that holds no map and refuses the one it is sent (a ROS map
+ * read at the wrong unit, say) will never plan: imoabc-goal says so at
+ * once, with the daemon's reason, and exits 3. It used to wait out its
+ * timeout and blame "the planner never reported a map". The test plays
+ * the daemon. */
+static void test_goal_reports_refused_map(void **state)
+{
+    char goal_log[600], url[64], hub_log[600];
+    const char *args[5];
+    stand_in_t si;
+    pid_t hub;
+    int status = -1, done;
+
+    (void)state;
+    skip_without_hub();
+    args[0] = "--goal"; args[1] = "400,250"; args[2] = "--timeout"; args[3] = "30";
+    args[4] = NULL;
+    snprintf(hub_log, sizeof hub_log, "%s/integration_refusedmap.hub.log", g_dir);
+    snprintf(goal_log, sizeof goal_log, "%s/integration_refusedmap.log", g_dir);
+    hub = start_hub(url, sizeof url, hub_log);
+    stand_in_start(&si, url, args, goal_log);
+    si.st.map_id = -1; /* no map in force */
+    si.st.event = IMOABC_PLANNER_STATUS_T_EVENT_REJECTED;
+    si.st.code = IMOABC_PLANNER_STATUS_T_CODE_SIZE;
+    si.st.channel = "IMOABC_MAP";
+    si.st.reason = "the robot radius is 92 cells, beyond the 64 a grid supports";
+    done = goal_ends_within(&si, 60, &status); /* 6 s, far below the timeout */
+    assert_int_equal(si.heard.n, 0);          /* nothing to plan on: no request */
+    stand_in_expect_exit(&si, hub, done, status, 3);
+    assert_true(file_has(goal_log, "refused the map on IMOABC_MAP"));
+    assert_true(file_has(goal_log, "92 cells"));
+}
+
 /* The follow request's set differs from the one checked, and the path it
  * follows crosses a block: imoabc-goal stops the robot (a FOLLOW_NONE
  * request) and exits 3. It used to warn and let the robot drive on. */
@@ -1176,6 +1209,7 @@ int main(int argc, char **argv)
         cmocka_unit_test_teardown(test_goal_follow_request_keeps_start, stop_leftovers),
         cmocka_unit_test_teardown(test_goal_ignores_others_refusals, stop_leftovers),
         cmocka_unit_test_teardown(test_goal_no_path_fails_at_once, stop_leftovers),
+        cmocka_unit_test_teardown(test_goal_reports_refused_map, stop_leftovers),
         cmocka_unit_test_teardown(test_plannerd_backs_off_a_lost_log, stop_leftovers),
         cmocka_unit_test_teardown(test_goal_stops_unfit_follow, stop_leftovers),
         cmocka_unit_test_teardown(test_goal_checks_ros_units, stop_leftovers),
