@@ -209,6 +209,15 @@ int check_outputs(const options_t *o)
     if (imoabc_out_check(files, 4, why, sizeof why) != 0) {
         return fail(EXIT_OUTPUT, "%s (no output kept)", why);
     }
+    /* A PNG needs OSMesa, which is loaded only now: missing, it is an
+     * output that cannot be written, said before the work. */
+    if (o->png != NULL) {
+        imoabc_error_t err;
+        if (imoabc_render_available(&err) != IMOABC_OK) {
+            return fail(EXIT_OUTPUT, "cannot write %s: %s (no output kept)", o->png,
+                        err.reason);
+        }
+    }
     return 0;
 }
 

@@ -746,9 +746,9 @@ static void test_max_evals(void **state)
 }
 
 /* OSMesa is loaded only to draw (src/render/gl.h): with the library
- * missing, a plan without --png works as ever; one with --png fails with
- * exit 10 and a message naming the library, and writes none of its
- * outputs. */
+ * missing, a plan without --png works as ever; one with --png is refused
+ * before planning, as an output that cannot be written (exit 9), with a
+ * message naming the library, no summary and none of its outputs. */
 static void test_png_without_osmesa(void **state)
 {
     char front[512], png[512], err[512], missing[512], text[2048];
@@ -769,9 +769,16 @@ static void test_png_without_osmesa(void **state)
     assert_int_equal(strncmp(text, "path,length,safety,knee\n", 24), 0);
     assert_int_equal(remove(front), 0);
 
-    RUN_ERR(err, "--map", "maps/map1.map", "--iters", "2", "--front-csv", front, "--png", png,
-            "--quiet");
-    assert_int_equal(rc, 10);
+    {
+        const char *a_[] = {IMOABC_PLAN_BIN, "--map", "maps/map1.map", "--iters", "2",
+                            "--front-csv", front, "--png", png, NULL};
+        char out[512];
+        snprintf(out, sizeof out, "%s/cli-no-osmesa.out", IMOABC_TEST_WORK);
+        rc = run_program(a_, out, err, 0);
+        read_text(out, text, sizeof text);
+        assert_string_equal(text, ""); /* refused before planning: no summary */
+    }
+    assert_int_equal(rc, 9);
     read_text(err, text, sizeof text);
     assert_non_null(strstr(text, "OSMesa"));
     assert_non_null(strstr(text, "no-such-libOSMesa.so.8"));

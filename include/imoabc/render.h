@@ -148,6 +148,15 @@ typedef struct {
     double x_min, x_max, y_min, y_max;                 /* data at the box edges */
 } imoabc_plot_frame_t;
 
+/* ---- drawing here at all ---- */
+
+/* OK when images can be drawn in this process: the renderer loads OSMesa
+ * (libOSMesa.so.8, or the library IMOABC_OSMESA_LIBRARY names) at its
+ * first image rather than at start, so a program that will draw asks this
+ * before its work, not after. Errors: STATE (err names the library and
+ * why it did not load). */
+imoabc_status_t imoabc_render_available(imoabc_error_t *err);
+
 /* ---- scenes (map, paths, trajectory) ---- */
 
 /* Empty scene over grid: no start, goal, paths or trajectory, knee -1. */

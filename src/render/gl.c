@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "imoabc/render.h"
 #include "render/gl.h"
 
 /* Debian 12's libosmesa6 ships libOSMesa.so.8; .so.6 is the older soname
@@ -82,4 +83,9 @@ const imoabc_rnd_gl_t *imoabc_rnd_gl(imoabc_error_t *err)
         return NULL;
     }
     return &g_table;
+}
+
+imoabc_status_t imoabc_render_available(imoabc_error_t *err)
+{
+    return imoabc_rnd_gl(err) != NULL ? IMOABC_OK : IMOABC_ERR_STATE;
 }
