@@ -51,10 +51,28 @@ int exit_for_plan(imoabc_status_t st)
     }
 }
 
-/* Display name of an --algo value. */
-static const char *algo_label(const char *algo)
+/* Display name of an --algo value (the PNG's title). */
+static const char *algo_name_of(const char *algo)
 {
     return imoabc_algo_name(plan_algo(algo));
+}
+
+/* Display name of the algorithm that runs: the --algo value's, and for
+ * IMO-ABC which variant (the paper's or the improved default, and the
+ * ablations), so that a summary says what produced its numbers. */
+static const char *algo_label(const options_t *o, char *buf, size_t len)
+{
+    const imoabc_abc_config_t *c = &o->cfg;
+
+    if (plan_algo(o->algo) != IMOABC_ALGO_ABC) {
+        return algo_name_of(o->algo);
+    }
+    (void)snprintf(buf, len, "IMO-ABC (%s%s%s%s%s)", c->paper ? "the paper's" : "improved",
+                   (c->ablation & IMOABC_ABLATE_NH) != 0u ? ", no hybrid initialisation" : "",
+                   (c->ablation & IMOABC_ABLATE_NV) != 0u ? ", no VNS" : "",
+                   (c->ablation & IMOABC_ABLATE_NG) != 0u ? ", no global search" : "",
+                   c->at_inverse ? ", eq. 3.2 inverted" : "");
+    return buf;
 }
 
 /* The one-line error for a planner that failed with st. */
@@ -94,8 +112,9 @@ void say_plan_failure(const options_t *o, const world_t *w, imoabc_status_t st,
                                 "a free path may still exist off that graph"
                               : " within its budget; a path may still exist (try more --iters, "
                                 "--pop or another --seed)";
+        char label[128];
         fprintf(stderr, "imoabc-plan: %s: %s found no collision-free path from (%.15g, %.15g) to "
-                "(%.15g, %.15g)%s\n", o->map, algo_label(o->algo), o->start.x, o->start.y,
+                "(%.15g, %.15g)%s\n", o->map, algo_label(o, label, sizeof label), o->start.x, o->start.y,
                 o->goal.x, o->goal.y, why);
     } else if (st == IMOABC_ERR_INVAL && o->start.x == o->goal.x && o->start.y == o->goal.y) {
         fprintf(stderr, "imoabc-plan: %s: start and goal are the same point (%.15g, %.15g)\n",
@@ -158,6 +177,8 @@ static int write_hv_csv(const char *file, const outcome_t *r)
 /* The summary on stdout. */
 void print_summary(const options_t *o, const world_t *w, const outcome_t *out)
 {
+    char label[128];
+
     /* In the map's own unit: metres for ROS maps; a MovingAI map is
      * measured in its cells. */
     if (w->info.format == IMOABC_MAP_MOVINGAI) {
@@ -169,7 +190,7 @@ void print_summary(const options_t *o, const world_t *w, const outcome_t *out)
                imoabc_map_unit_name(w->info.format));
     }
     printf("task        (%.15g, %.15g) -> (%.15g, %.15g), algorithm %s\n", o->start.x, o->start.y,
-           o->goal.x, o->goal.y, algo_label(o->algo));
+           o->goal.x, o->goal.y, algo_label(o, label, sizeof label));
     if (w->inflation_from != NULL) {
         printf("safety      %d layers over %g %s (%s)\n", (int)w->info.inflation.count,
                w->inflation_span, imoabc_map_unit_name(w->info.format), w->inflation_from);
@@ -256,10 +277,10 @@ int write_outputs(const options_t *o, const world_t *w, const outcome_t *out)
             imoabc_status_t st;
             if (out->curves != NULL) {
                 snprintf(title, sizeof title, "%s - %s, %d Pareto curves, R %g", w->info.name,
-                         algo_label(o->algo), (int)out->count, o->min_turn_radius);
+                         algo_name_of(o->algo), (int)out->count, o->min_turn_radius);
             } else {
                 snprintf(title, sizeof title, "%s - %s, %d Pareto paths", w->info.name,
-                         algo_label(o->algo), (int)out->count);
+                         algo_name_of(o->algo), (int)out->count);
             }
             imoabc_scene_init(&sc, &w->grid);
             sc.has_start = sc.has_goal = 1;
