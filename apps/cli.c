@@ -436,3 +436,21 @@ int imoabc_cli_run(const imoabc_cli_t *cli, int argc, char **argv)
     }
     return -1;
 }
+
+int imoabc_cli_read_lcm_url(const imoabc_cli_opt_t *opt, const char *value, char *why,
+                            size_t why_len)
+{
+    static const char *const providers[] = {"udpm", "tcpq", "memq", "file", "mpudpm"};
+    const char *sep = strstr(value, "://");
+    size_t k, n = sep != NULL ? (size_t)(sep - value) : 0;
+
+    for (k = 0; sep != NULL && k < sizeof providers / sizeof providers[0]; ++k) {
+        if (strlen(providers[k]) == n && strncmp(value, providers[k], n) == 0) {
+            *(const char **)opt->dest = value;
+            return 0;
+        }
+    }
+    (void)snprintf(why, why_len,
+                   "want PROVIDER://..., PROVIDER one of udpm, tcpq, memq, file, mpudpm");
+    return -1;
+}

@@ -231,7 +231,8 @@ typedef struct {
 #define IMOABC_CLI_SEED(d, hl) IMOABC_CLI_SEED_NAMED("--seed", INT64_MAX, d, hl)
 /* The LCM provider of the programs on LCM. */
 #define IMOABC_CLI_LCM_URL(d)                                                                      \
-    IMOABC_CLI_STRING("--lcm-url", "URL", d, "LCM provider"),                                     \
+    IMOABC_CLI_CUSTOM("--lcm-url", "URL", imoabc_cli_read_lcm_url, d,                             \
+                      "LCM provider: udpm://, tcpq://HOST:PORT, memq://, file://, mpudpm://"),    \
         .dflt = "$LCM_DEFAULT_URL, else LCM's"
 
 #define IMOABC_CLI_ROBOT_RADIUS(d)                                                                 \
@@ -296,5 +297,11 @@ void imoabc_cli_help(const imoabc_cli_t *cli, FILE *f);
  * 0 after --help was written to stdout, cli->usage_status after an error
  * told in one line on stderr ("PROG: msg"). */
 int imoabc_cli_run(const imoabc_cli_t *cli, int argc, char **argv);
+
+/* The CUSTOM reader of --lcm-url: the value into the const char * at
+ * opt->dest when it names a provider liblcm has (a typo would otherwise
+ * make a program retry its connection for ever). */
+int imoabc_cli_read_lcm_url(const imoabc_cli_opt_t *opt, const char *value, char *why,
+                            size_t why_len);
 
 #endif

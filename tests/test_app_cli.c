@@ -203,6 +203,30 @@ static void test_bad_value(void **state)
     }
 }
 
+/* An --lcm-url that names no LCM provider is a usage error at once, in
+ * every LCM program: the daemon used to retry "provider not found" for
+ * ever. A known provider is taken. */
+static void test_lcm_url_checked(void **state)
+{
+    static const char *const bad[] = {"bogus://x", "tcpq:127.0.0.1:1", "", "udpm"};
+    size_t k, b;
+    (void)state;
+    for (k = 0; k < sizeof programs / sizeof programs[0]; ++k) {
+        const program_t *p = &programs[k];
+        if (strcmp(p->prog, "imoabc-render") == 0) {
+            continue; /* reads files, has no --lcm-url */
+        }
+        for (b = 0; b < sizeof bad / sizeof bad[0]; ++b) {
+            const char *args[] = {"--lcm-url", bad[b], NULL};
+            outcome_t r;
+            run(p->prog, args, &r);
+            assert_int_equal(r.status, p->usage_status);
+            assert_one_line(&r, "--lcm-url");
+            assert_one_line(&r, "PROVIDER one of udpm, tcpq, memq, file, mpudpm");
+        }
+    }
+}
+
 /* imoabc-plannerd --inflation-radius: a negative, NaN or huge value is a
  * usage error naming the option and its range; --help documents it. */
 static void test_plannerd_inflation_radius(void **state)
@@ -345,6 +369,7 @@ int main(void)
         cmocka_unit_test(test_unknown_option),
         cmocka_unit_test(test_missing_value),
         cmocka_unit_test(test_bad_value),
+        cmocka_unit_test(test_lcm_url_checked),
         cmocka_unit_test(test_plannerd_inflation_radius),
         cmocka_unit_test(test_render_series_without_file),
         cmocka_unit_test(test_render_warns_on_infeasible_paths),
