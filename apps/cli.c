@@ -7,6 +7,7 @@
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
+#include <signal.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -453,4 +454,17 @@ int imoabc_cli_read_lcm_url(const imoabc_cli_opt_t *opt, const char *value, char
     (void)snprintf(why, why_len,
                    "want PROVIDER://..., PROVIDER one of udpm, tcpq, memq, file, mpudpm");
     return -1;
+}
+
+void imoabc_cli_stop_signals(void (*on_stop)(int))
+{
+    struct sigaction sa;
+
+    memset(&sa, 0, sizeof sa);
+    sigemptyset(&sa.sa_mask);
+    sa.sa_handler = on_stop;
+    (void)sigaction(SIGINT, &sa, NULL);
+    (void)sigaction(SIGTERM, &sa, NULL);
+    sa.sa_handler = SIG_IGN;
+    (void)sigaction(SIGPIPE, &sa, NULL);
 }

@@ -298,6 +298,11 @@ void imoabc_cli_help(const imoabc_cli_t *cli, FILE *f);
  * told in one line on stderr ("PROG: msg"). */
 int imoabc_cli_run(const imoabc_cli_t *cli, int argc, char **argv);
 
+/* The signals of a program on LCM: SIGINT and SIGTERM call on_stop (which
+ * asks the main loop to end), SIGPIPE is ignored, since writing to a hub
+ * that died is a lost connection to make again, not the program's end. */
+void imoabc_cli_stop_signals(void (*on_stop)(int));
+
 /* The CUSTOM reader of --lcm-url: the value into the const char * at
  * opt->dest when it names a provider liblcm has (a typo would otherwise
  * make a program retry its connection for ever). */

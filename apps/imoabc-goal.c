@@ -413,7 +413,6 @@ int main(int argc, char **argv)
 {
     goal_t g;
     goal_link_t k;
-    struct sigaction sa;
     double t0, dist, next_retry = 0.0;
     int resends = 0, lost = 0, lost_resends = 0;
 
@@ -429,14 +428,7 @@ int main(int argc, char **argv)
         free(g.grid_buf);
         return 1;
     }
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
-    /* SIGPIPE: writing to a hub that died is a lost connection, not the end. */
-    sa.sa_handler = SIG_IGN;
-    sigaction(SIGPIPE, &sa, NULL);
+    imoabc_cli_stop_signals(on_signal);
 
     if (link_open(&k, &g) != 0) {
         fprintf(stderr, "imoabc-goal: cannot connect LCM %s\n",

@@ -351,13 +351,11 @@ int main(int argc, char **argv)
         free(s);
         return rc;
     }
+    imoabc_cli_stop_signals(on_stop);
     memset(&sa, 0, sizeof sa);
     sigemptyset(&sa.sa_mask);
-    sa.sa_handler = on_stop;
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
     sa.sa_handler = on_hup;
-    sigaction(SIGHUP, &sa, NULL);
+    (void)sigaction(SIGHUP, &sa, NULL);
     rc = load(s);
     if (rc == 0) {
         if (connect_lcm(s) != 0) {

@@ -131,19 +131,6 @@ static int parse_options(int argc, char **argv, imoabc_plannerd_options_t *o, co
 }
 
 /* SIGINT and SIGTERM stop the daemon cleanly; SIGPIPE is ignored. */
-static void install_signals(void)
-{
-    struct sigaction sa;
-
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
-    /* A hub that goes away must cost a reconnect, not the process. */
-    sa.sa_handler = SIG_IGN;
-    sigaction(SIGPIPE, &sa, NULL);
-}
 
 /* Serve d on LCM until a signal: create the lcm_t (again, with backoff,
  * whenever it is missing or its connection is lost) and spin it. */
@@ -237,7 +224,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "imoabc-plannerd: %s\n", imoabc_error_format(&err, msg, sizeof msg));
         return 1;
     }
-    install_signals();
+    imoabc_cli_stop_signals(on_signal);
     if (!quiet) {
         fprintf(stderr, "imoabc-plannerd: started, LCM %s\n", url != NULL ? url : "(default)");
     }

@@ -484,7 +484,6 @@ static int run(sim_t *s)
 int main(int argc, char **argv)
 {
     sim_t *s = calloc(1, sizeof *s);
-    struct sigaction sa;
     int rc = 1;
 
     if (s == NULL) {
@@ -497,11 +496,7 @@ int main(int argc, char **argv)
         return rc;
     }
     rc = 1;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
+    imoabc_cli_stop_signals(on_signal);
     imoabc_collision_config_default(&s->ccfg);
     if (imoabc_app_map_load(&s->map, "imoabc-sim", s->o.map_path, -1.0) == 0 &&
         choose_start(s) == 0) {
