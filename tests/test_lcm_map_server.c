@@ -143,6 +143,7 @@ static void test_serving(void)
     char url[64];
     int port, status;
     lcm_t *lc;
+    imoabc_occupancy_map_t_subscription_t *sub;
     got_t got;
     int8_t want[12];
     int64_t first_id, second_id;
@@ -156,7 +157,8 @@ static void test_serving(void)
     lc = lcm_create(url);
     assert_non_null(lc);
     memset(&got, 0, sizeof got);
-    imoabc_occupancy_map_t_subscribe(lc, "IMOABC_MAP", on_map, &got);
+    sub = imoabc_occupancy_map_t_subscribe(lc, "IMOABC_MAP", on_map, &got);
+    assert_non_null(sub);
     lt_sleep_ms(200); /* subscribed at the hub before the first publish */
     {
         char *argv[] = {g_server, (char *)"--map", g_map, (char *)"--lcm-url", url,
@@ -215,6 +217,7 @@ static void test_serving(void)
     assert_memory_equal(got.cells, want, 12);
 
     /* The hub restarts: the server reconnects and publishes on its own. */
+    imoabc_occupancy_map_t_unsubscribe(lc, sub);
     lcm_destroy(lc);
     lt_stop(g_hub);
     g_hub = -1;
@@ -225,7 +228,8 @@ static void test_serving(void)
     lc = lcm_create(url);
     assert_non_null(lc);
     got.count = 0;
-    imoabc_occupancy_map_t_subscribe(lc, "IMOABC_MAP", on_map, &got);
+    sub = imoabc_occupancy_map_t_subscribe(lc, "IMOABC_MAP", on_map, &got);
+    assert_non_null(sub);
     assert_true(wait_maps(lc, &got, 1, 10000));
     assert_memory_equal(got.cells, want, 12);
 
@@ -234,6 +238,7 @@ static void test_serving(void)
     assert_int_equal(waitpid(g_srv, &status, 0), g_srv);
     g_srv = -1;
     assert_true(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+    imoabc_occupancy_map_t_unsubscribe(lc, sub);
     lcm_destroy(lc);
 }
 
