@@ -247,6 +247,64 @@ static void test_x_labels_clear_legend(void **state)
     free(rgba);
 }
 
+/* A curve's kept corner (the robot stops and turns in place there) is
+ * marked on the map and explained in the legend: with one sample flagged
+ * IMOABC_SAMPLE_KEPT the image differs from the same scene without the
+ * flag at that sample on the map, and beside the map, where the legend
+ * gains its row. */
+static void test_kept_corner_legend(void **state)
+{
+    static imoabc_sample_t samples[2][4];
+    imoabc_curve_t curves[2];
+    imoabc_scene_t sc;
+    imoabc_scene_layout_t L0, L1;
+    uint8_t *plain, *kept;
+    int32_t i, k, x, y, legend_diff = 0;
+    double map_right;
+    (void)state;
+    scene_full(&sc);
+    memset(curves, 0, sizeof curves);
+    for (i = 0; i < 2; i++) {
+        for (k = 0; k < paths[i].count; k++) {
+            memset(&samples[i][k], 0, sizeof samples[i][k]);
+            samples[i][k].x = paths[i].pt[k].x;
+            samples[i][k].y = paths[i].pt[k].y;
+        }
+        curves[i].sample = samples[i];
+        curves[i].count = paths[i].count;
+        curves[i].capacity = 4;
+        curves[i].obj = paths[i].obj;
+    }
+    sc.curves = curves;
+    plain = render_scene(&sc, 1000, &L0);
+    samples[1][1].flags = IMOABC_SAMPLE_KEPT; /* the knee's corner at (20, 110) */
+    kept = render_scene(&sc, 1000, &L1);
+    assert_int_equal(L0.width_px, L1.width_px);
+    assert_true(L1.height_px >= L0.height_px);
+    {
+        /* The mark: an outlined square of 6 px a side at 1000 px around
+         * the corner, drawn over the path there. */
+        double cx = L1.map_x0_px + (20.0 - grid.origin_x) * L1.px_per_unit;
+        double cy = L1.map_y0_px + (grid.origin_y + GH * grid.resolution - 110.0) * L1.px_per_unit;
+        int32_t mark_diff = 0;
+        for (y = (int32_t)cy - 10; y <= (int32_t)cy + 10; y++) {
+            for (x = (int32_t)cx - 10; x <= (int32_t)cx + 10; x++) {
+                mark_diff += pixel(plain, L0.width_px, x, y) != pixel(kept, L1.width_px, x, y);
+            }
+        }
+        assert_true(mark_diff > 10);
+    }
+    map_right = L1.map_x0_px + GW * grid.resolution * L1.px_per_unit;
+    for (y = 0; y < L0.height_px; y++) {
+        for (x = (int32_t)map_right + 20; x < L0.width_px; x++) {
+            legend_diff += pixel(plain, L0.width_px, x, y) != pixel(kept, L1.width_px, x, y);
+        }
+    }
+    assert_true(legend_diff > 50);
+    free(plain);
+    free(kept);
+}
+
 static void test_scene_pixels(void **state)
 {
     imoabc_scene_t sc;
@@ -1463,6 +1521,7 @@ int main(int argc, char **argv)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_scene_pixels),
+        cmocka_unit_test(test_kept_corner_legend),
         cmocka_unit_test(test_far_origin_ticks),
         cmocka_unit_test(test_x_labels_clear_legend),
         cmocka_unit_test(test_paths_clipped_to_map),

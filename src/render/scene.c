@@ -325,6 +325,15 @@ static void draw_legend(imoabc_rnd_canvas_t *cv, const layout_t *L, const imoabc
         imoabc_rnd_text(cv, tx, y, "goal", L->s, ink);
         y += row + 2 * s;
     }
+    if (imoabc_scene_has_kept_corners(sc)) {
+        /* The mark of scene_paths.c's kept_corners, in a neutral fill. */
+        double cx = x + sw * 0.5, cy = y + RND_GLYPH_CAP * s * 0.5;
+        imoabc_rnd_rect(cv, cx - 3 * s, cy - 3 * s, cx + 3 * s, cy + 3 * s, grey);
+        imoabc_rnd_rect_outline(cv, cx - 3 * s, cy - 3 * s, cx + 3 * s, cy + 3 * s, s,
+                                imoabc_rnd_hex(IMOABC_RENDER_RGB_OUTLINE, 255));
+        imoabc_rnd_text(cv, tx, y, "turn in place", L->s, ink);
+        y += row + 2 * s;
+    }
     if (sc->pose_count > 0) {
         mid = y + RND_GLYPH_CAP * s * 0.5;
         imoabc_rnd_segment(cv, x, mid, x + sw, mid, 2.0 * s,

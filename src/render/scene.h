@@ -38,6 +38,9 @@ static inline void imoabc_scene_to_px(const layout_t *L, const imoabc_grid_t *g,
 
 /* 1 when the grid has cells only a robot of its radius cannot enter. */
 int32_t imoabc_scene_has_robot_cells(const imoabc_grid_t *g);
+/* 1 when a curve of the scene keeps a polyline corner (the robot stops and
+ * turns in place there; the legend then says what the marks mean). */
+int32_t imoabc_scene_has_kept_corners(const imoabc_scene_t *sc);
 
 /* The layout of scene sc at width_px (checked by the caller). */
 void imoabc_scene_compute_layout(const imoabc_scene_t *sc, int32_t width_px, layout_t *L);

@@ -148,7 +148,8 @@ void imoabc_scene_compute_layout(const imoabc_scene_t *sc, int32_t width_px, lay
         }
     }
     L->legend_y0 = (double)L->top;
-    rows = 13 + (sc->pose_count > 0 ? 2 : 0) + imoabc_scene_has_robot_cells(g);
+    rows = 13 + (sc->pose_count > 0 ? 2 : 0) + imoabc_scene_has_robot_cells(g) +
+           imoabc_scene_has_kept_corners(sc);
     legend_h = (double)(rows * (RND_LINE + 4) * s);
     L->pub.width_px = width_px;
     L->pub.height_px = (int32_t)ceil((double)L->top + fmax(L->map_h, legend_h) + bottom);

@@ -109,6 +109,19 @@ static void kept_corners(imoabc_rnd_canvas_t *cv, const layout_t *L, const imoab
     }
 }
 
+int32_t imoabc_scene_has_kept_corners(const imoabc_scene_t *sc)
+{
+    int32_t i, k;
+    for (i = 0; sc->curves != NULL && i < sc->path_count; i++) {
+        for (k = 0; k < sc->curves[i].count; k++) {
+            if ((sc->curves[i].sample[k].flags & IMOABC_SAMPLE_KEPT) != 0u) {
+                return 1;
+            }
+        }
+    }
+    return 0;
+}
+
 imoabc_status_t imoabc_scene_draw_paths(imoabc_rnd_canvas_t *cv, const layout_t *L,
                                         const imoabc_scene_t *sc, double *knee_t,
                                         imoabc_error_t *err)
