@@ -443,11 +443,11 @@ static void test_messages(void **state)
     dm.col.last_set = NULL;
 
     /* Counts that disagree with their arrays: num_cells says one more cell
-     * than the bytes hold (offset 8+8+8+4+4+24 = 56 is num_cells). */
+     * than the bytes hold (offset 8+8+8+4+4+32 = 64 is num_cells). */
     bad = malloc((size_t)lmap);
     assert_non_null(bad);
     memcpy(bad, map, (size_t)lmap);
-    bad[56 + 3]++;
+    bad[64 + 3]++;
     expect_reject(&dm, "LCM: map count disagrees with its array", "IMOABC_MAP", bad, lmap,
                   IMOABC_PLANNER_STATUS_T_CODE_DECODE);
     expect_reject(&dm, "LCM: truncated map", "IMOABC_MAP", map, lmap / 2,

@@ -61,8 +61,8 @@ static void put_i32(unsigned char *b, size_t off, int32_t v)
 }
 
 /* Offset of num_cells in an encoded map: hash 8, utime 8, map_id 8,
- * width 4, height 4, resolution 8, origin 16. */
-#define MAP_NUM_CELLS_OFF 56
+ * width 4, height 4, resolution 8, origin 16, unit_m 8. */
+#define MAP_NUM_CELLS_OFF 64
 
 static void test_wire_accepts_valid_and_every_prefix_fails(void **state)
 {
@@ -247,6 +247,20 @@ static void test_map_check(void **state)
     expect_map_code(&m, 6, IMOABC_PLANNER_STATUS_T_CODE_NOT_FINITE);
     small_map(&m);
     m.resolution = -1.0;
+    expect_map_code(&m, 6, IMOABC_PLANNER_STATUS_T_CODE_RANGE);
+    /* unit_m: 0 (not said) or metres per map unit in [1e-9, 1e6]. */
+    small_map(&m);
+    m.unit_m = 1.0;
+    expect_map_code(&m, 6, IMOABC_PLANNER_STATUS_T_CODE_OK);
+    m.unit_m = 1e-9;
+    expect_map_code(&m, 6, IMOABC_PLANNER_STATUS_T_CODE_OK);
+    m.unit_m = NAN;
+    expect_map_code(&m, 6, IMOABC_PLANNER_STATUS_T_CODE_NOT_FINITE);
+    m.unit_m = -0.01;
+    expect_map_code(&m, 6, IMOABC_PLANNER_STATUS_T_CODE_RANGE);
+    m.unit_m = 0.5e-9;
+    expect_map_code(&m, 6, IMOABC_PLANNER_STATUS_T_CODE_RANGE);
+    m.unit_m = 2e6;
     expect_map_code(&m, 6, IMOABC_PLANNER_STATUS_T_CODE_RANGE);
     small_map(&m);
     memcpy(bad, g_cells, sizeof bad);
@@ -679,6 +693,12 @@ static void test_map_id_of(void **state)
     assert_true(imoabc_lcm_map_id_of(&b) != id);
     small_map(&b);
     b.inflation_radius = 20.0;
+    assert_true(imoabc_lcm_map_id_of(&b) != id);
+    /* The same cells in metres are another world; unit_m 0 says nothing. */
+    small_map(&b);
+    b.unit_m = 1.0;
+    assert_true(imoabc_lcm_map_id_of(&b) != id);
+    b.unit_m = 0.01;
     assert_true(imoabc_lcm_map_id_of(&b) != id);
     small_map(&b);
     b.has_nadir = 1;

@@ -122,6 +122,12 @@ imoabc_status_t imoabc_map_image_path(const char *path, char *out, int32_t out_l
  * file's own, and for anything else. A static string, never NULL. */
 const char *imoabc_map_unit_name(imoabc_map_format_t format);
 
+/* Metres per world unit of a map of that format when nothing else says:
+ * 1 for ROS maps (metres), 0.01 for the others (the paper's maps are in
+ * centimetres, and MovingAI maps are read at that scale, one unit a cell).
+ * The LCM programs put it in the map message (occupancy_map_t.unit_m). */
+double imoabc_map_default_unit_m(imoabc_map_format_t format);
+
 /* Format an error as "file:line: reason" (or "file: reason") into out:
  * imoabc_error_format (imoabc/error.h), kept for existing callers; out_len
  * <= 0 writes nothing. */

@@ -75,6 +75,18 @@ imoabc_status_t imoabc_lcm_map_check(const imoabc_occupancy_map_t *m, int64_t ma
         return reject(v, IMOABC_PLANNER_STATUS_T_CODE_RANGE,
                       "resolution must be in [1e-9, 1e6], |origin| <= 1e12");
     }
+    /* 0 says nothing; anything else is the sender's word for the scale the
+     * robot's metres are turned into map units by, so it must be sane. */
+    if (!isfinite(m->unit_m)) {
+        return reject(v, IMOABC_PLANNER_STATUS_T_CODE_NOT_FINITE, "unit_m is not finite");
+    }
+    if (m->unit_m != 0.0 && !(m->unit_m >= 1e-9 && m->unit_m <= 1e6)) {
+        v->code = IMOABC_PLANNER_STATUS_T_CODE_RANGE;
+        return imoabc_error_fail(&v->err, IMOABC_ERR_INVAL, NULL, 0,
+                                 "unit_m %g: metres per map unit must be 0 (not said) or in "
+                                 "[1e-9, 1e6]",
+                                 m->unit_m);
+    }
     for (i = 0; i < m->num_cells; i++) {
         if (m->cells[i] < -1 || m->cells[i] > 100) {
             v->code = IMOABC_PLANNER_STATUS_T_CODE_RANGE;
@@ -251,6 +263,10 @@ int64_t imoabc_lcm_map_id_of(const imoabc_occupancy_map_t *m)
     if (m->inflation_radius > 0.0) {
         h = fnv1a(h, &m->inflation_radius, sizeof m->inflation_radius);
     }
+    /* The same cells in other units are another world for the robot. */
+    if (m->unit_m > 0.0) {
+        h = fnv1a(h, &m->unit_m, sizeof m->unit_m);
+    }
     if (m->has_nadir == 1) {
         nadir[0] = m->nadir_length;
         nadir[1] = m->nadir_safety;
@@ -303,6 +319,7 @@ imoabc_status_t imoabc_lcm_map_from_grid(const imoabc_grid_t *grid,
     out->num_layers = inf->count;
     out->layer_cost = layers;
     out->inflation_radius = 0.0; /* the layers as given */
+    out->unit_m = 0.0;           /* not said: the sender sets it when it knows */
     out->has_nadir = 0;
     out->name = (char *)(name != NULL ? name : ""); /* the encoder only reads it */
     return IMOABC_OK;

@@ -47,7 +47,7 @@ typedef struct {
 
 /* Check a decoded map: 1 <= width, height <= IMOABC_MAX_GRID_DIM,
  * width * height <= max_cells (SIZE otherwise), num_cells == width * height,
- * finite resolution > 0 and origin, cell codes in -1..100, 0..
+ * finite resolution > 0 and origin, unit_m 0 or in [1e-9, 1e6], cell codes in -1..100, 0..
  * IMOABC_MAX_INFLATION_LAYERS layers each in [0, 1], a finite inflation_radius
  * >= 0 that is 0 when layers are given and needs at most
  * IMOABC_MAX_INFLATION_LAYERS layers at the resolution, a finite nadir when
@@ -83,7 +83,8 @@ imoabc_status_t imoabc_lcm_map_to_grid_inflated(const imoabc_occupancy_map_t *m,
  * finalized with: blocked cells 100, others round(100 * occupancy) capped
  * at 99. cells holds cells_cap bytes, layers IMOABC_MAX_INFLATION_LAYERS
  * floats; out's arrays point into them and out->name at the static string
- * name (may be NULL for ""). Errors: INVAL, CAPACITY (cells_cap too small). */
+ * name (may be NULL for ""); unit_m is 0 (not said), for the caller to set.
+ * Errors: INVAL, CAPACITY (cells_cap too small). */
 imoabc_status_t imoabc_lcm_map_from_grid(const imoabc_grid_t *grid,
                                          const imoabc_inflation_t *inf, int64_t utime,
                                          int64_t map_id, const char *name,
@@ -91,8 +92,8 @@ imoabc_status_t imoabc_lcm_map_from_grid(const imoabc_grid_t *grid,
                                          size_t cells_cap, float *layers);
 
 /* An id for map m made from what the planner reads of it: size,
- * resolution, origin, cells, inflation layers or radius and nadir (not utime, name or
- * map_id). Two messages of the same map get the same id, a different map
+ * resolution, origin, cells, inflation layers or radius, unit_m when said, and nadir (not
+ * utime, name or map_id). Two messages of the same map get the same id, a different map
  * (almost surely) another: a publisher that restarts with another map is
  * then not taken for a repeat of the old one. In [0, 2^62). */
 int64_t imoabc_lcm_map_id_of(const imoabc_occupancy_map_t *m);

@@ -123,7 +123,7 @@ static void check_hash(cursor_t *c, int64_t expect)
 static void walk_map(cursor_t *c)
 {
     check_hash(c, __imoabc_occupancy_map_t_get_hash());
-    skip(c, 8 + 8 + 4 + 4 + 8 + 8 + 8, "truncated header"); /* utime .. origin_y */
+    skip(c, 8 + 8 + 4 + 4 + 8 + 8 + 8 + 8, "truncated header"); /* utime .. unit_m */
     /* A map has at least one cell; and the generated decoder copies the
      * cell bytes with memcpy into what lcm_malloc(0) returns, NULL, which
      * is undefined behaviour even for 0 bytes. */

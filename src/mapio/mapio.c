@@ -202,6 +202,11 @@ const char *imoabc_map_unit_name(imoabc_map_format_t format)
     }
 }
 
+double imoabc_map_default_unit_m(imoabc_map_format_t format)
+{
+    return format == IMOABC_MAP_ROS ? 1.0 : 0.01;
+}
+
 void imoabc_map_error_format(const imoabc_map_error_t *err, char *out, int32_t out_len)
 {
     if (out_len > 0) {
