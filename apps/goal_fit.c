@@ -55,7 +55,7 @@ double unit_scale(const goal_opts_t *o)
     if (o->map_unit_m > 0.0) {
         return o->map_unit_m;
     }
-    return o->map_format == IMOABC_MAP_ROS ? 1.0 : 0.01;
+    return imoabc_map_default_unit_m(o->map_format);
 }
 
 /* 1 when the body fits along p (starting from the robot's heading). */

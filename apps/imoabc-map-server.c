@@ -56,7 +56,7 @@ static void on_hup(int sig)
 
 typedef struct {
     const char *map_path, *url, *ch_map, *ch_request;
-    double rate_hz, watch_s, inflation_radius, max_time_s;
+    double rate_hz, watch_s, inflation_radius, max_time_s, map_unit_m;
     int has_inflation_radius, once, quiet;
 } server_opts_t;
 
@@ -131,6 +131,8 @@ static int parse_args(int argc, char **argv, server_opts_t *o)
                              "map to publish (native .map, ROS .yaml, MovingAI .map); required")},
             {IMOABC_CLI_INFLATION_RADIUS(&o->inflation_radius),
              .dflt = "the map file's own layers", .given = &o->has_inflation_radius},
+            {IMOABC_CLI_MAP_UNIT_M(&o->map_unit_m),
+             .dflt = "by the map's format: 1 for ROS maps, else 0.01; sent in the message"},
             {IMOABC_CLI_GROUP("LCM:")},
             {IMOABC_CLI_LCM_URL(&o->url)},
             {IMOABC_CLI_STRING("--map-channel", "NAME", &o->ch_map, "the map, sent")},
@@ -181,7 +183,8 @@ static int load(server_t *s)
     sm = stamp_of(s->o.map_path);
     si = stamp_of(image);
     rc = imoabc_app_map_load(&fresh, "imoabc-map-server", s->o.map_path,
-                             s->o.has_inflation_radius ? s->o.inflation_radius : -1.0);
+                             s->o.has_inflation_radius ? s->o.inflation_radius : -1.0,
+                             s->o.map_unit_m);
     /* The version tried is remembered either way: a file that fails is
      * not read again until it changes. */
     s->stamp_map = sm;
@@ -191,9 +194,9 @@ static int load(server_t *s)
         return rc;
     }
     imoabc_app_map_move(&s->map, &fresh);
-    logf_(s, "map %s (%s): %d x %d cells of %g, id %lld", s->o.map_path, s->map.info.name,
-          (int)s->map.info.width, (int)s->map.info.height, s->map.info.resolution,
-          (long long)s->map.msg.map_id);
+    logf_(s, "map %s (%s): %d x %d cells of %g, 1 unit = %g m, id %lld", s->o.map_path,
+          s->map.info.name, (int)s->map.info.width, (int)s->map.info.height,
+          s->map.info.resolution, s->map.msg.unit_m, (long long)s->map.msg.map_id);
     return 0;
 }
 

@@ -49,7 +49,7 @@ static int parse_options(int argc, char **argv, imoabc_plannerd_options_t *o, co
                          int *quiet)
 {
     double deadline_ms = o->default_deadline_ms, turn_radius = -1.0;
-    int paper = o->paper != 0, code;
+    int paper = o->paper != 0, code, unit_given = 0;
     imoabc_cli_opt_t opts[] = {
         {IMOABC_CLI_GROUP("LCM:")},
         {IMOABC_CLI_LCM_URL(url)},
@@ -85,7 +85,9 @@ static int parse_options(int argc, char **argv, imoabc_plannerd_options_t *o, co
         {IMOABC_CLI_DOUBLE("--state-timeout", "S", "s", 0.001, 60.0, &o->state_timeout_s,
                            "a robot state older than this: the robot is stopped")},
         {IMOABC_CLI_GROUP("robot:")},
-        {IMOABC_CLI_MAP_UNIT_M(&o->tracker.map_unit_m)},
+        {IMOABC_CLI_MAP_UNIT_M(&o->tracker.map_unit_m), .given = &unit_given,
+         .dflt = "0.01, for maps whose message does not say their unit; a map that says "
+                 "another is refused"},
         IMOABC_CLI_ROBOT_WHEELS(&o->robot),
         IMOABC_CLI_ROBOT_BODY(&o->robot),
         {IMOABC_CLI_ROBOT_RADIUS(&o->robot_radius),
@@ -123,6 +125,7 @@ static int parse_options(int argc, char **argv, imoabc_plannerd_options_t *o, co
     code = imoabc_cli_run(&cli, argc, argv);
     o->default_deadline_ms = (int32_t)ceil(deadline_ms);
     o->paper = paper;
+    o->map_unit_given = unit_given > 0;
     if (turn_radius >= 0.0) {
         o->min_turn_radius = turn_radius;
         o->turn_radius_from_robot = 0;

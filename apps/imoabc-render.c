@@ -257,7 +257,9 @@ static int parse_args(int argc, char **argv, options_t *o)
              .dflt = "(|ST|, 0) from the map's start, goal", .given = &o->has_ideal},
             {IMOABC_CLI_CUSTOM("--nadir", "L,S", read_objectives, &o->nadir, "nadir point"),
              .dflt = "the map's frozen nadir", .given = &o->has_nadir},
-            {IMOABC_CLI_MAP_UNIT_M(&o->map_unit_m), .dflt = "0.01; 1 for ROS maps"},
+            {IMOABC_CLI_MAP_UNIT_M(&o->map_unit_m),
+             .dflt = "what a log's map message says, else by the map's format: 1 for ROS "
+                     "maps, else 0.01"},
             {IMOABC_CLI_CUSTOM("--footprint", "L,W[,OFF]", read_footprint, o,
                                "footprint box, map units, centre OFF ahead of the pose"),
              .dflt = "the default robot's body", .given = &o->has_footprint},
@@ -308,13 +310,26 @@ static int parse_args(int argc, char **argv, options_t *o)
  * map's format decides (a ROS map is in metres). */
 static const char *units_of(const options_t *o, const state_t *s)
 {
-    if (o->map_unit_m > 0.0) {
-        /* 1 says metres; another value only scales the footprint. */
-        if (o->map_unit_m == 1.0) {
-            return "m";
-        }
+    const double said = o->map_unit_m > 0.0 ? o->map_unit_m : s->map_unit_m;
+
+    /* 1 says metres; another value only scales the footprint. */
+    if (said == 1.0) {
+        return "m";
     }
     return s->has_info ? imoabc_map_unit_name(s->info.format) : "map units";
+}
+
+/* Metres per world unit: --map-unit-m, else what the log's map message
+ * says, else by the map file's format. */
+static double unit_m_of(const options_t *o, const state_t *s)
+{
+    if (o->map_unit_m > 0.0) {
+        return o->map_unit_m;
+    }
+    if (s->map_unit_m > 0.0) {
+        return s->map_unit_m;
+    }
+    return imoabc_map_default_unit_m(s->has_info ? s->info.format : IMOABC_MAP_NATIVE);
 }
 
 static const char *title_of(const options_t *o, const state_t *s, const char *what, char *buf,
@@ -367,7 +382,7 @@ static int write_map_png(const options_t *o, state_t *s, const char *file)
     imoabc_robot_t robot;
     imoabc_error_t err;
     char msg[IMOABC_ERROR_TEXT_MAX], title[160];
-    double unit_m = o->map_unit_m;
+    const double unit_m = unit_m_of(o, s);
     imoabc_status_t st;
     warn_infeasible_paths(s);
     imoabc_scene_init(&sc, &s->grid);
@@ -401,9 +416,6 @@ static int write_map_png(const options_t *o, state_t *s, const char *file)
         } else {
             /* The default robot's body, centred on C, d behind P. */
             imoabc_robot_default(&robot);
-            if (!(unit_m > 0.0)) {
-                unit_m = (s->has_info && s->info.format == IMOABC_MAP_ROS) ? 1.0 : 0.01;
-            }
             sc.footprint_length = robot.body_length_m / unit_m;
             sc.footprint_width = robot.body_width_m / unit_m;
             sc.footprint_offset = -robot.centroid_offset_m / unit_m;

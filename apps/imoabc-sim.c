@@ -197,7 +197,8 @@ static int parse_args(int argc, char **argv, sim_opts_t *o)
             {IMOABC_CLI_DOUBLE("--max-time", "S", "s", 0.0, 1e9, &o->max_time_s,
                                "exit after S seconds, 0 = never")},
             {IMOABC_CLI_GROUP("robot:")},
-            {IMOABC_CLI_MAP_UNIT_M(&o->map_unit_m), .dflt = "0.01; 1 for ROS maps"},
+            {IMOABC_CLI_MAP_UNIT_M(&o->map_unit_m),
+             .dflt = "by the map's format: 1 for ROS maps, else 0.01; sent in the map message"},
             IMOABC_CLI_ROBOT_WHEELS(&o->robot),
             IMOABC_CLI_ROBOT_BODY(&o->robot),
             {IMOABC_CLI_GROUP("other:")},
@@ -237,11 +238,8 @@ static int choose_start(sim_t *s)
 
 static double scale_of(const sim_t *s)
 {
-    if (s->o.map_unit_m > 0.0) {
-        return s->o.map_unit_m;
-    }
-    /* ROS maps are in metres; the paper's maps (native) in centimetres. */
-    return s->map.info.format == IMOABC_MAP_ROS ? 1.0 : 0.01;
+    /* The map message carries the same (imoabc_app_map_load). */
+    return s->map.msg.unit_m;
 }
 
 static void on_wheels(const lcm_recv_buf_t *rbuf, const char *channel,
@@ -498,7 +496,7 @@ int main(int argc, char **argv)
     rc = 1;
     imoabc_cli_stop_signals(on_signal);
     imoabc_collision_config_default(&s->ccfg);
-    if (imoabc_app_map_load(&s->map, "imoabc-sim", s->o.map_path, -1.0) == 0 &&
+    if (imoabc_app_map_load(&s->map, "imoabc-sim", s->o.map_path, -1.0, s->o.map_unit_m) == 0 &&
         choose_start(s) == 0) {
         int r = run(s);
         rc = r < 0 ? 1 : r;

@@ -22,8 +22,8 @@
 #   --sim-arg A    pass A to imoabc-sim (repeatable)
 #   --start X,Y[,TH]  start pose (for maps without one, e.g. ROS maps)
 #   --goal X,Y     goal [the map's]
-#   A ROS map (.yaml) is in metres: the daemon then gets --map-unit-m 1 unless
-#   the options after -- give another.
+#   A ROS map (.yaml) is in metres: the simulator says so in the map message,
+#   and the daemon takes the unit from there.
 #   The daemon drives the smoothed curve of its choice by default; -- --min-turn-radius 0
 #   gives polylines, with a stop and a turn in place at every sharp corner.
 #
@@ -168,16 +168,9 @@ started $! INT
 # (its default), so a daemon restarted mid-run still gets it; the daemon
 # ignores a repeat of the map in force (same map_id), so this never
 # restarts a run.
-# A ROS map says its resolution in metres, so its unit is the metre; the
-# simulator and the goal client take that from the file, the daemon only
-# hears of the map on LCM, so it is told (unless the caller said otherwise).
-UNIT_ARGS=""
-case "$MAP" in
-    *.yaml|*.yml)
-        case " $* " in *" --map-unit-m"*) ;; *) UNIT_ARGS="--map-unit-m 1" ;; esac ;;
-esac
-# shellcheck disable=SC2086
-"$BIN/imoabc-plannerd" --lcm-url "$URL" $UNIT_ARGS "$@" >"$OUT/plannerd.log" 2>&1 &
+# The map message says its unit (metres for a ROS map, from the file), so
+# the daemon sizes the robot in the map's units without being told.
+"$BIN/imoabc-plannerd" --lcm-url "$URL" "$@" >"$OUT/plannerd.log" 2>&1 &
 started $! TERM
 n=0
 while ! grep -q 'started' "$OUT/plannerd.log" 2>/dev/null; do

@@ -32,7 +32,7 @@ static int fail(imoabc_app_map_t *m, int code, const char *prog, const char *why
 }
 
 int imoabc_app_map_load(imoabc_app_map_t *m, const char *prog, const char *path,
-                        double inflation_span)
+                        double inflation_span, double unit_m)
 {
     imoabc_map_error_t err;
     char msg[512];
@@ -95,6 +95,8 @@ int imoabc_app_map_load(imoabc_app_map_t *m, const char *prog, const char *path,
         m->msg.nadir_length = m->info.nadir.length;
         m->msg.nadir_safety = m->info.nadir.safety;
     }
+    /* The receiver sizes the robot in this map's units from it. */
+    m->msg.unit_m = unit_m > 0.0 ? unit_m : imoabc_map_default_unit_m(m->info.format);
     /* The id follows the contents: a restarted sender, or a file changed
      * back, must not look like another map than the one in force. */
     m->msg.map_id = imoabc_lcm_map_id_of(&m->msg);

@@ -30,13 +30,15 @@ typedef struct {
 /* Load path into m (zeroed first). inflation_span >= 0 spreads the paper's
  * three layers over that many map units (imoabc_inflation_span, as
  * --inflation-radius does); < 0 keeps the file's own layers. The map
- * file's frozen nadir travels in the message. Returns 0, or after printing
+ * file's frozen nadir travels in the message, and its unit: unit_m metres per
+ * map unit when > 0 (--map-unit-m), else imoabc_map_default_unit_m of its
+ * format. Returns 0, or after printing
  * "prog: reason" on stderr the exit code imoabc-plan gives for the same
  * failure: 3 the file cannot be read, 4 it is malformed or unsupported,
  * 8 beyond the build's capacities or out of memory, 2 an inflation span
  * the map cannot hold. After a failure m holds nothing to free. */
 int imoabc_app_map_load(imoabc_app_map_t *m, const char *prog, const char *path,
-                        double inflation_span);
+                        double inflation_span, double unit_m);
 
 /* Put src in dst's place: dst's map is freed, src's moved in with the
  * message's pointers following it (its layers and name live in the

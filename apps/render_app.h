@@ -57,6 +57,7 @@ typedef struct {
     imoabc_map_info_t info;
     int32_t has_info;
     char map_name[64];
+    double map_unit_m;          /* metres per unit the log's map message says; 0 = not said */
     int32_t has_start, has_goal, map_has_nadir;
     imoabc_point_t start, goal;
     imoabc_objectives_t map_nadir;

@@ -104,6 +104,7 @@ static int log_map(state_t *s, const imoabc_log_event_t *ev, const uint8_t *data
         return -1;
     }
     s->has_grid = 1;
+    s->map_unit_m = m.unit_m;
     s->map_has_nadir = m.has_nadir != 0;
     s->map_nadir.length = m.nadir_length;
     s->map_nadir.safety = m.nadir_safety;

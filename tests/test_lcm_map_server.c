@@ -2,10 +2,13 @@
  * test_lcm_map_server.c - imoabc-map-server as a process on tcpq:// over
  * loopback: the map it publishes against cells worked out by hand, again
  * when asked, a new map when the file changes, the map in force kept when
- * the file turns bad, SIGHUP, a hub restart, and its exit codes. Every
- * process it starts it stops, by PID. The LCM part skips when Java or
+ * the file turns bad, SIGHUP, a hub restart, and its exit codes; and the
+ * map server feeding imoabc-plannerd from the bundled ROS map, whose unit
+ * (metres) the daemon takes from the message. Every process it starts it
+ * stops, by PID. The LCM part skips when Java or
  * lcm.jar is missing.
  */
+#include <math.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -22,21 +25,27 @@
 
 #include <lcm/lcm.h>
 
+#include "imoabc/mapio.h"
+#include "imoabc/path.h"
 #include "imoabc_occupancy_map_t.h"
+#include "lcm/convert.h"
 #include "lcm/lcmtest.h"
+#include "support/checker.h"
 
-static char g_dir[2048], g_server[4096], g_log[4096], g_map[4096];
+#define ROS_MAP "../shared/maps/ros/smoothers_world.yaml"
+
+static char g_dir[2048], g_server[4096], g_daemon[4096], g_log[4096], g_map[4096];
 static const char *g_jar = "/usr/share/java/lcm.jar";
 /* What test_serving started, stopped by the teardown also when an
  * assertion ends the test early. */
-static pid_t g_hub = -1, g_srv = -1;
+static pid_t g_hub = -1, g_srv = -1, g_pd = -1;
 
 /* The last map received, copied out of LCM's buffer. */
 typedef struct {
     int count;
     int64_t map_id;
     int32_t width, height, num_layers;
-    double resolution;
+    double resolution, unit_m;
     int8_t cells[64];
 } got_t;
 
@@ -52,6 +61,7 @@ static void on_map(const lcm_recv_buf_t *rb, const char *ch, const imoabc_occupa
     g->height = m->height;
     g->num_layers = m->num_layers;
     g->resolution = m->resolution;
+    g->unit_m = m->unit_m;
     memset(g->cells, 0x7f, sizeof g->cells);
     if (m->num_cells <= (int32_t)sizeof g->cells) {
         memcpy(g->cells, m->cells, (size_t)m->num_cells);
@@ -174,6 +184,7 @@ static void test_serving(void)
     assert_int_equal(got.width, 4);
     assert_int_equal(got.height, 3);
     assert_true(got.resolution == 1.0);
+    assert_true(got.unit_m == 0.01); /* a native map: the paper maps' centimetres */
     assert_int_equal(got.num_layers, 0);
     assert_memory_equal(got.cells, want, 12);
     first_id = got.map_id;
@@ -242,12 +253,156 @@ static void test_serving(void)
     lcm_destroy(lc);
 }
 
+/* The smallest distance from p to a blocked cell of g, brute force over
+ * the cells within reach (each a closed square). */
+static double clearance_at(const imoabc_grid_t *g, imoabc_point_t p, double reach)
+{
+    const double r = g->resolution;
+    const int cx0 = (int)floor((p.x - reach - g->origin_x) / r);
+    const int cx1 = (int)floor((p.x + reach - g->origin_x) / r);
+    const int cy0 = (int)floor((p.y - reach - g->origin_y) / r);
+    const int cy1 = (int)floor((p.y + reach - g->origin_y) / r);
+    int cx, cy;
+    double best = reach;
+    for (cy = cy0; cy <= cy1; cy++) {
+        for (cx = cx0; cx <= cx1; cx++) {
+            double x0 = g->origin_x + cx * r, y0 = g->origin_y + cy * r, dx, dy;
+            int outside = cx < 0 || cy < 0 || cx >= g->width || cy >= g->height;
+            if (!outside && !g->blocked[(size_t)cy * (size_t)g->width + (size_t)cx]) {
+                continue;
+            }
+            dx = p.x < x0 ? x0 - p.x : (p.x > x0 + r ? p.x - x0 - r : 0.0);
+            dy = p.y < y0 ? y0 - p.y : (p.y > y0 + r ? p.y - y0 - r : 0.0);
+            if (hypot(dx, dy) < best) {
+                best = hypot(dx, dy);
+            }
+        }
+    }
+    return best;
+}
+
+/* The map server on the bundled ROS map feeds a daemon that is told
+ * nothing of units: it takes the metre from the message (at the paper
+ * maps' 0.01 m a unit it would refuse the map: the robot's 0.0459 m radius
+ * would be 92 cells of 5 cm). The Pareto set it plans from (3, 3) to
+ * (12, 12) m is checked here on the map read from the file: ends, length
+ * at least the straight line, every segment free, and every point at least
+ * the default robot's clearance from every obstacle. */
+static void test_feeds_daemon_from_ros(void)
+{
+    char url[64];
+    int port, i, k;
+    lcm_t *lc;
+    lt_collector_t col;
+    imoabc_plan_request_t req;
+    imoabc_map_info_t info;
+    imoabc_map_error_t merr;
+    imoabc_grid_t grid;
+    imoabc_robot_t robot;
+    void *buf;
+    size_t n;
+    int len;
+    int64_t end;
+    double radius;
+
+    imoabc_robot_default(&robot);
+    /* The circle about P that holds the body box (docs/model.md). */
+    radius = hypot(0.5 * robot.body_length_m + robot.centroid_offset_m, 0.5 * robot.body_width_m);
+    assert_int_equal(imoabc_map_probe(ROS_MAP, &info, &merr), IMOABC_OK);
+    n = imoabc_grid_size(info.width, info.height);
+    buf = malloc(n);
+    assert_non_null(buf);
+    assert_int_equal(imoabc_grid_init(&grid, info.width, info.height, info.resolution,
+                                      info.origin_x, info.origin_y, buf, n),
+                     IMOABC_OK);
+    assert_int_equal(imoabc_map_load(ROS_MAP, &info, &grid, &merr), IMOABC_OK);
+
+    port = lt_free_port();
+    assert_true(port > 0);
+    snprintf(url, sizeof url, "tcpq://127.0.0.1:%d", port);
+    g_hub = lt_start_hub(g_jar, port, g_log);
+    assert_true(g_hub > 0);
+    lc = lcm_create(url);
+    assert_non_null(lc);
+    memset(&col, 0, sizeof col);
+    lt_collector_subscribe(&col, lc);
+    {
+        char *argv[] = {g_daemon, (char *)"--lcm-url", url, NULL};
+        g_pd = lt_spawn(argv, g_log);
+        assert_true(g_pd > 0);
+    }
+    lt_sleep_ms(300);
+    {
+        char *argv[] = {g_server, (char *)"--map", (char *)ROS_MAP, (char *)"--lcm-url", url,
+                        NULL};
+        g_srv = lt_spawn(argv, g_log);
+        assert_true(g_srv > 0);
+    }
+    end = lt_now_us() + 20000000;
+    while (col.map_accepted == 0 && lt_now_us() < end) {
+        assert_true(lcm_handle_timeout(lc, 50) >= 0);
+    }
+    assert_int_equal(col.map_accepted, 1);
+
+    lt_request_default(&req, 7);
+    req.start_from_robot = 0;
+    req.start_x = 3.0;
+    req.start_y = 3.0;
+    req.goal_x = 12.0;
+    req.goal_y = 12.0;
+    req.follow = IMOABC_PLAN_REQUEST_T_FOLLOW_NONE; /* plan only: no robot here */
+    {
+        void *enc = lt_encode_request(&req, &len);
+        assert_non_null(enc);
+        assert_int_equal(lcm_publish(lc, "IMOABC_PLAN_REQUEST", enc, (unsigned)len), 0);
+        free(enc);
+    }
+    end = lt_now_us() + 30000000;
+    while (col.pareto_count == 0 && lt_now_us() < end) {
+        assert_true(lcm_handle_timeout(lc, 50) >= 0);
+    }
+    assert_int_equal(col.pareto_count, 1);
+    assert_true(col.last_set->request_id == 7);
+    assert_true(col.last_set->status == IMOABC_PARETO_SET_T_STATUS_DONE ||
+                col.last_set->status == IMOABC_PARETO_SET_T_STATUS_DEADLINE);
+    assert_true(col.last_set->num_paths >= 1);
+    for (i = 0; i < col.last_set->num_paths; i++) {
+        const imoabc_pareto_path_t *p = &col.last_set->paths[i];
+        imoabc_path_t path;
+        assert_int_equal(imoabc_lcm_path_from_msg(p, &path), IMOABC_OK);
+        assert_true(fabs(p->x[0] - 3.0) < 1e-9 && fabs(p->y[0] - 3.0) < 1e-9);
+        assert_true(fabs(p->x[p->num_points - 1] - 12.0) < 1e-9);
+        assert_true(fabs(p->y[p->num_points - 1] - 12.0) < 1e-9);
+        assert_true(p->length >= hypot(9.0, 9.0) - 1e-9);
+        assert_true(checker_path_free(&grid, &path));
+        for (k = 0; k + 1 < path.count; k++) {
+            imoabc_point_t a = path.pt[k], b = path.pt[k + 1];
+            int j, steps = (int)ceil(hypot(b.x - a.x, b.y - a.y) / 0.005) + 1;
+            for (j = 0; j <= steps; j++) {
+                imoabc_point_t q;
+                q.x = a.x + (b.x - a.x) * j / steps;
+                q.y = a.y + (b.y - a.y) * j / steps;
+                assert_true(clearance_at(&grid, q, 2.0 * radius) >= radius - 1e-6);
+            }
+        }
+    }
+    lt_stop(g_srv);
+    lt_stop(g_pd);
+    g_srv = g_pd = -1;
+    lt_collector_free(&col);
+    lcm_destroy(lc);
+    lt_stop(g_hub);
+    g_hub = -1;
+    free(buf);
+}
+
 static int stop_started(void **state)
 {
     (void)state;
     lt_stop(g_srv);
+    lt_stop(g_pd);
     lt_stop(g_hub);
-    g_srv = g_hub = -1;
+    g_srv = g_pd = g_hub = -1;
     return 0;
 }
 
@@ -261,11 +416,22 @@ static void test_skip_or_run(void **state)
     test_serving();
 }
 
+static void test_ros_skip_or_run(void **state)
+{
+    (void)state;
+    if (!lt_have_java(g_jar)) {
+        fprintf(stderr, "java or %s missing: skipped\n", g_jar);
+        skip();
+    }
+    test_feeds_daemon_from_ros();
+}
+
 int main(int argc, char **argv)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_command_line),
         cmocka_unit_test_teardown(test_skip_or_run, stop_started),
+        cmocka_unit_test_teardown(test_ros_skip_or_run, stop_started),
     };
     char *slash;
     (void)argc;
@@ -282,6 +448,7 @@ int main(int argc, char **argv)
     }
     /* build/tests/test_lcm_map_server -> build/bin/imoabc-map-server */
     snprintf(g_server, sizeof g_server, "%s/../bin/imoabc-map-server", g_dir);
+    snprintf(g_daemon, sizeof g_daemon, "%s/../bin/imoabc-plannerd", g_dir);
     snprintf(g_log, sizeof g_log, "%s/test_lcm_map_server.log", g_dir);
     snprintf(g_map, sizeof g_map, "%s/map-server.map", g_dir);
     remove(g_log);

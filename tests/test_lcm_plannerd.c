@@ -1339,6 +1339,89 @@ static void test_inflation_option(void **state)
     fx_free(f);
 }
 
+/* The map's own unit (occupancy_map_t.unit_m) sizes the robot in its map
+ * units. The test world's wall is x in [200, 300], y in [100, 400]; a path
+ * from (20, 250) to (480, 250) that keeps clearance c from it lies at
+ * y >= 400 + c (or <= 100 - c) wherever x is in [200, 300], so it is at
+ * least 2 hypot(180, 150 + c) + 100 long. The default robot's clearance is
+ * 0.0459 m: 4.59 units at 0.01 m a unit (bound 574.6), 15.3 units at
+ * 0.003 m (bound 588.8). */
+static double shortest_at_unit(const imoabc_plannerd_options_t *o, double unit_m, int64_t id)
+{
+    imoabc_occupancy_map_t m;
+    imoabc_plan_request_t r;
+    void *enc, *out;
+    int len, len2;
+    double shortest;
+    fx_t *f = fx_new(o);
+
+    enc = lt_encode_map(&f->g, id, &len);
+    assert_true(imoabc_occupancy_map_t_decode(enc, 0, len, &m) >= 0);
+    m.unit_m = unit_m;
+    len2 = imoabc_occupancy_map_t_encoded_size(&m);
+    out = malloc((size_t)len2);
+    assert_non_null(out);
+    assert_int_equal(imoabc_occupancy_map_t_encode(out, 0, len2, &m), len2);
+    imoabc_occupancy_map_t_decode_cleanup(&m);
+    free(enc);
+    pub(f, "IMOABC_MAP", out, &len2);
+    lt_request_default(&r, 42);
+    pub_req(f, &r);
+    wait_sets(f, 1);
+    assert_int_equal(f->col.last_set->status, IMOABC_PARETO_SET_T_STATUS_DONE);
+    check_set(f->col.last_set, &f->g.grid, 20.0, 250.0, 480.0, 250.0);
+    shortest = f->col.last_set->paths[0].length;
+    fx_free(f);
+    return shortest;
+}
+
+static void test_map_unit_from_message(void **state)
+{
+    const double bound_cm = 2.0 * hypot(180.0, 150.0 + 4.59) + 100.0;
+    const double bound_3mm = 2.0 * hypot(180.0, 150.0 + 15.3) + 100.0;
+    imoabc_plannerd_options_t o;
+    imoabc_occupancy_map_t m;
+    double unsaid, said_cm, said_3mm;
+    void *enc, *out;
+    int len, len2;
+    fx_t *f;
+    (void)state;
+
+    fx_options(&o);
+    unsaid = shortest_at_unit(&o, 0.0, 11);
+    said_cm = shortest_at_unit(&o, 0.01, 11);
+    said_3mm = shortest_at_unit(&o, 0.003, 11);
+    /* Not said is the daemon's own 0.01: the same plan. */
+    assert_true(unsaid == said_cm);
+    assert_true(said_cm >= bound_cm - 1e-9 && said_cm < bound_3mm);
+    assert_true(said_3mm >= bound_3mm - 1e-9);
+
+    /* A user's --map-unit-m that disagrees with the map's: refused with
+     * both numbers, the map in force stays. */
+    o.map_unit_given = 1;
+    f = fx_new(&o);
+    pub_map(f, &f->g, 11);
+    for (len = 0; len < 20 && f->col.map_accepted == 0; len++) {
+        (void)imoabc_plannerd_spin(f->d, 2);
+    }
+    assert_int_equal(f->col.map_accepted, 1);
+    enc = lt_encode_map(&f->g, 12, &len);
+    assert_true(imoabc_occupancy_map_t_decode(enc, 0, len, &m) >= 0);
+    m.unit_m = 1.0;
+    len2 = imoabc_occupancy_map_t_encoded_size(&m);
+    out = malloc((size_t)len2);
+    assert_non_null(out);
+    assert_int_equal(imoabc_occupancy_map_t_encode(out, 0, len2, &m), len2);
+    imoabc_occupancy_map_t_decode_cleanup(&m);
+    free(enc);
+    expect_rejected(f, "IMOABC_MAP", out, &len2, IMOABC_PLANNER_STATUS_T_CODE_RANGE);
+    assert_non_null(strstr(f->col.last_reject_reason,
+                           "map 12 not loaded: it says 1 m a map unit, the daemon was given "
+                           "--map-unit-m 0.01"));
+    assert_int_equal(f->col.last_status_fields.map_id, 11);
+    fx_free(f);
+}
+
 /* The following tests with curves: the same rules hold for a curve. */
 static void test_off_path_replans_curves(void **state)
 {
@@ -1367,6 +1450,7 @@ int main(void)
         cmocka_unit_test(test_curves_in_pareto_set),
         cmocka_unit_test(test_paper_option),
         cmocka_unit_test(test_inflation_option),
+        cmocka_unit_test(test_map_unit_from_message),
         cmocka_unit_test(test_rejections),
         cmocka_unit_test(test_unloadable_map_keeps_map),
         cmocka_unit_test(test_rejection_log_summary),

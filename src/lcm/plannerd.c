@@ -353,9 +353,15 @@ static void on_map(imoabc_plannerd_t *d, const char *ch, const imoabc_occupancy_
     if (loaded == 0) {
         return;
     }
-    imoabc_pd_log(&d->log, 0, "map %lld accepted: %d x %d cells at %g, %d blocked",
+    if (imoabc_pd_follow_set_unit(&d->follow, d->plan.unit_m) != 0) {
+        imoabc_pd_log(&d->log, 0, "the tracker refused %g m a map unit", d->plan.unit_m);
+    }
+    imoabc_pd_log(&d->log, 0,
+                  "map %lld accepted: %d x %d cells at %g, %d blocked; 1 unit = %g m%s, robot "
+                  "radius %g units",
                   (long long)m->map_id, (int)m->width, (int)m->height, m->resolution,
-                  (int)d->plan.grid.blocked_count);
+                  (int)d->plan.grid.blocked_count, d->plan.unit_m,
+                  m->unit_m > 0.0 ? " (the map's)" : "", d->plan.radius);
     if (d->goal_active) {
         d->replan_due = 1;
         d->replan_why = "new map while a goal is active: replanning";

@@ -98,7 +98,14 @@ typedef struct {
      * (imoabc_pd_plan_turn_radius), 0 means polylines [1]. imoabc-plannerd
      * sets 0 when --min-turn-radius is given. */
     int32_t turn_radius_from_robot;
+    /* tracker.map_unit_m is the metres per map unit of a map whose message
+     * does not say its unit (unit_m 0); a map that says one is taken at its
+     * word: the robot's radius and turning radius in map units, and the
+     * tracker, follow that map's unit while it is in force. */
     imoabc_tracker_config_t tracker;
+    /* 1: tracker.map_unit_m was given by the user (--map-unit-m), and a map
+     * saying another unit is refused rather than silently overriding it [0]. */
+    int32_t map_unit_given;
     /* A robot farther than this from the path ahead (metres: pushed, or a
      * pose that jumped across a gap in its state) is stopped and replanned
      * for from where it is, to the same goal; 0: never [0.1]. */

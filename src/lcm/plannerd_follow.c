@@ -206,6 +206,30 @@ void imoabc_pd_follow_stop(imoabc_pd_follow_t *f)
     }
 }
 
+int imoabc_pd_follow_set_unit(imoabc_pd_follow_t *f, double unit_m)
+{
+    imoabc_tracker_config_t cfg = f->cfg;
+
+    if (unit_m == f->cfg.map_unit_m) {
+        return 0;
+    }
+    cfg.map_unit_m = unit_m;
+    /* A path in force is in the old map's units: brake; the replan that a
+     * new map brings gives the next one. */
+    if (f->following) {
+        imoabc_pd_follow_stop(f);
+    }
+    if (imoabc_tracker_init(&f->tracker, &cfg, &f->robot) != IMOABC_OK) {
+        (void)imoabc_tracker_init(&f->tracker, &f->cfg, &f->robot);
+        (void)imoabc_tracker_set_command(&f->tracker, f->cmd_w1, f->cmd_w2);
+        return -1;
+    }
+    f->cfg = cfg;
+    /* The wheels keep turning: braking and the next path start from them. */
+    (void)imoabc_tracker_set_command(&f->tracker, f->cmd_w1, f->cmd_w2);
+    return 0;
+}
+
 void imoabc_pd_follow_halt(imoabc_pd_follow_t *f, int64_t request_id)
 {
     publish_wheels(f, 0.0, 0.0, request_id);

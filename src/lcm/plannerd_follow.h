@@ -121,6 +121,12 @@ int imoabc_pd_follow_curve(imoabc_pd_follow_t *f, const imoabc_curve_t *curve,
  * control ticks. */
 void imoabc_pd_follow_stop(imoabc_pd_follow_t *f);
 
+/* Take unit_m metres per map unit from now on (the map in force says so):
+ * a path being followed is dropped and the robot brakes, since its points
+ * are in the old units; the command in force stays. 0, or -1 when the
+ * tracker refuses the unit (nothing changes then). */
+int imoabc_pd_follow_set_unit(imoabc_pd_follow_t *f, double unit_m);
+
 /* Stop at once (a collision, shutting down): command zero now, no braking.
  * request_id goes into the command. */
 void imoabc_pd_follow_halt(imoabc_pd_follow_t *f, int64_t request_id);

@@ -131,7 +131,9 @@ int imoabc_pd_plan_init(imoabc_pd_plan_t *p, const imoabc_plannerd_options_t *o,
     p->default_seed = o->default_seed;
     p->default_deadline_ms = o->default_deadline_ms;
     p->replan_deadline_ms = o->replan_deadline_ms;
+    p->o = *o;
     p->radius = imoabc_pd_plan_radius(o);
+    p->unit_m = o->tracker.map_unit_m;
     p->inflation = o->inflation_radius;
     p->loop_hook = o->plan_loop_hook;
     p->hook_user = o->hook_user;
@@ -207,8 +209,10 @@ int imoabc_pd_plan_map(imoabc_pd_plan_t *p, const imoabc_occupancy_map_t *mp,
                        imoabc_lcm_verdict_t *v)
 {
     const imoabc_occupancy_map_t m = *mp;
+    imoabc_plannerd_options_t at_unit = p->o;
     imoabc_status_t s;
     size_t need;
+    double radius, turn_radius = p->min_turn_radius;
 
     /* Senders republish the map for late joiners: the same id is the same
      * map (occupancy_map_t.lcm), so neither reload nor replan. */
@@ -222,22 +226,51 @@ int imoabc_pd_plan_map(imoabc_pd_plan_t *p, const imoabc_occupancy_map_t *mp,
                                 "map exceeds the grid workspace");
         return -1;
     }
-    s = imoabc_lcm_map_to_grid_inflated(&m, p->radius, p->inflation, &p->grid, p->ws,
+    /* The map's own unit, when it says one, turns the robot's metres into
+     * its map units; a user's --map-unit-m that disagrees is a mistake one
+     * of the two made, and guessing would give the robot the wrong size. */
+    if (m.unit_m > 0.0) {
+        if (p->o.map_unit_given &&
+            fabs(m.unit_m - p->o.tracker.map_unit_m) > 1e-9 * p->o.tracker.map_unit_m) {
+            v->code = IMOABC_PLANNER_STATUS_T_CODE_RANGE;
+            (void)imoabc_error_fail(&v->err, IMOABC_ERR_INVAL, NULL, 0,
+                                    "map %lld not loaded: it says %g m a map unit, the daemon "
+                                    "was given --map-unit-m %g (drop the option to take the "
+                                    "map's)%s",
+                                    (long long)m.map_id, m.unit_m, p->o.tracker.map_unit_m,
+                                    p->have_map ? "; the map in force stays" : "");
+            return -1;
+        }
+        at_unit.tracker.map_unit_m = m.unit_m;
+    }
+    radius = imoabc_pd_plan_radius(&at_unit);
+    if (p->min_turn_radius > 0.0 && at_unit.min_turn_radius <= 0.0) {
+        turn_radius = imoabc_pd_plan_turn_radius(&at_unit); /* derived from the robot */
+        if (!(turn_radius > 0.0)) {
+            v->code = IMOABC_PLANNER_STATUS_T_CODE_RANGE;
+            (void)imoabc_error_fail(&v->err, IMOABC_ERR_INVAL, NULL, 0,
+                                    "map %lld not loaded: no turning radius at %g m a map unit",
+                                    (long long)m.map_id, at_unit.tracker.map_unit_m);
+            return -1;
+        }
+    }
+    s = imoabc_lcm_map_to_grid_inflated(&m, radius, p->inflation, &p->grid, p->ws,
                                         p->grid_cap);
     if (s != IMOABC_OK) {
         /* The conversion checks before it writes: a grid still finalized
          * is the map in force, untouched. */
         p->have_map = p->have_map && p->grid.finalized;
         if (s == IMOABC_ERR_CAPACITY &&
-            p->radius / m.resolution > (double)IMOABC_MAX_INFLATION_LAYERS) {
+            radius / m.resolution > (double)IMOABC_MAX_INFLATION_LAYERS) {
             /* Too fine a map for the robot's radius in cells (grid.h), or
              * a wrong --map-unit-m: the numbers to fix it. */
             (void)imoabc_error_fail(
                 &v->err, s, NULL, 0,
                 "map %lld not loaded: the robot radius, %g map units, is %.0f cells at its "
-                "resolution %g, beyond the %d a grid supports (is --map-unit-m right?)",
-                (long long)m.map_id, p->radius, p->radius / m.resolution, m.resolution,
-                IMOABC_MAX_INFLATION_LAYERS);
+                "resolution %g, beyond the %d a grid supports (at %g m a map unit%s)",
+                (long long)m.map_id, radius, radius / m.resolution, m.resolution,
+                IMOABC_MAX_INFLATION_LAYERS, at_unit.tracker.map_unit_m,
+                m.unit_m > 0.0 ? ", the map's" : ": is --map-unit-m right?");
         } else if (s == IMOABC_ERR_CAPACITY && p->inflation / m.resolution >
                                                    (double)IMOABC_MAX_INFLATION_LAYERS) {
             (void)imoabc_error_fail(&v->err, s, NULL, 0,
@@ -256,6 +289,9 @@ int imoabc_pd_plan_map(imoabc_pd_plan_t *p, const imoabc_occupancy_map_t *mp,
     }
     p->have_map = 1;
     p->map_id = m.map_id;
+    p->radius = radius;
+    p->unit_m = at_unit.tracker.map_unit_m;
+    p->min_turn_radius = turn_radius;
     p->has_nadir = m.has_nadir == 1;
     p->nadir.length = m.nadir_length;
     p->nadir.safety = m.nadir_safety;

@@ -57,7 +57,11 @@ typedef struct {
     int32_t default_iterations;
     uint64_t default_seed;
     int32_t default_deadline_ms, replan_deadline_ms;
-    double radius;                   /* kept from obstacles, map units (planning_radius) */
+    imoabc_plannerd_options_t o;     /* a copy: radii are derived again per map unit */
+    double radius;                   /* kept from obstacles, map units (planning_radius),
+                                        at unit_m */
+    double unit_m;                   /* metres per map unit of the map in force, or
+                                        of the options' before any map */
     double inflation;                /* options' inflation_radius; < 0: the map's layers */
     void (*loop_hook)(void *user, int entering);
     void *hook_user;
@@ -92,7 +96,7 @@ typedef struct {
     char why[256];                   /* the reason of the last refusal */
 
     /* ---- curves (min_turn_radius > 0; allocated at init, else NULL) ---- */
-    double min_turn_radius;          /* R, map units; 0: polylines only */
+    double min_turn_radius;          /* R, map units at unit_m; 0: polylines only */
     imoabc_curve_t *curves;          /* IMOABC_MAX_ARCHIVE: one per planned member */
     imoabc_curve_t *sent_curves;     /* IMOABC_MAX_ARCHIVE: res.paths[i]'s curve */
     int32_t *curve_order;            /* IMOABC_MAX_ARCHIVE */
