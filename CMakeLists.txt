@@ -162,6 +162,9 @@ target_sources(imoabc-sim PRIVATE apps/map_file.c)
 # imoabc-map-server: mk/sim.mk
 add_executable(imoabc-map-server apps/imoabc-map-server.c apps/map_file.c)
 target_link_libraries(imoabc-map-server PRIVATE imoabc_cli imoabc_lcm imoabc)
+# imoabc-params: mk/sim.mk
+add_executable(imoabc-params apps/imoabc-params.c)
+target_link_libraries(imoabc-params PRIVATE imoabc_cli imoabc_lcm imoabc)
 
 # track-report: mk/track.mk (make bench-track measures the LCM demo's logs with it)
 add_executable(track-report tools/track-report.c)

@@ -59,6 +59,8 @@ static int parse_options(int argc, char **argv, imoabc_plannerd_options_t *o, co
         {IMOABC_CLI_STRING("--pareto-channel", "NAME", &o->ch_pareto, "Pareto sets, sent")},
         {IMOABC_CLI_STRING("--wheels-channel", "NAME", &o->ch_wheels, "wheel speeds, sent")},
         {IMOABC_CLI_STRING("--status-channel", "NAME", &o->ch_status, "planner status, sent")},
+        {IMOABC_CLI_STRING("--params-channel", "NAME", &o->ch_params,
+                           "parameter changes (planner_params_t), received")},
         {IMOABC_CLI_GROUP("planning:")},
         {IMOABC_CLI_INT("--max-cells", "N", "cells", 1, IMOABC_MAX_CELLS, &o->max_cells,
                         "largest map accepted")},

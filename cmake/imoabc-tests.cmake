@@ -98,7 +98,7 @@ function(imoabc_test_extras name)
       "IMOABC_TEST_WORK=\"${CMAKE_BINARY_DIR}/tests\"")
   elseif(name STREQUAL "test_app_cli")
     # mk/sim.mk: runs the LCM programs and the renderer with bad command lines.
-    add_dependencies(${name} imoabc-plannerd imoabc-sim imoabc-goal imoabc-render)
+    add_dependencies(${name} imoabc-plannerd imoabc-sim imoabc-goal imoabc-render imoabc-params)
     target_compile_definitions(${name} PRIVATE
       "IMOABC_BIN_DIR=\"${CMAKE_BINARY_DIR}/bin\"")
   elseif(name STREQUAL "test_cli")
@@ -109,13 +109,13 @@ function(imoabc_test_extras name)
     target_link_libraries(${name} PRIVATE imoabc_lcmtest imoabc_lcm imoabc_render)
   endif()
   if(name STREQUAL "test_lcm_hub" OR name STREQUAL "test_lcm_map_server")
-    # Starts imoabc-plannerd (and imoabc-map-server; ../bin next to it) and the
+    # Starts imoabc-plannerd (and imoabc-map-server, imoabc-params; ../bin next to it) and the
     # Java tcpq hub; it skips itself when java or lcm.jar is missing, which
     # ctest then shows.
     if(name STREQUAL "test_lcm_hub")
       add_dependencies(${name} imoabc-plannerd)
     else()
-      add_dependencies(${name} imoabc-map-server imoabc-plannerd)
+      add_dependencies(${name} imoabc-map-server imoabc-plannerd imoabc-params)
     endif()
     set_property(TEST ${name} PROPERTY SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
     set_property(TEST ${name} APPEND PROPERTY ENVIRONMENT "LCM_JAR=${IMOABC_LCM_JAVA_CP}")

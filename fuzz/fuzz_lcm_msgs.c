@@ -27,6 +27,7 @@
 #include "imoabc_occupancy_map_t.h"
 #include "imoabc_pareto_set_t.h"
 #include "imoabc_plan_request_t.h"
+#include "imoabc_planner_params_t.h"
 #include "imoabc_planner_status_t.h"
 #include "imoabc_robot_state_t.h"
 #include "imoabc_wheel_speeds_t.h"
@@ -158,6 +159,19 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         FUZZ_CHECK(s == IMOABC_OK || s == IMOABC_ERR_INVAL);
         if (s == IMOABC_OK) FUZZ_CHECK(isfinite(m.x) && isfinite(m.y) && isfinite(m.theta));
         imoabc_robot_state_t_decode_cleanup(&m);
+        break;
+    }
+    case IMOABC_WIRE_PLANNER_PARAMS: {
+        imoabc_planner_params_t m;
+        FUZZ_CHECK(imoabc_planner_params_t_decode(p, 0, (int)n, &m) >= 0);
+        ROUNDTRIP(imoabc_planner_params_t, &m, p, n);
+        s = imoabc_lcm_params_check(&m, &v);
+        FUZZ_CHECK(s == IMOABC_OK || s == IMOABC_ERR_INVAL);
+        if (s == IMOABC_OK) {
+            FUZZ_CHECK(isfinite(m.robot_radius) && isfinite(m.inflation_radius));
+            FUZZ_CHECK(m.deadline_ms >= 0 || !m.has_deadline);
+        }
+        imoabc_planner_params_t_decode_cleanup(&m);
         break;
     }
     case IMOABC_WIRE_PLANNER_STATUS: {

@@ -13,6 +13,7 @@
 #include "lcm/wire.h"
 
 #include "imoabc_pareto_set_t.h"
+#include "imoabc_planner_params_t.h"
 #include "imoabc_planner_status_t.h"
 #include "imoabc_wheel_speeds_t.h"
 
@@ -62,6 +63,7 @@ int main(int argc, char **argv)
     imoabc_robot_state_t s;
     imoabc_wheel_speeds_t w;
     imoabc_planner_status_t st;
+    imoabc_planner_params_t par;
     imoabc_pareto_set_t set;
     imoabc_pareto_path_t pp;
     double xs[3] = {20, 250, 480}, ys[3] = {250, 450, 250};
@@ -106,6 +108,15 @@ int main(int argc, char **argv)
     st.reason = (char *)"map accepted";
     n = imoabc_planner_status_t_encode(buf, 0, (int)sizeof buf, &st);
     rc |= n > 0 ? put_msg(dm, "status", IMOABC_WIRE_PLANNER_STATUS, buf, n) : -1;
+    memset(&par, 0, sizeof par);
+    par.params_id = 5;
+    par.has_deadline = 1;
+    par.deadline_ms = 50;
+    par.has_robot_radius = 1;
+    par.robot_radius = 4.6;
+    par.mode = IMOABC_PLANNER_PARAMS_T_MODE_PAPER;
+    n = imoabc_planner_params_t_encode(buf, 0, (int)sizeof buf, &par);
+    rc |= n > 0 ? put_msg(dm, "params", IMOABC_WIRE_PLANNER_PARAMS, buf, n) : -1;
     memset(&set, 0, sizeof set);
     memset(&pp, 0, sizeof pp);
     pp.num_points = 3;

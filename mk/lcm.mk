@@ -88,7 +88,7 @@ $(foreach t,$(LCM_TEST_NAMES),$(eval TEST_LIBS_$(t) = $(LCM_LIBS)))
 TEST_LDFLAGS_test_lcm_plannerd = -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc
 # Tests that start the daemon as a process need it built first.
 $(BUILD)/tests/test_lcm_hub: | $(PLANNERD)
-$(BUILD)/tests/test_lcm_map_server: | $$(MAP_SERVER) $(PLANNERD)
+$(BUILD)/tests/test_lcm_map_server: | $$(MAP_SERVER) $$(PARAMS) $(PLANNERD)
 
 # ---- benchmark: make bench-lcm writes $(BENCH_DIR)/lcm.md ----
 LCM_BENCH     = $(BUILD)/tests/lcm/bench-lcm

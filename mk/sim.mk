@@ -74,7 +74,7 @@ test-integration: $(SIM) $(GOAL) $(PLANNERD) $(IT_SIM)
 # tests/test_app_cli.c runs the LCM programs and the renderer with bad
 # command lines (imoabc-plan has test_plan_cli).
 $(BUILD)/tests/test_app_cli.o: CPPFLAGS += -DIMOABC_BIN_DIR='"$(BUILD)/bin"'
-$(BUILD)/tests/test_app_cli: | $$(PLANNERD) $$(SIM) $$(GOAL) $$(RENDER_APP)
+$(BUILD)/tests/test_app_cli: | $$(PLANNERD) $$(SIM) $$(GOAL) $$(RENDER_APP) $$(PARAMS)
 
 # ---- the whole system under injected faults (tests/lcm/faults.c) ----
 #   make test-faults    hub and daemon killed mid-path, a request flood,
@@ -103,3 +103,13 @@ $(MAP_SERVER): $(MAP_SERVER_OBJ) $(CLI_OBJ) $(LCM_LIB) $(LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(LDFLAGS) $(MAP_SERVER_OBJ) $(CLI_OBJ) $(LCM_LIB) $(LIB) $(LCM_LIBS) -lm -o $@
 PROGRAMS += $(MAP_SERVER)
+
+# ---- imoabc-params: changes a running daemon's parameters (planner_params_t) ----
+PARAMS     = $(BUILD)/bin/imoabc-params
+PARAMS_OBJ = $(BUILD)/apps/imoabc-params.o
+$(PARAMS_OBJ): CPPFLAGS += $(LCM_CPPFLAGS)
+$(PARAMS_OBJ): | $(LCM_GEN_STAMP)
+$(PARAMS): $(PARAMS_OBJ) $(CLI_OBJ) $(LCM_LIB) $(LIB)
+	@mkdir -p $(dir $@)
+	$(CC) $(LDFLAGS) $(PARAMS_OBJ) $(CLI_OBJ) $(LCM_LIB) $(LIB) $(LCM_LIBS) -lm -o $@
+PROGRAMS += $(PARAMS)

@@ -1,4 +1,4 @@
-/* test_app_cli.c - the command lines of imoabc-plannerd, imoabc-sim,
+/* test_app_cli.c - the command lines of imoabc-plannerd, imoabc-sim, imoabc-params,
  * imoabc-goal and imoabc-render as a user meets them: --help, an unknown
  * option (also as the last argument, where it used to be taken for a
  * known option missing its value), a known option missing its value, and a
@@ -121,7 +121,37 @@ static const program_t programs[] = {
     {"imoabc-sim", 1, "--rate-hz", "fast", "--map"},
     {"imoabc-goal", 1, "--iterations", "-5", "--map"},
     {"imoabc-render", 2, "--width", "3", "--title"},
+    {"imoabc-params", 2, "--deadline-ms", "-1", "--params-channel"},
 };
+
+/* imoabc-params's own refusals, before any LCM connection: nothing to
+ * change, a radius that is neither a number nor the word for the default,
+ * an unknown mode, a timeout out of range. */
+static void test_params_command_line(void **state)
+{
+    const char *none[] = {"--lcm-url", "memq://", NULL};
+    const char *radius[] = {"--robot-radius", "-3", NULL};
+    const char *word[] = {"--inflation-radius", "robot", NULL};
+    const char *mode[] = {"--mode", "fast", NULL};
+    const char *timeout[] = {"--mode", "paper", "--timeout", "0", NULL};
+    outcome_t r;
+    (void)state;
+    run("imoabc-params", none, &r);
+    assert_int_equal(r.status, 2);
+    assert_one_line(&r, "nothing to change: give --deadline-ms, --robot-radius");
+    run("imoabc-params", radius, &r);
+    assert_int_equal(r.status, 2);
+    assert_one_line(&r, "want a number of map units in 0..1e9, or \"robot\"");
+    run("imoabc-params", word, &r);
+    assert_int_equal(r.status, 2);
+    assert_one_line(&r, "or \"map\"");
+    run("imoabc-params", mode, &r);
+    assert_int_equal(r.status, 2);
+    assert_one_line(&r, "want one of improved or paper");
+    run("imoabc-params", timeout, &r);
+    assert_int_equal(r.status, 2);
+    assert_one_line(&r, "--timeout");
+}
 
 static void test_help(void **state)
 {
@@ -365,6 +395,7 @@ static void test_render_spares_inputs(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_params_command_line),
         cmocka_unit_test(test_help),
         cmocka_unit_test(test_unknown_option),
         cmocka_unit_test(test_missing_value),

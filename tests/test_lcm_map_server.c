@@ -34,7 +34,8 @@
 
 #define ROS_MAP "../shared/maps/ros/smoothers_world.yaml"
 
-static char g_dir[2048], g_server[4096], g_daemon[4096], g_log[4096], g_map[4096];
+static char g_dir[2048], g_server[4096], g_daemon[4096], g_params[4096], g_log[4096],
+    g_map[4096];
 static const char *g_jar = "/usr/share/java/lcm.jar";
 /* What test_serving started, stopped by the teardown also when an
  * assertion ends the test early. */
@@ -386,9 +387,33 @@ static void test_feeds_daemon_from_ros(void)
             }
         }
     }
+
+    /* imoabc-params against this daemon: applied (0), refused whole with
+     * the numbers (3: 5 m is 100 cells of 5 cm), and with the daemon gone
+     * no answer (4). */
+    {
+        char *ok[] = {g_params, (char *)"--lcm-url", url, (char *)"--robot-radius",
+                      (char *)"0.2", (char *)"--mode", (char *)"paper", (char *)"--quiet", NULL};
+        char *big[] = {g_params, (char *)"--lcm-url", url, (char *)"--robot-radius",
+                       (char *)"5", NULL};
+        char *none[] = {g_params, (char *)"--lcm-url", url, (char *)"--deadline-ms",
+                        (char *)"10", (char *)"--timeout", (char *)"0.5", NULL};
+        int params_before = col.params_applied;
+        assert_int_equal(run_status(ok), 0);
+        end = lt_now_us() + 5000000;
+        while (col.params_applied == params_before && lt_now_us() < end) {
+            assert_true(lcm_handle_timeout(lc, 50) >= 0);
+        }
+        assert_non_null(strstr(col.last_params_reason,
+                               "applied: deadline 0 ms (0 = none), robot radius 0.2 map units, "
+                               "safety layers the map's layers, the paper's IMO-ABC"));
+        assert_int_equal(run_status(big), 3);
+        lt_stop(g_pd);
+        g_pd = -1;
+        assert_int_equal(run_status(none), 4);
+    }
     lt_stop(g_srv);
-    lt_stop(g_pd);
-    g_srv = g_pd = -1;
+    g_srv = -1;
     lt_collector_free(&col);
     lcm_destroy(lc);
     lt_stop(g_hub);
@@ -449,6 +474,7 @@ int main(int argc, char **argv)
     /* build/tests/test_lcm_map_server -> build/bin/imoabc-map-server */
     snprintf(g_server, sizeof g_server, "%s/../bin/imoabc-map-server", g_dir);
     snprintf(g_daemon, sizeof g_daemon, "%s/../bin/imoabc-plannerd", g_dir);
+    snprintf(g_params, sizeof g_params, "%s/../bin/imoabc-params", g_dir);
     snprintf(g_log, sizeof g_log, "%s/test_lcm_map_server.log", g_dir);
     snprintf(g_map, sizeof g_map, "%s/map-server.map", g_dir);
     remove(g_log);

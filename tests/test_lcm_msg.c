@@ -664,6 +664,86 @@ static void test_pareto_curves(void **state)
 /* The id of a map follows what the planner reads of it: the same map
  * under another utime, name or map_id keeps its id; one cell, the
  * resolution, the origin, a layer or the nadir changed gives another. */
+/* The parameters gate, each refusal by its code and its id in the reason. */
+static void expect_params(const imoabc_planner_params_t *p, int32_t code)
+{
+    imoabc_lcm_verdict_t v;
+    imoabc_status_t st = imoabc_lcm_params_check(p, &v);
+    assert_int_equal(st, code == IMOABC_PLANNER_STATUS_T_CODE_OK ? IMOABC_OK : IMOABC_ERR_INVAL);
+    assert_int_equal(v.code, code);
+    if (code != IMOABC_PLANNER_STATUS_T_CODE_OK) {
+        assert_non_null(strstr(v.err.reason, "params 3 refused: "));
+    }
+}
+
+static void test_params_check(void **state)
+{
+    imoabc_planner_params_t p;
+    (void)state;
+    memset(&p, 0, sizeof p);
+    p.params_id = 3;
+    expect_params(&p, IMOABC_PLANNER_STATUS_T_CODE_RANGE); /* nothing to change */
+    p.mode = IMOABC_PLANNER_PARAMS_T_MODE_IMPROVED;
+    expect_params(&p, IMOABC_PLANNER_STATUS_T_CODE_OK);
+    p.mode = IMOABC_PLANNER_PARAMS_T_MODE_PAPER + 1;
+    expect_params(&p, IMOABC_PLANNER_STATUS_T_CODE_RANGE);
+    p.mode = -1;
+    expect_params(&p, IMOABC_PLANNER_STATUS_T_CODE_RANGE);
+    p.mode = IMOABC_PLANNER_PARAMS_T_MODE_KEEP;
+    p.has_deadline = 1;
+    p.deadline_ms = 0;
+    expect_params(&p, IMOABC_PLANNER_STATUS_T_CODE_OK);
+    p.deadline_ms = 600000;
+    expect_params(&p, IMOABC_PLANNER_STATUS_T_CODE_OK);
+    p.deadline_ms = 600001;
+    expect_params(&p, IMOABC_PLANNER_STATUS_T_CODE_RANGE);
+    p.deadline_ms = -1;
+    expect_params(&p, IMOABC_PLANNER_STATUS_T_CODE_RANGE);
+    p.has_deadline = 2;
+    p.deadline_ms = 10;
+    expect_params(&p, IMOABC_PLANNER_STATUS_T_CODE_RANGE);
+    p.has_deadline = 0;
+    p.has_robot_radius = 1;
+    p.robot_radius = -1.0; /* the robot's own */
+    expect_params(&p, IMOABC_PLANNER_STATUS_T_CODE_OK);
+    p.robot_radius = 2e9;
+    expect_params(&p, IMOABC_PLANNER_STATUS_T_CODE_RANGE);
+    p.robot_radius = NAN;
+    expect_params(&p, IMOABC_PLANNER_STATUS_T_CODE_NOT_FINITE);
+    /* Not finite is refused even in a field not set: no NaN gets through. */
+    p.has_robot_radius = 0;
+    p.has_inflation_radius = 1;
+    p.inflation_radius = 30.0;
+    expect_params(&p, IMOABC_PLANNER_STATUS_T_CODE_NOT_FINITE);
+    p.robot_radius = 0.0;
+    expect_params(&p, IMOABC_PLANNER_STATUS_T_CODE_OK);
+    p.inflation_radius = -INFINITY;
+    expect_params(&p, IMOABC_PLANNER_STATUS_T_CODE_NOT_FINITE);
+}
+
+/* The wire check of a parameters message: exact size, its fingerprint. */
+static void test_params_wire(void **state)
+{
+    imoabc_planner_params_t p;
+    imoabc_error_t err;
+    unsigned char buf[128];
+    int n;
+    (void)state;
+    memset(&p, 0, sizeof p);
+    p.mode = 1;
+    n = imoabc_planner_params_t_encode(buf, 0, (int)sizeof buf, &p);
+    assert_int_equal(n, 8 + 8 + 8 + 1 + 4 + 1 + 8 + 1 + 8 + 1);
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PLANNER_PARAMS, buf, (size_t)n, &err),
+                     IMOABC_OK);
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PLANNER_PARAMS, buf, (size_t)n - 1, &err),
+                     IMOABC_ERR_PARSE);
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PLAN_REQUEST, buf, (size_t)n, &err),
+                     IMOABC_ERR_PARSE);
+    buf[n] = 0;
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_PLANNER_PARAMS, buf, (size_t)n + 1, &err),
+                     IMOABC_ERR_PARSE);
+}
+
 static void test_map_id_of(void **state)
 {
     imoabc_occupancy_map_t a, b;
@@ -711,6 +791,8 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_map_id_of),
+        cmocka_unit_test(test_params_check),
+        cmocka_unit_test(test_params_wire),
         cmocka_unit_test(test_wire_accepts_valid_and_every_prefix_fails),
         cmocka_unit_test(test_wire_rejects_bad_counts_and_strings),
         cmocka_unit_test(test_wire_every_type_and_bad_args),

@@ -1422,6 +1422,177 @@ static void test_map_unit_from_message(void **state)
     fx_free(f);
 }
 
+/* Publish a parameters message and spin until the daemon answers it. */
+static void pub_params(fx_t *f, const imoabc_planner_params_t *m, int32_t reject_code)
+{
+    int len = imoabc_planner_params_t_encoded_size(m), i;
+    int applied = f->col.params_applied, rejected = f->col.rejected_by_code[reject_code];
+    void *buf = malloc((size_t)len);
+    assert_non_null(buf);
+    assert_int_equal(imoabc_planner_params_t_encode(buf, 0, len, m), len);
+    pub(f, "IMOABC_PLANNER_PARAMS", buf, &len);
+    for (i = 0; i < 50 && f->col.params_applied == applied &&
+                f->col.rejected_by_code[reject_code] == rejected;
+         i++) {
+        (void)imoabc_plannerd_spin(f->d, 2);
+    }
+    if (reject_code == IMOABC_PLANNER_STATUS_T_CODE_OK) {
+        assert_int_equal(f->col.params_applied, applied + 1);
+    } else {
+        assert_int_equal(f->col.rejected_by_code[reject_code], rejected + 1);
+        assert_int_equal(f->col.params_applied, applied);
+    }
+}
+
+/* The members of the last set, as (length, safety) pairs. */
+static int32_t set_members(const fx_t *f, double *out, int32_t cap)
+{
+    const imoabc_pareto_set_t *s = f->col.last_set;
+    int32_t i;
+    assert_true(s->num_paths <= cap);
+    for (i = 0; i < s->num_paths; i++) {
+        out[2 * i] = s->paths[i].length;
+        out[2 * i + 1] = s->paths[i].safety;
+    }
+    return s->num_paths;
+}
+
+/* Plan request 42 on the fixture's map 11 after params m (NULL: none), with
+ * a daemon made from o; the set's members into out. */
+static int32_t plan_with(const imoabc_plannerd_options_t *o, const imoabc_planner_params_t *m,
+                         double *out, int32_t cap, int32_t *status)
+{
+    imoabc_plan_request_t r;
+    int32_t n;
+    fx_t *f = fx_new(o);
+    pub_map(f, &f->g, 11);
+    if (m != NULL) {
+        pub_params(f, m, IMOABC_PLANNER_STATUS_T_CODE_OK);
+    }
+    lt_request_default(&r, 42);
+    pub_req(f, &r);
+    wait_sets(f, 1);
+    *status = f->col.last_set->status;
+    n = set_members(f, out, cap);
+    fx_free(f);
+    return n;
+}
+
+/* A parameters message does what the same options at start do: the same
+ * set, bit for bit, for a robot radius and for the paper's mode. The radius
+ * of 15.3 units keeps the shortest path above 2 hypot(180, 165.3) + 100
+ * (test_map_unit_from_message). Refusals change nothing and say why. */
+static void test_params_message(void **state)
+{
+    enum { CAP = 2 * IMOABC_MAX_ARCHIVE };
+    static double a[CAP], b[CAP];
+    imoabc_plannerd_options_t o, started;
+    imoabc_planner_params_t m;
+    imoabc_plan_request_t r;
+    int32_t na, nb, sa, sb;
+    fx_t *f;
+    (void)state;
+
+    fx_options(&o);
+    memset(&m, 0, sizeof m);
+    m.params_id = 5;
+    m.has_robot_radius = 1;
+    m.robot_radius = 15.3;
+    na = plan_with(&o, &m, a, CAP, &sa);
+    started = o;
+    started.robot_radius = 15.3;
+    nb = plan_with(&started, NULL, b, CAP, &sb);
+    assert_int_equal(na, nb);
+    assert_int_equal(sa, sb);
+    assert_memory_equal(a, b, (size_t)na * 2 * sizeof *a);
+    assert_true(a[0] >= 2.0 * hypot(180.0, 150.0 + 15.3) + 100.0 - 1e-9);
+
+    memset(&m, 0, sizeof m);
+    m.params_id = 6;
+    m.mode = IMOABC_PLANNER_PARAMS_T_MODE_PAPER;
+    na = plan_with(&o, &m, a, CAP, &sa);
+    started = o;
+    started.paper = 1;
+    nb = plan_with(&started, NULL, b, CAP, &sb);
+    assert_int_equal(na, nb);
+    assert_memory_equal(a, b, (size_t)na * 2 * sizeof *a);
+
+    /* Refused whole: a radius of 70 cells, and a deadline beyond the
+     * protocol's; the next plan is the daemon's default one. */
+    nb = plan_with(&o, NULL, b, CAP, &sb);
+    f = fx_new(&o);
+    pub_map(f, &f->g, 11);
+    memset(&m, 0, sizeof m);
+    m.params_id = 7;
+    m.has_robot_radius = 1;
+    m.robot_radius = 700.0;
+    m.mode = IMOABC_PLANNER_PARAMS_T_MODE_PAPER;
+    pub_params(f, &m, IMOABC_PLANNER_STATUS_T_CODE_SIZE);
+    assert_non_null(strstr(f->col.last_reject_reason,
+                           "params 7 refused: robot radius 700 map units is 70 cells at the "
+                           "map's resolution 10, beyond the 64"));
+    m.params_id = 8;
+    m.has_robot_radius = 0;
+    m.has_deadline = 1;
+    m.deadline_ms = 600001;
+    pub_params(f, &m, IMOABC_PLANNER_STATUS_T_CODE_RANGE);
+    assert_non_null(strstr(f->col.last_reject_reason, "params 8 refused: deadline_ms 600001"));
+    m.params_id = 9;
+    m.has_deadline = 0;
+    m.mode = 3;
+    pub_params(f, &m, IMOABC_PLANNER_STATUS_T_CODE_RANGE);
+    m.mode = IMOABC_PLANNER_PARAMS_T_MODE_KEEP;
+    pub_params(f, &m, IMOABC_PLANNER_STATUS_T_CODE_RANGE); /* nothing to change */
+    lt_request_default(&r, 42);
+    pub_req(f, &r);
+    wait_sets(f, 1);
+    na = set_members(f, a, CAP);
+    assert_int_equal(na, nb);
+    assert_memory_equal(a, b, (size_t)na * 2 * sizeof *a);
+
+    /* A deadline of 1 ms for requests that say none: the next plan stops
+     * at it; a new radius while the goal is in force replans it. */
+    memset(&m, 0, sizeof m);
+    m.params_id = 10;
+    m.has_deadline = 1;
+    m.deadline_ms = 1;
+    pub_params(f, &m, IMOABC_PLANNER_STATUS_T_CODE_OK);
+    assert_non_null(strstr(f->col.last_params_reason, "params 10 applied: deadline 1 ms"));
+    assert_int_equal(f->col.replans, 0);
+    lt_request_default(&r, 43);
+    r.max_iterations = 200; /* the cap of these tests */
+    pub_req(f, &r);
+    wait_sets(f, 2);
+    assert_int_equal(f->col.last_set->status, IMOABC_PARETO_SET_T_STATUS_DEADLINE);
+    fx_free(f);
+
+    /* A new radius while a goal is followed: planned again from the robot. */
+    {
+        imoabc_robot_state_t rs;
+        int sets;
+        f = fx_following(&o, &rs, IMOABC_PLAN_REQUEST_T_FOLLOW_KNEE, 0);
+        sets = f->col.pareto_count;
+        memset(&m, 0, sizeof m);
+        m.params_id = 11;
+        m.has_robot_radius = 1;
+        m.robot_radius = 0.0;
+        pub_params(f, &m, IMOABC_PLANNER_STATUS_T_CODE_OK);
+        spin_for(f, 60, &rs);
+        wait_sets(f, sets + 1);
+        assert_int_equal(f->col.last_set->replan, 1);
+        assert_int_equal(f->col.replans, 1);
+        /* A deadline alone does not change the world: no replan. */
+        m.params_id = 12;
+        m.has_robot_radius = 0;
+        m.has_deadline = 1;
+        m.deadline_ms = 50;
+        pub_params(f, &m, IMOABC_PLANNER_STATUS_T_CODE_OK);
+        spin_for(f, 200, &rs);
+        assert_int_equal(f->col.pareto_count, sets + 1);
+        fx_free(f);
+    }
+}
+
 /* The following tests with curves: the same rules hold for a curve. */
 static void test_off_path_replans_curves(void **state)
 {
@@ -1451,6 +1622,7 @@ int main(void)
         cmocka_unit_test(test_paper_option),
         cmocka_unit_test(test_inflation_option),
         cmocka_unit_test(test_map_unit_from_message),
+        cmocka_unit_test(test_params_message),
         cmocka_unit_test(test_rejections),
         cmocka_unit_test(test_unloadable_map_keeps_map),
         cmocka_unit_test(test_rejection_log_summary),

@@ -382,6 +382,61 @@ imoabc_status_t imoabc_lcm_state_check(const imoabc_robot_state_t *s, imoabc_lcm
     return accept(v);
 }
 
+/* A refusal of parameters: the reason starts "params ID refused: ", as the
+ * daemon's answers about parameters do, so a sender finds its own. */
+static imoabc_status_t refuse_params(imoabc_lcm_verdict_t *v, int32_t code, int64_t id,
+                                     const char *what)
+{
+    v->code = code;
+    return imoabc_error_fail(&v->err, IMOABC_ERR_INVAL, NULL, 0, "params %lld refused: %s",
+                             (long long)id, what);
+}
+
+imoabc_status_t imoabc_lcm_params_check(const imoabc_planner_params_t *p,
+                                        imoabc_lcm_verdict_t *v)
+{
+    char what[128];
+
+    if (v == NULL) {
+        return IMOABC_ERR_INVAL;
+    }
+    if (p == NULL) {
+        return reject(v, IMOABC_PLANNER_STATUS_T_CODE_INTERNAL, "no parameters");
+    }
+    if ((p->has_deadline != 0 && p->has_deadline != 1) ||
+        (p->has_robot_radius != 0 && p->has_robot_radius != 1) ||
+        (p->has_inflation_radius != 0 && p->has_inflation_radius != 1)) {
+        return refuse_params(v, IMOABC_PLANNER_STATUS_T_CODE_RANGE, p->params_id,
+                             "every has_ flag must be 0 or 1");
+    }
+    if (!finite2(p->robot_radius, p->inflation_radius)) {
+        return refuse_params(v, IMOABC_PLANNER_STATUS_T_CODE_NOT_FINITE, p->params_id,
+                             "robot_radius or inflation_radius is not finite");
+    }
+    if (p->has_deadline && (p->deadline_ms < 0 || p->deadline_ms > IMOABC_LCM_MAX_DEADLINE_MS)) {
+        (void)snprintf(what, sizeof what, "deadline_ms %d outside 0..%d (0 = none)",
+                       (int)p->deadline_ms, (int)IMOABC_LCM_MAX_DEADLINE_MS);
+        return refuse_params(v, IMOABC_PLANNER_STATUS_T_CODE_RANGE, p->params_id, what);
+    }
+    if ((p->has_robot_radius && fabs(p->robot_radius) > 1e9) ||
+        (p->has_inflation_radius && fabs(p->inflation_radius) > 1e9)) {
+        return refuse_params(v, IMOABC_PLANNER_STATUS_T_CODE_RANGE, p->params_id,
+                             "robot_radius and inflation_radius must be within 1e9 map units "
+                             "(negative: the default)");
+    }
+    if (p->mode < IMOABC_PLANNER_PARAMS_T_MODE_KEEP || p->mode > IMOABC_PLANNER_PARAMS_T_MODE_PAPER) {
+        (void)snprintf(what, sizeof what,
+                       "mode %d: 0 keeps it, 1 the improved IMO-ABC, 2 the paper's", (int)p->mode);
+        return refuse_params(v, IMOABC_PLANNER_STATUS_T_CODE_RANGE, p->params_id, what);
+    }
+    if (!p->has_deadline && !p->has_robot_radius && !p->has_inflation_radius &&
+        p->mode == IMOABC_PLANNER_PARAMS_T_MODE_KEEP) {
+        return refuse_params(v, IMOABC_PLANNER_STATUS_T_CODE_RANGE, p->params_id,
+                             "nothing to change: every has_ flag is 0 and mode is MODE_KEEP");
+    }
+    return accept(v);
+}
+
 imoabc_status_t imoabc_lcm_pareto_fill(const imoabc_result_t *res, imoabc_pareto_set_t *out,
                                        imoabc_pareto_path_t *paths, int32_t paths_cap,
                                        double *xy, size_t xy_cap)

@@ -28,6 +28,7 @@
 #include "imoabc_occupancy_map_t.h"
 #include "imoabc_pareto_set_t.h"
 #include "imoabc_plan_request_t.h"
+#include "imoabc_planner_params_t.h"
 #include "imoabc_robot_state_t.h"
 
 #define IMOABC_LCM_CELL_UNKNOWN ((int8_t)-1)
@@ -108,6 +109,14 @@ imoabc_status_t imoabc_lcm_request_check(const imoabc_plan_request_t *r,
 
 /* Check a robot state: finite fields, collision 0 or 1. OK or INVAL. */
 imoabc_status_t imoabc_lcm_state_check(const imoabc_robot_state_t *s, imoabc_lcm_verdict_t *v);
+
+/* Check a parameters message on its own: every has_ flag 0 or 1, finite
+ * numbers, 0 <= deadline_ms <= IMOABC_LCM_MAX_DEADLINE_MS, |radii| <=
+ * 1e9 map units, mode MODE_KEEP..MODE_PAPER, and at least one change.
+ * Whether the radii fit the map in force is the daemon's to tell. OK or
+ * INVAL (v says why). */
+imoabc_status_t imoabc_lcm_params_check(const imoabc_planner_params_t *p,
+                                        imoabc_lcm_verdict_t *v);
 
 /* Fill the path part of a Pareto set from a planner result: num_paths,
  * paths, knee_index, hypervolume, ideal/nadir, iterations, evaluations.

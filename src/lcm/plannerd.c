@@ -387,6 +387,51 @@ static void on_refused(imoabc_plannerd_t *d, const char *ch, const imoabc_pd_msg
     }
 }
 
+/* Parameters in force from now on (imoabc_pd_plan_set_params), answered
+ * on the status channel either way; a changed world replans a goal in
+ * force, as a new map does. */
+static void apply_params(imoabc_plannerd_t *d, const imoabc_planner_params_t *m)
+{
+    imoabc_lcm_verdict_t v;
+    char what[192], why[256];
+    int changed;
+
+    imoabc_error_reset(&v.err, NULL);
+    changed = imoabc_pd_plan_set_params(&d->plan, m, &v, what, sizeof what);
+    if (changed < 0) {
+        reject_about(d, d->o.ch_params, v.code, v.err.reason, d->req.request_id);
+        return;
+    }
+    snprintf(why, sizeof why, "params %lld applied: %s", (long long)m->params_id, what);
+    imoabc_pd_log(&d->log, 0, "%s", why);
+    if (changed && d->goal_active) {
+        d->replan_due = 1;
+        d->replan_why = "new parameters while a goal is active: replanning";
+        d->replan_about = d->o.ch_params;
+    }
+    publish_status(d, IMOABC_PLANNER_STATUS_T_EVENT_PARAMS, 0, d->o.ch_params, why);
+}
+
+/* Parameters that passed the gate: applied now, or, should a plan be
+ * running (a message handled between its steps), as soon as it ends; a
+ * newer message waiting replaces an older one, which is answered. */
+static void on_params(imoabc_plannerd_t *d, const imoabc_planner_params_t *m)
+{
+    if (!d->plan.planning) {
+        apply_params(d, m);
+        return;
+    }
+    if (d->pend_params_valid) {
+        char why[96];
+        snprintf(why, sizeof why, "params %lld superseded by params %lld before they applied",
+                 (long long)d->pend_params.params_id, (long long)m->params_id);
+        reject_about(d, d->o.ch_params, IMOABC_PLANNER_STATUS_T_CODE_SUPERSEDED, why,
+                     d->req.request_id);
+    }
+    d->pend_params = *m;
+    d->pend_params_valid = 1;
+}
+
 /* A request that passed the gate waits for the next service pass; one
  * waiting already is answered as superseded (its own id, its one empty
  * set), unplanned: only the newest matters. The same id sent again
@@ -418,6 +463,7 @@ void imoabc_plannerd_inject(imoabc_plannerd_t *d, const char *channel, const voi
     switch (imoabc_pd_intake_gate(&d->in, channel, data, len, &msg)) {
     case IMOABC_PD_MSG_MAP: on_map(d, channel, &msg.u.map); break;
     case IMOABC_PD_MSG_REQUEST: on_request(d, &msg.u.request); break;
+    case IMOABC_PD_MSG_PARAMS: on_params(d, &msg.u.params); break;
     case IMOABC_PD_MSG_STATE:
         imoabc_pd_follow_state(&d->follow, &msg.u.state, imoabc_lcm_mono_us());
         break;
@@ -457,6 +503,10 @@ static void do_work(imoabc_plannerd_t *d)
 {
     int64_t now;
 
+    if (d->pend_params_valid) {
+        d->pend_params_valid = 0;
+        apply_params(d, &d->pend_params);
+    }
     if (d->pend_valid) {
         imoabc_plan_request_t r = d->pend;
         d->pend_valid = 0;

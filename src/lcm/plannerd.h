@@ -48,10 +48,11 @@
 #define IMOABC_PLANNERD_CH_PARETO "IMOABC_PARETO_SET"
 #define IMOABC_PLANNERD_CH_WHEELS "IMOABC_WHEEL_SPEEDS"
 #define IMOABC_PLANNERD_CH_STATUS "IMOABC_PLANNER_STATUS"
+#define IMOABC_PLANNERD_CH_PARAMS "IMOABC_PLANNER_PARAMS"
 
 typedef struct {
     /* ---- channels (static strings, must outlive the daemon) ---- */
-    const char *ch_map, *ch_request, *ch_state;   /* subscribed */
+    const char *ch_map, *ch_request, *ch_state, *ch_params; /* subscribed */
     const char *ch_pareto, *ch_wheels, *ch_status; /* published */
 
     /* ---- capacity and planning budget ---- */

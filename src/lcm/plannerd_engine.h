@@ -33,6 +33,8 @@ struct imoabc_plannerd {
     imoabc_plan_request_t pend;  /* latest valid request not yet planned */
     int pend_valid;
     int64_t pend_recv_us;
+    imoabc_planner_params_t pend_params; /* parameters received while planning */
+    int pend_params_valid;
     imoabc_plan_request_t req;   /* active goal */
     int goal_active;
     int replan_due;              /* a new map, or the robot off its path, while the

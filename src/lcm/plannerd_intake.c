@@ -15,6 +15,7 @@ void imoabc_pd_intake_init(imoabc_pd_intake_t *in, const imoabc_plannerd_options
     in->ch_map = o->ch_map;
     in->ch_request = o->ch_request;
     in->ch_state = o->ch_state;
+    in->ch_params = o->ch_params;
     in->max_cells = o->max_cells;
     in->max_iterations = o->max_iterations;
 }
@@ -31,6 +32,9 @@ static imoabc_pd_msg_kind_t kind_of(const imoabc_pd_intake_t *in, const char *ch
     }
     if (strcmp(channel, in->ch_state) == 0) {
         return IMOABC_PD_MSG_STATE;
+    }
+    if (strcmp(channel, in->ch_params) == 0) {
+        return IMOABC_PD_MSG_PARAMS;
     }
     return IMOABC_PD_MSG_NONE;
 }
@@ -62,8 +66,9 @@ static int oversized(const imoabc_pd_intake_t *in, imoabc_pd_msg_kind_t kind, si
         return 1;
     }
     (void)imoabc_error_fail(&v->err, IMOABC_ERR_INVAL, NULL, 0, "%s",
-                            kind == IMOABC_PD_MSG_REQUEST ? "oversized plan request"
-                                                          : "oversized robot state");
+                            kind == IMOABC_PD_MSG_REQUEST  ? "oversized plan request"
+                            : kind == IMOABC_PD_MSG_PARAMS ? "oversized parameters"
+                                                           : "oversized robot state");
     return 1;
 }
 
@@ -74,6 +79,7 @@ static int decode(imoabc_pd_msg_kind_t kind, const void *data, size_t len, imoab
     char *why = msg->verdict.err.reason;
     imoabc_wire_type_t type = kind == IMOABC_PD_MSG_MAP       ? IMOABC_WIRE_OCCUPANCY_MAP
                               : kind == IMOABC_PD_MSG_REQUEST ? IMOABC_WIRE_PLAN_REQUEST
+                              : kind == IMOABC_PD_MSG_PARAMS  ? IMOABC_WIRE_PLANNER_PARAMS
                                                               : IMOABC_WIRE_ROBOT_STATE;
     int n = -1;
 
@@ -84,6 +90,9 @@ static int decode(imoabc_pd_msg_kind_t kind, const void *data, size_t len, imoab
             break;
         case IMOABC_PD_MSG_REQUEST:
             n = imoabc_plan_request_t_decode(data, 0, (int)len, &msg->u.request);
+            break;
+        case IMOABC_PD_MSG_PARAMS:
+            n = imoabc_planner_params_t_decode(data, 0, (int)len, &msg->u.params);
             break;
         default: n = imoabc_robot_state_t_decode(data, 0, (int)len, &msg->u.state); break;
         }
@@ -106,6 +115,7 @@ static imoabc_status_t validate(const imoabc_pd_intake_t *in, imoabc_pd_msg_t *m
     case IMOABC_PD_MSG_MAP: return imoabc_lcm_map_check(&msg->u.map, in->max_cells, &msg->verdict);
     case IMOABC_PD_MSG_REQUEST:
         return imoabc_lcm_request_check(&msg->u.request, in->max_iterations, &msg->verdict);
+    case IMOABC_PD_MSG_PARAMS: return imoabc_lcm_params_check(&msg->u.params, &msg->verdict);
     default: return imoabc_lcm_state_check(&msg->u.state, &msg->verdict);
     }
 }
@@ -159,6 +169,9 @@ void imoabc_pd_msg_release(imoabc_pd_msg_t *msg)
     case IMOABC_PD_MSG_MAP: (void)imoabc_occupancy_map_t_decode_cleanup(&msg->u.map); break;
     case IMOABC_PD_MSG_REQUEST: (void)imoabc_plan_request_t_decode_cleanup(&msg->u.request); break;
     case IMOABC_PD_MSG_STATE: (void)imoabc_robot_state_t_decode_cleanup(&msg->u.state); break;
+    case IMOABC_PD_MSG_PARAMS:
+        (void)imoabc_planner_params_t_decode_cleanup(&msg->u.params);
+        break;
     default: break;
     }
     msg->holds = IMOABC_PD_MSG_NONE;

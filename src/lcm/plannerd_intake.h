@@ -35,12 +35,13 @@
 
 #include "imoabc_occupancy_map_t.h"
 #include "imoabc_plan_request_t.h"
+#include "imoabc_planner_params_t.h"
 #include "imoabc_robot_state_t.h"
 
 /* Rejection log lines per second; the rest are counted and summarised. */
 #define IMOABC_PD_LOG_BURST 10
 
-/* Largest payload accepted on the request and state channels: the types
+/* Largest payload accepted on the request, state and parameters channels: the types
  * are fixed-size, so anything longer is malformed anyway. */
 #define IMOABC_PD_SMALL_MSG_MAX 4096
 
@@ -50,6 +51,7 @@ typedef enum {
     IMOABC_PD_MSG_MAP,      /* u.map, decoded and checked */
     IMOABC_PD_MSG_REQUEST,  /* u.request, decoded and checked */
     IMOABC_PD_MSG_STATE,    /* u.state, decoded and checked */
+    IMOABC_PD_MSG_PARAMS,   /* u.params, decoded and checked on its own */
     IMOABC_PD_MSG_REFUSED   /* verdict and about say why and for whom */
 } imoabc_pd_msg_kind_t;
 
@@ -68,6 +70,7 @@ typedef struct {
         imoabc_occupancy_map_t map; /* its arrays are the decoder's: _msg_release */
         imoabc_plan_request_t request;
         imoabc_robot_state_t state;
+        imoabc_planner_params_t params;
     } u;
     imoabc_lcm_verdict_t verdict; /* REFUSED: code (CODE_*) and reason */
     imoabc_pd_about_t about;      /* REFUSED: whom it is about */
@@ -76,7 +79,7 @@ typedef struct {
 
 typedef struct {
     /* ---- set at init (channel strings are the options') ---- */
-    const char *ch_map, *ch_request, *ch_state;
+    const char *ch_map, *ch_request, *ch_state, *ch_params;
     int64_t max_cells;      /* largest map accepted, cells */
     int32_t max_iterations; /* largest Imax a request may ask for */
     /* ---- counters (planner_status_t messages_handled, _rejected) ---- */

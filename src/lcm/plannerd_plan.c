@@ -213,6 +213,7 @@ int imoabc_pd_plan_map(imoabc_pd_plan_t *p, const imoabc_occupancy_map_t *mp,
     imoabc_status_t s;
     size_t need;
     double radius, turn_radius = p->min_turn_radius;
+    int32_t i;
 
     /* Senders republish the map for late joiners: the same id is the same
      * map (occupancy_map_t.lcm), so neither reload nor replan. */
@@ -289,6 +290,11 @@ int imoabc_pd_plan_map(imoabc_pd_plan_t *p, const imoabc_occupancy_map_t *mp,
     }
     p->have_map = 1;
     p->map_id = m.map_id;
+    p->map_inflation_radius = m.inflation_radius;
+    p->map_layers.count = m.num_layers;
+    for (i = 0; i < IMOABC_MAX_INFLATION_LAYERS; i++) {
+        p->map_layers.layer_cost[i] = i < m.num_layers ? m.layer_cost[i] : 0.0f;
+    }
     p->radius = radius;
     p->unit_m = at_unit.tracker.map_unit_m;
     p->min_turn_radius = turn_radius;
@@ -296,6 +302,101 @@ int imoabc_pd_plan_map(imoabc_pd_plan_t *p, const imoabc_occupancy_map_t *mp,
     p->nadir.length = m.nadir_length;
     p->nadir.safety = m.nadir_safety;
     return 1;
+}
+
+/* The safety layers of the map in force at inflation option d (map units;
+ * < 0 the map's own), as imoabc_lcm_map_to_grid_inflated derives them. */
+static imoabc_status_t map_inflation(const imoabc_pd_plan_t *p, double d, imoabc_inflation_t *inf)
+{
+    if (d < 0.0 && p->map_inflation_radius > 0.0) {
+        d = p->map_inflation_radius;
+    }
+    if (d >= 0.0) {
+        return imoabc_inflation_span(inf, d, p->grid.resolution);
+    }
+    *inf = p->map_layers;
+    return IMOABC_OK;
+}
+
+int imoabc_pd_plan_set_params(imoabc_pd_plan_t *p, const imoabc_planner_params_t *m,
+                              imoabc_lcm_verdict_t *v, char *what, size_t what_len)
+{
+    imoabc_plannerd_options_t next = p->o;
+    imoabc_inflation_t inf;
+    double radius;
+    int world;
+    char inflation[48];
+
+    if (m->has_robot_radius) {
+        next.robot_radius = m->robot_radius < 0.0 ? -1.0 : m->robot_radius;
+    }
+    if (m->has_inflation_radius) {
+        next.inflation_radius = m->inflation_radius < 0.0 ? -1.0 : m->inflation_radius;
+    }
+    if (m->has_deadline) {
+        next.default_deadline_ms = m->deadline_ms;
+    }
+    if (m->mode != IMOABC_PLANNER_PARAMS_T_MODE_KEEP) {
+        next.paper = m->mode == IMOABC_PLANNER_PARAMS_T_MODE_PAPER;
+    }
+    {
+        imoabc_plannerd_options_t at_unit = next;
+        at_unit.tracker.map_unit_m = p->unit_m;
+        radius = imoabc_pd_plan_radius(&at_unit);
+    }
+    world = radius != p->radius || next.inflation_radius != p->inflation;
+    if (p->have_map && world) {
+        /* Both checked before the grid is touched: a refusal changes nothing. */
+        if (radius / p->grid.resolution > (double)IMOABC_MAX_INFLATION_LAYERS) {
+            v->code = IMOABC_PLANNER_STATUS_T_CODE_SIZE;
+            (void)imoabc_error_fail(&v->err, IMOABC_ERR_INVAL, NULL, 0,
+                                    "params %lld refused: robot radius %g map units is %.0f "
+                                    "cells at the map's resolution %g, beyond the %d a grid "
+                                    "supports; nothing changed",
+                                    (long long)m->params_id, radius, radius / p->grid.resolution,
+                                    p->grid.resolution, IMOABC_MAX_INFLATION_LAYERS);
+            return -1;
+        }
+        if (map_inflation(p, next.inflation_radius, &inf) != IMOABC_OK) {
+            v->code = IMOABC_PLANNER_STATUS_T_CODE_SIZE;
+            (void)imoabc_error_fail(&v->err, IMOABC_ERR_INVAL, NULL, 0,
+                                    "params %lld refused: inflation radius %g is %.0f cells at "
+                                    "the map's resolution %g, beyond the %d layers a grid "
+                                    "supports; nothing changed",
+                                    (long long)m->params_id, next.inflation_radius,
+                                    ceil(next.inflation_radius / p->grid.resolution - 1e-9),
+                                    p->grid.resolution, IMOABC_MAX_INFLATION_LAYERS);
+            return -1;
+        }
+        if (imoabc_grid_set_robot_radius(&p->grid, radius) != IMOABC_OK ||
+            imoabc_grid_finalize(&p->grid, &inf) != IMOABC_OK) {
+            /* Not reached after the checks above; the grid is unusable if
+             * it were, so the map is dropped rather than planned on. */
+            p->have_map = 0;
+            v->code = IMOABC_PLANNER_STATUS_T_CODE_INTERNAL;
+            (void)imoabc_error_fail(&v->err, IMOABC_ERR_INVAL, NULL, 0,
+                                    "params %lld: the grid could not be built again; the map is "
+                                    "dropped until it is sent again",
+                                    (long long)m->params_id);
+            return -1;
+        }
+    }
+    p->o = next;
+    p->radius = radius;
+    p->inflation = next.inflation_radius;
+    p->default_deadline_ms = next.default_deadline_ms;
+    p->paper = next.paper != 0;
+    if (p->inflation < 0.0) {
+        (void)snprintf(inflation, sizeof inflation, "%s", "the map's layers");
+    } else {
+        (void)snprintf(inflation, sizeof inflation, "over %g map units", p->inflation);
+    }
+    (void)snprintf(what, what_len,
+                   "deadline %d ms (0 = none), robot radius %g map units, safety layers %s, "
+                   "%s IMO-ABC",
+                   (int)p->default_deadline_ms, p->radius, inflation,
+                   p->paper ? "the paper's" : "the improved");
+    return world && p->have_map;
 }
 
 int64_t imoabc_pd_plan_map_id(const imoabc_pd_plan_t *p)

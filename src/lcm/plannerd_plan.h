@@ -35,6 +35,7 @@
 #include "imoabc/smooth.h"
 #include "lcm/plannerd.h"
 
+#include "imoabc_planner_params_t.h"
 #include "imoabc_occupancy_map_t.h"
 #include "imoabc_pareto_set_t.h"
 #include "imoabc_plan_request_t.h"
@@ -74,6 +75,8 @@ typedef struct {
     int have_map;
     int64_t map_id;
     int has_nadir;
+    imoabc_inflation_t map_layers;   /* the map in force's own layers ... */
+    double map_inflation_radius;     /* ... or its inflation_radius, when > 0 */
     imoabc_objectives_t nadir;
     imoabc_search_t search;          /* IMO-ABC, run by the driver (imoabc/run.h) */
     int planning;                    /* inside imoabc_pd_plan_run */
@@ -130,6 +133,17 @@ typedef struct {
  * on a map in metres); else 0 (polylines). -1 when it cannot be derived
  * (a robot the check refuses). */
 double imoabc_pd_plan_turn_radius(const imoabc_plannerd_options_t *o);
+
+/* Apply a checked parameters message (imoabc_lcm_params_check) now:
+ * between plans, never while one runs. With a map in force a new robot or
+ * inflation radius finalizes its grid again (as a fresh load of the same
+ * map with those options would); radii that the map cannot hold refuse the
+ * whole message and nothing changes. The new values also hold for the maps
+ * that follow. Returns 1 when the world the planner sees changed (replan a
+ * goal in force), 0 when only the budget or mode did, -1 refused (v says
+ * why). what (what_len bytes) says what is now in force, for the log. */
+int imoabc_pd_plan_set_params(imoabc_pd_plan_t *p, const imoabc_planner_params_t *m,
+                              imoabc_lcm_verdict_t *v, char *what, size_t what_len);
 
 /* The radius paths keep from obstacles for these options, map units. */
 double imoabc_pd_plan_radius(const imoabc_plannerd_options_t *o);

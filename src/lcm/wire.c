@@ -7,6 +7,7 @@
 #include "imoabc_occupancy_map_t.h"
 #include "imoabc_pareto_set_t.h"
 #include "imoabc_plan_request_t.h"
+#include "imoabc_planner_params_t.h"
 #include "imoabc_planner_status_t.h"
 #include "imoabc_robot_state_t.h"
 #include "imoabc_wheel_speeds_t.h"
@@ -197,6 +198,14 @@ static void walk_status(cursor_t *c)
     skip(c, 8 + 8 + 4 + 4 + 8 + 8 + 8, "truncated status");
 }
 
+static void walk_params(cursor_t *c)
+{
+    check_hash(c, __imoabc_planner_params_t_get_hash());
+    /* utime, params_id, has_deadline, deadline_ms, has_robot_radius,
+     * robot_radius, has_inflation_radius, inflation_radius, mode */
+    skip(c, 8 + 8 + 1 + 4 + 1 + 8 + 1 + 8 + 1, "truncated parameters");
+}
+
 imoabc_status_t imoabc_wire_check(imoabc_wire_type_t type, const void *data, size_t len,
                                   imoabc_error_t *err)
 {
@@ -217,6 +226,7 @@ imoabc_status_t imoabc_wire_check(imoabc_wire_type_t type, const void *data, siz
     case IMOABC_WIRE_WHEEL_SPEEDS: walk_wheels(&c); break;
     case IMOABC_WIRE_ROBOT_STATE: walk_state(&c); break;
     case IMOABC_WIRE_PLANNER_STATUS: walk_status(&c); break;
+    case IMOABC_WIRE_PLANNER_PARAMS: walk_params(&c); break;
     case IMOABC_WIRE_COUNT: return IMOABC_ERR_INVAL;
     }
     if (c.ok && c.pos != c.len) {
@@ -238,6 +248,7 @@ const char *imoabc_wire_type_name(imoabc_wire_type_t type)
     case IMOABC_WIRE_WHEEL_SPEEDS: return "imoabc.wheel_speeds_t";
     case IMOABC_WIRE_ROBOT_STATE: return "imoabc.robot_state_t";
     case IMOABC_WIRE_PLANNER_STATUS: return "imoabc.planner_status_t";
+    case IMOABC_WIRE_PLANNER_PARAMS: return "imoabc.planner_params_t";
     case IMOABC_WIRE_COUNT: break;
     }
     return "unknown type";

@@ -132,6 +132,11 @@ static void on_status(const lcm_recv_buf_t *rb, const char *ch,
     if (m->event == IMOABC_PLANNER_STATUS_T_EVENT_RECONNECTED) {
         c->reconnected++;
     }
+    if (m->event == IMOABC_PLANNER_STATUS_T_EVENT_PARAMS) {
+        c->params_applied++;
+        (void)snprintf(c->last_params_reason, sizeof c->last_params_reason, "%s",
+                       m->reason != NULL ? m->reason : "");
+    }
     if (m->event == IMOABC_PLANNER_STATUS_T_EVENT_MAP_ACCEPTED) {
         c->map_accepted++;
     }

@@ -52,6 +52,8 @@ typedef struct {
     int goal_reached;
     int reconnected;
     int map_accepted;
+    int params_applied;              /* EVENT_PARAMS */
+    char last_params_reason[256];    /* reason of the last EVENT_PARAMS */
     int replans;
     int planning_heartbeats;         /* EVENT_HEARTBEAT with STATE_PLANNING */
     int planning_iterations_max;     /* the most iterations one of them gave */
