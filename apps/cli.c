@@ -90,12 +90,17 @@ static long long read_int(const imoabc_cli_opt_t *o)
     }
 }
 
-/* The default as --help tells it; "" for none. */
-static void default_text(const imoabc_cli_opt_t *o, char *buf, size_t len)
+/* The default as --help tells it; "" for none. prefixed: the table has a
+ * --channel-prefix, which goes before a channel's default name. */
+static void default_text(const imoabc_cli_opt_t *o, int prefixed, char *buf, size_t len)
 {
     buf[0] = '\0';
     if (o->dflt != NULL) {
         say(buf, len, "%s", o->dflt);
+        return;
+    }
+    if (o->type == IMOABC_CLI_T_CHANNEL) {
+        say(buf, len, "%s%s", o->channel, prefixed ? " after the prefix" : "");
         return;
     }
     if (o->dest == NULL) {
@@ -158,11 +163,12 @@ static int label_width(const imoabc_cli_opt_t *o)
 
 void imoabc_cli_help(const imoabc_cli_t *cli, FILE *f)
 {
-    int col = 12, k;
+    int col = 12, k, prefixed = 0;
 
     for (k = 0; k < cli->n_opts; ++k) {
         const imoabc_cli_opt_t *o = &cli->opts[k];
         int w = label_width(o) + 2;
+        prefixed = prefixed || o->type == IMOABC_CLI_T_PREFIX;
         if (o->type != IMOABC_CLI_T_HEADING && w > col && w <= HELP_COLUMN_MAX) {
             col = w;
         }
@@ -182,7 +188,7 @@ void imoabc_cli_help(const imoabc_cli_t *cli, FILE *f)
             continue;
         }
         range_text(o, range, sizeof range);
-        default_text(o, dflt, sizeof dflt);
+        default_text(o, prefixed, dflt, sizeof dflt);
         say(text, sizeof text, "%s%s%s%s%s%s%s%s", o->help != NULL ? o->help : "",
             range[0] != '\0' ? " (" : "", range, range[0] != '\0' ? ")" : "",
             dflt[0] != '\0' ? " [" : "", dflt, dflt[0] != '\0' ? "]" : "",
@@ -316,6 +322,22 @@ static int store(const imoabc_cli_opt_t *o, const char *value, char *why, size_t
         }
         return -1;
     }
+    case IMOABC_CLI_T_PREFIX:
+        if (imoabc_cli_check_prefix(value, why, len) != 0) {
+            return -1;
+        }
+        ((imoabc_cli_channels_t *)o->dest)->prefix = value;
+        return 0;
+    case IMOABC_CLI_T_CHANNEL: {
+        size_t n = strlen(value);
+        if (n < 1 || n > IMOABC_CLI_MAX_CHANNEL) {
+            say(why, len, "want a channel name of 1 to %d characters (LCM's limit), got %zu",
+                IMOABC_CLI_MAX_CHANNEL, n);
+            return -1;
+        }
+        *(const char **)o->dest = value;
+        return 0;
+    }
     case IMOABC_CLI_T_CUSTOM:
         why[0] = '\0';
         if (o->parse(o, value, why, len) != 0) {
@@ -329,6 +351,51 @@ static int store(const imoabc_cli_opt_t *o, const char *value, char *why, size_t
         say(why, len, "option of no known type");
         return -1;
     }
+}
+
+/* After a parse: each channel option not given gets the prefix and its
+ * default name (apps/cli.h). 0, or -1 with msg filled. */
+static int resolve_channels(const imoabc_cli_t *cli, const int *count, char *msg, size_t msg_len)
+{
+    imoabc_cli_channels_t *chans = NULL;
+    const char *prefix = "";
+    int k, used = 0;
+
+    for (k = 0; k < cli->n_opts; ++k) {
+        if (cli->opts[k].type == IMOABC_CLI_T_PREFIX) {
+            if (chans != NULL) {
+                say(msg, msg_len, "option table with two channel prefixes");
+                return -1;
+            }
+            chans = (imoabc_cli_channels_t *)cli->opts[k].dest;
+        }
+    }
+    if (chans != NULL && chans->prefix != NULL) {
+        prefix = chans->prefix;
+    }
+    for (k = 0; k < cli->n_opts; ++k) {
+        const imoabc_cli_opt_t *o = &cli->opts[k];
+        char why[256];
+
+        if (o->type != IMOABC_CLI_T_CHANNEL || count[k] > 0) {
+            continue;
+        }
+        if (prefix[0] == '\0') {
+            *(const char **)o->dest = o->channel;
+            continue;
+        }
+        if (used >= IMOABC_CLI_MAX_CHANNELS) {
+            say(msg, msg_len, "option table with more than %d channels", IMOABC_CLI_MAX_CHANNELS);
+            return -1;
+        }
+        if (imoabc_cli_channel_name(prefix, o->channel, chans->names[used],
+                                    sizeof chans->names[used], why, sizeof why) != 0) {
+            say(msg, msg_len, "--channel-prefix '%s': %s", prefix, why);
+            return -1;
+        }
+        *(const char **)o->dest = chans->names[used++];
+    }
+    return 0;
 }
 
 int imoabc_cli_parse(const imoabc_cli_t *cli, int argc, char **argv, char *msg, size_t msg_len)
@@ -419,7 +486,7 @@ int imoabc_cli_parse(const imoabc_cli_t *cli, int argc, char **argv, char *msg, 
     if (cli->n_args != NULL) {
         *cli->n_args = n_args;
     }
-    return 0;
+    return resolve_channels(cli, count, msg, msg_len);
 }
 
 int imoabc_cli_run(const imoabc_cli_t *cli, int argc, char **argv)
@@ -454,6 +521,64 @@ int imoabc_cli_read_lcm_url(const imoabc_cli_opt_t *opt, const char *value, char
     (void)snprintf(why, why_len,
                    "want PROVIDER://..., PROVIDER one of udpm, tcpq, memq, file, mpudpm");
     return -1;
+}
+
+/* The characters a prefix may hold: none of them means anything to a POSIX
+ * extended regular expression outside brackets. */
+static int prefix_char(char c)
+{
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
+           c == '_' || c == '-' || c == '/';
+}
+
+int imoabc_cli_check_prefix(const char *p, char *why, size_t why_len)
+{
+    size_t n = strlen(p), i;
+
+    if (n > IMOABC_CLI_MAX_CHANNEL_PREFIX) {
+        say(why, why_len, "%zu characters, at most %d (every channel name must stay within "
+                          "LCM's %d)", n, IMOABC_CLI_MAX_CHANNEL_PREFIX, IMOABC_CLI_MAX_CHANNEL);
+        return -1;
+    }
+    for (i = 0; i < n; ++i) {
+        unsigned char c = (unsigned char)p[i];
+        if (!prefix_char(p[i])) {
+            if (c > 32 && c < 127) {
+                say(why, why_len, "character '%c' at %zu: a prefix takes letters, digits, _, - "
+                                  "and / (LCM reads channel names as regular expressions)",
+                    p[i], i + 1);
+            } else {
+                say(why, why_len, "byte 0x%02x at %zu: a prefix takes letters, digits, _, - "
+                                  "and /", (unsigned)c, i + 1);
+            }
+            return -1;
+        }
+    }
+    return 0;
+}
+
+int imoabc_cli_channel_name(const char *prefix, const char *base, char *out, size_t out_len,
+                            char *why, size_t why_len)
+{
+    size_t np, nb;
+
+    if (prefix == NULL) {
+        prefix = "";
+    }
+    if (imoabc_cli_check_prefix(prefix, why, why_len) != 0) {
+        return -1;
+    }
+    np = strlen(prefix);
+    nb = strlen(base);
+    if (nb == 0 || np + nb > IMOABC_CLI_MAX_CHANNEL || np + nb >= out_len) {
+        say(why, why_len, "%s%s would be a channel name of %zu characters, want 1 to %d",
+            prefix, base, np + nb,
+            out_len - 1 < IMOABC_CLI_MAX_CHANNEL ? (int)(out_len - 1) : IMOABC_CLI_MAX_CHANNEL);
+        return -1;
+    }
+    memcpy(out, prefix, np);
+    memcpy(out + np, base, nb + 1);
+    return 0;
 }
 
 void imoabc_cli_stop_signals(void (*on_stop)(int))

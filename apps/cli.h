@@ -10,7 +10,9 @@
  * that describe the robot (its wheels and body, its clearance, the planning
  * deadline, the map unit) are defined once below, IMOABC_CLI_ROBOT_*, and
  * every program that has one takes that definition: the same name, unit and
- * range everywhere.
+ * range everywhere. So are the LCM channel options and --channel-prefix
+ * (IMOABC_CLI_CHANNEL, IMOABC_CLI_CHANNEL_PREFIX, below): one mechanism for
+ * the names of every program's channels.
  *
  *     imoabc_cli_opt_t opts[] = {
  *         {IMOABC_CLI_GROUP("planning:")},
@@ -141,7 +143,9 @@ typedef enum {
     IMOABC_CLI_T_STRING,      /* any text, or a non-empty one (ilo 1): const char * at dest */
     IMOABC_CLI_T_POINT,       /* "X,Y", both in [lo, hi]: imoabc_point_t at dest */
     IMOABC_CLI_T_CHOICE,      /* one of choices: the matching const char * at dest */
-    IMOABC_CLI_T_CUSTOM       /* parse() reads the value into dest */
+    IMOABC_CLI_T_CUSTOM,      /* parse() reads the value into dest */
+    IMOABC_CLI_T_PREFIX,      /* --channel-prefix: an imoabc_cli_channels_t at dest */
+    IMOABC_CLI_T_CHANNEL      /* an LCM channel name: const char * at dest (below) */
 } imoabc_cli_type_t;
 
 typedef struct imoabc_cli_opt imoabc_cli_opt_t;
@@ -154,6 +158,7 @@ struct imoabc_cli_opt {
     long long ilo, ihi;   /* INT: the range, ends included; STRING: ilo = least length */
     double lo, hi;        /* DOUBLE, POINT: the range, ends included (HUGE_VAL: open) */
     const char *const *choices; /* CHOICE: the names, NULL-terminated */
+    const char *channel;  /* CHANNEL: the default name, before the prefix */
     const char *help;     /* what it does; range, unit and default are added */
     const char *dflt;     /* the default as --help tells it; NULL: the value at dest */
     void *dest;           /* what the option sets (not read for a heading) */
@@ -277,13 +282,73 @@ typedef struct {
     {IMOABC_CLI_MAX_WHEEL_SPEED(&(r)->max_wheel_speed_rad_s)},                                     \
     {IMOABC_CLI_MAX_WHEEL_ACCEL(&(r)->max_wheel_accel_rad_s2)}
 
+/* ---- LCM channels, and the prefix that lets several robots share a hub.
+ *
+ * Every LCM program names its channels with IMOABC_CLI_CHANNEL entries (an
+ * option such as --map-channel and the default name, IMOABC_MAP) and takes
+ * one IMOABC_CLI_CHANNEL_PREFIX entry, --channel-prefix P. When the parse
+ * succeeds, each channel option that was not given gets P followed by its
+ * default name (R1_ + IMOABC_MAP = R1_IMOABC_MAP), written into the
+ * imoabc_cli_channels_t of the prefix entry; a channel option that was
+ * given keeps its value as it is, prefix or not. Without P (or with P = "")
+ * the defaults stay as they are. Adding a channel to a program is one table
+ * entry.
+ *
+ * A prefix is at most IMOABC_CLI_MAX_CHANNEL_PREFIX characters of
+ * [A-Za-z0-9_/-]: LCM subscribes with channel names read as POSIX extended
+ * regular expressions ("^NAME$"), so '.', '*', '+', '(' ... would subscribe
+ * to other channels than the name says; these characters mean themselves.
+ * Any name, given or composed, is 1 to IMOABC_CLI_MAX_CHANNEL characters:
+ * LCM's LCM_MAX_CHANNEL_NAME_LENGTH (lcm/lcm.h, checked in
+ * apps/imoabc-plannerd.c), beyond which udpm refuses to send and drops what
+ * it receives. 32 + the longest default name (31 at most, checked in
+ * tests/test_cli.c) stays within it. ---- */
+#define IMOABC_CLI_MAX_CHANNEL 63
+#define IMOABC_CLI_MAX_CHANNEL_PREFIX 32
+#define IMOABC_CLI_MAX_CHANNELS 16 /* channel entries of one table */
+#define IMOABC_CLI_STR_(x) #x
+#define IMOABC_CLI_STR(x) IMOABC_CLI_STR_(x)
+
+/* What the prefix entry sets: the prefix as given (NULL or "": none) and
+ * the composed names the channel variables then point to. It must outlive
+ * every use of those names (a program keeps it static). */
+typedef struct {
+    const char *prefix;
+    char names[IMOABC_CLI_MAX_CHANNELS][IMOABC_CLI_MAX_CHANNEL + 1];
+} imoabc_cli_channels_t;
+
+#define IMOABC_CLI_CHANNEL_PREFIX(c)                                                               \
+    .type = IMOABC_CLI_T_PREFIX, .name = "--channel-prefix", .metavar = "P", .dest = (c),         \
+    .help = "put P before every default channel name, so that several robots share one hub: "    \
+            "R1_ makes IMOABC_MAP R1_IMOABC_MAP; letters, digits, _, - and /, at most "           \
+            IMOABC_CLI_STR(IMOABC_CLI_MAX_CHANNEL_PREFIX) " characters; a channel option given "  \
+            "names its channel in full (docs/lcm.md)",                                            \
+    .dflt = "none"
+/* A channel option: nm "--map-channel", base "IMOABC_MAP", d a const char **. */
+#define IMOABC_CLI_CHANNEL(nm, base, d, hl)                                                        \
+    .type = IMOABC_CLI_T_CHANNEL, .name = (nm), .metavar = "NAME", .channel = (base),             \
+    .dest = (d), .help = (hl)
+
+/* 0 when p is a valid prefix ("" included), else -1 with why (no option
+ * name, no value) filled. */
+int imoabc_cli_check_prefix(const char *p, char *why, size_t why_len);
+
+/* prefix + base into out (out_len bytes): 0, or -1 with why filled when the
+ * prefix is invalid or the name would be longer than IMOABC_CLI_MAX_CHANNEL
+ * (or out_len - 1). What the parser does for each channel option; for names
+ * a program makes itself (another robot's channels, say). */
+int imoabc_cli_channel_name(const char *prefix, const char *base, char *out, size_t out_len,
+                            char *why, size_t why_len);
+
 /* Read argv against the table, setting what the options point to; argv[0]
  * is the program's name and is skipped (a program with subcommands passes
  * argc - 1, argv + 1 with the subcommand's own table). A value follows its
  * option as the next word (--seed 7) or after '=' (--seed=7); a word that
  * names an option (or is "--") is no value. "--" ends the options: every
  * word after it is an argument. An option given twice is an error unless
- * .repeat; a flag given twice is simply set. Returns 0 to go on, 1 when
+ * .repeat; a flag given twice is simply set. At the end the channel
+ * options not given get their names (the prefix + the default; a composed
+ * name too long is an error). Returns 0 to go on, 1 when
  * --help (or -h) was asked for (nothing more is read), -1 on an error, with
  * msg (one line, no program name) saying which option, which value and
  * what was wanted: its range and unit for a number. */

@@ -13,6 +13,10 @@
 
 #include "cli.h"
 #include "goal_app.h"
+#include "lcm/channels.h"
+
+/* --channel-prefix and the channel names made with it. */
+static imoabc_cli_channels_t g_channels;
 
 /* --follow knee | shortest | safest | INDEX */
 static int read_follow(const imoabc_cli_opt_t *opt, const char *value, char *why, size_t len)
@@ -45,10 +49,6 @@ int parse_args(int argc, char **argv, goal_opts_t *o)
 
     memset(o, 0, sizeof *o);
     o->url = getenv("LCM_DEFAULT_URL");
-    o->ch_request = "IMOABC_PLAN_REQUEST";
-    o->ch_state = "IMOABC_ROBOT_STATE";
-    o->ch_status = "IMOABC_PLANNER_STATUS";
-    o->ch_pareto = "IMOABC_PARETO_SET";
     o->follow = IMOABC_PLAN_REQUEST_T_FOLLOW_KNEE;
     o->timeout_s = 120.0;
     o->check_tol_m = 0.03;
@@ -86,13 +86,15 @@ int parse_args(int argc, char **argv, goal_opts_t *o)
             IMOABC_CLI_ROBOT_BODY(&o->robot),
             {IMOABC_CLI_GROUP("LCM:")},
             {IMOABC_CLI_LCM_URL(&o->url)},
-            {IMOABC_CLI_STRING("--request-channel", "NAME", &o->ch_request,
-                               "plan requests, sent")},
-            {IMOABC_CLI_STRING("--state-channel", "NAME", &o->ch_state, "robot states, received")},
-            {IMOABC_CLI_STRING("--status-channel", "NAME", &o->ch_status,
-                               "planner status, received")},
-            {IMOABC_CLI_STRING("--pareto-channel", "NAME", &o->ch_pareto,
-                               "Pareto sets, received")},
+            {IMOABC_CLI_CHANNEL_PREFIX(&g_channels)},
+            {IMOABC_CLI_CHANNEL("--request-channel", IMOABC_LCM_CH_PLAN_REQUEST, &o->ch_request,
+                                "plan requests, sent")},
+            {IMOABC_CLI_CHANNEL("--state-channel", IMOABC_LCM_CH_ROBOT_STATE, &o->ch_state,
+                                "robot states, received")},
+            {IMOABC_CLI_CHANNEL("--status-channel", IMOABC_LCM_CH_PLANNER_STATUS, &o->ch_status,
+                                "planner status, received")},
+            {IMOABC_CLI_CHANNEL("--pareto-channel", IMOABC_LCM_CH_PARETO_SET, &o->ch_pareto,
+                                "Pareto sets, received")},
             {IMOABC_CLI_GROUP("other:")},
             {IMOABC_CLI_FLAG("--quiet", &o->quiet, "only the result line")},
         };

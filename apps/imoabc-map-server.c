@@ -32,6 +32,7 @@
 #include <lcm/lcm.h>
 
 #include "cli.h"
+#include "lcm/channels.h"
 #include "lcm/tcp.h"
 #include "map_file.h"
 
@@ -41,6 +42,9 @@
 #define MAP_PATH_MAX 4096
 
 static volatile sig_atomic_t g_stop, g_reload;
+
+/* --channel-prefix and the channel names made with it. */
+static imoabc_cli_channels_t g_channels;
 
 static void on_stop(int sig)
 {
@@ -120,8 +124,6 @@ static int parse_args(int argc, char **argv, server_opts_t *o)
 
     memset(o, 0, sizeof *o);
     o->url = getenv("LCM_DEFAULT_URL");
-    o->ch_map = "IMOABC_MAP";
-    o->ch_request = "IMOABC_MAP_REQUEST";
     o->rate_hz = 1.0;
     o->watch_s = 0.5;
     {
@@ -133,9 +135,10 @@ static int parse_args(int argc, char **argv, server_opts_t *o)
              .dflt = "the map file's own layers", .given = &o->has_inflation_radius},
             {IMOABC_CLI_GROUP("LCM:")},
             {IMOABC_CLI_LCM_URL(&o->url)},
-            {IMOABC_CLI_STRING("--map-channel", "NAME", &o->ch_map, "the map, sent")},
-            {IMOABC_CLI_STRING("--request-channel", "NAME", &o->ch_request,
-                               "any message here asks for the map again")},
+            {IMOABC_CLI_CHANNEL_PREFIX(&g_channels)},
+            {IMOABC_CLI_CHANNEL("--map-channel", IMOABC_LCM_CH_MAP, &o->ch_map, "the map, sent")},
+            {IMOABC_CLI_CHANNEL("--request-channel", IMOABC_LCM_CH_MAP_REQUEST, &o->ch_request,
+                                "any message here asks for the map again")},
             {IMOABC_CLI_DOUBLE("--rate-hz", "HZ", "Hz", 0.0, 100.0, &o->rate_hz,
                                "republish rate for late joiners, 0 = only at start, on a "
                                "change and when asked")},

@@ -24,6 +24,10 @@
 
 static volatile sig_atomic_t g_stop = 0; /* set by the signal handler only */
 
+/* --channel-prefix and the channel names made with it: they outlive the
+ * daemon, as its options require. */
+static imoabc_cli_channels_t g_channels;
+
 static void on_signal(int sig)
 {
     (void)sig;
@@ -42,6 +46,8 @@ static void sleep_ms(int ms)
 /* The daemon counts whole milliseconds, as a plan request does. */
 typedef char deadline_bound_is_the_protocols
     [IMOABC_CLI_MAX_DEADLINE_MS == IMOABC_LCM_MAX_DEADLINE_MS ? 1 : -1];
+/* Channel names are checked against LCM's own limit. */
+typedef char channel_bound_is_lcms[IMOABC_CLI_MAX_CHANNEL == LCM_MAX_CHANNEL_NAME_LENGTH ? 1 : -1];
 
 /* Parse argv into o, *url and *quiet. Returns -1 to go on, else the exit
  * code (0 after --help, 2 for a bad option, with a one-line reason). */
@@ -53,12 +59,19 @@ static int parse_options(int argc, char **argv, imoabc_plannerd_options_t *o, co
     imoabc_cli_opt_t opts[] = {
         {IMOABC_CLI_GROUP("LCM:")},
         {IMOABC_CLI_LCM_URL(url)},
-        {IMOABC_CLI_STRING("--map-channel", "NAME", &o->ch_map, "maps, received")},
-        {IMOABC_CLI_STRING("--request-channel", "NAME", &o->ch_request, "plan requests, received")},
-        {IMOABC_CLI_STRING("--state-channel", "NAME", &o->ch_state, "robot states, received")},
-        {IMOABC_CLI_STRING("--pareto-channel", "NAME", &o->ch_pareto, "Pareto sets, sent")},
-        {IMOABC_CLI_STRING("--wheels-channel", "NAME", &o->ch_wheels, "wheel speeds, sent")},
-        {IMOABC_CLI_STRING("--status-channel", "NAME", &o->ch_status, "planner status, sent")},
+        {IMOABC_CLI_CHANNEL_PREFIX(&g_channels)},
+        {IMOABC_CLI_CHANNEL("--map-channel", IMOABC_PLANNERD_CH_MAP, &o->ch_map,
+                            "maps, received")},
+        {IMOABC_CLI_CHANNEL("--request-channel", IMOABC_PLANNERD_CH_REQUEST, &o->ch_request,
+                            "plan requests, received")},
+        {IMOABC_CLI_CHANNEL("--state-channel", IMOABC_PLANNERD_CH_STATE, &o->ch_state,
+                            "robot states, received")},
+        {IMOABC_CLI_CHANNEL("--pareto-channel", IMOABC_PLANNERD_CH_PARETO, &o->ch_pareto,
+                            "Pareto sets, sent")},
+        {IMOABC_CLI_CHANNEL("--wheels-channel", IMOABC_PLANNERD_CH_WHEELS, &o->ch_wheels,
+                            "wheel speeds, sent")},
+        {IMOABC_CLI_CHANNEL("--status-channel", IMOABC_PLANNERD_CH_STATUS, &o->ch_status,
+                            "planner status, sent")},
         {IMOABC_CLI_GROUP("planning:")},
         {IMOABC_CLI_INT("--max-cells", "N", "cells", 1, IMOABC_MAX_CELLS, &o->max_cells,
                         "largest map accepted")},
@@ -227,6 +240,8 @@ int main(int argc, char **argv)
     imoabc_cli_stop_signals(on_signal);
     if (!quiet) {
         fprintf(stderr, "imoabc-plannerd: started, LCM %s\n", url != NULL ? url : "(default)");
+        fprintf(stderr, "imoabc-plannerd: channels %s, %s, %s in; %s, %s, %s out\n", o.ch_map,
+                o.ch_request, o.ch_state, o.ch_pareto, o.ch_wheels, o.ch_status);
     }
     serve(d, url, quiet);
     imoabc_plannerd_destroy(d);

@@ -23,6 +23,7 @@
 #include "imoabc/mapio.h"
 #include "imoabc/render.h"
 #include "cli.h"
+#include "lcm/channels.h"
 #include "outputs.h"
 #include "render_app.h"
 
@@ -95,6 +96,8 @@ static named_file_t named(const char *arg, char *stem_buf, size_t n)
 static char front_names[IMOABC_RENDER_MAX_SERIES][64];
 static char hv_names[IMOABC_RENDER_MAX_SERIES][64];
 static char ch_buf[256];
+/* --channel-prefix and the log channels made with it. */
+static imoabc_cli_channels_t g_channels;
 
 /* No output may name an input or another output: a PNG written over the
  * map, a CSV or the log would destroy it. */
@@ -222,13 +225,13 @@ static int parse_args(int argc, char **argv, options_t *o)
 {
     static const char *const sets[] = {"first", "last", NULL};
     const char *set = sets[0];
-    int code;
+    int code, channels_given = 0;
 
     memset(o, 0, sizeof *o);
     o->width_px = IMOABC_RENDER_DEFAULT_WIDTH_PX;
-    o->ch_map = "IMOABC_MAP";
-    o->ch_state = "IMOABC_ROBOT_STATE";
-    o->ch_pareto = "IMOABC_PARETO_SET";
+    o->ch_map = IMOABC_LCM_CH_MAP;
+    o->ch_state = IMOABC_LCM_CH_ROBOT_STATE;
+    o->ch_pareto = IMOABC_LCM_CH_PARETO_SET;
     {
         imoabc_cli_opt_t opts[] = {
             {IMOABC_CLI_GROUP("inputs:")},
@@ -266,9 +269,11 @@ static int parse_args(int argc, char **argv, options_t *o)
             {IMOABC_CLI_CHOICE("--pareto-set", "WHICH", sets, &set,
                                "which of the log's Pareto sets to draw: first, the plan from "
                                "the start; later ones are replans")},
+            {IMOABC_CLI_CHANNEL_PREFIX(&g_channels)},
             {IMOABC_CLI_CUSTOM("--channels", "MAP,STATE,PARETO", read_channels, o,
-                               "log channels"),
-             .dflt = "IMOABC_MAP,IMOABC_ROBOT_STATE,IMOABC_PARETO_SET"},
+                               "log channels, in full"),
+             .dflt = IMOABC_LCM_CH_MAP "," IMOABC_LCM_CH_ROBOT_STATE "," IMOABC_LCM_CH_PARETO_SET
+                     " after the prefix", .given = &channels_given},
         };
         const imoabc_cli_t cli = {
             .prog = PROG,
@@ -282,6 +287,22 @@ static int parse_args(int argc, char **argv, options_t *o)
     }
     if (code >= 0) {
         return code;
+    }
+    if (!channels_given && g_channels.prefix != NULL && g_channels.prefix[0] != '\0') {
+        /* One robot of a fleet: its channels in the log (apps/cli.h). */
+        const char *base[3] = {IMOABC_LCM_CH_MAP, IMOABC_LCM_CH_ROBOT_STATE,
+                               IMOABC_LCM_CH_PARETO_SET};
+        const char **dest[3] = {&o->ch_map, &o->ch_state, &o->ch_pareto};
+        char why[256];
+        int k;
+        for (k = 0; k < 3; ++k) {
+            if (imoabc_cli_channel_name(g_channels.prefix, base[k], g_channels.names[k],
+                                        sizeof g_channels.names[k], why, sizeof why) != 0) {
+                fprintf(stderr, PROG ": --channel-prefix '%s': %s\n", g_channels.prefix, why);
+                return 2;
+            }
+            *dest[k] = g_channels.names[k];
+        }
     }
     o->last_set = strcmp(set, "last") == 0;
     if (o->png == NULL && o->front_png == NULL && o->hv_png == NULL) {

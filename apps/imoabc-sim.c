@@ -15,6 +15,14 @@
  *                                  kept), logged
  *   faster changes than the motors' acceleration: followed at the limit
  *   no command for --wheel-timeout seconds: the wheels are commanded to zero
+ *
+ * Other robots on the same hub (--other-robots P1,P2: their channel
+ * prefixes) are obstacles too: it subscribes to each one's robot state
+ * (P + IMOABC_ROBOT_STATE) and, on every step, checks this robot's body
+ * against the body each of them had at its latest state, taken to be the
+ * same box as this robot's (--body-length, --body-width, --centroid-offset).
+ * A touch is a collision, as with a blocked cell: this robot stops for
+ * good and says which robot it touched.
  */
 #include <errno.h>
 #include <stdarg.h>
@@ -35,6 +43,7 @@
 #include "cli.h"
 #include "map_file.h"
 
+#include "lcm/channels.h"
 #include "lcm/convert.h"
 #include "lcm/tcp.h"
 
@@ -45,6 +54,12 @@
 /* Integration steps done at once when the process fell behind wall time;
  * beyond that the simulation skips time rather than spin. */
 #define SIM_MAX_CATCHUP 200
+
+/* Other robots a simulator can watch (--other-robots). */
+#define SIM_MAX_OTHERS 15
+
+/* --channel-prefix and the names made with it. */
+static imoabc_cli_channels_t g_channels;
 
 static volatile sig_atomic_t g_stop;
 
@@ -68,9 +83,25 @@ typedef struct {
     imoabc_pose_t start;   /* map units, rad */
     imoabc_robot_t robot;
     int quiet;
+    /* --other-robots: each other robot's prefix and state channel */
+    int n_others;
+    char other_prefix[SIM_MAX_OTHERS][IMOABC_CLI_MAX_CHANNEL_PREFIX + 1];
+    char other_channel[SIM_MAX_OTHERS][IMOABC_CLI_MAX_CHANNEL + 1];
 } sim_opts_t;
 
+struct sim;
+
+/* Another robot, as its latest state tells. */
 typedef struct {
+    struct sim *s;
+    int index;                    /* into o.other_prefix, o.other_channel */
+    int have;                     /* a state came */
+    imoabc_pose_t pose;           /* its P, map units */
+    int64_t states, bad;          /* received; not finite, ignored */
+    imoabc_robot_state_t_subscription_t *sub;
+} other_t;
+
+typedef struct sim {
     sim_opts_t o;
     lcm_t *lc;
     int tcp; /* lc runs over tcpq (lcm/tcp.h) */
@@ -86,6 +117,8 @@ typedef struct {
     int collided;
     int64_t rejected, clamped, received;
     double distance_mu;            /* path length driven, map units */
+    other_t others[SIM_MAX_OTHERS];
+    int hit_other;                 /* the other robot touched, -1 for none */
 } sim_t;
 
 static void logf_(const sim_t *s, const char *fmt, ...)
@@ -142,13 +175,71 @@ static int read_pose(const imoabc_cli_opt_t *opt, const char *value, char *why, 
     return 0;
 }
 
-/* What the table cannot say alone: --map is required, and the robot must
- * make sense as a whole. -1 to go on, else the exit status. */
+/* --other-robots P1,P2,...: the prefixes, each with its state channel. */
+static int read_others(const imoabc_cli_opt_t *opt, const char *value, char *why, size_t len)
+{
+    sim_opts_t *o = (sim_opts_t *)opt->dest;
+    const char *p = value;
+    int n = 0, k;
+
+    for (;;) {
+        const char *comma = strchr(p, ',');
+        size_t m = comma != NULL ? (size_t)(comma - p) : strlen(p);
+        char one[IMOABC_CLI_MAX_CHANNEL_PREFIX + 2], reason[200];
+
+        if (m == 0) {
+            snprintf(why, len, "an empty prefix in the list: want P1,P2,... (every other robot "
+                               "has its own --channel-prefix)");
+            return -1;
+        }
+        if (n >= SIM_MAX_OTHERS) {
+            snprintf(why, len, "more than %d robots", SIM_MAX_OTHERS);
+            return -1;
+        }
+        if (m > IMOABC_CLI_MAX_CHANNEL_PREFIX) {
+            m = IMOABC_CLI_MAX_CHANNEL_PREFIX + 1; /* too long: the check says so */
+        }
+        memcpy(one, p, m);
+        one[m] = '\0';
+        if (imoabc_cli_channel_name(one, IMOABC_LCM_CH_ROBOT_STATE, o->other_channel[n],
+                                    sizeof o->other_channel[n], reason, sizeof reason) != 0) {
+            snprintf(why, len, "prefix '%.*s': %s", (int)m, p, reason);
+            return -1;
+        }
+        for (k = 0; k < n; ++k) {
+            if (strcmp(o->other_prefix[k], one) == 0) {
+                snprintf(why, len, "%s is named twice", one);
+                return -1;
+            }
+        }
+        memcpy(o->other_prefix[n], one, m + 1);
+        ++n;
+        if (comma == NULL) {
+            break;
+        }
+        p = comma + 1;
+    }
+    o->n_others = n;
+    return 0;
+}
+
+/* What the table cannot say alone: --map is required, the robot must make
+ * sense as a whole, and no other robot may be this one. -1 to go on, else
+ * the exit status. */
 static int check_opts(const sim_opts_t *o)
 {
+    int k;
+
     if (o->map_path == NULL) {
         fprintf(stderr, "imoabc-sim: --map FILE is required (see --help)\n");
         return 1;
+    }
+    for (k = 0; k < o->n_others; ++k) {
+        if (strcmp(o->other_channel[k], o->ch_state) == 0) {
+            fprintf(stderr, "imoabc-sim: --other-robots names %s, this robot's own state "
+                            "channel (see --channel-prefix)\n", o->other_channel[k]);
+            return 1;
+        }
     }
     if (imoabc_robot_check(&o->robot) != IMOABC_OK) {
         fprintf(stderr, "imoabc-sim: robot parameters out of range\n");
@@ -164,9 +255,6 @@ static int parse_args(int argc, char **argv, sim_opts_t *o)
 
     memset(o, 0, sizeof *o);
     o->url = getenv("LCM_DEFAULT_URL");
-    o->ch_map = "IMOABC_MAP";
-    o->ch_state = "IMOABC_ROBOT_STATE";
-    o->ch_wheels = "IMOABC_WHEEL_SPEEDS";
     o->rate_hz = 50.0;
     o->map_rate_hz = 1.0;
     o->dt_s = 0.005;
@@ -178,10 +266,18 @@ static int parse_args(int argc, char **argv, sim_opts_t *o)
             {IMOABC_CLI_FILE("--map", &o->map_path,
                              "map to load (native .map, ROS .yaml, MovingAI .map); required")},
             {IMOABC_CLI_LCM_URL(&o->url)},
-            {IMOABC_CLI_STRING("--map-channel", "NAME", &o->ch_map, "the map, sent")},
-            {IMOABC_CLI_STRING("--state-channel", "NAME", &o->ch_state, "robot states, sent")},
-            {IMOABC_CLI_STRING("--wheels-channel", "NAME", &o->ch_wheels,
-                               "wheel speeds, received")},
+            {IMOABC_CLI_CHANNEL_PREFIX(&g_channels)},
+            {IMOABC_CLI_CHANNEL("--map-channel", IMOABC_LCM_CH_MAP, &o->ch_map, "the map, sent")},
+            {IMOABC_CLI_CHANNEL("--state-channel", IMOABC_LCM_CH_ROBOT_STATE, &o->ch_state,
+                                "robot states, sent")},
+            {IMOABC_CLI_CHANNEL("--wheels-channel", IMOABC_LCM_CH_WHEEL_SPEEDS, &o->ch_wheels,
+                                "wheel speeds, received")},
+            {IMOABC_CLI_CUSTOM("--other-robots", "P1,P2,...", read_others, o,
+                               "the channel prefixes of the other robots on the hub, up to "
+                               IMOABC_CLI_STR(SIM_MAX_OTHERS) ": their states (P + "
+                               "IMOABC_ROBOT_STATE) place their bodies, of this robot's size, "
+                               "as obstacles; touching one is a collision"),
+             .dflt = "none"},
             {IMOABC_CLI_DOUBLE("--rate-hz", "HZ", "Hz", 0.1, 1000.0, &o->rate_hz,
                                "robot state rate")},
             {IMOABC_CLI_DOUBLE("--map-rate-hz", "HZ", "Hz", 0.0, 100.0, &o->map_rate_hz,
@@ -207,7 +303,8 @@ static int parse_args(int argc, char **argv, sim_opts_t *o)
             .prog = "imoabc-sim",
             .synopsis = "--map FILE [options]",
             .about = "Kinematic simulator of the differential-drive robot on LCM\n"
-                     "(docs/robot.md).\n",
+                     "(docs/robot.md). With --other-robots it sees the other robots of a fleet\n"
+                     "on the hub as obstacles (docs/lcm.md).\n",
             IMOABC_CLI_TABLE(opts),
             .usage_status = 1,
         };
@@ -279,34 +376,83 @@ static void on_wheels(const lcm_recv_buf_t *rbuf, const char *channel,
     s->have_cmd = 1;
 }
 
+/* Another robot's state: where its body is now. A pose that is no finite
+ * number is ignored (the last good one stays). */
+static void on_other(const lcm_recv_buf_t *rbuf, const char *channel,
+                     const imoabc_robot_state_t *m, void *user)
+{
+    other_t *r = (other_t *)user;
+
+    (void)rbuf;
+    r->states++;
+    if (!isfinite(m->x) || !isfinite(m->y) || !isfinite(m->theta)) {
+        r->bad++;
+        if (r->bad == 1) {
+            logf_(r->s, "ignored a robot state on %s: not a finite pose", channel);
+        }
+        return;
+    }
+    r->pose.x = m->x;
+    r->pose.y = m->y;
+    r->pose.theta_rad = m->theta;
+    if (!r->have) {
+        logf_(r->s, "robot %s seen at (%.2f, %.2f, %.3f rad)", r->s->o.other_prefix[r->index],
+              m->x, m->y, m->theta);
+    }
+    r->have = 1;
+}
+
+static void disconnect_lcm(sim_t *s)
+{
+    int k;
+
+    if (s->lc != NULL) {
+        if (s->sub != NULL) {
+            imoabc_wheel_speeds_t_unsubscribe(s->lc, s->sub);
+        }
+        for (k = 0; k < s->o.n_others; ++k) {
+            if (s->others[k].sub != NULL) {
+                imoabc_robot_state_t_unsubscribe(s->lc, s->others[k].sub);
+            }
+        }
+        lcm_destroy(s->lc);
+    }
+    s->lc = NULL;
+    s->sub = NULL;
+    for (k = 0; k < s->o.n_others; ++k) {
+        s->others[k].sub = NULL;
+    }
+}
+
 static int connect_lcm(sim_t *s)
 {
+    int k;
+
     s->lc = lcm_create(s->o.url);
     if (s->lc == NULL) {
         return -1;
     }
     s->sub = imoabc_wheel_speeds_t_subscribe(s->lc, s->o.ch_wheels, on_wheels, s);
     if (s->sub == NULL) {
-        lcm_destroy(s->lc);
-        s->lc = NULL;
+        disconnect_lcm(s);
         return -1;
     }
     /* Only the newest command matters. */
     (void)imoabc_wheel_speeds_t_subscription_set_queue_capacity(s->sub, 4);
+    for (k = 0; k < s->o.n_others; ++k) {
+        other_t *r = &s->others[k];
+        r->s = s;
+        r->index = k;
+        r->sub = imoabc_robot_state_t_subscribe(s->lc, s->o.other_channel[k], on_other, r);
+        if (r->sub == NULL) {
+            disconnect_lcm(s);
+            return -1;
+        }
+        /* Only the latest pose matters too. */
+        (void)imoabc_robot_state_t_subscription_set_queue_capacity(r->sub, 4);
+    }
     s->tcp = imoabc_lcm_tcp_attach(s->lc); /* else commands cap the state rate at 20 Hz */
     return 0;
-}
-
-static void disconnect_lcm(sim_t *s)
-{
-    if (s->lc != NULL) {
-        if (s->sub != NULL) {
-            imoabc_wheel_speeds_t_unsubscribe(s->lc, s->sub);
-        }
-        lcm_destroy(s->lc);
-    }
-    s->lc = NULL;
-    s->sub = NULL;
 }
 
 static int publish_map(sim_t *s)
@@ -346,12 +492,66 @@ static int footprint_hits(sim_t *s, double scale, imoabc_collision_result_t *r)
     return r->collides;
 }
 
+/* Does the body touch another robot's? The index of the first one it
+ * touches, else -1. Each other robot's body is this robot's box at that
+ * robot's latest pose; a pair whose bounding circles are apart is not
+ * handed to libccd. A body that cannot be checked counts as touching. */
+static int other_hit(sim_t *s, double scale)
+{
+    imoabc_box_t body, theirs;
+    double reach;
+    int k;
+
+    if (s->o.n_others == 0) {
+        return -1;
+    }
+    if (imoabc_collision_footprint(&s->o.robot, &s->pose, scale, &body) != IMOABC_OK) {
+        return 0;
+    }
+    reach = 2.0 * hypot(body.half_length, body.half_width) + 2.0 * s->ccfg.contact_margin;
+    for (k = 0; k < s->o.n_others; ++k) {
+        const other_t *r = &s->others[k];
+        int32_t hit = 0;
+
+        if (!r->have) {
+            continue;
+        }
+        if (imoabc_collision_footprint(&s->o.robot, &r->pose, scale, &theirs) != IMOABC_OK) {
+            return k;
+        }
+        if (hypot(theirs.cx - body.cx, theirs.cy - body.cy) > reach) {
+            continue;
+        }
+        if (imoabc_collision_boxes(&body, &theirs, &s->ccfg, &hit) != IMOABC_OK || hit) {
+            return k;
+        }
+    }
+    return -1;
+}
+
+/* The robot touched other robot k: stopped for good, and said so. */
+static void collide_with_other(sim_t *s, int k)
+{
+    const other_t *r = &s->others[k];
+
+    s->collided = 1;
+    s->hit_other = k;
+    s->w1 = 0.0;
+    s->w2 = 0.0;
+    logf_(s, "COLLISION: the body touches robot %s (its P at (%.2f, %.2f, %.3f rad)) at P = "
+             "(%.2f, %.2f, %.3f rad); stopped", s->o.other_prefix[k], r->pose.x, r->pose.y,
+          r->pose.theta_rad, s->pose.x, s->pose.y, s->pose.theta_rad);
+}
+
 /* One integration step of dt: motors follow the command within their
- * acceleration limit, the pose moves on the exact arc. */
+ * acceleration limit, the pose moves on the exact arc. Another robot may
+ * come into this one while it stands still, so the other robots are
+ * checked on every step, moving or not. */
 static void step(sim_t *s, double now, double scale, double *v_mu_s, double *w_out)
 {
     double want1 = s->cmd_w1, want2 = s->cmd_w2, v, w;
     imoabc_collision_result_t r;
+    int k;
 
     if (!s->have_cmd || now - s->last_cmd_t > s->o.wheel_timeout_s || s->collided) {
         want1 = 0.0;
@@ -370,6 +570,9 @@ static void step(sim_t *s, double now, double scale, double *v_mu_s, double *w_o
     if (s->collided || (s->w1 == 0.0 && s->w2 == 0.0)) {
         *v_mu_s = 0.0;
         *w_out = 0.0;
+        if (!s->collided && (k = other_hit(s, scale)) >= 0) {
+            collide_with_other(s, k);
+        }
         return;
     }
     (void)imoabc_kinematics_integrate(&s->pose, v / scale, w, s->o.dt_s, &s->pose);
@@ -388,6 +591,10 @@ static void step(sim_t *s, double now, double scale, double *v_mu_s, double *w_o
                      "%.3f rad); stopped", (int)r.hit_cx, (int)r.hit_cy, s->pose.x, s->pose.y,
                   s->pose.theta_rad);
         }
+    } else if ((k = other_hit(s, scale)) >= 0) {
+        collide_with_other(s, k);
+        *v_mu_s = 0.0;
+        *w_out = 0.0;
     }
 }
 
@@ -397,6 +604,7 @@ static int run(sim_t *s)
     double v = 0.0, w = 0.0;
     imoabc_collision_result_t r;
     int64_t steps = 0;
+    int o;
 
     if (footprint_hits(s, scale, &r)) {
         fprintf(stderr, "imoabc-sim: the start pose (%.2f, %.2f, %.3f) puts the body %s\n",
@@ -408,6 +616,11 @@ static int run(sim_t *s)
              "(%.2f, %.2f, %.3f rad)", s->o.map_path, s->map.info.name, (int)s->map.info.width,
           (int)s->map.info.height, s->map.info.resolution, scale, s->pose.x, s->pose.y,
           s->pose.theta_rad);
+    logf_(s, "channels %s, %s out; %s in", s->o.ch_map, s->o.ch_state, s->o.ch_wheels);
+    for (o = 0; o < s->o.n_others; ++o) {
+        logf_(s, "other robot %s: its body at its states on %s is an obstacle",
+              s->o.other_prefix[o], s->o.other_channel[o]);
+    }
     if (connect_lcm(s) != 0) {
         fprintf(stderr, "imoabc-sim: cannot create LCM for %s\n",
                 s->o.url != NULL ? s->o.url : "(default)");
@@ -476,8 +689,9 @@ static int run(sim_t *s)
     logf_(s, "stopped after %.1f s, %lld steps: P = (%.2f, %.2f, %.3f rad), driven %.1f units, "
              "%s, %lld commands (%lld rejected, %lld clamped)", imoabc_cli_mono_s() - t0, (long long)steps,
           s->pose.x, s->pose.y, s->pose.theta_rad, s->distance_mu,
-          s->collided ? "COLLIDED" : "no collision", (long long)s->received,
-          (long long)s->rejected, (long long)s->clamped);
+          s->collided ? (s->hit_other >= 0 ? "COLLIDED with another robot" : "COLLIDED")
+                      : "no collision",
+          (long long)s->received, (long long)s->rejected, (long long)s->clamped);
     return s->collided ? 2 : 0;
 }
 
@@ -498,6 +712,7 @@ int main(int argc, char **argv)
     rc = 1;
     imoabc_cli_stop_signals(on_signal);
     imoabc_collision_config_default(&s->ccfg);
+    s->hit_other = -1;
     if (imoabc_app_map_load(&s->map, "imoabc-sim", s->o.map_path, -1.0) == 0 &&
         choose_start(s) == 0) {
         int r = run(s);

@@ -98,7 +98,8 @@ function(imoabc_test_extras name)
       "IMOABC_TEST_WORK=\"${CMAKE_BINARY_DIR}/tests\"")
   elseif(name STREQUAL "test_app_cli")
     # mk/sim.mk: runs the LCM programs and the renderer with bad command lines.
-    add_dependencies(${name} imoabc-plannerd imoabc-sim imoabc-goal imoabc-render)
+    add_dependencies(${name} imoabc-plannerd imoabc-sim imoabc-goal imoabc-render
+                     imoabc-map-server)
     target_compile_definitions(${name} PRIVATE
       "IMOABC_BIN_DIR=\"${CMAKE_BINARY_DIR}/bin\"")
   elseif(name STREQUAL "test_cli")

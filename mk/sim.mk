@@ -74,7 +74,7 @@ test-integration: $(SIM) $(GOAL) $(PLANNERD) $(IT_SIM)
 # tests/test_app_cli.c runs the LCM programs and the renderer with bad
 # command lines (imoabc-plan has test_plan_cli).
 $(BUILD)/tests/test_app_cli.o: CPPFLAGS += -DIMOABC_BIN_DIR='"$(BUILD)/bin"'
-$(BUILD)/tests/test_app_cli: | $$(PLANNERD) $$(SIM) $$(GOAL) $$(RENDER_APP)
+$(BUILD)/tests/test_app_cli: | $$(PLANNERD) $$(SIM) $$(GOAL) $$(RENDER_APP) $$(MAP_SERVER)
 
 # ---- the whole system under injected faults (tests/lcm/faults.c) ----
 #   make test-faults    hub and daemon killed mid-path, a request flood,

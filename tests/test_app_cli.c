@@ -1,5 +1,6 @@
 /* test_app_cli.c - the command lines of imoabc-plannerd, imoabc-sim,
- * imoabc-goal and imoabc-render as a user meets them: --help, an unknown
+ * imoabc-goal, imoabc-render (and, for --channel-prefix, imoabc-map-server)
+ * as a user meets them: --help, an unknown
  * option (also as the last argument, where it used to be taken for a
  * known option missing its value), a known option missing its value, and a
  * bad value. Each gets its own one-line message and the documented exit
@@ -227,6 +228,96 @@ static void test_lcm_url_checked(void **state)
     }
 }
 
+/* --channel-prefix in every LCM program: --help documents it, and a prefix
+ * with a character LCM would read as a regular expression, one too long, or
+ * a channel name given too long, is a usage error naming the option, the
+ * value and the rule, before anything is opened. imoabc-sim's
+ * --other-robots takes prefixes by the same rule and refuses its own. */
+static void test_channel_prefix_checked(void **state)
+{
+    static const struct {
+        const char *prog;
+        int usage_status;
+        const char *channel_option;
+    } lcm_programs[] = {
+        {"imoabc-plannerd", 2, "--status-channel"}, {"imoabc-sim", 1, "--state-channel"},
+        {"imoabc-goal", 1, "--request-channel"},    {"imoabc-render", 2, NULL},
+        {"imoabc-map-server", 2, "--map-channel"},
+    };
+    static const char *const too_long = "R123456789012345678901234567890123"; /* 34 */
+    static const char *const name_64 =
+        "C123456789012345678901234567890123456789012345678901234567890123";
+    size_t k;
+    outcome_t r;
+    (void)state;
+    for (k = 0; k < sizeof lcm_programs / sizeof lcm_programs[0]; ++k) {
+        const char *help[] = {"--help", NULL};
+        const char *dot[] = {"--channel-prefix", "R1.", NULL};
+        const char *space[] = {"--channel-prefix", "R 1", NULL};
+        const char *longer[] = {"--channel-prefix", too_long, NULL};
+        const char *name[] = {lcm_programs[k].channel_option, name_64, NULL};
+        run(lcm_programs[k].prog, help, &r);
+        assert_int_equal(r.status, 0);
+        assert_non_null(strstr(r.out, "--channel-prefix P"));
+        run(lcm_programs[k].prog, dot, &r);
+        assert_int_equal(r.status, lcm_programs[k].usage_status);
+        assert_one_line(&r, "--channel-prefix 'R1.': character '.' at 3: a prefix takes "
+                            "letters, digits, _, - and /");
+        run(lcm_programs[k].prog, space, &r);
+        assert_int_equal(r.status, lcm_programs[k].usage_status);
+        assert_one_line(&r, "--channel-prefix 'R 1': byte 0x20 at 2");
+        run(lcm_programs[k].prog, longer, &r);
+        assert_int_equal(r.status, lcm_programs[k].usage_status);
+        assert_one_line(&r, "34 characters, at most 32");
+        if (lcm_programs[k].channel_option != NULL) {
+            run(lcm_programs[k].prog, name, &r);
+            assert_int_equal(r.status, lcm_programs[k].usage_status);
+            assert_one_line(&r, "want a channel name of 1 to 63 characters (LCM's limit), "
+                                "got 64");
+        }
+    }
+    {
+        const char *empty[] = {"--map", "maps/map1.map", "--other-robots", "R2_,,R3_", NULL};
+        const char *bad[] = {"--map", "maps/map1.map", "--other-robots", "R2_,R3.", NULL};
+        const char *twice[] = {"--map", "maps/map1.map", "--other-robots", "R2_,R2_", NULL};
+        const char *self[] = {"--map", "maps/map1.map", "--channel-prefix", "R2_",
+                              "--other-robots", "R1_,R2_", NULL};
+        run("imoabc-sim", empty, &r);
+        assert_int_equal(r.status, 1);
+        assert_one_line(&r, "--other-robots 'R2_,,R3_': an empty prefix in the list");
+        run("imoabc-sim", bad, &r);
+        assert_int_equal(r.status, 1);
+        assert_one_line(&r, "--other-robots 'R2_,R3.': prefix 'R3.': character '.' at 3");
+        run("imoabc-sim", twice, &r);
+        assert_int_equal(r.status, 1);
+        assert_one_line(&r, "R2_ is named twice");
+        run("imoabc-sim", self, &r);
+        assert_int_equal(r.status, 1);
+        assert_one_line(&r, "--other-robots names R2_IMOABC_ROBOT_STATE, this robot's own "
+                            "state channel");
+    }
+}
+
+/* imoabc-render --channel-prefix: the log channels it reads are the
+ * prefixed ones; --channels names them in full instead. */
+static void test_render_channel_prefix(void **state)
+{
+    const char *prefixed[] = {"--lcm-log", "build/tests/empty.lcmlog", "--png",
+                              "build/tests/never.png", "--channel-prefix", "R1_", NULL};
+    const char *full[] = {"--lcm-log", "build/tests/empty.lcmlog", "--png",
+                          "build/tests/never.png", "--channel-prefix", "R1_", "--channels",
+                          "M,S,P", NULL};
+    outcome_t r;
+    (void)state;
+    write_text("build/tests/empty.lcmlog", "");
+    run("imoabc-render", prefixed, &r);
+    assert_int_equal(r.status, 1);
+    assert_one_line(&r, "no map on channel R1_IMOABC_MAP (give --map)");
+    run("imoabc-render", full, &r);
+    assert_int_equal(r.status, 1);
+    assert_one_line(&r, "no map on channel M (give --map)");
+}
+
 /* imoabc-plannerd --inflation-radius: a negative, NaN or huge value is a
  * usage error naming the option and its range; --help documents it. */
 static void test_plannerd_inflation_radius(void **state)
@@ -370,6 +461,8 @@ int main(void)
         cmocka_unit_test(test_missing_value),
         cmocka_unit_test(test_bad_value),
         cmocka_unit_test(test_lcm_url_checked),
+        cmocka_unit_test(test_channel_prefix_checked),
+        cmocka_unit_test(test_render_channel_prefix),
         cmocka_unit_test(test_plannerd_inflation_radius),
         cmocka_unit_test(test_render_series_without_file),
         cmocka_unit_test(test_render_warns_on_infeasible_paths),

@@ -2,8 +2,10 @@
  * lines: both forms of a value, each type's checks and messages (the option,
  * the value, the range and the unit), a missing value, an unknown option, an
  * option given twice, "--", arguments, and --help as generated from the
- * table. The programs' own command lines are test_app_cli.c and
- * test_plan_cli.c. */
+ * table; LCM channel options and --channel-prefix: the names they resolve
+ * to, a given channel over the prefix, bad prefixes and names, and every
+ * default channel name within LCM's limit under the longest prefix. The
+ * programs' own command lines are test_app_cli.c and test_plan_cli.c. */
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -15,6 +17,7 @@
 #include <string.h>
 
 #include "../apps/cli.h"
+#include "lcm/channels.h"
 
 #define MAX_WORDS 12
 
@@ -423,6 +426,185 @@ static void test_subcommand(void **state)
     assert_string_equal(maps[1], "b.map");
 }
 
+/* ------------------------------------------------- channels and prefix */
+
+static imoabc_cli_channels_t g_chans;
+static const char *g_ch_map, *g_ch_state;
+static const char *g_other;
+
+/* A program with two channels, a prefix, and a plain string option. */
+static int parse_channels(const char *const *words)
+{
+    imoabc_cli_opt_t opts[] = {
+        {IMOABC_CLI_GROUP("LCM:")},
+        {IMOABC_CLI_CHANNEL_PREFIX(&g_chans)},
+        {IMOABC_CLI_CHANNEL("--map-channel", IMOABC_LCM_CH_MAP, &g_ch_map, "maps")},
+        {IMOABC_CLI_CHANNEL("--state-channel", IMOABC_LCM_CH_ROBOT_STATE, &g_ch_state,
+                            "states")},
+        {IMOABC_CLI_STRING("--other", "S", &g_other, "not a channel")},
+    };
+    imoabc_cli_t cli = {.prog = "test", .synopsis = "[options]", IMOABC_CLI_TABLE(opts),
+                        .usage_status = 2};
+    char *argv[MAX_WORDS + 1];
+    int argc = 0;
+
+    memset(&g_chans, 0, sizeof g_chans);
+    g_ch_map = g_ch_state = g_other = NULL;
+    argv[argc++] = (char *)(uintptr_t) "test";
+    while (words[argc - 1] != NULL) {
+        assert_true(argc < MAX_WORDS);
+        argv[argc] = (char *)(uintptr_t)words[argc - 1];
+        argc++;
+    }
+    argv[argc] = NULL;
+    return imoabc_cli_parse(&cli, argc, argv, g_msg, sizeof g_msg);
+}
+#define PARSE_CH(...) parse_channels((const char *const[]){__VA_ARGS__, NULL})
+
+/* 32 characters: the longest prefix taken. */
+#define PREFIX_32 "ABCDEFGHIJKLMNOPQRSTUVWXYZ012345"
+
+static void test_channels_resolved(void **state)
+{
+    (void)state;
+    /* No prefix: the default names. */
+    assert_int_equal(PARSE_CH("--other", "x"), 0);
+    assert_string_equal(g_ch_map, "IMOABC_MAP");
+    assert_string_equal(g_ch_state, "IMOABC_ROBOT_STATE");
+    /* The prefix goes before every default name. */
+    assert_int_equal(PARSE_CH("--channel-prefix", "R1_"), 0);
+    assert_string_equal(g_ch_map, "R1_IMOABC_MAP");
+    assert_string_equal(g_ch_state, "R1_IMOABC_ROBOT_STATE");
+    assert_int_equal(PARSE_CH("--channel-prefix=fleet/robot-2/"), 0);
+    assert_string_equal(g_ch_map, "fleet/robot-2/IMOABC_MAP");
+    /* A channel given wins over the prefix, in either order; the others
+     * still take it. */
+    assert_int_equal(PARSE_CH("--channel-prefix", "R1_", "--map-channel", "IMOABC_MAP"), 0);
+    assert_string_equal(g_ch_map, "IMOABC_MAP");
+    assert_string_equal(g_ch_state, "R1_IMOABC_ROBOT_STATE");
+    assert_int_equal(PARSE_CH("--state-channel", "MINE", "--channel-prefix", "R2_"), 0);
+    assert_string_equal(g_ch_map, "R2_IMOABC_MAP");
+    assert_string_equal(g_ch_state, "MINE");
+    /* An empty prefix is none. */
+    assert_int_equal(PARSE_CH("--channel-prefix="), 0);
+    assert_string_equal(g_ch_map, "IMOABC_MAP");
+    /* The longest prefix: 32 + 18 = 50 characters. */
+    assert_int_equal(PARSE_CH("--channel-prefix", PREFIX_32), 0);
+    assert_string_equal(g_ch_state, PREFIX_32 "IMOABC_ROBOT_STATE");
+    assert_int_equal(strlen(g_ch_state), 50);
+    /* The names are in the table's storage, apart from each other. */
+    assert_ptr_equal(g_ch_map, g_chans.names[0]);
+    assert_ptr_equal(g_ch_state, g_chans.names[1]);
+}
+
+static void test_channels_refused(void **state)
+{
+    (void)state;
+    assert_int_equal(PARSE_CH("--channel-prefix", "R1."), -1);
+    assert_string_equal(g_msg, "--channel-prefix 'R1.': character '.' at 3: a prefix takes "
+                               "letters, digits, _, - and / (LCM reads channel names as "
+                               "regular expressions)");
+    assert_int_equal(PARSE_CH("--channel-prefix", "R*"), -1);
+    assert_string_equal(g_msg, "--channel-prefix 'R*': character '*' at 2: a prefix takes "
+                               "letters, digits, _, - and / (LCM reads channel names as "
+                               "regular expressions)");
+    assert_int_equal(PARSE_CH("--channel-prefix", "my robot"), -1);
+    assert_string_equal(g_msg, "--channel-prefix 'my robot': byte 0x20 at 3: a prefix takes "
+                               "letters, digits, _, - and /");
+    assert_int_equal(PARSE_CH("--channel-prefix", PREFIX_32 "6"), -1);
+    assert_string_equal(g_msg, "--channel-prefix '" PREFIX_32 "6': 33 characters, at most 32 "
+                               "(every channel name must stay within LCM's 63)");
+    /* A channel name given: 1 to 63 characters. */
+    assert_int_equal(PARSE_CH("--map-channel", ""), -1);
+    assert_string_equal(g_msg, "--map-channel '': want a channel name of 1 to 63 characters "
+                               "(LCM's limit), got 0");
+    assert_int_equal(PARSE_CH("--map-channel", PREFIX_32 PREFIX_32), -1);
+    assert_string_equal(g_msg, "--map-channel '" PREFIX_32 PREFIX_32 "': want a channel name "
+                               "of 1 to 63 characters (LCM's limit), got 64");
+    assert_int_equal(PARSE_CH("--map-channel", PREFIX_32 "ABCDEFGHIJKLMNOPQRSTUVWXYZ01234"), 0);
+    assert_int_equal(strlen(g_ch_map), 63);
+    assert_int_equal(PARSE_CH("--channel-prefix"), -1);
+    assert_string_equal(g_msg, "--channel-prefix needs a value: --channel-prefix P (see --help)");
+    assert_int_equal(PARSE_CH("--channel-prefix", "A_", "--channel-prefix", "B_"), -1);
+    assert_string_equal(g_msg, "--channel-prefix given twice ('A_', then 'B_')");
+}
+
+/* imoabc_cli_channel_name alone, as a program uses it for names of its own;
+ * and every default channel name of src/lcm/channels.h fits LCM's limit
+ * under the longest prefix. */
+static void test_channel_name(void **state)
+{
+    static const char *const all[] = {IMOABC_LCM_CHANNELS};
+    char out[IMOABC_CLI_MAX_CHANNEL + 1], small[8], why[256];
+    size_t k;
+
+    (void)state;
+    assert_int_equal(imoabc_cli_channel_name("R3_", "IMOABC_ROBOT_STATE", out, sizeof out, why,
+                                             sizeof why), 0);
+    assert_string_equal(out, "R3_IMOABC_ROBOT_STATE");
+    assert_int_equal(imoabc_cli_channel_name(NULL, "X", out, sizeof out, why, sizeof why), 0);
+    assert_string_equal(out, "X");
+    assert_int_equal(imoabc_cli_channel_name("R3_", "IMOABC_MAP", small, sizeof small, why,
+                                             sizeof why), -1);
+    assert_string_equal(why, "R3_IMOABC_MAP would be a channel name of 13 characters, want 1 to 7");
+    assert_int_equal(imoabc_cli_channel_name(PREFIX_32, PREFIX_32, out, sizeof out, why,
+                                             sizeof why), -1);
+    assert_string_equal(why, PREFIX_32 PREFIX_32 " would be a channel name of 64 characters, "
+                             "want 1 to 63");
+    assert_int_equal(imoabc_cli_channel_name("a.b", "X", out, sizeof out, why, sizeof why), -1);
+    assert_int_equal(imoabc_cli_check_prefix("", why, sizeof why), 0);
+    assert_int_equal(imoabc_cli_check_prefix("Robot-7/arm_", why, sizeof why), 0);
+    assert_int_equal(imoabc_cli_check_prefix("a+", why, sizeof why), -1);
+    for (k = 0; k < sizeof all / sizeof all[0]; ++k) {
+        assert_true(strlen(all[k]) <= IMOABC_LCM_CHANNEL_BASE_MAX);
+        assert_int_equal(imoabc_cli_channel_name(PREFIX_32, all[k], out, sizeof out, why,
+                                                 sizeof why), 0);
+    }
+    assert_true(IMOABC_CLI_MAX_CHANNEL_PREFIX + IMOABC_LCM_CHANNEL_BASE_MAX <=
+                IMOABC_CLI_MAX_CHANNEL);
+}
+
+/* --help: the prefix and what each channel is by default. */
+static void test_channels_help(void **state)
+{
+    imoabc_cli_opt_t opts[] = {
+        {IMOABC_CLI_CHANNEL_PREFIX(&g_chans)},
+        {IMOABC_CLI_CHANNEL("--map-channel", "IMOABC_MAP", &g_ch_map, "maps")},
+    };
+    const imoabc_cli_opt_t plain[] = {
+        {IMOABC_CLI_CHANNEL("--map-channel", "IMOABC_MAP", &g_ch_map, "maps")},
+    };
+    const imoabc_cli_t cli = {.prog = "t", .synopsis = "", IMOABC_CLI_TABLE(opts)};
+    const imoabc_cli_t cli_plain = {.prog = "t", .synopsis = "", IMOABC_CLI_TABLE(plain)};
+    char text[4096];
+    size_t n;
+    FILE *f = tmpfile();
+
+    (void)state;
+    assert_non_null(f);
+    imoabc_cli_help(&cli, f);
+    imoabc_cli_help(&cli_plain, f);
+    rewind(f);
+    n = fread(text, 1, sizeof text - 1, f);
+    text[n] = '\0';
+    fclose(f);
+    assert_string_equal(text,
+                        "usage: t \n"
+                        "  --channel-prefix P  put P before every default channel name, so "
+                        "that several\n"
+                        "                      robots share one hub: R1_ makes IMOABC_MAP "
+                        "R1_IMOABC_MAP;\n"
+                        "                      letters, digits, _, - and /, at most 32 "
+                        "characters; a\n"
+                        "                      channel option given names its channel in full\n"
+                        "                      (docs/lcm.md) [none]\n"
+                        "  --map-channel NAME  maps [IMOABC_MAP after the prefix]\n"
+                        "  -h, --help          this text\n"
+                        "usage: t \n"
+                        "  --map-channel NAME  maps [IMOABC_MAP]\n"
+                        "  -h, --help          this text\n");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -437,6 +619,10 @@ int main(void)
         cmocka_unit_test(test_help_text),
         cmocka_unit_test(test_run_status),
         cmocka_unit_test(test_subcommand),
+        cmocka_unit_test(test_channels_resolved),
+        cmocka_unit_test(test_channels_refused),
+        cmocka_unit_test(test_channel_name),
+        cmocka_unit_test(test_channels_help),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -6,6 +6,8 @@
  * hub (lcm.lcm.TCPService from lcm.jar) starts on a free port of 127.0.0.1.
  * A request is answered; the hub is stopped and started again; the daemon
  * must recreate its lcm_t and answer a new request without being restarted.
+ * Two daemons of a fleet on one hub, --channel-prefix A_ and B_: each
+ * answers only the requests on its own channel, on its own channels.
  * Every process this test starts it stops, by PID. Skips when Java or
  * lcm.jar is missing.
  */
@@ -26,6 +28,7 @@
 #include <lcm/lcm.h>
 
 #include "lcm/lcmtest.h"
+#include "support/textfile.h"
 
 static char g_plannerd[4096];
 static char g_logfile[4096];
@@ -187,6 +190,162 @@ static void test_oversized_payload_bounded(void)
     }
 }
 
+/* What one fleet daemon's channels carry, as a client of that robot sees
+ * them: sets and statuses about its own request (want), and about others. */
+typedef struct {
+    const char *prefix;
+    int64_t want;
+    int sets, sets_other, statuses, statuses_other;
+} fleet_seen_t;
+
+static void on_fleet_set(const lcm_recv_buf_t *rb, const char *ch, const imoabc_pareto_set_t *m,
+                         void *user)
+{
+    fleet_seen_t *f = (fleet_seen_t *)user;
+    (void)rb;
+    (void)ch;
+    if (m->request_id == f->want && m->num_paths > 0) {
+        f->sets++;
+    } else {
+        f->sets_other++;
+    }
+}
+
+/* A status is about this robot's request (or none yet, -1), and any
+ * channel it names is one of this robot's. */
+static void on_fleet_status(const lcm_recv_buf_t *rb, const char *ch,
+                            const imoabc_planner_status_t *m, void *user)
+{
+    fleet_seen_t *f = (fleet_seen_t *)user;
+    (void)rb;
+    (void)ch;
+    f->statuses++;
+    if ((m->request_id != -1 && m->request_id != f->want) ||
+        (m->channel[0] != '\0' && strncmp(m->channel, f->prefix, strlen(f->prefix)) != 0)) {
+        f->statuses_other++;
+    }
+}
+
+static void on_plain(const lcm_recv_buf_t *rb, const char *ch, void *user)
+{
+    (void)rb;
+    (void)ch;
+    (*(int *)user)++;
+}
+
+/* Two daemons, A_ and B_, on one hub. The map goes to both map channels,
+ * request 11 to A_IMOABC_PLAN_REQUEST only and 22 to B_'s. A answers 11
+ * on A_IMOABC_PARETO_SET and never 22; B the other way round; their
+ * statuses name only their own channels and requests, and nothing at all
+ * appears on the unprefixed channels. */
+static void test_two_prefixed_daemons(void)
+{
+    static const char *const tags[2] = {"A_", "B_"};
+    char url[64], log[2][4200], text[8192], ch[4][64], want[256];
+    pid_t hub, daemon[2];
+    lcm_t *lc;
+    fleet_seen_t seen[2];
+    imoabc_pareto_set_t_subscription_t *s_set[2];
+    imoabc_planner_status_t_subscription_t *s_status[2];
+    lcm_subscription_t *s_plain;
+    lt_grid_t g;
+    imoabc_plan_request_t r;
+    void *map, *req[2];
+    int lmap, lreq[2], plain = 0, i;
+    int64_t end, next = 0, quiet_until = 0;
+
+    {
+        int port = lt_free_port();
+        assert_true(port > 0);
+        hub = start_hub(port);
+        snprintf(url, sizeof url, "tcpq://127.0.0.1:%d", port);
+    }
+    for (i = 0; i < 2; i++) {
+        char *argv[] = {g_plannerd, (char *)"--lcm-url", url, (char *)"--channel-prefix",
+                        (char *)(uintptr_t)tags[i], (char *)"--population", (char *)"20",
+                        (char *)"--iterations", (char *)"10", NULL};
+        snprintf(log[i], sizeof log[i], "%s.%s", g_logfile, tags[i]);
+        remove(log[i]);
+        daemon[i] = lt_spawn(argv, log[i]);
+        assert_true(daemon[i] > 0);
+    }
+    lc = lcm_create(url);
+    assert_non_null(lc);
+    assert_true(lcm_get_fileno(lc) >= 0);
+    memset(seen, 0, sizeof seen);
+    for (i = 0; i < 2; i++) {
+        seen[i].prefix = tags[i];
+        seen[i].want = i == 0 ? 11 : 22;
+        snprintf(ch[2 * i], sizeof ch[2 * i], "%sIMOABC_PARETO_SET", tags[i]);
+        snprintf(ch[2 * i + 1], sizeof ch[2 * i + 1], "%sIMOABC_PLANNER_STATUS", tags[i]);
+        s_set[i] = imoabc_pareto_set_t_subscribe(lc, ch[2 * i], on_fleet_set, &seen[i]);
+        s_status[i] = imoabc_planner_status_t_subscribe(lc, ch[2 * i + 1], on_fleet_status,
+                                                        &seen[i]);
+        imoabc_planner_status_t_subscription_set_queue_capacity(s_status[i], 10000);
+    }
+    s_plain = lcm_subscribe(lc, "IMOABC_.*", on_plain, &plain);
+    assert_int_equal(lt_grid_make(&g, 0), 0);
+    map = lt_encode_map(&g, 1, &lmap);
+    for (i = 0; i < 2; i++) {
+        lt_request_default(&r, seen[i].want);
+        req[i] = lt_encode_request(&r, &lreq[i]);
+    }
+    /* Ask until both answered (the daemons may not be subscribed yet), then
+     * listen 1.5 s more for anything either should not send. */
+    end = lt_now_us() + 20000000;
+    while (lt_now_us() < end && (quiet_until == 0 || lt_now_us() < quiet_until)) {
+        int64_t now = lt_now_us();
+        if (quiet_until == 0 && now >= next) {
+            next = now + 700000;
+            for (i = 0; i < 2; i++) {
+                char mch[64], rch[64];
+                snprintf(mch, sizeof mch, "%sIMOABC_MAP", tags[i]);
+                snprintf(rch, sizeof rch, "%sIMOABC_PLAN_REQUEST", tags[i]);
+                if (seen[i].sets == 0) {
+                    assert_int_equal(lcm_publish(lc, mch, map, (unsigned)lmap), 0);
+                    assert_int_equal(lcm_publish(lc, rch, req[i], (unsigned)lreq[i]), 0);
+                }
+            }
+        }
+        assert_true(lcm_get_fileno(lc) >= 0);
+        assert_true(lcm_handle_timeout(lc, 50) >= 0);
+        if (quiet_until == 0 && seen[0].sets > 0 && seen[1].sets > 0) {
+            quiet_until = lt_now_us() + 1500000;
+        }
+    }
+    for (i = 0; i < 2; i++) {
+        imoabc_pareto_set_t_unsubscribe(lc, s_set[i]);
+        imoabc_planner_status_t_unsubscribe(lc, s_status[i]);
+        free(req[i]);
+    }
+    lcm_unsubscribe(lc, s_plain);
+    lcm_destroy(lc);
+    free(map);
+    lt_grid_free(&g);
+    lt_stop(daemon[0]);
+    lt_stop(daemon[1]);
+    lt_stop(hub);
+    fprintf(stderr, "fleet: A_ %d set(s) for 11, %d other, %d statuses; B_ %d for 22, %d other, "
+                    "%d statuses; %d on plain channels\n", seen[0].sets, seen[0].sets_other,
+            seen[0].statuses, seen[1].sets, seen[1].sets_other, seen[1].statuses, plain);
+    for (i = 0; i < 2; i++) {
+        assert_true(seen[i].sets >= 1);
+        assert_int_equal(seen[i].sets_other, 0);
+        assert_true(seen[i].statuses >= 1);
+        assert_int_equal(seen[i].statuses_other, 0);
+        /* The daemon says which channels it took. */
+        read_text(log[i], text, sizeof text);
+        snprintf(want, sizeof want,
+                 "channels %sIMOABC_MAP, %sIMOABC_PLAN_REQUEST, %sIMOABC_ROBOT_STATE in; "
+                 "%sIMOABC_PARETO_SET, %sIMOABC_WHEEL_SPEEDS, %sIMOABC_PLANNER_STATUS out",
+                 tags[i], tags[i], tags[i], tags[i], tags[i], tags[i]);
+        if (strstr(text, want) == NULL) {
+            fail_msg("the log of daemon %s does not say '%s':\n%s", tags[i], want, text);
+        }
+    }
+    assert_int_equal(plain, 0);
+}
+
 /* Run the daemon with args; return its exit status (or -1). */
 static int run_status(char *const argv[])
 {
@@ -208,6 +367,8 @@ static void test_command_line(void **state)
     char *junk[] = {g_plannerd, (char *)"--control-hz", (char *)"20x", NULL};
     char *nan[] = {g_plannerd, (char *)"--wheel-radius", (char *)"nan", NULL};
     char *range[] = {g_plannerd, (char *)"--population", (char *)"100000", NULL};
+    char *prefix[] = {g_plannerd, (char *)"--channel-prefix", (char *)"R1.", NULL};
+    char *channel[] = {g_plannerd, (char *)"--map-channel", (char *)"", NULL};
     /* Options that parse but that the daemon refuses as a whole: status 1. */
     char *combo[] = {g_plannerd, (char *)"--iterations", (char *)"50", (char *)"--max-iterations",
                      (char *)"10", NULL};
@@ -219,6 +380,8 @@ static void test_command_line(void **state)
     assert_int_equal(run_status(junk), 2);
     assert_int_equal(run_status(nan), 2);
     assert_int_equal(run_status(range), 2);
+    assert_int_equal(run_status(prefix), 2);
+    assert_int_equal(run_status(channel), 2);
     assert_int_equal(run_status(combo), 1);
 }
 
@@ -230,6 +393,7 @@ static void test_skip_or_run(void **state)
     }
     test_daemon_survives_hub_restart(state);
     test_oversized_payload_bounded();
+    test_two_prefixed_daemons();
 }
 
 int main(int argc, char **argv)

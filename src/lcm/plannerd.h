@@ -42,12 +42,15 @@
 #include "imoabc_plan_request_t.h"
 #include "imoabc_robot_state_t.h"
 
-#define IMOABC_PLANNERD_CH_MAP "IMOABC_MAP"
-#define IMOABC_PLANNERD_CH_REQUEST "IMOABC_PLAN_REQUEST"
-#define IMOABC_PLANNERD_CH_STATE "IMOABC_ROBOT_STATE"
-#define IMOABC_PLANNERD_CH_PARETO "IMOABC_PARETO_SET"
-#define IMOABC_PLANNERD_CH_WHEELS "IMOABC_WHEEL_SPEEDS"
-#define IMOABC_PLANNERD_CH_STATUS "IMOABC_PLANNER_STATUS"
+#include "lcm/channels.h"
+
+/* The daemon's default channels (before any --channel-prefix). */
+#define IMOABC_PLANNERD_CH_MAP IMOABC_LCM_CH_MAP
+#define IMOABC_PLANNERD_CH_REQUEST IMOABC_LCM_CH_PLAN_REQUEST
+#define IMOABC_PLANNERD_CH_STATE IMOABC_LCM_CH_ROBOT_STATE
+#define IMOABC_PLANNERD_CH_PARETO IMOABC_LCM_CH_PARETO_SET
+#define IMOABC_PLANNERD_CH_WHEELS IMOABC_LCM_CH_WHEEL_SPEEDS
+#define IMOABC_PLANNERD_CH_STATUS IMOABC_LCM_CH_PLANNER_STATUS
 
 typedef struct {
     /* ---- channels (static strings, must outlive the daemon) ---- */

@@ -20,7 +20,10 @@
  * and exits 5 (superseded) at once, and the other goal is reached.
  * The simulator's command watchdog (--wheel-timeout): at rest within the
  * watchdog time and the braking after commands stop, and across a hub
- * outage. Skips when Java or lcm.jar is missing.
+ * outage. Robots of a fleet (--channel-prefix, --other-robots): two placed
+ * overlapping both report the collision at once, two placed 0.5 units
+ * apart never do, and one driven into another stops with its front at the
+ * other's back. Skips when Java or lcm.jar is missing.
  */
 #include <stdarg.h>
 #include <stddef.h>
@@ -1132,6 +1135,184 @@ static void test_goal_superseded(void **state)
     assert_true(file_has(b_log, "REACHED"));
 }
 
+/* A fleet robot: imoabc-sim with --channel-prefix prefix at pose (X,Y,TH),
+ * seeing the robots others (a comma list of prefixes) as obstacles; its
+ * output in log. */
+static pid_t spawn_fleet_sim(const char *url, const char *prefix, const char *pose,
+                             const char *others, const char *log)
+{
+    char sim[700];
+    char *argv[16];
+    pid_t pid;
+
+    snprintf(sim, sizeof sim, "%s/../bin/imoabc-sim", g_dir);
+    assert_int_equal(access(sim, X_OK), 0);
+    (void)unlink(log);
+    argv[0] = sim; argv[1] = "--map"; argv[2] = g_map; argv[3] = "--lcm-url";
+    argv[4] = (char *)(uintptr_t)url; argv[5] = "--channel-prefix";
+    argv[6] = (char *)(uintptr_t)prefix; argv[7] = "--start"; argv[8] = (char *)(uintptr_t)pose;
+    argv[9] = "--other-robots"; argv[10] = (char *)(uintptr_t)others; argv[11] = "--map-rate-hz";
+    argv[12] = "0"; argv[13] = NULL;
+    pid = spawn(argv, log);
+    assert_true(pid > 0);
+    return pid;
+}
+
+/* Handle LCM until every robot of seen[0..n) has reported a state with
+ * its collision flag as want[i], or secs pass; 1 when all did. */
+static int wait_flags(lcm_t *lc, const seen_t *seen, const int *want, int n, double secs)
+{
+    double t0 = mono_s();
+    int i, all = 0;
+
+    while (!all && mono_s() - t0 < secs) {
+        lcm_handle_timeout(lc, 20);
+        all = 1;
+        for (i = 0; i < n; ++i) {
+            all = all && seen[i].have && seen[i].last.collision == want[i];
+        }
+    }
+    return all;
+}
+
+/* Two robots placed overlapping, two placed apart, all four on one hub,
+ * each simulator watching the other three. The default body (0.06 x 0.045
+ * m, centre d = 0.01 m behind P) is, at 1 cm a unit, a 6 x 4.5 box centred
+ * 1 unit behind P. Worked out by hand:
+ *   A: P (100, 250) heading 0, centre (99, 250): x in [96, 102],
+ *      y in [247.75, 252.25];
+ *   B: P (103.5, 250) heading pi (facing A), centre (104.5, 250):
+ *      x in [101.5, 107.5]: overlaps A by 0.5 along x -> both collide;
+ *   C: P (100, 150) heading 0: x in [96, 102], y in [147.75, 152.25];
+ *   D: P (104.75, 150) heading pi/2, centre (104.75, 149): x in
+ *      [102.5, 107], y in [146, 152]: 0.5 from C's side x = 102 -> neither.
+ * (A, B and C, D are 100 units apart in y.) The overlapping pair reports
+ * the collision without moving, names the other robot in its log and
+ * exits 2; the pair apart keeps reporting no collision. */
+static void test_fleet_overlap(void **state)
+{
+    static const char *const tag[4] = {"A_", "B_", "C_", "D_"};
+    static const char *const pose[4] = {"100,250,0", "103.5,250,3.14159265358979",
+                                        "100,150,0", "104.75,150,1.5707963267949"};
+    static const char *const others[4] = {"B_,C_,D_", "A_,C_,D_", "A_,B_,D_", "A_,B_,C_"};
+    const int collide[4] = {1, 1, 0, 0};
+    char url[64], hub_log[600], log[4][600], ch[4][64];
+    pid_t hub, sim[4];
+    lcm_t *lc;
+    seen_t seen[4];
+    imoabc_robot_state_t_subscription_t *sub[4];
+    int i, status;
+
+    (void)state;
+    skip_without_hub();
+    write_map();
+    snprintf(hub_log, sizeof hub_log, "%s/integration_fleet.hub.log", g_dir);
+    hub = start_hub(url, sizeof url, hub_log);
+    memset(seen, 0, sizeof seen);
+    lc = lcm_create(url);
+    assert_non_null(lc);
+    for (i = 0; i < 4; ++i) {
+        snprintf(log[i], sizeof log[i], "%s/integration_fleet.%c.log", g_dir, tag[i][0]);
+        snprintf(ch[i], sizeof ch[i], "%sIMOABC_ROBOT_STATE", tag[i]);
+        sub[i] = imoabc_robot_state_t_subscribe(lc, ch[i], on_state, &seen[i]);
+        assert_non_null(sub[i]);
+        sim[i] = spawn_fleet_sim(url, tag[i], pose[i], others[i], log[i]);
+    }
+    /* The flags as expected, and still so a second later. */
+    assert_true(wait_flags(lc, seen, collide, 4, 10.0));
+    sleep_s(1.0);
+    for (i = 0; i < 4; ++i) {
+        seen[i].have = 0;
+    }
+    assert_true(wait_flags(lc, seen, collide, 4, 2.0));
+    /* Nobody moved: no command was sent. */
+    assert_true(fabs(seen[0].last.x - 100.0) < 1e-9 && fabs(seen[1].last.x - 103.5) < 1e-9);
+    assert_true(fabs(seen[2].last.x - 100.0) < 1e-9 && fabs(seen[3].last.x - 104.75) < 1e-9);
+    for (i = 0; i < 4; ++i) {
+        imoabc_robot_state_t_unsubscribe(lc, sub[i]);
+    }
+    lcm_destroy(lc);
+    for (i = 0; i < 4; ++i) {
+        status = stop(sim[i], SIGTERM);
+        assert_true(WIFEXITED(status));
+        assert_int_equal(WEXITSTATUS(status), collide[i] ? 2 : 0);
+    }
+    assert_true(file_has(log[0], "COLLISION: the body touches robot B_"));
+    assert_true(file_has(log[1], "COLLISION: the body touches robot A_"));
+    assert_false(file_has(log[2], "COLLISION"));
+    assert_false(file_has(log[3], "COLLISION"));
+    assert_true(file_has(log[2], "robot D_ seen at (104.75, 150.00"));
+    stop(hub, SIGTERM);
+}
+
+/* A robot driven into another that stands still. A: P (100, 250) heading
+ * 0, its front 2 units ahead of P (L / 2 - d); B: P (120, 250) heading 0,
+ * centre (119, 250), its back at x = 116. Driven at 20 rad/s (30 units/s,
+ * 0.15 units a 5 ms step) A stops at its first step that touches B, with
+ * its front at 116 (P.x at 114, within 0.3); B reports the collision too,
+ * without having moved. A's commands go to A_IMOABC_WHEEL_SPEEDS only: B,
+ * on B_IMOABC_WHEEL_SPEEDS, hears none of them. */
+static void test_fleet_drive_into_robot(void **state)
+{
+    char url[64], hub_log[600], log_a[600], log_b[600];
+    pid_t hub, sa, sb;
+    lcm_t *lc;
+    seen_t seen[2];
+    imoabc_robot_state_t_subscription_t *sub_a, *sub_b;
+    const int both[2] = {1, 1};
+    double t0, next;
+    int status;
+
+    (void)state;
+    skip_without_hub();
+    write_map();
+    snprintf(hub_log, sizeof hub_log, "%s/integration_fleet2.hub.log", g_dir);
+    snprintf(log_a, sizeof log_a, "%s/integration_fleet2.A.log", g_dir);
+    snprintf(log_b, sizeof log_b, "%s/integration_fleet2.B.log", g_dir);
+    hub = start_hub(url, sizeof url, hub_log);
+    memset(seen, 0, sizeof seen);
+    lc = lcm_create(url);
+    assert_non_null(lc);
+    sub_a = imoabc_robot_state_t_subscribe(lc, "A_IMOABC_ROBOT_STATE", on_state, &seen[0]);
+    sub_b = imoabc_robot_state_t_subscribe(lc, "B_IMOABC_ROBOT_STATE", on_state, &seen[1]);
+    sa = spawn_fleet_sim(url, "A_", "100,250,0", "B_", log_a);
+    sb = spawn_fleet_sim(url, "B_", "120,250,0", "A_", log_b);
+    for (t0 = mono_s(); mono_s() - t0 < 10.0 && !(seen[0].have && seen[1].have);) {
+        lcm_handle_timeout(lc, 20);
+    }
+    assert_true(seen[0].have && seen[1].have);
+    assert_int_equal(seen[0].last.collision, 0);
+    assert_int_equal(seen[1].last.collision, 0);
+    /* Drive A until both flags are up (8 s at most). */
+    for (t0 = mono_s(), next = t0; mono_s() - t0 < 8.0 && !(seen[0].last.collision &&
+                                                             seen[1].last.collision);) {
+        if (mono_s() >= next) {
+            imoabc_wheel_speeds_t m;
+            memset(&m, 0, sizeof m);
+            m.w1 = 20.0;
+            m.w2 = 20.0;
+            imoabc_wheel_speeds_t_publish(lc, "A_IMOABC_WHEEL_SPEEDS", &m);
+            next += 0.05;
+        }
+        lcm_handle_timeout(lc, 10);
+    }
+    assert_true(wait_flags(lc, seen, both, 2, 2.0));
+    print_message("A stopped at P.x = %.3f (front %.3f, B's back at 116)\n", seen[0].last.x,
+                  seen[0].last.x + 2.0);
+    assert_true(fabs(seen[0].last.x + 2.0 - 116.0) < 0.3);
+    assert_true(fabs(seen[1].last.x - 120.0) < 1e-9);
+    imoabc_robot_state_t_unsubscribe(lc, sub_a);
+    imoabc_robot_state_t_unsubscribe(lc, sub_b);
+    lcm_destroy(lc);
+    status = stop(sa, SIGTERM);
+    assert_true(WIFEXITED(status) && WEXITSTATUS(status) == 2);
+    status = stop(sb, SIGTERM);
+    assert_true(WIFEXITED(status) && WEXITSTATUS(status) == 2);
+    assert_true(file_has(log_a, "COLLISION: the body touches robot B_"));
+    assert_true(file_has(log_b, "COLLISION: the body touches robot A_"));
+    stop(hub, SIGTERM);
+}
+
 /* Stop, by PID, whatever the test started and did not stop. */
 static int stop_leftovers(void **state)
 {
@@ -1214,6 +1395,8 @@ int main(int argc, char **argv)
         cmocka_unit_test_teardown(test_goal_stops_unfit_follow, stop_leftovers),
         cmocka_unit_test_teardown(test_goal_checks_ros_units, stop_leftovers),
         cmocka_unit_test_teardown(test_goal_survives_hub_restart, stop_leftovers),
+        cmocka_unit_test_teardown(test_fleet_overlap, stop_leftovers),
+        cmocka_unit_test_teardown(test_fleet_drive_into_robot, stop_leftovers),
     };
     const char *slash;
     size_t n;
