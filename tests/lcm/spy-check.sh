@@ -5,7 +5,10 @@
 # 127.0.0.1, lcm-spy (apps/lcm-spy.sh), then the planner daemon, the
 # simulator and the goal sender on maps/map1.map; after a few seconds takes a
 # screenshot of the channel list, opens IMOABC_PARETO_SET (when xdotool is
-# there) and takes a second one. Every process it started is stopped by PID.
+# there) and takes a second one. Then a second simulator with
+# --channel-prefix R2_ and a second lcm-spy with --channel-prefix R2_: the
+# third screenshot, of that spy alone, must list only R2_IMOABC_MAP and
+# R2_IMOABC_ROBOT_STATE. Every process it started is stopped by PID.
 # Look at the screenshots: each channel should show its type and 0 in the
 # "Undecodable" column.
 #
@@ -53,7 +56,8 @@ while ! port_open $PORT; do
 done
 
 "$ROOT/apps/lcm-spy.sh" --lcm-url "$URL" >"$OUT/spy.log" 2>&1 &
-PIDS="$! $PIDS"
+SPY_PID=$!
+PIDS="$SPY_PID $PIDS"
 sleep 4   # the spy subscribes before anything is published
 
 "$BIN/imoabc-plannerd" --lcm-url "$URL" >"$OUT/plannerd.log" 2>&1 &
@@ -73,4 +77,17 @@ if command -v xdotool >/dev/null; then
     sleep 2
     import -window root "$OUT/spy-pareto-set.png"
 fi
+
+# One robot of a fleet: the first spy goes, a filtered one comes.
+kill -TERM "$SPY_PID" 2>/dev/null
+wait "$SPY_PID" 2>/dev/null
+rest=""; for p in $PIDS; do [ "$p" = "$SPY_PID" ] || rest="$rest $p"; done; PIDS=$rest
+"$ROOT/apps/lcm-spy.sh" --lcm-url "$URL" --channel-prefix R2_ >"$OUT/spy-prefix.log" 2>&1 &
+PIDS="$! $PIDS"
+sleep 4
+"$BIN/imoabc-sim" --map "$MAP" --lcm-url "$URL" --channel-prefix R2_ --start 40,20 \
+    >"$OUT/sim-r2.log" 2>&1 &
+PIDS="$! $PIDS"
+sleep 4
+import -window root "$OUT/spy-prefix-R2.png"
 echo "spy-check: screenshots in $OUT"
