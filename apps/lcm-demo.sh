@@ -14,6 +14,13 @@
 #
 # usage: apps/lcm-demo.sh [options] [-- extra imoabc-plannerd options]
 #   --map FILE     map to run on [maps/map1.map, else the first maps/*.map]
+#   --robots N     a fleet: N robots, 1 to 4, on one map and one hub [1] (below)
+#   --route SX,SY[,STH]:GX,GY  start pose and goal of robot k, the k-th --route
+#                  (repeatable) [one robot: the map's; a fleet: below]
+#   --channel-prefix P  put P before every channel name of the run: one robot's
+#                  (R1_IMOABC_MAP ...), a fleet's (P + Rk_ for robot k, P +
+#                  IMOABC_MAP for the map); the rule of the programs' option
+#                  (letters, digits, _ - /), at most 32 characters, 29 in a fleet [none]
 #   --out DIR      where the log and the process outputs go [build/demo/<map>]
 #   --timeout S    give up after S seconds [90]
 #   --port N       hub port [the first free one from 17700]
@@ -26,6 +33,24 @@
 #   the options after -- give another.
 #   The daemon drives the smoothed curve of its choice by default; -- --min-turn-radius 0
 #   gives polylines, with a stop and a turn in place at every sharp corner.
+#
+# Fleet (--robots N, N >= 2): robot k runs its own simulator, daemon and goal
+# client, all with --channel-prefix Rk_ (R1_IMOABC_ROBOT_STATE ...) except the
+# map: every simulator publishes the one map on IMOABC_MAP and every daemon
+# reads it there (with --channel-prefix P: P + Rk_, and P + IMOABC_MAP). Each simulator watches the other robots' states
+# (--other-robots) and treats their bodies as obstacles: touching one is a
+# collision, the demo's failure. The daemons do not plan around each other,
+# so the routes must keep the robots apart. On maps/map1.map, without --route:
+#   R1_  20,250 -> 480,250     the map's own start and goal, through the middle
+#   R2_  40,20 -> 460,20       along the bottom edge, left to right
+#   R3_  460,480 -> 40,480     along the top edge, right to left
+#   R4_  480,60 -> 480,170     up the right edge, below R1_'s goal
+# --sim-arg and the options after -- go to every robot's simulator and daemon.
+# Each robot's outputs go to OUT/Rk/ (plannerd.log, sim.log, goal.log); the
+# summary has one line per robot. Exit status: 0 when every robot reached its
+# goal with no collision, 2 when a simulator saw a collision, else the status
+# of the first robot that failed. Watch one robot:
+#   apps/lcm-spy.sh --lcm-url tcpq://127.0.0.1:PORT --channel-prefix R2_
 #
 # Environment: IMOABC_BIN (programs) [build/bin], LCM_JAR [/usr/share/java/lcm.jar],
 # IMOABC_TYPES_JAR (lcm-spy types) [build/imoabc-types.jar].
@@ -45,6 +70,11 @@ SPY=0
 QUIET=0
 SIM_ARGS=""
 GOAL_ARGS=""
+ROBOTS=1
+MAX_ROBOTS=4
+ROUTES=()
+ONE_ROBOT_ARGS=0  # --start or --goal given
+PREFIX=""
 
 say() { [ "$QUIET" -eq 1 ] || echo "lcm-demo: $*"; }
 die() { echo "lcm-demo: $*" >&2; exit 1; }
@@ -53,7 +83,8 @@ die() { echo "lcm-demo: $*" >&2; exit 1; }
 need() { [ $# -ge 2 ] || die "$1 needs a value (see --help)"; }
 while [ $# -gt 0 ]; do
     case "$1" in
-        --map|--out|--timeout|--port|--sim-arg|--start|--goal) need "$@" ;;
+        --map|--out|--timeout|--port|--sim-arg|--start|--goal|--robots|--route|--channel-prefix)
+            need "$@" ;;
     esac
     case "$1" in
         --map) MAP=$2; shift 2 ;;
@@ -63,16 +94,53 @@ while [ $# -gt 0 ]; do
         --spy) SPY=1; shift ;;
         --quiet) QUIET=1; shift ;;
         --sim-arg) SIM_ARGS="$SIM_ARGS $2"; shift 2 ;;
-        --start) SIM_ARGS="$SIM_ARGS --start $2"; shift 2 ;;
-        --goal) GOAL_ARGS="--goal $2"; shift 2 ;;
+        --start) SIM_ARGS="$SIM_ARGS --start $2"; ONE_ROBOT_ARGS=1; shift 2 ;;
+        --goal) GOAL_ARGS="--goal $2"; ONE_ROBOT_ARGS=1; shift 2 ;;
+        --robots) ROBOTS=$2; shift 2 ;;
+        --route) ROUTES+=("$2"); shift 2 ;;
+        --channel-prefix) PREFIX=$2; shift 2 ;;
         --) shift; break ;;
-        -h|--help) sed -n '2,28p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+        -h|--help) sed -n '2,/^[^#]/p' "$0" | grep '^#' | sed 's/^# \{0,1\}//'; exit 0 ;;
         *) die "unknown option $1 (see --help)" ;;
     esac
 done
 
 case "$TIMEOUT" in ''|*[!0-9.]*|*.*.*) die "--timeout '$TIMEOUT': want seconds, a number > 0" ;; esac
 [ -z "$PORT" ] || case "$PORT" in *[!0-9]*) die "--port '$PORT': want a port number" ;; esac
+case "$ROBOTS" in
+    ''|*[!0-9]*) die "--robots '$ROBOTS': want a number of robots, 1 to $MAX_ROBOTS" ;;
+esac
+[ "$ROBOTS" -ge 1 ] && [ "$ROBOTS" -le "$MAX_ROBOTS" ] ||
+    die "--robots $ROBOTS: want 1 to $MAX_ROBOTS robots"
+[ ${#ROUTES[@]} -le "$ROBOTS" ] ||
+    die "${#ROUTES[@]} --route for $ROBOTS robot(s): one route per robot at most"
+# A route is SX,SY[,STH]:GX,GY: two or three numbers, a colon, two numbers
+# (the programs check the numbers themselves).
+for r in "${ROUTES[@]}"; do
+    bad="--route '$r': want SX,SY[,STH]:GX,GY, decimal numbers"
+    case "$r" in *:*:*|:*|*:|*[!0-9.,:+-]*|*,|,*|*,:*|*:,*|*,,*) die "$bad" ;; *:*) ;; *) die "$bad" ;; esac
+    case "${r%%:*}" in *,*,*,*) die "$bad" ;; *,*) ;; *) die "$bad" ;; esac
+    case "${r#*:}" in *,*,*) die "$bad" ;; *,*) ;; *) die "$bad" ;; esac
+done
+# The programs' rule (apps/cli.c), checked before anything starts; a fleet
+# adds Rk_ to it, and the programs' limit is 32.
+case "$PREFIX" in
+    *[!A-Za-z0-9_/-]*)
+        die "--channel-prefix '$PREFIX': a prefix takes letters, digits, _, - and / (LCM reads channel names as regular expressions)" ;;
+esac
+if [ "$ROBOTS" -gt 1 ]; then MAX_PREFIX=29; else MAX_PREFIX=32; fi
+[ ${#PREFIX} -le $MAX_PREFIX ] ||
+    die "--channel-prefix '$PREFIX': ${#PREFIX} characters, at most $MAX_PREFIX$([ "$ROBOTS" -gt 1 ] && echo " with --robots (Rk_ follows it)")"
+PFX_ARGS=""
+[ -z "$PREFIX" ] || PFX_ARGS="--channel-prefix $PREFIX"
+if [ "$ROBOTS" -gt 1 ] && [ "$ONE_ROBOT_ARGS" -eq 1 ]; then
+    die "--start and --goal are for one robot; with --robots give each robot a --route SX,SY[,STH]:GX,GY"
+fi
+if [ "$ROBOTS" -eq 1 ] && [ ${#ROUTES[@]} -eq 1 ]; then
+    [ "$ONE_ROBOT_ARGS" -eq 0 ] || die "--route and --start/--goal: give one or the other"
+    SIM_ARGS="$SIM_ARGS --start ${ROUTES[0]%%:*}"
+    GOAL_ARGS="--goal ${ROUTES[0]#*:}"
+fi
 
 if [ -z "$MAP" ]; then
     if [ -f "$ROOT/maps/map1.map" ]; then
@@ -82,6 +150,17 @@ if [ -z "$MAP" ]; then
     fi
 fi
 [ -n "$MAP" ] && [ -f "$MAP" ] || die "no map: give --map FILE"
+# The fleet's routes: --route, else map1's table (the head comment).
+if [ "$ROBOTS" -gt 1 ]; then
+    MAP1_ROUTES=("20,250,0:480,250" "40,20,0:460,20" "460,480,3.14159265:40,480"
+                 "480,60,1.57079633:480,170")
+    for ((k = ${#ROUTES[@]}; k < ROBOTS; k++)); do
+        [ "$(basename "$MAP")" = map1.map ] ||
+            die "no route for robot $((k + 1)) on $MAP (only maps/map1.map has default routes): give --route SX,SY[,STH]:GX,GY for each robot"
+        ROUTES+=("${MAP1_ROUTES[$k]}")
+    done
+fi
+
 NAME=$(basename "$MAP" | sed 's/\.[^.]*$//')
 [ -n "$OUT" ] || OUT=$ROOT/build/demo/$NAME
 mkdir -p "$OUT" || die "cannot create $OUT"
@@ -176,8 +255,126 @@ case "$MAP" in
     *.yaml|*.yml)
         case " $* " in *" --map-unit-m"*) ;; *) UNIT_ARGS="--map-unit-m 1" ;; esac ;;
 esac
+
+# A fleet: robot k's daemon, simulator and goal client with prefix Rk_, the
+# map shared on IMOABC_MAP (the head comment). Returns the demo's status.
+run_fleet() {
+    local k j pfx others dir start goal sx sy gx gy th n rc sim_rc
+    local -a dpid spid gpid grc src
+    local map_ch=${PREFIX}IMOABC_MAP
+    for ((k = 1; k <= ROBOTS; k++)); do
+        pfx=${PREFIX}R${k}_; dir=$OUT/R$k
+        mkdir -p "$dir" || die "cannot create $dir"
+        rm -f "$dir/plannerd.log"
+        # shellcheck disable=SC2086
+        "$BIN/imoabc-plannerd" --lcm-url "$URL" --channel-prefix "$pfx" --map-channel "$map_ch" \
+            $UNIT_ARGS "$@" >"$dir/plannerd.log" 2>&1 &
+        dpid[k]=$!
+        started "${dpid[k]}" TERM
+    done
+    for ((k = 1; k <= ROBOTS; k++)); do
+        n=0
+        while ! grep -q 'started' "$OUT/R$k/plannerd.log" 2>/dev/null; do
+            n=$((n + 1))
+            [ $n -lt 50 ] || die "robot ${PREFIX}R${k}_'s planner daemon did not start (see $OUT/R$k/plannerd.log)"
+            sleep 0.1
+        done
+    done
+    sleep 0.3
+    for ((k = 1; k <= ROBOTS; k++)); do
+        pfx=${PREFIX}R${k}_; dir=$OUT/R$k
+        others=""
+        for ((j = 1; j <= ROBOTS; j++)); do
+            [ $j -eq $k ] || others="$others${others:+,}${PREFIX}R${j}_"
+        done
+        start=${ROUTES[k - 1]%%:*}
+        # No heading given: face the goal.
+        case "$start" in
+            *,*,*) ;;
+            *) sx=${start%%,*}; sy=${start#*,}; goal=${ROUTES[k - 1]#*:}
+               gx=${goal%%,*}; gy=${goal#*,}
+               th=$(awk -v a="$sx" -v b="$sy" -v c="$gx" -v d="$gy" 'BEGIN { printf "%.6f", atan2(d - b, c - a) }')
+               start="$start,$th" ;;
+        esac
+        # shellcheck disable=SC2086
+        "$BIN/imoabc-sim" --map "$MAP" --lcm-url "$URL" --channel-prefix "$pfx" \
+            --map-channel "$map_ch" --other-robots "$others" --start "$start" $SIM_ARGS \
+            >"$dir/sim.log" 2>&1 &
+        spid[k]=$!
+        started "${spid[k]}" TERM
+    done
+    if [ "$SPY" -eq 1 ]; then
+        [ -n "${DISPLAY:-}" ] || say "no DISPLAY: lcm-spy will not open (try Xvfb, see docs/lcm.md)"
+        IMOABC_TYPES_JAR=$TYPES_JAR LCM_JAR=$LCM_JAR "$ROOT/apps/lcm-spy.sh" --lcm-url "$URL" \
+            >"$OUT/spy.log" 2>&1 &
+        started $! TERM
+    fi
+    sleep 0.5
+    for ((k = 1; k <= ROBOTS; k++)); do
+        if ! kill -0 "${spid[k]}" 2>/dev/null; then
+            cat "$OUT/R$k/sim.log" >&2
+            die "robot ${PREFIX}R${k}_'s simulator did not start"
+        fi
+    done
+    if [ "$QUIET" -eq 1 ]; then GQ=--quiet; else GQ=""; fi
+    for ((k = 1; k <= ROBOTS; k++)); do
+        pfx=${PREFIX}R${k}_; dir=$OUT/R$k
+        say "$pfx: ${ROUTES[k - 1]%%:*} -> ${ROUTES[k - 1]#*:}"
+        # shellcheck disable=SC2086
+        "$BIN/imoabc-goal" --lcm-url "$URL" --channel-prefix "$pfx" --map "$MAP" \
+            --goal "${ROUTES[k - 1]#*:}" --timeout "$TIMEOUT" $GQ >"$dir/goal.log" 2>&1 &
+        gpid[k]=$!
+        started "${gpid[k]}" TERM
+        if [ "$QUIET" -eq 0 ]; then
+            (tail -f "$dir/goal.log" --pid="${gpid[k]}" 2>/dev/null | sed -u "s/^imoabc-goal: /$pfx /") &
+        fi
+    done
+    for ((k = 1; k <= ROBOTS; k++)); do
+        wait "${gpid[k]}"
+        grc[k]=$?
+        reaped "${gpid[k]}"
+    done
+    sleep 0.2
+    # The simulators' verdicts: 2 is a collision.
+    for ((k = 1; k <= ROBOTS; k++)); do
+        kill -TERM "${spid[k]}" 2>/dev/null
+        wait "${spid[k]}" 2>/dev/null
+        src[k]=$?
+        reaped "${spid[k]}"
+    done
+    cleanup
+    trap - EXIT INT TERM
+
+    rc=0; sim_rc=0
+    for ((k = 1; k <= ROBOTS; k++)); do
+        pfx=${PREFIX}R${k}_; dir=$OUT/R$k
+        [ "${grc[k]}" -ne 0 ] || [ "${src[k]}" -ne 2 ] || grc[k]=2
+        [ "${src[k]}" -ne 2 ] || sim_rc=2
+        RESULT=$(grep -E 'REACHED|FAILED' "$dir/goal.log" | tail -n 1)
+        [ -n "$RESULT" ] || RESULT="imoabc-goal exited with status ${grc[k]}"
+        if [ "${grc[k]}" -eq 0 ]; then
+            echo "lcm-demo: $NAME $pfx: ${RESULT#imoabc-goal: }"
+        else
+            echo "lcm-demo: $NAME $pfx: FAILED (status ${grc[k]}): ${RESULT#imoabc-goal: }" >&2
+            grep -h 'COLLISION' "$dir/sim.log" | sed "s/^/lcm-demo: $NAME $pfx: /" >&2
+            [ "$rc" -ne 0 ] || rc=${grc[k]}
+        fi
+    done
+    [ "$sim_rc" -ne 2 ] || rc=2
+    if [ "$rc" -eq 0 ]; then
+        echo "lcm-demo: $NAME: all $ROBOTS robots reached their goals, no collision"
+    else
+        echo "lcm-demo: $NAME: FAILED (status $rc): not every robot reached its goal without a collision" >&2
+    fi
+    echo "lcm-demo: log $LOG (replay: lcm-logplayer -l tcpq://127.0.0.1:PORT $LOG with a hub on PORT)"
+    return $rc
+}
+if [ "$ROBOTS" -gt 1 ]; then
+    run_fleet "$@"
+    exit $?
+fi
 # shellcheck disable=SC2086
-"$BIN/imoabc-plannerd" --lcm-url "$URL" $UNIT_ARGS "$@" >"$OUT/plannerd.log" 2>&1 &
+"$BIN/imoabc-plannerd" --lcm-url "$URL" $PFX_ARGS $UNIT_ARGS "$@" >"$OUT/plannerd.log" 2>&1 &
 started $! TERM
 n=0
 while ! grep -q 'started' "$OUT/plannerd.log" 2>/dev/null; do
@@ -187,7 +384,7 @@ done
 sleep 0.3
 
 # shellcheck disable=SC2086
-"$BIN/imoabc-sim" --map "$MAP" --lcm-url "$URL" $SIM_ARGS >"$OUT/sim.log" 2>&1 &
+"$BIN/imoabc-sim" --map "$MAP" --lcm-url "$URL" $PFX_ARGS $SIM_ARGS >"$OUT/sim.log" 2>&1 &
 SIM_PID=$!
 started $SIM_PID TERM
 
@@ -208,7 +405,7 @@ fi
 
 if [ "$QUIET" -eq 1 ]; then GQ=--quiet; else GQ=""; fi
 # shellcheck disable=SC2086
-"$BIN/imoabc-goal" --lcm-url "$URL" --map "$MAP" $GOAL_ARGS --timeout "$TIMEOUT" $GQ \
+"$BIN/imoabc-goal" --lcm-url "$URL" --map "$MAP" $PFX_ARGS $GOAL_ARGS --timeout "$TIMEOUT" $GQ \
     >"$OUT/goal.log" 2>&1 &
 GOAL_PID=$!
 started $GOAL_PID TERM
