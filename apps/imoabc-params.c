@@ -18,6 +18,7 @@
 #include <lcm/lcm.h>
 
 #include "cli.h"
+#include "lcm/channels.h"
 
 #include "imoabc_planner_params_t.h"
 #include "imoabc_planner_status_t.h"
@@ -37,6 +38,7 @@ typedef struct {
 } wait_t;
 
 static volatile sig_atomic_t g_stop;
+static imoabc_cli_channels_t g_channels; /* the names --channel-prefix makes */
 
 static void on_stop(int sig)
 {
@@ -89,9 +91,11 @@ static int parse(int argc, char **argv, opts_t *o)
          .dflt = "unchanged"},
         {IMOABC_CLI_GROUP("LCM:")},
         {IMOABC_CLI_LCM_URL(&o->url)},
-        {IMOABC_CLI_STRING("--params-channel", "NAME", &o->ch_params, "parameters, sent")},
-        {IMOABC_CLI_STRING("--status-channel", "NAME", &o->ch_status,
-                           "the daemon's answer, received")},
+        {IMOABC_CLI_CHANNEL_PREFIX(&g_channels)},
+        {IMOABC_CLI_CHANNEL("--params-channel", IMOABC_LCM_CH_PLANNER_PARAMS, &o->ch_params,
+                            "parameters, sent")},
+        {IMOABC_CLI_CHANNEL("--status-channel", IMOABC_LCM_CH_PLANNER_STATUS, &o->ch_status,
+                            "the daemon's answer, received")},
         {IMOABC_CLI_INT("--id", "N", NULL, 0, INT64_MAX, &o->id,
                         "the message's params_id, named in the answer"),
          .dflt = "the time in microseconds"},
@@ -153,8 +157,6 @@ int main(int argc, char **argv)
 
     memset(&o, 0, sizeof o);
     o.url = getenv("LCM_DEFAULT_URL");
-    o.ch_params = "IMOABC_PLANNER_PARAMS";
-    o.ch_status = "IMOABC_PLANNER_STATUS";
     o.timeout_s = 5.0;
     o.id = -1;
     code = parse(argc, argv, &o);
