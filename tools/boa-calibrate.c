@@ -26,6 +26,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "imoabc/anyangle.h"
 #include "imoabc/boa.h"
 #include "imoabc/grid.h"
 #include "imoabc/mapio.h"
@@ -67,108 +68,18 @@ static void pull(const imoabc_grid_t *g, const imoabc_path_t *in, imoabc_path_t 
     }
 }
 
-/* Any-angle shortest path by a visibility graph. The collision rule is
- * closed (touching a blocked cell collides), so the optimum hugs convex
- * corners of blocked cells without touching them: the graph's nodes are
- * the start, the goal and every convex corner pushed 1e-4 cells away from
- * its blocked cell. Dijkstra settles nodes in order and tests a segment
- * only when it would improve the target, which keeps the checks few. */
+/* Any-angle shortest path by the library's reference (imoabc/anyangle.h):
+ * a visibility graph over the blocked cells' convex corners. */
 static int32_t anyangle_shortest(const imoabc_grid_t *g, imoabc_point_t s, imoabc_point_t t,
                                  imoabc_path_t *out)
 {
-    int32_t w = g->width, h = g->height, n = 2, i, j, k;
-    imoabc_point_t *pt;
-    double *dist;
-    int32_t *prev;
-    unsigned char *done;
-    const double eps = 1e-4;
-    int32_t cap = 2 + (w + 1) * (h + 1), rc = 0;
+    size_t len = imoabc_anyangle_size(g->width, g->height);
+    void *buf = len > 0 ? malloc(len) : NULL;
+    int32_t ok;
 
-    pt = malloc((size_t)cap * sizeof *pt);
-    dist = malloc((size_t)cap * sizeof *dist);
-    prev = malloc((size_t)cap * sizeof *prev);
-    done = calloc((size_t)cap, 1);
-    if (pt == NULL || dist == NULL || prev == NULL || done == NULL) {
-        goto out;
-    }
-    pt[0] = s;
-    pt[1] = t;
-    for (j = 0; j <= h; ++j) {
-        for (i = 0; i <= w; ++i) {
-            int32_t bl = 0, bx = 0, by = 0, dx, dy;
-            for (dy = -1; dy <= 0; ++dy) {
-                for (dx = -1; dx <= 0; ++dx) {
-                    int32_t cx = i + dx, cy = j + dy;
-                    if (cx >= 0 && cy >= 0 && cx < w && cy < h && g->blocked[cy * w + cx]) {
-                        bl++;
-                        bx = dx;
-                        by = dy;
-                    }
-                }
-            }
-            if (bl == 1) {
-                imoabc_point_t p;
-                /* Away from the blocked cell: it lies at (bx, by) in {-1, 0}. */
-                p.x = g->origin_x + ((double)i + (bx < 0 ? eps : -eps)) * g->resolution;
-                p.y = g->origin_y + ((double)j + (by < 0 ? eps : -eps)) * g->resolution;
-                if (imoabc_grid_point_free(g, p)) {
-                    pt[n++] = p;
-                }
-            }
-        }
-    }
-    for (i = 0; i < n; ++i) {
-        dist[i] = INFINITY;
-        prev[i] = -1;
-    }
-    dist[0] = 0.0;
-    for (k = 0; k < n; ++k) {
-        int32_t u = -1;
-        for (i = 0; i < n; ++i) {
-            if (!done[i] && (u < 0 || dist[i] < dist[u])) {
-                u = i;
-            }
-        }
-        if (u < 0 || dist[u] == INFINITY) {
-            break;
-        }
-        done[u] = 1;
-        if (u == 1) {
-            break;
-        }
-        for (i = 0; i < n; ++i) {
-            double d;
-            if (done[i]) {
-                continue;
-            }
-            d = dist[u] + hypot(pt[i].x - pt[u].x, pt[i].y - pt[u].y);
-            if (d < dist[i] && imoabc_segment_free(g, pt[u], pt[i])) {
-                dist[i] = d;
-                prev[i] = u;
-            }
-        }
-    }
-    if (dist[1] < INFINITY) {
-        int32_t m = 0, v;
-        for (v = 1; v >= 0 && m < IMOABC_MAX_PATH_POINTS; v = prev[v]) {
-            out->pt[m++] = pt[v];
-        }
-        if (v < 0) {
-            for (i = 0; i < m / 2; ++i) {
-                imoabc_point_t tmp = out->pt[i];
-                out->pt[i] = out->pt[m - 1 - i];
-                out->pt[m - 1 - i] = tmp;
-            }
-            out->count = m;
-            rc = imoabc_path_evaluate(g, out) == IMOABC_OK;
-        }
-    }
-out:
-    free(pt);
-    free(dist);
-    free(prev);
-    free(done);
-    return rc;
+    ok = buf != NULL && imoabc_anyangle_shortest(g, s, t, buf, len, out, NULL) == IMOABC_OK;
+    free(buf);
+    return ok;
 }
 
 /* Cost-aware string pulling: drop the points between i and j only when

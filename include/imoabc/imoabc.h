@@ -20,6 +20,7 @@
 #include "imoabc/nsga2.h"
 #include "imoabc/mopso.h"
 #include "imoabc/boa.h"
+#include "imoabc/anyangle.h"
 #include "imoabc/search.h"
 #include "imoabc/kinematics.h"
 #include "imoabc/tracker.h"
