@@ -4,6 +4,9 @@
 
 # The test counts heap allocations around the search.
 TEST_LDFLAGS_test_boa = -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc
+# The any-angle reference (src/core/planners/anyangle.c), as BOA* a
+# reference, allocates nothing either.
+TEST_LDFLAGS_test_anyangle = -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc
 
 BOA_CALIBRATE = $(BUILD)/tools/boa-calibrate
 $(BOA_CALIBRATE): $(BUILD)/tools/boa-calibrate.o $(CLI_OBJ) $(LIB)
