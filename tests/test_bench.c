@@ -566,6 +566,78 @@ static void remove_outputs(const char *dir)
     rmdir(dir);
 }
 
+/* imoabc-bench improve measures the shortest members against the any-angle
+ * optimum: on a map worked by hand (a 40 x 40 block between start and goal,
+ * the shortest path bends at two of its corners, 2 sqrt(60^2 + 20^2) + 40 =
+ * 166.49), and no planner's shortest below it. */
+static void test_improve_length(void **state)
+{
+    static char text[16384];
+    char dir[64], map[96], path[160];
+    const char *line, *row;
+    struct stat st;
+    FILE *f;
+    int k;
+    (void)state;
+
+    if (stat(IMOABC_BENCH_BIN, &st) != 0) {
+        skip();
+    }
+    snprintf(dir, sizeof dir, "test_bench_len_%ld", (long)getpid());
+    snprintf(map, sizeof map, "test_bench_len_%ld.map", (long)getpid());
+    f = fopen(map, "w");
+    assert_non_null(f);
+    fputs("imoabc-map 1\nname Block\nsize 200 100\nresolution 10\nstart 20 50\n"
+          "goal 180 50\nnadir 400 40\nrect 80 30 120 70\n",
+          f);
+    fclose(f);
+    {
+        const char *args[] = {IMOABC_BENCH_BIN, "improve", "--runs", "2", "--jobs", "2",
+                              "--quiet", "--out", dir, map, NULL};
+        assert_int_equal(run_bench(args), 0);
+    }
+    snprintf(path, sizeof path, "%s/improve-length.md", dir);
+    assert_int_equal(file_text(path, text, sizeof text), 0);
+    assert_non_null(strstr(text, "| Block | any-angle optimum | 166.49 | 1.0000 | 1.0000 | "
+                                 "1.0000 | 1 / 1 |"));
+    /* BOA*'s shortest runs through cell centres: longer. */
+    row = strstr(text, "| Block | BOA* (grid front) | ");
+    assert_non_null(row);
+    assert_true(strtod(row + strlen("| Block | BOA* (grid front) | "), NULL) > 166.49);
+    /* Every algorithm's row (from IMO-ABC's on): the fifth cell is the
+     * min ratio, never below 1; every run found a path. */
+    line = strstr(text, "| Block | IMO-ABC |");
+    assert_non_null(line);
+    for (k = 0; line != NULL && k < 20; ++k) {
+        const char *c = line;
+        int i;
+        for (i = 0; i < 4 && c != NULL; ++i) {
+            c = strchr(c + 1, '|'); /* the cell bars after the first */
+        }
+        assert_non_null(c);
+        assert_true(strtod(c + 1, NULL) >= 1.0);
+        c = strchr(line, '\n');
+        assert_non_null(strstr(line, "| 2 / 2 |"));
+        assert_true(strstr(line, "| 2 / 2 |") < c);
+        line = strstr(line, "\n| Block | ");
+        line = line != NULL ? line + 1 : NULL;
+    }
+    assert_int_equal(k, 10); /* the study's ten algorithms */
+    {
+        static const char *const names[] = {"improve-length.md", "improve-length.csv",
+                                            "improve-hv.md",     "improve-hv.csv",
+                                            "improve-sc.md",     "improve-sc.csv",
+                                            "improve-runs.csv"};
+        size_t i;
+        for (i = 0; i < sizeof names / sizeof names[0]; ++i) {
+            snprintf(path, sizeof path, "%s/%s", dir, names[i]);
+            assert_int_equal(remove(path), 0);
+        }
+        rmdir(dir);
+        remove(map);
+    }
+}
+
 static void test_program(void **state)
 {
     static char one[4096], two[4096];
@@ -893,6 +965,7 @@ int main(void)
         cmocka_unit_test(test_table_errors),
         cmocka_unit_test(test_table_files),
         cmocka_unit_test(test_program),
+        cmocka_unit_test(test_improve_length),
         cmocka_unit_test(test_program_options),
         cmocka_unit_test(test_workers_end_with_parent),
     };

@@ -115,6 +115,9 @@ imoabc_status_t bench_run_planner(const map_t *m, const job_t *j, record_t *rec,
 /* The BOA* front of a map (exact on the 8-connected cell graph, polylines
  * re-evaluated). Writes up to cap objectives; returns the count or -1. */
 int32_t bench_boa_front(const map_t *m, imoabc_objectives_t *out, int32_t cap);
+/* The any-angle shortest path of a map (imoabc/anyangle.h) into *st;
+ * the library's status. */
+imoabc_status_t bench_anyangle(const map_t *m, imoabc_anyangle_stats_t *st);
 
 /* jobs.c */
 /* IMO-ABC and the baselines it is compared with, into algs; their count. */
@@ -128,7 +131,9 @@ int bench_run_all(const bench_t *b, const job_t *jobs, int32_t njobs, record_t *
 void bench_free_records(record_t *recs, int32_t njobs);
 
 /* results.c */
-typedef enum { F_HV, F_KNEE_L, F_KNEE_S, F_TIME_MS, F_EVALS } field_t;
+/* F_SHORTEST: the length of the front's shortest member (runs that found
+ * no path are left out, as for the knee). */
+typedef enum { F_HV, F_KNEE_L, F_KNEE_S, F_TIME_MS, F_EVALS, F_SHORTEST } field_t;
 
 /* Hv of a front against ideal and nadir, reference (1, 1). */
 imoabc_status_t bench_front_hv(const imoabc_objectives_t *pts, int32_t n,

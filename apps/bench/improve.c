@@ -11,7 +11,12 @@
  * PILOT_RUNS seeds at --iters iterations (rounded up, so that the budget,
  * not the cap, ends the run; IMO-ABC's K_L schedule is paced by the cap).
  *
- * Writes improve-runs.csv, improve-hv.{md,csv} and improve-sc.{md,csv}.
+ * The length end of every front is measured against its optimum: the exact
+ * any-angle shortest path (imoabc/anyangle.h), each run's shortest member
+ * as a ratio to it, and BOA*'s shortest (the grid front) beside them.
+ *
+ * Writes improve-runs.csv, improve-hv.{md,csv}, improve-sc.{md,csv} and
+ * improve-length.{md,csv}.
  */
 #include <math.h>
 #include <stdio.h>
@@ -182,6 +187,78 @@ static int sc_table(const bench_t *b, const job_t *jobs, const record_t *recs, i
     return bench_write_table(b, &t, "improve-sc", title) == 0 ? 0 : EXIT_OUTPUT;
 }
 
+/* One row of the length table: what, mean shortest, ratio mean, min and
+ * max (a min below 1 would say the reference is wrong). */
+static void length_row(imoabc_table_t *t, const char *map, const char *what, const double *x,
+                       int32_t n, double opt, int32_t runs)
+{
+    char cell[IMOABC_TABLE_CELL];
+    double sum = 0.0, mx = 0.0, mn = INFINITY;
+    int32_t i, row;
+
+    for (i = 0; i < n; ++i) {
+        sum += x[i];
+        mx = fmax(mx, x[i]);
+        mn = fmin(mn, x[i]);
+    }
+    imoabc_table_add_row(t, &row);
+    imoabc_table_text(t, row, 0, map);
+    imoabc_table_text(t, row, 1, what);
+    imoabc_table_num(t, row, 2, n > 0 ? sum / n : NAN, 2);
+    imoabc_table_num(t, row, 3, n > 0 && opt > 0.0 ? sum / n / opt : NAN, 4);
+    imoabc_table_num(t, row, 4, n > 0 && opt > 0.0 ? mn / opt : NAN, 4);
+    imoabc_table_num(t, row, 5, n > 0 && opt > 0.0 ? mx / opt : NAN, 4);
+    snprintf(cell, sizeof cell, "%d / %d", (int)n, (int)runs);
+    imoabc_table_text(t, row, 6, cell);
+}
+
+/* The length end of the fronts against the any-angle optimum. */
+static int length_table(const bench_t *b, const job_t *jobs, const record_t *recs, int32_t njobs)
+{
+    static imoabc_table_t t;
+    static imoabc_objectives_t boa[MAX_BOA];
+    char title[240], what[80];
+    double x[MAX_RUNS];
+    int32_t m, a, i;
+
+    imoabc_table_init(&t, 7);
+    imoabc_table_head(&t, 0, "Map", IMOABC_ALIGN_LEFT);
+    imoabc_table_head(&t, 1, "Algorithm", IMOABC_ALIGN_LEFT);
+    imoabc_table_head(&t, 2, "Shortest (mean)", IMOABC_ALIGN_RIGHT);
+    imoabc_table_head(&t, 3, "/ optimum, mean", IMOABC_ALIGN_RIGHT);
+    imoabc_table_head(&t, 4, "/ optimum, min", IMOABC_ALIGN_RIGHT);
+    imoabc_table_head(&t, 5, "/ optimum, max", IMOABC_ALIGN_RIGHT);
+    imoabc_table_head(&t, 6, "Runs with a path", IMOABC_ALIGN_RIGHT);
+    for (m = 0; m < b->nmaps; ++m) {
+        imoabc_anyangle_stats_t st;
+        const char *name = b->maps[m].info.name;
+        int32_t nb;
+        double opt = NAN;
+
+        if (bench_anyangle(&b->maps[m], &st) == IMOABC_OK) {
+            opt = st.length;
+        }
+        /* An upper bound only (a fractional robot radius): say so. */
+        snprintf(what, sizeof what, "any-angle optimum%s",
+                 isnan(opt) ? " (none)" : st.exact ? "" : " (upper bound)");
+        length_row(&t, name, what, &opt, isnan(opt) ? 0 : 1, opt, 1);
+        nb = bench_boa_front(&b->maps[m], boa, MAX_BOA);
+        for (i = 1; i < nb; ++i) {
+            boa[0].length = fmin(boa[0].length, boa[i].length);
+        }
+        length_row(&t, name, "BOA* (grid front)", &boa[0].length, nb > 0 ? 1 : 0, opt, 1);
+        for (a = 0; a < NALGS; ++a) {
+            int32_t n = bench_collect(jobs, recs, njobs, algs[a], m, F_SHORTEST, x);
+            length_row(&t, name, algo_name[algs[a]], x, n, opt, b->runs);
+        }
+    }
+    snprintf(title, sizeof title,
+             "Shortest member of each front against the any-angle optimum at %d evaluations "
+             "a run, %d runs (ratios over the runs that found a path)",
+             IMPROVE_EVALS, (int)b->runs);
+    return bench_write_table(b, &t, "improve-length", title) == 0 ? 0 : EXIT_OUTPUT;
+}
+
 int bench_study_improve(const bench_t *b)
 {
     static int32_t caps[NALGS][MAX_MAPS];
@@ -215,6 +292,9 @@ int bench_study_improve(const bench_t *b)
     }
     if (rc == 0) {
         rc = sc_table(b, jobs, recs, njobs);
+    }
+    if (rc == 0) {
+        rc = length_table(b, jobs, recs, njobs);
     }
     bench_free_records(recs, njobs);
     free(jobs);

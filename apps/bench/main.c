@@ -19,7 +19,8 @@
  *                against the frozen one in each map file
  *   improve      the improvement switches of IMO-ABC, each alone and all
  *                together, against the paper's IMO-ABC, NSGA-II and MO-PSO at
- *                equal evaluations (docs/improved.md)
+ *                equal evaluations (docs/improved.md), and every front's
+ *                shortest member against the any-angle optimum
  *   all          every study above, in that order
  * MAP... defaults to maps/map1.map .. maps/map4.map (run from the repository
  * root). Each study writes Markdown and CSV (and PNG plots) into --out
@@ -130,7 +131,8 @@ static const char bench_about[] =
     "  taguchi       L16(4^3) study of Ps, Lm, [Kmin, Kmax]\n"
     "  nadir         nadir derived from all final fronts against the frozen one\n"
     "  improve       IMO-ABC's improvement switches, alone and together, against\n"
-    "                the paper's IMO-ABC, NSGA-II and MO-PSO at equal evaluations\n"
+    "                the paper's IMO-ABC, NSGA-II and MO-PSO at equal evaluations;\n"
+    "                shortest members against the any-angle optimum\n"
     "  all           every study\n";
 
 static const char bench_epilog[] =

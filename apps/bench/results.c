@@ -42,7 +42,7 @@ int32_t bench_collect(const job_t *jobs, const record_t *recs, int32_t njobs, al
             continue;
         }
         /* A run that found no path has no knee; its Hv counts as 0. */
-        if ((f == F_KNEE_L || f == F_KNEE_S) && recs[i].count == 0) {
+        if ((f == F_KNEE_L || f == F_KNEE_S || f == F_SHORTEST) && recs[i].count == 0) {
             continue;
         }
         switch (f) {
@@ -61,6 +61,14 @@ int32_t bench_collect(const job_t *jobs, const record_t *recs, int32_t njobs, al
         case F_EVALS:
             out[n] = (double)recs[i].evaluations;
             break;
+        case F_SHORTEST: {
+            int32_t k;
+            out[n] = recs[i].front[0].length;
+            for (k = 1; k < recs[i].count; ++k) {
+                out[n] = fmin(out[n], recs[i].front[k].length);
+            }
+            break;
+        }
         }
         n++;
     }

@@ -214,3 +214,20 @@ out:
     free(s);
     return count;
 }
+
+/* The length reference: the exact any-angle shortest path on the map's grid
+ * (an upper bound only for a fractional robot radius: st->exact). */
+imoabc_status_t bench_anyangle(const map_t *m, imoabc_anyangle_stats_t *st)
+{
+    size_t n = imoabc_anyangle_size(m->grid.width, m->grid.height);
+    imoabc_path_t *p = malloc(sizeof *p);
+    void *buf = n ? malloc(n) : NULL;
+    imoabc_status_t rc = IMOABC_ERR_NOMEM;
+
+    if (p != NULL && buf != NULL) {
+        rc = imoabc_anyangle_shortest(&m->grid, m->info.start, m->info.goal, buf, n, p, st);
+    }
+    free(buf);
+    free(p);
+    return rc;
+}
