@@ -23,6 +23,8 @@ typedef struct {
     const char *ch_request, *ch_state, *ch_status, *ch_pareto;
     int has_goal;
     double goal_x, goal_y;
+    int has_goal_theta;  /* --goal-heading given */
+    double goal_theta;   /* rad */
     int8_t follow;
     int32_t follow_index, iterations, deadline_ms;
     int64_t seed, request_id;

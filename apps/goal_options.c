@@ -61,6 +61,10 @@ int parse_args(int argc, char **argv, goal_opts_t *o)
             {IMOABC_CLI_GROUP("goal:")},
             {IMOABC_CLI_POINT("--goal", "X,Y", "map units", -HUGE_VAL, HUGE_VAL, &goal, "goal"),
              .dflt = "the goal of --map", .given = &o->has_goal},
+            {IMOABC_CLI_DOUBLE("--goal-heading", "TH", "rad", -10.0, 10.0, &o->goal_theta,
+                               "the heading the robot ends with: it turns in place at the "
+                               "goal (counter-clockwise from +x)"),
+             .dflt = "any", .given = &o->has_goal_theta},
             {IMOABC_CLI_FILE("--map", &o->map_path, "take the goal from this map file")},
             {IMOABC_CLI_CUSTOM("--follow", "WHICH", read_follow, o,
                                "path to follow: knee, shortest, safest or INDEX"),

@@ -333,6 +333,8 @@ static int send_request(goal_t *g, lcm_t *lc)
     }
     r.goal_x = g->o.goal_x;
     r.goal_y = g->o.goal_y;
+    r.has_goal_theta = (int8_t)(g->o.has_goal_theta > 0);
+    r.goal_theta = g->o.goal_theta;
     r.max_iterations = g->o.iterations;
     r.deadline_ms = g->o.deadline_ms;
     r.seed = g->o.seed;
@@ -543,9 +545,18 @@ int main(int argc, char **argv)
     }
     dist = hypot(g.rs.x - g.o.goal_x, g.rs.y - g.o.goal_y);
     if (g.done && g.result == 0) {
+        /* The daemon turns to within 0.05 rad (the tracker's tolerance);
+         * the wheels' braking may carry it a little further. */
+        double heading_err = fabs(atan2(sin(g.rs.theta - g.o.goal_theta),
+                                        cos(g.rs.theta - g.o.goal_theta)));
         if (dist > g.o.check_tol_m / g.scale) {
             say(&g, "FAILED: the planner reports the goal reached, but the robot is %.2f units "
                     "from it", dist);
+            g.result = 3;
+        } else if (g.o.has_goal_theta && heading_err > 0.1) {
+            say(&g, "FAILED: the planner reports the goal reached, but the robot faces %.3f rad, "
+                    "%.3f rad from the goal heading %.3f (more than 0.1)",
+                g.rs.theta, heading_err, g.o.goal_theta);
             g.result = 3;
         } else {
             say(&g, "REACHED the goal in %.1f s: robot at (%.2f, %.2f), %.2f units from the "

@@ -1593,6 +1593,71 @@ static void test_params_message(void **state)
     }
 }
 
+/* A goal heading (plan_request_t.has_goal_theta): the daemon drives a
+ * stand-in robot to the goal, turns it there, and says the goal is reached
+ * only when it faces the heading (within the tracker's 0.05 rad, and the
+ * wheels at rest: at most a little further). South-west from an approach
+ * heading east is a turn of 3 pi / 4. */
+static void test_goal_heading_reached(void **state)
+{
+    const double want = -0.75 * IMOABC_PI;
+    imoabc_plannerd_options_t o;
+    imoabc_plan_request_t r;
+    imoabc_robot_state_t s;
+    lt_robot_t bot;
+    fx_t *f;
+    int len, last_wheels = 0, steps;
+    int64_t t_prev, t_end, next_state_us = 0;
+    (void)state;
+
+    fx_options(&o);
+    f = fx_new(&o);
+    pub_map(f, &f->g, 1);
+    lt_robot_init(&bot, 20.0, 250.0, 0.0);
+    lt_robot_state(&bot, &s);
+    pub(f, "IMOABC_ROBOT_STATE", lt_encode_state(&s, &len), &len);
+    lt_request_default(&r, 78);
+    r.start_from_robot = 1;
+    r.follow = IMOABC_PLAN_REQUEST_T_FOLLOW_KNEE;
+    r.has_goal_theta = 1;
+    r.goal_theta = want;
+    pub_req(f, &r);
+    t_prev = lt_now_us();
+    t_end = t_prev + 25000000;
+    for (steps = 0; f->col.goal_reached == 0 && lt_now_us() < t_end && steps < 5000000;
+         steps++) {
+        int64_t now;
+        assert_true(imoabc_plannerd_spin(f->d, 2) >= 0);
+        if (f->col.wheels_count != last_wheels) {
+            last_wheels = f->col.wheels_count;
+            bot.w1 = f->col.last_wheels.w1;
+            bot.w2 = f->col.last_wheels.w2;
+        }
+        now = lt_now_us();
+        lt_robot_step(&bot, (double)(now - t_prev) * 1e-6);
+        t_prev = now;
+        if (now >= next_state_us) {
+            next_state_us = now + 10000;
+            lt_robot_state(&bot, &s);
+            pub(f, "IMOABC_ROBOT_STATE", lt_encode_state(&s, &len), &len);
+        }
+    }
+    assert_int_equal(f->col.goal_reached, 1);
+    assert_true(hypot(bot.pose.x - 480.0, bot.pose.y - 250.0) < 5.0);
+    assert_true(fabs(imoabc_angle_wrap(bot.pose.theta_rad - want)) < 0.1);
+    /* A heading that is not a number is refused at the gate. */
+    lt_request_default(&r, 79);
+    r.has_goal_theta = 1;
+    r.goal_theta = NAN;
+    expect_rejected(f, "IMOABC_PLAN_REQUEST", lt_encode_request(&r, &len), &len,
+                    IMOABC_PLANNER_STATUS_T_CODE_NOT_FINITE);
+    r.has_goal_theta = 2;
+    r.goal_theta = 0.0;
+    expect_rejected(f, "IMOABC_PLAN_REQUEST", lt_encode_request(&r, &len), &len,
+                    IMOABC_PLANNER_STATUS_T_CODE_RANGE);
+    fx_free(f);
+}
+
 /* The following tests with curves: the same rules hold for a curve. */
 static void test_off_path_replans_curves(void **state)
 {
@@ -1623,6 +1688,7 @@ int main(void)
         cmocka_unit_test(test_inflation_option),
         cmocka_unit_test(test_map_unit_from_message),
         cmocka_unit_test(test_params_message),
+        cmocka_unit_test(test_goal_heading_reached),
         cmocka_unit_test(test_rejections),
         cmocka_unit_test(test_unloadable_map_keeps_map),
         cmocka_unit_test(test_rejection_log_summary),

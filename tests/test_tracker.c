@@ -347,9 +347,94 @@ static void test_set_command_and_errors(void **state)
     assert_near(out.w2_rad_s, out.w1_rad_s, 0.0);
 }
 
+/* Drive the fixture's robot in closed loop from pose for at most n steps:
+ * every command within the wheel speed and acceleration bounds. Returns the
+ * step at which goal_reached first came, -1 if never; *pose is where P is
+ * then. */
+static int drive_until_reached(imoabc_pose_t *pose, int n)
+{
+    const double acc = fx.robot.max_wheel_accel_rad_s2 * fx.cfg.dt_s;
+    double p1 = 0.0, p2 = 0.0;
+    imoabc_tracker_output_t out;
+    int i;
+    for (i = 0; i < n; ++i) {
+        double v, w;
+        assert_int_equal(imoabc_tracker_update(&fx.tr, pose, &out), IMOABC_OK);
+        assert_true(fabs(out.w1_rad_s) <= fx.robot.max_wheel_speed_rad_s + 1e-12);
+        assert_true(fabs(out.w2_rad_s) <= fx.robot.max_wheel_speed_rad_s + 1e-12);
+        assert_true(fabs(out.w1_rad_s - p1) <= acc + 1e-9);
+        assert_true(fabs(out.w2_rad_s - p2) <= acc + 1e-9);
+        p1 = out.w1_rad_s;
+        p2 = out.w2_rad_s;
+        if (out.goal_reached) {
+            return i;
+        }
+        assert_int_equal(imoabc_kinematics_forward(&fx.robot, out.w1_rad_s, out.w2_rad_s, &v, &w),
+                         IMOABC_OK);
+        assert_int_equal(imoabc_kinematics_integrate(pose, v / fx.cfg.map_unit_m, w, fx.cfg.dt_s,
+                                                     pose),
+                         IMOABC_OK);
+    }
+    return -1;
+}
+
+/* A goal heading: the robot drives east to (100, 0) and, there, turns in
+ * place to face north (and, in a second run, south-west: the short way,
+ * clockwise) before it reports the goal reached; without one it reports
+ * it on arrival, facing east. set_path drops a heading; bad arguments. */
+static void test_goal_heading(void **state)
+{
+    const double xy[] = {0.0, 0.0, 100.0, 0.0};
+    const double want[2] = {0.5 * IMOABC_PI, -0.75 * IMOABC_PI};
+    imoabc_path_t path = make_path(xy, 2);
+    imoabc_pose_t pose;
+    int k, plain, turned;
+    (void)state;
+
+    setup_default();
+    assert_int_equal(imoabc_tracker_set_path(&fx.tr, &path), IMOABC_OK);
+    memset(&pose, 0, sizeof pose);
+    plain = drive_until_reached(&pose, 4000);
+    assert_true(plain > 0);
+    assert_true(fabs(imoabc_angle_wrap(pose.theta_rad)) < 0.1);
+    for (k = 0; k < 2; ++k) {
+        setup_default();
+        assert_int_equal(imoabc_tracker_set_path(&fx.tr, &path), IMOABC_OK);
+        assert_int_equal(imoabc_tracker_set_goal_heading(&fx.tr, 1, want[k]), IMOABC_OK);
+        memset(&pose, 0, sizeof pose);
+        turned = drive_until_reached(&pose, 4000);
+        /* Later than without the heading: the turn takes time. */
+        assert_true(turned > plain);
+        assert_true(fabs(imoabc_angle_wrap(pose.theta_rad - want[k])) <
+                    fx.cfg.heading_tolerance_rad);
+        /* Turned about P, at the goal. */
+        assert_true(hypot(pose.x - 100.0, pose.y) <= 2.0 * fx.cfg.goal_tolerance_m /
+                                                          fx.cfg.map_unit_m);
+    }
+    /* set_path drops it: the next run ends facing east again. */
+    setup_default();
+    assert_int_equal(imoabc_tracker_set_goal_heading(&fx.tr, 1, want[0]), IMOABC_OK);
+    assert_int_equal(imoabc_tracker_set_path(&fx.tr, &path), IMOABC_OK);
+    memset(&pose, 0, sizeof pose);
+    assert_int_equal(drive_until_reached(&pose, 4000), plain);
+    assert_int_equal(imoabc_tracker_set_goal_heading(&fx.tr, 1, NAN), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_tracker_set_goal_heading(NULL, 0, 0.0), IMOABC_ERR_INVAL);
+    {
+        imoabc_tracker_t fresh;
+        memset(&fresh, 0, sizeof fresh);
+        assert_int_equal(imoabc_tracker_set_goal_heading(&fresh, 1, 0.0), IMOABC_ERR_STATE);
+    }
+    /* The tolerance must be positive and within turn_exit_rad. */
+    fx.cfg.heading_tolerance_rad = 0.0;
+    assert_int_equal(imoabc_tracker_config_check(&fx.cfg), IMOABC_ERR_INVAL);
+    fx.cfg.heading_tolerance_rad = fx.cfg.turn_exit_rad * 1.01;
+    assert_int_equal(imoabc_tracker_config_check(&fx.cfg), IMOABC_ERR_INVAL);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_goal_heading),
         cmocka_unit_test(test_straight_line),
         cmocka_unit_test(test_arc_curvature),
         cmocka_unit_test(test_turn_in_place),

@@ -105,6 +105,8 @@ typedef struct {
                                  v * this ahead of P (never past a stop), for
                                  the time the wheels' acceleration and the link
                                  take to follow a change, >= 0 [0.05] */
+    double heading_tolerance_rad; /* a goal heading (set_goal_heading) is reached
+                                     within this, in (0, turn_exit_rad] [0.05] */
 } imoabc_tracker_config_t;
 
 /* One control step's result. */
@@ -113,7 +115,8 @@ typedef struct {
     double w2_rad_s;            /* left wheel command */
     double v_m_s;               /* the body twist of that command */
     double w_rad_s;
-    int32_t goal_reached;       /* 1 once P came within goal_tolerance of the goal */
+    int32_t goal_reached;       /* 1 once P came within goal_tolerance of the goal,
+                                   and turned to the goal heading when one is set */
     int32_t turning_in_place;   /* 1 during a turn in place */
     int32_t limited;            /* 1 when a speed or acceleration limit acted */
     int32_t segment;            /* index of the segment being followed (0-based);
@@ -157,6 +160,9 @@ typedef struct {
     int32_t reached;
     double w1_rad_s, w2_rad_s;                   /* the command in force */
     int32_t initialized;
+    int32_t has_heading;                         /* a goal heading is set ... */
+    double goal_heading_rad;                     /* ... this one ... */
+    int32_t heading_done;                        /* ... and was reached */
     /* A curve (imoabc_tracker_set_curve); ccount 0 when following a path. */
     int32_t ccount;                                       /* samples */
     imoabc_tracker_piece_t piece[IMOABC_TRACKER_MAX_SAMPLES];
@@ -197,6 +203,16 @@ imoabc_status_t imoabc_tracker_set_path(imoabc_tracker_t *tr, const imoabc_path_
  * leaves the path or curve in force. */
 imoabc_status_t imoabc_tracker_set_curve(imoabc_tracker_t *tr, const imoabc_sample_t *sample,
                                          int32_t count);
+
+/* The heading the robot must have at the goal (radians, counter-clockwise
+ * from +x), for the path or curve in force: once P is at the goal the robot
+ * turns in place, within the turn rate and wheel limits, until its heading
+ * is within heading_tolerance_rad of it, and only then reports
+ * goal_reached. has 0 drops it. set_path, set_curve and clear drop it too:
+ * call this after them. Errors: INVAL (NULL, non-finite heading), STATE
+ * (not initialised). */
+imoabc_status_t imoabc_tracker_set_goal_heading(imoabc_tracker_t *tr, int32_t has,
+                                                double heading_rad);
 
 /* Drop the path and command zero from now on (rate limited). */
 imoabc_status_t imoabc_tracker_clear(imoabc_tracker_t *tr);

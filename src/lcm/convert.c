@@ -344,6 +344,12 @@ imoabc_status_t imoabc_lcm_request_check(const imoabc_plan_request_t *r,
         return reject(v, IMOABC_PLANNER_STATUS_T_CODE_NOT_FINITE,
                       "start or goal is not finite");
     }
+    if (r->has_goal_theta != 0 && r->has_goal_theta != 1) {
+        return reject(v, IMOABC_PLANNER_STATUS_T_CODE_RANGE, "has_goal_theta must be 0 or 1");
+    }
+    if (r->has_goal_theta == 1 && !isfinite(r->goal_theta)) {
+        return reject(v, IMOABC_PLANNER_STATUS_T_CODE_NOT_FINITE, "goal_theta is not finite");
+    }
     if (r->follow < IMOABC_PLAN_REQUEST_T_FOLLOW_KNEE ||
         r->follow > IMOABC_PLAN_REQUEST_T_FOLLOW_NONE) {
         return reject(v, IMOABC_PLANNER_STATUS_T_CODE_RANGE, "follow must be 0..4 (FOLLOW_*)");

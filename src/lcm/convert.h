@@ -99,7 +99,8 @@ imoabc_status_t imoabc_lcm_map_from_grid(const imoabc_grid_t *grid,
  * then not taken for a repeat of the old one. In [0, 2^62). */
 int64_t imoabc_lcm_map_id_of(const imoabc_occupancy_map_t *m);
 
-/* Check a plan request: finite poses and goal, start_from_robot 0 or 1,
+/* Check a plan request: finite poses and goal, start_from_robot and
+ * has_goal_theta 0 or 1, a finite goal_theta when it is 1,
  * follow in FOLLOW_KNEE..FOLLOW_NONE, follow_index >= 0 with FOLLOW_INDEX,
  * 0 <= max_iterations <= max_iterations_cap, 0 <= deadline_ms <=
  * IMOABC_LCM_MAX_DEADLINE_MS. Returns OK or INVAL (v says why). */

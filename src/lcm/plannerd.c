@@ -234,6 +234,8 @@ static void follow_or_settle(imoabc_plannerd_t *d, int32_t follow)
         ok = imoabc_pd_follow_path(&d->follow, &d->plan.res.paths[follow], imoabc_lcm_mono_us());
     }
     if (ok) {
+        /* The request's heading holds for whatever path serves it. */
+        imoabc_pd_follow_goal_heading(&d->follow, d->req.has_goal_theta == 1, d->req.goal_theta);
         d->state = IMOABC_PLANNER_STATUS_T_STATE_FOLLOWING;
         return;
     }

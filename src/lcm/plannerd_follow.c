@@ -230,6 +230,12 @@ int imoabc_pd_follow_set_unit(imoabc_pd_follow_t *f, double unit_m)
     return 0;
 }
 
+void imoabc_pd_follow_goal_heading(imoabc_pd_follow_t *f, int has, double theta_rad)
+{
+    /* The request gate checked theta; an uninitialised tracker cannot be. */
+    (void)imoabc_tracker_set_goal_heading(&f->tracker, has, has ? theta_rad : 0.0);
+}
+
 void imoabc_pd_follow_halt(imoabc_pd_follow_t *f, int64_t request_id)
 {
     publish_wheels(f, 0.0, 0.0, request_id);

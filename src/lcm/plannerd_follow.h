@@ -117,6 +117,11 @@ int imoabc_pd_follow_path(imoabc_pd_follow_t *f, const imoabc_path_t *path, int6
 int imoabc_pd_follow_curve(imoabc_pd_follow_t *f, const imoabc_curve_t *curve,
                            const imoabc_path_t *path, int64_t now);
 
+/* The heading the robot must end with at the goal of the path in force
+ * (imoabc_tracker_set_goal_heading): has 0 for none. Call after
+ * follow_path or follow_curve, which drop it. */
+void imoabc_pd_follow_goal_heading(imoabc_pd_follow_t *f, int has, double theta_rad);
+
 /* Stop following: the path goes, the robot brakes to a stop over the next
  * control ticks. */
 void imoabc_pd_follow_stop(imoabc_pd_follow_t *f);

@@ -141,8 +141,9 @@ static void walk_request(cursor_t *c)
 {
     check_hash(c, __imoabc_plan_request_t_get_hash());
     /* utime, request_id, start_from_robot, start x y theta, goal x y,
-     * max_iterations, deadline_ms, seed, follow, follow_index */
-    skip(c, 8 + 8 + 1 + 8 * 3 + 8 * 2 + 4 + 4 + 8 + 1 + 4, "truncated request");
+     * has_goal_theta, goal_theta, max_iterations, deadline_ms, seed, follow,
+     * follow_index */
+    skip(c, 8 + 8 + 1 + 8 * 3 + 8 * 2 + 1 + 8 + 4 + 4 + 8 + 1 + 4, "truncated request");
 }
 
 static void walk_pareto(cursor_t *c)

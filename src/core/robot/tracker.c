@@ -26,6 +26,7 @@ void imoabc_tracker_config_default(imoabc_tracker_config_t *cfg)
     cfg->decel_m_s2 = 0.0;
     cfg->track_length_m = 0.1;
     cfg->preview_time_s = 0.05;
+    cfg->heading_tolerance_rad = 0.05;
 }
 
 static int pos_finite(double x)
@@ -61,6 +62,10 @@ imoabc_status_t imoabc_tracker_config_check(const imoabc_tracker_config_t *cfg)
         !pos_finite(cfg->turn_exit_rad) || cfg->turn_exit_rad > cfg->turn_in_place_rad) {
         return IMOABC_ERR_INVAL;
     }
+    if (!pos_finite(cfg->heading_tolerance_rad) ||
+        cfg->heading_tolerance_rad > cfg->turn_exit_rad) {
+        return IMOABC_ERR_INVAL;
+    }
     return IMOABC_OK;
 }
 
@@ -80,6 +85,9 @@ imoabc_status_t imoabc_tracker_init(imoabc_tracker_t *tr, const imoabc_tracker_c
     tr->w1_rad_s = 0.0;
     tr->w2_rad_s = 0.0;
     tr->ccount = 0;
+    tr->has_heading = 0;
+    tr->heading_done = 0;
+    tr->goal_heading_rad = 0.0;
     tr->initialized = 1;
     return IMOABC_OK;
 }
@@ -152,6 +160,22 @@ imoabc_status_t imoabc_tracker_set_path(imoabc_tracker_t *tr, const imoabc_path_
     tr->segment = 0;
     tr->turning = 0;
     tr->reached = 0;
+    tr->has_heading = 0;
+    return IMOABC_OK;
+}
+
+imoabc_status_t imoabc_tracker_set_goal_heading(imoabc_tracker_t *tr, int32_t has,
+                                                double heading_rad)
+{
+    if (tr == NULL || (has && !isfinite(heading_rad))) {
+        return IMOABC_ERR_INVAL;
+    }
+    if (tr->initialized != 1) {
+        return IMOABC_ERR_STATE;
+    }
+    tr->has_heading = has != 0;
+    tr->goal_heading_rad = has ? imoabc_angle_wrap(heading_rad) : 0.0;
+    tr->heading_done = 0;
     return IMOABC_OK;
 }
 
@@ -168,6 +192,7 @@ imoabc_status_t imoabc_tracker_clear(imoabc_tracker_t *tr)
     tr->segment = 0;
     tr->turning = 0;
     tr->reached = 0;
+    tr->has_heading = 0;
     return IMOABC_OK;
 }
 
@@ -431,6 +456,20 @@ imoabc_status_t imoabc_tracker_update(imoabc_tracker_t *tr, const imoabc_pose_t 
         m.v = 0.0;
         m.w = 0.0;
         m.alpha = 0.0;
+        /* At the goal with a heading to reach: turn in place about P. Once
+         * within the tolerance it is done for this path (no chasing of the
+         * last milliradians while the wheels come to rest). */
+        if (tr->has_heading && !tr->heading_done) {
+            double e = imoabc_angle_wrap(tr->goal_heading_rad - pose->theta_rad);
+            if (fabs(e) < c->heading_tolerance_rad) {
+                tr->heading_done = 1;
+                tr->turning = 0;
+            } else {
+                m.w = imoabc_tr_spin_rate(tr, e);
+                m.alpha = e;
+                tr->turning = 1;
+            }
+        }
     }
 
     st = imoabc_kinematics_inverse(r, m.v, m.w, &want1, &want2);
@@ -448,7 +487,7 @@ imoabc_status_t imoabc_tracker_update(imoabc_tracker_t *tr, const imoabc_pose_t 
     if (st != IMOABC_OK) {
         return st;
     }
-    out->goal_reached = tr->reached;
+    out->goal_reached = tr->reached && (!tr->has_heading || tr->heading_done);
     out->turning_in_place = tr->turning;
     out->limited = limited;
     out->segment = tr->segment;

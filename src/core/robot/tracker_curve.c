@@ -134,6 +134,7 @@ imoabc_status_t imoabc_tracker_set_curve(imoabc_tracker_t *tr, const imoabc_samp
     tr->segment = 0;
     tr->turning = 0;
     tr->reached = 0;
+    tr->has_heading = 0;
     curve_profile(tr);
     return IMOABC_OK;
 }
