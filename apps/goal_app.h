@@ -20,12 +20,19 @@
 
 typedef struct {
     const char *url, *map_path;
-    const char *ch_request, *ch_state, *ch_status, *ch_pareto;
+    const char *ch_request, *ch_state, *ch_status, *ch_pareto, *ch_command;
     int has_goal;
     double goal_x, goal_y;
     int8_t follow;
     int32_t follow_index, iterations, deadline_ms;
     int64_t seed, request_id;
+    /* A command to send instead of a goal (robot_command_t CANCEL ..
+     * RELEASE; 0: none, send the goal): its id, and for CANCEL and STOP the
+     * gentlest braking asked for (0: the robot's limit). request_id is then
+     * the goal it is about, -1 for whatever is in force. */
+    int8_t command;
+    int64_t command_id;
+    double max_wheel_decel;
     double timeout_s;
     double check_tol_m;  /* the final pose must be this close, metres */
     int fit;             /* choose a path the body fits along */
@@ -51,6 +58,7 @@ typedef struct {
     /* Fitting: phase 0 plans only, phase 1 follows the chosen index. */
     int phase, chosen, need_follow;
     int need_stop; /* a path the body does not fit is being followed: stop it */
+    int stopped;   /* a STOP command holds our goal (until a RESUME) */
     double chosen_length;
     imoabc_grid_t grid;
     void *grid_buf;
@@ -71,7 +79,7 @@ int path_fits(const goal_t *g, const imoabc_pareto_path_t *p, imoabc_sweep_resul
 int32_t choose_fitting(goal_t *g, const imoabc_pareto_set_t *m);
 
 /* apps/imoabc-goal.c: one line on stdout ("imoabc-goal: ..."); with
- * --quiet only the verdict (REACHED, FAILED). */
+ * --quiet only the verdict (REACHED, FAILED, CANCELLED, ACKNOWLEDGED). */
 #ifdef __GNUC__
 void say(const goal_t *g, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 #endif

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "imoabc_plan_request_t.h"
+#include "imoabc_robot_command_t.h"
 
 #include "cli.h"
 #include "goal_app.h"
@@ -36,12 +37,43 @@ static int read_follow(const imoabc_cli_opt_t *opt, const char *value, char *why
     return 0;
 }
 
+/* The command flags given, into o->command: at most one, and a command
+ * takes no goal. 0 to go on, else the exit status after saying why. */
+static int pick_command(goal_opts_t *o, const int flags[5], int decel_given)
+{
+    static const char *const names[5] = {"--cancel", "--stop", "--resume", "--estop", "--release"};
+    int k, n = 0;
+
+    for (k = 0; k < 5; ++k) {
+        if (flags[k]) {
+            o->command = (int8_t)(IMOABC_ROBOT_COMMAND_T_CANCEL + k);
+            ++n;
+        }
+    }
+    if (n > 1) {
+        fprintf(stderr, "imoabc-goal: give one of --cancel, --stop, --resume, --estop, --release\n");
+        return 1;
+    }
+    if (n == 1 && (o->has_goal || o->map_path != NULL)) {
+        fprintf(stderr, "imoabc-goal: %s sends a command, not a goal: drop --goal and --map\n",
+                names[o->command - IMOABC_ROBOT_COMMAND_T_CANCEL]);
+        return 1;
+    }
+    if (decel_given && o->command != IMOABC_ROBOT_COMMAND_T_CANCEL &&
+        o->command != IMOABC_ROBOT_COMMAND_T_STOP) {
+        fprintf(stderr, "imoabc-goal: --max-wheel-decel goes with --cancel or --stop\n");
+        return 1;
+    }
+    return 0;
+}
+
 /* Returns -1 to go on, else the exit status (0 after --help). */
 int parse_args(int argc, char **argv, goal_opts_t *o)
 {
     imoabc_point_t goal = {0.0, 0.0};
     double deadline_ms = 0.0;
-    int no_fit = 0, code;
+    int no_fit = 0, code, flags[5] = {0, 0, 0, 0, 0}, id_given = 0, timeout_given = 0;
+    int decel_given = 0;
 
     memset(o, 0, sizeof *o);
     o->url = getenv("LCM_DEFAULT_URL");
@@ -49,6 +81,7 @@ int parse_args(int argc, char **argv, goal_opts_t *o)
     o->ch_state = "IMOABC_ROBOT_STATE";
     o->ch_status = "IMOABC_PLANNER_STATUS";
     o->ch_pareto = "IMOABC_PARETO_SET";
+    o->ch_command = "IMOABC_COMMAND";
     o->follow = IMOABC_PLAN_REQUEST_T_FOLLOW_KNEE;
     o->timeout_s = 120.0;
     o->check_tol_m = 0.03;
@@ -56,6 +89,7 @@ int parse_args(int argc, char **argv, goal_opts_t *o)
     o->fit_margin_m = 0.015;
     imoabc_robot_default(&o->robot);
     o->request_id = imoabc_cli_utime_now() % 1000000000;
+    o->command_id = imoabc_cli_utime_now() % 1000000000;
     {
         imoabc_cli_opt_t opts[] = {
             {IMOABC_CLI_GROUP("goal:")},
@@ -71,10 +105,12 @@ int parse_args(int argc, char **argv, goal_opts_t *o)
                                                   "0 = the daemon's default")},
             {IMOABC_CLI_SEED(&o->seed, "planner seed, 0 = the daemon's default")},
             {IMOABC_CLI_INT("--request-id", "N", NULL, 0, INT64_MAX, &o->request_id,
-                            "the request's id"),
-             .dflt = "derived from the clock"},
+                            "the request's id; with a command, the goal it is about"),
+             .dflt = "derived from the clock; with a command, whatever goal is in force",
+             .given = &id_given},
             {IMOABC_CLI_DOUBLE("--timeout", "S", "s", 0.001, 1e9, &o->timeout_s,
-                               "give up after S seconds")},
+                               "give up after S seconds"),
+             .dflt = "120; 5 with a command", .given = &timeout_given},
             {IMOABC_CLI_DOUBLE("--check-tolerance-m", "M", "m", 1e-9, 1e6, &o->check_tol_m,
                                "the final pose must be within M metres of the goal")},
             {IMOABC_CLI_GROUP("the body's fit:")},
@@ -84,6 +120,30 @@ int parse_args(int argc, char **argv, goal_opts_t *o)
                                "grow the body by M metres in the check")},
             {IMOABC_CLI_MAP_UNIT_M(&o->map_unit_m), .dflt = "0.01; 1 for ROS maps"},
             IMOABC_CLI_ROBOT_BODY(&o->robot),
+            {IMOABC_CLI_GROUP("commands, sent instead of a goal (robot_command_t, docs/lcm.md):")},
+            {IMOABC_CLI_FLAG("--cancel", &flags[0],
+                             "cancel the goal: the daemon brakes the robot to rest and drops "
+                             "the goal")},
+            {IMOABC_CLI_FLAG("--stop", &flags[1],
+                             "stop the goal: the robot brakes to rest and is held there, the "
+                             "goal kept for --resume")},
+            {IMOABC_CLI_FLAG("--resume", &flags[2],
+                             "go on with the goal a --stop holds, replanned from where the "
+                             "robot is")},
+            {IMOABC_CLI_FLAG("--estop", &flags[3],
+                             "emergency stop: the robot's wheels to zero at once, the goal "
+                             "dropped, nothing driven until --release")},
+            {IMOABC_CLI_FLAG("--release", &flags[4],
+                             "release the emergency stop; the robot stays at rest until a new "
+                             "goal")},
+            {IMOABC_CLI_INT("--command-id", "N", NULL, 0, INT64_MAX, &o->command_id,
+                            "the command's id, echoed in the daemon's acknowledgement"),
+             .dflt = "derived from the clock"},
+            {IMOABC_CLI_DOUBLE("--max-wheel-decel", "A", "rad/s^2", 0.0, 1e9,
+                               &o->max_wheel_decel,
+                               "with --cancel or --stop: brake no harder than A, at least a "
+                               "tenth of the robot's limit; 0 = the limit"),
+             .given = &decel_given},
             {IMOABC_CLI_GROUP("LCM:")},
             {IMOABC_CLI_LCM_URL(&o->url)},
             {IMOABC_CLI_STRING("--request-channel", "NAME", &o->ch_request,
@@ -93,15 +153,21 @@ int parse_args(int argc, char **argv, goal_opts_t *o)
                                "planner status, received")},
             {IMOABC_CLI_STRING("--pareto-channel", "NAME", &o->ch_pareto,
                                "Pareto sets, received")},
+            {IMOABC_CLI_STRING("--command-channel", "NAME", &o->ch_command,
+                               "robot commands, sent")},
             {IMOABC_CLI_GROUP("other:")},
             {IMOABC_CLI_FLAG("--quiet", &o->quiet, "only the result line")},
         };
         const imoabc_cli_t cli = {
             .prog = "imoabc-goal",
-            .synopsis = "(--goal X,Y | --map FILE) [options]",
-            .about = "Sends a goal to imoabc-plannerd and watches the robot reach it.\n",
+            .synopsis = "(--goal X,Y | --map FILE | --cancel | --stop | --resume | --estop |\n"
+                        "        --release) [options]",
+            .about = "Sends a goal to imoabc-plannerd and watches the robot reach it; or sends\n"
+                     "a command and waits for the daemon's acknowledgement.\n",
             .epilog = "exit status: 0 reached, 2 collision, 3 planner failure, 4 timeout,\n"
-                      "             5 superseded by another request, 1 error\n",
+                      "             5 superseded by another request, 6 cancelled or\n"
+                      "             emergency-stopped by a command, 1 error;\n"
+                      "  with a command: 0 acknowledged, 3 refused, 4 no answer, 1 error\n",
             IMOABC_CLI_TABLE(opts),
             .usage_status = 1,
         };
@@ -109,6 +175,20 @@ int parse_args(int argc, char **argv, goal_opts_t *o)
     }
     if (code >= 0) {
         return code;
+    }
+    code = pick_command(o, flags, decel_given);
+    if (code != 0) {
+        return code;
+    }
+    if (o->command != 0) {
+        if (!id_given) {
+            o->request_id = -1; /* whatever goal is in force */
+        }
+        if (!timeout_given) {
+            o->timeout_s = 5.0;
+        }
+        o->fit = 0;
+        return -1;
     }
     o->goal_x = goal.x;
     o->goal_y = goal.y;

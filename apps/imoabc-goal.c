@@ -24,6 +24,14 @@
  * A lost LCM connection (the tcpq hub restarted) is made again, twice a
  * second, until the timeout; a request not answered yet is sent again.
  *
+ * A command (--cancel, --stop, --resume, --estop, --release) is sent
+ * instead of a goal (robot_command_t on --command-channel), again every
+ * half second until the daemon answers under its id: an acknowledgement
+ * (EVENT_COMMAND, exit 0) or a refusal (exit 3); no answer within the
+ * timeout, 5 s by default, exits 4. Watching a goal, a command that ends it
+ * (CANCEL, ESTOP) exits 6; a STOP is reported and the goal watched on
+ * until a RESUME.
+ *
  * Exit status: 0 goal reached, 2 collision, 3 planner failure, 4 timeout
  * (also when the connection, once lost, never came back), 5 superseded
  * (the daemon took up another client's request), 1 usage error or no LCM
@@ -48,11 +56,13 @@
 #include "imoabc/mapio.h"
 #include "cli.h"
 #include "goal_app.h"
+#include "lcm/convert.h"
 #include "lcm/wire.h"
 
 #include "imoabc_pareto_set_t.h"
 #include "imoabc_plan_request_t.h"
 #include "imoabc_planner_status_t.h"
+#include "imoabc_robot_command_t.h"
 #include "imoabc_robot_state_t.h"
 
 static volatile sig_atomic_t g_stop;
@@ -68,7 +78,8 @@ void say(const goal_t *g, const char *fmt, ...)
     va_list ap;
 
     /* The verdict is printed even when quiet. */
-    if (g->o.quiet && strncmp(fmt, "REACHED", 7) != 0 && strncmp(fmt, "FAILED", 6) != 0) {
+    if (g->o.quiet && strncmp(fmt, "REACHED", 7) != 0 && strncmp(fmt, "FAILED", 6) != 0 &&
+        strncmp(fmt, "CANCELLED", 9) != 0 && strncmp(fmt, "ACKNOWLEDGED", 12) != 0) {
         return;
     }
     va_start(ap, fmt);
@@ -104,6 +115,61 @@ static void on_state(const lcm_recv_buf_t *rbuf, const char *channel,
     }
 }
 
+/* In command mode: the daemon's answer to our command, under its id. */
+static void on_command_answer(goal_t *g, const imoabc_planner_status_t *m)
+{
+    const char *why = m->reason != NULL ? m->reason : "";
+
+    if (g->done || m->command_id != g->o.command_id) {
+        return;
+    }
+    if (m->event == IMOABC_PLANNER_STATUS_T_EVENT_COMMAND) {
+        g->done = 1;
+        g->result = 0;
+        say(g, "ACKNOWLEDGED: %s", why);
+    } else if (m->event == IMOABC_PLANNER_STATUS_T_EVENT_REJECTED) {
+        g->done = 1;
+        g->result = 3;
+        say(g, "FAILED: the planner refused command %lld: %s (code %d)",
+            (long long)g->o.command_id, why, (int)m->code);
+    }
+}
+
+/* Watching our goal: a command about it. 1 when m was one. */
+static int on_goal_command(goal_t *g, const imoabc_planner_status_t *m)
+{
+    const char *why = m->reason != NULL ? m->reason : "";
+
+    if (m->event == IMOABC_PLANNER_STATUS_T_EVENT_REJECTED &&
+        m->code == IMOABC_PLANNER_STATUS_T_CODE_CANCELLED) {
+        g->done = 1;
+        g->result = 6;
+        say(g, "CANCELLED: request %lld %s", (long long)m->request_id, why);
+        return 1;
+    }
+    if (m->event != IMOABC_PLANNER_STATUS_T_EVENT_COMMAND) {
+        return 0;
+    }
+    if (m->state == IMOABC_PLANNER_STATUS_T_STATE_STOPPED) {
+        if (!g->stopped) {
+            say(g, "stopped by a command: %s; waiting for a RESUME", why);
+        }
+        g->stopped = 1;
+    } else if (m->state == IMOABC_PLANNER_STATUS_T_STATE_PLANNING ||
+               m->state == IMOABC_PLANNER_STATUS_T_STATE_FOLLOWING) {
+        if (g->stopped) {
+            say(g, "resumed by a command: %s", why);
+        }
+        g->stopped = 0;
+    } else {
+        /* Idle, or an emergency stop: the goal is gone. */
+        g->done = 1;
+        g->result = 6;
+        say(g, "CANCELLED: %s", why);
+    }
+    return 1;
+}
+
 static void on_status(const lcm_recv_buf_t *rbuf, const char *channel,
                       const imoabc_planner_status_t *m, void *user)
 {
@@ -111,6 +177,10 @@ static void on_status(const lcm_recv_buf_t *rbuf, const char *channel,
 
     (void)rbuf;
     (void)channel;
+    if (g->o.command != 0) {
+        on_command_answer(g, m);
+        return;
+    }
     if (m->map_id >= 0) {
         g->have_map = 1; /* the daemon holds a map: a request can be served */
     }
@@ -158,6 +228,9 @@ static void on_status(const lcm_recv_buf_t *rbuf, const char *channel,
         g->done = 1;
         g->result = 5;
         say(g, "SUPERSEDED: %s", m->reason != NULL ? m->reason : "");
+        return;
+    }
+    if (on_goal_command(g, m)) {
         return;
     }
     if (m->state == IMOABC_PLANNER_STATUS_T_STATE_GOAL_REACHED && (g->phase == 1 || !g->o.fit)) {
@@ -372,6 +445,19 @@ static int send_stop(goal_t *g, lcm_t *lc)
     return imoabc_plan_request_t_publish(lc, g->o.ch_request, &r);
 }
 
+static int send_command(goal_t *g, lcm_t *lc)
+{
+    imoabc_robot_command_t c;
+
+    memset(&c, 0, sizeof c);
+    c.utime = imoabc_cli_utime_now();
+    c.command_id = g->o.command_id;
+    c.command = g->o.command;
+    c.request_id = g->o.request_id;
+    c.max_wheel_decel = g->o.max_wheel_decel;
+    return imoabc_robot_command_t_publish(lc, g->o.ch_command, &c);
+}
+
 /* The connection to the bus and the three subscriptions on it. */
 typedef struct {
     lcm_t *lc;
@@ -409,6 +495,61 @@ static int link_open(goal_link_t *k, goal_t *g)
     return 0;
 }
 
+/* Command mode: send the command, again every half second until the
+ * daemon answers under its id (making the connection again when lost),
+ * up to the timeout. The exit status. */
+static int run_command(goal_t *g, goal_link_t *k)
+{
+    const char *name = imoabc_lcm_command_name(g->o.command);
+    double t0 = imoabc_cli_mono_s(), next_send = t0, next_retry = t0;
+    int sends = 0;
+
+    g->result = 4;
+    while (!g_stop && !g->done) {
+        double now = imoabc_cli_mono_s();
+
+        if (now - t0 > g->o.timeout_s) {
+            say(g, "FAILED: no answer to %s (command %lld) on %s within %g s (%s)", name,
+                (long long)g->o.command_id, g->o.ch_status, g->o.timeout_s,
+                k->lc == NULL ? "the LCM connection was lost and not made again"
+                : g->o.command == IMOABC_ROBOT_COMMAND_T_ESTOP ||
+                        g->o.command == IMOABC_ROBOT_COMMAND_T_RELEASE
+                    ? "is the planner running? the robot obeys ESTOP and RELEASE without it"
+                    : "is the planner running?");
+            break;
+        }
+        if (k->lc == NULL) {
+            if (now < next_retry || link_open(k, g) != 0) {
+                struct timespec ts = {0, 50000000L};
+                next_retry = now >= next_retry ? now + 0.5 : next_retry;
+                nanosleep(&ts, NULL);
+                continue;
+            }
+            next_send = now;
+        }
+        if (now >= next_send) {
+            if (send_command(g, k->lc) != 0) {
+                link_close(k);
+                next_retry = now + 0.1;
+                continue;
+            }
+            if (sends++ == 0 && g->o.request_id >= 0) {
+                say(g, "%s (command %lld) sent on %s, about request %lld", name,
+                    (long long)g->o.command_id, g->o.ch_command, (long long)g->o.request_id);
+            } else if (sends == 1) {
+                say(g, "%s (command %lld) sent on %s, about whatever goal is in force", name,
+                    (long long)g->o.command_id, g->o.ch_command);
+            }
+            next_send = now + 0.5;
+        }
+        if (lcm_get_fileno(k->lc) < 0 || lcm_handle_timeout(k->lc, 50) < 0) {
+            link_close(k);
+            next_retry = imoabc_cli_mono_s() + 0.1;
+        }
+    }
+    return g->result;
+}
+
 int main(int argc, char **argv)
 {
     goal_t g;
@@ -437,6 +578,12 @@ int main(int argc, char **argv)
         return 1;
     }
 
+    if (g.o.command != 0) {
+        int rc = run_command(&g, &k);
+        link_close(&k);
+        free(g.grid_buf);
+        return rc;
+    }
     t0 = imoabc_cli_mono_s();
     g.result = 4;
     while (!g_stop && !g.done) {
@@ -449,6 +596,7 @@ int main(int argc, char **argv)
                 : !g.have_map && g.map_refusals > 0 ? g.map_refused
                 : !g.have_map ? "the planner never reported a map"
                 : !g.acked    ? "the planner never answered"
+                : g.stopped   ? "the goal was stopped by a command and not resumed"
                               : "the goal was not reached");
             break;
         }

@@ -1,10 +1,12 @@
 /*
  * imoabc-plannerd - the IMO-ABC planner daemon on LCM.
  *
- * Subscribes to the map, plan requests and robot state; plans with the core
- * under each request's budget; publishes the Pareto set; follows the chosen
- * path with the tracker and publishes wheel speeds at a fixed rate until the
- * goal is reached; replans when a new map arrives while a goal is active.
+ * Subscribes to the map, plan requests, robot state and robot commands;
+ * plans with the core under each request's budget; publishes the Pareto
+ * set; follows the chosen path with the tracker and publishes wheel speeds
+ * at a fixed rate until the goal is reached; replans when a new map arrives
+ * while a goal is active; cancels, stops, resumes and emergency-stops on
+ * command, acknowledging each on its status channel.
  * When the LCM connection breaks (e.g. the tcpq hub restarts) it recreates
  * the lcm_t and its subscriptions, with backoff. docs/lcm.md has the rest.
  */
@@ -56,6 +58,9 @@ static int parse_options(int argc, char **argv, imoabc_plannerd_options_t *o, co
         {IMOABC_CLI_STRING("--map-channel", "NAME", &o->ch_map, "maps, received")},
         {IMOABC_CLI_STRING("--request-channel", "NAME", &o->ch_request, "plan requests, received")},
         {IMOABC_CLI_STRING("--state-channel", "NAME", &o->ch_state, "robot states, received")},
+        {IMOABC_CLI_STRING("--command-channel", "NAME", &o->ch_command,
+                           "robot commands (cancel, stop, resume, emergency stop, release), "
+                           "received")},
         {IMOABC_CLI_STRING("--pareto-channel", "NAME", &o->ch_pareto, "Pareto sets, sent")},
         {IMOABC_CLI_STRING("--wheels-channel", "NAME", &o->ch_wheels, "wheel speeds, sent")},
         {IMOABC_CLI_STRING("--status-channel", "NAME", &o->ch_status, "planner status, sent")},
@@ -116,7 +121,8 @@ static int parse_options(int argc, char **argv, imoabc_plannerd_options_t *o, co
         .prog = "imoabc-plannerd",
         .synopsis = "[options]",
         .about = "The IMO-ABC planner daemon on LCM: plans a Pareto set for each plan request\n"
-                 "and follows the chosen path (docs/lcm.md).\n",
+                 "and follows the chosen path; obeys robot_command_t (CANCEL, STOP, RESUME,\n"
+                 "ESTOP, RELEASE) and acknowledges each (docs/lcm.md).\n",
         IMOABC_CLI_TABLE(opts),
         .usage_status = 2,
     };

@@ -7,7 +7,15 @@
  * integrates the model at a fixed step with the exact arc solution, checks
  * the box footprint against the blocked cells with libccd on every step,
  * stops the robot for good on a collision, and publishes the robot state at
- * a fixed rate. docs/robot.md describes the model, units and rules.
+ * a fixed rate, with the wheel speeds it executed (w1, w2). docs/robot.md
+ * describes the model, units and rules.
+ *
+ * Emergency stop (robot_command_t on --command-channel): an ESTOP sets both
+ * wheels to zero in the same instant, whatever the acceleration limit, a
+ * state saying so goes out at once, and every wheel command is ignored
+ * until a RELEASE; after the RELEASE the wheels stay at zero until the next
+ * wheel command. The other commands (CANCEL, STOP, RESUME) are the
+ * planner daemon's and are ignored here.
  *
  * Commands it will not execute as given:
  *   NaN or infinite wheel speeds   rejected (the previous command stays), logged
@@ -39,6 +47,7 @@
 #include "lcm/tcp.h"
 
 #include "imoabc_occupancy_map_t.h"
+#include "imoabc_robot_command_t.h"
 #include "imoabc_robot_state_t.h"
 #include "imoabc_wheel_speeds_t.h"
 
@@ -57,7 +66,7 @@ static void on_signal(int sig)
 typedef struct {
     const char *map_path;
     const char *url;
-    const char *ch_map, *ch_state, *ch_wheels;
+    const char *ch_map, *ch_state, *ch_wheels, *ch_command;
     double rate_hz;        /* state publishing */
     double map_rate_hz;    /* map republishing; 0 = once */
     double dt_s;           /* integration step */
@@ -75,6 +84,7 @@ typedef struct {
     lcm_t *lc;
     int tcp; /* lc runs over tcpq (lcm/tcp.h) */
     imoabc_wheel_speeds_t_subscription_t *sub;
+    imoabc_robot_command_t_subscription_t *cmd_sub;
     imoabc_app_map_t map; /* the file, its grid and its message */
     imoabc_collision_config_t ccfg;
 
@@ -84,7 +94,9 @@ typedef struct {
     double last_cmd_t;             /* monotonic seconds of the last accepted command */
     int have_cmd;
     int collided;
-    int64_t rejected, clamped, received;
+    int estop;                     /* an emergency stop is in force: wheels held at zero */
+    int estop_now;                 /* one came since the last state: report at once */
+    int64_t rejected, clamped, received, ignored, estops;
     double distance_mu;            /* path length driven, map units */
 } sim_t;
 
@@ -167,6 +179,7 @@ static int parse_args(int argc, char **argv, sim_opts_t *o)
     o->ch_map = "IMOABC_MAP";
     o->ch_state = "IMOABC_ROBOT_STATE";
     o->ch_wheels = "IMOABC_WHEEL_SPEEDS";
+    o->ch_command = "IMOABC_COMMAND";
     o->rate_hz = 50.0;
     o->map_rate_hz = 1.0;
     o->dt_s = 0.005;
@@ -182,6 +195,9 @@ static int parse_args(int argc, char **argv, sim_opts_t *o)
             {IMOABC_CLI_STRING("--state-channel", "NAME", &o->ch_state, "robot states, sent")},
             {IMOABC_CLI_STRING("--wheels-channel", "NAME", &o->ch_wheels,
                                "wheel speeds, received")},
+            {IMOABC_CLI_STRING("--command-channel", "NAME", &o->ch_command,
+                               "robot commands, received: ESTOP zeroes the wheels at once and "
+                               "holds them until RELEASE")},
             {IMOABC_CLI_DOUBLE("--rate-hz", "HZ", "Hz", 0.1, 1000.0, &o->rate_hz,
                                "robot state rate")},
             {IMOABC_CLI_DOUBLE("--map-rate-hz", "HZ", "Hz", 0.0, 100.0, &o->map_rate_hz,
@@ -207,7 +223,8 @@ static int parse_args(int argc, char **argv, sim_opts_t *o)
             .prog = "imoabc-sim",
             .synopsis = "--map FILE [options]",
             .about = "Kinematic simulator of the differential-drive robot on LCM\n"
-                     "(docs/robot.md).\n",
+                     "(docs/robot.md). Obeys an emergency stop (robot_command_t ESTOP) at\n"
+                     "once, until a RELEASE.\n",
             IMOABC_CLI_TABLE(opts),
             .usage_status = 1,
         };
@@ -252,6 +269,14 @@ static void on_wheels(const lcm_recv_buf_t *rbuf, const char *channel,
 
     (void)rbuf;
     s->received++;
+    if (s->estop) {
+        s->ignored++;
+        if (s->ignored == 1 || s->ignored % 100 == 0) {
+            logf_(s, "ignored a wheel command on %s: emergency stop in force until RELEASE "
+                     "(%lld so far)", channel, (long long)s->ignored);
+        }
+        return;
+    }
     if (!isfinite(a) || !isfinite(b)) {
         s->rejected++;
         /* Logged like the clamps below: the first and every hundredth. */
@@ -279,6 +304,36 @@ static void on_wheels(const lcm_recv_buf_t *rbuf, const char *channel,
     s->have_cmd = 1;
 }
 
+/* An emergency stop: the wheels to zero now, not at the motors' limit,
+ * and no command obeyed until RELEASE. The command is a fixed-size type,
+ * which the generated decoder reads safely; an ESTOP is obeyed whatever
+ * its other fields say. */
+static void on_command(const lcm_recv_buf_t *rbuf, const char *channel,
+                       const imoabc_robot_command_t *m, void *user)
+{
+    sim_t *s = (sim_t *)user;
+
+    (void)rbuf;
+    if (m->command == IMOABC_ROBOT_COMMAND_T_ESTOP) {
+        s->w1 = 0.0;
+        s->w2 = 0.0;
+        s->cmd_w1 = 0.0;
+        s->cmd_w2 = 0.0;
+        s->have_cmd = 0;
+        s->estop_now = 1;
+        s->estops++;
+        if (!s->estop) {
+            logf_(s, "EMERGENCY STOP (command %lld on %s): wheels to zero at once; wheel "
+                     "commands ignored until RELEASE", (long long)m->command_id, channel);
+        }
+        s->estop = 1;
+    } else if (m->command == IMOABC_ROBOT_COMMAND_T_RELEASE && s->estop) {
+        s->estop = 0;
+        logf_(s, "emergency stop released (command %lld): the wheels stay at zero until the "
+                 "next wheel command", (long long)m->command_id);
+    }
+}
+
 static int connect_lcm(sim_t *s)
 {
     s->lc = lcm_create(s->o.url);
@@ -286,9 +341,18 @@ static int connect_lcm(sim_t *s)
         return -1;
     }
     s->sub = imoabc_wheel_speeds_t_subscribe(s->lc, s->o.ch_wheels, on_wheels, s);
-    if (s->sub == NULL) {
+    s->cmd_sub = imoabc_robot_command_t_subscribe(s->lc, s->o.ch_command, on_command, s);
+    if (s->sub == NULL || s->cmd_sub == NULL) {
+        if (s->sub != NULL) {
+            imoabc_wheel_speeds_t_unsubscribe(s->lc, s->sub);
+        }
+        if (s->cmd_sub != NULL) {
+            imoabc_robot_command_t_unsubscribe(s->lc, s->cmd_sub);
+        }
         lcm_destroy(s->lc);
         s->lc = NULL;
+        s->sub = NULL;
+        s->cmd_sub = NULL;
         return -1;
     }
     /* Only the newest command matters. */
@@ -303,10 +367,14 @@ static void disconnect_lcm(sim_t *s)
         if (s->sub != NULL) {
             imoabc_wheel_speeds_t_unsubscribe(s->lc, s->sub);
         }
+        if (s->cmd_sub != NULL) {
+            imoabc_robot_command_t_unsubscribe(s->lc, s->cmd_sub);
+        }
         lcm_destroy(s->lc);
     }
     s->lc = NULL;
     s->sub = NULL;
+    s->cmd_sub = NULL;
 }
 
 static int publish_map(sim_t *s)
@@ -325,6 +393,8 @@ static int publish_state(sim_t *s, double v_mu_s, double w)
     m.theta = s->pose.theta_rad;
     m.v = v_mu_s;
     m.w = w;
+    m.w1 = s->w1; /* what the wheels do: after the limits, the collision stop, the e-stop */
+    m.w2 = s->w2;
     m.collision = (int8_t)(s->collided ? 1 : 0);
     return imoabc_robot_state_t_publish(s->lc, s->o.ch_state, &m);
 }
@@ -357,7 +427,7 @@ static void step(sim_t *s, double now, double scale, double *v_mu_s, double *w_o
         want1 = 0.0;
         want2 = 0.0;
     }
-    if (s->collided) {
+    if (s->collided || s->estop) {
         s->w1 = 0.0;
         s->w2 = 0.0;
     } else {
@@ -466,6 +536,14 @@ static int run(sim_t *s)
             if (lcm_handle_timeout(s->lc, ms) < 0) {
                 disconnect_lcm(s);
             }
+            if (s->estop_now) {
+                /* The wheels stopped in the handler: say so with the next
+                 * state, now, not at the next tick of the state rate. */
+                s->estop_now = 0;
+                v = 0.0;
+                w = 0.0;
+                next_state = imoabc_cli_mono_s();
+            }
         } else if (wait_s > 0.0) {
             struct timespec ts;
             ts.tv_sec = (time_t)wait_s;
@@ -474,10 +552,12 @@ static int run(sim_t *s)
         }
     }
     logf_(s, "stopped after %.1f s, %lld steps: P = (%.2f, %.2f, %.3f rad), driven %.1f units, "
-             "%s, %lld commands (%lld rejected, %lld clamped)", imoabc_cli_mono_s() - t0, (long long)steps,
+             "%s, %lld commands (%lld rejected, %lld clamped, %lld ignored in %lld emergency "
+             "stops)", imoabc_cli_mono_s() - t0, (long long)steps,
           s->pose.x, s->pose.y, s->pose.theta_rad, s->distance_mu,
           s->collided ? "COLLIDED" : "no collision", (long long)s->received,
-          (long long)s->rejected, (long long)s->clamped);
+          (long long)s->rejected, (long long)s->clamped, (long long)s->ignored,
+          (long long)s->estops);
     return s->collided ? 2 : 0;
 }
 

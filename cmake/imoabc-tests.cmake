@@ -169,6 +169,23 @@ if(EXISTS "${CMAKE_SOURCE_DIR}/tests/lcm/integration_sim.c")
                        SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endif()
 
+# ---- integration_commands (tests/lcm/integration_commands.c, mk/sim.mk) ----
+# Robot commands with the hub, the daemon, the simulator and imoabc-goal as
+# processes over tcpq: cancel, stop and resume, emergency stop and release
+# mid-path. make runs it in test-integration; labelled integration here, as
+# integration_sim. It skips itself without java or lcm.jar.
+if(EXISTS "${CMAKE_SOURCE_DIR}/tests/lcm/integration_commands.c")
+  add_executable(integration_commands tests/lcm/integration_commands.c)
+  set_target_properties(integration_commands PROPERTIES
+                        RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tests")
+  target_link_libraries(integration_commands PRIVATE imoabc_lcmtest imoabc_lcm imoabc
+                        PkgConfig::IMOABC_CMOCKA m)
+  add_dependencies(integration_commands imoabc-sim imoabc-goal imoabc-plannerd)
+  imoabc_add_test(integration_commands)
+  set_tests_properties(integration_commands PROPERTIES LABELS "integration;lcm"
+                       SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+endif()
+
 # make check also runs test-integration's script: the whole LCM system on
 # every bundled map (a minute or two). Opt in with -DIMOABC_TEST_INTEGRATION=ON.
 option(IMOABC_TEST_INTEGRATION
@@ -200,7 +217,8 @@ file(GLOB IMOABC_LCM_PROGRAM_SRC CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/tests/lc
 list(SORT IMOABC_LCM_PROGRAM_SRC)
 foreach(src IN LISTS IMOABC_LCM_PROGRAM_SRC)
   get_filename_component(name "${src}" NAME_WE)
-  if(name STREQUAL "lcmtest" OR name STREQUAL "bench_lcm" OR name STREQUAL "integration_sim")
+  if(name STREQUAL "lcmtest" OR name STREQUAL "bench_lcm" OR name STREQUAL "integration_sim"
+     OR name STREQUAL "integration_commands")
     continue()
   endif()
   add_executable(${name} "${src}")

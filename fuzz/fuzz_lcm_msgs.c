@@ -9,6 +9,8 @@
  *   wheel_speeds_t    decode and the kinematic limit    (simulator)
  *   robot_state_t     state_check                       (daemon)
  *   planner_status_t  decode                            (goal tool)
+ *   robot_command_t   command_check                     (daemon; the simulator
+ *                     decodes it and acts on ESTOP and RELEASE alone)
  * A payload that passes the wire check must decode and re-encode to the
  * same bytes. The simulator's handler itself lives in apps/imoabc-sim.c and
  * is not reached here; its logic (finite check, scale to the limit) is.
@@ -28,6 +30,7 @@
 #include "imoabc_pareto_set_t.h"
 #include "imoabc_plan_request_t.h"
 #include "imoabc_planner_status_t.h"
+#include "imoabc_robot_command_t.h"
 #include "imoabc_robot_state_t.h"
 #include "imoabc_wheel_speeds_t.h"
 
@@ -157,7 +160,27 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         s = imoabc_lcm_state_check(&m, &v);
         FUZZ_CHECK(s == IMOABC_OK || s == IMOABC_ERR_INVAL);
         if (s == IMOABC_OK) FUZZ_CHECK(isfinite(m.x) && isfinite(m.y) && isfinite(m.theta));
+        if (s == IMOABC_OK) FUZZ_CHECK(isfinite(m.w1) && isfinite(m.w2));
         imoabc_robot_state_t_decode_cleanup(&m);
+        break;
+    }
+    case IMOABC_WIRE_ROBOT_COMMAND: {
+        imoabc_robot_command_t m;
+        FUZZ_CHECK(imoabc_robot_command_t_decode(p, 0, (int)n, &m) >= 0);
+        ROUNDTRIP(imoabc_robot_command_t, &m, p, n);
+        s = imoabc_lcm_command_check(&m, 60.0, &v);
+        FUZZ_CHECK(s == IMOABC_OK || s == IMOABC_ERR_INVAL);
+        FUZZ_CHECK(memchr(v.err.reason, '\0', sizeof v.err.reason) != NULL);
+        /* An emergency stop is never refused; nothing else out of range passes. */
+        if (m.command == IMOABC_ROBOT_COMMAND_T_ESTOP) FUZZ_CHECK(s == IMOABC_OK);
+        if (s == IMOABC_OK && m.command != IMOABC_ROBOT_COMMAND_T_ESTOP) {
+            FUZZ_CHECK(m.command >= IMOABC_ROBOT_COMMAND_T_CANCEL &&
+                       m.command <= IMOABC_ROBOT_COMMAND_T_RELEASE);
+            FUZZ_CHECK(m.command_id >= 0 && m.request_id >= -1);
+            FUZZ_CHECK(isfinite(m.max_wheel_decel) && m.max_wheel_decel >= 0.0);
+        }
+        FUZZ_CHECK(s == IMOABC_OK ? v.code == 0 : v.code > 0);
+        imoabc_robot_command_t_decode_cleanup(&m);
         break;
     }
     case IMOABC_WIRE_PLANNER_STATUS: {

@@ -1,8 +1,8 @@
 /*
  * fuzz/fuzz_plannerd.c - every LCM message handler of the planner daemon
- * (src/lcm/plannerd.c: map, plan request, robot state, and a channel it
- * does not serve), through imoabc_plannerd_inject: wire check, decode,
- * validation and planning on what passed.
+ * (src/lcm/plannerd.c: map, plan request, robot state, robot command, and
+ * a channel it does not serve), through imoabc_plannerd_inject: wire check,
+ * decode, validation and planning on what passed.
  *
  * Input: up to 24 records of [channel byte][length, 2 bytes LE][payload].
  * The daemon runs on memq:// with a small budget; after each record it
@@ -41,8 +41,10 @@ typedef struct {
     long sets_checked;
 } watch_t;
 
-static const char *const k_channels[4] = {IMOABC_PLANNERD_CH_MAP, IMOABC_PLANNERD_CH_REQUEST,
-                                          IMOABC_PLANNERD_CH_STATE, "IMOABC_SOMETHING_ELSE"};
+/* Channel bytes 0..4 (modulo 5); 3 is a channel the daemon does not serve. */
+static const char *const k_channels[5] = {IMOABC_PLANNERD_CH_MAP, IMOABC_PLANNERD_CH_REQUEST,
+                                          IMOABC_PLANNERD_CH_STATE, "IMOABC_SOMETHING_ELSE",
+                                          IMOABC_PLANNERD_CH_COMMAND};
 
 static void on_set(const lcm_recv_buf_t *rbuf, const char *ch, void *user)
 {
@@ -132,7 +134,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     s2 = lcm_subscribe(lc, IMOABC_PLANNERD_CH_WHEELS, on_wheels, &w);
 
     for (r = 0; r < MAX_RECORDS && at + 3 <= size; r++) {
-        int ch = data[at] % 4;
+        int ch = data[at] % 5;
         size_t n = (size_t)data[at + 1] | ((size_t)data[at + 2] << 8);
         int64_t rejected_before;
         const uint8_t *p = data + at + 3;

@@ -3,7 +3,8 @@
  * fuzz/corpus/plannerd (make fuzz-seeds). Valid encodings are hard to reach
  * by mutation (every message starts with an 8-byte fingerprint), so each
  * corpus starts from well-formed messages of every type, and for the daemon
- * from whole conversations: a map, then requests and robot states.
+ * from whole conversations: a map, then requests, robot states and
+ * commands.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -64,6 +65,9 @@ int main(int argc, char **argv)
     imoabc_planner_status_t st;
     imoabc_pareto_set_t set;
     imoabc_pareto_path_t pp;
+    imoabc_robot_command_t cm;
+    void *cmd[5];
+    int lc[5], k;
     double xs[3] = {20, 250, 480}, ys[3] = {250, 450, 250};
     void *map0, *map1, *req, *req2, *state;
     int lm0, lm1, lr, lr2, ls, n, rc = 0;
@@ -88,7 +92,15 @@ int main(int argc, char **argv)
     s.x = 20;
     s.y = 250;
     state = lt_encode_state(&s, &ls);
-    if (map0 == NULL || map1 == NULL || req == NULL || req2 == NULL || state == NULL) {
+    for (k = 0; k < 5; ++k) {
+        /* CANCEL, STOP, RESUME, ESTOP, RELEASE, command ids 21.., of
+         * whatever is in force; the STOP brakes at half the limit. */
+        lt_command_default(&cm, (int8_t)(IMOABC_ROBOT_COMMAND_T_CANCEL + k), 21 + k, -1);
+        cm.max_wheel_decel = k == 1 ? 30.0 : 0.0;
+        cmd[k] = lt_encode_command(&cm, &lc[k]);
+    }
+    if (map0 == NULL || map1 == NULL || req == NULL || req2 == NULL || state == NULL ||
+        cmd[0] == NULL || cmd[1] == NULL || cmd[2] == NULL || cmd[3] == NULL || cmd[4] == NULL) {
         rc = 1;
         goto out;
     }
@@ -96,6 +108,8 @@ int main(int argc, char **argv)
     rc |= put_msg(dm, "map", IMOABC_WIRE_OCCUPANCY_MAP, map0, lm0);
     rc |= put_msg(dm, "request", IMOABC_WIRE_PLAN_REQUEST, req, lr);
     rc |= put_msg(dm, "state", IMOABC_WIRE_ROBOT_STATE, state, ls);
+    rc |= put_msg(dm, "command-cancel", IMOABC_WIRE_ROBOT_COMMAND, cmd[0], lc[0]);
+    rc |= put_msg(dm, "command-estop", IMOABC_WIRE_ROBOT_COMMAND, cmd[3], lc[3]);
     memset(&w, 0, sizeof w);
     w.w1 = 3.0;
     w.w2 = 45.0;
@@ -119,7 +133,8 @@ int main(int argc, char **argv)
     n = imoabc_pareto_set_t_encode(buf, 0, (int)sizeof buf, &set);
     rc |= n > 0 ? put_msg(dm, "pareto", IMOABC_WIRE_PARETO_SET, buf, n) : -1;
 
-    /* Conversations for the daemon (0 map, 1 request, 2 state, 3 other). */
+    /* Conversations for the daemon (0 map, 1 request, 2 state, 3 other,
+     * 4 command). */
     at = rec(conv, 0, 0, map0, lm0);
     at = rec(conv, at, 1, req, lr);
     rc |= put(dp, "map-request", conv, at);
@@ -134,6 +149,24 @@ int main(int argc, char **argv)
     at = rec(conv, at, 3, map0, lm0);
     at = rec(conv, at, 0, req, lr);
     rc |= put(dp, "wrong-channels", conv, at);
+    /* Follow, cancel; follow, stop, resume; emergency stop, a refused
+     * request, release. */
+    at = rec(conv, 0, 0, map0, lm0);
+    at = rec(conv, at, 2, state, ls);
+    at = rec(conv, at, 1, req2, lr2);
+    at = rec(conv, at, 2, state, ls);
+    at = rec(conv, at, 4, cmd[0], lc[0]);
+    at = rec(conv, at, 1, req2, lr2);
+    at = rec(conv, at, 2, state, ls);
+    at = rec(conv, at, 4, cmd[1], lc[1]);
+    at = rec(conv, at, 2, state, ls);
+    at = rec(conv, at, 4, cmd[2], lc[2]);
+    at = rec(conv, at, 2, state, ls);
+    at = rec(conv, at, 4, cmd[3], lc[3]);
+    at = rec(conv, at, 1, req2, lr2);
+    at = rec(conv, at, 4, cmd[4], lc[4]);
+    at = rec(conv, at, 2, state, ls);
+    rc |= put(dp, "follow-commands", conv, at);
 
 out:
     free(map0);
@@ -141,6 +174,9 @@ out:
     free(req);
     free(req2);
     free(state);
+    for (k = 0; k < 5; ++k) {
+        free(cmd[k]);
+    }
     free(conv);
     lt_grid_free(&g0);
     lt_grid_free(&g1);

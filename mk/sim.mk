@@ -66,8 +66,21 @@ $(IT_SIM): $(IT_SIM_OBJ) $(LCM_LIB) | $(SIM) $(GOAL) $(PLANNERD)
 	$(CC) $(LDFLAGS) $(IT_SIM_OBJ) $(LCM_LIB) $(LCM_LIBS) -lcmocka -lm -o $@
 PROGRAMS += $(IT_SIM)
 
-test-integration: $(SIM) $(GOAL) $(PLANNERD) $(IT_SIM)
+# Robot commands with the real processes: cancel, stop and resume, emergency
+# stop and release mid-path (tests/lcm/integration_commands.c).
+IT_CMD     = $(BUILD)/tests/integration_commands
+IT_CMD_OBJ = $(BUILD)/tests/lcm/integration_commands.o
+$(IT_CMD_OBJ): CPPFLAGS += $(LCM_CPPFLAGS)
+$(IT_CMD_OBJ): | $(LCM_GEN_STAMP)
+$(IT_CMD): $(IT_CMD_OBJ) $(BUILD)/tests/lcm/lcmtest.o $(LCM_LIB) $(LIB) | $(SIM) $(GOAL) $(PLANNERD)
+	@mkdir -p $(dir $@)
+	$(CC) $(LDFLAGS) $(IT_CMD_OBJ) $(BUILD)/tests/lcm/lcmtest.o $(LCM_LIB) $(LIB) $(LCM_LIBS) \
+	    -lcmocka -lm -o $@
+PROGRAMS += $(IT_CMD)
+
+test-integration: $(SIM) $(GOAL) $(PLANNERD) $(IT_SIM) $(IT_CMD)
 	$(IT_SIM)
+	$(IT_CMD)
 	IMOABC_BIN=$(CURDIR)/$(BUILD)/bin IMOABC_IT_OUT=$(CURDIR)/$(BUILD)/integration \
 	    tests/lcm/integration.sh
 

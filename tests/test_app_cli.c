@@ -250,6 +250,50 @@ static void test_plannerd_inflation_radius(void **state)
     }
 }
 
+/* imoabc-goal's commands: --help names them; two at once, a command with a
+ * goal, --max-wheel-decel without --cancel or --stop, and a bad decel or
+ * command id are usage errors (exit 1, one line) before any connection;
+ * imoabc-sim and imoabc-plannerd take --command-channel. */
+static void test_goal_commands(void **state)
+{
+    static const struct {
+        const char *args[5];
+        const char *want;
+    } bad[] = {
+        {{"--cancel", "--estop", NULL}, "give one of --cancel, --stop, --resume, --estop"},
+        {{"--cancel", "--goal", "1,2", NULL}, "--cancel sends a command, not a goal"},
+        {{"--map", "maps/map1.map", "--release", NULL}, "--release sends a command, not a goal"},
+        {{"--resume", "--max-wheel-decel", "30", NULL}, "--max-wheel-decel goes with --cancel"},
+        {{"--stop", "--max-wheel-decel", "nan", NULL}, "--max-wheel-decel 'nan'"},
+        {{"--cancel", "--max-wheel-decel", "-1", NULL}, "--max-wheel-decel '-1'"},
+        {{"--cancel", "--command-id", "-3", NULL}, "--command-id '-3'"},
+        {{"--estop", "--command-channel", NULL}, "--command-channel needs a value"},
+    };
+    static const char *const progs[] = {"imoabc-goal", "imoabc-sim", "imoabc-plannerd"};
+    const char *help[] = {"--help", NULL};
+    size_t k;
+    outcome_t r;
+    (void)state;
+    for (k = 0; k < sizeof progs / sizeof progs[0]; ++k) {
+        run(progs[k], help, &r);
+        assert_int_equal(r.status, 0);
+        assert_non_null(strstr(r.out, "--command-channel NAME"));
+    }
+    assert_non_null(strstr(r.out, "ESTOP"));
+    run("imoabc-goal", help, &r);
+    assert_non_null(strstr(r.out, "--cancel"));
+    assert_non_null(strstr(r.out, "--stop"));
+    assert_non_null(strstr(r.out, "--resume"));
+    assert_non_null(strstr(r.out, "--estop"));
+    assert_non_null(strstr(r.out, "--release"));
+    assert_non_null(strstr(r.out, "6 cancelled"));
+    for (k = 0; k < sizeof bad / sizeof bad[0]; ++k) {
+        run("imoabc-goal", bad[k].args, &r);
+        assert_int_equal(r.status, 1);
+        assert_one_line(&r, bad[k].want);
+    }
+}
+
 /* imoabc-render: a series argument NAME= with no file is a usage error. */
 static void test_render_series_without_file(void **state)
 {
@@ -370,6 +414,7 @@ int main(void)
         cmocka_unit_test(test_missing_value),
         cmocka_unit_test(test_bad_value),
         cmocka_unit_test(test_lcm_url_checked),
+        cmocka_unit_test(test_goal_commands),
         cmocka_unit_test(test_plannerd_inflation_radius),
         cmocka_unit_test(test_render_series_without_file),
         cmocka_unit_test(test_render_warns_on_infeasible_paths),

@@ -521,6 +521,35 @@ static void test_messages(void **state)
     expect_reject(&dm, "LCM: collision flag neither 0 nor 1", "IMOABC_ROBOT_STATE", msg, len,
                   IMOABC_PLANNER_STATUS_T_CODE_RANGE);
     free(msg);
+    rs.collision = 0;
+    rs.w1 = NAN;
+    msg = lt_encode_state(&rs, &len);
+    expect_reject(&dm, "LCM: NaN measured wheel speed", "IMOABC_ROBOT_STATE", msg, len,
+                  IMOABC_PLANNER_STATUS_T_CODE_NOT_FINITE);
+    free(msg);
+    {
+        imoabc_robot_command_t c;
+        lt_command_default(&c, 7, 1, -1);
+        msg = lt_encode_command(&c, &len);
+        expect_reject(&dm, "LCM: unknown robot command", "IMOABC_COMMAND", msg, len,
+                      IMOABC_PLANNER_STATUS_T_CODE_RANGE);
+        free(msg);
+        lt_command_default(&c, IMOABC_ROBOT_COMMAND_T_STOP, 2, -1);
+        c.max_wheel_decel = NAN;
+        msg = lt_encode_command(&c, &len);
+        expect_reject(&dm, "LCM: NaN braking of a stop command", "IMOABC_COMMAND", msg, len,
+                      IMOABC_PLANNER_STATUS_T_CODE_NOT_FINITE);
+        free(msg);
+        lt_command_default(&c, IMOABC_ROBOT_COMMAND_T_CANCEL, 3, 424242);
+        msg = lt_encode_command(&c, &len);
+        expect_reject(&dm, "LCM: cancel of a request not in force", "IMOABC_COMMAND", msg, len,
+                      IMOABC_PLANNER_STATUS_T_CODE_NOT_ACTIVE);
+        free(msg);
+        msg = lt_encode_command(&c, &len);
+        expect_reject(&dm, "LCM: robot command cut short", "IMOABC_COMMAND", msg, len - 3,
+                      IMOABC_PLANNER_STATUS_T_CODE_DECODE);
+        free(msg);
+    }
 
     /* Nothing lost: the set published before is still valid on the map the
      * daemon kept, and a valid request is still answered. */

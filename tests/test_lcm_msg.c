@@ -149,6 +149,8 @@ static void test_wire_every_type_and_bad_args(void **state)
     imoabc_plan_request_t r;
     imoabc_robot_state_t s;
     imoabc_wheel_speeds_t w;
+    imoabc_robot_command_t c;
+    imoabc_error_t why;
     imoabc_planner_status_t st;
     imoabc_pareto_set_t ps;
     imoabc_pareto_path_t pp[2];
@@ -167,10 +169,28 @@ static void test_wire_every_type_and_bad_args(void **state)
                      IMOABC_OK);
     assert_int_equal(imoabc_wire_check(IMOABC_WIRE_ROBOT_STATE, buf, (size_t)n - 1, NULL),
                      IMOABC_ERR_PARSE);
+    /* The state's fixed part: hash 8, utime 8, x y theta v w w1 w2 8 each, collision 1. */
+    assert_int_equal(n, 8 + 8 + 7 * 8 + 1);
     memset(&w, 0, sizeof w);
     n = imoabc_wheel_speeds_t_encode(buf, 0, sizeof buf, &w);
     assert_int_equal(imoabc_wire_check(IMOABC_WIRE_WHEEL_SPEEDS, buf, (size_t)n, NULL),
                      IMOABC_OK);
+    lt_command_default(&c, IMOABC_ROBOT_COMMAND_T_CANCEL, 1, -1);
+    n = imoabc_robot_command_t_encode(buf, 0, sizeof buf, &c);
+    assert_int_equal(n, 8 + 8 + 8 + 1 + 8 + 8);
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_ROBOT_COMMAND, buf, (size_t)n, NULL),
+                     IMOABC_OK);
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_ROBOT_COMMAND, buf, (size_t)n - 1, &why),
+                     IMOABC_ERR_PARSE);
+    assert_string_equal(why.reason, "imoabc.robot_command_t: truncated robot command (40 bytes)");
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_ROBOT_COMMAND, buf, (size_t)n + 1, &why),
+                     IMOABC_ERR_PARSE);
+    assert_non_null(strstr(why.reason, "trailing"));
+    /* A wheel command is no robot command: the fingerprint tells. */
+    assert_int_equal(imoabc_wire_check(IMOABC_WIRE_WHEEL_SPEEDS, buf, (size_t)n, &why),
+                     IMOABC_ERR_PARSE);
+    assert_non_null(strstr(why.reason, "fingerprint"));
+    assert_string_equal(imoabc_wire_type_name(IMOABC_WIRE_ROBOT_COMMAND), "imoabc.robot_command_t");
     memset(&st, 0, sizeof st);
     st.channel = (char *)"X";
     st.reason = (char *)"";
@@ -464,11 +484,91 @@ static void test_request_and_state_check(void **state)
     assert_int_equal(imoabc_lcm_state_check(&s, &v), IMOABC_ERR_INVAL);
     assert_int_equal(v.code, IMOABC_PLANNER_STATUS_T_CODE_NOT_FINITE);
     s.w = 0.0;
+    s.w2 = INFINITY; /* the measured wheels are checked too */
+    assert_int_equal(imoabc_lcm_state_check(&s, &v), IMOABC_ERR_INVAL);
+    assert_int_equal(v.code, IMOABC_PLANNER_STATUS_T_CODE_NOT_FINITE);
+    assert_string_equal(v.err.reason, "robot state's measured wheel speeds are not finite");
+    s.w2 = -3.5;
+    s.w1 = NAN;
+    assert_int_equal(imoabc_lcm_state_check(&s, &v), IMOABC_ERR_INVAL);
+    s.w1 = 12.0;
+    assert_int_equal(imoabc_lcm_state_check(&s, &v), IMOABC_OK);
     s.collision = 3;
     assert_int_equal(imoabc_lcm_state_check(&s, &v), IMOABC_ERR_INVAL);
     assert_int_equal(v.code, IMOABC_PLANNER_STATUS_T_CODE_RANGE);
     assert_int_equal(imoabc_lcm_state_check(NULL, &v), IMOABC_ERR_INVAL);
     assert_int_equal(imoabc_lcm_state_check(&s, NULL), IMOABC_ERR_INVAL);
+}
+
+static void expect_cmd_code(const imoabc_robot_command_t *c, int32_t code, const char *why)
+{
+    imoabc_lcm_verdict_t v;
+    imoabc_status_t s = imoabc_lcm_command_check(c, 60.0, &v);
+    assert_int_equal(v.code, code);
+    assert_int_equal(s, code == 0 ? IMOABC_OK : IMOABC_ERR_INVAL);
+    if (why != NULL) {
+        assert_string_equal(v.err.reason, why);
+    }
+}
+
+/* Every rule of imoabc_lcm_command_check (convert.h), at a limit of 60
+ * rad/s^2: a tenth is 6. */
+static void test_command_check(void **state)
+{
+    imoabc_robot_command_t c;
+    imoabc_lcm_verdict_t v;
+    int8_t k;
+    (void)state;
+
+    for (k = IMOABC_ROBOT_COMMAND_T_CANCEL; k <= IMOABC_ROBOT_COMMAND_T_RELEASE; ++k) {
+        lt_command_default(&c, k, 0, -1);
+        expect_cmd_code(&c, 0, "");
+        c.request_id = 9;
+        expect_cmd_code(&c, 0, NULL);
+    }
+    lt_command_default(&c, 0, 1, -1);
+    expect_cmd_code(&c, IMOABC_PLANNER_STATUS_T_CODE_RANGE,
+                    "command 0 unknown: CANCEL 1, STOP 2, RESUME 3, ESTOP 4, RELEASE 5");
+    c.command = 6;
+    expect_cmd_code(&c, IMOABC_PLANNER_STATUS_T_CODE_RANGE, NULL);
+    c.command = -4;
+    expect_cmd_code(&c, IMOABC_PLANNER_STATUS_T_CODE_RANGE, NULL);
+    lt_command_default(&c, IMOABC_ROBOT_COMMAND_T_STOP, -1, -1);
+    expect_cmd_code(&c, IMOABC_PLANNER_STATUS_T_CODE_RANGE, "command_id -1: must be >= 0");
+    lt_command_default(&c, IMOABC_ROBOT_COMMAND_T_RESUME, 1, -2);
+    expect_cmd_code(&c, IMOABC_PLANNER_STATUS_T_CODE_RANGE,
+                    "request_id -2: must be a request's id (>= 0), or -1 for whatever is in "
+                    "force");
+    lt_command_default(&c, IMOABC_ROBOT_COMMAND_T_CANCEL, 1, -1);
+    c.max_wheel_decel = NAN;
+    expect_cmd_code(&c, IMOABC_PLANNER_STATUS_T_CODE_NOT_FINITE, "max_wheel_decel is not finite");
+    c.max_wheel_decel = -INFINITY;
+    expect_cmd_code(&c, IMOABC_PLANNER_STATUS_T_CODE_NOT_FINITE, NULL);
+    c.max_wheel_decel = -0.5;
+    expect_cmd_code(&c, IMOABC_PLANNER_STATUS_T_CODE_RANGE,
+                    "max_wheel_decel -0.5 rad/s^2: must be >= 0 (0 = the robot's limit, 60)");
+    c.max_wheel_decel = 5.9;
+    expect_cmd_code(&c, IMOABC_PLANNER_STATUS_T_CODE_RANGE,
+                    "max_wheel_decel 5.9 rad/s^2 is below 6, a tenth of the robot's wheel "
+                    "acceleration limit 60: a stop may take at most ten times its shortest "
+                    "braking");
+    c.max_wheel_decel = 6.0;
+    expect_cmd_code(&c, 0, NULL);
+    c.max_wheel_decel = 1e6; /* harder than the robot can: it brakes at its limit */
+    expect_cmd_code(&c, 0, NULL);
+    /* Only CANCEL and STOP brake; the others take any decel >= 0. */
+    c.command = IMOABC_ROBOT_COMMAND_T_RELEASE;
+    c.max_wheel_decel = 1.0;
+    expect_cmd_code(&c, 0, NULL);
+    /* An emergency stop is never refused for a detail. */
+    lt_command_default(&c, IMOABC_ROBOT_COMMAND_T_ESTOP, -5, -9);
+    c.max_wheel_decel = NAN;
+    expect_cmd_code(&c, 0, "");
+    assert_int_equal(imoabc_lcm_command_check(&c, 60.0, NULL), IMOABC_ERR_INVAL);
+    assert_int_equal(imoabc_lcm_command_check(NULL, 60.0, &v), IMOABC_ERR_INVAL);
+    assert_string_equal(imoabc_lcm_command_name(IMOABC_ROBOT_COMMAND_T_CANCEL), "CANCEL");
+    assert_string_equal(imoabc_lcm_command_name(IMOABC_ROBOT_COMMAND_T_RELEASE), "RELEASE");
+    assert_string_equal(imoabc_lcm_command_name(0), "unknown");
 }
 
 /* Three hand-made members: (10, 5) (12, 2) (20, 2). */
@@ -698,6 +798,7 @@ int main(void)
         cmocka_unit_test(test_map_to_grid_hand_worked),
         cmocka_unit_test(test_map_round_trip),
         cmocka_unit_test(test_request_and_state_check),
+        cmocka_unit_test(test_command_check),
         cmocka_unit_test(test_pareto_fill_and_choose),
         cmocka_unit_test(test_pareto_curves),
     };

@@ -21,8 +21,8 @@
  *               path it was told to follow last (curve or polyline);
  *   kept        that curve's kept corners (0 for a polyline).
  * One line "key=value ..." on stdout. --csv writes the time series (t_s,
- * w1, w2 from the robot state's v and w, v_m_s, xte_mm); --png draws w1
- * and w2 and the cross-track error against time.
+ * w1, w2: the wheel speeds the robot state measures, v_m_s, xte_mm); --png
+ * draws w1 and w2 and the cross-track error against time.
  *
  *   track-report --lcm-log FILE [--map-unit-m M] [--control-hz HZ]
  *                [--csv FILE] [--png FILE] [--title TEXT] [--width PX]
@@ -49,6 +49,7 @@
 
 typedef struct {
     double t_s, x, y, v, w, xte; /* map units; xte metres, NaN when no path */
+    double w1, w2;               /* measured wheel speeds, rad/s */
 } state_row_t;
 
 typedef struct {
@@ -187,6 +188,8 @@ static int on_event(const imoabc_log_event_t *ev, const uint8_t *data, const opt
         r->y = m.y;
         r->v = m.v;
         r->w = m.w;
+        r->w1 = m.w1;
+        r->w2 = m.w2;
         r->xte = g.n_path >= 2 ? path_distance(m.x, m.y) * o->map_unit_m : NAN;
     } else if (strcmp(ev->channel, "IMOABC_WHEEL_SPEEDS") == 0) {
         imoabc_wheel_speeds_t m;
@@ -271,7 +274,7 @@ static double quantile(double *v, long n, double q)
     return v[i < 0 ? 0 : i >= n ? n - 1 : i];
 }
 
-static int write_outputs(const opts_t *o, double t0, double t1, const imoabc_robot_t *rb)
+static int write_outputs(const opts_t *o, double t0, double t1)
 {
     FILE *f = NULL;
     double *buf;
@@ -292,11 +295,10 @@ static int write_outputs(const opts_t *o, double t0, double t1, const imoabc_rob
     }
     for (i = 0; i < g.n_st; ++i) {
         const state_row_t *r = &g.st[i];
-        double w1 = 0.0, w2 = 0.0;
+        double w1 = r->w1, w2 = r->w2; /* as the robot measured them */
         if (r->t_s < t0 || r->t_s > t1) {
             continue;
         }
-        (void)imoabc_kinematics_inverse(rb, r->v * o->map_unit_m, r->w, &w1, &w2);
         buf[n] = r->t_s - t0;
         buf[g.n_st + n] = w1;
         buf[2 * g.n_st + n] = w2;
@@ -389,7 +391,6 @@ static int parse(int argc, char **argv, opts_t *o)
 int main(int argc, char **argv)
 {
     opts_t o;
-    imoabc_robot_t rb;
     double t0 = -1.0, t1, gx, gy, *acc, *xte;
     long i, na = 0, nx = 0;
     int stops = 0, moving = 0;
@@ -402,7 +403,6 @@ int main(int argc, char **argv)
     }
     g.t_goal = -1.0;
     g.t_first = -1.0;
-    imoabc_robot_default(&rb);
     if (read_log(&o) != 0) {
         return 1;
     }
@@ -469,7 +469,7 @@ int main(int argc, char **argv)
                driven, path_len, (int)g.n_kept);
     }
     free(acc);
-    if (write_outputs(&o, t0, t1, &rb) != 0) {
+    if (write_outputs(&o, t0, t1) != 0) {
         return 1;
     }
     free(g.st);

@@ -359,8 +359,75 @@ imoabc_status_t imoabc_lcm_state_check(const imoabc_robot_state_t *s, imoabc_lcm
     if (!finite2(s->x, s->y) || !finite2(s->theta, s->v) || !isfinite(s->w)) {
         return reject(v, IMOABC_PLANNER_STATUS_T_CODE_NOT_FINITE, "robot state is not finite");
     }
+    if (!finite2(s->w1, s->w2)) {
+        return reject(v, IMOABC_PLANNER_STATUS_T_CODE_NOT_FINITE,
+                      "robot state's measured wheel speeds are not finite");
+    }
     if (s->collision != 0 && s->collision != 1) {
         return reject(v, IMOABC_PLANNER_STATUS_T_CODE_RANGE, "collision must be 0 or 1");
+    }
+    return accept(v);
+}
+
+const char *imoabc_lcm_command_name(int8_t command)
+{
+    switch (command) {
+    case IMOABC_ROBOT_COMMAND_T_CANCEL: return "CANCEL";
+    case IMOABC_ROBOT_COMMAND_T_STOP: return "STOP";
+    case IMOABC_ROBOT_COMMAND_T_RESUME: return "RESUME";
+    case IMOABC_ROBOT_COMMAND_T_ESTOP: return "ESTOP";
+    case IMOABC_ROBOT_COMMAND_T_RELEASE: return "RELEASE";
+    default: return "unknown";
+    }
+}
+
+imoabc_status_t imoabc_lcm_command_check(const imoabc_robot_command_t *c, double max_wheel_accel,
+                                         imoabc_lcm_verdict_t *v)
+{
+    if (v == NULL) {
+        return IMOABC_ERR_INVAL;
+    }
+    if (c == NULL) {
+        return reject(v, IMOABC_PLANNER_STATUS_T_CODE_INTERNAL, "no command");
+    }
+    if (c->command < IMOABC_ROBOT_COMMAND_T_CANCEL || c->command > IMOABC_ROBOT_COMMAND_T_RELEASE) {
+        v->code = IMOABC_PLANNER_STATUS_T_CODE_RANGE;
+        return imoabc_error_fail(&v->err, IMOABC_ERR_INVAL, NULL, 0,
+                                 "command %d unknown: CANCEL 1, STOP 2, RESUME 3, ESTOP 4, "
+                                 "RELEASE 5", (int)c->command);
+    }
+    if (c->command == IMOABC_ROBOT_COMMAND_T_ESTOP) {
+        return accept(v); /* never refused for a detail */
+    }
+    if (c->command_id < 0) {
+        v->code = IMOABC_PLANNER_STATUS_T_CODE_RANGE;
+        return imoabc_error_fail(&v->err, IMOABC_ERR_INVAL, NULL, 0,
+                                 "command_id %lld: must be >= 0", (long long)c->command_id);
+    }
+    if (c->request_id < -1) {
+        v->code = IMOABC_PLANNER_STATUS_T_CODE_RANGE;
+        return imoabc_error_fail(&v->err, IMOABC_ERR_INVAL, NULL, 0,
+                                 "request_id %lld: must be a request's id (>= 0), or -1 for "
+                                 "whatever is in force", (long long)c->request_id);
+    }
+    if (!isfinite(c->max_wheel_decel)) {
+        return reject(v, IMOABC_PLANNER_STATUS_T_CODE_NOT_FINITE, "max_wheel_decel is not finite");
+    }
+    if (c->max_wheel_decel < 0.0) {
+        v->code = IMOABC_PLANNER_STATUS_T_CODE_RANGE;
+        return imoabc_error_fail(&v->err, IMOABC_ERR_INVAL, NULL, 0,
+                                 "max_wheel_decel %g rad/s^2: must be >= 0 (0 = the robot's "
+                                 "limit, %g)", c->max_wheel_decel, max_wheel_accel);
+    }
+    if ((c->command == IMOABC_ROBOT_COMMAND_T_CANCEL || c->command == IMOABC_ROBOT_COMMAND_T_STOP) &&
+        c->max_wheel_decel > 0.0 &&
+        c->max_wheel_decel < IMOABC_LCM_MIN_DECEL_FRACTION * max_wheel_accel) {
+        v->code = IMOABC_PLANNER_STATUS_T_CODE_RANGE;
+        return imoabc_error_fail(&v->err, IMOABC_ERR_INVAL, NULL, 0,
+                                 "max_wheel_decel %g rad/s^2 is below %g, a tenth of the robot's "
+                                 "wheel acceleration limit %g: a stop may take at most ten times "
+                                 "its shortest braking", c->max_wheel_decel,
+                                 IMOABC_LCM_MIN_DECEL_FRACTION * max_wheel_accel, max_wheel_accel);
     }
     return accept(v);
 }

@@ -28,10 +28,16 @@
 #include "imoabc_occupancy_map_t.h"
 #include "imoabc_pareto_set_t.h"
 #include "imoabc_plan_request_t.h"
+#include "imoabc_robot_command_t.h"
 #include "imoabc_robot_state_t.h"
 
 #define IMOABC_LCM_CELL_UNKNOWN ((int8_t)-1)
 #define IMOABC_LCM_CELL_BLOCKED ((int8_t)100)
+
+/* A CANCEL or STOP may ask to brake more gently than the robot can, down
+ * to this fraction of its wheel acceleration limit: no stop takes more than
+ * ten times its shortest braking. */
+#define IMOABC_LCM_MIN_DECEL_FRACTION 0.1
 
 /* Largest deadline a request may ask for, ms (ten minutes). */
 #define IMOABC_LCM_MAX_DEADLINE_MS 600000
@@ -105,8 +111,23 @@ imoabc_status_t imoabc_lcm_request_check(const imoabc_plan_request_t *r,
                                          int32_t max_iterations_cap,
                                          imoabc_lcm_verdict_t *v);
 
-/* Check a robot state: finite fields, collision 0 or 1. OK or INVAL. */
+/* Check a robot state: finite fields (the measured wheels w1, w2 too),
+ * collision 0 or 1. OK or INVAL. */
 imoabc_status_t imoabc_lcm_state_check(const imoabc_robot_state_t *s, imoabc_lcm_verdict_t *v);
+
+/* Check a robot command: command one of CANCEL..RELEASE (RANGE otherwise).
+ * An ESTOP is accepted whatever its other fields say: an emergency stop is
+ * never refused for a detail. Any other command needs command_id >= 0,
+ * request_id >= -1 (RANGE), a finite (NOT_FINITE) max_wheel_decel >= 0
+ * (RANGE), and for CANCEL and STOP one that is 0 or at least
+ * IMOABC_LCM_MIN_DECEL_FRACTION of max_wheel_accel, the robot's limit
+ * (RANGE; a larger one is no error: the robot brakes at its limit). OK or
+ * INVAL (v says why). */
+imoabc_status_t imoabc_lcm_command_check(const imoabc_robot_command_t *c, double max_wheel_accel,
+                                         imoabc_lcm_verdict_t *v);
+
+/* "CANCEL", "STOP", "RESUME", "ESTOP", "RELEASE", or "unknown". */
+const char *imoabc_lcm_command_name(int8_t command);
 
 /* Fill the path part of a Pareto set from a planner result: num_paths,
  * paths, knee_index, hypervolume, ideal/nadir, iterations, evaluations.

@@ -1,6 +1,7 @@
 /* plannerd.c - the planner daemon's engine (plannerd.h): its top loop, and
  * what follows from each message and tick - the goal in force, the
- * statuses, the requests waiting. The jobs it drives are modules of their
+ * statuses, the requests waiting, the robot commands (cancel, stop and
+ * resume, emergency stop and release; docs/lcm.md, robot_command_t). The jobs it drives are modules of their
  * own: the hub link (hub.c), the receive gate (plannerd_intake.c),
  * planning (plannerd_plan.c), following and braking (plannerd_follow.c);
  * its state is plannerd_engine.h, creating and stopping it plannerd_life.c. */
@@ -19,6 +20,7 @@
 #include "imoabc_occupancy_map_t.h"
 #include "imoabc_pareto_set_t.h"
 #include "imoabc_planner_status_t.h"
+#include "imoabc_robot_command_t.h"
 
 /* A service pass drains what is queued before it plans, so that a request
  * replaced by a newer one is answered as superseded and never planned: at
@@ -30,9 +32,11 @@
 
 /* ------------------------------------------------------------ statuses */
 
-/* A planner_status_t about request request_id (-1: none). */
-static void publish_status_about(imoabc_plannerd_t *d, int8_t event, int32_t code,
-                                 const char *channel, const char *reason, int64_t request_id)
+/* A planner_status_t about request request_id and command command_id
+ * (each -1: none). */
+static void publish_status_cmd(imoabc_plannerd_t *d, int8_t event, int32_t code,
+                               const char *channel, const char *reason, int64_t request_id,
+                               int64_t command_id)
 {
     imoabc_planner_status_t s;
     int n;
@@ -53,8 +57,16 @@ static void publish_status_about(imoabc_plannerd_t *d, int8_t event, int32_t cod
     s.distance_to_goal = imoabc_pd_follow_distance(&d->follow);
     s.messages_handled = d->in.handled;
     s.messages_rejected = d->in.rejected;
+    s.command_id = command_id;
     n = imoabc_planner_status_t_encode(d->enc, 0, (int)sizeof d->enc, &s);
     imoabc_lcm_hub_publish(&d->hub, d->o.ch_status, d->enc, n);
+}
+
+/* A planner_status_t about request request_id (-1: none), no command. */
+static void publish_status_about(imoabc_plannerd_t *d, int8_t event, int32_t code,
+                                 const char *channel, const char *reason, int64_t request_id)
+{
+    publish_status_cmd(d, event, code, channel, reason, request_id, -1);
 }
 
 /* A planner_status_t about the active or last request (d->req, whose id is
@@ -67,14 +79,20 @@ static void publish_status(imoabc_plannerd_t *d, int8_t event, int32_t code,
 }
 
 /* Refuse a message on channel: counted, logged (rate-limited) and
- * answered with a status about request request_id. */
-static void reject_about(imoabc_plannerd_t *d, const char *channel, int32_t code,
-                         const char *why, int64_t request_id)
+ * answered with a status about request request_id and command command_id. */
+static void reject_cmd(imoabc_plannerd_t *d, const char *channel, int32_t code, const char *why,
+                       int64_t request_id, int64_t command_id)
 {
     imoabc_pd_intake_refused(&d->in);
     imoabc_pd_log(&d->log, 1, "rejected a message on %s (code %d): %s", channel, (int)code, why);
-    publish_status_about(d, IMOABC_PLANNER_STATUS_T_EVENT_REJECTED, code, channel, why,
-                         request_id);
+    publish_status_cmd(d, IMOABC_PLANNER_STATUS_T_EVENT_REJECTED, code, channel, why, request_id,
+                       command_id);
+}
+
+static void reject_about(imoabc_plannerd_t *d, const char *channel, int32_t code,
+                         const char *why, int64_t request_id)
+{
+    reject_cmd(d, channel, code, why, request_id, -1);
 }
 
 /* The heartbeat, when one is due. Called between planning steps too: a
@@ -263,6 +281,13 @@ static void run_plan(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, int64
     if (replan) {
         d->replan_due = 0;
     }
+    if (d->estop) {
+        char why[128];
+        snprintf(why, sizeof why, "emergency stop in force (command %lld): RELEASE it first",
+                 (long long)d->estop_command_id);
+        refuse_plan(d, r, replan, IMOABC_PLANNER_STATUS_T_CODE_ESTOP, why);
+        return;
+    }
     if (!d->plan.have_map) {
         refuse_plan(d, r, replan, IMOABC_PLANNER_STATUS_T_CODE_NO_MAP,
                     "no valid map received yet");
@@ -283,6 +308,7 @@ static void run_plan(imoabc_plannerd_t *d, const imoabc_plan_request_t *r, int64
      * plans stops any path being followed. */
     d->req = *r;
     d->goal_active = 1;
+    d->paused = 0; /* a goal a STOP held is superseded */
     d->replan_due = 0;
     if (!replan && r->follow == IMOABC_PLAN_REQUEST_T_FOLLOW_NONE) {
         stop_following(d);
@@ -370,11 +396,13 @@ static void on_map(imoabc_plannerd_t *d, const char *ch, const imoabc_occupancy_
  * channel alone. */
 static void on_refused(imoabc_plannerd_t *d, const char *ch, const imoabc_pd_msg_t *msg)
 {
-    int64_t about = msg->about == IMOABC_PD_ABOUT_SENDER   ? msg->u.request.request_id
-                    : msg->about == IMOABC_PD_ABOUT_NOBODY ? -1
-                                                            : d->req.request_id;
+    int64_t about = msg->about == IMOABC_PD_ABOUT_SENDER    ? msg->u.request.request_id
+                    : msg->about == IMOABC_PD_ABOUT_COMMAND ? msg->u.command.request_id
+                    : msg->about == IMOABC_PD_ABOUT_NOBODY  ? -1
+                                                             : d->req.request_id;
+    int64_t command = msg->about == IMOABC_PD_ABOUT_COMMAND ? msg->u.command.command_id : -1;
 
-    reject_about(d, ch, msg->verdict.code, msg->verdict.err.reason, about);
+    reject_cmd(d, ch, msg->verdict.code, msg->verdict.err.reason, about, command);
     if (msg->about == IMOABC_PD_ABOUT_SENDER) {
         imoabc_pd_plan_publish_empty(&d->plan, &msg->u.request, IMOABC_PARETO_SET_T_STATUS_ERROR,
                                      0);
@@ -401,6 +429,276 @@ static void on_request(imoabc_plannerd_t *d, const imoabc_plan_request_t *r)
     d->pend_recv_us = imoabc_lcm_mono_us();
 }
 
+/* ------------------------------------------------------------ commands */
+
+/* Whether command c names request id (>= 0): its own id, or -1, whatever
+ * is in force. */
+static int names(const imoabc_robot_command_t *c, int64_t id)
+{
+    return id >= 0 && (c->request_id == -1 || c->request_id == id);
+}
+
+/* The goal in force: the active one, or the one a STOP holds; -1 none. */
+static int64_t in_force(const imoabc_plannerd_t *d)
+{
+    return d->goal_active || d->paused ? d->req.request_id : -1;
+}
+
+/* What the wheels do now, for an acknowledgement. */
+static const char *wheels_now(const imoabc_plannerd_t *d)
+{
+    return imoabc_pd_follow_driving(&d->follow) ? "braking to rest"
+                                                 : "no wheel command goes out";
+}
+
+/* Acknowledge command c (EVENT_COMMAND about request about, on the
+ * command channel) with what was done. A command carried out is
+ * remembered, so that a repeat under its id (a sender resending until it
+ * hears the acknowledgement) is acknowledged again but not carried out
+ * again; repeat 1 says it is one. */
+static void ack_command(imoabc_plannerd_t *d, const imoabc_robot_command_t *c, int64_t about,
+                        const char *what, int repeat)
+{
+    char why[256];
+
+    snprintf(why, sizeof why, "%s (command %lld): %s%s", imoabc_lcm_command_name(c->command),
+             (long long)c->command_id, repeat ? "repeated, carried out once already: " : "",
+             what);
+    if (!repeat) {
+        d->commands++;
+        d->done_cmd[d->done_next].id = c->command_id;
+        d->done_cmd[d->done_next].command = c->command;
+        d->done_cmd[d->done_next].about = about;
+        d->done_next = (d->done_next + 1) % IMOABC_PD_CMD_MEMORY;
+    }
+    /* Rate-limited as rejections are (a flood of commands must not drown
+     * the log), but for an emergency stop. */
+    imoabc_pd_log(&d->log, c->command != IMOABC_ROBOT_COMMAND_T_ESTOP, "%s", why);
+    publish_status_cmd(d, IMOABC_PLANNER_STATUS_T_EVENT_COMMAND, 0, d->o.ch_command, why, about,
+                       c->command_id);
+}
+
+static void refuse_command(imoabc_plannerd_t *d, const imoabc_robot_command_t *c, int32_t code,
+                           const char *why)
+{
+    reject_cmd(d, d->o.ch_command, code, why, c->request_id, c->command_id);
+}
+
+/* A command that names a request: the goal in force or one waiting to be
+ * planned, else it is refused (CODE_NOT_ACTIVE) and nothing changes. 1
+ * when c may go on. */
+static int target_known(imoabc_plannerd_t *d, const imoabc_robot_command_t *c)
+{
+    int64_t now_id = in_force(d);
+    char why[200];
+
+    if (c->request_id == -1 || c->request_id == now_id ||
+        (d->pend_valid && d->pend.request_id == c->request_id)) {
+        return 1;
+    }
+    if (now_id >= 0) {
+        snprintf(why, sizeof why, "request %lld is not in force (request %lld is); nothing done",
+                 (long long)c->request_id, (long long)now_id);
+    } else {
+        snprintf(why, sizeof why, "request %lld is not in force (no goal is); nothing done",
+                 (long long)c->request_id);
+    }
+    refuse_command(d, c, IMOABC_PLANNER_STATUS_T_CODE_NOT_ACTIVE, why);
+    return 0;
+}
+
+/* A request waiting to be planned that c names is never planned: it is
+ * answered with CODE_CANCELLED and its one empty set (a stop must not be
+ * undone by a request sent before it). Its id, or -1 when none waited. */
+static int64_t cancel_waiting(imoabc_plannerd_t *d, const imoabc_robot_command_t *c, int any)
+{
+    char why[128];
+    int64_t id;
+
+    if (!d->pend_valid || !(any || names(c, d->pend.request_id))) {
+        return -1;
+    }
+    id = d->pend.request_id;
+    d->pend_valid = 0;
+    snprintf(why, sizeof why, "cancelled by command %lld (%s) before it was planned",
+             (long long)c->command_id, imoabc_lcm_command_name(c->command));
+    reject_cmd(d, d->o.ch_request, IMOABC_PLANNER_STATUS_T_CODE_CANCELLED, why, id,
+               c->command_id);
+    imoabc_pd_plan_publish_empty(&d->plan, &d->pend, IMOABC_PARETO_SET_T_STATUS_ERROR, 0);
+    return id;
+}
+
+/* CANCEL: the goal in force (and a request waiting) dropped, the robot
+ * braked to rest within its acceleration limit (or the command's gentler
+ * one); nothing replans it. */
+static void cmd_cancel(imoabc_plannerd_t *d, const imoabc_robot_command_t *c)
+{
+    int64_t goal = in_force(d), waiting;
+    char what[200];
+
+    if (!target_known(d, c)) {
+        return;
+    }
+    waiting = cancel_waiting(d, c, 0);
+    if (names(c, goal)) {
+        d->goal_active = 0;
+        d->paused = 0;
+        d->replan_due = 0;
+        imoabc_pd_follow_stop_at(&d->follow, c->max_wheel_decel, imoabc_lcm_mono_us());
+        if (!d->estop) {
+            d->state = IMOABC_PLANNER_STATUS_T_STATE_IDLE;
+        }
+        snprintf(what, sizeof what, "request %lld cancelled; %s", (long long)goal,
+                 wheels_now(d));
+        ack_command(d, c, goal, what, 0);
+    } else if (waiting >= 0) {
+        snprintf(what, sizeof what, "request %lld cancelled before it was planned; %s",
+                 (long long)waiting, wheels_now(d));
+        ack_command(d, c, waiting, what, 0);
+    } else {
+        snprintf(what, sizeof what, "no goal to cancel; %s", wheels_now(d));
+        ack_command(d, c, -1, what, 0);
+    }
+}
+
+/* STOP: the active goal held, the robot braked to rest and kept there
+ * until RESUME (or a new request); a request waiting is dropped. */
+static void cmd_stop(imoabc_plannerd_t *d, const imoabc_robot_command_t *c)
+{
+    int64_t waiting;
+    char what[200];
+
+    if (!target_known(d, c)) {
+        return;
+    }
+    waiting = cancel_waiting(d, c, 0);
+    if (d->goal_active && names(c, d->req.request_id)) {
+        d->goal_active = 0;
+        d->paused = 1;
+        d->replan_due = 0;
+        imoabc_pd_follow_stop_at(&d->follow, c->max_wheel_decel, imoabc_lcm_mono_us());
+        d->state = IMOABC_PLANNER_STATUS_T_STATE_STOPPED;
+        snprintf(what, sizeof what, "request %lld stopped: %s, held until RESUME",
+                 (long long)d->req.request_id, wheels_now(d));
+        ack_command(d, c, d->req.request_id, what, 0);
+    } else if (d->paused && names(c, d->req.request_id)) {
+        snprintf(what, sizeof what, "request %lld is stopped already; %s",
+                 (long long)d->req.request_id, wheels_now(d));
+        ack_command(d, c, d->req.request_id, what, 0);
+    } else if (waiting >= 0) {
+        snprintf(what, sizeof what, "request %lld cancelled before it was planned; %s",
+                 (long long)waiting, wheels_now(d));
+        ack_command(d, c, waiting, what, 0);
+    } else {
+        snprintf(what, sizeof what, "no goal to stop; %s", wheels_now(d));
+        ack_command(d, c, -1, what, 0);
+    }
+}
+
+/* RESUME: the goal a STOP holds goes on, planned again from where the
+ * robot is (it braked along its path, and the world may have changed). */
+static void cmd_resume(imoabc_plannerd_t *d, const imoabc_robot_command_t *c)
+{
+    char why[200];
+
+    if (d->estop) {
+        snprintf(why, sizeof why, "emergency stop in force (command %lld): RELEASE it, then "
+                                  "send a new goal", (long long)d->estop_command_id);
+        refuse_command(d, c, IMOABC_PLANNER_STATUS_T_CODE_ESTOP, why);
+        return;
+    }
+    if (!d->paused) {
+        refuse_command(d, c, IMOABC_PLANNER_STATUS_T_CODE_NOT_ACTIVE,
+                       "no stopped goal to resume; nothing done");
+        return;
+    }
+    if (c->request_id != -1 && c->request_id != d->req.request_id) {
+        snprintf(why, sizeof why, "request %lld is not the stopped goal (request %lld is); "
+                                  "nothing done",
+                 (long long)c->request_id, (long long)d->req.request_id);
+        refuse_command(d, c, IMOABC_PLANNER_STATUS_T_CODE_NOT_ACTIVE, why);
+        return;
+    }
+    d->paused = 0;
+    d->goal_active = 1;
+    d->replan_due = 1;
+    d->replan_why = "resumed: replanning from where the robot is";
+    d->replan_about = d->o.ch_command;
+    d->state = IMOABC_PLANNER_STATUS_T_STATE_PLANNING;
+    snprintf(why, sizeof why, "request %lld resumed: replanning from where the robot is",
+             (long long)d->req.request_id);
+    ack_command(d, c, d->req.request_id, why, 0);
+}
+
+/* ESTOP: whatever its other fields say. A robot being driven gets a zero
+ * command at once (its own emergency stop, which the simulator obeys,
+ * stops it at once too), then no command until RELEASE; the goal and any
+ * request waiting are dropped, and no request is planned meanwhile. */
+static void cmd_estop(imoabc_plannerd_t *d, const imoabc_robot_command_t *c)
+{
+    int64_t goal = in_force(d), waiting;
+    int drove = imoabc_pd_follow_driving(&d->follow), was = d->estop;
+    char what[200];
+
+    if (drove) {
+        imoabc_pd_follow_halt(&d->follow, d->req.request_id);
+    }
+    waiting = cancel_waiting(d, c, 1);
+    d->goal_active = 0;
+    d->paused = 0;
+    d->replan_due = 0;
+    d->estop = 1;
+    d->estop_command_id = c->command_id;
+    d->state = IMOABC_PLANNER_STATUS_T_STATE_ESTOP;
+    if (goal >= 0) {
+        snprintf(what, sizeof what, "%s; request %lld dropped; no wheel command until RELEASE",
+                 drove ? "wheels commanded to zero at once" : "the robot was not driven",
+                 (long long)goal);
+    } else if (waiting >= 0) {
+        snprintf(what, sizeof what, "request %lld cancelled before it was planned; %s; no wheel "
+                                    "command until RELEASE",
+                 (long long)waiting,
+                 drove ? "wheels commanded to zero at once" : "the robot was not driven");
+    } else {
+        snprintf(what, sizeof what, "%s%s; no wheel command until RELEASE",
+                 was ? "in force already; " : "",
+                 drove ? "wheels commanded to zero at once" : "no goal");
+    }
+    ack_command(d, c, goal >= 0 ? goal : waiting, what, 0);
+}
+
+/* RELEASE: the emergency stop ends; nothing moves until a new goal. */
+static void cmd_release(imoabc_plannerd_t *d, const imoabc_robot_command_t *c)
+{
+    if (!d->estop) {
+        ack_command(d, c, -1, "no emergency stop in force", 0);
+        return;
+    }
+    d->estop = 0;
+    d->state = IMOABC_PLANNER_STATUS_T_STATE_IDLE;
+    ack_command(d, c, -1, "emergency stop released; the robot stays at rest until a new goal", 0);
+}
+
+/* A command that passed the gate. */
+static void on_command(imoabc_plannerd_t *d, const imoabc_robot_command_t *c)
+{
+    int k;
+
+    for (k = 0; c->command != IMOABC_ROBOT_COMMAND_T_ESTOP && k < IMOABC_PD_CMD_MEMORY; ++k) {
+        if (d->done_cmd[k].command == c->command && d->done_cmd[k].id == c->command_id) {
+            ack_command(d, c, d->done_cmd[k].about, "nothing done again", 1);
+            return;
+        }
+    }
+    switch (c->command) {
+    case IMOABC_ROBOT_COMMAND_T_CANCEL: cmd_cancel(d, c); break;
+    case IMOABC_ROBOT_COMMAND_T_STOP: cmd_stop(d, c); break;
+    case IMOABC_ROBOT_COMMAND_T_RESUME: cmd_resume(d, c); break;
+    case IMOABC_ROBOT_COMMAND_T_ESTOP: cmd_estop(d, c); break;
+    default: cmd_release(d, c); break; /* the gate let nothing else through */
+    }
+}
+
 void imoabc_plannerd_inject(imoabc_plannerd_t *d, const char *channel, const void *data,
                             size_t len)
 {
@@ -415,6 +713,7 @@ void imoabc_plannerd_inject(imoabc_plannerd_t *d, const char *channel, const voi
     case IMOABC_PD_MSG_STATE:
         imoabc_pd_follow_state(&d->follow, &msg.u.state, imoabc_lcm_mono_us());
         break;
+    case IMOABC_PD_MSG_COMMAND: on_command(d, &msg.u.command); break;
     case IMOABC_PD_MSG_REFUSED: on_refused(d, channel, &msg); break;
     default: break;
     }

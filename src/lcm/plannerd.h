@@ -3,8 +3,9 @@
  * process is started (apps/imoabc-plannerd.c), so that tests can run it
  * in-process over memq://.
  *
- * Channels (names are options): it subscribes to the map, plan requests
- * and robot state; publishes Pareto sets, wheel speeds and planner status.
+ * Channels (names are options): it subscribes to the map, plan requests,
+ * robot state and robot commands (cancel, stop, resume, emergency stop,
+ * release); publishes Pareto sets, wheel speeds and planner status.
  * docs/lcm.md describes the messages, channels and rates.
  *
  * Inside, one module a job: the hub link (hub.h), the receive gate every
@@ -48,10 +49,11 @@
 #define IMOABC_PLANNERD_CH_PARETO "IMOABC_PARETO_SET"
 #define IMOABC_PLANNERD_CH_WHEELS "IMOABC_WHEEL_SPEEDS"
 #define IMOABC_PLANNERD_CH_STATUS "IMOABC_PLANNER_STATUS"
+#define IMOABC_PLANNERD_CH_COMMAND "IMOABC_COMMAND"
 
 typedef struct {
     /* ---- channels (static strings, must outlive the daemon) ---- */
-    const char *ch_map, *ch_request, *ch_state;   /* subscribed */
+    const char *ch_map, *ch_request, *ch_state, *ch_command; /* subscribed */
     const char *ch_pareto, *ch_wheels, *ch_status; /* published */
 
     /* ---- capacity and planning budget ---- */
@@ -173,6 +175,7 @@ typedef struct {
     int64_t plans;        /* planning runs completed */
     int64_t replans;      /* of which replans (a new map, the robot off its path) */
     int64_t superseded;   /* requests answered as superseded, never planned */
+    int64_t commands;     /* robot commands carried out (acknowledged) */
     int64_t wheel_msgs;   /* wheel speed messages published */
     int64_t publish_errors;
     int8_t state;         /* planner_status_t STATE_* */

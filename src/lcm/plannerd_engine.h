@@ -17,6 +17,11 @@
 #include "lcm/plannerd_plan.h"
 
 #include "imoabc_plan_request_t.h"
+#include "imoabc_robot_command_t.h"
+
+/* Commands remembered against repeats (a sender resending until it hears
+ * the acknowledgement, the repeat crossing a newer command). */
+#define IMOABC_PD_CMD_MEMORY 8
 
 /* An encoded planner_status_t: its strings are bounded by chan and reason. */
 #define IMOABC_PD_STATUS_ENC_MAX 1024
@@ -35,6 +40,20 @@ struct imoabc_plannerd {
     int64_t pend_recv_us;
     imoabc_plan_request_t req;   /* active goal */
     int goal_active;
+    int paused;                  /* a STOP holds the goal d->req (not active); RESUME
+                                    makes it active again */
+    int estop;                   /* an emergency stop is in force: nothing is driven,
+                                    no request planned, until RELEASE */
+    int64_t estop_command_id;    /* the ESTOP that put it in force */
+    /* The last IMOABC_PD_CMD_MEMORY commands carried out, oldest overwritten:
+     * a repeat of one (its id and command) is acknowledged again, about the
+     * same request, and not carried out again. */
+    struct {
+        int64_t id, about;
+        int8_t command; /* 0: an empty slot */
+    } done_cmd[IMOABC_PD_CMD_MEMORY];
+    int32_t done_next;
+    int64_t commands;            /* commands carried out */
     int replan_due;              /* a new map, or the robot off its path, while the
                                     goal was active */
     const char *replan_why;      /* the REPLAN event's text (a static string) */

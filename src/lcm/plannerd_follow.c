@@ -20,6 +20,7 @@ int imoabc_pd_follow_init(imoabc_pd_follow_t *f, const imoabc_plannerd_options_t
     f->period_us = (int64_t)(1e6 / o->control_rate_hz);
     f->state_timeout_us = (int64_t)(o->state_timeout_s * 1e6);
     f->max_off_path_m = o->max_off_path_m;
+    f->brake_accel = o->robot.max_wheel_accel_rad_s2;
     f->last_dist = -1.0;
     if (imoabc_tracker_init(&f->tracker, &f->cfg, &f->robot) == IMOABC_OK) {
         return 0;
@@ -148,9 +149,11 @@ static int brake_step(imoabc_pd_follow_t *f, int64_t request_id)
 {
     double w1 = 0.0, w2 = 0.0;
     int32_t limited = 0;
+    imoabc_robot_t brake = f->robot;
 
-    if (imoabc_kinematics_limit(&f->robot, f->cmd_w1, f->cmd_w2, 0.0, 0.0, f->cfg.dt_s, &w1,
-                                &w2, &limited) != IMOABC_OK) {
+    brake.max_wheel_accel_rad_s2 = f->brake_accel; /* at most the robot's limit */
+    if (imoabc_kinematics_limit(&brake, f->cmd_w1, f->cmd_w2, 0.0, 0.0, f->cfg.dt_s, &w1, &w2,
+                                &limited) != IMOABC_OK) {
         w1 = 0.0;
         w2 = 0.0;
     }
@@ -176,6 +179,7 @@ int imoabc_pd_follow_path(imoabc_pd_follow_t *f, const imoabc_path_t *path, int6
     }
     f->following = 1;
     f->braking = 0;      /* the tracker goes on from the command in force */
+    f->brake_accel = f->robot.max_wheel_accel_rad_s2;
     f->last_dist = -1.0; /* unknown until the tracker's first step on this path */
     return 1;
 }
@@ -191,6 +195,7 @@ int imoabc_pd_follow_curve(imoabc_pd_follow_t *f, const imoabc_curve_t *curve,
     }
     f->following = 1;
     f->braking = 0;
+    f->brake_accel = f->robot.max_wheel_accel_rad_s2;
     f->last_dist = -1.0;
     return 1;
 }
@@ -203,6 +208,17 @@ void imoabc_pd_follow_stop(imoabc_pd_follow_t *f)
     f->braking = f->cmd_w1 != 0.0 || f->cmd_w2 != 0.0;
     if (!f->braking) {
         not_driving(f);
+    }
+}
+
+void imoabc_pd_follow_stop_at(imoabc_pd_follow_t *f, double decel, int64_t now)
+{
+    imoabc_pd_follow_stop(f);
+    f->brake_accel = decel > 0.0 && decel < f->robot.max_wheel_accel_rad_s2
+                         ? decel
+                         : f->robot.max_wheel_accel_rad_s2;
+    if (f->braking) {
+        f->next_control_us = now; /* the first step at once */
     }
 }
 

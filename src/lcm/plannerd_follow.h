@@ -6,7 +6,9 @@
  * The command always keeps to the robot's wheel speed and acceleration
  * limits: a stop brakes over as many control ticks as the limits need,
  * both wheels by one fraction (imoabc_kinematics_limit), so that the robot
- * slows along its arc. Only a collision and shutting down stop at once.
+ * slows along its arc (a command's CANCEL or STOP may ask for gentler
+ * braking). Only a collision, an emergency stop and shutting down stop at
+ * once.
  * The limits count from what the robot does: from the last command while
  * commands and states flow, and after a gap in either (a stale state, a
  * recreated link, no command sent for a state timeout) from the wheels the
@@ -63,6 +65,9 @@ typedef struct {
     int following;
     int holding;                     /* following, but held still for want of a fresh state */
     int braking;                     /* not following, the command not yet down to zero */
+    double brake_accel;              /* wheel deceleration of a stop, rad/s^2: the
+                                        robot's limit, or gentler when a command
+                                        asked (imoabc_pd_follow_stop_at) */
     double cmd_w1, cmd_w2;           /* the command in force, rad/s: the last one
                                         published, or after a gap the robot's
                                         measured wheels (zero until it reports) */
@@ -121,7 +126,13 @@ int imoabc_pd_follow_curve(imoabc_pd_follow_t *f, const imoabc_curve_t *curve,
  * control ticks. */
 void imoabc_pd_follow_stop(imoabc_pd_follow_t *f);
 
-/* Stop at once (a collision, shutting down): command zero now, no braking.
+/* The same, braking no harder than decel rad/s^2 (0, or more than the
+ * robot's limit: at the limit) until following starts again, and the
+ * first brake step due at now, not at the next tick (a command's stop). */
+void imoabc_pd_follow_stop_at(imoabc_pd_follow_t *f, double decel, int64_t now);
+
+/* Stop at once (a collision, an emergency stop, shutting down): command
+ * zero now, no braking.
  * request_id goes into the command. */
 void imoabc_pd_follow_halt(imoabc_pd_follow_t *f, int64_t request_id);
 

@@ -15,8 +15,10 @@ void imoabc_pd_intake_init(imoabc_pd_intake_t *in, const imoabc_plannerd_options
     in->ch_map = o->ch_map;
     in->ch_request = o->ch_request;
     in->ch_state = o->ch_state;
+    in->ch_command = o->ch_command;
     in->max_cells = o->max_cells;
     in->max_iterations = o->max_iterations;
+    in->max_wheel_accel = o->robot.max_wheel_accel_rad_s2;
 }
 
 /* ---------------------------------------------------------------- gate */
@@ -31,6 +33,9 @@ static imoabc_pd_msg_kind_t kind_of(const imoabc_pd_intake_t *in, const char *ch
     }
     if (strcmp(channel, in->ch_state) == 0) {
         return IMOABC_PD_MSG_STATE;
+    }
+    if (strcmp(channel, in->ch_command) == 0) {
+        return IMOABC_PD_MSG_COMMAND;
     }
     return IMOABC_PD_MSG_NONE;
 }
@@ -62,8 +67,9 @@ static int oversized(const imoabc_pd_intake_t *in, imoabc_pd_msg_kind_t kind, si
         return 1;
     }
     (void)imoabc_error_fail(&v->err, IMOABC_ERR_INVAL, NULL, 0, "%s",
-                            kind == IMOABC_PD_MSG_REQUEST ? "oversized plan request"
-                                                          : "oversized robot state");
+                            kind == IMOABC_PD_MSG_REQUEST   ? "oversized plan request"
+                            : kind == IMOABC_PD_MSG_COMMAND ? "oversized robot command"
+                                                            : "oversized robot state");
     return 1;
 }
 
@@ -74,6 +80,7 @@ static int decode(imoabc_pd_msg_kind_t kind, const void *data, size_t len, imoab
     char *why = msg->verdict.err.reason;
     imoabc_wire_type_t type = kind == IMOABC_PD_MSG_MAP       ? IMOABC_WIRE_OCCUPANCY_MAP
                               : kind == IMOABC_PD_MSG_REQUEST ? IMOABC_WIRE_PLAN_REQUEST
+                              : kind == IMOABC_PD_MSG_COMMAND ? IMOABC_WIRE_ROBOT_COMMAND
                                                               : IMOABC_WIRE_ROBOT_STATE;
     int n = -1;
 
@@ -84,6 +91,9 @@ static int decode(imoabc_pd_msg_kind_t kind, const void *data, size_t len, imoab
             break;
         case IMOABC_PD_MSG_REQUEST:
             n = imoabc_plan_request_t_decode(data, 0, (int)len, &msg->u.request);
+            break;
+        case IMOABC_PD_MSG_COMMAND:
+            n = imoabc_robot_command_t_decode(data, 0, (int)len, &msg->u.command);
             break;
         default: n = imoabc_robot_state_t_decode(data, 0, (int)len, &msg->u.state); break;
         }
@@ -106,6 +116,8 @@ static imoabc_status_t validate(const imoabc_pd_intake_t *in, imoabc_pd_msg_t *m
     case IMOABC_PD_MSG_MAP: return imoabc_lcm_map_check(&msg->u.map, in->max_cells, &msg->verdict);
     case IMOABC_PD_MSG_REQUEST:
         return imoabc_lcm_request_check(&msg->u.request, in->max_iterations, &msg->verdict);
+    case IMOABC_PD_MSG_COMMAND:
+        return imoabc_lcm_command_check(&msg->u.command, in->max_wheel_accel, &msg->verdict);
     default: return imoabc_lcm_state_check(&msg->u.state, &msg->verdict);
     }
 }
@@ -114,10 +126,12 @@ imoabc_pd_msg_kind_t imoabc_pd_intake_gate(imoabc_pd_intake_t *in, const char *c
                                            const void *data, size_t len, imoabc_pd_msg_t *msg)
 {
     imoabc_pd_msg_kind_t kind = kind_of(in, channel);
-    /* Bytes that are no readable request name no request; a readable one
-     * names its sender; a map or a state is about the request in force. */
+    /* Bytes that are no readable request or command name no request; a
+     * readable one names its sender's; a map or a state is about the
+     * request in force. */
     imoabc_pd_about_t unreadable =
-        kind == IMOABC_PD_MSG_REQUEST ? IMOABC_PD_ABOUT_NOBODY : IMOABC_PD_ABOUT_ACTIVE;
+        kind == IMOABC_PD_MSG_REQUEST || kind == IMOABC_PD_MSG_COMMAND ? IMOABC_PD_ABOUT_NOBODY
+                                                                        : IMOABC_PD_ABOUT_ACTIVE;
 
     msg->kind = kind;
     msg->holds = IMOABC_PD_MSG_NONE;
@@ -139,11 +153,13 @@ imoabc_pd_msg_kind_t imoabc_pd_intake_gate(imoabc_pd_intake_t *in, const char *c
         return refuse(msg, IMOABC_PLANNER_STATUS_T_CODE_DECODE, unreadable);
     }
     if (validate(in, msg) != IMOABC_OK) {
-        if (kind != IMOABC_PD_MSG_REQUEST) {
-            imoabc_pd_msg_release(msg); /* a refused request stays readable: its id */
+        if (kind != IMOABC_PD_MSG_REQUEST && kind != IMOABC_PD_MSG_COMMAND) {
+            imoabc_pd_msg_release(msg); /* a refused request or command stays readable */
         }
         return refuse(msg, msg->verdict.code,
-                      kind == IMOABC_PD_MSG_REQUEST ? IMOABC_PD_ABOUT_SENDER : unreadable);
+                      kind == IMOABC_PD_MSG_REQUEST   ? IMOABC_PD_ABOUT_SENDER
+                      : kind == IMOABC_PD_MSG_COMMAND ? IMOABC_PD_ABOUT_COMMAND
+                                                      : unreadable);
     }
     return kind;
 }
@@ -159,6 +175,9 @@ void imoabc_pd_msg_release(imoabc_pd_msg_t *msg)
     case IMOABC_PD_MSG_MAP: (void)imoabc_occupancy_map_t_decode_cleanup(&msg->u.map); break;
     case IMOABC_PD_MSG_REQUEST: (void)imoabc_plan_request_t_decode_cleanup(&msg->u.request); break;
     case IMOABC_PD_MSG_STATE: (void)imoabc_robot_state_t_decode_cleanup(&msg->u.state); break;
+    case IMOABC_PD_MSG_COMMAND:
+        (void)imoabc_robot_command_t_decode_cleanup(&msg->u.command);
+        break;
     default: break;
     }
     msg->holds = IMOABC_PD_MSG_NONE;

@@ -4,7 +4,7 @@
  * Every payload on every channel the daemon serves goes through one gate
  * before anything else sees it, in this order:
  *   1. size: against the channel's bound (a map: --max-cells + 64 KiB; a
- *      request or a robot state, fixed-size types: 4096 bytes); over tcpq
+ *      request, a robot state or a command, fixed-size types: 4096 bytes); over tcpq
  *      the hub link applies the same bound before liblcm reads the payload
  *      and passes only its length here (data NULL);
  *   2. structure (wire.h): fingerprint, counts, strings, no trailing bytes;
@@ -35,13 +35,14 @@
 
 #include "imoabc_occupancy_map_t.h"
 #include "imoabc_plan_request_t.h"
+#include "imoabc_robot_command_t.h"
 #include "imoabc_robot_state_t.h"
 
 /* Rejection log lines per second; the rest are counted and summarised. */
 #define IMOABC_PD_LOG_BURST 10
 
-/* Largest payload accepted on the request and state channels: the types
- * are fixed-size, so anything longer is malformed anyway. */
+/* Largest payload accepted on the request, state and command channels: the
+ * types are fixed-size, so anything longer is malformed anyway. */
 #define IMOABC_PD_SMALL_MSG_MAX 4096
 
 /* What came through the gate. */
@@ -50,6 +51,7 @@ typedef enum {
     IMOABC_PD_MSG_MAP,      /* u.map, decoded and checked */
     IMOABC_PD_MSG_REQUEST,  /* u.request, decoded and checked */
     IMOABC_PD_MSG_STATE,    /* u.state, decoded and checked */
+    IMOABC_PD_MSG_COMMAND,  /* u.command, decoded and checked */
     IMOABC_PD_MSG_REFUSED   /* verdict and about say why and for whom */
 } imoabc_pd_msg_kind_t;
 
@@ -58,8 +60,10 @@ typedef enum {
     IMOABC_PD_ABOUT_ACTIVE = 0, /* a map or a state: the active or last request */
     IMOABC_PD_ABOUT_NOBODY,     /* bytes that are no readable request: id -1, so that no
                                    client takes the refusal for one of its own */
-    IMOABC_PD_ABOUT_SENDER      /* a readable request: its own id (u.request); it also gets
+    IMOABC_PD_ABOUT_SENDER,     /* a readable request: its own id (u.request); it also gets
                                    its one, empty, Pareto set */
+    IMOABC_PD_ABOUT_COMMAND     /* a readable command: the request and command ids it
+                                   names (u.command) */
 } imoabc_pd_about_t;
 
 typedef struct {
@@ -68,6 +72,7 @@ typedef struct {
         imoabc_occupancy_map_t map; /* its arrays are the decoder's: _msg_release */
         imoabc_plan_request_t request;
         imoabc_robot_state_t state;
+        imoabc_robot_command_t command;
     } u;
     imoabc_lcm_verdict_t verdict; /* REFUSED: code (CODE_*) and reason */
     imoabc_pd_about_t about;      /* REFUSED: whom it is about */
@@ -76,9 +81,10 @@ typedef struct {
 
 typedef struct {
     /* ---- set at init (channel strings are the options') ---- */
-    const char *ch_map, *ch_request, *ch_state;
+    const char *ch_map, *ch_request, *ch_state, *ch_command;
     int64_t max_cells;      /* largest map accepted, cells */
     int32_t max_iterations; /* largest Imax a request may ask for */
+    double max_wheel_accel; /* the robot's, rad/s^2: the gentlest stop a command may ask for */
     /* ---- counters (planner_status_t messages_handled, _rejected) ---- */
     int64_t handled;        /* payloads on a served channel */
     int64_t rejected;       /* refusals of any kind, the gate's and the engine's */
@@ -100,8 +106,8 @@ void imoabc_pd_intake_init(imoabc_pd_intake_t *in, const imoabc_plannerd_options
 imoabc_pd_msg_kind_t imoabc_pd_intake_gate(imoabc_pd_intake_t *in, const char *channel,
                                            const void *data, size_t len, imoabc_pd_msg_t *msg);
 
-/* The largest payload the gate takes on a channel of kind (MAP, REQUEST or
- * STATE), bytes: the size check of gate 1, which the hub link applies over
+/* The largest payload the gate takes on a channel of kind (MAP, REQUEST,
+ * STATE or COMMAND), bytes: the size check of gate 1, which the hub link applies over
  * tcpq before liblcm reads the payload (hub.h). */
 size_t imoabc_pd_intake_max_len(const imoabc_pd_intake_t *in, imoabc_pd_msg_kind_t kind);
 

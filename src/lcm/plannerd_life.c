@@ -75,7 +75,7 @@ void imoabc_plannerd_destroy(imoabc_plannerd_t *d)
 
 int imoabc_plannerd_attach(imoabc_plannerd_t *d, lcm_t *lc)
 {
-    imoabc_lcm_hub_sub_t subs[3];
+    imoabc_lcm_hub_sub_t subs[4];
 
     if (d == NULL || lc == NULL) {
         return -1;
@@ -91,7 +91,10 @@ int imoabc_plannerd_attach(imoabc_plannerd_t *d, lcm_t *lc)
     subs[2].channel = d->o.ch_state;
     subs[2].queue_capacity = 1;
     subs[2].max_payload = imoabc_pd_intake_max_len(&d->in, IMOABC_PD_MSG_STATE);
-    return imoabc_lcm_hub_attach(&d->hub, lc, subs, 3);
+    subs[3].channel = d->o.ch_command;
+    subs[3].queue_capacity = 0;
+    subs[3].max_payload = imoabc_pd_intake_max_len(&d->in, IMOABC_PD_MSG_COMMAND);
+    return imoabc_lcm_hub_attach(&d->hub, lc, subs, 4);
 }
 
 void imoabc_plannerd_detach(imoabc_plannerd_t *d)
@@ -115,6 +118,7 @@ int imoabc_plannerd_stop_robot(imoabc_plannerd_t *d)
         imoabc_pd_log(&d->log, 0, "shutting down: robot commanded to stop");
     }
     d->goal_active = 0;
+    d->paused = 0;
     d->pend_valid = 0; /* nothing new starts while going */
     d->replan_due = 0;
     return drove;
@@ -129,6 +133,7 @@ void imoabc_plannerd_stats(const imoabc_plannerd_t *d, imoabc_plannerd_stats_t *
         s->plans = d->plans;
         s->replans = d->replans;
         s->superseded = d->superseded;
+        s->commands = d->commands;
         s->wheel_msgs = d->follow.wheel_msgs;
         s->publish_errors = d->hub.publish_errors;
         s->state = d->state;

@@ -15,6 +15,7 @@ void imoabc_plannerd_options_default(imoabc_plannerd_options_t *o)
     o->ch_pareto = IMOABC_PLANNERD_CH_PARETO;
     o->ch_wheels = IMOABC_PLANNERD_CH_WHEELS;
     o->ch_status = IMOABC_PLANNERD_CH_STATUS;
+    o->ch_command = IMOABC_PLANNERD_CH_COMMAND;
     o->max_cells = 4194304;
     o->population = 100;
     o->paper = 0;
@@ -38,7 +39,8 @@ void imoabc_plannerd_options_default(imoabc_plannerd_options_t *o)
 int imoabc_plannerd_options_check(const imoabc_plannerd_options_t *o, imoabc_error_t *err)
 {
     if (o == NULL || o->ch_map == NULL || o->ch_request == NULL || o->ch_state == NULL ||
-        o->ch_pareto == NULL || o->ch_wheels == NULL || o->ch_status == NULL) {
+        o->ch_pareto == NULL || o->ch_wheels == NULL || o->ch_status == NULL ||
+        o->ch_command == NULL) {
         (void)imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0,
                                 "missing options or channel names");
         return -1;

@@ -8,6 +8,7 @@
 #include "imoabc_pareto_set_t.h"
 #include "imoabc_plan_request_t.h"
 #include "imoabc_planner_status_t.h"
+#include "imoabc_robot_command_t.h"
 #include "imoabc_robot_state_t.h"
 #include "imoabc_wheel_speeds_t.h"
 
@@ -185,7 +186,8 @@ static void walk_wheels(cursor_t *c)
 static void walk_state(cursor_t *c)
 {
     check_hash(c, __imoabc_robot_state_t_get_hash());
-    skip(c, 8 + 8 * 5 + 1, "truncated robot state");
+    /* utime, x, y, theta, v, w, w1, w2, collision */
+    skip(c, 8 + 8 * 7 + 1, "truncated robot state");
 }
 
 static void walk_status(cursor_t *c)
@@ -194,7 +196,16 @@ static void walk_status(cursor_t *c)
     skip(c, 8 + 1 + 1 + 4, "truncated status");
     read_string(c);
     read_string(c);
-    skip(c, 8 + 8 + 4 + 4 + 8 + 8 + 8, "truncated status");
+    /* request_id, map_id, iterations, num_paths, distance_to_goal,
+     * messages_handled, messages_rejected, command_id */
+    skip(c, 8 + 8 + 4 + 4 + 8 + 8 + 8 + 8, "truncated status");
+}
+
+static void walk_command(cursor_t *c)
+{
+    check_hash(c, __imoabc_robot_command_t_get_hash());
+    /* utime, command_id, command, request_id, max_wheel_decel */
+    skip(c, 8 + 8 + 1 + 8 + 8, "truncated robot command");
 }
 
 imoabc_status_t imoabc_wire_check(imoabc_wire_type_t type, const void *data, size_t len,
@@ -217,6 +228,7 @@ imoabc_status_t imoabc_wire_check(imoabc_wire_type_t type, const void *data, siz
     case IMOABC_WIRE_WHEEL_SPEEDS: walk_wheels(&c); break;
     case IMOABC_WIRE_ROBOT_STATE: walk_state(&c); break;
     case IMOABC_WIRE_PLANNER_STATUS: walk_status(&c); break;
+    case IMOABC_WIRE_ROBOT_COMMAND: walk_command(&c); break;
     case IMOABC_WIRE_COUNT: return IMOABC_ERR_INVAL;
     }
     if (c.ok && c.pos != c.len) {
@@ -238,6 +250,7 @@ const char *imoabc_wire_type_name(imoabc_wire_type_t type)
     case IMOABC_WIRE_WHEEL_SPEEDS: return "imoabc.wheel_speeds_t";
     case IMOABC_WIRE_ROBOT_STATE: return "imoabc.robot_state_t";
     case IMOABC_WIRE_PLANNER_STATUS: return "imoabc.planner_status_t";
+    case IMOABC_WIRE_ROBOT_COMMAND: return "imoabc.robot_command_t";
     case IMOABC_WIRE_COUNT: break;
     }
     return "unknown type";

@@ -27,7 +27,8 @@ typedef enum {
     IMOABC_WIRE_WHEEL_SPEEDS = 3,
     IMOABC_WIRE_ROBOT_STATE = 4,
     IMOABC_WIRE_PLANNER_STATUS = 5,
-    IMOABC_WIRE_COUNT = 6
+    IMOABC_WIRE_ROBOT_COMMAND = 6,
+    IMOABC_WIRE_COUNT = 7
 } imoabc_wire_type_t;
 
 /* Check that data (len bytes) is a well-formed encoding of type. err (may

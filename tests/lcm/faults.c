@@ -241,6 +241,7 @@ typedef struct {
 typedef struct {
     int64_t utime, rx;
     double x, y, theta, v, w;
+    double w1, w2; /* the wheels the simulator measured (executed) */
     int collision;
 } state_t;
 
@@ -297,6 +298,8 @@ static void on_state(const lcm_recv_buf_t *rb, const char *ch, const imoabc_robo
         s->theta = m->theta;
         s->v = m->v;
         s->w = m->w;
+        s->w1 = m->w1;
+        s->w2 = m->w2;
         s->collision = m->collision != 0;
     }
 }
@@ -421,6 +424,7 @@ static const state_t *last_state(void)
 /* ---- the checks on what was recorded ---- */
 
 static int g_fails;
+static int g_measured_disagree;
 
 static void fail(const char *fmt, ...)
 {
@@ -433,12 +437,22 @@ static void fail(const char *fmt, ...)
     g_fails++;
 }
 
-/* The wheel speeds a state measures (inverse kinematics of its v, w). */
+/* The wheel speeds a state measures: its w1, w2. They must agree with its
+ * v and w (inverse kinematics), which the simulator derives from them;
+ * a disagreement is counted as a failure once. */
 static void measured_wheels(const imoabc_robot_t *rb, const state_t *s, double *w1, double *w2)
 {
+    static int told;
     double v = s->v * MAP_UNIT_M, half = 0.5 * s->w * rb->track_width_m;
-    *w1 = (v + half) / rb->wheel_radius_m;
-    *w2 = (v - half) / rb->wheel_radius_m;
+    double i1 = (v + half) / rb->wheel_radius_m, i2 = (v - half) / rb->wheel_radius_m;
+    *w1 = s->w1;
+    *w2 = s->w2;
+    if (!told && (fabs(i1 - s->w1) > 1e-6 || fabs(i2 - s->w2) > 1e-6)) {
+        told = 1;
+        fprintf(stderr, "faults: FAIL: a state's measured wheels (%.6f, %.6f) rad/s disagree "
+                        "with its v, w (%.6f, %.6f)\n", s->w1, s->w2, i1, i2);
+        ++g_measured_disagree;
+    }
 }
 
 typedef struct {
@@ -1047,12 +1061,12 @@ static void dump(const sys_t *y, int64_t t0_wall)
     snprintf(path, sizeof path, "%s/states.csv", y->work);
     o = fopen(path, "w");
     if (o != NULL) {
-        fprintf(o, "t,rx,x,y,theta,v,w,collision\n");
+        fprintf(o, "t,rx,x,y,theta,v,w,w1,w2,collision\n");
         for (i = 0; i < g_rec.nst; ++i) {
             const state_t *s = &g_rec.st[i];
-            fprintf(o, "%.4f,%.4f,%.3f,%.3f,%.4f,%.3f,%.4f,%d\n",
+            fprintf(o, "%.4f,%.4f,%.3f,%.3f,%.4f,%.3f,%.4f,%.4f,%.4f,%d\n",
                     1e-6 * (double)(s->utime - t0_wall), 1e-6 * (double)s->rx, s->x, s->y,
-                    s->theta, s->v, s->w, s->collision);
+                    s->theta, s->v, s->w, s->w1, s->w2, s->collision);
         }
         fclose(o);
     }
@@ -1175,6 +1189,7 @@ int main(int argc, char **argv)
     }
     free(g_rec.cmd);
     free(g_rec.st);
+    g_fails += g_measured_disagree;
     printf("faults: %s (%.1f s)\n", g_fails == 0 ? "PASS" : "FAIL", f.total_s);
     return g_fails == 0 ? 0 : 1;
 }

@@ -86,6 +86,26 @@ void *lt_encode_state(const imoabc_robot_state_t *s, int *len)
     return buf;
 }
 
+void *lt_encode_command(const imoabc_robot_command_t *c, int *len)
+{
+    void *buf;
+    *len = imoabc_robot_command_t_encoded_size(c);
+    buf = malloc((size_t)*len);
+    if (buf != NULL) {
+        imoabc_robot_command_t_encode(buf, 0, *len, c);
+    }
+    return buf;
+}
+
+void lt_command_default(imoabc_robot_command_t *c, int8_t kind, int64_t id, int64_t request)
+{
+    memset(c, 0, sizeof *c);
+    c->utime = 1;
+    c->command_id = id;
+    c->command = kind;
+    c->request_id = request;
+}
+
 void lt_request_default(imoabc_plan_request_t *r, int64_t id)
 {
     memset(r, 0, sizeof *r);
@@ -125,6 +145,16 @@ static void on_status(const lcm_recv_buf_t *rb, const char *ch,
         snprintf(c->last_reject_reason, sizeof c->last_reject_reason, "%s",
                  m->reason != NULL ? m->reason : "");
         c->last_reject_request_id = m->request_id;
+        c->last_reject_command_id = m->command_id;
+    }
+    if (m->event == IMOABC_PLANNER_STATUS_T_EVENT_COMMAND) {
+        c->commands++;
+        c->last_command = *m;
+        c->last_command.channel = NULL;
+        c->last_command.reason = NULL;
+        snprintf(c->last_command_reason, sizeof c->last_command_reason, "%s",
+                 m->reason != NULL ? m->reason : "");
+        c->wheels_at_command = c->wheels_count;
     }
     if (m->event == IMOABC_PLANNER_STATUS_T_EVENT_GOAL_REACHED) {
         c->goal_reached++;
@@ -165,6 +195,9 @@ static void on_wheels(const lcm_recv_buf_t *rb, const char *ch, const imoabc_whe
     }
     c->wheels_count++;
     c->last_wheels = *m;
+    if (c->wheel_hist_n < LT_WHEEL_HIST) {
+        c->wheel_hist[c->wheel_hist_n++] = *m;
+    }
 }
 
 void lt_collector_subscribe(lt_collector_t *c, lcm_t *lc)
@@ -219,6 +252,8 @@ void lt_robot_state(const lt_robot_t *r, imoabc_robot_state_t *s)
     s->theta = r->pose.theta_rad;
     s->v = v / r->map_unit_m;
     s->w = w;
+    s->w1 = r->w1;
+    s->w2 = r->w2;
     s->collision = 0;
 }
 

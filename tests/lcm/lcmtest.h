@@ -20,6 +20,7 @@
 #include "imoabc_pareto_set_t.h"
 #include "imoabc_plan_request_t.h"
 #include "imoabc_planner_status_t.h"
+#include "imoabc_robot_command_t.h"
 #include "imoabc_robot_state_t.h"
 #include "imoabc_wheel_speeds_t.h"
 
@@ -41,7 +42,14 @@ void lt_grid_free(lt_grid_t *g);
 void *lt_encode_map(const lt_grid_t *g, int64_t map_id, int *len);
 void *lt_encode_request(const imoabc_plan_request_t *r, int *len);
 void *lt_encode_state(const imoabc_robot_state_t *s, int *len);
+void *lt_encode_command(const imoabc_robot_command_t *c, int *len);
+/* A command of kind (robot_command_t CANCEL ..) with id, about request
+ * (-1: whatever is in force), braking at the robot's limit. */
+void lt_command_default(imoabc_robot_command_t *c, int8_t kind, int64_t id, int64_t request);
 void lt_request_default(imoabc_plan_request_t *r, int64_t id);
+
+/* Wheel commands a collector keeps, from when wheel_hist_n was last set to 0. */
+#define LT_WHEEL_HIST 4096
 
 /* Everything the daemon publishes, as seen by a subscriber. */
 typedef struct {
@@ -59,6 +67,13 @@ typedef struct {
     imoabc_planner_status_t last_status_fields; /* strings not kept */
     char last_reject_reason[256];    /* reason of the last EVENT_REJECTED */
     int64_t last_reject_request_id;  /* and the request it was about */
+    int64_t last_reject_command_id;  /* and the command (-1: none) */
+    int commands;                    /* EVENT_COMMAND statuses */
+    imoabc_planner_status_t last_command; /* the last of them, strings not kept */
+    char last_command_reason[256];
+    int wheels_at_command;           /* wheels_count when it came */
+    int wheel_hist_n;                /* wheel commands kept in wheel_hist */
+    imoabc_wheel_speeds_t wheel_hist[LT_WHEEL_HIST];
     int wheels_count;
     imoabc_wheel_speeds_t last_wheels;
     double max_wheel_step;           /* largest change of a wheel between two commands */

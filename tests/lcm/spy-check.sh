@@ -3,9 +3,11 @@
 #
 # Starts Xvfb (display chosen by Xvfb itself), a tcpq hub on a free port of
 # 127.0.0.1, lcm-spy (apps/lcm-spy.sh), then the planner daemon, the
-# simulator and the goal sender on maps/map1.map; after a few seconds takes a
-# screenshot of the channel list, opens IMOABC_PARETO_SET (when xdotool is
-# there) and takes a second one. Every process it started is stopped by PID.
+# simulator and the goal sender on maps/map1.map, stops and resumes the goal
+# (imoabc-goal --stop, --resume: robot_command_t on IMOABC_COMMAND); after a
+# few seconds takes a screenshot of the channel list, opens IMOABC_PARETO_SET
+# (when xdotool is there) and takes a second one. Every process it started is
+# stopped by PID.
 # Look at the screenshots: each channel should show its type and 0 in the
 # "Undecodable" column.
 #
@@ -64,12 +66,17 @@ PIDS="$! $PIDS"
 sleep 0.5
 "$BIN/imoabc-goal" --lcm-url "$URL" --map "$MAP" --timeout 30 >"$OUT/goal.log" 2>&1 &
 PIDS="$! $PIDS"
-sleep 6
+sleep 4
+"$BIN/imoabc-goal" --lcm-url "$URL" --stop >"$OUT/stop.log" 2>&1
+sleep 0.5
+"$BIN/imoabc-goal" --lcm-url "$URL" --resume >"$OUT/resume.log" 2>&1
+sleep 2
 
 import -window root "$OUT/spy-channels.png"
 if command -v xdotool >/dev/null; then
-    # The channel list is sorted by name: IMOABC_PARETO_SET is the second row.
-    xdotool mousemove 80 43 click --repeat 2 --delay 100 1
+    # The channel list is sorted by name: IMOABC_PARETO_SET is the third row,
+    # after IMOABC_COMMAND and IMOABC_MAP.
+    xdotool mousemove 80 61 click --repeat 2 --delay 100 1
     sleep 2
     import -window root "$OUT/spy-pareto-set.png"
 fi
