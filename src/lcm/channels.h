@@ -23,11 +23,12 @@
 #define IMOABC_LCM_CH_WHEEL_SPEEDS "IMOABC_WHEEL_SPEEDS"     /* wheel_speeds_t */
 #define IMOABC_LCM_CH_PLANNER_STATUS "IMOABC_PLANNER_STATUS" /* planner_status_t */
 #define IMOABC_LCM_CH_PLANNER_PARAMS "IMOABC_PLANNER_PARAMS" /* planner_params_t */
+#define IMOABC_LCM_CH_COMMAND "IMOABC_COMMAND"               /* robot_command_t */
 
 /* Every name above, for checks that must cover them all. */
 #define IMOABC_LCM_CHANNELS                                                                        \
     IMOABC_LCM_CH_MAP, IMOABC_LCM_CH_MAP_REQUEST, IMOABC_LCM_CH_PLAN_REQUEST,                     \
         IMOABC_LCM_CH_ROBOT_STATE, IMOABC_LCM_CH_PARETO_SET, IMOABC_LCM_CH_WHEEL_SPEEDS,          \
-        IMOABC_LCM_CH_PLANNER_STATUS, IMOABC_LCM_CH_PLANNER_PARAMS
+        IMOABC_LCM_CH_PLANNER_STATUS, IMOABC_LCM_CH_PLANNER_PARAMS, IMOABC_LCM_CH_COMMAND
 
 #endif

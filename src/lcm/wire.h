@@ -28,7 +28,8 @@ typedef enum {
     IMOABC_WIRE_ROBOT_STATE = 4,
     IMOABC_WIRE_PLANNER_STATUS = 5,
     IMOABC_WIRE_PLANNER_PARAMS = 6,
-    IMOABC_WIRE_COUNT = 7
+    IMOABC_WIRE_ROBOT_COMMAND = 7,
+    IMOABC_WIRE_COUNT = 8
 } imoabc_wire_type_t;
 
 /* Check that data (len bytes) is a well-formed encoding of type. err (may
