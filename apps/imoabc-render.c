@@ -103,8 +103,9 @@ static imoabc_cli_channels_t g_channels;
  * map, a CSV or the log would destroy it. */
 static int check_outputs(const options_t *o)
 {
-    const char *outs[3] = {o->png, o->front_png, o->hv_png};
-    static const char *const names[3] = {"--png", "--front-png", "--hv-png"};
+    const char *outs[5] = {o->png, o->front_png, o->hv_png, o->tracking_png, o->tracking_csv};
+    static const char *const names[5] = {"--png", "--front-png", "--hv-png", "--tracking-png",
+                                         "--tracking-csv"};
     const char *ins[2 + 2 * IMOABC_RENDER_MAX_SERIES];
     imoabc_cli_map_files_t map_files;
     int32_t n_ins = 0, k, j;
@@ -118,7 +119,7 @@ static int check_outputs(const options_t *o)
     for (k = 0; k < o->n_hvs; k++) {
         ins[n_ins++] = o->hvs[k].path;
     }
-    for (k = 0; k < 3; k++) {
+    for (k = 0; k < 5; k++) {
         int overwrites;
         if (outs[k] == NULL) {
             continue;
@@ -251,6 +252,13 @@ static int parse_args(int argc, char **argv, options_t *o)
             {IMOABC_CLI_FILE("--png", &o->png, "map image (map, Pareto set, trajectory)")},
             {IMOABC_CLI_FILE("--front-png", &o->front_png, "front plot of the --front-csv files")},
             {IMOABC_CLI_FILE("--hv-png", &o->hv_png, "convergence plot of the --hv-csv files")},
+            {IMOABC_CLI_FILE("--tracking-png", &o->tracking_png,
+                             "tracking plot of the --lcm-log: the wheel speeds the robot "
+                             "measured, and its distance from the path it was told to follow, "
+                             "against time")},
+            {IMOABC_CLI_FILE("--tracking-csv", &o->tracking_csv,
+                             "the same as CSV: t_s, w1_rad_s, w2_rad_s and cross_track_mm "
+                             "(cross_track_units when the unit is not known to be metric)")},
             {IMOABC_CLI_GROUP("options:")},
             {IMOABC_CLI_INT("--width", "PX", "px", IMOABC_RENDER_MIN_WIDTH_PX,
                             IMOABC_RENDER_MAX_DIM_PX, &o->width_px, "image width")},
@@ -307,8 +315,14 @@ static int parse_args(int argc, char **argv, options_t *o)
         }
     }
     o->last_set = strcmp(set, "last") == 0;
-    if (o->png == NULL && o->front_png == NULL && o->hv_png == NULL) {
-        fprintf(stderr, PROG ": nothing to do: give --png, --front-png or --hv-png\n");
+    if (o->png == NULL && o->front_png == NULL && o->hv_png == NULL && o->tracking_png == NULL &&
+        o->tracking_csv == NULL) {
+        fprintf(stderr, PROG ": nothing to do: give --png, --front-png, --hv-png, --tracking-png "
+                             "or --tracking-csv\n");
+        return 2;
+    }
+    if ((o->tracking_png != NULL || o->tracking_csv != NULL) && o->lcm_log == NULL) {
+        fprintf(stderr, PROG ": --tracking-png and --tracking-csv need --lcm-log\n");
         return 2;
     }
     if (o->png != NULL && o->map_path == NULL && o->lcm_log == NULL) {
@@ -529,16 +543,109 @@ static int write_hv_png(const options_t *o, state_t *s, const char *file)
     return 0;
 }
 
+/* Whether the log's distances can be told in mm: a unit said by the map
+ * message or --map-unit-m, or a ROS map (metres). */
+static int tracking_metric(const options_t *o, const state_t *s)
+{
+    return o->map_unit_m > 0.0 || s->map_unit_m > 0.0 ||
+           (s->has_info && s->info.format == IMOABC_MAP_ROS);
+}
+
+/* One robot state's cross-track error in the tracking outputs' unit. */
+static double tracking_xte(const options_t *o, const state_t *s, double d)
+{
+    if (!isfinite(d)) {
+        return 0.0; /* before the first path: no distance, drawn at 0 */
+    }
+    return tracking_metric(o, s) ? d * unit_m_of(o, s) * 1000.0 : d;
+}
+
+static int write_tracking_csv(const options_t *o, const state_t *s, const char *file)
+{
+    FILE *f = fopen(file, "w");
+    long i;
+    int bad;
+
+    if (f == NULL) {
+        fprintf(stderr, PROG ": cannot write %s\n", o->tracking_csv);
+        return 1;
+    }
+    fprintf(f, "t_s,w1_rad_s,w2_rad_s,%s\n",
+            tracking_metric(o, s) ? "cross_track_mm" : "cross_track_units");
+    for (i = 0; i < s->n_trk; ++i) {
+        const double *r = s->trk + 4 * i;
+        fprintf(f, "%.6f,%.6f,%.6f,%.6f\n", r[0], r[1], r[2], tracking_xte(o, s, r[3]));
+    }
+    bad = ferror(f);
+    if (fclose(f) != 0 || bad) {
+        fprintf(stderr, PROG ": cannot write %s\n", o->tracking_csv);
+        return 1;
+    }
+    return 0;
+}
+
+/* Wheel speeds and cross-track error against time, from the log's robot
+ * states (their measured w1, w2) and the path each was told to follow. The
+ * distance is in mm when the unit is known to be metric (a map message that
+ * says it, --map-unit-m, a ROS map), else in map units. */
+static int write_tracking_png(const options_t *o, const state_t *s, const char *file)
+{
+    const int metric = tracking_metric(o, s);
+    char title[160];
+    double *buf;
+    long i, n = s->n_trk;
+    imoabc_error_t err;
+    char msg[IMOABC_ERROR_TEXT_MAX];
+    int rc = 0;
+
+    if (n < 2) {
+        fprintf(stderr, PROG ": %s: --tracking-png: fewer than two robot states in the log\n",
+                o->lcm_log);
+        return 1;
+    }
+    buf = malloc(sizeof *buf * 4u * (size_t)n);
+    if (buf == NULL) {
+        fprintf(stderr, PROG ": out of memory\n");
+        return 1;
+    }
+    for (i = 0; i < n; ++i) {
+        const double *r = s->trk + 4 * i;
+        buf[i] = r[0];
+        buf[n + i] = r[1];
+        buf[2 * n + i] = r[2];
+        buf[3 * n + i] = tracking_xte(o, s, r[3]);
+    }
+    {
+        imoabc_line_series_t wheels[2] = {{"w1 (right wheel)", buf, buf + n, (int32_t)n},
+                                          {"w2 (left wheel)", buf, buf + 2 * n, (int32_t)n}};
+        imoabc_line_series_t xte[1] = {{"distance from the path followed", buf, buf + 3 * n,
+                                        (int32_t)n}};
+        imoabc_line_panel_t panels[2] = {
+            {title_of(o, s, "tracking", title, sizeof title), "time (s)",
+             "measured wheel speed (rad/s)", wheels, 2},
+            {NULL, "time (s)", metric ? "cross-track error (mm)" : "cross-track error (map units)",
+             xte, 1}};
+        if (imoabc_render_lines_png(file, panels, 2, o->width_px, &err) != IMOABC_OK) {
+            fprintf(stderr, PROG ": %s: %s\n", o->tracking_png,
+                    imoabc_error_format(&err, msg, sizeof msg));
+            rc = 1;
+        }
+    }
+    free(buf);
+    return rc;
+}
+
 /* The images, all or none (outputs.h): every name checked and a temporary
  * made beside each before any is drawn, all renamed into place at the end;
  * a failure leaves the files that were there as they were. */
 static int write_outputs(const options_t *o, state_t *s)
 {
     static imoabc_out_set_t set;
-    const char *const files[3] = {o->png, o->front_png, o->hv_png};
+    const char *const files[5] = {o->png, o->front_png, o->hv_png, o->tracking_png,
+                                  o->tracking_csv};
     int rc = 0;
 
-    if (imoabc_out_begin(&set, files, 3) != 0) {
+    if (imoabc_out_begin(&set, files, 5) != 0) {
         fprintf(stderr, PROG ": %s (no image written)\n", set.why);
         return 1;
     }
@@ -549,6 +656,14 @@ static int write_outputs(const options_t *o, state_t *s)
         rc = 1;
     }
     if (rc == 0 && o->hv_png != NULL && write_hv_png(o, s, imoabc_out_tmp(&set, 2)) != 0) {
+        rc = 1;
+    }
+    if (rc == 0 && o->tracking_png != NULL &&
+        write_tracking_png(o, s, imoabc_out_tmp(&set, 3)) != 0) {
+        rc = 1;
+    }
+    if (rc == 0 && o->tracking_csv != NULL &&
+        write_tracking_csv(o, s, imoabc_out_tmp(&set, 4)) != 0) {
         rc = 1;
     }
     if (rc != 0) {

@@ -426,5 +426,16 @@ else
     echo "lcm-demo: $NAME: FAILED (status $RC): ${RESULT#imoabc-goal: }" >&2
     grep -h 'COLLISION' "$OUT/sim.log" >&2
 fi
+# The tracking plot of the run: measured wheel speeds and the distance from
+# the path followed, against time (docs/rendering.md).
+if [ -x "$BIN/imoabc-render" ]; then
+    # shellcheck disable=SC2086
+    if "$BIN/imoabc-render" --lcm-log "$LOG" $PFX_ARGS --tracking-png "$OUT/tracking.png" \
+        >"$OUT/tracking.log" 2>&1; then
+        say "tracking plot $OUT/tracking.png"
+    else
+        say "no tracking plot (see $OUT/tracking.log)"
+    fi
+fi
 echo "lcm-demo: log $LOG (replay: lcm-logplayer -l tcpq://127.0.0.1:PORT $LOG with a hub on PORT)"
 exit $RC

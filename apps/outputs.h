@@ -115,7 +115,7 @@ static inline int imoabc_cli_overwrites_map(const char *out, const imoabc_cli_ma
  * written: a rename would replace it by a regular file. A symbolic link is
  * written through: the file it names gets the content and the link stays,
  * as with the shell's '>' (a link to a missing file is refused). */
-#define IMOABC_OUT_MAX 4
+#define IMOABC_OUT_MAX 8
 #define IMOABC_OUT_NAME_MAX 4200 /* PATH_MAX and the temporary's suffix */
 
 typedef struct {

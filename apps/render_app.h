@@ -16,6 +16,7 @@
 #include "imoabc/kinematics.h"
 #include "imoabc/mapio.h"
 #include "imoabc/render.h"
+#include "lcm/followed.h"
 
 #define PROG "imoabc-render"
 #define MAX_FRONT_POINTS 4096
@@ -23,6 +24,7 @@
 #define MAX_HV_VALUES (1L << 20) /* runs x iterations per file, 8 MiB */
 #define MAX_POSES 2000000L
 #define MAX_LOG_EVENTS 100000000L
+#define MAX_FOLLOWED_POINTS 65536 /* samples of the curve (or points) one set follows */
 /* The largest payload read: a map of IMOABC_MAX_CELLS cells and its fields. */
 #define LOG_MAX_PAYLOAD ((size_t)IMOABC_MAX_CELLS + ((size_t)1 << 20))
 
@@ -37,7 +39,7 @@ typedef struct {
     int32_t n_fronts;
     named_file_t hvs[IMOABC_RENDER_MAX_SERIES];
     int32_t n_hvs;
-    const char *png, *front_png, *hv_png;
+    const char *png, *front_png, *hv_png, *tracking_png, *tracking_csv;
     const char *title;
     int32_t width_px;
     int has_ideal, has_nadir;
@@ -69,6 +71,18 @@ typedef struct {
     int32_t hv_runs[IMOABC_RENDER_MAX_SERIES], hv_its[IMOABC_RENDER_MAX_SERIES];
     imoabc_pose_t *poses;
     long n_poses, cap_poses;
+    /* --tracking-png: per robot state, its time (s, from the log's first
+     * state), the wheel speeds it measured (rad/s) and its distance from
+     * the path it was then told to follow (world units; NaN before one). */
+    double *trk;                /* 4 per state: t, w1, w2, distance */
+    long n_trk;
+    int64_t trk_t0_us;
+    imoabc_followed_t followed; /* the member the latest set names */
+    double *followed_buf;       /* its x, y, k: 3 * MAX_FOLLOWED_POINTS */
+    /* Events of the log that do not decode as their channel's message, or
+     * that hold values out of range: skipped, counted, the first named. */
+    long malformed;
+    char first_malformed[256];
     int32_t log_has_set;
     imoabc_objectives_t log_ideal, log_nadir;
 } state_t;

@@ -24,6 +24,8 @@ void state_free(state_t *s)
     free(s->grid_buf);
     free(s->paths);
     free(s->poses);
+    free(s->trk);
+    free(s->followed_buf);
     for (i = 0; i < IMOABC_RENDER_MAX_SERIES; i++) {
         free(s->front[i]);
         free(s->hv[i]);
@@ -75,22 +77,33 @@ int load_map(const options_t *o, state_t *s)
 
 /* ---- LCM log ---- */
 
+/* An event skipped as malformed: counted, the first one's reason kept.
+ * Returns 1, what the log_* readers return for it. */
+static int malformed(state_t *s, const imoabc_log_event_t *ev, const char *why)
+{
+    if (s->malformed++ == 0) {
+        (void)snprintf(s->first_malformed, sizeof s->first_malformed,
+                       "event %lld on %.64s, byte %lld: %.120s", (long long)ev->eventnum,
+                       ev->channel, (long long)ev->offset, why);
+    }
+    return 1;
+}
+
+/* The log_* readers: 0 read, 1 skipped as malformed (counted), -1 the
+ * log cannot be drawn (capacity, memory; said on stderr). */
 static int log_map(state_t *s, const imoabc_log_event_t *ev, const uint8_t *data,
                    const char *path)
 {
     imoabc_occupancy_map_t m;
     imoabc_lcm_verdict_t v;
     size_t n;
+    (void)path;
     if (imoabc_occupancy_map_t_decode(data, 0, ev->datalen, &m) < 0) {
-        fprintf(stderr, PROG ": %s: event %lld: map does not decode\n", path,
-                (long long)ev->eventnum);
-        return -1;
+        return malformed(s, ev, "the map does not decode");
     }
     if (imoabc_lcm_map_check(&m, IMOABC_MAX_CELLS, &v) != IMOABC_OK) {
-        fprintf(stderr, PROG ": %s: event %lld: bad map: %s\n", path, (long long)ev->eventnum,
-                v.err.reason);
         imoabc_occupancy_map_t_decode_cleanup(&m);
-        return -1;
+        return malformed(s, ev, v.err.reason);
     }
     free(s->grid_buf);
     n = imoabc_grid_size(m.width, m.height);
@@ -118,13 +131,17 @@ static int log_pareto(state_t *s, const options_t *o, const imoabc_log_event_t *
 {
     imoabc_pareto_set_t m;
     int32_t i;
-    if (s->log_has_set && !o->last_set) {
-        return 0;
-    }
     if (imoabc_pareto_set_t_decode(data, 0, ev->datalen, &m) < 0) {
-        fprintf(stderr, PROG ": %s: event %lld: Pareto set does not decode\n", path,
-                (long long)ev->eventnum);
-        return -1;
+        return malformed(s, ev, "the Pareto set does not decode");
+    }
+    /* Every set names the path followed from then on (the tracking plot);
+     * one too long to hold leaves the last. */
+    if (s->followed_buf != NULL) {
+        (void)imoabc_followed_from_set(&s->followed, &m);
+    }
+    if (s->log_has_set && !o->last_set) {
+        imoabc_pareto_set_t_decode_cleanup(&m);
+        return 0;
     }
     /* Empty sets (no path found) are not drawn. */
     if (m.num_paths > 0) {
@@ -136,10 +153,8 @@ static int log_pareto(state_t *s, const options_t *o, const imoabc_log_event_t *
         }
         for (i = 0; i < m.num_paths; i++) {
             if (imoabc_lcm_path_from_msg(&m.paths[i], &s->paths[i]) != IMOABC_OK) {
-                fprintf(stderr, PROG ": %s: event %lld: path %d is malformed\n", path,
-                        (long long)ev->eventnum, (int)i);
                 imoabc_pareto_set_t_decode_cleanup(&m);
-                return -1;
+                return malformed(s, ev, "a path of the set is malformed");
             }
         }
         s->n_paths = m.num_paths;
@@ -159,11 +174,11 @@ static int log_state(state_t *s, const imoabc_log_event_t *ev, const uint8_t *da
 {
     imoabc_robot_state_t m;
     imoabc_lcm_verdict_t v;
-    if (imoabc_robot_state_t_decode(data, 0, ev->datalen, &m) < 0 ||
-        imoabc_lcm_state_check(&m, &v) != IMOABC_OK) {
-        fprintf(stderr, PROG ": %s: event %lld: bad robot state\n", path,
-                (long long)ev->eventnum);
-        return -1;
+    if (imoabc_robot_state_t_decode(data, 0, ev->datalen, &m) < 0) {
+        return malformed(s, ev, "the robot state does not decode");
+    }
+    if (imoabc_lcm_state_check(&m, &v) != IMOABC_OK) {
+        return malformed(s, ev, v.err.reason);
     }
     if (s->n_poses == s->cap_poses) {
         long cap = s->cap_poses > 0 ? s->cap_poses * 2 : 4096;
@@ -181,7 +196,25 @@ static int log_state(state_t *s, const imoabc_log_event_t *ev, const uint8_t *da
             return -1;
         }
         s->poses = p;
+        if (s->followed_buf != NULL) {
+            double *t = realloc(s->trk, sizeof *t * 4u * (size_t)cap);
+            if (t == NULL) {
+                fprintf(stderr, PROG ": %s: out of memory for the tracking plot\n", path);
+                return -1;
+            }
+            s->trk = t;
+        }
         s->cap_poses = cap;
+    }
+    if (s->followed_buf != NULL) {
+        double *r = s->trk + 4 * s->n_trk++;
+        if (s->n_trk == 1) {
+            s->trk_t0_us = ev->timestamp;
+        }
+        r[0] = (double)(ev->timestamp - s->trk_t0_us) * 1e-6;
+        r[1] = m.w1;
+        r[2] = m.w2;
+        r[3] = imoabc_followed_distance(&s->followed, m.x, m.y);
     }
     s->poses[s->n_poses].x = m.x;
     s->poses[s->n_poses].y = m.y;
@@ -192,8 +225,9 @@ static int log_state(state_t *s, const imoabc_log_event_t *ev, const uint8_t *da
 
 /* The log through src/lcm/logread.h: every length checked against the
  * file before anything is allocated, one payload in memory at a time.
- * Damaged stretches are skipped and reported with their count; a payload
- * that frames but is not the message of its channel is an error. */
+ * Damaged stretches are skipped and reported with their count, and so are
+ * payloads that frame but are not the message of their channel, or hold
+ * values out of range: one bad message does not cost the run's image. */
 int read_log(const options_t *o, state_t *s)
 {
     static imoabc_log_reader_t log;
@@ -203,6 +237,15 @@ int read_log(const options_t *o, state_t *s)
     int rc = 0, got = 0;
     imoabc_error_t err;
     char msg[IMOABC_ERROR_TEXT_MAX];
+    if (o->tracking_png != NULL || o->tracking_csv != NULL) {
+        s->followed_buf = malloc(sizeof *s->followed_buf * 3u * MAX_FOLLOWED_POINTS);
+        if (s->followed_buf == NULL) {
+            fprintf(stderr, PROG ": out of memory\n");
+            return -1;
+        }
+        imoabc_followed_init(&s->followed, s->followed_buf, s->followed_buf + MAX_FOLLOWED_POINTS,
+                             s->followed_buf + 2 * MAX_FOLLOWED_POINTS, MAX_FOLLOWED_POINTS);
+    }
     if (imoabc_log_open(&log, o->lcm_log, LOG_MAX_PAYLOAD, &err) != IMOABC_OK) {
         fprintf(stderr, PROG ": %s\n", imoabc_error_format(&err, msg, sizeof msg));
         return -1;
@@ -224,20 +267,28 @@ int read_log(const options_t *o, state_t *s)
                       : is_state ? IMOABC_WIRE_ROBOT_STATE : IMOABC_WIRE_PARETO_SET;
         /* Walk the payload before the generated decoder trusts its counts. */
         /* The event's own place comes between file and reason. */
-        if (imoabc_log_data(&log, &data, &err) != IMOABC_OK ||
-            imoabc_wire_check(type, data, (size_t)ev.datalen, &err) != IMOABC_OK) {
+        if (imoabc_log_data(&log, &data, &err) != IMOABC_OK) {
             fprintf(stderr, PROG ": %s: event %lld on %s (byte %lld): %s\n", o->lcm_log,
                     (long long)ev.eventnum, ev.channel, (long long)ev.offset, err.reason);
             rc = -1;
+        } else if (imoabc_wire_check(type, data, (size_t)ev.datalen, &err) != IMOABC_OK) {
+            (void)malformed(s, &ev, err.reason); /* one bad message does not spoil a run */
         } else {
             rc = is_map ? log_map(s, &ev, data, o->lcm_log)
                         : is_state ? log_state(s, &ev, data, o->lcm_log)
                                    : log_pareto(s, o, &ev, data, o->lcm_log);
+            rc = rc > 0 ? 0 : rc;
         }
     }
     if (rc == 0 && got < 0) {
         fprintf(stderr, PROG ": %s\n", imoabc_error_format(&err, msg, sizeof msg));
         rc = -1;
+    }
+    if (s->malformed > 0) {
+        fprintf(stderr,
+                PROG ": %s: warning: skipped %ld malformed event%s (the first: %s); drew the "
+                     "rest\n",
+                o->lcm_log, s->malformed, s->malformed == 1 ? "" : "s", s->first_malformed);
     }
     if (log.skipped > 0) {
         fprintf(stderr,

@@ -1177,6 +1177,8 @@ static void write_demo_log(const char *path, int corrupt)
         rs.utime = 1000 * i;
         rs.x = 30.0 + 2.0 * i;
         rs.y = 110.0;
+        rs.w1 = 0.5 * i; /* measured wheels, for the tracking outputs */
+        rs.w2 = 0.25 * i;
         n = imoabc_robot_state_t_encode(buf, 0, (int)sizeof buf, &rs);
         assert_true(n > 0);
         log_event(log, "IMOABC_ROBOT_STATE", buf, n, 3 + i);
@@ -1187,6 +1189,62 @@ static void write_demo_log(const char *path, int corrupt)
         log_event(log, "IMOABC_ROBOT_STATE", buf, n / 2, 99);
     }
     lcm_eventlog_destroy(log);
+}
+
+/* Distance from p to segment a-b, for the tracking check (its own code). */
+static double seg_dist(double px, double py, double ax, double ay, double bx, double by)
+{
+    double dx = bx - ax, dy = by - ay, t = ((px - ax) * dx + (py - ay) * dy) / (dx * dx + dy * dy);
+    t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+    return hypot(px - (ax + t * dx), py - (ay + t * dy));
+}
+
+/* --tracking-csv and --tracking-png of the demo log: one row per robot
+ * state, its time from the first state, the wheels it measured, and its
+ * distance from the path the set told it to follow, (20, 45), (95, 95),
+ * (190, 45), worked out here; in map units, since the log's map does not
+ * say its unit. The corrupt state is skipped. */
+static void test_render_tracking(void **state)
+{
+    char logp[600], csv[600], png[600], args[2048], line[256];
+    FILE *f;
+    int i = 0;
+    uint8_t *rgb;
+    int32_t w = 0, h = 0;
+    (void)state;
+    out_path(logp, sizeof logp, "render-track.lcmlog");
+    out_path(csv, sizeof csv, "render-track.csv");
+    out_path(png, sizeof png, "render-track.png");
+    write_demo_log(logp, 1);
+    (void)snprintf(args, sizeof args, "--lcm-log %s --tracking-csv %s --tracking-png %s", logp,
+                   csv, png);
+    assert_int_equal(run_render(args), 0);
+    f = fopen(csv, "r");
+    assert_non_null(f);
+    assert_non_null(fgets(line, sizeof line, f));
+    assert_string_equal(line, "t_s,w1_rad_s,w2_rad_s,cross_track_units\n");
+    while (fgets(line, sizeof line, f) != NULL) {
+        double t, w1, w2, d, x = 30.0 + 2.0 * i, want;
+        assert_int_equal(sscanf(line, "%lf,%lf,%lf,%lf", &t, &w1, &w2, &d), 4);
+        want = fmin(seg_dist(x, 110.0, 20.0, 45.0, 95.0, 95.0),
+                    seg_dist(x, 110.0, 95.0, 95.0, 190.0, 45.0));
+        assert_true(fabs(t - 1e-6 * i) < 1e-9);
+        assert_true(fabs(w1 - 0.5 * i) < 1e-9 && fabs(w2 - 0.25 * i) < 1e-9);
+        assert_true(fabs(d - want) < 1e-5);
+        i++;
+    }
+    assert_int_equal(fclose(f), 0);
+    assert_int_equal(i, 61);
+    rgb = read_png(png, &w, &h);
+    assert_non_null(rgb);
+    assert_int_equal(w, 1000);
+    free(rgb);
+    /* Without a log there is nothing to plot. */
+    (void)snprintf(args, sizeof args, "--tracking-png %s", png);
+    assert_int_equal(run_render(args), 2);
+    remove(logp);
+    remove(csv);
+    remove(png);
 }
 
 static void test_render_lcm_log(void **state)
@@ -1242,9 +1300,27 @@ static void test_render_lcm_log(void **state)
 #undef AT
     }
     free(rgb);
-    /* A corrupt payload, a missing log, no output, bad width: errors. */
-    (void)snprintf(args, sizeof args, "--lcm-log %s --png %s", bad, png);
-    assert_int_equal(run_render(args), 1);
+    /* A corrupt payload is skipped (counted on stderr): the same image as
+     * the log without it. */
+    {
+        char png2[600];
+        uint8_t *rgb2;
+        int32_t w2 = 0, h2 = 0;
+        out_path(png2, sizeof png2, "render-log-bad.png");
+        (void)snprintf(args, sizeof args, "--lcm-log %s --png %s --width 800", bad, png2);
+        assert_int_equal(run_render(args), 0);
+        rgb = read_png(png, &w, &h);
+        rgb2 = read_png(png2, &w2, &h2);
+        assert_non_null(rgb);
+        assert_non_null(rgb2);
+        assert_int_equal(w, w2);
+        assert_int_equal(h, h2);
+        assert_memory_equal(rgb, rgb2, (size_t)w * (size_t)h * 3u);
+        free(rgb);
+        free(rgb2);
+        remove(png2);
+    }
+    /* A missing log, no output, bad width: errors. */
     (void)snprintf(args, sizeof args, "--lcm-log %s/no-such.lcmlog --png %s", out_dir, png);
     assert_int_equal(run_render(args), 1);
     (void)snprintf(args, sizeof args, "--lcm-log %s", logp);
@@ -1537,6 +1613,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_csv_front),
         cmocka_unit_test(test_csv_paths_and_hv),
         cmocka_unit_test(test_render_lcm_log),
+        cmocka_unit_test(test_render_tracking),
         cmocka_unit_test(test_render_damaged_log),
         cmocka_unit_test(test_render_long_log_memory),
         cmocka_unit_test(test_render_outputs_kept),

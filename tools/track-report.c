@@ -35,6 +35,7 @@
 
 #include "imoabc/kinematics.h"
 #include "imoabc/render.h"
+#include "lcm/followed.h"
 #include "lcm/logread.h"
 #include "lcm/wire.h"
 
@@ -67,9 +68,8 @@ static struct {
     long n_st, cap_st;
     wheel_row_t *wh;
     long n_wh, cap_wh;
-    double px[MAX_PATH_PTS], py[MAX_PATH_PTS], pk[MAX_PATH_PTS]; /* pk: curvature */
-    int32_t n_path;
-    int32_t n_kept; /* kept corners of the followed curve (0 for a polyline) */
+    double px[MAX_PATH_PTS], py[MAX_PATH_PTS], pk[MAX_PATH_PTS];
+    imoabc_followed_t path; /* over px, py, pk: the member last told to follow */
     double t_goal;
     double t_first; /* the log's first event, for relative times */
 } g;
@@ -95,76 +95,9 @@ static int grow(void **p, long *cap, long n, size_t elem)
     return 0;
 }
 
-/* Distance from (x, y) to the arc of curvature k from a to b (the shorter
- * one, to the left of the chord's direction for k > 0), or to the chord
- * when k is 0 or (x, y) lies outside the arc's angle: then the nearer end
- * is as near as the arc gets. */
-static double piece_distance(double ax, double ay, double bx, double by, double k, double x,
-                             double y)
-{
-    double dx = bx - ax, dy = by - ay, l2 = dx * dx + dy * dy, c = sqrt(l2), t = 0.0;
-
-    if (k != 0.0 && c > 0.0 && 0.5 * c * fabs(k) <= 1.0) {
-        double rho = 1.0 / fabs(k), sg = k > 0.0 ? 1.0 : -1.0;
-        double h = sqrt(fmax(rho * rho - 0.25 * l2, 0.0));
-        double cx = 0.5 * (ax + bx) - sg * h * dy / c, cy = 0.5 * (ay + by) + sg * h * dx / c;
-        double ca = atan2(ay - cy, ax - cx), cb = atan2(by - cy, bx - cx);
-        double cp = atan2(y - cy, x - cx);
-        double span = remainder(sg * (cb - ca), 2.0 * 3.14159265358979323846);
-        double at = remainder(sg * (cp - ca), 2.0 * 3.14159265358979323846);
-        if (span < 0.0) {
-            span += 2.0 * 3.14159265358979323846;
-        }
-        if (at >= 0.0 && at <= span) {
-            return fabs(hypot(x - cx, y - cy) - rho);
-        }
-        return fmin(hypot(x - ax, y - ay), hypot(x - bx, y - by));
-    }
-    if (l2 > 0.0) {
-        t = ((x - ax) * dx + (y - ay) * dy) / l2;
-        t = t < 0.0 ? 0.0 : t > 1.0 ? 1.0 : t;
-    }
-    return hypot(x - (ax + t * dx), y - (ay + t * dy));
-}
-
-/* Distance from (x, y) to the followed path, map units. */
-static double path_distance(double x, double y)
-{
-    double best = HUGE_VAL;
-    int32_t i;
-
-    for (i = 0; i + 1 < g.n_path; ++i) {
-        best = fmin(best, piece_distance(g.px[i], g.py[i], g.px[i + 1], g.py[i + 1], g.pk[i], x,
-                                         y));
-    }
-    return best;
-}
-
 static void on_set(const imoabc_pareto_set_t *m)
 {
-    int32_t f = m->follow_index, i;
-
-    if (f < 0 || f >= m->num_paths) {
-        return;
-    }
-    if (m->num_curves == m->num_paths && m->curves[f].num_samples <= MAX_PATH_PTS) {
-        g.n_path = m->curves[f].num_samples;
-        g.n_kept = 0;
-        for (i = 0; i < g.n_path; ++i) {
-            g.n_kept += i > 0 && i + 1 < g.n_path && m->curves[f].kept[i] != 0;
-            g.px[i] = m->curves[f].x[i];
-            g.py[i] = m->curves[f].y[i];
-            g.pk[i] = m->curves[f].curvature[i];
-        }
-    } else if (m->paths[f].num_points <= MAX_PATH_PTS) {
-        g.n_path = m->paths[f].num_points;
-        g.n_kept = 0;
-        for (i = 0; i < g.n_path; ++i) {
-            g.px[i] = m->paths[f].x[i];
-            g.py[i] = m->paths[f].y[i];
-            g.pk[i] = 0.0;
-        }
-    }
+    (void)imoabc_followed_from_set(&g.path, m);
 }
 
 /* One event of the log; -1 on a payload that does not decode. */
@@ -190,7 +123,7 @@ static int on_event(const imoabc_log_event_t *ev, const uint8_t *data, const opt
         r->w = m.w;
         r->w1 = m.w1;
         r->w2 = m.w2;
-        r->xte = g.n_path >= 2 ? path_distance(m.x, m.y) * o->map_unit_m : NAN;
+        r->xte = imoabc_followed_distance(&g.path, m.x, m.y) * o->map_unit_m;
     } else if (strcmp(ev->channel, "IMOABC_WHEEL_SPEEDS") == 0) {
         imoabc_wheel_speeds_t m;
         if (imoabc_wheel_speeds_t_decode(data, 0, ev->datalen, &m) < 0 ||
@@ -402,6 +335,7 @@ int main(int argc, char **argv)
         return 2;
     }
     g.t_goal = -1.0;
+    imoabc_followed_init(&g.path, g.px, g.py, g.pk, MAX_PATH_PTS);
     g.t_first = -1.0;
     if (read_log(&o) != 0) {
         return 1;
@@ -412,13 +346,13 @@ int main(int argc, char **argv)
             break;
         }
     }
-    if (t0 < 0.0 || g.n_path < 2) {
+    if (t0 < 0.0 || g.path.n < 2) {
         fprintf(stderr, "track-report: %s: the robot never drove a path\n", o.log);
         return 1;
     }
     t1 = g.t_goal >= 0.0 ? g.t_goal : g.wh[g.n_wh - 1].t_s;
-    gx = g.px[g.n_path - 1];
-    gy = g.py[g.n_path - 1];
+    gx = g.px[g.path.n - 1];
+    gy = g.py[g.path.n - 1];
     acc = (double *)malloc(sizeof *acc * (size_t)(g.n_wh + g.n_st + 1));
     if (acc == NULL) {
         return 1;
@@ -449,10 +383,7 @@ int main(int argc, char **argv)
             moving = 0;
         }
     }
-    for (i = 0; i + 1 < g.n_path; ++i) {
-        double c = hypot(g.px[i + 1] - g.px[i], g.py[i + 1] - g.py[i]), h = 0.5 * c * fabs(g.pk[i]);
-        path_len += (g.pk[i] != 0.0 && h <= 1.0 ? 2.0 * asin(h) / fabs(g.pk[i]) : c) * o.map_unit_m;
-    }
+    path_len = imoabc_followed_length(&g.path) * o.map_unit_m;
     {
         double sum = 0.0, peak = 0.0, xmax = 0.0;
         for (i = 0; i < na; ++i) {
@@ -465,8 +396,8 @@ int main(int argc, char **argv)
         printf("reached=%d time_s=%.2f stops=%d acc_peak=%.1f acc_p95=%.1f xte_mean=%.2f "
                "xte_p95=%.2f xte_max=%.2f path_points=%d driven_m=%.3f path_m=%.3f kept=%d\n",
                g.t_goal >= 0.0, t1 - t0, stops, peak, quantile(acc, na, 0.95),
-               nx > 0 ? sum / (double)nx : NAN, quantile(xte, nx, 0.95), xmax, (int)g.n_path,
-               driven, path_len, (int)g.n_kept);
+               nx > 0 ? sum / (double)nx : NAN, quantile(xte, nx, 0.95), xmax, (int)g.path.n,
+               driven, path_len, (int)g.path.kept);
     }
     free(acc);
     if (write_outputs(&o, t0, t1) != 0) {
