@@ -107,6 +107,6 @@ bench-lcm: $(LCM_BENCH) $(PLANNERD)
 
 # ---- lcm-spy decoding check under Xvfb (screenshots in $(BUILD)/spy-check) ----
 .PHONY: spy-check
-spy-check: $(PLANNERD) $(LCM_JAR) $$(SIM) $$(GOAL)
+spy-check: $(PLANNERD) $(LCM_JAR) $$(SIM) $$(GOAL) $$(PARAMS)
 	IMOABC_BIN=$(CURDIR)/$(BUILD)/bin IMOABC_TYPES_JAR=$(CURDIR)/$(LCM_JAR) \
 	    tests/lcm/spy-check.sh $(CURDIR)/$(BUILD)/spy-check

@@ -4,7 +4,8 @@
 # Starts Xvfb (display chosen by Xvfb itself), a tcpq hub on a free port of
 # 127.0.0.1, lcm-spy (apps/lcm-spy.sh), then the planner daemon, the
 # simulator and the goal sender on maps/map1.map, stops and resumes the goal
-# (imoabc-goal --stop, --resume: robot_command_t on IMOABC_COMMAND); after a
+# (imoabc-goal --stop, --resume: robot_command_t on IMOABC_COMMAND), sets a
+# deadline (imoabc-params: planner_params_t on IMOABC_PLANNER_PARAMS); after a
 # few seconds takes a screenshot of the channel list, opens IMOABC_PARETO_SET
 # (when xdotool is there) and takes a second one. Then a second simulator with
 # --channel-prefix R2_ and a second lcm-spy with --channel-prefix R2_: the
@@ -73,6 +74,8 @@ sleep 4
 "$BIN/imoabc-goal" --lcm-url "$URL" --stop >"$OUT/stop.log" 2>&1
 sleep 0.5
 "$BIN/imoabc-goal" --lcm-url "$URL" --resume >"$OUT/resume.log" 2>&1
+# planner_params_t on IMOABC_PLANNER_PARAMS: a deadline only (no replan).
+"$BIN/imoabc-params" --lcm-url "$URL" --deadline-ms 500 >"$OUT/params.log" 2>&1
 sleep 2
 
 import -window root "$OUT/spy-channels.png"
