@@ -1028,22 +1028,86 @@ static void test_follow_curve_capacity(void **state)
     assert_int_equal(f.tracker.count, 2); /* the polyline in force stays */
 }
 
+/* Drive the stand-in robot bot with the daemon's wheel commands until the
+ * goal is reached or 25 s pass, the robot reporting at 100 Hz as a
+ * simulator would; each step, after the robot moved, calls each (may be
+ * NULL) with the time. */
+typedef void (*standin_step_fn)(fx_t *f, lt_robot_t *bot, int64_t now, void *user);
+
+static void drive_standin(fx_t *f, lt_robot_t *bot, standin_step_fn each, void *user)
+{
+    imoabc_robot_state_t s;
+    int len, last_wheels = f->col.wheels_count, steps;
+    int64_t t_prev = lt_now_us(), t_end = t_prev + 25000000, next_state_us = 0;
+
+    for (steps = 0; f->col.goal_reached == 0 && lt_now_us() < t_end && steps < 5000000;
+         steps++) {
+        int64_t now;
+        assert_true(imoabc_plannerd_spin(f->d, 2) >= 0);
+        if (f->col.wheels_count != last_wheels) {
+            last_wheels = f->col.wheels_count;
+            bot->w1 = f->col.last_wheels.w1;
+            bot->w2 = f->col.last_wheels.w2;
+        }
+        now = lt_now_us();
+        lt_robot_step(bot, (double)(now - t_prev) * 1e-6);
+        t_prev = now;
+        if (each != NULL) {
+            each(f, bot, now, user);
+        }
+        if (now >= next_state_us) {
+            next_state_us = now + 10000;
+            lt_robot_state(bot, &s);
+            pub(f, "IMOABC_ROBOT_STATE", lt_encode_state(&s, &len), &len);
+        }
+    }
+}
+
+/* test_follow_replan_and_reach_goal's world: the map in force changes
+ * once the robot is under way. */
+typedef struct {
+    lt_grid_t g1;
+    int replanned;
+    int64_t next_map_us;
+} replan_world_t;
+
+static void replan_world_step(fx_t *f, lt_robot_t *bot, int64_t now, void *user)
+{
+    replan_world_t *w = (replan_world_t *)user;
+    /* The robot stays in free space of the map in force. */
+    {
+        imoabc_point_t p = {bot->pose.x, bot->pose.y};
+        assert_true(imoabc_grid_point_free(w->replanned ? &w->g1.grid : &f->g.grid, p));
+    }
+    /* Like the simulator, the sender republishes the map in force for
+     * late joiners: the same id must not trigger a replan. */
+    if (now >= w->next_map_us) {
+        w->next_map_us = now + 300000;
+        pub_map(f, w->replanned ? &w->g1 : &f->g, w->replanned ? 2 : 1);
+    }
+    /* Once under way, the map changes: a block appears near the goal. */
+    if (!w->replanned && f->col.pareto_count == 1 && bot->pose.x > 40.0) {
+        pub_map(f, &w->g1, 2);
+        w->replanned = 1;
+    }
+}
+
 static void test_follow_replan_and_reach_goal(void **state)
 {
     imoabc_plannerd_options_t o;
     imoabc_plan_request_t r;
     imoabc_robot_state_t s;
     imoabc_plannerd_stats_t st;
-    lt_grid_t g1;
+    replan_world_t w;
     lt_robot_t bot;
     fx_t *f;
-    int len, replanned = 0, last_wheels = 0, steps;
-    int64_t t_prev, t_end, next_state_us = 0, next_map_us = 0;
+    int len, last_wheels, steps;
     (void)state;
 
     fx_options(&o);
     f = fx_new(&o);
-    assert_int_equal(lt_grid_make(&g1, 1), 0);
+    memset(&w, 0, sizeof w);
+    assert_int_equal(lt_grid_make(&w.g1, 1), 0);
     pub_map(f, &f->g, 1);
     lt_robot_init(&bot, 20.0, 250.0, 0.0);
     lt_robot_state(&bot, &s);
@@ -1052,46 +1116,9 @@ static void test_follow_replan_and_reach_goal(void **state)
     r.start_from_robot = 1;
     r.follow = IMOABC_PLAN_REQUEST_T_FOLLOW_KNEE;
     pub_req(f, &r);
-
-    t_prev = lt_now_us();
-    t_end = t_prev + 25000000;
-    for (steps = 0; f->col.goal_reached == 0 && lt_now_us() < t_end && steps < 5000000;
-         steps++) {
-        int64_t now;
-        assert_true(imoabc_plannerd_spin(f->d, 2) >= 0);
-        if (f->col.wheels_count != last_wheels) {
-            last_wheels = f->col.wheels_count;
-            bot.w1 = f->col.last_wheels.w1;
-            bot.w2 = f->col.last_wheels.w2;
-        }
-        now = lt_now_us();
-        lt_robot_step(&bot, (double)(now - t_prev) * 1e-6);
-        t_prev = now;
-        /* The robot stays in free space of the map in force. */
-        {
-            imoabc_point_t p = {bot.pose.x, bot.pose.y};
-            assert_true(imoabc_grid_point_free(replanned ? &g1.grid : &f->g.grid, p));
-        }
-        /* The robot reports at 100 Hz, as a simulator would. */
-        if (now >= next_state_us) {
-            next_state_us = now + 10000;
-            lt_robot_state(&bot, &s);
-            pub(f, "IMOABC_ROBOT_STATE", lt_encode_state(&s, &len), &len);
-        }
-        /* Like the simulator, the sender republishes the map in force for
-         * late joiners: the same id must not trigger a replan. */
-        if (now >= next_map_us) {
-            next_map_us = now + 300000;
-            pub_map(f, replanned ? &g1 : &f->g, replanned ? 2 : 1);
-        }
-        /* Once under way, the map changes: a block appears near the goal. */
-        if (!replanned && f->col.pareto_count == 1 && bot.pose.x > 40.0) {
-            pub_map(f, &g1, 2);
-            replanned = 1;
-        }
-    }
+    drive_standin(f, &bot, replan_world_step, &w);
     assert_int_equal(f->col.goal_reached, 1);
-    assert_true(replanned);
+    assert_true(w.replanned);
     assert_int_equal(f->col.pareto_count, 2);
     assert_int_equal(f->col.replans, 1);
     assert_int_equal(f->col.last_set->replan, 1);
@@ -1111,7 +1138,7 @@ static void test_follow_replan_and_reach_goal(void **state)
         (void)imoabc_plannerd_spin(f->d, 2);
     }
     assert_int_equal(f->col.wheels_count, last_wheels);
-    lt_grid_free(&g1);
+    lt_grid_free(&w.g1);
     fx_free(f);
 }
 
@@ -1606,8 +1633,7 @@ static void test_goal_heading_reached(void **state)
     imoabc_robot_state_t s;
     lt_robot_t bot;
     fx_t *f;
-    int len, last_wheels = 0, steps;
-    int64_t t_prev, t_end, next_state_us = 0;
+    int len;
     (void)state;
 
     fx_options(&o);
@@ -1622,26 +1648,7 @@ static void test_goal_heading_reached(void **state)
     r.has_goal_theta = 1;
     r.goal_theta = want;
     pub_req(f, &r);
-    t_prev = lt_now_us();
-    t_end = t_prev + 25000000;
-    for (steps = 0; f->col.goal_reached == 0 && lt_now_us() < t_end && steps < 5000000;
-         steps++) {
-        int64_t now;
-        assert_true(imoabc_plannerd_spin(f->d, 2) >= 0);
-        if (f->col.wheels_count != last_wheels) {
-            last_wheels = f->col.wheels_count;
-            bot.w1 = f->col.last_wheels.w1;
-            bot.w2 = f->col.last_wheels.w2;
-        }
-        now = lt_now_us();
-        lt_robot_step(&bot, (double)(now - t_prev) * 1e-6);
-        t_prev = now;
-        if (now >= next_state_us) {
-            next_state_us = now + 10000;
-            lt_robot_state(&bot, &s);
-            pub(f, "IMOABC_ROBOT_STATE", lt_encode_state(&s, &len), &len);
-        }
-    }
+    drive_standin(f, &bot, NULL, NULL);
     assert_int_equal(f->col.goal_reached, 1);
     assert_true(hypot(bot.pose.x - 480.0, bot.pose.y - 250.0) < 5.0);
     assert_true(fabs(imoabc_angle_wrap(bot.pose.theta_rad - want)) < 0.1);
