@@ -157,7 +157,7 @@ foreach(prog imoabc-sim imoabc-goal)
   target_link_libraries(${prog} PRIVATE imoabc_cli imoabc_collision imoabc_lcm imoabc)
 endforeach()
 target_sources(imoabc-goal PRIVATE apps/goal_options.c apps/goal_fit.c)
-target_sources(imoabc-sim PRIVATE apps/map_file.c)
+target_sources(imoabc-sim PRIVATE apps/map_file.c apps/moving_obstacle.c)
 
 # imoabc-map-server: mk/sim.mk
 add_executable(imoabc-map-server apps/imoabc-map-server.c apps/map_file.c)

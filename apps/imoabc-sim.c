@@ -23,6 +23,15 @@
  * same box as this robot's (--body-length, --body-width, --centroid-offset).
  * A touch is a collision, as with a blocked cell: this robot stops for
  * good and says which robot it touched.
+ *
+ * Moving obstacles (--moving-obstacle X0,Y0:X1,Y1:W,H:SPEED[:T0], up to
+ * IMOABC_SIM_MAX_MOVING): scripted boxes (moving_obstacle.h) whose cells
+ * are blocked in the simulator's own grid on every step, so that the body
+ * touching one is a collision as with any obstacle, and a box that comes
+ * onto the robot is one too. The map goes out again when the cells the
+ * boxes cover change, at most --obstacle-map-hz times a second (a map a
+ * step would have the daemon replan all the time), and once more with the
+ * cells where the boxes stopped; each with its contents' map_id.
  */
 #include <errno.h>
 #include <stdarg.h>
@@ -42,6 +51,7 @@
 #include "imoabc/mapio.h"
 #include "cli.h"
 #include "map_file.h"
+#include "moving_obstacle.h"
 
 #include "lcm/channels.h"
 #include "lcm/convert.h"
@@ -87,6 +97,10 @@ typedef struct {
     int n_others;
     char other_prefix[SIM_MAX_OTHERS][IMOABC_CLI_MAX_CHANNEL_PREFIX + 1];
     char other_channel[SIM_MAX_OTHERS][IMOABC_CLI_MAX_CHANNEL + 1];
+    /* --moving-obstacle, --obstacle-map-hz */
+    int n_moving;
+    imoabc_moving_box_t moving[IMOABC_SIM_MAX_MOVING];
+    double obstacle_map_hz;
 } sim_opts_t;
 
 struct sim;
@@ -119,6 +133,17 @@ typedef struct sim {
     double distance_mu;            /* path length driven, map units */
     other_t others[SIM_MAX_OTHERS];
     int hit_other;                 /* the other robot touched, -1 for none */
+    /* Moving obstacles: the file's grid and cells as loaded (the boxes go
+     * on a copy of them), the cells each box covers now, and the map
+     * updates. */
+    void *base_buf;                /* grid_bytes, the grid's buffer as loaded */
+    imoabc_grid_t base_grid;
+    int8_t *base_cells;            /* the message's cells as loaded */
+    size_t grid_bytes;
+    imoabc_cell_span_t span[IMOABC_SIM_MAX_MOVING];
+    int map_dirty;                 /* the grid has cells the map sent has not */
+    int64_t map_updates;           /* maps sent for the boxes' motion */
+    int moving_done;               /* every box stands still for good */
 } sim_t;
 
 static void logf_(const sim_t *s, const char *fmt, ...)
@@ -223,6 +248,22 @@ static int read_others(const imoabc_cli_opt_t *opt, const char *value, char *why
     return 0;
 }
 
+/* --moving-obstacle SPEC, repeatable: one more scripted box. */
+static int read_moving(const imoabc_cli_opt_t *opt, const char *value, char *why, size_t len)
+{
+    sim_opts_t *o = (sim_opts_t *)opt->dest;
+
+    if (o->n_moving >= IMOABC_SIM_MAX_MOVING) {
+        snprintf(why, len, "more than %d moving obstacles", IMOABC_SIM_MAX_MOVING);
+        return -1;
+    }
+    if (imoabc_moving_box_parse(value, &o->moving[o->n_moving], why, len) != 0) {
+        return -1;
+    }
+    o->n_moving++;
+    return 0;
+}
+
 /* What the table cannot say alone: --map is required, the robot must make
  * sense as a whole, and no other robot may be this one. -1 to go on, else
  * the exit status. */
@@ -259,6 +300,7 @@ static int parse_args(int argc, char **argv, sim_opts_t *o)
     o->map_rate_hz = 1.0;
     o->dt_s = 0.005;
     o->wheel_timeout_s = 0.5;
+    o->obstacle_map_hz = 2.0;
     imoabc_robot_default(&o->robot);
     {
         imoabc_cli_opt_t opts[] = {
@@ -292,6 +334,16 @@ static int parse_args(int argc, char **argv, sim_opts_t *o)
                                "limit) when no command came for S seconds")},
             {IMOABC_CLI_DOUBLE("--max-time", "S", "s", 0.0, 1e9, &o->max_time_s,
                                "exit after S seconds, 0 = never")},
+            {IMOABC_CLI_CUSTOM("--moving-obstacle", "X0,Y0:X1,Y1:W,H:SPEED[:T0]", read_moving,
+                               o,
+                               "a W x H box (map units) centred on X0,Y0 that moves to X1,Y1 "
+                               "at SPEED map units/s from T0 s after the start (0), then "
+                               "stays; its cells are obstacles; up to "
+                               IMOABC_CLI_STR(IMOABC_SIM_MAX_MOVING)),
+             .dflt = "none", .repeat = 1},
+            {IMOABC_CLI_DOUBLE("--obstacle-map-hz", "HZ", "Hz", 0.1, 100.0, &o->obstacle_map_hz,
+                               "most maps a second sent when moving obstacles change their "
+                               "cells (the last cells always go out)")},
             {IMOABC_CLI_GROUP("robot:")},
             {IMOABC_CLI_MAP_UNIT_M(&o->map_unit_m),
              .dflt = "by the map's format: 1 for ROS maps, else 0.01; sent in the map message"},
@@ -541,6 +593,138 @@ static void collide_with_other(sim_t *s, int k)
           r->pose.theta_rad, s->pose.x, s->pose.y, s->pose.theta_rad);
 }
 
+/* ------------------------------------------------------ moving obstacles */
+
+static int same_span(const imoabc_cell_span_t *a, const imoabc_cell_span_t *b)
+{
+    return a->cx0 == b->cx0 && a->cy0 == b->cy0 && a->cx1 == b->cx1 && a->cy1 == b->cy1;
+}
+
+/* The grid as loaded plus the cells of s->span: the grid's buffer and
+ * struct are put back from the copies (its layers live in the buffer),
+ * the boxes' cells blocked, and the grid finalized again. */
+static void moving_rebuild(sim_t *s)
+{
+    int k;
+    int32_t cx, cy;
+
+    memcpy(s->map.grid_buf, s->base_buf, s->grid_bytes);
+    s->map.grid = s->base_grid;
+    for (k = 0; k < s->o.n_moving; ++k) {
+        const imoabc_cell_span_t *c = &s->span[k];
+        for (cy = c->cy0; cy <= c->cy1; ++cy) {
+            for (cx = c->cx0; cx <= c->cx1; ++cx) {
+                (void)imoabc_grid_set_cell(&s->map.grid, cx, cy, 1.0f, 1);
+            }
+        }
+    }
+    (void)imoabc_grid_finalize(&s->map.grid, &s->map.info.inflation);
+    s->map_dirty = 1;
+}
+
+/* Copies of the grid and cells as loaded, each box checked against the
+ * map, and the grid and message with the boxes where they start. -1 after
+ * saying why. */
+static int moving_init(sim_t *s)
+{
+    char why[256];
+    int k;
+
+    if (s->o.n_moving == 0) {
+        return 0;
+    }
+    for (k = 0; k < s->o.n_moving; ++k) {
+        if (imoabc_moving_box_check(&s->o.moving[k], &s->map.grid, why, sizeof why) != 0) {
+            fprintf(stderr, "imoabc-sim: --moving-obstacle %d: %s\n", k + 1, why);
+            return -1;
+        }
+    }
+    s->grid_bytes = imoabc_grid_size(s->map.info.width, s->map.info.height);
+    s->base_buf = malloc(s->grid_bytes);
+    s->base_cells = malloc((size_t)s->map.msg.num_cells);
+    if (s->base_buf == NULL || s->base_cells == NULL) {
+        fprintf(stderr, "imoabc-sim: out of memory for the moving obstacles\n");
+        return -1;
+    }
+    memcpy(s->base_buf, s->map.grid_buf, s->grid_bytes);
+    s->base_grid = s->map.grid;
+    memcpy(s->base_cells, s->map.msg.cells, (size_t)s->map.msg.num_cells);
+    for (k = 0; k < s->o.n_moving; ++k) {
+        const imoabc_moving_box_t *b = &s->o.moving[k];
+        imoabc_moving_box_cells(b, b->x0, b->y0, &s->map.grid, &s->span[k]);
+        logf_(s, "moving obstacle %d: %g x %g units from (%g, %g) at %g s to (%g, %g) at %g "
+                 "units/s, there at %.2f s", k + 1, b->w, b->h, b->x0, b->y0, b->t0, b->x1,
+              b->y1, b->speed, imoabc_moving_box_end_s(b));
+    }
+    moving_rebuild(s);
+    return 0;
+}
+
+/* The boxes at t seconds after the start: when any covers other cells the
+ * grid is rebuilt, and a box that came onto the robot is a collision. */
+static void moving_update(sim_t *s, double t, double scale)
+{
+    imoabc_collision_result_t r;
+    imoabc_cell_span_t now;
+    int k, changed = 0, done = 1;
+
+    if (s->o.n_moving == 0 || s->moving_done) {
+        return;
+    }
+    for (k = 0; k < s->o.n_moving; ++k) {
+        const imoabc_moving_box_t *b = &s->o.moving[k];
+        double x, y;
+        imoabc_moving_box_at(b, t, &x, &y);
+        imoabc_moving_box_cells(b, x, y, &s->map.grid, &now);
+        if (!same_span(&now, &s->span[k])) {
+            s->span[k] = now;
+            changed = 1;
+        }
+        done = done && t >= imoabc_moving_box_end_s(b);
+    }
+    s->moving_done = done;
+    if (!changed) {
+        return;
+    }
+    moving_rebuild(s);
+    if (!s->collided && footprint_hits(s, scale, &r)) {
+        s->collided = 1;
+        s->w1 = 0.0;
+        s->w2 = 0.0;
+        logf_(s, "COLLISION: a moving obstacle came onto the body (cell (%d, %d)) at P = (%.2f, "
+                 "%.2f, %.3f rad); stopped", (int)r.hit_cx, (int)r.hit_cy, s->pose.x, s->pose.y,
+              s->pose.theta_rad);
+    }
+}
+
+/* The message's cells from the file's and the boxes', with the id of its
+ * contents: what the next map sent says. */
+static void moving_message(sim_t *s)
+{
+    int32_t w = s->map.msg.width, cx, cy;
+    int k;
+
+    memcpy(s->map.msg.cells, s->base_cells, (size_t)s->map.msg.num_cells);
+    for (k = 0; k < s->o.n_moving; ++k) {
+        const imoabc_cell_span_t *c = &s->span[k];
+        for (cy = c->cy0; cy <= c->cy1; ++cy) {
+            for (cx = c->cx0; cx <= c->cx1; ++cx) {
+                s->map.msg.cells[(size_t)cy * (size_t)w + (size_t)cx] = 100;
+            }
+        }
+    }
+    s->map.msg.map_id = imoabc_lcm_map_id_of(&s->map.msg);
+    s->map_dirty = 0;
+}
+
+static void moving_free(sim_t *s)
+{
+    free(s->base_buf);
+    free(s->base_cells);
+    s->base_buf = NULL;
+    s->base_cells = NULL;
+}
+
 /* One integration step of dt: motors follow the command within their
  * acceleration limit, the pose moves on the exact arc. Another robot may
  * come into this one while it stands still, so the other robots are
@@ -599,6 +783,7 @@ static void step(sim_t *s, double now, double scale, double *v_mu_s, double *w_o
 static int run(sim_t *s)
 {
     double scale = scale_of(s), t0 = imoabc_cli_mono_s(), next_step, next_state, next_map, next_retry;
+    double next_obstacle_map;
     double v = 0.0, w = 0.0;
     imoabc_collision_result_t r;
     int64_t steps = 0;
@@ -628,6 +813,7 @@ static int run(sim_t *s)
     next_state = t0;
     next_map = t0;
     next_retry = t0;
+    next_obstacle_map = t0;
     while (!g_stop) {
         double now = imoabc_cli_mono_s(), wait_s;
         int k, fd;
@@ -646,6 +832,7 @@ static int run(sim_t *s)
             fd = s->lc != NULL ? lcm_get_fileno(s->lc) : -1;
         }
         for (k = 0; k < SIM_MAX_CATCHUP && now >= next_step; ++k) {
+            moving_update(s, next_step - t0, scale);
             step(s, next_step, scale, &v, &w);
             next_step += s->o.dt_s;
             ++steps;
@@ -661,6 +848,21 @@ static int run(sim_t *s)
             if (next_state < now) {
                 next_state = now + 1.0 / s->o.rate_hz;
             }
+        }
+        if (s->lc != NULL && fd >= 0 && s->map_dirty && now >= next_obstacle_map) {
+            /* The boxes' cells changed since the map sent: the new map, at
+             * most obstacle_map_hz a second; the next one after the motion
+             * ends carries where the boxes stopped. */
+            int first = s->map_updates == 0 && next_obstacle_map == t0;
+            moving_message(s);
+            if (!first) {
+                s->map_updates++;
+                logf_(s, "map update %lld: moving obstacles on new cells, map_id %lld%s",
+                      (long long)s->map_updates, (long long)s->map.msg.map_id,
+                      s->moving_done ? " (their final cells)" : "");
+            }
+            next_obstacle_map = now + 1.0 / s->o.obstacle_map_hz;
+            next_map = now;
         }
         if (s->lc != NULL && fd >= 0 && now >= next_map) {
             if (publish_map(s) != 0) {
@@ -690,6 +892,10 @@ static int run(sim_t *s)
           s->collided ? (s->hit_other >= 0 ? "COLLIDED with another robot" : "COLLIDED")
                       : "no collision",
           (long long)s->received, (long long)s->rejected, (long long)s->clamped);
+    if (s->o.n_moving > 0) {
+        logf_(s, "moving obstacles: %lld map updates sent, %s", (long long)s->map_updates,
+              s->moving_done ? "all at their ends" : "still moving");
+    }
     return s->collided ? 2 : 0;
 }
 
@@ -712,11 +918,12 @@ int main(int argc, char **argv)
     imoabc_collision_config_default(&s->ccfg);
     s->hit_other = -1;
     if (imoabc_app_map_load(&s->map, "imoabc-sim", s->o.map_path, -1.0, s->o.map_unit_m) == 0 &&
-        choose_start(s) == 0) {
+        choose_start(s) == 0 && moving_init(s) == 0) {
         int r = run(s);
         rc = r < 0 ? 1 : r;
     }
     disconnect_lcm(s);
+    moving_free(s);
     imoabc_app_map_free(&s->map);
     free(s);
     return rc;

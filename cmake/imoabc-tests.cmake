@@ -67,7 +67,7 @@ endforeach()
 # Tests whose extras are set here; a fragment configuring any other test by
 # name is reported below, since its objects and libraries would be missing.
 set(IMOABC_CMAKE_TEST_NAMES test_render test_collision test_bench test_badinput test_plan_cli
-    test_plan_curves test_plan_inflation test_app_cli test_cli)
+    test_plan_curves test_plan_inflation test_app_cli test_cli test_moving_obstacle)
 
 function(imoabc_test_extras name)
   if(name MATCHES "^test_lcm_")
@@ -102,6 +102,9 @@ function(imoabc_test_extras name)
                      imoabc-map-server imoabc-params)
     target_compile_definitions(${name} PRIVATE
       "IMOABC_BIN_DIR=\"${CMAKE_BINARY_DIR}/bin\"")
+  elseif(name STREQUAL "test_moving_obstacle")
+    # mk/sim.mk: the simulator's scripted boxes.
+    target_sources(${name} PRIVATE ${CMAKE_SOURCE_DIR}/apps/moving_obstacle.c)
   elseif(name STREQUAL "test_cli")
     # mk/apps.mk: the option table of apps/cli.h.
     target_link_libraries(${name} PRIVATE imoabc_cli)

@@ -27,13 +27,15 @@ TEST_LIBS_test_collision = $(CCD_LIBS)
 
 # ---- the simulator ----
 SIM     = $(BUILD)/bin/imoabc-sim
-SIM_OBJ = $(BUILD)/apps/imoabc-sim.o $(BUILD)/apps/map_file.o
+SIM_OBJ = $(BUILD)/apps/imoabc-sim.o $(BUILD)/apps/map_file.o $(BUILD)/apps/moving_obstacle.o
 $(SIM_OBJ): CPPFLAGS += $(LCM_CPPFLAGS)
 $(SIM_OBJ): | $(LCM_GEN_STAMP)
 $(SIM): $(SIM_OBJ) $(CLI_OBJ) $(COLLISION_OBJ) $(LCM_LIB) $(LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(LDFLAGS) $(SIM_OBJ) $(CLI_OBJ) $(COLLISION_OBJ) $(LCM_LIB) $(LIB) $(LCM_LIBS) $(CCD_LIBS) -lm -o $@
 PROGRAMS += $(SIM)
+# tests/test_moving_obstacle.c: the simulator's scripted boxes.
+TEST_OBJS_test_moving_obstacle = $(BUILD)/apps/moving_obstacle.o
 
 # ---- the goal sender and watcher used by the demo ----
 GOAL     = $(BUILD)/bin/imoabc-goal

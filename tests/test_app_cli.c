@@ -26,7 +26,7 @@
 #define IMOABC_BIN_DIR "build/bin"
 #endif
 
-#define MAX_ARGS 8
+#define MAX_ARGS 24
 
 typedef struct {
     int status;      /* exit status */
@@ -328,6 +328,62 @@ static void test_channel_prefix_checked(void **state)
     }
 }
 
+/* imoabc-sim --moving-obstacle: --help documents it; a bad script, one
+ * box too many, a box reaching beyond the map and a map rate out of range
+ * are usage errors naming the option and the reason, before anything is
+ * opened. (The script's every bad field: test_moving_obstacle.c.) */
+static void test_sim_moving_obstacle_checked(void **state)
+{
+    const char *help[] = {"--help", NULL};
+    const char *fields[] = {"--map", "maps/map1.map", "--moving-obstacle", "1,2:3,4:5,6", NULL};
+    const char *speed[] = {"--map", "maps/map1.map", "--moving-obstacle", "1,2:3,4:5,6:0", NULL};
+    const char *size[] = {"--map", "maps/map1.map", "--moving-obstacle", "50,50:60,60:0,6:1",
+                          NULL};
+    const char *late[] = {"--map", "maps/map1.map", "--moving-obstacle", "50,50:60,60:5,6:1:-2",
+                          NULL};
+    const char *outside[] = {"--map", "maps/map1.map", "--moving-obstacle",
+                             "250,250:250,495:20,20:10", NULL};
+    const char *rate[] = {"--map", "maps/map1.map", "--obstacle-map-hz", "0", NULL};
+    const char *many[24];
+    outcome_t r;
+    int k;
+
+    (void)state;
+    run("imoabc-sim", help, &r);
+    assert_int_equal(r.status, 0);
+    assert_non_null(strstr(r.out, "--moving-obstacle X0,Y0:X1,Y1:W,H:SPEED[:T0]"));
+    assert_non_null(strstr(r.out, "--obstacle-map-hz"));
+    run("imoabc-sim", fields, &r);
+    assert_int_equal(r.status, 1);
+    assert_one_line(&r, "--moving-obstacle '1,2:3,4:5,6': 3 fields: want X0,Y0:X1,Y1:W,H:SPEED");
+    run("imoabc-sim", speed, &r);
+    assert_int_equal(r.status, 1);
+    assert_one_line(&r, "speed 0: must be > 0 map units per second");
+    run("imoabc-sim", size, &r);
+    assert_int_equal(r.status, 1);
+    assert_one_line(&r, "size 0 x 6: width and height must be > 0 map units");
+    run("imoabc-sim", late, &r);
+    assert_int_equal(r.status, 1);
+    assert_one_line(&r, "start time -2: must be >= 0 s");
+    run("imoabc-sim", outside, &r);
+    assert_int_equal(r.status, 1);
+    assert_one_line(&r, "imoabc-sim: --moving-obstacle 1: the 20 x 20 box centred on (250, 495), "
+                        "its end, reaches beyond the map [0, 500] x [0, 500]");
+    run("imoabc-sim", rate, &r);
+    assert_int_equal(r.status, 1);
+    assert_one_line(&r, "--obstacle-map-hz");
+    many[0] = "--map";
+    many[1] = "maps/map1.map";
+    for (k = 0; k < 9; ++k) {
+        many[2 + 2 * k] = "--moving-obstacle";
+        many[3 + 2 * k] = "30,30:30,40:10,10:1";
+    }
+    many[20] = NULL;
+    run("imoabc-sim", many, &r);
+    assert_int_equal(r.status, 1);
+    assert_one_line(&r, "more than 8 moving obstacles");
+}
+
 /* imoabc-render --channel-prefix: the log channels it reads are the
  * prefixed ones; --channels names them in full instead. */
 static void test_render_channel_prefix(void **state)
@@ -493,6 +549,7 @@ int main(void)
         cmocka_unit_test(test_bad_value),
         cmocka_unit_test(test_lcm_url_checked),
         cmocka_unit_test(test_channel_prefix_checked),
+        cmocka_unit_test(test_sim_moving_obstacle_checked),
         cmocka_unit_test(test_render_channel_prefix),
         cmocka_unit_test(test_plannerd_inflation_radius),
         cmocka_unit_test(test_render_series_without_file),

@@ -23,7 +23,12 @@
  * outage. Robots of a fleet (--channel-prefix, --other-robots): two placed
  * overlapping both report the collision at once, two placed 0.5 units
  * apart never do, and one driven into another stops with its front at the
- * other's back. Skips when Java or lcm.jar is missing.
+ * other's back. Moving obstacles (--moving-obstacle): a box that comes
+ * onto the straight path forces a replan and the robot arrives around it
+ * (P kept clear of the box, checked from the recorded states); a box
+ * onto the goal fails the goal at once with the reason; a box onto a
+ * robot standing still is a collision. Skips when Java or lcm.jar is
+ * missing.
  */
 #include <stdarg.h>
 #include <stddef.h>
@@ -1380,6 +1385,259 @@ static void test_plannerd_backs_off_a_lost_log(void **state)
     assert_true(lost <= 6);
 }
 
+/* ------------------------------------------------------ moving obstacles */
+
+/* What a moving-obstacle run saw on the hub: the robot's states (the
+ * nearest P came to a rectangle, computed here from the poses), the
+ * daemon's replans and the map ids. */
+typedef struct {
+    double rx0, ry0, rx1, ry1;   /* the box's final rectangle */
+    double min_dist;             /* nearest P came to it, map units */
+    int states, collided, replans, map_changes;
+    int64_t map_id;
+    double last_x, last_y, last_v;
+    double first_replan_t, last_replan_t;
+} dyn_seen_t;
+
+static double dist_to_rect(const dyn_seen_t *d, double x, double y)
+{
+    double dx = fmax(fmax(d->rx0 - x, 0.0), x - d->rx1);
+    double dy = fmax(fmax(d->ry0 - y, 0.0), y - d->ry1);
+    return hypot(dx, dy);
+}
+
+static void dyn_on_state(const lcm_recv_buf_t *rbuf, const char *channel,
+                         const imoabc_robot_state_t *m, void *user)
+{
+    dyn_seen_t *d = (dyn_seen_t *)user;
+
+    (void)rbuf;
+    (void)channel;
+    d->states++;
+    d->collided = d->collided || m->collision;
+    d->min_dist = fmin(d->min_dist, dist_to_rect(d, m->x, m->y));
+    d->last_x = m->x;
+    d->last_y = m->y;
+    d->last_v = m->v;
+}
+
+static void dyn_on_status(const lcm_recv_buf_t *rbuf, const char *channel,
+                          const imoabc_planner_status_t *m, void *user)
+{
+    dyn_seen_t *d = (dyn_seen_t *)user;
+
+    (void)rbuf;
+    (void)channel;
+    if (m->event == IMOABC_PLANNER_STATUS_T_EVENT_REPLAN) {
+        d->replans++;
+        d->last_replan_t = mono_s();
+        if (d->replans == 1) {
+            d->first_replan_t = d->last_replan_t;
+        }
+    }
+}
+
+static void dyn_on_map(const lcm_recv_buf_t *rbuf, const char *channel,
+                       const imoabc_occupancy_map_t *m, void *user)
+{
+    dyn_seen_t *d = (dyn_seen_t *)user;
+
+    (void)rbuf;
+    (void)channel;
+    if (m->map_id != d->map_id) {
+        d->map_changes++;
+        d->map_id = m->map_id;
+    }
+}
+
+/* Hub, daemon and simulator with one moving box (spec) on an empty
+ * 500 x 500 map from (50, 250) to goal; the goal client as a process. The
+ * run until the client ends (or limit_s) is recorded in *d; the client's
+ * and the simulator's exit statuses are returned. */
+static void run_moving(const char *tag, const char *spec, const char *goal, double limit_s,
+                       dyn_seen_t *d, int *goal_status, int *sim_status, char *goal_log,
+                       size_t goal_log_len)
+{
+    char url[64], hub_log[600], map[600], sim_log[600], pd_log[600], sim[700], pd[700];
+    char *argv_sim[16], *argv_pd[8];
+    imoabc_robot_state_t_subscription_t *ss;
+    imoabc_planner_status_t_subscription_t *st;
+    imoabc_occupancy_map_t_subscription_t *sm;
+    pid_t hub, simp, pdp, gp;
+    lcm_t *lc;
+    double t0;
+    int i, done = 0;
+    FILE *f;
+
+    snprintf(hub_log, sizeof hub_log, "%s/integration_%s.hub.log", g_dir, tag);
+    snprintf(map, sizeof map, "%s/integration_%s.map", g_dir, tag);
+    snprintf(sim_log, sizeof sim_log, "%s/integration_%s.sim.log", g_dir, tag);
+    snprintf(pd_log, sizeof pd_log, "%s/integration_%s.plannerd.log", g_dir, tag);
+    snprintf(goal_log, goal_log_len, "%s/integration_%s.goal.log", g_dir, tag);
+    snprintf(sim, sizeof sim, "%s/../bin/imoabc-sim", g_dir);
+    snprintf(pd, sizeof pd, "%s/../bin/imoabc-plannerd", g_dir);
+    (void)unlink(pd_log);
+    f = fopen(map, "w");
+    assert_non_null(f);
+    fputs("imoabc-map 1\nname moving\nsize 500 500\nresolution 10\nstart 50 250\n"
+          "goal 450 250\n", f);
+    fclose(f);
+
+    hub = start_hub(url, sizeof url, hub_log);
+    argv_pd[0] = pd; argv_pd[1] = "--lcm-url"; argv_pd[2] = url; argv_pd[3] = NULL;
+    pdp = spawn(argv_pd, pd_log);
+    for (i = 0; i < 50 && !file_has(pd_log, "started"); ++i) {
+        sleep_s(0.1);
+    }
+    lc = lcm_create(url);
+    assert_non_null(lc);
+    ss = imoabc_robot_state_t_subscribe(lc, "IMOABC_ROBOT_STATE", dyn_on_state, d);
+    st = imoabc_planner_status_t_subscribe(lc, "IMOABC_PLANNER_STATUS", dyn_on_status, d);
+    sm = imoabc_occupancy_map_t_subscribe(lc, "IMOABC_MAP", dyn_on_map, d);
+    argv_sim[0] = sim; argv_sim[1] = "--map"; argv_sim[2] = map; argv_sim[3] = "--lcm-url";
+    argv_sim[4] = url; argv_sim[5] = "--moving-obstacle"; argv_sim[6] = (char *)(uintptr_t)spec;
+    argv_sim[7] = NULL;
+    simp = spawn(argv_sim, sim_log);
+    gp = spawn_goal(url, goal, "60", goal_log);
+    t0 = mono_s();
+    while (!done && mono_s() - t0 < limit_s) {
+        lcm_handle_timeout(lc, 20);
+        done = reaped(gp, goal_status);
+    }
+    if (!done) {
+        *goal_status = stop(gp, SIGTERM);
+    }
+    /* A moment more of states: the robot stands still after the end. */
+    t0 = mono_s();
+    while (mono_s() - t0 < 1.0) {
+        lcm_handle_timeout(lc, 20);
+    }
+    *sim_status = stop(simp, SIGTERM);
+    imoabc_robot_state_t_unsubscribe(lc, ss);
+    imoabc_planner_status_t_unsubscribe(lc, st);
+    imoabc_occupancy_map_t_unsubscribe(lc, sm);
+    lcm_destroy(lc);
+    stop(pdp, SIGTERM);
+    stop(hub, SIGTERM);
+    assert_true(done);
+}
+
+/* A 40 x 40 box comes down from (250, 450) to (250, 250) at 100 units/s,
+ * 1 s after the simulator starts: onto the straight line the first plan
+ * takes across the empty map, 180 units ahead of the robot (which drives
+ * at most 45 units/s). The daemon must replan, the robot go around it and
+ * arrive, with no collision, and P must stay clear of the box's final
+ * rectangle [230, 270] x [230, 270]: farther from it than half the body's
+ * width (2.25 units; nearer, the body overlaps it whatever its heading). */
+static void test_moving_obstacle_replan(void **state)
+{
+    dyn_seen_t d;
+    char goal_log[600];
+    int gs = -1, ss = -1;
+
+    (void)state;
+    skip_without_hub();
+    memset(&d, 0, sizeof d);
+    d.rx0 = 230.0; d.ry0 = 230.0; d.rx1 = 270.0; d.ry1 = 270.0;
+    d.min_dist = 1e300;
+    d.map_id = -1;
+    run_moving("moving", "250,450:250,250:40,40:100:1", "450,250", 90.0, &d, &gs, &ss, goal_log,
+               sizeof goal_log);
+    print_message("moving obstacle: %d replans, %d map ids, %d states, P came %.2f units "
+                  "from the box\n", d.replans, d.map_changes, d.states, d.min_dist);
+    assert_true(WIFEXITED(gs));
+    assert_int_equal(WEXITSTATUS(gs), 0);
+    assert_true(file_has(goal_log, "REACHED"));
+    assert_true(file_has(goal_log, "(replan)"));
+    assert_true(WIFEXITED(ss));
+    assert_int_equal(WEXITSTATUS(ss), 0);
+    assert_false(d.collided);
+    assert_true(d.replans >= 1);
+    /* The first map and at least one update with the box on its way. */
+    assert_true(d.map_changes >= 2);
+    assert_true(d.states > 100);
+    assert_true(d.min_dist > 2.25);
+    assert_true(hypot(d.last_x - 450.0, d.last_y - 250.0) < 3.0);
+}
+
+/* The box comes onto the goal while the robot drives there: the replan
+ * cannot start (the goal is in an obstacle). The client must fail at once
+ * with the daemon's reason (exit 3, not its 60 s timeout), and the robot
+ * come to rest without touching anything. */
+static void test_moving_obstacle_onto_goal(void **state)
+{
+    dyn_seen_t d;
+    char goal_log[600];
+    int gs = -1, ss = -1;
+    double t0;
+
+    (void)state;
+    skip_without_hub();
+    memset(&d, 0, sizeof d);
+    d.rx0 = 430.0; d.ry0 = 230.0; d.rx1 = 470.0; d.ry1 = 270.0;
+    d.min_dist = 1e300;
+    d.map_id = -1;
+    t0 = mono_s();
+    run_moving("onto_goal", "450,50:450,250:40,40:100:1", "450,250", 30.0, &d, &gs, &ss,
+               goal_log, sizeof goal_log);
+    assert_true(mono_s() - t0 < 30.0);
+    assert_true(WIFEXITED(gs));
+    assert_int_equal(WEXITSTATUS(gs), 3);
+    assert_true(file_has(goal_log, "FAILED"));
+    assert_true(file_has(goal_log, "goal"));
+    assert_true(WIFEXITED(ss));
+    assert_int_equal(WEXITSTATUS(ss), 0);
+    assert_false(d.collided);
+    assert_true(d.replans >= 1);
+    assert_true(fabs(d.last_v) < 1e-9);
+}
+
+/* A box driven onto a robot that stands still: a collision, as driving
+ * into it would be. The robot at (100, 250) heading +x (body x in
+ * [96, 102]); a 20 x 20 box from (150, 250) to (105, 250) at 50 units/s:
+ * its left face reaches x = 102 at 0.8 s. */
+static void test_moving_obstacle_onto_robot(void **state)
+{
+    char url[64], hub_log[600], sim_log[600], sim[700];
+    char *argv_sim[14];
+    imoabc_robot_state_t_subscription_t *sub;
+    seen_t seen;
+    pid_t hub, simp;
+    lcm_t *lc;
+    double t0;
+    int status;
+
+    (void)state;
+    skip_without_hub();
+    write_map();
+    snprintf(hub_log, sizeof hub_log, "%s/integration_onto_robot.hub.log", g_dir);
+    snprintf(sim_log, sizeof sim_log, "%s/integration_onto_robot.sim.log", g_dir);
+    snprintf(sim, sizeof sim, "%s/../bin/imoabc-sim", g_dir);
+    hub = start_hub(url, sizeof url, hub_log);
+    lc = lcm_create(url);
+    assert_non_null(lc);
+    memset(&seen, 0, sizeof seen);
+    sub = imoabc_robot_state_t_subscribe(lc, "IMOABC_ROBOT_STATE", on_state, &seen);
+    argv_sim[0] = sim; argv_sim[1] = "--map"; argv_sim[2] = g_map; argv_sim[3] = "--lcm-url";
+    argv_sim[4] = url; argv_sim[5] = "--start"; argv_sim[6] = "100,250,0";
+    argv_sim[7] = "--moving-obstacle"; argv_sim[8] = "150,250:105,250:20,20:50";
+    argv_sim[9] = NULL;
+    simp = spawn(argv_sim, sim_log);
+    t0 = mono_s();
+    while (mono_s() - t0 < 5.0 && !(seen.have && seen.last.collision)) {
+        lcm_handle_timeout(lc, 20);
+    }
+    assert_true(seen.have && seen.last.collision);
+    assert_true(fabs(seen.last.x - 100.0) < 1e-9);
+    status = stop(simp, SIGTERM);
+    imoabc_robot_state_t_unsubscribe(lc, sub);
+    lcm_destroy(lc);
+    stop(hub, SIGTERM);
+    assert_true(WIFEXITED(status));
+    assert_int_equal(WEXITSTATUS(status), 2);
+    assert_true(file_has(sim_log, "a moving obstacle came onto the body"));
+}
+
 int main(int argc, char **argv)
 {
     const struct CMUnitTest tests[] = {
@@ -1397,6 +1655,9 @@ int main(int argc, char **argv)
         cmocka_unit_test_teardown(test_goal_survives_hub_restart, stop_leftovers),
         cmocka_unit_test_teardown(test_fleet_overlap, stop_leftovers),
         cmocka_unit_test_teardown(test_fleet_drive_into_robot, stop_leftovers),
+        cmocka_unit_test_teardown(test_moving_obstacle_onto_robot, stop_leftovers),
+        cmocka_unit_test_teardown(test_moving_obstacle_replan, stop_leftovers),
+        cmocka_unit_test_teardown(test_moving_obstacle_onto_goal, stop_leftovers),
     };
     const char *slash;
     size_t n;
