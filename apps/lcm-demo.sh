@@ -29,6 +29,14 @@
 #   --sim-arg A    pass A to imoabc-sim (repeatable)
 #   --start X,Y[,TH]  start pose (for maps without one, e.g. ROS maps)
 #   --goal X,Y     goal [the map's]
+#   --moving-obstacle X0,Y0:X1,Y1:W,H:SPEED[:T0]  a box the simulator moves
+#                  (imoabc-sim --moving-obstacle; repeatable, one robot only)
+#   --compare      first run the same demo without the moving obstacles, then
+#                  report the time lost to them (the two times to the goal)
+#   --dynamic      the ready-made scenario on maps/map1.map: a 30 x 30 box moves
+#                  from (250, 370) down into the gap above the middle block
+#                  (250, 302) at 20 units/s, 4 s after the start, onto the
+#                  first plan's path; implies --compare (make lcm-demo-dynamic)
 #   A ROS map (.yaml) is in metres: the simulator says so in the map message,
 #   and the daemon takes the unit from there.
 #   The daemon drives the smoothed curve of its choice by default; -- --min-turn-radius 0
@@ -75,6 +83,11 @@ MAX_ROBOTS=4
 ROUTES=()
 ONE_ROBOT_ARGS=0  # --start or --goal given
 PREFIX=""
+MOVING=()
+COMPARE=0
+DYNAMIC=0
+ORIG_ARGS=("$@")
+DYNAMIC_BOX="250,370:250,302:30,30:20:4"
 
 say() { [ "$QUIET" -eq 1 ] || echo "lcm-demo: $*"; }
 die() { echo "lcm-demo: $*" >&2; exit 1; }
@@ -83,7 +96,7 @@ die() { echo "lcm-demo: $*" >&2; exit 1; }
 need() { [ $# -ge 2 ] || die "$1 needs a value (see --help)"; }
 while [ $# -gt 0 ]; do
     case "$1" in
-        --map|--out|--timeout|--port|--sim-arg|--start|--goal|--robots|--route|--channel-prefix)
+        --map|--out|--timeout|--port|--sim-arg|--start|--goal|--robots|--route|--channel-prefix|--moving-obstacle)
             need "$@" ;;
     esac
     case "$1" in
@@ -99,6 +112,9 @@ while [ $# -gt 0 ]; do
         --robots) ROBOTS=$2; shift 2 ;;
         --route) ROUTES+=("$2"); shift 2 ;;
         --channel-prefix) PREFIX=$2; shift 2 ;;
+        --moving-obstacle) MOVING+=("$2"); shift 2 ;;
+        --compare) COMPARE=1; shift ;;
+        --dynamic) MOVING+=("$DYNAMIC_BOX"); COMPARE=1; DYNAMIC=1; shift ;;
         --) shift; break ;;
         -h|--help) sed -n '2,/^[^#]/p' "$0" | grep '^#' | sed 's/^# \{0,1\}//'; exit 0 ;;
         *) die "unknown option $1 (see --help)" ;;
@@ -133,6 +149,18 @@ if [ "$ROBOTS" -gt 1 ]; then MAX_PREFIX=29; else MAX_PREFIX=32; fi
     die "--channel-prefix '$PREFIX': ${#PREFIX} characters, at most $MAX_PREFIX$([ "$ROBOTS" -gt 1 ] && echo " with --robots (Rk_ follows it)")"
 PFX_ARGS=""
 [ -z "$PREFIX" ] || PFX_ARGS="--channel-prefix $PREFIX"
+# Each simulator of a fleet would publish the shared map with its own boxes,
+# at its own times: the daemons would see it flap.
+if [ "$ROBOTS" -gt 1 ] && [ ${#MOVING[@]} -gt 0 ]; then
+    die "--moving-obstacle and --dynamic are for one robot, not with --robots"
+fi
+[ "$COMPARE" -eq 0 ] || [ ${#MOVING[@]} -gt 0 ] ||
+    die "--compare compares a run with moving obstacles against one without: give --moving-obstacle"
+for m in "${MOVING[@]}"; do
+    # The simulator checks the numbers; no space, so it stays one word.
+    case "$m" in *[!0-9.,:eE+-]*|'') die "--moving-obstacle '$m': want X0,Y0:X1,Y1:W,H:SPEED[:T0], decimal numbers" ;; esac
+    SIM_ARGS="$SIM_ARGS --moving-obstacle $m"
+done
 if [ "$ROBOTS" -gt 1 ] && [ "$ONE_ROBOT_ARGS" -eq 1 ]; then
     die "--start and --goal are for one robot; with --robots give each robot a --route SX,SY[,STH]:GX,GY"
 fi
@@ -161,10 +189,33 @@ if [ "$ROBOTS" -gt 1 ]; then
     done
 fi
 
+[ "$DYNAMIC" -eq 0 ] || [ "$(basename "$MAP")" = map1.map ] ||
+    die "--dynamic is a scenario on maps/map1.map; on $MAP give --moving-obstacle (and --compare)"
 NAME=$(basename "$MAP" | sed 's/\.[^.]*$//')
 [ -n "$OUT" ] || OUT=$ROOT/build/demo/$NAME
 mkdir -p "$OUT" || die "cannot create $OUT"
 OUT=$(cd "$OUT" && pwd)
+
+# --compare: the same demo without the moving obstacles first, in OUT/baseline,
+# so that the time lost is measured against a run of this machine, now.
+BASE_TIME=""
+if [ "$COMPARE" -eq 1 ]; then
+    base_args=()
+    skip=0
+    for a in "${ORIG_ARGS[@]}"; do
+        if [ $skip -eq 1 ]; then skip=0; continue; fi
+        case "$a" in
+            --moving-obstacle|--out) skip=1 ;;
+            --compare|--dynamic|--quiet|--spy) ;;
+            *) base_args+=("$a") ;;
+        esac
+    done
+    say "the same demo without the moving obstacles first (for the time lost), in $OUT/baseline"
+    BASE_LINE=$("$0" --quiet --out "$OUT/baseline" "${base_args[@]}" 2>&1 | grep 'REACHED' | head -n 1)
+    BASE_TIME=$(echo "$BASE_LINE" | sed -n 's/.*REACHED the goal in \([0-9.]*\) s.*/\1/p')
+    [ -n "$BASE_TIME" ] || die "the run without the moving obstacles did not reach its goal (see $OUT/baseline)"
+    say "without the moving obstacles: ${BASE_LINE#*: }"
+fi
 
 for p in imoabc-sim imoabc-plannerd imoabc-goal; do
     [ -x "$BIN/$p" ] || die "$BIN/$p is missing: run make first"
@@ -422,6 +473,20 @@ RESULT=$(grep -E 'REACHED|FAILED' "$OUT/goal.log" | tail -n 1)
 [ -n "$RESULT" ] || RESULT="imoabc-goal exited with status $RC"
 if [ $RC -eq 0 ]; then
     echo "lcm-demo: $NAME: ${RESULT#imoabc-goal: }"
+    if [ ${#MOVING[@]} -gt 0 ]; then
+        # Replans are the daemon's sets planned again for this goal; the
+        # time lost is this run's time to the goal less the run's without
+        # the obstacles (--compare), both as imoabc-goal measured them.
+        REPLANS=$(grep -c '(replan)' "$OUT/plannerd.log")
+        UPDATES=$(grep -c 'map update' "$OUT/sim.log")
+        T_OBS=$(echo "$RESULT" | sed -n 's/.*REACHED the goal in \([0-9.]*\) s.*/\1/p')
+        if [ -n "$BASE_TIME" ] && [ -n "$T_OBS" ]; then
+            LOST=$(awk -v a="$T_OBS" -v b="$BASE_TIME" 'BEGIN { printf "%.1f", a - b }')
+            echo "lcm-demo: $NAME: moving obstacles: $UPDATES map updates, $REPLANS replans, time lost $LOST s ($T_OBS s against $BASE_TIME s without them)"
+        else
+            echo "lcm-demo: $NAME: moving obstacles: $UPDATES map updates, $REPLANS replans (time lost: run with --compare)"
+        fi
+    fi
 else
     echo "lcm-demo: $NAME: FAILED (status $RC): ${RESULT#imoabc-goal: }" >&2
     grep -h 'COLLISION' "$OUT/sim.log" >&2

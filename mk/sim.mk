@@ -57,6 +57,13 @@ LCM_DEMO_ARGS ?=
 lcm-demo: $(SIM) $(GOAL) $(PLANNERD) $(RENDER_APP) $(LCM_JAR)
 	IMOABC_BIN=$(CURDIR)/$(BUILD)/bin apps/lcm-demo.sh $(LCM_DEMO_ARGS)
 
+# The moving-obstacle scenario on Map1 (apps/lcm-demo.sh --dynamic): a box
+# moves into the first plan's path; the robot goes around it. Runs the demo
+# without the box first, for the time lost.
+.PHONY: lcm-demo-dynamic
+lcm-demo-dynamic: $(SIM) $(GOAL) $(PLANNERD) $(RENDER_APP) $(LCM_JAR)
+	IMOABC_BIN=$(CURDIR)/$(BUILD)/bin apps/lcm-demo.sh --dynamic $(LCM_DEMO_ARGS)
+
 # The simulator and the goal client as processes: command hygiene, the
 # collision stop, malformed sets, a superseded goal.
 IT_SIM     = $(BUILD)/tests/integration_sim
