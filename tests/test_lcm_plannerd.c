@@ -850,6 +850,71 @@ static void test_stops_keep_the_acceleration_limit(void **state)
     }
 }
 
+/* A map that puts an obstacle on the way ahead (a moving box's update)
+ * while the robot speeds up along its path: the robot brakes, within the
+ * wheels' acceleration, while the replan runs (1000 iterations: its 300 ms
+ * deadline, control ticks between its steps), instead of driving on along
+ * the old path into the box. A 20 x 20 block 40 units along the first
+ * segment does that; the same block in the far corner (5, 5)-(25, 25)
+ * changes nothing: the commands keep rising until the replan's path. */
+static void test_brakes_for_a_blocked_path_ahead(void **state)
+{
+    imoabc_plannerd_options_t o;
+    imoabc_robot_state_t s;
+    const imoabc_pareto_path_t *p;
+    lt_grid_t g1;
+    fx_t *f;
+    double before, after, step, dx, dy, l, cx, cy;
+    int phase, len;
+    (void)state;
+
+    for (phase = 0; phase < 2; ++phase) {
+        fx_options(&o);
+        o.max_iterations = 1000;
+        o.robot.max_wheel_accel_rad_s2 = 60.0;
+        step = o.robot.max_wheel_accel_rad_s2 / o.control_rate_hz;
+        f = fx_following_with(&o, &s, IMOABC_PLAN_REQUEST_T_FOLLOW_KNEE, 0, 1000);
+        p = &f->col.last_set->paths[f->col.last_set->follow_index];
+        dx = p->x[1] - p->x[0];
+        dy = p->y[1] - p->y[0];
+        l = hypot(dx, dy);
+        assert_true(l > 60.0);
+        /* Facing along the first segment: no turn in place, the wheels
+         * speed up straight ahead (the stand-in robot stays put). */
+        s.theta = atan2(dy, dx);
+        spin_for(f, 300, &s);
+        before = fabs(f->col.last_wheels.w1) + fabs(f->col.last_wheels.w2);
+        assert_true(before > 4.0 * step);
+        cx = phase == 0 ? p->x[0] + 40.0 * dx / l : 15.0;
+        cy = phase == 0 ? p->y[0] + 40.0 * dy / l : 15.0;
+        assert_int_equal(lt_grid_make(&g1, 0), 0);
+        assert_int_equal(imoabc_grid_add_rect(&g1.grid, cx - 10.0, cy - 10.0, cx + 10.0,
+                                              cy + 10.0), IMOABC_OK);
+        assert_int_equal(imoabc_grid_finalize(&g1.grid, &g1.inf), IMOABC_OK);
+        pub(f, "IMOABC_ROBOT_STATE", lt_encode_state(&s, &len), &len);
+        pub(f, "IMOABC_MAP", lt_encode_map(&g1, 2, &len), &len);
+        wait_sets(f, 2);
+        after = fabs(f->col.last_wheels.w1) + fabs(f->col.last_wheels.w2);
+        assert_int_equal(f->col.replans, 1);
+        if (phase == 0) {
+            /* Several ticks of braking in the 300 ms, none beyond the limit. */
+            if (!(after < before - 2.0 * step)) {
+                fail_msg("blocked ahead: wheels %g rad/s before the map, %g at the replan's "
+                         "set: the robot did not brake", before, after);
+            }
+        } else if (!(after > before)) {
+            fail_msg("blocked elsewhere: wheels %g rad/s before the map, %g at the replan's "
+                     "set: the robot braked for nothing", before, after);
+        }
+        if (f->col.max_wheel_step > step + 1e-9) {
+            fail_msg("phase %d: a wheel command changed by %g rad/s, more than %g", phase,
+                     f->col.max_wheel_step, step);
+        }
+        lt_grid_free(&g1);
+        fx_free(f);
+    }
+}
+
 /* A daemon stopped while it drives the robot sends a zero command first,
  * then no more; the goal is dropped (nothing replans it). It used to go
  * without a word, and the robot kept its last arc until its own timeout. */
@@ -1634,6 +1699,7 @@ int main(void)
         cmocka_unit_test(test_stop_robot_on_shutdown),
         cmocka_unit_test(test_one_replan_while_off_path),
         cmocka_unit_test(test_stops_keep_the_acceleration_limit),
+        cmocka_unit_test(test_brakes_for_a_blocked_path_ahead),
         cmocka_unit_test(test_follow_replan_and_reach_goal),
         cmocka_unit_test(test_default_follows_curve),
         cmocka_unit_test(test_follow_curve_capacity),

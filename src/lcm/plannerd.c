@@ -362,6 +362,15 @@ static void on_map(imoabc_plannerd_t *d, const char *ch, const imoabc_occupancy_
                   (long long)m->map_id, (int)m->width, (int)m->height, m->resolution,
                   (int)d->plan.grid.blocked_count, d->plan.unit_m,
                   m->unit_m > 0.0 ? " (the map's)" : "", d->plan.radius);
+    /* An obstacle moved onto the way ahead: the robot must not drive on
+     * into it while the replan runs (up to --replan-deadline-ms, with
+     * control ticks between its steps). It brakes within its wheels'
+     * limits, and the replan's path takes over from there. */
+    if (d->goal_active && imoabc_pd_follow_blocked_ahead(&d->follow, &d->plan.grid)) {
+        imoabc_pd_log(&d->log, 0, "map %lld blocks the path ahead: braking until the replan "
+                      "gives a new one", (long long)m->map_id);
+        stop_following(d);
+    }
     if (d->goal_active) {
         d->replan_due = 1;
         d->replan_why = "new map while a goal is active: replanning";

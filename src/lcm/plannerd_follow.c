@@ -206,6 +206,36 @@ void imoabc_pd_follow_stop(imoabc_pd_follow_t *f)
     }
 }
 
+int imoabc_pd_follow_blocked_ahead(const imoabc_pd_follow_t *f, const imoabc_grid_t *grid)
+{
+    const imoabc_tracker_t *t = &f->tracker;
+    const double u = f->cfg.map_unit_m;
+    const int32_t n = t->ccount > 0 ? t->ccount : t->count;
+    imoabc_point_t a, b;
+    int32_t k;
+
+    if (!f->following || !(u > 0.0) || t->segment < 0 || t->segment >= n) {
+        return 0;
+    }
+    for (k = t->segment; k + 1 < n; ++k) {
+        if (t->ccount > 0) {
+            a.x = t->piece[k].x / u;
+            a.y = t->piece[k].y / u;
+            b.x = t->piece[k + 1].x / u;
+            b.y = t->piece[k + 1].y / u;
+        } else {
+            a.x = t->pt[k].x / u;
+            a.y = t->pt[k].y / u;
+            b.x = t->pt[k + 1].x / u;
+            b.y = t->pt[k + 1].y / u;
+        }
+        if (!imoabc_segment_free(grid, a, b)) {
+            return 1;
+        }
+    }
+    return 0;
+}
+
 int imoabc_pd_follow_set_unit(imoabc_pd_follow_t *f, double unit_m)
 {
     imoabc_tracker_config_t cfg = f->cfg;

@@ -121,6 +121,13 @@ int imoabc_pd_follow_curve(imoabc_pd_follow_t *f, const imoabc_curve_t *curve,
  * control ticks. */
 void imoabc_pd_follow_stop(imoabc_pd_follow_t *f);
 
+/* 1 when the path or curve being followed, from the piece the robot is on
+ * to its end, crosses what grid (a finalized grid of the map in force,
+ * with the robot's radius) blocks: a map that moved an obstacle onto the
+ * way ahead. Curves are checked along the chords of their samples. 0 when
+ * not following. */
+int imoabc_pd_follow_blocked_ahead(const imoabc_pd_follow_t *f, const imoabc_grid_t *grid);
+
 /* Take unit_m metres per map unit from now on (the map in force says so):
  * a path being followed is dropped and the robot brakes, since its points
  * are in the old units; the command in force stays. 0, or -1 when the

@@ -17,7 +17,8 @@
 # with its own prefix, daemon, simulator and goal on one hub, both reach
 # their goals, and each simulator saw the other robot (so that "no
 # collision" means something). Before all that, the scripts' own command
-# lines: bad --robots, --route and --channel-prefix values are refused.
+# lines: bad --robots, --route, --channel-prefix and --moving-obstacle values
+# (and --compare, --dynamic where they cannot apply) are refused.
 #
 # usage: tests/lcm/integration.sh [MAP...]     (default: maps/*.map)
 # Environment: IMOABC_BIN as for lcm-demo.sh; IMOABC_IT_OUT [build/integration].
@@ -73,6 +74,11 @@ cli_case 1 "one route per robot at most" "$D" --robots 2 --route 1,2:3,4 --route
 cli_case 1 "with --robots give each robot a --route" "$D" --robots 2 --start 20,250
 cli_case 1 "only maps/map1.map has default routes" "$D" --robots 2 --map "$ROOT/maps/map2.map"
 cli_case 1 "--channel-prefix 'R1.': a prefix takes letters" "$D" --channel-prefix R1.
+cli_case 1 "--moving-obstacle '1,2 3': want X0,Y0:X1,Y1:W,H:SPEED[:T0]" "$D" --moving-obstacle "1,2 3"
+cli_case 1 "--moving-obstacle needs a value" "$D" --moving-obstacle
+cli_case 1 "--compare compares a run with moving obstacles" "$D" --compare
+cli_case 1 "--dynamic is a scenario on maps/map1.map" "$D" --dynamic --map "$ROOT/maps/map2.map"
+cli_case 1 "are for one robot, not with --robots" "$D" --robots 2 --dynamic
 cli_case 1 "30 characters, at most 29 with --robots" "$D" --robots 2 --channel-prefix ABCDEFGHIJKLMNOPQRSTUVWXYZ0123
 cli_case 2 "--channel-prefix 'R1.': a prefix takes letters" "$ROOT/apps/lcm-spy.sh" --channel-prefix R1.
 cli_case 2 "33 characters, at most 32" "$ROOT/apps/lcm-spy.sh" --channel-prefix ABCDEFGHIJKLMNOPQRSTUVWXYZ0123456
