@@ -4,7 +4,7 @@
 #
 #   make experiments                every study, tables into docs/experiments/
 #   make experiments-ablation       one study (also -compare, -convergence,
-#                                   -taguchi, -nadir, -improve)
+#                                   -taguchi, -nadir, -improve, -anytime)
 #   make experiments-generated      the improve study on generated maps (rooms,
 #                                   long routes, shelves; tools/gen-maps.py)
 #   EXP_RUNS=30 EXP_JOBS=2          runs per algorithm and map, worker processes
@@ -26,7 +26,7 @@ TEST_OBJS_test_bench = $(BENCH_OBJ)
 EXP_RUNS ?= 30
 EXP_JOBS ?= 2
 EXP_OUT  ?= docs/experiments
-EXP_STUDIES = ablation compare convergence taguchi nadir improve
+EXP_STUDIES = ablation compare convergence taguchi nadir improve anytime
 .PHONY: experiments $(addprefix experiments-,$(EXP_STUDIES))
 experiments: $(BENCH_APP)
 	$(BENCH_APP) all --runs $(EXP_RUNS) --jobs $(EXP_JOBS) --out $(EXP_OUT)

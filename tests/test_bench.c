@@ -638,6 +638,207 @@ static void test_improve_length(void **state)
     }
 }
 
+/* Cell k (0-based) of CSV line `line`, NULL past its end. */
+static const char *csv_cell(const char *line, int k)
+{
+    const char *c = line;
+
+    for (; k > 0 && c != NULL; --k) {
+        const char *e = strpbrk(c, ",\n");
+        c = e != NULL && *e == ',' ? e + 1 : NULL;
+    }
+    return c;
+}
+
+/* The numbers of CSV line `line` (after `skip` cells) into v; count. */
+static int csv_numbers(const char *line, int skip, double *v, int cap)
+{
+    const char *c = csv_cell(line, skip);
+    int n = 0;
+
+    while (c != NULL && *c != '\n' && *c != '\0' && n < cap) {
+        char *end;
+        v[n++] = strtod(c, &end);
+        c = *end == ',' ? end + 1 : NULL;
+    }
+    return n;
+}
+
+/* imoabc-bench anytime on a small map (a block between start and goal),
+ * two seeds of ITERS iterations: every output file; the Hv curves on the
+ * evaluation and time grids never fall (the archive only improves) and end
+ * on the runs' final Hv; one sample after init and one per step (NSGA-II
+ * and MO-PSO: a step per member of the initial population of 100, then a
+ * step per iteration); the paper's IMO-ABC finds, sampled, the Hv the
+ * ablation study's unsampled run of the same seed finds; the deadline runs
+ * stop within a step of 5 ms. */
+#define ITERS 300
+#define ITERS_S "300"
+static void test_anytime(void **state)
+{
+    static char text[1 << 16], abl[1 << 16];
+    static const char *const outs[] = {
+        "anytime-runs.csv",           "anytime-curves.md",         "anytime-curves.csv",
+        "anytime-deadline.md",        "anytime-deadline.csv",      "anytime-Block-evaluations.csv",
+        "anytime-Block-evaluations.png", "anytime-Block-time.csv", "anytime-Block-time.png"};
+    static const char *const grids[2] = {"anytime-Block-evaluations.csv",
+                                         "anytime-Block-time.csv"};
+    char dir[64], map[96], path[160];
+    const char *line;
+    double final_hv[4][2], paper_hv[2];
+    struct stat st;
+    size_t i;
+    int g, rows, a, r;
+    FILE *f;
+    (void)state;
+
+    if (stat(IMOABC_BENCH_BIN, &st) != 0) {
+        skip();
+    }
+    snprintf(dir, sizeof dir, "test_bench_any_%ld", (long)getpid());
+    snprintf(map, sizeof map, "test_bench_any_%ld.map", (long)getpid());
+    f = fopen(map, "w");
+    assert_non_null(f);
+    fputs("imoabc-map 1\nname Block\nsize 200 100\nresolution 10\nstart 20 50\n"
+          "goal 180 50\nnadir 400 40\nrect 80 30 120 70\n",
+          f);
+    fclose(f);
+    {
+        const char *args[] = {IMOABC_BENCH_BIN, "anytime", "--runs", "2", "--iters", ITERS_S,
+                              "--quiet", "--out", dir, map, NULL};
+        const char *ab[] = {IMOABC_BENCH_BIN, "ablation", "--runs", "2", "--iters", ITERS_S,
+                            "--quiet", "--out", dir, map, NULL};
+        assert_int_equal(run_bench(args), 0);
+        assert_int_equal(run_bench(ab), 0);
+    }
+    for (i = 0; i < sizeof outs / sizeof outs[0]; ++i) {
+        snprintf(path, sizeof path, "%s/%s", dir, outs[i]);
+        assert_int_equal(stat(path, &st), 0);
+        assert_true(st.st_size > 0);
+    }
+
+    /* The runs: four algorithms of two seeds, then the two deadline runs. */
+    snprintf(path, sizeof path, "%s/anytime-runs.csv", dir);
+    assert_int_equal(file_text(path, text, sizeof text), 0);
+    line = "map,algorithm,seed,deadline_ms,status,hv,evaluations,iterations,time_ms,"
+           "last_step_ms,stop,samples,hv_decreases\n";
+    assert_memory_equal(text, line, strlen(line));
+    line = text + strlen(line);
+    for (a = 0; a < 5; ++a) {
+        static const char *const names[5] = {"IMO-ABC+all", "IMO-ABC", "NSGA-II", "MO-PSO",
+                                             "IMO-ABC+all"};
+        for (r = 0; r < 2; ++r) {
+            char want[64], stop[16];
+            double v[5]; /* hv, evaluations, iterations, time_ms, last_step_ms */
+            int samples;
+            snprintf(want, sizeof want, "Block,%s,%d,%d,0,", names[a], r + 1, a < 4 ? 0 : 5);
+            assert_memory_equal(line, want, strlen(want));
+            assert_int_equal(csv_numbers(line, 5, v, 5), 5);
+            assert_int_equal(sscanf(csv_cell(line, 10), "%15[a-z],%d", stop, &samples), 2);
+            if (a < 4) {
+                final_hv[a][r] = v[0];
+                assert_string_equal(stop, "done");
+                assert_int_equal((int)v[2], ITERS); /* every iteration */
+                if (a >= 2) {
+                    assert_int_equal(samples, 1 + 100 + ITERS);
+                } else {
+                    /* IMO-ABC's init may place two members in one step. */
+                    assert_in_range(samples, 1 + 50 + ITERS, 1 + 100 + ITERS);
+                }
+                if (a == 1) {
+                    paper_hv[r] = v[0];
+                }
+            } else {
+                /* ITERS iterations take longer than 5 ms: the deadline
+                 * stops the run, within a step of it (and 1 ms of slack
+                 * for the time read after the driver returned). */
+                assert_string_equal(stop, "deadline");
+                assert_true(v[2] < ITERS);
+                assert_true(v[4] > 0.0);
+                if (!(v[3] <= 5.0 + v[4] + 1.0)) {
+                    fail_msg("deadline run %d took %g ms, last step %g ms", r, v[3], v[4]);
+                }
+            }
+            line = strchr(line, '\n');
+            assert_non_null(line);
+            line++;
+        }
+    }
+    assert_int_equal(*line, '\0');
+
+    /* Sampling changes nothing: the ablation study's unsampled paper
+     * IMO-ABC runs of the same seeds end on the same Hv. */
+    snprintf(path, sizeof path, "%s/ablation-runs.csv", dir);
+    assert_int_equal(file_text(path, abl, sizeof abl), 0);
+    for (r = 0; r < 2; ++r) {
+        char want[64];
+        double v[16];
+        snprintf(want, sizeof want, "\nBlock,IMO-ABC,%d,", r + 1);
+        line = strstr(abl, want);
+        assert_non_null(line);
+        assert_int_equal(csv_numbers(line + 1, 3, v, 11), 11);
+        near(v[7], paper_hv[r], 1e-6); /* hv is the 11th column */
+    }
+
+    /* The grids: a header, 201 rows, x from 0 rising, every Hv column never
+     * falling; the last evaluation row is every run finished, so each
+     * column holds the median (of two: the mean) of the final Hv. */
+    for (g = 0; g < 2; ++g) {
+        double prev[9] = {0}, v[9];
+        int k;
+        snprintf(path, sizeof path, "%s/%s", dir, grids[g]);
+        assert_int_equal(file_text(path, text, sizeof text), 0);
+        line = g == 0 ? "Evaluations," : "Time (ms),";
+        assert_memory_equal(text, line, strlen(line));
+        line = strchr(text, '\n');
+        assert_non_null(strstr(text, "IMO-ABC+all median,IMO-ABC+all mean,IMO-ABC median,"
+                                     "IMO-ABC mean,NSGA-II median,NSGA-II mean,MO-PSO median,"
+                                     "MO-PSO mean\n"));
+        rows = 0;
+        while (line != NULL && line[1] != '\0') {
+            line++;
+            assert_int_equal(csv_numbers(line, 0, v, 9), 9);
+            if (rows == 0) {
+                near(v[0], 0.0, 0.0);
+            } else {
+                assert_true(v[0] > prev[0]);
+                for (k = 1; k < 9; ++k) {
+                    if (v[k] < prev[k]) {
+                        fail_msg("%s row %d column %d falls: %g after %g", grids[g], rows, k,
+                                 v[k], prev[k]);
+                    }
+                }
+            }
+            memcpy(prev, v, sizeof v);
+            rows++;
+            line = strchr(line, '\n');
+        }
+        assert_int_equal(rows, 201);
+        if (g == 0) {
+            for (a = 0; a < 4; ++a) {
+                double mean = 0.5 * (final_hv[a][0] + final_hv[a][1]);
+                near(prev[1 + 2 * a], mean, 1e-4); /* the median of two */
+                near(prev[2 + 2 * a], mean, 1e-4);
+            }
+        }
+    }
+
+    /* The criterion's table: one row, a verdict. */
+    snprintf(path, sizeof path, "%s/anytime-deadline.md", dir);
+    assert_int_equal(file_text(path, text, sizeof text), 0);
+    assert_non_null(strstr(text, "| Map | default at 5 ms: Hv |"));
+    line = strstr(text, "\n| Block |");
+    assert_non_null(line);
+    assert_true(strstr(line, "| yes (") != NULL || strstr(line, "| no (") != NULL);
+
+    for (i = 0; i < sizeof outs / sizeof outs[0]; ++i) {
+        snprintf(path, sizeof path, "%s/%s", dir, outs[i]);
+        assert_int_equal(remove(path), 0);
+    }
+    remove_outputs(dir);
+    remove(map);
+}
+
 static void test_program(void **state)
 {
     static char one[4096], two[4096];
@@ -966,6 +1167,7 @@ int main(void)
         cmocka_unit_test(test_table_files),
         cmocka_unit_test(test_program),
         cmocka_unit_test(test_improve_length),
+        cmocka_unit_test(test_anytime),
         cmocka_unit_test(test_program_options),
         cmocka_unit_test(test_workers_end_with_parent),
     };

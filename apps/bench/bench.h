@@ -5,11 +5,12 @@
  *
  * main.c reads the command line and runs studies from bench_studies[];
  * each study (ablation.c, compare.c, convergence.c, taguchi.c, nadir.c,
- * improve.c)
+ * improve.c, anytime.c)
  * makes its jobs, runs them with bench_run_all (jobs.c, worker processes)
- * and writes its tables (results.c). Every planner run goes through
- * bench_run_planner and bench_boa_front (run_planner.c), the one place that
- * calls a planner.
+ * and writes its tables (results.c); the anytime study, which measures
+ * wall time, runs its jobs one at a time in the parent instead. Every
+ * planner run goes through bench_run_planner, bench_run_traced and
+ * bench_boa_front (run_planner.c), the one place that calls a planner.
  *
  * A study returns 0 or one of the exit codes below.
  */
@@ -95,6 +96,25 @@ typedef struct {
     double hist[MAX_HIST];
 } record_t;
 
+/* The samples of one traced run (bench_run_traced): after init, then one
+ * per step of the driver, at most BENCH_TRACE_MAX (an IMO-ABC run of
+ * MAX_HIST - 1 iterations takes population + iterations steps). */
+#define BENCH_TRACE_MAX 2048
+typedef struct {
+    int32_t sample_hv;     /* in: 1 to read the archive's Hv at every sample */
+    int32_t count;         /* out: samples */
+    int64_t evaluations[BENCH_TRACE_MAX];
+    double time_s[BENCH_TRACE_MAX]; /* from before init, the sampling's own time
+                                     * taken out */
+    double hv[BENCH_TRACE_MAX];     /* normalised Hv of the archive, map nadir;
+                                     * NaN without sample_hv */
+    int32_t stop;          /* imoabc_run_stop_t of the run */
+    double last_step_s;    /* the driver's last step (one step and its callback) */
+    /* The run's own, while it runs. */
+    imoabc_search_t *search;
+    double t0, overhead_s;
+} bench_trace_t;
+
 /* A study: its name on the command line and its body. */
 typedef struct {
     const char *name;
@@ -107,11 +127,18 @@ int bench_study_convergence(const bench_t *b);
 int bench_study_taguchi(const bench_t *b);
 int bench_study_nadir(const bench_t *b);
 int bench_study_improve(const bench_t *b);
+int bench_study_anytime(const bench_t *b);
 
 /* run_planner.c: run job j on map m into rec (front, knee, Hv, history,
  * time); *work / *work_len is the worker's buffer, grown as needed. */
 imoabc_status_t bench_run_planner(const map_t *m, const job_t *j, record_t *rec, void **work,
                                   size_t *work_len);
+/* As bench_run_planner, every step sampled into *tr (its sample_hv set by
+ * the caller); deadline_s > 0: a wall-clock deadline counted from before
+ * init, as the daemon counts a request's, applied by the driver. INVAL
+ * for a NULL tr or a negative or non-finite deadline. */
+imoabc_status_t bench_run_traced(const map_t *m, const job_t *j, double deadline_s,
+                                 bench_trace_t *tr, record_t *rec, void **work, size_t *work_len);
 /* The BOA* front of a map (exact on the 8-connected cell graph, polylines
  * re-evaluated). Writes up to cap objectives; returns the count or -1. */
 int32_t bench_boa_front(const map_t *m, imoabc_objectives_t *out, int32_t cap);

@@ -21,6 +21,10 @@
  *                together, against the paper's IMO-ABC, NSGA-II and MO-PSO at
  *                equal evaluations (docs/improved.md), and every front's
  *                shortest member against the any-angle optimum
+ *   anytime      the archive's Hv against evaluations and wall time of the
+ *                default and the paper's IMO-ABC, NSGA-II and MO-PSO, and the
+ *                default under a 5 ms deadline against NSGA-II's full run
+ *                (one process, runs one at a time: --jobs is not used)
  *   all          every study above, in that order
  * MAP... defaults to maps/map1.map .. maps/map4.map (run from the repository
  * root). Each study writes Markdown and CSV (and PNG plots) into --out
@@ -52,6 +56,7 @@ static const bench_study_t studies[] = {
     {"ablation", bench_study_ablation},       {"compare", bench_study_compare},
     {"convergence", bench_study_convergence}, {"taguchi", bench_study_taguchi},
     {"nadir", bench_study_nadir},         {"improve", bench_study_improve},
+    {"anytime", bench_study_anytime},
 };
 #define NSTUDIES ((int32_t)(sizeof studies / sizeof studies[0]))
 
@@ -133,6 +138,10 @@ static const char bench_about[] =
     "  improve       IMO-ABC's improvement switches, alone and together, against\n"
     "                the paper's IMO-ABC, NSGA-II and MO-PSO at equal evaluations;\n"
     "                shortest members against the any-angle optimum\n"
+    "  anytime       Hv against evaluations and wall time (default and paper's\n"
+    "                IMO-ABC, NSGA-II, MO-PSO); the default at a 5 ms deadline\n"
+    "                against NSGA-II's full run; runs one at a time in this\n"
+    "                process, so --jobs is not used\n"
     "  all           every study\n";
 
 static const char bench_epilog[] =

@@ -105,6 +105,13 @@ static imoabc_status_t record_result(const map_t *m, const imoabc_result_t *res,
     return IMOABC_OK;
 }
 
+/* The driver's clock for a deadline: the monotonic one the times use. */
+static double bench_clock(void *user)
+{
+    (void)user;
+    return imoabc_cli_mono_s();
+}
+
 /* Grow *buf to at least n bytes. */
 static int ensure(void **buf, size_t *len, size_t n)
 {
@@ -122,15 +129,46 @@ static int ensure(void **buf, size_t *len, size_t n)
     return 0;
 }
 
+/* The progress callback of a traced run: one sample per step, its
+ * evaluations and its time since the run's start (before init), and with
+ * tr->sample_hv the archive's Hv (the result's, against the map's nadir).
+ * Reading the result sorts the archive, work the run would not do: its
+ * time is taken out of the samples' times (not out of a deadline, so a
+ * deadline run samples no Hv). */
+static int32_t trace_step(const imoabc_progress_t *p, void *user)
+{
+    bench_trace_t *tr = user;
+    double now = imoabc_cli_mono_s();
+
+    if (tr->count < BENCH_TRACE_MAX) {
+        tr->evaluations[tr->count] = p->evaluations;
+        tr->time_s[tr->count] = now - tr->t0 - tr->overhead_s;
+        tr->hv[tr->count] = NAN;
+        if (tr->sample_hv) {
+            imoabc_result_t res;
+            if (imoabc_search_result(tr->search, &res) != IMOABC_OK) {
+                return 1; /* stops the run; the caller sees the stop */
+            }
+            tr->hv[tr->count] = res.hypervolume;
+        }
+        tr->count++;
+    }
+    tr->overhead_s += imoabc_cli_mono_s() - now;
+    return 0;
+}
+
 /* Every algorithm is driven alike, by the driver (imoabc/run.h): until
  * the algorithm is done, or with an evaluation budget until the first step
  * that reaches it; the caller sets the iteration cap to where the budget
  * is expected to run out, since schedules (MO-PSO's inertia and mutation)
- * are paced by the cap. */
-imoabc_status_t bench_run_planner(const map_t *m, const job_t *j, record_t *rec, void **work,
-                                  size_t *work_len)
+ * are paced by the cap. With tr, every step is sampled; with deadline_s >
+ * 0, the run has that long from before its init, as the daemon counts a
+ * request's deadline (init included). */
+static imoabc_status_t run_planner(const map_t *m, const job_t *j, double deadline_s,
+                                   bench_trace_t *tr, record_t *rec, void **work,
+                                   size_t *work_len)
 {
-    static imoabc_search_t s; /* large: one per worker process */
+    static imoabc_search_t s; /* large: one per process (worker or study) */
     imoabc_search_config_t c;
     imoabc_run_budget_t budget;
     imoabc_run_report_t rep;
@@ -154,8 +192,24 @@ imoabc_status_t bench_run_planner(const map_t *m, const job_t *j, record_t *rec,
     budget.max_evaluations = j->eval_budget > 0 ? j->eval_budget : 0;
     t0 = imoabc_cli_mono_s(); /* the time is of init and the steps */
     st = imoabc_search_init(&s, &c, &m->grid, m->info.start, m->info.goal, *work, n);
+    if (st == IMOABC_OK && deadline_s > 0.0) {
+        /* What init left of the deadline; 0 still runs the first step. */
+        budget.clock = bench_clock;
+        budget.deadline_s = fmax(0.0, deadline_s - (imoabc_cli_mono_s() - t0));
+    }
+    if (st == IMOABC_OK && tr != NULL) {
+        imoabc_progress_t p;
+        tr->search = &s;
+        tr->t0 = t0;
+        tr->overhead_s = 0.0;
+        tr->count = 0;
+        st = imoabc_search_progress(&s, &p);
+        if (st == IMOABC_OK) {
+            (void)trace_step(&p, tr); /* after init, before the first step */
+        }
+    }
     if (st == IMOABC_OK) {
-        st = imoabc_run(&s, &budget, NULL, NULL, &rep);
+        st = imoabc_run(&s, &budget, tr != NULL ? trace_step : NULL, tr, &rep);
     }
     rec->time_s = imoabc_cli_mono_s() - t0;
     if (st != IMOABC_OK) {
@@ -165,7 +219,30 @@ imoabc_status_t bench_run_planner(const map_t *m, const job_t *j, record_t *rec,
     if (st != IMOABC_OK) {
         return st;
     }
+    if (tr != NULL) {
+        tr->stop = (int32_t)rep.stop;
+        tr->last_step_s = rep.last_step_s;
+        tr->search = NULL;
+        if (rep.stop == IMOABC_RUN_CALLBACK) {
+            return IMOABC_ERR_STATE; /* a result the callback could not read */
+        }
+    }
     return record_result(m, &res, rec);
+}
+
+imoabc_status_t bench_run_planner(const map_t *m, const job_t *j, record_t *rec, void **work,
+                                  size_t *work_len)
+{
+    return run_planner(m, j, 0.0, NULL, rec, work, work_len);
+}
+
+imoabc_status_t bench_run_traced(const map_t *m, const job_t *j, double deadline_s,
+                                 bench_trace_t *tr, record_t *rec, void **work, size_t *work_len)
+{
+    if (tr == NULL || !(deadline_s >= 0.0) || !isfinite(deadline_s)) {
+        return IMOABC_ERR_INVAL;
+    }
+    return run_planner(m, j, deadline_s, tr, rec, work, work_len);
 }
 
 /* BOA*'s exact front, through the driver like every run, then read whole
