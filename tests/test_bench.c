@@ -666,7 +666,8 @@ static int csv_numbers(const char *line, int skip, double *v, int cap)
 
 /* imoabc-bench anytime on a small map (a block between start and goal),
  * two seeds of ITERS iterations: every output file; the Hv curves on the
- * evaluation and time grids never fall (the archive only improves) and end
+ * evaluation and time grids never fall (the archive only improves: on this
+ * map it never fills, so no member is ever dropped for crowding) and end
  * on the runs' final Hv; one sample after init and one per step (NSGA-II
  * and MO-PSO: a step per member of the initial population of 100, then a
  * step per iteration); the paper's IMO-ABC finds, sampled, the Hv the
@@ -721,7 +722,7 @@ static void test_anytime(void **state)
     snprintf(path, sizeof path, "%s/anytime-runs.csv", dir);
     assert_int_equal(file_text(path, text, sizeof text), 0);
     line = "map,algorithm,seed,deadline_ms,status,hv,evaluations,iterations,time_ms,"
-           "last_step_ms,stop,samples,hv_decreases\n";
+           "last_step_ms,stop,samples,hv_decreases,hv_max_drop\n";
     assert_memory_equal(text, line, strlen(line));
     line = text + strlen(line);
     for (a = 0; a < 5; ++a) {

@@ -49,6 +49,7 @@ static const double eval_marks[] = {2000, 5000, 10000};
 typedef struct {
     int32_t status, iterations, stop, samples, decreases;
     double hv, time_s, last_step_s;
+    double max_drop; /* the largest fall of the Hv from one sample to the next */
     int64_t evaluations;
 } run_t;
 
@@ -107,7 +108,10 @@ static void fill_run(run_t *u, imoabc_status_t st, const record_t *rec, const be
     u->last_step_s = tr->last_step_s;
     u->samples = tr->count;
     for (i = 1; i < tr->count && tr->sample_hv; ++i) {
+        /* A full archive drops its most crowded member for a newcomer:
+         * the Hv may then fall a little (counted, not hidden). */
         u->decreases += tr->hv[i] < tr->hv[i - 1];
+        u->max_drop = fmax(u->max_drop, tr->hv[i - 1] - tr->hv[i]);
     }
 }
 
@@ -376,14 +380,14 @@ static int runs_csv(const bench_t *b, FILE *f, int32_t m, const map_runs_t *mr)
         for (r = 0; r < b->runs; ++r) {
             const run_t *u = a < NALGS ? &mr->runs[a * b->runs + r] : &mr->dl[r];
             ok = ok &&
-                 fprintf(f, "%s,%s,%llu,%g,%d,%.6f,%lld,%d,%.4f,%.4f,%s,%d,%d\n",
+                 fprintf(f, "%s,%s,%llu,%g,%d,%.6f,%lld,%d,%.4f,%.4f,%s,%d,%d,%.2e\n",
                          b->maps[m].info.name, algo_name[a < NALGS ? algs[a] : ALG_IMPROVED],
                          (unsigned long long)(b->seed_base + (uint64_t)r),
                          a < NALGS ? 0.0 : ANYTIME_DEADLINE_S * 1e3, (int)u->status, u->hv,
                          (long long)u->evaluations, (int)u->iterations, u->time_s * 1e3,
                          u->last_step_s * 1e3,
                          imoabc_run_stop_str((imoabc_run_stop_t)u->stop), (int)u->samples,
-                         (int)u->decreases) > 0;
+                         (int)u->decreases, u->max_drop) > 0;
         }
     }
     return ok ? 0 : EXIT_OUTPUT;
@@ -409,7 +413,8 @@ int bench_study_anytime(const bench_t *b)
 {
     static imoabc_table_t tc, td;
     static const char runs_head[] = "map,algorithm,seed,deadline_ms,status,hv,evaluations,"
-                                    "iterations,time_ms,last_step_ms,stop,samples,hv_decreases\n";
+                                    "iterations,time_ms,last_step_ms,stop,samples,hv_decreases,"
+                                    "hv_max_drop\n";
     char path[1024], title[400], machine[160];
     map_runs_t mr;
     FILE *f;
