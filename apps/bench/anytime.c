@@ -378,11 +378,12 @@ static int runs_csv(const bench_t *b, FILE *f, int32_t m, const map_runs_t *mr)
 
     for (a = 0; a <= NALGS; ++a) {
         for (r = 0; r < b->runs; ++r) {
+            const unsigned long long seed = b->seed_base + (uint64_t)r;
             const run_t *u = a < NALGS ? &mr->runs[a * b->runs + r] : &mr->dl[r];
             ok = ok &&
                  fprintf(f, "%s,%s,%llu,%g,%d,%.6f,%lld,%d,%.4f,%.4f,%s,%d,%d,%.2e\n",
                          b->maps[m].info.name, algo_name[a < NALGS ? algs[a] : ALG_IMPROVED],
-                         (unsigned long long)(b->seed_base + (uint64_t)r),
+                         seed,
                          a < NALGS ? 0.0 : ANYTIME_DEADLINE_S * 1e3, (int)u->status, u->hv,
                          (long long)u->evaluations, (int)u->iterations, u->time_s * 1e3,
                          u->last_step_s * 1e3,
@@ -396,13 +397,18 @@ static int runs_csv(const bench_t *b, FILE *f, int32_t m, const map_runs_t *mr)
 /* The machine the times were measured on, for the deadline table. */
 static void machine_note(char *buf, size_t len)
 {
-    FILE *f = fopen("/proc/loadavg", "r");
+    FILE *f = fopen("/proc/loadavg", "r"); /* Linux; elsewhere the load is NaN */
+    char line[128];
     double l1 = NAN;
     long n = sysconf(_SC_NPROCESSORS_ONLN);
 
     if (f != NULL) {
-        if (fscanf(f, "%lf", &l1) != 1) {
-            l1 = NAN;
+        if (fgets(line, sizeof line, f) != NULL) {
+            char *end;
+            l1 = strtod(line, &end);
+            if (end == line) {
+                l1 = NAN;
+            }
         }
         fclose(f);
     }
