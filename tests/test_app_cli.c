@@ -445,6 +445,10 @@ static void test_goal_commands(void **state)
         {{"--cancel", "--max-wheel-decel", "-1", NULL}, "--max-wheel-decel '-1'"},
         {{"--cancel", "--command-id", "-3", NULL}, "--command-id '-3'"},
         {{"--estop", "--command-channel", NULL}, "--command-channel needs a value"},
+        /* The goal heading: a number of radians, within +-10. */
+        {{"--goal", "1,2", "--goal-heading", "north", NULL}, "--goal-heading 'north'"},
+        {{"--goal", "1,2", "--goal-heading", "11", NULL}, "--goal-heading '11'"},
+        {{"--goal", "1,2", "--goal-heading", "nan", NULL}, "--goal-heading 'nan'"},
     };
     static const char *const progs[] = {"imoabc-goal", "imoabc-sim", "imoabc-plannerd"};
     const char *help[] = {"--help", NULL};

@@ -122,6 +122,7 @@ static void test_command_line(void **state)
     char *no_map[] = {g_server, NULL};
     char *unknown[] = {g_server, (char *)"--bogus", NULL};
     char *rate[] = {g_server, (char *)"--map", g_map, (char *)"--rate-hz", (char *)"-1", NULL};
+    char *unit[] = {g_server, (char *)"--map", g_map, (char *)"--map-unit-m", (char *)"0", NULL};
     char *absent[] = {g_server, (char *)"--map", missing, (char *)"--lcm-url", (char *)"memq://",
                       NULL};
     char *malformed[] = {g_server, (char *)"--map", bad, (char *)"--lcm-url", (char *)"memq://",
@@ -142,6 +143,7 @@ static void test_command_line(void **state)
     assert_int_equal(run_status(no_map), 2);
     assert_int_equal(run_status(unknown), 2);
     assert_int_equal(run_status(rate), 2);
+    assert_int_equal(run_status(unit), 2); /* metres per map unit must be > 0 */
     assert_int_equal(run_status(absent), 3);
     assert_int_equal(run_status(malformed), 4);
     /* memq is in-process: --once publishes to nobody and ends, status 0. */
