@@ -104,6 +104,44 @@ static void pub_map(fx_t *f, const lt_grid_t *g, int64_t id)
     pub(f, "IMOABC_MAP", lt_encode_map(g, id, &len), &len);
 }
 
+/* The fixture's map as message id with one field changed: decoded,
+ * edited by edit(m, value), encoded again. malloc'd; *len set. */
+typedef void (*map_edit_fn)(imoabc_occupancy_map_t *m, double value);
+
+static void *encode_map_edited(fx_t *f, int64_t id, map_edit_fn edit, double value, int *len)
+{
+    imoabc_occupancy_map_t m;
+    void *enc, *out;
+    int n;
+    enc = lt_encode_map(&f->g, id, &n);
+    assert_true(imoabc_occupancy_map_t_decode(enc, 0, n, &m) >= 0);
+    edit(&m, value);
+    *len = imoabc_occupancy_map_t_encoded_size(&m);
+    out = malloc((size_t)*len);
+    assert_non_null(out);
+    assert_int_equal(imoabc_occupancy_map_t_encode(out, 0, *len, &m), *len);
+    imoabc_occupancy_map_t_decode_cleanup(&m);
+    free(enc);
+    return out;
+}
+
+static void edit_resolution(imoabc_occupancy_map_t *m, double v)
+{
+    m->resolution = v;
+}
+
+static void edit_unit(imoabc_occupancy_map_t *m, double v)
+{
+    m->unit_m = v;
+}
+
+/* Layers given as inflation_radius (map units) instead of layer_cost. */
+static void edit_inflation_radius(imoabc_occupancy_map_t *m, double v)
+{
+    m->num_layers = 0;
+    m->inflation_radius = v;
+}
+
 static void pub_req(fx_t *f, const imoabc_plan_request_t *r)
 {
     int len;
@@ -486,24 +524,15 @@ static void test_unloadable_map_keeps_map(void **state)
 {
     imoabc_plannerd_options_t o;
     imoabc_plan_request_t r;
-    imoabc_occupancy_map_t m;
     fx_t *f;
-    void *enc, *fine;
-    int len, len2;
+    void *fine;
+    int len2;
     (void)state;
 
     f = fx_planned_once(&o, &r);
     assert_int_equal(f->col.last_set->map_id, 11);
 
-    enc = lt_encode_map(&f->g, 12, &len);
-    assert_true(imoabc_occupancy_map_t_decode(enc, 0, len, &m) >= 0);
-    m.resolution = 0.05;
-    len2 = imoabc_occupancy_map_t_encoded_size(&m);
-    fine = malloc((size_t)len2);
-    assert_non_null(fine);
-    assert_int_equal(imoabc_occupancy_map_t_encode(fine, 0, len2, &m), len2);
-    imoabc_occupancy_map_t_decode_cleanup(&m);
-    free(enc);
+    fine = encode_map_edited(f, 12, edit_resolution, 0.05, &len2);
     expect_rejected(f, "IMOABC_MAP", fine, &len2, IMOABC_PLANNER_STATUS_T_CODE_SIZE);
     assert_non_null(strstr(f->col.last_reject_reason,
                            "map 12 not loaded: the robot radius, 4.58939 map units, is 92 "
@@ -1334,20 +1363,9 @@ static void test_paper_option(void **state)
  * (map units) instead of layer_cost. */
 static void pub_map_radius(fx_t *f, int64_t id, double radius)
 {
-    imoabc_occupancy_map_t m;
-    void *enc, *out;
-    int len, len2;
-    enc = lt_encode_map(&f->g, id, &len);
-    assert_true(imoabc_occupancy_map_t_decode(enc, 0, len, &m) >= 0);
-    m.num_layers = 0;
-    m.inflation_radius = radius;
-    len2 = imoabc_occupancy_map_t_encoded_size(&m);
-    out = malloc((size_t)len2);
-    assert_non_null(out);
-    assert_int_equal(imoabc_occupancy_map_t_encode(out, 0, len2, &m), len2);
-    imoabc_occupancy_map_t_decode_cleanup(&m);
-    free(enc);
-    pub(f, "IMOABC_MAP", out, &len2);
+    int len;
+    void *out = encode_map_edited(f, id, edit_inflation_radius, radius, &len);
+    pub(f, "IMOABC_MAP", out, &len);
 }
 
 /* --inflation-radius (options.inflation_radius) reaches the grid the
@@ -1440,22 +1458,13 @@ static void test_inflation_option(void **state)
  * 0.003 m (bound 588.8). */
 static double shortest_at_unit(const imoabc_plannerd_options_t *o, double unit_m, int64_t id)
 {
-    imoabc_occupancy_map_t m;
     imoabc_plan_request_t r;
-    void *enc, *out;
-    int len, len2;
+    void *out;
+    int len2;
     double shortest;
     fx_t *f = fx_new(o);
 
-    enc = lt_encode_map(&f->g, id, &len);
-    assert_true(imoabc_occupancy_map_t_decode(enc, 0, len, &m) >= 0);
-    m.unit_m = unit_m;
-    len2 = imoabc_occupancy_map_t_encoded_size(&m);
-    out = malloc((size_t)len2);
-    assert_non_null(out);
-    assert_int_equal(imoabc_occupancy_map_t_encode(out, 0, len2, &m), len2);
-    imoabc_occupancy_map_t_decode_cleanup(&m);
-    free(enc);
+    out = encode_map_edited(f, id, edit_unit, unit_m, &len2);
     pub(f, "IMOABC_MAP", out, &len2);
     lt_request_default(&r, 42);
     pub_req(f, &r);
@@ -1472,9 +1481,8 @@ static void test_map_unit_from_message(void **state)
     const double bound_cm = 2.0 * hypot(180.0, 150.0 + 4.59) + 100.0;
     const double bound_3mm = 2.0 * hypot(180.0, 150.0 + 15.3) + 100.0;
     imoabc_plannerd_options_t o;
-    imoabc_occupancy_map_t m;
     double unsaid, said_cm, said_3mm;
-    void *enc, *out;
+    void *out;
     int len, len2;
     fx_t *f;
     (void)state;
@@ -1497,15 +1505,7 @@ static void test_map_unit_from_message(void **state)
         (void)imoabc_plannerd_spin(f->d, 2);
     }
     assert_int_equal(f->col.map_accepted, 1);
-    enc = lt_encode_map(&f->g, 12, &len);
-    assert_true(imoabc_occupancy_map_t_decode(enc, 0, len, &m) >= 0);
-    m.unit_m = 1.0;
-    len2 = imoabc_occupancy_map_t_encoded_size(&m);
-    out = malloc((size_t)len2);
-    assert_non_null(out);
-    assert_int_equal(imoabc_occupancy_map_t_encode(out, 0, len2, &m), len2);
-    imoabc_occupancy_map_t_decode_cleanup(&m);
-    free(enc);
+    out = encode_map_edited(f, 12, edit_unit, 1.0, &len2);
     expect_rejected(f, "IMOABC_MAP", out, &len2, IMOABC_PLANNER_STATUS_T_CODE_RANGE);
     assert_non_null(strstr(f->col.last_reject_reason,
                            "map 12 not loaded: it says 1 m a map unit, the daemon was given "
