@@ -126,15 +126,12 @@ int imoabc_pd_plan_init(imoabc_pd_plan_t *p, const imoabc_plannerd_options_t *o,
     p->hub = hub;
     p->ch_pareto = o->ch_pareto;
     p->population = o->population;
-    p->paper = o->paper != 0;
     p->default_iterations = o->default_iterations;
     p->default_seed = o->default_seed;
-    p->default_deadline_ms = o->default_deadline_ms;
     p->replan_deadline_ms = o->replan_deadline_ms;
     p->o = *o;
     p->radius = imoabc_pd_plan_radius(o);
     p->unit_m = o->tracker.map_unit_m;
-    p->inflation = o->inflation_radius;
     p->loop_hook = o->plan_loop_hook;
     p->hook_user = o->hook_user;
     p->map_id = -1;
@@ -255,7 +252,7 @@ int imoabc_pd_plan_map(imoabc_pd_plan_t *p, const imoabc_occupancy_map_t *mp,
             return -1;
         }
     }
-    s = imoabc_lcm_map_to_grid_inflated(&m, radius, p->inflation, &p->grid, p->ws,
+    s = imoabc_lcm_map_to_grid_inflated(&m, radius, p->o.inflation_radius, &p->grid, p->ws,
                                         p->grid_cap);
     if (s != IMOABC_OK) {
         /* The conversion checks before it writes: a grid still finalized
@@ -272,13 +269,13 @@ int imoabc_pd_plan_map(imoabc_pd_plan_t *p, const imoabc_occupancy_map_t *mp,
                 (long long)m.map_id, radius, radius / m.resolution, m.resolution,
                 IMOABC_MAX_INFLATION_LAYERS, at_unit.tracker.map_unit_m,
                 m.unit_m > 0.0 ? ", the map's" : ": is --map-unit-m right?");
-        } else if (s == IMOABC_ERR_CAPACITY && p->inflation / m.resolution >
+        } else if (s == IMOABC_ERR_CAPACITY && p->o.inflation_radius / m.resolution >
                                                    (double)IMOABC_MAX_INFLATION_LAYERS) {
             (void)imoabc_error_fail(&v->err, s, NULL, 0,
                                     "map %lld not loaded: --inflation-radius %g is %.0f cells "
                                     "at its resolution %g, beyond the %d layers a grid supports",
-                                    (long long)m.map_id, p->inflation,
-                                    ceil(p->inflation / m.resolution - 1e-9), m.resolution,
+                                    (long long)m.map_id, p->o.inflation_radius,
+                                    ceil(p->o.inflation_radius / m.resolution - 1e-9), m.resolution,
                                     IMOABC_MAX_INFLATION_LAYERS);
         } else {
             (void)imoabc_error_fail(&v->err, s, NULL, 0, "map %lld not loaded: %s%s",
@@ -344,7 +341,7 @@ int imoabc_pd_plan_set_params(imoabc_pd_plan_t *p, const imoabc_planner_params_t
         at_unit.tracker.map_unit_m = p->unit_m;
         radius = imoabc_pd_plan_radius(&at_unit);
     }
-    world = radius != p->radius || next.inflation_radius != p->inflation;
+    world = radius != p->radius || next.inflation_radius != p->o.inflation_radius;
     if (p->have_map && world) {
         /* Both checked before the grid is touched: a refusal changes nothing. */
         if (radius / p->grid.resolution > (double)IMOABC_MAX_INFLATION_LAYERS) {
@@ -383,19 +380,16 @@ int imoabc_pd_plan_set_params(imoabc_pd_plan_t *p, const imoabc_planner_params_t
     }
     p->o = next;
     p->radius = radius;
-    p->inflation = next.inflation_radius;
-    p->default_deadline_ms = next.default_deadline_ms;
-    p->paper = next.paper != 0;
-    if (p->inflation < 0.0) {
+    if (p->o.inflation_radius < 0.0) {
         (void)snprintf(inflation, sizeof inflation, "%s", "the map's layers");
     } else {
-        (void)snprintf(inflation, sizeof inflation, "over %g map units", p->inflation);
+        (void)snprintf(inflation, sizeof inflation, "over %g map units", p->o.inflation_radius);
     }
     (void)snprintf(what, what_len,
                    "deadline %d ms (0 = none), robot radius %g map units, safety layers %s, "
                    "%s IMO-ABC",
-                   (int)p->default_deadline_ms, p->radius, inflation,
-                   p->paper ? "the paper's" : "the improved");
+                   (int)p->o.default_deadline_ms, p->radius, inflation,
+                   p->o.paper ? "the paper's" : "the improved");
     return world && p->have_map;
 }
 
@@ -498,7 +492,7 @@ int32_t imoabc_pd_plan_begin(imoabc_pd_plan_t *p, const imoabc_plan_request_t *r
 
     (void)imoabc_search_config_default(&sc, IMOABC_ALGO_ABC);
     cfg->population = p->population;
-    cfg->paper = p->paper;
+    cfg->paper = p->o.paper != 0;
     cfg->max_iterations = r->max_iterations > 0 ? r->max_iterations : p->default_iterations;
     cfg->seed = r->seed != 0 ? (uint64_t)r->seed : p->default_seed;
     cfg->has_nadir = p->has_nadir;
@@ -540,7 +534,7 @@ int64_t imoabc_pd_plan_deadline_us(const imoabc_pd_plan_t *p, const imoabc_plan_
         deadline_ms = replan && deadline_ms > 0 && deadline_ms < r->deadline_ms ? deadline_ms
                                                                                  : r->deadline_ms;
     } else if (!replan) {
-        deadline_ms = p->default_deadline_ms;
+        deadline_ms = p->o.default_deadline_ms;
     }
     if (deadline_ms <= 0) {
         return 0;

@@ -54,16 +54,17 @@ typedef struct {
     imoabc_lcm_hub_t *hub;           /* Pareto sets go out through it ... */
     const char *ch_pareto;           /* ... on this channel */
     int32_t population;
-    int32_t paper;                   /* the paper's IMO-ABC (options.paper) */
     int32_t default_iterations;
     uint64_t default_seed;
-    int32_t default_deadline_ms, replan_deadline_ms;
-    imoabc_plannerd_options_t o;     /* a copy: radii are derived again per map unit */
+    int32_t replan_deadline_ms;
+    imoabc_plannerd_options_t o;     /* a copy, the parameters in force: paper,
+                                        default_deadline_ms and inflation_radius (< 0:
+                                        the map's layers) are read from it, and radii
+                                        derived again per map unit */
     double radius;                   /* kept from obstacles, map units (planning_radius),
                                         at unit_m */
     double unit_m;                   /* metres per map unit of the map in force, or
                                         of the options' before any map */
-    double inflation;                /* options' inflation_radius; < 0: the map's layers */
     void (*loop_hook)(void *user, int entering);
     void *hook_user;
 
