@@ -202,7 +202,6 @@ static const unsigned char *grid_end(void *ctx, const unsigned char *lo, size_t 
     inside(lo, lo + len, g->occupancy, n * sizeof(float));
     inside(lo, lo + len, g->cost, n * sizeof(float));
     inside(lo, lo + len, g->clearance, n * sizeof(float));
-    inside(lo, lo + len, g->scratch, n * sizeof(float));
     inside(lo, lo + len, g->lines, sizeof(double));
     inside(lo, lo + len, g->component, n * sizeof(int32_t));
     inside(lo, lo + len, g->blocked, n);

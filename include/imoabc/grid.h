@@ -103,7 +103,6 @@ typedef struct {
     int32_t *component;
 
     /* Internals. */
-    float *scratch;      /* distance-transform work space */
     double *lines;       /* the distance transform's per-line work arrays */
     uint16_t *near;      /* IMOABC_NEAR_* bits: which of the cell and its 8
                             neighbours are blocked; traversal needs the exact

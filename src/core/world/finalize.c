@@ -308,8 +308,8 @@ static void set_join(int32_t *parent, int32_t a, int32_t b)
 /* Label the 4-connected components of free cells. A feasible segment
  * visits a chain of free cells that share edges, so two points in
  * different components can never be joined: this is the planner's fast
- * "no path exists" test. Two passes in memory order (union-find in the
- * scratch layer; then labels): a breadth-first fill jumped between rows and
+ * "no path exists" test. Two passes in memory order (union-find, then
+ * labels, both in the component layer): a breadth-first fill jumped between rows and
  * missed the cache on large maps. The first pass works on runs, the
  * stretches of free cells in a row: every cell of a run points at its first
  * cell, and a run is joined with each run of the row below that it
@@ -319,7 +319,13 @@ static void set_join(int32_t *parent, int32_t a, int32_t b)
  * connected, not on how the sets were joined. */
 static void label_components(imoabc_grid_t *g)
 {
-    int32_t *parent = (int32_t *)(void *)g->scratch;
+    /* The union-find parents live in the component layer itself: a
+     * parent is never after its cell (runs point at their first cell,
+     * joins hang the later root under the earlier one, path halving only
+     * moves a pointer further back), so the labelling pass below, in
+     * index order, finds at each free cell a parent whose label is
+     * already written, the label of the same set. */
+    int32_t *parent = g->component;
     int32_t w = g->width, h = g->height, n = g->width * g->height, i, x, y, label = 0;
 
     for (y = 0; y < h; ++y) {
@@ -345,14 +351,15 @@ static void label_components(imoabc_grid_t *g)
         }
     }
     for (i = 0; i < n; ++i) {
-        int32_t r;
+        int32_t p;
         if (g->blocked[i]) {
             g->component[i] = -1;
             continue;
         }
-        /* The root is the set's first cell, so it is labelled first. */
-        r = set_root(parent, i);
-        g->component[i] = r == i ? ++label : g->component[r];
+        /* A parent p < i was labelled before i; p == i is a set's root,
+         * its first cell, which numbers the set. */
+        p = parent[i];
+        g->component[i] = p == i ? ++label : g->component[p];
     }
     g->component_count = label;
 }
@@ -412,7 +419,7 @@ static void distance_transform(imoabc_grid_t *g)
 {
     edt_lines_t l = edt_lines(g);
     int32_t w = g->width, h = g->height, x, y;
-    float *col = g->scratch;
+    float *col = g->clearance; /* the columns' squares, then the result */
 
     /* Columns: in a binary column the squared distance transform is the
      * square of the distance to the column's nearest blocked cell. A sweep
@@ -437,7 +444,8 @@ static void distance_transform(imoabc_grid_t *g)
     for (x = 0; x < w * h; ++x) {
         col[x] = col[x] < (float)EDT_INF ? col[x] * col[x] : (float)EDT_INF;
     }
-    /* Rows: the lower envelope of the columns' parabolas. */
+    /* Rows: the lower envelope of the columns' parabolas. Each row is
+     * copied out before it is written back, so the layer serves both. */
     for (y = 0; y < h; ++y) {
         for (x = 0; x < w; ++x) {
             l.f[x] = (double)col[(size_t)y * (size_t)w + (size_t)x];
@@ -497,9 +505,11 @@ static void robot_cells(imoabc_grid_t *g)
     if (k < 1.0) {
         return;
     }
-    chebyshev(g, g->scratch, 2.0f);
+    /* The clearance layer holds the Chebyshev distances for now; the
+     * distance transform below overwrites it. */
+    chebyshev(g, g->clearance, 2.0f);
     for (i = 0; i < n; ++i) {
-        if (g->blocked[i] == IMOABC_CELL_FREE && g->scratch[i] <= 1.0f) {
+        if (g->blocked[i] == IMOABC_CELL_FREE && g->clearance[i] <= 1.0f) {
             g->blocked[i] = ring;
         }
     }
@@ -559,13 +569,15 @@ imoabc_status_t imoabc_grid_finalize(imoabc_grid_t *grid, const imoabc_inflation
         }
     }
     robot_cells(grid);
-    chebyshev(grid, grid->scratch, (float)(IMOABC_MAX_INFLATION_LAYERS + 1));
+    /* Layer distances in the clearance layer, until the clearance itself
+     * is computed at the end. */
+    chebyshev(grid, grid->clearance, (float)(IMOABC_MAX_INFLATION_LAYERS + 1));
     for (i = 0; i < n; ++i) {
         float c = grid->occupancy[i];
         if (grid->blocked[i]) {
             c = 1.0f;
         } else {
-            int32_t d = (int32_t)grid->scratch[i];
+            int32_t d = (int32_t)grid->clearance[i];
             if (d >= 1 && d <= inf->count && inf->layer_cost[d - 1] > c) {
                 c = inf->layer_cost[d - 1];
             }

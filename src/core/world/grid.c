@@ -33,7 +33,7 @@ int32_t imoabc_grid_dims_ok(int32_t width, int32_t height)
     return (long)width * (long)height <= IMOABC_MAX_CELLS;
 }
 
-/* Take the layers of a width x height grid from a: four float layers,
+/* Take the layers of a width x height grid from a: three float layers,
  * the distance transform's line work (lines), the components, the blocked
  * bytes and the neighbour masks. */
 static void grid_carve(imoabc_grid_t *g, int32_t width, int32_t height, imoabc_arena_t *a)
@@ -44,7 +44,6 @@ static void grid_carve(imoabc_grid_t *g, int32_t width, int32_t height, imoabc_a
     g->occupancy = imoabc_arena_take(a, n, sizeof(float), IMOABC_ALIGN);
     g->cost = imoabc_arena_take(a, n, sizeof(float), IMOABC_ALIGN);
     g->clearance = imoabc_arena_take(a, n, sizeof(float), IMOABC_ALIGN);
-    g->scratch = imoabc_arena_take(a, n, sizeof(float), IMOABC_ALIGN);
     g->lines = imoabc_arena_take(a, line_bytes(longest), 1u, IMOABC_ALIGN);
     g->component = imoabc_arena_take(a, n, sizeof(int32_t), IMOABC_ALIGN);
     g->blocked = imoabc_arena_take(a, n, sizeof(uint8_t), IMOABC_ALIGN);
