@@ -295,7 +295,9 @@ static void test_inflation_radius(void **state)
 }
 
 /* The distance transform of a w x h grid with count random blocked cells
- * against brute force over all blocked cells. */
+ * against brute force over all blocked cells. The squared distance is a
+ * whole number of cells, so the transform is exact: the clearance is its
+ * square root times the resolution, rounded once to float, to the bit. */
 static void edt_matches_brute_force(int w, int h, double res, int count, uint64_t seed)
 {
     imoabc_grid_t g = make(w, h, res);
@@ -313,17 +315,18 @@ static void edt_matches_brute_force(int w, int h, double res, int count, uint64_
     assert_int_equal(imoabc_grid_finalize(&g, &inf), IMOABC_OK);
     for (y = 0; y < h; ++y) {
         for (x = 0; x < w; ++x) {
-            double best = 1e30;
+            long best = -1;
             int bx, by;
             for (by = 0; by < h; ++by) {
                 for (bx = 0; bx < w; ++bx) {
                     if (g.blocked[by * w + bx]) {
-                        double d = hypot(bx - x, by - y) * res;
-                        best = d < best ? d : best;
+                        long d2 = (long)(bx - x) * (bx - x) + (long)(by - y) * (by - y);
+                        best = best < 0 || d2 < best ? d2 : best;
                     }
                 }
             }
-            close_to(g.clearance[y * w + x], best, 1e-5);
+            assert_true(best >= 0);
+            assert_true(g.clearance[y * w + x] == (float)(sqrt((double)best) * res));
         }
     }
 }
@@ -339,6 +342,10 @@ static void test_edt_brute_force(void **state)
     edt_matches_brute_force(7, 61, 0.25, 3, 10);
     edt_matches_brute_force(1, 33, 1.0, 2, 11);
     edt_matches_brute_force(33, 1, 1.0, 2, 12);
+    /* Dense and large enough for many equal distances between parabolas. */
+    edt_matches_brute_force(64, 64, 0.05, 400, 13);
+    edt_matches_brute_force(50, 50, 1.0, 1200, 14);
+    edt_matches_brute_force(97, 5, 0.3, 40, 15);
 }
 
 static void test_edt_empty_map(void **state)
@@ -351,6 +358,22 @@ static void test_edt_empty_map(void **state)
     assert_int_equal(imoabc_grid_finalize(&g, &inf), IMOABC_OK);
     assert_true(g.clearance[5] >= IMOABC_CLEARANCE_NONE);
     assert_true(imoabc_grid_clearance_at(&g, p) >= IMOABC_CLEARANCE_NONE);
+
+    /* A robot of one cell on a 6 x 6 map without obstacles: only the ring
+     * along the edge, whose gap to the outside is 0, is closed to it. */
+    {
+        imoabc_grid_t r = make(6, 6, 1.0);
+        int32_t x, y;
+        assert_int_equal(imoabc_grid_set_robot_radius(&r, 1.0), IMOABC_OK);
+        assert_int_equal(imoabc_grid_finalize(&r, &inf), IMOABC_OK);
+        for (y = 0; y < 6; ++y) {
+            for (x = 0; x < 6; ++x) {
+                int edge = x == 0 || y == 0 || x == 5 || y == 5;
+                assert_int_equal(r.blocked[y * 6 + x],
+                                 edge ? (int)IMOABC_CELL_ROBOT : (int)IMOABC_CELL_FREE);
+            }
+        }
+    }
 }
 
 /* A wall splits the map into two regions. */

@@ -103,7 +103,7 @@ typedef struct {
     int32_t *component;
 
     /* Internals. */
-    double *lines;       /* the distance transform's per-line work arrays */
+    int64_t *lines;      /* the distance transform's per-line work arrays */
     uint16_t *near;      /* IMOABC_NEAR_* bits: which of the cell and its 8
                             neighbours are blocked; traversal needs the exact
                             touch test only where this is not 0 */

@@ -12,12 +12,14 @@
 
 #include "core/internal.h"
 
-/* The line work arrays, in grid->lines (see line_bytes in grid.c). */
+/* The line work arrays, in grid->lines (see line_bytes in grid.c): the
+ * envelope's parabolas v, the numerators and denominators of their
+ * intersections, and the row's squared column distances f. */
 typedef struct {
     int32_t *v;
-    double *z;
-    double *f;
-    double *d;
+    int64_t *z_num;
+    int64_t *z_den;
+    int64_t *f;
 } edt_lines_t;
 
 static edt_lines_t edt_lines(const imoabc_grid_t *g)
@@ -25,10 +27,10 @@ static edt_lines_t edt_lines(const imoabc_grid_t *g)
     edt_lines_t l;
     int32_t longest = g->width > g->height ? g->width : g->height;
 
-    l.z = g->lines;
-    l.f = l.z + longest + 1;
-    l.d = l.f + longest;
-    l.v = (int32_t *)(void *)(l.d + longest);
+    l.z_num = (int64_t *)(void *)g->lines;
+    l.z_den = l.z_num + longest + 1;
+    l.f = l.z_den + longest;
+    l.v = (int32_t *)(void *)(l.f + longest);
     return l;
 }
 
@@ -368,50 +370,69 @@ static void label_components(imoabc_grid_t *g)
 
 #define EDT_INF 1e20
 
-/* One-dimensional squared distance transform of f (n samples) into d
- * (Felzenszwalb & Huttenlocher 2012, "Distance Transforms of Sampled
- * Functions", lower envelope of parabolas). */
-static void edt_1d(const double *f, int32_t n, double *d, int32_t *v, double *z)
+/* One row of the squared Euclidean distance transform (Felzenszwalb &
+ * Huttenlocher 2012, "Distance Transforms of Sampled Functions", the lower
+ * envelope of the parabolas (x - p)^2 + f[p]), written as clearance in map
+ * units. f[p] < 0 marks a column without a blocked cell, whose parabola is
+ * never the lowest and is left out. Every quantity is a whole number: an
+ * intersection is kept as the fraction z_num / z_den (z_den > 0) and
+ * compared by cross-multiplying, so there is no division and no rounding
+ * (f and p^2 are below 2^24, so numerators below 2^26, denominators below
+ * 2^14 and their products below 2^40). Without a blocked cell in any
+ * column (robot_cells on a map without obstacles) the row is
+ * IMOABC_CLEARANCE_NONE. */
+static void edt_row(const edt_lines_t *l, int32_t n, double resolution, float *out)
 {
-    int32_t k = 0;
-    int32_t q;
+    const int64_t *f = l->f;
+    int32_t *v = l->v;
+    int64_t *z_num = l->z_num, *z_den = l->z_den;
+    int32_t k = -1, q;
 
-    v[0] = 0;
-    z[0] = -EDT_INF;
-    z[1] = EDT_INF;
-    for (q = 1; q < n; ++q) {
-        double s = 0.0; /* set by the loop below, which runs at least once */
-        int32_t guard;
-        /* The envelope loses at most k parabolas here; k < n bounds it. */
-        for (guard = 0; guard <= n; ++guard) {
-            double vq = (double)v[k];
-            s = ((f[q] + (double)q * (double)q) - (f[v[k]] + vq * vq)) /
-                (2.0 * (double)q - 2.0 * vq);
-            if (s > z[k] || k == 0) {
-                break;
-            }
-            --k;
-        }
-        if (s <= z[k]) {
-            /* k == 0 and the new parabola dominates everywhere. */
-            v[0] = q;
-            z[0] = -EDT_INF;
-            z[1] = EDT_INF;
+    for (q = 0; q < n; ++q) {
+        int64_t fq, num, den;
+        if (f[q] < 0) {
             continue;
+        }
+        fq = f[q] + (int64_t)q * q;
+        if (k < 0) {
+            k = 0;
+            v[0] = q;
+            continue;
+        }
+        /* Drop the parabolas the new one hides, at most k of them: the
+         * first is never dropped (its interval starts at minus infinity).
+         * The new one's interval starts at num / den. */
+        num = fq - (f[v[k]] + (int64_t)v[k] * v[k]);
+        den = 2 * ((int64_t)q - v[k]);
+        while (k > 0 && num * z_den[k] <= z_num[k] * den) {
+            --k;
+            num = fq - (f[v[k]] + (int64_t)v[k] * v[k]);
+            den = 2 * ((int64_t)q - v[k]);
         }
         ++k;
         v[k] = q;
-        z[k] = s;
-        z[k + 1] = EDT_INF;
+        z_num[k] = num;
+        z_den[k] = den;
     }
-    k = 0;
-    for (q = 0; q < n; ++q) {
-        double dq;
-        while (z[k + 1] < (double)q && k < n - 1) {
-            ++k;
+    if (k < 0) {
+        for (q = 0; q < n; ++q) {
+            out[q] = IMOABC_CLEARANCE_NONE;
         }
-        dq = (double)q - (double)v[k];
-        d[q] = dq * dq + f[v[k]];
+        return;
+    }
+    {
+        int32_t top = k;
+        k = 0;
+        for (q = 0; q < n; ++q) {
+            int64_t dq, d;
+            /* Move on while the next parabola's interval starts below q. */
+            while (k < top && z_num[k + 1] < (int64_t)q * z_den[k + 1]) {
+                ++k;
+            }
+            dq = (int64_t)q - v[k];
+            d = dq * dq + f[v[k]];
+            out[q] = (float)(sqrt((double)d) * resolution);
+        }
     }
 }
 
@@ -419,15 +440,15 @@ static void distance_transform(imoabc_grid_t *g)
 {
     edt_lines_t l = edt_lines(g);
     int32_t w = g->width, h = g->height, x, y;
-    float *col = g->clearance; /* the columns' squares, then the result */
+    float *col = g->clearance; /* the columns' distances, then the result */
 
     /* Columns: in a binary column the squared distance transform is the
      * square of the distance to the column's nearest blocked cell. A sweep
      * down and a sweep up over whole rows find it for every column at
      * once, in memory order; walking each column on its own touched a new
      * cache line per cell and took most of a large map's finalize. Exact
-     * in float: whole cells, at most 4095, squares below 2^24; a column
-     * with no blocked cell keeps EDT_INF (adding 1 to it changes nothing). */
+     * in float: whole cells, at most 4095; a column with no blocked cell
+     * keeps EDT_INF (adding 1 to it changes nothing). */
     for (y = 0; y < h; ++y) {
         const uint8_t *b = g->blocked + (size_t)y * (size_t)w;
         float *c = col + (size_t)y * (size_t)w;
@@ -441,20 +462,16 @@ static void distance_transform(imoabc_grid_t *g)
             c[x] = min_dist(c[x], c[x + w] + 1.0f);
         }
     }
-    for (x = 0; x < w * h; ++x) {
-        col[x] = col[x] < (float)EDT_INF ? col[x] * col[x] : (float)EDT_INF;
-    }
     /* Rows: the lower envelope of the columns' parabolas. Each row is
-     * copied out before it is written back, so the layer serves both. */
+     * copied out, squared, before it is written back, so the layer serves
+     * both. */
     for (y = 0; y < h; ++y) {
+        float *c = col + (size_t)y * (size_t)w;
         for (x = 0; x < w; ++x) {
-            l.f[x] = (double)col[(size_t)y * (size_t)w + (size_t)x];
+            int64_t d = (int64_t)c[x];
+            l.f[x] = c[x] < (float)EDT_INF ? d * d : -1;
         }
-        edt_1d(l.f, w, l.d, l.v, l.z);
-        for (x = 0; x < w; ++x) {
-            g->clearance[(size_t)y * (size_t)w + (size_t)x] =
-                (float)(sqrt(l.d[x]) * g->resolution);
-        }
+        edt_row(&l, w, g->resolution, c);
     }
 }
 

@@ -14,12 +14,13 @@
 /* ---- memory layout ------------------------------------------------------ */
 
 /* Bytes of the per-line work arrays of the distance transform for a grid
- * whose longer edge is n cells: v (int32 n), z (double n + 1), f and d
- * (double n each). */
+ * whose longer edge is n cells: the intersections' numerators (int64
+ * n + 1), their denominators and the row's values (int64 n each), the
+ * parabolas (int32 n); see edt_lines in finalize.c. */
 static size_t line_bytes(int32_t n)
 {
-    return (size_t)n * sizeof(int32_t) + (size_t)(n + 1) * sizeof(double) +
-           2u * (size_t)n * sizeof(double);
+    return (size_t)(n + 1) * sizeof(int64_t) + 2u * (size_t)n * sizeof(int64_t) +
+           (size_t)n * sizeof(int32_t);
 }
 
 int32_t imoabc_grid_dims_ok(int32_t width, int32_t height)
