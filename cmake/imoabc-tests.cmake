@@ -67,7 +67,8 @@ endforeach()
 # Tests whose extras are set here; a fragment configuring any other test by
 # name is reported below, since its objects and libraries would be missing.
 set(IMOABC_CMAKE_TEST_NAMES test_render test_collision test_bench test_badinput test_plan_cli
-    test_plan_curves test_plan_inflation test_app_cli test_cli test_moving_obstacle)
+    test_plan_curves test_plan_inflation test_app_cli test_cli test_moving_obstacle
+    test_homotopy)
 
 function(imoabc_test_extras name)
   if(name MATCHES "^test_lcm_")
@@ -88,6 +89,9 @@ function(imoabc_test_extras name)
     add_dependencies(${name} imoabc-bench)
     target_compile_definitions(${name} PRIVATE
       "IMOABC_BENCH_BIN=\"$<TARGET_FILE:imoabc-bench>\"")
+  elseif(name STREQUAL "test_homotopy")
+    # mk/bench.mk: the homotopy classes of the pairs study (src/bench).
+    target_link_libraries(${name} PRIVATE imoabc_bench)
   elseif(name STREQUAL "test_plan_cli" OR name STREQUAL "test_plan_curves" OR
          name STREQUAL "test_plan_inflation")
     # mk/plan.mk: runs imoabc-plan as a user would (test_plan_curves with

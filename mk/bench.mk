@@ -22,6 +22,7 @@ $(BENCH_APP): $(BENCH_APP_OBJ) $(BENCH_OBJ) $(CLI_OBJ) $$(RENDER_LIB) $(LIB)
 PROGRAMS += $(BENCH_APP)
 
 TEST_OBJS_test_bench = $(BENCH_OBJ)
+TEST_OBJS_test_homotopy = $(BENCH_OBJ)
 
 EXP_RUNS ?= 30
 EXP_JOBS ?= 2
