@@ -184,6 +184,11 @@ target_link_libraries(boa-calibrate PRIVATE imoabc_cli imoabc)
 set_target_properties(boa-calibrate PROPERTIES
                       RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tools")
 
+# bench-pairs: mk/plan.mk (make experiments-pairs), with the homotopy classes
+# of src/bench.
+add_executable(bench-pairs tools/bench-pairs.c src/bench/homotopy.c)
+target_link_libraries(bench-pairs PRIVATE imoabc)
+
 # imoabc-bench: mk/bench.mk, the paper's experiments, with the statistics and
 # table writers of src/bench (also linked by tests/test_bench.c).
 file(GLOB IMOABC_BENCH_SRC CONFIGURE_DEPENDS src/bench/*.c)

@@ -68,7 +68,7 @@ endforeach()
 # name is reported below, since its objects and libraries would be missing.
 set(IMOABC_CMAKE_TEST_NAMES test_render test_collision test_bench test_badinput test_plan_cli
     test_plan_curves test_plan_inflation test_app_cli test_cli test_moving_obstacle
-    test_homotopy)
+    test_homotopy test_bench_pairs)
 
 function(imoabc_test_extras name)
   if(name MATCHES "^test_lcm_")
@@ -89,6 +89,12 @@ function(imoabc_test_extras name)
     add_dependencies(${name} imoabc-bench)
     target_compile_definitions(${name} PRIVATE
       "IMOABC_BENCH_BIN=\"$<TARGET_FILE:imoabc-bench>\"")
+  elseif(name STREQUAL "test_bench_pairs")
+    # mk/plan.mk: runs bench-pairs (an open map, then bad inputs).
+    add_dependencies(${name} bench-pairs)
+    target_compile_definitions(${name} PRIVATE
+      "IMOABC_PAIRS_BIN=\"$<TARGET_FILE:bench-pairs>\""
+      "IMOABC_TEST_WORK=\"${CMAKE_BINARY_DIR}/tests\"")
   elseif(name STREQUAL "test_homotopy")
     # mk/bench.mk: the homotopy classes of the pairs study (src/bench).
     target_link_libraries(${name} PRIVATE imoabc_bench)

@@ -55,3 +55,30 @@ BENCH_TARGETS += bench-scale
 bench-scale: $(BENCH_SCALE)
 	@mkdir -p $(BENCH_DIR)
 	$(BENCH_SCALE) --out $(BENCH_DIR)/scale.md --work $(BUILD) --runs $(SCALE_RUNS)
+
+# ---- make experiments-pairs: docs/experiments/pairs.md (issue 19's real maps) ----
+# The default IMO-ABC against NSGA-II, BOA*'s grid front and the any-angle
+# optimum on many random long start/goal pairs of the bundled ROS map,
+# generated indoor maps (tools/gen-maps.py) and generated MovingAI maze and
+# cave maps (tools/gen-movingai.py).
+BENCH_PAIRS     = $(BUILD)/bin/bench-pairs
+BENCH_PAIRS_OBJ = $(BUILD)/tools/bench-pairs.o $(BUILD)/src/bench/homotopy.o
+PAIRS_N    ?= 30
+PAIRS_RUNS ?= 3
+PAIRS_OUT  ?= docs/experiments
+PAIRS_ROS  ?= ../shared/maps/ros/smoothers_world.yaml
+$(BENCH_PAIRS): $(BENCH_PAIRS_OBJ) $(LIB)
+	@mkdir -p $(dir $@)
+	$(CC) $(LDFLAGS) $^ -lm -o $@
+PROGRAMS += $(BENCH_PAIRS)
+$(BUILD)/tests/test_bench_pairs.o: CPPFLAGS += -DIMOABC_PAIRS_BIN='"$(BENCH_PAIRS)"' \
+    -DIMOABC_TEST_WORK='"$(BUILD)/tests"'
+$(BUILD)/tests/test_bench_pairs: | $(BENCH_PAIRS)
+.PHONY: experiments-pairs
+experiments-pairs: $(BENCH_PAIRS) $(PLAN)
+	python3 tools/gen-maps.py $(BUILD)/genmaps $(PLAN)
+	python3 tools/gen-movingai.py $(BUILD)/genmaps 1
+	@mkdir -p $(PAIRS_OUT)
+	$(BENCH_PAIRS) --out $(PAIRS_OUT)/pairs.md --pairs $(PAIRS_N) --runs $(PAIRS_RUNS) \
+	    $(PAIRS_ROS) $(BUILD)/genmaps/rooms-1.map $(BUILD)/genmaps/long-1.map \
+	    $(BUILD)/genmaps/shelves-1.map $(BUILD)/genmaps/maze-1.map $(BUILD)/genmaps/cave-1.map
