@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "imoabc/imoabc.h"
+#include "imoabc/run.h"
 #include "support/checker.h"
 
 #define HEAPCOUNT_WRAP_FREE
@@ -119,12 +120,12 @@ static void test_deterministic(void **state)
 
 /* The improvement settings the tests run: the default (all), the paper's
  * algorithm, each switch alone. */
-#define IMPROVE_MODES 5
+#define IMPROVE_MODES 6
 static void improve_mode(imoabc_abc_config_t *c, int32_t k)
 {
-    static const uint32_t bits[IMPROVE_MODES] = {IMOABC_IMPROVE_ALL, IMOABC_IMPROVE_ALL,
+    static const uint32_t bits[IMPROVE_MODES] = {IMOABC_IMPROVE_ALL,      IMOABC_IMPROVE_ALL,
                                                  IMOABC_IMPROVE_ONLOOKER, IMOABC_IMPROVE_ARCHIVE,
-                                                 IMOABC_IMPROVE_VARLEN};
+                                                 IMOABC_IMPROVE_VARLEN,   IMOABC_IMPROVE_POLISH};
     c->improve = bits[k];
     c->paper = k == 1;
 }
@@ -184,6 +185,244 @@ static void test_paper_switch(void **state)
     a.insert_prob = 0.7;
     a.delete_prob = 0.4;
     assert_int_equal(imoabc_abc_config_check(&a), IMOABC_ERR_INVAL);
+    a.insert_prob = 0.2;
+    a.delete_prob = 0.1;
+    a.polish_share = -0.1;
+    assert_int_equal(imoabc_abc_config_check(&a), IMOABC_ERR_INVAL);
+    a.polish_share = 1.5;
+    assert_int_equal(imoabc_abc_config_check(&a), IMOABC_ERR_INVAL);
+    a.polish_share = NAN;
+    assert_int_equal(imoabc_abc_config_check(&a), IMOABC_ERR_INVAL);
+    a.polish_share = 0.2;
+    a.budget_evaluations = -1;
+    assert_int_equal(imoabc_abc_config_check(&a), IMOABC_ERR_INVAL);
+    a.budget_evaluations = 0;
+    assert_int_equal(imoabc_abc_config_check(&a), IMOABC_OK);
+}
+
+/* ---- the Pareto polish (IMOABC_IMPROVE_POLISH) ---------------------------- */
+
+/* An open field of 40 x 20 cells at 10 units: no cost anywhere, so safety
+ * is 0 on every path and only length decides. */
+static imoabc_grid_t open_field_40x20(void)
+{
+    imoabc_grid_t g;
+    imoabc_inflation_t inf;
+    imoabc_inflation_default(&inf);
+    assert_int_equal(imoabc_grid_init(&g, 40, 20, 10.0, 0.0, 0.0, gridbuf, sizeof gridbuf),
+                     IMOABC_OK);
+    assert_int_equal(imoabc_grid_finalize(&g, &inf), IMOABC_OK);
+    return g;
+}
+
+/* Worked by hand. The population is seeded full with the kinked path
+ * (50, 100) - (200, 140) - (350, 100), 2 hypot(150, 40) = 310.48 long; with
+ * polish_share 1 every iteration is a polish step, so nothing but the
+ * polish changes the archive. The kink's waypoint is tried at +x, -x, +y,
+ * -y by one cell (10 units): only -y shortens (x = 200 is the middle, and
+ * +y moves away), so each sweep moves it down 10: 140, 130, 120, 110, 100.
+ * The fourth kept sweep reaches the cap and halves the step; at y = 100
+ * the path is the straight segment, every move lengthens it, the step
+ * halves to the floor (5, 2.5, 1.25) and stops. The archive ends with one
+ * member, the straight path: length 300, safety 0. */
+static void test_polish_straightens_kink(void **state)
+{
+    imoabc_grid_t g = open_field_40x20();
+    imoabc_abc_config_t cfg;
+    imoabc_abc_t pl;
+    imoabc_result_t r;
+    imoabc_path_t kinked;
+    int32_t accepted;
+    (void)state;
+    imoabc_abc_config_default(&cfg);
+    cfg.population = 4;
+    cfg.max_iterations = 10;
+    cfg.polish_share = 1.0;
+    kinked.count = 3;
+    kinked.pt[0] = P(50, 100);
+    kinked.pt[1] = P(200, 140);
+    kinked.pt[2] = P(350, 100);
+    assert_int_equal(imoabc_abc_init(&pl, &cfg, &g, P(50, 100), P(350, 100), planbuf,
+                                     sizeof planbuf),
+                     IMOABC_OK);
+    {
+        imoabc_path_t four[4] = {kinked, kinked, kinked, kinked};
+        assert_int_equal(imoabc_abc_seed(&pl, four, 4, &accepted), IMOABC_OK);
+        assert_int_equal(accepted, 4);
+    }
+    assert_int_equal(imoabc_abc_run(&pl), IMOABC_OK);
+    assert_int_equal(imoabc_abc_result(&pl, &r), IMOABC_OK);
+    check_front(&g, &r, P(50, 100), P(350, 100));
+    assert_int_equal(r.count, 1);
+    assert_int_equal(r.paths[0].count, 3);
+    assert_true(fabs(r.paths[0].pt[1].x - 200.0) < 1e-12);
+    assert_true(fabs(r.paths[0].pt[1].y - 100.0) < 1e-12);
+    assert_true(fabs(r.paths[0].obj.length - 300.0) < 1e-9);
+    assert_true(r.paths[0].obj.safety == 0.0);
+    /* Without the switch the same seeding and run keep the kink: the search
+     * stages would move it, so here they must not run at all. */
+    cfg.improve = IMOABC_IMPROVE_ALL & ~IMOABC_IMPROVE_POLISH;
+    cfg.max_iterations = 1;
+    cfg.polish_share = 1.0;
+    assert_int_equal(imoabc_abc_init(&pl, &cfg, &g, P(50, 100), P(350, 100), planbuf,
+                                     sizeof planbuf),
+                     IMOABC_OK);
+    assert_int_equal(imoabc_abc_seed(&pl, &kinked, 1, &accepted), IMOABC_OK);
+    assert_int_equal(imoabc_abc_result(&pl, &r), IMOABC_OK);
+    assert_true(fabs(r.paths[0].obj.length - 2.0 * hypot(150.0, 40.0)) < 1e-9);
+}
+
+/* Every archive member after every step of runs that polish half their
+ * iterations passes the independent brute-force collision checker. */
+static void test_polish_never_collides(void **state)
+{
+    imoabc_grid_t g = two_routes();
+    int32_t seed, polished = 0;
+    (void)state;
+    for (seed = 1; seed <= 4; ++seed) {
+        imoabc_abc_config_t cfg = small_config((uint64_t)seed);
+        imoabc_abc_t pl;
+        imoabc_status_t st = IMOABC_OK;
+        cfg.polish_share = 0.5;
+        assert_int_equal(imoabc_abc_init(&pl, &cfg, &g, P(20, 100), P(280, 100), planbuf,
+                                         sizeof planbuf),
+                         IMOABC_OK);
+        while (st == IMOABC_OK) {
+            imoabc_result_t r;
+            int32_t i;
+            st = imoabc_abc_step(&pl);
+            assert_int_equal(imoabc_abc_result(&pl, &r), IMOABC_OK);
+            for (i = 0; i < r.count; ++i) {
+                assert_true(checker_path_free(&g, &r.paths[i]));
+            }
+            polished += pl.pol_step > 0.0;
+        }
+        assert_int_equal(st, IMOABC_ERR_DONE);
+    }
+    assert_true(polished >= 4 * 15); /* the polish ran: 15 of 30 iterations a run */
+}
+
+/* Under the driver's evaluation budget with the same budget in the config:
+ * the polish starts once (1 - 0.2) x the budget is spent and not before,
+ * no polish step spends more than 2 x population evaluations, and the run
+ * ends within one step of the budget. */
+static void test_polish_budget(void **state)
+{
+    imoabc_grid_t g = two_routes();
+    imoabc_search_config_t sc;
+    static imoabc_search_t s;
+    imoabc_run_budget_t b;
+    imoabc_run_report_t rep;
+    imoabc_progress_t p;
+    int64_t before = 0, prev = -1, first_polish = -1, max_step = 0;
+    const int64_t budget = 3000;
+    imoabc_status_t st = IMOABC_OK;
+    (void)state;
+    assert_int_equal(imoabc_search_config_default(&sc, IMOABC_ALGO_ABC), IMOABC_OK);
+    sc.u.abc.population = 30;
+    sc.u.abc.max_iterations = 1000; /* the budget, not the cap, ends the run */
+    sc.u.abc.budget_evaluations = budget;
+    assert_int_equal(imoabc_search_init(&s, &sc, &g, P(20, 100), P(280, 100), planbuf,
+                                        sizeof planbuf),
+                     IMOABC_OK);
+    /* Step by hand to watch each step, then let the driver finish. */
+    while (st == IMOABC_OK && first_polish < 0) {
+        assert_int_equal(imoabc_search_progress(&s, &p), IMOABC_OK);
+        prev = before;
+        before = p.evaluations;
+        st = imoabc_search_step(&s);
+        if (s.u.abc.pol_step > 0.0) {
+            first_polish = before;
+        }
+    }
+    assert_int_equal(st, IMOABC_OK);
+    assert_true(first_polish >= budget * 8 / 10);
+    /* The step before began below that share, so it was a search iteration. */
+    assert_true(prev >= 0 && prev < budget * 8 / 10);
+    while (st == IMOABC_OK) {
+        assert_int_equal(imoabc_search_progress(&s, &p), IMOABC_OK);
+        before = p.evaluations;
+        if (before >= budget) {
+            break;
+        }
+        st = imoabc_search_step(&s);
+        assert_int_equal(imoabc_search_progress(&s, &p), IMOABC_OK);
+        max_step = p.evaluations - before > max_step ? p.evaluations - before : max_step;
+    }
+    assert_int_equal(st, IMOABC_OK);
+    assert_true(max_step <= 2 * 30);
+    assert_true(max_step > 0);
+    assert_true(p.evaluations >= budget && p.evaluations <= budget + 2 * 30);
+    /* The driver with the same budget: stops on it, within one step. */
+    assert_int_equal(imoabc_search_init(&s, &sc, &g, P(20, 100), P(280, 100), planbuf,
+                                        sizeof planbuf),
+                     IMOABC_OK);
+    imoabc_run_budget_default(&b);
+    b.max_evaluations = budget;
+    assert_int_equal(imoabc_run(&s, &b, NULL, NULL, &rep), IMOABC_OK);
+    assert_int_equal(rep.stop, IMOABC_RUN_EVALUATIONS);
+    assert_true(rep.progress.evaluations >= budget && rep.progress.evaluations <= budget + 2 * 30);
+    assert_true(s.u.abc.pol_step > 0.0);
+}
+
+/* With the switch off not one draw moves: the default without POLISH, and
+ * with POLISH but polish_share 0, give the same front; and with POLISH on,
+ * every iteration before the polish begins (the first 80 % of 30) records
+ * the same Hv and evaluations as the run without it. */
+static void test_polish_off_bit_for_bit(void **state)
+{
+    imoabc_grid_t g = two_routes();
+    imoabc_abc_config_t off = small_config(17), zero = small_config(17), on = small_config(17);
+    static double hv_off[31];
+    static int64_t ev_off[31];
+    imoabc_abc_t pl;
+    imoabc_result_t r;
+    imoabc_objectives_t first[IMOABC_MAX_ARCHIVE];
+    int32_t n, i, differs = 0;
+    imoabc_progress_t p;
+    (void)state;
+    off.improve = IMOABC_IMPROVE_ALL & ~IMOABC_IMPROVE_POLISH;
+    zero.polish_share = 0.0;
+    assert_int_equal(imoabc_abc_init(&pl, &off, &g, P(20, 100), P(280, 100), planbuf,
+                                     sizeof planbuf),
+                     IMOABC_OK);
+    while (imoabc_abc_step(&pl) == IMOABC_OK) {
+        assert_int_equal(imoabc_abc_progress(&pl, &p), IMOABC_OK);
+        if (p.phase != IMOABC_PHASE_INIT && p.iteration <= 30) {
+            ev_off[p.iteration] = p.evaluations;
+        }
+    }
+    assert_int_equal(imoabc_abc_result(&pl, &r), IMOABC_OK);
+    n = r.count;
+    for (i = 0; i < n; ++i) {
+        first[i] = r.paths[i].obj;
+    }
+    for (i = 0; i <= 30; ++i) {
+        hv_off[i] = r.hv_history[i];
+    }
+    run(&pl, &zero, &g, P(20, 100), P(280, 100), &r);
+    assert_int_equal(r.count, n);
+    for (i = 0; i < n; ++i) {
+        assert_true(first[i].length == r.paths[i].obj.length);
+        assert_true(first[i].safety == r.paths[i].obj.safety);
+    }
+    assert_int_equal(imoabc_abc_init(&pl, &on, &g, P(20, 100), P(280, 100), planbuf,
+                                     sizeof planbuf),
+                     IMOABC_OK);
+    while (imoabc_abc_step(&pl) == IMOABC_OK) {
+        assert_int_equal(imoabc_abc_progress(&pl, &p), IMOABC_OK);
+        if (p.phase != IMOABC_PHASE_INIT && p.iteration <= 24) {
+            assert_true(p.evaluations == ev_off[p.iteration]);
+        }
+    }
+    assert_int_equal(imoabc_abc_result(&pl, &r), IMOABC_OK);
+    for (i = 0; i <= 24; ++i) {
+        assert_true(r.hv_history[i] == hv_off[i]);
+    }
+    for (i = 25; i <= 30; ++i) {
+        differs += r.hv_history[i] != hv_off[i];
+    }
+    assert_true(differs > 0); /* and the polish did change the front after */
 }
 
 /* Candidates are evaluated from the segment summaries their operators
@@ -565,6 +804,8 @@ int main(void)
         cmocka_unit_test(test_seed_calls),       cmocka_unit_test(test_failed_init_drops_run),
         cmocka_unit_test(test_no_heap_in_step),  cmocka_unit_test(test_robot_radius),
         cmocka_unit_test(test_errors),           cmocka_unit_test(test_sources_match_their_points),
+        cmocka_unit_test(test_polish_straightens_kink), cmocka_unit_test(test_polish_never_collides),
+        cmocka_unit_test(test_polish_budget),    cmocka_unit_test(test_polish_off_bit_for_bit),
     };
     return cmocka_run_group_tests_name("planner", tests, NULL, NULL);
 }

@@ -54,7 +54,9 @@ extern "C" {
                                         employed bee may cross with an archive member */
 #define IMOABC_IMPROVE_VARLEN 0x4u   /* after the local search, waypoint insertion
                                         or deletion, then a safe string-pull */
-#define IMOABC_IMPROVE_ALL 0x7u
+#define IMOABC_IMPROVE_POLISH 0x8u   /* in the last polish_share of the budget, a
+                                        pattern search on archive members */
+#define IMOABC_IMPROVE_ALL 0xFu
 
 typedef struct {
     /* ---- user parameters (paper defaults in brackets) ---- */
@@ -87,6 +89,14 @@ typedef struct {
     double insert_prob;     /* VARLEN: probability of inserting a waypoint [0.2] */
     double delete_prob;     /* VARLEN: probability of deleting one; the two
                                together at most 1 [0.1] */
+    double polish_share;    /* POLISH: the last share of the budget, in [0, 1], that
+                               the polish takes instead of the search stages [0.2] */
+    int64_t budget_evaluations; /* POLISH: the run's budget in objective evaluations,
+                               >= 0, the one the driver's max_evaluations enforces;
+                               0 = none known. Only paces the polish (it starts at
+                               (1 - polish_share) x this, or at (1 - polish_share) x
+                               max_iterations iterations, whichever comes first);
+                               it stops nothing [0] */
 
     /* ---- normalisation (eq. 3.1 fitness and the Hv record) ---- */
     int32_t has_nadir;      /* 1 when nadir holds a frozen nadir point [0] */
@@ -128,6 +138,13 @@ typedef struct {
     imoabc_rrt_node_t *nodes;
     imoabc_point_t *chain;   /* RRT path extraction */
     int32_t *bins;           /* RRT nearest-neighbour index */
+    /* POLISH: the member being polished lives in work[2] between steps. */
+    int32_t pol_active;      /* work[2] holds a member under polish */
+    int32_t pol_next;        /* archive slot of the next member to polish */
+    int32_t pol_point, pol_dir; /* the next move: interior point, direction 0-3 */
+    int32_t pol_moved;       /* a move was kept in this sweep */
+    int32_t pol_sweeps;      /* sweeps at this step length */
+    double pol_step;         /* step length, map units */
     imoabc_front_t front;    /* archive, segment cache, normalisation, Hv record */
 } imoabc_abc_t;
 

@@ -43,6 +43,8 @@ void imoabc_abc_config_default(imoabc_abc_config_t *cfg)
     cfg->cross_archive = 0.5;
     cfg->insert_prob = 0.2;
     cfg->delete_prob = 0.1;
+    cfg->polish_share = 0.2;
+    cfg->budget_evaluations = 0;
     imoabc_nadir_unset(&cfg->has_nadir, &cfg->nadir);
 }
 
@@ -59,7 +61,8 @@ imoabc_status_t imoabc_abc_config_check(const imoabc_abc_config_t *cfg)
         cfg->k_min > cfg->k_max || (cfg->ablation & ~7u) != 0u || cfg->paper < 0 ||
         cfg->paper > 1 || (cfg->improve & ~IMOABC_IMPROVE_ALL) != 0u ||
         !imoabc_prob_ok(cfg->cross_archive) || !imoabc_prob_ok(cfg->insert_prob) ||
-        !imoabc_prob_ok(cfg->delete_prob) || !(cfg->insert_prob + cfg->delete_prob <= 1.0)) {
+        !imoabc_prob_ok(cfg->delete_prob) || !(cfg->insert_prob + cfg->delete_prob <= 1.0) ||
+        !imoabc_prob_ok(cfg->polish_share) || cfg->budget_evaluations < 0) {
         return IMOABC_ERR_INVAL;
     }
     if (!imoabc_nadir_config_ok(cfg->has_nadir, cfg->nadir)) {
@@ -251,6 +254,10 @@ imoabc_status_t imoabc_abc_init(imoabc_abc_t *pl, const imoabc_abc_config_t *cfg
     pl->at_seg = 0;
     pl->seg_failed = 0;
     pl->fitness[0] = pl->fitness[1] = 0.0;
+    pl->pol_active = 0;
+    pl->pol_next = 0;
+    pl->pol_point = pl->pol_dir = pl->pol_moved = pl->pol_sweeps = 0;
+    pl->pol_step = 0.0;
     st = imoabc_front_setup(&pl->front, cfg->archive_capacity, cfg->max_iterations, start, goal,
                             cfg->has_nadir ? &cfg->nadir : NULL);
     if (st != IMOABC_OK) {

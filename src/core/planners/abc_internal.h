@@ -69,6 +69,14 @@ imoabc_status_t imoabc_abc_make_random(imoabc_abc_t *pl, imoabc_path_t *out);
  * path-shortening of Algorithm 1 step 2. */
 imoabc_status_t imoabc_abc_make_hybrid(imoabc_abc_t *pl, int32_t use_rrt, imoabc_path_t *out);
 
+/* POLISH (abc_polish.c): 1 when the run is in the last polish_share of its
+ * budget, where an iteration is a polish step instead of the search stages. */
+int32_t imoabc_abc_polishing(const imoabc_abc_t *pl);
+
+/* One polish step: moves on archive members for up to 2 x population
+ * evaluations. Errors: an evaluation's (a bug, as in the stages). */
+imoabc_status_t imoabc_abc_polish(imoabc_abc_t *pl);
+
 /* One search iteration: Algorithm 1's employed, onlooker and scout stages. */
 imoabc_status_t imoabc_abc_iterate(imoabc_abc_t *pl);
 

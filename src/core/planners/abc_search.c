@@ -4,8 +4,9 @@
  * the onlooker stage (crossing with a chosen source), the counters of
  * non-updating iterations and the scout stage (global search, eq. 3.4).
  * The improvement switches (cfg.improve, docs/improved.md) act in
- * neighbour, greedy_select, employed_stage and onlooker_stage; with
- * improve = 0 every draw and every choice is the paper's.
+ * neighbour, greedy_select, employed_stage and onlooker_stage, and the
+ * polish (abc_polish.c) takes over in imoabc_abc_iterate; with improve = 0
+ * every draw and every choice is the paper's.
  */
 #include "imoabc/abc.h"
 
@@ -250,7 +251,12 @@ static imoabc_status_t scout_stage(imoabc_abc_t *pl)
 
 imoabc_status_t imoabc_abc_iterate(imoabc_abc_t *pl)
 {
-    imoabc_status_t st = employed_stage(pl);
+    imoabc_status_t st;
+
+    if (imoabc_abc_polishing(pl)) {
+        return imoabc_abc_polish(pl); /* the last share of the budget */
+    }
+    st = employed_stage(pl);
 
     if (st == IMOABC_OK) {
         st = onlooker_stage(pl);
