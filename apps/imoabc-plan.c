@@ -92,7 +92,7 @@ static int parse_args(int argc, char **argv, options_t *o)
                             "stop after the step that reaches N objective evaluations "
                             "(imoabc, nsga2, mopso; a step is never cut, so a run ends "
                             "within one step of N; with --iters high enough the budget "
-                            "ends it); 0 = none")},
+                            "ends it; imoabc's polish takes the last fifth of N); 0 = none")},
             {IMOABC_CLI_FLAG("--paper", &paper,
                              "imoabc: the paper's algorithm exactly, without the improvements "
                              "that are on by default (docs/improved.md)")},
@@ -250,7 +250,11 @@ static void search_config(const options_t *o, imoabc_search_config_t *sc)
 
     (void)imoabc_search_config_default(sc, plan_algo(o->algo));
     switch (sc->algo) {
-    case IMOABC_ALGO_ABC: sc->u.abc = *c; break;
+    case IMOABC_ALGO_ABC:
+        sc->u.abc = *c;
+        /* The polish (docs/improved.md) takes the last share of this budget. */
+        sc->u.abc.budget_evaluations = o->max_evals;
+        break;
     case IMOABC_ALGO_NSGA2:
         sc->u.nsga2.population = c->population;
         sc->u.nsga2.max_iterations = c->max_iterations;

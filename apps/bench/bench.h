@@ -44,10 +44,12 @@ typedef enum {
     ALG_ONLOOKER, /* IMO-ABC with one improvement switch each (docs/improved.md) */
     ALG_ARCHIVE,
     ALG_VARLEN,
-    ALG_IMPROVED, /* IMO-ABC with every improvement switch */
+    ALG_IMPROVED, /* IMO-ABC with every improvement switch (the default) */
     ALG_NO_ONLOOKER, /* every switch but one */
     ALG_NO_ARCHIVE,
     ALG_NO_VARLEN,
+    ALG_POLISH,    /* the polish alone */
+    ALG_NO_POLISH, /* every switch but the polish */
     ALG_COUNT
 } algo_t;
 

@@ -50,13 +50,19 @@ static void configure(const map_t *m, const job_t *j, imoabc_search_config_t *c)
         c->u.abc.improve = j->algo == ALG_ONLOOKER   ? IMOABC_IMPROVE_ONLOOKER
                            : j->algo == ALG_ARCHIVE  ? IMOABC_IMPROVE_ARCHIVE
                            : j->algo == ALG_VARLEN   ? IMOABC_IMPROVE_VARLEN
+                           : j->algo == ALG_POLISH   ? IMOABC_IMPROVE_POLISH
                            : j->algo == ALG_IMPROVED ? IMOABC_IMPROVE_ALL
                            : j->algo == ALG_NO_ONLOOKER
                                ? IMOABC_IMPROVE_ALL & ~IMOABC_IMPROVE_ONLOOKER
                            : j->algo == ALG_NO_ARCHIVE
                                ? IMOABC_IMPROVE_ALL & ~IMOABC_IMPROVE_ARCHIVE
-                           : j->algo == ALG_NO_VARLEN ? IMOABC_IMPROVE_ALL & ~IMOABC_IMPROVE_VARLEN
-                                                      : 0u;
+                           : j->algo == ALG_NO_VARLEN
+                               ? IMOABC_IMPROVE_ALL & ~IMOABC_IMPROVE_VARLEN
+                           : j->algo == ALG_NO_POLISH
+                               ? IMOABC_IMPROVE_ALL & ~IMOABC_IMPROVE_POLISH
+                               : 0u;
+        /* The polish is paced by the run's evaluation budget when it has one. */
+        c->u.abc.budget_evaluations = j->eval_budget > 0 ? j->eval_budget : 0;
         c->u.abc.has_nadir = 1;
         c->u.abc.nadir = m->nadir;
         break;
