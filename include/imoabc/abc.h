@@ -13,7 +13,9 @@
  *
  * imoabc_abc_step does one bounded unit of work: while the population is
  * being initialised, one initial solution; afterwards one full iteration
- * (employed, onlooker and scout stages). So a caller can stop at a deadline
+ * (employed, onlooker and scout stages; with IMOABC_IMPROVE_POLISH, in the
+ * last polish_share of the budget, a polish step of at most 2 x population
+ * evaluations instead). So a caller can stop at a deadline
  * at any step and keep the archive found so far. The core reads no clock.
  *
  * Memory: the planner never allocates; all state lives in the imoabc_abc_t
