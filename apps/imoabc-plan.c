@@ -93,6 +93,12 @@ static int parse_args(int argc, char **argv, options_t *o)
                             "(imoabc, nsga2, mopso; a step is never cut, so a run ends "
                             "within one step of N; with --iters high enough the budget "
                             "ends it; imoabc's polish takes the last fifth of N); 0 = none")},
+            {IMOABC_CLI_INT("--grid-seeds", "K", NULL, 0, IMOABC_MAX_POPULATION, &o->grid_seeds,
+                            "imoabc: start from K members of BOA*'s exact grid front, spread "
+                            "from the shortest to the safest, found first within bounds of its "
+                            "own (and half of --deadline-ms); helps in mazes and caves, where "
+                            "the sampling start finds one poor way (docs/improved.md); its "
+                            "time is in the wall time; 0 = none")},
             {IMOABC_CLI_FLAG("--paper", &paper,
                              "imoabc: the paper's algorithm exactly, without the improvements "
                              "that are on by default (docs/improved.md)")},
@@ -184,14 +190,17 @@ static int parse_args(int argc, char **argv, options_t *o)
     {
         /* An option the chosen algorithm does not read is a usage error, not
          * a silent no-op: the run would not be the one asked for. */
-        static const char *const abc_only[7] = {"--paper", "--nh", "--nv", "--ng",
-                                                "--inverse-at", "--limit", "--k-range"};
+        static const char *const abc_only[8] = {"--paper", "--nh", "--nv", "--ng",
+                                                "--inverse-at", "--limit", "--k-range",
+                                                "--grid-seeds"};
         static const char *const not_boa[4] = {"--pop", "--iters", "--archive", "--seed"};
-        const int abc_given[7] = {paper, nh, nv, ng, inverse_at, given_limit != 0, given_k != 0};
+        const int abc_given[8] = {paper,           nh,          nv,
+                                  ng,              inverse_at,  given_limit != 0,
+                                  given_k != 0,    o->grid_seeds != 0};
         const int boa_given[4] = {given_pop != 0, given_iters != 0, given_archive != 0,
                                   given_seed != 0};
         int k;
-        for (k = 0; k < 7 && strcmp(o->algo, "imoabc") != 0; ++k) {
+        for (k = 0; k < 8 && strcmp(o->algo, "imoabc") != 0; ++k) {
             if (abc_given[k]) {
                 return fail(EXIT_USAGE, "%s is an option of IMO-ABC, not of --algo %s",
                             abc_only[k], o->algo);
@@ -422,6 +431,7 @@ static int plan(const options_t *o, const world_t *w, unsigned char **plan_buf, 
 {
     static imoabc_search_t search; /* large: static, not on the stack */
     static imoabc_result_t res;
+    static imoabc_path_t seeds[IMOABC_MAX_POPULATION];
     imoabc_search_config_t sc;
     imoabc_run_budget_t budget;
     imoabc_run_report_t rep;
@@ -436,6 +446,14 @@ static int plan(const options_t *o, const world_t *w, unsigned char **plan_buf, 
         say_plan_failure(o, w, st, 0);
         return exit_for_plan(st);
     }
+    if (o->grid_seeds > 0) {
+        int code = plan_grid_seeds(o, w, o->deadline_ms > 0.0 ? o->deadline_ms / 2e3 : 0.0,
+                                   seeds, &out->seeds);
+        if (code != 0) {
+            return code;
+        }
+        out->seeded = 1;
+    }
     search_config(o, &sc);
     bytes = imoabc_search_size(&sc, w->info.width, w->info.height);
     out->workspace_bytes = bytes;
@@ -444,6 +462,9 @@ static int plan(const options_t *o, const world_t *w, unsigned char **plan_buf, 
         return fail(EXIT_CAPACITY, "no memory for %s on %s", imoabc_algo_name(sc.algo), o->map);
     }
     st = imoabc_search_init(&search, &sc, &w->grid, o->start, o->goal, *plan_buf, bytes);
+    if (st == IMOABC_OK && out->seeded && out->seeds.taken > 0) {
+        st = imoabc_abc_seed(&search.u.abc, seeds, out->seeds.taken, &out->seeds.accepted);
+    }
     if (st == IMOABC_OK) {
         /* The deadline counts from the start of planning (t0): the task
          * check and init spend of it, the driver gets what is left. */

@@ -212,12 +212,22 @@ void print_summary(const options_t *o, const world_t *w, const outcome_t *out)
         printf("iterations  %d\nevaluations %lld%s\n", (int)out->iterations,
                (long long)out->evaluations, out->hit_evals ? " (--max-evals reached)" : "");
     }
+    if (out->seeded) {
+        const grid_seeds_t *g = &out->seeds;
+        printf("grid seeds  %d of BOA*'s %d members, %d kept (%.2f ms)%s%s\n", (int)g->taken,
+               (int)g->front, (int)g->accepted, g->ms, g->why != NULL ? "; " : "",
+               g->why != NULL ? g->why : "");
+    }
     printf("wall time   %.2f ms%s\n", out->wall_ms,
            out->hit_deadline ? " (deadline reached)" : "");
     print_curves_summary(o, out);
     /* What the library was given to plan in: the caller-owned buffers. */
-    printf("memory      workspace %zu bytes, grid %zu bytes\n", out->workspace_bytes,
+    printf("memory      workspace %zu bytes, grid %zu bytes", out->workspace_bytes,
            imoabc_grid_size(w->info.width, w->info.height));
+    if (out->seeded) {
+        printf(", grid seeds %zu bytes", out->seeds.bytes);
+    }
+    printf("\n");
 }
 
 /* Every output the options name, checked before planning (outputs.h): a

@@ -1,6 +1,6 @@
 # imoabc-plan: the command-line planner (map I/O, core, BOA*, renderer).
 PLAN     = $(BUILD)/bin/imoabc-plan
-PLAN_OBJ = $(BUILD)/apps/imoabc-plan.o $(BUILD)/apps/plan_report.o $(BUILD)/apps/plan_curves.o \
+PLAN_OBJ = $(BUILD)/apps/imoabc-plan.o $(BUILD)/apps/plan_report.o $(BUILD)/apps/plan_seed.o $(BUILD)/apps/plan_curves.o \
            $(BUILD)/apps/outputs.o
 $(PLAN): $(PLAN_OBJ) $(CLI_OBJ) $$(RENDER_LIB) $(LIB)
 	@mkdir -p $(dir $@)
@@ -56,17 +56,22 @@ bench-scale: $(BENCH_SCALE)
 	@mkdir -p $(BENCH_DIR)
 	$(BENCH_SCALE) --out $(BENCH_DIR)/scale.md --work $(BUILD) --runs $(SCALE_RUNS)
 
-# ---- make experiments-pairs: docs/experiments/pairs.md (issue 19's real maps) ----
+# ---- make experiments-pairs: docs/experiments/pairs*.md (issue 19's real maps) ----
 # The default IMO-ABC against NSGA-II, BOA*'s grid front and the any-angle
 # optimum on many random long start/goal pairs of the bundled ROS map,
-# generated indoor maps (tools/gen-maps.py) and generated MovingAI maze and
-# cave maps (tools/gen-movingai.py).
+# generated indoor maps (tools/gen-maps.py), generated MovingAI maze and
+# cave maps (tools/gen-movingai.py) and the paper's four; pairs.md without
+# seeds, pairs-seeded.md with PAIRS_SEEDS members of the grid front as
+# seeds (imoabc-plan --grid-seeds).
 BENCH_PAIRS     = $(BUILD)/bin/bench-pairs
 BENCH_PAIRS_OBJ = $(BUILD)/tools/bench-pairs.o $(BUILD)/src/bench/homotopy.o
-PAIRS_N    ?= 30
-PAIRS_RUNS ?= 3
-PAIRS_OUT  ?= docs/experiments
-PAIRS_ROS  ?= ../shared/maps/ros/smoothers_world.yaml
+PAIRS_N     ?= 30
+PAIRS_RUNS  ?= 3
+PAIRS_SEEDS ?= 20
+PAIRS_OUT   ?= docs/experiments
+PAIRS_ROS   ?= ../shared/maps/ros/smoothers_world.yaml
+PAIRS_MAPS   = $(PAIRS_ROS) $(addprefix $(BUILD)/genmaps/,rooms-1.map long-1.map shelves-1.map \
+               maze-1.map cave-1.map) $(wildcard maps/map*.map)
 $(BENCH_PAIRS): $(BENCH_PAIRS_OBJ) $(LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(LDFLAGS) $^ -lm -o $@
@@ -80,5 +85,6 @@ experiments-pairs: $(BENCH_PAIRS) $(PLAN)
 	python3 tools/gen-movingai.py $(BUILD)/genmaps 1
 	@mkdir -p $(PAIRS_OUT)
 	$(BENCH_PAIRS) --out $(PAIRS_OUT)/pairs.md --pairs $(PAIRS_N) --runs $(PAIRS_RUNS) \
-	    $(PAIRS_ROS) $(BUILD)/genmaps/rooms-1.map $(BUILD)/genmaps/long-1.map \
-	    $(BUILD)/genmaps/shelves-1.map $(BUILD)/genmaps/maze-1.map $(BUILD)/genmaps/cave-1.map
+	    $(PAIRS_MAPS)
+	$(BENCH_PAIRS) --out $(PAIRS_OUT)/pairs-seeded.md --pairs $(PAIRS_N) --runs $(PAIRS_RUNS) \
+	    --grid-seeds $(PAIRS_SEEDS) $(PAIRS_MAPS)

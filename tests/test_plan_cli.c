@@ -745,6 +745,77 @@ static void test_max_evals(void **state)
     assert_int_equal(rc, 2);
 }
 
+/* The front CSV (path,length,safety,knee) of file into len/saf; count. */
+static int read_front(const char *file, double *len, double *saf, int cap)
+{
+    char line[256];
+    int n = 0;
+    FILE *f = fopen(file, "r");
+
+    assert_non_null(f);
+    assert_non_null(fgets(line, sizeof line, f)); /* header */
+    while (n < cap && fgets(line, sizeof line, f) != NULL) {
+        int path, knee;
+        assert_int_equal(sscanf(line, "%d,%lf,%lf,%d", &path, &len[n], &saf[n], &knee), 4);
+        ++n;
+    }
+    fclose(f);
+    return n;
+}
+
+/* Some member of (len, saf)[0..n) is at least as good as (l, s) in both. */
+static int covered(const double *len, const double *saf, int n, double l, double s)
+{
+    int i;
+
+    for (i = 0; i < n; ++i) {
+        if (len[i] <= l + 1e-9 * l && saf[i] <= s + 1e-9 * (s > 1.0 ? s : 1.0)) {
+            return 1;
+        }
+    }
+    return 0;
+}
+
+/* --grid-seeds K starts IMO-ABC from K members of BOA*'s front spread from
+ * its shortest to its safest, so the front of the seeded run covers those
+ * two: checked against the grid front of a separate --algo boa run. Then
+ * each bad use. */
+static void test_grid_seeds(void **state)
+{
+    static double bl[4096], bs[4096], sl[256], ss[256];
+    char boa[512], seeded[512], err[512], text[1024];
+    int rc, nb, ns, i, shortest = 0, safest = 0;
+    (void)state;
+    snprintf(boa, sizeof boa, "%s/cli-seeds-boa.csv", IMOABC_TEST_WORK);
+    snprintf(seeded, sizeof seeded, "%s/cli-seeds-abc.csv", IMOABC_TEST_WORK);
+    snprintf(err, sizeof err, "%s/cli-seeds.err", IMOABC_TEST_WORK);
+
+    RUN("--map", "maps/map2.map", "--algo", "boa", "--front-csv", boa, "--quiet");
+    assert_int_equal(rc, 0);
+    nb = read_front(boa, bl, bs, 4096);
+    assert_true(nb >= 2);
+    for (i = 1; i < nb; ++i) {
+        shortest = bl[i] < bl[shortest] ? i : shortest;
+        safest = bs[i] < bs[safest] ? i : safest;
+    }
+    RUN("--map", "maps/map2.map", "--grid-seeds", "10", "--iters", "5", "--front-csv", seeded,
+        "--quiet");
+    assert_int_equal(rc, 0);
+    ns = read_front(seeded, sl, ss, 256);
+    assert_true(ns >= 1);
+    assert_true(covered(sl, ss, ns, bl[shortest], bs[shortest]));
+    assert_true(covered(sl, ss, ns, bl[safest], bs[safest]));
+
+    RUN_ERR(err, "--map", "maps/map2.map", "--algo", "nsga2", "--grid-seeds", "5");
+    assert_int_equal(rc, 2);
+    read_text(err, text, sizeof text);
+    assert_non_null(strstr(text, "--grid-seeds"));
+    RUN("--map", "maps/map2.map", "--grid-seeds", "-1");
+    assert_int_equal(rc, 2);
+    RUN("--map", "maps/map2.map", "--grid-seeds", "100000");
+    assert_int_equal(rc, 2);
+}
+
 /* OSMesa is loaded only to draw (src/render/gl.h): with the library
  * missing, a plan without --png works as ever; one with --png is refused
  * before planning, as an output that cannot be written (exit 9), with a
@@ -891,6 +962,7 @@ int main(void)
         cmocka_unit_test(test_outputs_spare_ros_image),
         cmocka_unit_test(test_boa_path_too_long),
         cmocka_unit_test(test_max_evals),
+        cmocka_unit_test(test_grid_seeds),
         cmocka_unit_test(test_png_without_osmesa),
         cmocka_unit_test(test_outputs_refused_before_planning),
         cmocka_unit_test(test_outputs_signal_leaves_nothing),

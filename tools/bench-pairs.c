@@ -27,6 +27,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "bench/homotopy.h"
 #include "imoabc/anyangle.h"
@@ -42,24 +43,26 @@
 #define MAX_WORD 1024
 #define MAX_FRONT 4096 /* points of BOA*'s front */
 #define PAIR_TRIES 2000000
+#define MAX_SEEDS 100
 
 typedef struct {
-    int32_t count;
     imoabc_objectives_t obj[MAX_FRONT];
+    int32_t count;
     int32_t classes; /* distinct homotopy classes of its members */
 } front_t;
 
 typedef struct {
     imoabc_point_t start, goal;
     double optimum;     /* any-angle shortest length; NaN when it failed */
-    int32_t boa_ok;
     double hv_boa;
-    int32_t boa_classes;
     double hv_abc, hv_nsga; /* means over the runs */
     double shortest_ratio;  /* mean over the runs that found a path of the shortest
                                member / optimum; NaN when none did */
-    int32_t abc_multi;      /* runs whose front spans more than one class */
     double evaluations;     /* mean of IMO-ABC's runs */
+    double boa_ms;          /* BOA*'s wall time */
+    int32_t boa_ok;
+    int32_t boa_classes;
+    int32_t abc_multi;      /* runs whose front spans more than one class */
 } pair_t;
 
 static imoabc_search_t search; /* large: one for the process */
@@ -69,15 +72,52 @@ static int32_t word[MAX_WORD];
 static imoabc_point_t anchors[MAX_ANCHORS];
 static int32_t n_anchors;
 static imoabc_objectives_t scratch[MAX_FRONT];
+static imoabc_path_t grid_seeds[MAX_SEEDS];
+
+static double now_ms(void)
+{
+    struct timespec t;
+
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec * 1e3 + (double)t.tv_nsec / 1e6;
+}
+
+/* Up to k members of BOA*'s front (boa_paths[0..boa_front.count)) into
+ * grid_seeds, spread evenly from the shortest to the safest; their count. */
+static int32_t pick_seeds(int32_t k)
+{
+    static int32_t order[MAX_FRONT];
+    int32_t n = boa_front.count, i, j;
+
+    if (k <= 0 || n <= 0) {
+        return 0;
+    }
+    for (i = 0; i < n; ++i) { /* insertion sort by length: fronts are short */
+        int32_t v = i;
+        for (j = i; j > 0 && boa_paths[order[j - 1]].obj.length > boa_paths[v].obj.length; --j) {
+            order[j] = order[j - 1];
+        }
+        order[j] = v;
+    }
+    if (k > n) {
+        k = n;
+    }
+    for (i = 0; i < k; ++i) {
+        int32_t at = k == 1 ? 0 : (int32_t)lround((double)i * (double)(n - 1) / (double)(k - 1));
+        grid_seeds[i] = boa_paths[order[at]];
+    }
+    return k;
+}
 
 static int usage(void)
 {
     fprintf(stderr,
             "usage: bench-pairs --out FILE.md [--pairs N (1..%d) [30]] [--runs R (1..%d) [3]]\n"
             "                   [--seed S [1]] [--min-span F (0..0.9) [0.4]]\n"
-            "                   [--min-cells C (1..1000000) [16]] MAP [MAP ...]\n"
+            "                   [--min-cells C (1..1000000) [16]] [--grid-seeds K (0..%d) [0]]\n"
+            "                   MAP [MAP ...]\n"
             "MAP: a native .map, a ROS map_server .yaml or a MovingAI .map (at most %d)\n",
-            MAX_PAIRS, MAX_RUNS, MAX_MAPS);
+            MAX_PAIRS, MAX_RUNS, MAX_SEEDS, MAX_MAPS);
     return 2;
 }
 
@@ -117,11 +157,13 @@ static int32_t count_classes(const imoabc_path_t *paths, int32_t n)
     return distinct;
 }
 
-/* One run of cfg from s to g through the driver; its front into f.
- * budget_evals > 0 stops it at the step that reaches that many. */
+/* One run of cfg from s to g through the driver, IMO-ABC started from
+ * seeds[0..nseeds); its front into f. budget_evals > 0 stops it at the step
+ * that reaches that many. */
 static imoabc_status_t run_one(const imoabc_grid_t *grid, const imoabc_search_config_t *cfg,
                                imoabc_point_t s, imoabc_point_t g, int64_t budget_evals,
-                               void **buf, size_t *len, front_t *f, int64_t *evaluations)
+                               const imoabc_path_t *seeds, int32_t nseeds, void **buf,
+                               size_t *len, front_t *f, int64_t *evaluations)
 {
     imoabc_run_budget_t budget;
     imoabc_run_report_t rep;
@@ -144,6 +186,10 @@ static imoabc_status_t run_one(const imoabc_grid_t *grid, const imoabc_search_co
     imoabc_run_budget_default(&budget);
     budget.max_evaluations = budget_evals;
     st = imoabc_search_init(&search, cfg, grid, s, g, *buf, n);
+    if (st == IMOABC_OK && nseeds > 0 && cfg->algo == IMOABC_ALGO_ABC) {
+        int32_t accepted = 0;
+        st = imoabc_abc_seed(&search.u.abc, seeds, nseeds, &accepted);
+    }
     if (st == IMOABC_OK) {
         st = imoabc_run(&search, &budget, NULL, NULL, &rep);
     }
@@ -251,8 +297,10 @@ static imoabc_point_t cell_centre(const imoabc_grid_t *g, int32_t i)
 {
     imoabc_point_t p;
 
-    p.x = g->origin_x + ((double)(i % g->width) + 0.5) * g->resolution;
-    p.y = g->origin_y + ((double)(i / g->width) + 0.5) * g->resolution;
+    int32_t cx = i % g->width, cy = i / g->width;
+
+    p.x = g->origin_x + ((double)cx + 0.5) * g->resolution;
+    p.y = g->origin_y + ((double)cy + 0.5) * g->resolution;
     return p;
 }
 
@@ -312,6 +360,7 @@ typedef struct {
     uint64_t seed;
     double min_span;
     int32_t min_cells;
+    int32_t grid_seeds; /* > 0: the default starts from this many of BOA*'s front */
 } study_t;
 
 /* Every pair of one map: 0, or the exit code. */
@@ -329,6 +378,7 @@ static int study_map(const study_t *st, const char *path, FILE *md, FILE *csv)
     int32_t p, r, ge_nsga = 0, wins = 0, losses = 0, ge_boa = 0, with_boa = 0, exact = 0;
     int32_t boa_multi = 0, abc_multi_there = 0, abc_none = 0, nsga_none = 0;
     double sum_ratio = 0.0, max_ratio = 0.0, sum_abc = 0.0, sum_nsga = 0.0, sum_evals = 0.0;
+    double sum_boa_ms = 0.0;
 
     if (imoabc_map_probe(path, &info, &err) != IMOABC_OK) {
         imoabc_map_error_format(&err, msg, (int32_t)sizeof msg);
@@ -371,7 +421,7 @@ static int study_map(const study_t *st, const char *path, FILE *md, FILE *csv)
         imoabc_anyangle_stats_t as;
         imoabc_objectives_t ideal, worst = {0.0, 0.0};
         double ratio_sum = 0.0;
-        int32_t hv_ok = 1, ratio_n = 0;
+        int32_t hv_ok = 1, ratio_n = 0, nseeds;
 
         q->optimum = NAN;
         if (imoabc_anyangle_shortest(&grid, q->start, q->goal, abuf, alen, &shortest, &as) ==
@@ -379,7 +429,12 @@ static int study_map(const study_t *st, const char *path, FILE *md, FILE *csv)
             as.exact) {
             q->optimum = as.length;
         }
-        q->boa_ok = run_boa(&grid, q->start, q->goal, &sbuf, &slen) == 0;
+        {
+            double t0 = now_ms();
+            q->boa_ok = run_boa(&grid, q->start, q->goal, &sbuf, &slen) == 0;
+            q->boa_ms = now_ms() - t0;
+        }
+        nseeds = q->boa_ok ? pick_seeds(st->grid_seeds) : 0;
         for (r = 0; r < st->runs; ++r) {
             imoabc_search_config_t c;
             int64_t evals = 0, nevals = 0, budget;
@@ -388,7 +443,8 @@ static int study_map(const study_t *st, const char *path, FILE *md, FILE *csv)
 
             (void)imoabc_search_config_default(&c, IMOABC_ALGO_ABC);
             c.u.abc.seed = seed;
-            s1 = run_one(&grid, &c, q->start, q->goal, 0, &sbuf, &slen, &abc_fronts[r], &evals);
+            s1 = run_one(&grid, &c, q->start, q->goal, 0, grid_seeds, nseeds, &sbuf, &slen,
+                         &abc_fronts[r], &evals);
             /* A default run that found no path spent no counted budget:
              * NSGA-II then gets the studies' usual 20 000. */
             budget = evals > 0 ? evals : 20000;
@@ -396,8 +452,8 @@ static int study_map(const study_t *st, const char *path, FILE *md, FILE *csv)
             c.u.nsga2.seed = seed;
             /* The budget, not the cap, ends the run. */
             c.u.nsga2.max_iterations = (int32_t)(budget / c.u.nsga2.population) + 2;
-            s2 = run_one(&grid, &c, q->start, q->goal, budget, &sbuf, &slen, &nsga_fronts[r],
-                         &nevals);
+            s2 = run_one(&grid, &c, q->start, q->goal, budget, NULL, 0, &sbuf, &slen,
+                         &nsga_fronts[r], &nevals);
             if ((s1 != IMOABC_OK && s1 != IMOABC_ERR_NO_PATH) ||
                 (s2 != IMOABC_OK && s2 != IMOABC_ERR_NO_PATH)) {
                 fprintf(stderr, "bench-pairs: %s: pair %d run %d: %s\n", path, p, r,
@@ -450,6 +506,7 @@ static int study_map(const study_t *st, const char *path, FILE *md, FILE *csv)
         sum_abc += q->hv_abc;
         sum_nsga += q->hv_nsga;
         sum_evals += q->evaluations;
+        sum_boa_ms += q->boa_ms;
         if (q->boa_ok) {
             ++with_boa;
             ge_boa += q->hv_abc >= q->hv_boa;
@@ -479,11 +536,11 @@ static int study_map(const study_t *st, const char *path, FILE *md, FILE *csv)
     }
     fprintf(md,
             "| %s | %dx%d | %d | %d | %d | %.0f | %d (%.0f %%) | %d / %d, p %.2g | %.4f | %.4f | "
-            "%d of %d | %.4f | %.4f | %d | %d of %d | %d / %d |\n",
+            "%d of %d, %.0f ms | %.4f | %.4f | %d | %d of %d | %d / %d |\n",
             info.name, info.width, info.height, n_anchors, st->pairs, st->runs,
             sum_evals / st->pairs, ge_nsga, 100.0 * ge_nsga / st->pairs, wins, losses,
             sign_test(wins, losses), sum_abc / st->pairs, sum_nsga / st->pairs, ge_boa,
-            with_boa, exact ? sum_ratio / exact : NAN, max_ratio, boa_multi, abc_multi_there,
+            with_boa, sum_boa_ms / st->pairs, exact ? sum_ratio / exact : NAN, max_ratio, boa_multi, abc_multi_there,
             boa_multi * st->runs, abc_none, nsga_none);
 out:
     free(gbuf);
@@ -495,14 +552,14 @@ out:
 
 int main(int argc, char **argv)
 {
-    study_t st = {NULL, 30, 3, 1u, 0.4, 16};
+    study_t st = {NULL, 30, 3, 1u, 0.4, 16, 0};
     const char *maps[MAX_MAPS], *out = NULL;
     char csv_path[1024];
     int32_t nmaps = 0, i;
     FILE *md, *csv;
     int rc = 0;
 
-    for (i = 1; i < argc; ++i) {
+    for (i = 1; i < argc && argv[i] != NULL; ++i) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         char *end = NULL;
         if (strcmp(a, "--out") == 0 && v != NULL) {
@@ -537,6 +594,12 @@ int main(int argc, char **argv)
                 return usage();
             }
             st.min_cells = (int32_t)x;
+        } else if (strcmp(a, "--grid-seeds") == 0 && v != NULL) {
+            long x = strtol(v, &end, 10);
+            if (*end || x < 0 || x > MAX_SEEDS) {
+                return usage();
+            }
+            st.grid_seeds = (int32_t)x;
         } else if (a[0] == '-') {
             return usage();
         } else {
@@ -552,8 +615,7 @@ int main(int argc, char **argv)
         strcmp(out + strlen(out) - 3, ".md") != 0) {
         return usage();
     }
-    memcpy(csv_path, out, strlen(out) - 3);
-    strcpy(csv_path + strlen(out) - 3, ".csv");
+    snprintf(csv_path, sizeof csv_path, "%.*s.csv", (int)(strlen(out) - 3), out);
     md = fopen(out, "w");
     csv = fopen(csv_path, "w");
     if (md == NULL || csv == NULL) {
@@ -566,15 +628,26 @@ int main(int argc, char **argv)
         }
         return 5;
     }
+    if (st.grid_seeds > 0) {
+        fprintf(md, "### The default IMO-ABC started from %d members of BOA*'s grid front, on "
+                    "random long start/goal pairs (make experiments-pairs)\n\n"
+                    "As the table without seeds, but each default run starts from up to %d "
+                    "members of the pair's grid front, spread from its shortest to its safest "
+                    "(imoabc_abc_seed; their evaluations count, BOA*'s work does not: its time "
+                    "is in the table).\n\n",
+                st.grid_seeds, st.grid_seeds);
+    } else {
+        fprintf(md, "### The default IMO-ABC on random long start/goal pairs (make "
+                    "experiments-pairs)\n\n");
+    }
     fprintf(md,
-            "### The default IMO-ABC on random long start/goal pairs (make experiments-pairs)\n\n"
             "Per pair: the default IMO-ABC (100 iterations) and NSGA-II at the same "
             "evaluations, %d seeds each; Hv against one normalisation per pair "
             "(ideal: the any-angle optimum and safety 0; nadir: 1.1 x the worst length and "
             "safety any front found). Pairs: free cells at least %.2f of the diagonal apart, "
             "seed %llu. Classes: homotopy classes among obstacles of at least %d cells.\n\n"
             "| map | cells | obstacles | pairs | runs | evaluations | Hv >= NSGA-II (pairs) | wins / losses, "
-            "sign test | Hv default | Hv NSGA-II | Hv >= grid front (pairs) | shortest / optimum "
+            "sign test | Hv default | Hv NSGA-II | Hv >= grid front (pairs), BOA* time | shortest / optimum "
             "| worst | grid front > 1 class (pairs) | default > 1 class there (runs) | runs without a "
             "path, default / NSGA-II |\n"
             "|---|---|---:|---:|---:|---:|---:|---|---:|---:|---|---:|---:|---:|---|---|\n",

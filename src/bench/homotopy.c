@@ -81,8 +81,9 @@ imoabc_status_t imoabc_bench_obstacle_anchors(const imoabc_grid_t *grid, int32_t
         }
         if (found < cap) {
             double off = 1e-3 * (double)(found + 1) / (double)(cap + 1);
-            anchors[found].x = grid->origin_x + ((double)(i % w) + 0.5 + off) * grid->resolution;
-            anchors[found].y = grid->origin_y + ((double)(i / w) + 0.5) * grid->resolution;
+            int32_t cx = i % w, cy = i / w;
+            anchors[found].x = grid->origin_x + ((double)cx + 0.5 + off) * grid->resolution;
+            anchors[found].y = grid->origin_y + ((double)cy + 0.5) * grid->resolution;
         }
         ++found;
     }
