@@ -97,6 +97,10 @@ static void test_bad_input(void **state)
                           WORK "/open.map", NULL};
     const char *unknown[] = {IMOABC_PAIRS_BIN, "--out", WORK "/x.md", "--fast",
                              WORK "/open.map", NULL};
+    const char *seeds[] = {IMOABC_PAIRS_BIN, "--out", WORK "/x.md", "--grid-seeds", "101",
+                           WORK "/open.map", NULL};
+    const char *word[] = {IMOABC_PAIRS_BIN, "--out", WORK "/x.md", "--min-span", "far",
+                          WORK "/open.map", NULL};
     const char *missing[] = {IMOABC_PAIRS_BIN, "--out", WORK "/x.md", WORK "/none.map", NULL};
     const char *blocked[] = {IMOABC_PAIRS_BIN, "--out", WORK "/x.md", WORK "/blocked.map", NULL};
     const char *nodir[] = {IMOABC_PAIRS_BIN, "--out", WORK "/no/such/x.md", WORK "/open.map",
@@ -110,6 +114,8 @@ static void test_bad_input(void **state)
     assert_int_equal(run(zero), 2);
     assert_int_equal(run(span), 2);
     assert_int_equal(run(unknown), 2);
+    assert_int_equal(run(seeds), 2);
+    assert_int_equal(run(word), 2);
     assert_int_equal(run(missing), 3);
     assert_int_equal(run(blocked), 3);
     assert_int_equal(run(nodir), 5);

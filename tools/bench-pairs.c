@@ -550,6 +550,19 @@ out:
     return rc;
 }
 
+/* v as a whole number in [lo, hi] into *out; 0, or -1 when it is not one. */
+static int parse_long(const char *v, long lo, long hi, long *out)
+{
+    char *end = NULL;
+    long x = strtol(v, &end, 10);
+
+    if (end == v || *end || x < lo || x > hi) {
+        return -1;
+    }
+    *out = x;
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     study_t st = {NULL, 30, 3, 1u, 0.4, 16, 0};
@@ -562,41 +575,37 @@ int main(int argc, char **argv)
     for (i = 1; i < argc && argv[i] != NULL; ++i) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         char *end = NULL;
+        long x;
         if (strcmp(a, "--out") == 0 && v != NULL) {
             out = v;
         } else if (strcmp(a, "--pairs") == 0 && v != NULL) {
-            long x = strtol(v, &end, 10);
-            if (*end || x < 1 || x > MAX_PAIRS) {
+            if (parse_long(v, 1, MAX_PAIRS, &x) != 0) {
                 return usage();
             }
             st.pairs = (int32_t)x;
         } else if (strcmp(a, "--runs") == 0 && v != NULL) {
-            long x = strtol(v, &end, 10);
-            if (*end || x < 1 || x > MAX_RUNS) {
+            if (parse_long(v, 1, MAX_RUNS, &x) != 0) {
                 return usage();
             }
             st.runs = (int32_t)x;
         } else if (strcmp(a, "--seed") == 0 && v != NULL) {
-            long x = strtol(v, &end, 10);
-            if (*end || x < 0 || x > 1000000) {
+            if (parse_long(v, 0, 1000000, &x) != 0) {
                 return usage();
             }
             st.seed = (uint64_t)x;
         } else if (strcmp(a, "--min-span") == 0 && v != NULL) {
-            double x = strtod(v, &end);
-            if (*end || !(x >= 0.0 && x <= 0.9)) {
+            double f = strtod(v, &end);
+            if (end == v || *end || !(f >= 0.0 && f <= 0.9)) {
                 return usage();
             }
-            st.min_span = x;
+            st.min_span = f;
         } else if (strcmp(a, "--min-cells") == 0 && v != NULL) {
-            long x = strtol(v, &end, 10);
-            if (*end || x < 1 || x > 1000000) {
+            if (parse_long(v, 1, 1000000, &x) != 0) {
                 return usage();
             }
             st.min_cells = (int32_t)x;
         } else if (strcmp(a, "--grid-seeds") == 0 && v != NULL) {
-            long x = strtol(v, &end, 10);
-            if (*end || x < 0 || x > MAX_SEEDS) {
+            if (parse_long(v, 0, MAX_SEEDS, &x) != 0) {
                 return usage();
             }
             st.grid_seeds = (int32_t)x;
