@@ -92,13 +92,15 @@ static int parse_args(int argc, char **argv, options_t *o)
                             "stop after the step that reaches N objective evaluations "
                             "(imoabc, nsga2, mopso; a step is never cut, so a run ends "
                             "within one step of N; with --iters high enough the budget "
-                            "ends it; imoabc's polish takes the last fifth of N); 0 = none")},
+                            "ends it; imoabc's polish starts at 4/5 of N or of --iters, "
+                            "whichever comes first, not with --paper); 0 = none")},
             {IMOABC_CLI_INT("--grid-seeds", "K", NULL, 0, IMOABC_MAX_POPULATION, &o->grid_seeds,
-                            "imoabc: start from K members of BOA*'s exact grid front, spread "
-                            "from the shortest to the safest, found first within bounds of its "
-                            "own (and half of --deadline-ms); helps in mazes and caves, where "
-                            "the sampling start finds one poor way (docs/improved.md); its "
-                            "time is in the wall time; 0 = none")},
+                            "imoabc: start from K (at most --pop) members of BOA*'s exact grid "
+                            "front, spread from the shortest to the safest, found first within "
+                            "bounds of its own (and half of --deadline-ms); helps in mazes and "
+                            "caves, where the sampling start finds one poor way "
+                            "(docs/improved.md); its time is in the wall time; not with "
+                            "--paper; 0 = none")},
             {IMOABC_CLI_FLAG("--paper", &paper,
                              "imoabc: the paper's algorithm exactly, without the improvements "
                              "that are on by default (docs/improved.md)")},
@@ -211,6 +213,10 @@ static int parse_args(int argc, char **argv, options_t *o)
                 return fail(EXIT_USAGE, "%s: boa has none (its front is exact)", not_boa[k]);
             }
         }
+    }
+    if (paper && o->grid_seeds > 0) {
+        return fail(EXIT_USAGE, "--grid-seeds: the paper's algorithm (--paper) starts from its "
+                                "own initialisation");
     }
     if (o->max_evals > 0 && strcmp(o->algo, "boa") == 0) {
         return fail(EXIT_USAGE, "--max-evals: boa is no iterative search (its front is exact)");

@@ -133,10 +133,10 @@ void print_curves_summary(const options_t *o, const outcome_t *out);
 int write_curves_csv(const char *file, const outcome_t *r);
 
 /* --grid-seeds K (o->grid_seeds > 0): BOA*'s front on w's grid under
- * deadline_s seconds (0 = none), at most K of its members spread from the
- * shortest to the safest into seeds (K paths), what it did in *gs. A grid
- * search that falls short leaves gs->taken 0 and says why in gs->why; the
- * run then plans unseeded. Returns 0 or the exit code (no memory), having
+ * deadline_s seconds (0 = none), at most K (and at most the population) of
+ * its members spread from the shortest to the safest into seeds (K paths),
+ * what it did in *gs. A grid search that falls short leaves gs->taken 0
+ * and says why in gs->why; the run then plans unseeded. Returns 0 or the exit code (no memory), having
  * said why. */
 int plan_grid_seeds(const options_t *o, const world_t *w, double deadline_s,
                     imoabc_path_t *seeds, grid_seeds_t *gs);

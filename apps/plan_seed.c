@@ -46,7 +46,8 @@ int plan_grid_seeds(const options_t *o, const world_t *w, double deadline_s,
     imoabc_status_t st;
     void *buf;
     double t0 = seed_now_s(NULL);
-    int32_t k = o->grid_seeds, i;
+    /* Seeds beyond the population would be dropped from the safe end. */
+    int32_t k = o->grid_seeds < o->cfg.population ? o->grid_seeds : o->cfg.population, i;
 
     gs->taken = 0;
     gs->front = 0;

@@ -810,6 +810,10 @@ static void test_grid_seeds(void **state)
     assert_int_equal(rc, 2);
     read_text(err, text, sizeof text);
     assert_non_null(strstr(text, "--grid-seeds"));
+    RUN_ERR(err, "--map", "maps/map2.map", "--paper", "--grid-seeds", "5");
+    assert_int_equal(rc, 2);
+    read_text(err, text, sizeof text);
+    assert_non_null(strstr(text, "--paper"));
     RUN("--map", "maps/map2.map", "--grid-seeds", "-1");
     assert_int_equal(rc, 2);
     RUN("--map", "maps/map2.map", "--grid-seeds", "100000");

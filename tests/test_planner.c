@@ -272,6 +272,48 @@ static void test_polish_straightens_kink(void **state)
     assert_true(fabs(r.paths[0].obj.length - 2.0 * hypot(150.0, 40.0)) < 1e-9);
 }
 
+/* A front whose only member is the straight segment (no waypoint to move)
+ * gives the polish nothing to evaluate: the search stages run instead, so
+ * an evaluation budget is still spent (before, the run idled to its
+ * iteration cap with evaluations standing still). The straight path stays
+ * the one member: nothing is shorter, and safety is 0 everywhere. */
+static void test_polish_nothing_to_move(void **state)
+{
+    imoabc_grid_t g = open_field_40x20();
+    imoabc_abc_config_t cfg;
+    imoabc_abc_t pl;
+    imoabc_result_t r;
+    imoabc_path_t straight;
+    imoabc_progress_t p;
+    int64_t seeded;
+    int32_t accepted;
+    (void)state;
+    imoabc_abc_config_default(&cfg);
+    cfg.population = 4;
+    cfg.max_iterations = 10;
+    cfg.polish_share = 1.0;
+    straight.count = 2;
+    straight.pt[0] = P(50, 100);
+    straight.pt[1] = P(350, 100);
+    assert_int_equal(imoabc_abc_init(&pl, &cfg, &g, P(50, 100), P(350, 100), planbuf,
+                                     sizeof planbuf),
+                     IMOABC_OK);
+    {
+        imoabc_path_t four[4] = {straight, straight, straight, straight};
+        assert_int_equal(imoabc_abc_seed(&pl, four, 4, &accepted), IMOABC_OK);
+        assert_int_equal(accepted, 4);
+    }
+    assert_int_equal(imoabc_abc_progress(&pl, &p), IMOABC_OK);
+    seeded = p.evaluations;
+    assert_int_equal(imoabc_abc_run(&pl), IMOABC_OK);
+    assert_int_equal(imoabc_abc_result(&pl, &r), IMOABC_OK);
+    check_front(&g, &r, P(50, 100), P(350, 100));
+    /* Ten iterations of the employed and onlooker stages: 2 x 4 each. */
+    assert_true(r.evaluations >= seeded + 10 * 2 * 4);
+    assert_int_equal(r.count, 1);
+    assert_true(fabs(r.paths[0].obj.length - 300.0) < 1e-9);
+}
+
 /* Every archive member after every step of runs that polish half their
  * iterations passes the independent brute-force collision checker. */
 static void test_polish_never_collides(void **state)
@@ -805,7 +847,7 @@ int main(void)
         cmocka_unit_test(test_no_heap_in_step),  cmocka_unit_test(test_robot_radius),
         cmocka_unit_test(test_errors),           cmocka_unit_test(test_sources_match_their_points),
         cmocka_unit_test(test_polish_straightens_kink), cmocka_unit_test(test_polish_never_collides),
-        cmocka_unit_test(test_polish_budget),    cmocka_unit_test(test_polish_off_bit_for_bit),
+        cmocka_unit_test(test_polish_budget),    cmocka_unit_test(test_polish_nothing_to_move),    cmocka_unit_test(test_polish_off_bit_for_bit),
     };
     return cmocka_run_group_tests_name("planner", tests, NULL, NULL);
 }

@@ -57,7 +57,8 @@ typedef struct {
     double hv_boa;
     double hv_abc, hv_nsga; /* means over the runs */
     double shortest_ratio;  /* mean over the runs that found a path of the shortest
-                               member / optimum; NaN when none did */
+                               member / optimum (/ the straight line when the
+                               optimum failed); NaN when no run found a path */
     double evaluations;     /* mean of IMO-ABC's runs */
     double boa_ms;          /* BOA*'s wall time */
     int32_t boa_ok;
@@ -326,7 +327,8 @@ static int draw_pairs(const imoabc_grid_t *g, uint64_t seed, int32_t npairs, dou
     for (t = 0; t < PAIR_TRIES && got < npairs; ++t) {
         imoabc_point_t a = cell_centre(g, free_cells[imoabc_rng_below(&rng, (uint32_t)nfree)]);
         imoabc_point_t b = cell_centre(g, free_cells[imoabc_rng_below(&rng, (uint32_t)nfree)]);
-        if (hypot(b.x - a.x, b.y - a.y) < min_span * diag || !imoabc_grid_connected(g, a, b)) {
+        if ((a.x == b.x && a.y == b.y) || hypot(b.x - a.x, b.y - a.y) < min_span * diag ||
+            !imoabc_grid_connected(g, a, b)) {
             continue;
         }
         memset(&pairs[got], 0, sizeof pairs[got]);

@@ -80,7 +80,7 @@ imoabc_status_t imoabc_bench_obstacle_anchors(const imoabc_grid_t *grid, int32_t
             continue;
         }
         if (found < cap) {
-            double off = 1e-3 * (double)(found + 1) / (double)(cap + 1);
+            double off = 1e-3 * (double)(found + 1) / ((double)cap + 1.0);
             int32_t cx = i % w, cy = i / w;
             anchors[found].x = grid->origin_x + ((double)cx + 0.5 + off) * grid->resolution;
             anchors[found].y = grid->origin_y + ((double)cy + 0.5) * grid->resolution;

@@ -74,8 +74,10 @@ imoabc_status_t imoabc_abc_make_hybrid(imoabc_abc_t *pl, int32_t use_rrt, imoabc
 int32_t imoabc_abc_polishing(const imoabc_abc_t *pl);
 
 /* One polish step: moves on archive members for up to 2 x population
- * evaluations. Errors: an evaluation's (a bug, as in the stages). */
-imoabc_status_t imoabc_abc_polish(imoabc_abc_t *pl);
+ * evaluations, the number spent in *used (0 when no member has a waypoint
+ * or every move is blocked). Errors: an evaluation's (a bug, as in the
+ * stages). */
+imoabc_status_t imoabc_abc_polish(imoabc_abc_t *pl, int64_t *used);
 
 /* One search iteration: Algorithm 1's employed, onlooker and scout stages. */
 imoabc_status_t imoabc_abc_iterate(imoabc_abc_t *pl);

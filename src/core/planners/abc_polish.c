@@ -147,7 +147,7 @@ static imoabc_status_t polish_move(imoabc_abc_t *pl, int32_t *evaluated)
     return IMOABC_OK;
 }
 
-imoabc_status_t imoabc_abc_polish(imoabc_abc_t *pl)
+imoabc_status_t imoabc_abc_polish(imoabc_abc_t *pl, int64_t *used_out)
 {
     /* About the evaluations of one search iteration (employed and
      * onlooker stages), so that a step stays as long as one. */
@@ -165,5 +165,6 @@ imoabc_status_t imoabc_abc_polish(imoabc_abc_t *pl)
         }
         used += evaluated;
     }
+    *used_out = used;
     return IMOABC_OK;
 }

@@ -254,7 +254,16 @@ imoabc_status_t imoabc_abc_iterate(imoabc_abc_t *pl)
     imoabc_status_t st;
 
     if (imoabc_abc_polishing(pl)) {
-        return imoabc_abc_polish(pl); /* the last share of the budget */
+        int64_t used = 0;
+        st = imoabc_abc_polish(pl, &used); /* the last share of the budget */
+        if (st != IMOABC_OK || used > 0) {
+            return st;
+        }
+        /* A polish step with nothing to evaluate (no member with a
+         * waypoint, every move blocked) would leave an evaluation budget
+         * unspent for good: the search stages run instead. The member
+         * under polish is let go, since the scout may use its work path. */
+        pl->pol_active = 0;
     }
     st = employed_stage(pl);
 

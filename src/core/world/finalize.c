@@ -468,8 +468,8 @@ static void distance_transform(imoabc_grid_t *g)
     for (y = 0; y < h; ++y) {
         float *c = col + (size_t)y * (size_t)w;
         for (x = 0; x < w; ++x) {
-            int64_t d = (int64_t)c[x];
-            l.f[x] = c[x] < (float)EDT_INF ? d * d : -1;
+            /* EDT_INF is beyond int64: converted only when finite. */
+            l.f[x] = c[x] < (float)EDT_INF ? (int64_t)c[x] * (int64_t)c[x] : -1;
         }
         edt_row(&l, w, g->resolution, c);
     }
