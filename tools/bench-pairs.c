@@ -83,31 +83,41 @@ static double now_ms(void)
     return (double)t.tv_sec * 1e3 + (double)t.tv_nsec / 1e6;
 }
 
-/* Up to k members of BOA*'s front (boa_paths[0..boa_front.count)) into
- * grid_seeds, spread evenly from the shortest to the safest; their count. */
+/* Up to k members of BOA*'s front (boa_paths[0..boa_front.count), sorted by
+ * length as imoabc_boa_front gives it) into grid_seeds, spread evenly from
+ * the shortest to the safest; their count. */
 static int32_t pick_seeds(int32_t k)
 {
-    static int32_t order[MAX_FRONT];
-    int32_t n = boa_front.count, i, j;
+    int32_t n = boa_front.count, i;
 
     if (k <= 0 || n <= 0) {
         return 0;
-    }
-    for (i = 0; i < n; ++i) { /* insertion sort by length: fronts are short */
-        int32_t v = i;
-        for (j = i; j > 0 && boa_paths[order[j - 1]].obj.length > boa_paths[v].obj.length; --j) {
-            order[j] = order[j - 1];
-        }
-        order[j] = v;
     }
     if (k > n) {
         k = n;
     }
     for (i = 0; i < k; ++i) {
         int32_t at = k == 1 ? 0 : (int32_t)lround((double)i * (double)(n - 1) / (double)(k - 1));
-        grid_seeds[i] = boa_paths[order[at]];
+        grid_seeds[i] = boa_paths[at];
     }
     return k;
+}
+
+/* Grow *buf (*len bytes) to at least n bytes; 0, or -1 without memory. */
+static int grow(void **buf, size_t *len, size_t n)
+{
+    void *p;
+
+    if (n <= *len) {
+        return 0;
+    }
+    p = realloc(*buf, n);
+    if (p == NULL) {
+        return -1;
+    }
+    *buf = p;
+    *len = n;
+    return 0;
 }
 
 static int usage(void)
@@ -176,13 +186,8 @@ static imoabc_status_t run_one(const imoabc_grid_t *grid, const imoabc_search_co
     if (n == 0) {
         return IMOABC_ERR_INVAL;
     }
-    if (n > *len) {
-        void *p = realloc(*buf, n);
-        if (p == NULL) {
-            return IMOABC_ERR_NOMEM;
-        }
-        *buf = p;
-        *len = n;
+    if (grow(buf, len, n) != 0) {
+        return IMOABC_ERR_NOMEM;
     }
     imoabc_run_budget_default(&budget);
     budget.max_evaluations = budget_evals;
@@ -227,16 +232,8 @@ static int run_boa(const imoabc_grid_t *grid, imoabc_point_t s, imoabc_point_t g
 
     (void)imoabc_search_config_default(&c, IMOABC_ALGO_BOA);
     n = imoabc_search_size(&c, grid->width, grid->height);
-    if (n == 0) {
+    if (n == 0 || grow(buf, len, n) != 0) {
         return -1;
-    }
-    if (n > *len) {
-        void *p = realloc(*buf, n);
-        if (p == NULL) {
-            return -1;
-        }
-        *buf = p;
-        *len = n;
     }
     imoabc_run_budget_default(&budget);
     if (imoabc_search_init(&search, &c, grid, s, g, *buf, n) != IMOABC_OK ||
