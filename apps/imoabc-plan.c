@@ -234,8 +234,7 @@ static double now_ms(void)
     return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec / 1e6;
 }
 
-/* The driver's clock: seconds on the same monotonic clock. */
-static double now_s(void *user)
+double plan_clock_s(void *user)
 {
     (void)user;
     return now_ms() / 1e3;
@@ -477,7 +476,7 @@ static int plan(const options_t *o, const world_t *w, unsigned char **plan_buf, 
         imoabc_run_budget_default(&budget);
         if (o->deadline_ms > 0.0) {
             double left_ms = o->deadline_ms - (now_ms() - t0);
-            budget.clock = now_s;
+            budget.clock = plan_clock_s;
             budget.deadline_s = left_ms > 0.0 ? left_ms / 1e3 : 0.0;
         }
         budget.max_evaluations = o->max_evals;

@@ -107,6 +107,10 @@ int fail(int code, const char *fmt, ...);
 int exit_for_map(imoabc_status_t st);
 int exit_for_plan(imoabc_status_t st);
 
+/* The driver's clock (imoabc/run.h): seconds on the monotonic clock the
+ * wall times use; user is unused (imoabc-plan.c). */
+double plan_clock_s(void *user);
+
 /* The search an --algo value names (imoabc-plan.c). */
 imoabc_algo_t plan_algo(const char *algo);
 

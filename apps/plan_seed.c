@@ -15,7 +15,6 @@
  */
 #include <math.h>
 #include <stdlib.h>
-#include <time.h>
 
 #include "plan.h"
 #include "imoabc/boa.h"
@@ -25,15 +24,6 @@
 /* BOA*'s bounds for seeding: labels kept and waiting, solutions kept. */
 #define SEED_BOA_NODES 262144
 #define SEED_BOA_SOLUTIONS 512
-
-static double seed_now_s(void *user)
-{
-    struct timespec ts;
-
-    (void)user;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + (double)ts.tv_nsec / 1e9;
-}
 
 int plan_grid_seeds(const options_t *o, const world_t *w, double deadline_s,
                     imoabc_path_t *seeds, grid_seeds_t *gs)
@@ -45,7 +35,7 @@ int plan_grid_seeds(const options_t *o, const world_t *w, double deadline_s,
     imoabc_result_t res;
     imoabc_status_t st;
     void *buf;
-    double t0 = seed_now_s(NULL);
+    double t0 = plan_clock_s(NULL);
     /* Seeds beyond the population would be dropped from the safe end. */
     int32_t k = o->grid_seeds < o->cfg.population ? o->grid_seeds : o->cfg.population, i;
 
@@ -65,7 +55,7 @@ int plan_grid_seeds(const options_t *o, const world_t *w, double deadline_s,
     if (st == IMOABC_OK) {
         imoabc_run_budget_default(&budget);
         if (deadline_s > 0.0) {
-            budget.clock = seed_now_s;
+            budget.clock = plan_clock_s;
             budget.deadline_s = deadline_s;
         }
         /* CAPACITY (its bounds) and a deadline leave valid solutions. */
@@ -102,6 +92,6 @@ int plan_grid_seeds(const options_t *o, const world_t *w, double deadline_s,
         gs->why = imoabc_status_str(st);
     }
     free(buf);
-    gs->ms = (seed_now_s(NULL) - t0) * 1e3;
+    gs->ms = (plan_clock_s(NULL) - t0) * 1e3;
     return 0;
 }
