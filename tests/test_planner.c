@@ -215,6 +215,23 @@ static imoabc_grid_t open_field_40x20(void)
     return g;
 }
 
+/* Init pl on g from a to b with cfg, its population (4) seeded full with
+ * copies of path. */
+static void init_seeded_four(imoabc_abc_t *pl, const imoabc_abc_config_t *cfg,
+                             const imoabc_grid_t *g, imoabc_point_t a, imoabc_point_t b,
+                             const imoabc_path_t *path)
+{
+    imoabc_path_t four[4];
+    int32_t accepted, i;
+
+    for (i = 0; i < 4; ++i) {
+        four[i] = *path;
+    }
+    assert_int_equal(imoabc_abc_init(pl, cfg, g, a, b, planbuf, sizeof planbuf), IMOABC_OK);
+    assert_int_equal(imoabc_abc_seed(pl, four, 4, &accepted), IMOABC_OK);
+    assert_int_equal(accepted, 4);
+}
+
 /* Worked by hand. The population is seeded full with the kinked path
  * (50, 100) - (200, 140) - (350, 100), 2 hypot(150, 40) = 310.48 long; with
  * polish_share 1 every iteration is a polish step, so nothing but the
@@ -242,14 +259,7 @@ static void test_polish_straightens_kink(void **state)
     kinked.pt[0] = P(50, 100);
     kinked.pt[1] = P(200, 140);
     kinked.pt[2] = P(350, 100);
-    assert_int_equal(imoabc_abc_init(&pl, &cfg, &g, P(50, 100), P(350, 100), planbuf,
-                                     sizeof planbuf),
-                     IMOABC_OK);
-    {
-        imoabc_path_t four[4] = {kinked, kinked, kinked, kinked};
-        assert_int_equal(imoabc_abc_seed(&pl, four, 4, &accepted), IMOABC_OK);
-        assert_int_equal(accepted, 4);
-    }
+    init_seeded_four(&pl, &cfg, &g, P(50, 100), P(350, 100), &kinked);
     assert_int_equal(imoabc_abc_run(&pl), IMOABC_OK);
     assert_int_equal(imoabc_abc_result(&pl, &r), IMOABC_OK);
     check_front(&g, &r, P(50, 100), P(350, 100));
@@ -286,7 +296,6 @@ static void test_polish_nothing_to_move(void **state)
     imoabc_path_t straight;
     imoabc_progress_t p;
     int64_t seeded;
-    int32_t accepted;
     (void)state;
     imoabc_abc_config_default(&cfg);
     cfg.population = 4;
@@ -295,14 +304,7 @@ static void test_polish_nothing_to_move(void **state)
     straight.count = 2;
     straight.pt[0] = P(50, 100);
     straight.pt[1] = P(350, 100);
-    assert_int_equal(imoabc_abc_init(&pl, &cfg, &g, P(50, 100), P(350, 100), planbuf,
-                                     sizeof planbuf),
-                     IMOABC_OK);
-    {
-        imoabc_path_t four[4] = {straight, straight, straight, straight};
-        assert_int_equal(imoabc_abc_seed(&pl, four, 4, &accepted), IMOABC_OK);
-        assert_int_equal(accepted, 4);
-    }
+    init_seeded_four(&pl, &cfg, &g, P(50, 100), P(350, 100), &straight);
     assert_int_equal(imoabc_abc_progress(&pl, &p), IMOABC_OK);
     seeded = p.evaluations;
     assert_int_equal(imoabc_abc_run(&pl), IMOABC_OK);
