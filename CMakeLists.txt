@@ -139,7 +139,7 @@ endif()
 add_library(imoabc_cli OBJECT apps/cli.c)
 
 # imoabc-plan: mk/plan.mk
-add_executable(imoabc-plan apps/imoabc-plan.c apps/plan_report.c apps/plan_seed.c apps/plan_curves.c
+add_executable(imoabc-plan apps/imoabc-plan.c apps/plan_report.c apps/plan_curves.c
                apps/outputs.c)
 target_link_libraries(imoabc-plan PRIVATE imoabc_cli imoabc_render imoabc)
 

@@ -40,7 +40,7 @@ static int parse_args(int argc, char **argv, options_t *o)
     int nh = 0, nv = 0, ng = 0, inverse_at = 0, paper = 0, code;
     /* Which options were given: those that only some algorithms read. */
     int32_t given_limit = 0, given_k = 0, given_pop = 0, given_iters = 0, given_archive = 0,
-            given_seed = 0;
+            given_seed = 0, given_seeds = 0;
 
     memset(o, 0, sizeof *o);
     imoabc_abc_config_default(&o->cfg);
@@ -94,13 +94,15 @@ static int parse_args(int argc, char **argv, options_t *o)
                             "within one step of N; with --iters high enough the budget "
                             "ends it; imoabc's polish starts at 4/5 of N or of --iters, "
                             "whichever comes first, not with --paper); 0 = none")},
-            {IMOABC_CLI_INT("--grid-seeds", "K", NULL, 0, IMOABC_MAX_POPULATION, &o->grid_seeds,
-                            "imoabc: start from K (at most --pop) members of BOA*'s exact grid "
-                            "front, spread from the shortest to the safest, found first within "
-                            "bounds of its own (and half of --deadline-ms); helps in mazes and "
-                            "caves, where the sampling start finds one poor way "
-                            "(docs/improved.md); its time is in the wall time; not with "
-                            "--paper; 0 = none")},
+            {IMOABC_CLI_INT("--grid-seeds", "K", NULL, 0, IMOABC_MAX_POPULATION,
+                            &o->cfg.grid_seeds,
+                            "imoabc: after its first path, BOA* finds the exact grid front "
+                            "within bounds of its own (32768 labels, 128 points; maps up to "
+                            "262144 cells) and K of its members, spread from the shortest to "
+                            "the safest, join the initial population (docs/improved.md); "
+                            "its time is in the wall time, its work not in the evaluations; "
+                            "not with --paper; 0 = none"),
+             .given = &given_seeds},
             {IMOABC_CLI_FLAG("--paper", &paper,
                              "imoabc: the paper's algorithm exactly, without the improvements "
                              "that are on by default (docs/improved.md)")},
@@ -198,7 +200,7 @@ static int parse_args(int argc, char **argv, options_t *o)
         static const char *const not_boa[4] = {"--pop", "--iters", "--archive", "--seed"};
         const int abc_given[8] = {paper,           nh,          nv,
                                   ng,              inverse_at,  given_limit != 0,
-                                  given_k != 0,    o->grid_seeds != 0};
+                                  given_k != 0,    given_seeds != 0};
         const int boa_given[4] = {given_pop != 0, given_iters != 0, given_archive != 0,
                                   given_seed != 0};
         int k;
@@ -214,7 +216,7 @@ static int parse_args(int argc, char **argv, options_t *o)
             }
         }
     }
-    if (paper && o->grid_seeds > 0) {
+    if (paper && given_seeds && o->cfg.grid_seeds > 0) {
         return fail(EXIT_USAGE, "--grid-seeds: the paper's algorithm (--paper) starts from its "
                                 "own initialisation");
     }
@@ -427,6 +429,29 @@ static int load_world(options_t *o, world_t *w)
     return 0;
 }
 
+/* The grid seeds' share of the wall time: the steps that were BOA*'s. */
+typedef struct {
+    const imoabc_search_t *search;
+    int32_t steps;  /* the stage's steps seen so far */
+    double last_s;  /* the clock after the previous step */
+    double seeds_s; /* the time of the stage's steps */
+} seed_clock_t;
+
+static int32_t time_seed_steps(const imoabc_progress_t *p, void *user)
+{
+    seed_clock_t *k = user;
+    imoabc_grid_seeds_info_t g;
+    double now = plan_clock_s(NULL);
+
+    (void)p;
+    if (imoabc_search_grid_seeds(k->search, &g) == IMOABC_OK && g.steps > k->steps) {
+        k->steps = g.steps;
+        k->seeds_s += now - k->last_s;
+    }
+    k->last_s = now;
+    return 0;
+}
+
 /* Plan with the chosen algorithm into out, through the driver: every
  * algorithm runs to its end or stops before --deadline-ms (the driver's
  * rule: no room for another step as long as the last). Returns 0 or the
@@ -436,7 +461,6 @@ static int plan(const options_t *o, const world_t *w, unsigned char **plan_buf, 
 {
     static imoabc_search_t search; /* large: static, not on the stack */
     static imoabc_result_t res;
-    static imoabc_path_t seeds[IMOABC_MAX_POPULATION];
     imoabc_search_config_t sc;
     imoabc_run_budget_t budget;
     imoabc_run_report_t rep;
@@ -451,14 +475,6 @@ static int plan(const options_t *o, const world_t *w, unsigned char **plan_buf, 
         say_plan_failure(o, w, st, 0);
         return exit_for_plan(st);
     }
-    if (o->grid_seeds > 0) {
-        int code = plan_grid_seeds(o, w, o->deadline_ms > 0.0 ? o->deadline_ms / 2e3 : 0.0,
-                                   seeds, &out->seeds);
-        if (code != 0) {
-            return code;
-        }
-        out->seeded = 1;
-    }
     search_config(o, &sc);
     bytes = imoabc_search_size(&sc, w->info.width, w->info.height);
     out->workspace_bytes = bytes;
@@ -467,10 +483,8 @@ static int plan(const options_t *o, const world_t *w, unsigned char **plan_buf, 
         return fail(EXIT_CAPACITY, "no memory for %s on %s", imoabc_algo_name(sc.algo), o->map);
     }
     st = imoabc_search_init(&search, &sc, &w->grid, o->start, o->goal, *plan_buf, bytes);
-    if (st == IMOABC_OK && out->seeded && out->seeds.taken > 0) {
-        st = imoabc_abc_seed(&search.u.abc, seeds, out->seeds.taken, &out->seeds.accepted);
-    }
     if (st == IMOABC_OK) {
+        seed_clock_t sk = {&search, 0, 0.0, 0.0};
         /* The deadline counts from the start of planning (t0): the task
          * check and init spend of it, the driver gets what is left. */
         imoabc_run_budget_default(&budget);
@@ -480,7 +494,13 @@ static int plan(const options_t *o, const world_t *w, unsigned char **plan_buf, 
             budget.deadline_s = left_ms > 0.0 ? left_ms / 1e3 : 0.0;
         }
         budget.max_evaluations = o->max_evals;
-        st = imoabc_run(&search, &budget, NULL, NULL, &rep);
+        sk.last_s = plan_clock_s(NULL);
+        st = imoabc_run(&search, &budget, time_seed_steps, &sk, &rep);
+        if (imoabc_search_grid_seeds(&search, &out->seeds) == IMOABC_OK &&
+            out->seeds.state != IMOABC_GRID_SEEDS_OFF) {
+            out->seeded = 1;
+            out->seeds_ms = sk.seeds_s * 1e3;
+        }
         out->hit_deadline = st == IMOABC_OK && rep.stop == IMOABC_RUN_DEADLINE;
         out->hit_evals = st == IMOABC_OK && rep.stop == IMOABC_RUN_EVALUATIONS;
     }

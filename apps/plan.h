@@ -37,19 +37,9 @@ typedef struct {
     imoabc_point_t start, goal;
     double deadline_ms;
     int64_t max_evals; /* --max-evals, 0 = none */
-    int32_t grid_seeds; /* --grid-seeds K: IMO-ABC starts from K of BOA*'s front, 0 = none */
     imoabc_abc_config_t cfg;
 } options_t;
 
-/* What --grid-seeds did (apps/plan_seed.c). */
-typedef struct {
-    int32_t front;  /* members of BOA*'s front it found */
-    int32_t taken;  /* of which the run was seeded with */
-    int32_t accepted; /* of which IMO-ABC kept (imoabc_abc_seed) */
-    double ms;      /* BOA*'s wall time */
-    size_t bytes;   /* BOA*'s buffer */
-    const char *why; /* a static note when it fell short, else NULL */
-} grid_seeds_t;
 
 /* What the output stage needs, from whichever algorithm ran. */
 typedef struct {
@@ -71,8 +61,9 @@ typedef struct {
     double polyline_hv, smooth_ms;
     int hit_evals; /* the run ended at the --max-evals budget */
     size_t workspace_bytes; /* the search's buffer (imoabc_search_size) */
-    int seeded;             /* --grid-seeds ran: seeds holds what it did */
-    grid_seeds_t seeds;
+    int seeded;             /* IMO-ABC's grid seeds were used: seeds holds what they did */
+    imoabc_grid_seeds_info_t seeds;
+    double seeds_ms;        /* the wall time of their BOA* steps */
 } outcome_t;
 
 /* What plan_curves allocates; plan_curves_free releases it. */
@@ -136,14 +127,6 @@ void print_curves_summary(const options_t *o, const outcome_t *out);
  * 1 on success, 0 with errno. */
 int write_curves_csv(const char *file, const outcome_t *r);
 
-/* --grid-seeds K (o->grid_seeds > 0): BOA*'s front on w's grid under
- * deadline_s seconds (0 = none), at most K (and at most the population) of
- * its members spread from the shortest to the safest into seeds (K paths),
- * what it did in *gs. A grid search that falls short leaves gs->taken 0
- * and says why in gs->why; the run then plans unseeded. Returns 0 or the exit code (no memory), having
- * said why. */
-int plan_grid_seeds(const options_t *o, const world_t *w, double deadline_s,
-                    imoabc_path_t *seeds, grid_seeds_t *gs);
 
 /* The summary on stdout. */
 void print_summary(const options_t *o, const world_t *w, const outcome_t *out);

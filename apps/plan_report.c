@@ -52,6 +52,22 @@ int exit_for_plan(imoabc_status_t st)
 }
 
 /* Display name of an --algo value (the PNG's title). */
+/* How the grid seeds' BOA* ended, as the summary's tail ("" for its whole
+ * front). */
+static const char *seeds_end(const imoabc_grid_seeds_info_t *g)
+{
+    if (g->state != IMOABC_GRID_SEEDS_DONE) {
+        return "; the run stopped before BOA* ended";
+    }
+    switch (g->ended) {
+    case IMOABC_ERR_DONE: return "";
+    case IMOABC_ERR_CAPACITY: return "; BOA* reached its bounds: the shortest part of its front";
+    case IMOABC_ERR_NO_PATH: return "; BOA* found no path on the cell graph";
+    case IMOABC_OK: return "; the population was full before BOA* ran";
+    default: return "; BOA* failed";
+    }
+}
+
 static const char *algo_name_of(const char *algo)
 {
     return imoabc_algo_name(plan_algo(algo));
@@ -213,10 +229,10 @@ void print_summary(const options_t *o, const world_t *w, const outcome_t *out)
                (long long)out->evaluations, out->hit_evals ? " (--max-evals reached)" : "");
     }
     if (out->seeded) {
-        const grid_seeds_t *g = &out->seeds;
-        printf("grid seeds  %d of BOA*'s %d members, %d kept (%.2f ms)%s%s\n", (int)g->taken,
-               (int)g->front, (int)g->accepted, g->ms, g->why != NULL ? "; " : "",
-               g->why != NULL ? g->why : "");
+        const imoabc_grid_seeds_info_t *g = &out->seeds;
+        printf("grid seeds  %d of BOA*'s %d members, %d kept (%.2f ms, %lld labels)%s\n",
+               (int)g->taken, (int)g->front, (int)g->accepted, out->seeds_ms,
+               (long long)g->expansions, seeds_end(g));
     }
     printf("wall time   %.2f ms%s\n", out->wall_ms,
            out->hit_deadline ? " (deadline reached)" : "");
@@ -225,7 +241,7 @@ void print_summary(const options_t *o, const world_t *w, const outcome_t *out)
     printf("memory      workspace %zu bytes, grid %zu bytes", out->workspace_bytes,
            imoabc_grid_size(w->info.width, w->info.height));
     if (out->seeded) {
-        printf(", grid seeds %zu bytes", out->seeds.bytes);
+        printf(" (the workspace holds the grid seeds' %zu)", out->seeds.bytes);
     }
     printf("\n");
 }

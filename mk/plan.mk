@@ -1,6 +1,6 @@
 # imoabc-plan: the command-line planner (map I/O, core, BOA*, renderer).
 PLAN     = $(BUILD)/bin/imoabc-plan
-PLAN_OBJ = $(BUILD)/apps/imoabc-plan.o $(BUILD)/apps/plan_report.o $(BUILD)/apps/plan_seed.o $(BUILD)/apps/plan_curves.o \
+PLAN_OBJ = $(BUILD)/apps/imoabc-plan.o $(BUILD)/apps/plan_report.o $(BUILD)/apps/plan_curves.o \
            $(BUILD)/apps/outputs.o
 $(PLAN): $(PLAN_OBJ) $(CLI_OBJ) $$(RENDER_LIB) $(LIB)
 	@mkdir -p $(dir $@)

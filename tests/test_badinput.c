@@ -318,13 +318,16 @@ static void test_api(void **state)
     expect_status("path: more points than the capacity", imoabc_path_evaluate(&g, &p),
                   IMOABC_ERR_INVAL);
 
-    /* Out of order: seeding after a step. */
+    /* Out of order: seeding after the initial population is complete. */
     assert_int_equal(imoabc_abc_init(pl, &cfg, &g, in, right, pbuf, plen), IMOABC_OK);
-    assert_int_equal(imoabc_abc_step(pl), IMOABC_OK);
     {
-        int32_t acc;
+        int32_t acc, guard;
+        for (guard = 0; guard <= cfg.population && imoabc_abc_phase(pl) == IMOABC_PHASE_INIT;
+             ++guard) {
+            assert_int_equal(imoabc_abc_step(pl), IMOABC_OK);
+        }
         p.count = 2;
-        expect_status("planner: seed after the first step", imoabc_abc_seed(pl, &p, 1, &acc),
+        expect_status("planner: seed after the initialisation", imoabc_abc_seed(pl, &p, 1, &acc),
                       IMOABC_ERR_STATE);
     }
     free(pbuf);

@@ -617,7 +617,7 @@ static void test_seed_calls(void **state)
     imoabc_abc_config_t cfg = small_config(4);
     imoabc_abc_t pl;
     imoabc_path_t seeds[2];
-    int32_t accepted = -1;
+    int32_t accepted = -1, filled;
     (void)state;
     seeds[0] = route_through();
     seeds[1] = route_over();
@@ -634,7 +634,18 @@ static void test_seed_calls(void **state)
     assert_int_equal(imoabc_abc_seed(&pl, seeds + 1, 1, &accepted), IMOABC_OK);
     assert_int_equal(accepted, 1);
     assert_int_equal(pl.filled, 1);
+    /* After a step, seeds take the next places while the population is
+     * being initialised (the grid seeds come so, gridseed.h)... */
     assert_int_equal(imoabc_abc_step(&pl), IMOABC_OK);
+    assert_int_equal(imoabc_abc_phase(&pl), IMOABC_PHASE_INIT);
+    filled = pl.filled;
+    assert_int_equal(imoabc_abc_seed(&pl, seeds + 1, 1, &accepted), IMOABC_OK);
+    assert_int_equal(accepted, 1);
+    assert_int_equal(pl.filled, filled + 1);
+    /* ...and not once it is complete. */
+    while (imoabc_abc_phase(&pl) == IMOABC_PHASE_INIT) {
+        assert_int_equal(imoabc_abc_step(&pl), IMOABC_OK);
+    }
     assert_int_equal(imoabc_abc_seed(&pl, seeds + 1, 1, &accepted), IMOABC_ERR_STATE);
 }
 

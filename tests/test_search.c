@@ -53,12 +53,28 @@ static void run_direct(const imoabc_search_config_t *cfg, const imoabc_grid_t *g
                        imoabc_point_t s, imoabc_point_t t, imoabc_result_t *res)
 {
     switch (cfg->algo) {
-    case IMOABC_ALGO_ABC:
-        assert_int_equal(imoabc_abc_init(&sb.u.abc, &cfg->u.abc, g, s, t, buf_b, sizeof buf_b),
+    case IMOABC_ALGO_ABC: {
+        /* IMO-ABC's own functions and, after its first step, its grid
+         * seeds' (gridseed.h), in the buffer after IMO-ABC's. */
+        size_t own = imoabc_abc_size(&cfg->u.abc);
+        imoabc_status_t st = IMOABC_OK;
+        int32_t guard, seeding = 0;
+        assert_int_equal(imoabc_abc_init(&sb.u.abc, &cfg->u.abc, g, s, t, buf_b, own), IMOABC_OK);
+        assert_int_equal(imoabc_grid_seeds_init(&sb.seeds, &cfg->u.abc, g, s, t, buf_b + own,
+                                                sizeof buf_b - own),
                          IMOABC_OK);
-        assert_int_equal(imoabc_abc_run(&sb.u.abc), IMOABC_OK);
+        for (guard = 0; guard < 100000 && st == IMOABC_OK; ++guard) {
+            int32_t mine = imoabc_grid_seeds_step(&sb.seeds, &sb.u.abc, &st);
+            seeding += mine;
+            if (!mine) {
+                st = imoabc_abc_step(&sb.u.abc);
+            }
+        }
+        assert_int_equal(st, IMOABC_ERR_DONE);
+        assert_true(seeding > 0); /* the default seeds from the grid front */
         assert_int_equal(imoabc_abc_result(&sb.u.abc, res), IMOABC_OK);
         break;
+    }
     case IMOABC_ALGO_NSGA2:
         assert_int_equal(
             imoabc_nsga2_init(&sb.u.nsga2, &cfg->u.nsga2, g, s, t, buf_b, sizeof buf_b),

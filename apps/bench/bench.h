@@ -50,6 +50,8 @@ typedef enum {
     ALG_NO_VARLEN,
     ALG_POLISH,    /* the polish alone */
     ALG_NO_POLISH, /* every switch but the polish */
+    ALG_GRID_SEEDS,    /* the grid seeds alone */
+    ALG_NO_GRID_SEEDS, /* every switch but the grid seeds */
     ALG_COUNT
 } algo_t;
 

@@ -1,7 +1,7 @@
 /*
  * apps/bench/improve.c - the improvement switches of IMO-ABC (issue 19,
  * docs/improved.md): the paper's IMO-ABC, each switch alone (the polish
- * included), all switches together, all but one, NSGA-II and MO-PSO,
+ * and the grid seeds included), all switches together, all but one, NSGA-II and MO-PSO,
  * every one at an equal budget of objective evaluations (IMPROVE_EVALS a
  * run): Hv with Wilcoxon rank-sum tests against the paper's IMO-ABC and
  * against all switches, and set coverage of all
@@ -31,9 +31,10 @@
 /* Seeds of the pilot that measures each algorithm's evaluations per iteration. */
 #define PILOT_RUNS 5
 
-static const algo_t algs[] = {ALG_IMOABC,      ALG_ONLOOKER,    ALG_ARCHIVE,    ALG_VARLEN,
-                              ALG_POLISH,      ALG_IMPROVED,    ALG_NO_ONLOOKER, ALG_NO_ARCHIVE,
-                              ALG_NO_VARLEN,   ALG_NO_POLISH,   ALG_NSGA2,       ALG_MOPSO};
+static const algo_t algs[] = {ALG_IMOABC,        ALG_ONLOOKER,   ALG_ARCHIVE,    ALG_VARLEN,
+                              ALG_POLISH,        ALG_GRID_SEEDS, ALG_IMPROVED,   ALG_NO_ONLOOKER,
+                              ALG_NO_ARCHIVE,    ALG_NO_VARLEN,  ALG_NO_POLISH,  ALG_NO_GRID_SEEDS,
+                              ALG_NSGA2,         ALG_MOPSO};
 #define NALGS ((int32_t)(sizeof algs / sizeof algs[0]))
 
 /* Iteration caps per algorithm and map, from a pilot at b->iters iterations. */

@@ -25,7 +25,8 @@ const char *const algo_name[ALG_COUNT] = {
     "IMO-ABC",          "IMO-ABC-NH",      "IMO-ABC-NV",     "IMO-ABC-NG",
     "NSGA-II",          "MO-PSO",          "IMO-ABC+onlooker", "IMO-ABC+archive",
     "IMO-ABC+varlen",   "IMO-ABC+all",     "IMO-ABC+all-onlooker", "IMO-ABC+all-archive",
-    "IMO-ABC+all-varlen", "IMO-ABC+polish", "IMO-ABC+all-polish"};
+    "IMO-ABC+all-varlen", "IMO-ABC+polish", "IMO-ABC+all-polish",
+    "IMO-ABC+gridseeds", "IMO-ABC+all-gridseeds"};
 
 int32_t bench_compared(algo_t *algs)
 {

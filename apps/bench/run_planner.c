@@ -51,6 +51,7 @@ static void configure(const map_t *m, const job_t *j, imoabc_search_config_t *c)
                            : j->algo == ALG_ARCHIVE  ? IMOABC_IMPROVE_ARCHIVE
                            : j->algo == ALG_VARLEN   ? IMOABC_IMPROVE_VARLEN
                            : j->algo == ALG_POLISH   ? IMOABC_IMPROVE_POLISH
+                           : j->algo == ALG_GRID_SEEDS ? IMOABC_IMPROVE_GRID_SEEDS
                            : j->algo == ALG_IMPROVED ? IMOABC_IMPROVE_ALL
                            : j->algo == ALG_NO_ONLOOKER
                                ? IMOABC_IMPROVE_ALL & ~IMOABC_IMPROVE_ONLOOKER
@@ -60,6 +61,8 @@ static void configure(const map_t *m, const job_t *j, imoabc_search_config_t *c)
                                ? IMOABC_IMPROVE_ALL & ~IMOABC_IMPROVE_VARLEN
                            : j->algo == ALG_NO_POLISH
                                ? IMOABC_IMPROVE_ALL & ~IMOABC_IMPROVE_POLISH
+                           : j->algo == ALG_NO_GRID_SEEDS
+                               ? IMOABC_IMPROVE_ALL & ~IMOABC_IMPROVE_GRID_SEEDS
                                : 0u;
         /* The polish is paced by the run's evaluation budget when it has one. */
         c->u.abc.budget_evaluations = j->eval_budget > 0 ? j->eval_budget : 0;

@@ -58,7 +58,10 @@ extern "C" {
                                         or deletion, then a safe string-pull */
 #define IMOABC_IMPROVE_POLISH 0x8u   /* in the last polish_share of the budget, a
                                         pattern search on archive members */
-#define IMOABC_IMPROVE_ALL 0xFu
+#define IMOABC_IMPROVE_GRID_SEEDS 0x10u /* BOA*'s grid front, under bounds of its own,
+                                        seeds the population; run by the search
+                                        interface (imoabc/gridseed.h) */
+#define IMOABC_IMPROVE_ALL 0x1Fu
 
 typedef struct {
     /* ---- user parameters (paper defaults in brackets) ---- */
@@ -99,6 +102,13 @@ typedef struct {
                                (1 - polish_share) x this, or at (1 - polish_share) x
                                max_iterations iterations, whichever comes first);
                                it stops nothing [0] */
+    int32_t grid_seeds;     /* GRID_SEEDS: members of BOA*'s front seeded, spread from
+                               the shortest to the safest; 0 = none [20] */
+    int32_t grid_seed_labels; /* GRID_SEEDS: BOA*'s bound on labels expanded and on
+                               labels waiting, each [32768] */
+    int32_t grid_seed_solutions; /* GRID_SEEDS: BOA*'s bound on Pareto points [128] */
+    int32_t grid_seed_max_cells; /* GRID_SEEDS: maps with more cells are planned
+                               without seeds (BOA* takes 24 bytes a cell) [262144] */
 
     /* ---- normalisation (eq. 3.1 fitness and the Hv record) ---- */
     int32_t has_nadir;      /* 1 when nadir holds a frozen nadir point [0] */
@@ -178,13 +188,14 @@ imoabc_status_t imoabc_abc_init(imoabc_abc_t *pl, const imoabc_abc_config_t *cfg
                                 imoabc_point_t goal, void *buf, size_t len);
 
 /* Seed the run with known feasible paths (e.g. the archive of a previous run
- * on an earlier map). Call after init and before the first step, once or
- * more (until the population is full). Each path's ends are moved to the
+ * on an earlier map). Call after init and while the population is being
+ * initialised, once or more (until the population is full): before the
+ * first step the seeds come first, after it they take the next places. Each path's ends are moved to the
  * run's start and goal. Paths with fewer than 2 or more than
  * IMOABC_MAX_PATH_POINTS points, and paths that collide on the current
  * grid, are skipped; *accepted counts the others. Errors: INVAL (NULL, a
  * negative count, or a point that is not finite: then nothing is seeded),
- * STATE (no successful init, or already stepped). */
+ * STATE (no successful init, or the population already complete). */
 imoabc_status_t imoabc_abc_seed(imoabc_abc_t *pl, const imoabc_path_t *paths, int32_t count,
                                 int32_t *accepted);
 

@@ -19,6 +19,10 @@
  * while work remains, IMOABC_ERR_DONE when the search has finished (for
  * BOA*: the front is complete), else the error that stopped it.
  *
+ * IMO-ABC's steps include, by default, those of its grid seeds
+ * (IMOABC_IMPROVE_GRID_SEEDS, gridseed.h): after its first step, BOA*
+ * steps under bounds of its own, then the search goes on seeded.
+ *
  * Memory: nothing allocates. The state lives in the imoabc_search_t the
  * caller owns and in buf (imoabc_search_size bytes, any alignment); the
  * grid must stay alive and unchanged while the search runs. Results point
@@ -37,6 +41,7 @@
 #include "imoabc/boa.h"
 #include "imoabc/front.h"
 #include "imoabc/grid.h"
+#include "imoabc/gridseed.h"
 #include "imoabc/mopso.h"
 #include "imoabc/nsga2.h"
 #include "imoabc/abc.h"
@@ -77,6 +82,7 @@ typedef struct {
         imoabc_mopso_t mopso;
         imoabc_boa_t boa;
     } u;
+    imoabc_grid_seeds_t seeds; /* IMO-ABC's grid seeds (gridseed.h) */
 } imoabc_search_t;
 
 /* The algorithm's name as the programs print it ("IMO-ABC", "NSGA-II",
@@ -89,7 +95,8 @@ imoabc_status_t imoabc_search_config_default(imoabc_search_config_t *cfg, imoabc
 
 /* Bytes of the buffer init needs for cfg on a width x height grid (the
  * grid's own bytes are apart: imoabc_grid_size); 0 when cfg or the
- * dimensions are invalid. */
+ * dimensions are invalid. For IMO-ABC with its grid seeds, BOA*'s buffer
+ * (imoabc_grid_seeds_size) is counted too, after IMO-ABC's own. */
 size_t imoabc_search_size(const imoabc_search_config_t *cfg, int32_t width, int32_t height);
 
 /* Prepare a search from start to goal on a finalized grid, over buf (len
@@ -107,8 +114,14 @@ imoabc_status_t imoabc_search_step(imoabc_search_t *s);
  * step or init. Errors: INVAL, STATE, and BOA*'s CAPACITY / COLLISION. */
 imoabc_status_t imoabc_search_result(imoabc_search_t *s, imoabc_result_t *res);
 
-/* Progress read-out (imoabc/progress.h). Errors: INVAL, STATE. */
+/* Progress read-out (imoabc/progress.h). Errors: INVAL, STATE. While
+ * IMO-ABC's grid seeds are found, it is IMO-ABC's (its initialisation). */
 imoabc_status_t imoabc_search_progress(const imoabc_search_t *s, imoabc_progress_t *p);
+
+/* What IMO-ABC's grid seeds did (gridseed.h); state OFF for the other
+ * algorithms. Errors: INVAL (NULL), STATE (no successful init). */
+imoabc_status_t imoabc_search_grid_seeds(const imoabc_search_t *s,
+                                         imoabc_grid_seeds_info_t *info);
 
 #ifdef __cplusplus
 }

@@ -119,6 +119,16 @@ int imoabc_pd_plan_init(imoabc_pd_plan_t *p, const imoabc_plannerd_options_t *o,
      * longest edge a map may have (grid.h sizes grow with both). */
     grid_bytes = imoabc_grid_size(side, side) + imoabc_grid_size(IMOABC_MAX_GRID_DIM, 1);
     plan_bytes = imoabc_search_size(&sc, side, side);
+    {
+        /* The grid seeds' BOA* grows with the map up to grid_seed_max_cells
+         * and is left out above it: a map smaller than the largest may need
+         * more. The largest square that still has seeds sizes that case. */
+        int32_t seeded = (int32_t)floor(sqrt((double)cfg->grid_seed_max_cells));
+        size_t with_seeds;
+        seeded = seeded < side ? seeded : side;
+        with_seeds = seeded > 0 ? imoabc_search_size(&sc, seeded, seeded) : 0;
+        plan_bytes = with_seeds > plan_bytes ? with_seeds : plan_bytes;
+    }
     if (grid_bytes == 0 || plan_bytes == 0) {
         (void)imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0, "cannot size the workspace");
         return -1;

@@ -45,6 +45,10 @@ void imoabc_abc_config_default(imoabc_abc_config_t *cfg)
     cfg->delete_prob = 0.1;
     cfg->polish_share = 0.2;
     cfg->budget_evaluations = 0;
+    cfg->grid_seeds = 20;
+    cfg->grid_seed_labels = 32768;
+    cfg->grid_seed_solutions = 128;
+    cfg->grid_seed_max_cells = 262144;
     imoabc_nadir_unset(&cfg->has_nadir, &cfg->nadir);
 }
 
@@ -62,7 +66,9 @@ imoabc_status_t imoabc_abc_config_check(const imoabc_abc_config_t *cfg)
         cfg->paper > 1 || (cfg->improve & ~IMOABC_IMPROVE_ALL) != 0u ||
         !imoabc_prob_ok(cfg->cross_archive) || !imoabc_prob_ok(cfg->insert_prob) ||
         !imoabc_prob_ok(cfg->delete_prob) || !(cfg->insert_prob + cfg->delete_prob <= 1.0) ||
-        !imoabc_prob_ok(cfg->polish_share) || cfg->budget_evaluations < 0) {
+        !imoabc_prob_ok(cfg->polish_share) || cfg->budget_evaluations < 0 ||
+        cfg->grid_seeds < 0 || cfg->grid_seed_labels < 1 || cfg->grid_seed_solutions < 1 ||
+        cfg->grid_seed_max_cells < 0) {
         return IMOABC_ERR_INVAL;
     }
     if (!imoabc_nadir_config_ok(cfg->has_nadir, cfg->nadir)) {
@@ -70,7 +76,8 @@ imoabc_status_t imoabc_abc_config_check(const imoabc_abc_config_t *cfg)
     }
     if (cfg->population > IMOABC_MAX_POPULATION || cfg->archive_capacity > IMOABC_MAX_ARCHIVE ||
         cfg->rrt_max_nodes > IMOABC_MAX_RRT_NODES ||
-        cfg->max_iterations > IMOABC_MAX_ITERATIONS || cfg->seg_lines > IMOABC_MAX_SEG_LINES) {
+        cfg->max_iterations > IMOABC_MAX_ITERATIONS || cfg->seg_lines > IMOABC_MAX_SEG_LINES ||
+        cfg->grid_seeds > IMOABC_MAX_POPULATION) {
         return IMOABC_ERR_CAPACITY;
     }
     return IMOABC_OK;
@@ -286,7 +293,8 @@ imoabc_status_t imoabc_abc_seed(imoabc_abc_t *pl, const imoabc_path_t *paths, in
     if (pl == NULL || (paths == NULL && count > 0) || count < 0 || accepted == NULL) {
         return IMOABC_ERR_INVAL;
     }
-    if (pl->grid == NULL || pl->stepped) {
+    if (pl->grid == NULL || pl->progress.phase != IMOABC_PHASE_INIT ||
+        pl->filled >= pl->cfg.population) {
         return IMOABC_ERR_STATE;
     }
     /* All or nothing: a bad point refuses the call before any path is taken. */
@@ -317,7 +325,7 @@ imoabc_status_t imoabc_abc_seed(imoabc_abc_t *pl, const imoabc_path_t *paths, in
         if (st != IMOABC_OK) {
             /* Not the path's fault (the points are finite): the paths taken
              * so far stay, and are counted. */
-            pl->seeded = pl->filled;
+            pl->seeded += n;
             *accepted = n;
             return st;
         }
@@ -326,7 +334,7 @@ imoabc_status_t imoabc_abc_seed(imoabc_abc_t *pl, const imoabc_path_t *paths, in
         pl->filled += 1;
         ++n;
     }
-    pl->seeded = pl->filled;
+    pl->seeded += n;
     *accepted = n;
     return IMOABC_OK;
 }
