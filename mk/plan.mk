@@ -60,14 +60,13 @@ bench-scale: $(BENCH_SCALE)
 # The default IMO-ABC against NSGA-II, BOA*'s grid front and the any-angle
 # optimum on many random long start/goal pairs of the bundled ROS map,
 # generated indoor maps (tools/gen-maps.py), generated MovingAI maze and
-# cave maps (tools/gen-movingai.py) and the paper's four; pairs.md without
-# seeds, pairs-seeded.md with PAIRS_SEEDS members of the grid front as
-# seeds (imoabc-plan --grid-seeds).
+# cave maps (tools/gen-movingai.py) and the paper's four; pairs.md the
+# default (its grid seeds on), pairs-unseeded.md the default without them
+# (--grid-seeds 0).
 BENCH_PAIRS     = $(BUILD)/bin/bench-pairs
 BENCH_PAIRS_OBJ = $(BUILD)/tools/bench-pairs.o $(BUILD)/src/bench/homotopy.o
 PAIRS_N     ?= 30
 PAIRS_RUNS  ?= 3
-PAIRS_SEEDS ?= 20
 PAIRS_OUT   ?= docs/experiments
 PAIRS_ROS   ?= ../shared/maps/ros/smoothers_world.yaml
 PAIRS_MAPS   = $(PAIRS_ROS) $(addprefix $(BUILD)/genmaps/,rooms-1.map long-1.map shelves-1.map \
@@ -86,5 +85,5 @@ experiments-pairs: $(BENCH_PAIRS) $(PLAN)
 	@mkdir -p $(PAIRS_OUT)
 	$(BENCH_PAIRS) --out $(PAIRS_OUT)/pairs.md --pairs $(PAIRS_N) --runs $(PAIRS_RUNS) \
 	    $(PAIRS_MAPS)
-	$(BENCH_PAIRS) --out $(PAIRS_OUT)/pairs-seeded.md --pairs $(PAIRS_N) --runs $(PAIRS_RUNS) \
-	    --grid-seeds $(PAIRS_SEEDS) $(PAIRS_MAPS)
+	$(BENCH_PAIRS) --out $(PAIRS_OUT)/pairs-unseeded.md --pairs $(PAIRS_N) --runs $(PAIRS_RUNS) \
+	    --grid-seeds 0 $(PAIRS_MAPS)

@@ -73,7 +73,6 @@ static int32_t word[MAX_WORD];
 static imoabc_point_t anchors[MAX_ANCHORS];
 static int32_t n_anchors;
 static imoabc_objectives_t scratch[MAX_FRONT];
-static imoabc_path_t grid_seeds[MAX_SEEDS];
 
 static double now_ms(void)
 {
@@ -81,26 +80,6 @@ static double now_ms(void)
 
     clock_gettime(CLOCK_MONOTONIC, &t);
     return (double)t.tv_sec * 1e3 + (double)t.tv_nsec / 1e6;
-}
-
-/* Up to k members of BOA*'s front (boa_paths[0..boa_front.count), sorted by
- * length as imoabc_boa_front gives it) into grid_seeds, spread evenly from
- * the shortest to the safest; their count. */
-static int32_t pick_seeds(int32_t k)
-{
-    int32_t n = boa_front.count, i;
-
-    if (k <= 0 || n <= 0) {
-        return 0;
-    }
-    if (k > n) {
-        k = n;
-    }
-    for (i = 0; i < k; ++i) {
-        int32_t at = k == 1 ? 0 : (int32_t)lround((double)i * (double)(n - 1) / (double)(k - 1));
-        grid_seeds[i] = boa_paths[at];
-    }
-    return k;
 }
 
 /* Grow *buf (*len bytes) to at least n bytes; 0, or -1 without memory. */
@@ -125,7 +104,7 @@ static int usage(void)
     fprintf(stderr,
             "usage: bench-pairs --out FILE.md [--pairs N (1..%d) [30]] [--runs R (1..%d) [3]]\n"
             "                   [--seed S [1]] [--min-span F (0..0.9) [0.4]]\n"
-            "                   [--min-cells C (1..1000000) [16]] [--grid-seeds K (0..%d) [0]]\n"
+            "                   [--min-cells C (1..1000000) [16]] [--grid-seeds K (0..%d) [20]]\n"
             "                   MAP [MAP ...]\n"
             "MAP: a native .map, a ROS map_server .yaml or a MovingAI .map (at most %d)\n",
             MAX_PAIRS, MAX_RUNS, MAX_SEEDS, MAX_MAPS);
@@ -168,13 +147,11 @@ static int32_t count_classes(const imoabc_path_t *paths, int32_t n)
     return distinct;
 }
 
-/* One run of cfg from s to g through the driver, IMO-ABC started from
- * seeds[0..nseeds); its front into f. budget_evals > 0 stops it at the step
- * that reaches that many. */
+/* One run of cfg from s to g through the driver; its front into f.
+ * budget_evals > 0 stops it at the step that reaches that many. */
 static imoabc_status_t run_one(const imoabc_grid_t *grid, const imoabc_search_config_t *cfg,
                                imoabc_point_t s, imoabc_point_t g, int64_t budget_evals,
-                               const imoabc_path_t *seeds, int32_t nseeds, void **buf,
-                               size_t *len, front_t *f, int64_t *evaluations)
+                               void **buf, size_t *len, front_t *f, int64_t *evaluations)
 {
     imoabc_run_budget_t budget;
     imoabc_run_report_t rep;
@@ -192,10 +169,6 @@ static imoabc_status_t run_one(const imoabc_grid_t *grid, const imoabc_search_co
     imoabc_run_budget_default(&budget);
     budget.max_evaluations = budget_evals;
     st = imoabc_search_init(&search, cfg, grid, s, g, *buf, n);
-    if (st == IMOABC_OK && nseeds > 0 && cfg->algo == IMOABC_ALGO_ABC) {
-        int32_t accepted = 0;
-        st = imoabc_abc_seed(&search.u.abc, seeds, nseeds, &accepted);
-    }
     if (st == IMOABC_OK) {
         st = imoabc_run(&search, &budget, NULL, NULL, &rep);
     }
@@ -359,7 +332,7 @@ typedef struct {
     uint64_t seed;
     double min_span;
     int32_t min_cells;
-    int32_t grid_seeds; /* > 0: the default starts from this many of BOA*'s front */
+    int32_t grid_seeds; /* the default's cfg.grid_seeds; 0: the default without them */
 } study_t;
 
 /* Every pair of one map: 0, or the exit code. */
@@ -420,7 +393,7 @@ static int study_map(const study_t *st, const char *path, FILE *md, FILE *csv)
         imoabc_anyangle_stats_t as;
         imoabc_objectives_t ideal, worst = {0.0, 0.0};
         double ratio_sum = 0.0;
-        int32_t hv_ok = 1, ratio_n = 0, nseeds;
+        int32_t hv_ok = 1, ratio_n = 0;
 
         q->optimum = NAN;
         if (imoabc_anyangle_shortest(&grid, q->start, q->goal, abuf, alen, &shortest, &as) ==
@@ -433,7 +406,6 @@ static int study_map(const study_t *st, const char *path, FILE *md, FILE *csv)
             q->boa_ok = run_boa(&grid, q->start, q->goal, &sbuf, &slen) == 0;
             q->boa_ms = now_ms() - t0;
         }
-        nseeds = q->boa_ok ? pick_seeds(st->grid_seeds) : 0;
         for (r = 0; r < st->runs; ++r) {
             imoabc_search_config_t c;
             int64_t evals = 0, nevals = 0, budget;
@@ -442,8 +414,11 @@ static int study_map(const study_t *st, const char *path, FILE *md, FILE *csv)
 
             (void)imoabc_search_config_default(&c, IMOABC_ALGO_ABC);
             c.u.abc.seed = seed;
-            s1 = run_one(&grid, &c, q->start, q->goal, 0, grid_seeds, nseeds, &sbuf, &slen,
-                         &abc_fronts[r], &evals);
+            c.u.abc.grid_seeds = st->grid_seeds;
+            if (st->grid_seeds == 0) {
+                c.u.abc.improve &= ~IMOABC_IMPROVE_GRID_SEEDS;
+            }
+            s1 = run_one(&grid, &c, q->start, q->goal, 0, &sbuf, &slen, &abc_fronts[r], &evals);
             /* A default run that found no path spent no counted budget:
              * NSGA-II then gets the studies' usual 20 000. */
             budget = evals > 0 ? evals : 20000;
@@ -451,8 +426,8 @@ static int study_map(const study_t *st, const char *path, FILE *md, FILE *csv)
             c.u.nsga2.seed = seed;
             /* The budget, not the cap, ends the run. */
             c.u.nsga2.max_iterations = (int32_t)(budget / c.u.nsga2.population) + 2;
-            s2 = run_one(&grid, &c, q->start, q->goal, budget, NULL, 0, &sbuf, &slen,
-                         &nsga_fronts[r], &nevals);
+            s2 = run_one(&grid, &c, q->start, q->goal, budget, &sbuf, &slen, &nsga_fronts[r],
+                         &nevals);
             if ((s1 != IMOABC_OK && s1 != IMOABC_ERR_NO_PATH) ||
                 (s2 != IMOABC_OK && s2 != IMOABC_ERR_NO_PATH)) {
                 fprintf(stderr, "bench-pairs: %s: pair %d run %d: %s\n", path, p, r,
@@ -564,7 +539,7 @@ static int parse_long(const char *v, long lo, long hi, long *out)
 
 int main(int argc, char **argv)
 {
-    study_t st = {NULL, 30, 3, 1u, 0.4, 16, 0};
+    study_t st = {NULL, 30, 3, 1u, 0.4, 16, 20};
     const char *maps[MAX_MAPS], *out = NULL;
     char csv_path[1024];
     int32_t nmaps = 0, i;
@@ -637,16 +612,19 @@ int main(int argc, char **argv)
         return 5;
     }
     if (st.grid_seeds > 0) {
-        fprintf(md, "### The default IMO-ABC started from %d members of BOA*'s grid front, on "
-                    "random long start/goal pairs (make experiments-pairs)\n\n"
-                    "As the table without seeds, but each default run starts from up to %d "
-                    "members of the pair's grid front, spread from its shortest to its safest "
-                    "(imoabc_abc_seed; their evaluations count, BOA*'s work does not: its time "
-                    "is in the table).\n\n",
-                st.grid_seeds, st.grid_seeds);
-    } else {
         fprintf(md, "### The default IMO-ABC on random long start/goal pairs (make "
-                    "experiments-pairs)\n\n");
+                    "experiments-pairs)\n\n"
+                    "The default starts from up to %d members of BOA*'s grid front "
+                    "(IMOABC_IMPROVE_GRID_SEEDS, imoabc/gridseed.h: its own bounded BOA* "
+                    "run inside each IMO-ABC run; the seeds' evaluations count, BOA*'s work "
+                    "does not). The BOA* time in the table is the study's own complete "
+                    "grid front, not the seeds'.\n\n",
+                st.grid_seeds);
+    } else {
+        fprintf(md, "### The default IMO-ABC without its grid seeds on random long start/goal "
+                    "pairs (make experiments-pairs)\n\n"
+                    "As the default, with IMOABC_IMPROVE_GRID_SEEDS cleared: the sampling "
+                    "initialisation alone.\n\n");
     }
     fprintf(md,
             "Per pair: the default IMO-ABC (100 iterations) and NSGA-II at the same "
