@@ -622,7 +622,7 @@ static void test_improve_length(void **state)
         line = strstr(line, "\n| Block | ");
         line = line != NULL ? line + 1 : NULL;
     }
-    assert_int_equal(k, 12); /* the study's twelve algorithms */
+    assert_int_equal(k, 14); /* the study's fourteen algorithms */
     {
         static const char *const names[] = {"improve-length.md", "improve-length.csv",
                                             "improve-hv.md",     "improve-hv.csv",

@@ -113,6 +113,50 @@ static void test_seeds_are_the_grid_front(void **state)
     assert_true(covered(&res, &safest.obj));
 }
 
+/* A sampling that cannot find a path (an RRT of two nodes cannot go round
+ * the block) fails the run without seeds; with them the run is rescued:
+ * it completes, and its front covers both grid paths. */
+static void test_seeds_rescue_a_failed_sampling(void **state)
+{
+    imoabc_grid_t g = two_routes();
+    imoabc_search_config_t c;
+    imoabc_grid_seeds_info_t info;
+    imoabc_result_t res;
+    imoabc_path_t shortest, safest;
+    int32_t n;
+    (void)state;
+
+    abc_config(&c);
+    c.u.abc.rrt_max_nodes = 2;
+    c.u.abc.grid_seeds = 0;
+    assert_int_equal(imoabc_search_init(&srch, &c, &g, START, GOAL, buf, sizeof buf), IMOABC_OK);
+    assert_int_equal(run_all(&srch), IMOABC_ERR_NO_PATH);
+
+    abc_config(&c);
+    c.u.abc.rrt_max_nodes = 2;
+    n = boa_front(&g, &c.u.abc);
+    assert_int_equal(imoabc_boa_solution_path(&boa, 0, &shortest), IMOABC_OK);
+    assert_int_equal(imoabc_boa_solution_path(&boa, n - 1, &safest), IMOABC_OK);
+    assert_int_equal(imoabc_search_init(&srch, &c, &g, START, GOAL, buf, sizeof buf), IMOABC_OK);
+    assert_int_equal(run_all(&srch), IMOABC_ERR_DONE);
+    assert_int_equal(imoabc_search_grid_seeds(&srch, &info), IMOABC_OK);
+    assert_int_equal(info.accepted, c.u.abc.grid_seeds < n ? c.u.abc.grid_seeds : n);
+    assert_int_equal(srch.u.abc.rescued, 1);
+    assert_int_equal(imoabc_search_result(&srch, &res), IMOABC_OK);
+    assert_true(res.iterations == c.u.abc.max_iterations);
+    assert_true(covered(&res, &shortest.obj));
+    assert_true(covered(&res, &safest.obj));
+
+    /* Nothing on the cell graph either (BOA* stopped before its first
+     * solution): the run's own NO_PATH stands. */
+    c.u.abc.grid_seed_labels = 1;
+    assert_int_equal(imoabc_search_init(&srch, &c, &g, START, GOAL, buf, sizeof buf), IMOABC_OK);
+    assert_int_equal(run_all(&srch), IMOABC_ERR_NO_PATH);
+    assert_int_equal(imoabc_search_grid_seeds(&srch, &info), IMOABC_OK);
+    assert_int_equal(info.state, IMOABC_GRID_SEEDS_DONE);
+    assert_int_equal(info.accepted, 0);
+}
+
 /* The corridor's front is the one point worked out by hand (worlds.h):
  * the straight line, length 250, safety 26 x 0.4. BOA*'s one solution is
  * that line (its cells collinear, merged), and the run keeps it. */
@@ -295,6 +339,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_seeds_are_the_grid_front),
+        cmocka_unit_test(test_seeds_rescue_a_failed_sampling),
         cmocka_unit_test(test_corridor_seed_is_the_optimum),
         cmocka_unit_test(test_stage_is_anytime),
         cmocka_unit_test(test_off_is_imoabc_alone),

@@ -139,6 +139,8 @@ typedef struct {
     int32_t at_rrt, at_seg;  /* AT_i of eq. 3.2 for RRT and segmentation */
     int32_t rrt_made, seg_made;
     int32_t seg_failed;      /* consecutive segmentation failures */
+    int32_t rescued;         /* seeds came after initialisation found no path: the
+                                rest of the population repeats them */
     double fitness[2];       /* eq. 3.1 fitness of the two probe solutions */
     double rrt_step;
     int32_t seg_lines;
@@ -193,7 +195,10 @@ imoabc_status_t imoabc_abc_init(imoabc_abc_t *pl, const imoabc_abc_config_t *cfg
  * first step the seeds come first, after it they take the next places. Each path's ends are moved to the
  * run's start and goal. Paths with fewer than 2 or more than
  * IMOABC_MAX_PATH_POINTS points, and paths that collide on the current
- * grid, are skipped; *accepted counts the others. Errors: INVAL (NULL, a
+ * grid, are skipped; *accepted counts the others. A run whose first step
+ * found no path (NO_PATH, nothing in the population) may still be seeded:
+ * an accepted seed clears the failure, and the rest of the population is
+ * filled with copies of the seeds (the sampling found nothing to add). Errors: INVAL (NULL, a
  * negative count, or a point that is not finite: then nothing is seeded),
  * STATE (no successful init, or the population already complete). */
 imoabc_status_t imoabc_abc_seed(imoabc_abc_t *pl, const imoabc_path_t *paths, int32_t count,

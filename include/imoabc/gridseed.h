@@ -12,7 +12,8 @@
  * The search interface (search.h) runs this stage for IMO-ABC; a caller of
  * imoabc_abc_* directly does without it. The order, one bounded step at a
  * time, so that any step may be the last:
- *   1. IMO-ABC's first step (its first path, as without seeds);
+ *   1. IMO-ABC's first step (its first path, as without seeds; when it
+ *      finds none, the stage still runs and its seeds rescue the run);
  *   2. BOA* steps (each a bounded unit of work) until its front is
  *      complete, a bound stops it or it finds no path on the cell graph;
  *   3. in the step that ends BOA*, grid_seeds members of what it found,
@@ -105,6 +106,12 @@ imoabc_status_t imoabc_grid_seeds_init(imoabc_grid_seeds_t *g, const imoabc_abc_
  * IMO-ABC's (a stage whose population was filled before by the caller's
  * seeds ends here, with nothing to seed). */
 int32_t imoabc_grid_seeds_step(imoabc_grid_seeds_t *g, imoabc_abc_t *pl, imoabc_status_t *st);
+
+/* 1 when IMO-ABC's first step found no path (NO_PATH, an empty
+ * population) and the stage has not run yet: its BOA* may find what the
+ * sampling could not, so the search goes on with the stage's steps. When
+ * BOA* finds nothing either, the step that ends it returns NO_PATH. */
+int32_t imoabc_grid_seeds_can_rescue(const imoabc_grid_seeds_t *g, const imoabc_abc_t *pl);
 
 /* What the stage did so far. Errors: INVAL (NULL). */
 imoabc_status_t imoabc_grid_seeds_report(const imoabc_grid_seeds_t *g,

@@ -108,7 +108,11 @@ imoabc_status_t imoabc_search_step(imoabc_search_t *s)
         if (imoabc_grid_seeds_step(&s->seeds, &s->u.abc, &st)) {
             return st;
         }
-        return imoabc_abc_step(&s->u.abc);
+        st = imoabc_abc_step(&s->u.abc);
+        /* The sampling found no path: the grid seeds may. */
+        return st == IMOABC_ERR_NO_PATH && imoabc_grid_seeds_can_rescue(&s->seeds, &s->u.abc)
+                   ? IMOABC_OK
+                   : st;
     }
     case IMOABC_ALGO_NSGA2: return imoabc_nsga2_step(&s->u.nsga2);
     case IMOABC_ALGO_MOPSO: return imoabc_mopso_step(&s->u.mopso);

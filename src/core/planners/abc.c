@@ -260,6 +260,7 @@ imoabc_status_t imoabc_abc_init(imoabc_abc_t *pl, const imoabc_abc_config_t *cfg
     pl->at_rrt = cfg->population;
     pl->at_seg = 0;
     pl->seg_failed = 0;
+    pl->rescued = 0;
     pl->fitness[0] = pl->fitness[1] = 0.0;
     pl->pol_active = 0;
     pl->pol_next = 0;
@@ -294,7 +295,9 @@ imoabc_status_t imoabc_abc_seed(imoabc_abc_t *pl, const imoabc_path_t *paths, in
         return IMOABC_ERR_INVAL;
     }
     if (pl->grid == NULL || pl->progress.phase != IMOABC_PHASE_INIT ||
-        pl->filled >= pl->cfg.population) {
+        pl->filled >= pl->cfg.population ||
+        (pl->progress.failed != IMOABC_OK &&
+         !(pl->progress.failed == IMOABC_ERR_NO_PATH && pl->filled == 0))) {
         return IMOABC_ERR_STATE;
     }
     /* All or nothing: a bad point refuses the call before any path is taken. */
@@ -336,6 +339,11 @@ imoabc_status_t imoabc_abc_seed(imoabc_abc_t *pl, const imoabc_path_t *paths, in
     }
     pl->seeded += n;
     *accepted = n;
+    if (n > 0 && pl->progress.failed == IMOABC_ERR_NO_PATH) {
+        /* The sampling found no path and the seeds did: the run goes on. */
+        pl->progress.failed = IMOABC_OK;
+        pl->rescued = 1;
+    }
     return IMOABC_OK;
 }
 
@@ -456,7 +464,9 @@ static imoabc_status_t init_step(imoabc_abc_t *pl)
     imoabc_status_t st;
 
     if (pl->filled < pl->cfg.population) {
-        if (!(pl->cfg.ablation & IMOABC_ABLATE_NH) && !pl->probed) {
+        if (pl->rescued) {
+            st = IMOABC_ERR_NO_PATH; /* the sampling failed once: repeat a seed below */
+        } else if (!(pl->cfg.ablation & IMOABC_ABLATE_NH) && !pl->probed) {
             st = probe(pl);
         } else {
             int32_t use_rrt = pl->rrt_made < pl->at_rrt || pl->seg_made >= pl->at_seg;

@@ -106,7 +106,8 @@ int32_t imoabc_grid_seeds_step(imoabc_grid_seeds_t *g, imoabc_abc_t *pl, imoabc_
         pl->grid == NULL || !pl->stepped) {
         return 0;
     }
-    if (pl->progress.phase != IMOABC_PHASE_INIT || pl->filled >= pl->cfg.population) {
+    if (pl->progress.phase != IMOABC_PHASE_INIT || pl->filled >= pl->cfg.population ||
+        (pl->progress.failed != IMOABC_OK && !imoabc_grid_seeds_can_rescue(g, pl))) {
         g->state = IMOABC_GRID_SEEDS_DONE; /* no room left: the caller's seeds filled it */
         return 0;
     }
@@ -121,7 +122,17 @@ int32_t imoabc_grid_seeds_step(imoabc_grid_seeds_t *g, imoabc_abc_t *pl, imoabc_
     if (imoabc_boa_stats(&g->boa, &stats) == IMOABC_OK && stats.solutions > 0) {
         *st = offer_seeds(g, pl, stats.solutions);
     }
+    if (*st == IMOABC_OK && pl->progress.failed != IMOABC_OK) {
+        *st = pl->progress.failed; /* nothing rescued the run: its own failure stands */
+    }
     return 1;
+}
+
+int32_t imoabc_grid_seeds_can_rescue(const imoabc_grid_seeds_t *g, const imoabc_abc_t *pl)
+{
+    return g != NULL && pl != NULL && g->state == IMOABC_GRID_SEEDS_RUNNING && pl->grid != NULL &&
+           pl->progress.phase == IMOABC_PHASE_INIT && pl->filled == 0 &&
+           pl->progress.failed == IMOABC_ERR_NO_PATH;
 }
 
 imoabc_status_t imoabc_grid_seeds_report(const imoabc_grid_seeds_t *g,
