@@ -496,10 +496,13 @@ static int plan(const options_t *o, const world_t *w, unsigned char **plan_buf, 
         budget.max_evaluations = o->max_evals;
         sk.last_s = plan_clock_s(NULL);
         st = imoabc_run(&search, &budget, time_seed_steps, &sk, &rep);
+        /* Said whenever IMO-ABC was to be seeded, also when it could not be. */
         if (imoabc_search_grid_seeds(&search, &out->seeds) == IMOABC_OK &&
-            out->seeds.state != IMOABC_GRID_SEEDS_OFF) {
+            sc.algo == IMOABC_ALGO_ABC && !sc.u.abc.paper &&
+            (sc.u.abc.improve & IMOABC_IMPROVE_GRID_SEEDS) && sc.u.abc.grid_seeds > 0) {
             out->seeded = 1;
             out->seeds_ms = sk.seeds_s * 1e3;
+            out->seed_max_cells = sc.u.abc.grid_seed_max_cells;
         }
         out->hit_deadline = st == IMOABC_OK && rep.stop == IMOABC_RUN_DEADLINE;
         out->hit_evals = st == IMOABC_OK && rep.stop == IMOABC_RUN_EVALUATIONS;

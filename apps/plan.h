@@ -64,6 +64,7 @@ typedef struct {
     int seeded;             /* IMO-ABC's grid seeds were used: seeds holds what they did */
     imoabc_grid_seeds_info_t seeds;
     double seeds_ms;        /* the wall time of their BOA* steps */
+    int32_t seed_max_cells; /* the largest map they are used on */
 } outcome_t;
 
 /* What plan_curves allocates; plan_curves_free releases it. */

@@ -51,7 +51,6 @@ int exit_for_plan(imoabc_status_t st)
     }
 }
 
-/* Display name of an --algo value (the PNG's title). */
 /* How the grid seeds' BOA* ended, as the summary's tail ("" for its whole
  * front). */
 static const char *seeds_end(const imoabc_grid_seeds_info_t *g)
@@ -59,15 +58,22 @@ static const char *seeds_end(const imoabc_grid_seeds_info_t *g)
     if (g->state != IMOABC_GRID_SEEDS_DONE) {
         return "; the run stopped before BOA* ended";
     }
+    if (g->cut) {
+        return g->front > 0 ? "; BOA* cut at half the deadline: the shortest part of its front"
+                            : "; BOA* cut at half the deadline before its first solution";
+    }
     switch (g->ended) {
     case IMOABC_ERR_DONE: return "";
-    case IMOABC_ERR_CAPACITY: return "; BOA* reached its bounds: the shortest part of its front";
+    case IMOABC_ERR_CAPACITY:
+        return g->front > 0 ? "; BOA* reached its bounds: the shortest part of its front"
+                            : "; BOA* reached its bounds before its first solution: unseeded";
     case IMOABC_ERR_NO_PATH: return "; BOA* found no path on the cell graph";
     case IMOABC_OK: return "; the population was full before BOA* ran";
     default: return "; BOA* failed";
     }
 }
 
+/* Display name of an --algo value (the PNG's title). */
 static const char *algo_name_of(const char *algo)
 {
     return imoabc_algo_name(plan_algo(algo));
@@ -228,7 +234,16 @@ void print_summary(const options_t *o, const world_t *w, const outcome_t *out)
         printf("iterations  %d\nevaluations %lld%s\n", (int)out->iterations,
                (long long)out->evaluations, out->hit_evals ? " (--max-evals reached)" : "");
     }
-    if (out->seeded) {
+    if (out->seeded && out->seeds.state == IMOABC_GRID_SEEDS_OFF) {
+        if (out->seeds.ended != IMOABC_OK) {
+            printf("grid seeds  none: BOA* refused the task (%s)\n",
+                   imoabc_status_str(out->seeds.ended));
+        } else {
+            printf("grid seeds  none: the map's %lld cells are more than the %d they are used "
+                   "on\n",
+                   (long long)w->info.width * w->info.height, (int)out->seed_max_cells);
+        }
+    } else if (out->seeded) {
         const imoabc_grid_seeds_info_t *g = &out->seeds;
         printf("grid seeds  %d of BOA*'s %d members, %d kept (%.2f ms, %lld labels)%s\n",
                (int)g->taken, (int)g->front, (int)g->accepted, out->seeds_ms,
@@ -240,7 +255,7 @@ void print_summary(const options_t *o, const world_t *w, const outcome_t *out)
     /* What the library was given to plan in: the caller-owned buffers. */
     printf("memory      workspace %zu bytes, grid %zu bytes", out->workspace_bytes,
            imoabc_grid_size(w->info.width, w->info.height));
-    if (out->seeded) {
+    if (out->seeded && out->seeds.bytes > 0) {
         printf(" (the workspace holds the grid seeds' %zu)", out->seeds.bytes);
     }
     printf("\n");

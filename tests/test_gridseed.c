@@ -15,6 +15,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "imoabc/run.h"
 #include "imoabc/search.h"
 #include "support/worlds.h"
 
@@ -155,6 +156,79 @@ static void test_seeds_rescue_a_failed_sampling(void **state)
     assert_int_equal(imoabc_search_grid_seeds(&srch, &info), IMOABC_OK);
     assert_int_equal(info.state, IMOABC_GRID_SEEDS_DONE);
     assert_int_equal(info.accepted, 0);
+}
+
+/* A clock that moves one second a reading. */
+static double tick(void *user)
+{
+    double *t = user;
+    *t += 1.0;
+    return *t;
+}
+
+/* Cut short: after the first step and some BOA* steps that found part of
+ * the front, the cut seeds that part (the shortest member among it) and
+ * the run goes on; a cut before BOA* began seeds nothing. The driver cuts
+ * once its seed share of a deadline has passed. */
+static void test_cut_seeds_what_was_found(void **state)
+{
+    imoabc_grid_t g = two_routes();
+    imoabc_search_config_t c;
+    imoabc_grid_seeds_info_t info;
+    imoabc_run_budget_t b;
+    imoabc_run_report_t rep;
+    imoabc_result_t res;
+    imoabc_path_t shortest;
+    double t = 0.0;
+    int32_t guard;
+    (void)state;
+
+    abc_config(&c);
+    (void)boa_front(&g, &c.u.abc);
+    assert_int_equal(imoabc_boa_solution_path(&boa, 0, &shortest), IMOABC_OK);
+    assert_int_equal(imoabc_search_init(&srch, &c, &g, START, GOAL, buf, sizeof buf), IMOABC_OK);
+    srch.seeds.boa.cfg.expansions_per_step = 1; /* internal: one label a step */
+    assert_int_equal(imoabc_search_step(&srch), IMOABC_OK);
+    for (guard = 0; guard < 100000; ++guard) {
+        assert_int_equal(imoabc_search_step(&srch), IMOABC_OK);
+        assert_int_equal(imoabc_search_grid_seeds(&srch, &info), IMOABC_OK);
+        assert_int_equal(info.state, IMOABC_GRID_SEEDS_RUNNING);
+        if (info.front >= 1) {
+            break;
+        }
+    }
+    assert_int_equal(imoabc_search_grid_seeds_cut(&srch), IMOABC_OK);
+    assert_int_equal(imoabc_search_grid_seeds(&srch, &info), IMOABC_OK);
+    assert_int_equal(info.state, IMOABC_GRID_SEEDS_DONE);
+    assert_int_equal(info.cut, 1);
+    assert_true(info.taken >= 1 && info.taken == info.front);
+    assert_int_equal(info.accepted, info.taken);
+    assert_int_equal(run_all(&srch), IMOABC_ERR_DONE);
+    assert_int_equal(imoabc_search_result(&srch, &res), IMOABC_OK);
+    assert_true(covered(&res, &shortest.obj));
+
+    /* The driver: a share of 0 cuts right after the first step, before any
+     * BOA* step; the run then goes on to its deadline. */
+    assert_int_equal(imoabc_search_init(&srch, &c, &g, START, GOAL, buf, sizeof buf), IMOABC_OK);
+    imoabc_run_budget_default(&b);
+    assert_true(b.seed_share == 0.5);
+    b.clock = tick;
+    b.clock_user = &t;
+    b.deadline_s = 20.0;
+    b.seed_share = 0.0;
+    assert_int_equal(imoabc_run(&srch, &b, NULL, NULL, &rep), IMOABC_OK);
+    assert_int_equal(rep.stop, IMOABC_RUN_DEADLINE);
+    assert_int_equal(imoabc_search_grid_seeds(&srch, &info), IMOABC_OK);
+    assert_int_equal(info.cut, 1);
+    assert_int_equal(info.steps, 0);
+    assert_int_equal(info.taken, 0);
+    assert_true(rep.steps >= 10);
+
+    /* A share outside [0, 1] is refused. */
+    b.seed_share = 1.5;
+    assert_int_equal(imoabc_run(&srch, &b, NULL, NULL, &rep), IMOABC_ERR_INVAL);
+    b.seed_share = NAN;
+    assert_int_equal(imoabc_run(&srch, &b, NULL, NULL, &rep), IMOABC_ERR_INVAL);
 }
 
 /* The corridor's front is the one point worked out by hand (worlds.h):
@@ -340,6 +414,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_seeds_are_the_grid_front),
         cmocka_unit_test(test_seeds_rescue_a_failed_sampling),
+        cmocka_unit_test(test_cut_seeds_what_was_found),
         cmocka_unit_test(test_corridor_seed_is_the_optimum),
         cmocka_unit_test(test_stage_is_anytime),
         cmocka_unit_test(test_off_is_imoabc_alone),

@@ -1609,6 +1609,19 @@ static void test_params_message(void **state)
     assert_int_equal(na, nb);
     assert_memory_equal(a, b, (size_t)na * 2 * sizeof *a);
 
+    /* And back: a daemon started in the paper's mode, switched to the
+     * improved one, plans as one started so (its workspace holds the grid
+     * seeds the paper's mode does without). */
+    memset(&m, 0, sizeof m);
+    m.params_id = 12;
+    m.mode = IMOABC_PLANNER_PARAMS_T_MODE_IMPROVED;
+    na = plan_with(&started, &m, a, CAP, &sa);
+    nb = plan_with(&o, NULL, b, CAP, &sb);
+    assert_true(na > 0);
+    assert_int_equal(na, nb);
+    assert_int_equal(sa, sb);
+    assert_memory_equal(a, b, (size_t)na * 2 * sizeof *a);
+
     /* Refused whole: a radius of 70 cells, and a deadline beyond the
      * protocol's; the next plan is the daemon's default one. */
     nb = plan_with(&o, NULL, b, CAP, &sb);

@@ -21,7 +21,10 @@
  *      imoabc_abc_seed (their evaluations count as any others);
  *   4. IMO-ABC's steps, the rest of its initialisation first.
  * BOA*'s work is no objective evaluation: it is not in the evaluation
- * count, and a caller's deadline covers it as any step.
+ * count. The step that seeds evaluates up to grid_seeds paths, so a run
+ * under an evaluation budget ends within that many of it. A caller's
+ * deadline covers BOA*'s steps as any; the driver (run.h) cuts BOA* short
+ * once its seed share of the deadline has passed and seeds what it found.
  *
  * The stage is off, and the search is IMO-ABC without seeds, when
  * cfg.paper is set, the bit is clear, grid_seeds is 0, or the map has more
@@ -65,13 +68,14 @@ typedef struct {
                               NO_PATH (none on the cell graph), another error;
                               OK while running or when off */
     size_t bytes;         /* BOA*'s buffer */
+    int32_t cut;          /* 1: the caller ended BOA* early (imoabc_grid_seeds_cut) */
 } imoabc_grid_seeds_info_t;
 
 /* The stage's state. Fields are internal. */
 typedef struct {
     imoabc_grid_seeds_state_t state;
     int32_t want;         /* cfg.grid_seeds */
-    int32_t taken, accepted, steps;
+    int32_t taken, accepted, steps, cut;
     imoabc_status_t ended;
     size_t bytes;
     imoabc_path_t seed;   /* one seed on its way into the population */
@@ -106,6 +110,15 @@ imoabc_status_t imoabc_grid_seeds_init(imoabc_grid_seeds_t *g, const imoabc_abc_
  * IMO-ABC's (a stage whose population was filled before by the caller's
  * seeds ends here, with nothing to seed). */
 int32_t imoabc_grid_seeds_step(imoabc_grid_seeds_t *g, imoabc_abc_t *pl, imoabc_status_t *st);
+
+/* End a running BOA* now, between steps: the solutions it found so far
+ * (the shortest part of the front, each Pareto-optimal) are seeded as at
+ * its end. The driver does this when its deadline's seed share has passed
+ * (imoabc/run.h), so that BOA* cannot take the whole of a short deadline.
+ * Nothing happens before IMO-ABC's first step or after the stage. Returns
+ * OK or the error of imoabc_abc_seed that is no path's fault. Errors:
+ * INVAL (NULL). */
+imoabc_status_t imoabc_grid_seeds_cut(imoabc_grid_seeds_t *g, imoabc_abc_t *pl);
 
 /* 1 when IMO-ABC's first step found no path (NO_PATH, an empty
  * population) and the stage has not run yet: its BOA* may find what the

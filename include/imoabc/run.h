@@ -23,6 +23,9 @@
  *   DEADLINE     another step as long as the last one would end at or past
  *                deadline_s seconds after imoabc_run began (never without a
  *                clock). The first step always runs.
+ * With a deadline, IMO-ABC's grid seeds get seed_share of it: after the
+ * first step past that share the driver ends their BOA* and seeds what it
+ * found (imoabc_search_grid_seeds_cut).
  * The callback runs after every step that did not fail, the last one
  * included, before these tests. So a run that stopped early still has a
  * result: the archive of the steps that ran.
@@ -33,7 +36,7 @@
  * Ownership: the driver keeps nothing; the search, budget and report belong
  * to the caller, user is passed through untouched. Errors: INVAL (NULL
  * search or budget, a negative limit, a negative, infinite or NaN
- * deadline; then no step runs and rep is left as it was), a step's error
+ * deadline, a seed_share outside [0, 1]; then no step runs and rep is left as it was), a step's error
  * (then rep.stop is ERROR), STATE for a search that was not initialised.
  */
 #ifndef IMOABC_RUN_H
@@ -61,6 +64,10 @@ typedef struct {
     double deadline_s;       /* seconds from the start of the run, read on clock [0] */
     imoabc_clock_fn clock;   /* NULL = no deadline [NULL] */
     void *clock_user;        /* passed to clock [NULL] */
+    double seed_share;       /* IMO-ABC's grid seeds (gridseed.h): once this share of
+                                deadline_s, in [0, 1], has passed, a BOA* still running is
+                                cut short and what it found seeded, so that it never takes
+                                a short deadline whole [0.5] */
 } imoabc_run_budget_t;
 
 typedef enum {

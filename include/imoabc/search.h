@@ -21,7 +21,9 @@
  *
  * IMO-ABC's steps include, by default, those of its grid seeds
  * (IMOABC_IMPROVE_GRID_SEEDS, gridseed.h): after its first step, BOA*
- * steps under bounds of its own, then the search goes on seeded.
+ * steps under bounds of its own, then the search goes on seeded. A first
+ * step that finds no path then returns OK, not NO_PATH, while BOA* may
+ * still find one; the step that ends BOA* without one returns NO_PATH.
  *
  * Memory: nothing allocates. The state lives in the imoabc_search_t the
  * caller owns and in buf (imoabc_search_size bytes, any alignment); the
@@ -117,6 +119,12 @@ imoabc_status_t imoabc_search_result(imoabc_search_t *s, imoabc_result_t *res);
 /* Progress read-out (imoabc/progress.h). Errors: INVAL, STATE. While
  * IMO-ABC's grid seeds are found, it is IMO-ABC's (its initialisation). */
 imoabc_status_t imoabc_search_progress(const imoabc_search_t *s, imoabc_progress_t *p);
+
+/* End IMO-ABC's grid seeds' BOA* now and seed what it found
+ * (imoabc_grid_seeds_cut); OK and nothing for the other algorithms or
+ * when the stage is not running. Errors: INVAL (NULL), STATE (no
+ * successful init), and those of imoabc_abc_seed. */
+imoabc_status_t imoabc_search_grid_seeds_cut(imoabc_search_t *s);
 
 /* What IMO-ABC's grid seeds did (gridseed.h); state OFF for the other
  * algorithms. Errors: INVAL (NULL), STATE (no successful init). */

@@ -164,3 +164,18 @@ imoabc_status_t imoabc_search_grid_seeds(const imoabc_search_t *s,
     }
     return imoabc_grid_seeds_report(&s->seeds, info);
 }
+
+imoabc_status_t imoabc_search_grid_seeds_cut(imoabc_search_t *s)
+{
+    imoabc_progress_t p;
+    imoabc_status_t st;
+
+    if (s == NULL) {
+        return IMOABC_ERR_INVAL;
+    }
+    st = imoabc_search_progress(s, &p);
+    if (st != IMOABC_OK) {
+        return st;
+    }
+    return s->algo == IMOABC_ALGO_ABC ? imoabc_grid_seeds_cut(&s->seeds, &s->u.abc) : IMOABC_OK;
+}

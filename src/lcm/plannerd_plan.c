@@ -103,7 +103,10 @@ int imoabc_pd_plan_init(imoabc_pd_plan_t *p, const imoabc_plannerd_options_t *o,
     }
     (void)imoabc_search_config_default(&sc, IMOABC_ALGO_ABC);
     cfg->population = o->population;
-    cfg->paper = o->paper != 0;
+    /* Sized for the improved mode whatever the daemon starts in: a
+     * planner_params message may switch it at run time, and its grid seeds
+     * need more room than the paper's algorithm. */
+    cfg->paper = 0;
     cfg->max_iterations = o->max_iterations;
     if (imoabc_abc_config_check(cfg) != IMOABC_OK) {
         (void)imoabc_error_fail(err, IMOABC_ERR_INVAL, NULL, 0,

@@ -17,6 +17,7 @@ void imoabc_run_budget_default(imoabc_run_budget_t *b)
     b->deadline_s = 0.0;
     b->clock = NULL;
     b->clock_user = NULL;
+    b->seed_share = 0.5;
 }
 
 const char *imoabc_run_stop_str(imoabc_run_stop_t stop)
@@ -67,10 +68,11 @@ imoabc_status_t imoabc_run(imoabc_search_t *s, const imoabc_run_budget_t *b,
 {
     imoabc_run_report_t r;
     double t0, now;
-    int32_t why = -1;
+    int32_t why = -1, cut = 0;
 
     if (s == NULL || b == NULL || b->max_iterations < 0 || b->max_evaluations < 0 ||
-        !(b->deadline_s >= 0.0) || !isfinite(b->deadline_s)) {
+        !(b->deadline_s >= 0.0) || !isfinite(b->deadline_s) || !(b->seed_share >= 0.0) ||
+        !(b->seed_share <= 1.0)) {
         return IMOABC_ERR_INVAL;
     }
     r.steps = 0;
@@ -86,6 +88,13 @@ imoabc_status_t imoabc_run(imoabc_search_t *s, const imoabc_run_budget_t *b,
         r.steps += 1;
         now = read_clock(b);
         r.last_step_s = now - before;
+        if (!cut && r.status == IMOABC_OK && b->clock != NULL && b->deadline_s > 0.0 &&
+            now - t0 >= b->seed_share * b->deadline_s) {
+            /* The grid seeds' share of the deadline is spent (a no-op for
+             * every other search and state). */
+            cut = 1;
+            r.status = imoabc_search_grid_seeds_cut(s);
+        }
         if (imoabc_search_progress(s, &r.progress) != IMOABC_OK) {
             r.progress.phase = IMOABC_PHASE_INIT;
             r.progress.iteration = 0;

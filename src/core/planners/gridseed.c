@@ -51,7 +51,7 @@ imoabc_status_t imoabc_grid_seeds_init(imoabc_grid_seeds_t *g, const imoabc_abc_
     }
     g->state = IMOABC_GRID_SEEDS_OFF;
     g->want = cfg->grid_seeds;
-    g->taken = g->accepted = g->steps = 0;
+    g->taken = g->accepted = g->steps = g->cut = 0;
     g->ended = IMOABC_OK;
     g->bytes = imoabc_grid_seeds_size(cfg, grid->width, grid->height);
     if (g->bytes == 0) {
@@ -128,6 +128,30 @@ int32_t imoabc_grid_seeds_step(imoabc_grid_seeds_t *g, imoabc_abc_t *pl, imoabc_
     return 1;
 }
 
+imoabc_status_t imoabc_grid_seeds_cut(imoabc_grid_seeds_t *g, imoabc_abc_t *pl)
+{
+    imoabc_boa_stats_t stats;
+    imoabc_status_t st = IMOABC_OK;
+
+    if (g == NULL || pl == NULL) {
+        return IMOABC_ERR_INVAL;
+    }
+    if (g->state != IMOABC_GRID_SEEDS_RUNNING || pl->grid == NULL || !pl->stepped) {
+        return IMOABC_OK; /* not begun, or already over: nothing to cut */
+    }
+    g->state = IMOABC_GRID_SEEDS_DONE;
+    g->cut = 1;
+    if (pl->progress.phase != IMOABC_PHASE_INIT || pl->filled >= pl->cfg.population ||
+        (pl->progress.failed != IMOABC_OK && !(pl->progress.failed == IMOABC_ERR_NO_PATH &&
+                                               pl->filled == 0))) {
+        return IMOABC_OK;
+    }
+    if (imoabc_boa_stats(&g->boa, &stats) == IMOABC_OK && stats.solutions > 0) {
+        st = offer_seeds(g, pl, stats.solutions); /* the shortest part of the front */
+    }
+    return st;
+}
+
 int32_t imoabc_grid_seeds_can_rescue(const imoabc_grid_seeds_t *g, const imoabc_abc_t *pl)
 {
     return g != NULL && pl != NULL && g->state == IMOABC_GRID_SEEDS_RUNNING && pl->grid != NULL &&
@@ -149,6 +173,7 @@ imoabc_status_t imoabc_grid_seeds_report(const imoabc_grid_seeds_t *g,
     info->steps = g->steps;
     info->ended = g->ended;
     info->bytes = g->bytes;
+    info->cut = g->cut;
     info->front = 0;
     info->expansions = 0;
     if (g->state != IMOABC_GRID_SEEDS_OFF && imoabc_boa_stats(&g->boa, &stats) == IMOABC_OK) {
