@@ -58,19 +58,26 @@ static const char *seeds_end(const imoabc_grid_seeds_info_t *g)
     if (g->state != IMOABC_GRID_SEEDS_DONE) {
         return "; the run stopped before BOA* ended";
     }
-    if (g->cut) {
-        return g->front > 0 ? "; BOA* cut at half the deadline: the shortest part of its front"
-                            : "; BOA* cut at half the deadline before its first solution";
+    if (g->ended == IMOABC_ERR_DONE) {
+        return "";
     }
-    switch (g->ended) {
-    case IMOABC_ERR_DONE: return "";
-    case IMOABC_ERR_CAPACITY:
-        return g->front > 0 ? "; BOA* reached its bounds: the shortest part of its front"
-                            : "; BOA* reached its bounds before its first solution: unseeded";
-    case IMOABC_ERR_NO_PATH: return "; BOA* found no path on the cell graph";
-    case IMOABC_OK: return "; the population was full before BOA* ran";
-    default: return "; BOA* failed";
+    if (g->ended == IMOABC_ERR_NO_PATH) {
+        return "; BOA* found no path on the cell graph";
     }
+    if (g->ended == IMOABC_OK && !g->cut) {
+        return "; the population was full before BOA* ran";
+    }
+    if (g->ended != IMOABC_OK && g->ended != IMOABC_ERR_CAPACITY) {
+        return "; BOA* failed";
+    }
+    /* Stopped at a bound, or cut at the seeds' share of the deadline. */
+    if (g->front > 0) {
+        return g->safest ? "; BOA* stopped early: the short end of its front and the safest "
+                           "cell path"
+                         : "; BOA* stopped early: the short end of its front";
+    }
+    return g->safest ? "; BOA* stopped before its first solution: the safest cell path alone"
+                     : "; BOA* stopped before its first solution: unseeded";
 }
 
 /* Display name of an --algo value (the PNG's title). */

@@ -474,6 +474,36 @@ static void test_bruteforce_tiny(void **state)
     assert_true(multi >= 20);
 }
 
+/* The safest cell path of the cost heuristic's Dijkstra: its summed cell
+ * cost is the reference front's least, after a complete search and after
+ * one stopped at its first label bound; a path that passes the collision
+ * test; STATE without the Dijkstra heuristic. */
+static void check_safest(fixture_t *fx, const bf_front_t *ref, int32_t sx, int32_t sy,
+                         int32_t gx, int32_t gy)
+{
+    imoabc_path_t p;
+    double least = HUGE_VAL, cc = -1.0;
+    int32_t i, k;
+
+    for (i = 0; i < ref->count; ++i) {
+        least = fmin(least, ref->pt[i].cost);
+    }
+    assert_int_equal(imoabc_boa_safest_path(&fx->boa, &p, &cc), IMOABC_OK);
+    assert_true(fabs(cc - least) < 1e-9);
+    for (k = 0; k + 1 < p.count; ++k) {
+        assert_true(imoabc_segment_free(&fx->grid, p.pt[k], p.pt[k + 1]));
+    }
+    fx->cfg.max_nodes = 1; /* stops at the first expansion: no solution */
+    assert_int_equal(fx_run(fx, sx, sy, gx, gy), IMOABC_ERR_CAPACITY);
+    cc = -1.0;
+    assert_int_equal(imoabc_boa_safest_path(&fx->boa, &p, &cc), IMOABC_OK);
+    assert_true(fabs(cc - least) < 1e-9);
+    fx->cfg.cost_heuristic = IMOABC_BOA_H_ZERO;
+    (void)fx_run(fx, sx, sy, gx, gy);
+    assert_int_equal(imoabc_boa_safest_path(&fx->boa, &p, &cc), IMOABC_ERR_STATE);
+    fx_config(fx);
+}
+
 /* 10 x 10 grids with larger fronts, against the label-correcting fixed
  * point; the two references agree with each other on the tiny cases too. */
 static void test_label_correcting(void **state)
@@ -511,6 +541,7 @@ static void test_label_correcting(void **state)
         } else {
             assert_int_equal(fx_run(fx, 0, sy, w - 1, gy), IMOABC_ERR_DONE);
             check_against(fx, &lc);
+            check_safest(fx, &lc, 0, sy, w - 1, gy);
         }
         biggest = lc.count > biggest ? lc.count : biggest;
         free(fx->grid_buf);
@@ -1072,6 +1103,8 @@ static void test_no_path(void **state)
         fx->cfg.cost_heuristic = heur ? IMOABC_BOA_H_ZERO : IMOABC_BOA_H_DIJKSTRA;
         assert_int_equal(fx_run(fx, 0, 0, 4, 4), IMOABC_ERR_NO_PATH);
         assert_int_equal(imoabc_boa_step(&fx->boa), IMOABC_ERR_NO_PATH);
+        assert_int_equal(imoabc_boa_safest_path(&fx->boa, fx->front, NULL),
+                         heur ? IMOABC_ERR_STATE : IMOABC_ERR_NO_PATH);
         assert_int_equal(imoabc_boa_front(&fx->boa, fx->front, FRONT_CAP, &count), IMOABC_OK);
         assert_int_equal(count, 0);
     }

@@ -148,14 +148,18 @@ static void test_seeds_rescue_a_failed_sampling(void **state)
     assert_true(covered(&res, &shortest.obj));
     assert_true(covered(&res, &safest.obj));
 
-    /* Nothing on the cell graph either (BOA* stopped before its first
-     * solution): the run's own NO_PATH stands. */
+    /* BOA* stopped at its bound before its first solution: the safest
+     * cell path of its heuristic alone rescues the run. */
     c.u.abc.grid_seed_labels = 1;
     assert_int_equal(imoabc_search_init(&srch, &c, &g, START, GOAL, buf, sizeof buf), IMOABC_OK);
-    assert_int_equal(run_all(&srch), IMOABC_ERR_NO_PATH);
+    assert_int_equal(run_all(&srch), IMOABC_ERR_DONE);
     assert_int_equal(imoabc_search_grid_seeds(&srch, &info), IMOABC_OK);
     assert_int_equal(info.state, IMOABC_GRID_SEEDS_DONE);
-    assert_int_equal(info.accepted, 0);
+    assert_int_equal(info.front, 0);
+    assert_int_equal(info.safest, 1);
+    assert_int_equal(info.accepted, 1);
+    assert_int_equal(imoabc_search_result(&srch, &res), IMOABC_OK);
+    assert_true(covered(&res, &safest.obj));
 }
 
 /* A clock that moves one second a reading. */
@@ -201,7 +205,9 @@ static void test_cut_seeds_what_was_found(void **state)
     assert_int_equal(imoabc_search_grid_seeds(&srch, &info), IMOABC_OK);
     assert_int_equal(info.state, IMOABC_GRID_SEEDS_DONE);
     assert_int_equal(info.cut, 1);
-    assert_true(info.taken >= 1 && info.taken == info.front);
+    /* The front found so far and, its safe end missing, the safest path. */
+    assert_int_equal(info.safest, 1);
+    assert_true(info.front >= 1 && info.taken == info.front + 1);
     assert_int_equal(info.accepted, info.taken);
     assert_int_equal(run_all(&srch), IMOABC_ERR_DONE);
     assert_int_equal(imoabc_search_result(&srch, &res), IMOABC_OK);
@@ -334,9 +340,10 @@ static void test_off_is_imoabc_alone(void **state)
     }
 }
 
-/* A bound BOA* meets first keeps the shortest part of its front; one met
- * before any solution leaves the run unseeded; a population the caller
- * filled leaves BOA* unrun. Each run completes with a front. */
+/* A bound BOA* meets first keeps the shortest part of its front, and the
+ * safest cell path joins it; one met before any solution leaves the safest
+ * path alone; a population the caller filled leaves BOA* unrun. Each run
+ * completes with a front. */
 static void test_bounds_and_full_population(void **state)
 {
     imoabc_grid_t g = two_routes();
@@ -353,10 +360,11 @@ static void test_bounds_and_full_population(void **state)
     assert_int_equal(imoabc_search_init(&srch, &c, &g, START, GOAL, buf, sizeof buf), IMOABC_OK);
     assert_int_equal(run_all(&srch), IMOABC_ERR_DONE);
     assert_int_equal(imoabc_search_grid_seeds(&srch, &info), IMOABC_OK);
-    if (n > 1) {
-        assert_int_equal(info.ended, IMOABC_ERR_CAPACITY);
-    }
-    assert_int_equal(info.taken, 1);
+    assert_true(n > 1);
+    assert_int_equal(info.ended, IMOABC_ERR_CAPACITY);
+    assert_int_equal(info.front, 1);
+    assert_int_equal(info.safest, 1);
+    assert_int_equal(info.taken, 2);
     assert_int_equal(imoabc_search_result(&srch, &res), IMOABC_OK);
     assert_true(res.count >= 1);
 
@@ -367,7 +375,8 @@ static void test_bounds_and_full_population(void **state)
     assert_int_equal(imoabc_search_grid_seeds(&srch, &info), IMOABC_OK);
     assert_int_equal(info.ended, IMOABC_ERR_CAPACITY);
     assert_int_equal(info.front, 0);
-    assert_int_equal(info.taken, 0);
+    assert_int_equal(info.taken, 1);
+    assert_int_equal(info.safest, 1);
     assert_int_equal(imoabc_search_result(&srch, &res), IMOABC_OK);
     assert_true(res.count >= 1);
 

@@ -18,7 +18,10 @@
  *      complete, a bound stops it or it finds no path on the cell graph;
  *   3. in the step that ends BOA*, grid_seeds members of what it found,
  *      spread from the shortest to the safest, go in through
- *      imoabc_abc_seed (their evaluations count as any others);
+ *      imoabc_abc_seed (their evaluations count as any others); when BOA*
+ *      stopped before its front was complete (a bound, or cut short), what
+ *      it found is the short end, and the safest cell path, which its cost
+ *      heuristic already holds (imoabc_boa_safest_path), joins them;
  *   4. IMO-ABC's steps, the rest of its initialisation first.
  * BOA*'s work is no objective evaluation: it is not in the evaluation
  * count. The step that seeds evaluates up to grid_seeds paths, so a run
@@ -69,13 +72,15 @@ typedef struct {
                               OK while running or when off */
     size_t bytes;         /* BOA*'s buffer */
     int32_t cut;          /* 1: the caller ended BOA* early (imoabc_grid_seeds_cut) */
+    int32_t safest;       /* 1: BOA*'s front was not complete, and the safest cell path
+                             (imoabc_boa_safest_path) was seeded besides (in taken) */
 } imoabc_grid_seeds_info_t;
 
 /* The stage's state. Fields are internal. */
 typedef struct {
     imoabc_grid_seeds_state_t state;
     int32_t want;         /* cfg.grid_seeds */
-    int32_t taken, accepted, steps, cut;
+    int32_t taken, accepted, steps, cut, safest;
     imoabc_status_t ended;
     size_t bytes;
     imoabc_path_t seed;   /* one seed on its way into the population */

@@ -31,6 +31,10 @@
 /* The eight moves; the first four are straight. */
 static const int32_t k_dx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
 static const int32_t k_dy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+/* The move back of each: k_dx[k_back[k]] = -k_dx[k], the same for y. */
+static const uint8_t k_back[8] = {1, 0, 3, 2, 7, 6, 5, 4};
+/* dj_next of the goal cell, and of cells the heuristic has not reached. */
+#define BOA_NO_MOVE 0xFFu
 
 static int32_t is_finite(double v)
 {
@@ -45,6 +49,7 @@ static void boa_carve(imoabc_boa_t *boa, const imoabc_boa_config_t *cfg, size_t 
     boa->g2_min = imoabc_arena_take(a, cells, sizeof(int64_t), IMOABC_ALIGN);
     boa->dj_heap = imoabc_arena_take(a, cells, sizeof(int32_t), IMOABC_ALIGN);
     boa->dj_pos = imoabc_arena_take(a, cells, sizeof(int32_t), IMOABC_ALIGN);
+    boa->dj_next = imoabc_arena_take(a, cells, sizeof(uint8_t), 1u);
     boa->nodes = imoabc_arena_take(a, (size_t)cfg->max_nodes, sizeof(imoabc_boa_node_t),
                                    IMOABC_ALIGN);
     boa->open = imoabc_arena_take(a, (size_t)cfg->max_open, sizeof(imoabc_boa_open_t),
@@ -137,6 +142,7 @@ imoabc_status_t imoabc_boa_init(imoabc_boa_t *boa, const imoabc_boa_config_t *cf
     boa->solution_count = 0;
     boa->expansions = 0;
     boa->heuristic_pops = 0;
+    boa->heuristic_done = 0;
     boa->res_hv = 0.0;
     boa->phase = IMOABC_BOA_PHASE_PREPARE;
     return IMOABC_OK;
@@ -274,13 +280,15 @@ static void dj_down(imoabc_boa_t *boa, int32_t i)
     dj_set(boa, i, cell);
 }
 
-/* Lower h_cost[cell] to key, inserting the cell when absent. The heap holds
- * each cell at most once, so it never outgrows its per-cell array. */
-static void dj_decrease(imoabc_boa_t *boa, int32_t cell, int64_t key)
+/* Lower h_cost[cell] to key, inserting the cell when absent; toward says
+ * which way the cheapest path from cell to the goal leaves it. The heap
+ * holds each cell at most once, so it never outgrows its per-cell array. */
+static void dj_decrease(imoabc_boa_t *boa, int32_t cell, int64_t key, uint8_t toward)
 {
     if (boa->dj_pos[cell] == BOA_DJ_SETTLED || key >= boa->h_cost[cell]) {
         return;
     }
+    boa->dj_next[cell] = toward;
     boa->h_cost[cell] = key;
     if (boa->dj_pos[cell] == BOA_DJ_ABSENT) {
         dj_set(boa, boa->dj_count, cell);
@@ -406,6 +414,7 @@ static void make_label(const imoabc_boa_t *boa, int32_t c, int32_t parent, int32
 
 static imoabc_status_t begin_search(imoabc_boa_t *boa)
 {
+    boa->heuristic_done = 1;
     imoabc_boa_open_t e;
     int64_t q = cell_cost_q(boa->grid, boa->start_cell);
 
@@ -446,7 +455,7 @@ static imoabc_status_t step_prepare(imoabc_boa_t *boa)
         return begin_search(boa);
     }
     boa->phase = IMOABC_BOA_PHASE_HEURISTIC;
-    dj_decrease(boa, boa->goal_cell, 0);
+    dj_decrease(boa, boa->goal_cell, 0, BOA_NO_MOVE);
     return IMOABC_OK;
 }
 
@@ -466,7 +475,7 @@ static imoabc_status_t step_heuristic(imoabc_boa_t *boa)
         for (k = 0; k < 8; ++k) {
             int32_t v = neighbour(grid, ux, uy, k);
             if (v >= 0) {
-                dj_decrease(boa, v, cand);
+                dj_decrease(boa, v, cand, k_back[k]);
             }
         }
     }
@@ -561,4 +570,55 @@ imoabc_status_t imoabc_boa_run(imoabc_boa_t *boa)
         st = imoabc_boa_step(boa);
     }
     return st;
+}
+
+imoabc_status_t imoabc_boa_safest_path(const imoabc_boa_t *boa, imoabc_path_t *path,
+                                       double *cell_cost)
+{
+    const imoabc_grid_t *grid;
+    int32_t c, n = 0, prev = -1, guard;
+    int64_t sum;
+
+    if (boa == NULL || path == NULL) {
+        return IMOABC_ERR_INVAL;
+    }
+    if (boa->grid == NULL || !boa->heuristic_done ||
+        boa->cfg.cost_heuristic != IMOABC_BOA_H_DIJKSTRA) {
+        return IMOABC_ERR_STATE;
+    }
+    if (boa->h_cost[boa->start_cell] == BOA_INF) {
+        return IMOABC_ERR_NO_PATH;
+    }
+    grid = boa->grid;
+    c = boa->start_cell;
+    sum = cell_cost_q(grid, c);
+    path->pt[n++] = boa->start;
+    path->pt[n++] = imoabc_boa_cell_centre(grid, c);
+    /* Down the Dijkstra tree: every cell's move was set by a cell settled
+     * before it, so the walk ends at the goal within cells moves. */
+    for (guard = 0; c != boa->goal_cell && guard < boa->cells; ++guard) {
+        int32_t k = boa->dj_next[c];
+        if (k >= 8) {
+            return IMOABC_ERR_STATE; /* not reached: cannot be with a finite h_cost */
+        }
+        if (prev >= 0 && k != prev) {
+            if (n >= IMOABC_MAX_PATH_POINTS - 2) {
+                return IMOABC_ERR_CAPACITY;
+            }
+            path->pt[n++] = imoabc_boa_cell_centre(grid, c); /* a corner */
+        }
+        prev = k;
+        c += k_dy[k] * grid->width + k_dx[k];
+        sum += cell_cost_q(grid, c);
+    }
+    if (c != boa->goal_cell) {
+        return IMOABC_ERR_STATE;
+    }
+    path->pt[n++] = imoabc_boa_cell_centre(grid, c);
+    path->pt[n++] = boa->goal;
+    path->count = n;
+    if (cell_cost != NULL) {
+        *cell_cost = (double)sum / IMOABC_BOA_COST_SCALE;
+    }
+    return imoabc_boa_finish_path(boa, path);
 }

@@ -182,6 +182,13 @@ imoabc_status_t imoabc_boa_solution_path(const imoabc_boa_t *boa, int32_t index,
         path->pt[n - 1 - i] = t;
     }
 
+    return imoabc_boa_finish_path(boa, path);
+}
+
+imoabc_status_t imoabc_boa_finish_path(const imoabc_boa_t *boa, imoabc_path_t *path)
+{
+    const imoabc_grid_t *grid = boa->grid;
+
     /* The end cells' centres are dropped when the exact start or goal lies on
      * the same straight run (or on the centre itself). */
     if (path->count > 2 && on_segment(path->pt[0], path->pt[1], path->pt[2], grid->resolution)) {

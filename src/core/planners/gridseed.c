@@ -51,7 +51,7 @@ imoabc_status_t imoabc_grid_seeds_init(imoabc_grid_seeds_t *g, const imoabc_abc_
     }
     g->state = IMOABC_GRID_SEEDS_OFF;
     g->want = cfg->grid_seeds;
-    g->taken = g->accepted = g->steps = g->cut = 0;
+    g->taken = g->accepted = g->steps = g->cut = g->safest = 0;
     g->ended = IMOABC_OK;
     g->bytes = imoabc_grid_seeds_size(cfg, grid->width, grid->height);
     if (g->bytes == 0) {
@@ -97,9 +97,43 @@ static imoabc_status_t offer_seeds(imoabc_grid_seeds_t *g, imoabc_abc_t *pl, int
     return IMOABC_OK;
 }
 
-int32_t imoabc_grid_seeds_step(imoabc_grid_seeds_t *g, imoabc_abc_t *pl, imoabc_status_t *st)
+/* BOA* stopped before its front was complete (a bound, or cut short): what
+ * it found is the short end. The cost heuristic's backward Dijkstra, when
+ * complete, already holds the other end: the safest cell path. */
+static imoabc_status_t offer_safest(imoabc_grid_seeds_t *g, imoabc_abc_t *pl)
+{
+    int32_t acc = 0;
+    imoabc_status_t st;
+
+    if (pl->filled >= pl->cfg.population ||
+        imoabc_boa_safest_path(&g->boa, &g->seed, NULL) != IMOABC_OK) {
+        return IMOABC_OK;
+    }
+    g->taken += 1;
+    g->safest = 1;
+    st = imoabc_abc_seed(pl, &g->seed, 1, &acc);
+    g->accepted += acc;
+    return st;
+}
+
+/* BOA* has ended (ended its last status, OK when cut short): seed from it. */
+static imoabc_status_t seed_from_boa(imoabc_grid_seeds_t *g, imoabc_abc_t *pl,
+                                     imoabc_status_t ended)
 {
     imoabc_boa_stats_t stats;
+    imoabc_status_t st = IMOABC_OK;
+
+    if (imoabc_boa_stats(&g->boa, &stats) == IMOABC_OK && stats.solutions > 0) {
+        st = offer_seeds(g, pl, stats.solutions);
+    }
+    if (st == IMOABC_OK && ended != IMOABC_ERR_DONE) {
+        st = offer_safest(g, pl);
+    }
+    return st;
+}
+
+int32_t imoabc_grid_seeds_step(imoabc_grid_seeds_t *g, imoabc_abc_t *pl, imoabc_status_t *st)
+{
     imoabc_status_t bs;
 
     if (g == NULL || pl == NULL || st == NULL || g->state != IMOABC_GRID_SEEDS_RUNNING ||
@@ -119,9 +153,7 @@ int32_t imoabc_grid_seeds_step(imoabc_grid_seeds_t *g, imoabc_abc_t *pl, imoabc_
     }
     g->state = IMOABC_GRID_SEEDS_DONE;
     g->ended = bs;
-    if (imoabc_boa_stats(&g->boa, &stats) == IMOABC_OK && stats.solutions > 0) {
-        *st = offer_seeds(g, pl, stats.solutions);
-    }
+    *st = seed_from_boa(g, pl, bs);
     if (*st == IMOABC_OK && pl->progress.failed != IMOABC_OK) {
         *st = pl->progress.failed; /* nothing rescued the run: its own failure stands */
     }
@@ -130,8 +162,7 @@ int32_t imoabc_grid_seeds_step(imoabc_grid_seeds_t *g, imoabc_abc_t *pl, imoabc_
 
 imoabc_status_t imoabc_grid_seeds_cut(imoabc_grid_seeds_t *g, imoabc_abc_t *pl)
 {
-    imoabc_boa_stats_t stats;
-    imoabc_status_t st = IMOABC_OK;
+    int32_t room;
 
     if (g == NULL || pl == NULL) {
         return IMOABC_ERR_INVAL;
@@ -139,17 +170,11 @@ imoabc_status_t imoabc_grid_seeds_cut(imoabc_grid_seeds_t *g, imoabc_abc_t *pl)
     if (g->state != IMOABC_GRID_SEEDS_RUNNING || pl->grid == NULL || !pl->stepped) {
         return IMOABC_OK; /* not begun, or already over: nothing to cut */
     }
+    room = pl->progress.phase == IMOABC_PHASE_INIT && pl->filled < pl->cfg.population &&
+           (pl->progress.failed == IMOABC_OK || imoabc_grid_seeds_can_rescue(g, pl));
     g->state = IMOABC_GRID_SEEDS_DONE;
     g->cut = 1;
-    if (pl->progress.phase != IMOABC_PHASE_INIT || pl->filled >= pl->cfg.population ||
-        (pl->progress.failed != IMOABC_OK && !(pl->progress.failed == IMOABC_ERR_NO_PATH &&
-                                               pl->filled == 0))) {
-        return IMOABC_OK;
-    }
-    if (imoabc_boa_stats(&g->boa, &stats) == IMOABC_OK && stats.solutions > 0) {
-        st = offer_seeds(g, pl, stats.solutions); /* the shortest part of the front */
-    }
-    return st;
+    return room ? seed_from_boa(g, pl, IMOABC_OK) : IMOABC_OK; /* the short end found so far */
 }
 
 int32_t imoabc_grid_seeds_can_rescue(const imoabc_grid_seeds_t *g, const imoabc_abc_t *pl)
@@ -174,6 +199,7 @@ imoabc_status_t imoabc_grid_seeds_report(const imoabc_grid_seeds_t *g,
     info->ended = g->ended;
     info->bytes = g->bytes;
     info->cut = g->cut;
+    info->safest = g->safest;
     info->front = 0;
     info->expansions = 0;
     if (g->state != IMOABC_GRID_SEEDS_OFF && imoabc_boa_stats(&g->boa, &stats) == IMOABC_OK) {
