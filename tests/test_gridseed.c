@@ -44,6 +44,19 @@ static imoabc_status_t run_all(imoabc_search_t *s)
     return st;
 }
 
+/* One complete run of c on g from START to GOAL: what its seeds did and
+ * its front. */
+static void seeded_run(const imoabc_search_config_t *c, const imoabc_grid_t *g,
+                       imoabc_grid_seeds_info_t *info, imoabc_result_t *res)
+{
+    assert_int_equal(imoabc_search_init(&srch, c, g, START, GOAL, buf, sizeof buf), IMOABC_OK);
+    assert_int_equal(run_all(&srch), IMOABC_ERR_DONE);
+    assert_int_equal(imoabc_search_grid_seeds(&srch, info), IMOABC_OK);
+    assert_int_equal(info->state, IMOABC_GRID_SEEDS_DONE);
+    assert_int_equal(imoabc_search_result(&srch, res), IMOABC_OK);
+    assert_true(res->count >= 1);
+}
+
 /* BOA*'s front on g with the stage's bounds, by BOA*'s own functions. */
 static int32_t boa_front(const imoabc_grid_t *g, const imoabc_abc_config_t *cfg)
 {
@@ -97,11 +110,8 @@ static void test_seeds_are_the_grid_front(void **state)
 
     assert_true(imoabc_search_size(&c, g.width, g.height) ==
                 imoabc_abc_size(&c.u.abc) + imoabc_grid_seeds_size(&c.u.abc, g.width, g.height));
-    assert_int_equal(imoabc_search_init(&srch, &c, &g, START, GOAL, buf, sizeof buf), IMOABC_OK);
-    assert_int_equal(run_all(&srch), IMOABC_ERR_DONE);
-    assert_int_equal(imoabc_search_grid_seeds(&srch, &info), IMOABC_OK);
+    seeded_run(&c, &g, &info, &res);
     want = c.u.abc.grid_seeds < n ? c.u.abc.grid_seeds : n;
-    assert_int_equal(info.state, IMOABC_GRID_SEEDS_DONE);
     assert_int_equal(info.ended, IMOABC_ERR_DONE);
     assert_int_equal(info.front, n);
     assert_int_equal(info.taken, want);
@@ -109,7 +119,6 @@ static void test_seeds_are_the_grid_front(void **state)
     assert_true(info.steps >= 1);
     assert_true(info.bytes == imoabc_grid_seeds_size(&c.u.abc, g.width, g.height));
     assert_int_equal(srch.u.abc.seeded, want);
-    assert_int_equal(imoabc_search_result(&srch, &res), IMOABC_OK);
     assert_true(covered(&res, &shortest.obj));
     assert_true(covered(&res, &safest.obj));
 }
@@ -138,12 +147,9 @@ static void test_seeds_rescue_a_failed_sampling(void **state)
     n = boa_front(&g, &c.u.abc);
     assert_int_equal(imoabc_boa_solution_path(&boa, 0, &shortest), IMOABC_OK);
     assert_int_equal(imoabc_boa_solution_path(&boa, n - 1, &safest), IMOABC_OK);
-    assert_int_equal(imoabc_search_init(&srch, &c, &g, START, GOAL, buf, sizeof buf), IMOABC_OK);
-    assert_int_equal(run_all(&srch), IMOABC_ERR_DONE);
-    assert_int_equal(imoabc_search_grid_seeds(&srch, &info), IMOABC_OK);
+    seeded_run(&c, &g, &info, &res);
     assert_int_equal(info.accepted, c.u.abc.grid_seeds < n ? c.u.abc.grid_seeds : n);
     assert_int_equal(srch.u.abc.rescued, 1);
-    assert_int_equal(imoabc_search_result(&srch, &res), IMOABC_OK);
     assert_true(res.iterations == c.u.abc.max_iterations);
     assert_true(covered(&res, &shortest.obj));
     assert_true(covered(&res, &safest.obj));
@@ -151,14 +157,10 @@ static void test_seeds_rescue_a_failed_sampling(void **state)
     /* BOA* stopped at its bound before its first solution: the safest
      * cell path of its heuristic alone rescues the run. */
     c.u.abc.grid_seed_labels = 1;
-    assert_int_equal(imoabc_search_init(&srch, &c, &g, START, GOAL, buf, sizeof buf), IMOABC_OK);
-    assert_int_equal(run_all(&srch), IMOABC_ERR_DONE);
-    assert_int_equal(imoabc_search_grid_seeds(&srch, &info), IMOABC_OK);
-    assert_int_equal(info.state, IMOABC_GRID_SEEDS_DONE);
+    seeded_run(&c, &g, &info, &res);
     assert_int_equal(info.front, 0);
     assert_int_equal(info.safest, 1);
     assert_int_equal(info.accepted, 1);
-    assert_int_equal(imoabc_search_result(&srch, &res), IMOABC_OK);
     assert_true(covered(&res, &safest.obj));
 }
 
@@ -357,28 +359,20 @@ static void test_bounds_and_full_population(void **state)
     abc_config(&c);
     n = boa_front(&g, &c.u.abc);
     c.u.abc.grid_seed_solutions = 1;
-    assert_int_equal(imoabc_search_init(&srch, &c, &g, START, GOAL, buf, sizeof buf), IMOABC_OK);
-    assert_int_equal(run_all(&srch), IMOABC_ERR_DONE);
-    assert_int_equal(imoabc_search_grid_seeds(&srch, &info), IMOABC_OK);
+    seeded_run(&c, &g, &info, &res);
     assert_true(n > 1);
     assert_int_equal(info.ended, IMOABC_ERR_CAPACITY);
     assert_int_equal(info.front, 1);
     assert_int_equal(info.safest, 1);
     assert_int_equal(info.taken, 2);
-    assert_int_equal(imoabc_search_result(&srch, &res), IMOABC_OK);
-    assert_true(res.count >= 1);
 
     abc_config(&c);
     c.u.abc.grid_seed_labels = 1;
-    assert_int_equal(imoabc_search_init(&srch, &c, &g, START, GOAL, buf, sizeof buf), IMOABC_OK);
-    assert_int_equal(run_all(&srch), IMOABC_ERR_DONE);
-    assert_int_equal(imoabc_search_grid_seeds(&srch, &info), IMOABC_OK);
+    seeded_run(&c, &g, &info, &res);
     assert_int_equal(info.ended, IMOABC_ERR_CAPACITY);
     assert_int_equal(info.front, 0);
     assert_int_equal(info.taken, 1);
     assert_int_equal(info.safest, 1);
-    assert_int_equal(imoabc_search_result(&srch, &res), IMOABC_OK);
-    assert_true(res.count >= 1);
 
     abc_config(&c);
     assert_int_equal(imoabc_search_init(&srch, &c, &g, START, GOAL, buf, sizeof buf), IMOABC_OK);
