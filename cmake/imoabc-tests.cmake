@@ -88,7 +88,8 @@ function(imoabc_test_extras name)
     target_link_libraries(${name} PRIVATE imoabc_bench)
     add_dependencies(${name} imoabc-bench)
     target_compile_definitions(${name} PRIVATE
-      "IMOABC_BENCH_BIN=\"$<TARGET_FILE:imoabc-bench>\"")
+      "IMOABC_BENCH_BIN=\"$<TARGET_FILE:imoabc-bench>\""
+      "IMOABC_TEST_WORK=\"${CMAKE_BINARY_DIR}/tests\"")
   elseif(name STREQUAL "test_bench_pairs")
     # mk/plan.mk: runs bench-pairs (an open map, then bad inputs).
     add_dependencies(${name} bench-pairs)

@@ -47,5 +47,6 @@ experiments-generated: $(BENCH_APP) $(BUILD)/bin/imoabc-plan
 	    $(addprefix $(GEN_MAPS_DIR)/,$(addsuffix .map,$(GEN_STUDY_MAPS)))
 
 # The test also runs the program (exit codes, one worker against two).
-$(BUILD)/tests/test_bench.o: CPPFLAGS += -DIMOABC_BENCH_BIN='"$(BENCH_APP)"'
+$(BUILD)/tests/test_bench.o: CPPFLAGS += -DIMOABC_BENCH_BIN='"$(BENCH_APP)"' \
+    -DIMOABC_TEST_WORK='"$(BUILD)/tests"'
 $(BUILD)/tests/test_bench: | $(BENCH_APP)

@@ -470,12 +470,12 @@ static void test_table_errors(void **state)
 
 static void test_table_files(void **state)
 {
-    char dir[64], path[128], buf[512], longdir[1100];
+    char dir[512], path[640], buf[512], longdir[1100];
     FILE *f;
     (void)state;
 
     /* A directory of this process's own, removed again. */
-    snprintf(dir, sizeof dir, "test_bench_out_%ld", (long)getpid());
+    snprintf(dir, sizeof dir, IMOABC_TEST_WORK "/test_bench_out_%ld", (long)getpid());
     assert_int_equal(mkdir(dir, 0700), 0);
     fill_sample();
     assert_int_equal(imoabc_table_write_files(&tab, dir, "t", "Title"), IMOABC_OK);
@@ -557,7 +557,7 @@ static void remove_outputs(const char *dir)
     static const char *const names[] = {"ablation-nh.md", "ablation-nh.csv", "ablation-nv.md",
                                         "ablation-nv.csv", "ablation-ng.md", "ablation-ng.csv",
                                         "ablation-runs.csv"};
-    char path[160];
+    char path[640];
     size_t i;
     for (i = 0; i < sizeof names / sizeof names[0]; ++i) {
         snprintf(path, sizeof path, "%s/%s", dir, names[i]);
@@ -573,7 +573,7 @@ static void remove_outputs(const char *dir)
 static void test_improve_length(void **state)
 {
     static char text[16384];
-    char dir[64], map[96], path[160];
+    char dir[512], map[544], path[640];
     const char *line, *row;
     struct stat st;
     FILE *f;
@@ -583,8 +583,8 @@ static void test_improve_length(void **state)
     if (stat(IMOABC_BENCH_BIN, &st) != 0) {
         skip();
     }
-    snprintf(dir, sizeof dir, "test_bench_len_%ld", (long)getpid());
-    snprintf(map, sizeof map, "test_bench_len_%ld.map", (long)getpid());
+    snprintf(dir, sizeof dir, IMOABC_TEST_WORK "/test_bench_len_%ld", (long)getpid());
+    snprintf(map, sizeof map, IMOABC_TEST_WORK "/test_bench_len_%ld.map", (long)getpid());
     f = fopen(map, "w");
     assert_non_null(f);
     fputs("imoabc-map 1\nname Block\nsize 200 100\nresolution 10\nstart 20 50\n"
@@ -684,7 +684,7 @@ static void test_anytime(void **state)
         "anytime-Block-evaluations.png", "anytime-Block-time.csv", "anytime-Block-time.png"};
     static const char *const grids[2] = {"anytime-Block-evaluations.csv",
                                          "anytime-Block-time.csv"};
-    char dir[64], map[96], path[160];
+    char dir[512], map[544], path[640];
     const char *line;
     double final_hv[4][2], paper_hv[2];
     struct stat st;
@@ -696,8 +696,8 @@ static void test_anytime(void **state)
     if (stat(IMOABC_BENCH_BIN, &st) != 0) {
         skip();
     }
-    snprintf(dir, sizeof dir, "test_bench_any_%ld", (long)getpid());
-    snprintf(map, sizeof map, "test_bench_any_%ld.map", (long)getpid());
+    snprintf(dir, sizeof dir, IMOABC_TEST_WORK "/test_bench_any_%ld", (long)getpid());
+    snprintf(map, sizeof map, IMOABC_TEST_WORK "/test_bench_any_%ld.map", (long)getpid());
     f = fopen(map, "w");
     assert_non_null(f);
     fputs("imoabc-map 1\nname Block\nsize 200 100\nresolution 10\nstart 20 50\n"
