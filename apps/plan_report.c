@@ -72,11 +72,9 @@ static const char *seeds_end(const imoabc_grid_seeds_info_t *g)
     }
     /* Stopped at a bound, or cut at the seeds' share of the deadline. */
     if (g->front > 0) {
-        return g->safest ? "; BOA* stopped early: the short end of its front and the safest "
-                           "cell path"
-                         : "; BOA* stopped early: the short end of its front";
+        return "; BOA* stopped early: the short end of its front";
     }
-    return g->safest ? "; BOA* stopped before its first solution: the safest cell path alone"
+    return g->safest ? "; BOA* stopped before its first solution"
                      : "; BOA* stopped before its first solution: unseeded";
 }
 
@@ -252,8 +250,9 @@ void print_summary(const options_t *o, const world_t *w, const outcome_t *out)
         }
     } else if (out->seeded) {
         const imoabc_grid_seeds_info_t *g = &out->seeds;
-        printf("grid seeds  %d of BOA*'s %d members, %d kept (%.2f ms, %lld labels)%s\n",
-               (int)g->taken, (int)g->front, (int)g->accepted, out->seeds_ms,
+        printf("grid seeds  %d of BOA*'s %d members%s, %d kept (%.2f ms, %lld labels)%s\n",
+               (int)(g->taken - g->safest), (int)g->front,
+               g->safest ? " and the safest cell path" : "", (int)g->accepted, out->seeds_ms,
                (long long)g->expansions, seeds_end(g));
     }
     printf("wall time   %.2f ms%s\n", out->wall_ms,

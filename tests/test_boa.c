@@ -475,21 +475,30 @@ static void test_bruteforce_tiny(void **state)
 }
 
 /* The safest cell path of the cost heuristic's Dijkstra: its summed cell
- * cost is the reference front's least, after a complete search and after
+ * cost is the reference front's least and its length that of the front's
+ * safest point, after a complete search and after
  * one stopped at its first label bound; a path that passes the collision
  * test; STATE without the Dijkstra heuristic. */
 static void check_safest(fixture_t *fx, const bf_front_t *ref, int32_t sx, int32_t sy,
                          int32_t gx, int32_t gy)
 {
     imoabc_path_t p;
-    double least = HUGE_VAL, cc = -1.0;
+    double least = HUGE_VAL, len = HUGE_VAL, cc = -1.0;
     int32_t i, k;
 
     for (i = 0; i < ref->count; ++i) {
         least = fmin(least, ref->pt[i].cost);
     }
+    for (i = 0; i < ref->count; ++i) {
+        if (fabs(ref->pt[i].cost - least) < 1e-9) {
+            len = fmin(len, ref->pt[i].length);
+        }
+    }
     assert_int_equal(imoabc_boa_safest_path(&fx->boa, &p, &cc), IMOABC_OK);
     assert_true(fabs(cc - least) < 1e-9);
+    /* The front's safest point, not a longer path of the same cost: start
+     * and goal are cell centres here, so the polyline is the cell path. */
+    assert_true(fabs(p.obj.length - len) < 1e-6 * len);
     for (k = 0; k + 1 < p.count; ++k) {
         assert_true(imoabc_segment_free(&fx->grid, p.pt[k], p.pt[k + 1]));
     }

@@ -144,6 +144,14 @@ static void test_seeds_rescue_a_failed_sampling(void **state)
 
     abc_config(&c);
     c.u.abc.rrt_max_nodes = 2;
+    /* No cut while BOA* is the run's only chance. */
+    assert_int_equal(imoabc_search_init(&srch, &c, &g, START, GOAL, buf, sizeof buf), IMOABC_OK);
+    assert_int_equal(imoabc_search_step(&srch), IMOABC_OK);
+    assert_int_equal(imoabc_grid_seeds_can_rescue(&srch.seeds, &srch.u.abc), 1);
+    assert_int_equal(imoabc_search_grid_seeds_cut(&srch), IMOABC_OK);
+    assert_int_equal(imoabc_search_grid_seeds(&srch, &info), IMOABC_OK);
+    assert_int_equal(info.state, IMOABC_GRID_SEEDS_RUNNING);
+    assert_int_equal(info.cut, 0);
     n = boa_front(&g, &c.u.abc);
     assert_int_equal(imoabc_boa_solution_path(&boa, 0, &shortest), IMOABC_OK);
     assert_int_equal(imoabc_boa_solution_path(&boa, n - 1, &safest), IMOABC_OK);
@@ -231,6 +239,24 @@ static void test_cut_seeds_what_was_found(void **state)
     assert_int_equal(info.steps, 0);
     assert_int_equal(info.taken, 0);
     assert_true(rep.steps >= 10);
+
+    /* A run that stops while BOA* runs keeps what it found: here BOA* has
+     * its heuristic (the safest cell path) and no solution yet when the
+     * deadline comes, and a share of 1 never cut it before. */
+    t = 0.0;
+    assert_int_equal(imoabc_search_init(&srch, &c, &g, START, GOAL, buf, sizeof buf), IMOABC_OK);
+    b.deadline_s = 3.5;
+    b.seed_share = 1.0;
+    assert_int_equal(imoabc_run(&srch, &b, NULL, NULL, &rep), IMOABC_OK);
+    assert_int_equal(rep.stop, IMOABC_RUN_DEADLINE);
+    assert_int_equal(imoabc_search_grid_seeds(&srch, &info), IMOABC_OK);
+    assert_int_equal(info.cut, 1);
+    assert_int_equal(info.steps, 2); /* BOA*'s cell arrays, its heuristic */
+    assert_int_equal(info.front, 0);
+    assert_int_equal(info.safest, 1);
+    assert_int_equal(info.accepted, 1);
+    assert_int_equal(imoabc_search_result(&srch, &res), IMOABC_OK);
+    assert_true(res.count >= 1);
 
     /* A share outside [0, 1] is refused. */
     b.seed_share = 1.5;

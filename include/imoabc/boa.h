@@ -150,8 +150,11 @@ typedef struct {
     int64_t *g2_min;              /* per cell: least cost of an expanded label */
     int32_t *dj_heap;             /* per cell: Dijkstra heap of cells */
     int32_t *dj_pos;              /* per cell: position in dj_heap, -1 absent, -2 settled */
+    float *dj_len;                /* per cell: the length, in cells, of that path (the
+                                     Dijkstra's tie-break among equal costs) */
     uint8_t *dj_next;             /* per cell: the move (0-7) that leaves it on its cheapest
-                                     path to the goal, 0xFF none (the goal, unreached) */
+                                     path to the goal, the shortest such, 0xFF none (the
+                                     goal, unreached) */
     int32_t heuristic_done;       /* the backward Dijkstra is complete */
     int32_t dj_count;
     imoabc_boa_node_t *nodes;     /* cfg.max_nodes */
@@ -177,7 +180,7 @@ imoabc_status_t imoabc_boa_config_check(const imoabc_boa_config_t *cfg);
 
 /* Bytes of buffer a search with cfg on a width x height grid needs; 0 when
  * cfg or the dimensions are invalid or beyond the caps (or the total does
- * not fit a size_t). About 25 bytes a cell + 24 a node + 40 an open entry +
+ * not fit a size_t). About 29 bytes a cell + 24 a node + 40 an open entry +
  * 4 + 2100 a solution (its polyline for imoabc_boa_result): with the
  * defaults and a 50 x 50 grid some 143 MB; lower
  * max_nodes and max_open for small targets. */
@@ -248,8 +251,9 @@ imoabc_status_t imoabc_boa_solution_cells(const imoabc_boa_t *boa, int32_t index
 imoabc_status_t imoabc_boa_solution_path(const imoabc_boa_t *boa, int32_t index,
                                          imoabc_path_t *path);
 
-/* The safest cell path (least summed cost, the cost heuristic's own
- * backward Dijkstra; among equals the one that Dijkstra settled) as a
+/* The safest cell path (least summed cost, from the cost heuristic's own
+ * backward Dijkstra; among equal costs the shortest, to float precision:
+ * the front's safest point) as a
  * polyline, built and evaluated as imoabc_boa_solution_path builds one. It
  * exists once the heuristic is complete, also when the search stopped at a
  * bound before its first solution. *cell_cost (unless NULL) gets its summed

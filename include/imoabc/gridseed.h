@@ -24,16 +24,23 @@
  *      heuristic already holds (imoabc_boa_safest_path), joins them;
  *   4. IMO-ABC's steps, the rest of its initialisation first.
  * BOA*'s work is no objective evaluation: it is not in the evaluation
- * count. The step that seeds evaluates up to grid_seeds paths, so a run
- * under an evaluation budget ends within that many of it. A caller's
- * deadline covers BOA*'s steps as any; the driver (run.h) cuts BOA* short
- * once its seed share of the deadline has passed and seeds what it found.
+ * count. The step that seeds evaluates up to grid_seeds + 1 paths (the
+ * safest cell path besides), so a run under an evaluation budget ends
+ * within that many of it. A caller's deadline covers BOA*'s steps as any;
+ * the driver (run.h) cuts BOA* short once its seed share of the deadline
+ * has passed, or when the run stops while BOA* runs, and seeds what it
+ * found. A run whose sampling found no path is not cut: only BOA* can
+ * still find one. A rescued run asks the sampling nothing more: the rest
+ * of its population repeats the seeds, and its scouts keep their sources
+ * when the crossing of extremes does not replace them.
  *
  * The stage is off, and the search is IMO-ABC without seeds, when
  * cfg.paper is set, the bit is clear, grid_seeds is 0, or the map has more
- * than grid_seed_max_cells cells (BOA*'s per-cell arrays take 24 bytes a
- * cell). A BOA* that fails (no cell path, a bound before the first
- * solution) leaves the run unseeded; imoabc_search_grid_seeds says why.
+ * than grid_seed_max_cells cells (BOA*'s per-cell arrays take 29 bytes a
+ * cell). A BOA* that finds no cell path leaves the run unseeded; one that
+ * stops at a bound before its first solution seeds the safest cell path
+ * alone (when it has at most IMOABC_MAX_PATH_POINTS points);
+ * imoabc_search_grid_seeds says what happened.
  *
  * Memory: BOA*'s buffer follows IMO-ABC's in the search's buffer
  * (imoabc_grid_seeds_size bytes; imoabc_search_size counts both).

@@ -23,7 +23,8 @@
  * (IMOABC_IMPROVE_GRID_SEEDS, gridseed.h): after its first step, BOA*
  * steps under bounds of its own, then the search goes on seeded. A first
  * step that finds no path then returns OK, not NO_PATH, while BOA* may
- * still find one; the step that ends BOA* without one returns NO_PATH.
+ * still find one; the step that ends BOA* without one (or the next step,
+ * when a caller cut BOA* short) returns NO_PATH.
  *
  * Memory: nothing allocates. The state lives in the imoabc_search_t the
  * caller owns and in buf (imoabc_search_size bytes, any alignment); the

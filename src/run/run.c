@@ -107,6 +107,15 @@ imoabc_status_t imoabc_run(imoabc_search_t *s, const imoabc_run_budget_t *b,
         }
         why = stop_after(b, r.status, cb_stop, &r.progress, now, r.last_step_s, t0);
     }
+    if (why != IMOABC_RUN_ERROR) {
+        /* A run that stops while IMO-ABC's grid seeds' BOA* still runs keeps
+         * what it found (a no-op otherwise). */
+        imoabc_status_t cs = imoabc_search_grid_seeds_cut(s);
+        if (cs != IMOABC_OK) {
+            r.status = cs;
+            why = IMOABC_RUN_ERROR;
+        }
+    }
     r.stop = (imoabc_run_stop_t)why;
     r.elapsed_s = now - t0;
     if (rep != NULL) {

@@ -213,12 +213,16 @@ static imoabc_status_t scout_stage(imoabc_abc_t *pl)
             continue;
         }
         if (pl->cfg.ablation & IMOABC_ABLATE_NG) {
-            st = imoabc_abc_make_random(pl, c);
+            st = pl->rescued ? IMOABC_ERR_NO_PATH : imoabc_abc_make_random(pl, c);
         } else {
             if (imoabc_rng_uniform(&pl->rng) >= 0.5) {
                 st = cross_extremes(pl, c, cs, &crossed);
             }
-            if (st == IMOABC_OK && !crossed) {
+            if (st == IMOABC_OK && !crossed && pl->rescued) {
+                /* The sampling found no path in this run: do not ask it
+                 * again; the source stays and is tried later. */
+                st = IMOABC_ERR_NO_PATH;
+            } else if (st == IMOABC_OK && !crossed) {
                 /* Hybrid initialisation, each method with its eq. 3.2 share. */
                 int32_t use_rrt = imoabc_rng_uniform(&pl->rng) *
                                       (double)(pl->at_rrt + pl->at_seg) <

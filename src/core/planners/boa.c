@@ -14,6 +14,8 @@
  */
 #include "imoabc/boa.h"
 
+#include <float.h>
+
 #include <stdint.h>
 
 #include "core/internal.h"
@@ -33,6 +35,9 @@ static const int32_t k_dx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
 static const int32_t k_dy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 /* The move back of each: k_dx[k_back[k]] = -k_dx[k], the same for y. */
 static const uint8_t k_back[8] = {1, 0, 3, 2, 7, 6, 5, 4};
+/* The length of each move, in cells. */
+static const float k_move[8] = {1.0f, 1.0f, 1.0f, 1.0f, 1.41421356f, 1.41421356f, 1.41421356f,
+                                1.41421356f};
 /* dj_next of the goal cell, and of cells the heuristic has not reached. */
 #define BOA_NO_MOVE 0xFFu
 
@@ -49,6 +54,7 @@ static void boa_carve(imoabc_boa_t *boa, const imoabc_boa_config_t *cfg, size_t 
     boa->g2_min = imoabc_arena_take(a, cells, sizeof(int64_t), IMOABC_ALIGN);
     boa->dj_heap = imoabc_arena_take(a, cells, sizeof(int32_t), IMOABC_ALIGN);
     boa->dj_pos = imoabc_arena_take(a, cells, sizeof(int32_t), IMOABC_ALIGN);
+    boa->dj_len = imoabc_arena_take(a, cells, sizeof(float), IMOABC_ALIGN);
     boa->dj_next = imoabc_arena_take(a, cells, sizeof(uint8_t), 1u);
     boa->nodes = imoabc_arena_take(a, (size_t)cfg->max_nodes, sizeof(imoabc_boa_node_t),
                                    IMOABC_ALIGN);
@@ -242,15 +248,23 @@ static void dj_set(imoabc_boa_t *boa, int32_t i, int32_t cell)
     boa->dj_pos[cell] = i;
 }
 
+/* The heap's order: least cost first, then (the safest path's tie-break,
+ * imoabc_boa_safest_path) the shorter way to the goal. The costs settle as
+ * with cost alone, so the heuristic is the same. */
+static int32_t dj_before(const imoabc_boa_t *boa, int32_t a, int32_t b)
+{
+    return boa->h_cost[a] < boa->h_cost[b] ||
+           (boa->h_cost[a] == boa->h_cost[b] && boa->dj_len[a] < boa->dj_len[b]);
+}
+
 static void dj_up(imoabc_boa_t *boa, int32_t i)
 {
     int32_t cell = boa->dj_heap[i];
-    int64_t key = boa->h_cost[cell];
 
     /* Bound: i halves every pass. */
     while (i > 0) {
         int32_t parent = (i - 1) / 2;
-        if (boa->h_cost[boa->dj_heap[parent]] <= key) {
+        if (!dj_before(boa, cell, boa->dj_heap[parent])) {
             break;
         }
         dj_set(boa, i, boa->dj_heap[parent]);
@@ -262,16 +276,15 @@ static void dj_up(imoabc_boa_t *boa, int32_t i)
 static void dj_down(imoabc_boa_t *boa, int32_t i)
 {
     int32_t cell = boa->dj_heap[i];
-    int64_t key = boa->h_cost[cell];
     int32_t n = boa->dj_count;
 
     /* Bound: i at least doubles every pass. */
     while (2 * i + 1 < n) {
         int32_t child = 2 * i + 1;
-        if (child + 1 < n && boa->h_cost[boa->dj_heap[child + 1]] < boa->h_cost[boa->dj_heap[child]]) {
+        if (child + 1 < n && dj_before(boa, boa->dj_heap[child + 1], boa->dj_heap[child])) {
             child++;
         }
-        if (boa->h_cost[boa->dj_heap[child]] >= key) {
+        if (!dj_before(boa, boa->dj_heap[child], cell)) {
             break;
         }
         dj_set(boa, i, boa->dj_heap[child]);
@@ -280,14 +293,17 @@ static void dj_down(imoabc_boa_t *boa, int32_t i)
     dj_set(boa, i, cell);
 }
 
-/* Lower h_cost[cell] to key, inserting the cell when absent; toward says
- * which way the cheapest path from cell to the goal leaves it. The heap
- * holds each cell at most once, so it never outgrows its per-cell array. */
-static void dj_decrease(imoabc_boa_t *boa, int32_t cell, int64_t key, uint8_t toward)
+/* Lower (h_cost, dj_len) of cell to (key, len) in the heap's order,
+ * inserting the cell when absent; toward says which way that path from
+ * cell to the goal leaves it. The heap holds each cell at most once, so it
+ * never outgrows its per-cell array. */
+static void dj_decrease(imoabc_boa_t *boa, int32_t cell, int64_t key, float len, uint8_t toward)
 {
-    if (boa->dj_pos[cell] == BOA_DJ_SETTLED || key >= boa->h_cost[cell]) {
+    if (boa->dj_pos[cell] == BOA_DJ_SETTLED || key > boa->h_cost[cell] ||
+        (key == boa->h_cost[cell] && !(len < boa->dj_len[cell]))) {
         return;
     }
+    boa->dj_len[cell] = len;
     boa->dj_next[cell] = toward;
     boa->h_cost[cell] = key;
     if (boa->dj_pos[cell] == BOA_DJ_ABSENT) {
@@ -447,6 +463,7 @@ static imoabc_status_t step_prepare(imoabc_boa_t *boa)
         boa->h_cost[c] = h0;
         boa->g2_min[c] = BOA_INF;
         boa->dj_pos[c] = BOA_DJ_ABSENT;
+        boa->dj_len[c] = FLT_MAX;
     }
     if (boa->fill_next < boa->cells) {
         return IMOABC_OK;
@@ -455,7 +472,7 @@ static imoabc_status_t step_prepare(imoabc_boa_t *boa)
         return begin_search(boa);
     }
     boa->phase = IMOABC_BOA_PHASE_HEURISTIC;
-    dj_decrease(boa, boa->goal_cell, 0, BOA_NO_MOVE);
+    dj_decrease(boa, boa->goal_cell, 0, 0.0f, BOA_NO_MOVE);
     return IMOABC_OK;
 }
 
@@ -475,7 +492,7 @@ static imoabc_status_t step_heuristic(imoabc_boa_t *boa)
         for (k = 0; k < 8; ++k) {
             int32_t v = neighbour(grid, ux, uy, k);
             if (v >= 0) {
-                dj_decrease(boa, v, cand, k_back[k]);
+                dj_decrease(boa, v, cand, boa->dj_len[u] + k_move[k], k_back[k]);
             }
         }
     }

@@ -16,6 +16,10 @@ imoabc_status_t imoabc_grid_seeds_boa_config(const imoabc_abc_config_t *cfg,
     boa->max_nodes = cfg->grid_seed_labels;
     boa->max_open = cfg->grid_seed_labels;
     boa->max_solutions = cfg->grid_seed_solutions;
+    /* Steps of a quarter of BOA*'s own: with a robot margin of half a cell
+     * or more every move is a segment test, and a deadline's driver judges
+     * the next step by the last. */
+    boa->expansions_per_step = 1024;
     return IMOABC_OK;
 }
 
@@ -167,8 +171,11 @@ imoabc_status_t imoabc_grid_seeds_cut(imoabc_grid_seeds_t *g, imoabc_abc_t *pl)
     if (g == NULL || pl == NULL) {
         return IMOABC_ERR_INVAL;
     }
-    if (g->state != IMOABC_GRID_SEEDS_RUNNING || pl->grid == NULL || !pl->stepped) {
-        return IMOABC_OK; /* not begun, or already over: nothing to cut */
+    if (g->state != IMOABC_GRID_SEEDS_RUNNING || pl->grid == NULL || !pl->stepped ||
+        imoabc_grid_seeds_can_rescue(g, pl)) {
+        /* Not begun, or already over: nothing to cut. Or the sampling found
+         * no path and only BOA* still can: it runs on. */
+        return IMOABC_OK;
     }
     room = pl->progress.phase == IMOABC_PHASE_INIT && pl->filled < pl->cfg.population &&
            (pl->progress.failed == IMOABC_OK || imoabc_grid_seeds_can_rescue(g, pl));
