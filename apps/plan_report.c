@@ -70,6 +70,9 @@ static const char *seeds_end(const imoabc_grid_seeds_info_t *g)
     if (g->ended != IMOABC_OK && g->ended != IMOABC_ERR_CAPACITY) {
         return "; BOA* failed";
     }
+    if (g->cut && g->steps == 0) {
+        return "; half the deadline had passed before BOA* began: unseeded";
+    }
     /* Stopped at a bound, or cut at the seeds' share of the deadline. */
     if (g->front > 0) {
         return "; BOA* stopped early: the short end of its front";

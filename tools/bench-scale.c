@@ -326,6 +326,7 @@ int main(int argc, char **argv)
         void *mem = NULL, *memr = NULL;
         imoabc_search_config_t cfg;
         double unused;
+        size_t other_bytes;
         int ok;
 
         r->side = sides[i];
@@ -340,12 +341,14 @@ int main(int argc, char **argv)
         }
         r->grid_bytes = imoabc_grid_size(r->side, r->side);
         imoabc_search_config_default(&cfg, IMOABC_ALGO_ABC);
+        /* The bytes column is the default's (with its grid seeds where the
+         * map has them); the other two runs' are not kept. */
         ok = plan(&g, &cfg, runs, &r->plan_ms[PLAN_DEFAULT], &r->hv[PLAN_DEFAULT], &r->abc_bytes);
         ok = ok && plan(&gr, &cfg, runs, &r->plan_ms[PLAN_RADIUS], &r->hv[PLAN_RADIUS],
-                        &r->abc_bytes);
+                        &other_bytes);
         cfg.u.abc.paper = 1;
         ok = ok && plan(&g, &cfg, runs, &r->plan_ms[PLAN_PAPER], &r->hv[PLAN_PAPER],
-                        &r->abc_bytes);
+                        &other_bytes);
         if (!ok) {
             fprintf(stderr, "bench-scale: planning failed on the %d x %d map\n", r->side,
                     r->side);
@@ -391,7 +394,8 @@ int main(int argc, char **argv)
             "%.1f m); plan: IMO-ABC Ps 100,\n"
             "100 iterations, median of %d seeds, the default (improved), the paper's, and the\n"
             "default with the %.1f m robot; BOA*: one run to its end or %s. Bytes from the size\n"
-            "functions: grid (imoabc_grid_size), IMO-ABC's workspace (imoabc_search_size),\n"
+            "functions: grid (imoabc_grid_size), the default IMO-ABC's workspace\n"
+            "(imoabc_search_size: its grid seeds' BOA* included up to 512 x 512),\n"
             "BOA*'s.\n\n"
             "| side | cells | m a cell | load ms | of which finalize ms | finalize r ms | plan ms | "
             "paper ms | plan r ms | r / 0 | BOA* ms | BOA* | grid bytes | bytes a cell | "

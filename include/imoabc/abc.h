@@ -108,7 +108,7 @@ typedef struct {
                                labels waiting, each [32768] */
     int32_t grid_seed_solutions; /* GRID_SEEDS: BOA*'s bound on Pareto points [128] */
     int32_t grid_seed_max_cells; /* GRID_SEEDS: maps with more cells are planned
-                               without seeds (BOA* takes 24 bytes a cell) [262144] */
+                               without seeds (BOA* takes 29 bytes a cell) [262144] */
 
     /* ---- normalisation (eq. 3.1 fitness and the Hv record) ---- */
     int32_t has_nadir;      /* 1 when nadir holds a frozen nadir point [0] */
