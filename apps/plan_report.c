@@ -70,8 +70,11 @@ static const char *seeds_end(const imoabc_grid_seeds_info_t *g)
     if (g->ended != IMOABC_OK && g->ended != IMOABC_ERR_CAPACITY) {
         return "; BOA* failed";
     }
-    if (g->cut && g->steps == 0) {
+    if (g->cut == IMOABC_GRID_SEEDS_CUT_SHARE && g->steps == 0) {
         return "; half the deadline had passed before BOA* began: unseeded";
+    }
+    if (g->cut == IMOABC_GRID_SEEDS_CUT_STOP && g->steps == 0) {
+        return "; the run stopped before BOA* began: unseeded";
     }
     /* Stopped at a bound, or cut at the seeds' share of the deadline. */
     if (g->front > 0) {

@@ -148,10 +148,21 @@ static void test_seeds_rescue_a_failed_sampling(void **state)
     assert_int_equal(imoabc_search_init(&srch, &c, &g, START, GOAL, buf, sizeof buf), IMOABC_OK);
     assert_int_equal(imoabc_search_step(&srch), IMOABC_OK);
     assert_int_equal(imoabc_grid_seeds_can_rescue(&srch.seeds, &srch.u.abc), 1);
-    assert_int_equal(imoabc_search_grid_seeds_cut(&srch), IMOABC_OK);
+    assert_int_equal(imoabc_search_grid_seeds_cut(&srch, IMOABC_GRID_SEEDS_CUT_SHARE), IMOABC_OK);
     assert_int_equal(imoabc_search_grid_seeds(&srch, &info), IMOABC_OK);
     assert_int_equal(info.state, IMOABC_GRID_SEEDS_RUNNING);
     assert_int_equal(info.cut, 0);
+    assert_int_equal(imoabc_search_grid_seeds_cut(&srch, 3), IMOABC_ERR_INVAL);
+    /* But a stop keeps what BOA* found, also here: run BOA* through its
+     * heuristic (two steps), then stop. */
+    assert_int_equal(imoabc_search_step(&srch), IMOABC_OK);
+    assert_int_equal(imoabc_search_step(&srch), IMOABC_OK);
+    assert_int_equal(imoabc_search_grid_seeds_cut(&srch, IMOABC_GRID_SEEDS_CUT_STOP), IMOABC_OK);
+    assert_int_equal(imoabc_search_grid_seeds(&srch, &info), IMOABC_OK);
+    assert_int_equal(info.cut, IMOABC_GRID_SEEDS_CUT_STOP);
+    assert_true(info.accepted >= 1); /* the safest path at least */
+    assert_int_equal(srch.u.abc.rescued, 1);
+    assert_int_equal(run_all(&srch), IMOABC_ERR_DONE);
     n = boa_front(&g, &c.u.abc);
     assert_int_equal(imoabc_boa_solution_path(&boa, 0, &shortest), IMOABC_OK);
     assert_int_equal(imoabc_boa_solution_path(&boa, n - 1, &safest), IMOABC_OK);
@@ -211,10 +222,10 @@ static void test_cut_seeds_what_was_found(void **state)
             break;
         }
     }
-    assert_int_equal(imoabc_search_grid_seeds_cut(&srch), IMOABC_OK);
+    assert_int_equal(imoabc_search_grid_seeds_cut(&srch, IMOABC_GRID_SEEDS_CUT_SHARE), IMOABC_OK);
     assert_int_equal(imoabc_search_grid_seeds(&srch, &info), IMOABC_OK);
     assert_int_equal(info.state, IMOABC_GRID_SEEDS_DONE);
-    assert_int_equal(info.cut, 1);
+    assert_int_equal(info.cut, IMOABC_GRID_SEEDS_CUT_SHARE);
     /* The front found so far and, its safe end missing, the safest path. */
     assert_int_equal(info.safest, 1);
     assert_true(info.front >= 1 && info.taken == info.front + 1);
@@ -235,7 +246,7 @@ static void test_cut_seeds_what_was_found(void **state)
     assert_int_equal(imoabc_run(&srch, &b, NULL, NULL, &rep), IMOABC_OK);
     assert_int_equal(rep.stop, IMOABC_RUN_DEADLINE);
     assert_int_equal(imoabc_search_grid_seeds(&srch, &info), IMOABC_OK);
-    assert_int_equal(info.cut, 1);
+    assert_int_equal(info.cut, IMOABC_GRID_SEEDS_CUT_SHARE);
     assert_int_equal(info.steps, 0);
     assert_int_equal(info.taken, 0);
     assert_true(rep.steps >= 10);
@@ -250,13 +261,14 @@ static void test_cut_seeds_what_was_found(void **state)
     assert_int_equal(imoabc_run(&srch, &b, NULL, NULL, &rep), IMOABC_OK);
     assert_int_equal(rep.stop, IMOABC_RUN_DEADLINE);
     assert_int_equal(imoabc_search_grid_seeds(&srch, &info), IMOABC_OK);
-    assert_int_equal(info.cut, 1);
+    assert_int_equal(info.cut, IMOABC_GRID_SEEDS_CUT_STOP);
     assert_int_equal(info.steps, 2); /* BOA*'s cell arrays, its heuristic */
     assert_int_equal(info.front, 0);
     assert_int_equal(info.safest, 1);
     assert_int_equal(info.accepted, 1);
     assert_int_equal(imoabc_search_result(&srch, &res), IMOABC_OK);
-    assert_true(res.count >= 1);
+    assert_true(res.count >= 2);
+    assert_int_equal(rep.progress.archive_count, res.count); /* the report after the cut */
 
     /* A share outside [0, 1] is refused. */
     b.seed_share = 1.5;

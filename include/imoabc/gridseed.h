@@ -59,6 +59,12 @@
 extern "C" {
 #endif
 
+/* Why a caller ends BOA* early (imoabc_grid_seeds_cut). */
+typedef enum {
+    IMOABC_GRID_SEEDS_CUT_SHARE = 1, /* its share of a deadline has passed */
+    IMOABC_GRID_SEEDS_CUT_STOP = 2   /* the run stops */
+} imoabc_grid_seeds_cut_t;
+
 typedef enum {
     IMOABC_GRID_SEEDS_OFF = 0,    /* not used for this run (see above) */
     IMOABC_GRID_SEEDS_RUNNING = 1, /* waiting for IMO-ABC's first step, or BOA* stepping */
@@ -78,7 +84,8 @@ typedef struct {
                               NO_PATH (none on the cell graph), another error;
                               OK while running or when off */
     size_t bytes;         /* BOA*'s buffer */
-    int32_t cut;          /* 1: the caller ended BOA* early (imoabc_grid_seeds_cut) */
+    int32_t cut;          /* the caller ended BOA* early (imoabc_grid_seeds_cut): an
+                             imoabc_grid_seeds_cut_t, 0 when not */
     int32_t safest;       /* 1: BOA*'s front was not complete, and the safest cell path
                              (imoabc_boa_safest_path) was seeded besides (in taken) */
 } imoabc_grid_seeds_info_t;
@@ -124,13 +131,17 @@ imoabc_status_t imoabc_grid_seeds_init(imoabc_grid_seeds_t *g, const imoabc_abc_
 int32_t imoabc_grid_seeds_step(imoabc_grid_seeds_t *g, imoabc_abc_t *pl, imoabc_status_t *st);
 
 /* End a running BOA* now, between steps: the solutions it found so far
- * (the shortest part of the front, each Pareto-optimal) are seeded as at
- * its end. The driver does this when its deadline's seed share has passed
- * (imoabc/run.h), so that BOA* cannot take the whole of a short deadline.
- * Nothing happens before IMO-ABC's first step or after the stage. Returns
- * OK or the error of imoabc_abc_seed that is no path's fault. Errors:
- * INVAL (NULL). */
-imoabc_status_t imoabc_grid_seeds_cut(imoabc_grid_seeds_t *g, imoabc_abc_t *pl);
+ * (the shortest part of the front, each Pareto-optimal) and the safest
+ * cell path are seeded as at its end. The driver does this when its
+ * deadline's seed share has passed (why SHARE), so that BOA* cannot take
+ * the whole of a short deadline, and when the run stops while BOA* runs
+ * (why STOP), so that what it found is kept. At the share a run whose
+ * sampling found no path is not cut: only BOA* can still find one. Nothing
+ * happens before IMO-ABC's first step or after the stage. Returns OK or
+ * the error of imoabc_abc_seed that is no path's fault. Errors: INVAL
+ * (NULL, an unknown why). */
+imoabc_status_t imoabc_grid_seeds_cut(imoabc_grid_seeds_t *g, imoabc_abc_t *pl,
+                                      imoabc_grid_seeds_cut_t why);
 
 /* 1 when IMO-ABC's first step found no path (NO_PATH, an empty
  * population) and the stage has not run yet: its BOA* may find what the

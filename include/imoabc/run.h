@@ -27,8 +27,9 @@
  * first step past that share the driver ends their BOA* and seeds what it
  * found (imoabc_search_grid_seeds_cut); so does a run that stops for any
  * other reason but an error while BOA* runs (up to grid_seeds + 1
- * evaluations after the stop). A run whose sampling found no path is not
- * cut at the share: BOA* is then its only chance.
+ * evaluations after the stop, in rep's progress and elapsed time), a run
+ * whose sampling found no path included. Such a run is not cut at the
+ * share: BOA* is then its only chance.
  * The callback runs after every step that did not fail, the last one
  * included, before these tests. So a run that stopped early still has a
  * result: the archive of the steps that ran.

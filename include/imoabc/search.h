@@ -23,8 +23,8 @@
  * (IMOABC_IMPROVE_GRID_SEEDS, gridseed.h): after its first step, BOA*
  * steps under bounds of its own, then the search goes on seeded. A first
  * step that finds no path then returns OK, not NO_PATH, while BOA* may
- * still find one; the step that ends BOA* without one (or the next step,
- * when a caller cut BOA* short) returns NO_PATH.
+ * still find one; the step that ends BOA* without one returns NO_PATH (and
+ * the next step, when a caller cut BOA* short without one).
  *
  * Memory: nothing allocates. The state lives in the imoabc_search_t the
  * caller owns and in buf (imoabc_search_size bytes, any alignment); the
@@ -121,11 +121,11 @@ imoabc_status_t imoabc_search_result(imoabc_search_t *s, imoabc_result_t *res);
  * IMO-ABC's grid seeds are found, it is IMO-ABC's (its initialisation). */
 imoabc_status_t imoabc_search_progress(const imoabc_search_t *s, imoabc_progress_t *p);
 
-/* End IMO-ABC's grid seeds' BOA* now and seed what it found
+/* End IMO-ABC's grid seeds' BOA* now, for why, and seed what it found
  * (imoabc_grid_seeds_cut); OK and nothing for the other algorithms or
- * when the stage is not running. Errors: INVAL (NULL), STATE (no
- * successful init), and those of imoabc_abc_seed. */
-imoabc_status_t imoabc_search_grid_seeds_cut(imoabc_search_t *s);
+ * when the stage is not running. Errors: INVAL (NULL, an unknown why),
+ * STATE (no successful init), and those of imoabc_abc_seed. */
+imoabc_status_t imoabc_search_grid_seeds_cut(imoabc_search_t *s, imoabc_grid_seeds_cut_t why);
 
 /* What IMO-ABC's grid seeds did (gridseed.h); state OFF for the other
  * algorithms. Errors: INVAL (NULL), STATE (no successful init). */

@@ -165,7 +165,7 @@ imoabc_status_t imoabc_search_grid_seeds(const imoabc_search_t *s,
     return imoabc_grid_seeds_report(&s->seeds, info);
 }
 
-imoabc_status_t imoabc_search_grid_seeds_cut(imoabc_search_t *s)
+imoabc_status_t imoabc_search_grid_seeds_cut(imoabc_search_t *s, imoabc_grid_seeds_cut_t why)
 {
     imoabc_progress_t p;
     imoabc_status_t st;
@@ -177,5 +177,6 @@ imoabc_status_t imoabc_search_grid_seeds_cut(imoabc_search_t *s)
     if (st != IMOABC_OK) {
         return st;
     }
-    return s->algo == IMOABC_ALGO_ABC ? imoabc_grid_seeds_cut(&s->seeds, &s->u.abc) : IMOABC_OK;
+    return s->algo == IMOABC_ALGO_ABC ? imoabc_grid_seeds_cut(&s->seeds, &s->u.abc, why)
+                                      : IMOABC_OK;
 }

@@ -93,7 +93,7 @@ imoabc_status_t imoabc_run(imoabc_search_t *s, const imoabc_run_budget_t *b,
             /* The grid seeds' share of the deadline is spent (a no-op for
              * every other search and state). */
             cut = 1;
-            r.status = imoabc_search_grid_seeds_cut(s);
+            r.status = imoabc_search_grid_seeds_cut(s, IMOABC_GRID_SEEDS_CUT_SHARE);
         }
         if (imoabc_search_progress(s, &r.progress) != IMOABC_OK) {
             r.progress.phase = IMOABC_PHASE_INIT;
@@ -110,10 +110,16 @@ imoabc_status_t imoabc_run(imoabc_search_t *s, const imoabc_run_budget_t *b,
     if (why != IMOABC_RUN_ERROR) {
         /* A run that stops while IMO-ABC's grid seeds' BOA* still runs keeps
          * what it found (a no-op otherwise). */
-        imoabc_status_t cs = imoabc_search_grid_seeds_cut(s);
+        imoabc_grid_seeds_info_t g;
+        int32_t running = imoabc_search_grid_seeds(s, &g) == IMOABC_OK &&
+                          g.state == IMOABC_GRID_SEEDS_RUNNING;
+        imoabc_status_t cs = imoabc_search_grid_seeds_cut(s, IMOABC_GRID_SEEDS_CUT_STOP);
         if (cs != IMOABC_OK) {
             r.status = cs;
             why = IMOABC_RUN_ERROR;
+        } else if (running && imoabc_search_progress(s, &r.progress) == IMOABC_OK) {
+            /* The report counts what the cut seeded, and its time. */
+            now = read_clock(b);
         }
     }
     r.stop = (imoabc_run_stop_t)why;

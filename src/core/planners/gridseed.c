@@ -164,23 +164,25 @@ int32_t imoabc_grid_seeds_step(imoabc_grid_seeds_t *g, imoabc_abc_t *pl, imoabc_
     return 1;
 }
 
-imoabc_status_t imoabc_grid_seeds_cut(imoabc_grid_seeds_t *g, imoabc_abc_t *pl)
+imoabc_status_t imoabc_grid_seeds_cut(imoabc_grid_seeds_t *g, imoabc_abc_t *pl,
+                                      imoabc_grid_seeds_cut_t why)
 {
     int32_t room;
 
-    if (g == NULL || pl == NULL) {
+    if (g == NULL || pl == NULL ||
+        (why != IMOABC_GRID_SEEDS_CUT_SHARE && why != IMOABC_GRID_SEEDS_CUT_STOP)) {
         return IMOABC_ERR_INVAL;
     }
-    if (g->state != IMOABC_GRID_SEEDS_RUNNING || pl->grid == NULL || !pl->stepped ||
-        imoabc_grid_seeds_can_rescue(g, pl)) {
-        /* Not begun, or already over: nothing to cut. Or the sampling found
-         * no path and only BOA* still can: it runs on. */
-        return IMOABC_OK;
+    if (g->state != IMOABC_GRID_SEEDS_RUNNING || pl->grid == NULL || !pl->stepped) {
+        return IMOABC_OK; /* not begun, or already over: nothing to cut */
+    }
+    if (why == IMOABC_GRID_SEEDS_CUT_SHARE && imoabc_grid_seeds_can_rescue(g, pl)) {
+        return IMOABC_OK; /* the sampling found no path and only BOA* still can */
     }
     room = pl->progress.phase == IMOABC_PHASE_INIT && pl->filled < pl->cfg.population &&
            (pl->progress.failed == IMOABC_OK || imoabc_grid_seeds_can_rescue(g, pl));
     g->state = IMOABC_GRID_SEEDS_DONE;
-    g->cut = 1;
+    g->cut = (int32_t)why;
     return room ? seed_from_boa(g, pl, IMOABC_OK) : IMOABC_OK; /* the short end found so far */
 }
 
