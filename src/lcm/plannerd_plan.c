@@ -603,6 +603,12 @@ imoabc_status_t imoabc_pd_plan_run(imoabc_pd_plan_t *p, int64_t deadline_us,
     imoabc_run_budget_default(&budget);
     if (deadline_us > 0) {
         int64_t left_us = deadline_us - imoabc_lcm_mono_us();
+        /* The smoothing and the message come after the loop: keep them
+         * their last time (a margin on it), but never more than half. */
+        int64_t keep_us = p->finish_us + p->finish_us / 4;
+        if (left_us > 0) {
+            left_us -= keep_us < left_us / 2 ? keep_us : left_us / 2;
+        }
         budget.clock = mono_s;
         budget.deadline_s = left_us > 0 ? (double)left_us * 1e-6 : 0.0;
     }
@@ -665,7 +671,18 @@ static void smooth_result(imoabc_pd_plan_t *p)
     p->curves_sent = 1;
 }
 
+static int32_t plan_result(imoabc_pd_plan_t *p, imoabc_status_t s);
+
 int32_t imoabc_pd_plan_result(imoabc_pd_plan_t *p, imoabc_status_t s)
+{
+    int64_t t0 = imoabc_lcm_mono_us();
+    int32_t code = plan_result(p, s);
+
+    p->finish_us = imoabc_lcm_mono_us() - t0;
+    return code;
+}
+
+static int32_t plan_result(imoabc_pd_plan_t *p, imoabc_status_t s)
 {
     if (s != IMOABC_OK && s != IMOABC_ERR_DONE && s != IMOABC_ERR_NO_PATH) {
         snprintf(p->why, sizeof p->why, "planner step failed: %s", imoabc_status_str(s));

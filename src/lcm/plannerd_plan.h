@@ -114,6 +114,8 @@ typedef struct {
     int curves_sent;                 /* the last result went out with curves */
     imoabc_status_t curve_status;    /* why not, when it did not (OK otherwise) */
     int32_t planned;                 /* members before the filter */
+    int64_t finish_us;               /* the last result's own time (smoothing, the
+                                        message): kept from the next deadline */
     char curve_note[128];            /* imoabc_pd_plan_curve_note's */
 } imoabc_pd_plan_t;
 
@@ -180,7 +182,10 @@ int64_t imoabc_pd_plan_deadline_us(const imoabc_pd_plan_t *p, const imoabc_plan_
                                    int replan, int64_t recv_us);
 
 /* The planning loop, run by the driver: step until the planner is done,
- * fails, or another step would end past deadline_us (0: no deadline);
+ * fails, or another step would end past deadline_us (0: no deadline) less
+ * what the result after it will take (the last result's time, 1.25 x, at
+ * most half the time left), so that the answer, curves and all, comes by
+ * the deadline;
  * *hit_deadline is set when the deadline stopped it. h is called after
  * every step that succeeded (also the last). No heap, no receiving.
  * Returns the last planner status (OK when the deadline stopped it,
