@@ -74,6 +74,18 @@ imoabc_status_t imoabc_grid_seeds_init(imoabc_grid_seeds_t *g, const imoabc_abc_
     return IMOABC_OK;
 }
 
+/* g->seed into the population, counted as offered and, if it is kept, as
+ * kept. */
+static imoabc_status_t seed_one(imoabc_grid_seeds_t *g, imoabc_abc_t *pl)
+{
+    int32_t acc = 0;
+    imoabc_status_t st = imoabc_abc_seed(pl, &g->seed, 1, &acc);
+
+    g->taken += 1;
+    g->accepted += acc;
+    return st;
+}
+
 /* BOA* has ended with solutions 0 .. n-1 in order of length: offer k of
  * them, spread evenly from the shortest (0) to the safest (n - 1), one at a
  * time through the stage's own path. A solution with more turns than a
@@ -86,14 +98,11 @@ static imoabc_status_t offer_seeds(imoabc_grid_seeds_t *g, imoabc_abc_t *pl, int
     k = k < room ? k : room;
     for (i = 0; i < k; ++i) {
         int32_t at = k == 1 ? 0 : (int32_t)(((int64_t)i * (n - 1) + (k - 1) / 2) / (k - 1));
-        int32_t acc = 0;
         imoabc_status_t st;
         if (imoabc_boa_solution_path(&g->boa, at, &g->seed) != IMOABC_OK) {
             continue;
         }
-        g->taken += 1;
-        st = imoabc_abc_seed(pl, &g->seed, 1, &acc);
-        g->accepted += acc;
+        st = seed_one(g, pl);
         if (st != IMOABC_OK) {
             return st;
         }
@@ -106,18 +115,20 @@ static imoabc_status_t offer_seeds(imoabc_grid_seeds_t *g, imoabc_abc_t *pl, int
  * complete, already holds the other end: the safest cell path. */
 static imoabc_status_t offer_safest(imoabc_grid_seeds_t *g, imoabc_abc_t *pl)
 {
-    int32_t acc = 0;
-    imoabc_status_t st;
-
     if (pl->filled >= pl->cfg.population ||
         imoabc_boa_safest_path(&g->boa, &g->seed, NULL) != IMOABC_OK) {
         return IMOABC_OK;
     }
-    g->taken += 1;
     g->safest = 1;
-    st = imoabc_abc_seed(pl, &g->seed, 1, &acc);
-    g->accepted += acc;
-    return st;
+    return seed_one(g, pl);
+}
+
+/* IMO-ABC can still take seeds: it is initialising, has room, and has not
+ * failed, or failed only to find a path the seeds may give it. */
+static int32_t has_room(const imoabc_grid_seeds_t *g, const imoabc_abc_t *pl)
+{
+    return pl->progress.phase == IMOABC_PHASE_INIT && pl->filled < pl->cfg.population &&
+           (pl->progress.failed == IMOABC_OK || imoabc_grid_seeds_can_rescue(g, pl));
 }
 
 /* BOA* has ended (ended its last status, OK when cut short): seed from it. */
@@ -144,8 +155,7 @@ int32_t imoabc_grid_seeds_step(imoabc_grid_seeds_t *g, imoabc_abc_t *pl, imoabc_
         pl->grid == NULL || !pl->stepped) {
         return 0;
     }
-    if (pl->progress.phase != IMOABC_PHASE_INIT || pl->filled >= pl->cfg.population ||
-        (pl->progress.failed != IMOABC_OK && !imoabc_grid_seeds_can_rescue(g, pl))) {
+    if (!has_room(g, pl)) {
         g->state = IMOABC_GRID_SEEDS_DONE; /* no room left: the caller's seeds filled it */
         return 0;
     }
@@ -179,8 +189,7 @@ imoabc_status_t imoabc_grid_seeds_cut(imoabc_grid_seeds_t *g, imoabc_abc_t *pl,
     if (why == IMOABC_GRID_SEEDS_CUT_SHARE && imoabc_grid_seeds_can_rescue(g, pl)) {
         return IMOABC_OK; /* the sampling found no path and only BOA* still can */
     }
-    room = pl->progress.phase == IMOABC_PHASE_INIT && pl->filled < pl->cfg.population &&
-           (pl->progress.failed == IMOABC_OK || imoabc_grid_seeds_can_rescue(g, pl));
+    room = has_room(g, pl);
     g->state = IMOABC_GRID_SEEDS_DONE;
     g->cut = (int32_t)why;
     return room ? seed_from_boa(g, pl, IMOABC_OK) : IMOABC_OK; /* the short end found so far */
